@@ -1,0 +1,42 @@
+"""Shared fixtures: factories for parameter objects, and the Mk3 coach of seed 000."""
+
+from __future__ import annotations
+
+import pytest
+
+import tgvkit as tg
+
+
+@pytest.fixture
+def make_vehicle():
+    """Factory for vehicles of any type with plausible defaults (override any field)."""
+
+    def make(vehicle_type=1, **overrides):
+        primary = tg.Suspension(1.0e6, damping=1.0e4)
+        secondary = tg.Suspension(0.5e6, damping=3.0e4)
+        base = {
+            1: dict(body_mass=30000.0, body_pitch_inertia=1.2e6, bogie_mass=3000.0, bogie_pitch_inertia=2500.0,
+                    wheelset_mass=1500.0, bogie_half_spacing=9.0, wheelset_half_spacing=1.25,
+                    primary=primary, secondary=secondary),
+            2: dict(body_mass=30000.0, body_pitch_inertia=1.2e6, bogie_mass=3000.0, bogie_pitch_inertia=2500.0,
+                    wheelset_mass=1500.0, bogie_half_spacing=6.0, wheelset_half_spacing=0.9, secondary=secondary),
+            3: dict(body_mass=30000.0, body_pitch_inertia=1.2e6, bogie_mass=3000.0, bogie_pitch_inertia=2500.0,
+                    wheelset_mass=1500.0, bogie_half_spacing=6.0, wheelset_half_spacing=0.9, primary=primary),
+            4: dict(body_mass=12000.0, body_pitch_inertia=1.0e5, wheelset_mass=1200.0, wheelset_half_spacing=3.0,
+                    primary=primary),
+            5: dict(body_mass=5000.0, wheelset_mass=1000.0, primary=primary),
+            "quarter": dict(body_mass=4000.0, bogie_mass=900.0, wheelset_mass=320.0, primary=primary,
+                            secondary=secondary),
+        }[vehicle_type]
+        base.update(overrides)
+        return tg.Vehicle(vehicle_type, **base)
+
+    return make
+
+
+@pytest.fixture(scope="session")
+def mk3():
+    return tg.database.vehicle("Mk3 coach")
+
+
+ALL_TYPES = (1, 2, 3, 4, 5, "quarter")

@@ -1,0 +1,47 @@
+"""tgvkit: train-induced ground vibration, from vehicles to the layered ground.
+
+>>> import tgvkit as tg
+>>> coach = tg.database.vehicle("Mk3 coach")
+>>> tg.vehicle.natural_frequencies(coach)          # doctest: +SKIP
+"""
+
+from . import contact, database, examples, ground, params, vehicle
+from ._version import __version__
+from .params import (
+    BallastedTrack,
+    EmbankmentTrack,
+    Ground,
+    Layer,
+    SlabTrack,
+    Suspension,
+    Train,
+    Vehicle,
+)
+
+__all__ = [
+    "__version__",
+    "BallastedTrack",
+    "EmbankmentTrack",
+    "Ground",
+    "Layer",
+    "SlabTrack",
+    "Suspension",
+    "Train",
+    "Vehicle",
+    "contact",
+    "database",
+    "examples",
+    "ground",
+    "params",
+    "vehicle",
+    "plotting",
+]
+
+
+def __getattr__(name):
+    # matplotlib is imported only when a figure is asked for
+    if name == "plotting":
+        import importlib
+
+        return importlib.import_module(".plotting", __name__)
+    raise AttributeError(f"module 'tgvkit' has no attribute {name!r}")

@@ -1,0 +1,50 @@
+"""Checks of scalar inputs that raise errors naming the field, the value and what is allowed."""
+
+from __future__ import annotations
+
+import math
+import numbers
+
+import numpy as np
+
+
+def number(owner: str, name: str, value, *, allow_inf: bool = False) -> float:
+    """Return ``value`` as a float, or raise if it is not a real number (NaN never passes)."""
+    if isinstance(value, bool) or not isinstance(value, (numbers.Real, np.floating, np.integer)):
+        raise TypeError(f"{owner}.{name} must be a real number; got {value!r} ({type(value).__name__})")
+    value = float(value)
+    if math.isnan(value) or (math.isinf(value) and not allow_inf):
+        allowed = "a finite number" if not allow_inf else "a number (infinity allowed), not NaN"
+        raise ValueError(f"{owner}.{name} must be {allowed}; got {value!r}")
+    return value
+
+
+def positive(owner: str, name: str, value, *, allow_zero: bool = False, allow_inf: bool = False) -> float:
+    """A number > 0 (or >= 0 with ``allow_zero``, for an element the model allows to be missing)."""
+    value = number(owner, name, value, allow_inf=allow_inf)
+    if value < 0 or (value == 0 and not allow_zero):
+        what = ">= 0" if allow_zero else "> 0"
+        raise ValueError(f"{owner}.{name} must be {what}; got {value!r}")
+    return value
+
+
+def in_interval(owner: str, name: str, value, low: float, high: float) -> float:
+    """A number in the open interval (low, high)."""
+    value = number(owner, name, value)
+    if not low < value < high:
+        raise ValueError(f"{owner}.{name} must lie in ({low:g}, {high:g}); got {value!r}")
+    return value
+
+
+def frequencies(name: str, values, *, allow_zero: bool = True) -> np.ndarray:
+    """A 1-D array of finite frequencies [Hz] (``allow_zero=False`` rejects 0 Hz)."""
+    arr = np.atleast_1d(np.asarray(values, dtype=float))
+    if arr.ndim != 1:
+        raise ValueError(f"{name} must be a scalar or a 1-D sequence; got shape {arr.shape}")
+    if arr.size == 0:
+        raise ValueError(f"{name} must not be empty")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite; got {arr[~np.isfinite(arr)][:3].tolist()}")
+    if not allow_zero and np.any(arr == 0):
+        raise ValueError(f"{name} must not contain 0 Hz here")
+    return arr

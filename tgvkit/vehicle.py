@@ -1,0 +1,255 @@
+"""Vertical dynamics of the TGV vehicle types: mass and dynamic stiffness matrices, receptances at the
+wheelsets and natural frequencies.
+
+The five types of seed 000 (Table 1, Figures 1-5, eqs. (3)-(7)) and the
+quarter car of seed 003 eq. (1) are assembled from one description: each
+rigid body's vertical displacement and pitch as a linear function of the
+degrees of freedom, and each suspension's elongation likewise. With
+``exp(+i Omega t)`` the equations of motion read ``D(Omega) q = T^T F`` with
+``D = K(Omega) - Omega^2 M`` and ``T`` the map from the degrees of freedom
+to the wheelset displacements.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.linalg
+import xarray as xr
+
+from . import _validate
+from ._labels import coord, stamp
+from .params import Vehicle
+
+__all__ = ["mass_matrix", "dynamic_stiffness", "receptance", "natural_frequencies"]
+
+
+def _unit(n, i):
+    e = np.zeros(n)
+    e[i] = 1.0
+    return e
+
+
+def _assemble(vehicle: Vehicle):
+    """Return (M, springs, T): mass matrix, [(Suspension, elongation row)], wheelset rows.
+
+    A body at longitudinal position x (relative to the vehicle centre) with
+    vertical row ``t_z`` and pitch row ``t_phi`` has the displacement
+    ``t_z + x t_phi`` there (pitch positive when the front goes down).
+    """
+    t = vehicle.vehicle_type
+    n = len(vehicle.degrees_of_freedom)
+    e = [_unit(n, i) for i in range(n)]
+    mc, jc, mb, jb, mw = (vehicle.body_mass, vehicle.body_pitch_inertia, vehicle.bogie_mass,
+                          vehicle.bogie_pitch_inertia, vehicle.wheelset_mass)
+    lb, lw = vehicle.bogie_half_spacing, vehicle.wheelset_half_spacing
+    bogie_x = (lb, -lb)
+    wheel_x = (lw, -lw, lw, -lw)  # position of wheelset l within its bogie (bogie l // 2)
+
+    masses = []  # (mass or inertia, row)
+    springs = []
+    wheel_rows = []
+    if t == 1:
+        masses += [(mc, e[0]), (jc, e[1])]
+        for j in range(2):
+            masses += [(mb, e[2 + 2 * j]), (jb, e[3 + 2 * j])]
+            springs.append((vehicle.secondary, e[2 + 2 * j] - e[0] - bogie_x[j] * e[1]))
+        for lw_i in range(4):
+            j = lw_i // 2
+            masses.append((mw, e[6 + lw_i]))
+            springs.append((vehicle.primary, e[6 + lw_i] - e[2 + 2 * j] - wheel_x[lw_i] * e[3 + 2 * j]))
+            wheel_rows.append(e[6 + lw_i])
+    elif t == 2:
+        # wheelsets fixed in the bogie frames: their masses ride on the bogie points
+        masses += [(mc, e[0]), (jc, e[1])]
+        for j in range(2):
+            masses += [(mb, e[2 + 2 * j]), (jb, e[3 + 2 * j])]
+            springs.append((vehicle.secondary, e[2 + 2 * j] - e[0] - bogie_x[j] * e[1]))
+        for lw_i in range(4):
+            j = lw_i // 2
+            row = e[2 + 2 * j] + wheel_x[lw_i] * e[3 + 2 * j]
+            masses.append((mw, row))
+            wheel_rows.append(row)
+    elif t == 3:
+        # bogie centres pinned to the body: their vertical motion is the body's at x = +-l_B
+        masses += [(mc, e[0]), (jc, e[1])]
+        for j in range(2):
+            pivot = e[0] + bogie_x[j] * e[1]
+            masses += [(mb, pivot), (jb, e[2 + j])]
+        for lw_i in range(4):
+            j = lw_i // 2
+            pivot = e[0] + bogie_x[j] * e[1]
+            masses.append((mw, e[4 + lw_i]))
+            springs.append((vehicle.primary, e[4 + lw_i] - pivot - wheel_x[lw_i] * e[2 + j]))
+            wheel_rows.append(e[4 + lw_i])
+    elif t == 4:
+        masses += [(mc, e[0]), (jc, e[1])]
+        for lw_i, x in enumerate((lw, -lw)):
+            masses.append((mw, e[2 + lw_i]))
+            springs.append((vehicle.primary, e[2 + lw_i] - e[0] - x * e[1]))
+            wheel_rows.append(e[2 + lw_i])
+    elif t == 5:
+        masses += [(mc, e[0]), (mw, e[1])]
+        springs.append((vehicle.primary, e[1] - e[0]))
+        wheel_rows.append(e[1])
+    else:  # quarter car, seed 003 eq. (1)
+        masses += [(mc, e[0]), (mb, e[1]), (mw, e[2])]
+        springs += [(vehicle.secondary, e[1] - e[0]), (vehicle.primary, e[2] - e[1])]
+        wheel_rows.append(e[2])
+
+    mass = sum(m * np.outer(r, r) for m, r in masses)
+    return mass, springs, np.array(wheel_rows)
+
+
+def _dof_matrix(name, values, vehicle, **attrs):
+    dofs = list(vehicle.degrees_of_freedom)
+    dims = ("dof", "dof_load") if values.ndim == 2 else ("frequency", "dof", "dof_load")
+    da = xr.DataArray(values, dims=dims, coords={"dof": dofs, "dof_load": dofs}, name=name, attrs=attrs)
+    return da
+
+
+def mass_matrix(vehicle: Vehicle) -> xr.DataArray:
+    """Mass matrix M of a vehicle [kg, kg m, kg m2], dims (``dof``, ``dof_load``).
+
+    Body, bogie and wheelset masses and pitch inertias on the degrees of
+    freedom of seed 000 eqs. (3)-(7). In type II the wheelsets ride in the bogie
+    frames (their mass adds ``M_W`` at each wheelset position of the bogie); in
+    type III the bogie centres move with the body at ``x = +-l_B``.
+    """
+    mass, _, _ = _assemble(vehicle)
+    return stamp(_dof_matrix("mass", mass, vehicle, long_name="vehicle mass matrix", units="kg"),
+                 vehicle=vehicle)
+
+
+def _stiffness(springs, n, omega):
+    k = np.zeros((omega.size, n, n), dtype=complex)
+    for suspension, row in springs:
+        k += suspension.dynamic_stiffness(omega)[:, None, None] * np.outer(row, row)[None]
+    return k
+
+
+def dynamic_stiffness(vehicle: Vehicle, frequency) -> xr.DataArray:
+    """Complex stiffness matrix K(Omega) of the suspensions [N m-1], dims (frequency, dof, dof_load).
+
+    Each suspension contributes ``k(Omega) a a^T`` with ``a`` its elongation
+    in terms of the degrees of freedom and ``k(Omega)`` from seed 000 eqs.
+    (1)-(2) (:meth:`Suspension.dynamic_stiffness`). The dynamic stiffness of the
+    vehicle is ``K(Omega) - Omega^2 M``.
+    """
+    f = _validate.frequencies("frequency", frequency)
+    _, springs, _ = _assemble(vehicle)
+    k = _stiffness(springs, len(vehicle.degrees_of_freedom), 2 * np.pi * f)
+    da = _dof_matrix("stiffness", k, vehicle, long_name="suspension dynamic stiffness matrix", units="N m-1")
+    return stamp(da.assign_coords(frequency=coord("frequency", f)), vehicle=vehicle)
+
+
+def receptance(vehicle: Vehicle, frequency) -> xr.DataArray:
+    """Receptance matrix of a vehicle at its wheelsets [m N-1], complex.
+
+    ``alpha[k, l]`` is the displacement of wheelset k (downward) due to a unit
+    harmonic force applied downward on wheelset l, the rest of the vehicle
+    free:
+
+    .. math::
+
+        \\alpha(\\Omega) = T \\left[K(\\Omega) - \\Omega^2 M\\right]^{-1} T^T
+
+    The wheel-rail contact force P (on the rail, downward) acts on the wheel
+    as -P, so the wheelset displacement is ``-alpha P`` and alpha enters the
+    wheel-rail force equation with a + sign (MODEL.md section 2). Negative
+    frequencies are allowed (hysteretic terms use ``sign(Omega)``); 0 Hz is
+    not, since a vehicle free on its wheelsets has no static receptance.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    frequency : float or array_like
+        Frequencies f [Hz], nonzero.
+
+    Returns
+    -------
+    xarray.DataArray
+        Dims (``frequency``, ``wheelset``, ``wheelset_load``).
+    """
+    f = _validate.frequencies("frequency", frequency, allow_zero=False)
+    mass, springs, rows = _assemble(vehicle)
+    omega = 2 * np.pi * f
+    d = _stiffness(springs, mass.shape[0], omega) - omega[:, None, None] ** 2 * mass[None]
+    x = np.linalg.solve(d, np.broadcast_to(rows.T, (f.size,) + rows.T.shape))
+    alpha = np.einsum("kn,fnl->fkl", rows, x)
+    nw = vehicle.number_of_wheelsets
+    da = xr.DataArray(
+        alpha,
+        dims=("frequency", "wheelset", "wheelset_load"),
+        coords={
+            "frequency": coord("frequency", f),
+            "wheelset": coord("wheelset", np.arange(1, nw + 1)),
+            "wheelset_load": coord("wheelset_load", np.arange(1, nw + 1)),
+        },
+        name="receptance",
+        attrs={"units": "m N-1", "long_name": "vehicle receptance at the wheelsets"},
+    )
+    return stamp(da, vehicle=vehicle)
+
+
+def _condensed_modes(mass, stiffness):
+    """Undamped modes of ``K q = w^2 M q`` with M possibly singular (massless degrees of freedom).
+
+    The massless subspace of M is removed by static condensation; returns
+    angular frequencies squared and mode shapes in the full coordinates.
+    """
+    mvals, mvecs = np.linalg.eigh(mass)
+    massive = mvals > 1e-12 * mvals.max()
+    p, z = mvecs[:, massive], mvecs[:, ~massive]
+    if z.shape[1]:
+        kzz = z.T @ stiffness @ z
+        # condensation: massless coordinates follow the others statically
+        g = -np.linalg.solve(kzz, z.T @ stiffness @ p)
+        basis = p + z @ g
+    else:
+        basis = p
+    kr, mr = basis.T @ stiffness @ basis, basis.T @ mass @ basis
+    w2, y = scipy.linalg.eigh(kr, mr)
+    return w2, basis @ y
+
+
+def natural_frequencies(vehicle: Vehicle, *, wheelsets: str = "fixed") -> xr.DataArray:
+    """Undamped natural frequencies of a vehicle [Hz], dims (``mode``,).
+
+    Only the suspension springs are kept (the dampers, their series springs
+    and the loss factors are removed). ``wheelsets="fixed"`` holds the
+    wheelsets on rigid rails (the constraint ``T q = 0``); ``"free"`` leaves
+    them free, so the rigid-body modes of the whole vehicle appear at 0 Hz.
+    A massless degree of freedom (a pitch inertia of 0) has no mode of its
+    own and is condensed out.
+
+    Returns
+    -------
+    xarray.DataArray
+        Frequencies in ascending order, with the coordinate ``dominant_dof``
+        naming the degree of freedom that holds most of each mode's kinetic
+        energy.
+    """
+    if wheelsets not in ("fixed", "free"):
+        raise ValueError(f"wheelsets must be 'fixed' or 'free'; got {wheelsets!r}")
+    mass, springs, rows = _assemble(vehicle)
+    stiff = sum(s.stiffness * np.outer(r, r) for s, r in springs)
+    if wheelsets == "fixed":
+        basis = scipy.linalg.null_space(rows)
+    else:
+        basis = np.eye(mass.shape[0])
+    w2, shapes = _condensed_modes(basis.T @ mass @ basis, basis.T @ stiff @ basis)
+    shapes = basis @ shapes
+    w2 = np.clip(w2, 0.0, None)
+    freq = np.sqrt(w2) / (2 * np.pi)
+    # rigid-body modes of the free vehicle come out as round-off; make them exactly 0
+    freq[freq < 1e-6 * max(freq.max(), 1.0)] = 0.0
+    energy = shapes**2 * np.diag(mass)[:, None]
+    dominant = [vehicle.degrees_of_freedom[i] for i in np.argmax(energy, axis=0)]
+    da = xr.DataArray(
+        freq,
+        dims=("mode",),
+        coords={"mode": coord("mode", np.arange(1, freq.size + 1)), "dominant_dof": ("mode", dominant)},
+        name="natural_frequency",
+        attrs={"units": "Hz", "long_name": "undamped natural frequency", "wheelsets": wheelsets},
+    )
+    return stamp(da, vehicle=vehicle)

@@ -187,6 +187,16 @@ def _check_fields(obj, spec):
         object.__setattr__(obj, name, value)
 
 
+#: Checks of the rail and pad fields that every track type has.
+_RAIL_SPEC = {
+        "rail_mass": "positive",
+        "rail_bending_stiffness": "positive",
+        "rail_loss_factor": "nonnegative",
+        "pad_stiffness": "positive",
+        "pad_loss_factor": "nonnegative",
+}
+
+
 @dataclass(frozen=True)
 class BallastedTrack:
     """Ballasted track: rail, pads, sleepers and ballast as beams on springs (seed 000 ``irail = 3``).
@@ -229,11 +239,7 @@ class BallastedTrack:
     half_width: float
 
     _spec = {
-        "rail_mass": "positive",
-        "rail_bending_stiffness": "positive",
-        "rail_loss_factor": "nonnegative",
-        "pad_stiffness": "positive",
-        "pad_loss_factor": "nonnegative",
+        **_RAIL_SPEC,
         "sleeper_mass": "nonnegative",
         "ballast_mass": "nonnegative",
         "ballast_stiffness": "positive",
@@ -274,11 +280,7 @@ class SlabTrack:
     half_width: float
 
     _spec = {
-        "rail_mass": "positive",
-        "rail_bending_stiffness": "positive",
-        "rail_loss_factor": "nonnegative",
-        "pad_stiffness": "positive",
-        "pad_loss_factor": "nonnegative",
+        **_RAIL_SPEC,
         "slab_mass": "positive",
         "slab_bending_stiffness": "positive",
         "slab_loss_factor": "nonnegative",

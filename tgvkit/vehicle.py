@@ -48,27 +48,23 @@ def _assemble(vehicle: Vehicle):
     masses = []  # (mass or inertia, row)
     springs = []
     wheel_rows = []
-    if t == 1:
+    if t in (1, 2):
+        # body on two bogies through the secondary suspensions at x = +-l_B
         masses += [(mc, e[0]), (jc, e[1])]
         for j in range(2):
             masses += [(mb, e[2 + 2 * j]), (jb, e[3 + 2 * j])]
             springs.append((vehicle.secondary, e[2 + 2 * j] - e[0] - bogie_x[j] * e[1]))
         for lw_i in range(4):
             j = lw_i // 2
-            masses.append((mw, e[6 + lw_i]))
-            springs.append((vehicle.primary, e[6 + lw_i] - e[2 + 2 * j] - wheel_x[lw_i] * e[3 + 2 * j]))
-            wheel_rows.append(e[6 + lw_i])
-    elif t == 2:
-        # wheelsets fixed in the bogie frames: their masses ride on the bogie points
-        masses += [(mc, e[0]), (jc, e[1])]
-        for j in range(2):
-            masses += [(mb, e[2 + 2 * j]), (jb, e[3 + 2 * j])]
-            springs.append((vehicle.secondary, e[2 + 2 * j] - e[0] - bogie_x[j] * e[1]))
-        for lw_i in range(4):
-            j = lw_i // 2
-            row = e[2 + 2 * j] + wheel_x[lw_i] * e[3 + 2 * j]
-            masses.append((mw, row))
-            wheel_rows.append(row)
+            bogie_point = e[2 + 2 * j] + wheel_x[lw_i] * e[3 + 2 * j]
+            if t == 1:
+                masses.append((mw, e[6 + lw_i]))
+                springs.append((vehicle.primary, e[6 + lw_i] - bogie_point))
+                wheel_rows.append(e[6 + lw_i])
+            else:
+                # type II: wheelsets fixed in the bogie frames, their masses ride on the bogie points
+                masses.append((mw, bogie_point))
+                wheel_rows.append(bogie_point)
     elif t == 3:
         # bogie centres pinned to the body: their vertical motion is the body's at x = +-l_B
         masses += [(mc, e[0]), (jc, e[1])]

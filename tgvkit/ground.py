@@ -1,19 +1,26 @@
-"""Layered viscoelastic ground: wave speeds and the exact Rayleigh speed.
+"""Layered viscoelastic ground: wave speeds, the exact Rayleigh speed and the wavenumber-domain
+flexibility of layers over a half-space or a rigid base (seed 000 section 2.4).
 
-The wavenumber-domain flexibility of the layered ground (seed 000 section
-2.4) builds on these; see MODEL.md section 2.
+The flexibility comes from the stiffness-matrix method of Kausel and Roesset
+(1981) in the kernels of :mod:`tgvkit._kernels.ground`; see MODEL.md section 2.
 """
 
 from __future__ import annotations
 
 import math
 
+import numpy as np
+import xarray as xr
 from scipy.optimize import brentq
 
 from . import _validate
+from ._kernels import ground as _kg
+from ._labels import coord, stamp
 from .params import Ground, Layer
 
-__all__ = ["Layer", "Ground", "rayleigh_speed"]
+__all__ = ["Layer", "Ground", "rayleigh_speed", "flexibility", "vertical_compliance", "kernel_arrays"]
+
+COMPONENTS = ("x", "y", "z")
 
 
 def rayleigh_speed(shear_wave_speed: float, poisson_ratio: float) -> float:
@@ -41,3 +48,174 @@ def rayleigh_speed(shear_wave_speed: float, poisson_ratio: float) -> float:
     # f < 0 just above the trivial root xi = 0 (f ~ -2 (1 - q2) xi^2) and f(1) = 1 > 0
     xi = brentq(f, 1e-3, 1.0, xtol=1e-15, maxiter=200)
     return cs * xi
+
+
+def kernel_arrays(ground: Ground, source_depth: float = 0.0, receiver_depth: float = 0.0) -> dict:
+    """The ground as kernel arrays, with layers split at the source and receiver depths.
+
+    Returns a dict with ``h``, ``lam``, ``mu``, ``rho``, ``eta`` (arrays),
+    ``half_space``, ``damping``, ``omega_ref``, ``src`` and ``rcv`` (the
+    interface indices of the two planes), the keyword arguments of the
+    kernels in :mod:`tgvkit._kernels.ground`.
+    """
+    if not isinstance(ground, Ground):
+        raise TypeError(f"ground must be a Ground; got {type(ground).__name__}")
+    depths = {}
+    for name, value in (("source_depth", source_depth), ("receiver_depth", receiver_depth)):
+        depths[name] = _validate.positive("ground", name, value, allow_zero=True)
+    interfaces = list(ground.interface_depths)
+    bottom = interfaces[-1]
+    materials = list(ground.layers)
+    for name, d in depths.items():
+        if ground.rigid_base and d > bottom * (1 + 1e-12):
+            raise ValueError(f"{name} = {d!r} m lies in the rigid base (its top is at {bottom!r} m)")
+    # split layers (or the half-space) at each requested depth
+    cuts = sorted(set(depths.values()))
+    for d in cuts:
+        if any(abs(d - z) <= 1e-9 * max(1.0, z) for z in interfaces):
+            continue
+        if d > interfaces[-1]:
+            materials.append(ground.base)  # a slice of the half-space above it
+            interfaces.append(d)
+            continue
+        j = next(i for i in range(len(materials)) if interfaces[i] < d < interfaces[i + 1])
+        materials.insert(j + 1, materials[j])
+        interfaces.insert(j + 1, d)
+
+    def index(d):
+        return int(np.argmin([abs(d - z) for z in interfaces]))
+
+    all_layers = materials + ([] if ground.rigid_base else [ground.base])
+    return {
+        "h": np.diff(np.array(interfaces, dtype=float)),
+        "lam": np.array([m.lame_lambda for m in all_layers] + ([1.0] if ground.rigid_base else [])),
+        "mu": np.array([m.shear_modulus for m in all_layers] + ([1.0] if ground.rigid_base else [])),
+        "rho": np.array([m.density for m in all_layers] + ([1.0] if ground.rigid_base else [])),
+        "eta": np.array([m.loss_factor for m in all_layers] + ([0.0] if ground.rigid_base else [])),
+        "half_space": 0 if ground.rigid_base else 1,
+        "damping": 0 if ground.damping == "hysteretic" else 1,
+        "omega_ref": 2 * np.pi * ground.reference_frequency,
+        "src": index(depths["source_depth"]),
+        "rcv": index(depths["receiver_depth"]),
+    }
+
+
+def _wavenumbers(name, values, *, nonnegative=False):
+    arr = np.atleast_1d(np.asarray(values, dtype=float))
+    if arr.ndim != 1 or arr.size == 0:
+        raise ValueError(f"{name} must be a scalar or a non-empty 1-D sequence [rad/m]; got shape {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite [rad/m]")
+    if nonnegative and np.any(arr < 0):
+        raise ValueError(f"{name} must be >= 0 (a radial wavenumber) [rad/m]; got {arr.min()!r}")
+    return arr
+
+
+def flexibility(ground: Ground, wavenumber_x, wavenumber_y, frequency, *, source_depth=0.0, receiver_depth=0.0,
+                speed=0.0, stress=False):
+    """Fourier-transformed flexibility of the ground (seed 000 ``gflex``), 3x3 and complex [m3 N-1].
+
+    ``G[i, j](beta, gamma, omega)``: displacement component i (u, v, w along
+    x, y, z; w positive downward) on the receiver plane due to a unit harmonic
+    traction component j (px, py, pz) on the source plane, for fields
+    ``exp(i (omega t + beta x + gamma y))``.
+
+    With ``speed = c > 0`` the loads move along x at c: the frequency
+    coordinate is then the load frequency Omega and each ``wavenumber_x`` beta
+    is evaluated at ``omega = Omega - beta c`` (MODEL.md section 1).
+
+    Parameters
+    ----------
+    ground : Ground
+    wavenumber_x, wavenumber_y : array_like
+        beta and gamma [rad m-1].
+    frequency : float or array_like
+        Frequency f (or load frequency) [Hz]; 0 and negative values allowed.
+    source_depth, receiver_depth : float
+        Depths of the source and receiver planes [m] (seed 000 ``h1tem``,
+        ``h2tem``; layers are split there).
+    speed : float
+        Load speed c [m s-1], >= 0.
+    stress : bool
+        Also return the traction on the receiver plane (seed 000 ``istress``):
+        stress components (sigma_xz, sigma_yz, sigma_zz) just below it, tension
+        positive, per unit traction [Pa per Pa... i.e. m2 N-1 * N m-2 = 1].
+
+    Returns
+    -------
+    xarray.DataArray or xarray.Dataset
+        Dims (``component``, ``load_component``, ``frequency``, ``wavenumber_x``,
+        ``wavenumber_y``). With ``stress=True`` a Dataset with variables
+        ``displacement`` and ``stress``.
+
+    Notes
+    -----
+    At ``k = 0`` and ``omega = 0`` over a half-space the flexibility is
+    infinite (a uniform static traction on an elastic half-space); it is
+    returned as ``inf``, never NaN.
+    """
+    beta = _wavenumbers("wavenumber_x", wavenumber_x)
+    gamma = _wavenumbers("wavenumber_y", wavenumber_y)
+    freq = _validate.frequencies("frequency", frequency)
+    c = _validate.positive("flexibility", "speed", speed, allow_zero=True)
+    arrays = kernel_arrays(ground, source_depth, receiver_depth)
+    out = np.empty((3, 3, freq.size, beta.size, gamma.size), dtype=np.complex128)
+    sout = np.empty_like(out) if stress else np.empty((3, 3, 1, 1, 1), dtype=np.complex128)
+    for n, f in enumerate(freq):
+        omega = 2 * np.pi * f - beta * c
+        _kg.flexibility_grid(beta, gamma, omega, arrays["h"], arrays["lam"], arrays["mu"], arrays["rho"],
+                             arrays["eta"], arrays["half_space"], arrays["damping"], arrays["omega_ref"],
+                             arrays["src"], arrays["rcv"], out[:, :, n], sout[:, :, n] if stress else sout[:, :, 0],
+                             stress)
+    coords = {
+        "component": coord("component", list(COMPONENTS)),
+        "load_component": coord("load_component", list(COMPONENTS)),
+        "frequency": coord("frequency", freq),
+        "wavenumber_x": coord("wavenumber_x", beta),
+        "wavenumber_y": coord("wavenumber_y", gamma),
+    }
+    dims = ("component", "load_component", "frequency", "wavenumber_x", "wavenumber_y")
+    disp = xr.DataArray(out, dims=dims, coords=coords, name="flexibility",
+                        attrs={"units": "m3 N-1", "long_name": "Fourier-transformed ground flexibility"})
+    inputs = dict(ground=ground, source_depth=float(source_depth), receiver_depth=float(receiver_depth),
+                  speed=c)
+    if not stress:
+        return stamp(disp, **inputs)
+    st = xr.DataArray(sout, dims=dims, coords=coords, name="stress",
+                      attrs={"units": "1", "long_name": "Fourier-transformed stress on the receiver plane "
+                             "per unit traction (sigma_xz, sigma_yz, sigma_zz)"})
+    return stamp(xr.Dataset({"displacement": disp, "stress": st}), **inputs)
+
+
+def vertical_compliance(ground: Ground, wavenumber, frequency, *, source_depth=0.0, receiver_depth=0.0):
+    """Vertical compliance ``w / pz`` of the ground against the radial wavenumber [m3 N-1], complex.
+
+    The axisymmetric part of :func:`flexibility`: ``G_zz`` depends on beta and
+    gamma only through ``k = sqrt(beta^2 + gamma^2)``.
+
+    Returns
+    -------
+    xarray.DataArray
+        Dims (``frequency``, ``wavenumber``).
+    """
+    k = _wavenumbers("wavenumber", wavenumber, nonnegative=True)
+    freq = _validate.frequencies("frequency", frequency)
+    arrays = kernel_arrays(ground, source_depth, receiver_depth)
+    out = radial(arrays, k, 2 * np.pi * freq, stress=False)
+    gzz = out[3]
+    da = xr.DataArray(
+        gzz, dims=("frequency", "wavenumber"),
+        coords={"frequency": coord("frequency", freq), "wavenumber": coord("wavenumber", k)},
+        name="vertical_compliance", attrs={"units": "m3 N-1", "long_name": "vertical compliance w/pz"},
+    )
+    return stamp(da, ground=ground, source_depth=float(source_depth), receiver_depth=float(receiver_depth))
+
+
+def radial(arrays: dict, k: np.ndarray, omega: np.ndarray, *, stress: bool = False) -> np.ndarray:
+    """Kernel results in the radial frame on an (omega, k) grid: array (5 or 10, nf, nk), see the kernel module."""
+    nres = _kg.N_OUT_STRESS if stress else _kg.N_OUT
+    out = np.empty((nres, omega.size, k.size), dtype=np.complex128)
+    _kg.radial_grid(np.ascontiguousarray(k, dtype=float), np.ascontiguousarray(omega, dtype=float), arrays["h"],
+                    arrays["lam"], arrays["mu"], arrays["rho"], arrays["eta"], arrays["half_space"],
+                    arrays["damping"], arrays["omega_ref"], arrays["src"], arrays["rcv"], out, stress)
+    return out

@@ -117,10 +117,19 @@ class Ground:
     base : Layer or "rigid"
         The half-space under the layers (a ``Layer`` of infinite thickness,
         ``iyesho = 1``) or ``"rigid"`` for a rigid foundation (``iyesho = 0``).
+    damping : {"hysteretic", "viscous"}
+        How the layers' loss factors enter (seed 000 ``idamper2``): hysteretic,
+        ``mu (1 + i eta sign(omega))``, or viscous, ``mu (1 + i eta omega / omega_ref)``
+        with ``omega_ref = 2 pi reference_frequency`` (so eta is the loss factor
+        at that frequency; seed 003's ``beta = 0.0003 s`` is ``eta / omega_ref``).
+    reference_frequency : float
+        The frequency [Hz] at which a viscous layer has its loss factor.
     """
 
     layers: tuple = ()
     base: Union[Layer, str] = "rigid"
+    damping: str = "hysteretic"
+    reference_frequency: float = 1.0
 
     def __post_init__(self):
         layers = tuple(self.layers) if not isinstance(self.layers, Layer) else (self.layers,)
@@ -144,10 +153,22 @@ class Ground:
                 )
         else:
             raise TypeError(f"Ground.base must be a Layer or 'rigid'; got {type(self.base).__name__}")
+        if self.damping not in ("hysteretic", "viscous"):
+            raise ValueError(f"Ground.damping must be 'hysteretic' or 'viscous'; got {self.damping!r}")
+        object.__setattr__(self, "reference_frequency",
+                           v.positive("Ground", "reference_frequency", self.reference_frequency))
 
     @property
     def rigid_base(self) -> bool:
         return isinstance(self.base, str)
+
+    @property
+    def interface_depths(self) -> tuple:
+        """Depths of the layer interfaces [m], the surface (0) first, the top of the base last."""
+        depths = [0.0]
+        for layer in self.layers:
+            depths.append(depths[-1] + layer.thickness)
+        return tuple(depths)
 
     @property
     def all_layers(self) -> tuple:

@@ -1,0 +1,1 @@
+"""Plain NumPy/SciPy reference implementations, for the tests and the benchmarks (small inputs only)."""

@@ -161,9 +161,10 @@ def flexibility(ground: Ground, wavenumber_x, wavenumber_y, frequency, *, source
     arrays = kernel_arrays(ground, source_depth, receiver_depth)
     out = np.empty((3, 3, freq.size, beta.size, gamma.size), dtype=np.complex128)
     sout = np.empty_like(out) if stress else np.empty((3, 3, 1, 1, 1), dtype=np.complex128)
+    gamma_unique, gamma_index = np.unique(np.abs(gamma), return_inverse=True)
     for n, f in enumerate(freq):
         omega = 2 * np.pi * f - beta * c
-        _kg.flexibility_grid(beta, gamma, omega, arrays["h"], arrays["lam"], arrays["mu"], arrays["rho"],
+        _kg.flexibility_grid(beta, gamma, gamma_unique, gamma_index.astype(np.int64), omega, arrays["h"], arrays["lam"], arrays["mu"], arrays["rho"],
                              arrays["eta"], arrays["half_space"], arrays["damping"], arrays["omega_ref"],
                              arrays["src"], arrays["rcv"], out[:, :, n], sout[:, :, n] if stress else sout[:, :, 0],
                              stress)

@@ -771,6 +771,11 @@ class Train:
         return pd.DataFrame(rows).set_index("wheelset")
 
 
+def replace(obj, **changes):
+    """A copy of a parameter object with some fields changed, validated again."""
+    return dataclasses.replace(obj, **changes)
+
+
 __all__ = [
     "GRAVITY",
     "Layer",
@@ -783,5 +788,6 @@ __all__ = [
     "Train",
     "VEHICLE_DOFS",
     "VEHICLE_TYPE_NAMES",
+    "replace",
 ]
 

@@ -445,32 +445,37 @@ def _rotate(res, c, s, out, i, j, offset):
 
 
 @njit(parallel=True)
-def flexibility_grid(beta, gamma, omega, h, lam, mu, rho, eta, half_space, damping, omega_ref, src, rcv,
-                     out, stress_out, stress):
+def flexibility_grid(beta, gamma, gamma_unique, gamma_index, omega, h, lam, mu, rho, eta, half_space, damping,
+                     omega_ref, src, rcv, out, stress_out, stress):
     """Full 3x3 flexibility on a (beta, gamma) grid; ``omega[i]`` is the frequency of row ``beta[i]``.
 
-    ``out`` and (if ``stress``) ``stress_out`` have shape (3, 3, nbeta, ngamma).
-    Rows of the transverse-traction output are the stress components
-    (sigma_xz, sigma_yz, sigma_zz) on the receiver plane.
+    The radial and transverse problems depend on ``|gamma|`` only: they are
+    solved once per value of ``gamma_unique`` (the distinct ``|gamma|``, with
+    ``gamma_unique[gamma_index[j]] == |gamma[j]|``) and rotated for each gamma.
+    ``out`` and (if ``stress``) ``stress_out`` have shape (3, 3, nbeta, ngamma);
+    the rows of ``stress_out`` are (sigma_xz, sigma_yz, sigma_zz) on the receiver plane.
     """
     nb = beta.size
     ng = gamma.size
+    nu = gamma_unique.size
     nl = h.size
     for i in prange(nb):
         ws = make_workspace(nl)
-        res = np.zeros(N_OUT_STRESS, dtype=np.complex128)
+        res = np.zeros((nu, N_OUT_STRESS), dtype=np.complex128)
+        for q in range(nu):
+            k = np.sqrt(beta[i] * beta[i] + gamma_unique[q] * gamma_unique[q])
+            point(k, omega[i], h, lam, mu, rho, eta, half_space, damping, omega_ref, src, rcv, stress, res[q], ws)
         for j in range(ng):
             k = np.sqrt(beta[i] * beta[i] + gamma[j] * gamma[j])
-            point(k, omega[i], h, lam, mu, rho, eta, half_space, damping, omega_ref, src, rcv, stress, res, ws)
             if k > 0.0:
                 c = beta[i] / k
                 s = gamma[j] / k
             else:
                 c = 1.0
                 s = 0.0
-            _rotate(res, c, s, out, i, j, 0)
+            _rotate(res[gamma_index[j]], c, s, out, i, j, 0)
             if stress:
-                _rotate(res, c, s, stress_out, i, j, 5)
+                _rotate(res[gamma_index[j]], c, s, stress_out, i, j, 5)
 
 
 @njit(parallel=True)

@@ -1,0 +1,297 @@
+"""Layered ground: analytical limits, independent values (disba, a transfer-matrix reference) and
+properties of the flexibility (MODEL.md section 5)."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import tgvkit as tg
+from tgvkit._reference import ground as reference
+
+INF = math.inf
+
+
+@pytest.fixture(scope="session", autouse=True)
+def warm_ground_kernels():
+    """Compile (or load from the cache) the ground kernels once per session."""
+    g = tg.examples.seed000_ground()
+    tg.ground.flexibility(g, [0.0, 1.0], [0.0, 1.0], 1.0, stress=True)
+    tg.ground.vertical_compliance(g, [0.0, 1.0], [0.0, 1.0])
+
+
+def half_space(E=360e6, nu=0.3, rho=2000.0, eta=0.0):
+    return tg.Ground((), tg.Layer(INF, E, nu, rho, eta))
+
+
+def gzz(ground, k, f, **kw):
+    return tg.ground.vertical_compliance(ground, np.atleast_1d(k), np.atleast_1d(f), **kw).values
+
+
+# ------------------------------------------------------------------ analytical limits
+
+@pytest.mark.parametrize("nu", [0.0, 0.25, 0.3, 0.49])
+def test_static_half_space_boussinesq(nu):
+    # w/pz = (1 - nu)/(mu k) exactly at omega = 0 (the static basis; round-off only)
+    g = half_space(nu=nu)
+    mu = g.base.shear_modulus
+    k = np.array([0.01, 0.3, 1.0, 7.0, 40.0])
+    np.testing.assert_allclose(gzz(g, k, 0.0)[0], (1 - nu) / (mu * k), rtol=1e-12)
+
+
+def _half_space_gzz_exact(k, omega, layer, digits=60):
+    """w/pz of a homogeneous half-space in arbitrary precision (mpmath):
+
+    -nu_P kS^2 / (mu [(2 k^2 - kS^2)^2 - 4 k^2 nu_P nu_S]), whose denominator cancels to O(omega^2)
+    near the static limit; 60 digits make that harmless.
+    """
+    mpmath = pytest.importorskip("mpmath")
+    with mpmath.workdps(digits):
+        eta = mpmath.mpf(layer.loss_factor) * (1 if omega > 0 else -1)
+        mu = mpmath.mpf(layer.shear_modulus) * (1 + 1j * eta)
+        lam = mpmath.mpf(layer.lame_lambda) * (1 + 1j * eta)
+        rho, k, w = mpmath.mpf(layer.density), mpmath.mpf(k), mpmath.mpf(omega)
+        kp2, ks2 = w**2 * rho / (lam + 2 * mu), w**2 * rho / mu
+        nup, nus = mpmath.sqrt(k**2 - kp2), mpmath.sqrt(k**2 - ks2)
+        value = -nup * ks2 / (mu * ((2 * k**2 - ks2) ** 2 - 4 * k**2 * nup * nus))
+        return complex(value)
+
+
+def test_near_static_limit_against_high_precision_closed_form():
+    # (omega/(k cS))^2 below 1e-4 is interpolated between the static solution and two dynamic ones
+    # (MODEL.md: the limit omega -> 0 exact, not noisy). Interpolation error O(1e-12), round-off of the
+    # dynamic basis at the switch O(1e-16/1e-4): 1e-10 covers both, on either side of the switch.
+    g = half_space(nu=0.3, eta=0.05)
+    cs = g.base.shear_wave_speed
+    k = 2.0
+    ratio = np.concatenate([np.geomspace(1e-7, 0.3, 40), [1e-2 * (1 - 1e-9), 1e-2 * (1 + 1e-9)]])
+    for sign in (1.0, -1.0):
+        f = sign * ratio * k * cs / (2 * np.pi)
+        got = gzz(g, k, f)[:, 0]
+        exact = np.array([_half_space_gzz_exact(k, 2 * np.pi * fi, g.base) for fi in f])
+        np.testing.assert_allclose(got, exact, rtol=1e-10)
+
+
+def test_k0_layer_on_rigid_base():
+    # 1-D column: w/pz = tan(kp H)/(M kp), kp = omega/cP; undamped, exact in the wave basis
+    layer = tg.Layer(3.0, 100e6, 0.3, 1800.0, 0.0)
+    g = tg.Ground((layer,), "rigid")
+    m = layer.lame_lambda + 2 * layer.shear_modulus
+    f = np.array([-13.0, -2.0, 1.0, 7.0, 21.0, 55.0])
+    kp = 2 * np.pi * f / layer.compression_wave_speed
+    np.testing.assert_allclose(gzz(g, 0.0, f)[:, 0], np.tan(kp * 3.0) / (m * kp), rtol=1e-10)
+    # and u/px with the shear column: tan(ks H)/(mu ks)
+    flex = tg.ground.flexibility(g, [0.0], [0.0], f).values[0, 0, :, 0, 0]
+    ks = 2 * np.pi * f / layer.shear_wave_speed
+    np.testing.assert_allclose(flex, np.tan(ks * 3.0) / (layer.shear_modulus * ks), rtol=1e-10)
+    # static uniform load on the layer: H / M
+    assert gzz(g, 0.0, 0.0)[0, 0] == pytest.approx(3.0 / m, rel=1e-14)
+
+
+def test_k0_half_space_dashpot():
+    # a uniform harmonic traction radiates a plane P wave: w/pz = 1/(i omega rho cP); u/px with cS
+    g = half_space(eta=0.0)
+    f = np.array([-5.0, 0.5, 3.0, 80.0])
+    w = 2 * np.pi * f
+    np.testing.assert_allclose(gzz(g, 0.0, f)[:, 0], 1 / (1j * w * 2000.0 * g.base.compression_wave_speed),
+                               rtol=1e-12)
+    flex = tg.ground.flexibility(g, [0.0], [0.0], f).values
+    np.testing.assert_allclose(flex[0, 0, :, 0, 0], 1 / (1j * w * 2000.0 * g.base.shear_wave_speed), rtol=1e-12)
+    # the static uniform load on a half-space is infinite: inf, not NaN
+    flex0 = tg.ground.flexibility(g, [0.0, 1.0], [0.0], 0.0).values
+    assert np.isinf(flex0[2, 2, 0, 0, 0]) and not np.isnan(flex0).any()
+
+
+def test_rayleigh_pole_of_a_lightly_damped_half_space():
+    # |w/pz| peaks at k = omega/cR; eta = 1e-4 moves the peak by O(eta^2); the grid step is 1e-5 relative
+    nu = 0.25
+    g = half_space(nu=nu, eta=1e-4)
+    cr = tg.ground.rayleigh_speed(g.base.shear_wave_speed, nu)
+    f = 20.0
+    kr = 2 * np.pi * f / cr
+    k = kr * np.linspace(0.98, 1.02, 4001)
+    peak = k[np.argmax(np.abs(gzz(g, k, f)[0]))]
+    assert peak == pytest.approx(kr, rel=2e-5)
+
+
+def _disba_phase_velocity(ground, frequency, mode):
+    disba = pytest.importorskip("disba")
+    layers = ground.all_layers
+    thickness = [layer.thickness / 1e3 if math.isfinite(layer.thickness) else 1.0 for layer in layers]
+    vp = [layer.compression_wave_speed / 1e3 for layer in layers]
+    vs = [layer.shear_wave_speed / 1e3 for layer in layers]
+    rho = [layer.density / 1e3 for layer in layers]
+    pd = disba.PhaseDispersion(thickness, vp, vs, rho, dc=1e-5)
+    curve = pd(np.array([1.0 / frequency]), mode=mode, wave="rayleigh")
+    assert curve.velocity.size == 1, f"disba finds no mode {mode} at {frequency} Hz"
+    return curve.velocity[0] * 1e3
+
+
+@pytest.mark.parametrize("frequency, mode", [(10.0, 0), (20.0, 0), (40.0, 0), (40.0, 1), (60.0, 1)])
+def test_surface_wave_poles_of_the_seed000_ground_against_disba(frequency, mode):
+    """The peaks of |w/pz| of the lightly damped seed 000 ground sit at disba's phase velocities.
+
+    Loss factor 1e-4 (Table 7's 0.1 would smear the peaks); a relative grid step of 2e-5 around
+    each disba value; agreement to 2e-4, which covers the grid, the O(eta^2) shift and disba's own
+    tolerance (dc = 1e-5 km/s on ~0.1 km/s).
+    """
+    base = tg.examples.seed000_ground()
+    light = tg.Ground(tuple(tg.params.replace(layer, loss_factor=1e-4) for layer in base.layers),
+                      tg.params.replace(base.base, loss_factor=1e-4))
+    c = _disba_phase_velocity(light, frequency, mode)
+    k0 = 2 * np.pi * frequency / c
+    k = k0 * np.linspace(0.99, 1.01, 1001)
+    amplitude = np.abs(gzz(light, k, frequency)[0])
+    peak = k[np.argmax(amplitude)]
+    assert amplitude.argmax() not in (0, k.size - 1)  # a true maximum inside the window
+    assert 2 * np.pi * frequency / peak == pytest.approx(c, rel=2e-4)
+
+
+# ------------------------------------------------------------------ properties
+
+def test_reciprocity_source_and_receiver_exchanged():
+    # G_ij(beta, gamma; z2 <- z1) = G_ji(-beta, -gamma; z1 <- z2): round-off only
+    g = tg.examples.seed000_ground()
+    beta = np.array([-1.1, 0.0, 0.35, 2.4])
+    gamma = np.array([-0.8, 0.0, 1.3])
+    for z1, z2 in [(0.0, 1.2), (0.7, 3.5), (2.0, 0.0)]:
+        a = tg.ground.flexibility(g, beta, gamma, 14.0, source_depth=z1, receiver_depth=z2).values[:, :, 0]
+        b = tg.ground.flexibility(g, -beta, -gamma, 14.0, source_depth=z2, receiver_depth=z1).values[:, :, 0]
+        np.testing.assert_allclose(a, np.swapaxes(b, 0, 1), rtol=1e-10, atol=1e-12 * np.abs(a).max())
+
+
+def test_continuity_at_an_interface():
+    # displacement and traction are continuous across the 2 m interface (source at the surface);
+    # approaching from 1e-7 m either side changes them by O(1e-7) relative
+    g = tg.examples.seed000_ground()
+    beta, gamma = np.array([0.3, 1.7]), np.array([-0.4, 0.9])
+    res = [tg.ground.flexibility(g, beta, gamma, 25.0, receiver_depth=d, stress=True) for d in
+           (2.0 - 1e-7, 2.0, 2.0 + 1e-7)]
+    for var in ("displacement", "stress"):
+        vals = [r[var].values for r in res]
+        scale = np.abs(vals[1]).max()
+        np.testing.assert_allclose(vals[0], vals[1], atol=1e-5 * scale)
+        np.testing.assert_allclose(vals[2], vals[1], atol=1e-5 * scale)
+
+
+def test_surface_traction_balances_the_load():
+    # just below a loaded surface the stress is minus the applied traction (equilibrium)
+    g = tg.examples.seed000_ground()
+    s = tg.ground.flexibility(g, [0.5], [0.8], 10.0, stress=True)["stress"].values[:, :, 0, 0, 0]
+    np.testing.assert_allclose(s, -np.eye(3), atol=1e-12)
+
+
+def test_stiff_half_space_tends_to_a_rigid_base():
+    layer = tg.Layer(2.0, 30e6, 0.47, 1550.0, 0.1)
+    rigid = tg.ground.flexibility(tg.Ground((layer,), "rigid"), [0.2, 1.5], [0.0, 0.7], 12.0).values
+    errors = []
+    for factor in (1e2, 1e4, 1e6):
+        hs = tg.Layer(INF, 30e6 * factor, 0.3, 2000.0, 0.1)
+        flex = tg.ground.flexibility(tg.Ground((layer,), hs), [0.2, 1.5], [0.0, 0.7], 12.0).values
+        errors.append(np.abs(flex - rigid).max() / np.abs(rigid).max())
+    # the half-space's compliance falls like 1/sqrt(E) (impedance rho c): each factor 100 gives 10
+    assert errors[2] < 1e-2 and errors[0] / errors[1] > 5 and errors[1] / errors[2] > 5
+
+
+def test_kernel_against_the_transfer_matrix_reference():
+    """Numba kernel against an independent NumPy route (propagator matrices by expm, dense solve)."""
+    g = tg.examples.seed000_ground()
+    beta = np.array([-1.3, 0.0, 0.4, 2.0])
+    gamma = np.array([-0.7, 0.0, 0.5, 1.5])
+    cases = [dict(f=10.0, c=0.0), dict(f=5.0, c=40.0), dict(f=12.0, z1=1.0, z2=3.5), dict(f=12.0, z1=2.0),
+             dict(f=-8.0, z2=0.6)]
+    for case in cases:
+        f, c, z1, z2 = case["f"], case.get("c", 0.0), case.get("z1", 0.0), case.get("z2", 0.0)
+        omega = 2 * np.pi * f - beta * c
+        # skip grid points where omega = 0 (the reference has no static route)
+        ref = reference.flexibility(g, beta, gamma, np.where(omega == 0, 1e-3, omega), z1, z2)
+        got = tg.ground.flexibility(g, beta, gamma, f, speed=c, source_depth=z1, receiver_depth=z2).values[:, :, 0]
+        # the propagators grow like exp(k h) ~ e^4 here: agreement to 1e-11 is round-off
+        np.testing.assert_allclose(got, ref, rtol=1e-10, atol=1e-11 * np.abs(ref).max())
+    rigid = tg.Ground(g.layers + (tg.Layer(1.5, 80e6, 0.35, 1800.0, 0.05),), "rigid")
+    ref = reference.flexibility(rigid, beta, gamma, np.full(beta.size, 2 * np.pi * 9.0), 0.5, 2.7)
+    got = tg.ground.flexibility(rigid, beta, gamma, 9.0, source_depth=0.5, receiver_depth=2.7).values[:, :, 0]
+    np.testing.assert_allclose(got, ref, rtol=1e-10, atol=1e-11 * np.abs(ref).max())
+
+
+def test_viscous_damping_option():
+    # viscous: loss factor eta at the reference frequency, proportional to frequency; at the reference
+    # frequency it equals the hysteretic model, at twice the frequency it equals eta doubled
+    layer = tg.Layer(2.0, 30e6, 0.3, 1600.0, 0.05)
+    hs = tg.Layer(INF, 200e6, 0.3, 2000.0, 0.05)
+    visc = tg.Ground((layer,), hs, damping="viscous", reference_frequency=10.0)
+    hyst = tg.Ground((layer,), hs)
+    hyst2 = tg.Ground((tg.params.replace(layer, loss_factor=0.1),), tg.params.replace(hs, loss_factor=0.1))
+    k = np.array([0.3, 1.0, 2.5])
+    np.testing.assert_allclose(gzz(visc, k, 10.0), gzz(hyst, k, 10.0), rtol=1e-12)
+    np.testing.assert_allclose(gzz(visc, k, 20.0), gzz(hyst2, k, 20.0), rtol=1e-12)
+    np.testing.assert_allclose(gzz(visc, k, -20.0), np.conj(gzz(hyst2, k, 20.0)), rtol=1e-12)
+
+
+layers_strategy = st.lists(
+    st.tuples(
+        st.floats(0.2, 8.0),  # thickness
+        st.floats(60.0, 600.0),  # shear wave speed
+        st.floats(0.05, 0.48),  # Poisson ratio
+        st.floats(1400.0, 2400.0),  # density
+        st.floats(0.0, 0.2),  # loss factor
+    ),
+    min_size=1, max_size=6,
+)
+
+
+def _ground_from(spec, base_kind):
+    layers = []
+    for h, cs, nu, rho, eta in spec:
+        mu = rho * cs**2
+        layers.append(tg.Layer(h, 2 * mu * (1 + nu), nu, rho, max(eta, 1e-3)))
+    if base_kind == "rigid":
+        return tg.Ground(tuple(layers), "rigid")
+    return tg.Ground(tuple(layers), tg.Layer(INF, 2 * 2000 * 400.0**2 * 1.3, 0.3, 2000.0, 0.05))
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(spec=layers_strategy, base_kind=st.sampled_from(["rigid", "half-space"]),
+       f=st.floats(0.5, 80.0), sign=st.sampled_from([-1.0, 1.0]), depth=st.floats(0.0, 6.0))
+def test_random_layerings_are_finite_passive_and_symmetric(spec, base_kind, f, sign, depth):
+    g = _ground_from(spec, base_kind)
+    if g.rigid_base:
+        depth = min(depth, 0.9 * g.interface_depths[-1])
+    beta = np.array([-2.0, -0.3, 0.0, 0.7, 3.0])
+    gamma = np.array([-1.1, 0.0, 0.4, 1.1])
+    freq = sign * f
+    flex = tg.ground.flexibility(g, beta, gamma, freq, source_depth=depth, receiver_depth=depth).values[:, :, 0]
+    assert np.all(np.isfinite(flex))
+    # passivity: a unit traction field exp(i(omega t + beta x + gamma y)) delivers mean power
+    # -omega/2 Im(F^H G F) >= 0, so -sign(omega) times the anti-Hermitian part is positive semidefinite
+    for i in range(beta.size):
+        for j in range(gamma.size):
+            m = flex[:, :, i, j]
+            anti = (m - m.conj().T) / 2j
+            eig = np.linalg.eigvalsh(-np.sign(freq) * anti)
+            assert eig.min() >= -1e-9 * np.abs(m).max()
+    # symmetry in gamma: G(beta, -gamma) = S G(beta, gamma) S with S = diag(1, -1, 1)
+    s = np.diag([1.0, -1.0, 1.0])
+    np.testing.assert_allclose(flex[:, :, :, 0], np.einsum("ab,bcn,cd->adn", s, flex[:, :, :, 3], s),
+                               rtol=1e-12, atol=1e-14 * np.abs(flex).max())
+    # a real field: G(-beta, -gamma, -omega) = conj(G(beta, gamma, omega))
+    back = tg.ground.flexibility(g, -beta, -gamma, -freq, source_depth=depth, receiver_depth=depth).values[:, :, 0]
+    np.testing.assert_allclose(back, np.conj(flex), rtol=1e-12, atol=1e-14 * np.abs(flex).max())
+
+
+def test_bad_input():
+    g = tg.examples.seed000_ground()
+    with pytest.raises(ValueError, match="rigid base"):
+        tg.ground.flexibility(tg.Ground(g.layers, "rigid"), [0.0], [0.0], 1.0, receiver_depth=3.0)
+    with pytest.raises(ValueError, match="receiver_depth must be >= 0"):
+        tg.ground.flexibility(g, [0.0], [0.0], 1.0, receiver_depth=-1.0)
+    with pytest.raises(ValueError, match="radial wavenumber"):
+        tg.ground.vertical_compliance(g, [-1.0], 1.0)
+    with pytest.raises(ValueError, match="finite"):
+        tg.ground.flexibility(g, [np.nan], [0.0], 1.0)
+    with pytest.raises(ValueError, match="speed must be >= 0"):
+        tg.ground.flexibility(g, [0.0], [0.0], 1.0, speed=-3.0)
+    with pytest.raises(ValueError, match="Ground.damping"):
+        tg.Ground(g.layers, g.base, damping="coulomb")

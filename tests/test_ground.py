@@ -123,7 +123,7 @@ def _disba_phase_velocity(ground, frequency, mode):
     vp = [layer.compression_wave_speed / 1e3 for layer in layers]
     vs = [layer.shear_wave_speed / 1e3 for layer in layers]
     rho = [layer.density / 1e3 for layer in layers]
-    pd = disba.PhaseDispersion(thickness, vp, vs, rho, dc=1e-5)
+    pd = disba.PhaseDispersion(thickness, vp, vs, rho, dc=1e-6)
     curve = pd(np.array([1.0 / frequency]), mode=mode, wave="rayleigh")
     assert curve.velocity.size == 1, f"disba finds no mode {mode} at {frequency} Hz"
     return curve.velocity[0] * 1e3
@@ -135,7 +135,7 @@ def test_surface_wave_poles_of_the_seed000_ground_against_disba(frequency, mode)
 
     Loss factor 1e-4 (Table 7's 0.1 would smear the peaks); a relative grid step of 2e-5 around
     each disba value; agreement to 2e-4, which covers the grid, the O(eta^2) shift and disba's own
-    tolerance (dc = 1e-5 km/s on ~0.1 km/s).
+    tolerance (dc = 1e-6 km/s on ~0.1 km/s).
     """
     base = tg.examples.seed000_ground()
     light = tg.Ground(tuple(tg.params.replace(layer, loss_factor=1e-4) for layer in base.layers),
@@ -295,3 +295,27 @@ def test_bad_input():
         tg.ground.flexibility(g, [0.0], [0.0], 1.0, speed=-3.0)
     with pytest.raises(ValueError, match="Ground.damping"):
         tg.Ground(g.layers, g.base, damping="coulomb")
+
+
+@pytest.mark.parametrize("frequency, mode", [(10.0, 0), (20.0, 0), (40.0, 0), (100.0, 0), (20.0, 1), (40.0, 1),
+                                             (60.0, 1), (40.0, 2), (60.0, 2)])
+def test_dispersion_against_disba(frequency, mode):
+    # our root search (Brent to 1e-10) against disba's Dunkin delta-matrix search (dc = 1e-6 km/s, i.e.
+    # 1e-3 m/s on ~100 m/s): 2e-5 relative covers disba's step
+    g = tg.examples.seed000_ground()
+    ours = tg.ground.dispersion(g, [frequency], modes=3)["phase_velocity"].sel(mode=mode).values[0]
+    assert ours == pytest.approx(_disba_phase_velocity(g, frequency, mode), rel=2e-5)
+
+
+def test_dispersion_layout_and_cutoff():
+    g = tg.examples.seed000_ground()
+    ds = tg.ground.dispersion(g, [10.0, 40.0], modes=2)
+    pv = ds["phase_velocity"]
+    assert pv.dims == ("frequency", "mode") and pv.attrs["units"] == "m s-1"
+    # at 10 Hz the first higher mode is below its cut-off: NaN, and the fundamental lies between the
+    # layer's and the half-space's shear wave speeds
+    assert np.isnan(pv.values[0, 1])
+    assert g.layers[0].shear_wave_speed * 0.9 < pv.values[0, 0] < g.base.shear_wave_speed
+    assert np.all(np.diff(pv.values[1]) > 0)
+    with pytest.raises(ValueError, match="half-space base"):
+        tg.ground.dispersion(tg.Ground(g.layers, "rigid"), [10.0])

@@ -18,7 +18,8 @@ from ._kernels import ground as _kg
 from ._labels import coord, stamp
 from .params import Ground, Layer
 
-__all__ = ["Layer", "Ground", "rayleigh_speed", "flexibility", "vertical_compliance", "kernel_arrays"]
+__all__ = ["Layer", "Ground", "rayleigh_speed", "flexibility", "vertical_compliance", "dispersion", "secular",
+           "kernel_arrays"]
 
 COMPONENTS = ("x", "y", "z")
 
@@ -220,3 +221,87 @@ def radial(arrays: dict, k: np.ndarray, omega: np.ndarray, *, stress: bool = Fal
                     arrays["lam"], arrays["mu"], arrays["rho"], arrays["eta"], arrays["half_space"],
                     arrays["damping"], arrays["omega_ref"], arrays["src"], arrays["rcv"], out, stress)
     return out
+
+
+def _undamped(ground: Ground) -> Ground:
+    import dataclasses
+
+    layers = tuple(dataclasses.replace(layer, loss_factor=0.0) for layer in ground.layers)
+    base = ground.base if ground.rigid_base else dataclasses.replace(ground.base, loss_factor=0.0)
+    return dataclasses.replace(ground, layers=layers, base=base, damping="hysteretic")
+
+
+def secular(ground: Ground, phase_velocity, frequency) -> np.ndarray:
+    """The P-SV secular function of the undamped ground, real; zero on a Rayleigh-type mode.
+
+    ``det K(k = omega / c, omega)`` of the stack's stiffness with the loss
+    factors removed (scaled per block to stay in range). It also changes sign
+    at the poles of the layers' clamped-face stiffness, which
+    :func:`dispersion` tells apart from roots.
+    """
+    c = np.atleast_1d(np.asarray(phase_velocity, dtype=float))
+    f = np.broadcast_to(np.asarray(frequency, dtype=float), c.shape)
+    arrays = kernel_arrays(_undamped(ground))
+    omega = np.ascontiguousarray(2 * np.pi * f)
+    k = omega / c
+    out = np.empty(c.size, dtype=np.complex128)
+    _kg.psv_determinant_grid(k, omega, arrays["h"], arrays["lam"], arrays["mu"], arrays["rho"], arrays["eta"],
+                             arrays["half_space"], arrays["damping"], arrays["omega_ref"], out)
+    return out.real
+
+
+def dispersion(ground: Ground, frequency, modes: int = 3, *, samples: int = 600) -> xr.Dataset:
+    """Phase velocities of the Rayleigh-type surface-wave modes of the undamped ground [m s-1].
+
+    Roots in c of the secular function (:func:`secular`) between a lower
+    bound (0.8 times the smallest Rayleigh speed of the layers) and the shear
+    wave speed of the half-space, bracketed on ``samples`` points spaced
+    evenly in slowness and refined by Brent's method; a sign change where the
+    function grows instead of vanishing (a pole) is rejected. Mode 0 is the
+    fundamental (slowest) mode; a mode that does not exist at a frequency
+    (below its cut-off) is NaN.
+
+    Parameters
+    ----------
+    ground : Ground
+        Layers over a half-space (a rigid base has no upper bound on its
+        guided modes' speeds and is not supported here).
+    frequency : float or array_like
+        Frequencies [Hz], > 0.
+    modes : int
+        Number of modes, >= 1.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``phase_velocity`` with dims (``frequency``, ``mode``).
+    """
+    if ground.rigid_base:
+        raise ValueError("dispersion needs a half-space base (Ground.base is 'rigid')")
+    freq = _validate.frequencies("frequency", frequency, allow_zero=False)
+    if np.any(freq < 0):
+        raise ValueError("frequency must be > 0 for dispersion")
+    if not isinstance(modes, (int, np.integer)) or modes < 1:
+        raise ValueError(f"modes must be a whole number >= 1; got {modes!r}")
+    c_max = ground.base.shear_wave_speed * (1 - 1e-9)
+    c_min = 0.8 * min(layer.rayleigh_speed for layer in ground.all_layers)
+    slowness = np.linspace(1 / c_max, 1 / c_min, samples)[::-1]
+    grid = 1 / slowness  # ascending phase velocity
+    result = np.full((freq.size, modes), np.nan)
+    for n, f in enumerate(freq):
+        values = secular(ground, grid, f)
+        roots = []
+        for i in np.flatnonzero(np.sign(values[:-1]) * np.sign(values[1:]) < 0):
+            lo, hi = grid[i], grid[i + 1]
+            root = brentq(lambda c: secular(ground, [c], f)[0], lo, hi, xtol=1e-10 * hi, rtol=1e-14)
+            mid = abs(secular(ground, [root], f)[0])
+            if mid < min(abs(values[i]), abs(values[i + 1])):  # a root, not a pole
+                roots.append(root)
+            if len(roots) == modes:
+                break
+        result[n, :len(roots)] = roots
+    da = xr.DataArray(result, dims=("frequency", "mode"),
+                      coords={"frequency": coord("frequency", freq), "mode": coord("mode", np.arange(modes))},
+                      attrs={"units": "m s-1", "long_name": "phase velocity of the surface-wave modes"})
+    ds = xr.Dataset({"phase_velocity": da})
+    return stamp(ds, ground=ground)

@@ -249,30 +249,33 @@ def _inv2(a, out):
 
 
 @njit
-def point(k, omega, h, lam, mu, rho, eta, half_space, damping, omega_ref, src, rcv, stress, res, ws):
-    """Flexibility (and tractions) at one (k, omega); results in ``res`` (see module doc)."""
+def _stiffnesses(k, omega, h, lam, mu, rho, eta, half_space, damping, omega_ref, ws):
+    """P-SV and SH stiffness of every layer and of the half-space into ``ws.psv``, ``ws.sh``."""
     nl = h.size
-    nint = nl + 1 if half_space == 1 else nl  # interfaces with unknown displacements
-    if k == 0.0 and omega == 0.0 and half_space == 1:
-        _uniform_static_load_on_half_space(src, rcv, stress, res)
-        return
-    psv_blocks = ws.psv
-    sh_blocks = ws.sh
-    work = ws.work
-    # layer and half-space stiffnesses
     for j in range(nl + half_space):
         f = modulus_factor(eta[j], omega, damping, omega_ref)
         lam_c = lam[j] * f
         mu_c = mu[j] * f
         faces = 2 if j < nl else 1
-        psv_stiffness(k, omega, lam_c, mu_c, rho[j], h[j] if j < nl else 1.0, faces, psv_blocks[j], work)
-        sh_stiffness(k, omega, mu_c, rho[j], h[j] if j < nl else 1.0, faces, sh_blocks[j])
-    # ---- P-SV: block tridiagonal elimination, 2x2 blocks, 2 right-hand sides (p_r, p_z at src)
+        hj = h[j] if j < nl else 1.0
+        psv_stiffness(k, omega, lam_c, mu_c, rho[j], hj, faces, ws.psv[j], ws.work)
+        sh_stiffness(k, omega, mu_c, rho[j], hj, faces, ws.sh[j])
+
+
+@njit
+def _psv_forward(nl, nint, src, ws, scale):
+    """Forward block elimination of the P-SV stack (unit p_r, p_z at ``src``); returns det(K) / scale^(2 nint).
+
+    Leaves ``ws.cinv[i]`` = C_i^-1 and the reduced right-hand sides ``ws.y``. det(K) = prod det(C_i)
+    (block LU), each factor divided by ``scale^2`` to keep it in range; the scale must not depend on
+    the stiffness itself (a scale that does would turn the poles of det(K) into zeros).
+    """
+    psv_blocks = ws.psv
     cinv = ws.cinv
     y = ws.y
-    x = ws.x
     c = ws.c2
     tmp = ws.t2
+    det = 1.0 + 0j
     for i in range(nint):
         for a in range(2):
             for b in range(2):
@@ -302,7 +305,43 @@ def point(k, omega, h, lam, mu, rho, eta, half_space, damping, omega_ref, src, r
                         s2 += tmp[a, q] * y[i - 1, q, b]
                     c[a, b] -= s1
                     y[i, a, b] -= s2
+        det *= (c[0, 0] * c[1, 1] - c[0, 1] * c[1, 0]) / (scale * scale)
         _inv2(c, cinv[i])
+    return det
+
+
+@njit(parallel=True)
+def psv_determinant_grid(k, omega, h, lam, mu, rho, eta, half_space, damping, omega_ref, out):
+    """Scaled det of the P-SV stiffness of the stack at each (omega[i], k[i]): zero on a surface-wave mode."""
+    n = k.size
+    nl = h.size
+    nint = nl + 1 if half_space == 1 else nl
+    nchunks = min(n, 64)
+    size = (n + nchunks - 1) // nchunks
+    for chunk in prange(nchunks):
+        ws = make_workspace(nl)
+        for idx in range(chunk * size, min(n, (chunk + 1) * size)):
+            _stiffnesses(k[idx], omega[idx], h, lam, mu, rho, eta, half_space, damping, omega_ref, ws)
+            out[idx] = _psv_forward(nl, nint, 0, ws, mu[0] * k[idx])
+
+
+@njit
+def point(k, omega, h, lam, mu, rho, eta, half_space, damping, omega_ref, src, rcv, stress, res, ws):
+    """Flexibility (and tractions) at one (k, omega); results in ``res`` (see module doc)."""
+    nl = h.size
+    nint = nl + 1 if half_space == 1 else nl  # interfaces with unknown displacements
+    if k == 0.0 and omega == 0.0 and half_space == 1:
+        _uniform_static_load_on_half_space(src, rcv, stress, res)
+        return
+    psv_blocks = ws.psv
+    sh_blocks = ws.sh
+    _stiffnesses(k, omega, h, lam, mu, rho, eta, half_space, damping, omega_ref, ws)
+    # ---- P-SV: block tridiagonal elimination, 2x2 blocks, 2 right-hand sides (p_r, p_z at src)
+    cinv = ws.cinv
+    y = ws.y
+    x = ws.x
+    tmp = ws.t2
+    _psv_forward(nl, nint, src, ws, 1.0)
     for i in range(nint - 1, -1, -1):
         for a in range(2):
             for b in range(2):

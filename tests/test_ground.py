@@ -124,9 +124,12 @@ def _disba_phase_velocity(ground, frequency, mode):
     vs = [layer.shear_wave_speed / 1e3 for layer in layers]
     rho = [layer.density / 1e3 for layer in layers]
     pd = disba.PhaseDispersion(thickness, vp, vs, rho, dc=1e-6)
-    curve = pd(np.array([1.0 / frequency]), mode=mode, wave="rayleigh")
-    assert curve.velocity.size == 1, f"disba finds no mode {mode} at {frequency} Hz"
-    return curve.velocity[0] * 1e3
+    # disba follows each mode from short periods up: give it a sweep that ends at the period wanted
+    periods = np.unique(np.concatenate([np.geomspace(0.004, 1.0 / frequency, 25), [1.0 / frequency]]))
+    curve = pd(periods, mode=mode, wave="rayleigh")
+    hit = np.isclose(curve.period, 1.0 / frequency, rtol=1e-12)
+    assert hit.sum() == 1, f"disba finds no mode {mode} at {frequency} Hz"
+    return curve.velocity[hit][0] * 1e3
 
 
 @pytest.mark.parametrize("frequency, mode", [(10.0, 0), (20.0, 0), (40.0, 0), (40.0, 1), (60.0, 1)])

@@ -305,3 +305,144 @@ def dispersion(ground: Ground, frequency, modes: int = 3, *, samples: int = 600)
                       attrs={"units": "m s-1", "long_name": "phase velocity of the surface-wave modes"})
     ds = xr.Dataset({"phase_velocity": da})
     return stamp(ds, ground=ground)
+
+
+# --------------------------------------------------------------------------- space domain
+
+
+class GridWarning(UserWarning):
+    """A wavenumber grid too coarse or too short for the requested output."""
+
+
+def _top_static_constants(ground: Ground, omega: float) -> tuple:
+    """High-wavenumber limits of the surface compliance: ``G_zz ~ A / k``, ``G_rz ~ B / k``.
+
+    Those of a half-space of the top material (the static Boussinesq solution,
+    which the layered ground tends to when ``k h1 >> 1``), taken from the kernel's
+    static route and scaled by the complex modulus factor at ``omega``.
+    """
+    top = ground.all_layers[0]
+    solid = Ground((), dataclasses_replace(top, thickness=math.inf))
+    arrays = kernel_arrays(solid)
+    res = radial(arrays, np.array([1.0]), np.array([0.0]))[:, 0, 0]
+    if ground.damping == "hysteretic":
+        factor = 1 + 1j * top.loss_factor * np.sign(omega)
+    else:
+        factor = 1 + 1j * top.loss_factor * omega / (2 * np.pi * ground.reference_frequency)
+    return res[3] / factor, res[1] / factor
+
+
+def dataclasses_replace(obj, **changes):
+    import dataclasses
+
+    return dataclasses.replace(obj, **changes)
+
+
+def _min_loss_factor(ground: Ground) -> float:
+    return min(layer.loss_factor for layer in ground.all_layers)
+
+
+def point_load_response(ground: Ground, frequency, distance, *, depth=0.0, wavenumber_step=None,
+                        max_wavenumber=None) -> xr.Dataset:
+    """Response to a vertical harmonic point load on the surface, by Hankel transform [m N-1].
+
+    .. math::
+
+        w(r) = \\frac{1}{2\\pi} \\int_0^\\infty G_{zz}(k)\\, J_0(k r)\\, k\\, dk, \\qquad
+        u_r(r) = \\frac{i}{2\\pi} \\int_0^\\infty G_{rz}(k)\\, J_1(k r)\\, k\\, dk
+
+    evaluated by the midpoint rule on the real k axis. At the surface the
+    static Boussinesq limit of the top material, ``A/k`` and ``B/k``, is
+    subtracted from the integrands and added back in closed form
+    (``A / (2 pi r)``, ``i B / (2 pi r)``), so the remainder decays like k^-3.
+    The poles of the surface waves lie off the real axis only through the
+    damping: every layer needs a loss factor > 0.
+
+    Parameters
+    ----------
+    ground : Ground
+    frequency : float or array_like
+        Frequencies [Hz].
+    distance : array_like
+        Horizontal distances from the load r [m], > 0.
+    depth : float
+        Receiver depth [m] (the load is on the surface).
+    wavenumber_step, max_wavenumber : float, optional
+        The k grid [rad m-1]; by default fine enough to resolve the Bessel
+        oscillation at the largest distance and the narrowest surface-wave
+        pole, and long enough for the smallest distance. A grid coarser than
+        that gives a :class:`GridWarning`.
+
+    Returns
+    -------
+    xarray.Dataset
+        Variables ``w`` (vertical, downward) and ``radial`` (away from the
+        load), complex, dims (``frequency``, ``distance``).
+    """
+    from scipy.special import j0, j1
+
+    freq = _validate.frequencies("frequency", frequency)
+    r = np.atleast_1d(np.asarray(distance, dtype=float))
+    if r.ndim != 1 or r.size == 0 or not np.all(np.isfinite(r)) or np.any(r <= 0):
+        raise ValueError("distance must be a non-empty 1-D sequence of finite distances > 0 [m]")
+    depth = _validate.positive("point_load_response", "depth", depth, allow_zero=True)
+    arrays = kernel_arrays(ground, 0.0, depth)
+    eta = _min_loss_factor(ground)
+    if eta <= 0:
+        raise ValueError("point_load_response needs a loss factor > 0 in every layer: the surface-wave poles "
+                         "would lie on the real wavenumber axis")
+    c_min = min(layer.rayleigh_speed for layer in ground.all_layers)
+    c_max = max(layer.shear_wave_speed for layer in ground.all_layers)
+    bessel_step = 2 * np.pi / (32 * r.max())
+    w = np.empty((freq.size, r.size), dtype=complex)
+    u = np.empty_like(w)
+    steps = []
+    for i, f in enumerate(freq):
+        omega = 2 * np.pi * f
+        k_wave = abs(omega) / c_min
+        # the surface-wave poles lie in [|omega|/c_max, |omega|/c_min]; the narrowest is |omega|/c_max wide
+        # times eta/2: a fine segment over them, then the Bessel step out to the end
+        pole_step = min(eta * abs(omega) / (8 * c_max), bessel_step) if omega != 0 else bessel_step
+        k_end = max(16 * k_wave, 150 / r.min()) + (40 / depth if depth > 0 else 0.0)
+        if wavenumber_step is not None:
+            pole_step = bessel_step = _validate.positive("point_load_response", "wavenumber_step", wavenumber_step)
+        if max_wavenumber is not None:
+            needed = k_end
+            k_end = _validate.positive("point_load_response", "max_wavenumber", max_wavenumber)
+            if k_end < 0.99 * needed:
+                import warnings
+
+                warnings.warn(f"max_wavenumber {k_end:.3g} rad/m is short of the {needed:.3g} rad/m this case "
+                              "needs", GridWarning, stacklevel=2)
+        k_split = min(1.3 * k_wave, k_end)
+        n1 = int(np.ceil(k_split / pole_step)) if k_split > 0 else 0
+        n2 = int(np.ceil((k_end - k_split) / bessel_step))
+        if n1 + n2 > 2_000_000:
+            raise ValueError(f"the wavenumber grid would need {n1 + n2} points; give wavenumber_step or "
+                             "max_wavenumber")
+        edges = np.concatenate([np.linspace(0.0, k_split, n1 + 1), np.linspace(k_split, k_end, n2 + 1)[1:]])
+        k = 0.5 * (edges[1:] + edges[:-1])
+        dk = np.diff(edges)
+        steps.append((pole_step, bessel_step, k_end))
+        res = radial(arrays, k, np.array([omega]))[:, 0]
+        gzz, grz = res[3], res[1]
+        kr = k[:, None] * r[None, :]
+        weight0 = (j0(kr) * (k * dk)[:, None]) / (2 * np.pi)
+        weight1 = (j1(kr) * (k * dk)[:, None]) / (2 * np.pi)
+        if depth == 0:
+            a, b = _top_static_constants(ground, omega)
+            w[i] = (gzz - a / k) @ weight0 + a / (2 * np.pi * r)
+            u[i] = 1j * ((grz - b / k) @ weight1) + 1j * b / (2 * np.pi * r)
+        else:
+            w[i] = gzz @ weight0
+            u[i] = 1j * (grz @ weight1)
+    coords = {"frequency": coord("frequency", freq), "distance": coord("distance", r)}
+    ds = xr.Dataset(
+        {
+            "w": (("frequency", "distance"), w, {"units": "m N-1", "long_name": "vertical displacement (down)"}),
+            "radial": (("frequency", "distance"), u, {"units": "m N-1", "long_name": "radial displacement"}),
+        },
+        coords=coords,
+    )
+    ds.attrs.update(wavenumber_step=min(st[0] for st in steps), max_wavenumber=max(st[2] for st in steps))
+    return stamp(ds, ground=ground, depth=depth)

@@ -322,3 +322,126 @@ def test_dispersion_layout_and_cutoff():
     assert np.all(np.diff(pv.values[1]) > 0)
     with pytest.raises(ValueError, match="half-space base"):
         tg.ground.dispersion(tg.Ground(g.layers, "rigid"), [10.0])
+
+
+# ------------------------------------------------------------------ space domain
+
+def test_point_load_static_half_space_is_boussinesq():
+    # at omega = 0 the whole integrand is the subtracted static limit: w = (1 - nu)/(2 pi mu r),
+    # u_r = -(1 - 2 nu)/(4 pi mu r) (inward), to round-off
+    g = half_space(nu=0.3, eta=0.02)
+    mu = g.base.shear_modulus
+    r = np.array([0.5, 3.0, 40.0])
+    ds = tg.ground.point_load_response(g, 0.0, r)
+    np.testing.assert_allclose(ds["w"].values[0], (1 - 0.3) / (2 * np.pi * mu * r), rtol=1e-12)
+    np.testing.assert_allclose(ds["radial"].values[0], -(1 - 2 * 0.3) / (4 * np.pi * mu * r), rtol=1e-12)
+    assert ds["w"].dims == ("frequency", "distance") and ds["w"].attrs["units"] == "m N-1"
+
+
+def test_point_load_default_grid_is_converged():
+    # halving the step and doubling the range changes w by < 1e-3 and the radial part by < 1e-2 (its
+    # remainder decays more slowly): the defaults resolve the case
+    g = tg.examples.seed000_ground()
+    r = [2.0, 10.0, 30.0]
+    base = tg.ground.point_load_response(g, [10.0, 40.0], r)
+    fine = tg.ground.point_load_response(g, [10.0, 40.0], r, wavenumber_step=base.attrs["wavenumber_step"] / 2,
+                                         max_wavenumber=2 * base.attrs["max_wavenumber"])
+    for var, tol in (("w", 1e-3), ("radial", 1e-2)):
+        a, b = base[var].values, fine[var].values
+        assert np.abs(a - b).max() / np.abs(b).max() < tol
+
+
+def test_point_load_far_field_is_the_rayleigh_wave():
+    # far from the load on a lightly damped half-space w decays like exp(-i kR r) r^(-1/2): the phase
+    # advances by kR per metre and |w| sqrt(r) is nearly constant (body waves fall off like 1/r^2 there)
+    nu = 0.25
+    g = half_space(nu=nu, eta=0.002)
+    f = 25.0
+    kr = 2 * np.pi * f / tg.ground.rayleigh_speed(g.base.shear_wave_speed, nu)
+    r = np.array([60.0, 61.0, 80.0])
+    w = tg.ground.point_load_response(g, f, r)["w"].values[0]
+    phase_step = np.angle(w[1] / w[0])
+    assert abs(np.angle(np.exp(-1j * kr) / np.exp(1j * phase_step))) < 0.02
+    amp = np.abs(w) * np.sqrt(r)
+    assert amp[2] / amp[0] == pytest.approx(np.exp(-kr * 0.002 / 2 * 20.0), rel=0.02)
+
+
+def test_fft_field_against_hankel_for_a_point_load():
+    """Two independent routes to the same field: the 2-D (beta, gamma) sum and the Hankel transform."""
+    g = tg.examples.seed000_ground()
+    r = np.array([3.0, 6.0, 10.0, 15.0])
+    hankel = tg.ground.point_load_response(g, 20.0, r)
+    fft = tg.ground.load_response(g, 20.0, x=[0.0], offset=r, n=1024, dbeta=0.0254, dgamma=0.0254)
+    # errors of the truncated, periodic 2-D sum (k_max = 13 rad/m, period 247 m): 1 % of the largest value
+    for a, b in ((fft["w"].values[0, 0], hankel["w"].values[0]), (fft["v"].values[0, 0], hankel["radial"].values[0])):
+        assert np.abs(a - b).max() / np.abs(b).max() < 0.01
+    # along x the same, by the axial symmetry of a stationary load
+    along_x = tg.ground.load_response(g, 20.0, x=r, offset=[0.0], n=1024, dbeta=0.0254, dgamma=0.0254)
+    np.testing.assert_allclose(along_x["w"].values[0, :, 0], fft["w"].values[0, 0], rtol=1e-10)
+
+
+def test_stationary_field_symmetry_and_moving_asymmetry():
+    g = tg.examples.seed000_ground()
+    x = np.array([-6.0, -2.0, 2.0, 6.0])
+    y = np.array([-4.0, 0.0, 4.0])
+    kw = dict(x=x, offset=y, n=256, half_length=0.3, half_width=0.3)
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", tg.ground.GridWarning)
+        still = tg.ground.load_response(g, 15.0, **kw)
+        moving = tg.ground.load_response(g, 0.0, speed=60.0, **kw)
+    w = still["w"].values[0]
+    np.testing.assert_allclose(w, w[::-1, :], rtol=1e-9)  # even in x
+    np.testing.assert_allclose(w, w[:, ::-1], rtol=1e-9)  # even in y
+    np.testing.assert_allclose(still["u"].values[0], -still["u"].values[0][::-1, :], rtol=1e-9, atol=1e-25)
+    wm = moving["w"].values[0]
+    np.testing.assert_allclose(wm, wm[:, ::-1], rtol=1e-9)  # a load on the track axis: even in y
+    assert np.abs(wm - wm[::-1, :]).max() > 0.02 * np.abs(wm).max()  # not even in x
+
+
+def test_slow_moving_static_load_and_the_hysteretic_lag():
+    """Omega = 0 at 0.5 m/s against the static stationary load (both with the origin cell averaged).
+
+    With hysteretic damping the moving load sees mu (1 + i eta sign(-beta c)) however slow it is: its
+    field is [w_el + i eta H(w_el)] / (1 + eta^2), the elastic static field plus an odd part (H a
+    Hilbert transform in x), the rate-independent lag of hysteretic damping. So the even part is the
+    stationary static field (sign(0) = 0: elastic) divided by 1 + eta^2 (all layers have eta = 0.1),
+    up to the speed's own effect, (c/cS)^2 ~ 4e-5; the odd part does not vanish.
+    """
+    g = tg.examples.seed000_ground()
+    kw = dict(x=[-3.0, 0.0, 3.0], offset=[0.0, 2.0], n=512, dbeta=0.02, dgamma=0.02, half_length=0.5,
+              half_width=0.5)
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", tg.ground.GridWarning)
+        still = tg.ground.load_response(g, 0.0, **kw)["w"].values[0]
+        slow = tg.ground.load_response(g, 0.0, speed=0.5, **kw)["w"].values[0]
+    assert np.all(np.isfinite(still)) and np.all(np.isfinite(slow))
+    even, odd = 0.5 * (slow + slow[::-1]), 0.5 * (slow - slow[::-1])
+    assert np.abs(even - still / 1.01).max() < 1e-3 * np.abs(still).max()
+    assert np.abs(odd).max() > 0.01 * np.abs(still).max()
+    assert np.abs(slow.imag).max() < 1e-6 * np.abs(slow).max()  # a real load gives a real field
+
+
+def test_rectangle_static_fields():
+    # mean of 1/r over a square of half-side a, seen from its centre: 2 ln(1 + sqrt 2) / a
+    mean_inv_r, mean_x, mean_y = tg.ground._rectangle_static_fields(np.array([0.0, 30.0]), np.array([0.0]), 0.5, 0.5)
+    assert mean_inv_r[0, 0] == pytest.approx(2 * np.log(1 + np.sqrt(2)) / 0.5, rel=1e-12)
+    # far away it is a point load's: 1/r and x/r^2, to O((a/r)^2)
+    assert mean_inv_r[1, 0] == pytest.approx(1 / 30.0, rel=1e-3)
+    assert mean_x[1, 0] == pytest.approx(1 / 30.0, rel=1e-3)
+    assert mean_x[0, 0] == pytest.approx(0.0, abs=1e-12) and mean_y[1, 0] == pytest.approx(0.0, abs=1e-12)
+
+
+def test_grids_too_coarse_warn():
+    g = tg.examples.seed000_ground()
+    with pytest.warns(tg.ground.GridWarning, match="poles"):
+        tg.ground.load_response(g, 30.0, x=[0.0], offset=[5.0], n=64, dbeta=0.5, dgamma=0.5)
+    with pytest.warns(tg.ground.GridWarning, match="aliasing"):
+        tg.ground.load_response(g, 30.0, x=[0.0], offset=[80.0], n=64, dbeta=0.1, dgamma=0.1)
+    with pytest.warns(tg.ground.GridWarning, match="max_wavenumber"):
+        tg.ground.point_load_response(g, 20.0, [5.0], max_wavenumber=2.0)
+    with pytest.raises(ValueError, match="loss factor > 0"):
+        tg.ground.point_load_response(half_space(eta=0.0), 20.0, [5.0])

@@ -19,7 +19,7 @@ from ._labels import coord, stamp
 from .params import Ground, Layer
 
 __all__ = ["Layer", "Ground", "rayleigh_speed", "flexibility", "vertical_compliance", "dispersion", "secular",
-           "kernel_arrays"]
+           "kernel_arrays", "point_load_response", "load_response", "default_grid", "GridWarning"]
 
 COMPONENTS = ("x", "y", "z")
 
@@ -446,3 +446,219 @@ def point_load_response(ground: Ground, frequency, distance, *, depth=0.0, waven
     )
     ds.attrs.update(wavenumber_step=min(st[0] for st in steps), max_wavenumber=max(st[2] for st in steps))
     return stamp(ds, ground=ground, depth=depth)
+
+
+def _cell_average_inverse_k(half_b: float, half_g: float) -> float:
+    """Mean of 1/k over the wavenumber cell [-a, a] x [-b, b] around the origin (integrable singularity)."""
+    a, b = half_b, half_g
+    d = math.hypot(a, b)
+    integral = 4.0 * (a * math.log((b + d) / a) + b * math.log((a + d) / b))
+    return integral / (4.0 * a * b)
+
+
+def _antiderivative_inverse_r(x, y):
+    """Psi(X, Y) = X ln(Y + R) + Y ln(X + R), with d2 Psi / dX dY = 1 / R (R = sqrt(X^2 + Y^2))."""
+    r = np.hypot(x, y)
+
+    def xlog(coef, u, v):  # coef * ln(u + sqrt(u^2 + v^2)), stable for u < 0, 0 where coef = 0
+        rr = np.hypot(u, v)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            arg = np.where(u >= 0, u + rr, v * v / (rr - u))
+            val = coef * np.log(arg)
+        return np.where(coef == 0, 0.0, val)
+
+    del r
+    return xlog(x, y, x) + xlog(y, x, y)
+
+
+def _antiderivative_x_over_r2(x, y):
+    """Phi(X, Y) = X atan(Y / X) + Y/2 ln(X^2 + Y^2), with d2 Phi / dX dY = X / R^2."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        first = np.where(x == 0, 0.0, x * np.arctan(y / np.where(x == 0, 1.0, x)))
+        second = np.where(y == 0, 0.0, 0.5 * y * np.log(x * x + y * y))
+    return first + second
+
+
+def _rectangle_static_fields(xs, ys, a, b):
+    """Surface integrals over the loaded rectangle, per unit area: (mean 1/r, mean X/r^2, mean Y/r^2).
+
+    The fields of the top material's static compliance A/k (vertical) and
+    B beta/k^2, B gamma/k^2 (horizontal) under a unit load spread over the
+    rectangle of half-sides a, b; a point load for a = b = 0.
+    """
+    x = xs[:, None]
+    y = ys[None, :]
+    if a == 0 and b == 0:
+        r2 = x * x + y * y
+        with np.errstate(divide="ignore", invalid="ignore"):
+            inv_r = np.where(r2 > 0, 1 / np.sqrt(r2), np.inf)
+            return inv_r, np.where(r2 > 0, x / r2, 0.0), np.where(r2 > 0, y / r2, 0.0)
+    # a line load (a or b = 0) as the limit of a thin rectangle
+    a = a if a > 0 else 1e-9 * b
+    b = b if b > 0 else 1e-9 * a
+
+    def corners(fun, u, v, du, dv):
+        return (fun(u + du, v + dv) - fun(u - du, v + dv) - fun(u + du, v - dv) + fun(u - du, v - dv)) / (4 * du * dv)
+
+    mean_inv_r = corners(_antiderivative_inverse_r, x + 0 * y, y + 0 * x, a, b)
+    mean_x = corners(_antiderivative_x_over_r2, x + 0 * y, y + 0 * x, a, b)
+    mean_y = corners(lambda u, v: _antiderivative_x_over_r2(v, u), x + 0 * y, y + 0 * x, a, b)
+    return mean_inv_r, mean_x, mean_y
+
+
+def default_grid(ground: Ground, frequency, speed=0.0, *, n=512, extent=None, half_length=0.0, half_width=0.0):
+    """Wavenumber steps (dbeta, dgamma) [rad m-1] for :func:`load_response` that resolve a case.
+
+    The largest wavenumber, ``n/2`` steps, covers four times the Rayleigh
+    wavenumber of the slowest layer (Doppler-shifted for a moving load), the
+    spectrum of the loaded rectangle, and a near field of 1 m; with ``extent``
+    (the largest distance wanted [m]) the step also keeps the periodic images
+    of the inverse FFT at four times that distance.
+    """
+    f = np.abs(np.atleast_1d(np.asarray(frequency, dtype=float))).max()
+    c_r = min(layer.rayleigh_speed for layer in ground.all_layers)
+    omega = 2 * np.pi * f
+    k_r = omega / max(c_r - speed, 0.3 * c_r) if speed < c_r else omega / c_r
+    k_max = max(4 * k_r, 2 * np.pi / 1.0, (2 * np.pi / half_length) * 4 if half_length > 0 else 0.0,
+                (2 * np.pi / half_width) * 4 if half_width > 0 else 0.0)
+    step = k_max / (n / 2)
+    if extent is not None:
+        step = min(step, 2 * np.pi / (4 * extent))
+    return step, step
+
+
+def load_response(ground: Ground, frequency, *, speed=0.0, half_length=0.0, half_width=0.0, source_depth=0.0,
+                  depth=0.0, n=512, dbeta=None, dgamma=None, pad=4, x=None, offset=None) -> xr.Dataset:
+    """Displacement of the ground due to a vertical harmonic load, moving or not (seed 000 ``irail = 0``).
+
+    A unit total force, uniform over the rectangle ``|x| <= a``, ``|y| <= b`` of
+    half-sides ``half_length`` a and ``half_width`` b (0 for a point load,
+    seed 000 ``xlenth``, ``ylenth``) on the plane ``source_depth``, at
+    frequency Omega, moving along x at ``speed`` c. The response in the
+    frame moving with the load,
+
+    .. math::
+
+        u_i(x, y) = \\frac{1}{4\\pi^2} \\sum_{m,n} G_{iz}(\\beta_m, \\gamma_n, \\Omega - \\beta_m c)\\,
+        \\mathrm{sinc}(\\beta_m a)\\, \\mathrm{sinc}(\\gamma_n b)\\, e^{i(\\beta_m x + \\gamma_n y)}\\,
+        \\Delta\\beta\\, \\Delta\\gamma,
+
+    with ``beta_m = m dbeta``, ``m = -n/2 ... n/2`` and half weight at both ends
+    (the trapezoidal rule; likewise gamma), the grid of the TGV program
+    (``dbeta``, ``dgama``). The integrable singularity
+    of a static load at ``k = 0`` over a half-space is replaced by its cell
+    average. Default output points: ``x = m dx``, ``dx = 2 pi / (pad n dbeta)``
+    (the program's zero-padded 2048-point transform for n = 512, pad = 4),
+    likewise ``offset``; or give ``x`` and ``offset``.
+
+    A grid that cannot resolve the case (poles narrower than the step, surface
+    waves or the load's spectrum beyond the largest wavenumber, output beyond
+    a quarter of the period ``2 pi / dbeta``) gives a :class:`GridWarning`.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``u``, ``v``, ``w`` [m N-1], complex, dims (``frequency``, ``x``,
+        ``offset``); ``x`` is in the moving frame when ``speed > 0``.
+    """
+    import warnings
+
+    freq = _validate.frequencies("frequency", frequency)
+    c = _validate.positive("load_response", "speed", speed, allow_zero=True)
+    a = _validate.positive("load_response", "half_length", half_length, allow_zero=True)
+    b = _validate.positive("load_response", "half_width", half_width, allow_zero=True)
+    if not isinstance(n, (int, np.integer)) or n < 8 or n % 2:
+        raise ValueError(f"n must be an even whole number >= 8; got {n!r}")
+    auto_b, auto_g = default_grid(ground, freq, c, n=n, half_length=a, half_width=b,
+                                  extent=None if x is None and offset is None else
+                                  max(np.abs(np.atleast_1d(x if x is not None else 0.0)).max(),
+                                      np.abs(np.atleast_1d(offset if offset is not None else 0.0)).max(), 1.0))
+    db = auto_b if dbeta is None else _validate.positive("load_response", "dbeta", dbeta)
+    dg = auto_g if dgamma is None else _validate.positive("load_response", "dgamma", dgamma)
+    m = np.arange(-n // 2, n // 2 + 1)
+    beta, gamma = m * db, m * dg
+    # the trapezoidal rule: the two end wavenumbers +-n/2 carry half weight (the program's grid,
+    # -n/2 + 1 ... n/2, is the same sum with the two ends folded into one; keeping both makes a
+    # stationary field exactly even)
+    ends = np.ones(m.size)
+    ends[[0, -1]] = 0.5
+    out_m = m[1:]
+    xs = out_m * 2 * np.pi / (pad * n * db) if x is None else np.atleast_1d(np.asarray(x, dtype=float))
+    ys = out_m * 2 * np.pi / (pad * n * dg) if offset is None else np.atleast_1d(np.asarray(offset, dtype=float))
+    for name, arr in (("x", xs), ("offset", ys)):
+        if arr.ndim != 1 or not np.all(np.isfinite(arr)):
+            raise ValueError(f"{name} must be a 1-D sequence of finite distances [m]")
+    # grid checks
+    eta = _min_loss_factor(ground)
+    c_r = min(layer.rayleigh_speed for layer in ground.all_layers)
+    c_max = max(layer.shear_wave_speed for layer in ground.all_layers)
+    f_max = np.abs(freq).max()
+    k_r = 2 * np.pi * f_max / max(c_r - c, 0.3 * c_r) if c < c_r else 2 * np.pi * f_max / c_r
+    problems = []
+    if f_max > 0 and min(db, dg) > 0 and max(db, dg) > max(eta, 1e-3) * 2 * np.pi * f_max / (2 * c_max):
+        problems.append(f"the step {max(db, dg):.3g} rad/m is wider than the surface-wave poles "
+                        f"(loss factor {eta:g})")
+    if n // 2 * min(db, dg) < 2 * k_r:
+        problems.append(f"the largest wavenumber {n // 2 * min(db, dg):.3g} rad/m is below twice the Rayleigh "
+                        f"wavenumber {k_r:.3g} rad/m")
+    if (a > 0 and n // 2 * db * a < 2 * np.pi) or (b > 0 and n // 2 * dg * b < 2 * np.pi):
+        problems.append("the load's spectrum is cut before its second zero")
+    if np.abs(xs).max() > 2 * np.pi / db / 4 or np.abs(ys).max() > 2 * np.pi / dg / 4:
+        problems.append("output points lie beyond a quarter of the period 2 pi / dbeta (aliasing)")
+    if problems:
+        warnings.warn("load_response grid: " + "; ".join(problems), GridWarning, stacklevel=2)
+
+    flex = flexibility(ground, beta, gamma, freq, source_depth=source_depth, receiver_depth=depth, speed=c)
+    g = flex.values[:, 2]  # (component, frequency, beta, gamma) due to pz
+    spectrum = (np.sinc(beta * a / np.pi) * ends)[:, None] * (np.sinc(gamma * b / np.pi) * ends)[None, :]
+    i0 = int(np.flatnonzero(m == 0)[0])
+    ex = np.exp(1j * np.outer(xs, beta))
+    ey = np.exp(1j * np.outer(gamma, ys))
+    out = np.empty((3, freq.size, xs.size, ys.size), dtype=complex)
+    surface = float(source_depth) == 0.0 and float(depth) == 0.0
+    if surface:
+        # the static limit of the top material, A/k and B (beta, gamma)/k^2, is summed in closed form: the
+        # truncated sum of a 1/k spectrum would leave an error of order 1/sqrt(k_max r)
+        kk = np.hypot(beta[:, None], gamma[None, :])
+        with np.errstate(divide="ignore", invalid="ignore"):
+            inv_k = np.where(kk > 0, 1 / kk, 0.0)
+        bx, gy = beta[:, None] * inv_k**2, gamma[None, :] * inv_k**2
+        mean_inv_r, mean_x, mean_y = _rectangle_static_fields(xs, ys, a, b)
+    cell = _cell_average_inverse_k(db / 2, dg / 2)
+    for nf, f in enumerate(freq):
+        block = g[:, nf].copy()
+        if not np.all(np.isfinite(block[:, i0, i0])):
+            # static load over a half-space: G_zz ~ A/k at the origin; its cell average replaces inf
+            a_hs = _top_static_constants(Ground((), ground.base), 0.0)[0]
+            block[:, i0, i0] = 0.0
+            block[2, i0, i0] = a_hs * cell
+        closed = np.zeros((3, xs.size, ys.size), dtype=complex)
+        if surface:
+            omega_rows = 2 * np.pi * f - beta * c
+            if np.all(omega_rows == omega_rows[0]):
+                a_sub, b_sub = _top_static_constants(ground, omega_rows[0])
+            else:
+                # a moving load: the limit's modulus factor varies with omega = Omega - beta c; the elastic
+                # limit (hysteretic: its mean over both signs) is subtracted, the rest left to the sum
+                a_sub, b_sub = _top_static_constants(ground, 0.0)
+                if ground.damping == "hysteretic":
+                    scale = 1.0 / (1.0 + ground.all_layers[0].loss_factor ** 2)
+                    a_sub, b_sub = a_sub * scale, b_sub * scale
+            origin = block[2, i0, i0]
+            block[2] -= a_sub * inv_k
+            block[0] -= b_sub * bx
+            block[1] -= b_sub * gy
+            block[2, i0, i0] = origin - a_sub * cell  # the cell average of G - A/k at the origin
+            closed[2] = a_sub / (2 * np.pi) * mean_inv_r
+            closed[0] = 1j * b_sub / (2 * np.pi) * mean_x
+            closed[1] = 1j * b_sub / (2 * np.pi) * mean_y
+        for comp in range(3):
+            out[comp, nf] = ex @ (block[comp] * spectrum) @ ey * (db * dg / (4 * np.pi**2)) + closed[comp]
+    coords = {"frequency": coord("frequency", freq), "x": coord("x", xs), "offset": coord("offset", ys)}
+    names = {"u": "displacement along the track", "v": "displacement across the track",
+             "w": "vertical displacement (down)"}
+    ds = xr.Dataset({key: (("frequency", "x", "offset"), out[i], {"units": "m N-1", "long_name": names[key]})
+                     for i, key in enumerate(("u", "v", "w"))}, coords=coords)
+    ds.attrs.update(dbeta=db, dgamma=dg, n=int(n))
+    return stamp(ds, ground=ground, speed=c, half_length=a, half_width=b, source_depth=float(source_depth),
+                 depth=float(depth))

@@ -216,11 +216,13 @@ def vertical_compliance(ground: Ground, wavenumber, frequency, *, source_depth=0
 def radial(arrays: dict, k: np.ndarray, omega: np.ndarray, *, stress: bool = False) -> np.ndarray:
     """Kernel results in the radial frame on an (omega, k) grid: array (5 or 10, nf, nk), see the kernel module."""
     nres = _kg.N_OUT_STRESS if stress else _kg.N_OUT
-    out = np.empty((nres, omega.size, k.size), dtype=np.complex128)
-    _kg.radial_grid(np.ascontiguousarray(k, dtype=float), np.ascontiguousarray(omega, dtype=float), arrays["h"],
+    # repeated wavenumbers (a radial grid from hypot(beta, gamma), say) are solved once
+    unique, inverse = np.unique(np.asarray(k, dtype=float), return_inverse=True)
+    out = np.empty((nres, omega.size, unique.size), dtype=np.complex128)
+    _kg.radial_grid(unique, np.ascontiguousarray(omega, dtype=float), arrays["h"],
                     arrays["lam"], arrays["mu"], arrays["rho"], arrays["eta"], arrays["half_space"],
                     arrays["damping"], arrays["omega_ref"], arrays["src"], arrays["rcv"], out, stress)
-    return out
+    return out if unique.size == np.size(k) and np.all(unique == k) else out[:, :, inverse.ravel()]
 
 
 def _undamped(ground: Ground) -> Ground:

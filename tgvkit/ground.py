@@ -7,6 +7,7 @@ The flexibility comes from the stiffness-matrix method of Kausel and Roesset
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -139,8 +140,8 @@ def flexibility(ground: Ground, wavenumber_x, wavenumber_y, frequency, *, source
         Load speed c [m s-1], >= 0.
     stress : bool
         Also return the traction on the receiver plane (seed 000 ``istress``):
-        stress components (sigma_xz, sigma_yz, sigma_zz) just below it, tension
-        positive, per unit traction [Pa per Pa... i.e. m2 N-1 * N m-2 = 1].
+        the stress components (sigma_xz, sigma_yz, sigma_zz) just below it,
+        tension positive, per unit applied traction (dimensionless).
 
     Returns
     -------
@@ -226,8 +227,6 @@ def radial(arrays: dict, k: np.ndarray, omega: np.ndarray, *, stress: bool = Fal
 
 
 def _undamped(ground: Ground) -> Ground:
-    import dataclasses
-
     layers = tuple(dataclasses.replace(layer, loss_factor=0.0) for layer in ground.layers)
     base = ground.base if ground.rigid_base else dataclasses.replace(ground.base, loss_factor=0.0)
     return dataclasses.replace(ground, layers=layers, base=base, damping="hysteretic")
@@ -324,7 +323,7 @@ def _top_static_constants(ground: Ground, omega: float) -> tuple:
     static route and scaled by the complex modulus factor at ``omega``.
     """
     top = ground.all_layers[0]
-    solid = Ground((), dataclasses_replace(top, thickness=math.inf))
+    solid = Ground((), dataclasses.replace(top, thickness=math.inf))
     arrays = kernel_arrays(solid)
     res = radial(arrays, np.array([1.0]), np.array([0.0]))[:, 0, 0]
     if ground.damping == "hysteretic":
@@ -332,12 +331,6 @@ def _top_static_constants(ground: Ground, omega: float) -> tuple:
     else:
         factor = 1 + 1j * top.loss_factor * omega / (2 * np.pi * ground.reference_frequency)
     return res[3] / factor, res[1] / factor
-
-
-def dataclasses_replace(obj, **changes):
-    import dataclasses
-
-    return dataclasses.replace(obj, **changes)
 
 
 def _min_loss_factor(ground: Ground) -> float:

@@ -26,8 +26,8 @@ depths):
 Outputs per (k, omega): ``G[0] = u_r/p_r``, ``G[1] = u_r/p_z``, ``G[2] = w/p_r``,
 ``G[3] = w/p_z``, ``G[4] = u_t/p_t`` [m3 N-1], and with stresses the traction
 on the receiver plane (just below it) ``G[5] = tau_rz/p_r``, ``G[6] = tau_rz/p_z``,
-``G[7] = sigma_zz/p_r``, ``G[8] = sigma_zz/p_z``, ``G[9] = tau_tz/p_t`` [m2 N-1 * Pa]
-(tension positive).
+``G[7] = sigma_zz/p_r``, ``G[8] = sigma_zz/p_z``, ``G[9] = tau_tz/p_t`` (stress per unit
+traction, dimensionless; tension positive).
 """
 
 from __future__ import annotations

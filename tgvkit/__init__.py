@@ -5,7 +5,7 @@
 >>> tg.vehicle.natural_frequencies(coach)          # doctest: +SKIP
 """
 
-from . import contact, database, examples, ground, params, vehicle
+from . import contact, database, examples, ground, params, track, vehicle
 from ._version import __version__
 from .params import (
     BallastedTrack,
@@ -33,6 +33,7 @@ __all__ = [
     "examples",
     "ground",
     "params",
+    "track",
     "vehicle",
     "plotting",
 ]

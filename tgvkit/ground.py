@@ -20,7 +20,8 @@ from ._labels import coord, stamp
 from .params import Ground, Layer
 
 __all__ = ["Layer", "Ground", "rayleigh_speed", "flexibility", "vertical_compliance", "dispersion", "secular",
-           "kernel_arrays", "point_load_response", "load_response", "default_grid", "GridWarning"]
+           "kernel_arrays", "point_load_response", "load_response", "default_grid", "GridWarning",
+           "strip_compliance"]
 
 COMPONENTS = ("x", "y", "z")
 
@@ -657,3 +658,111 @@ def load_response(ground: Ground, frequency, *, speed=0.0, half_length=0.0, half
     ds.attrs.update(dbeta=db, dgamma=dg, n=int(n))
     return stamp(ds, ground=ground, speed=c, half_length=a, half_width=b, source_depth=float(source_depth),
                  depth=float(depth))
+
+
+def strip_compliance(ground: Ground, wavenumber_x, frequency=0.0, *, half_width, speed=0.0) -> xr.DataArray:
+    r"""Vertical compliance of the ground under a strip load, on its centre line [m2 N-1] (seed 000 ``chbar``).
+
+    .. math::
+
+        \tilde H(\beta, \omega) = \frac{1}{2\pi} \int G_{zz}(\beta, \gamma, \omega)\,
+        \frac{\sin \gamma b}{\gamma b}\, d\gamma
+
+    the displacement on ``y = 0`` due to a unit force per unit length spread
+    uniformly over ``|y| <= b``, for fields ``exp(i (omega t + beta x))``; with
+    ``speed = c`` each beta is taken at ``omega = Omega - beta c``. The static
+    limit of the top material, ``A / k``, is integrated in closed form,
+
+    .. math::
+
+        \frac{A}{\pi b |\beta|} \int_0^{b |\beta|} K_0(t)\, dt,
+
+    (logarithmically infinite at beta = 0), the remainder numerically.
+
+    Parameters
+    ----------
+    ground : Ground
+    wavenumber_x : array_like
+        beta [rad m-1].
+    frequency : float
+        Frequency (or load frequency with ``speed``) [Hz].
+    half_width : float
+        b [m].
+    speed : float
+        Load speed [m s-1].
+
+    Returns
+    -------
+    xarray.DataArray
+        Complex, dims (``wavenumber_x``,).
+    """
+    from scipy.special import iti0k0
+
+    beta = _wavenumbers("wavenumber_x", wavenumber_x)
+    b = _validate.positive("strip_compliance", "half_width", half_width)
+    c = _validate.positive("strip_compliance", "speed", speed, allow_zero=True)
+    f = float(_validate.frequencies("frequency", frequency)[0])
+    omega = 2 * np.pi * f - beta * c
+    arrays = kernel_arrays(ground)
+    values = _strip(ground, arrays, beta, omega, b)
+    da = xr.DataArray(values, dims=("wavenumber_x",), coords={"wavenumber_x": coord("wavenumber_x", beta)},
+                      name="strip_compliance",
+                      attrs={"units": "m2 N-1", "long_name": "centre-line compliance under a unit strip load"})
+    del iti0k0
+    return stamp(da, ground=ground, half_width=b, speed=c, frequency=f)
+
+
+def _strip(ground: Ground, arrays: dict, beta: np.ndarray, omega: np.ndarray, b: float,
+           static_only=None) -> np.ndarray:
+    """H(beta_i, omega_i) for paired arrays (the work of :func:`strip_compliance`).
+
+    Rows where ``static_only`` is True keep only the closed-form static part
+    (for wavenumbers where the caller has shown the remainder does not matter).
+    """
+    from scipy.special import iti0k0
+
+    eta = max(_min_loss_factor(ground), 1e-4)
+    c_min = min(layer.rayleigh_speed for layer in ground.all_layers)
+    c_max = max(layer.shear_wave_speed for layer in ground.all_layers)
+    a_static = np.array([_top_static_constants(ground, w)[0] for w in (-1.0, 0.0, 1.0)])
+    a_rows = a_static[(np.sign(omega) + 1).astype(int)] if ground.damping == "hysteretic" else \
+        np.array([_top_static_constants(ground, w)[0] for w in omega])
+    k_wave = np.abs(omega) / c_min
+    # segments in gamma: the surface-wave poles (step ~ their width), the layering (the remainder changes on
+    # the scale of the thinnest layer until exp(-2 k h) is negligible), then the smooth tail out to where
+    # the dynamic remainder, O((k_wave / k)^2 A / k), is below 1e-3 of the static part
+    h_min = min([layer.thickness for layer in ground.layers] or [b])
+    # limits in k converted to gamma = sqrt(k^2 - beta^2): the poles lie at k <= |omega| / c_min (none in
+    # gamma when |beta| is beyond); the first segment also covers gamma < 10 |beta|, where
+    # 1 / sqrt(beta^2 + gamma^2) changes on the scale beta
+    b2 = beta * beta
+    pole_end = np.maximum(np.sqrt(np.maximum((1.3 * k_wave) ** 2 - b2, 0.0)), 10 * np.abs(beta))
+    layer_end = pole_end + 12.0 / h_min
+    gamma_max = np.maximum(layer_end, np.sqrt(np.maximum(np.maximum(6 * k_wave, 40.0 / b) ** 2 - b2, 0.0)))
+    fine = min(np.pi / (32 * b), h_min / 40)
+    pole_step = np.where(omega != 0, np.minimum(eta * np.abs(omega) / (8 * c_max), fine), fine)
+    pole_step = np.minimum(pole_step, np.where(beta != 0, np.abs(beta) / 10, fine))
+    # between the first segment and the layering's end the remainder still varies like 1/gamma: doubling
+    # segments with steps of a tenth of their start
+    columns, steps = [np.zeros_like(beta), pole_end], [pole_step]
+    for _ in range(12):
+        start = columns[-1]
+        columns.append(np.minimum(2 * start, layer_end))
+        steps.append(np.minimum(fine, np.maximum(start, 1e-12) / 10))
+    columns += [layer_end, gamma_max]
+    steps += [np.full(beta.size, fine), np.full(beta.size, np.pi / (12 * b))]
+    edges = np.stack(columns, axis=1)
+    steps = np.stack(steps, axis=1)
+    if static_only is not None:
+        edges[np.asarray(static_only, dtype=bool)] = 0.0
+    out = np.empty(beta.size, dtype=np.complex128)
+    _kg.strip_remainder(np.ascontiguousarray(beta), np.ascontiguousarray(omega, dtype=float), b,
+                        a_rows.astype(np.complex128), np.ascontiguousarray(edges), np.ascontiguousarray(steps),
+                        arrays["h"], arrays["lam"], arrays["mu"], arrays["rho"], arrays["eta"],
+                        arrays["half_space"], arrays["damping"], arrays["omega_ref"], out)
+    ab = np.abs(beta) * b
+    with np.errstate(divide="ignore", invalid="ignore"):
+        static = np.where(ab > 0, a_rows / (np.pi * b) * iti0k0(ab)[1] / np.where(ab > 0, np.abs(beta), 1.0),
+                          np.inf)
+    # the tail of the remainder beyond gamma_max, O(k_wave^2 / gamma_max^3), is neglected
+    return out + static

@@ -197,8 +197,11 @@ class Ground:
 
 
 def _check_fields(obj, spec):
-    """Validate ``spec = {field: (kind, ...)}`` on a frozen dataclass in place."""
+    """Validate ``spec = {field: kind}`` on a frozen dataclass in place (and its damping model)."""
     owner = type(obj).__name__
+    if obj.damping not in ("hysteretic", "viscous"):
+        raise ValueError(f"{owner}.damping must be 'hysteretic' or 'viscous'; got {obj.damping!r}")
+    object.__setattr__(obj, "reference_frequency", v.positive(owner, "reference_frequency", obj.reference_frequency))
     for name, kind in spec.items():
         value = getattr(obj, name)
         if kind == "positive":
@@ -246,6 +249,11 @@ class BallastedTrack:
         Ballast loss factor.
     half_width : float
         Half-width b of the track-ground contact strip [m].
+    damping : {"hysteretic", "viscous"}
+        How the loss factors enter (seed 000 ``idamper1``): ``k (1 + i eta sign(omega))``
+        or ``k (1 + i eta omega / omega_ref)``, ``omega_ref = 2 pi reference_frequency``.
+    reference_frequency : float
+        Frequency [Hz] at which a viscous element has its loss factor.
     """
 
     rail_mass: float
@@ -258,6 +266,8 @@ class BallastedTrack:
     ballast_stiffness: float
     ballast_loss_factor: float
     half_width: float
+    damping: str = "hysteretic"
+    reference_frequency: float = 1.0
 
     _spec = {
         **_RAIL_SPEC,
@@ -288,6 +298,8 @@ class SlabTrack:
         Loss factor of the slab bending stiffness.
     half_width : float
         Half-width b of the slab-ground contact strip [m].
+    damping, reference_frequency :
+        As in :class:`BallastedTrack`.
     """
 
     rail_mass: float
@@ -299,6 +311,8 @@ class SlabTrack:
     slab_bending_stiffness: float
     slab_loss_factor: float
     half_width: float
+    damping: str = "hysteretic"
+    reference_frequency: float = 1.0
 
     _spec = {
         **_RAIL_SPEC,

@@ -1,0 +1,169 @@
+"""Track on a rigid foundation (the Euler beam on a Winkler foundation) and on the layered ground."""
+
+import numpy as np
+import pytest
+
+import tgvkit as tg
+
+EI, M, K = 1.26e7, 120.0, 3.5e8
+
+
+def winkler_track(pad_loss=0.0, damping="hysteretic", reference_frequency=1.0):
+    """Rail on pads over a massless sleeper and a rigid ballast: a beam on a Winkler foundation k = k_p."""
+    return tg.BallastedTrack(M, EI, 0.0, K, pad_loss, 0.0, 0.0, 1e20, 0.0, 1.35, damping=damping,
+                             reference_frequency=reference_frequency)
+
+
+def fine_grid(beta_max=60.0, step=0.002):
+    half = (np.arange(int(beta_max / step)) + 0.5) * step
+    return np.concatenate([-half[::-1], half]), step
+
+
+def residue_response(x, coefficients):
+    """(1/2 pi) int exp(i beta x) / D(beta) d beta for a polynomial D (numpy order), by residues."""
+    roots = np.roots(coefficients)
+    deriv = np.polyder(coefficients)
+    out = []
+    for xi in np.atleast_1d(x):
+        sel = roots[roots.imag > 0] if xi >= 0 else roots[roots.imag < 0]
+        sign = 1j if xi >= 0 else -1j
+        out.append(sign * np.sum(np.exp(1j * sel * xi) / np.polyval(deriv, sel)))
+    return np.array(out)
+
+
+def test_static_deflection_of_a_beam_on_a_winkler_foundation():
+    # w(x) = lambda/(2k) exp(-lambda|x|) (cos + sin)(lambda |x|), lambda = (k/(4 EI))^(1/4) (seed 001 eq. 8);
+    # the series of pads and a 1e20 N/m2 ballast differs from k by 4e-12; the truncated tail of the
+    # wavenumber integral is 3e-5 (default grid): 1e-4
+    lam = (K / (4 * EI)) ** 0.25
+    x = np.array([0.0, 0.7, -2.0, 5.0])
+    w = tg.track.moving_load(winkler_track(), None, 0.0, x=x)["rail"].values
+    exact = lam / (2 * K) * np.exp(-lam * np.abs(x)) * (np.cos(lam * np.abs(x)) + np.sin(lam * np.abs(x)))
+    np.testing.assert_allclose(w.real, exact, rtol=1e-4, atol=1e-4 * exact[0])
+    assert np.abs(w.imag).max() < 1e-12 * exact[0]
+
+
+@pytest.mark.parametrize("alpha", [0.3, 0.6, 0.9])
+def test_moving_load_amplification_below_the_critical_speed(alpha):
+    # undamped, subcritical: w(0) = P/(8 EI lambda^3 xi), xi = sqrt(1 - alpha^2), alpha = v / v_min (seed 001
+    # eqs. 13-15). Fine grid: the integrand is smooth (no real poles below v_min)
+    v_min = tg.track.winkler_critical_speed(K, EI, M)
+    lam = (K / (4 * EI)) ** 0.25
+    w0 = tg.track.moving_load(winkler_track(), None, alpha * v_min, x=[0.0], wavenumbers=fine_grid())["rail"]
+    static = lam / (2 * K)
+    assert w0.values[0].real / static == pytest.approx(1 / np.sqrt(1 - alpha**2), rel=1e-4)
+    # and the whole profile, eq. (13)
+    xi, psi = np.sqrt(1 - alpha**2), np.sqrt(1 + alpha**2)
+    x = np.array([-3.0, -1.0, 1.0, 3.0])
+    prof = tg.track.moving_load(winkler_track(), None, alpha * v_min, x=x, wavenumbers=fine_grid())["rail"].values
+    exact = static / xi * np.exp(-lam * xi * np.abs(x)) * (np.cos(lam * psi * np.abs(x))
+                                                           + xi / psi * np.sin(lam * psi * np.abs(x)))
+    np.testing.assert_allclose(prof.real, exact, rtol=1e-4, atol=1e-5 * static)
+
+
+@pytest.mark.parametrize("alpha", [0.95, 1.0, 1.3])
+def test_damped_moving_load_near_and_above_the_critical_speed(alpha):
+    """Viscous foundation damping k (1 + i eta omega/omega_ref), omega = -beta c: the denominator is the
+    polynomial EI b^4 - m c^2 b^2 - i k eta c b / omega_ref + k and the profile follows from its roots
+    (closed form). Fine grid of the integral against it: 1e-4 of the peak."""
+    v_min = tg.track.winkler_critical_speed(K, EI, M)
+    eta, f_ref = 0.1, 10.0
+    track = winkler_track(pad_loss=eta, damping="viscous", reference_frequency=f_ref)
+    c = alpha * v_min
+    x = np.array([-4.0, -1.0, 0.0, 1.5, 4.0])
+    got = tg.track.moving_load(track, None, c, x=x, wavenumbers=fine_grid(step=0.0005))["rail"].values
+    poly = [EI, 0.0, -M * c**2, -1j * K * eta * c / (2 * np.pi * f_ref), K]
+    exact = residue_response(x, poly)
+    np.testing.assert_allclose(got, exact, atol=1e-4 * np.abs(exact).max())
+    # ahead of and behind the load differ: a moving load is not symmetric
+    assert abs(got[1] - got[3]) > 0.01 * abs(got[2]) or abs(got[0] - got[4]) > 0.01 * abs(got[2])
+
+
+def test_stationary_harmonic_point_receptance():
+    # alpha(0) = 1/(8 EI mu^3), 4 EI mu^4 = k(1 + i eta) - m omega^2 (principal root, below and above the
+    # cut-on frequency sqrt(k/m)/(2 pi) = 272 Hz); fine grid, 1e-4
+    eta = 0.05
+    track = winkler_track(pad_loss=eta)
+    f = np.array([50.0, 200.0, 400.0])
+    rec = tg.track.receptance(track, None, f, x=[0.0, 1.0, -1.0], wavenumbers=fine_grid(step=0.0005))
+    w = 2 * np.pi * f
+    mu = ((K * (1 + 1j * eta) - M * w**2) / (4 * EI)) ** 0.25
+    np.testing.assert_allclose(rec["rail"].values[:, 0], 1 / (8 * EI * mu**3), rtol=1e-4)
+    # a stationary load: even in x
+    np.testing.assert_allclose(rec["rail"].values[:, 1], rec["rail"].values[:, 2], rtol=1e-10)
+    assert rec["rail"].dims == ("frequency", "x") and rec["rail"].attrs["units"] == "m N-1"
+
+
+def test_track_types_and_their_limits():
+    # slab track on a rigid foundation with a very stiff slab: the rail on its pads alone
+    slab = tg.SlabTrack(M, EI, 0.0, K, 0.0, 5000.0, 1e15, 0.0, 1.5)
+    lam = (K / (4 * EI)) ** 0.25
+    assert tg.track.moving_load(slab, None, 0.0, x=[0.0])["rail"].values[0].real == pytest.approx(
+        lam / (2 * K), rel=1e-3)
+    # embankment stiffness: a rectangle is 2 E b / h; the taper softens it
+    kw = dict(embankment_height=2.0, embankment_youngs_modulus=1e8, embankment_density=1900.0)
+    rect = tg.EmbankmentTrack(M, EI, 0.0, K, 0.1, 490.0, 1200.0, 3.15e8, 1.0, 3.0, embankment_top_half_width=3.0,
+                              **kw)
+    trap = tg.EmbankmentTrack(M, EI, 0.0, K, 0.1, 490.0, 1200.0, 3.15e8, 1.0, 3.0, embankment_top_half_width=1.5,
+                              **kw)
+    assert tg.track.embankment_stiffness(rect) == pytest.approx(2 * 1e8 * 3.0 / 2.0)
+    assert tg.track.embankment_stiffness(trap) == pytest.approx(2 * 1e8 * 1.5 / (2.0 * np.log(2.0)))
+    # on a rigid foundation the embankment adds a spring in series: the static deflection grows by P/k
+    ballasted = tg.BallastedTrack(M, EI, 0.0, K, 0.1, 490.0, 1200.0, 3.15e8, 1.0, 3.0)
+    w_b = tg.track.moving_load(ballasted, None, 0.0, x=[0.0])["rail"].values[0].real
+    w_e = tg.track.moving_load(rect, None, 0.0, x=[0.0])["rail"].values[0].real
+    assert w_e > w_b
+
+
+def test_strip_compliance_against_a_brute_force_integral():
+    # the strip integral (static part in closed form, remainder on graded segments) against a plain
+    # midpoint sum of G_zz sinc over 0 <= gamma <= 600 with 7e5 points: 2e-3 at small beta b (where the
+    # brute force itself resolves the 1/k behaviour least well), 1e-4 elsewhere
+    g = tg.examples.seed000_ground()
+    b = 1.35
+    for beta, f, c, tol in [(0.05, 0.0, 100.0, 2e-3), (0.3, 0.0, 100.0, 1e-4), (1.0, 10.0, 0.0, 1e-4),
+                            (3.0, 10.0, 0.0, 1e-4)]:
+        got = tg.ground.strip_compliance(g, [beta], f, half_width=b, speed=c).values[0]
+        omega = 2 * np.pi * f - beta * c
+        total = 0j
+        for e in (np.linspace(0, 0.05, 100001), np.linspace(0.05, 1, 200001), np.linspace(1, 600, 400001)):
+            mid, d = 0.5 * (e[1:] + e[:-1]), np.diff(e)
+            gzz = tg.ground.vertical_compliance(g, np.hypot(beta, mid), omega / (2 * np.pi)).values[0]
+            total += np.sum(gzz * np.sinc(mid * b / np.pi) * d)
+        assert abs(got / (total / np.pi) - 1) < tol
+
+
+def test_coupled_track_deflection_grows_toward_the_surface_wave_speeds():
+    """Seed 000 track and ground: the moving constant load deflects the rail more as it nears the
+    ground's surface-wave speeds (77 m/s in the layer, up to 234 m/s at low frequency)."""
+    track, ground = tg.examples.seed000_track(), tg.examples.seed000_ground()
+    sweep = tg.track.moving_load(track, ground, [25.0, 60.0, 83.0], x=[0.0])["rail"].values[:, 0]
+    static = tg.track.moving_load(track, None, 25.0, x=[0.0])["rail"].values[0]
+    amp = np.abs(sweep)
+    assert amp[0] < amp[1] < amp[2]
+    assert amp[2] / amp[0] > 1.2
+    assert np.abs(sweep).min() > np.abs(static)  # the ground adds its own compliance
+
+
+@pytest.mark.slow
+def test_critical_speed_is_where_the_sweep_peaks():
+    track, ground = tg.examples.seed000_track(), tg.examples.seed000_ground()
+    speeds = np.array([70.0, 90.0, 105.0, 120.0, 140.0])
+    crit = tg.track.critical_speed(track, ground, speeds=speeds, tolerance=0.02)
+    sweep = np.abs(tg.track.moving_load(track, ground, speeds, x=[0.0])["rail"].values[:, 0])
+    i = int(np.argmax(sweep))
+    assert speeds[max(i - 1, 0)] <= crit <= speeds[min(i + 1, speeds.size - 1)]
+    peak = abs(tg.track.moving_load(track, ground, crit, x=[0.0])["rail"].values[0])
+    assert peak >= sweep.max() * (1 - 1e-3)
+
+
+def test_bad_input_and_coarse_grids():
+    track = tg.examples.seed000_track()
+    with pytest.raises(TypeError, match="track must be"):
+        tg.track.moving_load("ballast", None, 10.0)
+    with pytest.raises(ValueError, match="speed must be finite and >= 0"):
+        tg.track.moving_load(track, None, -1.0)
+    with pytest.raises(ValueError, match="BallastedTrack.damping"):
+        tg.BallastedTrack(M, EI, 0.0, K, 0.0, 0.0, 0.0, 1e9, 0.0, 1.0, damping="dry")
+    with pytest.warns(tg.ground.GridWarning, match="capped"):
+        tg.track.default_wavenumbers(track, None, 0.0, x_extent=1e5)

@@ -1,0 +1,334 @@
+"""Vertical track dynamics on a rigid foundation or on the layered ground: receptances, moving loads and
+critical speeds (seed 000 sections 2.2, 3.4.1-3.4.4; seed 001 eqs. (7)-(16)).
+
+The track is a set of beams along x coupled by vertical springs (seed 000
+Figure 7): the rail (bending stiffness, mass), the rail pads, the sleepers
+(mass only) or a slab (mass and bending stiffness), the ballast (stiffness
+with a consistent mass, ``m_B/3`` at each end and ``m_B/6`` coupling) and
+optionally an embankment (the same form). It meets the ground on a strip of
+width ``2b`` with the displacement matched on the centre line (seed 000
+``icouple = 1``, ``chbar``): the ground enters as ``1 / H(beta, omega)`` at the
+interface, :func:`tgvkit.ground.strip_compliance`. ``ground=None`` is a rigid
+foundation (``icouple = 0``).
+
+A load ``exp(i Omega t)`` moving at speed c (position ``x = c t``) excites each
+wavenumber beta at ``omega = Omega - beta c``; in the frame moving with the
+load
+
+.. math::
+
+    w(x) = \\frac{1}{2\\pi} \\int \\alpha(\\beta, \\Omega - \\beta c)\\, e^{i \\beta x}\\, d\\beta,
+
+evaluated by the midpoint rule on a symmetric grid that skips beta = 0 (where
+a static line load on a half-space has its integrable, logarithmic
+singularity).
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+
+import numpy as np
+import xarray as xr
+
+from . import _validate
+from ._labels import coord, stamp
+from .ground import GridWarning, _strip, kernel_arrays
+from .params import BallastedTrack, EmbankmentTrack, Ground, SlabTrack
+
+__all__ = ["dynamic_stiffness", "wavenumber_receptance", "receptance", "moving_load", "critical_speed",
+           "winkler_critical_speed", "embankment_stiffness", "default_wavenumbers"]
+
+TRACKS = (BallastedTrack, SlabTrack, EmbankmentTrack)
+
+
+def _check(track, ground):
+    if not isinstance(track, TRACKS):
+        raise TypeError(f"track must be a BallastedTrack, SlabTrack or EmbankmentTrack; got {type(track).__name__}")
+    if ground is not None and not isinstance(ground, Ground):
+        raise TypeError(f"ground must be a Ground or None (rigid foundation); got {type(ground).__name__}")
+
+
+def _factor(track, eta, omega):
+    if track.damping == "hysteretic":
+        return 1.0 + 1j * eta * np.sign(omega)
+    return 1.0 + 1j * eta * omega / (2 * np.pi * track.reference_frequency)
+
+
+def embankment_stiffness(track: EmbankmentTrack) -> float:
+    """Vertical stiffness per unit length of a trapezoid embankment [N m-2].
+
+    A column of width ``2 b1`` at the top and ``2 b`` at the bottom over the
+    height h, compressed uniformly: ``1/k = int_0^h dz / (E w(z))``,
+
+    .. math::
+
+        k_E = \\frac{2 E_E (b - b_1)}{h \\ln(b / b_1)}
+
+    (``2 E b / h`` for a rectangle), the plane counterpart of the tapered
+    ballast column of seed 001 eq. (6).
+    """
+    b, b1, h, e = (track.half_width, track.embankment_top_half_width, track.embankment_height,
+                   track.embankment_youngs_modulus)
+    if abs(b - b1) < 1e-12 * b:
+        return 2 * e * b / h
+    return 2 * e * (b - b1) / (h * math.log(b / b1))
+
+
+def dynamic_stiffness(track, beta, omega) -> tuple:
+    """Dynamic stiffness matrices of the track per unit length, one per (beta, omega) pair.
+
+    Returns ``(K, names)``: ``K`` of shape (n, n, len(beta)) [N m-2] for the
+    degrees of freedom ``names`` (rail first, the track-ground interface
+    last), without the ground's contribution.
+    """
+    beta = np.asarray(beta, dtype=float)
+    w = np.asarray(omega, dtype=float) * np.ones_like(beta)
+    w2 = w * w
+    t = track
+    rail = t.rail_bending_stiffness * _factor(t, t.rail_loss_factor, w) * beta**4 - t.rail_mass * w2
+    pad = t.pad_stiffness * _factor(t, t.pad_loss_factor, w)
+    if isinstance(t, SlabTrack):
+        names = ("rail", "interface")
+        k = np.zeros((2, 2, beta.size), dtype=complex)
+        slab = t.slab_bending_stiffness * _factor(t, t.slab_loss_factor, w) * beta**4 - t.slab_mass * w2
+        k[0, 0] = rail + pad
+        k[0, 1] = k[1, 0] = -pad
+        k[1, 1] = pad + slab
+        return k, names
+    ballast = t.ballast_stiffness * _factor(t, t.ballast_loss_factor, w)
+    mb = t.ballast_mass
+    if isinstance(t, EmbankmentTrack):
+        names = ("rail", "sleeper", "ballast", "interface")
+        k = np.zeros((4, 4, beta.size), dtype=complex)
+        emb = embankment_stiffness(t) * _factor(t, t.embankment_loss_factor, w)
+        me = t.embankment_density * t.embankment_height * (t.embankment_top_half_width + t.half_width)
+        k[2, 2] = ballast - mb * w2 / 3 + emb - me * w2 / 3
+        k[2, 3] = k[3, 2] = -emb - me * w2 / 6
+        k[3, 3] = emb - me * w2 / 3
+    else:
+        names = ("rail", "sleeper", "interface")
+        k = np.zeros((3, 3, beta.size), dtype=complex)
+        k[2, 2] = ballast - mb * w2 / 3
+    k[0, 0] = rail + pad
+    k[0, 1] = k[1, 0] = -pad
+    k[1, 1] = pad - t.sleeper_mass * w2 + ballast - mb * w2 / 3
+    k[1, 2] = k[2, 1] = -ballast - mb * w2 / 6
+    return k, names
+
+
+def wavenumber_receptance(track, ground, beta, omega, *, half_width=None) -> dict:
+    """Rail and interface displacement per unit rail load in the (beta, omega) domain [m2 N-1... per unit
+    length]: ``{"rail": array, "interface": array}`` for paired ``beta``, ``omega``."""
+    beta = np.asarray(beta, dtype=float)
+    omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
+    k, names = dynamic_stiffness(track, beta, omega)
+    n = len(names)
+    if ground is None:
+        # rigid foundation: the interface does not move
+        sub = np.moveaxis(k[: n - 1, : n - 1], -1, 0)
+        rhs = np.zeros((beta.size, n - 1), dtype=complex)
+        rhs[:, 0] = 1.0
+        sol = np.linalg.solve(sub, rhs[..., None])[..., 0]
+        return {"rail": sol[:, 0], "interface": np.zeros(beta.size, dtype=complex)}
+    arrays = kernel_arrays(ground)
+    # where the rail's bending stiffness exceeds 100 times the pads', the rail hardly feels the ground:
+    # its dynamic part (the remainder of the strip integral) changes the rail receptance by < 1e-4 there
+    beta_decoupled = (100 * track.pad_stiffness / track.rail_bending_stiffness) ** 0.25
+    h = _strip(ground, arrays, beta, omega, track.half_width if half_width is None else half_width,
+               static_only=np.abs(beta) > beta_decoupled)
+    with np.errstate(divide="ignore"):
+        k[n - 1, n - 1] += np.where(np.isfinite(h), 1.0 / h, 0.0)
+    full = np.moveaxis(k, -1, 0)
+    rhs = np.zeros((beta.size, n, 1), dtype=complex)
+    rhs[:, 0, 0] = 1.0
+    sol = np.linalg.solve(full, rhs)[..., 0]
+    return {"rail": sol[:, 0], "interface": sol[:, n - 1]}
+
+
+def _winkler_parameters(track):
+    """Effective Winkler stiffness (pads and ballast in series, static) and the moving mass per length."""
+    if isinstance(track, SlabTrack):
+        return track.pad_stiffness, track.rail_mass
+    kp, kb = track.pad_stiffness, track.ballast_stiffness
+    return kp * kb / (kp + kb), track.rail_mass
+
+
+def winkler_critical_speed(stiffness: float, bending_stiffness: float, mass: float) -> float:
+    """Minimum phase velocity of bending waves on a beam on a Winkler foundation [m s-1] (seed 001 eq. 14).
+
+    .. math:: v_{min} = \\left(\\frac{4 k EI}{m^2}\\right)^{1/4}
+    """
+    k = _validate.positive("winkler_critical_speed", "stiffness", stiffness)
+    ei = _validate.positive("winkler_critical_speed", "bending_stiffness", bending_stiffness)
+    m = _validate.positive("winkler_critical_speed", "mass", mass)
+    return (4 * k * ei / m**2) ** 0.25
+
+
+def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_extent=40.0, n_max=32768):
+    """Symmetric midpoint wavenumber grid (beta [rad m-1], step) for the track integrals.
+
+    The largest wavenumber is 20 times the track's ``(k/EI)^(1/4)`` (the
+    neglected tail of the rail receptance ~ 1/(EI beta^4) is then ~3e-5 of
+    the static deflection) and covers the ground's Rayleigh wavenumber
+    (Doppler-shifted); the step resolves ``x_extent`` (periodic images at 8
+    times it) and the damped peaks of the integrand.
+    """
+    k_eff, m = _winkler_parameters(track)
+    beta_track = (k_eff / track.rail_bending_stiffness) ** 0.25
+    beta_max = 20.0 * beta_track
+    omega = 2 * np.pi * abs(load_frequency)
+    # the damping of the track's bending-wave peak: that of its most lossy support element
+    support = [track.pad_loss_factor, getattr(track, "ballast_loss_factor", 0.0), track.rail_loss_factor]
+    etas = [max(support)]
+    if ground is not None:
+        c_r = min(layer.rayleigh_speed for layer in ground.all_layers)
+        k_r = omega / max(c_r - speed, 0.3 * c_r) if speed < c_r else omega / c_r
+        beta_max = max(beta_max, 4 * k_r)
+        etas.append(min(layer.loss_factor for layer in ground.all_layers))
+    step = 2 * np.pi / (8 * x_extent)
+    # peaks of the integrand (width ~ eta beta / 2 around the track's own wavenumber) come near the real
+    # axis for harmonic loads and for constant loads near a critical speed
+    v_track = winkler_critical_speed(k_eff, track.rail_bending_stiffness, m)
+    v_ground = min(layer.rayleigh_speed for layer in ground.all_layers) if ground is not None else np.inf
+    if load_frequency != 0 or speed >= 0.5 * min(v_track, v_ground):
+        eta = max(min(etas), 1e-3)
+        step = min(step, eta * beta_track / 8)
+    n = int(np.ceil(beta_max / step))
+    if n > n_max:
+        warnings.warn(f"the track wavenumber grid would need {2 * n} points; capped at {2 * n_max} "
+                      f"(step {beta_max / n_max:.3g} rad/m)", GridWarning, stacklevel=3)
+        n = n_max
+        step = beta_max / n
+    half = (np.arange(n) + 0.5) * step
+    return np.concatenate([-half[::-1], half]), step
+
+
+def _to_space(values, beta, step, x):
+    """(1/2 pi) sum values(beta) exp(i beta x) d beta over the midpoint grid."""
+    phase = np.exp(1j * np.outer(x, beta))
+    return phase @ values.T * (step / (2 * np.pi))
+
+
+def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers=None) -> xr.Dataset:
+    """Rail and interface displacement due to a unit load moving along the rail, in the moving frame.
+
+    A load ``exp(i Omega t)`` (``load_frequency`` = Omega / 2 pi; 0 for a
+    constant load, the quasi-static axle load) at ``x = c t``; the result is
+    ``w(x - c t)`` per unit load [m N-1] at the positions ``x`` of the moving
+    frame (positive ahead of the load).
+
+    Parameters
+    ----------
+    track : BallastedTrack, SlabTrack or EmbankmentTrack
+    ground : Ground or None
+        None for a rigid foundation.
+    speed : float or array_like
+        Load speed(s) c [m s-1], >= 0.
+    load_frequency : float
+        Omega / 2 pi [Hz].
+    x : array_like, optional
+        Positions in the moving frame [m]; default -40 ... 40 m every 0.25 m.
+    wavenumbers : (array, float), optional
+        A symmetric midpoint grid (beta, step) instead of :func:`default_wavenumbers`.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``rail`` and ``interface``, complex, dims (``speed``, ``x``) (``x``
+        alone for a scalar speed).
+    """
+    _check(track, ground)
+    speeds = np.atleast_1d(np.asarray(speed, dtype=float))
+    if speeds.ndim != 1 or not np.all(np.isfinite(speeds)) or np.any(speeds < 0):
+        raise ValueError(f"speed must be finite and >= 0 [m/s]; got {speed!r}")
+    f = float(_validate.frequencies("load_frequency", load_frequency)[0])
+    xs = np.arange(-160, 161) * 0.25 if x is None else np.atleast_1d(np.asarray(x, dtype=float))
+    if xs.ndim != 1 or not np.all(np.isfinite(xs)):
+        raise ValueError("x must be a 1-D sequence of finite positions [m]")
+    extent = max(float(np.abs(xs).max()), 1.0)
+    rail = np.empty((speeds.size, xs.size), dtype=complex)
+    inter = np.empty_like(rail)
+    for i, c in enumerate(speeds):
+        beta, step = wavenumbers if wavenumbers is not None else default_wavenumbers(track, ground, c, f,
+                                                                                     x_extent=extent)
+        omega = 2 * np.pi * f - beta * c
+        rec = wavenumber_receptance(track, ground, beta, omega)
+        rail[i] = _to_space(rec["rail"], beta, step, xs)
+        inter[i] = _to_space(rec["interface"], beta, step, xs)
+    coords = {"speed": coord("speed", speeds), "x": coord("x", xs)}
+    attrs = {"units": "m N-1"}
+    ds = xr.Dataset(
+        {"rail": (("speed", "x"), rail, {**attrs, "long_name": "rail displacement (down) per unit load"}),
+         "interface": (("speed", "x"), inter,
+                       {**attrs, "long_name": "track-ground interface displacement (down) per unit load"})},
+        coords=coords,
+    )
+    if np.ndim(speed) == 0:
+        ds = ds.isel(speed=0)
+    return stamp(ds, track=track, ground=ground if ground is not None else "rigid", load_frequency=f)
+
+
+def receptance(track, ground, frequency, *, speed=0.0, x=0.0, wavenumbers=None) -> xr.Dataset:
+    """Rail and interface receptance of the track to a unit harmonic rail load [m N-1].
+
+    The displacement at ``x`` (in the frame of the load, which moves at
+    ``speed``) due to a unit load ``exp(i 2 pi f t)`` on the rail at x = 0.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``rail`` and ``interface``, complex, dims (``frequency``, ``x``).
+    """
+    _check(track, ground)
+    freq = _validate.frequencies("frequency", frequency)
+    c = _validate.positive("receptance", "speed", speed, allow_zero=True)
+    xs = np.atleast_1d(np.asarray(x, dtype=float))
+    parts = [moving_load(track, ground, c, load_frequency=f, x=xs, wavenumbers=wavenumbers) for f in freq]
+    ds = xr.concat(parts, dim=xr.Variable("frequency", freq, attrs={"units": "Hz", "long_name": "frequency"}))
+    ds = ds.drop_vars("speed", errors="ignore")
+    for var in ("rail", "interface"):
+        ds[var].attrs = {"units": "m N-1", "long_name": f"{var} receptance"}
+    return stamp(ds, track=track, ground=ground if ground is not None else "rigid", speed=c)
+
+
+def critical_speed(track, ground, *, speeds=None, wavenumbers=None, tolerance=0.005) -> float:
+    """Speed of the largest rail deflection under a moving constant load [m s-1].
+
+    A sweep of ``|w_rail(0)|`` over ``speeds`` (default: 40 speeds from 0.3
+    to 1.6 times the lower of the ground's smallest Rayleigh speed and the
+    track's Winkler critical speed, seed 001 eq. 14), refined around the
+    largest value by golden-section search to ``tolerance`` (relative).
+    """
+    _check(track, ground)
+    k_eff, m = _winkler_parameters(track)
+    mass = m + (getattr(track, "sleeper_mass", 0.0) or 0.0) + (getattr(track, "slab_mass", 0.0) or 0.0)
+    v_track = winkler_critical_speed(k_eff, track.rail_bending_stiffness, mass)
+    v_ref = v_track if ground is None else min(v_track, min(layer.rayleigh_speed for layer in ground.all_layers))
+    grid = np.linspace(0.3, 1.6, 40) * v_ref if speeds is None else np.asarray(speeds, dtype=float)
+
+    def deflection(c):
+        return abs(complex(moving_load(track, ground, float(c), x=[0.0], wavenumbers=wavenumbers)["rail"]
+                           .values[0]))
+
+    values = np.array([deflection(c) for c in grid])
+    i = int(np.argmax(values))
+    if i in (0, grid.size - 1):
+        warnings.warn("critical_speed: the largest deflection is at the end of the speed range", GridWarning,
+                      stacklevel=2)
+        return float(grid[i])
+    lo, hi = grid[i - 1], grid[i + 1]
+    ratio = (math.sqrt(5) - 1) / 2
+    a, b = hi - ratio * (hi - lo), lo + ratio * (hi - lo)
+    fa, fb = deflection(a), deflection(b)
+    while hi - lo > tolerance * grid[i]:
+        if fa > fb:
+            hi, b, fb = b, a, fa
+            a = hi - ratio * (hi - lo)
+            fa = deflection(a)
+        else:
+            lo, a, fa = a, b, fb
+            b = lo + ratio * (hi - lo)
+            fb = deflection(b)
+    return float(0.5 * (lo + hi))

@@ -167,3 +167,22 @@ def test_bad_input_and_coarse_grids():
         tg.BallastedTrack(M, EI, 0.0, K, 0.0, 0.0, 0.0, 1e9, 0.0, 1.0, damping="dry")
     with pytest.warns(tg.ground.GridWarning, match="capped"):
         tg.track.default_wavenumbers(track, None, 0.0, x_extent=1e5)
+
+
+def test_ground_under_the_track_moves_with_the_interface():
+    """Centre-line compatibility (seed 000 chbar): the ground's displacement on y = 0 under the track is
+    the track-ground interface displacement. Two routes (the strip integral H, and the 2-D gamma sum
+    of the ground field) on the same beta grid: 3e-3 of the largest value."""
+    track, ground = tg.examples.seed000_track(), tg.examples.seed000_ground()
+    half = (np.arange(200) + 0.5) * 0.05
+    grid = (np.concatenate([-half[::-1], half]), 0.05)
+    x = np.array([-4.0, 0.0, 4.0])
+    for speed, f in ((25.0, 0.0), (0.0, 20.0)):
+        field = tg.track.ground_response(track, ground, speed, load_frequency=f, x=x, offset=[-6.0, 0.0, 6.0],
+                                         wavenumbers=grid)
+        inter = tg.track.moving_load(track, ground, speed, load_frequency=f, x=x, wavenumbers=grid)["interface"]
+        np.testing.assert_allclose(field["w"].values[:, 1], inter.values, atol=3e-3 * np.abs(inter.values).max())
+        # a load on the centre line: w even and v odd in the offset
+        np.testing.assert_allclose(field["w"].values[:, 0], field["w"].values[:, 2], rtol=1e-9)
+        np.testing.assert_allclose(field["v"].values[:, 0], -field["v"].values[:, 2], rtol=1e-9, atol=1e-25)
+        assert np.abs(field["w"].values[:, 0]).max() < np.abs(field["w"].values[:, 1]).max()

@@ -37,7 +37,8 @@ from ._labels import coord, stamp
 from .ground import GridWarning, _strip, kernel_arrays
 from .params import BallastedTrack, EmbankmentTrack, Ground, SlabTrack
 
-__all__ = ["dynamic_stiffness", "wavenumber_receptance", "receptance", "moving_load", "critical_speed",
+__all__ = ["dynamic_stiffness", "wavenumber_receptance", "receptance", "moving_load", "ground_response",
+           "critical_speed",
            "winkler_critical_speed", "embankment_stiffness", "default_wavenumbers"]
 
 TRACKS = (BallastedTrack, SlabTrack, EmbankmentTrack)
@@ -332,3 +333,95 @@ def critical_speed(track, ground, *, speeds=None, wavenumbers=None, tolerance=0.
             b = lo + ratio * (hi - lo)
             fb = deflection(b)
     return float(0.5 * (lo + hi))
+
+
+def ground_response(track, ground, speed, *, load_frequency=0.0, x=0.0, offset=(0.0,), depth=0.0,
+                    wavenumbers=None, dgamma=None, n_gamma=1024) -> xr.Dataset:
+    """Displacement of the ground due to a unit load moving along the rail (seed 000 outputs 0-2).
+
+    The track passes the load to the ground as a force per unit length
+    ``F(beta) = w_interface(beta) / H(beta)`` spread uniformly over the strip
+    ``|y| <= b``; the ground displacement is
+
+    .. math::
+
+        u_i(x, y, z) = \\frac{1}{4\\pi^2} \\iint G_{iz}(\\beta, \\gamma, \\Omega - \\beta c; z)\\,
+        \\frac{\\sin \\gamma b}{\\gamma b}\\, F(\\beta)\\, e^{i(\\beta x + \\gamma y)}\\, d\\beta\\, d\\gamma
+
+    in the frame moving with the load (``x`` positive ahead of it).
+
+    Parameters
+    ----------
+    track, ground :
+        The track and the ground (not None: the ground must be elastic).
+    speed : float
+        Load speed [m s-1].
+    load_frequency : float
+        Omega / 2 pi [Hz].
+    x, offset : array_like
+        Positions along the track (moving frame) and distances from the centre line [m].
+    depth : float
+        Depth of the observation plane [m].
+    wavenumbers : (array, float), optional
+        The beta grid, as for :func:`moving_load`.
+    dgamma, n_gamma :
+        The gamma grid: ``n_gamma`` midpoints each side of 0, step ``dgamma``
+        (default: periodic images at 8 times the largest offset, and a
+        largest wavenumber of 40 / b or 4 Rayleigh wavenumbers).
+
+    Returns
+    -------
+    xarray.Dataset
+        ``u``, ``v``, ``w`` [m N-1], complex, dims (``x``, ``offset``).
+    """
+    _check(track, ground)
+    if ground is None:
+        raise ValueError("ground_response needs a Ground (a rigid foundation does not move)")
+    c = _validate.positive("ground_response", "speed", speed, allow_zero=True)
+    f = float(_validate.frequencies("load_frequency", load_frequency)[0])
+    xs = np.atleast_1d(np.asarray(x, dtype=float))
+    ys = np.atleast_1d(np.asarray(offset, dtype=float))
+    extent = max(float(np.abs(xs).max()), 1.0)
+    beta, step = wavenumbers if wavenumbers is not None else default_wavenumbers(track, ground, c, f,
+                                                                                 x_extent=extent)
+    omega = 2 * np.pi * f - beta * c
+    b = track.half_width
+    k, names = dynamic_stiffness(track, beta, omega)
+    arrays = kernel_arrays(ground)
+    h = _strip(ground, arrays, beta, omega, b)
+    n = len(names)
+    with np.errstate(divide="ignore"):
+        k[n - 1, n - 1] += np.where(np.isfinite(h), 1.0 / h, 0.0)
+    rhs = np.zeros((beta.size, n, 1), dtype=complex)
+    rhs[:, 0, 0] = 1.0
+    sol = np.linalg.solve(np.moveaxis(k, -1, 0), rhs)[..., 0]
+    force = np.where(np.isfinite(h), sol[:, n - 1] / h, 0.0)  # per unit length on the ground
+    c_r = min(layer.rayleigh_speed for layer in ground.all_layers)
+    k_r = 2 * np.pi * abs(f) / c_r + np.abs(beta).max() * c / c_r
+    gamma_max = max(40.0 / b, 4 * k_r)
+    dg = dgamma if dgamma is not None else min(2 * np.pi / (8 * max(float(np.abs(ys).max()), b)), gamma_max / n_gamma)
+    half = (np.arange(n_gamma) + 0.5) * dg
+    gamma = np.concatenate([-half[::-1], half])
+    flex = _surface_load_flexibility(ground, beta, gamma, f, depth, c)  # (3, nbeta, ngamma) for pz
+    q = np.sinc(gamma * b / np.pi)
+    ex = np.exp(1j * np.outer(xs, beta))
+    ey = np.exp(1j * np.outer(gamma, ys))
+    out = {}
+    for i, name in enumerate(("u", "v", "w")):
+        field = flex[i] * force[:, None] * q[None, :]
+        out[name] = ex @ field @ ey * (step * dg / (4 * np.pi**2))
+    coords = {"x": coord("x", xs), "offset": coord("offset", ys)}
+    longs = {"u": "ground displacement along the track", "v": "ground displacement across the track",
+             "w": "vertical ground displacement (down)"}
+    ds = xr.Dataset({name: (("x", "offset"), val, {"units": "m N-1", "long_name": longs[name]})
+                     for name, val in out.items()}, coords=coords)
+    ds.attrs.update(dgamma=dg, n_gamma=int(n_gamma))
+    return stamp(ds, track=track, ground=ground, speed=c, load_frequency=f, depth=float(depth))
+
+
+def _surface_load_flexibility(ground, beta, gamma, frequency, depth, speed):
+    """The ground flexibility columns due to pz on the surface, at ``depth``: array (3, nbeta, ngamma)."""
+    from .ground import flexibility
+
+    values = flexibility(ground, beta, gamma, frequency, receiver_depth=depth, speed=speed).values
+    return values[:, 2, 0]

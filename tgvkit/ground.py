@@ -164,8 +164,23 @@ def flexibility(ground: Ground, wavenumber_x, wavenumber_y, frequency, *, source
     arrays = kernel_arrays(ground, source_depth, receiver_depth)
     out = np.empty((3, 3, freq.size, beta.size, gamma.size), dtype=np.complex128)
     sout = np.empty_like(out) if stress else np.empty((3, 3, 1, 1, 1), dtype=np.complex128)
+    if c == 0:
+        # a stationary load: every point with the same k = sqrt(beta^2 + gamma^2) shares one solution
+        # (a symmetric grid has about a quarter of its points distinct), then the rotation to x, y
+        k = np.hypot(beta[:, None], gamma[None, :])
+        with np.errstate(invalid="ignore", divide="ignore"):
+            cos = np.where(k > 0, beta[:, None] / k, 1.0)
+            sin = np.where(k > 0, gamma[None, :] / k, 0.0)
+        res = radial(arrays, k.ravel(), 2 * np.pi * freq, stress=stress).reshape(-1, freq.size, *k.shape)
+        for n in range(freq.size):
+            _rotate(res[:5, n], cos, sin, out[:, :, n])
+            if stress:
+                _rotate(res[5:, n], cos, sin, sout[:, :, n])
+        freq_loop = ()
+    else:
+        freq_loop = enumerate(freq)
     gamma_unique, gamma_index = np.unique(np.abs(gamma), return_inverse=True)
-    for n, f in enumerate(freq):
+    for n, f in freq_loop:
         omega = 2 * np.pi * f - beta * c
         _kg.flexibility_grid(beta, gamma, gamma_unique, gamma_index.astype(np.int64), omega, arrays["h"], arrays["lam"], arrays["mu"], arrays["rho"],
                              arrays["eta"], arrays["half_space"], arrays["damping"], arrays["omega_ref"],
@@ -189,6 +204,21 @@ def flexibility(ground: Ground, wavenumber_x, wavenumber_y, frequency, *, source
                       attrs={"units": "1", "long_name": "Fourier-transformed stress on the receiver plane "
                              "per unit traction (sigma_xz, sigma_yz, sigma_zz)"})
     return stamp(xr.Dataset({"displacement": disp, "stress": st}), **inputs)
+
+
+def _rotate(res, cos, sin, out):
+    """The 3x3 (x, y, z) flexibility from the radial results ``res`` (5, ...) (as the kernel's ``_rotate``)."""
+    grr, grz, gzr, gzz, gtt = res
+    along = sin == 0  # k = 0 or gamma = 0: no mixing, and no 0 * inf for the static uniform load
+    with np.errstate(invalid="ignore"):
+        out[0, 0] = np.where(along, grr, cos * cos * grr + sin * sin * gtt)
+        out[1, 1] = np.where(along, gtt, sin * sin * grr + cos * cos * gtt)
+        out[0, 1] = out[1, 0] = np.where(along, 0.0, cos * sin * (grr - gtt))
+    out[0, 2] = cos * grz
+    out[1, 2] = np.where(along, 0.0, sin * grz)
+    out[2, 0] = cos * gzr
+    out[2, 1] = np.where(along, 0.0, sin * gzr)
+    out[2, 2] = gzz
 
 
 def vertical_compliance(ground: Ground, wavenumber, frequency, *, source_depth=0.0, receiver_depth=0.0):

@@ -255,7 +255,8 @@ def _ground_from(spec, base_kind):
     return tg.Ground(tuple(layers), tg.Layer(INF, 2 * 2000 * 400.0**2 * 1.3, 0.3, 2000.0, 0.05))
 
 
-@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+# derandomized: the same 40 layerings on every run, so that CI is reproducible
+@settings(max_examples=40, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
 @given(spec=layers_strategy, base_kind=st.sampled_from(["rigid", "half-space"]),
        f=st.floats(0.5, 80.0), sign=st.sampled_from([-1.0, 1.0]), depth=st.floats(0.0, 6.0))
 def test_random_layerings_are_finite_passive_and_symmetric(spec, base_kind, f, sign, depth):

@@ -186,3 +186,22 @@ def test_ground_under_the_track_moves_with_the_interface():
         np.testing.assert_allclose(field["w"].values[:, 0], field["w"].values[:, 2], rtol=1e-9)
         np.testing.assert_allclose(field["v"].values[:, 0], -field["v"].values[:, 2], rtol=1e-9, atol=1e-25)
         assert np.abs(field["w"].values[:, 0]).max() < np.abs(field["w"].values[:, 1]).max()
+
+
+def test_free_track_waves_of_a_winkler_beam():
+    # EI beta^4 = m omega^2 - k above the cut-on sqrt(k/m); the phase velocity's minimum is v_min (eq. 14)
+    track = winkler_track()
+    f = np.linspace(1.0, 2000.0, 4000)
+    w = 2 * np.pi * f
+    beta = tg.track.free_wavenumbers(track, f)[:, 0]
+    exact = np.where(M * w**2 > K, np.abs((M * w**2 - K) / EI) ** 0.25, np.nan)
+    np.testing.assert_array_equal(np.isnan(beta), np.isnan(exact))
+    np.testing.assert_allclose(beta[~np.isnan(beta)], exact[~np.isnan(exact)], rtol=1e-8)
+    ds = tg.track.dispersion(track, None, f)
+    # the minimum on a 0.5 Hz grid is within 1e-5 of the exact minimum (flat there)
+    assert np.nanmin(ds["track_phase_velocity"].values) == pytest.approx(
+        tg.track.winkler_critical_speed(K, EI, M), rel=1e-5)
+    assert ds["crossing_speed"].size == 0  # no ground, no crossing
+    # a slab track has two beams: two branches
+    slab = tg.SlabTrack(M, EI, 0.0, K, 0.0, 5000.0, 5e8, 0.0, 1.5)
+    assert tg.track.free_wavenumbers(slab, [500.0]).shape == (1, 2)

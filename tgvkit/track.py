@@ -38,7 +38,7 @@ from .ground import GridWarning, _strip, kernel_arrays
 from .params import BallastedTrack, EmbankmentTrack, Ground, SlabTrack
 
 __all__ = ["dynamic_stiffness", "wavenumber_receptance", "receptance", "moving_load", "ground_response",
-           "critical_speed",
+           "critical_speed", "dispersion", "free_wavenumbers",
            "winkler_critical_speed", "embankment_stiffness", "default_wavenumbers"]
 
 TRACKS = (BallastedTrack, SlabTrack, EmbankmentTrack)
@@ -425,3 +425,84 @@ def _surface_load_flexibility(ground, beta, gamma, frequency, depth, speed):
 
     values = flexibility(ground, beta, gamma, frequency, receiver_depth=depth, speed=speed).values
     return values[:, 2, 0]
+
+
+def _undamped(track):
+    import dataclasses
+
+    changes = {name: 0.0 for name in ("rail_loss_factor", "pad_loss_factor", "ballast_loss_factor",
+                                      "slab_loss_factor", "embankment_loss_factor") if hasattr(track, name)}
+    return dataclasses.replace(track, **changes)
+
+
+def free_wavenumbers(track, frequency) -> np.ndarray:
+    """Real wavenumbers beta > 0 [rad m-1] of the free bending waves of the undamped track on a rigid foundation.
+
+    ``det K(beta, omega) = 0`` is a polynomial in ``X = beta^4`` of degree one (one
+    beam with bending stiffness) or two (rail and slab); its roots are found
+    exactly from three evaluations, and those with X > 0 propagate. Returns an
+    array (frequency, branch) with NaN where a branch does not propagate.
+    """
+    freq = _validate.frequencies("frequency", frequency)
+    bare = _undamped(track)
+    degree = 2 if isinstance(track, SlabTrack) else 1
+    out = np.full((freq.size, degree), np.nan)
+    scale = track.pad_stiffness / track.rail_bending_stiffness  # a typical beta^4
+    xs = np.arange(degree + 1) * scale
+    for i, f in enumerate(freq):
+        w = 2 * np.pi * f
+        k, names = dynamic_stiffness(bare, xs**0.25, np.full(xs.size, w))
+        n = len(names) - 1  # the interface is fixed
+        dets = np.array([np.linalg.det(k[:n, :n, j]).real for j in range(xs.size)])
+        coeffs = np.polyfit(xs / scale, dets, degree)
+        roots = np.roots(coeffs) * scale
+        good = np.sort(roots[(np.abs(roots.imag) <= 1e-9 * np.abs(roots)) & (roots.real > 0)].real)
+        out[i, :good.size] = good**0.25
+    return out
+
+
+def dispersion(track, ground, frequency, *, modes=3) -> xr.Dataset:
+    """Where the track's bending waves meet the ground's surface-wave modes.
+
+    The free bending waves of the undamped track on a rigid foundation
+    (:func:`free_wavenumbers`, their phase velocity ``2 pi f / beta``, whose
+    minimum is the track's critical speed, seed 001 eqs. 12-16), the phase
+    velocities of the ground's modes (:func:`tgvkit.ground.dispersion`), and
+    the speeds at which the track's first branch crosses the ground's
+    fundamental mode. The coupled system's speed of largest response is
+    :func:`critical_speed`.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``track_phase_velocity`` (frequency, branch), ``ground_phase_velocity``
+        (frequency, mode) when a ground is given, and ``crossing_speed``
+        (crossing).
+    """
+    _check(track, ground)
+    freq = _validate.frequencies("frequency", frequency, allow_zero=False)
+    beta = free_wavenumbers(track, freq)
+    with np.errstate(invalid="ignore"):
+        c_track = 2 * np.pi * freq[:, None] / beta
+    ds = xr.Dataset(
+        {"track_phase_velocity": (("frequency", "branch"), c_track,
+                                  {"units": "m s-1", "long_name": "phase velocity of the free track bending waves "
+                                   "(rigid foundation, undamped)"})},
+        coords={"frequency": coord("frequency", freq), "branch": np.arange(beta.shape[1])},
+    )
+    crossings = []
+    if ground is not None:
+        from .ground import dispersion as ground_dispersion
+
+        ground_modes = ground_dispersion(ground, freq, modes=modes)["phase_velocity"]
+        ds["ground_phase_velocity"] = ground_modes
+        diff = c_track[:, 0] - ground_modes.values[:, 0]
+        ok = np.isfinite(diff)
+        for i in range(freq.size - 1):
+            if ok[i] and ok[i + 1] and np.sign(diff[i]) != np.sign(diff[i + 1]):
+                t = diff[i] / (diff[i] - diff[i + 1])
+                crossings.append(float(c_track[i, 0] + t * (c_track[i + 1, 0] - c_track[i, 0])))
+    ds["crossing_speed"] = xr.DataArray(np.array(crossings, dtype=float), dims=("crossing",),
+                                        attrs={"units": "m s-1", "long_name": "speed where the track's bending "
+                                               "wave meets the ground's fundamental mode"})
+    return stamp(ds, track=track, ground=ground if ground is not None else "rigid")

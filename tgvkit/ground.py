@@ -726,8 +726,6 @@ def strip_compliance(ground: Ground, wavenumber_x, frequency=0.0, *, half_width,
     xarray.DataArray
         Complex, dims (``wavenumber_x``,).
     """
-    from scipy.special import iti0k0
-
     beta = _wavenumbers("wavenumber_x", wavenumber_x)
     b = _validate.positive("strip_compliance", "half_width", half_width)
     c = _validate.positive("strip_compliance", "speed", speed, allow_zero=True)
@@ -738,7 +736,6 @@ def strip_compliance(ground: Ground, wavenumber_x, frequency=0.0, *, half_width,
     da = xr.DataArray(values, dims=("wavenumber_x",), coords={"wavenumber_x": coord("wavenumber_x", beta)},
                       name="strip_compliance",
                       attrs={"units": "m2 N-1", "long_name": "centre-line compliance under a unit strip load"})
-    del iti0k0
     return stamp(da, ground=ground, half_width=b, speed=c, frequency=f)
 
 

@@ -205,3 +205,13 @@ def test_free_track_waves_of_a_winkler_beam():
     # a slab track has two beams: two branches
     slab = tg.SlabTrack(M, EI, 0.0, K, 0.0, 5000.0, 5e8, 0.0, 1.5)
     assert tg.track.free_wavenumbers(slab, [500.0]).shape == (1, 2)
+
+
+def test_strip_compliance_with_viscous_ground_damping():
+    # a viscous ground at its reference frequency is the hysteretic one (same complex moduli everywhere)
+    g = tg.examples.seed000_ground()
+    visc = tg.Ground(g.layers, g.base, damping="viscous", reference_frequency=12.0)
+    beta = [0.2, 1.0, 4.0]
+    a = tg.ground.strip_compliance(g, beta, 12.0, half_width=1.35).values
+    b = tg.ground.strip_compliance(visc, beta, 12.0, half_width=1.35).values
+    np.testing.assert_allclose(b, a, rtol=1e-12)

@@ -751,9 +751,13 @@ def _strip(ground: Ground, arrays: dict, beta: np.ndarray, omega: np.ndarray, b:
     eta = max(_min_loss_factor(ground), 1e-4)
     c_min = min(layer.rayleigh_speed for layer in ground.all_layers)
     c_max = max(layer.shear_wave_speed for layer in ground.all_layers)
-    a_static = np.array([_top_static_constants(ground, w)[0] for w in (-1.0, 0.0, 1.0)])
-    a_rows = a_static[(np.sign(omega) + 1).astype(int)] if ground.damping == "hysteretic" else \
-        np.array([_top_static_constants(ground, w)[0] for w in omega])
+    # the top material's static constant A at each row's omega: the elastic one over the modulus factor
+    a_elastic = _top_static_constants(ground, 0.0)[0]
+    eta_top = ground.all_layers[0].loss_factor
+    if ground.damping == "hysteretic":
+        a_rows = a_elastic / (1 + 1j * eta_top * np.sign(omega))
+    else:
+        a_rows = a_elastic / (1 + 1j * eta_top * omega / (2 * np.pi * ground.reference_frequency))
     k_wave = np.abs(omega) / c_min
     # segments in gamma: the surface-wave poles (step ~ their width), the layering (the remainder changes on
     # the scale of the thinnest layer until exp(-2 k h) is negligible), then the smooth tail out to where

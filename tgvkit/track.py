@@ -26,6 +26,7 @@ singularity).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import warnings
 
@@ -34,7 +35,7 @@ import xarray as xr
 
 from . import _validate
 from ._labels import coord, stamp
-from .ground import GridWarning, _strip, kernel_arrays
+from .ground import GridWarning, _strip, flexibility, kernel_arrays
 from .params import BallastedTrack, EmbankmentTrack, Ground, SlabTrack
 
 __all__ = ["dynamic_stiffness", "wavenumber_receptance", "receptance", "moving_load", "ground_response",
@@ -120,8 +121,12 @@ def dynamic_stiffness(track, beta, omega) -> tuple:
 
 
 def wavenumber_receptance(track, ground, beta, omega, *, half_width=None) -> dict:
-    """Rail and interface displacement per unit rail load in the (beta, omega) domain [m2 N-1... per unit
-    length]: ``{"rail": array, "interface": array}`` for paired ``beta``, ``omega``."""
+    """Fourier-transformed rail and interface displacement per unit rail load [m2 N-1].
+
+    ``{"rail": array, "interface": array}`` for paired ``beta``, ``omega``: the
+    solution of the track's dynamic stiffness (plus ``1 / H(beta, omega)`` at the
+    interface when a ground is given) for a unit force on the rail.
+    """
     beta = np.asarray(beta, dtype=float)
     omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
     k, names = dynamic_stiffness(track, beta, omega)
@@ -402,7 +407,8 @@ def ground_response(track, ground, speed, *, load_frequency=0.0, x=0.0, offset=(
     dg = dgamma if dgamma is not None else min(2 * np.pi / (8 * max(float(np.abs(ys).max()), b)), gamma_max / n_gamma)
     half = (np.arange(n_gamma) + 0.5) * dg
     gamma = np.concatenate([-half[::-1], half])
-    flex = _surface_load_flexibility(ground, beta, gamma, f, depth, c)  # (3, nbeta, ngamma) for pz
+    # displacement components due to pz on the surface, at the observation depth: (3, nbeta, ngamma)
+    flex = flexibility(ground, beta, gamma, f, receiver_depth=depth, speed=c).values[:, 2, 0]
     q = np.sinc(gamma * b / np.pi)
     ex = np.exp(1j * np.outer(xs, beta))
     ey = np.exp(1j * np.outer(gamma, ys))
@@ -419,17 +425,7 @@ def ground_response(track, ground, speed, *, load_frequency=0.0, x=0.0, offset=(
     return stamp(ds, track=track, ground=ground, speed=c, load_frequency=f, depth=float(depth))
 
 
-def _surface_load_flexibility(ground, beta, gamma, frequency, depth, speed):
-    """The ground flexibility columns due to pz on the surface, at ``depth``: array (3, nbeta, ngamma)."""
-    from .ground import flexibility
-
-    values = flexibility(ground, beta, gamma, frequency, receiver_depth=depth, speed=speed).values
-    return values[:, 2, 0]
-
-
 def _undamped(track):
-    import dataclasses
-
     changes = {name: 0.0 for name in ("rail_loss_factor", "pad_loss_factor", "ballast_loss_factor",
                                       "slab_loss_factor", "embankment_loss_factor") if hasattr(track, name)}
     return dataclasses.replace(track, **changes)

@@ -8,6 +8,7 @@ The flexibility comes from the stiffness-matrix method of Kausel and Roesset
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 
 import numpy as np
@@ -176,16 +177,15 @@ def flexibility(ground: Ground, wavenumber_x, wavenumber_y, frequency, *, source
             _rotate(res[:5, n], cos, sin, out[:, :, n])
             if stress:
                 _rotate(res[5:, n], cos, sin, sout[:, :, n])
-        freq_loop = ()
     else:
-        freq_loop = enumerate(freq)
-    gamma_unique, gamma_index = np.unique(np.abs(gamma), return_inverse=True)
-    for n, f in freq_loop:
-        omega = 2 * np.pi * f - beta * c
-        _kg.flexibility_grid(beta, gamma, gamma_unique, gamma_index.astype(np.int64), omega, arrays["h"], arrays["lam"], arrays["mu"], arrays["rho"],
-                             arrays["eta"], arrays["half_space"], arrays["damping"], arrays["omega_ref"],
-                             arrays["src"], arrays["rcv"], out[:, :, n], sout[:, :, n] if stress else sout[:, :, 0],
-                             stress)
+        # a moving load: each beta row has its own omega; within a row, one solution per distinct |gamma|
+        gamma_unique, gamma_index = np.unique(np.abs(gamma), return_inverse=True)
+        for n, f in enumerate(freq):
+            omega = 2 * np.pi * f - beta * c
+            _kg.flexibility_grid(beta, gamma, gamma_unique, gamma_index.astype(np.int64), omega, arrays["h"],
+                                 arrays["lam"], arrays["mu"], arrays["rho"], arrays["eta"], arrays["half_space"],
+                                 arrays["damping"], arrays["omega_ref"], arrays["src"], arrays["rcv"], out[:, :, n],
+                                 sout[:, :, n] if stress else sout[:, :, 0], stress)
     coords = {
         "component": coord("component", list(COMPONENTS)),
         "load_component": coord("load_component", list(COMPONENTS)),
@@ -346,22 +346,33 @@ class GridWarning(UserWarning):
     """A wavenumber grid too coarse or too short for the requested output."""
 
 
-def _top_static_constants(ground: Ground, omega: float) -> tuple:
+@functools.lru_cache(maxsize=32)
+def _elastic_static_constants(top: Layer) -> tuple:
+    """``(A, B)`` of an elastic half-space of the material ``top``: ``G_zz = A / k``, ``G_rz = B / k`` (static)."""
+    arrays = kernel_arrays(Ground((), dataclasses.replace(top, thickness=math.inf, loss_factor=0.0)))
+    res = radial(arrays, np.array([1.0]), np.array([0.0]))[:, 0, 0]
+    return complex(res[3]), complex(res[1])
+
+
+def _modulus_factor(ground: Ground, loss_factor: float, omega):
+    """The complex modulus factor of the ground's damping model at omega [rad s-1] (scalar or array)."""
+    if ground.damping == "hysteretic":
+        return 1 + 1j * loss_factor * np.sign(omega)
+    return 1 + 1j * loss_factor * np.asarray(omega) / (2 * np.pi * ground.reference_frequency)
+
+
+def _top_static_constants(ground: Ground, omega) -> tuple:
     """High-wavenumber limits of the surface compliance: ``G_zz ~ A / k``, ``G_rz ~ B / k``.
 
     Those of a half-space of the top material (the static Boussinesq solution,
     which the layered ground tends to when ``k h1 >> 1``), taken from the kernel's
-    static route and scaled by the complex modulus factor at ``omega``.
+    static route and scaled by the complex modulus factor at ``omega`` (which may
+    be an array).
     """
     top = ground.all_layers[0]
-    solid = Ground((), dataclasses.replace(top, thickness=math.inf))
-    arrays = kernel_arrays(solid)
-    res = radial(arrays, np.array([1.0]), np.array([0.0]))[:, 0, 0]
-    if ground.damping == "hysteretic":
-        factor = 1 + 1j * top.loss_factor * np.sign(omega)
-    else:
-        factor = 1 + 1j * top.loss_factor * omega / (2 * np.pi * ground.reference_frequency)
-    return res[3] / factor, res[1] / factor
+    a, b = _elastic_static_constants(top)
+    factor = _modulus_factor(ground, top.loss_factor, omega)
+    return a / factor, b / factor
 
 
 def _min_loss_factor(ground: Ground) -> float:
@@ -484,7 +495,6 @@ def _cell_average_inverse_k(half_b: float, half_g: float) -> float:
 
 def _antiderivative_inverse_r(x, y):
     """Psi(X, Y) = X ln(Y + R) + Y ln(X + R), with d2 Psi / dX dY = 1 / R (R = sqrt(X^2 + Y^2))."""
-    r = np.hypot(x, y)
 
     def xlog(coef, u, v):  # coef * ln(u + sqrt(u^2 + v^2)), stable for u < 0, 0 where coef = 0
         rr = np.hypot(u, v)
@@ -493,7 +503,6 @@ def _antiderivative_inverse_r(x, y):
             val = coef * np.log(arg)
         return np.where(coef == 0, 0.0, val)
 
-    del r
     return xlog(x, y, x) + xlog(y, x, y)
 
 
@@ -655,7 +664,7 @@ def load_response(ground: Ground, frequency, *, speed=0.0, half_length=0.0, half
         block = g[:, nf].copy()
         if not np.all(np.isfinite(block[:, i0, i0])):
             # static load over a half-space: G_zz ~ A/k at the origin; its cell average replaces inf
-            a_hs = _top_static_constants(Ground((), ground.base), 0.0)[0]
+            a_hs = _elastic_static_constants(ground.base)[0]
             block[:, i0, i0] = 0.0
             block[2, i0, i0] = a_hs * cell
         closed = np.zeros((3, xs.size, ys.size), dtype=complex)
@@ -751,13 +760,7 @@ def _strip(ground: Ground, arrays: dict, beta: np.ndarray, omega: np.ndarray, b:
     eta = max(_min_loss_factor(ground), 1e-4)
     c_min = min(layer.rayleigh_speed for layer in ground.all_layers)
     c_max = max(layer.shear_wave_speed for layer in ground.all_layers)
-    # the top material's static constant A at each row's omega: the elastic one over the modulus factor
-    a_elastic = _top_static_constants(ground, 0.0)[0]
-    eta_top = ground.all_layers[0].loss_factor
-    if ground.damping == "hysteretic":
-        a_rows = a_elastic / (1 + 1j * eta_top * np.sign(omega))
-    else:
-        a_rows = a_elastic / (1 + 1j * eta_top * omega / (2 * np.pi * ground.reference_frequency))
+    a_rows = np.broadcast_to(_top_static_constants(ground, omega)[0], beta.shape)
     k_wave = np.abs(omega) / c_min
     # segments in gamma: the surface-wave poles (step ~ their width), the layering (the remainder changes on
     # the scale of the thinnest layer until exp(-2 k h) is negligible), then the smooth tail out to where

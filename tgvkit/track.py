@@ -51,6 +51,7 @@ from .ground import GridWarning, GroundTable, _row_flexibility, _strip, _strip_g
 from .params import BallastedTrack, EmbankmentTrack, Ground, LateralTrack, SlabTrack, TorsionalTrack
 
 __all__ = ["dynamic_stiffness", "wavenumber_receptance", "receptance", "moving_load", "ground_response", "ground_table",
+           "train_ground_response",
            "critical_speed", "dispersion", "free_wavenumbers",
            "winkler_critical_speed", "embankment_stiffness", "default_wavenumbers"]
 
@@ -780,3 +781,56 @@ def _coupled_waves(track, ground, freq, n):
         for j, (c, h) in enumerate(p):
             speeds[i, j], heights[i, j] = c, h
     return speeds, heights
+
+
+def train_ground_response(train, track, ground, speed, *, x=0.0, offset=(0.0,), depth=0.0, table=None,
+                          dgamma=None, n_gamma=1024) -> xr.Dataset:
+    """Ground displacement due to a train's quasi-static axle loads moving along the rail [m].
+
+    The superposition of :func:`ground_response` over the wheelsets,
+    ``u_i(x) = sum_l P_l u_i^{(1)}(x - a_l)``, with ``a_l`` the wheelset
+    positions and ``P_l`` the static wheelset loads of the train
+    (:attr:`tgvkit.Train.wheelset_positions`, :attr:`tgvkit.Train.wheelset_loads`);
+    the single-load field is evaluated once at every distinct ``x - a_l``.
+
+    Parameters
+    ----------
+    train : Train or Vehicle
+    track, ground :
+        The track and the ground (a Ground, not None).
+    speed : float
+        Train speed [m s-1].
+    x : array_like
+        Positions along the track in the frame moving with the train [m]: x = 0 is the
+        first vehicle's centre, the train runs toward +x.
+    offset, depth, table, dgamma, n_gamma :
+        As for :func:`ground_response`.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``u``, ``v``, ``w`` [m], complex, dims (``x``, ``offset``).
+    """
+    from .params import Train, Vehicle
+
+    if isinstance(train, Vehicle):
+        train = Train((train,))
+    if not isinstance(train, Train):
+        raise TypeError(f"train must be a Train or a Vehicle; got {type(train).__name__}")
+    xs = np.atleast_1d(np.asarray(x, dtype=float))
+    if xs.ndim != 1 or xs.size == 0 or not np.all(np.isfinite(xs)):
+        raise ValueError("x must be a non-empty 1-D sequence of finite positions [m]")
+    a, p = train.wheelset_positions, train.wheelset_loads
+    # every (x - a_l) the superposition needs, evaluated once
+    shift = np.round(xs[:, None] - a[None, :], 9)
+    points, index = np.unique(shift, return_inverse=True)
+    one = ground_response(track, ground, speed, x=points, offset=offset, depth=depth, table=table, dgamma=dgamma,
+                          n_gamma=n_gamma)
+    index = index.reshape(shift.shape)
+    ds = xr.Dataset(coords={"x": coord("x", xs), "offset": one["offset"]})
+    for name in ("u", "v", "w"):
+        values = np.einsum("xlo,l->xo", one[name].values[index], p)
+        ds[name] = (("x", "offset"), values, {"units": "m", "long_name": one[name].attrs["long_name"] +
+                                               " under the train's axle loads"})
+    ds.attrs.update({k: v for k, v in one.attrs.items() if k in ("dgamma", "n_gamma")})
+    return stamp(ds, train=train, track=track, ground=ground, speed=float(speed), depth=float(depth))

@@ -1,0 +1,183 @@
+"""Parameters of the layered ground: viscoelastic layers over a half-space or a rigid base, validated on creation.
+
+All quantities are SI (m, kg, Pa). The classes are frozen dataclasses:
+build a variant with :func:`dataclasses.replace`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Union
+
+from .. import _validate as v
+
+__all__ = ["Layer", "Ground"]
+
+@dataclass(frozen=True)
+class Layer:
+    """A homogeneous, isotropic viscoelastic soil layer (seed 000 section 2.4).
+
+    Parameters
+    ----------
+    thickness : float
+        Layer thickness [m]; ``math.inf`` for the half-space under the layers.
+    youngs_modulus : float
+        Young's modulus E [Pa].
+    poisson_ratio : float
+        Poisson's ratio, in (-1, 0.5).
+    density : float
+        Mass density [kg m-3].
+    loss_factor : float
+        Hysteretic loss factor eta (complex modulus ``E (1 + i eta sign(omega))``), >= 0.
+    """
+
+    thickness: float
+    youngs_modulus: float
+    poisson_ratio: float
+    density: float
+    loss_factor: float = 0.0
+
+    def __post_init__(self):
+        set_ = object.__setattr__
+        set_(self, "thickness", v.positive("Layer", "thickness", self.thickness, allow_inf=True))
+        set_(self, "youngs_modulus", v.positive("Layer", "youngs_modulus", self.youngs_modulus))
+        set_(self, "poisson_ratio", v.in_interval("Layer", "poisson_ratio", self.poisson_ratio, -1.0, 0.5))
+        set_(self, "density", v.positive("Layer", "density", self.density))
+        set_(self, "loss_factor", v.positive("Layer", "loss_factor", self.loss_factor, allow_zero=True))
+
+    @classmethod
+    def from_wave_speeds(cls, thickness, shear_wave_speed, compression_wave_speed, density, loss_factor=0.0):
+        """Build a layer from its shear and compression wave speeds [m s-1].
+
+        ``mu = rho cS^2`` and ``nu`` from ``(cP/cS)^2 = 2 (1 - nu) / (1 - 2 nu)``;
+        a Poisson ratio in (-1, 0.5) needs ``cP/cS > sqrt(4/3)``.
+        """
+        cs = v.positive("Layer", "shear_wave_speed", shear_wave_speed)
+        cp = v.positive("Layer", "compression_wave_speed", compression_wave_speed)
+        rho = v.positive("Layer", "density", density)
+        ratio2 = (cp / cs) ** 2
+        if ratio2 <= 4.0 / 3.0:
+            raise ValueError(
+                "Layer.compression_wave_speed must exceed sqrt(4/3) times the shear wave speed "
+                f"(Poisson ratio > -1); got cP = {cp!r}, cS = {cs!r}"
+            )
+        nu = (ratio2 - 2.0) / (2.0 * (ratio2 - 1.0))
+        mu = rho * cs**2
+        return cls(thickness, 2.0 * mu * (1.0 + nu), nu, rho, loss_factor)
+
+    @property
+    def shear_modulus(self) -> float:
+        """mu = E / (2 (1 + nu)) [Pa]."""
+        return self.youngs_modulus / (2.0 * (1.0 + self.poisson_ratio))
+
+    @property
+    def lame_lambda(self) -> float:
+        """lambda = E nu / ((1 + nu)(1 - 2 nu)) [Pa]."""
+        nu = self.poisson_ratio
+        return self.youngs_modulus * nu / ((1.0 + nu) * (1.0 - 2.0 * nu))
+
+    @property
+    def shear_wave_speed(self) -> float:
+        """cS = sqrt(mu / rho) [m s-1]."""
+        return math.sqrt(self.shear_modulus / self.density)
+
+    @property
+    def compression_wave_speed(self) -> float:
+        """cP = sqrt((lambda + 2 mu) / rho) [m s-1]."""
+        return math.sqrt((self.lame_lambda + 2.0 * self.shear_modulus) / self.density)
+
+    @property
+    def rayleigh_speed(self) -> float:
+        from ..ground import rayleigh_speed
+
+
+        return rayleigh_speed(self.shear_wave_speed, self.poisson_ratio)
+
+
+@dataclass(frozen=True)
+class Ground:
+    """Horizontal layers over a homogeneous half-space or a rigid base (seed 000 ``iyesho``).
+
+    Parameters
+    ----------
+    layers : sequence of Layer
+        The layers from the surface down, each of finite thickness; may be empty
+        for a homogeneous half-space.
+    base : Layer or "rigid"
+        The half-space under the layers (a ``Layer`` of infinite thickness,
+        ``iyesho = 1``) or ``"rigid"`` for a rigid foundation (``iyesho = 0``).
+    damping : {"hysteretic", "viscous"}
+        How the layers' loss factors enter (seed 000 ``idamper2``): hysteretic,
+        ``mu (1 + i eta sign(omega))``, or viscous, ``mu (1 + i eta omega / omega_ref)``
+        with ``omega_ref = 2 pi reference_frequency`` (so eta is the loss factor
+        at that frequency; seed 003's ``beta = 0.0003 s`` is ``eta / omega_ref``).
+    reference_frequency : float
+        The frequency [Hz] at which a viscous layer has its loss factor.
+    """
+
+    layers: tuple = ()
+    base: Union[Layer, str] = "rigid"
+    damping: str = "hysteretic"
+    reference_frequency: float = 1.0
+
+    def __post_init__(self):
+        layers = tuple(self.layers) if not isinstance(self.layers, Layer) else (self.layers,)
+        for i, layer in enumerate(layers):
+            if not isinstance(layer, Layer):
+                raise TypeError(f"Ground.layers[{i}] must be a Layer; got {type(layer).__name__}")
+            if math.isinf(layer.thickness):
+                raise ValueError(
+                    f"Ground.layers[{i}].thickness must be finite (the half-space goes in `base`); got inf"
+                )
+        object.__setattr__(self, "layers", layers)
+        if isinstance(self.base, str):
+            if self.base != "rigid":
+                raise ValueError(f"Ground.base must be a Layer or 'rigid'; got {self.base!r}")
+            if not layers:
+                raise ValueError("Ground.layers must not be empty when Ground.base is 'rigid'")
+        elif isinstance(self.base, Layer):
+            if not math.isinf(self.base.thickness):
+                raise ValueError(
+                    f"Ground.base.thickness must be math.inf (a half-space); got {self.base.thickness!r}"
+                )
+        else:
+            raise TypeError(f"Ground.base must be a Layer or 'rigid'; got {type(self.base).__name__}")
+        if self.damping not in ("hysteretic", "viscous"):
+            raise ValueError(f"Ground.damping must be 'hysteretic' or 'viscous'; got {self.damping!r}")
+        object.__setattr__(self, "reference_frequency",
+                           v.positive("Ground", "reference_frequency", self.reference_frequency))
+
+    @property
+    def rigid_base(self) -> bool:
+        return isinstance(self.base, str)
+
+    @property
+    def interface_depths(self) -> tuple:
+        """Depths of the layer interfaces [m], the surface (0) first, the top of the base last."""
+        depths = [0.0]
+        for layer in self.layers:
+            depths.append(depths[-1] + layer.thickness)
+        return tuple(depths)
+
+    @property
+    def all_layers(self) -> tuple:
+        """The layers followed by the half-space (if any)."""
+        return self.layers + (() if self.rigid_base else (self.base,))
+
+    def wave_speeds(self):
+        """Compression, shear and Rayleigh speeds of every layer (and the half-space), a DataFrame."""
+        import pandas as pd
+
+        rows = []
+        for i, layer in enumerate(self.all_layers):
+            rows.append(
+                {
+                    "layer": "half-space" if math.isinf(layer.thickness) else str(i + 1),
+                    "thickness": layer.thickness,
+                    "compression_wave_speed": layer.compression_wave_speed,
+                    "shear_wave_speed": layer.shear_wave_speed,
+                    "rayleigh_speed": layer.rayleigh_speed,
+                }
+            )
+        return pd.DataFrame(rows).set_index("layer")

@@ -14,6 +14,7 @@ from .. import _validate as v
 
 __all__ = ["Layer", "Ground"]
 
+
 @dataclass(frozen=True)
 class Layer:
     """A homogeneous, isotropic viscoelastic soil layer (seed 000 section 2.4).
@@ -89,8 +90,8 @@ class Layer:
 
     @property
     def rayleigh_speed(self) -> float:
+        """Rayleigh wave speed of a half-space of this material [m s-1] (exact root)."""
         from ..ground import rayleigh_speed
-
 
         return rayleigh_speed(self.shear_wave_speed, self.poisson_ratio)
 

@@ -15,6 +15,7 @@ from .. import _validate as v
 
 __all__ = ["GRAVITY", "Suspension", "Vehicle", "VEHICLE_DOFS", "VEHICLE_TYPE_NAMES"]
 
+
 #: Standard gravity [m s-2], used for static axle loads.
 GRAVITY = 9.80665
 

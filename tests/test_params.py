@@ -34,6 +34,133 @@ def test_rayleigh_speed_known_root():
     assert tg.ground.rayleigh_speed(1.0, 0.25) == pytest.approx(math.sqrt(2 - 2 / math.sqrt(3)), rel=1e-12)
 
 
+def test_waves_module_has_the_exact_root():
+    # the exact root lives in tgvkit.waves (no dependency on tgvkit.ground); a layer's speed is that root
+    assert tg.waves.rayleigh_speed(1.0, 0.25) == pytest.approx(math.sqrt(2 - 2 / math.sqrt(3)), rel=1e-12)
+    layer = tg.Layer(1.0, 1e8, 0.25, 1800.0)
+    assert layer.rayleigh_speed == tg.waves.rayleigh_speed(layer.shear_wave_speed, 0.25)
+    with pytest.raises(ValueError, match=r"rayleigh_speed\.poisson_ratio must lie in \(-1, 0\.5\)"):
+        tg.waves.rayleigh_speed(100.0, 0.5)
+
+
+def crust_ground(base="half-space"):
+    """A stiff, lightly damped crust over a soft layer: the extremes are not all in the first layer."""
+    layers = (tg.Layer(1.5, 4e8, 0.3, 2100.0, 0.02), tg.Layer(3.0, 3e7, 0.45, 1600.0, 0.08))
+    half = tg.Layer(math.inf, 2e8, 0.35, 1900.0, 0.05)
+    return tg.Ground(layers, half if base == "half-space" else "rigid")
+
+
+@pytest.mark.parametrize("base", ["half-space", "rigid"])
+def test_ground_wave_speeds_are_the_layers_own(base):
+    ground = crust_ground(base)
+    layers = ground.all_layers
+    assert len(layers) == (3 if base == "half-space" else 2)
+    # the same numbers as layer by layer, exactly (the same expressions, evaluated once)
+    assert ground.rayleigh_speeds == tuple(layer.rayleigh_speed for layer in layers)
+    assert ground.rayleigh_speeds == tuple(tg.waves.rayleigh_speed(la.shear_wave_speed, la.poisson_ratio)
+                                           for la in layers)
+    assert ground.min_rayleigh_speed == min(layer.rayleigh_speed for layer in layers)
+    assert ground.min_shear_wave_speed == min(layer.shear_wave_speed for layer in layers)
+    assert ground.max_shear_wave_speed == max(layer.shear_wave_speed for layer in layers)
+    assert ground.max_compression_wave_speed == max(layer.compression_wave_speed for layer in layers)
+    assert ground.min_loss_factor == min(layer.loss_factor for layer in layers) == 0.02
+    # the soft second layer holds the minima, the crust the maxima
+    assert ground.min_rayleigh_speed == layers[1].rayleigh_speed
+    assert ground.max_shear_wave_speed == layers[0].shear_wave_speed
+    # computed once: the second read returns the stored object
+    assert ground.rayleigh_speeds is ground.rayleigh_speeds
+
+
+def test_ground_pickles_compares_and_hashes_the_same_after_reading_its_speeds():
+    import copy
+    import dataclasses
+    import pickle
+
+    fresh, read = crust_ground(), crust_ground()
+    before = pickle.dumps(read)
+    table = read.wave_speeds()
+    for name in ("rayleigh_speeds", "min_rayleigh_speed", "min_shear_wave_speed", "max_shear_wave_speed",
+                 "max_compression_wave_speed", "min_loss_factor"):
+        getattr(read, name)
+    assert "rayleigh_speed" in read.base.__dict__  # the cache is really filled ...
+    assert read == fresh and hash(read) == hash(fresh)
+    # ... but is no field, and stays out of the pickle
+    assert [f.name for f in dataclasses.fields(read)] == ["layers", "base", "damping", "reference_frequency"]
+    assert pickle.dumps(read) == before == pickle.dumps(fresh)
+    again = pickle.loads(pickle.dumps(read))
+    assert again == read and hash(again) == hash(read) and "rayleigh_speeds" not in again.__dict__
+    assert again.rayleigh_speeds == read.rayleigh_speeds
+    assert copy.deepcopy(read) == read and repr(read) == repr(fresh)
+    # the provenance written into results (to_plain walks the fields) does not change either
+    from tgvkit._labels import to_plain
+
+    assert to_plain(read) == to_plain(fresh)
+    # a variant is validated and computed afresh
+    soft = tg.params.replace(read, layers=read.layers[1:])
+    assert soft.min_rayleigh_speed == read.min_rayleigh_speed and soft.max_shear_wave_speed < read.max_shear_wave_speed
+    # wave_speeds() is unchanged: one row per layer, the layer's own speeds, the same before and after
+    assert list(table.columns) == ["thickness", "compression_wave_speed", "shear_wave_speed", "rayleigh_speed"]
+    assert list(table.index) == ["1", "2", "half-space"]
+    np.testing.assert_array_equal(table["rayleigh_speed"].values, read.rayleigh_speeds)
+    np.testing.assert_array_equal(table["shear_wave_speed"].values, [la.shear_wave_speed for la in read.all_layers])
+    assert table.equals(fresh.wave_speeds()) and table.equals(read.wave_speeds())
+
+
+# A Ground pickled (protocol 4) by tgvkit before params.py became a package (commit f024195): the stream names
+# tgvkit.params.Ground and tgvkit.params.Layer, which the package still provides.
+_OLD_GROUND_PICKLE = (
+    "gASVMwEAAAAAAACMDXRndmtpdC5wYXJhbXOUjAZHcm91bmSUk5QpgZR9lCiMBmxheWVyc5RoAIwFTGF5ZXKUk5QpgZR9lCiMCXRoaWNr"
+    "bmVzc5RHQAAAAAAAAACMDnlvdW5nc19tb2R1bHVzlEdBfJw4AAAAAIwNcG9pc3Nvbl9yYXRpb5RHP94UeuFHrhSMB2RlbnNpdHmUR0CY"
+    "OAAAAAAAjAtsb3NzX2ZhY3RvcpRHP7mZmZmZmZp1YoWUjARiYXNllGgHKYGUfZQoaApHf/AAAAAAAABoC0dBtXUqAAAAAGgMRz/fXCj1"
+    "wo9caA1HQJ9AAAAAAABoDkc/uZmZmZmZmnVijAdkYW1waW5nlIwKaHlzdGVyZXRpY5SME3JlZmVyZW5jZV9mcmVxdWVuY3mURz/wAAAA"
+    "AAAAdWIu"
+)
+
+
+def test_a_ground_pickled_before_the_package_split_still_loads():
+    import base64
+    import pickle
+
+    old = pickle.loads(base64.b64decode(_OLD_GROUND_PICKLE))
+    assert old == tg.Ground((tg.Layer(2.0, 30e6, 0.47, 1550.0, 0.1),), tg.Layer(math.inf, 360e6, 0.49, 2000.0, 0.1))
+    assert type(old) is tg.params.Ground is tg.Ground
+    assert old.min_rayleigh_speed == old.layers[0].rayleigh_speed
+
+
+def test_params_do_not_import_the_physics_modules():
+    """The parameter classes and tgvkit.waves sit below the physics modules: none of them imports
+    tgvkit.ground (the old lazy import in Layer.rayleigh_speed was an import cycle) or any other tier-2 module."""
+    import ast
+    import pathlib
+
+    root = pathlib.Path(tg.__file__).parent
+    physics = {"ground", "track", "vehicle", "contact", "interaction", "spectra", "irregularity", "database"}
+    files = sorted((root / "params").glob("*.py")) + [root / "waves.py"]
+    assert len(files) == 6
+    for path in files:
+        package_level = 2 if path.parent.name == "params" else 1  # "from .. import x" reaches tgvkit here
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ImportFrom) and node.level == package_level:
+                targets = [node.module.split(".")[0]] if node.module else [a.name for a in node.names]
+                assert not physics & set(targets), f"{path.name} imports {targets} from tgvkit"
+            if isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+                assert not node.module.startswith("tgvkit"), f"{path.name} imports {node.module}"
+            if isinstance(node, ast.Import):
+                assert not any(a.name.startswith("tgvkit") for a in node.names), path.name
+
+
+def test_params_names_are_reexported():
+    # the split into tgvkit/params/ keeps every name where users import it from
+    for name in tg.params.__all__:
+        assert hasattr(tg.params, name), name
+    assert {"Layer", "Ground", "BallastedTrack", "LateralTrack", "TorsionalTrack", "SlabTrack", "EmbankmentTrack",
+            "Suspension", "Vehicle", "Train", "GRAVITY", "VEHICLE_DOFS", "VEHICLE_TYPE_NAMES", "replace"} <= set(
+        tg.params.__all__)
+    assert tg.Layer is tg.params.Layer is tg.params.ground.Layer
+    assert tg.Train is tg.params.Train is tg.params.train.Train
+    assert tg.Vehicle is tg.params.vehicle.Vehicle and tg.BallastedTrack is tg.params.track.BallastedTrack
+
+
 @pytest.mark.parametrize(
     "kwargs, match",
     [

@@ -6,13 +6,28 @@ build a variant with :func:`dataclasses.replace`.
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import math
 from dataclasses import dataclass
 from typing import Union
 
 from .. import _validate as v
+from ..waves import rayleigh_speed as _rayleigh_root
 
 __all__ = ["Layer", "Ground"]
+
+
+def _field_state(obj) -> dict:
+    """The pickled state of a parameter object: its fields only.
+
+    The values that :func:`functools.cached_property` keeps in the instance's
+    ``__dict__`` (the wave speeds) are left out: they follow from the fields,
+    and without them the pickle of an object does not depend on whether its
+    derived values were read. Equality, hashing, ``repr`` and
+    :func:`dataclasses.fields` see the fields only anyway.
+    """
+    return {f.name: obj.__dict__[f.name] for f in dataclasses.fields(obj)}
 
 
 @dataclass(frozen=True)
@@ -88,12 +103,16 @@ class Layer:
         """cP = sqrt((lambda + 2 mu) / rho) [m s-1]."""
         return math.sqrt((self.lame_lambda + 2.0 * self.shear_modulus) / self.density)
 
-    @property
+    @functools.cached_property
     def rayleigh_speed(self) -> float:
-        """Rayleigh wave speed of a half-space of this material [m s-1] (exact root)."""
-        from ..ground import rayleigh_speed
+        """Rayleigh wave speed of a half-space of this material [m s-1] (exact root, computed once).
 
-        return rayleigh_speed(self.shear_wave_speed, self.poisson_ratio)
+        :func:`tgvkit.waves.rayleigh_speed` of the layer's shear wave speed and Poisson ratio.
+        """
+        return _rayleigh_root(self.shear_wave_speed, self.poisson_ratio)
+
+    def __getstate__(self):
+        return _field_state(self)
 
 
 @dataclass(frozen=True)
@@ -165,6 +184,42 @@ class Ground:
     def all_layers(self) -> tuple:
         """The layers followed by the half-space (if any)."""
         return self.layers + (() if self.rigid_base else (self.base,))
+
+    # Wave speeds over the layers and the half-space, computed once (the ground is immutable). They are not
+    # fields: equality, hashing, repr and pickling ignore them.
+
+    @functools.cached_property
+    def rayleigh_speeds(self) -> tuple:
+        """Rayleigh speed of each entry of :attr:`all_layers` [m s-1] (exact roots, :attr:`Layer.rayleigh_speed`)."""
+        return tuple(layer.rayleigh_speed for layer in self.all_layers)
+
+    @functools.cached_property
+    def min_rayleigh_speed(self) -> float:
+        """The smallest Rayleigh speed of the layers and the half-space [m s-1]."""
+        return min(self.rayleigh_speeds)
+
+    @functools.cached_property
+    def min_shear_wave_speed(self) -> float:
+        """The smallest shear wave speed of the layers and the half-space [m s-1]."""
+        return min(layer.shear_wave_speed for layer in self.all_layers)
+
+    @functools.cached_property
+    def max_shear_wave_speed(self) -> float:
+        """The largest shear wave speed of the layers and the half-space [m s-1]."""
+        return max(layer.shear_wave_speed for layer in self.all_layers)
+
+    @functools.cached_property
+    def max_compression_wave_speed(self) -> float:
+        """The largest compression wave speed of the layers and the half-space [m s-1]."""
+        return max(layer.compression_wave_speed for layer in self.all_layers)
+
+    @functools.cached_property
+    def min_loss_factor(self) -> float:
+        """The smallest loss factor of the layers and the half-space."""
+        return min(layer.loss_factor for layer in self.all_layers)
+
+    def __getstate__(self):
+        return _field_state(self)
 
     def wave_speeds(self):
         """Compression, shear and Rayleigh speeds of every layer (and the half-space), a DataFrame."""

@@ -1,5 +1,10 @@
-"""Notebooks run through papermill with fast=True; the tests read what they wrote."""
+"""Notebooks run through papermill with fast=True; the tests read what they wrote.
 
+The committed notebooks are made from their jupytext sources in notebooks/src
+by tools/make_notebooks.py; a test checks that they match and carry no outputs.
+"""
+
+import importlib.util
 from pathlib import Path
 
 import pandas as pd
@@ -7,7 +12,8 @@ import pytest
 
 papermill = pytest.importorskip("papermill")
 
-NOTEBOOKS = Path(__file__).resolve().parent.parent / "notebooks"
+ROOT = Path(__file__).resolve().parent.parent
+NOTEBOOKS = ROOT / "notebooks"
 
 
 def run(name, tmp_path, **parameters):
@@ -15,6 +21,89 @@ def run(name, tmp_path, **parameters):
     papermill.execute_notebook(str(NOTEBOOKS / name), str(out), parameters=parameters, kernel_name="python3",
                                progress_bar=False, cwd=str(tmp_path))
     return out
+
+
+@pytest.fixture(autouse=True)
+def agg_backend(monkeypatch):
+    """Kernels started by papermill inherit this environment: figures to files, none displayed."""
+    monkeypatch.setenv("MPLBACKEND", "Agg")
+
+
+def generator():
+    """tools/make_notebooks.py, imported from its file (tools/ is not a package)."""
+    pytest.importorskip("jupytext")
+    spec = importlib.util.spec_from_file_location("make_notebooks", ROOT / "tools" / "make_notebooks.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def cells(nb):
+    return [(c["cell_type"], c["source"], list(c["metadata"].get("tags", []))) for c in nb["cells"]]
+
+
+def test_notebooks_match_their_sources():
+    """Each committed notebook is what the generator makes of notebooks/src/<name>.py."""
+    import nbformat
+
+    make = generator()
+    sources = make.sources()
+    assert {s.stem for s in sources} == {p.stem for p in NOTEBOOKS.glob("*.ipynb")}
+    for source in sources:
+        committed = nbformat.read(make.target(source), as_version=4)
+        made = make.build(source)
+        assert cells(committed) == cells(made), f"{source.name}: run python tools/make_notebooks.py"
+        assert committed["metadata"]["kernelspec"]["name"] == "python3"
+    # and byte for byte, as the generator's --check compares them
+    assert make.check() == []
+    parameters = [c for c in cells(make.build(NOTEBOOKS / "src" / "02_speed_sweep.py")) if "parameters" in c[2]]
+    assert len(parameters) == 1 and "track_name" in parameters[0][1]
+
+
+def test_committed_notebooks_have_no_outputs():
+    import nbformat
+
+    for path in sorted(NOTEBOOKS.glob("*.ipynb")):
+        nb = nbformat.read(path, as_version=4)
+        for cell in nb.cells:
+            if cell.cell_type == "code":
+                assert cell.outputs == [] and cell.execution_count is None, path.name
+
+
+def test_notebook_cells_leave_the_backend_alone():
+    """No matplotlib.use in a cell (figures show inline in Jupyter) and no private tgvkit names."""
+    import re
+
+    for path in sorted((NOTEBOOKS / "src").glob("*.py")):
+        text = path.read_text()
+        assert "matplotlib.use" not in text, path.name
+        assert not re.search(r"\btg\._|tgvkit\._", text), path.name
+
+
+def test_generator_is_deterministic_and_check_names_stale_notebooks(tmp_path, capsys):
+    import shutil
+
+    make = generator()
+    folder = tmp_path / "notebooks"
+    shutil.copytree(NOTEBOOKS / "src", folder / "src")
+    assert make.main([], folder=folder) == 0
+    first = {p.name: p.read_text() for p in folder.glob("*.ipynb")}
+    assert first == {p.name: p.read_text() for p in NOTEBOOKS.glob("*.ipynb")}
+    assert make.main([], folder=folder) == 0
+    assert {p.name: p.read_text() for p in folder.glob("*.ipynb")} == first
+    assert make.main(["--check"], folder=folder) == 0
+    capsys.readouterr()
+    # a source edited after its notebook was written, a notebook removed, a notebook without a source
+    source = folder / "src" / "03_vehicle_database.py"
+    source.write_text(source.read_text() + "\n# %%\nprint('one more cell')\n")
+    (folder / "01_mk3_example.ipynb").unlink()
+    shutil.copy(folder / "02_speed_sweep.ipynb", folder / "99_orphan.ipynb")
+    assert make.main(["--check"], folder=folder) == 1
+    printed = capsys.readouterr().out
+    assert "03_vehicle_database.ipynb: differs" in printed
+    assert "01_mk3_example.ipynb: missing" in printed
+    assert "99_orphan.ipynb: has no source" in printed
+    assert "02_speed_sweep.ipynb" not in printed.replace("99_orphan.ipynb", "")
 
 
 @pytest.mark.notebook
@@ -87,8 +176,9 @@ def test_speed_sweep_notebook(tmp_path):
 
 @pytest.mark.notebook
 def test_reproduce_command(tmp_path):
-    """`python -m tgvkit reproduce`: a failing notebook is reported and the others still run."""
+    """`python -m tgvkit reproduce`: a failing notebook is reported and the others still run; kernels use Agg."""
     import json
+    import os
     import shutil
     import subprocess
     import sys
@@ -100,12 +190,22 @@ def test_reproduce_command(tmp_path):
     broken["cells"].append({"cell_type": "code", "execution_count": None, "id": "boom", "metadata": {},
                             "outputs": [], "source": ["raise RuntimeError('deliberate failure')"]})
     (folder / "00_broken.ipynb").write_text(json.dumps(broken))
+    # the backend the kernel draws with, written to a file (the kernel runs in DIR/<notebook>/)
+    source = "import pathlib\n\nimport matplotlib\n\npathlib.Path('backend.txt').write_text(matplotlib.get_backend())"
+    backend = {"cells": [{"cell_type": "code", "execution_count": None, "id": "backend", "metadata": {},
+                          "outputs": [], "source": source}],
+               "metadata": broken["metadata"], "nbformat": 4, "nbformat_minor": 5}
+    (folder / "01_backend.ipynb").write_text(json.dumps(backend))
     out = tmp_path / "out"
+    # without MPLBACKEND in its environment (as from a shell): the command sets it for its kernels
+    env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
     proc = subprocess.run([sys.executable, "-m", "tgvkit", "reproduce", "--fast", "--out", str(out),
-                           "--notebooks", str(folder)], capture_output=True, text=True, timeout=600)
+                           "--notebooks", str(folder)], capture_output=True, text=True, timeout=600, env=env)
     assert proc.returncode == 1, proc.stderr
     index = (out / "index.md").read_text()
     assert "00_broken.ipynb: failed" in index and "deliberate failure" in index
     assert "03_vehicle_database.ipynb: ok" in index
+    assert "01_backend.ipynb: ok" in index
+    assert (out / "01_backend" / "backend.txt").read_text().lower() == "agg"
     assert (out / "03_vehicle_database" / "vehicle_database.csv").exists()
     assert (out / "03_vehicle_database" / "03_vehicle_database.ipynb").exists()

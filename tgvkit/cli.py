@@ -6,12 +6,18 @@ notebook's own default), so the executed notebook, its figures (PNG), results
 (netCDF) and tables (CSV) land together. A notebook that fails is reported
 with its error and the others still run; ``DIR/index.md`` lists what was
 written. The exit status is 1 if any notebook failed.
+
+The kernels it starts draw with matplotlib's ``Agg`` backend (``MPLBACKEND=Agg``):
+the figures go to files, and the notebooks themselves leave the backend to
+Jupyter, where they show inline.
 """
 
 from __future__ import annotations
 
 import argparse
 import ast
+import contextlib
+import os
 import sys
 import time
 import traceback
@@ -41,8 +47,26 @@ def _default_out_name(path: Path) -> str | None:
         return None
 
 
+@contextlib.contextmanager
+def _environment(**variables):
+    """Set environment variables for the kernels started inside (they inherit os.environ), then restore it."""
+    saved = {name: os.environ.get(name) for name in variables}
+    os.environ.update(variables)
+    try:
+        yield
+    finally:
+        for name, value in saved.items():
+            if value is None:
+                os.environ.pop(name, None)
+            else:
+                os.environ[name] = value
+
+
 def reproduce(out: Path, *, fast: bool = False, notebooks: Path | None = None, only=None, kernel="python3") -> list:
-    """Run the notebooks; returns one dict per notebook (name, status, seconds, files, error)."""
+    """Run the notebooks; returns one dict per notebook (name, status, seconds, files, error).
+
+    The kernels run with ``MPLBACKEND=Agg`` (figures to files, none displayed).
+    """
     import papermill
     from tqdm.auto import tqdm
 
@@ -65,8 +89,10 @@ def reproduce(out: Path, *, fast: bool = False, notebooks: Path | None = None, o
         t0 = time.perf_counter()
         entry = {"name": path.name, "status": "ok", "error": ""}
         try:
-            papermill.execute_notebook(str(path), str(target / path.name), parameters=params, kernel_name=kernel,
-                                       progress_bar=False, cwd=str(target))
+            # papermill starts each kernel as a subprocess, which inherits this process's environment
+            with _environment(MPLBACKEND="Agg"):
+                papermill.execute_notebook(str(path), str(target / path.name), parameters=params,
+                                           kernel_name=kernel, progress_bar=False, cwd=str(target))
         except Exception as exc:  # a failing notebook must not stop the others
             entry["status"] = "failed"
             entry["error"] = f"{type(exc).__name__}: {str(exc).strip().splitlines()[-1] if str(exc).strip() else ''}"

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from .params import BallastedTrack, Ground, LateralTrack, Layer, TorsionalTrack
 
-__all__ = ["seed000_track", "seed000_ground", "lateral_track", "torsional_track", "winkler_track"]
+__all__ = ["track", "ground", "seed000_track", "seed000_ground", "lateral_track", "torsional_track", "winkler_track"]
 
 
 def seed000_track() -> BallastedTrack:
@@ -83,3 +83,63 @@ def winkler_track(stiffness, bending_stiffness, mass, *, loss_factor=0.0, half_w
     1e8 N/m2); use it with ``ground=None``.
     """
     return BallastedTrack(mass, bending_stiffness, 0.0, stiffness, loss_factor, 0.0, 0.0, 1e20, 0.0, half_width)
+
+
+# the named examples of track() and ground(): short name -> the function that builds it
+_TRACKS = {"seed000": seed000_track, "lateral": lateral_track, "torsional": torsional_track}
+_GROUNDS = {"seed000": seed000_ground}
+
+
+def _key(name: str) -> str:
+    return "".join(name.split()).replace("_", "").replace("-", "").lower()
+
+
+def _named(kind: str, examples: dict, name):
+    if not isinstance(name, str):
+        raise TypeError(f"{kind} name must be a string; got {type(name).__name__}")
+    for short, function in examples.items():
+        if _key(name) in (_key(short), _key(function.__name__)):
+            return function()
+    listed = ", ".join(f"{short!r} ({function.__name__})" for short, function in examples.items())
+    raise ValueError(f"unknown example {kind} {name!r}; available: {listed}")
+
+
+def track(name: str):
+    """The example track called ``name``: ``"seed000"``, ``"lateral"`` or ``"torsional"``.
+
+    A short name or the name of its function (``"seed000_track"``); case,
+    spaces, underscores and hyphens are ignored (``"Seed 000"`` works). A name
+    not among them raises a ``ValueError`` that lists them.
+    :func:`winkler_track` takes parameters and has no name here.
+
+    Parameters
+    ----------
+    name : str
+        The example's name.
+
+    Returns
+    -------
+    BallastedTrack, LateralTrack or TorsionalTrack
+        ``seed000_track()``, ``lateral_track()`` or ``torsional_track()``.
+    """
+    return _named("track", _TRACKS, name)
+
+
+def ground(name: str) -> Ground:
+    """The example ground called ``name``: ``"seed000"``.
+
+    A short name or the name of its function (``"seed000_ground"``), compared
+    as in :func:`track`; a name not among them raises a ``ValueError`` that
+    lists them.
+
+    Parameters
+    ----------
+    name : str
+        The example's name.
+
+    Returns
+    -------
+    Ground
+        ``seed000_ground()``.
+    """
+    return _named("ground", _GROUNDS, name)

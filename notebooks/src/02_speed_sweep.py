@@ -1,0 +1,146 @@
+# %% [markdown]
+# # Speed sweep: from well below to above the ground's Rayleigh speed
+#
+# A vehicle from the database on a track and ground (default: the Mk3 coach on the seed 000 track and
+# ground) at speeds across the ground's surface-wave speeds: the rail deflection under the moving axle
+# loads relative to its static value, the ground vibration at chosen offsets, the Mach number and Mach
+# angle of the load against the ground's Rayleigh speed (seed 001 eqs. 17-18), and the wave field at a
+# sub- and a super-Rayleigh speed (as seed 003 Figure 9). Results go to `out_path` (netCDF).
+
+# %% tags=["parameters"]
+fast = False
+out_path = "speed_sweep.nc"
+vehicle = "Mk3 coach"
+track_name = "seed000"
+ground_name = "seed000"
+speed_min = 10.0
+speed_max = 150.0
+offsets = [5.0, 10.0, 20.0]
+
+# %%
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import numpy as np
+import xarray as xr
+from matplotlib.colors import SymLogNorm
+
+import tgvkit as tg
+
+out_path = Path(out_path)
+out_path.parent.mkdir(parents=True, exist_ok=True)
+train = tg.database.train(vehicle)
+track = tg.examples.track(track_name)
+ground = tg.examples.ground(ground_name)
+speeds = np.linspace(speed_min, speed_max, 10 if fast else 40)
+c_rayleigh = min(layer.rayleigh_speed for layer in ground.all_layers)
+print(f"{train.name or vehicle}: {train.number_of_wheelsets} wheelsets; ground Rayleigh speeds "
+      f"{[round(layer.rayleigh_speed, 1) for layer in ground.all_layers]} m/s")
+
+# %% [markdown]
+# ## Rail deflection under a moving unit load, one ground table for the whole sweep
+
+# %%
+sweep = tg.track.moving_load(track, ground, speeds, x=[0.0], method="tabulated")
+static = tg.track.moving_load(track, ground, 1e-3, x=[0.0])["rail"].values[0]
+amplification = np.abs(sweep["rail"].isel(x=0)) / abs(static)
+critical = tg.track.critical_speed(track, ground)
+mach = speeds / c_rayleigh
+with np.errstate(invalid="ignore"):
+    mach_angle = np.degrees(np.arcsin(np.where(mach >= 1, 1 / mach, np.nan)))
+print(f"critical speed {critical:.1f} m/s; largest amplification x{float(amplification.max()):.3f}")
+
+# %% [markdown]
+# ## Ground vibration at the offsets: the train's axle loads, superposed in the moving frame
+
+# %%
+x = np.linspace(-20, 20, 41) if fast else np.linspace(-40, 40, 161)
+n_gamma = 512 if fast else 1024
+table = tg.track.ground_table(track, ground, speeds, x_extent=float(np.abs(x).max()) + train.length,
+                              transfer=True)
+peaks = np.empty((speeds.size, len(offsets)))
+for i, c in enumerate(speeds):
+    w = tg.track.train_ground_response(train, track, ground, c, x=x, offset=offsets, table=table,
+                                       n_gamma=n_gamma)["w"]
+    peaks[i] = np.abs(w).max("x").values
+result = xr.Dataset(
+    {"amplification": (("speed",), amplification.values, {"units": "1",
+                       "long_name": "rail deflection at the load over its static value"}),
+     "mach_number": (("speed",), mach, {"units": "1", "long_name": "speed over the smallest Rayleigh speed"}),
+     "mach_angle": (("speed",), mach_angle, {"units": "degree", "long_name": "Mach angle (seed 001 eq. 18)"}),
+     "peak_displacement": (("speed", "offset"), peaks, {"units": "m", "long_name": "largest vertical ground "
+                           "displacement during the pass-by (quasi-static axle loads)"})},
+    coords={"speed": ("speed", speeds, {"units": "m s-1", "long_name": "train speed"}),
+            "offset": ("offset", offsets, {"units": "m", "long_name": "distance from the track centre line"})},
+    attrs={"critical_speed": critical, "vehicle": vehicle, "rayleigh_speed": c_rayleigh})
+tg.io.save(result, out_path)
+result
+
+# %%
+fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4))
+ax1.plot(speeds, amplification, "o-")
+ax1.axvline(critical, color="k", ls="--", label=f"critical speed {critical:.0f} m/s")
+ax1.axvline(c_rayleigh, color="r", ls=":", label=f"Rayleigh speed {c_rayleigh:.0f} m/s")
+ax1.set(xlabel="speed [m/s]", ylabel="rail deflection / static", title="Track amplification")
+ax1.legend()
+for j, y in enumerate(offsets):
+    ax2.semilogy(speeds, peaks[:, j], label=f"{y:g} m")
+ax2.set(xlabel="speed [m/s]", ylabel="peak |w| [m]", title="Ground displacement under the axle loads")
+ax2.legend()
+fig.tight_layout()
+fig.savefig(out_path.with_name("speed_sweep.png"), dpi=60 if fast else 150)
+
+# %% [markdown]
+# ## The quasi-static pass-by spectrum of the rail deflection (seed 001 eqs. 7-11, Figures 10-13)
+#
+# At 250 km/h: Krylov's beam on a Winkler foundation (the track's pads and ballast in series) and the coupled
+# track and ground, with the axle, bogie and car passing frequencies marked.
+
+# %%
+c_pass = 250 / 3.6
+f_pass = np.linspace(0.2, 100, 250 if fast else 1000)
+k_series = 1 / (1 / track.pad_stiffness + 1 / getattr(track, "ballast_stiffness", np.inf))
+krylov = tg.examples.winkler_track(k_series, track.rail_bending_stiffness, track.rail_mass)
+spectra = {"Winkler": tg.spectra.pass_by_spectrum(train, krylov, None, c_pass, f_pass),
+           "track and ground": tg.spectra.pass_by_spectrum(train, track, ground, c_pass, f_pass)}
+fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
+for ax, (label, s) in zip(axes, spectra.items()):
+    for part, style in (("wheelset", "-"), ("bogie", "--"), ("vehicle", "-.")):
+        ax.semilogy(f_pass, s[part], style, label=part)
+    for name, value in tg.spectra.passing_frequencies(train, c_pass).items():
+        ax.axvline(value, color="grey", lw=0.6)
+        ax.text(value, ax.get_ylim()[1], name, rotation=90, va="top", fontsize=7)
+    ax.set(title=label, xlabel="frequency [Hz]")
+axes[0].set_ylabel("|W| [m s]")
+axes[0].legend()
+fig.tight_layout()
+fig.savefig(out_path.with_name("pass_by_spectrum.png"), dpi=60 if fast else 150)
+tg.io.save(xr.concat(list(spectra.values()), dim=xr.Variable("model", list(spectra))),
+           out_path.with_name("pass_by_spectrum.nc"))
+
+# %% [markdown]
+# ## Wave fields below and above the Rayleigh speed
+
+# %%
+fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
+grid_x = np.linspace(-30, 30, 61 if fast else 121)
+grid_y = np.linspace(-20, 20, 41 if fast else 81)
+pair = (0.6 * c_rayleigh, 1.6 * c_rayleigh)
+field_table = tg.track.ground_table(track, ground, pair, x_extent=float(np.abs(grid_x).max()), transfer=True)
+for ax, c in zip(axes, pair):
+    f = tg.track.ground_response(track, ground, float(c), x=grid_x, offset=grid_y, table=field_table,
+                                 n_gamma=n_gamma)["w"].real
+    # a symmetric logarithmic scale: the field falls by orders of magnitude away from the track
+    norm = SymLogNorm(linthresh=1e-3 * float(np.abs(f).max()), vmin=-float(np.abs(f).max()),
+                      vmax=float(np.abs(f).max()))
+    m = ax.pcolormesh(grid_x, grid_y, f.values.T, cmap="RdBu_r", shading="auto", norm=norm)
+    ax.set(title=f"{c:.0f} m/s (Mach {c / c_rayleigh:.1f})", xlabel="x, moving frame [m]")
+    if c > c_rayleigh:
+        theta = np.arcsin(c_rayleigh / c)
+        behind = grid_x[(grid_x < 0) & (np.tan(theta) * -grid_x <= grid_y.max())]
+        ax.plot(behind, np.tan(theta) * -behind, "k--", lw=0.8, label="Mach cone")
+        ax.legend(loc="lower left")
+    ax.set_ylim(grid_y.min(), grid_y.max())
+axes[0].set_ylabel("offset [m]")
+fig.colorbar(m, ax=axes, label="w per unit load [m/N]")
+fig.savefig(out_path.with_name("wave_fields.png"), dpi=60 if fast else 150)

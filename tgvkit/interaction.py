@@ -30,7 +30,7 @@ from . import _validate
 from ._labels import coord, stamp
 from .contact import hertz_stiffness
 from .params import Ground, Train, Vehicle
-from .vehicle import _assemble, _stiffness, bogie_rows
+from .vehicle import assemble, bogie_rows, suspension_stiffness
 
 __all__ = ["train_receptance", "rail_receptance", "wheel_rail_forces", "vehicle_response"]
 
@@ -68,9 +68,8 @@ def _system(train: Train):
         out[offsets[i]:offsets[i + 1]] = row
         return out
 
-    for i, veh in enumerate(vehicles):
-        shared = (i > 0 and art[i - 1], i < len(vehicles) - 1 and art[i])
-        m_i, s_i, rows_i = _assemble(veh, shared=shared)
+    for i, (veh, shared) in enumerate(zip(vehicles, train.shared_bogies)):
+        m_i, s_i, rows_i = assemble(veh, shared=shared)
         sl = slice(offsets[i], offsets[i + 1])
         mass[sl, sl] += m_i
         springs += [(sus, embed(i, row)) for sus, row in s_i]
@@ -94,7 +93,7 @@ def _system(train: Train):
 
 def _dynamic(train, omega):
     mass, springs, t, basis, offsets = _system(train)
-    k = _stiffness(springs, mass.shape[0], omega) - omega[:, None, None] ** 2 * mass[None]
+    k = suspension_stiffness(springs, mass.shape[0], omega) - omega[:, None, None] ** 2 * mass[None]
     reduced = np.einsum("ni,fnm,mj->fij", basis, k, basis)
     return reduced, t, basis, offsets
 

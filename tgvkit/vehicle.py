@@ -20,7 +20,8 @@ from . import _validate
 from ._labels import coord, stamp
 from .params import Vehicle
 
-__all__ = ["mass_matrix", "dynamic_stiffness", "receptance", "natural_frequencies"]
+__all__ = ["assemble", "suspension_stiffness", "bogie_rows", "mass_matrix", "dynamic_stiffness", "receptance",
+           "natural_frequencies"]
 
 
 def _unit(n, i):
@@ -29,17 +30,58 @@ def _unit(n, i):
     return e
 
 
-def _assemble(vehicle: Vehicle, shared=(False, False)):
-    """Return (M, springs, T): mass matrix, [(Suspension, elongation row)], wheelset rows.
+def assemble(vehicle: Vehicle, *, shared=(False, False)) -> tuple:
+    """Assemble one vehicle on its degrees of freedom: mass matrix, suspension elements and wheelset rows.
 
-    A body at longitudinal position x (relative to the vehicle centre) with
-    vertical row ``t_z`` and pitch row ``t_phi`` has the displacement
-    ``t_z + x t_phi`` there (pitch positive when the front goes down).
-    ``shared[j]``: bogie j (0 front, 1 rear) is a Jacobs bogie shared with the
-    neighbouring vehicle, which assembles its own copy; each copy then carries
-    half the bogie's and its wheelsets' masses and half its primary
-    suspensions (the constrained pair is one bogie of the mean properties).
+    Every rigid body's vertical displacement and pitch, and every suspension's
+    elongation, is a row over the degrees of freedom of seed 000 eqs. (3)-(7)
+    (:attr:`Vehicle.degrees_of_freedom`): a body at longitudinal position x
+    (relative to the vehicle centre) with vertical row ``t_z`` and pitch row
+    ``t_phi`` moves by ``t_z + x t_phi`` there (pitch positive when the front
+    goes down). Then
+
+    .. math::
+
+        M = \\sum_{bodies} m\\, t t^T, \\qquad
+        K(\\Omega) = \\sum_{springs} k(\\Omega)\\, a a^T, \\qquad
+        D(\\Omega) = K(\\Omega) - \\Omega^2 M,
+
+    with ``a`` the elongation row of a suspension and ``k(Omega)`` its dynamic
+    stiffness (eqs. (1)-(2), :func:`suspension_stiffness`).
+
+    A shared (Jacobs) bogie, ``shared[j]`` for bogie j (0 front, 1 rear), is
+    assembled in each of the two vehicles on it, each copy at
+    :data:`~tgvkit.params.SHARED_BOGIE_FRACTION` (one half) of the bogie's own
+    properties (:meth:`Vehicle.bogie_fractions`): the bogie's mass and pitch
+    inertia, its wheelsets' masses and its primary suspensions. The body and
+    the secondary suspensions stay whole. Tied together by constraints
+    (:func:`tgvkit.interaction.train_receptance`), the two copies make one
+    bogie of the mean properties, and a rigid translation of the train
+    carries every body, bogie and wheelset once.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle, of any type.
+    shared : (bool, bool)
+        Whether the front and the rear bogie are shared with the neighbouring
+        vehicle (:attr:`tgvkit.Train.shared_bogies`); only types 1-3 have two
+        bogies to share.
+
+    Returns
+    -------
+    mass : numpy.ndarray
+        Mass matrix M [kg, kg m, kg m2], shape (n, n) with n the number of
+        degrees of freedom.
+    springs : list of (Suspension, numpy.ndarray)
+        Every suspension element with its elongation row (shape (n,)); the
+        primary suspensions of a shared bogie are the vehicle's ``primary``
+        scaled by their fraction (:meth:`Suspension.scaled`).
+    wheelset_rows : numpy.ndarray
+        T, shape (number of wheelsets, n): the displacement of each wheelset,
+        leading wheelset first, in terms of the degrees of freedom.
     """
+    fraction = vehicle.bogie_fractions(shared)
     t = vehicle.vehicle_type
     n = len(vehicle.degrees_of_freedom)
     e = [_unit(n, i) for i in range(n)]
@@ -48,6 +90,8 @@ def _assemble(vehicle: Vehicle, shared=(False, False)):
     lb, lw = vehicle.bogie_half_spacing, vehicle.wheelset_half_spacing
     bogie_x = (lb, -lb)
     wheel_x = (lw, -lw, lw, -lw)  # position of wheelset l within its bogie (bogie l // 2)
+    # the primary suspensions of each bogie at the bogie's fraction (the vehicle's own element at 1)
+    primary = [vehicle.primary.scaled(f) if vehicle.primary is not None else None for f in fraction]
 
     masses = []  # (mass or inertia, row)
     springs = []
@@ -56,30 +100,30 @@ def _assemble(vehicle: Vehicle, shared=(False, False)):
         # body on two bogies through the secondary suspensions at x = +-l_B
         masses += [(mc, e[0]), (jc, e[1])]
         for j in range(2):
-            masses += [(mb, e[2 + 2 * j]), (jb, e[3 + 2 * j])]
+            masses += [(fraction[j] * mb, e[2 + 2 * j]), (fraction[j] * jb, e[3 + 2 * j])]
             springs.append((vehicle.secondary, e[2 + 2 * j] - e[0] - bogie_x[j] * e[1]))
         for lw_i in range(4):
             j = lw_i // 2
             bogie_point = e[2 + 2 * j] + wheel_x[lw_i] * e[3 + 2 * j]
             if t == 1:
-                masses.append((mw, e[6 + lw_i]))
-                springs.append((vehicle.primary, e[6 + lw_i] - bogie_point))
+                masses.append((fraction[j] * mw, e[6 + lw_i]))
+                springs.append((primary[j], e[6 + lw_i] - bogie_point))
                 wheel_rows.append(e[6 + lw_i])
             else:
                 # type II: wheelsets fixed in the bogie frames, their masses ride on the bogie points
-                masses.append((mw, bogie_point))
+                masses.append((fraction[j] * mw, bogie_point))
                 wheel_rows.append(bogie_point)
     elif t == 3:
         # bogie centres pinned to the body: their vertical motion is the body's at x = +-l_B
         masses += [(mc, e[0]), (jc, e[1])]
         for j in range(2):
             pivot = e[0] + bogie_x[j] * e[1]
-            masses += [(mb, pivot), (jb, e[2 + j])]
+            masses += [(fraction[j] * mb, pivot), (fraction[j] * jb, e[2 + j])]
         for lw_i in range(4):
             j = lw_i // 2
             pivot = e[0] + bogie_x[j] * e[1]
-            masses.append((mw, e[4 + lw_i]))
-            springs.append((vehicle.primary, e[4 + lw_i] - pivot - wheel_x[lw_i] * e[2 + j]))
+            masses.append((fraction[j] * mw, e[4 + lw_i]))
+            springs.append((primary[j], e[4 + lw_i] - pivot - wheel_x[lw_i] * e[2 + j]))
             wheel_rows.append(e[4 + lw_i])
     elif t == 4:
         masses += [(mc, e[0]), (jc, e[1])]
@@ -96,13 +140,6 @@ def _assemble(vehicle: Vehicle, shared=(False, False)):
         springs += [(vehicle.secondary, e[1] - e[0]), (vehicle.primary, e[2] - e[1])]
         wheel_rows.append(e[2])
 
-    if any(shared):
-        # the shared bogies' own rows (vertical, pitch) and their wheelsets' rows (wheelset l is on bogie l // 2)
-        wheels = [row for lw_i, row in enumerate(wheel_rows) if shared[lw_i // 2]]
-        halved = [r for j in (0, 1) if shared[j] for r in bogie_rows(vehicle, j)] + wheels
-        masses = [(m * (0.5 if any(np.allclose(r, h) for h in halved) else 1.0), r) for m, r in masses]
-        springs = [(sus, r * (np.sqrt(0.5) if sus is vehicle.primary and any(r @ w != 0 for w in wheels) else 1.0))
-                   for sus, r in springs]
     mass = sum(m * np.outer(r, r) for m, r in masses)
     return mass, springs, np.array(wheel_rows)
 
@@ -133,14 +170,44 @@ def mass_matrix(vehicle: Vehicle) -> xr.DataArray:
     frames (their mass adds ``M_W`` at each wheelset position of the bogie); in
     type III the bogie centres move with the body at ``x = +-l_B``.
     """
-    mass, _, _ = _assemble(vehicle)
+    mass, _, _ = assemble(vehicle)
     return stamp(_dof_matrix("mass", mass, vehicle, long_name="vehicle mass matrix", units="kg"),
                  vehicle=vehicle)
 
 
-def _stiffness(springs, n, omega):
+def suspension_stiffness(springs, n: int, angular_frequency) -> np.ndarray:
+    """Complex stiffness matrix of a set of suspension elements [N m-1] at angular frequencies Omega.
+
+    .. math::
+
+        K(\\Omega) = \\sum_{springs} k(\\Omega)\\, a a^T
+
+    with ``a`` each element's elongation row and ``k(Omega)`` its dynamic
+    stiffness, seed 000 eqs. (1)-(2) (:meth:`Suspension.dynamic_stiffness`).
+
+    Parameters
+    ----------
+    springs : sequence of (Suspension, array_like)
+        The elements and their elongation rows of length n, as returned by
+        :func:`assemble` (the rows may be embedded in a larger system, as a
+        train's).
+    n : int
+        Number of degrees of freedom.
+    angular_frequency : float or array_like
+        Omega [rad s-1], a scalar or 1-D; negative values are allowed
+        (hysteretic terms carry ``sign(Omega)``).
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex, shape (number of frequencies, n, n).
+    """
+    omega = np.atleast_1d(np.asarray(angular_frequency, dtype=float))
+    if omega.ndim != 1:
+        raise ValueError(f"angular_frequency must be a scalar or a 1-D sequence; got shape {omega.shape}")
     k = np.zeros((omega.size, n, n), dtype=complex)
     for suspension, row in springs:
+        row = np.asarray(row, dtype=float)
         k += suspension.dynamic_stiffness(omega)[:, None, None] * np.outer(row, row)[None]
     return k
 
@@ -154,8 +221,8 @@ def dynamic_stiffness(vehicle: Vehicle, frequency) -> xr.DataArray:
     vehicle is ``K(Omega) - Omega^2 M``.
     """
     f = _validate.frequencies("frequency", frequency)
-    _, springs, _ = _assemble(vehicle)
-    k = _stiffness(springs, len(vehicle.degrees_of_freedom), 2 * np.pi * f)
+    _, springs, _ = assemble(vehicle)
+    k = suspension_stiffness(springs, len(vehicle.degrees_of_freedom), 2 * np.pi * f)
     da = _dof_matrix("stiffness", k, vehicle, long_name="suspension dynamic stiffness matrix", units="N m-1")
     return stamp(da.assign_coords(frequency=coord("frequency", f)), vehicle=vehicle)
 
@@ -189,9 +256,9 @@ def receptance(vehicle: Vehicle, frequency) -> xr.DataArray:
         Dims (``frequency``, ``wheelset``, ``wheelset_load``).
     """
     f = _validate.frequencies("frequency", frequency, allow_zero=False)
-    mass, springs, rows = _assemble(vehicle)
+    mass, springs, rows = assemble(vehicle)
     omega = 2 * np.pi * f
-    d = _stiffness(springs, mass.shape[0], omega) - omega[:, None, None] ** 2 * mass[None]
+    d = suspension_stiffness(springs, mass.shape[0], omega) - omega[:, None, None] ** 2 * mass[None]
     x = np.linalg.solve(d, np.broadcast_to(rows.T, (f.size,) + rows.T.shape))
     alpha = np.einsum("kn,fnl->fkl", rows, x)
     nw = vehicle.number_of_wheelsets
@@ -249,7 +316,7 @@ def natural_frequencies(vehicle: Vehicle, *, wheelsets: str = "fixed") -> xr.Dat
     """
     if wheelsets not in ("fixed", "free"):
         raise ValueError(f"wheelsets must be 'fixed' or 'free'; got {wheelsets!r}")
-    mass, springs, rows = _assemble(vehicle)
+    mass, springs, rows = assemble(vehicle)
     stiff = sum(s.stiffness * np.outer(r, r) for s, r in springs)
     if wheelsets == "fixed":
         basis = scipy.linalg.null_space(rows)

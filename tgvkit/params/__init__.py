@@ -19,7 +19,7 @@ import dataclasses
 from .ground import Ground, Layer
 from .track import BallastedTrack, EmbankmentTrack, LateralTrack, SlabTrack, TorsionalTrack
 from .train import Train
-from .vehicle import GRAVITY, VEHICLE_DOFS, VEHICLE_TYPE_NAMES, Suspension, Vehicle
+from .vehicle import GRAVITY, SHARED_BOGIE_FRACTION, VEHICLE_DOFS, VEHICLE_TYPE_NAMES, Suspension, Vehicle
 
 
 def replace(obj, **changes):
@@ -29,6 +29,7 @@ def replace(obj, **changes):
 
 __all__ = [
     "GRAVITY",
+    "SHARED_BOGIE_FRACTION",
     "Layer",
     "Ground",
     "BallastedTrack",

@@ -37,7 +37,9 @@ class Train:
         Per junction: the rear bogie of one vehicle and the front bogie of
         the next are one shared (Jacobs) bogie. Those wheelsets are counted
         once; their static load is the sum of the two bodies' shares plus the
-        mean of the two vehicles' bogie and wheelset shares.
+        mean of the two vehicles' bogie and wheelset shares (each vehicle's
+        :meth:`Vehicle.shared_wheelset_loads`, the rule of
+        :data:`~tgvkit.params.SHARED_BOGIE_FRACTION`).
     axle_loads : sequence of float, optional
         Published static axle loads [N], one per (physical) wheelset, where the
         vehicle types cannot represent the consist's load distribution (for
@@ -116,18 +118,16 @@ class Train:
         # Physical wheelsets: (position, load, members) with members a tuple of (vehicle, local wheelset).
         centres = np.concatenate([[0.0], -np.cumsum(spacing)]) if n else np.array([0.0])
         layout = []
-        for i, veh in enumerate(vehicles):
-            for j, (x, load) in enumerate(zip(veh.wheelset_positions, veh.wheelset_loads)):
-                pos = centres[i] + x
-                if i > 0 and art[i - 1] and j < 2:
-                    # the front bogie of vehicle i is the rear bogie of vehicle i - 1
+        for i, (veh, shared) in enumerate(zip(vehicles, self.shared_bogies)):
+            loads = veh.shared_wheelset_loads(shared)
+            for j, (x, load) in enumerate(zip(veh.wheelset_positions, loads)):
+                if shared[0] and j < 2:
+                    # the front bogie of vehicle i is the rear bogie of vehicle i - 1: one wheelset, both shares
                     k = len(layout) - 2 + j
                     p0, l0, members = layout[k]
-                    share = 0.5 * (veh.running_gear_load + vehicles[i - 1].running_gear_load)
-                    layout[k] = (p0, l0 + load - vehicles[i - 1].running_gear_load - veh.running_gear_load + share,
-                                 members + ((i, j),))
+                    layout[k] = (p0, l0 + float(load), members + ((i, j),))
                 else:
-                    layout.append((pos, float(load), ((i, j),)))
+                    layout.append((centres[i] + x, float(load), ((i, j),)))
         if self.axle_loads is not None:
             loads = tuple(v.positive("Train", f"axle_loads[{k}]", a) for k, a in enumerate(self.axle_loads))
             if len(loads) != len(layout):
@@ -139,6 +139,16 @@ class Train:
         object.__setattr__(self, "_layout", tuple(layout))
         if not isinstance(self.name, str):
             raise TypeError(f"Train.name must be a string; got {type(self.name).__name__}")
+
+    @property
+    def shared_bogies(self) -> tuple:
+        """For every vehicle, whether its (front, rear) bogie is a Jacobs bogie shared with its neighbour.
+
+        The ``shared`` argument of :meth:`Vehicle.shared_wheelset_loads`,
+        :meth:`Vehicle.bogie_fractions` and :func:`tgvkit.vehicle.assemble`.
+        """
+        art, last = self.articulated, len(self.vehicles) - 1
+        return tuple((i > 0 and art[i - 1], i < last and art[i]) for i in range(last + 1))
 
     @property
     def vehicle_positions(self) -> np.ndarray:

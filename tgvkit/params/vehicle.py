@@ -6,6 +6,7 @@ build a variant with :func:`dataclasses.replace`.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from typing import Union
 
@@ -13,11 +14,18 @@ import numpy as np
 
 from .. import _validate as v
 
-__all__ = ["GRAVITY", "Suspension", "Vehicle", "VEHICLE_DOFS", "VEHICLE_TYPE_NAMES"]
+__all__ = ["GRAVITY", "SHARED_BOGIE_FRACTION", "Suspension", "Vehicle", "VEHICLE_DOFS", "VEHICLE_TYPE_NAMES"]
 
 
 #: Standard gravity [m s-2], used for static axle loads.
 GRAVITY = 9.80665
+
+#: The fraction of a shared (Jacobs) bogie's own properties that each of the two vehicles on it carries: the
+#: bogie's mass and pitch inertia, its wheelsets' masses, its primary suspensions and the static load of that
+#: running gear. Each vehicle assembles its own copy of the bogie at this fraction and the copies are tied
+#: together (:func:`tgvkit.interaction.train_receptance`), so the pair is one bogie of the mean properties.
+#: The one place the rule is written: :meth:`Vehicle.bogie_fractions` applies it.
+SHARED_BOGIE_FRACTION = 0.5
 
 
 @dataclass(frozen=True)
@@ -78,6 +86,27 @@ class Suspension:
                 iwc = 1j * w * self.damping
                 k = k + iwc * self.series_stiffness / (self.series_stiffness + iwc)
         return k
+
+    def scaled(self, factor: float) -> Suspension:
+        """The element whose dynamic stiffness is ``factor`` times this one's, at every frequency.
+
+        The stiffness k_s, the damping c and the series stiffness k' are all
+        multiplied by ``factor``, the loss factor is kept, so that eqs. (1)-(2)
+        give ``k(Omega) -> factor k(Omega)``. A vehicle's copy of a shared
+        (Jacobs) bogie holds its primary suspensions scaled this way by
+        :data:`SHARED_BOGIE_FRACTION`.
+
+        Parameters
+        ----------
+        factor : float
+            The scale factor, > 0.
+        """
+        f = v.positive("Suspension.scaled", "factor", factor)
+        if f == 1.0:
+            return self
+        series = None if self.series_stiffness is None else f * self.series_stiffness
+        return dataclasses.replace(self, stiffness=f * self.stiffness, damping=f * self.damping,
+                                   series_stiffness=series)
 
 
 #: Degrees of freedom of each vehicle type (seed 000 eqs. (3)-(7), Table 1), and the
@@ -259,3 +288,59 @@ class Vehicle:
         """Share of one wheelset's static load that comes from its bogie and itself [N]."""
         per_bogie = self.number_of_wheelsets // self.number_of_bogies if self.number_of_bogies else 1
         return GRAVITY * (self.bogie_mass / per_bogie + self.wheelset_mass)
+
+    def bogie_fractions(self, shared=(False, False)) -> tuple:
+        """The fraction of each bogie's own properties that this vehicle carries, (front, rear).
+
+        1 for a bogie of its own; :data:`SHARED_BOGIE_FRACTION` (one half) for a
+        Jacobs bogie shared with the neighbouring vehicle, which carries the
+        other half. A bogie's own properties are its mass and pitch inertia,
+        its wheelsets' masses, its primary suspensions and the static load of
+        that running gear (:meth:`shared_wheelset_loads`,
+        :func:`tgvkit.vehicle.assemble`); the body and the secondary
+        suspensions stay whole.
+
+        Parameters
+        ----------
+        shared : (bool, bool)
+            Whether bogie 0 (front) and bogie 1 (rear) are shared; only a
+            vehicle on two bogies (types 1-3) can share one.
+
+        Returns
+        -------
+        tuple of float
+            (front, rear) fractions; (1.0, 1.0) when nothing is shared.
+        """
+        try:
+            flags = tuple(shared)
+        except TypeError:
+            flags = ()
+        if len(flags) != 2 or not all(isinstance(s, (bool, np.bool_)) for s in flags):
+            raise ValueError(f"shared must be a pair of booleans (front bogie, rear bogie); got {shared!r}")
+        if any(flags) and self.number_of_bogies != 2:
+            raise ValueError(
+                f"shared: vehicle type {self.vehicle_type} ({VEHICLE_TYPE_NAMES[self.vehicle_type]}) has no "
+                f"two bogies to share with a neighbour; got shared={shared!r}"
+            )
+        return tuple(SHARED_BOGIE_FRACTION if s else 1.0 for s in flags)
+
+    def shared_wheelset_loads(self, shared=(False, False)) -> np.ndarray:
+        """Static load of each wheelset [N] that this vehicle puts on the rails when some of its bogies are shared.
+
+        The body's share of every wheelset stays whole; of the running gear of
+        a shared bogie (:attr:`running_gear_load`, the bogie and the wheelset
+        itself) the vehicle carries the fraction of :meth:`bogie_fractions`.
+        A wheelset of a Jacobs bogie carries the sum of the two vehicles'
+        values (:class:`tgvkit.Train`): both bodies' shares and the mean of the
+        two running gears. Wheelset l is on bogie ``l // 2``.
+
+        .. math::
+
+            P_l = \\frac{g M}{N_W} - (1 - f_{\\lfloor l/2 \\rfloor})\\, P_{rg}
+
+        with M the total mass, N_W the number of wheelsets and f the fraction.
+        Without shared bogies this is :attr:`wheelset_loads`.
+        """
+        fractions = np.array(self.bogie_fractions(shared))
+        bogie = np.arange(self.number_of_wheelsets) // 2
+        return self.wheelset_loads - (1.0 - fractions[bogie]) * self.running_gear_load

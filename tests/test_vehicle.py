@@ -176,3 +176,162 @@ def test_receptance_rejects_zero_frequency(mk3):
         tg.vehicle.receptance(mk3, [np.nan])
     with pytest.raises(ValueError, match="wheelsets"):
         tg.vehicle.natural_frequencies(mk3, wheelsets="rigid")
+
+
+# ------------------------------------------------------------------ assembly and shared (Jacobs) bogies
+
+W = 2 * np.pi * FREQS
+
+
+def translation(vehicle):
+    """The rigid vertical translation: every vertical degree of freedom 1, every pitch 0."""
+    return np.array([0.0 if "pitch" in n else 1.0 for n in vehicle.degrees_of_freedom])
+
+
+@pytest.mark.parametrize("vehicle_type", ALL_TYPES)
+def test_assemble_is_what_the_public_matrices_use(make_vehicle, vehicle_type):
+    veh = make_vehicle(vehicle_type)
+    mass, springs, rows = tg.vehicle.assemble(veh)
+    n = len(veh.degrees_of_freedom)
+    assert mass.shape == (n, n) and rows.shape == (veh.number_of_wheelsets, n)
+    np.testing.assert_array_equal(mass, tg.vehicle.mass_matrix(veh).values)
+    np.testing.assert_array_equal(tg.vehicle.suspension_stiffness(springs, n, W),
+                                  tg.vehicle.dynamic_stiffness(veh, FREQS).values)
+    # a rigid translation carries the whole vehicle, and moves every wheelset by 1
+    u = translation(veh)
+    assert u @ mass @ u == pytest.approx(veh.total_mass, rel=1e-14)
+    np.testing.assert_allclose(rows @ u, 1.0, rtol=0, atol=1e-15)
+    # nothing shared is the default
+    m2, s2, r2 = tg.vehicle.assemble(veh, shared=(False, False))
+    np.testing.assert_array_equal(m2, mass)
+    np.testing.assert_array_equal(r2, rows)
+    assert [s for s, _ in s2] == [s for s, _ in springs]
+
+
+def test_assemble_halves_a_shared_front_bogie(make_vehicle):
+    """Type I with its front bogie shared: the front bogie's mass and pitch inertia, its two wheelsets'
+    masses and their primary suspensions at half, everything else as in the vehicle alone (exactly: the
+    factor 1/2 is exact in binary)."""
+    veh = make_vehicle(1, primary=tg.Suspension(1.0e6, damping=1.0e4, series_stiffness=4.0e6, loss_factor=0.03))
+    whole, whole_springs, whole_rows = tg.vehicle.assemble(veh)
+    half, half_springs, half_rows = tg.vehicle.assemble(veh, shared=(True, False))
+    dofs = list(veh.degrees_of_freedom)
+    expected = np.diag(whole).copy()
+    for name in ("bogie1_bounce", "bogie1_pitch", "wheelset1", "wheelset2"):
+        expected[dofs.index(name)] *= 0.5
+    np.testing.assert_array_equal(np.diag(half), expected)
+    np.testing.assert_array_equal(half - np.diag(np.diag(half)), np.zeros_like(half))  # lumped, as alone
+    entry = {name: half[dofs.index(name), dofs.index(name)] for name in dofs}
+    assert entry["bogie1_bounce"] == 0.5 * veh.bogie_mass and entry["bogie2_bounce"] == veh.bogie_mass
+    assert entry["bogie1_pitch"] == 0.5 * veh.bogie_pitch_inertia and entry["bogie2_pitch"] == veh.bogie_pitch_inertia
+    assert entry["wheelset2"] == 0.5 * veh.wheelset_mass and entry["wheelset3"] == veh.wheelset_mass
+    assert entry["body_bounce"] == veh.body_mass and entry["body_pitch"] == veh.body_pitch_inertia
+    np.testing.assert_array_equal(half_rows, whole_rows)
+    # the elongation rows are the same; the front bogie's primaries carry half the dynamic stiffness
+    assert len(half_springs) == len(whole_springs) == 6
+    front_wheels = {dofs.index("wheelset1"), dofs.index("wheelset2")}
+    for (s_half, a_half), (s_whole, a_whole) in zip(half_springs, whole_springs):
+        np.testing.assert_array_equal(a_half, a_whole)
+        on_front = any(a_whole[i] != 0 for i in front_wheels)
+        factor = 0.5 if on_front else 1.0
+        np.testing.assert_allclose(s_half.dynamic_stiffness(W), factor * s_whole.dynamic_stiffness(W), rtol=1e-15)
+        assert (s_half is s_whole) == (not on_front)
+    n = len(dofs)
+    k_half = tg.vehicle.suspension_stiffness(half_springs, n, W)
+    k_front = tg.vehicle.suspension_stiffness([sa for sa in whole_springs
+                                               if any(sa[1][i] != 0 for i in front_wheels)], n, W)
+    np.testing.assert_allclose(k_half + 0.5 * k_front, tg.vehicle.dynamic_stiffness(veh, FREQS).values,
+                               rtol=1e-14, atol=1e-14 * np.abs(k_front).max())
+    # the translation carries the vehicle less half of the front running gear
+    u = translation(veh)
+    shed = 0.5 * (veh.bogie_mass + 2 * veh.wheelset_mass)
+    assert u @ half @ u == pytest.approx(veh.total_mass - shed, rel=1e-14)
+
+
+@pytest.mark.parametrize("vehicle_type", [1, 2, 3])
+def test_shared_bogies_keep_the_train_mass_and_its_static_load(make_vehicle, vehicle_type):
+    """An articulated train assembled vehicle by vehicle: the rigid translation carries every body once and
+    every bogie and wheelset once, the same mass (times g) as the static loads of the train's wheelsets,
+    since both come from the one rule (Vehicle.bogie_fractions)."""
+    a = make_vehicle(vehicle_type)
+    b = make_vehicle(vehicle_type, body_mass=20000.0, bogie_mass=2000.0, wheelset_mass=1200.0)
+    train = tg.Train((a, b, b, a), articulated=(True, True, False), spacing=(None, None, 30.0))
+    assert train.shared_bogies == ((False, True), (True, True), (True, False), (False, False))
+    carried = 0.0
+    for veh, shared in zip(train.vehicles, train.shared_bogies):
+        mass, _, _ = tg.vehicle.assemble(veh, shared=shared)
+        u = translation(veh)
+        carried += u @ mass @ u
+        # one vehicle's static loads and its assembled mass follow the same fractions
+        assert veh.shared_wheelset_loads(shared).sum() == pytest.approx(tg.params.GRAVITY * u @ mass @ u, rel=1e-13)
+    # 4 bodies on 6 bogies with their wheelsets: a's own front, the a-b Jacobs bogie (the mean of the two),
+    # the b-b Jacobs bogie, b's own rear, and a's own two behind the conventional junction
+    bogie = {v: v.bogie_mass + 2 * v.wheelset_mass for v in (a, b)}
+    expected = (2 * a.body_mass + 2 * b.body_mass
+                + bogie[a] + 0.5 * (bogie[a] + bogie[b]) + bogie[b] + bogie[b] + 2 * bogie[a])
+    assert carried == pytest.approx(expected, rel=1e-14)
+    assert train.wheelset_loads.sum() == pytest.approx(tg.params.GRAVITY * carried, rel=1e-13)
+    # and the same as the train's own assembled system
+    from tgvkit import interaction
+
+    m_train, _, _, basis, _ = interaction._system(train)
+    u = np.concatenate([translation(v) for v in train.vehicles])
+    assert u @ m_train @ u == pytest.approx(carried, rel=1e-14)
+
+
+def test_shared_wheelset_loads_and_fractions(make_vehicle):
+    veh = make_vehicle(1)
+    assert veh.bogie_fractions() == (1.0, 1.0)
+    assert veh.bogie_fractions((True, False)) == (tg.params.SHARED_BOGIE_FRACTION, 1.0) == (0.5, 1.0)
+    np.testing.assert_array_equal(veh.shared_wheelset_loads(), veh.wheelset_loads)
+    loads = veh.shared_wheelset_loads((False, True))
+    np.testing.assert_array_equal(loads[:2], veh.wheelset_loads[:2])
+    np.testing.assert_allclose(loads[2:], veh.wheelset_loads[2:] - 0.5 * veh.running_gear_load, rtol=1e-15)
+    with pytest.raises(ValueError, match=r"vehicle type 4 .* has no two bogies to share"):
+        make_vehicle(4).bogie_fractions((True, False))
+    with pytest.raises(ValueError, match="vehicle type 4"):
+        tg.vehicle.assemble(make_vehicle(4), shared=(False, True))
+    with pytest.raises(ValueError, match=r"shared must be a pair of booleans .*got \(True,\)"):
+        tg.vehicle.assemble(veh, shared=(True,))
+    with pytest.raises(ValueError, match="shared must be a pair of booleans"):
+        veh.bogie_fractions(("front", "rear"))
+    # the unshared types accept the default
+    assert make_vehicle(5).bogie_fractions() == (1.0, 1.0)
+
+
+def test_suspension_scaled():
+    w = 2 * np.pi * np.array([-7.0, 0.3, 12.0, 80.0])
+    for susp in (tg.Suspension(1e6, damping=2e4, loss_factor=0.1),
+                 tg.Suspension(0.359e6, damping=8400.0, series_stiffness=14e6, loss_factor=0.02),
+                 tg.Suspension(0.0, damping=5e3)):
+        half = susp.scaled(0.5)
+        # eqs. (1)-(2) are homogeneous of degree 1 in (k_s, c, k'): the factor comes out exactly
+        np.testing.assert_allclose(half.dynamic_stiffness(w), 0.5 * susp.dynamic_stiffness(w), rtol=1e-15)
+        assert half.loss_factor == susp.loss_factor
+        assert susp.scaled(1.0) is susp
+    with pytest.raises(ValueError, match=r"Suspension\.scaled\.factor must be > 0; got 0\.0"):
+        tg.Suspension(1e6).scaled(0.0)
+
+
+def test_suspension_stiffness_input():
+    susp = tg.Suspension(1e6, damping=2e4)
+    k = tg.vehicle.suspension_stiffness([(susp, [1.0, -1.0])], 2, 2 * np.pi * 3.0)
+    assert k.shape == (1, 2, 2) and k.dtype == complex
+    np.testing.assert_allclose(k[0], susp.dynamic_stiffness(2 * np.pi * 3.0) * np.array([[1, -1], [-1, 1]]))
+    with pytest.raises(ValueError, match="angular_frequency must be a scalar or a 1-D sequence"):
+        tg.vehicle.suspension_stiffness([(susp, [1.0, -1.0])], 2, np.ones((2, 2)))
+
+
+def test_no_module_imports_private_names_of_vehicle_or_params():
+    """The assembly is public (assemble, suspension_stiffness, bogie_rows); nothing in the package reaches
+    for an underscore name of tgvkit.vehicle or tgvkit.params."""
+    import ast
+    import pathlib
+
+    root = pathlib.Path(tg.__file__).parent
+    for path in root.rglob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ImportFrom) and node.level and (node.module or "").split(".")[0] in (
+                    "vehicle", "params"):
+                private = [a.name for a in node.names if a.name.startswith("_")]
+                assert not private, f"{path.relative_to(root)} imports {private} from .{node.module}"

@@ -37,6 +37,7 @@ def test_rayleigh_speed_known_root():
 def test_waves_module_has_the_exact_root():
     # the exact root lives in tgvkit.waves (no dependency on tgvkit.ground); a layer's speed is that root
     assert tg.waves.rayleigh_speed(1.0, 0.25) == pytest.approx(math.sqrt(2 - 2 / math.sqrt(3)), rel=1e-12)
+    assert tg.ground.rayleigh_speed is tg.waves.rayleigh_speed  # the public name in ground is the same function
     layer = tg.Layer(1.0, 1e8, 0.25, 1800.0)
     assert layer.rayleigh_speed == tg.waves.rayleigh_speed(layer.shear_wave_speed, 0.25)
     with pytest.raises(ValueError, match=r"rayleigh_speed\.poisson_ratio must lie in \(-1, 0\.5\)"):

@@ -11,7 +11,7 @@ and one offset.
 
     python benchmarks/mk3.py [--speed 25]
 
-Target (issue 5): under 60 s and under 2 GB on this 2-core machine.
+Targets: under 60 s and 2 GB (issue 5); under 10 s and at most 2 times the reference (issue 9).
 """
 
 from __future__ import annotations
@@ -63,6 +63,8 @@ def main():
           + ", ".join(f"{float(v.sel(frequency=f)):.3e}" for f in (10.0, 40.0, 80.0)) + " m2 s-2 Hz-1")
     ok = t_full < 60 and peak < 2048
     print(f"target: < 60 s and < 2 GB -> {'met' if ok else 'NOT met'}")
+    ok = t_full < 10 and t_full < 2 * t_ref
+    print(f"target: < 10 s and < 2 x the reference -> {'met' if ok else 'NOT met'}")
 
 
 if __name__ == "__main__":

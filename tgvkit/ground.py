@@ -23,7 +23,7 @@ from .params import Ground, Layer
 
 __all__ = ["Layer", "Ground", "rayleigh_speed", "flexibility", "vertical_compliance", "dispersion", "secular",
            "kernel_arrays", "point_load_response", "load_response", "default_grid", "GridWarning",
-           "strip_compliance", "GroundTable", "tabulate"]
+           "strip_compliance", "GroundTable", "tabulate", "static_constants"]
 
 COMPONENTS = ("x", "y", "z")
 
@@ -81,7 +81,8 @@ def kernel_arrays(ground: Ground, source_depth: float = 0.0, receiver_depth: flo
     }
 
 
-def _wavenumbers(name, values, *, nonnegative=False):
+def wavenumbers(name, values, *, nonnegative=False):
+    """A non-empty 1-D array of finite wavenumbers [rad m-1] named ``name`` (ValueError otherwise)."""
     arr = np.atleast_1d(np.asarray(values, dtype=float))
     if arr.ndim != 1 or arr.size == 0:
         raise ValueError(f"{name} must be a scalar or a non-empty 1-D sequence [rad/m]; got shape {arr.shape}")
@@ -135,8 +136,8 @@ def flexibility(ground: Ground, wavenumber_x, wavenumber_y, frequency, *, source
     infinite (a uniform static traction on an elastic half-space); it is
     returned as ``inf``, never NaN.
     """
-    beta = _wavenumbers("wavenumber_x", wavenumber_x)
-    gamma = _wavenumbers("wavenumber_y", wavenumber_y)
+    beta = wavenumbers("wavenumber_x", wavenumber_x)
+    gamma = wavenumbers("wavenumber_y", wavenumber_y)
     freq = _validate.frequencies("frequency", frequency)
     c = _validate.positive("flexibility", "speed", speed, allow_zero=True)
     arrays = kernel_arrays(ground, source_depth, receiver_depth)
@@ -215,7 +216,7 @@ def vertical_compliance(ground: Ground, wavenumber, frequency, *, source_depth=0
     xarray.DataArray
         Dims (``frequency``, ``wavenumber``).
     """
-    k = _wavenumbers("wavenumber", wavenumber, nonnegative=True)
+    k = wavenumbers("wavenumber", wavenumber, nonnegative=True)
     freq = _validate.frequencies("frequency", frequency)
     arrays = kernel_arrays(ground, source_depth, receiver_depth)
     out = radial(arrays, k, 2 * np.pi * freq, stress=False)
@@ -429,11 +430,14 @@ def tabulate(ground: Ground, *, wavenumber_range, max_phase_velocity, receiver_d
     eta = max(_min_loss_factor(ground), 1e-3)
     step = eta / (2 * ppw)
     v0 = 0.1 * min(layer.shear_wave_speed for layer in ground.all_layers)
-    # three extra nodes beyond each end keep the cubic stencil centred
-    lnk0 = math.log(k_lo) - 3 * step
-    nk = int(math.ceil((math.log(k_hi) - lnk0) / step)) + 4
+    # the nodes lie on one lattice per ground (ln k = i step, i whole), so that two tables of the same ground
+    # give the same value wherever both cover a point; three extra nodes beyond each end keep the cubic
+    # stencil centred
+    i_lo = int(math.floor(math.log(k_lo) / step)) - 3
+    nk = int(math.ceil(math.log(k_hi) / step)) - i_lo + 4
     ns = int(math.ceil(math.asinh(v_max / v0) / step)) + 4
-    lnk = lnk0 + step * np.arange(nk)
+    lnk = step * (i_lo + np.arange(nk))
+    lnk0 = float(lnk[0])
     s = step * np.arange(ns)
     arrays = kernel_arrays(ground, 0.0, receiver_depth)
     values = np.empty((_kt.N_TABLE, nk, ns), dtype=np.complex128)
@@ -474,6 +478,17 @@ def _top_static_constants(ground: Ground, omega) -> tuple:
     be an array).
     """
     return _top_constants(ground, omega)[:2]
+
+
+def static_constants(ground: Ground, omega) -> tuple:
+    """High-wavenumber (static) limits of the surface flexibility, damped at omega [rad s-1] (scalar or array).
+
+    ``(A, B, C, D)`` with ``G_zz ~ A / k``, ``G_rz ~ B / k``, ``G_rr ~ C / k``,
+    ``G_tt ~ D / k`` as ``k h1 -> infinity``: the static Boussinesq solution of
+    a half-space of the top material, divided by its complex modulus factor at
+    omega. Units m2 N-1 (times k: m3 N-1).
+    """
+    return _top_constants(ground, omega)
 
 
 def _top_constants(ground: Ground, omega) -> tuple:
@@ -807,191 +822,11 @@ def load_response(ground: Ground, frequency, *, speed=0.0, half_length=0.0, half
                  depth=float(depth))
 
 
-def strip_compliance(ground: Ground, wavenumber_x, frequency=0.0, *, half_width, speed=0.0,
-                     load="vertical") -> xr.DataArray:
-    r"""Vertical compliance of the ground under a strip load, on its centre line [m2 N-1] (seed 000 ``chbar``).
+def strip_compliance(*args, **kwargs):
+    """The centre-line compliance of the ground under a strip load; see :func:`tgvkit.coupling.strip_compliance`.
 
-    .. math::
-
-        \tilde H(\beta, \omega) = \frac{1}{2\pi} \int G_{zz}(\beta, \gamma, \omega)\,
-        \frac{\sin \gamma b}{\gamma b}\, d\gamma
-
-    the displacement on ``y = 0`` due to a unit force per unit length spread
-    uniformly over ``|y| <= b``, for fields ``exp(i (omega t + beta x))``; with
-    ``speed = c`` each beta is taken at ``omega = Omega - beta c``. The static
-    limit of the top material, ``A / k``, is integrated in closed form,
-
-    .. math::
-
-        \frac{A}{\pi b |\beta|} \int_0^{b |\beta|} K_0(t)\, dt,
-
-    (logarithmically infinite at beta = 0), the remainder numerically.
-
-    ``load="lateral"`` gives the same for a uniform lateral traction py and the
-    lateral displacement v on the centre line, with ``G_yy = (gamma^2 G_rr +
-    beta^2 G_tt) / k^2`` in place of ``G_zz`` (seed 000 ``irail = 2``,
-    ``imotion = 2``); its static part, ``(C gamma^2 + D beta^2) / k^3``, is
-    ``(C K_0(u) + D (Phi(u) / u - K_0(u))) / pi`` with ``u = b |beta|`` and
-    ``Phi(u) = int_0^u K_0``.
-
-    ``load="rocking"`` (seed 000 ``imotion = 5``, the torsional track) is the
-    rotation about the track axis per unit moment per unit length [N-1] of
-    the rocking pressure ``pz = p y / b`` on ``|y| <= b`` (moment ``2 b^2 p / 3``),
-    the rotation taken as the one that does the same work,
-    ``theta = (3 / (2 b^3)) int w y dy``:
-
-    .. math::
-
-        \tilde H_\theta = \frac{9}{4 b^4} \frac{1}{2\pi} \int G_{zz}\, |Q(\gamma)|^2\, d\gamma,
-        \qquad Q = \frac{-2i (\sin \gamma b - \gamma b \cos \gamma b)}{b \gamma^2},
-
-    finite at beta = 0; for a static half-space there it is
-    ``9 (1 - nu) / (4 pi mu b^2)``, 9/8 of a rigid strip footing's rocking
-    compliance (an assumed pressure over-estimates the compliance).
-
-    Parameters
-    ----------
-    ground : Ground
-    wavenumber_x : array_like
-        beta [rad m-1].
-    frequency : float
-        Frequency (or load frequency with ``speed``) [Hz].
-    half_width : float
-        b [m].
-    speed : float
-        Load speed [m s-1].
-    load : {"vertical", "lateral", "rocking"}
-        The strip load and the displacement matched to the track.
-
-    Returns
-    -------
-    xarray.DataArray
-        Complex, dims (``wavenumber_x``,); [m2 N-1] (rocking: [N-1]).
+    Kept here for existing code: the track-ground coupling lives in :mod:`tgvkit.coupling`.
     """
-    beta = _wavenumbers("wavenumber_x", wavenumber_x)
-    b = _validate.positive("strip_compliance", "half_width", half_width)
-    c = _validate.positive("strip_compliance", "speed", speed, allow_zero=True)
-    f = float(_validate.frequencies("frequency", frequency)[0])
-    omega = 2 * np.pi * f - beta * c
-    arrays = kernel_arrays(ground)
-    if load not in STRIP_MODES:
-        raise ValueError(f"load must be one of {sorted(STRIP_MODES)}; got {load!r}")
-    values = _strip(ground, arrays, beta, omega, b, mode=load)
-    long_name = ("rotation per unit moment of a rocking strip load" if load == "rocking"
-                 else f"centre-line {load} compliance under a unit strip load")
-    da = xr.DataArray(values, dims=("wavenumber_x",), coords={"wavenumber_x": coord("wavenumber_x", beta)},
-                      name="strip_compliance",
-                      attrs={"units": "N-1" if load == "rocking" else "m2 N-1", "long_name": long_name})
-    return stamp(da, ground=ground, half_width=b, speed=c, frequency=f, load=load)
+    from . import coupling
 
-
-def _strip(ground: Ground, arrays: dict, beta: np.ndarray, omega: np.ndarray, b: float,
-           static_only=None, table=None, mode="vertical") -> np.ndarray:
-    """The strip compliance for paired arrays beta_i, omega_i (the work of :func:`strip_compliance`).
-
-    ``mode``: ``"vertical"`` (w on the centre line per unit uniform pz, seed
-    000 ``chbar``), ``"lateral"`` (v on the centre line per unit uniform py)
-    or ``"rocking"`` (the rotation per unit moment of the rocking pressure,
-    see :func:`strip_compliance`). Rows where ``static_only`` is True keep
-    only the closed-form static part (for wavenumbers where the caller has
-    shown the remainder does not matter; not for rocking, which has none).
-    With a :class:`GroundTable` the flexibility is interpolated from it (rows
-    with omega = 0, which the table does not hold, are evaluated directly).
-    """
-    edges, steps = _strip_grid(ground, beta, omega, b)
-    if static_only is not None and mode != "rocking":
-        edges[np.asarray(static_only, dtype=bool)] = 0.0
-    return _strip_sum(ground, arrays, beta, omega, b, edges, steps, table, mode)
-
-
-def _strip_grid(ground: Ground, beta: np.ndarray, omega: np.ndarray, b: float) -> tuple:
-    """The quadrature of the strip integrals per row: ``(edges, steps)`` of the gamma segments."""
-    eta = max(_min_loss_factor(ground), 1e-4)
-    c_min = min(layer.rayleigh_speed for layer in ground.all_layers)
-    c_max = max(layer.shear_wave_speed for layer in ground.all_layers)
-    k_wave = np.abs(omega) / c_min
-    # segments in gamma: the surface-wave poles (step ~ their width), the layering (the remainder changes on
-    # the scale of the thinnest layer until exp(-2 k h) is negligible), then the smooth tail out to where
-    # the dynamic remainder, O((k_wave / k)^2 A / k), is below 1e-3 of the static part
-    h_min = min([layer.thickness for layer in ground.layers] or [b])
-    # limits in k converted to gamma = sqrt(k^2 - beta^2): the poles lie at k <= |omega| / c_min (none in
-    # gamma when |beta| is beyond); the first segment also covers gamma < 10 |beta|, where
-    # 1 / sqrt(beta^2 + gamma^2) changes on the scale beta
-    b2 = beta * beta
-    pole_end = np.maximum(np.sqrt(np.maximum((1.3 * k_wave) ** 2 - b2, 0.0)), 10 * np.abs(beta))
-    layer_end = pole_end + 12.0 / h_min
-    gamma_max = np.maximum(layer_end, np.sqrt(np.maximum(np.maximum(6 * k_wave, 40.0 / b) ** 2 - b2, 0.0)))
-    fine = min(np.pi / (32 * b), h_min / 40)
-    # (rows whose poles lie at k < |beta| have none on the gamma axis: no pole step there, which matters
-    # where omega = Omega - beta c passes through 0 at beta != 0)
-    poles = (omega != 0) & (1.3 * k_wave > np.abs(beta))
-    pole_step = np.where(poles, np.minimum(eta * np.abs(omega) / (8 * c_max), fine), fine)
-    pole_step = np.minimum(pole_step, np.where(beta != 0, np.abs(beta) / 10, fine))
-    # between the first segment and the layering's end the remainder still varies like 1/gamma: doubling
-    # segments with steps of a tenth of their start
-    columns, steps = [np.zeros_like(beta), pole_end], [pole_step]
-    for _ in range(12):
-        start = columns[-1]
-        columns.append(np.minimum(2 * start, layer_end))
-        steps.append(np.minimum(fine, np.maximum(start, 1e-12) / 10))
-    columns += [layer_end, gamma_max]
-    steps += [np.full(beta.size, fine), np.full(beta.size, np.pi / (12 * b))]
-    return np.stack(columns, axis=1), np.stack(steps, axis=1)
-
-
-STRIP_MODES = {"vertical": 0, "lateral": 1, "rocking": 2}
-
-
-def _strip_sum(ground, arrays, beta, omega, b, edges, steps, table, mode):
-    """The strip integral on the segments ``edges`` (direct or from ``table``) plus its static part."""
-    from scipy.special import iti0k0, k0
-
-    if mode not in STRIP_MODES:
-        raise ValueError(f"mode must be one of {sorted(STRIP_MODES)}; got {mode!r}")
-    out = np.empty(beta.size, dtype=np.complex128)
-    beta = np.ascontiguousarray(beta, dtype=float)
-    omega = np.ascontiguousarray(omega, dtype=float)
-    a_zz, _, a_rr, a_tt = (np.broadcast_to(c, beta.shape) for c in _top_constants(ground, omega))
-    a_rows = np.zeros((beta.size, 2), dtype=np.complex128)
-    if mode == "lateral":
-        a_rows[:, 0], a_rows[:, 1] = a_rr, a_tt
-    else:
-        a_rows[:, 0] = a_zz
-    edges = np.ascontiguousarray(edges)
-    steps = np.ascontiguousarray(steps)
-
-    def run(rows, tab):
-        part = np.empty(int(rows.sum()), dtype=np.complex128)
-        values, grid = (tab.values, tab.grid) if tab is not None else (np.zeros((5, 4, 4), complex), (0, 1, 1, 1))
-        _kt.strip_remainder(beta[rows], omega[rows], b, STRIP_MODES[mode], np.ascontiguousarray(a_rows[rows]),
-                            np.ascontiguousarray(edges[rows]),
-                            np.ascontiguousarray(steps[rows]), arrays["h"], arrays["lam"], arrays["mu"],
-                            arrays["rho"], arrays["eta"], arrays["half_space"], arrays["damping"],
-                            arrays["omega_ref"], tab is not None, values, *(float(g) for g in grid), part)
-        out[rows] = part
-
-    if table is None:
-        run(np.ones(beta.size, dtype=bool), None)
-    else:
-        used = edges[:, -1] > 0
-        table.check(ground, np.abs(beta[used]), np.hypot(beta[used], edges[used, -1]), np.abs(omega[used]))
-        at_zero = omega == 0  # not in the table: evaluated directly
-        run(~at_zero, table)
-        if at_zero.any():
-            run(at_zero, None)
-    if mode == "rocking":
-        # the tail beyond gamma_max: G_zz ~ A / gamma and |Q|^2 ~ 2 / gamma^2 on average give A / gamma_max^2
-        # (1/pi), with the work-equivalent rotation's factor 9 / (4 b^4) (see strip_compliance)
-        return 9 / (4 * b**4) * (out + a_zz / (np.pi * edges[:, -1] ** 2))
-    # the static parts in closed form, u = |beta| b: (1/pi) int_0^inf sinc(gamma b) / k d gamma = Phi(u) / (pi u)
-    # with Phi(u) = int_0^u K0; the beta^2 / k^3 and gamma^2 / k^3 parts are Phi / u - K0(u) and K0(u)
-    u = np.abs(beta) * b
-    with np.errstate(divide="ignore", invalid="ignore"):
-        ratio = np.where(u > 0, iti0k0(u)[1] / np.where(u > 0, u, 1.0), np.inf)
-        if mode == "vertical":
-            static = a_zz * ratio / np.pi
-        else:
-            kz = np.where(u > 0, k0(np.where(u > 0, u, 1.0)), np.inf)
-            static = np.where(u > 0, (a_rr * kz + a_tt * (ratio - kz)) / np.pi, np.inf)
-    # the tail of the remainder beyond gamma_max, O(k_wave^2 / gamma_max^3), is neglected
-    return out + static
+    return coupling.strip_compliance(*args, **kwargs)

@@ -32,10 +32,11 @@ from .contact import hertz_stiffness
 from .params import Ground, Train, Vehicle
 from .vehicle import assemble, bogie_rows, suspension_stiffness
 
-__all__ = ["train_receptance", "rail_receptance", "wheel_rail_forces", "vehicle_response"]
+__all__ = ["as_train", "table_coverage", "train_receptance", "rail_receptance", "wheel_rail_forces", "vehicle_response"]
 
 
-def _as_train(train) -> Train:
+def as_train(train) -> Train:
+    """``train`` as a :class:`tgvkit.Train` (a Vehicle becomes a one-vehicle train); TypeError otherwise."""
     if isinstance(train, Vehicle):
         return Train((train,))
     if not isinstance(train, Train):
@@ -111,7 +112,7 @@ def train_receptance(train, frequency) -> xr.DataArray:
     xarray.DataArray
         Complex, dims (``frequency``, ``wheelset``, ``wheelset_load``).
     """
-    train = _as_train(train)
+    train = as_train(train)
     f = _validate.frequencies("frequency", frequency, allow_zero=False)
     reduced, t, _, _ = _dynamic(train, 2 * np.pi * f)
     x = np.linalg.solve(reduced, np.broadcast_to(t.T, (f.size,) + t.T.shape))
@@ -122,6 +123,21 @@ def train_receptance(train, frequency) -> xr.DataArray:
                               "wheelset_load": coord("wheelset_load", np.arange(1, nw + 1))},
                       name="receptance", attrs={"units": "m N-1", "long_name": "train receptance at the wheelsets"})
     return stamp(da, train=train)
+
+
+def _separations(train):
+    a = train.wheelset_positions
+    diff = a[:, None] - a[None, :]
+    return np.unique(np.round(diff, 9), return_inverse=True)
+
+
+def table_coverage(train, track, ground, speed, excitation_frequency) -> list:
+    """The ground-table ranges that :func:`rail_receptance` visits (:func:`tgvkit.track.table_coverage`)."""
+    from . import track as _track
+
+    dx, _ = _separations(as_train(train))
+    return _track.table_coverage(track, ground, speed, load_frequency=excitation_frequency,
+                                 x_extent=max(float(np.abs(dx).max()), 1.0))
 
 
 def rail_receptance(train, track, ground, speed, excitation_frequency, *, table=None) -> xr.DataArray:
@@ -141,19 +157,19 @@ def rail_receptance(train, track, ground, speed, excitation_frequency, *, table=
     """
     from . import track as _track
 
-    train = _as_train(train)
+    train = as_train(train)
     fe = _validate.frequencies("excitation_frequency", excitation_frequency)
     c = _validate.positive("rail_receptance", "speed", speed, allow_zero=True)
     a = train.wheelset_positions
     nw = a.size
     out = np.zeros((fe.size, nw, nw), dtype=complex)
     if track is not None:
-        diff = a[:, None] - a[None, :]
-        dx, inverse = np.unique(np.round(diff, 9), return_inverse=True)
+        dx, inverse = _separations(train)
         if ground is not None and table is None and fe.size > 2:
-            table = _track.ground_table(track, ground, c, load_frequency=fe,
-                                        x_extent=max(float(np.abs(dx).max()), 1.0))
-        for n, f in enumerate(_track._progress(fe, "rail receptance")):
+            from .coupling import table_for
+
+            table = table_for(ground, *table_coverage(train, track, ground, c, fe))
+        for n, f in enumerate(_track.progress(fe, "rail receptance")):
             w = _track.moving_load(track, ground, c, load_frequency=f, x=dx, table=table,
                                    method="tabulated" if table is not None else "direct")["rail"].values
             out[n] = w[inverse].reshape(nw, nw)
@@ -174,7 +190,7 @@ def _contact_flexibility(train) -> np.ndarray:
 
 
 def _solve(train, track, ground, speed, excitation_frequency, table):
-    train = _as_train(train)
+    train = as_train(train)
     c = _validate.positive("wheel_rail_forces", "speed", speed)
     fe = _validate.frequencies("excitation_frequency", excitation_frequency, allow_zero=False)
     if np.any(fe < 0):

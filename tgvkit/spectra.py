@@ -25,10 +25,10 @@ import xarray as xr
 
 from . import _validate
 from ._labels import coord, stamp
-from .ground import _strip_grid, tabulate
-from .interaction import _as_train, wheel_rail_forces
+from . import coupling
+from .interaction import as_train, wheel_rail_forces
 
-__all__ = ["transfer", "load_spectrum", "displacement_spectra", "pass_by_spectrum", "passing_frequencies", "power_spectra", "excitation_set", "third_octave_bands",
+__all__ = ["transfer", "table_coverage", "load_spectrum", "displacement_spectra", "pass_by_spectrum", "passing_frequencies", "power_spectra", "excitation_set", "third_octave_bands",
            "third_octave_levels", "REFERENCE_VELOCITY"]
 
 #: reference velocity of the velocity levels [m s-1]
@@ -40,7 +40,7 @@ def excitation_set() -> np.ndarray:
     return np.concatenate([np.arange(1, 41) * 0.25, np.arange(12, 121, 2.0)])
 
 
-def transfer(track, ground, beta, omega, offset, *, depth=0.0, table=None, n_gamma=1024, dgamma=None) -> dict:
+def transfer(track, ground, beta, omega, offset, *, depth=0.0, table=None, method="auto", refinement=1.0) -> dict:
     """Wavenumber-domain responses per unit rail load at paired (beta, omega) [m2 N-1 per rad/m ...].
 
     ``rail`` and ``interface`` (the track, :func:`tgvkit.track.wavenumber_receptance`) and ``u``, ``v``,
@@ -50,8 +50,12 @@ def transfer(track, ground, beta, omega, offset, *, depth=0.0, table=None, n_gam
         F(\\beta)\\, e^{i \\gamma y}\\, d\\gamma,
 
     ``F = w_interface / H`` the force per unit length under the track and Q
-    the transform of its spread over the strip. Arrays: (n,) for the track,
-    (n, n_offset) for the ground.
+    the transform of its spread over the strip
+    (:func:`tgvkit.coupling.ground_transfer`). Arrays: (n,) for the track,
+    (n, n_offset) for the ground. ``table``: a surface
+    :class:`tgvkit.ground.GroundTable` covering the rows (see
+    :func:`table_coverage`), or ``{depth: table}`` with the surface's and
+    the receivers'; by default one is made for the rows.
     """
     from . import track as _track
 
@@ -62,25 +66,36 @@ def transfer(track, ground, beta, omega, offset, *, depth=0.0, table=None, n_gam
         rec = _track.wavenumber_receptance(track, None, beta, omega)
         zeros = np.zeros((beta.size, ys.size), dtype=complex)
         return {"rail": rec["rail"], "interface": rec["interface"], "u": zeros, "v": zeros, "w": zeros}
-    gamma, dg = _track._gamma_grid(track, ground, omega, ys, n_gamma, dgamma)
-    if table is None:
-        # one table for the strip integrals (and, on the surface, the transfer to the offsets)
-        strip_end = _strip_grid(ground, beta, omega, track.half_width)[0][:, -1]
-        reach = max(float(np.hypot(np.abs(beta), strip_end).max()), float(gamma.max()))
-        surface = _tabulated(ground, beta, omega, reach, 0.0)
-        table = surface if depth == 0 else _tabulated(ground, beta, omega, float(gamma.max()), depth)
-    else:
-        surface = table if depth == 0 else None
-    return _track._ground_rows(track, ground, beta, omega, ys, gamma, dg, depth=depth, table=table, surface=surface)
+    tables = table if isinstance(table, dict) else {0.0: table} if table is not None else {}
+    if 0.0 not in tables:
+        tables[0.0] = coupling.table_for(ground, table_coverage(track, ground, beta, omega, depth=0.0,
+                                                                refinement=refinement))
+    if float(depth) not in tables:
+        tables[float(depth)] = coupling.table_for(ground, table_coverage(track, ground, beta, omega, depth=depth,
+                                                                         refinement=refinement), depth=depth)
+    rows = _track.wavenumber_ground_response(track, ground, beta, omega, ys, depth=depth,
+                                             table=tables[float(depth)], surface_table=tables[0.0], method=method,
+                                             refinement=refinement)
+    force = rows.pop("ground_force")
+    for name in ("u", "v", "w"):
+        rows[name] = rows[name] * force[:, None]
+    return rows
 
 
-def _tabulated(ground, beta, omega, reach, depth):
-    """A table covering |beta| ... hypot(|beta|, reach) and phase velocities up to |omega| / |beta|."""
-    k_lo = float(np.abs(beta).min())
-    k_hi = float(np.hypot(np.abs(beta).max(), reach))
-    v_hi = float((np.abs(omega) / np.abs(beta)).max())
-    return tabulate(ground, wavenumber_range=(0.99 * k_lo, 1.01 * k_hi), max_phase_velocity=1.01 * max(v_hi, 1.0),
-                    receiver_depth=depth)
+def table_coverage(track, ground, beta, omega, *, depth=0.0, refinement=1.0) -> tuple:
+    """The wavenumbers and phase velocities ``(k_min, k_max, v_max)`` that :func:`transfer` visits for these
+    rows: at ``depth`` 0 the strip integrals and the transfer, below it the transfer alone
+    (:func:`tgvkit.coupling.coverage`)."""
+    from . import track as _track
+
+    mode = _track.strip_load(track)
+    reach = float(coupling.gamma_reach(ground, beta, omega, track.half_width, depth=depth, load=mode,
+                                       refinement=refinement).max())
+    static_only = None if mode == "rocking" or depth != 0 else np.abs(beta) > _track.decoupled_wavenumber(track)
+    if depth != 0:
+        static_only = np.ones(np.size(beta), dtype=bool)  # the strip integrals use the surface table
+    return coupling.coverage(ground, beta, omega, track.half_width, static_only=static_only, reach=reach,
+                             refinement=refinement)
 
 
 def _doppler_wavenumber(omega_load, omega, c):
@@ -94,7 +109,7 @@ def _doppler_wavenumber(omega_load, omega, c):
 
 
 def load_spectrum(track, ground, speed, load_frequency, frequency, offset=(0.0,), *, x=0.0, depth=0.0,
-                  n_gamma=1024) -> xr.Dataset:
+                  method="auto", refinement=1.0) -> xr.Dataset:
     """Spectrum at a fixed point x of a unit load ``exp(i Omega t)`` passing x = 0 at t = 0 at ``speed``
     [m s per N]: ``W(x, omega) = exp(i beta x) w~(beta, omega) / c``, ``beta = (Omega - omega) / c``.
 
@@ -106,7 +121,7 @@ def load_spectrum(track, ground, speed, load_frequency, frequency, offset=(0.0,)
     ys = np.atleast_1d(np.asarray(offset, dtype=float))
     omega = 2 * np.pi * f
     beta = _doppler_wavenumber(2 * np.pi * fl, omega, c)
-    tr = transfer(track, ground, beta, omega, ys, depth=depth, n_gamma=n_gamma)
+    tr = transfer(track, ground, beta, omega, ys, depth=depth, method=method, refinement=refinement)
     weight = np.exp(1j * beta * x) / c
     ds = xr.Dataset({"rail": ("frequency", weight * tr["rail"], {"units": "m s N-1"}),
                      "interface": ("frequency", weight * tr["interface"], {"units": "m s N-1"}),
@@ -118,7 +133,7 @@ def load_spectrum(track, ground, speed, load_frequency, frequency, offset=(0.0,)
 
 
 def displacement_spectra(train, track, ground, speed, excitation_frequency, frequency, offset, *, x=0.0, depth=0.0,
-                         amplitude=1e-4, table=None, n_gamma=1024) -> xr.Dataset:
+                         amplitude=1e-4, table=None, method="auto") -> xr.Dataset:
     """Doppler displacement spectra of the rail, the interface and the ground at a fixed point (TGV output 3).
 
     Parameters
@@ -152,7 +167,7 @@ def displacement_spectra(train, track, ground, speed, excitation_frequency, freq
         ``v``, ``w`` (excitation_frequency, frequency, offset): complex time
         Fourier transforms [m s] (m per Hz).
     """
-    train = _as_train(train)
+    train = as_train(train)
     c = _validate.positive("displacement_spectra", "speed", speed)
     fe = _validate.frequencies("excitation_frequency", excitation_frequency)
     if np.any(fe < 0):
@@ -165,12 +180,21 @@ def displacement_spectra(train, track, ground, speed, excitation_frequency, freq
     loads = np.empty((fe.size, a.size), dtype=complex)
     static = fe == 0
     loads[static] = train.wheelset_loads
-    if (~static).any():
-        loads[~static] = amp * wheel_rail_forces(train, track, ground, c, fe[~static]).values
     omega_e = 2 * np.pi * fe
     omega = np.broadcast_to(2 * np.pi * f[None, :], (fe.size, f.size))
     beta = _doppler_wavenumber(omega_e[:, None], omega, c)
-    tr = transfer(track, ground, beta.ravel(), omega.ravel(), ys, depth=depth, table=table, n_gamma=n_gamma)
+    if ground is not None and table is None:
+        # one surface table for the wheel-rail forces and the transfer
+        from .interaction import table_coverage as forces_coverage
+
+        ranges = [table_coverage(track, ground, beta.ravel(), omega.ravel())]
+        if (~static).any():
+            ranges += forces_coverage(train, track, ground, c, fe[~static])
+        table = coupling.table_for(ground, *ranges)
+    surface = table.get(0.0) if isinstance(table, dict) else table
+    if (~static).any():
+        loads[~static] = amp * wheel_rail_forces(train, track, ground, c, fe[~static], table=surface).values
+    tr = transfer(track, ground, beta.ravel(), omega.ravel(), ys, depth=depth, table=table, method=method)
     phase = np.exp(1j * beta[..., None] * (x0 - a[None, None, :]))  # (fe, f, wheelset)
     weight = np.einsum("efl,el->ef", phase, loads) / c
     shape = (fe.size, f.size)
@@ -191,7 +215,7 @@ def displacement_spectra(train, track, ground, speed, excitation_frequency, freq
 
 
 def power_spectra(train, track, ground, speed, frequency, offset, *, irregularity, excitation_frequency=None, x=0.0,
-                  depth=0.0, pass_by_time=None, table=None, n_gamma=1024) -> xr.Dataset:
+                  depth=0.0, pass_by_time=None, table=None, method="auto") -> xr.Dataset:
     """One-sided power spectra of the displacement, velocity and acceleration at fixed points (TGV output 4).
 
     Seed 000 eq. (11), the expected energy spectrum ``|W(f)|^2`` of the
@@ -232,7 +256,7 @@ def power_spectra(train, track, ground, speed, frequency, offset, *, irregularit
     """
     from .irregularity import wavenumber_psd
 
-    train = _as_train(train)
+    train = as_train(train)
     c = _validate.positive("power_spectra", "speed", speed)
     f = _validate.frequencies("frequency", frequency, allow_zero=False)
     if np.any(f <= 0):
@@ -255,7 +279,7 @@ def power_spectra(train, track, ground, speed, frequency, offset, *, irregularit
     s_r = wavenumber_psd(model, beta_e, **params).values
     both = np.concatenate([f, -f])
     spec = displacement_spectra(train, track, ground, c, np.concatenate([[0.0], fe]), both, offset, x=x, depth=depth,
-                                amplitude=1.0, table=table, n_gamma=n_gamma)
+                                amplitude=1.0, table=table, method=method)
     n = f.size
     out = {}
     for name in ("rail", "u", "v", "w"):
@@ -348,7 +372,7 @@ def passing_frequencies(train, speed) -> dict:
     one wheelbase for a single vehicle), all from the leading vehicle.
     Entries a vehicle type does not have are omitted.
     """
-    train = _as_train(train)
+    train = as_train(train)
     c = _validate.positive("passing_frequencies", "speed", speed)
     veh = train.vehicles[0]
     out = {}
@@ -378,7 +402,7 @@ def pass_by_spectrum(train, track, ground, speed, frequency, *, x=0.0) -> xr.Dat
     xarray.Dataset
         ``train``, ``wheelset``, ``bogie``, ``vehicle`` [m s] against ``frequency``.
     """
-    train = _as_train(train)
+    train = as_train(train)
     c = _validate.positive("pass_by_spectrum", "speed", speed)
     f = _validate.frequencies("frequency", frequency, allow_zero=False)
     one = load_spectrum(track, ground, c, 0.0, f, x=x)["rail"].values  # per unit load, at x

@@ -45,13 +45,13 @@ import numpy as np
 import xarray as xr
 
 from . import _validate
-from ._kernels import table as _kt
+from . import coupling
 from ._labels import coord, stamp
-from .ground import GridWarning, GroundTable, _row_flexibility, _strip, _strip_grid, kernel_arrays, tabulate
+from .ground import GridWarning, GroundTable
 from .params import BallastedTrack, EmbankmentTrack, Ground, LateralTrack, SlabTrack, TorsionalTrack
 
 __all__ = ["dynamic_stiffness", "wavenumber_receptance", "receptance", "moving_load", "ground_response", "ground_table",
-           "train_ground_response",
+           "train_ground_response", "wavenumber_ground_response", "table_coverage", "strip_load", "decoupled_wavenumber", "progress",
            "critical_speed", "dispersion", "free_wavenumbers",
            "winkler_critical_speed", "embankment_stiffness", "default_wavenumbers"]
 
@@ -93,7 +93,7 @@ def _equivalent(track):
     return track
 
 
-def _strip_mode(track) -> str:
+def strip_load(track) -> str:
     """How the track loads the ground: uniform pz, uniform py, or the rocking pressure."""
     return {LateralTrack: "lateral", TorsionalTrack: "rocking"}.get(type(track), "vertical")
 
@@ -166,19 +166,21 @@ def dynamic_stiffness(track, beta, omega) -> tuple:
     return k, names
 
 
-def _decoupled_wavenumber(track) -> float:
+def decoupled_wavenumber(track) -> float:
     """Beyond this |beta| the rail's bending stiffness exceeds 100 times the pads' and the rail hardly feels
     the ground: the dynamic part of the strip integral changes the rail receptance by < 1e-4 there."""
     t = _equivalent(track)
     return (100 * t.pad_stiffness / t.rail_bending_stiffness) ** 0.25
 
 
-def wavenumber_receptance(track, ground, beta, omega, *, half_width=None, table=None) -> dict:
+def wavenumber_receptance(track, ground, beta, omega, *, half_width=None, table=None, refinement=1.0) -> dict:
     """Fourier-transformed rail and interface displacement per unit rail load [m2 N-1].
 
     ``{"rail": array, "interface": array}`` for paired ``beta``, ``omega``: the
     solution of the track's dynamic stiffness (plus ``1 / H(beta, omega)`` at the
-    interface when a ground is given) for a unit force on the rail. With a
+    interface when a ground is given) for a unit force on the rail, and on a
+    ground ``"ground_force"``, the force per unit length ``w_interface / H`` the
+    track puts on the ground [m-1 per unit rail load]. With a
     :class:`tgvkit.ground.GroundTable` the ground's flexibility is
     interpolated from it instead of evaluated.
     """
@@ -193,15 +195,18 @@ def wavenumber_receptance(track, ground, beta, omega, *, half_width=None, table=
         rhs[:, 0] = 1.0
         sol = np.linalg.solve(sub, rhs[..., None])[..., 0]
         return {"rail": sol[:, 0], "interface": np.zeros(beta.size, dtype=complex)}
-    sol, _ = _coupled(track, ground, k, beta, omega, half_width, table)
-    return {"rail": sol[:, 0], "interface": sol[:, n - 1]}
+    sol, h = _coupled(track, ground, k, beta, omega, half_width, table, refinement)
+    # the force per unit length the track puts on the ground (per unit rail load)
+    force = np.where(np.isfinite(h), sol[:, n - 1] / np.where(h == 0, 1.0, h), 0.0)
+    return {"rail": sol[:, 0], "interface": sol[:, n - 1], "ground_force": force}
 
 
-def _coupled(track, ground, k, beta, omega, half_width=None, table=None):
+def _coupled(track, ground, k, beta, omega, half_width=None, table=None, refinement=1.0):
     """Solve the track stiffness ``k`` plus the ground at the interface for a unit rail load: (solution, H)."""
     n = k.shape[0]
-    h = _strip(ground, kernel_arrays(ground), beta, omega, track.half_width if half_width is None else half_width,
-               static_only=np.abs(beta) > _decoupled_wavenumber(track), table=table, mode=_strip_mode(track))
+    h = coupling.strip_integral(ground, beta, omega, track.half_width if half_width is None else half_width,
+                                load=strip_load(track), static_only=np.abs(beta) > decoupled_wavenumber(track),
+                                table=table, refinement=refinement)
     with np.errstate(divide="ignore"):
         k[n - 1, n - 1] += np.where(np.isfinite(h), 1.0 / h, 0.0)
     rhs = np.zeros((beta.size, n, 1), dtype=complex)
@@ -229,14 +234,23 @@ def winkler_critical_speed(stiffness: float, bending_stiffness: float, mass: flo
     return (4 * k * ei / m**2) ** 0.25
 
 
-def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_extent=40.0, n_max=32768):
-    """Symmetric midpoint wavenumber grid (beta [rad m-1], step) for the track integrals.
+def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_extent=40.0, n_max=32768,
+                        refinement=1.0, graded=None):
+    """Symmetric midpoint wavenumber grid (beta [rad m-1], weights [rad m-1]) for the track integrals.
 
     The largest wavenumber is 20 times the track's ``(k/EI)^(1/4)`` (the
     neglected tail of the rail receptance ~ 1/(EI beta^4) is then ~3e-5 of
     the static deflection) and covers the ground's Rayleigh wavenumber
     (Doppler-shifted); the step resolves ``x_extent`` (periodic images at 8
-    times it) and the damped peaks of the integrand.
+    times it) and the damped peaks of the integrand. With ``graded`` (default:
+    on a ground, for the ground's field) the cells
+    next to beta = 0 are graded geometrically down to 1e-9 of the step
+    (:data:`GRADED_CELLS` cells each side, midpoints in ln beta): the
+    integrand of a load on a half-space is logarithmic there (a static line
+    load), and the plain midpoint rule's error on it, the 1/L images of the
+    field's slow tail (MODEL.md section 6), is removed at the cost of a few
+    rows. ``weights`` holds each point's cell width (the step, away from 0).
+    ``refinement`` r divides the step by r and extends the grid r times.
     """
     track = _equivalent(track)
     k_eff, m = _winkler_parameters(track)
@@ -247,18 +261,20 @@ def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_exten
     support = [track.pad_loss_factor, getattr(track, "ballast_loss_factor", 0.0), track.rail_loss_factor]
     etas = [max(support)]
     if ground is not None:
-        c_r = min(layer.rayleigh_speed for layer in ground.all_layers)
+        c_r = ground.min_rayleigh_speed
         k_r = omega / max(c_r - speed, 0.3 * c_r) if speed < c_r else omega / c_r
         beta_max = max(beta_max, 4 * k_r)
-        etas.append(min(layer.loss_factor for layer in ground.all_layers))
+        etas.append(ground.min_loss_factor)
     step = 2 * np.pi / (8 * x_extent)
     # peaks of the integrand (width ~ eta beta / 2 around the track's own wavenumber) come near the real
     # axis for harmonic loads and for constant loads near a critical speed
     v_track = winkler_critical_speed(k_eff, track.rail_bending_stiffness, m)
-    v_ground = min(layer.rayleigh_speed for layer in ground.all_layers) if ground is not None else np.inf
+    v_ground = ground.min_rayleigh_speed if ground is not None else np.inf
     if load_frequency != 0 or speed >= 0.5 * min(v_track, v_ground):
         eta = max(min(etas), 1e-3)
         step = min(step, eta * beta_track / 8)
+    r = _validate.positive("default_wavenumbers", "refinement", refinement)
+    step, beta_max = step / r, beta_max * r
     n = int(np.ceil(beta_max / step))
     if n > n_max:
         warnings.warn(f"the track wavenumber grid would need {2 * n} points; capped at {2 * n_max} "
@@ -266,7 +282,21 @@ def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_exten
         n = n_max
         step = beta_max / n
     half = (np.arange(n) + 0.5) * step
-    return np.concatenate([-half[::-1], half]), step
+    weights = np.full(n, step)
+    if graded is None:
+        graded = ground is not None
+    if graded:
+        edges = step * GRADING ** np.arange(GRADED_CELLS + 1)
+        graded = np.concatenate([np.sqrt(edges[:-1] * edges[1:]), [edges[-1] / 2]])
+        graded_w = np.concatenate([edges[:-1] - edges[1:], [edges[-1]]])
+        half = np.concatenate([graded[::-1], half[1:]])
+        weights = np.concatenate([graded_w[::-1], weights[1:]])
+    return np.concatenate([-half[::-1], half]), np.concatenate([weights[::-1], weights])
+
+
+#: the cells next to beta = 0 of :func:`default_wavenumbers` on a ground: widths step * GRADING^j
+GRADING = 0.5
+GRADED_CELLS = 30
 
 
 def _check_grid(track, beta, step, extent):
@@ -291,7 +321,7 @@ def _output_labels(track) -> tuple:
     return "m N-1", "displacement (down) per unit load"
 
 
-def _progress(values, what):
+def progress(values, what):
     """A tqdm progress bar over ``values`` when there are more than a few (long sweeps)."""
     if len(values) <= 3:
         return values
@@ -300,10 +330,32 @@ def _progress(values, what):
     return tqdm(values, desc=what, unit="speed", leave=False)
 
 
-def _to_space(values, beta, step, x):
-    """(1/2 pi) sum values(beta) exp(i beta x) d beta over the midpoint grid."""
+def _to_space(values, beta, weights, x):
+    """(1/2 pi) sum values(beta) exp(i beta x) d beta over the midpoint grid (cell widths ``weights``)."""
     phase = np.exp(1j * np.outer(x, beta))
-    return phase @ values.T * (step / (2 * np.pi))
+    return phase @ (values * weights).T / (2 * np.pi)
+
+
+def table_coverage(track, ground, speed, *, load_frequency=0.0, x_extent=40.0, wavenumbers=None, transfer=False,
+                   depth=0.0) -> list:
+    """The ground-table ranges ``(k_min, k_max, v_max)`` that :func:`moving_load` (and, with ``transfer``,
+    :func:`ground_response` at ``depth``) visit for these speeds and load frequencies, one per
+    (speed, load frequency), for :func:`tgvkit.coupling.table_for`."""
+    _check(track, ground)
+    if ground is None:
+        raise ValueError("table_coverage needs a Ground (a rigid foundation has no ground to tabulate)")
+    speeds = np.atleast_1d(np.asarray(speed, dtype=float))
+    freqs = _validate.frequencies("load_frequency", load_frequency)
+    if not np.all(np.isfinite(speeds)) or np.any(speeds < 0):
+        raise ValueError(f"speed must be finite and >= 0 [m/s]; got {speed!r}")
+    ranges = []
+    for c in speeds:
+        for f in freqs:
+            beta, weights = (wavenumbers if wavenumbers is not None
+                             else default_wavenumbers(track, ground, c, f, x_extent=x_extent, graded=transfer))
+            ranges.append(_table_range(track, ground, beta, 2 * np.pi * f - beta * c, np.max(weights),
+                                       transfer=transfer, depth=depth))
+    return ranges
 
 
 def ground_table(track, ground, speed, *, load_frequency=0.0, x_extent=40.0, wavenumbers=None,
@@ -328,33 +380,22 @@ def ground_table(track, ground, speed, *, load_frequency=0.0, x_extent=40.0, wav
     points_per_width : float
         As for :func:`tgvkit.ground.tabulate`.
     """
-    _check(track, ground)
-    if ground is None:
-        raise ValueError("ground_table needs a Ground (a rigid foundation has no ground to tabulate)")
-    speeds = np.atleast_1d(np.asarray(speed, dtype=float))
-    freqs = _validate.frequencies("load_frequency", load_frequency)
-    if not np.all(np.isfinite(speeds)) or np.any(speeds < 0):
-        raise ValueError(f"speed must be finite and >= 0 [m/s]; got {speed!r}")
-    k_lo, k_hi, v_hi = math.inf, 0.0, 0.0
-    beta_dec = _decoupled_wavenumber(track)
-    for c in speeds:
-        for f in freqs:
-            full = (wavenumbers if wavenumbers is not None
-                    else default_wavenumbers(track, ground, c, f, x_extent=x_extent))[0]
-            full_omega = 2 * np.pi * f - full * c
-            # (rocking has no closed-form static part: every row is summed)
-            rows = slice(None) if _strip_mode(track) == "rocking" else np.abs(full) <= beta_dec
-            beta, omega = full[rows], full_omega[rows]
-            edges = _strip_grid(ground, beta, omega, track.half_width)[0]
-            k_lo = min(k_lo, float(np.abs(beta).min()))
-            k_hi = max(k_hi, float(np.hypot(beta, edges[:, -1]).max()))
-            v_hi = max(v_hi, float((np.abs(omega) / np.abs(beta)).max()))
-            if transfer:
-                k_hi = max(k_hi, float(np.hypot(np.abs(full).max(), _gamma_max(track, ground, full_omega))))
-                v_hi = max(v_hi, float((np.abs(full_omega) / np.abs(full)).max()))
-                k_lo = min(k_lo, float(np.abs(full).min()))
-    return tabulate(ground, wavenumber_range=(k_lo, k_hi), max_phase_velocity=max(v_hi, 1.0),
-                    receiver_depth=depth if transfer else 0.0, points_per_width=points_per_width)
+    ranges = table_coverage(track, ground, speed, load_frequency=load_frequency, x_extent=x_extent,
+                            wavenumbers=wavenumbers, transfer=transfer, depth=depth)
+    return coupling.table_for(ground, *ranges, depth=depth if transfer else 0.0, points_per_width=points_per_width)
+
+
+def _table_range(track, ground, beta, omega, step, *, transfer=False, depth=0.0, refinement=1.0):
+    """The ground-table coverage of one beta grid (:func:`tgvkit.coupling.coverage`): the strip integrals
+    of the rows that need more than their static part, and with ``transfer`` the transfer to the ground."""
+    # (rocking has no closed-form static part: every row is summed)
+    static_only = None if strip_load(track) == "rocking" else np.abs(beta) > decoupled_wavenumber(track)
+    reach = None
+    if transfer:
+        reach = float(coupling.gamma_reach(ground, beta, omega, track.half_width, depth=depth,
+                                           load=strip_load(track), refinement=refinement).max())
+    return coupling.coverage(ground, beta, omega, track.half_width, static_only=static_only, reach=reach,
+                             k_floor=float(step) / 4, refinement=refinement)
 
 
 def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers=None, method="auto",
@@ -416,9 +457,9 @@ def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers
         _check_grid(track, wavenumbers[0], wavenumbers[1], extent)
     rail = np.empty((speeds.size, xs.size), dtype=complex)
     inter = np.empty_like(rail)
-    for i, c in enumerate(_progress(speeds, "moving load")):
+    for i, c in enumerate(progress(speeds, "moving load")):
         beta, step = wavenumbers if wavenumbers is not None else default_wavenumbers(track, ground, c, f,
-                                                                                     x_extent=extent)
+                                                                                     x_extent=extent, graded=False)
         omega = 2 * np.pi * f - beta * c
         rec = wavenumber_receptance(track, ground, beta, omega, table=table)
         rail[i] = _to_space(rec["rail"], beta, step, xs)
@@ -487,7 +528,7 @@ def critical_speed(track, ground, *, speeds=None, wavenumbers=None, tolerance=0.
         return abs(complex(moving_load(track, ground, float(c), x=[0.0], wavenumbers=wavenumbers, table=table,
                                        method=method)["rail"].values[0]))
 
-    values = np.array([deflection(c) for c in _progress(grid, "critical speed")])
+    values = np.array([deflection(c) for c in progress(grid, "critical speed")])
     i = int(np.argmax(values))
     if i in (0, grid.size - 1):
         warnings.warn("critical_speed: the largest deflection is at the end of the speed range", GridWarning,
@@ -510,7 +551,7 @@ def critical_speed(track, ground, *, speeds=None, wavenumbers=None, tolerance=0.
 
 
 def ground_response(track, ground, speed, *, load_frequency=0.0, x=0.0, offset=(0.0,), depth=0.0,
-                    wavenumbers=None, dgamma=None, n_gamma=1024, table=None) -> xr.Dataset:
+                    wavenumbers=None, dgamma=None, n_gamma=None, table=None, refinement=1.0) -> xr.Dataset:
     """Displacement of the ground due to a unit load moving along the rail (seed 000 outputs 0-2).
 
     The track passes the load to the ground as a force per unit length
@@ -539,9 +580,18 @@ def ground_response(track, ground, speed, *, load_frequency=0.0, x=0.0, offset=(
     wavenumbers : (array, float), optional
         The beta grid, as for :func:`moving_load`.
     dgamma, n_gamma :
-        The gamma grid: ``n_gamma`` midpoints each side of 0, step ``dgamma``
-        (default: periodic images at 8 times the largest offset, and a
-        largest wavenumber of 40 / b or 4 Rayleigh wavenumbers).
+        A uniform gamma grid instead of the default: ``n_gamma`` midpoints
+        (default 1024) each side of 0, step ``dgamma`` (default: periodic
+        images at 8 times the largest offset). By default each row of the beta
+        grid is integrated on its own segments in gamma
+        (:func:`tgvkit.coupling.transfer_quadrature`: the static field in
+        closed form on the surface, the surface-wave poles, the layering and
+        the oscillation at the farthest offset resolved), which keeps the
+        result within 1 % of a converged one (``tests/test_coupling.py``).
+    refinement : float
+        Divide every default step (beta and gamma) by this factor and extend
+        every default range by it: a convergence check of a result is the same
+        call with ``refinement=2``.
     table : GroundTable, optional
         A table made by :func:`tgvkit.ground.tabulate` for this ground and
         ``depth``, covering the wavenumbers and phase velocities of the grid:
@@ -563,96 +613,77 @@ def ground_response(track, ground, speed, *, load_frequency=0.0, x=0.0, offset=(
     ys = np.atleast_1d(np.asarray(offset, dtype=float))
     extent = max(float(np.abs(xs).max()), 1.0)
     beta, step = wavenumbers if wavenumbers is not None else default_wavenumbers(track, ground, c, f,
-                                                                                 x_extent=extent)
+                                                                                 x_extent=extent,
+                                                                                 refinement=refinement)
     omega = 2 * np.pi * f - beta * c
     if table is not None:
         if not isinstance(table, GroundTable):
             raise TypeError(f"table must be a GroundTable; got {type(table).__name__}")
         if abs(table.receiver_depth - float(depth)) > 1e-9 * max(1.0, float(depth)):
             raise ValueError(f"the GroundTable is for depth {table.receiver_depth} m; {depth} m was asked")
-    gamma, dg = _gamma_grid(track, ground, omega, ys, n_gamma, dgamma)
-    rows = _ground_rows(track, ground, beta, omega, ys, gamma, dg, depth=depth, table=table,
-                        surface=table if depth == 0 else None)
+    surface = table if depth == 0 else None
+    if table is None:
+        # one table for the strip integrals and the transfer (and one for the surface below it)
+        table = coupling.table_for(ground, _table_range(track, ground, beta, omega, np.max(step), transfer=True,
+                                                         depth=depth, refinement=refinement), depth=depth)
+        surface = table if depth == 0 else coupling.table_for(ground, _table_range(
+            track, ground, beta, omega, np.max(step), refinement=refinement))
+    rows = wavenumber_ground_response(track, ground, beta, omega, ys, depth=depth, table=table,
+                                      surface_table=surface, refinement=refinement,
+                                      gamma_grid=None if dgamma is None and n_gamma is None else
+                                      (dgamma if dgamma is not None else _user_dgamma(ys, track), n_gamma or 1024))
     ex = np.exp(1j * np.outer(xs, beta)) * (step / (2 * np.pi))
-    out = {name: ex @ rows[name] for name in ("u", "v", "w")}
-    mode = _strip_mode(track)
+    out = {name: ex @ (rows[name] * rows["ground_force"][:, None]) for name in ("u", "v", "w")}
+    mode = strip_load(track)
     coords = {"x": coord("x", xs), "offset": coord("offset", ys)}
     longs = {"u": "ground displacement along the track", "v": "ground displacement across the track",
              "w": "vertical ground displacement (down)"}
     units = "m N-1 m-1" if mode == "rocking" else "m N-1"  # per unit moment for the torsional track
     ds = xr.Dataset({name: (("x", "offset"), val, {"units": units, "long_name": longs[name]})
                      for name, val in out.items()}, coords=coords)
-    ds.attrs.update(dgamma=dg, n_gamma=int(n_gamma))
+    if dgamma is not None or n_gamma is not None:
+        ds.attrs.update(dgamma=float(dgamma if dgamma is not None else _user_dgamma(ys, track)),
+                        n_gamma=int(n_gamma or 1024))
+    else:
+        ds.attrs["gamma_quadrature"] = "adaptive"
     return stamp(ds, track=track, ground=ground, speed=c, load_frequency=f, depth=float(depth))
 
 
-def _gamma_max(track, ground, omega):
-    """The default largest gamma of the ground transfer: 40 / b, or 4 Rayleigh wavenumbers of the largest |omega|."""
-    c_r = min(layer.rayleigh_speed for layer in ground.all_layers)
-    return max(40.0 / track.half_width, 4 * float(np.abs(omega).max()) / c_r)
+def _user_dgamma(offset, track):
+    """The gamma step that goes with a given ``n_gamma``: periodic images at 8 times the largest offset."""
+    return 2 * np.pi / (8 * max(float(np.abs(offset).max()), track.half_width))
 
 
-def _gamma_grid(track, ground, omega, offset, n_gamma, dgamma=None):
-    """``n_gamma`` midpoints each side of 0 (step ``dgamma``, default: periodic images at 8 times the largest
-    offset, within :func:`_gamma_max`): (gamma, step)."""
-    dg = dgamma if dgamma is not None else min(2 * np.pi / (8 * max(float(np.abs(offset).max()), track.half_width)),
-                                               _gamma_max(track, ground, omega) / n_gamma)
-    half = (np.arange(n_gamma) + 0.5) * dg
-    return np.concatenate([-half[::-1], half]), dg
+def wavenumber_ground_response(track, ground, beta, omega, offset, *, depth=0.0, table=None, surface_table=None,
+                               method="auto", gamma_grid=None, refinement=1.0) -> dict:
+    """The track and the ground per unit rail load at paired rows (beta_i, omega_i), transformed back in y.
 
-
-def _strip_load_transform(track, gamma):
-    """The transform over |y| <= b of the traction the track puts on the ground per unit force (or moment)."""
-    b = track.half_width
-    if _strip_mode(track) == "rocking":
-        # the pressure 3 M / (2 b^2) * y / b per unit moment M
-        x_b = gamma * b
-        return 1.5 / b**2 * -2j * (np.sin(x_b) - x_b * np.cos(x_b)) / (b * gamma**2)
-    return np.sinc(gamma * b / np.pi)
-
-
-def _ground_rows(track, ground, beta, omega, offset, gamma, dg, *, depth=0.0, table=None, surface=None):
-    """The track and the ground per unit rail load at paired (beta_i, omega_i), transformed back in y.
-
-    ``rail``, ``interface`` (n,) and ``u``, ``v``, ``w`` (n, n_offset):
-    ``(1/2 pi) sum_gamma G_i(beta, gamma, omega; depth) Q(gamma) F(beta) exp(i gamma y) d gamma`` with
-    ``F = w_interface / H`` the force per unit length under the track. The strip integrals use the
-    surface table ``surface``, the transfer the table ``table`` (at ``depth``); either may be None
-    (direct evaluation).
+    ``rail``, ``interface``, ``ground_force`` (n,) (:func:`wavenumber_receptance`) and ``u``, ``v``,
+    ``w`` (n, n_offset), the ground's displacement per unit force per unit length under the track
+    (:func:`tgvkit.coupling.ground_transfer`): multiply by ``ground_force`` for the response to the
+    unit rail load. ``surface_table`` serves the strip integrals, ``table`` (at ``depth``) the transfer;
+    either may be None (direct evaluation).
     """
-    k, names = dynamic_stiffness(track, beta, omega)
-    n = len(names)
-    sol, h = _coupled(track, ground, k, beta, omega, table=surface)
-    force = np.where(np.isfinite(h), sol[:, n - 1] / h, 0.0)  # per unit length on the ground
-    column = 1 if _strip_mode(track) == "lateral" else 2  # the traction the track puts on the ground: py or pz
-    if table is not None:
-        table.check(ground, np.hypot(np.abs(beta), np.abs(gamma).min()), np.hypot(np.abs(beta), np.abs(gamma).max()),
-                    np.abs(omega))
-    arrays = kernel_arrays(ground, 0.0, depth)
-    # the strip's spread and the transform back to the offsets in one matrix (gamma, offset)
-    ey = _strip_load_transform(track, gamma)[:, None] * np.exp(1j * np.outer(gamma, offset)) * (dg / (2 * np.pi))
-    out = {"rail": sol[:, 0], "interface": sol[:, n - 1]}
-    out.update({name: np.empty((beta.size, np.size(offset)), dtype=complex) for name in ("u", "v", "w")})
-    # in chunks of rows: the flexibility of every (beta, gamma) at once would need gigabytes
-    chunk = max(1, int(2**22 // gamma.size))
-    for start in range(0, beta.size, chunk):
-        rows = slice(start, min(start + chunk, beta.size))
-        bb, ww = np.ascontiguousarray(beta[rows]), np.ascontiguousarray(omega[rows])
-        if table is None:
-            full = np.empty((3, 3, bb.size, gamma.size), dtype=complex)
-            _row_flexibility(arrays, bb, gamma, ww, full, np.empty((3, 3, 1, 1), dtype=complex))
-            flex = full[:, column]
-        else:
-            flex = np.empty((3, bb.size, gamma.size), dtype=complex)
-            _kt.load_grid(bb, gamma, ww, column, table.values, *table.grid, flex)
-            at_zero = ww == 0  # not in the table (elastic with hysteretic damping): evaluated directly
-            if at_zero.any():
-                full = np.empty((3, 3, int(at_zero.sum()), gamma.size), dtype=complex)
-                _row_flexibility(arrays, bb[at_zero], gamma, ww[at_zero], full, np.empty((3, 3, 1, 1), dtype=complex))
-                flex[:, at_zero] = full[:, column]
-        for i, name in enumerate(("u", "v", "w")):
-            out[name][rows] = (flex[i] @ ey) * force[rows, None]
+    beta = np.asarray(beta, dtype=float)
+    omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
+    out = wavenumber_receptance(track, ground, beta, omega, table=surface_table, refinement=refinement)
+    # rows whose force on the ground is below 1e-9 of the largest (the rail's bending has taken the load)
+    # contribute nothing measurable: they are skipped
+    force = np.abs(out["ground_force"])
+    rows = force >= NEGLIGIBLE_FORCE * force.max()
+    ys = np.atleast_1d(np.asarray(offset, dtype=float))
+    part = coupling.ground_transfer(ground, beta[rows], omega[rows], ys, half_width=track.half_width,
+                                    load=strip_load(track), depth=depth, table=table, method=method,
+                                    gamma_grid=gamma_grid, refinement=refinement)
+    for name in ("u", "v", "w"):
+        full = np.zeros((beta.size, ys.size), dtype=complex)
+        full[rows] = part[name]
+        out[name] = full
     return out
+
+
+#: relative force per unit length below which a row's transfer to the ground is skipped
+NEGLIGIBLE_FORCE = 1e-9
 
 
 def _undamped(track):
@@ -784,7 +815,7 @@ def _coupled_waves(track, ground, freq, n):
 
 
 def train_ground_response(train, track, ground, speed, *, x=0.0, offset=(0.0,), depth=0.0, table=None,
-                          dgamma=None, n_gamma=1024) -> xr.Dataset:
+                          dgamma=None, n_gamma=None) -> xr.Dataset:
     """Ground displacement due to a train's quasi-static axle loads moving along the rail [m].
 
     The superposition of :func:`ground_response` over the wheelsets,

@@ -1,0 +1,101 @@
+"""The track-ground coupling module: closed-form static transfers, the two gamma transforms against each other
+and against a brute-force sum, and the converged default grids (issue: converged defaults)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import tgvkit as tg
+from tgvkit import coupling
+
+#: the independent reference case of the architecture issue: the seed 000 track on a homogeneous half-space
+HALF_SPACE = tg.Ground((), tg.Layer(np.inf, 30e6, 0.47, 1550.0, 0.1))
+
+
+def test_static_transfer_against_a_numerical_integral():
+    # (1/2 pi) int Q(gamma) A / sqrt(a^2 + gamma^2) exp(i gamma y) d gamma and the two horizontal forms, on a
+    # fine grid out to gamma = 4000 (the integrands decay like 1/gamma^2): 1e-4 of the largest value
+    b, beta, a = 1.35, 0.4, 0.5
+    g = (np.arange(2_000_000) + 0.5) * 2e-3
+    q = np.sinc(g * b / np.pi)
+    ys = np.array([0.0, 1.0, 5.0])
+    got = coupling.static_transfer([beta], [a], ys, b)[:, 0]
+    w = [(q / np.sqrt(a * a + g * g) * np.cos(g * y)).sum() * 2e-3 / np.pi for y in ys]
+    u = [(q * beta / (a * a + g * g) * np.cos(g * y)).sum() * 2e-3 / np.pi for y in ys]
+    v = [1j * (q * g / (a * a + g * g) * np.sin(g * y)).sum() * 2e-3 / np.pi for y in ys]
+    for mine, ref in zip(got, (u, v, w)):
+        np.testing.assert_allclose(mine, ref, atol=1e-4 * np.abs(ref).max())
+
+
+def test_ground_transfer_against_a_brute_force_sum():
+    """Per-row segments with the static part in closed form, against the plain midpoint sum on a fine grid
+    out to gamma = 400 (its own truncation error is about 1e-4 of the value on the centre line): 2e-3."""
+    ground, b = tg.examples.seed000_ground(), 1.35
+    beta = np.array([0.05, 0.3, 1.0, 3.0])
+    omega = -beta * 40.0
+    ys = np.array([0.0, 5.0])
+    got = coupling.ground_transfer(ground, beta, omega, ys, half_width=b, method="direct")
+    arrays = tg.ground.kernel_arrays(ground)
+    g = (np.arange(400_000) + 0.5) * 1e-3
+    for i, (bb, ww) in enumerate(zip(beta, omega)):
+        k = np.hypot(bb, g)
+        res = tg.ground.radial(arrays, k, np.array([ww]))[:, 0]
+        q = np.sinc(g * b / np.pi) * 1e-3 / np.pi
+        w = np.array([(res[3] * q * np.cos(g * y)).sum() for y in ys])
+        u = np.array([(bb / k * res[1] * q * np.cos(g * y)).sum() for y in ys])
+        np.testing.assert_allclose(got["w"][i], w, rtol=2e-3, atol=2e-3 * np.abs(w).max())
+        np.testing.assert_allclose(got["u"][i], u, rtol=2e-3, atol=2e-3 * np.abs(u).max())
+
+
+def test_fft_and_direct_transfers_agree():
+    """Uniform offsets by FFT over a uniform gamma grid (the TGV program's way) against the exact sums on
+    per-row segments: 1e-2 of the largest value (the FFT grid's period and range are the program's)."""
+    ground, b = tg.examples.seed000_ground(), 1.35
+    f = np.array([5.0, 20.0, 40.0])
+    omega = 2 * np.pi * f
+    beta = -omega / 25.0
+    ys = np.arange(32) * 0.25
+    fft = coupling.ground_transfer(ground, beta, omega, ys, half_width=b, method="fft")
+    direct = coupling.ground_transfer(ground, beta, omega, ys, half_width=b, method="direct")
+    for name in "uvw":
+        scale = np.abs(direct[name]).max()
+        assert np.abs(fft[name] - direct[name]).max() < 1e-2 * scale, name
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("speed", [40.0, 90.0])
+def test_default_ground_response_is_converged(speed):
+    """The largest surface displacement along x at 5 and 10 m from the track, default grids against the same
+    call with every step divided and every range multiplied by 1.5 (computed here): within 1 %. Measured:
+    3e-5 and 7e-5 at 40 m/s, 4e-5 and 5e-5 at 90 m/s (against refinement 2)."""
+    track = tg.examples.seed000_track()
+    x = np.linspace(-30, 30, 61)
+    default = tg.track.ground_response(track, HALF_SPACE, speed, x=x, offset=[5.0, 10.0])
+    fine = tg.track.ground_response(track, HALF_SPACE, speed, x=x, offset=[5.0, 10.0], refinement=1.5)
+    a, b = (np.abs(d["w"]).max("x").values for d in (default, fine))
+    np.testing.assert_allclose(a, b, rtol=1e-2)
+
+
+@pytest.mark.parametrize("speed", [40.0, 90.0])
+def test_default_load_spectrum_is_converged(speed):
+    """A constant unit load at 5 Hz seen at 5 and 10 m: default against refinement 3 (computed here), within
+    1 % (measured: 9e-4 at 40 m/s, 10 m; below 1e-4 elsewhere)."""
+    track = tg.examples.seed000_track()
+    a, b = (np.abs(tg.spectra.load_spectrum(track, HALF_SPACE, speed, 0.0, [5.0], [5.0, 10.0],
+                                            refinement=r)["w"].values) for r in (1.0, 3.0))
+    np.testing.assert_allclose(a, b, rtol=1e-2)
+
+
+def test_no_private_imports_across_modules():
+    # one module uses another's public functions only
+    import pathlib
+    import re
+
+    root = pathlib.Path(tg.__file__).parent
+    bad = []
+    for path in root.glob("*.py"):
+        for line in path.read_text().splitlines():
+            if re.search(r"from \.(ground|track|spectra|interaction|coupling|vehicle|params) import .*\b_[a-z]", line):
+                bad.append(f"{path.name}: {line.strip()}")
+    assert not bad, bad

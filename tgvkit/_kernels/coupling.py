@@ -1,0 +1,256 @@
+"""Numba kernels of the track-ground coupling: the strip integrals and the transfer to offsets across the track.
+
+Both integrate the ground's flexibility ``G(k = sqrt(beta^2 + gamma^2), omega)``
+over the wavenumber gamma across the track, at paired rows ``(beta_i,
+omega_i)``, and take ``G`` from a speed-independent table
+(:mod:`tgvkit._kernels.table`) where the table covers the point, and from the
+ground kernel otherwise (:func:`green`): points below the table's smallest
+wavenumber, above its largest wavenumber or phase velocity, and at
+``omega = 0`` (not in the table, see there) are evaluated directly, so a table
+never extrapolates.
+
+Strip loads (the traction the track puts on the ground, per unit force or
+moment and per unit length, transformed over ``|y| <= b``), ``mode``:
+
+- 0, vertical: uniform ``pz``, ``Q = sinc(gamma b)`` (seed 000 ``chbar``);
+- 1, lateral: uniform ``py``, ``Q = sinc(gamma b)``;
+- 2, rocking: ``pz = 3 y / (2 b^3)`` per unit moment,
+  ``Q = (3 / (2 b^2)) (-2i) (sin x - x cos x) / (b gamma^2)``, ``x = gamma b``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._numba import njit, prange
+from .ground import N_OUT, make_workspace, point
+from .table import _weights, lookup, rocking_weight
+
+
+@njit
+def green(k, omega, comps, use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta,
+          half_space, damping, omega_ref, rcv, res, ws, wk, wv):
+    """``res[q]`` for q in ``comps`` at (k, omega): cubic interpolation in the table where it covers the
+    point, the ground kernel elsewhere."""
+    if use_table and omega != 0.0 and k >= kmin and k <= kmax and abs(omega) <= vmax * k:
+        for n in range(comps.size):
+            res[comps[n]] = lookup(table, comps[n], lnk0, dlnk, ds, v0, k, omega, wk, wv)
+    else:
+        point(k, omega, h, lam, mu, rho, eta, half_space, damping, omega_ref, 0, rcv, False, res, ws)
+
+
+@njit
+def strip_transform(g, b, mode):
+    """The strip load's transform Q(gamma) (see the module docstring); gamma > 0."""
+    x = g * b
+    if mode == 2:
+        if x < 1e-2:
+            q = b * b * x * (1.0 / 3.0 - x * x / 30.0)  # (sin x - x cos x) / gamma^2 by its series
+        else:
+            q = (np.sin(x) - x * np.cos(x)) / (g * g)
+        return 1.5 / (b * b) * (-2j) * q / b
+    return np.sin(x) / x + 0j
+
+
+#: three-point Gauss-Legendre nodes and weights on [-1, 1]
+GL_NODES = np.array([-np.sqrt(0.6), 0.0, np.sqrt(0.6)])
+GL_WEIGHTS = np.array([5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0])
+
+
+@njit
+def _components(mode, comps):
+    if mode == 1:
+        comps[0] = 0
+        comps[1] = 4
+        comps[2] = 2
+        return 3
+    comps[0] = 1
+    comps[1] = 3
+    return 2
+
+
+@njit(parallel=True)
+def strip_remainder(beta, omega, half_width, mode, a_static, edges, steps, h, lam, mu, rho, eta, half_space,
+                    damping, omega_ref, use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, out):
+    """The strip integrals of the track-ground coupling without their static parts, per row i.
+
+    ``(1/pi) int f(gamma) d gamma`` over ``[0, edges[i, -1]]`` by the midpoint rule on the segments
+    ``[edges[i, s], edges[i, s + 1]]`` with steps ``steps[i, s]``, with ``f`` by ``mode``:
+
+    - 0, vertical (seed 000 ``chbar``): ``(G_zz - A / k) sinc(gamma b)``;
+    - 1, lateral: ``(G_yy - (C gamma^2 + D beta^2) / k^3) sinc(gamma b)``,
+      ``G_yy = (gamma^2 G_rr + beta^2 G_tt) / k^2``;
+    - 2, rocking: ``G_zz |Q(gamma)|^2 (4 b^4 / 9)`` (no static part: the integrand is regular at 0).
+
+    ``a_static[i] = (A, 0)`` or ``(C, D)``: the high-wavenumber (static) limits, which the caller
+    integrates in closed form.
+    """
+    nb = beta.size
+    nl = h.size
+    nseg = steps.shape[1]
+    for i in prange(nb):
+        ws = make_workspace(nl)
+        res = np.zeros(N_OUT, dtype=np.complex128)
+        wk = np.empty(4)
+        wv = np.empty(4)
+        comps = np.empty(2, dtype=np.int64)
+        nc = 1
+        comps[0] = 3
+        if mode == 1:
+            comps[0] = 0
+            comps[1] = 4
+            nc = 2
+        total = 0j
+        b2 = beta[i] * beta[i]
+        for seg in range(nseg):
+            g0 = edges[i, seg]
+            g1 = edges[i, seg + 1]
+            if g1 <= g0:
+                continue
+            n = int(np.ceil((g1 - g0) / steps[i, seg]))
+            d = (g1 - g0) / n
+            for j in range(n):
+                g = g0 + (j + 0.5) * d
+                k2 = b2 + g * g
+                k = np.sqrt(k2)
+                w_i = omega[i]
+                if use_table and w_i != 0.0 and k >= kmin and k <= kmax and abs(w_i) <= vmax * k:
+                    for n_c in range(nc):
+                        res[comps[n_c]] = lookup(table, comps[n_c], lnk0, dlnk, ds, v0, k, w_i, wk, wv)
+                else:
+                    point(k, w_i, h, lam, mu, rho, eta, half_space, damping, omega_ref, 0, 0, False, res, ws)
+                x = g * half_width
+                if mode == 0:
+                    total += (res[3] - a_static[i, 0] / k) * (np.sin(x) / x) * d
+                elif mode == 1:
+                    gyy = (g * g * res[0] + b2 * res[4]) / k2
+                    total += (gyy - (a_static[i, 0] * g * g + a_static[i, 1] * b2) / (k2 * k)) * (np.sin(x) / x) * d
+                else:
+                    total += res[3] * rocking_weight(g, half_width) * d
+        out[i] = total / np.pi
+
+
+@njit
+def _row_values(b, omega, g, mode, half_width, subtract, a_top, b_top, kappa2, comps, use_table, table, lnk0,
+                dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta, half_space, damping, omega_ref, rcv, res, ws,
+                wk, wv, val):
+    """``val[c]`` = (u, v, w)(beta, gamma > 0) per unit strip load, times Q(gamma), less the regularised
+    static part when ``subtract``; returns the parity flags (1 even, -1 odd in gamma) packed as an int."""
+    k2 = b * b + g * g
+    k = np.sqrt(k2)
+    green(k, omega, comps, use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta,
+          half_space, damping, omega_ref, rcv, res, ws, wk, wv)
+    q = strip_transform(g, half_width, mode)
+    c = b / k
+    s = g / k
+    if mode == 1:
+        grr = res[0]
+        gtt = res[4]
+        val[0] = c * s * (grr - gtt) * q
+        val[1] = (s * s * grr + c * c * gtt) * q
+        val[2] = s * res[2] * q
+        return
+    grz = res[1]
+    gzz = res[3]
+    if subtract:
+        # the top material's static field, regularised at k -> 0 on the scale kappa (closed form added back
+        # by the caller): A / sqrt(k^2 + kappa^2), B beta / (k^2 + kappa^2), B gamma / (k^2 + kappa^2)
+        r2 = k2 + kappa2
+        gzz = gzz - a_top / np.sqrt(r2)
+        cu = c * grz - b_top * b / r2
+        cv = s * grz - b_top * g / r2
+    else:
+        cu = c * grz
+        cv = s * grz
+    val[0] = cu * q
+    val[1] = cv * q
+    val[2] = gzz * q
+
+
+@njit
+def _parity(mode, comp):
+    """+1 where the component is even in gamma (cos transform), -1 where odd (i sin transform)."""
+    if mode == 0:
+        return -1 if comp == 1 else 1
+    if mode == 1:
+        return 1 if comp == 1 else -1
+    return 1 if comp == 1 else -1  # rocking: Q odd, so u and w odd, v even
+
+
+@njit(parallel=True)
+def transfer_rows(beta, omega, edges, steps, offsets, mode, half_width, subtract, a_top, b_top, kappa2, h, lam, mu,
+                  rho, eta, half_space, damping, omega_ref, rcv, use_table, table, lnk0, dlnk, ds, v0, kmin, kmax,
+                  vmax, out):
+    """``out[c, i, o] = (1/2 pi) int G_c(beta_i, gamma, omega_i) Q(gamma) exp(i gamma y_o) d gamma`` (less the
+    regularised static part with ``subtract``), on row i's own segments, summed exactly at every offset.
+
+    Both signs of gamma come from the parity of each component: even ones give ``2 cos(gamma y)``, odd
+    ones ``2i sin(gamma y)``.
+    """
+    nb = beta.size
+    nl = h.size
+    ny = offsets.size
+    nseg = steps.shape[1]
+    for i in prange(nb):
+        ws = make_workspace(nl)
+        res = np.zeros(N_OUT, dtype=np.complex128)
+        wk = np.empty(4)
+        wv = np.empty(4)
+        comps = np.empty(3, dtype=np.int64)
+        nc = _components(mode, comps)
+        val = np.zeros(3, dtype=np.complex128)
+        acc = np.zeros((3, ny), dtype=np.complex128)
+        for seg in range(nseg):
+            g0 = edges[i, seg]
+            g1 = edges[i, seg + 1]
+            if g1 <= g0:
+                continue
+            # three-point Gauss-Legendre panels, each three steps wide: as many points as the midpoint rule,
+            # error O(h^6) on the smooth stretches (the evanescent field far from the track is a small
+            # difference of large terms, which the midpoint rule's O(h^2) leaves as noise)
+            n = int(np.ceil((g1 - g0) / (3 * steps[i, seg])))
+            panel = (g1 - g0) / n
+            for jj in range(3 * n):
+                j = jj // 3
+                node = jj - 3 * j
+                g = g0 + (j + 0.5 + 0.5 * GL_NODES[node]) * panel
+                d = 0.5 * panel * GL_WEIGHTS[node]
+                _row_values(beta[i], omega[i], g, mode, half_width, subtract, a_top[i], b_top[i], kappa2[i],
+                            comps[:nc], use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta,
+                            half_space, damping, omega_ref, rcv, res, ws, wk, wv, val)
+                for o in range(ny):
+                    arg = g * offsets[o]
+                    cs = np.cos(arg) * d
+                    sn = np.sin(arg) * d
+                    for comp in range(3):
+                        if _parity(mode, comp) == 1:
+                            acc[comp, o] += val[comp] * cs
+                        else:
+                            acc[comp, o] += val[comp] * (1j * sn)
+        for comp in range(3):
+            for o in range(ny):
+                out[comp, i, o] = acc[comp, o] / np.pi
+
+
+@njit(parallel=True)
+def transfer_line(beta, omega, dgamma, nhalf, mode, half_width, subtract, a_top, b_top, kappa2, h, lam, mu, rho, eta,
+                  half_space, damping, omega_ref, rcv, use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, out):
+    """``out[c, i, j]``: the integrand of :func:`transfer_rows` at ``gamma_j = (j + 1/2) dgamma[i]``,
+    ``j < nhalf``, for a uniform-grid (FFT) transform by the caller."""
+    nb = beta.size
+    nl = h.size
+    for i in prange(nb):
+        ws = make_workspace(nl)
+        res = np.zeros(N_OUT, dtype=np.complex128)
+        wk = np.empty(4)
+        wv = np.empty(4)
+        comps = np.empty(3, dtype=np.int64)
+        nc = _components(mode, comps)
+        val = np.zeros(3, dtype=np.complex128)
+        for j in range(nhalf):
+            g = (j + 0.5) * dgamma[i]
+            _row_values(beta[i], omega[i], g, mode, half_width, subtract, a_top[i], b_top[i], kappa2[i], comps[:nc],
+                        use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta, half_space,
+                        damping, omega_ref, rcv, res, ws, wk, wv, val)
+            for comp in range(3):
+                out[comp, i, j] = val[comp]

@@ -1,0 +1,568 @@
+"""The track-ground coupling: strip compliances, the transfer from the track's interface force to the ground at
+offsets across the track, and the ground table a set of rows needs (seed 000 section 2.3, ``chbar``,
+``icouple = 1``).
+
+The track meets the ground on the strip ``|y| <= b``. For fields
+``exp(i (omega t + beta x))`` along the track, the ground enters the track
+through the strip compliance
+
+.. math::
+
+    \\tilde H(\\beta, \\omega) = \\frac{1}{2\\pi} \\int G_{zz}(\\beta, \\gamma, \\omega)\\, Q(\\gamma)\\, d\\gamma,
+
+the centre-line displacement per unit force per unit length spread over the
+strip (``Q = sinc(gamma b)``), and the force per unit length ``F(beta)`` that
+the track puts on the ground reaches a point at offset y as
+
+.. math::
+
+    \\tilde u_i(\\beta, y) = \\frac{F(\\beta)}{2\\pi} \\int G_{iz}(\\beta, \\gamma, \\omega)\\, Q(\\gamma)\\,
+    e^{i \\gamma y}\\, d\\gamma .
+
+Both integrals over gamma are evaluated here, and this module is the one place
+that decides which wavenumbers and phase velocities a ground table
+(:func:`tgvkit.ground.tabulate`) must cover for them (:func:`coverage`,
+:func:`table_for`). Points a table does not cover are evaluated directly, never
+extrapolated.
+
+Quadrature (per row ``(beta_i, omega_i)``, :func:`strip_quadrature`): the
+midpoint rule on segments in gamma: a fine segment near 0 (the static part
+``1/sqrt(beta^2 + gamma^2)`` varies on the scale beta), the surface-wave poles
+(step ``eta |omega| / (8 c_max)``, four points per half-width), the layering
+(the remainder varies on the scale of the thinnest layer), then the smooth tail.
+On the surface the static field of the top material, regularised at small k
+(``A / sqrt(k^2 + kappa^2)``, ``kappa = |omega| / c_R``), is subtracted from
+the integrand and added back in closed form (:func:`static_transfer`), so the
+truncated tail of the gamma integral costs nothing.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+
+import numpy as np
+import xarray as xr
+
+from . import _validate
+from ._kernels import coupling as _kc
+from ._labels import coord, stamp
+from .ground import GridWarning, GroundTable, kernel_arrays, static_constants, tabulate
+from .params import Ground
+
+__all__ = ["STRIP_LOADS", "strip_compliance", "strip_integral", "strip_quadrature", "transfer_quadrature",
+           "ground_transfer", "static_transfer", "coverage", "table_for", "strip_load_transform"]
+
+#: the strip loads the tracks put on the ground, and the kernels' numbering of them
+STRIP_LOADS = {"vertical": 0, "lateral": 1, "rocking": 2}
+
+#: offsets spaced uniformly, at least this many, are transformed by FFT over gamma (as the TGV program does)
+FFT_MIN_OFFSETS = 16
+#: the largest FFT over gamma for one row; rows that would need more are summed on their own segments
+FFT_MAX_POINTS = 1 << 16
+#: the largest oversampling m of the FFT's gamma range (pi m / dy); 1 is the TGV program's grid
+FFT_MAX_OVERSAMPLING = 1
+
+
+def _load(load):
+    if load not in STRIP_LOADS:
+        raise ValueError(f"load must be one of {sorted(STRIP_LOADS)}; got {load!r}")
+    return STRIP_LOADS[load]
+
+
+def _table_args(table):
+    """The kernels' table arguments: (use_table, values, lnk0, dlnk, ds, v0, kmin, kmax, vmax)."""
+    if table is None:
+        return (False, np.zeros((5, 4, 4), dtype=np.complex128), 0.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0)
+    lo, hi = table.wavenumber_range
+    # the interpolation stencil needs the nodes around a point: three extra nodes at each end (tabulate)
+    kmin = math.exp(table.lnk0 + 3 * table.dlnk)
+    kmax = math.exp(table.lnk0 + (table.values.shape[1] - 4) * table.dlnk)
+    return (True, table.values, table.lnk0, table.dlnk, table.ds, table.v0, kmin, kmax,
+            table.v0 * math.sinh((table.values.shape[2] - 4) * table.ds))
+
+
+def _arrays(ground, depth=0.0):
+    a = kernel_arrays(ground, 0.0, depth)
+    return (a["h"], a["lam"], a["mu"], a["rho"], a["eta"], a["half_space"], a["damping"], a["omega_ref"]), a["rcv"]
+
+
+def _ground_table(table, ground, depth):
+    if table is None:
+        return None
+    if not isinstance(table, GroundTable):
+        raise TypeError(f"table must be a GroundTable; got {type(table).__name__}")
+    if table.ground != ground:
+        raise ValueError("the GroundTable was made for another ground")
+    if abs(table.receiver_depth - float(depth)) > 1e-9 * max(1.0, float(depth)):
+        raise ValueError(f"the GroundTable is for depth {table.receiver_depth} m; {depth} m was asked")
+    return table
+
+
+# --------------------------------------------------------------------------- strip integrals
+
+
+def _check_cover(table, beta, omega, edges):
+    """A given table must reach the largest wavenumber and phase velocity the rows visit (ValueError);
+    points below its smallest wavenumber (the rows nearest beta = 0) are evaluated directly."""
+    used = edges[:, -1] > 0
+    lo, _ = table.wavenumber_range
+    rows = used & (np.abs(beta) >= lo)
+    table.check(table.ground, np.maximum(np.abs(beta[used]), lo), np.hypot(beta[used], edges[used, -1]),
+                np.where(rows[used], np.abs(omega[used]), 0.0))
+
+
+def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refinement=1.0) -> tuple:
+    """The gamma segments of the strip integrals per row: ``(edges, steps)``, arrays (n, nseg + 1), (n, nseg).
+
+    Row i integrates over ``[edges[i, s], edges[i, s + 1]]`` with a step of at
+    most ``steps[i, s]`` [rad m-1]: near 0 (steps of |beta| / 10 out to 10
+    |beta|), over the surface-wave poles (four points per pole half-width, the
+    half-width ``eta |omega| / (2 c_max)`` for the smallest loss factor, floored
+    at 1e-4), a doubling transition, the layering (step ``min(pi / (32 b),
+    h_min / 40)`` out to ``12 / h_min`` past the poles) and a tail to the larger
+    of 6 Rayleigh wavenumbers and ``40 / b``, where the remainder of the static
+    part is below 1e-3 of it. ``refinement`` r divides every step by r and
+    extends the tail r times (for convergence checks).
+    """
+    beta = np.asarray(beta, dtype=float)
+    omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
+    b = float(half_width)
+    eta = max(ground.min_loss_factor, 1e-4)
+    c_min, c_max = ground.min_rayleigh_speed, ground.max_shear_wave_speed
+    k_wave = np.abs(omega) / c_min
+    h_min = min([layer.thickness for layer in ground.layers] or [b])
+    b2 = beta * beta
+    abs_beta = np.abs(beta)
+    # the poles lie at k <= |omega| / c_min, in gamma at sqrt(k^2 - beta^2) (none where |beta| is beyond)
+    pole_end = np.maximum(np.sqrt(np.maximum((1.3 * k_wave) ** 2 - b2, 0.0)), 10 * abs_beta)
+    near_end = np.minimum(10 * abs_beta, pole_end)
+    layer_end = pole_end + 12.0 / h_min
+    gamma_max = np.maximum(layer_end, np.sqrt(np.maximum(np.maximum(6 * k_wave, 40.0 / b) ** 2 - b2, 0.0)))
+    fine = min(np.pi / (32 * b), h_min / 40)
+    # (rows whose poles lie at k < |beta| have none on the gamma axis: no pole step there, which matters
+    # where omega = Omega - beta c passes through 0 at beta != 0)
+    poles = (omega != 0) & (1.3 * k_wave > abs_beta)
+    pole_step = np.where(poles, np.minimum(eta * np.abs(omega) / (8 * c_max), fine), fine)
+    near_step = np.minimum(pole_step, np.where(beta != 0, abs_beta / 10, fine))
+    columns, steps = [np.zeros_like(beta), near_end, pole_end], [near_step, pole_step]
+    # between the poles and the layering's end the remainder still varies like 1/gamma: doubling segments
+    for _ in range(12):
+        start = columns[-1]
+        columns.append(np.minimum(2 * start, layer_end))
+        steps.append(np.minimum(fine, np.maximum(start, 1e-12) / 10))
+    columns += [layer_end, gamma_max]
+    steps += [np.full(beta.size, fine), np.full(beta.size, np.pi / (12 * b))]
+    edges, steps = np.stack(columns, axis=1), np.stack(steps, axis=1)
+    if refinement != 1.0:
+        r = _validate.positive("strip_quadrature", "refinement", refinement)
+        edges[:, -1] *= r
+        steps = steps / r
+    return edges, steps
+
+
+def strip_integral(ground: Ground, beta, omega, half_width: float, *, load="vertical", static_only=None,
+                   table=None, refinement=1.0) -> np.ndarray:
+    """The strip compliance at paired rows ``(beta_i, omega_i)`` [rad m-1, rad s-1] (the work of
+    :func:`strip_compliance`): complex array (n,) [m2 N-1] (rocking: [N-1]).
+
+    Rows where ``static_only`` is True keep only the closed-form static part
+    (for wavenumbers where the caller has shown the remainder does not matter;
+    not for rocking, which has none). With a :class:`tgvkit.ground.GroundTable`
+    for the surface the flexibility is interpolated from it where it covers the
+    point.
+    """
+    from scipy.special import iti0k0, k0
+
+    mode = _load(load)
+    beta = np.ascontiguousarray(beta, dtype=float)
+    omega = np.ascontiguousarray(np.asarray(omega, dtype=float) * np.ones_like(beta))
+    b = float(half_width)
+    table = _ground_table(table, ground, 0.0)
+    edges, steps = strip_quadrature(ground, beta, omega, b, refinement=refinement)
+    if static_only is not None and load != "rocking":
+        edges[np.asarray(static_only, dtype=bool)] = 0.0
+    a_zz, _, a_rr, a_tt = (np.broadcast_to(c, beta.shape) for c in static_constants(ground, omega))
+    a_rows = np.zeros((beta.size, 2), dtype=np.complex128)
+    if load == "lateral":
+        a_rows[:, 0], a_rows[:, 1] = a_rr, a_tt
+    else:
+        a_rows[:, 0] = a_zz
+    if table is not None:
+        _check_cover(table, beta, omega, edges)
+    out = np.empty(beta.size, dtype=np.complex128)
+    args, _ = _arrays(ground)
+    _kc.strip_remainder(beta, omega, b, mode, a_rows, np.ascontiguousarray(edges), np.ascontiguousarray(steps),
+                        *args, *_table_args(table), out)
+    if load == "rocking":
+        # the tail beyond gamma_max: G_zz ~ A / gamma and |Q|^2 ~ 2 / gamma^2 on average give A / gamma_max^2
+        # (1/pi), with the work-equivalent rotation's factor 9 / (4 b^4) (see strip_compliance)
+        return 9 / (4 * b**4) * (out + a_zz / (np.pi * edges[:, -1] ** 2))
+    # the static parts in closed form, u = |beta| b: (1/pi) int_0^inf sinc(gamma b) / k d gamma = Phi(u) / (pi u)
+    # with Phi(u) = int_0^u K0; the beta^2 / k^3 and gamma^2 / k^3 parts are Phi / u - K0(u) and K0(u)
+    u = np.abs(beta) * b
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = np.where(u > 0, iti0k0(u)[1] / np.where(u > 0, u, 1.0), np.inf)
+        if load == "vertical":
+            static = a_zz * ratio / np.pi
+        else:
+            kz = np.where(u > 0, k0(np.where(u > 0, u, 1.0)), np.inf)
+            static = np.where(u > 0, (a_rr * kz + a_tt * (ratio - kz)) / np.pi, np.inf)
+    # the tail of the remainder beyond gamma_max, O(k_wave^2 / gamma_max^3), is neglected
+    return out + static
+
+
+def strip_compliance(ground: Ground, wavenumber_x, frequency=0.0, *, half_width, speed=0.0,
+                     load="vertical") -> xr.DataArray:
+    r"""Vertical compliance of the ground under a strip load, on its centre line [m2 N-1] (seed 000 ``chbar``).
+
+    .. math::
+
+        \tilde H(\beta, \omega) = \frac{1}{2\pi} \int G_{zz}(\beta, \gamma, \omega)\,
+        \frac{\sin \gamma b}{\gamma b}\, d\gamma
+
+    the displacement on ``y = 0`` due to a unit force per unit length spread
+    uniformly over ``|y| <= b``, for fields ``exp(i (omega t + beta x))``; with
+    ``speed = c`` each beta is taken at ``omega = Omega - beta c``. The static
+    limit of the top material, ``A / k``, is integrated in closed form,
+
+    .. math::
+
+        \frac{A}{\pi b |\beta|} \int_0^{b |\beta|} K_0(t)\, dt,
+
+    (logarithmically infinite at beta = 0), the remainder numerically
+    (:func:`strip_quadrature`).
+
+    ``load="lateral"`` gives the same for a uniform lateral traction py and the
+    lateral displacement v on the centre line, with ``G_yy = (gamma^2 G_rr +
+    beta^2 G_tt) / k^2`` in place of ``G_zz`` (seed 000 ``irail = 2``,
+    ``imotion = 2``); its static part, ``(C gamma^2 + D beta^2) / k^3``, is
+    ``(C K_0(u) + D (Phi(u) / u - K_0(u))) / pi`` with ``u = b |beta|`` and
+    ``Phi(u) = int_0^u K_0``.
+
+    ``load="rocking"`` (seed 000 ``imotion = 5``, the torsional track) is the
+    rotation about the track axis per unit moment per unit length [N-1] of
+    the rocking pressure ``pz = p y / b`` on ``|y| <= b`` (moment ``2 b^2 p / 3``),
+    the rotation taken as the one that does the same work,
+    ``theta = (3 / (2 b^3)) int w y dy``:
+
+    .. math::
+
+        \tilde H_\theta = \frac{9}{4 b^4} \frac{1}{2\pi} \int G_{zz}\, |Q(\gamma)|^2\, d\gamma,
+        \qquad Q = \frac{-2i (\sin \gamma b - \gamma b \cos \gamma b)}{b \gamma^2},
+
+    finite at beta = 0; for a static half-space there it is
+    ``9 (1 - nu) / (4 pi mu b^2)``, 9/8 of a rigid strip footing's rocking
+    compliance (an assumed pressure over-estimates the compliance).
+
+    Parameters
+    ----------
+    ground : Ground
+    wavenumber_x : array_like
+        beta [rad m-1].
+    frequency : float
+        Frequency (or load frequency with ``speed``) [Hz].
+    half_width : float
+        b [m].
+    speed : float
+        Load speed [m s-1].
+    load : {"vertical", "lateral", "rocking"}
+        The strip load and the displacement matched to the track.
+
+    Returns
+    -------
+    xarray.DataArray
+        Complex, dims (``wavenumber_x``,); [m2 N-1] (rocking: [N-1]).
+    """
+    from .ground import wavenumbers
+
+    beta = wavenumbers("wavenumber_x", wavenumber_x)
+    b = _validate.positive("strip_compliance", "half_width", half_width)
+    c = _validate.positive("strip_compliance", "speed", speed, allow_zero=True)
+    f = float(_validate.frequencies("frequency", frequency)[0])
+    if not isinstance(ground, Ground):
+        raise TypeError(f"ground must be a Ground; got {type(ground).__name__}")
+    _load(load)
+    values = strip_integral(ground, beta, 2 * np.pi * f - beta * c, b, load=load)
+    long_name = ("rotation per unit moment of a rocking strip load" if load == "rocking"
+                 else f"centre-line {load} compliance under a unit strip load")
+    da = xr.DataArray(values, dims=("wavenumber_x",), coords={"wavenumber_x": coord("wavenumber_x", beta)},
+                      name="strip_compliance",
+                      attrs={"units": "N-1" if load == "rocking" else "m2 N-1", "long_name": long_name})
+    return stamp(da, ground=ground, half_width=b, speed=c, frequency=f, load=load)
+
+
+def strip_load_transform(gamma, half_width: float, load="vertical") -> np.ndarray:
+    """Q(gamma): the transform over ``|y| <= b`` of the traction a track puts on the ground per unit force (or
+    per unit moment, rocking): ``sinc(gamma b)``, or ``(3 / (2 b^2)) (-2i) (sin x - x cos x) / (b gamma^2)``."""
+    gamma = np.asarray(gamma, dtype=float)
+    b = float(half_width)
+    if _load(load) == 2:
+        x = gamma * b
+        with np.errstate(invalid="ignore", divide="ignore"):
+            q = np.where(np.abs(x) < 1e-2, b * b * x * (1 / 3 - x * x / 30), (np.sin(x) - x * np.cos(x)) /
+                         np.where(gamma == 0, 1.0, gamma) ** 2)
+        return 1.5 / b**2 * -2j * q / b
+    return np.sinc(gamma * b / np.pi) + 0j
+
+
+# --------------------------------------------------------------------------- transfer to the offsets
+
+
+def _reach(ground, beta, omega, half_width, depth, subtract, refinement=1.0):
+    """The largest gamma of the transfer per row: with the static part subtracted the remainder decays like
+    k^-3, and the poles and the layering (12 / h_min past them), 3 Rayleigh wavenumbers and 4 |beta|
+    suffice; otherwise the strip's tail (40 / b) and, below the surface, 30 / depth (exp(-30) of the
+    surface value)."""
+    k_wave = np.abs(omega) / ground.min_rayleigh_speed
+    h_min = min([layer.thickness for layer in ground.layers] or [half_width])
+    poles = np.sqrt(np.maximum((1.3 * k_wave) ** 2 - beta * beta, 0.0))
+    layer_end = poles + 12.0 / h_min
+    # beyond 4 |beta| (k > 4 |beta|) the remainder ~ k_wave^2 / k^3 has shed all but 1e-3 of its integral
+    reach = np.maximum(np.maximum(layer_end, 3 * k_wave), 4 * np.abs(beta))
+    if not subtract:
+        edges, _ = strip_quadrature(ground, beta, omega, half_width)
+        reach = np.maximum(reach, edges[:, -1])
+        if depth > 0:
+            reach = np.minimum(reach, np.maximum(30.0 / depth, layer_end))
+    return reach * refinement
+
+
+def transfer_quadrature(ground: Ground, beta, omega, half_width: float, offsets, *, depth=0.0,
+                        subtract=True, refinement=1.0) -> tuple:
+    """The gamma segments ``(edges, steps)`` of :func:`ground_transfer` summed exactly at arbitrary offsets.
+
+    Those of :func:`strip_quadrature` out to the reach (:func:`_reach`), with
+    every step at most ``2 pi / (16 max|y|)`` so that ``exp(i gamma y)`` is
+    resolved at the farthest offset.
+    """
+    edges, steps = strip_quadrature(ground, beta, omega, half_width, refinement=refinement)
+    reach = _reach(ground, beta, omega, half_width, depth, subtract, refinement)
+    edges = np.minimum(edges, reach[:, None])
+    edges[:, -1] = reach
+    y_max = max(float(np.abs(offsets).max()), float(half_width))
+    steps = np.minimum(steps, 2 * np.pi / (16 * y_max * refinement))
+    return edges, steps
+
+
+def _uniform(offsets):
+    """(first, step) when the offsets are uniformly spaced and many enough for an FFT, else None."""
+    ys = np.asarray(offsets, dtype=float)
+    if ys.size < FFT_MIN_OFFSETS:
+        return None
+    d = np.diff(ys)
+    if d[0] <= 0 or not np.allclose(d, d[0], rtol=1e-9, atol=1e-12 * max(1.0, abs(ys).max())):
+        return None
+    return float(ys[0]), float(d[0])
+
+
+def _fft_plan(ground, beta, omega, half_width, offsets, depth, subtract, refinement=1.0):
+    """Per row: the FFT length N and output spacing delta = dy / m of a uniform gamma grid (step
+    2 pi / (N delta)) whose period N delta covers 8 times the largest offset (the TGV program's grid) and
+    whose range pi / delta covers the poles, the layering and 3 Rayleigh wavenumbers (m <= FFT_MAX_OVERSAMPLING)."""
+    y0, dy = _uniform(offsets)
+    y_max = max(abs(y0), abs(y0 + dy * (len(offsets) - 1)), half_width)
+    k_wave = np.abs(omega) / ground.min_rayleigh_speed
+    h_min = min([layer.thickness for layer in ground.layers] or [half_width])
+    poles = np.sqrt(np.maximum((1.3 * k_wave) ** 2 - beta * beta, 0.0))
+    reach = np.maximum(poles + 12.0 / h_min, 3 * k_wave) * refinement
+    if not subtract:
+        reach = np.maximum(reach, 40.0 / half_width)
+    m = np.clip(np.ceil(reach * dy / np.pi), 1, FFT_MAX_OVERSAMPLING).astype(int)
+    n = 2 ** int(np.ceil(np.log2(max(8 * y_max * refinement / dy, 8))))
+    return m, np.full(beta.size, n), dy, y0
+
+
+def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, load="vertical", depth=0.0,
+                    table=None, method="auto", gamma_grid=None, refinement=1.0) -> dict:
+    """The ground's displacement at offsets y per unit strip force per unit length, at paired rows
+    ``(beta_i, omega_i)``: ``{"u", "v", "w"}`` complex arrays (n, n_offset) [m N-1 per rad m-1 ... the
+    transform along x of a displacement per unit force per unit length].
+
+    .. math:: \\tilde u_i(\\beta, y) = \\frac{1}{2\\pi} \\int G_{iz}(\\beta, \\gamma, \\omega)\\, Q(\\gamma)\\,
+        e^{i \\gamma y}\\, d\\gamma
+
+    (``G_iy`` for the lateral strip load). On the surface for a vertical load
+    the regularised static field of the top material is summed in closed form
+    (:func:`static_transfer`) and only the remainder numerically.
+
+    ``method``: ``"direct"`` sums each row on its own segments
+    (:func:`transfer_quadrature`) exactly at every offset; ``"fft"`` (offsets
+    uniformly spaced) samples a uniform gamma grid per row (:func:`_fft_plan`)
+    and transforms it by FFT, as the TGV program does; ``"auto"`` takes the
+    FFT for 16 or more uniformly spaced offsets. ``gamma_grid = (dgamma, n)``
+    imposes the midpoint rule on n points each side of 0 with step dgamma
+    [rad m-1] instead (direct sums). ``refinement`` r divides the steps by r
+    and extends the ranges r times (for convergence checks).
+    """
+    mode = _load(load)
+    beta = np.ascontiguousarray(beta, dtype=float)
+    omega = np.ascontiguousarray(np.asarray(omega, dtype=float) * np.ones_like(beta))
+    ys = np.ascontiguousarray(np.atleast_1d(np.asarray(offsets, dtype=float)))
+    b = float(half_width)
+    table = _ground_table(table, ground, depth)
+    subtract = mode == 0 and float(depth) == 0.0
+    args, rcv = _arrays(ground, depth)
+    kappa2 = np.ascontiguousarray((omega / ground.min_rayleigh_speed) ** 2)
+    if subtract:
+        a_top, b_top = (np.ascontiguousarray(np.broadcast_to(c, beta.shape).astype(complex))
+                        for c in static_constants(ground, omega)[:2])
+    else:
+        a_top = b_top = np.zeros(beta.size, dtype=complex)
+    if method not in ("auto", "direct", "fft"):
+        raise ValueError(f"method must be 'auto', 'direct' or 'fft'; got {method!r}")
+    uniform = _uniform(ys)
+    if method == "fft" and uniform is None:
+        raise ValueError(f"method='fft' needs {FFT_MIN_OFFSETS} or more uniformly spaced offsets")
+    out = np.zeros((3, beta.size, ys.size), dtype=complex)
+    direct = np.ones(beta.size, dtype=bool)
+    if gamma_grid is not None:
+        dg, ng = gamma_grid
+        dg = _validate.positive("ground_transfer", "dgamma", dg)
+        if isinstance(ng, bool) or not isinstance(ng, (int, np.integer)) or ng < 1:
+            raise ValueError(f"n_gamma must be a whole number >= 1; got {ng!r}")
+        method = "direct"
+    if method != "direct" and uniform is not None:
+        m, n, dy, y0 = _fft_plan(ground, beta, omega, b, ys, depth, subtract, refinement)
+        fits = m * n <= FFT_MAX_POINTS
+        direct = ~fits
+        index = np.rint((ys - y0) / dy).astype(int)
+        for mm, nn in sorted(set(zip(m[fits].tolist(), n[fits].tolist()))):
+            rows = np.flatnonzero(fits & (m == mm) & (n == nn))
+            _fft_rows(rows, mm, nn, dy, y0, index, beta, omega, mode, b, subtract, a_top, b_top, kappa2, args, rcv,
+                      table, out)
+    if direct.any():
+        rows = np.flatnonzero(direct)
+        if gamma_grid is None:
+            edges, steps = transfer_quadrature(ground, beta[rows], omega[rows], b, ys, depth=depth, subtract=subtract,
+                                               refinement=refinement)
+        else:
+            edges = np.tile([0.0, ng * dg], (rows.size, 1))
+            steps = np.full((rows.size, 1), dg)
+        part = np.empty((3, rows.size, ys.size), dtype=complex)
+        _kc.transfer_rows(np.ascontiguousarray(beta[rows]), np.ascontiguousarray(omega[rows]),
+                          np.ascontiguousarray(edges), np.ascontiguousarray(steps), ys, mode, b, subtract,
+                          a_top[rows], b_top[rows], kappa2[rows], *args, rcv, *_table_args(table), part)
+        out[:, rows] = part
+    if subtract:
+        closed = static_transfer(beta, np.sqrt(beta**2 + kappa2), ys, b)
+        for i in range(3):
+            coef = a_top if i == 2 else b_top
+            out[i] += coef[:, None] * closed[i]
+    return {"u": out[0], "v": out[1], "w": out[2]}
+
+
+def _fft_rows(rows, m, n, dy, y0, index, beta, omega, mode, b, subtract, a_top, b_top, kappa2, args, rcv, table, out):
+    """The FFT path of :func:`ground_transfer` for rows sharing one (m, N): in chunks of rows."""
+    size = m * n
+    delta = dy / m
+    dgamma = 2 * np.pi / (size * delta)
+    half = size // 2
+    # gamma_j = (j + 1/2) dgamma, j = -N/2 ... N/2 - 1; y_p = y0 + p delta:
+    # sum_j F_j exp(i gamma_j y_p) = exp(i dgamma y_p / 2) sum_j [F_j exp(i j dgamma y0)] exp(2 pi i j p / N)
+    j = np.arange(-half, half)
+    p = index * m
+    shift = np.exp(1j * j * dgamma * y0)
+    phase = np.exp(0.5j * dgamma * (y0 + p * delta))
+    parity = {0: (1, -1, 1), 1: (-1, 1, -1), 2: (-1, 1, -1)}[mode]
+    chunk = max(1, int(2**24 // (3 * half)))
+    for start in range(0, rows.size, chunk):
+        r = rows[start:start + chunk]
+        vals = np.empty((3, r.size, half), dtype=complex)
+        _kc.transfer_line(np.ascontiguousarray(beta[r]), np.ascontiguousarray(omega[r]), np.full(r.size, dgamma),
+                          half, mode, b, subtract, a_top[r], b_top[r], kappa2[r], *args, rcv, *_table_args(table),
+                          vals)
+        for c in range(3):
+            # numpy's ifft sums exp(+2 pi i j p / N) / N over j = 0 ... N-1: j >= 0 first, then j < 0
+            full = np.empty((r.size, size), dtype=complex)
+            full[:, :half] = vals[c] * shift[half:]
+            full[:, half:] = parity[c] * vals[c][:, ::-1] * shift[:half]  # gamma_{-j-1} = -gamma_j
+            spec = np.fft.ifft(full, axis=1) * size
+            out[c, r] = spec[:, p % size] * phase * (dgamma / (2 * np.pi))
+
+
+def static_transfer(beta, a, offsets, half_width: float) -> np.ndarray:
+    """Closed forms of the regularised static fields of :func:`ground_transfer` per unit A and B: (3, n, n_offset).
+
+    For ``a = sqrt(beta^2 + kappa^2)`` and the strip average over ``|y'| <= b``:
+
+    - w: ``(1/2pi) int Q / sqrt(a^2 + gamma^2) e^{i gamma y} d gamma = [Phi(a (y + b)) - Phi(a (y - b))] /
+      (2 pi a b)``, Phi the odd extension of ``int_0^u K_0``;
+    - u: ``beta / (a^2 + gamma^2)`` gives ``beta [E(a (y + b)) - E(a (y - b))] / (4 a^2 b)``,
+      ``E(u) = sign(u) (1 - exp(-|u|))``;
+    - v: ``gamma / (a^2 + gamma^2)`` gives ``i [exp(-a |y - b|) - exp(-a |y + b|)] / (4 a b)``.
+    """
+    from scipy.special import iti0k0
+
+    beta = np.asarray(beta, dtype=float)[:, None]
+    a = np.asarray(a, dtype=float)[:, None]
+    y = np.asarray(offsets, dtype=float)[None, :]
+    b = float(half_width)
+
+    def phi(u):
+        return np.sign(u) * iti0k0(np.abs(u))[1]
+
+    def e(u):
+        return np.sign(u) * -np.expm1(-np.abs(u))
+
+    with np.errstate(divide="ignore", invalid="ignore"):
+        w = (phi(a * (y + b)) - phi(a * (y - b))) / (2 * np.pi * a * b)
+        u = beta * (e(a * (y + b)) - e(a * (y - b))) / (4 * a * a * b)
+        v = 1j * (np.exp(-a * np.abs(y - b)) - np.exp(-a * np.abs(y + b))) / (4 * a * b)
+    return np.stack(np.broadcast_arrays(u + 0j, v + 0j, w + 0j))
+
+
+# --------------------------------------------------------------------------- ground tables
+
+
+def coverage(ground: Ground, beta, omega, half_width: float, *, static_only=None, reach=None,
+             k_floor=0.0, refinement=1.0) -> tuple:
+    """The wavenumbers and phase velocities the strip integrals (and, with ``reach``, the transfer out to
+    that gamma) of the rows ``(beta_i, omega_i)`` visit: ``(k_min, k_max, v_max)``.
+
+    Rows where ``static_only`` is True need no table for the strip integral.
+    Wavenumbers below ``k_floor`` are left out (they are evaluated directly: a
+    few points of the rows nearest beta = 0), and the phase velocities are
+    those of ``k >= max(|beta|, k_floor)``.
+    """
+    beta = np.asarray(beta, dtype=float)
+    omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
+    rows = np.ones(beta.size, dtype=bool) if static_only is None else ~np.asarray(static_only, dtype=bool)
+    k_lo, k_hi, v_hi = math.inf, 0.0, 0.0
+    if rows.any():
+        bb, ww = beta[rows], omega[rows]
+        edges = strip_quadrature(ground, bb, ww, half_width, refinement=refinement)[0]
+        k_base = np.maximum(np.abs(bb), k_floor)
+        k_lo = float(k_base.min())
+        k_hi = float(np.hypot(bb, edges[:, -1]).max())
+        v_hi = float((np.abs(ww) / k_base).max())
+    if reach is not None:
+        k_base = np.maximum(np.abs(beta), k_floor)
+        k_lo = min(k_lo, float(k_base.min()))
+        k_hi = max(k_hi, float(np.hypot(np.abs(beta).max(), reach)))
+        v_hi = max(v_hi, float((np.abs(omega) / k_base).max()))
+    return k_lo, k_hi, v_hi
+
+
+def table_for(ground: Ground, *ranges, depth=0.0, points_per_width=4.0) -> GroundTable:
+    """One :class:`tgvkit.ground.GroundTable` covering every ``(k_min, k_max, v_max)`` of ``ranges``
+    (from :func:`coverage`), with a margin of 1 %, at ``depth``."""
+    k_lo = min(r[0] for r in ranges)
+    k_hi = max(r[1] for r in ranges)
+    v_hi = max(r[2] for r in ranges)
+    if not (0 < k_lo < k_hi < math.inf):
+        raise ValueError(f"table_for: no wavenumber range to cover ({k_lo!r} ... {k_hi!r} rad/m)")
+    return tabulate(ground, wavenumber_range=(0.99 * k_lo, 1.01 * k_hi), max_phase_velocity=1.01 * max(v_hi, 1.0),
+                    receiver_depth=depth, points_per_width=points_per_width)
+
+
+def gamma_reach(ground: Ground, beta, omega, half_width: float, *, depth=0.0, load="vertical",
+                refinement=1.0) -> np.ndarray:
+    """The largest gamma [rad m-1] :func:`ground_transfer` visits per row (for :func:`coverage`)."""
+    return _reach(ground, np.asarray(beta, dtype=float), np.asarray(omega, dtype=float) * np.ones(np.shape(beta)),
+                  half_width, depth, _load(load) == 0 and float(depth) == 0.0, refinement)
+
+
+def warn_grid(message: str):
+    """A :class:`tgvkit.ground.GridWarning` (issued once per call site and message)."""
+    warnings.warn(message, GridWarning, stacklevel=3)

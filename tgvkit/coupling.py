@@ -39,7 +39,6 @@ truncated tail of the gamma integral costs nothing.
 from __future__ import annotations
 
 import math
-import warnings
 
 import numpy as np
 import xarray as xr
@@ -47,11 +46,11 @@ import xarray as xr
 from . import _validate
 from ._kernels import coupling as _kc
 from ._labels import coord, stamp
-from .ground import GridWarning, GroundTable, kernel_arrays, static_constants, tabulate
+from .ground import GroundTable, kernel_arrays, static_constants, tabulate
 from .params import Ground
 
 __all__ = ["STRIP_LOADS", "strip_compliance", "strip_integral", "strip_quadrature", "transfer_quadrature",
-           "ground_transfer", "static_transfer", "coverage", "table_for", "strip_load_transform"]
+           "ground_transfer", "static_transfer", "coverage", "table_for", "gamma_reach"]
 
 #: the strip loads the tracks put on the ground, and the kernels' numbering of them
 STRIP_LOADS = {"vertical": 0, "lateral": 1, "rocking": 2}
@@ -290,20 +289,6 @@ def strip_compliance(ground: Ground, wavenumber_x, frequency=0.0, *, half_width,
                       name="strip_compliance",
                       attrs={"units": "N-1" if load == "rocking" else "m2 N-1", "long_name": long_name})
     return stamp(da, ground=ground, half_width=b, speed=c, frequency=f, load=load)
-
-
-def strip_load_transform(gamma, half_width: float, load="vertical") -> np.ndarray:
-    """Q(gamma): the transform over ``|y| <= b`` of the traction a track puts on the ground per unit force (or
-    per unit moment, rocking): ``sinc(gamma b)``, or ``(3 / (2 b^2)) (-2i) (sin x - x cos x) / (b gamma^2)``."""
-    gamma = np.asarray(gamma, dtype=float)
-    b = float(half_width)
-    if _load(load) == 2:
-        x = gamma * b
-        with np.errstate(invalid="ignore", divide="ignore"):
-            q = np.where(np.abs(x) < 1e-2, b * b * x * (1 / 3 - x * x / 30), (np.sin(x) - x * np.cos(x)) /
-                         np.where(gamma == 0, 1.0, gamma) ** 2)
-        return 1.5 / b**2 * -2j * q / b
-    return np.sinc(gamma * b / np.pi) + 0j
 
 
 # --------------------------------------------------------------------------- transfer to the offsets
@@ -561,8 +546,3 @@ def gamma_reach(ground: Ground, beta, omega, half_width: float, *, depth=0.0, lo
     """The largest gamma [rad m-1] :func:`ground_transfer` visits per row (for :func:`coverage`)."""
     return _reach(ground, np.asarray(beta, dtype=float), np.asarray(omega, dtype=float) * np.ones(np.shape(beta)),
                   half_width, depth, _load(load) == 0 and float(depth) == 0.0, refinement)
-
-
-def warn_grid(message: str):
-    """A :class:`tgvkit.ground.GridWarning` (issued once per call site and message)."""
-    warnings.warn(message, GridWarning, stacklevel=3)

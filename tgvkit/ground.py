@@ -300,7 +300,7 @@ def dispersion(ground: Ground, frequency, modes: int = 3, *, samples: int = 600)
     if not isinstance(modes, (int, np.integer)) or modes < 1:
         raise ValueError(f"modes must be a whole number >= 1; got {modes!r}")
     c_max = ground.base.shear_wave_speed * (1 - 1e-9)
-    c_min = 0.8 * min(layer.rayleigh_speed for layer in ground.all_layers)
+    c_min = 0.8 * ground.min_rayleigh_speed
     slowness = np.linspace(1 / c_max, 1 / c_min, samples)[::-1]
     grid = 1 / slowness  # ascending phase velocity
     result = np.full((freq.size, modes), np.nan)
@@ -427,9 +427,9 @@ def tabulate(ground: Ground, *, wavenumber_range, max_phase_velocity, receiver_d
         raise ValueError(f"wavenumber_range must satisfy 0 < k_min < k_max < inf [rad/m]; got {wavenumber_range!r}")
     v_max = _validate.positive("tabulate", "max_phase_velocity", max_phase_velocity)
     ppw = _validate.positive("tabulate", "points_per_width", points_per_width)
-    eta = max(_min_loss_factor(ground), 1e-3)
+    eta = max(ground.min_loss_factor, 1e-3)
     step = eta / (2 * ppw)
-    v0 = 0.1 * min(layer.shear_wave_speed for layer in ground.all_layers)
+    v0 = 0.1 * ground.min_shear_wave_speed
     # the nodes lie on one lattice per ground (ln k = i step, i whole), so that two tables of the same ground
     # give the same value wherever both cover a point; three extra nodes beyond each end keep the cubic
     # stencil centred
@@ -498,9 +498,6 @@ def _top_constants(ground: Ground, omega) -> tuple:
     return tuple(c / factor for c in _elastic_static_constants(top))
 
 
-def _min_loss_factor(ground: Ground) -> float:
-    return min(layer.loss_factor for layer in ground.all_layers)
-
 
 def point_load_response(ground: Ground, frequency, distance, *, depth=0.0, wavenumber_step=None,
                         max_wavenumber=None) -> xr.Dataset:
@@ -547,12 +544,12 @@ def point_load_response(ground: Ground, frequency, distance, *, depth=0.0, waven
         raise ValueError("distance must be a non-empty 1-D sequence of finite distances > 0 [m]")
     depth = _validate.positive("point_load_response", "depth", depth, allow_zero=True)
     arrays = kernel_arrays(ground, 0.0, depth)
-    eta = _min_loss_factor(ground)
+    eta = ground.min_loss_factor
     if eta <= 0:
         raise ValueError("point_load_response needs a loss factor > 0 in every layer: the surface-wave poles "
                          "would lie on the real wavenumber axis")
-    c_min = min(layer.rayleigh_speed for layer in ground.all_layers)
-    c_max = max(layer.shear_wave_speed for layer in ground.all_layers)
+    c_min = ground.min_rayleigh_speed
+    c_max = ground.max_shear_wave_speed
     bessel_step = 2 * np.pi / (32 * r.max())
     w = np.empty((freq.size, r.size), dtype=complex)
     u = np.empty_like(w)
@@ -674,7 +671,7 @@ def default_grid(ground: Ground, frequency, speed=0.0, *, n=512, extent=None, ha
     of the inverse FFT at four times that distance.
     """
     f = np.abs(np.atleast_1d(np.asarray(frequency, dtype=float))).max()
-    c_r = min(layer.rayleigh_speed for layer in ground.all_layers)
+    c_r = ground.min_rayleigh_speed
     omega = 2 * np.pi * f
     k_r = omega / max(c_r - speed, 0.3 * c_r) if speed < c_r else omega / c_r
     k_max = max(4 * k_r, 2 * np.pi / 1.0, (2 * np.pi / half_length) * 4 if half_length > 0 else 0.0,
@@ -747,9 +744,9 @@ def load_response(ground: Ground, frequency, *, speed=0.0, half_length=0.0, half
         if arr.ndim != 1 or not np.all(np.isfinite(arr)):
             raise ValueError(f"{name} must be a 1-D sequence of finite distances [m]")
     # grid checks
-    eta = _min_loss_factor(ground)
-    c_r = min(layer.rayleigh_speed for layer in ground.all_layers)
-    c_max = max(layer.shear_wave_speed for layer in ground.all_layers)
+    eta = ground.min_loss_factor
+    c_r = ground.min_rayleigh_speed
+    c_max = ground.max_shear_wave_speed
     f_max = np.abs(freq).max()
     k_r = 2 * np.pi * f_max / max(c_r - c, 0.3 * c_r) if c < c_r else 2 * np.pi * f_max / c_r
     problems = []

@@ -29,7 +29,10 @@ import xarray as xr
 from . import _validate
 from ._labels import coord, stamp
 from .contact import hertz_stiffness
+from .coupling import table_for
 from .params import Ground, Train, Vehicle
+from .track import moving_load, progress
+from .track import table_coverage as track_table_coverage
 from .vehicle import assemble, bogie_rows, suspension_stiffness
 
 __all__ = ["as_train", "table_coverage", "train_receptance", "rail_receptance", "wheel_rail_forces", "vehicle_response"]
@@ -133,10 +136,8 @@ def _separations(train):
 
 def table_coverage(train, track, ground, speed, excitation_frequency) -> list:
     """The ground-table ranges that :func:`rail_receptance` visits (:func:`tgvkit.track.table_coverage`)."""
-    from . import track as _track
-
     dx, _ = _separations(as_train(train))
-    return _track.table_coverage(track, ground, speed, load_frequency=excitation_frequency,
+    return track_table_coverage(track, ground, speed, load_frequency=excitation_frequency,
                                  x_extent=max(float(np.abs(dx).max()), 1.0))
 
 
@@ -155,8 +156,6 @@ def rail_receptance(train, track, ground, speed, excitation_frequency, *, table=
     xarray.DataArray
         Complex, dims (``excitation_frequency``, ``wheelset``, ``wheelset_load``).
     """
-    from . import track as _track
-
     train = as_train(train)
     fe = _validate.frequencies("excitation_frequency", excitation_frequency)
     c = _validate.positive("rail_receptance", "speed", speed, allow_zero=True)
@@ -166,11 +165,9 @@ def rail_receptance(train, track, ground, speed, excitation_frequency, *, table=
     if track is not None:
         dx, inverse = _separations(train)
         if ground is not None and table is None and fe.size > 2:
-            from .coupling import table_for
-
             table = table_for(ground, *table_coverage(train, track, ground, c, fe))
-        for n, f in enumerate(_track.progress(fe, "rail receptance")):
-            w = _track.moving_load(track, ground, c, load_frequency=f, x=dx, table=table,
+        for n, f in enumerate(progress(fe, "rail receptance")):
+            w = moving_load(track, ground, c, load_frequency=f, x=dx, table=table,
                                    method="tabulated" if table is not None else "direct")["rail"].values
             out[n] = w[inverse].reshape(nw, nw)
     da = xr.DataArray(out, dims=("excitation_frequency", "wheelset", "wheelset_load"),

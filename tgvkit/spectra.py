@@ -27,6 +27,7 @@ from . import _validate
 from ._labels import coord, stamp
 from . import coupling
 from .interaction import as_train, wheel_rail_forces
+from .track import decoupled_wavenumber, strip_load, wavenumber_ground_response, wavenumber_receptance
 
 __all__ = ["transfer", "table_coverage", "load_spectrum", "displacement_spectra", "pass_by_spectrum", "passing_frequencies", "power_spectra", "excitation_set", "third_octave_bands",
            "third_octave_levels", "REFERENCE_VELOCITY"]
@@ -57,13 +58,11 @@ def transfer(track, ground, beta, omega, offset, *, depth=0.0, table=None, metho
     :func:`table_coverage`), or ``{depth: table}`` with the surface's and
     the receivers'; by default one is made for the rows.
     """
-    from . import track as _track
-
     beta = np.asarray(beta, dtype=float)
     omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
     ys = np.atleast_1d(np.asarray(offset, dtype=float))
     if ground is None:
-        rec = _track.wavenumber_receptance(track, None, beta, omega)
+        rec = wavenumber_receptance(track, None, beta, omega)
         zeros = np.zeros((beta.size, ys.size), dtype=complex)
         return {"rail": rec["rail"], "interface": rec["interface"], "u": zeros, "v": zeros, "w": zeros}
     tables = table if isinstance(table, dict) else {0.0: table} if table is not None else {}
@@ -73,7 +72,7 @@ def transfer(track, ground, beta, omega, offset, *, depth=0.0, table=None, metho
     if float(depth) not in tables:
         tables[float(depth)] = coupling.table_for(ground, table_coverage(track, ground, beta, omega, depth=depth,
                                                                          refinement=refinement), depth=depth)
-    rows = _track.wavenumber_ground_response(track, ground, beta, omega, ys, depth=depth,
+    rows = wavenumber_ground_response(track, ground, beta, omega, ys, depth=depth,
                                              table=tables[float(depth)], surface_table=tables[0.0], method=method,
                                              refinement=refinement)
     force = rows.pop("ground_force")
@@ -86,14 +85,15 @@ def table_coverage(track, ground, beta, omega, *, depth=0.0, refinement=1.0) -> 
     """The wavenumbers and phase velocities ``(k_min, k_max, v_max)`` that :func:`transfer` visits for these
     rows: at ``depth`` 0 the strip integrals and the transfer, below it the transfer alone
     (:func:`tgvkit.coupling.coverage`)."""
-    from . import track as _track
-
-    mode = _track.strip_load(track)
+    mode = strip_load(track)
     reach = float(coupling.gamma_reach(ground, beta, omega, track.half_width, depth=depth, load=mode,
                                        refinement=refinement).max())
-    static_only = None if mode == "rocking" or depth != 0 else np.abs(beta) > _track.decoupled_wavenumber(track)
     if depth != 0:
         static_only = np.ones(np.size(beta), dtype=bool)  # the strip integrals use the surface table
+    elif mode == "rocking":
+        static_only = None  # no closed-form static part: every row is summed
+    else:
+        static_only = np.abs(beta) > decoupled_wavenumber(track)
     return coupling.coverage(ground, beta, omega, track.half_width, static_only=static_only, reach=reach,
                              refinement=refinement)
 

@@ -516,7 +516,7 @@ def critical_speed(track, ground, *, speeds=None, wavenumbers=None, tolerance=0.
     t = _equivalent(track)
     mass = m + (getattr(t, "sleeper_mass", 0.0) or 0.0) + (getattr(t, "slab_mass", 0.0) or 0.0)
     v_track = winkler_critical_speed(k_eff, t.rail_bending_stiffness, mass)
-    v_ref = v_track if ground is None else min(v_track, min(layer.rayleigh_speed for layer in ground.all_layers))
+    v_ref = v_track if ground is None else min(v_track, ground.min_rayleigh_speed)
     grid = np.linspace(0.3, 1.6, 40) * v_ref if speeds is None else np.asarray(speeds, dtype=float)
     if method not in ("direct", "tabulated"):
         raise ValueError(f"method must be 'direct' or 'tabulated'; got {method!r}")
@@ -616,11 +616,7 @@ def ground_response(track, ground, speed, *, load_frequency=0.0, x=0.0, offset=(
                                                                                  x_extent=extent,
                                                                                  refinement=refinement)
     omega = 2 * np.pi * f - beta * c
-    if table is not None:
-        if not isinstance(table, GroundTable):
-            raise TypeError(f"table must be a GroundTable; got {type(table).__name__}")
-        if abs(table.receiver_depth - float(depth)) > 1e-9 * max(1.0, float(depth)):
-            raise ValueError(f"the GroundTable is for depth {table.receiver_depth} m; {depth} m was asked")
+    # (a given table is checked by tgvkit.coupling: its type, its ground and its depth)
     surface = table if depth == 0 else None
     if table is None:
         # one table for the strip integrals and the transfer (and one for the surface below it)
@@ -788,8 +784,8 @@ def _coupled_waves(track, ground, freq, n):
 
     k_eff, _ = _winkler_parameters(track)
     beta_track = (k_eff / _equivalent(track).rail_bending_stiffness) ** 0.25
-    c_min = min(layer.rayleigh_speed for layer in ground.all_layers)
-    c_max = max(layer.compression_wave_speed for layer in ground.all_layers)
+    c_min = ground.min_rayleigh_speed
+    c_max = ground.max_compression_wave_speed
     found = []
     for f in freq:
         w = 2 * np.pi * f

@@ -24,7 +24,7 @@ import numpy as np
 
 from .._numba import njit, prange
 from .ground import N_OUT, make_workspace, point
-from .table import _weights, lookup, rocking_weight
+from .table import lookup, rocking_weight
 
 
 @njit

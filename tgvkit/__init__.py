@@ -5,7 +5,7 @@
 >>> tg.vehicle.natural_frequencies(coach)          # doctest: +SKIP
 """
 
-from . import contact, database, examples, ground, interaction, io, irregularity, params, spectra, track, vehicle
+from . import contact, coupling, database, examples, ground, interaction, io, irregularity, params, spectra, study, track, vehicle, waves
 from ._version import __version__
 from .params import (
     BallastedTrack,
@@ -19,6 +19,7 @@ from .params import (
     Train,
     Vehicle,
 )
+from .study import Scenario
 
 __all__ = [
     "__version__",
@@ -32,7 +33,9 @@ __all__ = [
     "Suspension",
     "Train",
     "Vehicle",
+    "Scenario",
     "contact",
+    "coupling",
     "database",
     "examples",
     "ground",
@@ -41,7 +44,9 @@ __all__ = [
     "irregularity",
     "params",
     "spectra",
+    "study",
     "track",
+    "waves",
     "vehicle",
     "plotting",
 ]

@@ -41,6 +41,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import scipy.fft
 import xarray as xr
 
 from . import _validate
@@ -59,6 +60,8 @@ STRIP_LOADS = {"vertical": 0, "lateral": 1, "rocking": 2}
 FFT_MIN_OFFSETS = 16
 #: the largest FFT over gamma for one row; rows that would need more are summed on their own segments
 FFT_MAX_POINTS = 1 << 16
+#: rows whose transfer decays below exp(-EVANESCENT) at every offset are not integrated
+EVANESCENT = 30.0
 #: the largest oversampling m of the FFT's gamma range (pi m / dy); 1 is the TGV program's grid
 FFT_MAX_OVERSAMPLING = 1
 
@@ -115,11 +118,12 @@ def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refineme
     """The gamma segments of the strip integrals per row: ``(edges, steps)``, arrays (n, nseg + 1), (n, nseg).
 
     Row i integrates over ``[edges[i, s], edges[i, s + 1]]`` with a step of at
-    most ``steps[i, s]`` [rad m-1]: near 0 (steps of |beta| / 10 out to 10
-    |beta|), over the surface-wave poles (four points per pole half-width, the
-    half-width ``eta |omega| / (2 c_max)`` for the smallest loss factor, floored
-    at 1e-4), a doubling transition, the layering (step ``min(pi / (32 b),
-    h_min / 40)`` out to ``12 / h_min`` past the poles) and a tail to the larger
+    most ``steps[i, s]`` [rad m-1]: over the surface-wave poles (four points
+    per pole half-width, the half-width ``eta |omega| / (2 c_max)`` for the
+    smallest loss factor, floored at 1e-4), near 0 (steps of |beta| / 10 out
+    to 2 |beta|), doubling segments (steps of a tenth of their start), the
+    layering (step ``min(pi / (32 b), h_min / 40)`` out to ``12 / h_min`` past
+    the poles and 10 |beta|) and a tail to the larger
     of 6 Rayleigh wavenumbers and ``40 / b``, where the remainder of the static
     part is below 1e-3 of it. ``refinement`` r divides every step by r and
     extends the tail r times (for convergence checks).
@@ -135,7 +139,6 @@ def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refineme
     abs_beta = np.abs(beta)
     # the poles lie at k <= |omega| / c_min, in gamma at sqrt(k^2 - beta^2) (none where |beta| is beyond)
     pole_end = np.maximum(np.sqrt(np.maximum((1.3 * k_wave) ** 2 - b2, 0.0)), 10 * abs_beta)
-    near_end = np.minimum(10 * abs_beta, pole_end)
     layer_end = pole_end + 12.0 / h_min
     gamma_max = np.maximum(layer_end, np.sqrt(np.maximum(np.maximum(6 * k_wave, 40.0 / b) ** 2 - b2, 0.0)))
     fine = min(np.pi / (32 * b), h_min / 40)
@@ -143,15 +146,24 @@ def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refineme
     # where omega = Omega - beta c passes through 0 at beta != 0)
     poles = (omega != 0) & (1.3 * k_wave > abs_beta)
     pole_step = np.where(poles, np.minimum(eta * np.abs(omega) / (8 * c_max), fine), fine)
-    near_step = np.minimum(pole_step, np.where(beta != 0, abs_beta / 10, fine))
-    columns, steps = [np.zeros_like(beta), near_end, pole_end], [near_step, pole_step]
-    # between the poles and the layering's end the remainder still varies like 1/gamma: doubling segments
-    for _ in range(12):
+    # the layering shapes the remainder only while k h_min < 12; beyond, its scale is k itself, and the
+    # step need only follow the strip's sinc (the tail's step)
+    smooth = np.pi / (12 * b)
+    layered = abs_beta < 12.0 / h_min
+    near_step = np.where(beta != 0, np.minimum(abs_beta / 10, np.where(layered, fine, smooth)), fine)
+    # the poles' stretch at their step (and no finer than |beta| / 10), then out to 2 |beta| at |beta| / 10
+    pole_gamma = np.sqrt(np.maximum((1.3 * k_wave) ** 2 - b2, 0.0)) * poles
+    near_end = np.maximum(pole_gamma, 2 * abs_beta)
+    columns, steps = [np.zeros_like(beta), pole_gamma, near_end], [np.minimum(pole_step, near_step), near_step]
+    # beyond, to the layering's end, the remainder still varies like 1/gamma: doubling segments with steps of
+    # a tenth of their start
+    for _ in range(14):
         start = columns[-1]
         columns.append(np.minimum(2 * start, layer_end))
-        steps.append(np.minimum(fine, np.maximum(start, 1e-12) / 10))
+        steps.append(np.minimum(np.where(np.hypot(beta, start) < 12.0 / h_min, fine, smooth),
+                                np.maximum(start, 1e-12) / 10))
     columns += [layer_end, gamma_max]
-    steps += [np.full(beta.size, fine), np.full(beta.size, np.pi / (12 * b))]
+    steps += [np.where(layered, fine, smooth), np.full(beta.size, smooth)]
     edges, steps = np.stack(columns, axis=1), np.stack(steps, axis=1)
     if refinement != 1.0:
         r = _validate.positive("strip_quadrature", "refinement", refinement)
@@ -296,15 +308,18 @@ def strip_compliance(ground: Ground, wavenumber_x, frequency=0.0, *, half_width,
 
 def _reach(ground, beta, omega, half_width, depth, subtract, refinement=1.0):
     """The largest gamma of the transfer per row: with the static part subtracted the remainder decays like
-    k^-3, and the poles and the layering (12 / h_min past them), 3 Rayleigh wavenumbers and 4 |beta|
-    suffice; otherwise the strip's tail (40 / b) and, below the surface, 30 / depth (exp(-30) of the
+    k^-3, and the poles and the layering (12 / h_min past them), 3 Rayleigh wavenumbers and
+    ``min(4 |beta|, |beta| + 4 k_wave + 12 / h_min)`` suffice; otherwise the strip's tail (40 / b) and, below the surface, 30 / depth (exp(-30) of the
     surface value)."""
     k_wave = np.abs(omega) / ground.min_rayleigh_speed
     h_min = min([layer.thickness for layer in ground.layers] or [half_width])
     poles = np.sqrt(np.maximum((1.3 * k_wave) ** 2 - beta * beta, 0.0))
     layer_end = poles + 12.0 / h_min
-    # beyond 4 |beta| (k > 4 |beta|) the remainder ~ k_wave^2 / k^3 has shed all but 1e-3 of its integral
-    reach = np.maximum(np.maximum(layer_end, 3 * k_wave), 4 * np.abs(beta))
+    # the remainder ~ k_wave^2 / k^3 for k >> k_wave: out to 4 |beta| it has shed all but 1e-3 of its
+    # integral; where |beta| >> k_wave it is small from k = |beta| on, and |beta| + 4 k_wave suffices
+    abs_beta = np.abs(beta)
+    reach = np.maximum(np.maximum(layer_end, 3 * k_wave),
+                       np.minimum(4 * abs_beta, abs_beta + 4 * k_wave + 12.0 / h_min))
     if not subtract:
         edges, _ = strip_quadrature(ground, beta, omega, half_width)
         reach = np.maximum(reach, edges[:, -1])
@@ -400,7 +415,12 @@ def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, 
     if method == "fft" and uniform is None:
         raise ValueError(f"method='fft' needs {FFT_MIN_OFFSETS} or more uniformly spaced offsets")
     out = np.zeros((3, beta.size, ys.size), dtype=complex)
-    direct = np.ones(beta.size, dtype=bool)
+    # rows evanescent at every offset: the integrand is analytic in |Im gamma| < d = |beta| - 1.3 k_wave and
+    # the strip's transform grows like exp(b |Im gamma|), so the transform at y is of order
+    # exp(-d (|y| - b)); below exp(-30) it is left out (the closed form of the static part still comes in)
+    y_min = max(float(np.abs(ys).min()) - b, 0.0)
+    decay = (np.abs(beta) - 1.3 * np.abs(omega) / ground.min_rayleigh_speed) * y_min / max(refinement, 1.0)
+    direct = decay < EVANESCENT
     if gamma_grid is not None:
         dg, ng = gamma_grid
         dg = _validate.positive("ground_transfer", "dgamma", dg)
@@ -409,8 +429,8 @@ def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, 
         method = "direct"
     if method != "direct" and uniform is not None:
         m, n, dy, y0 = _fft_plan(ground, beta, omega, b, ys, depth, subtract, refinement)
-        fits = m * n <= FFT_MAX_POINTS
-        direct = ~fits
+        fits = (m * n <= FFT_MAX_POINTS) & direct
+        direct = direct & ~fits
         index = np.rint((ys - y0) / dy).astype(int)
         for mm, nn in sorted(set(zip(m[fits].tolist(), n[fits].tolist()))):
             rows = np.flatnonzero(fits & (m == mm) & (n == nn))
@@ -449,21 +469,15 @@ def _fft_rows(rows, m, n, dy, y0, index, beta, omega, mode, b, subtract, a_top, 
     p = index * m
     shift = np.exp(1j * j * dgamma * y0)
     phase = np.exp(0.5j * dgamma * (y0 + p * delta))
-    parity = {0: (1, -1, 1), 1: (-1, 1, -1), 2: (-1, 1, -1)}[mode]
-    chunk = max(1, int(2**24 // (3 * half)))
+    chunk = max(1, int(2**24 // (3 * size)))
     for start in range(0, rows.size, chunk):
         r = rows[start:start + chunk]
-        vals = np.empty((3, r.size, half), dtype=complex)
-        _kc.transfer_line(np.ascontiguousarray(beta[r]), np.ascontiguousarray(omega[r]), np.full(r.size, dgamma),
-                          half, mode, b, subtract, a_top[r], b_top[r], kappa2[r], *args, rcv, *_table_args(table),
-                          vals)
-        for c in range(3):
-            # numpy's ifft sums exp(+2 pi i j p / N) / N over j = 0 ... N-1: j >= 0 first, then j < 0
-            full = np.empty((r.size, size), dtype=complex)
-            full[:, :half] = vals[c] * shift[half:]
-            full[:, half:] = parity[c] * vals[c][:, ::-1] * shift[:half]  # gamma_{-j-1} = -gamma_j
-            spec = np.fft.ifft(full, axis=1) * size
-            out[c, r] = spec[:, p % size] * phase * (dgamma / (2 * np.pi))
+        # numpy's ifft sums exp(+2 pi i j p / N) / N over j = 0 ... N-1: j >= 0 first, then j < 0
+        full = np.empty((3, r.size, size), dtype=complex)
+        _kc.transfer_line(np.ascontiguousarray(beta[r]), np.ascontiguousarray(omega[r]), dgamma, half, mode, b,
+                          subtract, a_top[r], b_top[r], kappa2[r], *args, rcv, *_table_args(table), shift, full)
+        spec = scipy.fft.ifft(full, axis=2, overwrite_x=True, workers=-1)
+        out[:, r] = spec[:, :, p % size] * (phase * (size * dgamma / (2 * np.pi)))
 
 
 def static_transfer(beta, a, offsets, half_width: float) -> np.ndarray:

@@ -24,7 +24,12 @@ import numpy as np
 
 from .._numba import njit, prange
 from .ground import N_OUT, make_workspace, point
-from .table import lookup, rocking_weight
+from .table import lookup, lookup_rz_zz, rocking_weight
+
+
+#: three-point Gauss-Legendre nodes and weights on [-1, 1]
+GL_NODES = np.array([-np.sqrt(0.6), 0.0, np.sqrt(0.6)])
+GL_WEIGHTS = np.array([5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0])
 
 
 @njit
@@ -52,11 +57,6 @@ def strip_transform(g, b, mode):
     return np.sin(x) / x + 0j
 
 
-#: three-point Gauss-Legendre nodes and weights on [-1, 1]
-GL_NODES = np.array([-np.sqrt(0.6), 0.0, np.sqrt(0.6)])
-GL_WEIGHTS = np.array([5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0])
-
-
 @njit
 def _components(mode, comps):
     if mode == 1:
@@ -74,7 +74,7 @@ def strip_remainder(beta, omega, half_width, mode, a_static, edges, steps, h, la
                     damping, omega_ref, use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, out):
     """The strip integrals of the track-ground coupling without their static parts, per row i.
 
-    ``(1/pi) int f(gamma) d gamma`` over ``[0, edges[i, -1]]`` by the midpoint rule on the segments
+    ``(1/pi) int f(gamma) d gamma`` over ``[0, edges[i, -1]]`` by 3-point Gauss-Legendre panels on the segments
     ``[edges[i, s], edges[i, s + 1]]`` with steps ``steps[i, s]``, with ``f`` by ``mode``:
 
     - 0, vertical (seed 000 ``chbar``): ``(G_zz - A / k) sinc(gamma b)``;
@@ -107,10 +107,13 @@ def strip_remainder(beta, omega, half_width, mode, a_static, edges, steps, h, la
             g1 = edges[i, seg + 1]
             if g1 <= g0:
                 continue
-            n = int(np.ceil((g1 - g0) / steps[i, seg]))
-            d = (g1 - g0) / n
-            for j in range(n):
-                g = g0 + (j + 0.5) * d
+            # three-point Gauss-Legendre panels, each three steps wide (as in transfer_rows)
+            n = int(np.ceil((g1 - g0) / (3 * steps[i, seg])))
+            panel = (g1 - g0) / n
+            for jj in range(3 * n):
+                j = jj // 3
+                g = g0 + (j + 0.5 + 0.5 * GL_NODES[jj - 3 * j]) * panel
+                d = 0.5 * panel * GL_WEIGHTS[jj - 3 * j]
                 k2 = b2 + g * g
                 k = np.sqrt(k2)
                 w_i = omega[i]
@@ -234,11 +237,17 @@ def transfer_rows(beta, omega, edges, steps, offsets, mode, half_width, subtract
 
 @njit(parallel=True)
 def transfer_line(beta, omega, dgamma, nhalf, mode, half_width, subtract, a_top, b_top, kappa2, h, lam, mu, rho, eta,
-                  half_space, damping, omega_ref, rcv, use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, out):
-    """``out[c, i, j]``: the integrand of :func:`transfer_rows` at ``gamma_j = (j + 1/2) dgamma[i]``,
-    ``j < nhalf``, for a uniform-grid (FFT) transform by the caller."""
+                  half_space, damping, omega_ref, rcv, use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, shift,
+                  out):
+    """The integrand of :func:`transfer_rows` on the uniform grid ``gamma_j = (j + 1/2) dgamma``, both signs,
+    in the order of an inverse FFT and multiplied by ``shift`` (the offsets' origin): ``out[c, i, j]`` for
+    ``j = 0 ... N - 1`` holds ``gamma_j`` for ``j < N/2`` and ``gamma_{j - N}`` above (``N = 2 nhalf``)."""
     nb = beta.size
     nl = h.size
+    size = 2 * nhalf
+    q = np.empty(nhalf, dtype=np.complex128)
+    for j in range(nhalf):
+        q[j] = strip_transform((j + 0.5) * dgamma, half_width, mode)
     for i in prange(nb):
         ws = make_workspace(nl)
         res = np.zeros(N_OUT, dtype=np.complex128)
@@ -247,10 +256,30 @@ def transfer_line(beta, omega, dgamma, nhalf, mode, half_width, subtract, a_top,
         comps = np.empty(3, dtype=np.int64)
         nc = _components(mode, comps)
         val = np.zeros(3, dtype=np.complex128)
+        b = beta[i]
+        w = omega[i]
+        fast = mode == 0 and use_table and w != 0.0
         for j in range(nhalf):
-            g = (j + 0.5) * dgamma[i]
-            _row_values(beta[i], omega[i], g, mode, half_width, subtract, a_top[i], b_top[i], kappa2[i], comps[:nc],
-                        use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta, half_space,
-                        damping, omega_ref, rcv, res, ws, wk, wv, val)
+            g = (j + 0.5) * dgamma
+            k2 = b * b + g * g
+            k = np.sqrt(k2)
+            if fast and k >= kmin and k <= kmax and abs(w) <= vmax * k:
+                grz, gzz = lookup_rz_zz(table, lnk0, dlnk, ds, v0, k, w, wk, wv)
+                if subtract:
+                    r2 = k2 + kappa2[i]
+                    gzz = gzz - a_top[i] / np.sqrt(r2)
+                    cu = b / k * grz - b_top[i] * b / r2
+                    cv = g / k * grz - b_top[i] * g / r2
+                else:
+                    cu = b / k * grz
+                    cv = g / k * grz
+                val[0] = cu * q[j]
+                val[1] = cv * q[j]
+                val[2] = gzz * q[j]
+            else:
+                _row_values(b, w, g, mode, half_width, subtract, a_top[i], b_top[i], kappa2[i], comps[:nc],
+                            use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta, half_space,
+                            damping, omega_ref, rcv, res, ws, wk, wv, val)
             for comp in range(3):
-                out[comp, i, j] = val[comp]
+                out[comp, i, j] = val[comp] * shift[nhalf + j]
+                out[comp, i, size - 1 - j] = _parity(mode, comp) * val[comp] * shift[nhalf - 1 - j]

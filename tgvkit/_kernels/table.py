@@ -89,6 +89,29 @@ def lookup(table, q, lnk0, dlnk, ds, v0, k, omega, wk, ws):
 
 
 @njit
+def lookup_rz_zz(table, lnk0, dlnk, ds, v0, k, omega, wk, wv):
+    """``(G_rz, G_zz)`` from the table with one set of interpolation weights (the vertical load's columns)."""
+    nk = table.shape[1]
+    ns = table.shape[2]
+    ik = _weights((np.log(k) - lnk0) / dlnk, nk, wk)
+    js = _weights(np.arcsinh(abs(omega) / (k * v0)) / ds, ns, wv)
+    rz = 0j
+    zz = 0j
+    for a in range(4):
+        row_rz = 0j
+        row_zz = 0j
+        for b in range(4):
+            row_rz += wv[b] * table[1, ik + a, js + b]
+            row_zz += wv[b] * table[3, ik + a, js + b]
+        rz += wk[a] * row_rz
+        zz += wk[a] * row_zz
+    if omega < 0.0:
+        rz = -np.conj(rz)  # G_rz changes sign with the direction of k (see lookup)
+        zz = np.conj(zz)
+    return rz / k, zz / k
+
+
+@njit
 def rocking_weight(g, b):
     """``|Q(gamma)|^2`` of the rocking pressure ``y / b`` on ``|y| <= b``: ``Q = -2i (sin x - x cos x) / (b gamma^2)``."""
     x = g * b

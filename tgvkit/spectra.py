@@ -215,7 +215,7 @@ def displacement_spectra(train, track, ground, speed, excitation_frequency, freq
 
 
 def power_spectra(train, track, ground, speed, frequency, offset, *, irregularity, excitation_frequency=None, x=0.0,
-                  depth=0.0, pass_by_time=None, table=None, method="auto") -> xr.Dataset:
+                  depth=0.0, pass_by_time=None, table=None, method="auto", unit_spectra=None) -> xr.Dataset:
     """One-sided power spectra of the displacement, velocity and acceleration at fixed points (TGV output 4).
 
     Seed 000 eq. (11), the expected energy spectrum ``|W(f)|^2`` of the
@@ -245,6 +245,11 @@ def power_spectra(train, track, ground, speed, frequency, offset, *, irregularit
         Positive excitation frequencies [Hz]; default :func:`excitation_set`.
     pass_by_time : float, optional
         [s]; needed for a single wheelset (no span).
+    unit_spectra : xarray.Dataset, optional
+        The :func:`displacement_spectra` of this case for a unit irregularity
+        (excitation frequencies 0 and ``excitation_frequency``, frequencies
+        ``frequency`` and ``-frequency``, ``amplitude=1``), when already at hand:
+        another irregularity then costs only its weighting.
 
     Returns
     -------
@@ -278,8 +283,14 @@ def power_spectra(train, track, ground, speed, frequency, offset, *, irregularit
     dbeta = np.diff(edges)
     s_r = wavenumber_psd(model, beta_e, **params).values
     both = np.concatenate([f, -f])
-    spec = displacement_spectra(train, track, ground, c, np.concatenate([[0.0], fe]), both, offset, x=x, depth=depth,
-                                amplitude=1.0, table=table, method=method)
+    if unit_spectra is None:
+        unit_spectra = displacement_spectra(train, track, ground, c, np.concatenate([[0.0], fe]), both, offset, x=x,
+                                            depth=depth, amplitude=1.0, table=table, method=method)
+    elif (not np.array_equal(unit_spectra["excitation_frequency"].values, np.concatenate([[0.0], fe]))
+          or not np.array_equal(unit_spectra["frequency"].values, both)):
+        raise ValueError("unit_spectra must be displacement_spectra at excitation frequencies [0, *sorted(fe)] and "
+                         "frequencies [f, -f] with amplitude 1")
+    spec = unit_spectra
     n = f.size
     out = {}
     for name in ("rail", "u", "v", "w"):

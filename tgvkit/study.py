@@ -133,6 +133,7 @@ class Scenario:
         self._tables = {}
         self._ranges = {}
         self._covered = set()
+        self._unit_spectra = {}  # displacement spectra for a unit irregularity, per (speed, offsets, x)
         self.table_builds = 0  # how many ground tables this scenario has built (sweeps and tests read it)
 
     # ------------------------------------------------------------------ serialisation
@@ -266,6 +267,7 @@ class Scenario:
         table = None
         if self.ground is not None:
             extent = max(float(np.abs(np.atleast_1d(x)).max()), 1.0)
+            self.table(0.0)  # the study's own coverage first, so that the table is built once
             table = self._ensure(0.0, track.table_coverage(self.track, self.ground, speeds,
                                                            load_frequency=load_frequency, x_extent=extent))
         return track.moving_load(self.track, self.ground, speeds, x=x, load_frequency=load_frequency, table=table,
@@ -293,10 +295,18 @@ class Scenario:
         irr = self.irregularity if irregularity is None else irregularity
         if irr is None:
             raise ValueError("power_spectra needs an irregularity: give it to the Scenario or to this call")
-        return spectra.power_spectra(self.train, self.track, self.ground, c, self.frequencies,
-                                     self.offsets if offsets is None else offsets, irregularity=irr,
-                                     excitation_frequency=self.excitation_frequencies, x=x, depth=self.depth,
-                                     pass_by_time=pass_by_time, table=self._tables_for(extra))
+        ys = self.offsets if offsets is None else np.atleast_1d(np.asarray(offsets, dtype=float))
+        # the spectra for a unit irregularity do not depend on the irregularity: kept per speed, offsets and x
+        key = (c, tuple(np.asarray(ys, dtype=float).tolist()), float(x))
+        fe = np.sort(self.excitation_frequencies)
+        if key not in self._unit_spectra:
+            both = np.concatenate([self.frequencies, -self.frequencies])
+            self._unit_spectra[key] = spectra.displacement_spectra(
+                self.train, self.track, self.ground, c, np.concatenate([[0.0], fe]), both, ys, x=x,
+                depth=self.depth, amplitude=1.0, table=self._tables_for(extra))
+        return spectra.power_spectra(self.train, self.track, self.ground, c, self.frequencies, ys, irregularity=irr,
+                                     excitation_frequency=fe, x=x, depth=self.depth, pass_by_time=pass_by_time,
+                                     unit_spectra=self._unit_spectra[key])
 
     def with_changes(self, **changes) -> Scenario:
         """A new scenario with some inputs changed (``speeds=...``, ``track=...``); a scenario with the

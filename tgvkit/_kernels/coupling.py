@@ -203,6 +203,12 @@ def transfer_rows(beta, omega, edges, steps, offsets, mode, half_width, subtract
         nc = _components(mode, comps)
         val = np.zeros(3, dtype=np.complex128)
         acc = np.zeros((3, ny), dtype=np.complex128)
+        parity = np.empty(3, dtype=np.int64)
+        for comp in range(3):
+            parity[comp] = _parity(mode, comp)
+        b = beta[i]
+        w = omega[i]
+        fast = mode == 0 and use_table and w != 0.0
         for seg in range(nseg):
             g0 = edges[i, seg]
             g1 = edges[i, seg + 1]
@@ -218,15 +224,33 @@ def transfer_rows(beta, omega, edges, steps, offsets, mode, half_width, subtract
                 node = jj - 3 * j
                 g = g0 + (j + 0.5 + 0.5 * GL_NODES[node]) * panel
                 d = 0.5 * panel * GL_WEIGHTS[node]
-                _row_values(beta[i], omega[i], g, mode, half_width, subtract, a_top[i], b_top[i], kappa2[i],
-                            comps[:nc], use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta,
-                            half_space, damping, omega_ref, rcv, res, ws, wk, wv, val)
+                k2 = b * b + g * g
+                k = np.sqrt(k2)
+                if fast and k >= kmin and k <= kmax and abs(w) <= vmax * k:
+                    # the vertical load from the table: both columns from one set of weights
+                    grz, gzz = lookup_rz_zz(table, lnk0, dlnk, ds, v0, k, w, wk, wv)
+                    q = strip_transform(g, half_width, 0)
+                    if subtract:
+                        r2 = k2 + kappa2[i]
+                        gzz = gzz - a_top[i] / np.sqrt(r2)
+                        cu = b / k * grz - b_top[i] * b / r2
+                        cv = g / k * grz - b_top[i] * g / r2
+                    else:
+                        cu = b / k * grz
+                        cv = g / k * grz
+                    val[0] = cu * q
+                    val[1] = cv * q
+                    val[2] = gzz * q
+                else:
+                    _row_values(b, w, g, mode, half_width, subtract, a_top[i], b_top[i], kappa2[i], comps[:nc],
+                                use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta,
+                                half_space, damping, omega_ref, rcv, res, ws, wk, wv, val)
                 for o in range(ny):
                     arg = g * offsets[o]
                     cs = np.cos(arg) * d
                     sn = np.sin(arg) * d
                     for comp in range(3):
-                        if _parity(mode, comp) == 1:
+                        if parity[comp] == 1:
                             acc[comp, o] += val[comp] * cs
                         else:
                             acc[comp, o] += val[comp] * (1j * sn)

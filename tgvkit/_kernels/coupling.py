@@ -138,7 +138,7 @@ def _row_values(b, omega, g, mode, half_width, subtract, a_top, b_top, kappa2, c
                 dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta, half_space, damping, omega_ref, rcv, res, ws,
                 wk, wv, val):
     """``val[c]`` = (u, v, w)(beta, gamma > 0) per unit strip load, times Q(gamma), less the regularised
-    static part when ``subtract``; returns the parity flags (1 even, -1 odd in gamma) packed as an int."""
+    static part when ``subtract`` (vertical load on the surface)."""
     k2 = b * b + g * g
     k = np.sqrt(k2)
     green(k, omega, comps, use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta,
@@ -153,18 +153,23 @@ def _row_values(b, omega, g, mode, half_width, subtract, a_top, b_top, kappa2, c
         val[1] = (s * s * grr + c * c * gtt) * q
         val[2] = s * res[2] * q
         return
-    grz = res[1]
-    gzz = res[3]
+    _vertical(b, g, k2, res[1], res[3], q, subtract, a_top, b_top, kappa2, val)
+
+
+@njit
+def _vertical(b, g, k2, grz, gzz, q, subtract, a_top, b_top, kappa2, val):
+    """``val`` = (u, v, w) of a vertical strip load at (beta, gamma) from ``G_rz``, ``G_zz`` and Q, less,
+    with ``subtract``, the top material's static field regularised at k -> 0 on the scale kappa (closed form
+    added back by the caller): ``A / sqrt(k^2 + kappa^2)``, ``B beta / (k^2 + kappa^2)``,
+    ``B gamma / (k^2 + kappa^2)``."""
+    k = np.sqrt(k2)
+    cu = b / k * grz
+    cv = g / k * grz
     if subtract:
-        # the top material's static field, regularised at k -> 0 on the scale kappa (closed form added back
-        # by the caller): A / sqrt(k^2 + kappa^2), B beta / (k^2 + kappa^2), B gamma / (k^2 + kappa^2)
         r2 = k2 + kappa2
         gzz = gzz - a_top / np.sqrt(r2)
-        cu = c * grz - b_top * b / r2
-        cv = s * grz - b_top * g / r2
-    else:
-        cu = c * grz
-        cv = s * grz
+        cu = cu - b_top * b / r2
+        cv = cv - b_top * g / r2
     val[0] = cu * q
     val[1] = cv * q
     val[2] = gzz * q
@@ -229,18 +234,8 @@ def transfer_rows(beta, omega, edges, steps, offsets, mode, half_width, subtract
                 if fast and k >= kmin and k <= kmax and abs(w) <= vmax * k:
                     # the vertical load from the table: both columns from one set of weights
                     grz, gzz = lookup_rz_zz(table, lnk0, dlnk, ds, v0, k, w, wk, wv)
-                    q = strip_transform(g, half_width, 0)
-                    if subtract:
-                        r2 = k2 + kappa2[i]
-                        gzz = gzz - a_top[i] / np.sqrt(r2)
-                        cu = b / k * grz - b_top[i] * b / r2
-                        cv = g / k * grz - b_top[i] * g / r2
-                    else:
-                        cu = b / k * grz
-                        cv = g / k * grz
-                    val[0] = cu * q
-                    val[1] = cv * q
-                    val[2] = gzz * q
+                    _vertical(b, g, k2, grz, gzz, strip_transform(g, half_width, 0), subtract, a_top[i], b_top[i],
+                              kappa2[i], val)
                 else:
                     _row_values(b, w, g, mode, half_width, subtract, a_top[i], b_top[i], kappa2[i], comps[:nc],
                                 use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta,
@@ -289,17 +284,7 @@ def transfer_line(beta, omega, dgamma, nhalf, mode, half_width, subtract, a_top,
             k = np.sqrt(k2)
             if fast and k >= kmin and k <= kmax and abs(w) <= vmax * k:
                 grz, gzz = lookup_rz_zz(table, lnk0, dlnk, ds, v0, k, w, wk, wv)
-                if subtract:
-                    r2 = k2 + kappa2[i]
-                    gzz = gzz - a_top[i] / np.sqrt(r2)
-                    cu = b / k * grz - b_top[i] * b / r2
-                    cv = g / k * grz - b_top[i] * g / r2
-                else:
-                    cu = b / k * grz
-                    cv = g / k * grz
-                val[0] = cu * q[j]
-                val[1] = cv * q[j]
-                val[2] = gzz * q[j]
+                _vertical(b, g, k2, grz, gzz, q[j], subtract, a_top[i], b_top[i], kappa2[i], val)
             else:
                 _row_values(b, w, g, mode, half_width, subtract, a_top[i], b_top[i], kappa2[i], comps[:nc],
                             use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta, half_space,

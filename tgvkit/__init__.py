@@ -5,7 +5,7 @@
 >>> tg.vehicle.natural_frequencies(coach)          # doctest: +SKIP
 """
 
-from . import contact, coupling, database, examples, ground, interaction, io, irregularity, params, spectra, study, track, vehicle, waves
+from . import constants, contact, coupling, damping, database, examples, ground, interaction, io, irregularity, params, spectra, study, track, vehicle, waves
 from ._version import __version__
 from .params import (
     BallastedTrack,
@@ -34,8 +34,10 @@ __all__ = [
     "Train",
     "Vehicle",
     "Scenario",
+    "constants",
     "contact",
     "coupling",
+    "damping",
     "database",
     "examples",
     "ground",

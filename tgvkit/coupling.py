@@ -45,6 +45,7 @@ import scipy.fft
 import xarray as xr
 
 from . import _validate
+from . import constants as C
 from ._kernels import coupling as _kc
 from ._labels import coord, stamp
 from .ground import GroundTable, kernel_arrays, static_constants, tabulate
@@ -60,8 +61,6 @@ STRIP_LOADS = {"vertical": 0, "lateral": 1, "rocking": 2}
 FFT_MIN_OFFSETS = 16
 #: the largest FFT over gamma for one row; rows that would need more are summed on their own segments
 FFT_MAX_POINTS = 1 << 16
-#: rows whose transfer decays below exp(-EVANESCENT) at every offset are not integrated
-EVANESCENT = 30.0
 #: the largest oversampling m of the FFT's gamma range (pi m / dy); 1 is the TGV program's grid
 FFT_MAX_OVERSAMPLING = 1
 
@@ -114,6 +113,15 @@ def _check_cover(table, beta, omega, edges):
                 np.where(rows[used], np.abs(omega[used]), 0.0))
 
 
+def _row_scales(ground, beta, omega, half_width):
+    """Per row: the Rayleigh wavenumber |omega| / c_R,min, the thinnest layer (or b), where the poles end in
+    gamma (0 where they lie at k < |beta|, off the gamma axis) and |beta|."""
+    k_wave = np.abs(omega) / ground.min_rayleigh_speed
+    h_min = min([layer.thickness for layer in ground.layers] or [half_width])
+    pole_gamma = np.sqrt(np.maximum((C.POLE_MARGIN * k_wave) ** 2 - beta * beta, 0.0)) * (omega != 0)
+    return k_wave, h_min, pole_gamma, np.abs(beta)
+
+
 def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refinement=1.0) -> tuple:
     """The gamma segments of the strip integrals per row: ``(edges, steps)``, arrays (n, nseg + 1), (n, nseg).
 
@@ -131,37 +139,33 @@ def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refineme
     beta = np.asarray(beta, dtype=float)
     omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
     b = float(half_width)
-    eta = max(ground.min_loss_factor, 1e-4)
-    c_min, c_max = ground.min_rayleigh_speed, ground.max_shear_wave_speed
-    k_wave = np.abs(omega) / c_min
-    h_min = min([layer.thickness for layer in ground.layers] or [b])
-    b2 = beta * beta
-    abs_beta = np.abs(beta)
-    # the poles lie at k <= |omega| / c_min, in gamma at sqrt(k^2 - beta^2) (none where |beta| is beyond)
-    pole_end = np.maximum(np.sqrt(np.maximum((1.3 * k_wave) ** 2 - b2, 0.0)), 10 * abs_beta)
-    layer_end = pole_end + 12.0 / h_min
-    gamma_max = np.maximum(layer_end, np.sqrt(np.maximum(np.maximum(6 * k_wave, 40.0 / b) ** 2 - b2, 0.0)))
-    fine = min(np.pi / (32 * b), h_min / 40)
+    eta = max(ground.min_loss_factor, C.LOSS_FACTOR_FLOOR_QUADRATURE)
+    k_wave, h_min, pole_gamma, abs_beta = _row_scales(ground, beta, omega, b)
+    pole_end = np.maximum(pole_gamma, C.STEPS_PER_BETA * abs_beta)
+    layer_end = pole_end + C.LAYERING_EXTENT / h_min
+    gamma_max = np.maximum(layer_end, np.sqrt(np.maximum(
+        np.maximum(C.STRIP_TAIL_WAVES * k_wave, C.STRIP_TAIL_WIDTHS / b) ** 2 - beta * beta, 0.0)))
+    fine = min(2 * np.pi / (C.STEPS_PER_STRIP_PERIOD_FINE * b), h_min / C.STEPS_PER_LAYER)
+    smooth = 2 * np.pi / (C.STEPS_PER_STRIP_PERIOD_TAIL * b)
     # (rows whose poles lie at k < |beta| have none on the gamma axis: no pole step there, which matters
     # where omega = Omega - beta c passes through 0 at beta != 0)
-    poles = (omega != 0) & (1.3 * k_wave > abs_beta)
-    pole_step = np.where(poles, np.minimum(eta * np.abs(omega) / (8 * c_max), fine), fine)
+    poles = pole_gamma > 0
+    pole_step = np.where(poles, np.minimum(eta * np.abs(omega) / (2 * C.POINTS_PER_POLE_HALF_WIDTH
+                                                                   * ground.max_shear_wave_speed), fine), fine)
     # the layering shapes the remainder only while k h_min < 12; beyond, its scale is k itself, and the
     # step need only follow the strip's sinc (the tail's step)
-    smooth = np.pi / (12 * b)
-    layered = abs_beta < 12.0 / h_min
-    near_step = np.where(beta != 0, np.minimum(abs_beta / 10, np.where(layered, fine, smooth)), fine)
+    layered = abs_beta < C.LAYERING_EXTENT / h_min
+    near_step = np.where(beta != 0, np.minimum(abs_beta / C.STEPS_PER_BETA, np.where(layered, fine, smooth)), fine)
     # the poles' stretch at their step (and no finer than |beta| / 10), then out to 2 |beta| at |beta| / 10
-    pole_gamma = np.sqrt(np.maximum((1.3 * k_wave) ** 2 - b2, 0.0)) * poles
-    near_end = np.maximum(pole_gamma, 2 * abs_beta)
+    near_end = np.maximum(pole_gamma, C.NEAR_FIELD_EXTENT * abs_beta)
     columns, steps = [np.zeros_like(beta), pole_gamma, near_end], [np.minimum(pole_step, near_step), near_step]
     # beyond, to the layering's end, the remainder still varies like 1/gamma: doubling segments with steps of
     # a tenth of their start
     for _ in range(14):
         start = columns[-1]
         columns.append(np.minimum(2 * start, layer_end))
-        steps.append(np.minimum(np.where(np.hypot(beta, start) < 12.0 / h_min, fine, smooth),
-                                np.maximum(start, 1e-12) / 10))
+        steps.append(np.minimum(np.where(np.hypot(beta, start) < C.LAYERING_EXTENT / h_min, fine, smooth),
+                                np.maximum(start, 1e-12) / C.STEPS_PER_BETA))
     columns += [layer_end, gamma_max]
     steps += [np.where(layered, fine, smooth), np.full(beta.size, smooth)]
     edges, steps = np.stack(columns, axis=1), np.stack(steps, axis=1)
@@ -311,20 +315,18 @@ def _reach(ground, beta, omega, half_width, depth, subtract, refinement=1.0):
     k^-3, and the poles and the layering (12 / h_min past them), 3 Rayleigh wavenumbers and
     ``min(4 |beta|, |beta| + 4 k_wave + 12 / h_min)`` suffice; otherwise the strip's tail (40 / b) and, below the surface, 30 / depth (exp(-30) of the
     surface value)."""
-    k_wave = np.abs(omega) / ground.min_rayleigh_speed
-    h_min = min([layer.thickness for layer in ground.layers] or [half_width])
-    poles = np.sqrt(np.maximum((1.3 * k_wave) ** 2 - beta * beta, 0.0))
-    layer_end = poles + 12.0 / h_min
+    k_wave, h_min, pole_gamma, abs_beta = _row_scales(ground, beta, omega, half_width)
+    layer_end = pole_gamma + C.LAYERING_EXTENT / h_min
     # the remainder ~ k_wave^2 / k^3 for k >> k_wave: out to 4 |beta| it has shed all but 1e-3 of its
     # integral; where |beta| >> k_wave it is small from k = |beta| on, and |beta| + 4 k_wave suffices
-    abs_beta = np.abs(beta)
-    reach = np.maximum(np.maximum(layer_end, 3 * k_wave),
-                       np.minimum(4 * abs_beta, abs_beta + 4 * k_wave + 12.0 / h_min))
+    reach = np.maximum(np.maximum(layer_end, C.TRANSFER_TAIL_WAVES * k_wave),
+                       np.minimum(C.TRANSFER_TAIL_BETAS * abs_beta,
+                                  abs_beta + C.TRANSFER_TAIL_BETAS * k_wave + C.LAYERING_EXTENT / h_min))
     if not subtract:
         edges, _ = strip_quadrature(ground, beta, omega, half_width)
         reach = np.maximum(reach, edges[:, -1])
         if depth > 0:
-            reach = np.minimum(reach, np.maximum(30.0 / depth, layer_end))
+            reach = np.minimum(reach, np.maximum(C.DEPTH_DECAY / depth, layer_end))
     return reach * refinement
 
 
@@ -341,7 +343,7 @@ def transfer_quadrature(ground: Ground, beta, omega, half_width: float, offsets,
     edges = np.minimum(edges, reach[:, None])
     edges[:, -1] = reach
     y_max = max(float(np.abs(offsets).max()), float(half_width))
-    steps = np.minimum(steps, 2 * np.pi / (16 * y_max * refinement))
+    steps = np.minimum(steps, 2 * np.pi / (C.STEPS_PER_OFFSET_PERIOD * y_max * refinement))
     return edges, steps
 
 
@@ -362,14 +364,12 @@ def _fft_plan(ground, beta, omega, half_width, offsets, depth, subtract, refinem
     whose range pi / delta covers the poles, the layering and 3 Rayleigh wavenumbers (m <= FFT_MAX_OVERSAMPLING)."""
     y0, dy = _uniform(offsets)
     y_max = max(abs(y0), abs(y0 + dy * (len(offsets) - 1)), half_width)
-    k_wave = np.abs(omega) / ground.min_rayleigh_speed
-    h_min = min([layer.thickness for layer in ground.layers] or [half_width])
-    poles = np.sqrt(np.maximum((1.3 * k_wave) ** 2 - beta * beta, 0.0))
-    reach = np.maximum(poles + 12.0 / h_min, 3 * k_wave) * refinement
+    k_wave, h_min, pole_gamma, _ = _row_scales(ground, beta, omega, half_width)
+    reach = np.maximum(pole_gamma + C.LAYERING_EXTENT / h_min, C.TRANSFER_TAIL_WAVES * k_wave) * refinement
     if not subtract:
-        reach = np.maximum(reach, 40.0 / half_width)
+        reach = np.maximum(reach, C.STRIP_TAIL_WIDTHS / half_width)
     m = np.clip(np.ceil(reach * dy / np.pi), 1, FFT_MAX_OVERSAMPLING).astype(int)
-    n = 2 ** int(np.ceil(np.log2(max(8 * y_max * refinement / dy, 8))))
+    n = 2 ** int(np.ceil(np.log2(max(C.PERIOD_OVER_EXTENT * y_max * refinement / dy, 8))))
     return m, np.full(beta.size, n), dy, y0
 
 
@@ -419,8 +419,8 @@ def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, 
     # the strip's transform grows like exp(b |Im gamma|), so the transform at y is of order
     # exp(-d (|y| - b)); below exp(-30) it is left out (the closed form of the static part still comes in)
     y_min = max(float(np.abs(ys).min()) - b, 0.0)
-    decay = (np.abs(beta) - 1.3 * np.abs(omega) / ground.min_rayleigh_speed) * y_min / max(refinement, 1.0)
-    direct = decay < EVANESCENT
+    decay = (np.abs(beta) - C.POLE_MARGIN * np.abs(omega) / ground.min_rayleigh_speed) * y_min / max(refinement, 1.0)
+    direct = decay < C.EVANESCENT
     if gamma_grid is not None:
         dg, ng = gamma_grid
         dg = _validate.positive("ground_transfer", "dgamma", dg)

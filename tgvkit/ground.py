@@ -16,9 +16,11 @@ import xarray as xr
 from scipy.optimize import brentq
 
 from . import _validate
+from . import constants as C
 from ._kernels import ground as _kg
 from ._kernels import table as _kt
 from ._labels import coord, stamp
+from .damping import model_code, modulus_factor
 from .params import Ground, Layer
 
 __all__ = ["Layer", "Ground", "rayleigh_speed", "flexibility", "vertical_compliance", "dispersion", "secular",
@@ -74,7 +76,7 @@ def kernel_arrays(ground: Ground, source_depth: float = 0.0, receiver_depth: flo
         "rho": np.array([m.density for m in all_layers] + ([1.0] if ground.rigid_base else [])),
         "eta": np.array([m.loss_factor for m in all_layers] + ([0.0] if ground.rigid_base else [])),
         "half_space": 0 if ground.rigid_base else 1,
-        "damping": 0 if ground.damping == "hysteretic" else 1,
+        "damping": model_code(ground.damping),
         "omega_ref": 2 * np.pi * ground.reference_frequency,
         "src": index(depths["source_depth"]),
         "rcv": index(depths["receiver_depth"]),
@@ -427,7 +429,7 @@ def tabulate(ground: Ground, *, wavenumber_range, max_phase_velocity, receiver_d
         raise ValueError(f"wavenumber_range must satisfy 0 < k_min < k_max < inf [rad/m]; got {wavenumber_range!r}")
     v_max = _validate.positive("tabulate", "max_phase_velocity", max_phase_velocity)
     ppw = _validate.positive("tabulate", "points_per_width", points_per_width)
-    eta = max(ground.min_loss_factor, 1e-3)
+    eta = max(ground.min_loss_factor, C.LOSS_FACTOR_FLOOR_TABLE)
     step = eta / (2 * ppw)
     v0 = 0.1 * ground.min_shear_wave_speed
     # the nodes lie on one lattice per ground (ln k = i step, i whole), so that two tables of the same ground
@@ -464,9 +466,7 @@ def _elastic_static_constants(top: Layer) -> tuple:
 
 def _modulus_factor(ground: Ground, loss_factor: float, omega):
     """The complex modulus factor of the ground's damping model at omega [rad s-1] (scalar or array)."""
-    if ground.damping == "hysteretic":
-        return 1 + 1j * loss_factor * np.sign(omega)
-    return 1 + 1j * loss_factor * np.asarray(omega) / (2 * np.pi * ground.reference_frequency)
+    return modulus_factor(loss_factor, omega, model=ground.damping, reference_frequency=ground.reference_frequency)
 
 
 def _top_static_constants(ground: Ground, omega) -> tuple:

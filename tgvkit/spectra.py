@@ -25,11 +25,12 @@ import xarray as xr
 
 from . import _validate
 from ._labels import coord, stamp
+from . import constants as C
 from . import coupling
 from .interaction import as_train, wheel_rail_forces
 from .track import decoupled_wavenumber, strip_load, wavenumber_ground_response, wavenumber_receptance
 
-__all__ = ["transfer", "table_coverage", "load_spectrum", "displacement_spectra", "pass_by_spectrum", "passing_frequencies", "power_spectra", "excitation_set", "third_octave_bands",
+__all__ = ["transfer", "table_coverage", "doppler_wavenumber", "load_spectrum", "displacement_spectra", "pass_by_spectrum", "passing_frequencies", "power_spectra", "excitation_set", "third_octave_bands",
            "third_octave_levels", "REFERENCE_VELOCITY"]
 
 #: reference velocity of the velocity levels [m s-1]
@@ -98,14 +99,15 @@ def table_coverage(track, ground, beta, omega, *, depth=0.0, refinement=1.0) -> 
                              refinement=refinement)
 
 
-def _doppler_wavenumber(omega_load, omega, c):
-    """``beta = (Omega - omega) / c``, the wavenumber heard at omega from a load at Omega moving at c.
+def doppler_wavenumber(omega_load, omega, c):
+    """``beta = (Omega - omega) / c`` [rad m-1], the wavenumber heard at omega [rad s-1] from a load at Omega
+    moving at c [m s-1].
 
     Where beta = 0 (a frequency equal to the load's) the strip integral's static part is logarithmic; a
-    wavelength of 60 km (1e-4 rad/m) stands in for it.
+    wavelength of 60 km (:data:`tgvkit.constants.DOPPLER_STAND_IN`, 1e-4 rad/m) stands in for it.
     """
     beta = (omega_load - omega) / c
-    return np.where(beta == 0, 1e-4, beta)
+    return np.where(beta == 0, C.DOPPLER_STAND_IN, beta)
 
 
 def load_spectrum(track, ground, speed, load_frequency, frequency, offset=(0.0,), *, x=0.0, depth=0.0,
@@ -120,7 +122,7 @@ def load_spectrum(track, ground, speed, load_frequency, frequency, offset=(0.0,)
     fl = float(_validate.frequencies("load_frequency", load_frequency)[0])
     ys = np.atleast_1d(np.asarray(offset, dtype=float))
     omega = 2 * np.pi * f
-    beta = _doppler_wavenumber(2 * np.pi * fl, omega, c)
+    beta = doppler_wavenumber(2 * np.pi * fl, omega, c)
     tr = transfer(track, ground, beta, omega, ys, depth=depth, method=method, refinement=refinement)
     weight = np.exp(1j * beta * x) / c
     ds = xr.Dataset({"rail": ("frequency", weight * tr["rail"], {"units": "m s N-1"}),
@@ -182,7 +184,7 @@ def displacement_spectra(train, track, ground, speed, excitation_frequency, freq
     loads[static] = train.wheelset_loads
     omega_e = 2 * np.pi * fe
     omega = np.broadcast_to(2 * np.pi * f[None, :], (fe.size, f.size))
-    beta = _doppler_wavenumber(omega_e[:, None], omega, c)
+    beta = doppler_wavenumber(omega_e[:, None], omega, c)
     if ground is not None and table is None:
         # one surface table for the wheel-rail forces and the transfer
         from .interaction import table_coverage as forces_coverage

@@ -205,9 +205,8 @@ class Scenario:
         """The (beta, omega) rows of :func:`tgvkit.spectra.displacement_spectra` at one speed."""
         fe = np.concatenate([[0.0], self.excitation_frequencies])
         f = np.concatenate([self.frequencies, -self.frequencies])
-        omega = np.broadcast_to(2 * np.pi * f[None, :], (fe.size, f.size)).ravel()
-        beta = ((2 * np.pi * fe[:, None] - 2 * np.pi * f[None, :]) / speed).ravel()
-        return np.where(beta == 0, 1e-4, beta), omega
+        omega = np.broadcast_to(2 * np.pi * f[None, :], (fe.size, f.size))
+        return spectra.doppler_wavenumber(2 * np.pi * fe[:, None], omega, speed).ravel(), omega.ravel()
 
     def _needed(self, speeds, depth):
         ranges = []

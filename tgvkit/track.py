@@ -45,7 +45,9 @@ import numpy as np
 import xarray as xr
 
 from . import _validate
+from . import constants as C
 from . import coupling
+from .damping import modulus_factor
 from ._labels import coord, stamp
 from .ground import GridWarning, GroundTable
 from .params import BallastedTrack, EmbankmentTrack, Ground, LateralTrack, SlabTrack, TorsionalTrack
@@ -99,9 +101,7 @@ def strip_load(track) -> str:
 
 
 def _factor(track, eta, omega):
-    if track.damping == "hysteretic":
-        return 1.0 + 1j * eta * np.sign(omega)
-    return 1.0 + 1j * eta * omega / (2 * np.pi * track.reference_frequency)
+    return modulus_factor(eta, omega, model=track.damping, reference_frequency=track.reference_frequency)
 
 
 def embankment_stiffness(track: EmbankmentTrack) -> float:
@@ -265,13 +265,13 @@ def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_exten
         k_r = omega / max(c_r - speed, 0.3 * c_r) if speed < c_r else omega / c_r
         beta_max = max(beta_max, 4 * k_r)
         etas.append(ground.min_loss_factor)
-    step = 2 * np.pi / (8 * x_extent)
+    step = 2 * np.pi / (C.PERIOD_OVER_EXTENT * x_extent)
     # peaks of the integrand (width ~ eta beta / 2 around the track's own wavenumber) come near the real
     # axis for harmonic loads and for constant loads near a critical speed
     v_track = winkler_critical_speed(k_eff, track.rail_bending_stiffness, m)
     v_ground = ground.min_rayleigh_speed if ground is not None else np.inf
     if load_frequency != 0 or speed >= 0.5 * min(v_track, v_ground):
-        eta = max(min(etas), 1e-3)
+        eta = max(min(etas), C.LOSS_FACTOR_FLOOR_TABLE)
         step = min(step, eta * beta_track / 8)
     r = _validate.positive("default_wavenumbers", "refinement", refinement)
     step, beta_max = step / r, beta_max * r
@@ -666,7 +666,7 @@ def wavenumber_ground_response(track, ground, beta, omega, offset, *, depth=0.0,
     # rows whose force on the ground is below 1e-9 of the largest (the rail's bending has taken the load)
     # contribute nothing measurable: they are skipped
     force = np.abs(out["ground_force"])
-    rows = force >= NEGLIGIBLE_FORCE * force.max()
+    rows = force >= C.NEGLIGIBLE_FORCE * force.max()
     ys = np.atleast_1d(np.asarray(offset, dtype=float))
     part = coupling.ground_transfer(ground, beta[rows], omega[rows], ys, half_width=track.half_width,
                                     load=strip_load(track), depth=depth, table=table, method=method,
@@ -677,9 +677,6 @@ def wavenumber_ground_response(track, ground, beta, omega, offset, *, depth=0.0,
         out[name] = full
     return out
 
-
-#: relative force per unit length below which a row's transfer to the ground is skipped
-NEGLIGIBLE_FORCE = 1e-9
 
 
 def _undamped(track):

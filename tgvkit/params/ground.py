@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from typing import Union
 
 from .. import _validate as v
+from ..damping import check_model
 from ..waves import rayleigh_speed as _rayleigh_root
 
 __all__ = ["Layer", "Ground"]
@@ -163,8 +164,7 @@ class Ground:
                 )
         else:
             raise TypeError(f"Ground.base must be a Layer or 'rigid'; got {type(self.base).__name__}")
-        if self.damping not in ("hysteretic", "viscous"):
-            raise ValueError(f"Ground.damping must be 'hysteretic' or 'viscous'; got {self.damping!r}")
+        check_model("Ground", self.damping)
         object.__setattr__(self, "reference_frequency",
                            v.positive("Ground", "reference_frequency", self.reference_frequency))
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .. import _validate as v
+from ..damping import check_model
 
 __all__ = ["BallastedTrack", "LateralTrack", "TorsionalTrack", "SlabTrack", "EmbankmentTrack"]
 
@@ -16,8 +17,7 @@ __all__ = ["BallastedTrack", "LateralTrack", "TorsionalTrack", "SlabTrack", "Emb
 def _check_fields(obj, spec):
     """Validate ``spec = {field: kind}`` on a frozen dataclass in place (and its damping model)."""
     owner = type(obj).__name__
-    if obj.damping not in ("hysteretic", "viscous"):
-        raise ValueError(f"{owner}.damping must be 'hysteretic' or 'viscous'; got {obj.damping!r}")
+    check_model(owner, obj.damping)
     object.__setattr__(obj, "reference_frequency", v.positive(owner, "reference_frequency", obj.reference_frequency))
     for name, kind in spec.items():
         value = getattr(obj, name)

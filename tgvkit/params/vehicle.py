@@ -13,6 +13,7 @@ from typing import Union
 import numpy as np
 
 from .. import _validate as v
+from ..damping import modulus_factor
 
 __all__ = ["GRAVITY", "SHARED_BOGIE_FRACTION", "Suspension", "Vehicle", "VEHICLE_DOFS", "VEHICLE_TYPE_NAMES"]
 
@@ -78,7 +79,7 @@ class Suspension:
     def dynamic_stiffness(self, angular_frequency) -> np.ndarray:
         """Complex dynamic stiffness k(Omega) [N m-1] at angular frequencies Omega [rad s-1]."""
         w = np.asarray(angular_frequency, dtype=float)
-        k = self.stiffness * (1.0 + 1j * self.loss_factor * np.sign(w))
+        k = self.stiffness * modulus_factor(self.loss_factor, w)
         if self.damping > 0:
             if self.series_stiffness is None:
                 k = k + 1j * w * self.damping

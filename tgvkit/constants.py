@@ -1,0 +1,66 @@
+"""Named numerical constants of the wavenumber integrals, each with the criterion it comes from.
+
+They set the default grids (MODEL.md section 6); ``refinement=`` of the public
+functions scales the steps and ranges they give, and ``tests/test_coupling.py``
+holds the defaults within 1 % of refined grids on the reference cases.
+"""
+
+#: the surface-wave poles of a layered ground lie at k <= |omega| / c_R,min; a 30 % margin takes in their
+#: damped tails (half-width eta / 2 relative) and modes slightly slower than the slowest layer's Rayleigh wave
+POLE_MARGIN = 1.3
+
+#: grid points per pole half-width (eta |omega| / (2 c_max)): the gamma step over the poles is
+#: eta |omega| / (2 c_max) / POINTS_PER_POLE_HALF_WIDTH; 4 keeps the strip integrals within 1e-4 of a brute-force
+#: sum (tests/test_track.py) and the ground tables' interpolation within 1e-3 (GroundTable, tests/test_track.py)
+POINTS_PER_POLE_HALF_WIDTH = 4
+
+#: below this loss factor the pole step of the strip quadrature stops shrinking (an undamped ground's poles
+#: are integrable singularities there; see the critical-speed issue for the undamped limit)
+LOSS_FACTOR_FLOOR_QUADRATURE = 1e-4
+
+#: the ground tables and the track's wavenumber grid floor the loss factor here: their size grows as 1/eta^2
+LOSS_FACTOR_FLOOR_TABLE = 1e-3
+
+#: the static field 1/sqrt(beta^2 + gamma^2) varies on the scale |beta|: steps of |beta| / 10 out to 2 |beta|
+STEPS_PER_BETA = 10
+NEAR_FIELD_EXTENT = 2.0
+
+#: the layering shapes the integrands while exp(-2 k h_min) matters: out to k h_min = 12 (exp(-24) = 4e-11)
+LAYERING_EXTENT = 12.0
+
+#: the step over the layering: 40 per thinnest layer, and 64 per period 2 pi / b of the strip's sinc
+STEPS_PER_LAYER = 40
+STEPS_PER_STRIP_PERIOD_FINE = 64
+
+#: the smooth tail's step: 24 per period of the strip's sinc (3-point Gauss-Legendre panels of 3 steps)
+STEPS_PER_STRIP_PERIOD_TAIL = 24
+
+#: the strip integral's tail, with its static part in closed form: the remainder's dynamic part
+#: O((k_wave / k)^2 A / k) is below 1e-3 of the static part beyond 6 Rayleigh wavenumbers, and the sinc has
+#: shed all but 1 % of its weight beyond gamma = 40 / b
+STRIP_TAIL_WAVES = 6.0
+STRIP_TAIL_WIDTHS = 40.0
+
+#: the transfer's reach with the static field subtracted: 3 Rayleigh wavenumbers, and 4 |beta| (the remainder
+#: ~ k_wave^2 / k^3 keeps 1e-3 of its integral beyond) or |beta| + 4 k_wave where |beta| >> k_wave
+TRANSFER_TAIL_WAVES = 3.0
+TRANSFER_TAIL_BETAS = 4.0
+
+#: below a depth z the transfer's integrand falls like exp(-k z): out to k z = 30
+DEPTH_DECAY = 30.0
+
+#: steps per period 2 pi / y of exp(i gamma y) at the farthest offset (3-point Gauss-Legendre panels)
+STEPS_PER_OFFSET_PERIOD = 16
+
+#: periodic images of a uniform grid lie at its period: 8 times the largest distance wanted
+PERIOD_OVER_EXTENT = 8.0
+
+#: a row of the transfer whose integrand decays below exp(-30) at every offset is not integrated
+EVANESCENT = 30.0
+
+#: rows whose force on the ground is below 1e-9 of the largest contribute nothing measurable
+NEGLIGIBLE_FORCE = 1e-9
+
+#: where beta = 0 exactly (a spectral frequency equal to a load's) the strip integral's static part is
+#: logarithmic; a wavelength of 60 km (1e-4 rad/m) stands in for it
+DOPPLER_STAND_IN = 1e-4

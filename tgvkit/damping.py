@@ -1,0 +1,59 @@
+"""The damping law shared by the ground, the track and the suspensions: the complex modulus factor.
+
+A hysteretic element has the complex stiffness ``k (1 + i eta sign(omega))``
+(MODEL.md section 1): ``sign(omega)`` keeps the loss positive for both signs
+of omega, which a moving load visits (``omega = Omega - beta c``). At exactly
+``omega = 0`` the factor is 1 (``sign(0) = 0``): the elastic value, not the
+limit ``omega -> 0+``. A viscous element (the TGV program's damping switches)
+has ``k (1 + i eta omega / omega_ref)``, the loss factor eta reached at the
+reference frequency. The ground kernels mirror this law in
+:func:`tgvkit._kernels.ground.modulus_factor`; ``tests/test_damping.py`` holds
+the two together at positive, negative and zero frequency.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["MODELS", "modulus_factor", "model_code", "check_model"]
+
+#: the damping models and the kernels' code for each
+MODELS = {"hysteretic": 0, "viscous": 1}
+
+
+def model_code(model: str) -> int:
+    """The kernels' code of a damping model (0 hysteretic, 1 viscous); ValueError for another name."""
+    if model not in MODELS:
+        raise ValueError(f"damping must be one of {sorted(MODELS)}; got {model!r}")
+    return MODELS[model]
+
+
+def check_model(owner: str, value) -> str:
+    """``value`` if it names a damping model, else a ValueError naming the field of ``owner``."""
+    if value not in MODELS:
+        raise ValueError(f"{owner}.damping must be 'hysteretic' or 'viscous'; got {value!r}")
+    return value
+
+
+def modulus_factor(loss_factor, angular_frequency, *, model="hysteretic", reference_frequency=1.0):
+    """The complex factor of a damped modulus or stiffness at angular frequency omega [rad s-1].
+
+    .. math::
+
+        1 + i \\eta\\, \\mathrm{sign}(\\omega) \\quad \\text{(hysteretic)}, \\qquad
+        1 + i \\eta\\, \\frac{\\omega}{2 \\pi f_{ref}} \\quad \\text{(viscous)}
+
+    Parameters
+    ----------
+    loss_factor : float or array_like
+        eta, >= 0.
+    angular_frequency : float or array_like
+        omega [rad s-1], any sign.
+    model : {"hysteretic", "viscous"}
+    reference_frequency : float
+        f_ref [Hz] of the viscous model.
+    """
+    w = np.asarray(angular_frequency, dtype=float)
+    if model_code(model) == 0:
+        return 1.0 + 1j * np.asarray(loss_factor) * np.sign(w)
+    return 1.0 + 1j * np.asarray(loss_factor) * w / (2 * np.pi * reference_frequency)

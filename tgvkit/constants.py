@@ -10,9 +10,9 @@ holds the defaults within 1 % of refined grids on the reference cases.
 POLE_MARGIN = 1.3
 
 #: grid points per pole half-width (eta |omega| / (2 c_max)): the gamma step over the poles is
-#: eta |omega| / (2 c_max) / POINTS_PER_POLE_HALF_WIDTH; 4 keeps the strip integrals within 1e-4 of a brute-force
-#: sum (tests/test_track.py) and the ground tables' interpolation within 1e-3 (GroundTable, tests/test_track.py)
-POINTS_PER_POLE_HALF_WIDTH = 4
+#: eta |omega| / (2 c_max) / POINTS_PER_POLE_HALF_WIDTH; with 3-point Gauss-Legendre panels 2 keeps the strip
+#: integrals within 1e-4 of a brute-force sum (tests/test_track.py)
+POINTS_PER_POLE_HALF_WIDTH = 2
 
 #: below this loss factor the pole step of the strip quadrature stops shrinking (an undamped ground's poles
 #: are integrable singularities there; see the critical-speed issue for the undamped limit)
@@ -28,12 +28,13 @@ NEAR_FIELD_EXTENT = 2.0
 #: the layering shapes the integrands while exp(-2 k h_min) matters: out to k h_min = 12 (exp(-24) = 4e-11)
 LAYERING_EXTENT = 12.0
 
-#: the step over the layering: 40 per thinnest layer, and 64 per period 2 pi / b of the strip's sinc
-STEPS_PER_LAYER = 40
-STEPS_PER_STRIP_PERIOD_FINE = 64
+#: the step over the layering: 20 per thinnest layer, and 32 per period 2 pi / b of the strip's sinc
+#: (3-point Gauss-Legendre panels; the midpoint rule needed twice as many)
+STEPS_PER_LAYER = 20
+STEPS_PER_STRIP_PERIOD_FINE = 32
 
-#: the smooth tail's step: 24 per period of the strip's sinc (3-point Gauss-Legendre panels of 3 steps)
-STEPS_PER_STRIP_PERIOD_TAIL = 24
+#: the smooth tail's step: 12 per period of the strip's sinc (3-point Gauss-Legendre panels of 3 steps)
+STEPS_PER_STRIP_PERIOD_TAIL = 12
 
 #: the strip integral's tail, with its static part in closed form: the remainder's dynamic part
 #: O((k_wave / k)^2 A / k) is below 1e-3 of the static part beyond 6 Rayleigh wavenumbers, and the sinc has

@@ -25,10 +25,10 @@ that decides which wavenumbers and phase velocities a ground table
 :func:`table_for`). Points a table does not cover are evaluated directly, never
 extrapolated.
 
-Quadrature (per row ``(beta_i, omega_i)``, :func:`strip_quadrature`): the
-midpoint rule on segments in gamma: a fine segment near 0 (the static part
+Quadrature (per row ``(beta_i, omega_i)``, :func:`strip_quadrature`):
+3-point Gauss-Legendre panels on segments in gamma: a fine segment near 0 (the static part
 ``1/sqrt(beta^2 + gamma^2)`` varies on the scale beta), the surface-wave poles
-(step ``eta |omega| / (8 c_max)``, four points per half-width), the layering
+(two points per half-width ``eta |omega| / (2 c_max)``), the layering
 (the remainder varies on the scale of the thinnest layer), then the smooth tail.
 On the surface the static field of the top material, regularised at small k
 (``A / sqrt(k^2 + kappa^2)``, ``kappa = |omega| / c_R``), is subtracted from
@@ -126,14 +126,16 @@ def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refineme
     """The gamma segments of the strip integrals per row: ``(edges, steps)``, arrays (n, nseg + 1), (n, nseg).
 
     Row i integrates over ``[edges[i, s], edges[i, s + 1]]`` with a step of at
-    most ``steps[i, s]`` [rad m-1]: over the surface-wave poles (four points
-    per pole half-width, the half-width ``eta |omega| / (2 c_max)`` for the
-    smallest loss factor, floored at 1e-4), near 0 (steps of |beta| / 10 out
-    to 2 |beta|), doubling segments (steps of a tenth of their start), the
-    layering (step ``min(pi / (32 b), h_min / 40)`` out to ``12 / h_min`` past
-    the poles and 10 |beta|) and a tail to the larger
-    of 6 Rayleigh wavenumbers and ``40 / b``, where the remainder of the static
-    part is below 1e-3 of it. ``refinement`` r divides every step by r and
+    most ``steps[i, s]`` [rad m-1], integrated by 3-point Gauss-Legendre panels
+    three steps wide: near 0 (steps of |beta| / 10 out to 2 |beta|), doubling
+    segments (steps of a tenth of their start), with the pole step over the
+    surface-wave poles (:data:`~tgvkit.constants.POINTS_PER_POLE_HALF_WIDTH`
+    points per pole half-width ``eta |omega| / (2 c_max)`` for the smallest
+    loss factor, floored at 1e-4), the layering (step ``min(pi / (16 b),
+    h_min / 20)`` out to ``12 / h_min`` past the poles and 10 |beta|) and a
+    tail to the larger of 6 Rayleigh wavenumbers and ``40 / b``, where the
+    remainder of the static part is below 1e-3 of it (the numbers are
+    :mod:`tgvkit.constants`). ``refinement`` r divides every step by r and
     extends the tail r times (for convergence checks).
     """
     beta = np.asarray(beta, dtype=float)
@@ -156,16 +158,17 @@ def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refineme
     # step need only follow the strip's sinc (the tail's step)
     layered = abs_beta < C.LAYERING_EXTENT / h_min
     near_step = np.where(beta != 0, np.minimum(abs_beta / C.STEPS_PER_BETA, np.where(layered, fine, smooth)), fine)
-    # the poles' stretch at their step (and no finer than |beta| / 10), then out to 2 |beta| at |beta| / 10
-    near_end = np.maximum(pole_gamma, C.NEAR_FIELD_EXTENT * abs_beta)
-    columns, steps = [np.zeros_like(beta), pole_gamma, near_end], [np.minimum(pole_step, near_step), near_step]
-    # beyond, to the layering's end, the remainder still varies like 1/gamma: doubling segments with steps of
-    # a tenth of their start
-    for _ in range(14):
+    # 0 ... 2 |beta| at |beta| / 10 (and the pole step where the poles are); beyond, out to the layering's end,
+    # the remainder varies like 1/gamma: doubling segments with steps of a tenth of their start, and the pole
+    # step while they are among the poles
+    near = np.maximum(C.NEAR_FIELD_EXTENT * abs_beta, 1e-6)
+    columns, steps = [np.zeros_like(beta), np.minimum(near, layer_end)], [np.minimum(pole_step, near_step)]
+    for _ in range(36):
         start = columns[-1]
         columns.append(np.minimum(2 * start, layer_end))
-        steps.append(np.minimum(np.where(np.hypot(beta, start) < C.LAYERING_EXTENT / h_min, fine, smooth),
-                                np.maximum(start, 1e-12) / C.STEPS_PER_BETA))
+        step = np.minimum(np.where(np.hypot(beta, start) < C.LAYERING_EXTENT / h_min, fine, smooth),
+                          start / C.STEPS_PER_BETA)
+        steps.append(np.where(start < pole_gamma, np.minimum(step, pole_step), step))
     columns += [layer_end, gamma_max]
     steps += [np.where(layered, fine, smooth), np.full(beta.size, smooth)]
     edges, steps = np.stack(columns, axis=1), np.stack(steps, axis=1)
@@ -504,11 +507,15 @@ def static_transfer(beta, a, offsets, half_width: float) -> np.ndarray:
     def e(u):
         return np.sign(u) * -np.expm1(-np.abs(u))
 
+    out = np.zeros((3, a.shape[0], y.shape[1]), dtype=complex)
+    # each field falls like exp(-a (|y| - b)) outside the strip: below exp(-EVANESCENT) it is left at 0
+    keep = a * (np.abs(y) - b) < C.EVANESCENT
+    a, beta, y = (np.broadcast_to(v, keep.shape)[keep] for v in (a, beta, y))
     with np.errstate(divide="ignore", invalid="ignore"):
-        w = (phi(a * (y + b)) - phi(a * (y - b))) / (2 * np.pi * a * b)
-        u = beta * (e(a * (y + b)) - e(a * (y - b))) / (4 * a * a * b)
-        v = 1j * (np.exp(-a * np.abs(y - b)) - np.exp(-a * np.abs(y + b))) / (4 * a * b)
-    return np.stack(np.broadcast_arrays(u + 0j, v + 0j, w + 0j))
+        out[2][keep] = (phi(a * (y + b)) - phi(a * (y - b))) / (2 * np.pi * a * b)
+        out[0][keep] = beta * (e(a * (y + b)) - e(a * (y - b))) / (4 * a * a * b)
+        out[1][keep] = 1j * (np.exp(-a * np.abs(y - b)) - np.exp(-a * np.abs(y + b))) / (4 * a * b)
+    return out
 
 
 # --------------------------------------------------------------------------- ground tables

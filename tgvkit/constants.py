@@ -50,8 +50,9 @@ TRANSFER_TAIL_BETAS = 4.0
 #: below a depth z the transfer's integrand falls like exp(-k z): out to k z = 30
 DEPTH_DECAY = 30.0
 
-#: steps per period 2 pi / y of exp(i gamma y) at the farthest offset (3-point Gauss-Legendre panels)
-STEPS_PER_OFFSET_PERIOD = 16
+#: steps per period 2 pi / y of exp(i gamma y) at the farthest offset (3-point Gauss-Legendre panels of three
+#: steps: 8 points per period integrate exp(i gamma y) times a smooth function to about 1e-6)
+STEPS_PER_OFFSET_PERIOD = 8
 
 #: periodic images of a uniform grid lie at its period: 8 times the largest distance wanted
 PERIOD_OVER_EXTENT = 8.0

@@ -42,7 +42,8 @@ def excitation_set() -> np.ndarray:
     return np.concatenate([np.arange(1, 41) * 0.25, np.arange(12, 121, 2.0)])
 
 
-def transfer(track, ground, beta, omega, offset, *, depth=0.0, table=None, method="auto", refinement=1.0) -> dict:
+def transfer(track, ground, beta, omega, offset, *, depth=0.0, table=None, method="auto", refinement=1.0,
+             receptance=None) -> dict:
     """Wavenumber-domain responses per unit rail load at paired (beta, omega) [m2 N-1 per rad/m ...].
 
     ``rail`` and ``interface`` (the track, :func:`tgvkit.track.wavenumber_receptance`) and ``u``, ``v``,
@@ -57,7 +58,8 @@ def transfer(track, ground, beta, omega, offset, *, depth=0.0, table=None, metho
     (n, n_offset) for the ground. ``table``: a surface
     :class:`tgvkit.ground.GroundTable` covering the rows (see
     :func:`table_coverage`), or ``{depth: table}`` with the surface's and
-    the receivers'; by default one is made for the rows.
+    the receivers'; by default one is made for the rows. ``receptance``: the
+    track's :func:`tgvkit.track.wavenumber_receptance` of these rows, when at hand.
     """
     beta = np.asarray(beta, dtype=float)
     omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
@@ -75,7 +77,7 @@ def transfer(track, ground, beta, omega, offset, *, depth=0.0, table=None, metho
                                                                          refinement=refinement), depth=depth)
     rows = wavenumber_ground_response(track, ground, beta, omega, ys, depth=depth,
                                              table=tables[float(depth)], surface_table=tables[0.0], method=method,
-                                             refinement=refinement)
+                                             refinement=refinement, receptance=receptance)
     force = rows.pop("ground_force")
     for name in ("u", "v", "w"):
         rows[name] = rows[name] * force[:, None]
@@ -135,7 +137,7 @@ def load_spectrum(track, ground, speed, load_frequency, frequency, offset=(0.0,)
 
 
 def displacement_spectra(train, track, ground, speed, excitation_frequency, frequency, offset, *, x=0.0, depth=0.0,
-                         amplitude=1e-4, table=None, method="auto") -> xr.Dataset:
+                         amplitude=1e-4, table=None, method="auto", forces=None, receptance=None) -> xr.Dataset:
     """Doppler displacement spectra of the rail, the interface and the ground at a fixed point (TGV output 3).
 
     Parameters
@@ -161,6 +163,11 @@ def displacement_spectra(train, track, ground, speed, excitation_frequency, freq
         Depth of the ground points [m].
     amplitude : float
         Irregularity amplitude [m] (seed 000's example: 0.1 mm).
+    forces, receptance : optional
+        The :func:`tgvkit.interaction.wheel_rail_forces` at the nonzero
+        excitation frequencies and the track's
+        :func:`tgvkit.track.wavenumber_receptance` of the Doppler rows, when
+        already at hand (neither depends on the offsets): a study passes them.
 
     Returns
     -------
@@ -195,8 +202,13 @@ def displacement_spectra(train, track, ground, speed, excitation_frequency, freq
         table = coupling.table_for(ground, *ranges)
     surface = table.get(0.0) if isinstance(table, dict) else table
     if (~static).any():
-        loads[~static] = amp * wheel_rail_forces(train, track, ground, c, fe[~static], table=surface).values
-    tr = transfer(track, ground, beta.ravel(), omega.ravel(), ys, depth=depth, table=table, method=method)
+        if forces is None:
+            forces = wheel_rail_forces(train, track, ground, c, fe[~static], table=surface)
+        elif not np.array_equal(forces["excitation_frequency"].values, fe[~static]):
+            raise ValueError("forces must be wheel_rail_forces at the nonzero excitation frequencies")
+        loads[~static] = amp * forces.values
+    tr = transfer(track, ground, beta.ravel(), omega.ravel(), ys, depth=depth, table=table, method=method,
+                  receptance=receptance)
     phase = np.exp(1j * beta[..., None] * (x0 - a[None, None, :]))  # (fe, f, wheelset)
     weight = np.einsum("efl,el->ef", phase, loads) / c
     shape = (fe.size, f.size)

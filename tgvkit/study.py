@@ -134,6 +134,7 @@ class Scenario:
         self._ranges = {}
         self._covered = set()
         self._unit_spectra = {}  # displacement spectra for a unit irregularity, per (speed, offsets, x)
+        self._track_parts = {}  # wheel-rail forces and the track on the Doppler rows, per speed
         self.table_builds = 0  # how many ground tables this scenario has built (sweeps and tests read it)
 
     # ------------------------------------------------------------------ serialisation
@@ -283,10 +284,30 @@ class Scenario:
         """Doppler displacement spectra (:func:`tgvkit.spectra.displacement_spectra`) at the scenario's
         excitation and spectral frequencies, at its offsets (or ``offsets``)."""
         c, extra = self._speed(speed)
-        fe = np.concatenate([[0.0], self.excitation_frequencies])
+        fe = np.concatenate([[0.0], np.sort(self.excitation_frequencies)])
+        tables = self._tables_for(extra)
+        forces, receptance = self._track_part(c, self.frequencies, tables)
         return spectra.displacement_spectra(self.train, self.track, self.ground, c, fe, self.frequencies,
                                             self.offsets if offsets is None else offsets, x=x, depth=self.depth,
-                                            amplitude=amplitude, table=self._tables_for(extra))
+                                            amplitude=amplitude, table=tables, forces=forces, receptance=receptance)
+
+    def _track_part(self, c, frequency, tables):
+        """The wheel-rail forces and the track's response on the Doppler rows at speed c: they do not depend on
+        the offsets or the irregularity, and are kept per (speed, spectral frequencies)."""
+        key = (c, tuple(np.asarray(frequency, dtype=float).tolist()))
+        if key not in self._track_parts:
+            fe = np.sort(self.excitation_frequencies)
+            forces = interaction.wheel_rail_forces(self.train, self.track, self.ground, c, fe,
+                                                   table=tables.get(0.0) if isinstance(tables, dict) else tables)
+            receptance = None
+            if self.ground is not None:
+                omega = np.broadcast_to(2 * np.pi * np.asarray(frequency)[None, :], (fe.size + 1, len(frequency)))
+                beta = spectra.doppler_wavenumber(2 * np.pi * np.concatenate([[0.0], fe])[:, None], omega, c)
+                surface = tables.get(0.0) if isinstance(tables, dict) else tables
+                receptance = track.wavenumber_receptance(self.track, self.ground, beta.ravel(), omega.ravel(),
+                                                         table=surface)
+            self._track_parts[key] = (forces, receptance)
+        return self._track_parts[key]
 
     def power_spectra(self, speed=None, *, offsets=None, irregularity=None, x=0.0, pass_by_time=None):
         """Power spectra of the pass-by (:func:`tgvkit.spectra.power_spectra`, seed 000 output 4)."""
@@ -300,9 +321,11 @@ class Scenario:
         fe = np.sort(self.excitation_frequencies)
         if key not in self._unit_spectra:
             both = np.concatenate([self.frequencies, -self.frequencies])
+            tables = self._tables_for(extra)
+            forces, receptance = self._track_part(c, both, tables)
             self._unit_spectra[key] = spectra.displacement_spectra(
                 self.train, self.track, self.ground, c, np.concatenate([[0.0], fe]), both, ys, x=x,
-                depth=self.depth, amplitude=1.0, table=self._tables_for(extra))
+                depth=self.depth, amplitude=1.0, table=tables, forces=forces, receptance=receptance)
         return spectra.power_spectra(self.train, self.track, self.ground, c, self.frequencies, ys, irregularity=irr,
                                      excitation_frequency=fe, x=x, depth=self.depth, pass_by_time=pass_by_time,
                                      unit_spectra=self._unit_spectra[key])

@@ -651,18 +651,21 @@ def _user_dgamma(offset, track):
 
 
 def wavenumber_ground_response(track, ground, beta, omega, offset, *, depth=0.0, table=None, surface_table=None,
-                               method="auto", gamma_grid=None, refinement=1.0) -> dict:
+                               method="auto", gamma_grid=None, refinement=1.0, receptance=None) -> dict:
     """The track and the ground per unit rail load at paired rows (beta_i, omega_i), transformed back in y.
 
     ``rail``, ``interface``, ``ground_force`` (n,) (:func:`wavenumber_receptance`) and ``u``, ``v``,
     ``w`` (n, n_offset), the ground's displacement per unit force per unit length under the track
     (:func:`tgvkit.coupling.ground_transfer`): multiply by ``ground_force`` for the response to the
     unit rail load. ``surface_table`` serves the strip integrals, ``table`` (at ``depth``) the transfer;
-    either may be None (direct evaluation).
+    either may be None (direct evaluation). ``receptance``: the :func:`wavenumber_receptance` of these
+    rows when already at hand (the track's part does not depend on the offsets).
     """
     beta = np.asarray(beta, dtype=float)
     omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
-    out = wavenumber_receptance(track, ground, beta, omega, table=surface_table, refinement=refinement)
+    if receptance is None:
+        receptance = wavenumber_receptance(track, ground, beta, omega, table=surface_table, refinement=refinement)
+    out = dict(receptance)
     # rows whose force on the ground is below 1e-9 of the largest (the rail's bending has taken the load)
     # contribute nothing measurable: they are skipped
     force = np.abs(out["ground_force"])

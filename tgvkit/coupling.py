@@ -161,9 +161,10 @@ def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refineme
     # 0 ... 2 |beta| at |beta| / 10 (and the pole step where the poles are); beyond, out to the layering's end,
     # the remainder varies like 1/gamma: doubling segments with steps of a tenth of their start, and the pole
     # step while they are among the poles
-    near = np.maximum(C.NEAR_FIELD_EXTENT * abs_beta, 1e-6)
+    # (48 doublings reach the layering from |beta| = 1e-12 rad/m: the graded cells next to beta = 0)
+    near = np.maximum(C.NEAR_FIELD_EXTENT * abs_beta, 1e-12)
     columns, steps = [np.zeros_like(beta), np.minimum(near, layer_end)], [np.minimum(pole_step, near_step)]
-    for _ in range(36):
+    for _ in range(48):
         start = columns[-1]
         columns.append(np.minimum(2 * start, layer_end))
         step = np.minimum(np.where(np.hypot(beta, start) < C.LAYERING_EXTENT / h_min, fine, smooth),

@@ -99,3 +99,15 @@ def test_no_private_imports_across_modules():
             if re.search(r"from \.(ground|track|spectra|interaction|coupling|vehicle|params) import .*\b_[a-z]", line):
                 bad.append(f"{path.name}: {line.strip()}")
     assert not bad, bad
+
+
+def test_strip_quadrature_stays_small_near_beta_zero():
+    """Regression: rows next to beta = 0 (the graded cells of the ground field's grid, the Doppler stand-in)
+    once took millions of points. The segments grade geometrically instead: a few hundred points per row,
+    whatever |beta| (counted as the kernels count them, three Gauss-Legendre points per panel)."""
+    ground = tg.examples.seed000_ground()
+    beta = np.array([-8.5e-12, 1e-9, 1e-6, 1e-4, 0.01, 1.0])
+    for c, f in ((150.0, 0.0), (25.0, 0.0), (25.0, 100.0)):
+        edges, steps = coupling.strip_quadrature(ground, beta, 2 * np.pi * f - beta * c, 1.35)
+        points = (3 * np.ceil(np.clip(np.diff(edges, axis=1), 0, None) / (3 * steps))).sum(axis=1)
+        assert points.max() < 5000, (c, f, points)

@@ -166,6 +166,8 @@ def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refineme
     columns, steps = [np.zeros_like(beta), np.minimum(near, layer_end)], [np.minimum(pole_step, near_step)]
     for _ in range(48):
         start = columns[-1]
+        if np.all(start >= layer_end):
+            break
         columns.append(np.minimum(2 * start, layer_end))
         step = np.minimum(np.where(np.hypot(beta, start) < C.LAYERING_EXTENT / h_min, fine, smooth),
                           start / C.STEPS_PER_BETA)

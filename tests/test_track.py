@@ -427,7 +427,7 @@ def test_coupled_dispersion():
     g = tg.examples.seed000_ground()
     stiff = tg.Ground(tuple(dataclasses.replace(layer, youngs_modulus=layer.youngs_modulus * 1e4) for layer in g.layers),
                       dataclasses.replace(g.base, youngs_modulus=g.base.youngs_modulus * 1e4))
-    ds = tg.track.dispersion(track, stiff, [300.0], modes=1)
+    ds = tg.track.dispersion(track, stiff, [300.0], modes=1, foundation="rigid")
     rigid = float(ds["track_phase_velocity"].values[0, 0])
     coupled = ds["coupled_phase_velocity"].values[0]
     assert np.nanmin(np.abs(coupled / rigid - 1)) < 2e-3

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from .params import BallastedTrack, Ground, LateralTrack, Layer, TorsionalTrack
 
-__all__ = ["track", "ground", "seed000_track", "seed000_ground", "lateral_track", "torsional_track", "winkler_track"]
+__all__ = ["track", "ground", "seed000_track", "seed000_ground", "lateral_track", "torsional_track", "winkler_track",
+           "traincritspeed_track", "traincritspeed_ground", "traincritspeed_half_space"]
 
 
 def seed000_track() -> BallastedTrack:
@@ -83,11 +84,61 @@ def winkler_track(stiffness, bending_stiffness, mass, *, loss_factor=0.0, half_w
     1e8 N/m2); use it with ``ground=None``.
     """
     return BallastedTrack(mass, bending_stiffness, 0.0, stiffness, loss_factor, 0.0, 0.0, 1e20, 0.0, half_width)
+def traincritspeed_track() -> BallastedTrack:
+    """The ballasted track of the README of Deltares' TrainCritSpeed (after Mezher et al. 2016).
+
+    Rail EI 1.29e7 N m2 and 120 kg/m; pads 5e8 N/m2 with a dashpot of
+    2.5e5 N s/m2; sleepers 490 kg/m; ballast of Young's modulus 130 MPa,
+    0.35 m high, over 1.25 m2 per metre of track, 1700 kg/m3: stiffness
+    ``E A / h`` = 4.64e8 N/m2 and mass ``rho A h`` = 743.75 kg/m (TrainCritSpeed
+    models it as an elastic rod, whose low-frequency expansion is this
+    consistent mass). TrainCritSpeed's "half-track width" of 1.25 m is the
+    contact half-width b. No hysteretic losses.
+    """
+    area, height = 1.25, 0.35
+    return BallastedTrack(
+        rail_mass=120.0,
+        rail_bending_stiffness=1.29e7,
+        rail_loss_factor=0.0,
+        pad_stiffness=5e8,
+        pad_loss_factor=0.0,
+        sleeper_mass=490.0,
+        ballast_mass=1700.0 * area * height,
+        ballast_stiffness=130e6 * area / height,
+        ballast_loss_factor=0.0,
+        half_width=1.25,
+        pad_damping=2.5e5,
+    )
+
+
+def traincritspeed_ground(loss_factor: float = 0.0) -> Ground:
+    """The soil of TrainCritSpeed's README: 2 m at 30 MPa over 4 m at 40 MPa over a 75 MPa half-space.
+
+    Young's moduli; Poisson's ratios 0.35, 0.35 and 0.40; density 2000 kg/m3
+    throughout (shear wave speeds 74.5, 86.1 and 115.7 m/s). TrainCritSpeed
+    gives a critical speed of 78.22 m/s with :func:`traincritspeed_track`.
+    ``loss_factor`` applies to every layer.
+    """
+    return Ground(
+        layers=(Layer(2.0, 30e6, 0.35, 2000.0, loss_factor), Layer(4.0, 40e6, 0.35, 2000.0, loss_factor)),
+        base=Layer(float("inf"), 75e6, 0.40, 2000.0, loss_factor),
+    )
+
+
+def traincritspeed_half_space(loss_factor: float = 0.0) -> Ground:
+    """The top layer of :func:`traincritspeed_ground` as a homogeneous half-space (30 MPa, 0.35, 2000 kg/m3).
+
+    Its Rayleigh speed, 69.69 m/s, is TrainCritSpeed's critical speed for it
+    with :func:`traincritspeed_track`.
+    """
+    return Ground(layers=(), base=Layer(float("inf"), 30e6, 0.35, 2000.0, loss_factor))
 
 
 # the named examples of track() and ground(): short name -> the function that builds it
-_TRACKS = {"seed000": seed000_track, "lateral": lateral_track, "torsional": torsional_track}
-_GROUNDS = {"seed000": seed000_ground}
+_TRACKS = {"seed000": seed000_track, "lateral": lateral_track, "torsional": torsional_track,
+           "traincritspeed": traincritspeed_track}
+_GROUNDS = {"seed000": seed000_ground, "traincritspeed": traincritspeed_ground,
+            "traincritspeed-half-space": traincritspeed_half_space}
 
 
 def _key(name: str) -> str:
@@ -105,7 +156,7 @@ def _named(kind: str, examples: dict, name):
 
 
 def track(name: str):
-    """The example track called ``name``: ``"seed000"``, ``"lateral"`` or ``"torsional"``.
+    """The example track called ``name``: ``"seed000"``, ``"lateral"``, ``"torsional"`` or ``"traincritspeed"``.
 
     A short name or the name of its function (``"seed000_track"``); case,
     spaces, underscores and hyphens are ignored (``"Seed 000"`` works). A name
@@ -120,13 +171,13 @@ def track(name: str):
     Returns
     -------
     BallastedTrack, LateralTrack or TorsionalTrack
-        ``seed000_track()``, ``lateral_track()`` or ``torsional_track()``.
+        ``seed000_track()``, ``lateral_track()``, ``torsional_track()`` or ``traincritspeed_track()``.
     """
     return _named("track", _TRACKS, name)
 
 
 def ground(name: str) -> Ground:
-    """The example ground called ``name``: ``"seed000"``.
+    """The example ground called ``name``: ``"seed000"``, ``"traincritspeed"`` or ``"traincritspeed-half-space"``.
 
     A short name or the name of its function (``"seed000_ground"``), compared
     as in :func:`track`; a name not among them raises a ``ValueError`` that
@@ -140,6 +191,6 @@ def ground(name: str) -> Ground:
     Returns
     -------
     Ground
-        ``seed000_ground()``.
+        ``seed000_ground()``, ``traincritspeed_ground()`` or ``traincritspeed_half_space()`` (elastic).
     """
     return _named("ground", _GROUNDS, name)

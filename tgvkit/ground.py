@@ -13,17 +13,17 @@ import math
 
 import numpy as np
 import xarray as xr
-from scipy.optimize import brentq
 
 from . import _validate
 from . import constants as C
+from ._kernels import dispersion as _kd
 from ._kernels import ground as _kg
 from ._kernels import table as _kt
 from ._labels import coord, stamp
 from .damping import model_code, modulus_factor
 from .params import Ground, Layer
 
-__all__ = ["Layer", "Ground", "rayleigh_speed", "flexibility", "vertical_compliance", "dispersion", "secular",
+__all__ = ["Layer", "Ground", "rayleigh_speed", "flexibility", "vertical_compliance", "dispersion", "phase_velocities", "secular", "mode_count",
            "kernel_arrays", "point_load_response", "load_response", "default_grid", "GridWarning",
            "strip_compliance", "GroundTable", "tabulate", "static_constants"]
 
@@ -243,41 +243,102 @@ def radial(arrays: dict, k: np.ndarray, omega: np.ndarray, *, stress: bool = Fal
     return out if unique.size == np.size(k) and np.all(unique == k) else out[:, :, inverse.ravel()]
 
 
-def _undamped(ground: Ground) -> Ground:
-    layers = tuple(dataclasses.replace(layer, loss_factor=0.0) for layer in ground.layers)
-    base = ground.base if ground.rigid_base else dataclasses.replace(ground.base, loss_factor=0.0)
-    return dataclasses.replace(ground, layers=layers, base=base, damping="hysteretic")
+def _wave_arrays(ground: Ground) -> tuple:
+    """(alpha, beta, rho, d): the layers' and the half-space's wave speeds and densities, the thicknesses."""
+    if ground.rigid_base:
+        raise ValueError("dispersion needs a half-space base (Ground.base is 'rigid')")
+    layers = ground.layers + (ground.base,)
+    alpha = np.array([layer.compression_wave_speed for layer in layers])
+    beta = np.array([layer.shear_wave_speed for layer in layers])
+    rho = np.array([layer.density for layer in layers])
+    d = np.array([layer.thickness for layer in ground.layers], dtype=float)
+    return alpha, beta, rho, d
 
 
 def secular(ground: Ground, phase_velocity, frequency) -> np.ndarray:
-    """The P-SV secular function of the undamped ground, real; zero on a Rayleigh-type mode.
+    """The Rayleigh secular function of the elastic ground (loss factors removed), real; zero on a mode.
 
-    ``det K(k = omega / c, omega)`` of the stack's stiffness with the loss
-    factors removed (scaled per block to stay in range). It also changes sign
-    at the poles of the layers' clamped-face stiffness, which
-    :func:`dispersion` tells apart from roots.
+    The fast delta matrix of Buchen and Ben-Hador (1996) in real arithmetic,
+    with the growth of evanescent layers factored out
+    (:mod:`tgvkit._kernels.dispersion`): a smooth function of c without
+    poles, finite at every layer's wave speed, whose sign changes below the
+    half-space's shear wave speed are the Rayleigh-type modes. Its scale is
+    arbitrary (only its sign and zeros mean something).
     """
+    alpha, beta, rho, d = _wave_arrays(ground)
     c = np.atleast_1d(np.asarray(phase_velocity, dtype=float))
-    f = np.broadcast_to(np.asarray(frequency, dtype=float), c.shape)
-    arrays = kernel_arrays(_undamped(ground))
-    omega = np.ascontiguousarray(2 * np.pi * f)
-    k = omega / c
-    out = np.empty(c.size, dtype=np.complex128)
-    _kg.psv_determinant_grid(k, omega, arrays["h"], arrays["lam"], arrays["mu"], arrays["rho"], arrays["eta"],
-                             arrays["half_space"], arrays["damping"], arrays["omega_ref"], out)
-    return out.real
+    if np.any(~(c > 0)):
+        raise ValueError("phase_velocity must be > 0")
+    w = np.ascontiguousarray(2 * np.pi * np.broadcast_to(np.asarray(frequency, dtype=float), c.shape)).ravel()
+    out = np.empty(c.size)
+    _kd.secular_grid(np.ascontiguousarray(c.ravel()), w, alpha, beta, rho, d, out)
+    return out.reshape(c.shape)
 
 
-def dispersion(ground: Ground, frequency, modes: int = 3, *, samples: int = 600) -> xr.Dataset:
-    """Phase velocities of the Rayleigh-type surface-wave modes of the undamped ground [m s-1].
+#: Below this many frequency-mode pairs the root search runs on one thread: handing out a few
+#: short searches to threads costs more than it saves, and threads fight on a busy machine.
+SERIAL_DISPERSION = 256
 
-    Roots in c of the secular function (:func:`secular`) between a lower
-    bound (0.8 times the smallest Rayleigh speed of the layers) and the shear
-    wave speed of the half-space, bracketed on ``samples`` points spaced
-    evenly in slowness and refined by Brent's method; a sign change where the
-    function grows instead of vanishing (a pole) is rejected. Mode 0 is the
-    fundamental (slowest) mode; a mode that does not exist at a frequency
-    (below its cut-off) is NaN.
+
+def mode_count(ground: Ground, frequency) -> np.ndarray:
+    """About how many Rayleigh-type modes propagate below the half-space's shear wave speed at each frequency.
+
+    A layer of thickness h adds a guided P-SV mode each time its vertical
+    S wavenumber ``omega sqrt(1/beta^2 - 1/beta_hs^2)`` grows by about
+    ``pi / h``, twice as often as SH: ``N ~ 2 f sum h sqrt(1/beta^2 - 1/beta_hs^2)``
+    (layers faster than the half-space add none). An estimate for sizing
+    the root search, not a count.
+    """
+    alpha, beta, rho, d = _wave_arrays(ground)
+    slow = np.sqrt(np.maximum(1 / beta[:-1] ** 2 - 1 / beta[-1] ** 2, 0.0))
+    return 2 * np.asarray(frequency, dtype=float) * float(np.sum(d * slow))
+
+
+def phase_velocities(ground: Ground, frequency, modes: int = 1, *, samples=None, tolerance: float = 1e-12
+                     ) -> np.ndarray:
+    """:func:`dispersion` as a plain array (frequency, mode) [m s-1], for callers that search over frequency."""
+    alpha, beta, rho, d = _wave_arrays(ground)
+    freq = _validate.frequencies("frequency", frequency, allow_zero=False)
+    if np.any(freq < 0):
+        raise ValueError("frequency must be > 0 for dispersion")
+    if not isinstance(modes, (int, np.integer)) or isinstance(modes, bool) or modes < 1:
+        raise ValueError(f"modes must be a whole number >= 1; got {modes!r}")
+    if samples is None:
+        n_scan = (32 + 8 * np.ceil(mode_count(ground, freq))).astype(np.int64)
+    elif isinstance(samples, (int, np.integer)) and not isinstance(samples, bool) and samples >= 16:
+        n_scan = np.full(freq.size, int(samples), dtype=np.int64)
+    else:
+        raise ValueError(f"samples must be a whole number >= 16 or None; got {samples!r}")
+    if not (1e-15 <= tolerance <= 1e-3):
+        raise ValueError(f"tolerance must be in [1e-15, 1e-3]; got {tolerance!r}")
+    c_max = ground.base.shear_wave_speed * (1 - 1e-9)
+    c_min = 0.8 * ground.min_rayleigh_speed
+    result = np.empty((freq.size, int(modes)))
+    kernel = _kd.rayleigh_modes if freq.size * modes < SERIAL_DISPERSION else _kd.rayleigh_modes_parallel
+    kernel(np.ascontiguousarray(2 * np.pi * freq), c_min, c_max, n_scan, alpha, beta, rho, d, float(tolerance),
+           result)
+    return result
+
+
+def dispersion(ground: Ground, frequency, modes: int = 3, *, samples=None, tolerance: float = 1e-12) -> xr.Dataset:
+    """Phase velocities of the Rayleigh-type surface-wave modes of the elastic ground [m s-1].
+
+    The loss factors are left out (the modes of the elastic stack). Roots in
+    c of the secular function (:func:`secular`, no poles) between 0.8 times
+    the smallest Rayleigh speed of the layers and the shear wave speed of the
+    half-space: bracketed on points spaced evenly in slowness, scanned from
+    the slow end until ``modes`` roots are found, and refined by Brent's
+    method to ``tolerance`` (relative), all in one compiled call. By default
+    the bracketing uses ``32 + 8 N`` points at each frequency, where N is
+    the number of modes that propagate there (:func:`mode_count`): 8 points
+    per mean spacing of the modes. Two modes closer together than one step
+    would be missed; give ``samples`` (a fixed number of points) to scan
+    finer. ``tests/test_dispersion.py`` checks the default against 4000
+    points on 1-300 Hz.
+
+    Mode 0 is the fundamental (slowest) mode; a mode that does not exist at
+    a frequency (below its cut-off) is NaN. Small problems (fewer than
+    :data:`SERIAL_DISPERSION` frequency-mode pairs) run on one thread.
 
     Parameters
     ----------
@@ -288,40 +349,21 @@ def dispersion(ground: Ground, frequency, modes: int = 3, *, samples: int = 600)
         Frequencies [Hz], > 0.
     modes : int
         Number of modes, >= 1.
+    samples : int, optional
+        Bracketing points at every frequency, >= 16.
+    tolerance : float
+        Relative tolerance of each root, in [1e-15, 1e-3].
 
     Returns
     -------
     xarray.Dataset
         ``phase_velocity`` with dims (``frequency``, ``mode``).
     """
-    if ground.rigid_base:
-        raise ValueError("dispersion needs a half-space base (Ground.base is 'rigid')")
+    result = phase_velocities(ground, frequency, modes, samples=samples, tolerance=tolerance)
     freq = _validate.frequencies("frequency", frequency, allow_zero=False)
-    if np.any(freq < 0):
-        raise ValueError("frequency must be > 0 for dispersion")
-    if not isinstance(modes, (int, np.integer)) or modes < 1:
-        raise ValueError(f"modes must be a whole number >= 1; got {modes!r}")
-    c_max = ground.base.shear_wave_speed * (1 - 1e-9)
-    c_min = 0.8 * ground.min_rayleigh_speed
-    slowness = np.linspace(1 / c_max, 1 / c_min, samples)[::-1]
-    grid = 1 / slowness  # ascending phase velocity
-    result = np.full((freq.size, modes), np.nan)
-    for n, f in enumerate(freq):
-        values = secular(ground, grid, f)
-        roots = []
-        for i in np.flatnonzero(np.sign(values[:-1]) * np.sign(values[1:]) < 0):
-            lo, hi = grid[i], grid[i + 1]
-            root = brentq(lambda c: secular(ground, [c], f)[0], lo, hi, xtol=1e-10 * hi, rtol=1e-14)
-            mid = abs(secular(ground, [root], f)[0])
-            if mid < min(abs(values[i]), abs(values[i + 1])):  # a root, not a pole
-                roots.append(root)
-            if len(roots) == modes:
-                break
-        result[n, :len(roots)] = roots
-    da = xr.DataArray(result, dims=("frequency", "mode"),
-                      coords={"frequency": coord("frequency", freq), "mode": coord("mode", np.arange(modes))},
-                      attrs={"units": "m s-1", "long_name": "phase velocity of the surface-wave modes"})
-    ds = xr.Dataset({"phase_velocity": da})
+    ds = xr.Dataset({"phase_velocity": (("frequency", "mode"), result,
+                                        {"units": "m s-1", "long_name": "phase velocity of the surface-wave modes"})},
+                    coords={"frequency": coord("frequency", freq), "mode": coord("mode", np.arange(modes))})
     return stamp(ds, ground=ground)
 
 

@@ -54,8 +54,8 @@ from .params import BallastedTrack, EmbankmentTrack, Ground, LateralTrack, SlabT
 
 __all__ = ["dynamic_stiffness", "wavenumber_receptance", "receptance", "moving_load", "ground_response", "ground_table",
            "train_ground_response", "wavenumber_ground_response", "table_coverage", "strip_load", "decoupled_wavenumber", "progress",
-           "critical_speed", "dispersion", "free_wavenumbers",
-           "winkler_critical_speed", "embankment_stiffness", "default_wavenumbers"]
+           "critical_speed", "crossing", "dispersion", "free_wavenumbers",
+           "winkler_critical_speed", "embankment_stiffness", "default_wavenumbers", "support_loss_factor"]
 
 TRACKS = (BallastedTrack, SlabTrack, EmbankmentTrack, LateralTrack, TorsionalTrack)
 
@@ -84,14 +84,16 @@ def _equivalent(track):
         return BallastedTrack(t.rail_mass, t.rail_lateral_bending_stiffness, t.rail_loss_factor, t.pad_lateral_stiffness,
                               t.pad_loss_factor, t.sleeper_mass, t.ballast_mass, t.ballast_lateral_stiffness,
                               t.ballast_loss_factor, t.half_width, damping=t.damping,
-                              reference_frequency=t.reference_frequency)
+                              reference_frequency=t.reference_frequency, pad_damping=t.pad_damping,
+                              ballast_damping=t.ballast_damping)
     if isinstance(track, TorsionalTrack):
         t = track
         e2, r2 = t.rail_half_gauge**2, t.half_width**2 / 3
         return BallastedTrack(e2 * t.rail_mass, e2 * t.rail_bending_stiffness, t.rail_loss_factor, e2 * t.pad_stiffness,
                               t.pad_loss_factor, t.sleeper_rotational_inertia, r2 * t.ballast_mass,
                               r2 * t.ballast_stiffness, t.ballast_loss_factor, t.half_width, damping=t.damping,
-                              reference_frequency=t.reference_frequency)
+                              reference_frequency=t.reference_frequency, pad_damping=e2 * t.pad_damping,
+                              ballast_damping=r2 * t.ballast_damping)
     return track
 
 
@@ -136,7 +138,7 @@ def dynamic_stiffness(track, beta, omega) -> tuple:
     w2 = w * w
     t = _equivalent(track)
     rail = t.rail_bending_stiffness * _factor(t, t.rail_loss_factor, w) * beta**4 - t.rail_mass * w2
-    pad = t.pad_stiffness * _factor(t, t.pad_loss_factor, w)
+    pad = t.pad_stiffness * _factor(t, t.pad_loss_factor, w) + 1j * w * t.pad_damping
     if isinstance(t, SlabTrack):
         names = ("rail", "interface")
         k = np.zeros((2, 2, beta.size), dtype=complex)
@@ -145,7 +147,7 @@ def dynamic_stiffness(track, beta, omega) -> tuple:
         k[0, 1] = k[1, 0] = -pad
         k[1, 1] = pad + slab
         return k, names
-    ballast = t.ballast_stiffness * _factor(t, t.ballast_loss_factor, w)
+    ballast = t.ballast_stiffness * _factor(t, t.ballast_loss_factor, w) + 1j * w * t.ballast_damping
     mb = t.ballast_mass
     if isinstance(t, EmbankmentTrack):
         names = ("rail", "sleeper", "ballast", "interface")
@@ -234,6 +236,25 @@ def winkler_critical_speed(stiffness: float, bending_stiffness: float, mass: flo
     return (4 * k * ei / m**2) ** 0.25
 
 
+def support_loss_factor(track, omega) -> float:
+    """The largest loss factor ``Im k / Re k`` of the rail, the pads and the ballast at angular frequency omega.
+
+    Hysteretic elements give their loss factor at any omega; viscous ones
+    (``damping="viscous"``, or a dashpot ``pad_damping`` / ``ballast_damping``)
+    give their value at this omega, not at their reference frequency.
+    """
+    t = _equivalent(track)
+    w = max(abs(float(omega)), 1e-9)
+    elements = [(t.rail_loss_factor, 0.0, 1.0), (t.pad_loss_factor, t.pad_damping, t.pad_stiffness)]
+    if hasattr(t, "ballast_loss_factor"):
+        elements.append((t.ballast_loss_factor, t.ballast_damping, t.ballast_stiffness))
+    worst = 0.0
+    for eta, dashpot, stiffness in elements:
+        k = stiffness * _factor(t, eta, w) + 1j * w * dashpot
+        worst = max(worst, float(k.imag / k.real))
+    return worst
+
+
 def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_extent=40.0, n_max=32768,
                         refinement=1.0, graded=None):
     """Symmetric midpoint wavenumber grid (beta [rad m-1], weights [rad m-1]) for the track integrals.
@@ -257,9 +278,10 @@ def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_exten
     beta_track = (k_eff / track.rail_bending_stiffness) ** 0.25
     beta_max = 20.0 * beta_track
     omega = 2 * np.pi * abs(load_frequency)
-    # the damping of the track's bending-wave peak: that of its most lossy support element
-    support = [track.pad_loss_factor, getattr(track, "ballast_loss_factor", 0.0), track.rail_loss_factor]
-    etas = [max(support)]
+    # the damping of the track's bending-wave peak: that of its most lossy support element at the peak's
+    # frequency (the load's, or beta_track c for a moving load), so that a viscous element gives the same
+    # grid whatever frequency its loss factor is referred to
+    etas = [support_loss_factor(track, max(omega, beta_track * abs(speed)))]
     if ground is not None:
         c_r = ground.min_rayleigh_speed
         k_r = omega / max(c_r - speed, 0.3 * c_r) if speed < c_r else omega / c_r
@@ -684,52 +706,130 @@ def wavenumber_ground_response(track, ground, beta, omega, offset, *, depth=0.0,
 
 def _undamped(track):
     changes = {name: 0.0 for name in ("rail_loss_factor", "pad_loss_factor", "ballast_loss_factor",
-                                      "slab_loss_factor", "embankment_loss_factor") if hasattr(track, name)}
+                                      "slab_loss_factor", "embankment_loss_factor", "pad_damping",
+                                      "ballast_damping") if hasattr(track, name)}
     return dataclasses.replace(track, **changes)
 
 
-def free_wavenumbers(track, frequency) -> np.ndarray:
-    """Real wavenumbers beta > 0 [rad m-1] of the free bending waves of the undamped track on a rigid foundation.
+FOUNDATIONS = ("free", "rigid")
 
-    ``det K(beta, omega) = 0`` is a polynomial in ``X = beta^4`` of degree one (one
-    beam with bending stiffness) or two (rail and slab); its roots are found
-    exactly from three evaluations, and those with X > 0 propagate. Returns an
-    array (frequency, branch) with NaN where a branch does not propagate.
+
+def free_wavenumbers(track, frequency, *, foundation="rigid") -> np.ndarray:
+    """Real wavenumbers beta > 0 [rad m-1] of the free bending waves of the undamped track.
+
+    ``foundation="rigid"``: the track on a rigid foundation (the interface
+    fixed); ``"free"``: the free track, nothing under the ballast (the
+    interface free), whose first branch is the whole track bending as one
+    beam, ``EI beta^4 = m_total omega^2`` at low frequency, with a phase
+    velocity that goes to zero with the frequency (Mezher et al. 2016). All
+    loss factors and dashpots are left out. ``det K(beta, omega) = 0`` is a
+    polynomial in ``X = beta^4`` of degree one (one beam with bending
+    stiffness) or two (rail and slab); its roots are found exactly from
+    three evaluations, and those with X > 0 propagate. Returns an array
+    (frequency, branch), branches by ascending wavenumber, with NaN where a
+    branch does not propagate.
     """
     freq = _validate.frequencies("frequency", frequency)
+    if foundation not in FOUNDATIONS:
+        raise ValueError(f"foundation must be one of {FOUNDATIONS}; got {foundation!r}")
     track = _equivalent(track)
     bare = _undamped(track)
     degree = 2 if isinstance(track, SlabTrack) else 1
-    out = np.full((freq.size, degree), np.nan)
     scale = track.pad_stiffness / track.rail_bending_stiffness  # a typical beta^4
-    xs = np.arange(degree + 1) * scale
-    for i, f in enumerate(freq):
-        w = 2 * np.pi * f
-        k, names = dynamic_stiffness(bare, xs**0.25, np.full(xs.size, w))
-        n = len(names) - 1  # the interface is fixed
-        dets = np.array([np.linalg.det(k[:n, :n, j]).real for j in range(xs.size)])
-        coeffs = np.polyfit(xs / scale, dets, degree)
-        roots = np.roots(coeffs) * scale
-        good = np.sort(roots[(np.abs(roots.imag) <= 1e-9 * np.abs(roots)) & (roots.real > 0)].real)
-        out[i, :good.size] = good**0.25
+    nodes = np.arange(degree + 1, dtype=float)
+    w = 2 * np.pi * freq
+    k, names = dynamic_stiffness(bare, np.repeat((nodes * scale) ** 0.25, freq.size), np.tile(w, degree + 1))
+    n = len(names) if foundation == "free" else len(names) - 1
+    dets = np.linalg.det(np.moveaxis(k[:n, :n], -1, 0)).real.reshape(degree + 1, freq.size)
+    # the polynomial in X / scale through the nodes, highest power first
+    coeffs = np.linalg.solve(np.vander(nodes, degree + 1), dets)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        if degree == 1:
+            roots = (-coeffs[1] / coeffs[0])[:, None]
+        else:
+            a, b, c = coeffs
+            disc = b * b - 4 * a * c
+            q = -0.5 * (b + np.copysign(np.sqrt(np.where(disc >= 0, disc, np.nan)), b))
+            roots = np.stack([q / a, c / q], axis=1)
+    roots = np.where(np.isfinite(roots) & (roots > 0), roots * scale, np.nan)
+    out = np.sort(roots**0.25, axis=1)  # NaN last
     return out
 
 
-def dispersion(track, ground, frequency, *, modes=3, coupled=True, n_wavenumbers=600) -> xr.Dataset:
+def _free_phase_velocity(track, frequency, foundation):
+    """Phase velocity [m s-1] of the first branch of :func:`free_wavenumbers` (NaN where it does not propagate)."""
+    freq = np.asarray(frequency, dtype=float)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return 2 * np.pi * freq / free_wavenumbers(track, freq, foundation=foundation)[:, 0]
+
+
+def crossing(track, ground, *, frequency_range=(0.05, 500.0), samples=400, tolerance=1e-9) -> dict:
+    """Where the free track's first branch meets the ground's fundamental mode (Mezher et al. 2016).
+
+    The phase velocity ``2 pi f / beta`` of the free, undamped track
+    (:func:`free_wavenumbers` with ``foundation="free"``) rises from zero at
+    zero frequency; that of the ground's fundamental Rayleigh mode
+    (:func:`tgvkit.ground.phase_velocities`, elastic) starts near the
+    half-space's Rayleigh speed. The first frequency where they are equal is
+    bracketed on ``samples`` frequencies spaced geometrically over
+    ``frequency_range`` [Hz] and refined by Brent's method to ``tolerance``
+    (relative). Returns ``{"speed", "frequency", "wavenumber"}`` [m s-1, Hz,
+    rad m-1], all NaN when the curves do not meet in the range (with a
+    :class:`tgvkit.ground.GridWarning`).
+    """
+    from scipy.optimize import brentq
+
+    from .ground import phase_velocities
+
+    _check(track, ground)
+    if ground is None:
+        raise ValueError("crossing needs a ground (the rigid foundation has no surface waves)")
+    lo, hi = (_validate.positive("crossing", "frequency_range", value) for value in frequency_range)
+    if not lo < hi:
+        raise ValueError(f"frequency_range must be increasing; got {frequency_range!r}")
+    freq = np.geomspace(lo, hi, int(samples))
+
+    def difference(f):
+        f = np.atleast_1d(f)
+        return _free_phase_velocity(track, f, "free") - phase_velocities(ground, f, 1)[:, 0]
+
+    diff = difference(freq)
+    for i in range(freq.size - 1):
+        if np.isfinite(diff[i]) and np.isfinite(diff[i + 1]) and diff[i] < 0 <= diff[i + 1]:
+            f = brentq(lambda x: float(difference(x)[0]), freq[i], freq[i + 1], rtol=tolerance,
+                       xtol=tolerance * freq[i])
+            c = float(_free_phase_velocity(track, [f], "free")[0])
+            return {"speed": c, "frequency": float(f), "wavenumber": 2 * np.pi * f / c}
+    warnings.warn(f"the free track's branch does not meet the ground's fundamental mode in {lo:g}-{hi:g} Hz",
+                  GridWarning, stacklevel=2)
+    return {"speed": math.nan, "frequency": math.nan, "wavenumber": math.nan}
+
+
+def dispersion(track, ground, frequency, *, modes=3, coupled=True, n_wavenumbers=600, foundation=None
+               ) -> xr.Dataset:
     """Where the track's bending waves meet the ground's surface-wave modes.
 
-    The free bending waves of the undamped track on a rigid foundation
-    (:func:`free_wavenumbers`, their phase velocity ``2 pi f / beta``, whose
-    minimum is the track's critical speed, seed 001 eqs. 12-16), the phase
-    velocities of the ground's modes (:func:`tgvkit.ground.dispersion`), and
+    The free bending waves of the undamped track (:func:`free_wavenumbers`)
+    with ``foundation``: ``"free"`` (nothing under the ballast: the branch
+    that goes to zero speed at zero frequency, the default on a ground) or
+    ``"rigid"`` (the default with ``ground=None``; its first branch
+    propagates only above the cut-off of the track on its supports, and the
+    minimum of its phase velocity is the Winkler critical speed of seed 001
+    eq. 14 only for a beam on springs). With a ground also the phase
+    velocities of the ground's modes (:func:`tgvkit.ground.dispersion`) and
     the speeds at which the track's first branch crosses the ground's
-    fundamental mode. With a ground and ``coupled=True`` also the waves of
-    the coupled, damped track and ground: at each frequency the wavenumbers
-    where the rail receptance ``|alpha(beta, omega)|`` of a stationary
-    harmonic load has a local maximum standing out by 1 % or more (on ``n_wavenumbers`` log-spaced
+    fundamental mode within the band (a warning when it does not; the
+    crossing of the free track is Mezher's critical speed,
+    :func:`critical_speed` with ``definition="crossing"``). With a damped
+    ground and ``coupled=True`` also the waves of the coupled, damped track
+    and ground: at each frequency the wavenumbers where the rail receptance
+    ``|alpha(beta, omega)|`` of a stationary harmonic load has a local
+    maximum standing out by 1 % or more (on ``n_wavenumbers`` log-spaced
     wavenumbers from ``omega / (4 c_max)`` to the larger of ``4 omega /
-    c_min`` and 10 ``(k/EI)^(1/4)``), as phase velocities, fastest first. The
-    coupled system's speed of largest response is :func:`critical_speed`.
+    c_min`` and 10 ``(k/EI)^(1/4)``), as phase velocities, fastest first.
+    On an elastic ground (a loss factor of 0) those peaks are not defined
+    (the receptance has poles on the real axis) and are left out with a
+    warning.
 
     Returns
     -------
@@ -738,17 +838,20 @@ def dispersion(track, ground, frequency, *, modes=3, coupled=True, n_wavenumbers
         (frequency, mode) when a ground is given, ``crossing_speed``
         (crossing), and ``coupled_phase_velocity`` (frequency, peak) with
         ``coupled_peak`` (the receptance there over its value at the
-        smallest wavenumber).
+        smallest wavenumber); ``attrs["foundation"]``.
     """
     _check(track, ground)
     freq = _validate.frequencies("frequency", frequency, allow_zero=False)
-    beta = free_wavenumbers(track, freq)
+    if foundation is None:
+        foundation = "rigid" if ground is None else "free"
+    beta = free_wavenumbers(track, freq, foundation=foundation)
     with np.errstate(invalid="ignore"):
         c_track = 2 * np.pi * freq[:, None] / beta
+    what = ("free track, nothing under the ballast" if foundation == "free" else "track on a rigid foundation")
     ds = xr.Dataset(
         {"track_phase_velocity": (("frequency", "branch"), c_track,
-                                  {"units": "m s-1", "long_name": "phase velocity of the free track bending waves "
-                                   "(rigid foundation, undamped)"})},
+                                  {"units": "m s-1", "long_name": f"phase velocity of the bending waves of the "
+                                   f"undamped {what}"})},
         coords={"frequency": coord("frequency", freq), "branch": np.arange(beta.shape[1])},
     )
     crossings = []
@@ -763,10 +866,16 @@ def dispersion(track, ground, frequency, *, modes=3, coupled=True, n_wavenumbers
             if ok[i] and ok[i + 1] and np.sign(diff[i]) != np.sign(diff[i + 1]):
                 t = diff[i] / (diff[i] - diff[i + 1])
                 crossings.append(float(c_track[i, 0] + t * (c_track[i + 1, 0] - c_track[i, 0])))
+        if not crossings:
+            warnings.warn(f"the first branch of the {what} does not cross the ground's fundamental mode in "
+                          f"{freq.min():g}-{freq.max():g} Hz (crossing_speed is empty)", GridWarning, stacklevel=2)
     ds["crossing_speed"] = xr.DataArray(np.array(crossings, dtype=float), dims=("crossing",),
                                         attrs={"units": "m s-1", "long_name": "speed where the track's bending "
                                                "wave meets the ground's fundamental mode"})
-    if ground is not None and coupled:
+    if ground is not None and coupled and ground.min_loss_factor == 0:
+        warnings.warn("dispersion: the coupled waves are not defined on an elastic ground (loss factor 0); "
+                      "left out", GridWarning, stacklevel=2)
+    elif ground is not None and coupled:
         speeds, peaks = _coupled_waves(track, ground, freq, n_wavenumbers)
         ds["coupled_phase_velocity"] = xr.DataArray(
             speeds, dims=("frequency", "peak"),
@@ -775,6 +884,7 @@ def dispersion(track, ground, frequency, *, modes=3, coupled=True, n_wavenumbers
         ds["coupled_peak"] = xr.DataArray(peaks, dims=("frequency", "peak"),
                                           attrs={"units": "1", "long_name": "rail receptance at the peak over "
                                                  "its value at the smallest wavenumber"})
+    ds.attrs["foundation"] = foundation
     return stamp(ds, track=track, ground=ground if ground is not None else "rigid")
 
 

@@ -37,6 +37,9 @@ _RAIL_SPEC = {
         "pad_loss_factor": "nonnegative",
 }
 
+#: Dashpots [N s m-2] in parallel with the pad and ballast springs.
+_DASHPOT_SPEC = {"pad_damping": "nonnegative", "ballast_damping": "nonnegative"}
+
 _BALLAST_SPEC = {
         "ballast_mass": "nonnegative",
         "ballast_stiffness": "positive",
@@ -78,6 +81,12 @@ class BallastedTrack:
         or ``k (1 + i eta omega / omega_ref)``, ``omega_ref = 2 pi reference_frequency``.
     reference_frequency : float
         Frequency [Hz] at which a viscous element has its loss factor.
+    pad_damping : float
+        Viscous damping of the rail pads per unit length [N s m-2], a dashpot
+        in parallel with the pad spring: it adds ``i omega pad_damping`` to the
+        pad's stiffness whatever ``damping`` is (0 for none).
+    ballast_damping : float
+        Viscous damping of the ballast per unit length [N s m-2], likewise.
     """
 
     rail_mass: float
@@ -92,8 +101,10 @@ class BallastedTrack:
     half_width: float
     damping: str = "hysteretic"
     reference_frequency: float = 1.0
+    pad_damping: float = 0.0
+    ballast_damping: float = 0.0
 
-    _spec = {**_RAIL_SPEC, "sleeper_mass": "nonnegative", **_BALLAST_SPEC}
+    _spec = {**_RAIL_SPEC, "sleeper_mass": "nonnegative", **_BALLAST_SPEC, **_DASHPOT_SPEC}
 
     def __post_init__(self):
         _check_fields(self, self._spec)
@@ -134,6 +145,8 @@ class LateralTrack:
         Half-width b of the track-ground contact strip [m].
     damping, reference_frequency :
         As in :class:`BallastedTrack`.
+    pad_damping, ballast_damping : float
+        Lateral dashpots of the pads and the ballast per unit length [N s m-2], as in :class:`BallastedTrack`.
     """
 
     rail_mass: float
@@ -148,6 +161,8 @@ class LateralTrack:
     half_width: float
     damping: str = "hysteretic"
     reference_frequency: float = 1.0
+    pad_damping: float = 0.0
+    ballast_damping: float = 0.0
 
     _spec = {
         "rail_mass": "positive",
@@ -160,6 +175,7 @@ class LateralTrack:
         "ballast_lateral_stiffness": "positive",
         "ballast_loss_factor": "nonnegative",
         "half_width": "positive",
+        **_DASHPOT_SPEC,
     }
 
     def __post_init__(self):
@@ -195,6 +211,9 @@ class TorsionalTrack:
         Half-width b of the ballast's base and the track-ground contact strip [m].
     damping, reference_frequency :
         As in :class:`BallastedTrack`.
+    pad_damping, ballast_damping : float
+        Vertical dashpots of the pads (both rails together) and the ballast per unit length [N s m-2],
+        as in :class:`BallastedTrack`; they resist rocking like the springs they sit beside.
     """
 
     rail_mass: float
@@ -210,8 +229,11 @@ class TorsionalTrack:
     half_width: float
     damping: str = "hysteretic"
     reference_frequency: float = 1.0
+    pad_damping: float = 0.0
+    ballast_damping: float = 0.0
 
-    _spec = {**_RAIL_SPEC, "rail_half_gauge": "positive", "sleeper_rotational_inertia": "nonnegative", **_BALLAST_SPEC}
+    _spec = {**_RAIL_SPEC, "rail_half_gauge": "positive", "sleeper_rotational_inertia": "nonnegative", **_BALLAST_SPEC,
+             **_DASHPOT_SPEC}
 
     def __post_init__(self):
         _check_fields(self, self._spec)
@@ -235,6 +257,8 @@ class SlabTrack:
         Half-width b of the slab-ground contact strip [m].
     damping, reference_frequency :
         As in :class:`BallastedTrack`.
+    pad_damping : float
+        Viscous damping of the rail pads per unit length [N s m-2], as in :class:`BallastedTrack`.
     """
 
     rail_mass: float
@@ -248,6 +272,7 @@ class SlabTrack:
     half_width: float
     damping: str = "hysteretic"
     reference_frequency: float = 1.0
+    pad_damping: float = 0.0
 
     _spec = {
         **_RAIL_SPEC,
@@ -255,6 +280,7 @@ class SlabTrack:
         "slab_bending_stiffness": "positive",
         "slab_loss_factor": "nonnegative",
         "half_width": "positive",
+        "pad_damping": "nonnegative",
     }
 
     def __post_init__(self):

@@ -149,7 +149,7 @@ def test_coupled_track_deflection_grows_toward_the_surface_wave_speeds():
 def test_critical_speed_is_where_the_sweep_peaks():
     track, ground = tg.examples.seed000_track(), tg.examples.seed000_ground()
     speeds = np.array([70.0, 90.0, 105.0, 120.0, 140.0])
-    crit = tg.track.critical_speed(track, ground, speeds=speeds, tolerance=0.02)
+    crit = float(tg.track.critical_speed(track, ground, speeds=speeds, tolerance=0.02)["critical_speed"])
     sweep = np.abs(tg.track.moving_load(track, ground, speeds, x=[0.0])["rail"].values[:, 0])
     i = int(np.argmax(sweep))
     assert speeds[max(i - 1, 0)] <= crit <= speeds[min(i + 1, speeds.size - 1)]
@@ -325,7 +325,7 @@ def test_lateral_and_torsional_tracks_on_a_rigid_foundation(kind):
     units = "m N-1" if kind == "lateral" else "N-1 m-1"
     assert static.attrs["units"] == units
     # with 5 % hysteretic pad damping the largest deflection lies within 3 % of v_min
-    assert tg.track.critical_speed(track, None, speeds=np.linspace(0.5, 1.5, 21) * v_min) == pytest.approx(
+    assert float(tg.track.critical_speed(track, None, speeds=np.linspace(0.5, 1.5, 21) * v_min)["critical_speed"]) == pytest.approx(
         v_min, rel=0.03)
 
 

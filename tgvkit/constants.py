@@ -18,6 +18,10 @@ POINTS_PER_POLE_HALF_WIDTH = 2
 #: are integrable singularities there; see the critical-speed issue for the undamped limit)
 LOSS_FACTOR_FLOOR_QUADRATURE = 1e-4
 
+#: the strip integrals evaluate a ground with a smaller loss factor (an elastic one) with this one: its
+#: surface-wave poles, on the real axis without damping, become peaks of relative half-width 5e-4 that the
+#: graded quadrature resolves; results are then within about this floor of the elastic limit
+LOSS_FACTOR_FLOOR_ELASTIC = 1e-3
 #: the ground tables and the track's wavenumber grid floor the loss factor here: their size grows as 1/eta^2
 LOSS_FACTOR_FLOOR_TABLE = 1e-3
 

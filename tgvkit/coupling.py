@@ -38,6 +38,8 @@ truncated tail of the gamma integral costs nothing.
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import math
 
 import numpy as np
@@ -48,7 +50,7 @@ from . import _validate
 from . import constants as C
 from ._kernels import coupling as _kc
 from ._labels import coord, stamp
-from .ground import GroundTable, kernel_arrays, static_constants, tabulate
+from .ground import GroundTable, kernel_arrays, phase_velocities, static_constants, tabulate
 from .params import Ground
 
 __all__ = ["STRIP_LOADS", "strip_compliance", "strip_integral", "strip_quadrature", "transfer_quadrature",
@@ -122,7 +124,7 @@ def _row_scales(ground, beta, omega, half_width):
     return k_wave, h_min, pole_gamma, np.abs(beta)
 
 
-def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refinement=1.0) -> tuple:
+def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refinement=1.0, graded=False) -> tuple:
     """The gamma segments of the strip integrals per row: ``(edges, steps)``, arrays (n, nseg + 1), (n, nseg).
 
     Row i integrates over ``[edges[i, s], edges[i, s + 1]]`` with a step of at
@@ -137,12 +139,35 @@ def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refineme
     remainder of the static part is below 1e-3 of it (the numbers are
     :mod:`tgvkit.constants`). ``refinement`` r divides every step by r and
     extends the tail r times (for convergence checks).
+
+    With ``graded`` (for the P-SV strip integrals of a ground on a half-space)
+    the rows where it takes fewer points replace the uniform pole step by
+    segments graded geometrically towards each surface-wave pole
+    (:func:`_pole_segments`): their cost grows as ``ln(1 / eta)``, not
+    ``1 / eta``. These are the rows slower than the half-space's shear wave
+    (``|omega| < |beta| c_S``), such as a constant load's below that speed.
     """
     beta = np.asarray(beta, dtype=float)
     omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
     b = float(half_width)
     eta = max(ground.min_loss_factor, C.LOSS_FACTOR_FLOOR_QUADRATURE)
     k_wave, h_min, pole_gamma, abs_beta = _row_scales(ground, beta, omega, b)
+    poles_at = None
+    if graded and not ground.rigid_base:
+        # the uniform pole step's points per row; the grading takes some 100 to 250, and placing its poles
+        # costs a dispersion solve per row: only rows that would take more than GRADING_WORTH try it
+        uniform = pole_gamma * 2 * C.POINTS_PER_POLE_HALF_WIDTH * ground.max_shear_wave_speed / np.maximum(
+            eta * np.abs(omega), 1e-300)
+        try_rows = np.flatnonzero(uniform > GRADING_WORTH)
+        found = _poles(ground, beta[try_rows], omega[try_rows], eta) if try_rows.size else None
+        if found is not None:
+            # graded where the uniform pole step would take more points than the grading
+            use = np.zeros(beta.size, dtype=bool)
+            use[try_rows] = found[2] & (uniform[try_rows] > found[3])
+            keep = use[try_rows]
+            poles_at = (found[0][keep], found[1][keep], use)
+    # (the uniform pole step covers 0 ... pole_gamma; the graded rows have none)
+    step_gamma = pole_gamma if poles_at is None else np.where(poles_at[2], 0.0, pole_gamma)
     pole_end = np.maximum(pole_gamma, C.STEPS_PER_BETA * abs_beta)
     layer_end = pole_end + C.LAYERING_EXTENT / h_min
     gamma_max = np.maximum(layer_end, np.sqrt(np.maximum(
@@ -151,7 +176,7 @@ def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refineme
     smooth = 2 * np.pi / (C.STEPS_PER_STRIP_PERIOD_TAIL * b)
     # (rows whose poles lie at k < |beta| have none on the gamma axis: no pole step there, which matters
     # where omega = Omega - beta c passes through 0 at beta != 0)
-    poles = pole_gamma > 0
+    poles = step_gamma > 0
     pole_step = np.where(poles, np.minimum(eta * np.abs(omega) / (2 * C.POINTS_PER_POLE_HALF_WIDTH
                                                                    * ground.max_shear_wave_speed), fine), fine)
     # the layering shapes the remainder only while k h_min < 12; beyond, its scale is k itself, and the
@@ -171,15 +196,126 @@ def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refineme
         columns.append(np.minimum(2 * start, layer_end))
         step = np.minimum(np.where(np.hypot(beta, start) < C.LAYERING_EXTENT / h_min, fine, smooth),
                           start / C.STEPS_PER_BETA)
-        steps.append(np.where(start < pole_gamma, np.minimum(step, pole_step), step))
+        steps.append(np.where(start < step_gamma, np.minimum(step, pole_step), step))
     columns += [layer_end, gamma_max]
     steps += [np.where(layered, fine, smooth), np.full(beta.size, smooth)]
     edges, steps = np.stack(columns, axis=1), np.stack(steps, axis=1)
+    if poles_at is not None and poles_at[2].any():
+        edges, steps = _pole_segments(edges, steps, *poles_at)
     if refinement != 1.0:
         r = _validate.positive("strip_quadrature", "refinement", refinement)
         edges[:, -1] *= r
         steps = steps / r
     return edges, steps
+
+
+#: most surface-wave modes whose poles :func:`_poles` places per row; rows with more keep the uniform pole step
+MAX_GRADED_MODES = 8
+#: rows whose uniform pole step takes more points than this try the grading (loss factors below about 0.05)
+GRADING_WORTH = 100
+
+
+
+def _poles(ground, beta, omega, eta):
+    """Where the strip integrand of each row peaks in gamma: ``(gamma_p, width_p, rows, points)``.
+
+    ``gamma_p`` (rows, n) [rad m-1] are the surface-wave poles ``k_m =
+    |omega| / c_m`` of the ground's elastic modes (:func:`tgvkit.ground.phase_velocities`)
+    near or above ``|beta|`` (NaN where a pole is far from the gamma axis); ``width_p``
+    their half-widths in gamma for a half-width ``eta k / 2`` in k (finite
+    where a pole meets gamma = 0);
+    ``rows`` the rows that can be graded (``0 < |omega| < |beta| c_S`` of the
+    half-space, and every pole placed) and ``points`` the quadrature points
+    the grading takes there.
+    """
+    w = np.abs(omega)
+    ab = np.abs(beta)
+    # only rows whose path k >= |beta| stays below the half-space's shear wave speed: there the integrand's
+    # peaks are the modes' poles alone; faster rows also cross the half-space's branch points and the peaks
+    # of its leaky modes, and keep the uniform pole step
+    rows = (w > 0) & (w < (1 - 1e-6) * ab * ground.base.shear_wave_speed)
+    if not rows.any():
+        return None
+    n_modes = MAX_GRADED_MODES
+    c = np.full((beta.size, n_modes), np.nan)
+    if rows.any():
+        # the modes slower than the row's fastest phase velocity |omega| / |beta| (and those just faster, whose
+        # poles lie just off the axis, see below)
+        c[rows] = phase_velocities(ground, w[rows] / (2 * np.pi), n_modes,
+                                   max_phase_velocity=w[rows] / ab[rows] * math.sqrt(1 + 10 * eta) * 1.001)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        k = w[:, None] / c
+        # the integrand ~ 1 / (gamma^2 - a + i eps), a = k^2 - beta^2, eps = eta k^2: a peak at sqrt(a) of
+        # half-width eps / (2 sqrt(a + eps)); a pole just off the axis (-10 eps < a < 0) still shapes it
+        # next to gamma = 0, over sqrt(|a| + eps)
+        a = k * k - ab[:, None] ** 2
+        eps = eta * k * k
+        on_axis = np.isfinite(k) & (a > -10 * eps) & rows[:, None]
+        gamma = np.where(on_axis, np.sqrt(np.maximum(a, 0.0)), np.nan)
+        width = np.where(a > 0, 0.5 * eps / np.sqrt(np.abs(a) + eps), 0.5 * np.sqrt(np.abs(a) + eps))
+    # a row with as many modes as were sought may have more poles than were placed
+    rows = rows & ~np.isfinite(c[:, n_modes - 1])
+    levels = np.where(on_axis, np.ceil(np.log2(np.maximum(np.maximum(gamma, 4 * width) / (0.5 * width), 2.0))),
+                      0.0)
+    points = np.sum(np.where(on_axis, 9 + 6 * levels, 0.0), axis=1)
+    return gamma, width, rows, points
+
+
+def _pole_segments(edges, steps, gamma, width, rows):
+    """Insert segments graded towards the poles ``gamma`` (half-widths ``width``) into the ``rows`` of
+    ``(edges, steps)``: break points at ``gamma_p +- D 2^-j`` (``D = max(gamma_p, 4 width_p)``) down to half
+    a width, one 3-point panel per segment (a step of a quarter of its distance to the pole) and a step
+    of width / 8 over the peak itself."""
+    idx = np.flatnonzero(rows)
+    sub_e, sub_s = edges[idx], steps[idx]
+    gmax = sub_e[:, -1:]
+    levels = np.where(np.isfinite(gamma), np.ceil(np.log2(np.maximum(np.maximum(gamma, 4 * width) / (0.5 * width),
+                                                                       2.0))), 0.0)
+    n_lev = int(levels.max()) + 1 if levels.size else 1
+    j = np.arange(n_lev)
+    dist = np.maximum(gamma, 4 * width)[..., None] * 0.5 ** j  # (rows, poles, levels)
+    valid = np.isfinite(gamma)[..., None] & (j <= levels[..., None])
+    points = np.concatenate([np.where(valid, gamma[..., None] - dist, np.nan),
+                             np.where(valid, gamma[..., None] + dist, np.nan)], axis=2).reshape(idx.size, -1)
+    points = np.where(np.isfinite(points), np.clip(points, 0.0, gmax), np.nan)
+    merged = np.sort(np.concatenate([sub_e, points], axis=1), axis=1)  # NaN sort last
+    merged = np.where(np.isnan(merged), gmax, merged)
+    mid = 0.5 * (merged[:, :-1] + merged[:, 1:])
+    # the step of the original segment holding each new one
+    seg = np.clip(np.sum(sub_e[:, None, 1:-1] <= mid[:, :, None], axis=2), 0, sub_s.shape[1] - 1)
+    base = np.take_along_axis(sub_s, seg, axis=1)
+    with np.errstate(invalid="ignore"):
+        near = np.nanmin(np.maximum(np.abs(mid[:, :, None] - gamma[:, None, :]) / 4.5, width[:, None, :] / 8),
+                         axis=2, initial=np.inf)
+    new_steps = np.minimum(base, near)
+    width_out = merged.shape[1]
+    out_e = np.repeat(edges[:, -1:], width_out, axis=1)
+    out_s = np.repeat(steps[:, -1:], width_out - 1, axis=1)
+    rest = np.flatnonzero(~rows)
+    out_e[rest, : edges.shape[1]] = edges[rest]
+    out_s[rest, : steps.shape[1]] = steps[rest]
+    out_e[idx], out_s[idx] = merged, new_steps
+    return out_e, out_s
+
+
+@functools.lru_cache(maxsize=32)
+def damped(ground: Ground) -> Ground:
+    """The ground with every loss factor below :data:`tgvkit.constants.LOSS_FACTOR_FLOOR_ELASTIC` raised to it.
+
+    The strip integrals of an elastic ground have the surface-wave poles on
+    the real axis; with this small loss they are resolved peaks, and the
+    result is the limit of vanishing damping to within about the floor
+    (``tests/test_critical_speed.py``). Other grounds are returned unchanged.
+    """
+    floor = C.LOSS_FACTOR_FLOOR_ELASTIC
+    if ground.min_loss_factor >= floor:
+        return ground
+
+    def lift(layer):
+        return layer if layer.loss_factor >= floor else dataclasses.replace(layer, loss_factor=floor)
+
+    base = ground.base if ground.rigid_base else lift(ground.base)
+    return dataclasses.replace(ground, layers=tuple(lift(layer) for layer in ground.layers), base=base)
 
 
 def strip_integral(ground: Ground, beta, omega, half_width: float, *, load="vertical", static_only=None,
@@ -199,8 +335,9 @@ def strip_integral(ground: Ground, beta, omega, half_width: float, *, load="vert
     beta = np.ascontiguousarray(beta, dtype=float)
     omega = np.ascontiguousarray(np.asarray(omega, dtype=float) * np.ones_like(beta))
     b = float(half_width)
+    ground = damped(ground)
     table = _ground_table(table, ground, 0.0)
-    edges, steps = strip_quadrature(ground, beta, omega, b, refinement=refinement)
+    edges, steps = strip_quadrature(ground, beta, omega, b, refinement=refinement, graded=mode != 1)
     if static_only is not None and load != "rocking":
         edges[np.asarray(static_only, dtype=bool)] = 0.0
     a_zz, _, a_rr, a_tt = (np.broadcast_to(c, beta.shape) for c in static_constants(ground, omega))

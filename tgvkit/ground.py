@@ -294,9 +294,14 @@ def mode_count(ground: Ground, frequency) -> np.ndarray:
     return 2 * np.asarray(frequency, dtype=float) * float(np.sum(d * slow))
 
 
-def phase_velocities(ground: Ground, frequency, modes: int = 1, *, samples=None, tolerance: float = 1e-12
-                     ) -> np.ndarray:
-    """:func:`dispersion` as a plain array (frequency, mode) [m s-1], for callers that search over frequency."""
+def phase_velocities(ground: Ground, frequency, modes: int = 1, *, samples=None, tolerance: float = 1e-12,
+                     max_phase_velocity=None) -> np.ndarray:
+    """:func:`dispersion` as a plain array (frequency, mode) [m s-1], for callers that search over frequency.
+
+    ``max_phase_velocity`` [m s-1] (a number or one per frequency) ends the
+    search there: faster modes are NaN, and the scan costs only the part of
+    the range below it (with the same bracketing density).
+    """
     alpha, beta, rho, d = _wave_arrays(ground)
     freq = _validate.frequencies("frequency", frequency, allow_zero=False)
     if np.any(freq < 0):
@@ -313,10 +318,19 @@ def phase_velocities(ground: Ground, frequency, modes: int = 1, *, samples=None,
         raise ValueError(f"tolerance must be in [1e-15, 1e-3]; got {tolerance!r}")
     c_max = ground.base.shear_wave_speed * (1 - 1e-9)
     c_min = 0.8 * ground.min_rayleigh_speed
+    if max_phase_velocity is None:
+        c_hi = np.full(freq.size, c_max)
+    else:
+        c_hi = np.minimum(np.broadcast_to(np.asarray(max_phase_velocity, dtype=float), freq.shape), c_max)
+        if np.any(np.isnan(c_hi)):
+            raise ValueError("max_phase_velocity must not be NaN")
+        # the same bracketing density over the shorter range
+        share = np.clip((1 / c_min - 1 / np.maximum(c_hi, c_min)) / (1 / c_min - 1 / c_max), 0.0, 1.0)
+        n_scan = np.where(c_hi > c_min, np.maximum(np.ceil(share * n_scan), 2), 0).astype(np.int64)
     result = np.empty((freq.size, int(modes)))
     kernel = _kd.rayleigh_modes if freq.size * modes < SERIAL_DISPERSION else _kd.rayleigh_modes_parallel
-    kernel(np.ascontiguousarray(2 * np.pi * freq), c_min, c_max, n_scan, alpha, beta, rho, d, float(tolerance),
-           result)
+    kernel(np.ascontiguousarray(2 * np.pi * freq), c_min, np.ascontiguousarray(c_hi), n_scan, alpha, beta, rho, d,
+           float(tolerance), result)
     return result
 
 

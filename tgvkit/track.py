@@ -54,7 +54,7 @@ from .params import BallastedTrack, EmbankmentTrack, Ground, LateralTrack, SlabT
 
 __all__ = ["dynamic_stiffness", "wavenumber_receptance", "receptance", "moving_load", "ground_response", "ground_table",
            "train_ground_response", "wavenumber_ground_response", "table_coverage", "strip_load", "decoupled_wavenumber", "progress",
-           "critical_speed", "crossing", "dispersion", "free_wavenumbers",
+           "critical_speed", "crossing", "rail_deflection", "dispersion", "free_wavenumbers",
            "winkler_critical_speed", "embankment_stiffness", "default_wavenumbers", "support_loss_factor"]
 
 TRACKS = (BallastedTrack, SlabTrack, EmbankmentTrack, LateralTrack, TorsionalTrack)
@@ -523,53 +523,294 @@ def receptance(track, ground, frequency, *, speed=0.0, x=0.0, wavenumbers=None) 
     return stamp(ds, track=track, ground=ground if ground is not None else "rigid", speed=c)
 
 
-def critical_speed(track, ground, *, speeds=None, wavenumbers=None, tolerance=0.005, method="tabulated") -> float:
-    """Speed of the largest rail deflection under a moving constant load [m s-1].
+DEFINITIONS = ("coupled", "crossing")
 
-    A sweep of ``|w_rail(0)|`` over ``speeds`` (default: 40 speeds from 0.3
-    to 1.6 times the lower of the ground's smallest Rayleigh speed and the
-    track's Winkler critical speed, seed 001 eq. 14), refined around the
-    largest value by golden-section search to ``tolerance`` (relative). The
-    ground is tabulated once for the whole search (``method="tabulated"``,
-    see :func:`moving_load`) or evaluated for every speed (``"direct"``).
+#: Gauss-Legendre points per decade of beta in :func:`rail_deflection` above 1e-2 (k/EI)^(1/4): on a ground,
+#: where radiation damping keeps the integrand broad (12 converge the deflection to 1e-4 up to the critical speed,
+#: 1e-3 above it, and the critical speed to 1e-4,
+#: ``tests/test_critical_speed.py``, with panel edges at the cones, :data:`CONE_LEVELS`), and on a rigid foundation, where a lightly damped track has peaks of
+#: relative width eta / 2; below, the integrand of a load on a half-space is logarithmic in beta and 4 per
+#: decade suffice
+DEFLECTION_POINTS_PER_DECADE = {"ground": 12, "rigid": 240, "low": 4}
+
+
+def _log_gauss(lo, hi, per_decade, order=6, breaks=()):
+    """Gauss-Legendre nodes and weights for int f(beta) d beta on [lo, hi], panels uniform in ln beta, with
+    extra panel edges at ``breaks`` (wavenumbers inside the range)."""
+    u0, u1 = math.log(lo), math.log(hi)
+    panels = max(1, math.ceil((u1 - u0) / math.log(10) * per_decade / order))
+    x, w = np.polynomial.legendre.leggauss(order)
+    extra = np.log(np.asarray([b for b in breaks if lo < b < hi], dtype=float))
+    edges = np.unique(np.concatenate([np.linspace(u0, u1, panels + 1), extra]))
+    half = 0.5 * np.diff(edges)[:, None]
+    u = (0.5 * (edges[:-1, None] + edges[1:, None]) + half * x).ravel()
+    beta = np.exp(u)
+    return beta, (half * w).ravel() * beta
+
+
+#: panel edges at ln(beta_cone) +- 0.1 * 2^-j, j < CONE_LEVELS, around each cone of :func:`_cones`
+CONE_LEVELS = 3
+
+
+@functools.lru_cache(maxsize=16)
+def _mode_curves(ground, modes=3):
+    """ln f [Hz] on 0.05-500 Hz and the first ``modes`` phase velocities there (NaN below cut-off)."""
+    from .ground import phase_velocities
+
+    freq = np.geomspace(0.05, 500.0, 241)
+    return np.log(freq), phase_velocities(ground, freq, modes)
+
+
+def _cones(ground, speed):
+    """The wavenumbers beta = 2 pi f / c [rad m-1] where a load moving at ``speed`` c keeps pace with a
+    surface-wave mode of frequency f (c_m(f) = c): there the strip compliance, and with it the rail
+    receptance, has a cusp (a square-root singularity of the elastic ground, rounded off by damping).
+    From cubic interpolation of the modes on 241 frequencies (to about 1e-7)."""
+    if ground is None or ground.rigid_base or speed <= 0:
+        return []
+    lnf, c = _mode_curves(ground)
+    found = []
+    for m in range(c.shape[1]):
+        d = c[:, m] - speed
+        for i in np.flatnonzero(np.isfinite(d[:-1]) & np.isfinite(d[1:]) & (d[:-1] * d[1:] < 0)):
+            j = np.clip(np.arange(i - 1, i + 3), 0, lnf.size - 1)
+            ok = np.isfinite(d[j])
+            x, y = lnf[j][ok], d[j][ok]
+            poly = np.polynomial.Polynomial.fit(x, y, min(3, x.size - 1))
+            roots = [r.real for r in poly.roots() if abs(r.imag) < 1e-12 and lnf[i] <= r.real <= lnf[i + 1]]
+            t = roots[0] if roots else lnf[i] + (lnf[i + 1] - lnf[i]) * d[i] / (d[i] - d[i + 1])
+            found.append(2 * np.pi * math.exp(t) / speed)
+    return found
+
+
+def _deflection_nodes(track, ground, speed, points_per_decade=None):
+    """(beta, weights, lo, hi) of :func:`rail_deflection` at one speed."""
+    t = _equivalent(track)
+    k_eff, _ = _winkler_parameters(track)
+    beta_track = (k_eff / t.rail_bending_stiffness) ** 0.25
+    lo, mid, hi = 1e-6 * beta_track, 1e-2 * beta_track, 40.0 * beta_track
+    if points_per_decade is None:
+        points_per_decade = DEFLECTION_POINTS_PER_DECADE["rigid" if ground is None else "ground"]
+    n = _validate.positive("rail_deflection", "points_per_decade", points_per_decade)
+    # (beyond the decoupled wavenumber the ground's dynamics do not reach the rail)
+    cones = [b for b in _cones(ground, speed) if b < decoupled_wavenumber(track)]
+    breaks = [b * math.exp(sign * 0.1 * 0.5**j) for b in cones for j in range(CONE_LEVELS) for sign in (-1, 1)]
+    breaks += cones
+    low = _log_gauss(lo, mid, min(n, DEFLECTION_POINTS_PER_DECADE["low"]), breaks=breaks)
+    high = _log_gauss(mid, hi, n, breaks=breaks)
+    return np.concatenate([low[0], high[0]]), np.concatenate([low[1], high[1]]), lo, hi
+
+
+def _deflection(track, ground, speeds, points_per_decade=None):
+    """Rail deflections (speed,) and per speed the nodes and the integrand Re alpha there."""
+    nodes = [_deflection_nodes(track, ground, c, points_per_decade) for c in speeds]
+    rows = np.concatenate([n[0] for n in nodes])
+    omega = -np.concatenate([n[0] * c for n, c in zip(nodes, speeds)])
+    alpha = wavenumber_receptance(track, ground, rows, omega)["rail"].real
+    tail = 1.0 / (3 * _equivalent(track).rail_bending_stiffness * nodes[0][3] ** 3)
+    out, terms, start = np.empty(len(speeds)), [], 0
+    for i, (beta, weights, lo, _) in enumerate(nodes):
+        a = alpha[start : start + beta.size]
+        start += beta.size
+        out[i] = (a @ weights + lo * a[0] + tail) / np.pi
+        terms.append((beta, a))
+    return out, terms
+
+
+def rail_deflection(track, ground, speed, *, points_per_decade=None) -> np.ndarray:
+    """Rail deflection under a unit constant load moving at each ``speed``, under the load [m N-1], real.
+
+    ``w(0) = (1/pi) int_0^inf Re alpha(beta, -beta c) d beta`` (the integrand is
+    even in beta up to conjugation) by Gauss-Legendre panels uniform in
+    ``ln beta`` from ``1e-6`` to 40 times the track's ``(k/EI)^(1/4)``
+    (``points_per_decade`` above 1e-2 times it, default
+    :data:`DEFLECTION_POINTS_PER_DECADE`): no grid step to choose, and the
+    logarithmic integrand of a load on a half-space next to beta = 0 is
+    integrated exactly enough. The piece below the first node is
+    ``beta_lo alpha(beta_lo)`` and the tail beyond the last
+    ``1 / (3 EI beta_hi^3)``. Each strip integral is evaluated directly (no
+    table; graded towards the surface-wave poles below the half-space's shear
+    wave speed, :func:`tgvkit.coupling.strip_quadrature`), and an elastic
+    ground has the loss factor :data:`tgvkit.constants.LOSS_FACTOR_FLOOR_ELASTIC`
+    there (:func:`tgvkit.coupling.damped`).
     """
     _check(track, ground)
-    k_eff, m = _winkler_parameters(track)
-    t = _equivalent(track)
-    mass = m + (getattr(t, "sleeper_mass", 0.0) or 0.0) + (getattr(t, "slab_mass", 0.0) or 0.0)
-    v_track = winkler_critical_speed(k_eff, t.rail_bending_stiffness, mass)
-    v_ref = v_track if ground is None else min(v_track, ground.min_rayleigh_speed)
-    grid = np.linspace(0.3, 1.6, 40) * v_ref if speeds is None else np.asarray(speeds, dtype=float)
-    if method not in ("direct", "tabulated"):
-        raise ValueError(f"method must be 'direct' or 'tabulated'; got {method!r}")
-    table = None
-    if ground is not None and method == "tabulated":
-        table = ground_table(track, ground, grid, x_extent=1.0, wavenumbers=wavenumbers)
+    speeds = np.atleast_1d(np.asarray(speed, dtype=float))
+    if not np.all(np.isfinite(speeds)) or np.any(speeds < 0):
+        raise ValueError(f"speed must be finite and >= 0 [m/s]; got {speed!r}")
+    return _deflection(track, ground, speeds, points_per_decade)[0]
 
-    def deflection(c):
-        return abs(complex(moving_load(track, ground, float(c), x=[0.0], wavenumbers=wavenumbers, table=table,
-                                       method=method)["rail"].values[0]))
 
-    values = np.array([deflection(c) for c in progress(grid, "critical speed")])
-    i = int(np.argmax(values))
-    if i in (0, grid.size - 1):
-        warnings.warn("critical_speed: the largest deflection is at the end of the speed range", GridWarning,
-                      stacklevel=2)
-        return float(grid[i])
-    lo, hi = grid[i - 1], grid[i + 1]
-    ratio = (math.sqrt(5) - 1) / 2
-    a, b = hi - ratio * (hi - lo), lo + ratio * (hi - lo)
-    fa, fb = deflection(a), deflection(b)
-    while hi - lo > tolerance * grid[i]:
-        if fa > fb:
-            hi, b, fb = b, a, fa
-            a = hi - ratio * (hi - lo)
-            fa = deflection(a)
+def critical_speed(track, ground, *, definition="coupled", speeds=None, tolerance=None) -> xr.Dataset:
+    """The critical speed of a track, by one of two definitions [m s-1].
+
+    ``definition="crossing"`` (Mezher et al. 2016, Deltares' TrainCritSpeed):
+    the speed where the dispersion curve of the free track (undamped, nothing
+    under the ballast, :func:`free_wavenumbers`) meets the ground's
+    fundamental Rayleigh mode (elastic, :func:`tgvkit.ground.dispersion`),
+    :func:`crossing`. Two uncoupled systems: it says where a bending wave of
+    the track and a surface wave of the ground would travel together.
+
+    ``definition="coupled"``: the speed of the largest rail deflection under a
+    constant moving load on the coupled, damped track and ground
+    (:func:`rail_deflection`), found by a sweep over ``speeds`` (default: 9
+    speeds from 0.6 to 1.15 times the crossing speed on a ground, from 0.5 to
+    1.5 times the Winkler speed of seed 001 eq. 14 on a rigid foundation) and
+    refined by Brent's method. It is the speed a train feels. Coupling the
+    two systems makes their dispersion branches repel where they would cross,
+    so the coupled branch's minimum phase velocity, and with it the speed of
+    largest deflection, lies below the crossing. With TrainCritSpeed's track
+    and a soil loss factor of 0.05 it is 1.3 % below on its 30 MPa
+    half-space (68.8 against 69.7 m/s), 2.4 % on its layered soil (76.3
+    against 78.2 m/s) and 5.6 % with a 15 MPa top layer (67.2 against
+    71.2 m/s): the gap grows with the ground's softness against the track
+    (``tests/test_critical_speed.py``). An elastic ground is evaluated with
+    the loss factor :data:`tgvkit.constants.LOSS_FACTOR_FLOOR_ELASTIC`
+    (``attrs["ground_loss_factor_floor"]``); its critical speed continues
+    the damped ones (76.43 m/s on the layered soil, 76.44 at 0.005).
+
+    Parameters
+    ----------
+    track : BallastedTrack, SlabTrack, EmbankmentTrack, LateralTrack or TorsionalTrack
+    ground : Ground or None
+        ``None`` is a rigid foundation (``"coupled"`` only).
+    definition : {"coupled", "crossing"}
+    speeds : array_like, optional
+        The sweep of ``"coupled"`` [m s-1], > 0, any order.
+    tolerance : float, optional
+        Relative tolerance of the critical speed, in [1e-8, 0.1]; default 1e-4
+        for ``"crossing"`` and 1e-3 for ``"coupled"`` (the deflection is flat
+        at its peak: 1e-3 in speed is 1e-6 in deflection, below the accuracy
+        of the deflection itself).
+
+    Returns
+    -------
+    xarray.Dataset
+        Scalars ``critical_speed`` [m s-1], ``frequency`` [Hz] and
+        ``wavenumber`` [rad m-1] where it occurs (``"crossing"``: of the
+        crossing; ``"coupled"``: of the largest term of the deflection's
+        wavenumber integral at the critical speed, the wave that dominates
+        the response, with ``frequency = c beta / 2 pi``); for ``"coupled"``
+        also ``deflection`` over ``speed`` (the sweep and the refinement), its
+        peak ``peak_deflection`` and ``static_deflection`` [m N-1], and
+        ``amplification`` (their ratio). ``attrs["definition"]``.
+    """
+    _check(track, ground)
+    if definition not in DEFINITIONS:
+        raise ValueError(f"definition must be one of {DEFINITIONS}; got {definition!r}")
+    if tolerance is None:
+        tolerance = 1e-4 if definition == "crossing" else 1e-3
+    try:
+        tolerance = float(tolerance)
+    except (TypeError, ValueError):
+        raise TypeError(f"tolerance must be a number; got {tolerance!r}") from None
+    if not 1e-8 <= tolerance <= 0.1:
+        raise ValueError(f"tolerance must be in [1e-8, 0.1]; got {tolerance!r}")
+    scalar = functools.partial(xr.DataArray)
+    if definition == "crossing":
+        if ground is None:
+            raise ValueError("definition='crossing' needs a ground (a rigid foundation has no surface waves)")
+        if speeds is not None:
+            raise ValueError("speeds is for definition='coupled' (the crossing needs no sweep)")
+        found = crossing(track, ground, tolerance=tolerance * 1e-3)
+        ds = xr.Dataset({
+            "critical_speed": scalar(found["speed"], attrs={"units": "m s-1", "long_name": "critical speed: the "
+                                     "free track's dispersion curve meets the ground's fundamental mode"}),
+            "frequency": scalar(found["frequency"], attrs={"units": "Hz", "long_name": "frequency of the crossing"}),
+            "wavenumber": scalar(found["wavenumber"], attrs={"units": "rad m-1",
+                                                             "long_name": "wavenumber of the crossing"}),
+        })
+        ds.attrs["definition"] = "crossing"
+        return stamp(ds, track=track, ground=ground)
+    if speeds is None:
+        if ground is not None:
+            reference = crossing(track, ground)["speed"]
+            grid = np.linspace(0.6, 1.15, 9) * reference
+            if not np.isfinite(reference):
+                raise ValueError("critical_speed: no crossing of the free track and the ground's fundamental mode "
+                                 "to centre the sweep on; give speeds")
         else:
-            lo, a, fa = a, b, fb
-            b = lo + ratio * (hi - lo)
-            fb = deflection(b)
-    return float(0.5 * (lo + hi))
+            k_eff, m = _winkler_parameters(track)
+            t = _equivalent(track)
+            mass = m + (getattr(t, "sleeper_mass", 0.0) or 0.0) + (getattr(t, "slab_mass", 0.0) or 0.0)
+            grid = np.linspace(0.5, 1.5, 21) * winkler_critical_speed(k_eff, t.rail_bending_stiffness, mass)
+    else:
+        grid = np.unique(np.asarray(speeds, dtype=float))
+        if grid.size < 3 or not np.all(np.isfinite(grid)) or np.any(grid <= 0):
+            raise ValueError(f"speeds must hold 3 or more distinct finite speeds > 0 [m/s]; got {speeds!r}")
+    with _warnings_once():
+        values = np.abs(_deflection(track, ground, grid)[0])
+        seen = dict(zip(grid.tolist(), values.tolist()))
+        terms = {}
+        i = int(np.argmax(values))
+        if i in (0, grid.size - 1):
+            warnings.warn("critical_speed: the largest deflection is at the end of the speed range "
+                          f"({grid[0]:.4g}-{grid[-1]:.4g} m/s); give speeds that bracket it", GridWarning,
+                          stacklevel=3)
+            best = float(grid[i])
+        else:
+            from scipy.optimize import minimize_scalar
+
+            def negative(c):
+                value, alpha = _deflection(track, ground, np.array([c]))
+                seen[float(c)] = abs(float(value[0]))
+                terms[float(c)] = alpha[0]
+                return -seen[float(c)]
+
+            result = minimize_scalar(negative, bounds=(grid[i - 1], grid[i + 1]), method="bounded",
+                                     options={"xatol": tolerance * grid[i]})
+            best = float(result.x) if -result.fun >= values[i] else float(grid[i])
+        if best not in terms:
+            terms[best] = _deflection(track, ground, np.array([best]))[1][0]
+        static = float(abs(_deflection(track, ground, np.array([0.0]))[0][0]))
+        # the wave that dominates: the largest term beta |Re alpha| of the integral per ln beta
+        beta, alpha = terms[best]
+        beta_peak = float(beta[int(np.argmax(beta * np.abs(alpha)))])
+    curve = np.array(sorted(seen.items()))
+    peak = seen[best]
+    ds = xr.Dataset(
+        {"critical_speed": scalar(best, attrs={"units": "m s-1", "long_name": "critical speed: the speed of the "
+                                               "largest rail deflection under a constant moving load"}),
+         "frequency": scalar(best * beta_peak / (2 * np.pi), attrs={
+             "units": "Hz", "long_name": "frequency of the wave that dominates the deflection there"}),
+         "wavenumber": scalar(beta_peak, attrs={"units": "rad m-1", "long_name": "wavenumber of the wave that "
+                                                "dominates the deflection there"}),
+         "deflection": (("speed",), curve[:, 1], {"units": "m N-1", "long_name": "rail deflection under a unit "
+                                                   "constant moving load, under the load"}),
+         "peak_deflection": scalar(peak, attrs={"units": "m N-1", "long_name": "rail deflection at the critical "
+                                               "speed"}),
+         "static_deflection": scalar(static, attrs={"units": "m N-1", "long_name": "rail deflection under a "
+                                                   "load at rest"}),
+         "amplification": scalar(peak / static, attrs={"units": "1", "long_name": "peak over static "
+                                                       "deflection"})},
+        coords={"speed": coord("speed", curve[:, 0])},
+    )
+    ds.attrs["definition"] = "coupled"
+    if ground is not None and ground.min_loss_factor < C.LOSS_FACTOR_FLOOR_ELASTIC:
+        ds.attrs["ground_loss_factor_floor"] = C.LOSS_FACTOR_FLOOR_ELASTIC
+    return stamp(ds, track=track, ground=ground if ground is not None else "rigid")
+
+
+class _warnings_once(warnings.catch_warnings):
+    """Collect the warnings of a block and issue each distinct one once when it ends."""
+
+    def __init__(self):
+        super().__init__(record=True)
+
+    def __enter__(self):
+        self._log = super().__enter__()
+        warnings.simplefilter("always")
+        return self._log
+
+    def __exit__(self, *exc):
+        super().__exit__(*exc)
+        seen = set()
+        for w in self._log:
+            key = (w.category, str(w.message))
+            if key not in seen:
+                seen.add(key)
+                warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+        return False
 
 
 def ground_response(track, ground, speed, *, load_frequency=0.0, x=0.0, offset=(0.0,), depth=0.0,

@@ -44,7 +44,7 @@ print(f"{train.name or vehicle}: {train.number_of_wheelsets} wheelsets; ground R
 sweep = tg.track.moving_load(track, ground, speeds, x=[0.0], method="tabulated")
 static = tg.track.moving_load(track, ground, 1e-3, x=[0.0])["rail"].values[0]
 amplification = np.abs(sweep["rail"].isel(x=0)) / abs(static)
-critical = tg.track.critical_speed(track, ground)
+critical = float(tg.track.critical_speed(track, ground)["critical_speed"])
 mach = speeds / c_rayleigh
 with np.errstate(invalid="ignore"):
     mach_angle = np.degrees(np.arcsin(np.where(mach >= 1, 1 / mach, np.nan)))

@@ -145,6 +145,8 @@ def _brent(lo, hi, flo, fhi, omega, alpha, beta, rho, d, rtol):
 def _modes_at(omega, c_lo, c_hi, n_scan, alpha, beta, rho, d, rtol, out):
     """The first ``out.size`` roots in c on (c_lo, c_hi) at one frequency, ascending; NaN where none."""
     out[:] = np.nan
+    if n_scan < 2 or c_hi <= c_lo:
+        return
     found = 0
     s_lo, s_hi = 1.0 / c_lo, 1.0 / c_hi
     prev_c = c_lo
@@ -166,17 +168,17 @@ def _modes_at(omega, c_lo, c_hi, n_scan, alpha, beta, rho, d, rtol, out):
 
 @njit(error_model="numpy")
 def rayleigh_modes(omega, c_lo, c_hi, n_scan, alpha, beta, rho, d, rtol, out):
-    """Phase velocities of the first ``out.shape[1]`` Rayleigh modes at each omega (serial);
-    ``n_scan[i]`` bracketing points at ``omega[i]``."""
+    """Phase velocities of the first ``out.shape[1]`` Rayleigh modes at each omega (serial), on
+    ``(c_lo, c_hi[i])`` with ``n_scan[i]`` bracketing points at ``omega[i]``."""
     for i in range(omega.size):
-        _modes_at(omega[i], c_lo, c_hi, n_scan[i], alpha, beta, rho, d, rtol, out[i])
+        _modes_at(omega[i], c_lo, c_hi[i], n_scan[i], alpha, beta, rho, d, rtol, out[i])
 
 
 @njit(parallel=True, error_model="numpy")
 def rayleigh_modes_parallel(omega, c_lo, c_hi, n_scan, alpha, beta, rho, d, rtol, out):
     """:func:`rayleigh_modes` with the frequencies shared among threads (for large problems)."""
     for i in prange(omega.size):
-        _modes_at(omega[i], c_lo, c_hi, n_scan[i], alpha, beta, rho, d, rtol, out[i])
+        _modes_at(omega[i], c_lo, c_hi[i], n_scan[i], alpha, beta, rho, d, rtol, out[i])
 
 
 @njit(error_model="numpy")

@@ -1,0 +1,167 @@
+"""Critical speed by both definitions, against TrainCritSpeed's published values, and the coupled physics."""
+
+import dataclasses
+import warnings
+
+import numpy as np
+import pytest
+
+import tgvkit as tg
+from tgvkit import coupling
+from tgvkit import track as tt
+
+TRACK = tg.examples.traincritspeed_track()
+
+
+def soft_top(loss_factor):
+    """TrainCritSpeed's soil with a 15 MPa top layer."""
+    g = tg.examples.traincritspeed_ground(loss_factor)
+    return dataclasses.replace(g, layers=(tg.Layer(2.0, 15e6, 0.35, 2000.0, loss_factor),) + g.layers[1:])
+
+
+@pytest.mark.parametrize("ground, published", [(tg.examples.traincritspeed_ground(), 78.22),
+                                               (tg.examples.traincritspeed_half_space(), 69.69)])
+def test_crossing_reproduces_traincritspeed(ground, published):
+    # TrainCritSpeed prints 78.22 m/s for its README case (78.2246 in its test) and gives 69.69 m/s for the
+    # 30 MPa half-space; it models the ballast as a rod whose low-frequency limit is tgvkit's consistent mass
+    ds = tg.track.critical_speed(TRACK, ground, definition="crossing")
+    assert float(ds["critical_speed"]) == pytest.approx(published, rel=1e-3)
+    assert ds.attrs["definition"] == "crossing"
+    assert ds["critical_speed"].attrs["units"] == "m s-1"
+    c, f, k = (float(ds[v]) for v in ("critical_speed", "frequency", "wavenumber"))
+    assert k == pytest.approx(2 * np.pi * f / c, rel=1e-12)
+    # at the crossing the free track and the ground's fundamental mode have the same phase velocity, to 1e-4
+    track_c = 2 * np.pi * f / tg.track.free_wavenumbers(TRACK, [f], foundation="free")[0, 0]
+    ground_c = tg.ground.phase_velocities(ground, [f], 1)[0, 0]
+    assert track_c == pytest.approx(c, rel=1e-6)
+    assert ground_c == pytest.approx(c, rel=1e-4)
+
+
+def test_free_track_goes_to_zero_speed_at_zero_frequency():
+    # EI beta^4 = m_total omega^2 at low frequency: c = (EI / m_total)^(1/4) sqrt(omega); TrainCritSpeed's test
+    # value at omega = 0.1 rad/s is 3.1244 m/s
+    f = 0.1 / (2 * np.pi)
+    beta = tg.track.free_wavenumbers(TRACK, [f], foundation="free")[0, 0]
+    assert 0.1 / beta == pytest.approx(3.1244, abs=5e-5)
+    rigid = tg.track.free_wavenumbers(TRACK, [1.0, 10.0], foundation="rigid")
+    assert np.isnan(rigid[:, 0]).all()  # on a rigid foundation the track does not propagate at low frequency
+    with pytest.warns(tg.ground.GridWarning, match="does not cross"):
+        ds = tg.track.dispersion(TRACK, tg.examples.traincritspeed_ground(), [1.0, 10.0], foundation="rigid",
+                                 coupled=False)
+    assert ds["crossing_speed"].size == 0 and ds.attrs["foundation"] == "rigid"
+    ds = tg.track.dispersion(TRACK, tg.examples.traincritspeed_ground(), np.linspace(2, 20, 40), coupled=False)
+    assert ds.attrs["foundation"] == "free"
+    assert float(ds["crossing_speed"][0]) == pytest.approx(78.22, rel=2e-3)
+
+
+def test_coupled_lies_below_the_crossing_by_more_on_softer_ground():
+    # branch repulsion: measured gaps 1.3 % (half-space), 2.4 % (layered), 5.6 % (15 MPa top layer)
+    gaps = []
+    for ground in (tg.examples.traincritspeed_half_space(0.05), tg.examples.traincritspeed_ground(0.05),
+                   soft_top(0.05)):
+        coupled = float(tg.track.critical_speed(TRACK, ground)["critical_speed"])
+        crossing = float(tg.track.critical_speed(TRACK, ground, definition="crossing")["critical_speed"])
+        assert coupled < crossing
+        gaps.append(1 - coupled / crossing)
+    assert 0 < gaps[0] < gaps[1] < gaps[2]
+
+
+def test_coupled_result_is_a_curve_with_its_peak():
+    ds = tg.track.critical_speed(TRACK, tg.examples.traincritspeed_ground(0.1))
+    c = float(ds["critical_speed"])
+    assert 75.5 < c < 76.7  # 76.1 m/s measured
+    curve = ds["deflection"]
+    assert curve.dims == ("speed",) and curve.attrs["units"] == "m N-1"
+    assert float(curve.max()) == pytest.approx(float(ds["peak_deflection"]), rel=1e-9)
+    assert float(ds["speed"][int(np.argmax(curve.values))]) == pytest.approx(c, rel=1e-9)
+    assert float(ds["amplification"]) == pytest.approx(float(ds["peak_deflection"] / ds["static_deflection"]))
+    assert 1.3 < float(ds["amplification"]) < 2.0
+    assert 5 < float(ds["frequency"]) < 20  # the dominant wave, about 10 Hz
+    assert ds.attrs["definition"] == "coupled"
+    # the order of a given sweep does not matter
+    speeds = np.linspace(60, 90, 7)
+    up = float(tg.track.critical_speed(TRACK, tg.examples.traincritspeed_ground(0.1), speeds=speeds)["critical_speed"])
+    down = float(tg.track.critical_speed(TRACK, tg.examples.traincritspeed_ground(0.1),
+                                         speeds=speeds[::-1])["critical_speed"])
+    assert up == down
+
+
+def test_elastic_soil_continues_the_damped_values():
+    # measured: 76.08 (0.1), 76.32 (0.05), 76.42 (0.02), 76.45 (0.01), 76.44 (0.005), 76.43 (elastic): the
+    # tolerance of the search is 1e-3
+    speeds = {eta: float(tg.track.critical_speed(TRACK, tg.examples.traincritspeed_ground(eta))["critical_speed"])
+              for eta in (0.1, 0.02, 0.005, 0.0)}
+    assert np.isfinite(speeds[0.0])
+    assert speeds[0.1] < speeds[0.02]
+    assert speeds[0.0] == pytest.approx(speeds[0.005], rel=3e-3)
+    ds = tg.track.critical_speed(TRACK, tg.examples.traincritspeed_ground(0.0))
+    assert ds.attrs["ground_loss_factor_floor"] == tg.constants.LOSS_FACTOR_FLOOR_ELASTIC
+    assert np.isfinite(ds["peak_deflection"]) and float(ds["amplification"]) > 1
+
+
+@pytest.mark.parametrize("eta", [0.02, 0.0])
+def test_rail_deflection_converged(eta):
+    # 12 points per decade (and panel edges at the cones) against 48: measured 2e-6 (eta = 0.02) and 4e-5
+    # (elastic) below and at the critical speed (60, 76.4 m/s), 6e-4 above it (85 m/s, where more cones and
+    # propagating waves shape the integrand)
+    ground = tg.examples.traincritspeed_ground(eta)
+    speeds = np.array([60.0, 76.4, 85.0])
+    default = tg.track.rail_deflection(TRACK, ground, speeds)
+    fine = tg.track.rail_deflection(TRACK, ground, speeds, points_per_decade=48)
+    np.testing.assert_allclose(default[:2], fine[:2], rtol=1e-4)
+    np.testing.assert_allclose(default[2], fine[2], rtol=1.5e-3)
+
+
+@pytest.mark.parametrize("eta", [0.1, 0.02, 0.005])
+def test_graded_strip_quadrature_matches_a_refined_one(eta):
+    # rows of a constant load at 76 m/s: the poles graded (ln(1/eta) points) against the uniform pole step
+    # refined 3 times; measured 1e-4 at eta = 0.005 (the grading's 3-point panels), 3e-5 above
+    ground = tg.examples.traincritspeed_ground(eta)
+    beta = np.array([1e-5, 1e-3, 0.05, 0.3, 0.8, 1.0, 1.3, 2.0, 4.0])
+    graded = coupling.strip_integral(ground, beta, 76.0 * beta, 1.25)
+    edges, _ = coupling.strip_quadrature(ground, beta, 76.0 * beta, 1.25, graded=True)
+    assert (np.diff(edges, axis=1) >= 0).all()
+    refined = coupling.strip_integral(ground, beta, 76.0 * beta, 1.25, refinement=3.0)
+    np.testing.assert_allclose(graded, refined, rtol=2e-4)
+
+
+def test_viscous_pad_the_same_however_referred():
+    # one dashpot of 2.5e5 N s/m2: as a field, or as a viscous loss factor referred to 1 Hz or to 10 Hz
+    ground = tg.examples.traincritspeed_ground(0.05)
+    k, c = TRACK.pad_stiffness, TRACK.pad_damping
+    variants = [TRACK] + [dataclasses.replace(TRACK, pad_damping=0.0, damping="viscous", reference_frequency=f,
+                                              pad_loss_factor=c * 2 * np.pi * f / k) for f in (1.0, 10.0)]
+    speeds = np.linspace(65.0, 85.0, 5)
+    values = [tg.track.rail_deflection(t, ground, speeds) for t in variants]
+    np.testing.assert_allclose(values[1], values[0], rtol=1e-12)
+    np.testing.assert_allclose(values[2], values[0], rtol=1e-12)
+    # the grid heuristic sees the same loss factor at the track's frequency
+    assert tt.support_loss_factor(variants[1], 60.0) == pytest.approx(tt.support_loss_factor(variants[2], 60.0))
+    beta_1 = tg.track.default_wavenumbers(variants[1], ground, 70.0)[0]
+    beta_10 = tg.track.default_wavenumbers(variants[2], ground, 70.0)[0]
+    assert beta_1.size == beta_10.size
+
+
+def test_each_warning_once():
+    with warnings.catch_warnings(record=True) as log:
+        warnings.simplefilter("always")
+        tg.track.critical_speed(TRACK, tg.examples.traincritspeed_ground(0.1), speeds=[40.0, 45.0, 50.0])
+    messages = [str(w.message) for w in log]
+    assert any("end of the speed range" in m for m in messages)
+    assert len(messages) == len(set(messages))
+
+
+def test_bad_input():
+    ground = tg.examples.traincritspeed_ground(0.1)
+    with pytest.raises(ValueError, match="definition"):
+        tg.track.critical_speed(TRACK, ground, definition="peak")
+    with pytest.raises(ValueError, match="tolerance"):
+        tg.track.critical_speed(TRACK, ground, tolerance=float("nan"))
+    with pytest.raises(ValueError, match="needs a ground"):
+        tg.track.critical_speed(TRACK, None, definition="crossing")
+    with pytest.raises(ValueError, match="speeds"):
+        tg.track.critical_speed(TRACK, ground, speeds=[70.0, 80.0])
+    with pytest.raises(ValueError, match="speeds"):
+        tg.track.critical_speed(TRACK, ground, definition="crossing", speeds=[70.0, 80.0, 90.0])
+    with pytest.raises(ValueError, match="pad_damping"):
+        dataclasses.replace(TRACK, pad_damping=-1.0)

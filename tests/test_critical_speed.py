@@ -165,3 +165,25 @@ def test_bad_input():
         tg.track.critical_speed(TRACK, ground, definition="crossing", speeds=[70.0, 80.0, 90.0])
     with pytest.raises(ValueError, match="pad_damping"):
         dataclasses.replace(TRACK, pad_damping=-1.0)
+
+
+def test_elastic_ground_in_the_coupling_and_no_table_it_cannot_hold():
+    # the strip integrals of an elastic ground are those at the floor loss factor (poles resolved, not on the
+    # real axis); a table for it would take some 170 GiB: tabulate refuses with the size, and the callers that
+    # build their own evaluate directly
+    elastic, floor = tg.examples.traincritspeed_ground(0.0), tg.constants.LOSS_FACTOR_FLOOR_ELASTIC
+    beta = np.array([0.3, 1.0, 2.0])
+    np.testing.assert_array_equal(coupling.strip_integral(elastic, beta, 70.0 * beta, 1.25),
+                                  coupling.strip_integral(tg.examples.traincritspeed_ground(floor), beta,
+                                                          70.0 * beta, 1.25))
+    with pytest.raises(tg.ground.TableTooLarge, match="GiB"):
+        tg.ground.tabulate(elastic, wavenumber_range=(1e-3, 50.0), max_phase_velocity=120.0)
+    with pytest.warns(tg.ground.GridWarning, match="evaluating the ground directly"):
+        assert tg.track.ground_table(TRACK, elastic, [60.0, 70.0], x_extent=1.0) is None
+    step = 0.005
+    half = (np.arange(4000) + 0.5) * step
+    ds = tg.track.moving_load(TRACK, elastic, 60.0, x=[0.0], wavenumbers=(np.concatenate([-half[::-1], half]), step))
+    assert ds.attrs["ground_loss_factor_floor"] == floor
+    # the midpoint rule on this grid against the deflection's own quadrature: 1e-3 (the grid's error at beta = 0)
+    assert abs(complex(ds["rail"].values[0])) == pytest.approx(float(tg.track.rail_deflection(TRACK, elastic, 60.0)[0]),
+                                                             rel=3e-3)

@@ -22,6 +22,9 @@ LOSS_FACTOR_FLOOR_QUADRATURE = 1e-4
 #: surface-wave poles, on the real axis without damping, become peaks of relative half-width 5e-4 that the
 #: graded quadrature resolves; results are then within about this floor of the elastic limit
 LOSS_FACTOR_FLOOR_ELASTIC = 1e-3
+#: a ground table larger than this many bytes is not built (tabulate raises TableTooLarge, and the callers that
+#: build tables for themselves evaluate the ground directly instead, with a GridWarning)
+TABLE_MEMORY_LIMIT = 2 * 2**30
 #: the ground tables and the track's wavenumber grid floor the loss factor here: their size grows as 1/eta^2
 LOSS_FACTOR_FLOOR_TABLE = 1e-3
 

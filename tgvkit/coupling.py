@@ -41,6 +41,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
+import warnings
 
 import numpy as np
 import scipy.fft
@@ -50,11 +51,12 @@ from . import _validate
 from . import constants as C
 from ._kernels import coupling as _kc
 from ._labels import coord, stamp
-from .ground import GroundTable, kernel_arrays, phase_velocities, static_constants, tabulate
+from .ground import GridWarning, GroundTable, TableTooLarge, kernel_arrays, phase_velocities, static_constants, tabulate
 from .params import Ground
 
 __all__ = ["STRIP_LOADS", "strip_compliance", "strip_integral", "strip_quadrature", "transfer_quadrature",
-           "ground_transfer", "static_transfer", "coverage", "table_for", "gamma_reach"]
+           "ground_transfer", "static_transfer", "coverage", "table_for", "gamma_reach",
+           "damped", "note_floor"]
 
 #: the strip loads the tracks put on the ground, and the kernels' numbering of them
 STRIP_LOADS = {"vertical": 0, "lateral": 1, "rocking": 2}
@@ -318,6 +320,13 @@ def damped(ground: Ground) -> Ground:
     return dataclasses.replace(ground, layers=tuple(lift(layer) for layer in ground.layers), base=base)
 
 
+def note_floor(result, ground):
+    """Record in ``result.attrs`` the loss factor the coupling gave an elastic ``ground`` (:func:`damped`)."""
+    if ground is not None and ground.min_loss_factor < C.LOSS_FACTOR_FLOOR_ELASTIC:
+        result.attrs["ground_loss_factor_floor"] = C.LOSS_FACTOR_FLOOR_ELASTIC
+    return result
+
+
 def strip_integral(ground: Ground, beta, omega, half_width: float, *, load="vertical", static_only=None,
                    table=None, refinement=1.0) -> np.ndarray:
     """The strip compliance at paired rows ``(beta_i, omega_i)`` [rad m-1, rad s-1] (the work of
@@ -543,6 +552,7 @@ def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, 
     omega = np.ascontiguousarray(np.asarray(omega, dtype=float) * np.ones_like(beta))
     ys = np.ascontiguousarray(np.atleast_1d(np.asarray(offsets, dtype=float)))
     b = float(half_width)
+    ground = damped(ground)
     table = _ground_table(table, ground, depth)
     subtract = mode == 0 and float(depth) == 0.0
     args, rcv = _arrays(ground, depth)
@@ -690,16 +700,23 @@ def coverage(ground: Ground, beta, omega, half_width: float, *, static_only=None
     return k_lo, k_hi, v_hi
 
 
-def table_for(ground: Ground, *ranges, depth=0.0, points_per_width=4.0) -> GroundTable:
+def table_for(ground: Ground, *ranges, depth=0.0, points_per_width=4.0):
     """One :class:`tgvkit.ground.GroundTable` covering every ``(k_min, k_max, v_max)`` of ``ranges``
-    (from :func:`coverage`), with a margin of 1 %, at ``depth``."""
+    (from :func:`coverage`), with a margin of 1 %, at ``depth``; ``None`` (with a GridWarning) when it would
+    exceed :data:`tgvkit.constants.TABLE_MEMORY_LIMIT` (an elastic or very lightly damped ground), so that
+    the callers evaluate the ground directly."""
     k_lo = min(r[0] for r in ranges)
     k_hi = max(r[1] for r in ranges)
     v_hi = max(r[2] for r in ranges)
     if not (0 < k_lo < k_hi < math.inf):
         raise ValueError(f"table_for: no wavenumber range to cover ({k_lo!r} ... {k_hi!r} rad/m)")
-    return tabulate(ground, wavenumber_range=(0.99 * k_lo, 1.01 * k_hi), max_phase_velocity=1.01 * max(v_hi, 1.0),
-                    receiver_depth=depth, points_per_width=points_per_width)
+    try:
+        return tabulate(ground, wavenumber_range=(0.99 * k_lo, 1.01 * k_hi),
+                        max_phase_velocity=1.01 * max(v_hi, 1.0), receiver_depth=depth,
+                        points_per_width=points_per_width)
+    except TableTooLarge as err:
+        warnings.warn(f"{err}: evaluating the ground directly instead", GridWarning, stacklevel=3)
+        return None
 
 
 def gamma_reach(ground: Ground, beta, omega, half_width: float, *, depth=0.0, load="vertical",

@@ -25,7 +25,7 @@ from .params import Ground, Layer
 
 __all__ = ["Layer", "Ground", "rayleigh_speed", "flexibility", "vertical_compliance", "dispersion", "phase_velocities", "secular", "mode_count",
            "kernel_arrays", "point_load_response", "load_response", "default_grid", "GridWarning",
-           "strip_compliance", "GroundTable", "tabulate", "static_constants"]
+           "strip_compliance", "GroundTable", "tabulate", "static_constants", "TableTooLarge"]
 
 COMPONENTS = ("x", "y", "z")
 
@@ -494,6 +494,11 @@ def tabulate(ground: Ground, *, wavenumber_range, max_phase_velocity, receiver_d
     i_lo = int(math.floor(math.log(k_lo) / step)) - 3
     nk = int(math.ceil(math.log(k_hi) / step)) - i_lo + 4
     ns = int(math.ceil(math.asinh(v_max / v0) / step)) + 4
+    nbytes = _kt.N_TABLE * nk * ns * 16
+    if nbytes > C.TABLE_MEMORY_LIMIT:
+        raise TableTooLarge(f"tabulate: the table would take {nbytes / 2**30:.3g} GiB ({nk} x {ns} nodes for the "
+                            f"smallest loss factor {eta:g}, limit {C.TABLE_MEMORY_LIMIT / 2**30:g} GiB); evaluate "
+                            "the flexibility directly (method='direct'), or narrow the wavenumber range")
     lnk = step * (i_lo + np.arange(nk))
     lnk0 = float(lnk[0])
     s = step * np.arange(ns)
@@ -505,6 +510,11 @@ def tabulate(ground: Ground, *, wavenumber_range, max_phase_velocity, receiver_d
 
 
 # --------------------------------------------------------------------------- space domain
+
+
+class TableTooLarge(ValueError):
+    """A ground table would exceed :data:`tgvkit.constants.TABLE_MEMORY_LIMIT` (a lightly damped or elastic
+    ground: the table's nodes grow as 1 / eta^2)."""
 
 
 class GridWarning(UserWarning):

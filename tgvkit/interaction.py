@@ -29,7 +29,7 @@ import xarray as xr
 from . import _validate
 from ._labels import coord, stamp
 from .contact import hertz_stiffness
-from .coupling import table_for
+from .coupling import note_floor, table_for
 from .params import Ground, Train, Vehicle
 from .track import moving_load, progress
 from .track import table_coverage as track_table_coverage
@@ -176,8 +176,9 @@ def rail_receptance(train, track, ground, speed, excitation_frequency, *, table=
                               "wheelset_load": coord("wheelset_load", np.arange(1, nw + 1))},
                       name="rail_receptance",
                       attrs={"units": "m N-1", "long_name": "rail receptance between wheelsets, moving frame"})
-    return stamp(da, train=train, track=track if track is not None else "rigid",
-                 ground=ground if ground is not None else "rigid", speed=c)
+    da = stamp(da, train=train, track=track if track is not None else "rigid",
+               ground=ground if ground is not None else "rigid", speed=c)
+    return note_floor(da, ground)
 
 
 def _contact_flexibility(train) -> np.ndarray:
@@ -244,8 +245,9 @@ def wheel_rail_forces(train, track, ground, speed, excitation_frequency, *, tabl
                                                                                   "long_name": "wheelset position"})},
                       name="wheel_rail_force",
                       attrs={"units": "N m-1", "long_name": "dynamic wheel-rail force per unit irregularity amplitude"})
-    return stamp(da, train=train, track=track if track is not None else "rigid",
-                 ground=ground if ground is not None else "rigid", speed=c)
+    da = stamp(da, train=train, track=track if track is not None else "rigid",
+               ground=ground if ground is not None else "rigid", speed=c)
+    return note_floor(da, ground)
 
 
 def vehicle_response(train, track, ground, speed, excitation_frequency, *, vehicle=0, table=None) -> xr.DataArray:

@@ -132,8 +132,9 @@ def load_spectrum(track, ground, speed, load_frequency, frequency, offset=(0.0,)
                      **{n: (("frequency", "offset"), weight[:, None] * tr[n], {"units": "m s N-1"})
                         for n in ("u", "v", "w")}},
                     coords={"frequency": coord("frequency", f), "offset": coord("offset", ys)})
-    return stamp(ds, track=track, ground=ground if ground is not None else "rigid", speed=c, load_frequency=fl,
-                 x=float(x), depth=float(depth))
+    ds = stamp(ds, track=track, ground=ground if ground is not None else "rigid", speed=c, load_frequency=fl,
+               x=float(x), depth=float(depth))
+    return coupling.note_floor(ds, ground)
 
 
 def displacement_spectra(train, track, ground, speed, excitation_frequency, frequency, offset, *, x=0.0, depth=0.0,
@@ -224,8 +225,9 @@ def displacement_spectra(train, track, ground, speed, excitation_frequency, freq
     ds = xr.Dataset({k: (dims, val, {"units": "m s", "long_name": longs[k]}) for k, (dims, val) in data.items()},
                     coords={"excitation_frequency": coord("excitation_frequency", fe),
                             "frequency": coord("frequency", f), "offset": coord("offset", ys)})
-    return stamp(ds, train=train, track=track, ground=ground if ground is not None else "rigid", speed=c, x=x0,
-                 depth=float(depth), amplitude=amp)
+    ds = stamp(ds, train=train, track=track, ground=ground if ground is not None else "rigid", speed=c, x=x0,
+               depth=float(depth), amplitude=amp)
+    return coupling.note_floor(ds, ground)
 
 
 def power_spectra(train, track, ground, speed, frequency, offset, *, irregularity, excitation_frequency=None, x=0.0,
@@ -340,8 +342,9 @@ def power_spectra(train, track, ground, speed, frequency, offset, *, irregularit
                                                                        f"{what}: velocity PSD over the pass-by"})
     ds = xr.Dataset(data, coords={"frequency": coord("frequency", f), "offset": spec["offset"]})
     ds.attrs["pass_by_time"] = t_pass
-    return stamp(ds, train=train, track=track, ground=ground if ground is not None else "rigid", speed=c,
-                 irregularity=irregularity)
+    ds = stamp(ds, train=train, track=track, ground=ground if ground is not None else "rigid", speed=c,
+               irregularity=irregularity)
+    return coupling.note_floor(ds, ground)
 
 
 def third_octave_bands(low=1.0, high=100.0) -> tuple:
@@ -445,4 +448,5 @@ def pass_by_spectrum(train, track, ground, speed, frequency, *, x=0.0) -> xr.Dat
                                           f"loads of the {k}"}) for k, v in data.items()},
                     coords={"frequency": coord("frequency", f)})
     ds.attrs.update({f"{k}_passing_frequency": v for k, v in passing_frequencies(train, c).items()})
-    return stamp(ds, train=train, track=track, ground=ground if ground is not None else "rigid", speed=c)
+    ds = stamp(ds, train=train, track=track, ground=ground if ground is not None else "rigid", speed=c)
+    return coupling.note_floor(ds, ground)

@@ -496,7 +496,8 @@ def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers
     if np.ndim(speed) == 0:
         ds = ds.isel(speed=0)
     ds.attrs["method"] = "tabulated" if table is not None else "direct"
-    return stamp(ds, track=track, ground=ground if ground is not None else "rigid", load_frequency=f)
+    ds = stamp(ds, track=track, ground=ground if ground is not None else "rigid", load_frequency=f)
+    return coupling.note_floor(ds, ground)
 
 
 def receptance(track, ground, frequency, *, speed=0.0, x=0.0, wavenumbers=None) -> xr.Dataset:
@@ -520,7 +521,8 @@ def receptance(track, ground, frequency, *, speed=0.0, x=0.0, wavenumbers=None) 
     units, what = _output_labels(track)
     for var in ("rail", "interface"):
         ds[var].attrs = {"units": units, "long_name": f"{var} receptance: {what}"}
-    return stamp(ds, track=track, ground=ground if ground is not None else "rigid", speed=c)
+    return coupling.note_floor(stamp(ds, track=track, ground=ground if ground is not None else "rigid", speed=c),
+                               ground)
 
 
 DEFINITIONS = ("coupled", "crossing")
@@ -786,9 +788,7 @@ def critical_speed(track, ground, *, definition="coupled", speeds=None, toleranc
         coords={"speed": coord("speed", curve[:, 0])},
     )
     ds.attrs["definition"] = "coupled"
-    if ground is not None and ground.min_loss_factor < C.LOSS_FACTOR_FLOOR_ELASTIC:
-        ds.attrs["ground_loss_factor_floor"] = C.LOSS_FACTOR_FLOOR_ELASTIC
-    return stamp(ds, track=track, ground=ground if ground is not None else "rigid")
+    return coupling.note_floor(stamp(ds, track=track, ground=ground if ground is not None else "rigid"), ground)
 
 
 class _warnings_once(warnings.catch_warnings):
@@ -905,7 +905,8 @@ def ground_response(track, ground, speed, *, load_frequency=0.0, x=0.0, offset=(
                         n_gamma=int(n_gamma or 1024))
     else:
         ds.attrs["gamma_quadrature"] = "adaptive"
-    return stamp(ds, track=track, ground=ground, speed=c, load_frequency=f, depth=float(depth))
+    ds = stamp(ds, track=track, ground=ground, speed=c, load_frequency=f, depth=float(depth))
+    return coupling.note_floor(ds, ground)
 
 
 def _user_dgamma(offset, track):
@@ -1211,4 +1212,5 @@ def train_ground_response(train, track, ground, speed, *, x=0.0, offset=(0.0,), 
         ds[name] = (("x", "offset"), values, {"units": "m", "long_name": one[name].attrs["long_name"] +
                                                " under the train's axle loads"})
     ds.attrs.update({k: v for k, v in one.attrs.items() if k in ("dgamma", "n_gamma")})
-    return stamp(ds, train=train, track=track, ground=ground, speed=float(speed), depth=float(depth))
+    ds = stamp(ds, train=train, track=track, ground=ground, speed=float(speed), depth=float(depth))
+    return coupling.note_floor(ds, ground)

@@ -479,13 +479,14 @@ def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers
         _check_grid(track, wavenumbers[0], wavenumbers[1], extent)
     rail = np.empty((speeds.size, xs.size), dtype=complex)
     inter = np.empty_like(rail)
-    for i, c in enumerate(progress(speeds, "moving load")):
-        beta, step = wavenumbers if wavenumbers is not None else default_wavenumbers(track, ground, c, f,
-                                                                                     x_extent=extent, graded=False)
-        omega = 2 * np.pi * f - beta * c
-        rec = wavenumber_receptance(track, ground, beta, omega, table=table)
-        rail[i] = _to_space(rec["rail"], beta, step, xs)
-        inter[i] = _to_space(rec["interface"], beta, step, xs)
+    with _warnings_once():
+        for i, c in enumerate(progress(speeds, "moving load")):
+            beta, step = (wavenumbers if wavenumbers is not None
+                          else default_wavenumbers(track, ground, c, f, x_extent=extent, graded=False))
+            omega = 2 * np.pi * f - beta * c
+            rec = wavenumber_receptance(track, ground, beta, omega, table=table)
+            rail[i] = _to_space(rec["rail"], beta, step, xs)
+            inter[i] = _to_space(rec["interface"], beta, step, xs)
     coords = {"speed": coord("speed", speeds), "x": coord("x", xs)}
     units, what = _output_labels(track)
     ds = xr.Dataset(

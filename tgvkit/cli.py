@@ -3,9 +3,18 @@
 Each notebook runs with its ``parameters`` cell set to ``fast`` and to an
 ``out_path`` inside ``DIR/<notebook name>/`` (the file name of the
 notebook's own default), so the executed notebook, its figures (PNG), results
-(netCDF) and tables (CSV) land together. A notebook that fails is reported
-with its error and the others still run; ``DIR/index.md`` lists what was
-written. The exit status is 1 if any notebook failed.
+(netCDF) and tables (CSV) land together. ``DIR`` is made absolute first: the
+kernels run inside ``DIR/<notebook name>/``, where a relative path would
+point elsewhere. A notebook that fails (an error in a cell, or a file that is
+not a notebook) is reported with its error, its traceback goes to
+``DIR/<notebook name>/error.txt``, and the others still run; ``DIR/index.md``
+lists what was written.
+
+Exit status: 0 when every notebook ran; 1 when one failed (a one-line summary
+on stderr) or the command itself failed; 2 for a usage error (a bad option,
+no notebooks, an unknown ``--only``, an ``--out`` that cannot be written),
+found before anything runs. Errors are one line on stderr; ``--debug`` adds
+the Python tracebacks.
 
 The kernels it starts draw with matplotlib's ``Agg`` backend (``MPLBACKEND=Agg``):
 the figures go to files, and the notebooks themselves leave the backend to
@@ -18,12 +27,20 @@ import argparse
 import ast
 import contextlib
 import os
+import re
 import sys
+import tempfile
 import time
 import traceback
 from pathlib import Path
 
-__all__ = ["main", "reproduce", "notebook_folder"]
+__all__ = ["main", "reproduce", "notebook_folder", "UsageError"]
+
+PROG = "python -m tgvkit"
+
+
+class UsageError(ValueError):
+    """A bad argument to :func:`reproduce` (the notebooks folder, ``only``, ``out``), found before anything runs."""
 
 
 def notebook_folder() -> Path:
@@ -62,46 +79,130 @@ def _environment(**variables):
                 os.environ[name] = value
 
 
-def reproduce(out: Path, *, fast: bool = False, notebooks: Path | None = None, only=None, kernel="python3") -> list:
-    """Run the notebooks; returns one dict per notebook (name, status, seconds, files, error).
+def _resolve(path) -> Path:
+    return Path(path).expanduser().resolve()
 
-    The kernels run with ``MPLBACKEND=Agg`` (figures to files, none displayed).
+
+def _notebooks(notebooks, only) -> list[Path]:
+    """The notebooks to run, or a :class:`UsageError` saying why there are none."""
+    if notebooks is None:
+        try:
+            folder = notebook_folder()
+        except FileNotFoundError as exc:
+            raise UsageError(f"{exc}; give the folder with --notebooks") from exc
+    else:
+        folder = _resolve(notebooks)
+        if not folder.exists():
+            raise UsageError(f"notebooks folder {str(folder)!r} does not exist")
+        if not folder.is_dir():
+            raise UsageError(f"notebooks folder {str(folder)!r} is a file, not a folder")
+    paths = sorted(p for p in folder.glob("*.ipynb") if p.is_file())
+    if not paths:
+        raise UsageError(f"no notebooks (*.ipynb) in {str(folder)!r}")
+    if isinstance(only, str):
+        only = [only]
+    if only:
+        unknown = [o for o in only if not any(p.stem.startswith(o) for p in paths)]
+        if unknown:
+            raise UsageError(f"only {unknown!r}: no notebook in {str(folder)!r} starts with "
+                             f"{'this' if len(unknown) == 1 else 'these'}; the notebooks are "
+                             + ", ".join(p.stem for p in paths))
+        paths = [p for p in paths if any(p.stem.startswith(o) for o in only)]
+    return paths
+
+
+def _out_folder(out) -> Path:
+    """``out`` as an absolute folder, made and checked writable, or a :class:`UsageError`."""
+    out = _resolve(out)
+    if out.exists() and not out.is_dir():
+        raise UsageError(f"out folder {str(out)!r} is an existing file, not a folder")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile(dir=out):  # os.access misses read-only file systems and ACLs
+            pass
+    except OSError as exc:
+        raise UsageError(f"out folder {str(out)!r} cannot be written: {exc.strerror or exc}") from exc
+    return out
+
+
+def reproduce(out: Path, *, fast: bool = False, notebooks: Path | None = None, only=None, kernel="python3") -> list:
+    """Run the notebooks; returns one dict per notebook (name, status, seconds, files, error, traceback).
+
+    ``out`` and ``notebooks`` may be relative (to the current folder). A
+    notebook that fails, or a file that is not a notebook, gets status
+    ``"failed"``, a one-line ``error`` and its ``traceback``; the others still
+    run, and ``out/index.md`` lists them all. The kernels run with
+    ``MPLBACKEND=Agg`` (figures to files, none displayed).
+
+    Raises
+    ------
+    UsageError
+        No notebooks in the folder (or no such folder), a prefix in ``only``
+        that no notebook starts with, or an ``out`` that is a file or cannot
+        be written; nothing has run.
     """
-    import papermill
     from tqdm.auto import tqdm
 
-    folder = Path(notebooks) if notebooks is not None else notebook_folder()
-    paths = sorted(folder.glob("*.ipynb"))
-    if only:
-        paths = [p for p in paths if any(p.stem.startswith(o) for o in only)]
-        if not paths:
-            raise ValueError(f"no notebook in {folder} starts with {only!r}")
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
+    paths = _notebooks(notebooks, only)
+    out = _out_folder(out)
+    try:
+        import papermill  # noqa: F401
+    except ImportError as exc:
+        raise ModuleNotFoundError("reproduce needs papermill: pip install 'tgvkit[notebooks]'") from exc
     report = []
-    for path in tqdm(paths, desc="notebooks", unit="notebook"):
-        target = out / path.stem
+    # disable=None: a progress bar on a terminal, none in a log
+    for path in tqdm(paths, desc="notebooks", unit="notebook", disable=None):
+        report.append(_run(path, out, fast=fast, kernel=kernel))
+    _write_index(out, report, fast)
+    return report
+
+
+def _run(path: Path, out: Path, *, fast: bool, kernel: str) -> dict:
+    """Run one notebook into ``out/<stem>/``; every failure is recorded in the entry, none raised."""
+    import papermill
+
+    target = out / path.stem
+    entry = {"name": path.name, "status": "ok", "error": "", "traceback": ""}
+    t0 = time.perf_counter()
+    stage = "cannot read the notebook"
+    try:
         target.mkdir(parents=True, exist_ok=True)
         params = {"fast": bool(fast)}
         name = _default_out_name(path)
         if name is not None:
             params["out_path"] = str(target / name)
-        t0 = time.perf_counter()
-        entry = {"name": path.name, "status": "ok", "error": ""}
-        try:
-            # papermill starts each kernel as a subprocess, which inherits this process's environment
-            with _environment(MPLBACKEND="Agg"):
-                papermill.execute_notebook(str(path), str(target / path.name), parameters=params,
-                                           kernel_name=kernel, progress_bar=False, cwd=str(target))
-        except Exception as exc:  # a failing notebook must not stop the others
-            entry["status"] = "failed"
-            entry["error"] = f"{type(exc).__name__}: {str(exc).strip().splitlines()[-1] if str(exc).strip() else ''}"
-            (target / "error.txt").write_text("".join(traceback.format_exception(exc)))
-        entry["seconds"] = time.perf_counter() - t0
-        entry["files"] = sorted(str(p.relative_to(out)) for p in target.rglob("*") if p.is_file())
-        report.append(entry)
-    _write_index(out, report, fast)
-    return report
+        stage = ""
+        # papermill starts each kernel as a subprocess, which inherits this process's environment
+        with _environment(MPLBACKEND="Agg"):
+            papermill.execute_notebook(str(path), str(target / path.name), parameters=params,
+                                       kernel_name=kernel, progress_bar=False, cwd=str(target))
+    except Exception as exc:  # a failing notebook must not stop the others
+        entry["status"] = "failed"
+        entry["error"] = f"{stage}: {_summary(exc)}" if stage else _summary(exc)
+        entry["traceback"] = "".join(traceback.format_exception(exc))
+        with contextlib.suppress(OSError):
+            (target / "error.txt").write_text(entry["traceback"])
+    entry["seconds"] = time.perf_counter() - t0
+    entry["files"] = sorted(str(p.relative_to(out)) for p in target.rglob("*") if p.is_file())
+    return entry
+
+
+_ANSI = re.compile(r"\x1b\[[0-9;]*[A-Za-z]")
+
+
+def _summary(exc: BaseException, limit: int = 300) -> str:
+    """One line: the exception's type and message (for an error in a notebook's cell, that cell's)."""
+    if hasattr(exc, "ename") and hasattr(exc, "evalue"):  # papermill.PapermillExecutionError
+        text = f"{exc.ename}: {exc.evalue}" if exc.evalue else str(exc.ename)
+        where = f" (cell [{exc.exec_count}])" if getattr(exc, "exec_count", None) is not None else ""
+    else:
+        message = str(exc)
+        text = f"{type(exc).__name__}: {message}" if message.strip() else type(exc).__name__
+        where = ""
+    line = " ".join(part.strip() for part in _ANSI.sub("", text).splitlines() if part.strip())
+    if len(line) > limit:
+        line = line[: limit - 3] + "..."
+    return line + where
 
 
 def _write_index(out: Path, report: list, fast: bool):
@@ -114,22 +215,70 @@ def _write_index(out: Path, report: list, fast: bool):
     (out / "index.md").write_text("\n".join(lines))
 
 
-def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m tgvkit", description="tgvkit: train-induced ground vibration")
+class _Parser(argparse.ArgumentParser):
+    """Usage errors in one line on stderr (not the usage block), exit status 2."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
+def _parser() -> _Parser:
+    # --debug before or after the command; SUPPRESS so the subcommand's default does not reset the other
+    debug = argparse.ArgumentParser(add_help=False)
+    debug.add_argument("--debug", action="store_true", default=argparse.SUPPRESS,
+                       help="show Python tracebacks of errors")
+    parser = _Parser(prog=PROG, description="tgvkit: train-induced ground vibration", parents=[debug])
     sub = parser.add_subparsers(dest="command", required=True)
-    rep = sub.add_parser("reproduce", help="run every notebook through papermill and collect what they write")
+    rep = sub.add_parser("reproduce", parents=[debug],
+                         help="run every notebook through papermill and collect what they write")
     rep.add_argument("--fast", action="store_true", help="the notebooks' fast settings (smaller grids)")
     rep.add_argument("--out", default="reproduced", help="output folder (default: ./reproduced)")
     rep.add_argument("--only", nargs="*", help="run only the notebooks whose names start with these")
     rep.add_argument("--notebooks", help="folder of notebooks (default: the project's)")
-    args = parser.parse_args(argv)
-    report = reproduce(Path(args.out), fast=args.fast, notebooks=args.notebooks, only=args.only)
+    return parser
+
+
+def main(argv=None) -> int:
+    """``python -m tgvkit``; returns the exit status (0 ok, 1 a notebook or the command failed, 2 usage)."""
+    args = _parser().parse_args(argv)  # a usage error exits here with status 2
+    debug = getattr(args, "debug", False)
+    prog = f"{PROG} {args.command}"
+    try:
+        return _reproduce_command(args, prog, debug)
+    except UsageError as exc:
+        if debug:
+            traceback.print_exc()
+        print(f"{prog}: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"{prog}: interrupted", file=sys.stderr)
+        return 130
+    except Exception as exc:  # not a notebook's failure (those are in the report): the command's own
+        if debug:
+            traceback.print_exc()
+        print(f"{prog}: error: {_summary(exc)}" + ("" if debug else " (--debug for the traceback)"),
+              file=sys.stderr)
+        return 1
+
+
+def _reproduce_command(args, prog: str, debug: bool) -> int:
+    report = reproduce(args.out, fast=args.fast, notebooks=args.notebooks, only=args.only)
+    index = _resolve(args.out) / "index.md"
     width = max(len(e["name"]) for e in report)
     for e in report:
         print(f"{e['name']:{width}s}  {e['status']:6s}  {e['seconds']:6.1f} s  {len(e['files'])} files"
               + (f"  {e['error']}" if e["error"] else ""))
-    print(f"index: {Path(args.out) / 'index.md'}")
-    return 1 if any(e["status"] != "ok" for e in report) else 0
+    print(f"index: {index}")
+    failed = [e for e in report if e["status"] != "ok"]
+    if not failed:
+        return 0
+    if debug:
+        for e in failed:
+            print(f"--- {e['name']}\n{e['traceback']}", file=sys.stderr)
+    names = ", ".join(e["name"] for e in failed)
+    print(f"{prog}: {len(failed)} of {len(report)} notebooks failed ({names}); "
+          f"tracebacks in {index.parent}/<notebook>/error.txt, summary in {index}", file=sys.stderr)
+    return 1
 
 
 if __name__ == "__main__":

@@ -1,0 +1,192 @@
+"""``python -m tgvkit``: exit statuses, one-line errors, failures reported, --out made absolute.
+
+Plumbing only: tiny notebooks written into tmp_path (a bad file needs no
+kernel; one test starts a kernel for a notebook that writes one file). The
+project's notebooks run in tests/test_notebooks.py.
+"""
+
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+from tgvkit import cli
+
+KERNELSPEC = {"name": "python3", "display_name": "Python 3", "language": "python"}
+
+
+def notebook(*sources, parameters="fast = False\nout_path = 'result.txt'"):
+    """A notebook (as a dict) with a ``parameters`` cell and one code cell per source."""
+    cells = [{"cell_type": "code", "execution_count": None, "id": "parameters", "metadata": {"tags": ["parameters"]},
+              "outputs": [], "source": parameters}]
+    cells += [{"cell_type": "code", "execution_count": None, "id": f"cell{i}", "metadata": {}, "outputs": [],
+               "source": source} for i, source in enumerate(sources)]
+    return {"cells": cells, "metadata": {"kernelspec": KERNELSPEC}, "nbformat": 4, "nbformat_minor": 5}
+
+
+@pytest.fixture
+def folder(tmp_path):
+    """Notebooks: 00 is not JSON, 01 is JSON but not a notebook, 02 writes out_path, 03 raises."""
+    path = tmp_path / "notebooks"
+    path.mkdir()
+    (path / "00_not_json.ipynb").write_text("this is not a notebook\n")
+    (path / "01_not_notebook.ipynb").write_text(json.dumps({"cells": 3}))
+    writes = "import pathlib\n\npathlib.Path(out_path).write_text(f'fast={fast}')"
+    (path / "02_writes.ipynb").write_text(json.dumps(notebook(writes)))
+    (path / "03_raises.ipynb").write_text(json.dumps(notebook("raise RuntimeError('deliberate\\nfailure')")))
+    return path
+
+
+def one_line(text):
+    lines = text.strip().splitlines()
+    assert len(lines) == 1, text
+    assert "Traceback" not in text
+    return lines[0]
+
+
+@pytest.mark.parametrize("argv, message", [
+    ([], "the following arguments are required: command"),
+    (["reproduce", "--bogus"], "unrecognized arguments: --bogus"),
+    (["replay"], "invalid choice: 'replay'"),
+])
+def test_bad_options(argv, message, capsys):
+    with pytest.raises(SystemExit) as info:
+        cli.main(argv)
+    assert info.value.code == 2
+    captured = capsys.readouterr()
+    assert message in one_line(captured.err) and captured.out == ""
+
+
+def test_missing_empty_or_file_notebooks_folder(tmp_path, capsys):
+    out = tmp_path / "out"
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    (tmp_path / "file.ipynb").write_text("{}")
+    for notebooks, message in [(tmp_path / "missing", "does not exist"), (empty, "no notebooks (*.ipynb) in"),
+                               (tmp_path / "file.ipynb", "is a file, not a folder")]:
+        assert cli.main(["reproduce", "--notebooks", str(notebooks), "--out", str(out)]) == 2
+        line = one_line(capsys.readouterr().err)
+        assert line.startswith("python -m tgvkit reproduce: error:") and message in line
+        assert str(notebooks) in line
+    assert not out.exists()  # found before anything is made
+
+
+def test_unknown_only(folder, tmp_path, capsys):
+    # one known prefix does not excuse an unknown one
+    assert cli.main(["reproduce", "--notebooks", str(folder), "--out", str(tmp_path / "out"),
+                     "--only", "02", "zz"]) == 2
+    line = one_line(capsys.readouterr().err)
+    assert "['zz']" in line and "00_not_json, 01_not_notebook, 02_writes, 03_raises" in line
+    with pytest.raises(cli.UsageError, match="no notebook .* starts with"):
+        cli.reproduce(tmp_path / "out", notebooks=folder, only=["zz"])
+    assert issubclass(cli.UsageError, ValueError)
+
+
+def test_out_is_a_file_or_cannot_be_made(folder, tmp_path, capsys):
+    existing = tmp_path / "existing.txt"
+    existing.write_text("keep me")
+    assert cli.main(["reproduce", "--notebooks", str(folder), "--out", str(existing)]) == 2
+    assert "is an existing file, not a folder" in one_line(capsys.readouterr().err)
+    assert existing.read_text() == "keep me"
+    assert cli.main(["reproduce", "--notebooks", str(folder), "--out", str(existing / "sub")]) == 2
+    assert "cannot be written" in one_line(capsys.readouterr().err)
+
+
+@pytest.mark.skipif(not hasattr(os, "geteuid") or os.geteuid() == 0, reason="root writes into read-only folders")
+def test_out_not_writable(folder, tmp_path, capsys):
+    locked = tmp_path / "locked"
+    locked.mkdir()
+    locked.chmod(0o500)
+    try:
+        assert cli.main(["reproduce", "--notebooks", str(folder), "--out", str(locked)]) == 2
+        assert "cannot be written" in one_line(capsys.readouterr().err)
+        assert cli.main(["reproduce", "--notebooks", str(folder), "--out", str(locked / "sub")]) == 2
+        assert "cannot be written" in one_line(capsys.readouterr().err)
+    finally:
+        locked.chmod(0o700)
+
+
+@pytest.mark.parametrize("where", ["before", "after"])
+def test_debug_shows_the_traceback(where, tmp_path, capsys):
+    argv = ["reproduce", "--notebooks", str(tmp_path / "missing")]
+    argv = ["--debug"] + argv if where == "before" else argv + ["--debug"]
+    assert cli.main(argv) == 2
+    err = capsys.readouterr().err
+    assert "Traceback" in err and "UsageError" in err
+    assert err.strip().splitlines()[-1].startswith("python -m tgvkit reproduce: error:")
+
+
+def test_command_failure_is_one_line(monkeypatch, tmp_path, capsys):
+    """An error of the command itself (not of a notebook): status 1, one line, the traceback with --debug."""
+    def broken(*args, **kwargs):
+        raise OSError("disk full\nsecond line")
+
+    monkeypatch.setattr(cli, "reproduce", broken)
+    assert cli.main(["reproduce", "--out", str(tmp_path)]) == 1
+    line = one_line(capsys.readouterr().err)
+    assert "OSError: disk full second line" in line and "--debug" in line
+    assert cli.main(["reproduce", "--out", str(tmp_path), "--debug"]) == 1
+    assert "Traceback" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("only", ["00", "01"])
+def test_not_a_notebook_is_reported(only, folder, tmp_path, capsys):
+    """A file that is not a notebook fails alone; index.md is written and lists it (no kernel started)."""
+    out = tmp_path / "out"
+    assert cli.main(["reproduce", "--notebooks", str(folder), "--out", str(out), "--only", only]) == 1
+    captured = capsys.readouterr()
+    line = one_line(captured.err)
+    assert "1 of 1 notebooks failed" in line and str(out / "index.md") in line
+    index = (out / "index.md").read_text()
+    name = {"00": "00_not_json", "01": "01_not_notebook"}[only]
+    assert f"## {name}.ipynb: failed" in index
+    assert "error: cannot read the notebook: " + {"00": "NotJSONError", "01": "TypeError"}[only] in index
+    assert "Traceback" in (out / name / "error.txt").read_text()
+    assert f"{name}.ipynb  failed" in captured.out
+
+
+def test_summary_of_a_cell_error():
+    class CellError(Exception):  # the attributes of papermill.PapermillExecutionError
+        ename, evalue, exec_count = "RuntimeError", "\x1b[31mfirst\nsecond\x1b[0m", 4
+
+    assert cli._summary(CellError()) == "RuntimeError: first second (cell [4])"
+    assert cli._summary(ValueError("x" * 500)).endswith("...")
+    assert cli._summary(KeyError()) == "KeyError"
+
+
+def test_python_m_tgvkit_usage_error(tmp_path):
+    """The module entry point: status 2 and one line, no traceback."""
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    proc = subprocess.run([sys.executable, "-m", "tgvkit", "reproduce", "--notebooks", str(empty)],
+                          check=False, capture_output=True, text=True, timeout=300, cwd=tmp_path)
+    assert proc.returncode == 2
+    assert "no notebooks" in one_line(proc.stderr)
+    assert not (tmp_path / "reproduced").exists()
+
+
+@pytest.mark.notebook
+def test_relative_out_and_failures_reported(folder, tmp_path, monkeypatch, capsys):
+    """A relative --out lands in ./out, not out/<notebook>/out/<notebook>; bad notebooks fail, the others run."""
+    pytest.importorskip("papermill")
+    work = tmp_path / "work"
+    work.mkdir()
+    monkeypatch.chdir(work)
+    status = cli.main(["reproduce", "--fast", "--out", "reproduced", "--notebooks", "../notebooks"])
+    captured = capsys.readouterr()
+    assert status == 1, captured.err
+    out = work / "reproduced"
+    assert (out / "02_writes" / "result.txt").read_text() == "fast=True"
+    assert (out / "02_writes" / "02_writes.ipynb").exists()
+    assert not (out / "02_writes" / "reproduced").exists()
+    index = (out / "index.md").read_text()
+    assert "## 02_writes.ipynb: ok" in index and "- 02_writes/result.txt" in index
+    for name in ("00_not_json", "01_not_notebook", "03_raises"):
+        assert f"## {name}.ipynb: failed" in index
+    assert "error: RuntimeError: deliberate failure (cell [" in index
+    assert f"index: {out / 'index.md'}" in captured.out
+    assert "Traceback" not in captured.err
+    assert "3 of 4 notebooks failed (00_not_json.ipynb, 01_not_notebook.ipynb, 03_raises.ipynb)" in \
+        captured.err.strip().splitlines()[-1]

@@ -8,9 +8,16 @@
 # Sources are the seed documents in ../shared/seeds (file number, table or
 # figure). `assumed` lists the fields that no source gives (a typical value is
 # used and the note says which); `note` records doubts about the published
-# values. Suspensions: stiffness and damping per axle (primary) and per bogie
-# (secondary), as in seed 000; the review's appendix does not say which it
-# tabulates.
+# values; `published_<what>` (axle_load, secondary_stiffness) keeps a value as
+# the source prints it next to the one used where the two differ, and the note
+# says why. No source but seed 000 (the Mk3, Table 5) prints a wheel size: an
+# entry without `wheel_radius` lists it in `assumed` and gets the Mk3's 0.457 m
+# (tgvkit.database.ASSUMED_WHEEL_RADIUS; the table's `wheel_radius_source`
+# column says so). Suspensions: stiffness and damping per axle (primary) and
+# per bogie (secondary), as in seed 000; the review's appendix does not say
+# which it tabulates. Names are looked up in any case and spacing, so two
+# entries may not differ only in those. Anchors and aliases (&, *) and a key
+# given twice in one mapping are refused.
 #
 # Vehicle `type`: 1-5 are the TGV types of seed 000 Table 1 (I: body on two
 # bogies with primary and secondary suspensions; II: secondary only; III:
@@ -52,6 +59,7 @@ vehicles:
     wheelset_half_spacing: 0.85
     primary: {stiffness: 44.0e+6, damping: 18.0e+3}
     secondary: {stiffness: 0.96e+6, damping: 56.25e+3}
+    published_secondary_stiffness: 960.0e+6
     assumed: [body_pitch_inertia, wheel_radius]
     source: "001 Table A1 (motor wheels); geometry: 004 Figure 5 (bogie spacing), 001 Figure 13 caption (L_a)"
     note: >-
@@ -62,7 +70,9 @@ vehicles:
       spring, because 004 gives a car bounce mode of 1.7 Hz, which
       sqrt(0.96e6/7580)/2pi = 1.79 Hz matches and 960 MN/m (56 Hz) does not.
       Bogie spacing 7.8 m from 004 Figure 5 (3.6 + 7.8 + 7.8 + 3.6 = 22.8 m, the
-      tram's length); 001 Figure 13 gives L_b = 7.52 m.
+      tram's length); 001 Figure 13 gives L_b = 7.52 m. No wheel size is given: the
+      Mk3 coach's radius, 0.457 m, is used; a low-floor tram's wheels are
+      smaller, so the Hertz stiffness is only indicative.
 
   - name: T2000 front/rear car (trailer wheels)
     family: T2000 tram
@@ -75,12 +85,15 @@ vehicles:
     wheelset_half_spacing: 0.85
     primary: {stiffness: 5.88e+6, damping: 6.0e+3}
     secondary: {stiffness: 0.96e+6, damping: 56.25e+3}
+    published_secondary_stiffness: 960.0e+6
     assumed: [body_pitch_inertia, wheel_radius]
     source: "001 Table A1 (values in parentheses: trailer wheels); geometry as T2000 front/rear car"
     note: >-
       The small unmotorised wheels of the BA2 bogie (wheelset mass and primary
       suspension in parentheses in Table A1). Secondary stiffness as for the
-      T2000 front/rear car (published 960 MN/m, taken as 0.96 MN/m).
+      T2000 front/rear car (published 960 MN/m, taken as 0.96 MN/m). No wheel size
+      is given: the Mk3 coach's radius, 0.457 m, is used, although these are
+      the BA2 bogie's "small wheels" (004 section 4.1).
 
   - name: T2000 central car
     family: T2000 tram
@@ -93,12 +106,13 @@ vehicles:
     wheelset_half_spacing: 0.85
     primary: {stiffness: 44.0e+6, damping: 18.0e+3}
     secondary: {stiffness: 0.96e+6, damping: 56.25e+3}
+    published_secondary_stiffness: 960.0e+6
     assumed: [body_pitch_inertia, wheel_radius]
     source: "001 Table A1 (central car); geometry as T2000 front/rear car"
     note: >-
       The short central car rests on the BR4 bogie; type I is an approximation.
       Secondary stiffness published as 960 MN/m, taken as 0.96 MN/m (see the
-      front/rear car).
+      front/rear car). Wheel radius: the Mk3 coach's 0.457 m (none given).
 
   - name: AM96 HVBX
     family: AM96
@@ -624,6 +638,20 @@ trains:
     articulated: [false, true, true, true, true, true, true, true, false]
     source: "001 Table A8; geometry as Thalys (Figure A4: similar configuration)"
     note: "Two power cars and eight trailers on Jacobs bogies; layout as the Thalys entry."
+
+  - name: Eurostar leading cars
+    cars: [Eurostar traction car, Eurostar side car, Eurostar central car, Eurostar central car]
+    spacing: [22.62, null, null]
+    articulated: [false, true, true]
+    source: "001 Figure A5 (the four cars it draws: power car 5.02 + 14.00 + 3.13 m, side car 3.14 + 18.70 m,
+      18.70 m between Jacobs bogies; wheelbase 3.00 m), Table A6"
+    note: >-
+      Only the front of the train: Figure A5 draws a traction car, a side car
+      and two central cars, and no source gives how many trailers a Eurostar
+      has (001 Appendix A says only that two more side cars stand in the
+      middle). The last central car's rear bogie, a Jacobs bogie shared with
+      the next car in the full train, is carried whole here (12 axles).
+      Traction car to side car centres 7.00 + 3.13 + 3.14 + 9.35 = 22.62 m.
 
   - name: AM96
     cars: [AM96 HVBX, AM96 HVB, AM96 HVADX]

@@ -36,9 +36,50 @@ def in_interval(owner: str, name: str, value, low: float, high: float) -> float:
     return value
 
 
+def _numeric(name: str, values) -> np.ndarray:
+    """``values`` as a float array; strings, booleans and objects are refused (``np.asarray("25", float)``
+    would quietly read a string as a number)."""
+    raw = np.asarray(values)
+    if raw.dtype.kind not in "iuf":
+        raise TypeError(f"{name} must be numbers; got {values!r} ({raw.dtype.kind!r} data)")
+    return raw.astype(float)
+
+
+def array(name: str, values, *, allow_empty: bool = False, finite: bool = True) -> np.ndarray:
+    """A scalar or 1-D sequence of real numbers as a 1-D float array (not empty, finite unless told)."""
+    arr = np.atleast_1d(_numeric(name, values))
+    if arr.ndim != 1:
+        raise ValueError(f"{name} must be a scalar or a 1-D sequence; got shape {arr.shape}")
+    if arr.size == 0 and not allow_empty:
+        raise ValueError(f"{name} must not be empty")
+    if finite and not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite; got {arr[~np.isfinite(arr)][:3].tolist()}")
+    return arr
+
+
+def single(owner: str, name: str, value) -> float:
+    """One real number: a sequence of one is accepted, a longer one refused (not cut to its first value)."""
+    arr = np.atleast_1d(_numeric(f"{owner}.{name}", value))
+    if arr.size != 1:
+        raise ValueError(f"{owner}.{name} takes one value; got {arr.size} ({arr.ravel()[:4].tolist()}): "
+                         "call once per value")
+    return number(owner, name, float(arr.ravel()[0]))
+
+
+def count(owner: str, name: str, value, minimum: int = 1) -> int:
+    """A whole number >= minimum (not a bool, not 2.5)."""
+    if isinstance(value, bool) or not isinstance(value, (numbers.Integral, np.integer)):
+        if not (isinstance(value, (float, np.floating)) and float(value).is_integer()):
+            raise TypeError(f"{owner}.{name} must be a whole number; got {value!r}")
+    value = int(value)
+    if value < minimum:
+        raise ValueError(f"{owner}.{name} must be >= {minimum}; got {value!r}")
+    return value
+
+
 def frequencies(name: str, values, *, allow_zero: bool = True) -> np.ndarray:
     """A 1-D array of finite frequencies [Hz] (``allow_zero=False`` rejects 0 Hz)."""
-    arr = np.atleast_1d(np.asarray(values, dtype=float))
+    arr = np.atleast_1d(_numeric(name, values))
     if arr.ndim != 1:
         raise ValueError(f"{name} must be a scalar or a 1-D sequence; got shape {arr.shape}")
     if arr.size == 0:
@@ -48,3 +89,14 @@ def frequencies(name: str, values, *, allow_zero: bool = True) -> np.ndarray:
     if not allow_zero and np.any(arr == 0):
         raise ValueError(f"{name} must not contain 0 Hz here")
     return arr
+
+
+#: the most memory [bytes] one array of a result may take before the request is refused
+MEMORY_LIMIT = 4 * 2**30
+
+
+def memory(owner: str, what: str, nbytes: float) -> None:
+    """Refuse, before allocating, a request whose ``what`` would take more than :data:`MEMORY_LIMIT`."""
+    if nbytes > MEMORY_LIMIT:
+        raise ValueError(f"{owner}: {what} would take {nbytes / 2**30:.3g} GiB (limit {MEMORY_LIMIT / 2**30:g} GiB); "
+                         "ask for fewer points")

@@ -35,6 +35,12 @@ NEAR_FIELD_EXTENT = 2.0
 #: the layering shapes the integrands while exp(-2 k h_min) matters: out to k h_min = 12 (exp(-24) = 4e-11)
 LAYERING_EXTENT = 12.0
 
+#: the layering's length scale h_min (the thinnest layer) is floored here [m] for the quadrature's steps
+#: (h_min / 20) and extent (12 / h_min): a thinner layer shapes the surface response only where it is smooth
+#: in ln k, which the doubling segments resolve (tests/test_coupling.py: a 1 mm layer)
+LAYER_SCALE_FLOOR = 0.25
+#: the most quadrature points a strip integral may take per wavenumber before it is refused with the reason
+MAX_STRIP_POINTS = 2e5
 #: the step over the layering: 20 per thinnest layer, and 32 per period 2 pi / b of the strip's sinc
 #: (3-point Gauss-Legendre panels; the midpoint rule needed twice as many)
 STEPS_PER_LAYER = 20

@@ -121,7 +121,10 @@ def _row_scales(ground, beta, omega, half_width):
     """Per row: the Rayleigh wavenumber |omega| / c_R,min, the thinnest layer (or b), where the poles end in
     gamma (0 where they lie at k < |beta|, off the gamma axis) and |beta|."""
     k_wave = np.abs(omega) / ground.min_rayleigh_speed
-    h_min = min([layer.thickness for layer in ground.layers] or [half_width])
+    # the layering's length scale, floored: a layer much thinner than the floor changes the surface response
+    # only at k ~ 1 / h, where it is smooth in ln k (the doubling segments), and 1 mm layers would otherwise
+    # ask for steps of 5e-5 rad/m out to 12000 rad/m (a strip integral that never ends)
+    h_min = max(min([layer.thickness for layer in ground.layers] or [half_width]), C.LAYER_SCALE_FLOOR)
     pole_gamma = np.sqrt(np.maximum((C.POLE_MARGIN * k_wave) ** 2 - beta * beta, 0.0)) * (omega != 0)
     return k_wave, h_min, pole_gamma, np.abs(beta)
 
@@ -204,11 +207,28 @@ def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refineme
     edges, steps = np.stack(columns, axis=1), np.stack(steps, axis=1)
     if poles_at is not None and poles_at[2].any():
         edges, steps = _pole_segments(edges, steps, *poles_at)
+    _check_cost(ground, edges, steps, refinement)
     if refinement != 1.0:
         r = _validate.positive("strip_quadrature", "refinement", refinement)
         edges[:, -1] *= r
         steps = steps / r
     return edges, steps
+
+
+def _check_cost(ground, edges, steps, refinement):
+    """Refuse, before any work, strip quadratures that would take more than
+    :data:`tgvkit.constants.MAX_STRIP_POINTS` points per row (they would run for hours): a ground of extreme
+    contrast (a very soft layer against a stiff one) with light damping."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        per_segment = np.where(np.diff(edges, axis=1) > 0, np.ceil(np.diff(edges, axis=1) / (3 * steps)) * 3, 0)
+    points = float(np.max(per_segment.sum(axis=1))) * refinement if per_segment.size else 0.0
+    if points > C.MAX_STRIP_POINTS:
+        raise ValueError(
+            f"the strip integrals would need {points:.3g} quadrature points per wavenumber (limit "
+            f"{C.MAX_STRIP_POINTS:.0e}): the slowest Rayleigh speed {ground.min_rayleigh_speed:.3g} m/s against "
+            f"the fastest shear wave {ground.max_shear_wave_speed:.3g} m/s, with a loss factor of "
+            f"{ground.min_loss_factor:g}, makes the surface-wave poles too many and too narrow; raise the loss "
+            "factor or reduce the contrast")
 
 
 #: most surface-wave modes whose poles :func:`_poles` places per row; rows with more keep the uniform pole step
@@ -445,12 +465,21 @@ def strip_compliance(ground: Ground, wavenumber_x, frequency=0.0, *, half_width,
 
     beta = wavenumbers("wavenumber_x", wavenumber_x)
     b = _validate.positive("strip_compliance", "half_width", half_width)
-    c = _validate.positive("strip_compliance", "speed", speed, allow_zero=True)
-    f = float(_validate.frequencies("frequency", frequency)[0])
+    c = _validate.positive("strip_compliance", "speed", _validate.single("strip_compliance", "speed", speed),
+                           allow_zero=True)
+    f = _validate.single("strip_compliance", "frequency", frequency)
     if not isinstance(ground, Ground):
         raise TypeError(f"ground must be a Ground; got {type(ground).__name__}")
     _load(load)
-    values = strip_integral(ground, beta, 2 * np.pi * f - beta * c, b, load=load)
+    omega = 2 * np.pi * f - beta * c
+    zero = beta == 0
+    if load != "rocking" and np.any(zero & (omega == 0)):
+        raise ValueError("strip_compliance at beta = 0 and omega = 0 is infinite (the static displacement of a line "
+                         "load on a half-space grows logarithmically without bound)")
+    # at beta = 0 with omega != 0 the compliance is finite and smooth in beta; the closed-form static part is
+    # not: it is evaluated at a wavelength of 60 km instead (beta = 1e-3 rad/m differs by 5e-6)
+    values = strip_integral(ground, np.where(zero & (load != "rocking"), C.DOPPLER_STAND_IN, beta), omega, b,
+                            load=load)
     long_name = ("rotation per unit moment of a rocking strip load" if load == "rocking"
                  else f"centre-line {load} compliance under a unit strip load")
     da = xr.DataArray(values, dims=("wavenumber_x",), coords={"wavenumber_x": coord("wavenumber_x", beta)},

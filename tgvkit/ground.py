@@ -142,6 +142,8 @@ def flexibility(ground: Ground, wavenumber_x, wavenumber_y, frequency, *, source
     gamma = wavenumbers("wavenumber_y", wavenumber_y)
     freq = _validate.frequencies("frequency", frequency)
     c = _validate.positive("flexibility", "speed", speed, allow_zero=True)
+    _validate.memory("flexibility", f"the flexibility on {freq.size} x {beta.size} x {gamma.size} points",
+                     9 * 16 * freq.size * beta.size * gamma.size * (2 if stress else 1))
     arrays = kernel_arrays(ground, source_depth, receiver_depth)
     out = np.empty((3, 3, freq.size, beta.size, gamma.size), dtype=np.complex128)
     sout = np.empty_like(out) if stress else np.empty((3, 3, 1, 1, 1), dtype=np.complex128)
@@ -437,9 +439,17 @@ class GroundTable:
                              f"{float(v.max()):.4g} m/s is needed")
 
     def lookup(self, k, omega) -> np.ndarray:
-        """``(G_rr, G_rz, G_zr, G_zz, G_tt)`` interpolated at paired k [rad m-1], omega [rad s-1]: shape (5, n)."""
+        """``(G_rr, G_rz, G_zr, G_zz, G_tt)`` interpolated at paired k [rad m-1], omega [rad s-1]: shape (5, n).
+
+        A point outside the table (its wavenumbers, or a phase velocity above its
+        largest) raises ValueError (:meth:`check`): the table never extrapolates.
+        """
         k = np.ascontiguousarray(np.atleast_1d(np.asarray(k, dtype=float)))
         omega = np.ascontiguousarray(np.broadcast_to(np.asarray(omega, dtype=float), k.shape))
+        if not (np.all(np.isfinite(k)) and np.all(np.isfinite(omega))):
+            raise ValueError("GroundTable.lookup: k and omega must be finite")
+        # never extrapolate: outside its wavenumbers and phase velocities the table says so
+        self.check(self.ground, k, k, np.abs(omega))
         out = np.empty((self.values.shape[0], k.size), dtype=np.complex128)
         _kt.points(k, omega, self.values, *self.grid, out)
         return out

@@ -259,6 +259,8 @@ def vehicle_response(train, track, ground, speed, excitation_frequency, *, vehic
         Complex, dims (``excitation_frequency``, ``dof``): m per m for the
         vertical degrees of freedom, rad per m for the pitches.
     """
+    if isinstance(vehicle, bool) or not isinstance(vehicle, (int, np.integer)):
+        raise TypeError(f"vehicle must be the index of a vehicle in the train (a whole number); got {vehicle!r}")
     train, c, fe, _, q, offsets = _solve(train, track, ground, speed, excitation_frequency, table)
     if not 0 <= vehicle < len(train.vehicles):
         raise ValueError(f"vehicle must index the train's vehicles (0 ... {len(train.vehicles) - 1}); got {vehicle!r}")

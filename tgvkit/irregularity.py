@@ -151,7 +151,12 @@ def psd(model: str, spatial_frequency, **params) -> xr.DataArray:
         Dims (``spatial_frequency``,).
     """
     phi = _spatial_frequencies(spatial_frequency)
-    values = _spatial_psd(model, phi, params)
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        values = _spatial_psd(model, phi, params)
+    if not np.all(np.isfinite(values)):
+        bad = phi[~np.isfinite(values)]
+        raise ValueError(f"psd: the {model!r} spectrum overflows at spatial frequencies {bad[:3].tolist()} cycles/m "
+                         "(it grows without bound towards 0); give larger spatial frequencies")
     da = xr.DataArray(values, dims=("spatial_frequency",), coords={"spatial_frequency": coord("spatial_frequency", phi)},
                       name="psd", attrs={"units": "m3", "long_name": f"one-sided rail profile PSD ({model})"})
     return stamp(da, model=model, **params)
@@ -221,6 +226,7 @@ def profile(model: str, length: float, dx: float, *, seed, band=None, **params) 
     length = _validate.positive("profile", "length", length)
     dx = _validate.positive("profile", "dx", dx)
     n = int(round(length / dx))
+    _validate.memory("profile", f"a profile of {n:.3g} samples (length {length:g} m / dx {dx:g} m)", 48.0 * n)
     if n < 4:
         raise ValueError(f"profile: length / dx must give at least 4 samples; got {length!r} / {dx!r}")
     dphi = 1.0 / length

@@ -63,7 +63,7 @@ def transfer(track, ground, beta, omega, offset, *, depth=0.0, table=None, metho
     """
     beta = np.asarray(beta, dtype=float)
     omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
-    ys = np.atleast_1d(np.asarray(offset, dtype=float))
+    ys = _validate.array("offset", offset)
     if ground is None:
         rec = wavenumber_receptance(track, None, beta, omega)
         zeros = np.zeros((beta.size, ys.size), dtype=complex)
@@ -122,7 +122,7 @@ def load_spectrum(track, ground, speed, load_frequency, frequency, offset=(0.0,)
     c = _validate.positive("load_spectrum", "speed", speed)
     f = _validate.frequencies("frequency", frequency, allow_zero=False)
     fl = float(_validate.frequencies("load_frequency", load_frequency)[0])
-    ys = np.atleast_1d(np.asarray(offset, dtype=float))
+    ys = _validate.array("offset", offset)
     omega = 2 * np.pi * f
     beta = doppler_wavenumber(2 * np.pi * fl, omega, c)
     tr = transfer(track, ground, beta, omega, ys, depth=depth, method=method, refinement=refinement)
@@ -183,7 +183,7 @@ def displacement_spectra(train, track, ground, speed, excitation_frequency, freq
     if np.any(fe < 0):
         raise ValueError("excitation_frequency must be >= 0 [Hz]")
     f = _validate.frequencies("frequency", frequency, allow_zero=False)
-    ys = np.atleast_1d(np.asarray(offset, dtype=float))
+    ys = _validate.array("offset", offset)
     amp = _validate.positive("displacement_spectra", "amplitude", amplitude)
     x0 = _validate.number("displacement_spectra", "x", x)
     a = train.wheelset_positions
@@ -362,12 +362,19 @@ def third_octave_levels(psd, frequency, *, reference=REFERENCE_VELOCITY) -> xr.D
     ``psd``: a velocity PSD [m2 s-2 Hz-1] on ``frequency`` (1-D, increasing,
     along the first axis), integrated over each band by the trapezoid rule on
     the PSD linearly interpolated at the band edges. Bands not wholly inside
-    the frequency range are left out.
+    the frequency range are left out; a range too short for any band raises
+    ValueError. A band with no power (a PSD of zeros) has the level -inf dB.
     """
-    f = np.asarray(frequency, dtype=float)
+    f = _validate.array("third_octave_levels.frequency", frequency)
     p = np.asarray(psd, dtype=float)
-    if f.ndim != 1 or p.shape[0] != f.size or np.any(np.diff(f) <= 0):
+    ref = _validate.positive("third_octave_levels", "reference", reference)
+    if p.ndim == 0 or p.shape[0] != f.size or np.any(np.diff(f) <= 0):
         raise ValueError("third_octave_levels: frequency must be increasing and match the PSD's first axis")
+    if f[0] <= 0:
+        raise ValueError(f"third_octave_levels.frequency must be > 0 Hz (bands are logarithmic); got {f[0]!r}")
+    if not np.all(np.isfinite(p)) or np.any(p < 0):
+        raise ValueError("third_octave_levels.psd must be finite and >= 0 (a power spectral density); got "
+                         f"{p[~(np.isfinite(p) & (p >= 0))].ravel()[:3].tolist()}")
     centre, lo, hi = third_octave_bands(f[0], f[-1])
     inside = (lo >= f[0]) & (hi <= f[-1])
     centre, lo, hi = centre[inside], lo[inside], hi[inside]
@@ -376,14 +383,18 @@ def third_octave_levels(psd, frequency, *, reference=REFERENCE_VELOCITY) -> xr.D
     for i, (a, b) in enumerate(zip(lo, hi)):
         grid = np.concatenate([[a], f[(f > a) & (f < b)], [b]])
         vals = np.array([np.interp(grid, f, flat[:, j]) for j in range(flat.shape[1])]).T
-        levels[i] = 10 * np.log10(np.trapezoid(vals, grid, axis=0) / reference**2)
+        # an empty band (a PSD of zeros) has no level: -inf dB, said so in attrs rather than warned per band
+        with np.errstate(divide="ignore"):
+            levels[i] = 10 * np.log10(np.trapezoid(vals, grid, axis=0) / ref**2)
+    if centre.size == 0:
+        raise ValueError(f"third_octave_levels: no one-third octave band lies wholly inside {f[0]:g}-{f[-1]:g} Hz")
     dims = ("band",) + (tuple(psd.dims[1:]) if isinstance(psd, xr.DataArray) else
                         tuple(f"dim_{k}" for k in range(1, p.ndim)))
     da = xr.DataArray(levels.reshape((centre.size,) + p.shape[1:]), dims=dims,
                       coords={"band": xr.Variable(("band",), centre, attrs={"units": "Hz",
                                                   "long_name": "one-third octave band centre (IEC 61260)"})},
                       name="velocity_level", attrs={"units": "dB", "long_name": "one-third octave velocity level",
-                                                    "reference_velocity": reference})
+                                                    "reference_velocity": ref})
     if isinstance(psd, xr.DataArray):
         for name in psd.dims[1:]:
             if name in psd.coords:

@@ -315,7 +315,7 @@ class Scenario:
         irr = self.irregularity if irregularity is None else irregularity
         if irr is None:
             raise ValueError("power_spectra needs an irregularity: give it to the Scenario or to this call")
-        ys = self.offsets if offsets is None else np.atleast_1d(np.asarray(offsets, dtype=float))
+        ys = self.offsets if offsets is None else _validate.array("Scenario.offsets", offsets)
         # the spectra for a unit irregularity do not depend on the irregularity: kept per speed, offsets and x
         key = (c, tuple(np.asarray(ys, dtype=float).tolist()), float(x))
         fe = np.sort(self.excitation_frequencies)

@@ -255,6 +255,33 @@ def support_loss_factor(track, omega) -> float:
     return worst
 
 
+def _speeds(owner, speed):
+    """Speeds [m s-1] as a 1-D array of finite numbers >= 0 (a string or NaN is refused)."""
+    speeds = _validate.array(f"{owner}.speed", speed)
+    if np.any(speeds < 0):
+        raise ValueError(f"{owner}.speed must be finite and >= 0 [m/s]; got {speed!r}")
+    return speeds
+
+
+def _given_grid(owner, ground, wavenumbers):
+    """A given ``wavenumbers = (beta, step)``: finite, step > 0, and on a ground no beta = 0 (the strip
+    integral of a static line load is logarithmically infinite there)."""
+    if wavenumbers is None:
+        return None
+    try:
+        beta, step = wavenumbers
+    except (TypeError, ValueError):
+        raise TypeError(f"{owner}.wavenumbers must be (beta, step): beta [rad/m] and the midpoint step; "
+                        f"got {type(wavenumbers).__name__}") from None
+    beta = _validate.array(f"{owner}.wavenumbers beta", beta)
+    step = _validate.positive(owner, "wavenumbers step", _validate.single(owner, "wavenumbers step", step))
+    if ground is not None and np.any(beta == 0):
+        raise ValueError(f"{owner}.wavenumbers must not hold beta = 0 on a ground (the strip compliance of a "
+                         "static line load is logarithmically infinite there): use a midpoint grid, "
+                         "(i + 1/2) step")
+    return beta, step
+
+
 def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_extent=40.0, n_max=32768,
                         refinement=1.0, graded=None):
     """Symmetric midpoint wavenumber grid (beta [rad m-1], weights [rad m-1]) for the track integrals.
@@ -459,14 +486,11 @@ def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers
         alone for a scalar speed).
     """
     _check(track, ground)
-    speeds = np.atleast_1d(np.asarray(speed, dtype=float))
-    if speeds.ndim != 1 or not np.all(np.isfinite(speeds)) or np.any(speeds < 0):
-        raise ValueError(f"speed must be finite and >= 0 [m/s]; got {speed!r}")
-    f = float(_validate.frequencies("load_frequency", load_frequency)[0])
-    xs = np.arange(-160, 161) * 0.25 if x is None else np.atleast_1d(np.asarray(x, dtype=float))
-    if xs.ndim != 1 or not np.all(np.isfinite(xs)):
-        raise ValueError("x must be a 1-D sequence of finite positions [m]")
+    speeds = _speeds("moving_load", speed)
+    f = _validate.single("moving_load", "load_frequency", load_frequency)
+    xs = np.arange(-160, 161) * 0.25 if x is None else _validate.array("moving_load.x", x)
     extent = max(float(np.abs(xs).max()), 1.0)
+    wavenumbers = _given_grid("moving_load", ground, wavenumbers)
     if method not in ("auto", "direct", "tabulated"):
         raise ValueError(f"method must be 'auto', 'direct' or 'tabulated'; got {method!r}")
     if table is not None and not isinstance(table, GroundTable):
@@ -501,11 +525,48 @@ def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers
     return coupling.note_floor(ds, ground)
 
 
+def _rigid_receptance(track, freq, xs):
+    r"""Rail receptance of a track with one bending beam on a rigid foundation, stationary load, by residues.
+
+    With the supports condensed onto the rail, ``alpha(beta) = 1 / (EI beta^4 - EI kappa^4)``,
+    ``kappa^4 = -S(omega) / EI`` (S the supports' dynamic stiffness seen from the rail, minus the rail's
+    inertia), and closing the contour in the upper half plane
+
+    .. math:: w(x) = -\frac{i e^{-i \kappa |x|} + e^{-\kappa |x|}}{4 EI \kappa^3},
+
+    kappa the fourth root in ``-pi/4 < arg <= 0``: the limit of vanishing damping (a propagating wave
+    carries energy away from the load; below cut-on both terms decay). Exact for any loss factor,
+    zero included.
+    """
+    t = _equivalent(track)
+    w = 2 * np.pi * freq
+    k, names = dynamic_stiffness(t, np.zeros(freq.size), w)
+    n = len(names) - 1  # the interface is fixed
+    k = np.moveaxis(k[:n, :n], -1, 0)  # (f, n, n)
+    supports = k[:, 0, 0]
+    if n > 1:
+        supports = supports - np.einsum("fi,fi->f", k[:, 0, 1:], np.linalg.solve(k[:, 1:, 1:], k[:, 1:, 0][..., None])[..., 0])
+    ei = t.rail_bending_stiffness * _factor(t, t.rail_loss_factor, w)
+    kappa4 = -supports / ei
+    # the root with -pi/4 < arg <= 0 (Im kappa^4 <= 0 for a passive track); a negative real kappa^4 (no damping,
+    # below cut-on) is taken at arg -pi, its limit from below, whatever the sign of its zero imaginary part
+    kappa4 = kappa4.astype(complex)
+    theta = np.where((kappa4.imag == 0) & (kappa4.real < 0), -np.pi, np.angle(kappa4))
+    kappa = np.abs(kappa4) ** 0.25 * np.exp(0.25j * theta)
+    ax = np.abs(xs)[None, :]
+    kap = kappa[:, None]
+    return -(1j * np.exp(-1j * kap * ax) + np.exp(-kap * ax)) / (4 * ei[:, None] * kap**3)
+
+
 def receptance(track, ground, frequency, *, speed=0.0, x=0.0, wavenumbers=None) -> xr.Dataset:
     """Rail and interface receptance of the track to a unit harmonic rail load [m N-1].
 
     The displacement at ``x`` (in the frame of the load, which moves at
     ``speed``) due to a unit load ``exp(i 2 pi f t)`` on the rail at x = 0.
+    On a rigid foundation at speed 0 (a track whose only bending beam is
+    the rail) it is exact, by residues (:func:`_rigid_receptance`,
+    ``attrs["method"] = "residues"``), for any damping, none included;
+    otherwise the wavenumber integral of :func:`moving_load`.
 
     Returns
     -------
@@ -514,11 +575,17 @@ def receptance(track, ground, frequency, *, speed=0.0, x=0.0, wavenumbers=None) 
     """
     _check(track, ground)
     freq = _validate.frequencies("frequency", frequency)
-    c = _validate.positive("receptance", "speed", speed, allow_zero=True)
-    xs = np.atleast_1d(np.asarray(x, dtype=float))
-    parts = [moving_load(track, ground, c, load_frequency=f, x=xs, wavenumbers=wavenumbers) for f in freq]
-    ds = xr.concat(parts, dim=xr.Variable("frequency", freq, attrs={"units": "Hz", "long_name": "frequency"}))
-    ds = ds.drop_vars("speed", errors="ignore")
+    c = _validate.positive("receptance", "speed", _validate.single("receptance", "speed", speed), allow_zero=True)
+    xs = _validate.array("receptance.x", x)
+    if ground is None and c == 0 and wavenumbers is None and not isinstance(_equivalent(track), SlabTrack):
+        rail = _rigid_receptance(track, freq, xs)
+        ds = xr.Dataset({"rail": (("frequency", "x"), rail), "interface": (("frequency", "x"), np.zeros_like(rail))},
+                        coords={"frequency": coord("frequency", freq), "x": coord("x", xs)})
+        ds.attrs["method"] = "residues"
+    else:
+        parts = [moving_load(track, ground, c, load_frequency=f, x=xs, wavenumbers=wavenumbers) for f in freq]
+        ds = xr.concat(parts, dim=xr.Variable("frequency", freq, attrs={"units": "Hz", "long_name": "frequency"}))
+        ds = ds.drop_vars("speed", errors="ignore")
     units, what = _output_labels(track)
     for var in ("rail", "interface"):
         ds[var].attrs = {"units": units, "long_name": f"{var} receptance: {what}"}
@@ -871,11 +938,17 @@ def ground_response(track, ground, speed, *, load_frequency=0.0, x=0.0, offset=(
     _check(track, ground)
     if ground is None:
         raise ValueError("ground_response needs a Ground (a rigid foundation does not move)")
-    c = _validate.positive("ground_response", "speed", speed, allow_zero=True)
-    f = float(_validate.frequencies("load_frequency", load_frequency)[0])
-    xs = np.atleast_1d(np.asarray(x, dtype=float))
-    ys = np.atleast_1d(np.asarray(offset, dtype=float))
+    c = _validate.positive("ground_response", "speed", _validate.single("ground_response", "speed", speed),
+                           allow_zero=True)
+    f = _validate.single("ground_response", "load_frequency", load_frequency)
+    xs = _validate.array("ground_response.x", x)
+    ys = _validate.array("ground_response.offset", offset)
     extent = max(float(np.abs(xs).max()), 1.0)
+    wavenumbers = _given_grid("ground_response", ground, wavenumbers)
+    if dgamma is not None:
+        dgamma = _validate.positive("ground_response", "dgamma", dgamma)
+    if n_gamma is not None:
+        n_gamma = _validate.count("ground_response", "n_gamma", n_gamma, minimum=2)
     beta, step = wavenumbers if wavenumbers is not None else default_wavenumbers(track, ground, c, f,
                                                                                  x_extent=extent,
                                                                                  refinement=refinement)
@@ -1085,6 +1158,9 @@ def dispersion(track, ground, frequency, *, modes=3, coupled=True, n_wavenumbers
     """
     _check(track, ground)
     freq = _validate.frequencies("frequency", frequency, allow_zero=False)
+    if np.any(freq < 0):
+        raise ValueError(f"dispersion.frequency must be > 0 [Hz]; got {freq[freq < 0][:3].tolist()}")
+    n_wavenumbers = _validate.count("dispersion", "n_wavenumbers", n_wavenumbers, minimum=16)
     if foundation is None:
         foundation = "rigid" if ground is None else "free"
     beta = free_wavenumbers(track, freq, foundation=foundation)

@@ -82,6 +82,8 @@ class Train:
             sp = (None,) * n
         elif isinstance(sp, (int, float, np.floating, np.integer)) and not isinstance(sp, bool):
             sp = (sp,) * n
+        elif isinstance(sp, (str, bytes)) or not hasattr(sp, "__iter__"):
+            raise TypeError(f"Train.spacing must be a number [m], a sequence of numbers or None; got {sp!r}")
         else:
             sp = tuple(sp)
         if len(sp) != n:

@@ -1,0 +1,129 @@
+"""Regression tests of the robustness issue: each bad or edge input gives a clear error or a correct result."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+import tgvkit as tg
+
+TRACK = tg.examples.seed000_track()
+GROUND = tg.examples.seed000_ground()
+EI, M, K = 6.4e6, 60.0, 1e8
+
+
+@pytest.mark.parametrize("eta", [0.0, 1e-4, 1e-2])
+def test_undamped_track_receptance_is_the_exact_limit(eta):
+    # rigid foundation, stationary load: by residues, exact for any loss factor (the wavenumber grid gave
+    # 2.6e-8 + 0j for eta = 0, where the exact value is -(1 + i) / (4 EI kappa^3))
+    track = tg.examples.winkler_track(K, EI, M, loss_factor=eta)
+    w = 2 * np.pi * 400.0
+    kappa = ((M * w * w - K * (1 + 1j * eta)) / EI + 0j) ** 0.25
+    rec = tg.track.receptance(track, None, [0.0, 50.0, 400.0], x=[0.0, 1.0])
+    assert rec.attrs["method"] == "residues"
+    assert complex(rec["rail"].values[2, 0]) == pytest.approx(-(1 + 1j) / (4 * EI * kappa**3), rel=1e-12)
+    # static: lambda / (2 K) (Krylov), real
+    assert complex(rec["rail"].values[0, 0]) == pytest.approx((K / (4 * EI)) ** 0.25 / (2 * K), rel=1e-12)
+    if eta >= 1e-2:
+        # a fine midpoint sum of the same integral (step 2e-5 rad/m out to 200 rad/m: 10 points per peak
+        # half-width at eta = 1e-2)
+        h = 2e-5
+        beta = (np.arange(int(200 / h)) + 0.5) * h
+        direct = (1 / (EI * beta**4 - (M * w * w - K * (1 + 1j * eta)))).sum() * h / np.pi
+        assert complex(rec["rail"].values[2, 0]) == pytest.approx(direct, rel=2e-4)
+
+
+def test_table_never_extrapolates():
+    table = tg.ground.tabulate(GROUND, wavenumber_range=(0.48, 1.05), max_phase_velocity=500.0)
+    inside = table.lookup([0.7], [70.0])
+    assert np.isfinite(inside).all()
+    with pytest.raises(ValueError, match="covers wavenumbers"):
+        table.lookup([5.0], [100.0])
+    with pytest.raises(ValueError, match="phase velocities"):
+        table.lookup([0.7], [0.7 * 900.0])
+
+
+@pytest.mark.parametrize("call", [
+    lambda: tg.track.moving_load(TRACK, None, 10.0, load_frequency=[0.0, 10.0], x=[0.0]),
+    lambda: tg.ground.strip_compliance(GROUND, [0.5], [5.0, 10.0], half_width=1.35),
+    lambda: tg.track.ground_response(TRACK, GROUND, 20.0, load_frequency=[5.0, 10.0], offset=[5.0]),
+])
+def test_one_frequency_is_not_cut_from_a_list(call):
+    with pytest.raises(ValueError, match="takes one value"):
+        call()
+
+
+@pytest.mark.parametrize("kwargs, match", [({"dgamma": 0.0}, "dgamma"), ({"dgamma": -0.1}, "dgamma"),
+                                           ({"n_gamma": 2.5}, "whole number"), ({"n_gamma": 0}, "n_gamma")])
+def test_gamma_grid_arguments(kwargs, match):
+    with pytest.raises((ValueError, TypeError), match=match):
+        tg.track.ground_response(TRACK, GROUND, 20.0, offset=[5.0], **kwargs)
+
+
+def test_thin_layers_take_seconds_not_hours():
+    # a 1 mm layer asked for steps of 5e-5 rad/m out to 12000 rad/m; 200 layers of 1 cm likewise. The layering
+    # scale is floored at 0.25 m: a 1 mm layer of the top material changes nothing measurable (7e-4 here, the
+    # quadrature's own difference between the two grounds)
+    layer = GROUND.layers[0]
+    thin = tg.Ground((dataclasses.replace(layer, thickness=0.001),) + GROUND.layers, GROUND.base)
+    with_thin = tg.ground.strip_compliance(thin, [0.5, 2.0], 10.0, half_width=1.35).values
+    without = tg.ground.strip_compliance(GROUND, [0.5, 2.0], 10.0, half_width=1.35).values
+    np.testing.assert_allclose(with_thin, without, rtol=2e-3)
+    many = tg.Ground(tuple(dataclasses.replace(layer, thickness=0.01) for _ in range(200)), GROUND.base)
+    two_metres = tg.Ground((dataclasses.replace(layer, thickness=2.0),), GROUND.base)
+    np.testing.assert_allclose(tg.ground.strip_compliance(many, [0.5], 10.0, half_width=1.35).values,
+                               tg.ground.strip_compliance(two_metres, [0.5], 10.0, half_width=1.35).values, rtol=2e-3)
+
+
+def test_a_strip_quadrature_that_would_run_for_hours_is_refused():
+    soft = tg.Ground((tg.Layer(2.0, 300e6, 0.3, 2000, 1e-3), tg.Layer(2.0, 1e5, 0.3, 1800, 1e-3)), GROUND.base)
+    with pytest.raises(ValueError, match="quadrature points per wavenumber"):
+        tg.coupling.strip_quadrature(soft, np.array([0.01]), np.array([2 * np.pi * 100.0]), 1.35)
+
+
+def test_strip_compliance_at_beta_zero():
+    # finite and continuous at beta = 0 when omega != 0; infinite (refused) for a static line load
+    values = tg.ground.strip_compliance(GROUND, [0.0, 1e-3], 10.0, half_width=1.35).values
+    assert np.isfinite(values).all() and values[0] == pytest.approx(values[1], rel=1e-5)
+    lateral = tg.ground.strip_compliance(GROUND, [0.0, 1e-3], 10.0, half_width=1.35, load="lateral").values
+    assert np.isfinite(lateral).all() and lateral[0] == pytest.approx(lateral[1], rel=1e-4)
+    with pytest.raises(ValueError, match="infinite"):
+        tg.ground.strip_compliance(GROUND, [0.0], 0.0, half_width=1.35)
+
+
+@pytest.mark.parametrize("call, error, match", [
+    (lambda: tg.spectra.displacement_spectra(tg.database.vehicle("Mk3 coach"), TRACK, GROUND, 25.0, [0.0], [10.0],
+                                             [np.nan]), ValueError, "finite"),
+    (lambda: tg.track.ground_response(TRACK, GROUND, 20.0, offset=[np.nan]), ValueError, "finite"),
+    (lambda: tg.track.moving_load(TRACK, None, 10.0, x=[]), ValueError, "empty"),
+    (lambda: tg.track.ground_response(TRACK, GROUND, 20.0, offset=[]), ValueError, "empty"),
+    (lambda: tg.track.moving_load(TRACK, None, 10.0, x=[0.0], wavenumbers=(np.linspace(-1, 1, 11), 0.0)),
+     ValueError, "step"),
+    (lambda: tg.track.moving_load(TRACK, GROUND, 10.0, x=[0.0], wavenumbers=(np.linspace(-1, 1, 11), 0.2)),
+     ValueError, "beta = 0"),
+    (lambda: tg.track.moving_load(TRACK, None, 10.0, x=[0.0], wavenumbers=(np.array([np.nan, 0.1]), 0.1)),
+     ValueError, "finite"),
+    (lambda: tg.track.moving_load(TRACK, None, "25", x=[0.0]), TypeError, "numbers"),
+    (lambda: tg.track.dispersion(TRACK, GROUND, [10.0], n_wavenumbers=2), ValueError, "n_wavenumbers"),
+    (lambda: tg.track.dispersion(TRACK, GROUND, [-10.0]), ValueError, "> 0"),
+    (lambda: tg.spectra.third_octave_levels(-np.ones(10), np.arange(1.0, 11.0)), ValueError, ">= 0"),
+    (lambda: tg.spectra.third_octave_levels(np.ones(10), np.arange(1.0, 11.0), reference=0), ValueError, "> 0"),
+    (lambda: tg.spectra.third_octave_levels(np.ones(10), np.arange(0.0, 10.0)), ValueError, "> 0 Hz"),
+    (lambda: tg.spectra.third_octave_levels(np.ones(0), np.ones(0)), ValueError, "empty"),
+    (lambda: tg.spectra.third_octave_levels(np.ones(3), [10.0, 10.5, 11.0]), ValueError, "no one-third"),
+    (lambda: tg.irregularity.psd("aar", [1e-300], track_class=4), ValueError, "overflows"),
+    (lambda: tg.interaction.vehicle_response(tg.database.vehicle("Mk3 coach"), TRACK, None, 25.0, [10.0],
+                                             vehicle=0.5), TypeError, "whole number"),
+    (lambda: tg.Train((tg.database.vehicle("Mk3 coach"),), spacing="25"), TypeError, "spacing"),
+    (lambda: tg.ground.flexibility(GROUND, np.linspace(-5, 5, 12000), np.linspace(-5, 5, 12000), 10.0),
+     ValueError, "GiB"),
+    (lambda: tg.irregularity.profile("aar", 1e12, 1.0, seed=1, track_class=4), ValueError, "GiB"),
+])
+def test_clear_errors(call, error, match):
+    with pytest.raises(error, match=match):
+        call()
+
+
+def test_third_octave_levels_of_silence_are_minus_infinity():
+    levels = tg.spectra.third_octave_levels(np.zeros(10), np.arange(1.0, 11.0))
+    assert np.isneginf(levels.values).all()

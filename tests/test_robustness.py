@@ -127,3 +127,30 @@ def test_clear_errors(call, error, match):
 def test_third_octave_levels_of_silence_are_minus_infinity():
     levels = tg.spectra.third_octave_levels(np.zeros(10), np.arange(1.0, 11.0))
     assert np.isneginf(levels.values).all()
+
+
+def test_massless_pitch_on_dampers_alone_has_modes():
+    # a pitch inertia of 0 on a suspension of dampers alone (no springs) is a mechanism: it raised LinAlgError
+    v = tg.database.vehicle("Mk3 coach")
+    dampers = dataclasses.replace(v, body_pitch_inertia=0.0, bogie_pitch_inertia=0.0,
+                                  primary=dataclasses.replace(v.primary, stiffness=0.0),
+                                  secondary=dataclasses.replace(v.secondary, stiffness=0.0))
+    freq = tg.vehicle.natural_frequencies(dampers).values
+    np.testing.assert_array_equal(freq, 0.0)  # no springs: every mode at 0 Hz
+    massless = tg.vehicle.natural_frequencies(dataclasses.replace(v, body_pitch_inertia=0.0,
+                                                                  bogie_pitch_inertia=0.0)).values
+    assert np.all(np.isfinite(massless)) and massless[0] == pytest.approx(
+        tg.vehicle.natural_frequencies(v).values[0], rel=1e-9)  # the bounce mode keeps its frequency
+
+
+def test_hysteretic_damping_at_rest_is_elastic_by_design():
+    # documented in tgvkit.damping: sign(0) = 0, so speed 0 is the elastic static deflection and any speed > 0
+    # the damped one; with a viscous track the two sides meet
+    at_rest = complex(tg.track.moving_load(TRACK, None, 0.0, x=[0.0])["rail"].values[0])
+    creeping = complex(tg.track.moving_load(TRACK, None, 1e-6, x=[0.0])["rail"].values[0])
+    # measured: 4.06e-9 at rest, 3.25e-9 creeping (the ballast's loss factor of 1 stiffens |k (1 + i)|)
+    assert abs(creeping) / abs(at_rest) == pytest.approx(0.80, abs=0.01)
+    viscous = dataclasses.replace(TRACK, damping="viscous")
+    a = complex(tg.track.moving_load(viscous, None, 0.0, x=[0.0])["rail"].values[0])
+    b = complex(tg.track.moving_load(viscous, None, 1e-6, x=[0.0])["rail"].values[0])
+    assert b == pytest.approx(a, rel=1e-6)

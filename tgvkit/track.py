@@ -584,7 +584,8 @@ def receptance(track, ground, frequency, *, speed=0.0, x=0.0, wavenumbers=None) 
         ds.attrs["method"] = "residues"
     else:
         parts = [moving_load(track, ground, c, load_frequency=f, x=xs, wavenumbers=wavenumbers) for f in freq]
-        ds = xr.concat(parts, dim=xr.Variable("frequency", freq, attrs={"units": "Hz", "long_name": "frequency"}))
+        ds = xr.concat(parts, dim=xr.Variable("frequency", freq, attrs={"units": "Hz", "long_name": "frequency"}),
+                       combine_attrs="drop_conflicts")
         ds = ds.drop_vars("speed", errors="ignore")
     units, what = _output_labels(track)
     for var in ("rail", "interface"):

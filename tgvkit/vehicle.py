@@ -287,8 +287,10 @@ def _condensed_modes(mass, stiffness):
     p, z = mvecs[:, massive], mvecs[:, ~massive]
     if z.shape[1]:
         kzz = z.T @ stiffness @ z
-        # condensation: massless coordinates follow the others statically
-        g = -np.linalg.solve(kzz, z.T @ stiffness @ p)
+        # condensation: massless coordinates follow the others statically; a massless coordinate without
+        # stiffness either (a pitch on dampers alone) is a mechanism that carries no force, and the
+        # least-squares solution leaves it out
+        g = -np.linalg.lstsq(kzz, z.T @ stiffness @ p, rcond=None)[0]
         basis = p + z @ g
     else:
         basis = p

@@ -46,7 +46,8 @@ parts = []
 for c in speeds:
     forces = amplitude * tg.interaction.wheel_rail_forces(coach, track, ground, c, excitation)
     # excitation frequency 0: the quasi-static loads, the axle loads themselves
-    static = xr.zeros_like(forces.isel(excitation_frequency=[0])).assign_coords(excitation_frequency=[0.0])
+    static = xr.zeros_like(forces.isel(excitation_frequency=[0])).assign_coords(
+        excitation_frequency=("excitation_frequency", [0.0], forces["excitation_frequency"].attrs))
     static[:] = forces["axle_load"].values
     forces = xr.concat([static, forces], dim="excitation_frequency").drop_vars(["axle_load", "position"])
     spec = tg.spectra.displacement_spectra(coach, track, ground, c, forces["excitation_frequency"].values,
@@ -59,7 +60,9 @@ for c in speeds:
         "power_spectrum": power.assign_attrs(units="m2 s2", long_name="one-sided vertical displacement "
                                              f"energy spectrum at {offset:g} m"),
     }))
-result = xr.concat(parts, dim=xr.Variable("speed", speeds, attrs={"units": "m s-1", "long_name": "train speed"}))
+# (attributes that differ between the speeds, their own speed stamps, are dropped: the rest is true of all)
+result = xr.concat(parts, dim=xr.Variable("speed", speeds, attrs={"units": "m s-1", "long_name": "train speed"}),
+                   combine_attrs="drop_conflicts")
 result.attrs.update(amplitude=amplitude, offset=offset, description="seed 000 Mk3 example")
 tg.io.save(result, out_path)
 result

@@ -44,7 +44,8 @@ print(f"{train.name or vehicle}: {train.number_of_wheelsets} wheelsets; ground R
 sweep = tg.track.moving_load(track, ground, speeds, x=[0.0], method="tabulated")
 static = tg.track.moving_load(track, ground, 1e-3, x=[0.0])["rail"].values[0]
 amplification = np.abs(sweep["rail"].isel(x=0)) / abs(static)
-critical = float(tg.track.critical_speed(track, ground)["critical_speed"])
+critical_result = tg.track.critical_speed(track, ground)
+critical = float(critical_result["critical_speed"])
 mach = speeds / c_rayleigh
 with np.errstate(invalid="ignore"):
     mach_angle = np.degrees(np.arcsin(np.where(mach >= 1, 1 / mach, np.nan)))
@@ -72,7 +73,8 @@ result = xr.Dataset(
                            "displacement during the pass-by (quasi-static axle loads)"})},
     coords={"speed": ("speed", speeds, {"units": "m s-1", "long_name": "train speed"}),
             "offset": ("offset", offsets, {"units": "m", "long_name": "distance from the track centre line"})},
-    attrs={"critical_speed": critical, "vehicle": vehicle, "rayleigh_speed": c_rayleigh})
+    attrs={"critical_speed": critical, "vehicle": vehicle, "rayleigh_speed": c_rayleigh,
+           "track": critical_result.attrs["track"], "ground": critical_result.attrs["ground"]})
 tg.io.save(result, out_path)
 result
 
@@ -115,7 +117,8 @@ axes[0].set_ylabel("|W| [m s]")
 axes[0].legend()
 fig.tight_layout()
 fig.savefig(out_path.with_name("pass_by_spectrum.png"), dpi=60 if fast else 150)
-tg.io.save(xr.concat(list(spectra.values()), dim=xr.Variable("model", list(spectra))),
+# (each model's own track and ground stamps differ and are dropped; what both share is kept)
+tg.io.save(xr.concat(list(spectra.values()), dim=xr.Variable("model", list(spectra)), combine_attrs="drop_conflicts"),
            out_path.with_name("pass_by_spectrum.nc"))
 
 # %% [markdown]

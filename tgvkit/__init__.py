@@ -5,7 +5,8 @@
 >>> tg.vehicle.natural_frequencies(coach)          # doctest: +SKIP
 """
 
-from . import constants, contact, coupling, damping, database, examples, ground, interaction, io, irregularity, params, spectra, study, track, vehicle, waves
+from . import (constants, contact, coupling, damping, database, examples, ground, interaction, io, irregularity, params,
+               spectra, study, timedomain, track, vehicle, waves)
 from ._version import __version__
 from .params import (
     BallastedTrack,
@@ -20,6 +21,7 @@ from .params import (
     Vehicle,
 )
 from .study import Scenario
+from .timedomain import DiscreteTrack
 
 __all__ = [
     "__version__",
@@ -34,6 +36,7 @@ __all__ = [
     "Train",
     "Vehicle",
     "Scenario",
+    "DiscreteTrack",
     "constants",
     "contact",
     "coupling",
@@ -47,6 +50,7 @@ __all__ = [
     "params",
     "spectra",
     "study",
+    "timedomain",
     "track",
     "waves",
     "vehicle",

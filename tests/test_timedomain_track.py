@@ -1,0 +1,273 @@
+"""The discretely supported track of the time-domain model: receptance, modes and Wolf's foundation (seeds 003, 004)."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+import tgvkit as tg
+from tgvkit.timedomain import (
+    DiscreteTrack,
+    seed003_soil,
+    seed003_track,
+    seed004_track,
+    track_modes,
+    track_receptance,
+    wolf_foundation,
+)
+
+
+def winkler_static(track):
+    """Static receptance lambda / (2 k) of the continuous Winkler beam, k = support stiffness / spacing."""
+    k = track.support_stiffness / track.sleeper_spacing
+    lam = (k / (4.0 * track.rail_bending_stiffness)) ** 0.25
+    return lam / (2.0 * k)
+
+
+# -- (a) analytical limits and closed forms ---------------------------------------------------------------------------
+
+@pytest.mark.parametrize("position", ["sleeper", "midspan"])
+def test_static_limit_is_winkler(position):
+    # beta L = 0.85 for the reference track: discrete support changes the static deflection by < 1 %
+    # (0.5 % found), so "a few %" is generous; with 0.1 m spacing the two must agree to 0.1 %.
+    track = seed003_track()
+    alpha = track_receptance(track, [0.0, 0.1], position=position).values
+    # at 0.1 Hz the dashpots add omega d / k ~ 1e-3 of imaginary part
+    assert abs(alpha[1] - alpha[0]) < 2e-3 * abs(alpha[0])
+    assert alpha[0].imag == 0.0 and alpha[0].real > 0.0
+    assert alpha[1].real == pytest.approx(winkler_static(track), rel=0.02)
+    fine = dataclasses.replace(track, sleeper_spacing=0.1, pad_stiffness=90e6 / 7.2, ballast_stiffness=32e6 / 7.2,
+                               sleeper_mass=90.84 / 7.2)
+    assert track_receptance(fine, 0.1, position=position).values[0].real == pytest.approx(winkler_static(fine),
+                                                                                       rel=1e-3)
+
+
+def test_static_limit_with_foundation_and_ballast_mass():
+    # springs in series: the foundation softens the support; a ballast mass does nothing statically
+    track = dataclasses.replace(seed003_track(foundation=False), foundation_stiffness=123e6, foundation_damping=177e3)
+    heavy = dataclasses.replace(track, ballast_mass=300.0)
+    a = track_receptance(track, 0.0).values[0]
+    assert a.real == pytest.approx(winkler_static(track), rel=0.02)
+    assert track_receptance(heavy, 0.0).values[0] == pytest.approx(a, rel=1e-12)
+    assert a.real > 1.1 * track_receptance(seed003_track(foundation=False), 0.0).values[0].real
+
+
+@pytest.mark.parametrize("spacing, seed_value", [(0.72, 875.0), (0.60, 1260.0)])
+def test_pinned_pinned_peak(spacing, seed_value):
+    track = seed003_track(sleeper_spacing=spacing)
+    closed = math.pi / (2 * spacing**2) * math.sqrt(track.rail_bending_stiffness / track.rail_mass)
+    modes = track_modes(track)
+    assert modes.frequency.sel(mode="pinned_pinned") == pytest.approx(closed, rel=1e-12)
+    # seed 003 Table 6 prints whole hertz; the closed form gives 874.6 and 1259.4 Hz
+    assert closed == pytest.approx(seed_value, rel=2e-3)
+    f = np.arange(0.8, 1.2, 0.002) * closed
+    alpha = abs(track_receptance(track, f, position="midspan", bays=80).values)
+    peak = f[np.argmax(alpha)]
+    # the mid-span peak is the pinned-pinned resonance; the pads shift it by < 1 % (found 0.1 %)
+    assert peak == pytest.approx(closed, rel=0.01)
+    # above a sleeper there is no peak there: the sleeper is the mode's node
+    above = abs(track_receptance(track, [peak], bays=80).values[0])
+    assert above < 0.2 * alpha.max()
+
+
+def test_receptance_labels_and_conjugate_symmetry():
+    track = seed003_track()
+    alpha = track_receptance(track, [-200.0, 200.0], bays=40)
+    assert alpha.dims == ("frequency",)
+    assert alpha.attrs["units"] == "m N-1" and "long_name" in alpha.attrs
+    assert alpha.frequency.attrs["units"] == "Hz"
+    assert "track" in alpha.attrs and "tgvkit_version" in alpha.attrs
+    assert np.iscomplexobj(alpha.values)
+    assert alpha.values[0] == pytest.approx(np.conj(alpha.values[1]), rel=1e-12)
+    # exp(+i omega t) with dashpots: the phase lags, Im < 0
+    assert alpha.values[1].imag < 0
+
+
+def test_staggered_pads_between_nominal_and_soft():
+    # seed 003 Figure 15: staggered soft pads deflect the rail more than nominal pads, less than all-soft ones
+    track = seed003_track()
+    soft = dataclasses.replace(track, alternate_pad_stiffness=6e6, alternate_pad_damping=5e3)
+    a, b = (track_receptance(t, 0.0, position="midspan").values[0].real for t in (track, soft))
+    all_soft = dataclasses.replace(track, pad_stiffness=6e6, pad_damping=5e3)
+    c = track_receptance(all_soft, 0.0, position="midspan").values[0].real
+    assert a < b < c
+
+
+# -- (b) published values ---------------------------------------------------------------------------------------------
+
+def test_wolf_foundation_against_seed004():
+    # seed 004 eqs. (9)-(10) print 123 MN/m and 177 kN s/m for the Haren site. Seed 004's layers
+    # (Table 3) cannot give both with any plate size (the ratio d_f / k_f fixes sqrt(a b) / c_S and then
+    # k_f needs a / b > 100 for them); the homogeneous soil of seed 003 Table 1 (same site: E = 146 MPa,
+    # rho = 2000 kg m-3, nu = 0.28, c_S = 169 m/s) under a 1.30 m x 0.26 m half-sleeper gives both to 0.2 %.
+    soil = seed003_soil()
+    assert math.sqrt(soil.shear_modulus / soil.density) == pytest.approx(168.9, abs=0.1)
+    k, d = wolf_foundation(soil, 1.30, 0.26)
+    assert k == pytest.approx(123e6, rel=0.005)  # printed to 3 digits
+    assert d == pytest.approx(177e3, rel=0.005)
+    assert wolf_foundation(soil, 0.26, 1.30) == (k, d)
+    # seed 003 eqs. (2)-(3), written with E as seed 003 prints them
+    e, nu, rho, a, b = 146e6, 0.28, 2000.0, 0.65, 0.13
+    k3 = (1.55 * (a / b) ** 0.75 + 0.8) * e * b / (1 - nu**2)
+    d3 = 1.48 * math.sqrt(2 * a * b * (1 + nu) * rho / (math.pi * e)) * k3
+    assert (k, d) == pytest.approx((k3, d3), rel=1e-12)
+
+
+def test_seed004_ballast_in_series_with_foundation():
+    # seed 004 eqs. (7)-(8): the identified Table 2 values are ballast and ground in series
+    with_ground, identified = seed004_track(), seed004_track(foundation=False)
+    series = 1 / (1 / with_ground.ballast_stiffness + 1 / with_ground.foundation_stiffness)
+    assert series == pytest.approx(identified.ballast_stiffness, rel=0.01)
+    dash = 1 / (1 / with_ground.ballast_damping + 1 / with_ground.foundation_damping)
+    assert dash == pytest.approx(identified.ballast_damping, rel=0.02)
+    assert identified.support_stiffness == pytest.approx(with_ground.support_stiffness, rel=0.01)
+
+
+def test_reference_modes_against_seed003():
+    # seed 003 section 5: T1 88 Hz / 41 %, T2 341 Hz / 45 %, printed to 1 Hz and 1 %; found 87.8 Hz / 41.3 %,
+    # 341.2 Hz / 44.8 %, so 1 % on frequency and 1 point of damping ratio
+    ds = track_modes(seed003_track())
+    assert list(ds.mode.values) == ["T1", "T2", "pinned_pinned"]
+    assert ds.frequency.attrs["units"] == "Hz"
+    np.testing.assert_allclose(ds.frequency.values[:2], [88.0, 341.0], rtol=0.01)
+    np.testing.assert_allclose(ds.damping_ratio.values, [0.41, 0.45, 0.0], atol=0.01)
+    # seed 004's Haren track (the same site, the ballast and ground identified in series) has the same modes
+    for track in (seed004_track(), seed004_track(foundation=False)):
+        np.testing.assert_allclose(track_modes(track).frequency.values[:2], [88.0, 341.0], rtol=0.01)
+    # the docstring's other claim: the printed 90.84 kg sleeper on a rigid base is 10-12 % low
+    rigid = dataclasses.replace(seed003_track(foundation=False), sleeper_mass=90.84)
+    np.testing.assert_allclose(track_modes(rigid).frequency.values[:2], [79.31, 299.46], rtol=2e-3)
+
+
+@pytest.mark.parametrize("kp, dp, t1, z1, t2, z2", [(6e6, 5e3, 57, 0.18, 135, 0.59), (60e6, 52e3, 86, 0.40, 285, 0.85),
+                                                   (180e6, 28e3, 89, 0.42, 479, 0.30),
+                                                   (1e9, 63e3, 89, 0.44, 1124, 0.25)])
+def test_table5_values(kp, dp, t1, z1, t2, z2):
+    # seed 003 Table 5, printed to 1 Hz and 1 %: within 1.5 % and 1.5 points
+    ds = track_modes(dataclasses.replace(seed003_track(), pad_stiffness=kp, pad_damping=dp))
+    np.testing.assert_allclose(ds.frequency.values[:2], [t1, t2], rtol=0.015)
+    np.testing.assert_allclose(ds.damping_ratio.values[:2], [z1, z2], atol=0.015)
+
+
+def test_table5_t2_rises_with_pad_stiffness():
+    # seed 003 Table 5, ordered by pad stiffness: T2 = 135, 285, 341, 479, 1124 Hz; T1 changes little
+    cases = [(6e6, 5e3), (60e6, 52e3), (90e6, 30e3), (180e6, 28e3), (1e9, 63e3)]
+    modes = [track_modes(dataclasses.replace(seed003_track(), pad_stiffness=k, pad_damping=d)) for k, d in cases]
+    t2 = np.array([m.frequency.sel(mode="T2").item() for m in modes])
+    t1 = np.array([m.frequency.sel(mode="T1").item() for m in modes])
+    assert np.all(np.diff(t2) > 0)
+    assert t2[-1] / t2[0] > 5  # seed: 8.3
+    assert np.ptp(t1[1:]) < 0.05 * t1[2]  # seed: 86-89 Hz for the four stiffer pads
+
+
+def test_table7_t1_rises_with_ballast_stiffness():
+    # seed 003 Table 7, ordered by ballast stiffness: T1 = 58, 88, 94, 128, 143 Hz; T2 341-361 Hz
+    cases = [(12e6, 12e3), (32e6, 52e3), (40e6, 40e3), (120e6, 40e3), (190e6, 100e3)]
+    modes = [track_modes(dataclasses.replace(seed003_track(), ballast_stiffness=k, ballast_damping=d))
+             for k, d in cases]
+    t1 = np.array([m.frequency.sel(mode="T1").item() for m in modes])
+    t2 = np.array([m.frequency.sel(mode="T2").item() for m in modes])
+    assert np.all(np.diff(t1) > 0)
+    assert t1[-1] / t1[0] > 2  # seed: 2.5
+    assert np.ptp(t2) < 0.15 * t2[1]  # seed: 6 %
+
+
+def test_table8_modes_fall_with_sleeper_mass():
+    # seed 003 Table 8: T1 = 100, 88, 68, 59 Hz and T2 = 395, 341, 296, 282 Hz for 52, 90.84, 200, 290 kg
+    # (whole sleepers: half of each per rail, as for the reference, see seed003_track)
+    modes = [track_modes(dataclasses.replace(seed003_track(), sleeper_mass=m / 2)) for m in (52.0, 90.84, 200.0, 290.0)]
+    for name in ("T1", "T2"):
+        f = np.array([m.frequency.sel(mode=name).item() for m in modes])
+        assert np.all(np.diff(f) < 0)
+
+
+# -- convergence ------------------------------------------------------------------------------------------------------
+
+FREQS = np.array([5.0, 50.0, 88.0, 200.0, 341.0, 500.0, 700.0, 1000.0, 1500.0])
+
+
+@pytest.mark.parametrize("position", ["sleeper", "midspan"])
+def test_convergence_with_track_length(position):
+    # the absorbing ends make the result independent of length; at the pinned-pinned frequency itself the
+    # undamped rail has a zero-group-velocity resonance whose height grows with length (no rail damping in
+    # seed 003), so those frequencies are left out here
+    track = seed003_track()
+    runs = {b: track_receptance(track, FREQS, position=position, bays=b, elements_per_bay=4).values
+            for b in (40, 80, 160)}
+    err = {b: np.max(abs(runs[b] / runs[160] - 1)) for b in (40, 80)}
+    assert err[80] < 1e-3  # found 2e-4, at 700 Hz, the nearest to the pinned-pinned resonance
+    assert err[40] < 2e-2
+    assert err[80] < err[40] / 10
+
+
+@pytest.mark.parametrize("position", ["sleeper", "midspan"])
+def test_convergence_with_elements_per_bay(position):
+    track = seed003_track()
+    runs = {e: track_receptance(track, FREQS, position=position, bays=40, elements_per_bay=e).values
+            for e in (2, 4, 6, 12)}
+    err = {e: np.max(abs(runs[e] / runs[12] - 1)) for e in (2, 4, 6)}
+    # Hermite cubics: the error falls as h^4 (a factor 16 from 2 to 4 elements)
+    assert err[2] > err[4] > err[6]
+    assert err[4] < err[2] / 8
+    assert err[6] < 5e-4
+
+
+def test_default_reference_regression():
+    # full-array regression of the default receptance over seed 003 Figure 11's band (computed by this code)
+    f = np.array([20.0, 88.0, 341.0, 600.0])
+    alpha = track_receptance(seed003_track(), f).values
+    assert np.all(abs(alpha) > 1e-10) and np.all(abs(alpha) < 1e-7)  # Figure 11's axis range
+    ref = track_receptance(seed003_track(), f, bays=80, elements_per_bay=12).values
+    np.testing.assert_allclose(alpha, ref, rtol=1e-3)
+
+
+# -- bad input --------------------------------------------------------------------------------------------------------
+
+def _fields(**overrides):
+    base = dict(rail_mass=50.0, rail_bending_stiffness=4.17e6, sleeper_spacing=0.72, pad_stiffness=90e6,
+                pad_damping=30e3, sleeper_mass=90.0, ballast_stiffness=32e6, ballast_damping=52e3)
+    base.update(overrides)
+    return base
+
+
+@pytest.mark.parametrize("field, value", [("rail_mass", 0.0), ("rail_bending_stiffness", -1.0),
+                                          ("sleeper_spacing", math.nan), ("pad_stiffness", -90e6),
+                                          ("pad_damping", -1.0), ("sleeper_mass", -1.0),
+                                          ("ballast_stiffness", math.inf), ("ballast_damping", -5.0),
+                                          ("foundation_stiffness", 0.0), ("foundation_damping", -1.0),
+                                          ("ballast_mass", -1.0), ("alternate_pad_stiffness", -6e6)])
+def test_bad_fields_name_the_field(field, value):
+    with pytest.raises(ValueError, match=f"DiscreteTrack.{field}"):
+        DiscreteTrack(**_fields(**{field: value}))
+
+
+def test_bad_inputs():
+    with pytest.raises(TypeError, match="pad_stiffness"):
+        DiscreteTrack(**_fields(pad_stiffness="90e6"))
+    with pytest.raises(ValueError, match="alternate_pad_damping"):
+        DiscreteTrack(**_fields(alternate_pad_damping=5e3))
+    staggered = DiscreteTrack(**_fields(alternate_pad_stiffness=6e6))
+    assert staggered.alternate_pad_damping == 30e3 and staggered.staggered
+    assert DiscreteTrack(**_fields()).foundation_stiffness == math.inf
+    track = seed003_track()
+    with pytest.raises(ValueError, match="position"):
+        track_receptance(track, 10.0, position="centre")
+    with pytest.raises(ValueError, match="bays"):
+        track_receptance(track, 10.0, bays=41)
+    with pytest.raises(ValueError, match="bays"):
+        track_receptance(track, 10.0, bays=10)
+    with pytest.raises(ValueError, match="elements_per_bay"):
+        track_receptance(track, 10.0, elements_per_bay=3)
+    with pytest.raises(ValueError, match="frequency"):
+        track_receptance(track, [math.nan])
+    with pytest.raises(TypeError, match="DiscreteTrack"):
+        track_receptance(tg, 10.0)
+    with pytest.raises(TypeError, match="DiscreteTrack"):
+        track_modes("track")
+    with pytest.raises(ValueError, match="wolf_foundation.length"):
+        wolf_foundation(seed003_soil(), -1.0, 0.26)
+    with pytest.raises(TypeError, match="Layer"):
+        wolf_foundation({"E": 146e6}, 1.3, 0.26)

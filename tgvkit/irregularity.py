@@ -44,6 +44,17 @@ The models (:data:`MODELS`), each one-sided:
 ``"generic"``
     Seed 001 eq. (22): ``S(Omega) = mu / (1 + Omega / lambda)^n`` [m2 per
     rad/m]; ``amplitude`` = mu, ``spread`` = lambda [rad m-1], ``exponent`` = n (3, SNCF).
+
+Local defects (:func:`plate_defect`, seed 004 eq. 4; :func:`ramp` and
+:func:`sinusoid`, seed 002 section 3.1) and :func:`combine`, which sums
+profiles, return the same kind of result as :func:`profile`: a height [m],
+positive upward, over the dimension ``distance`` [m]. Each defect is either
+evaluated at given positions (``plate_defect(x, height=..., ...)``) or
+sampled on the grid of :func:`profile` (``dx`` and ``profile_length``:
+``x_i = i profile_length / n``, ``n = round(profile_length / dx)``), so that
+a defect and a random profile of the same ``profile_length`` and ``dx`` share
+their samples exactly. The defects' parameters are keyword-only: the first
+positional argument stays the positions, as it always was.
 """
 
 from __future__ import annotations
@@ -57,7 +68,7 @@ from . import _validate
 from ._labels import coord, stamp
 
 __all__ = ["MODELS", "psd", "wavenumber_psd", "time_psd", "variance", "profile", "plate_defect", "ramp",
-           "sinusoid"]
+           "sinusoid", "combine"]
 
 #: seed 001 Table 4: A [m], phi1, phi2 [cycles m-1] for AAR classes 1-6
 AAR = {6: 0.0954e-6, 5: 0.1675e-6, 4: 0.2968e-6, 3: 0.5300e-6, 2: 0.9540e-6, 1: 1.6748e-6}
@@ -251,31 +262,96 @@ def profile(model: str, length: float, dx: float, *, seed, band=None, **params) 
 
 
 def _distance(distance):
-    x = np.atleast_1d(np.asarray(distance, dtype=float))
-    if x.ndim != 1 or not np.all(np.isfinite(x)):
+    x = _validate.array("distance", distance)
+    if x.ndim != 1:
         raise ValueError("distance must be a 1-D sequence of finite positions [m]")
     return x
 
 
-def _defect(x, values, name, **inputs):
+def _grid(owner, distance, dx, profile_length, start, span):
+    """The positions [m] a defect is evaluated at: ``distance`` as given, or the grid of :func:`profile`.
+
+    On the grid the defect, from ``start`` to ``start + span``, must lie inside ``[0, x_last]`` and be
+    resolved by at least 4 samples.
+    """
+    if distance is not None:
+        if dx is not None or profile_length is not None:
+            raise TypeError(f"{owner}: give either distance, or dx and profile_length; not both")
+        return _distance(distance)
+    if dx is None or profile_length is None:
+        raise TypeError(f"{owner}: give the positions (distance) or the sampling step dx [m] and profile_length [m]")
+    dx = _validate.positive(owner, "dx", dx)
+    total = _validate.positive(owner, "profile_length", profile_length)
+    n = round(total / dx)
+    _validate.memory(owner, f"a profile of {n:.3g} samples (profile_length {total:g} m / dx {dx:g} m)", 48.0 * n)
+    if n < 4:
+        raise ValueError(f"{owner}: profile_length / dx must give at least 4 samples; got {total!r} / {dx!r}")
+    x = np.arange(n) * (total / n)
+    if start < 0 or start + span > x[-1] * (1 + 1e-12):
+        raise ValueError(f"{owner}: the defect, from start = {start:g} m to {start + span:g} m, is longer than the "
+                         f"profile or outside it (samples from 0 to {x[-1]:g} m); lengthen profile_length or move "
+                         "start")
+    if span < 4 * (total / n):
+        raise ValueError(f"{owner}: dx = {dx:g} m resolves the {span:g} m long defect by fewer than 4 samples; "
+                         "refine dx")
+    return x
+
+
+def _defect(x, values, name, long_name, **inputs):
     da = xr.DataArray(values, dims=("distance",), coords={"distance": xr.Variable(("distance",), x, attrs={
         "units": "m", "long_name": "distance along the rail"})}, name=name,
-        attrs={"units": "m", "long_name": f"{name.replace('_', ' ')}: height of the wheel centre path (up)"})
-    return stamp(da, **inputs)
+        attrs={"units": "m", "long_name": long_name})
+    # the grid's dx and profile_length, validated in _grid, stamped as floats; absent for given positions
+    return stamp(da, **{k: float(v) if k in ("dx", "profile_length") else v for k, v in inputs.items()
+                        if v is not None})
 
 
-def plate_defect(distance, *, height, length, wheel_radius, start=0.0) -> xr.DataArray:
-    """The path of a wheel centre over a plate welded to the rail (seed 004 eq. 4) [m].
+#: seed 004 section 3.2, the TRANSDYN test plate: 10 mm high, 50 mm long (both read through lost digits)
+PLATE_HEIGHT, PLATE_LENGTH = 0.010, 0.050
+
+
+def plate_defect(distance=None, *, wheel_radius, height=PLATE_HEIGHT, length=PLATE_LENGTH, start=0.0, dx=None,
+                 profile_length=None) -> xr.DataArray:
+    """The path of a wheel centre over a plate welded to the rail (seed 004 eq. 4) [m, up].
 
     A plate of ``height`` h and ``length`` l whose leading edge is at
-    ``start + l0``: the wheel (radius R) first touches it with its centre at
-    ``start``, climbs on a circle about the edge,
+    ``start + l0``: the wheel (radius R) first touches the edge with its
+    centre at ``x0 = start``, climbs on a circle about the edge,
 
     .. math:: h(x) = \\sqrt{R^2 - (x - x_0 - l_0)^2} + h - R, \\quad l_0 = \\sqrt{h (2R - h)},
 
-    rolls at h over the plate and falls symmetrically beyond its trailing edge.
+    for ``x0 <= x < x0 + l0``, rolls at h over the plate (``x0 + l0`` to
+    ``x0 + l0 + l``) and falls symmetrically beyond its trailing edge; 0
+    elsewhere. The path is continuous (``h(x0) = 0``, ``h(x0 + l0) = h``)
+    with a kink where the wheel touches and leaves an edge. The whole defect
+    spans ``2 l0 + l``.
+
+    This is the height of the wheel centre, not of the rail surface: the
+    contact geometry is already in it (seed 004 applies it as the input of a
+    point contact).
+
+    Parameters
+    ----------
+    distance : array_like, optional
+        Positions [m] to evaluate at; or give ``dx`` and ``profile_length``.
+    wheel_radius : float
+        R [m]; seed 004 gives none (take the vehicle's).
+    height, length : float
+        h and l [m], > 0. Defaults: the TRANSDYN plate of seed 004 section
+        3.2, "1 and mm" as extracted; the extraction drops the digits 0
+        and 5 (seed README), read as 10 mm and 50 mm. The 50 mm is the
+        least certain value (5 or 500 mm would print the same); it agrees
+        with "sufficiently short to excite all rigid body modes".
+    start : float
+        x0 [m], where the wheel first touches the plate.
+    dx, profile_length : float, optional
+        Sampling step and length [m] of a profile on the grid of :func:`profile`.
+
+    Returns
+    -------
+    xarray.DataArray
+        Dims (``distance``,).
     """
-    x = _distance(distance)
     h = _validate.positive("plate_defect", "height", height)
     ln = _validate.positive("plate_defect", "length", length)
     r = _validate.positive("plate_defect", "wheel_radius", wheel_radius)
@@ -283,6 +359,7 @@ def plate_defect(distance, *, height, length, wheel_radius, start=0.0) -> xr.Dat
         raise ValueError(f"plate_defect: height must be below the wheel radius; got {h!r} >= {r!r}")
     x0 = _validate.number("plate_defect", "start", start)
     l0 = math.sqrt(h * (2 * r - h))
+    x = _grid("plate_defect", distance, dx, profile_length, x0, 2 * l0 + ln)
     lead, trail = x0 + l0, x0 + l0 + ln
     out = np.zeros_like(x)
     climb = (x >= x0) & (x < lead)
@@ -290,31 +367,162 @@ def plate_defect(distance, *, height, length, wheel_radius, start=0.0) -> xr.Dat
     out[(x >= lead) & (x <= trail)] = h
     fall = (x > trail) & (x <= trail + l0)
     out[fall] = np.sqrt(r**2 - (x[fall] - trail) ** 2) + h - r
-    return _defect(x, out, "plate_defect", height=h, length=ln, wheel_radius=r, start=x0)
+    return _defect(x, out, "plate_defect", "wheel centre path over a plate welded to the rail (up)", height=h,
+                   length=ln, wheel_radius=r, start=x0, dx=dx, profile_length=profile_length)
 
 
-def ramp(distance, *, height, length, start=0.0) -> xr.DataArray:
-    """A smoothed step of ``height`` rising over ``length`` from ``start`` (seed 002 Fig. 9: 5 mm over 1 m) [m].
+def ramp(distance=None, *, height, length, start=0.0, dx=None, profile_length=None) -> xr.DataArray:
+    """A smoothed step up of ``height`` over ``length`` from ``start`` (seed 002 section 3.1, Fig. 9) [m, up].
 
-    ``h = height (1 - cos(pi (x - start) / length)) / 2`` on the ramp, ``height`` beyond it.
+    .. math:: h(x) = \\frac{H}{2} \\left(1 - \\cos \\frac{\\pi (x - x_0)}{L}\\right), \\quad x_0 \\le x \\le x_0 + L,
+
+    0 before ``x0 = start`` and ``H`` after ``x0 + L``: height and slope are
+    continuous at both ends. Seed 002 describes "a jump of 5 mm among two
+    track sections" (section 2) "outlined through a smoothed curve with an
+    extension of 1 m" (3.1), so this is a step up that stays up, not a bump.
+    Fig. 9, which shows the curve, is lost in the extraction; the half
+    cosine is this implementation's choice of smoothed curve.
+
+    Parameters
+    ----------
+    distance : array_like, optional
+        Positions [m]; or give ``dx`` and ``profile_length``.
+    height : float
+        H [m], > 0 (seed 002: 0.005).
+    length : float
+        L [m], > 0, the extension of the ramp (seed 002: 1.0).
+    start : float
+        x0 [m].
+    dx, profile_length : float, optional
+        Sampling step and length [m] of a profile on the grid of :func:`profile`.
     """
-    x = _distance(distance)
-    hgt = _validate.number("ramp", "height", height)
+    hgt = _validate.positive("ramp", "height", height)
     ln = _validate.positive("ramp", "length", length)
     x0 = _validate.number("ramp", "start", start)
+    x = _grid("ramp", distance, dx, profile_length, x0, ln)
     u = np.clip((x - x0) / ln, 0.0, 1.0)
-    return _defect(x, hgt * 0.5 * (1 - np.cos(np.pi * u)), "ramp", height=hgt, length=ln, start=x0)
+    return _defect(x, hgt * 0.5 * (1 - np.cos(np.pi * u)), "ramp", "rail profile height, smoothed ramp (up)",
+                   height=hgt, length=ln, start=x0, dx=dx, profile_length=profile_length)
 
 
-def sinusoid(distance, *, amplitude, wavelength, start=0.0, waves=1) -> xr.DataArray:
-    """A sinusoidal undulation of ``amplitude`` and ``wavelength`` over ``waves`` periods from ``start``
-    (seed 002 Fig. 14: 1 mm over 5 m) [m]: ``h = amplitude sin(2 pi (x - start) / wavelength)``, 0 outside."""
-    x = _distance(distance)
-    a = _validate.number("sinusoid", "amplitude", amplitude)
+def sinusoid(distance=None, *, amplitude, wavelength, start=0.0, waves=None, dx=None,
+             profile_length=None) -> xr.DataArray:
+    """A sinusoidal undulation of the rail (seed 002 section 3.1, Fig. 14: 1 mm, 5 m) [m, up].
+
+    .. math:: h(x) = a \\sin \\frac{2 \\pi (x - x_0)}{\\lambda}, \\quad x_0 \\le x \\le x_0 + N \\lambda,
+
+    0 elsewhere: with whole waves N the undulation starts and ends at 0, so
+    it joins the flat rail without a jump (with a slope change). Over whole
+    wavelengths its RMS is ``a / sqrt(2)``.
+
+    Seed 002 gives the amplitude and "length of 5 m" (read as the
+    wavelength: its section 2 speaks of wiggles "with variable wave-length")
+    but not the number of waves, and Fig. 14 is lost. It calls the case
+    "the undulation of the railroad" in a 20 s (889 m) run, so the default
+    (``waves=None``) fills the profile: as many whole wavelengths as fit
+    between ``start`` and the last position.
+
+    Parameters
+    ----------
+    distance : array_like, optional
+        Positions [m]; or give ``dx`` and ``profile_length``.
+    amplitude : float
+        a [m], > 0 (seed 002: 0.001).
+    wavelength : float
+        lambda [m], > 0 (seed 002: 5.0).
+    start : float
+        x0 [m].
+    waves : int, optional
+        N >= 1; by default as many as fit.
+    dx, profile_length : float, optional
+        Sampling step and length [m] of a profile on the grid of :func:`profile`.
+    """
+    a = _validate.positive("sinusoid", "amplitude", amplitude)
     lam = _validate.positive("sinusoid", "wavelength", wavelength)
     x0 = _validate.number("sinusoid", "start", start)
-    if int(waves) != waves or waves < 1:
-        raise ValueError(f"sinusoid: waves must be a whole number >= 1; got {waves!r}")
+    if waves is not None:
+        waves = _validate.count("sinusoid", "waves", waves)
+        x = _grid("sinusoid", distance, dx, profile_length, x0, waves * lam)
+    else:
+        x = _grid("sinusoid", distance, dx, profile_length, x0, lam)
+        waves = math.floor((x[-1] - x0) / lam * (1 + 1e-12))
+        if waves < 1:
+            raise ValueError(f"sinusoid: not one wavelength ({lam:g} m) fits between start = {x0:g} m and the last "
+                             f"position {x[-1]:g} m")
     inside = (x >= x0) & (x <= x0 + waves * lam)
     out = np.where(inside, a * np.sin(2 * np.pi * (x - x0) / lam), 0.0)
-    return _defect(x, out, "sinusoid", amplitude=a, wavelength=lam, start=x0, waves=int(waves))
+    return _defect(x, out, "sinusoid", "rail profile height, sinusoidal undulation (up)", amplitude=a,
+                   wavelength=lam, start=x0, waves=waves, dx=dx, profile_length=profile_length)
+
+
+def _check_profile(i, da):
+    if not isinstance(da, xr.DataArray) or da.dims != ("distance",):
+        raise TypeError(f"combine: profile {i} must be a DataArray over ('distance',); got "
+                        f"{getattr(da, 'dims', type(da).__name__)}")
+    if da.attrs.get("units") != "m":
+        raise ValueError(f"combine: profile {i} ({da.name}) must be a height in units 'm'; got "
+                         f"{da.attrs.get('units')!r}")
+    x = _validate.array(f"combine: profile {i} distance", da["distance"].values)
+    values = _validate.array(f"combine: profile {i} ({da.name}) values", da.values)
+    if x.size < 2 or np.any(np.diff(x) <= 0):
+        raise ValueError(f"combine: profile {i} ({da.name}) needs at least 2 positions, strictly increasing")
+    return x, values
+
+
+def _finest_step(x):
+    # a uniform grid's step from its span, not from np.diff, whose round-off would drift along a long grid
+    mean = (x[-1] - x[0]) / (x.size - 1)
+    steps = np.diff(x)
+    return mean if np.allclose(steps, mean, rtol=1e-9, atol=0) else float(steps.min())
+
+
+def combine(*profiles, dx=None) -> xr.DataArray:
+    """The sum of rail profiles (random profiles and defects), on one grid of ``distance`` [m].
+
+    Profiles on the same grid (for example :func:`profile` and a defect with
+    the same ``dx`` and ``profile_length``) are added sample by sample.
+    Otherwise each is interpolated linearly onto a common grid: the
+    positions all of them cover (a random profile is not known outside its
+    own), from the largest first position, at ``dx`` (default: the finest
+    step among the inputs). Interpolation adds no content: a coarse profile
+    stays coarse.
+
+    ``a + b`` is not the way: xarray aligns mismatched grids by their common
+    coordinate values only, silently dropping the rest, and drops the attrs.
+
+    Parameters
+    ----------
+    *profiles : xarray.DataArray
+        Heights [m] over (``distance``,), finite.
+    dx : float, optional
+        Step [m] of the common grid when the grids differ.
+
+    Returns
+    -------
+    xarray.DataArray
+        ``name="profile"``; ``attrs["parts"]`` records each part's name and attrs.
+    """
+    if not profiles:
+        raise TypeError("combine: give at least one profile")
+    checked = [_check_profile(i, da) for i, da in enumerate(profiles)]
+    first = checked[0][0]
+    if dx is None and all(x.shape == first.shape and np.array_equal(x, first) for x, _ in checked):
+        x, total = first, np.sum([v for _, v in checked], axis=0)
+    else:
+        lo, hi = max(x[0] for x, _ in checked), min(x[-1] for x, _ in checked)
+        if not lo < hi:
+            raise ValueError(f"combine: the profiles share no stretch of rail (they overlap from {lo:g} m to {hi:g} m)")
+        step = (min(_finest_step(x) for x, _ in checked) if dx is None
+                else _validate.positive("combine", "dx", dx))
+        n = math.floor((hi - lo) / step * (1 + 1e-12)) + 1
+        _validate.memory("combine", f"a common grid of {n:.3g} samples", 16.0 * n * (len(checked) + 1))
+        if n < 2:
+            raise ValueError(f"combine: dx = {step:g} m leaves fewer than 2 samples on the shared {hi - lo:g} m")
+        x = lo + np.arange(n) * step
+        total = np.sum([np.interp(x, xi, vi) for xi, vi in checked], axis=0)
+    names = " + ".join(str(da.name) for da in profiles)
+    da = xr.DataArray(total, dims=("distance",), coords={"distance": xr.Variable(("distance",), x, attrs={
+        "units": "m", "long_name": "distance along the rail"})}, name="profile",
+        attrs={"units": "m", "long_name": f"rail profile height, sum ({names}) (up)"})
+    parts = [{"name": str(p.name), **{k: v for k, v in p.attrs.items() if k != "tgvkit_version"}} for p in profiles]
+    return stamp(da, parts=parts, **({} if dx is None else {"dx": float(dx)}))

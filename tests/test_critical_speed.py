@@ -187,3 +187,36 @@ def test_elastic_ground_in_the_coupling_and_no_table_it_cannot_hold():
     # the midpoint rule on this grid against the deflection's own quadrature: 1e-3 (the grid's error at beta = 0)
     assert abs(complex(ds["rail"].values[0])) == pytest.approx(float(tg.track.rail_deflection(TRACK, elastic, 60.0)[0]),
                                                              rel=3e-3)
+
+
+def test_review_findings():
+    # a slab track on a rigid foundation has one bending beam: no spurious root, and its sweep is centred on the
+    # rail on its pads, not on rail and slab together
+    slab = tg.SlabTrack(120.0, 1.26e7, 0.01, 3.5e8, 0.15, 2000.0, 5e8, 0.02, 1.5)
+    assert np.isnan(tg.track.free_wavenumbers(slab, [1.0, 10.0])).all()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", tg.ground.GridWarning)  # the peak lies inside the default sweep
+        ds = tg.track.critical_speed(slab, None)
+    assert 900 < float(ds["critical_speed"]) < 1200  # measured 1052 m/s
+    # a lateral track meets Love waves: the crossing is refused with the reason
+    with pytest.raises(ValueError, match="Love"):
+        tg.track.critical_speed(tg.examples.lateral_track(), tg.examples.seed000_ground(), definition="crossing")
+    # crossing's own arguments
+    ground = tg.examples.traincritspeed_ground()
+    for kwargs, match in (({"samples": 1}, "samples"), ({"frequency_range": (1.0,)}, "frequency_range"),
+                          ({"tolerance": 0.0}, "tolerance")):
+        with pytest.raises(ValueError, match=match):
+            tg.track.crossing(TRACK, ground, **kwargs)
+    with pytest.raises(ValueError, match="empty"):
+        tg.track.rail_deflection(TRACK, ground, [])
+    with pytest.raises(ValueError, match="frequency"):
+        tg.ground.secular(ground, [70.0], -10.0)
+    # a table for a ground below the elastic floor is built as the coupling evaluates it, and accepted
+    light = tg.examples.traincritspeed_ground(5e-4)
+    table = tg.ground.tabulate(light, wavenumber_range=(1.0, 1.1), max_phase_velocity=1.0)
+    assert table.ground == light
+    # the static deflection is the limit c -> 0+, so the amplification of a damped track is above 1
+    assert float(tg.track.critical_speed(tg.examples.seed000_track(), None)["amplification"]) > 1
+    # an undamped track on a rigid foundation: the peak is unbounded, and the call says so
+    with pytest.warns(tg.ground.GridWarning, match="unbounded"):
+        tg.track.critical_speed(tg.examples.winkler_track(1e8, 6.4e6, 60.0), None)

@@ -271,9 +271,12 @@ def test_free_track_waves_of_a_winkler_beam():
     assert np.nanmin(ds["track_phase_velocity"].values) == pytest.approx(
         tg.track.winkler_critical_speed(K, EI, M), rel=1e-5)
     assert ds["crossing_speed"].size == 0  # no ground, no crossing
-    # a slab track has two beams: two branches
+    # a free slab track has two beams: two branches; on a rigid foundation the slab is held and only the rail
+    # bends (one branch; the quadratic fit of a linear determinant gave a spurious second root)
     slab = tg.SlabTrack(M, EI, 0.0, K, 0.0, 5000.0, 5e8, 0.0, 1.5)
-    assert tg.track.free_wavenumbers(slab, [500.0]).shape == (1, 2)
+    assert tg.track.free_wavenumbers(slab, [500.0], foundation="free").shape == (1, 2)
+    assert tg.track.free_wavenumbers(slab, [500.0]).shape == (1, 1)
+    assert np.isnan(tg.track.free_wavenumbers(slab, [1.0, 10.0])).all()  # below the rail's cut-on
 
 
 def test_strip_compliance_with_viscous_ground_damping():

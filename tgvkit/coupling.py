@@ -38,8 +38,6 @@ truncated tail of the gamma integral costs nothing.
 
 from __future__ import annotations
 
-import dataclasses
-import functools
 import math
 import warnings
 
@@ -51,7 +49,8 @@ from . import _validate
 from . import constants as C
 from ._kernels import coupling as _kc
 from ._labels import coord, stamp
-from .ground import GridWarning, GroundTable, TableTooLarge, kernel_arrays, phase_velocities, static_constants, tabulate
+from .ground import (GridWarning, GroundTable, TableTooLarge, damped, kernel_arrays, phase_velocities, static_constants,
+                     tabulate)
 from .params import Ground
 
 __all__ = ["STRIP_LOADS", "strip_compliance", "strip_integral", "strip_quadrature", "transfer_quadrature",
@@ -320,26 +319,6 @@ def _pole_segments(edges, steps, gamma, width, rows):
     return out_e, out_s
 
 
-@functools.lru_cache(maxsize=32)
-def damped(ground: Ground) -> Ground:
-    """The ground with every loss factor below :data:`tgvkit.constants.LOSS_FACTOR_FLOOR_ELASTIC` raised to it.
-
-    The strip integrals of an elastic ground have the surface-wave poles on
-    the real axis; with this small loss they are resolved peaks, and the
-    result is the limit of vanishing damping to within about the floor
-    (``tests/test_critical_speed.py``). Other grounds are returned unchanged.
-    """
-    floor = C.LOSS_FACTOR_FLOOR_ELASTIC
-    if ground.min_loss_factor >= floor:
-        return ground
-
-    def lift(layer):
-        return layer if layer.loss_factor >= floor else dataclasses.replace(layer, loss_factor=floor)
-
-    base = ground.base if ground.rigid_base else lift(ground.base)
-    return dataclasses.replace(ground, layers=tuple(lift(layer) for layer in ground.layers), base=base)
-
-
 def note_floor(result, ground):
     """Record in ``result.attrs`` the loss factor the coupling gave an elastic ``ground`` (:func:`damped`)."""
     if ground is not None and ground.min_loss_factor < C.LOSS_FACTOR_FLOOR_ELASTIC:
@@ -364,8 +343,8 @@ def strip_integral(ground: Ground, beta, omega, half_width: float, *, load="vert
     beta = np.ascontiguousarray(beta, dtype=float)
     omega = np.ascontiguousarray(np.asarray(omega, dtype=float) * np.ones_like(beta))
     b = float(half_width)
-    ground = damped(ground)
     table = _ground_table(table, ground, 0.0)
+    ground = damped(ground)
     edges, steps = strip_quadrature(ground, beta, omega, b, refinement=refinement, graded=mode != 1)
     if static_only is not None and load != "rocking":
         edges[np.asarray(static_only, dtype=bool)] = 0.0
@@ -581,8 +560,8 @@ def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, 
     omega = np.ascontiguousarray(np.asarray(omega, dtype=float) * np.ones_like(beta))
     ys = np.ascontiguousarray(np.atleast_1d(np.asarray(offsets, dtype=float)))
     b = float(half_width)
-    ground = damped(ground)
     table = _ground_table(table, ground, depth)
+    ground = damped(ground)
     subtract = mode == 0 and float(depth) == 0.0
     args, rcv = _arrays(ground, depth)
     kappa2 = np.ascontiguousarray((omega / ground.min_rayleigh_speed) ** 2)

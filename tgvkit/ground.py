@@ -25,7 +25,7 @@ from .params import Ground, Layer
 
 __all__ = ["Layer", "Ground", "rayleigh_speed", "flexibility", "vertical_compliance", "dispersion", "phase_velocities", "secular", "mode_count",
            "kernel_arrays", "point_load_response", "load_response", "default_grid", "GridWarning",
-           "strip_compliance", "GroundTable", "tabulate", "static_constants", "TableTooLarge"]
+           "strip_compliance", "GroundTable", "tabulate", "static_constants", "TableTooLarge", "damped"]
 
 COMPONENTS = ("x", "y", "z")
 
@@ -269,9 +269,17 @@ def secular(ground: Ground, phase_velocity, frequency) -> np.ndarray:
     """
     alpha, beta, rho, d = _wave_arrays(ground)
     c = np.atleast_1d(np.asarray(phase_velocity, dtype=float))
-    if np.any(~(c > 0)):
-        raise ValueError("phase_velocity must be > 0")
-    w = np.ascontiguousarray(2 * np.pi * np.broadcast_to(np.asarray(frequency, dtype=float), c.shape)).ravel()
+    if np.any(~(c > 0)) or not np.all(np.isfinite(c)):
+        raise ValueError("phase_velocity must be finite and > 0")
+    f = np.asarray(frequency, dtype=float)
+    if not np.all(np.isfinite(f)) or np.any(f <= 0):
+        raise ValueError(f"secular: frequency must be finite and > 0 [Hz]; got {frequency!r}")
+    try:
+        f = np.broadcast_to(f, c.shape)
+    except ValueError:
+        raise ValueError(f"secular: frequency must be one value or one per phase velocity ({c.size}); got "
+                         f"{f.size}") from None
+    w = np.ascontiguousarray(2 * np.pi * f).ravel()
     out = np.empty(c.size)
     _kd.secular_grid(np.ascontiguousarray(c.ravel()), w, alpha, beta, rho, d, out)
     return out.reshape(c.shape)
@@ -285,14 +293,15 @@ SERIAL_DISPERSION = 256
 def mode_count(ground: Ground, frequency) -> np.ndarray:
     """About how many Rayleigh-type modes propagate below the half-space's shear wave speed at each frequency.
 
-    A layer of thickness h adds a guided P-SV mode each time its vertical
-    S wavenumber ``omega sqrt(1/beta^2 - 1/beta_hs^2)`` grows by about
-    ``pi / h``, twice as often as SH: ``N ~ 2 f sum h sqrt(1/beta^2 - 1/beta_hs^2)``
-    (layers faster than the half-space add none). An estimate for sizing
-    the root search, not a count.
+    A layer of thickness h adds a guided P-SV mode each time its vertical S
+    or P wavenumber (``omega sqrt(1/v^2 - 1/beta_hs^2)``, v its S or P speed)
+    grows by about ``pi / h``: ``N ~ 2 f sum h (sqrt(1/beta^2 - 1/beta_hs^2) +
+    sqrt(1/alpha^2 - 1/beta_hs^2))`` (a speed above the half-space's shear
+    speed adds none). An estimate for sizing the root search, not a count.
     """
     alpha, beta, rho, d = _wave_arrays(ground)
-    slow = np.sqrt(np.maximum(1 / beta[:-1] ** 2 - 1 / beta[-1] ** 2, 0.0))
+    slow = (np.sqrt(np.maximum(1 / beta[:-1] ** 2 - 1 / beta[-1] ** 2, 0.0))
+            + np.sqrt(np.maximum(1 / alpha[:-1] ** 2 - 1 / beta[-1] ** 2, 0.0)))
     return 2 * np.asarray(frequency, dtype=float) * float(np.sum(d * slow))
 
 
@@ -455,6 +464,26 @@ class GroundTable:
         return out
 
 
+@functools.lru_cache(maxsize=32)
+def damped(ground: Ground) -> Ground:
+    """The ground with every loss factor below :data:`tgvkit.constants.LOSS_FACTOR_FLOOR_ELASTIC` raised to it.
+
+    The strip integrals of an elastic ground have the surface-wave poles on
+    the real axis; with this small loss they are resolved peaks, and the
+    result is the limit of vanishing damping to within about the floor
+    (``tests/test_critical_speed.py``). Other grounds are returned unchanged.
+    """
+    floor = C.LOSS_FACTOR_FLOOR_ELASTIC
+    if ground.min_loss_factor >= floor:
+        return ground
+
+    def lift(layer):
+        return layer if layer.loss_factor >= floor else dataclasses.replace(layer, loss_factor=floor)
+
+    base = ground.base if ground.rigid_base else lift(ground.base)
+    return dataclasses.replace(ground, layers=tuple(lift(layer) for layer in ground.layers), base=base)
+
+
 def tabulate(ground: Ground, *, wavenumber_range, max_phase_velocity, receiver_depth=0.0,
              points_per_width=4.0) -> GroundTable:
     """Tabulate the ground's response to vertical surface loads for reuse across speeds (issue 4, item 3).
@@ -495,7 +524,8 @@ def tabulate(ground: Ground, *, wavenumber_range, max_phase_velocity, receiver_d
         raise ValueError(f"wavenumber_range must satisfy 0 < k_min < k_max < inf [rad/m]; got {wavenumber_range!r}")
     v_max = _validate.positive("tabulate", "max_phase_velocity", max_phase_velocity)
     ppw = _validate.positive("tabulate", "points_per_width", points_per_width)
-    eta = max(ground.min_loss_factor, C.LOSS_FACTOR_FLOOR_TABLE)
+    # (an elastic ground is tabulated as the coupling evaluates it, at the floor loss factor: damped)
+    eta = max(damped(ground).min_loss_factor, C.LOSS_FACTOR_FLOOR_TABLE)
     step = eta / (2 * ppw)
     v0 = 0.1 * ground.min_shear_wave_speed
     # the nodes lie on one lattice per ground (ln k = i step, i whole), so that two tables of the same ground
@@ -512,7 +542,7 @@ def tabulate(ground: Ground, *, wavenumber_range, max_phase_velocity, receiver_d
     lnk = step * (i_lo + np.arange(nk))
     lnk0 = float(lnk[0])
     s = step * np.arange(ns)
-    arrays = kernel_arrays(ground, 0.0, receiver_depth)
+    arrays = kernel_arrays(damped(ground), 0.0, receiver_depth)
     values = np.empty((_kt.N_TABLE, nk, ns), dtype=np.complex128)
     _kt.build(lnk, s, v0, arrays["h"], arrays["lam"], arrays["mu"], arrays["rho"], arrays["eta"],
               arrays["half_space"], arrays["damping"], arrays["omega_ref"], arrays["src"], arrays["rcv"], values)

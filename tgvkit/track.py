@@ -244,7 +244,7 @@ def support_loss_factor(track, omega) -> float:
     give their value at this omega, not at their reference frequency.
     """
     t = _equivalent(track)
-    w = max(abs(float(omega)), 1e-9)
+    w = max(abs(_validate.number("support_loss_factor", "omega", omega)), 1e-9)
     elements = [(t.rail_loss_factor, 0.0, 1.0), (t.pad_loss_factor, t.pad_damping, t.pad_stiffness)]
     if hasattr(t, "ballast_loss_factor"):
         elements.append((t.ballast_loss_factor, t.ballast_damping, t.ballast_stiffness))
@@ -496,7 +496,8 @@ def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers
     if table is not None and not isinstance(table, GroundTable):
         raise TypeError(f"table must be a GroundTable; got {type(table).__name__}")
     if ground is not None and table is None and (method == "tabulated" or (method == "auto" and speeds.size > 2)):
-        table = ground_table(track, ground, speeds, load_frequency=f, x_extent=extent, wavenumbers=wavenumbers)
+        with _warnings_once():
+            table = ground_table(track, ground, speeds, load_frequency=f, x_extent=extent, wavenumbers=wavenumbers)
     if method == "direct":
         table = None
     if wavenumbers is not None:
@@ -624,7 +625,7 @@ CONE_LEVELS = 3
 
 
 @functools.lru_cache(maxsize=16)
-def _mode_curves(ground, modes=3):
+def _mode_curves(ground, modes=6):
     """ln f [Hz] on 0.05-500 Hz and the first ``modes`` phase velocities there (NaN below cut-off)."""
     from .ground import phase_velocities
 
@@ -641,14 +642,17 @@ def _cones(ground, speed):
         return []
     lnf, c = _mode_curves(ground)
     found = []
+    # (mode 0 first: the grading above goes to its cone)
     for m in range(c.shape[1]):
         d = c[:, m] - speed
         for i in np.flatnonzero(np.isfinite(d[:-1]) & np.isfinite(d[1:]) & (d[:-1] * d[1:] < 0)):
             j = np.clip(np.arange(i - 1, i + 3), 0, lnf.size - 1)
             ok = np.isfinite(d[j])
             x, y = lnf[j][ok], d[j][ok]
-            poly = np.polynomial.Polynomial.fit(x, y, min(3, x.size - 1))
-            roots = [r.real for r in poly.roots() if abs(r.imag) < 1e-12 and lnf[i] <= r.real <= lnf[i + 1]]
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")  # a badly conditioned fit falls back to linear interpolation
+                poly = np.polynomial.Polynomial.fit(x, y, min(3, x.size - 1))
+                roots = [r.real for r in poly.roots() if abs(r.imag) < 1e-12 and lnf[i] <= r.real <= lnf[i + 1]]
             t = roots[0] if roots else lnf[i] + (lnf[i + 1] - lnf[i]) * d[i] / (d[i] - d[i + 1])
             found.append(2 * np.pi * math.exp(t) / speed)
     return found
@@ -660,12 +664,20 @@ def _deflection_nodes(track, ground, speed, points_per_decade=None):
     k_eff, _ = _winkler_parameters(track)
     beta_track = (k_eff / t.rail_bending_stiffness) ** 0.25
     lo, mid, hi = 1e-6 * beta_track, 1e-2 * beta_track, 40.0 * beta_track
+    lateral = isinstance(track, LateralTrack)
     if points_per_decade is None:
         points_per_decade = DEFLECTION_POINTS_PER_DECADE["rigid" if ground is None else "ground"]
+        # near and above the half-space's shear wave speed the leaky waves and the crowded modes, and for a
+        # lateral load the Love waves (whose cones are not placed), need a finer quadrature: 4 times
+        if ground is not None and (lateral or (not ground.rigid_base
+                                               and speed > 0.9 * ground.base.shear_wave_speed)):
+            points_per_decade = 4 * points_per_decade
     n = _validate.positive("rail_deflection", "points_per_decade", points_per_decade)
-    # (beyond the decoupled wavenumber the ground's dynamics do not reach the rail)
-    cones = [b for b in _cones(ground, speed) if b < decoupled_wavenumber(track)]
-    breaks = [b * math.exp(sign * 0.1 * 0.5**j) for b in cones for j in range(CONE_LEVELS) for sign in (-1, 1)]
+    # (beyond the decoupled wavenumber the ground's dynamics do not reach the rail; a lateral load's cones
+    # are those of the Love waves)
+    cones = [] if lateral else [b for b in _cones(ground, speed) if b < decoupled_wavenumber(track)]
+    # graded panel edges about the fundamental mode's cone, one edge at each higher mode's (weaker) cone
+    breaks = [b * math.exp(sign * 0.1 * 0.5**j) for b in cones[:1] for j in range(CONE_LEVELS) for sign in (-1, 1)]
     breaks += cones
     low = _log_gauss(lo, mid, min(n, DEFLECTION_POINTS_PER_DECADE["low"]), breaks=breaks)
     high = _log_gauss(mid, hi, n, breaks=breaks)
@@ -706,9 +718,7 @@ def rail_deflection(track, ground, speed, *, points_per_decade=None) -> np.ndarr
     there (:func:`tgvkit.coupling.damped`).
     """
     _check(track, ground)
-    speeds = np.atleast_1d(np.asarray(speed, dtype=float))
-    if not np.all(np.isfinite(speeds)) or np.any(speeds < 0):
-        raise ValueError(f"speed must be finite and >= 0 [m/s]; got {speed!r}")
+    speeds = _speeds("rail_deflection", speed)
     return _deflection(track, ground, speeds, points_per_decade)[0]
 
 
@@ -794,7 +804,7 @@ def critical_speed(track, ground, *, definition="coupled", speeds=None, toleranc
         ds.attrs["definition"] = "crossing"
         return stamp(ds, track=track, ground=ground)
     if speeds is None:
-        if ground is not None:
+        if ground is not None and not isinstance(track, LateralTrack):
             reference = crossing(track, ground)["speed"]
             grid = np.linspace(0.6, 1.15, 9) * reference
             if not np.isfinite(reference):
@@ -803,13 +813,18 @@ def critical_speed(track, ground, *, definition="coupled", speeds=None, toleranc
         else:
             k_eff, m = _winkler_parameters(track)
             t = _equivalent(track)
-            mass = m + (getattr(t, "sleeper_mass", 0.0) or 0.0) + (getattr(t, "slab_mass", 0.0) or 0.0)
+            # (on a rigid foundation a slab does not move: the rail and the sleepers ride on the pads)
+            mass = m + (getattr(t, "sleeper_mass", 0.0) or 0.0)
             grid = np.linspace(0.5, 1.5, 21) * winkler_critical_speed(k_eff, t.rail_bending_stiffness, mass)
     else:
         grid = np.unique(np.asarray(speeds, dtype=float))
         if grid.size < 3 or not np.all(np.isfinite(grid)) or np.any(grid <= 0):
             raise ValueError(f"speeds must hold 3 or more distinct finite speeds > 0 [m/s]; got {speeds!r}")
     with _warnings_once():
+        if ground is None and support_loss_factor(track, 1.0) == 0:
+            warnings.warn("critical_speed: an undamped track on a rigid foundation has an unbounded deflection at "
+                          "its critical speed; the peak found is that of the quadrature, not a physical value",
+                          GridWarning, stacklevel=3)
         values = np.abs(_deflection(track, ground, grid)[0])
         seen = dict(zip(grid.tolist(), values.tolist()))
         terms = {}
@@ -833,7 +848,8 @@ def critical_speed(track, ground, *, definition="coupled", speeds=None, toleranc
             best = float(result.x) if -result.fun >= values[i] else float(grid[i])
         if best not in terms:
             terms[best] = _deflection(track, ground, np.array([best]))[1][0]
-        static = float(abs(_deflection(track, ground, np.array([0.0]))[0][0]))
+        # the limit c -> 0+ (a hysteretic element at rest, c = 0 exactly, would be elastic: tgvkit.damping)
+        static = float(abs(_deflection(track, ground, np.array([1e-6 * grid[0]]))[0][0]))
         # the wave that dominates: the largest term beta |Re alpha| of the integral per ln beta
         beta, alpha = terms[best]
         beta_peak = float(beta[int(np.argmax(beta * np.abs(alpha)))])
@@ -851,7 +867,7 @@ def critical_speed(track, ground, *, definition="coupled", speeds=None, toleranc
          "peak_deflection": scalar(peak, attrs={"units": "m N-1", "long_name": "rail deflection at the critical "
                                                "speed"}),
          "static_deflection": scalar(static, attrs={"units": "m N-1", "long_name": "rail deflection under a "
-                                                   "load at rest"}),
+                                                   "load creeping at 1e-6 of the slowest speed (c -> 0+)"}),
          "amplification": scalar(peak / static, attrs={"units": "1", "long_name": "peak over static "
                                                        "deflection"})},
         coords={"speed": coord("speed", curve[:, 0])},
@@ -1051,7 +1067,8 @@ def free_wavenumbers(track, frequency, *, foundation="rigid") -> np.ndarray:
         raise ValueError(f"foundation must be one of {FOUNDATIONS}; got {foundation!r}")
     track = _equivalent(track)
     bare = _undamped(track)
-    degree = 2 if isinstance(track, SlabTrack) else 1
+    # (with the interface fixed a slab track keeps only the rail's bending: one beam)
+    degree = 2 if isinstance(track, SlabTrack) and foundation == "free" else 1
     scale = track.pad_stiffness / track.rail_bending_stiffness  # a typical beta^4
     nodes = np.arange(degree + 1, dtype=float)
     w = 2 * np.pi * freq
@@ -1101,10 +1118,19 @@ def crossing(track, ground, *, frequency_range=(0.05, 500.0), samples=400, toler
     _check(track, ground)
     if ground is None:
         raise ValueError("crossing needs a ground (the rigid foundation has no surface waves)")
-    lo, hi = (_validate.positive("crossing", "frequency_range", value) for value in frequency_range)
+    if isinstance(track, LateralTrack):
+        raise ValueError("crossing: a lateral track meets the ground's Love waves, which tgvkit does not solve for; "
+                         "use definition='coupled' with speeds")
+    try:
+        lo, hi = (_validate.positive("crossing", "frequency_range", value) for value in frequency_range)
+    except (TypeError, ValueError) as err:
+        raise ValueError(f"crossing.frequency_range must be two frequencies > 0 [Hz], increasing; got "
+                         f"{frequency_range!r}") from err
     if not lo < hi:
         raise ValueError(f"frequency_range must be increasing; got {frequency_range!r}")
-    freq = np.geomspace(lo, hi, int(samples))
+    samples = _validate.count("crossing", "samples", samples, minimum=2)
+    tolerance = _validate.positive("crossing", "tolerance", tolerance)
+    freq = np.geomspace(lo, hi, samples)
 
     def difference(f):
         f = np.atleast_1d(f)
@@ -1112,7 +1138,7 @@ def crossing(track, ground, *, frequency_range=(0.05, 500.0), samples=400, toler
 
     diff = difference(freq)
     for i in range(freq.size - 1):
-        if np.isfinite(diff[i]) and np.isfinite(diff[i + 1]) and diff[i] < 0 <= diff[i + 1]:
+        if np.isfinite(diff[i]) and np.isfinite(diff[i + 1]) and diff[i] * diff[i + 1] <= 0 and diff[i] != diff[i + 1]:
             f = brentq(lambda x: float(difference(x)[0]), freq[i], freq[i + 1], rtol=tolerance,
                        xtol=tolerance * freq[i])
             c = float(_free_phase_velocity(track, [f], "free")[0])

@@ -734,8 +734,8 @@ def critical_speed(track, ground, *, definition="coupled", speeds=None, toleranc
 
     ``definition="coupled"``: the speed of the largest rail deflection under a
     constant moving load on the coupled, damped track and ground
-    (:func:`rail_deflection`), found by a sweep over ``speeds`` (default: 9
-    speeds from 0.6 to 1.15 times the crossing speed on a ground, from 0.5 to
+    (:func:`rail_deflection`), found by a sweep over ``speeds`` (default: 8
+    speeds from 0.7 to 1.08 times the crossing speed on a ground, from 0.5 to
     1.5 times the Winkler speed of seed 001 eq. 14 on a rigid foundation) and
     refined by Brent's method. It is the speed a train feels. Coupling the
     two systems makes their dispersion branches repel where they would cross,
@@ -806,7 +806,7 @@ def critical_speed(track, ground, *, definition="coupled", speeds=None, toleranc
     if speeds is None:
         if ground is not None and not isinstance(track, LateralTrack):
             reference = crossing(track, ground)["speed"]
-            grid = np.linspace(0.6, 1.15, 9) * reference
+            grid = np.linspace(0.7, 1.08, 8) * reference
             if not np.isfinite(reference):
                 raise ValueError("critical_speed: no crossing of the free track and the ground's fundamental mode "
                                  "to centre the sweep on; give speeds")

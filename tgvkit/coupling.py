@@ -464,7 +464,7 @@ def strip_compliance(ground: Ground, wavenumber_x, frequency=0.0, *, half_width,
     da = xr.DataArray(values, dims=("wavenumber_x",), coords={"wavenumber_x": coord("wavenumber_x", beta)},
                       name="strip_compliance",
                       attrs={"units": "N-1" if load == "rocking" else "m2 N-1", "long_name": long_name})
-    return stamp(da, ground=ground, half_width=b, speed=c, frequency=f, load=load)
+    return note_floor(stamp(da, ground=ground, half_width=b, speed=c, frequency=f, load=load), ground)
 
 
 # --------------------------------------------------------------------------- transfer to the offsets

@@ -843,8 +843,9 @@ def critical_speed(track, ground, *, definition="coupled", speeds=None, toleranc
                 terms[float(c)] = alpha[0]
                 return -seen[float(c)]
 
+            # (scipy's bounded search stops within about xatol / 3 of the optimum: ask for 2 tolerances)
             result = minimize_scalar(negative, bounds=(grid[i - 1], grid[i + 1]), method="bounded",
-                                     options={"xatol": tolerance * grid[i]})
+                                     options={"xatol": 2 * tolerance * grid[i]})
             best = float(result.x) if -result.fun >= values[i] else float(grid[i])
         if best not in terms:
             terms[best] = _deflection(track, ground, np.array([best]))[1][0]

@@ -507,7 +507,7 @@ def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers
     with _warnings_once():
         for i, c in enumerate(progress(speeds, "moving load")):
             beta, step = (wavenumbers if wavenumbers is not None
-                          else default_wavenumbers(track, ground, c, f, x_extent=extent, graded=False))
+                          else default_wavenumbers(track, ground, c, f, x_extent=extent, graded=ground is not None))
             omega = 2 * np.pi * f - beta * c
             rec = wavenumber_receptance(track, ground, beta, omega, table=table)
             rail[i] = _to_space(rec["rail"], beta, step, xs)
@@ -549,14 +549,18 @@ def _rigid_receptance(track, freq, xs):
         supports = supports - np.einsum("fi,fi->f", k[:, 0, 1:], np.linalg.solve(k[:, 1:, 1:], k[:, 1:, 0][..., None])[..., 0])
     ei = t.rail_bending_stiffness * _factor(t, t.rail_loss_factor, w)
     kappa4 = -supports / ei
-    # the root with -pi/4 < arg <= 0 (Im kappa^4 <= 0 for a passive track); a negative real kappa^4 (no damping,
-    # below cut-on) is taken at arg -pi, its limit from below, whatever the sign of its zero imaginary part
-    kappa4 = kappa4.astype(complex)
+    # the root with -pi/4 < arg <= 0 (Im kappa^4 <= 0 for a passive track at omega >= 0); a negative real
+    # kappa^4 (no damping, below cut-on) is taken at arg -pi, its limit from below, whatever the sign of its
+    # zero imaginary part. Negative frequencies follow from the reality of the response: conj(alpha(|omega|))
+    negative = w < 0
+    kappa4 = np.where(negative, np.conj(kappa4), kappa4).astype(complex)
+    ei = np.where(negative, np.conj(ei), ei)
     theta = np.where((kappa4.imag == 0) & (kappa4.real < 0), -np.pi, np.angle(kappa4))
     kappa = np.abs(kappa4) ** 0.25 * np.exp(0.25j * theta)
     ax = np.abs(xs)[None, :]
     kap = kappa[:, None]
-    return -(1j * np.exp(-1j * kap * ax) + np.exp(-kap * ax)) / (4 * ei[:, None] * kap**3)
+    out = -(1j * np.exp(-1j * kap * ax) + np.exp(-kap * ax)) / (4 * ei[:, None] * kap**3)
+    return np.where(negative[:, None], np.conj(out), out)
 
 
 def receptance(track, ground, frequency, *, speed=0.0, x=0.0, wavenumbers=None) -> xr.Dataset:

@@ -310,25 +310,23 @@ def _load_cached(file: str, text: str):
     trains_ = data.get("trains")
     if trains_ is not None and not isinstance(trains_, list):
         raise DatabaseError(f"{file}: trains must be a list of train entries; got {_show(trains_)}")
-    entries, keys = {}, {}
-    for i, entry in enumerate(data["vehicles"]):
-        parsed = _parse_vehicle(i, entry)
-        name = parsed["vehicle"].name
-        if _key(name) in keys:
-            raise DatabaseError(f"vehicle entry {i + 1} ({name!r}): the name is used twice (as {keys[_key(name)]!r}; "
-                                f"names are compared in any case and spacing)")
-        keys[_key(name)] = name
-        entries[name] = parsed
-    consists, keys = {}, {}
-    for i, entry in enumerate(trains_ or []):
-        parsed = _parse_train(i, entry, entries)
-        name = parsed["train"].name
-        if _key(name) in keys:
-            raise DatabaseError(f"train entry {i + 1} ({name!r}): the name is used twice (as {keys[_key(name)]!r}; "
-                                f"names are compared in any case and spacing)")
-        keys[_key(name)] = name
-        consists[name] = parsed
+    entries = _unique("vehicle", [_parse_vehicle(i, entry) for i, entry in enumerate(data["vehicles"])])
+    consists = _unique("train", [_parse_train(i, entry, entries) for i, entry in enumerate(trains_ or [])])
     return entries, consists
+
+
+def _unique(kind, parsed_entries):
+    """``{name: parsed}`` of the ``kind`` ("vehicle" or "train") entries; a name used twice (in any case and
+    spacing) raises DatabaseError."""
+    out, keys = {}, {}
+    for i, parsed in enumerate(parsed_entries):
+        name = parsed[kind].name
+        if _key(name) in keys:
+            raise DatabaseError(f"{kind} entry {i + 1} ({name!r}): the name is used twice (as {keys[_key(name)]!r}; "
+                                f"names are compared in any case and spacing)")
+        keys[_key(name)] = name
+        out[name] = parsed
+    return out
 
 
 def _load(file, owner: str, argument: str):

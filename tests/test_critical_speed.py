@@ -55,7 +55,7 @@ def test_free_track_goes_to_zero_speed_at_zero_frequency():
 
 
 def test_coupled_lies_below_the_crossing_by_more_on_softer_ground():
-    # branch repulsion: measured gaps 1.3 % (half-space), 2.4 % (layered), 5.6 % (15 MPa top layer)
+    # branch repulsion: measured gaps 1.3 % (half-space), 2.4 % (layered), 5.5 % (15 MPa top layer)
     gaps = []
     for ground in (tg.examples.traincritspeed_half_space(0.05), tg.examples.traincritspeed_ground(0.05),
                    soft_top(0.05)):
@@ -87,7 +87,7 @@ def test_coupled_result_is_a_curve_with_its_peak():
 
 
 def test_elastic_soil_continues_the_damped_values():
-    # measured: 76.08 (0.1), 76.32 (0.05), 76.42 (0.02), 76.45 (0.01), 76.44 (0.005), 76.43 (elastic): the
+    # measured: 76.05 (0.1), 76.31 (0.05), 76.42 (0.02), 76.45 (0.01), 76.47 (0.005), 76.48 (elastic): the
     # tolerance of the search is 1e-3
     speeds = {eta: float(tg.track.critical_speed(TRACK, tg.examples.traincritspeed_ground(eta))["critical_speed"])
               for eta in (0.1, 0.02, 0.005, 0.0)}

@@ -747,12 +747,12 @@ def critical_speed(track, ground, *, definition="coupled", speeds=None, toleranc
     largest deflection, lies below the crossing. With TrainCritSpeed's track
     and a soil loss factor of 0.05 it is 1.3 % below on its 30 MPa
     half-space (68.8 against 69.7 m/s), 2.4 % on its layered soil (76.3
-    against 78.2 m/s) and 5.6 % with a 15 MPa top layer (67.2 against
+    against 78.2 m/s) and 5.5 % with a 15 MPa top layer (67.3 against
     71.2 m/s): the gap grows with the ground's softness against the track
     (``tests/test_critical_speed.py``). An elastic ground is evaluated with
     the loss factor :data:`tgvkit.constants.LOSS_FACTOR_FLOOR_ELASTIC`
     (``attrs["ground_loss_factor_floor"]``); its critical speed continues
-    the damped ones (76.43 m/s on the layered soil, 76.44 at 0.005).
+    the damped ones (76.48 m/s on the layered soil, 76.47 at 0.005).
 
     Parameters
     ----------

@@ -10,7 +10,8 @@ Two hypothesis profiles, chosen by the environment variable ``HYPOTHESIS_PROFILE
 
 - ``ci`` (default): a few examples per property, derandomized (the same cases on every run), the whole
   file in well under a minute;
-- ``long``: a hundred times as many, random, for hunting failures (about 15 minutes on two cores)::
+- ``long``: a hundred times as many (about 19 000 in all), random, for hunting failures (about five
+  minutes on two cores)::
 
       HYPOTHESIS_PROFILE=long python -m pytest tests/test_properties.py --hypothesis-show-statistics
 
@@ -305,8 +306,9 @@ def test_compliance_is_continuous_at_k_zero(ground, f, exponent):
 
 
 @pytest.mark.xfail(strict=True, reason="_kernels/ground.py _psv_exact, omega = 0: the static Papkovich-Neuber basis "
-                   "exp(-+k z), z exp(-+k z) of a layer becomes degenerate as k h -> 0 (error ~ 1e-16/(k h), "
-                   "then a ZeroDivisionError below k ~ 1e-15); only k = 0 itself is special-cased")
+                   "exp(-+k z), z exp(-+k z) of a layer becomes degenerate as k h -> 0 (for h = 10 m: 1e-4 off "
+                   "at k = 1e-7, 1e-2 at 1e-8, 100 % at 1e-9; then a ZeroDivisionError, a SystemError from "
+                   "numba, below k ~ 1e-15); only k = 0 itself is special-cased")
 @budget(0.5)
 @example(ground=SEED_GROUND, exponent=16.0)
 @given(ground=grounds, exponent=st.floats(9.0, 300.0))
@@ -430,26 +432,34 @@ def test_rail_deflection_on_a_ground_is_positive_softer_and_continuous(track, gr
     assert abs(w[1] / w[0] - 1) <= 5 * delta
 
 
-# the seed 000 track on a soft homogeneous half-space (cS = 36.5 m/s) at 5 m/s: moving_load gives
-# 6.05e-8 m/N at x = 0, rail_deflection 6.975e-8; moving_load's own value converges to the latter as the
-# x range grows (x = +-40 m: 6.950e-8, +-320 m: 6.972e-8, +-2560 m: 6.974e-8)
+# the seed 000 track on a soft homogeneous half-space (cS = 36.5 m/s) at 5 m/s: moving_load gave (before
+# ffc3be1) 6.05e-8 m/N at x = 0, rail_deflection 6.975e-8; moving_load's own value converged to the
+# latter as the x range grew (x = +-40 m: 6.950e-8, +-320 m: 6.972e-8, +-2560 m: 6.974e-8). Since ffc3be1
+# (the graded grid at beta = 0 on a ground) it is 6.9705e-8
 SOFT_HALF_SPACE = tg.Ground((), tg.Layer(INF, 5e6, 0.25, 1500.0, 0.125))
+# what ffc3be1 leaves: a 2 m crust of 100 MPa over a 5 MPa half-space, seed 000 track at 5 m/s: moving_load at
+# x = [0] is 1.16 % above rail_deflection (2.98e-8 m/N); with x reaching 320 m the two agree to 1e-5
+STIFF_CRUST = tg.Ground((tg.Layer(2.0, 1e8, 0.25, 1500.0, 0.1),), tg.Layer(INF, 5e6, 0.25, 1500.0, 0.1))
 
 
-# (found by this property, fixed in track.py moving_load: the midpoint grid's period of 8 m for x = [0] let the
-# periodic images of the 1/r quasi-static field bias w(0) by up to ~13 %; on a ground it now uses the grid graded
-# towards beta = 0)
+@pytest.mark.xfail(strict=True, reason="track.py default_wavenumbers: the beta step is 2 pi / (8 x_extent) with "
+                   "x_extent = max(|x|, 1 m) (moving_load), so x = [0] repeats the field every 8 m; on a ground the "
+                   "field under the track is still sizeable there (MODEL.md section 6) and its periodic images bias "
+                   "w(0): 13 % before ffc3be1 (images of the 1/r tail near beta = 0, now graded), still up to "
+                   "~1.6 % after it (15 % of random cases above 1 %)")
 @budget(0.3)
 @example(track=SEED_TRACK, ground=SOFT_HALF_SPACE, u=0.0)
+@example(track=SEED_TRACK, ground=STIFF_CRUST, u=0.0)
 @given(track=tracks, ground=grounds, u=st.floats(0.0, 1.0))
 def test_moving_load_at_one_point_on_a_ground_agrees_with_rail_deflection(track, ground, u):
-    # the same integral w(0) = (1/2 pi) int alpha(beta, -beta c) d beta by two quadratures, each documented to
-    # converge to ~1e-4 (rail_deflection: Gauss-Legendre in ln beta; moving_load: its default grid): 1%
+    # the same integral w(0) = (1/2 pi) int alpha(beta, -beta c) d beta by two quadratures: rail_deflection
+    # (Gauss-Legendre in ln beta, documented to 1e-4) and moving_load's default grid (tail 3e-5); 1e-3 is the
+    # accuracy the package asks of its own approximations (the tabulated ground, moving_load's docstring)
     top = min(60.0, 0.7 * ground.min_rayleigh_speed)
     assume(top > 5.0)
     c = 5.0 + u * (top - 5.0)
     moving = tg.track.moving_load(track, ground, c, x=[0.0])["rail"].values[0]
-    assert moving.real == pytest.approx(tg.track.rail_deflection(track, ground, [c])[0], rel=1e-2)
+    assert moving.real == pytest.approx(tg.track.rail_deflection(track, ground, [c])[0], rel=1e-3)
 
 
 @budget(0.5)

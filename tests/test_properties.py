@@ -413,15 +413,20 @@ def test_static_and_moving_deflection_on_a_rigid_foundation(track, c, x):
     assert moving.real == pytest.approx(deflection, rel=1e-3)
 
 
+def subcritical_speed(ground, u):
+    """A speed from 5 m/s to 0.7 times the smallest Rayleigh speed (at most 60 m/s), at fraction u of the range:
+    below every surface-wave mode, so below the critical speed (the track alone is critical at several hundred
+    m/s). Grounds too slow for such a range are skipped."""
+    top = min(60.0, 0.7 * ground.min_rayleigh_speed)
+    assume(top > 5.0)
+    return 5.0 + u * (top - 5.0)
+
+
 @budget(0.3)
 @example(track=SEED_TRACK, ground=SEED_GROUND, u=0.5)
 @given(track=tracks, ground=grounds, u=st.floats(0.0, 1.0))
 def test_rail_deflection_on_a_ground_is_positive_softer_and_continuous(track, ground, u):
-    # speeds from 5 m/s to 0.7 times the smallest Rayleigh speed (at most 60 m/s): below every surface-wave
-    # mode, so below the critical speed (the track alone is critical at several hundred m/s)
-    top = min(60.0, 0.7 * ground.min_rayleigh_speed)
-    assume(top > 5.0)
-    c = 5.0 + u * (top - 5.0)
+    c = subcritical_speed(ground, u)
     delta = 2e-3
     w = tg.track.rail_deflection(track, ground, [c, c * (1 + delta)])
     assert np.isfinite(w).all() and (w > 0).all()
@@ -455,9 +460,7 @@ def test_moving_load_at_one_point_on_a_ground_agrees_with_rail_deflection(track,
     # the same integral w(0) = (1/2 pi) int alpha(beta, -beta c) d beta by two quadratures: rail_deflection
     # (Gauss-Legendre in ln beta, documented to 1e-4) and moving_load's default grid (tail 3e-5); 1e-3 is the
     # accuracy the package asks of its own approximations (the tabulated ground, moving_load's docstring)
-    top = min(60.0, 0.7 * ground.min_rayleigh_speed)
-    assume(top > 5.0)
-    c = 5.0 + u * (top - 5.0)
+    c = subcritical_speed(ground, u)
     moving = tg.track.moving_load(track, ground, c, x=[0.0])["rail"].values[0]
     assert moving.real == pytest.approx(tg.track.rail_deflection(track, ground, [c])[0], rel=1e-3)
 

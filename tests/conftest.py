@@ -53,3 +53,5 @@ def warm_kernels():
     tg.ground.strip_compliance(ground, [0.5], 10.0, half_width=1.35)
     table = tg.ground.tabulate(ground, wavenumber_range=(0.5, 1.0), max_phase_velocity=10.0)
     table.lookup(np.array([0.7]), np.array([3.0]))
+    tg.timedomain.simulate(tg.database.vehicle("Quarter car 1 (Brussels tram)"), tg.timedomain.seed003_track(), 10.0,
+                           duration=0.002)

@@ -7,6 +7,7 @@ build a variant with :func:`dataclasses.replace`.
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass
 from typing import Union
 
@@ -59,12 +60,24 @@ class Suspension:
         Stiffness k' in series with the damper [N m-1] (eq. 2); None for eq. (1).
     loss_factor : float
         Hysteretic loss factor of the spring, >= 0.
+    damper_curve : (velocities, forces) or None
+        A non-linear dashpot (seed 002 Figure 7): its force [N] against the
+        elongation rate [m s-1] as a table, piecewise linear between the
+        points and extended linearly beyond the last two at each end.
+        Velocities strictly increasing; when they are all >= 0 the table must
+        start at (0, 0) and is extended to negative velocities by odd
+        symmetry, ``F(-v) = -F(v)``. The time-domain simulation
+        (:func:`tgvkit.timedomain.simulate`) uses the curve; the frequency
+        domain uses its linearisation about zero velocity, the slope at 0,
+        which becomes ``damping`` (give ``damping`` 0 or that slope). Not
+        with ``series_stiffness``.
     """
 
     stiffness: float
     damping: float = 0.0
     series_stiffness: float | None = None
     loss_factor: float = 0.0
+    damper_curve: tuple | None = None
 
     def __post_init__(self):
         set_ = object.__setattr__
@@ -73,6 +86,17 @@ class Suspension:
         set_(self, "loss_factor", v.positive("Suspension", "loss_factor", self.loss_factor, allow_zero=True))
         if self.series_stiffness is not None:
             set_(self, "series_stiffness", v.positive("Suspension", "series_stiffness", self.series_stiffness))
+        if self.damper_curve is not None:
+            set_(self, "damper_curve", _damper_curve(self.damper_curve))
+            if self.series_stiffness is not None:
+                raise ValueError("Suspension.damper_curve cannot be combined with series_stiffness; got both")
+            slope = _curve_slope_at_zero(*self.damper_curve)
+            if self.damping == 0:
+                set_(self, "damping", slope)
+            elif not math.isclose(self.damping, slope, rel_tol=1e-9):
+                raise ValueError(
+                    f"Suspension.damping must be 0 or the damper_curve's slope at zero velocity ({slope!r} N s/m), "
+                    f"its linearisation for the frequency domain; got damping={self.damping!r}")
         if self.stiffness == 0 and self.damping == 0:
             raise ValueError("Suspension needs a stiffness or a damping > 0; got both 0")
 
@@ -108,6 +132,47 @@ class Suspension:
         series = None if self.series_stiffness is None else f * self.series_stiffness
         return dataclasses.replace(self, stiffness=f * self.stiffness, damping=f * self.damping,
                                    series_stiffness=series)
+
+
+def _damper_curve(curve) -> tuple:
+    """The validated (velocities, forces) table of a non-linear damper, as two tuples of floats."""
+    owner = "Suspension.damper_curve"
+    try:
+        vel, force = curve
+    except (TypeError, ValueError):
+        raise ValueError(f"{owner} must be a pair (velocities [m/s], forces [N]); got {curve!r}") from None
+    vel = v.array(f"{owner} velocities", vel)
+    force = v.array(f"{owner} forces", force)
+    if vel.ndim != 1 or force.shape != vel.shape or vel.size < 2:
+        raise ValueError(f"{owner}: velocities and forces must be 1-D of the same length >= 2; got shapes "
+                         f"{vel.shape} and {force.shape}")
+    if np.any(np.diff(vel) <= 0):
+        raise ValueError(f"{owner}: velocities must be strictly increasing; got {vel.tolist()}")
+    if vel[0] >= 0:
+        if vel[0] != 0 or force[0] != 0:
+            raise ValueError(f"{owner}: a table of velocities >= 0 must start at (0, 0) (it is extended by odd "
+                             f"symmetry); got ({float(vel[0])!r}, {float(force[0])!r})")
+        vel = np.concatenate([-vel[:0:-1], vel])
+        force = np.concatenate([-force[:0:-1], force])
+    if not vel[0] < 0 < vel[-1] or abs(np.interp(0.0, vel, force)) > 1e-12 * np.max(np.abs(force)):
+        raise ValueError(f"{owner}: the table must span zero velocity with zero force there; got velocities "
+                         f"{vel.tolist()} and forces {force.tolist()}")
+    slopes = np.diff(force) / np.diff(vel)
+    if np.any(slopes < 0):
+        raise ValueError(f"{owner}: the force must not decrease with velocity (a damper dissipates); got forces "
+                         f"{force.tolist()}")
+    return tuple(float(x) for x in vel), tuple(float(x) for x in force)
+
+
+def _curve_slope_at_zero(vel, force) -> float:
+    """The slope dF/dv of the table at v = 0 (the mean of the two sides where 0 is a table point)."""
+    vel, force = np.asarray(vel), np.asarray(force)
+    slopes = np.diff(force) / np.diff(vel)
+    j = int(np.searchsorted(vel, 0.0, side="right")) - 1
+    j = min(max(j, 0), slopes.size - 1)
+    if vel[j] == 0.0 and j > 0:
+        return float(0.5 * (slopes[j - 1] + slopes[j]))
+    return float(slopes[j])
 
 
 #: Degrees of freedom of each vehicle type (seed 000 eqs. (3)-(7), Table 1), and the

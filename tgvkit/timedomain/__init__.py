@@ -1,10 +1,11 @@
-"""Time-domain vehicle/track model of seeds 003 and 004: the discretely supported rail (so far its
-frequency-domain receptance and track modes; the simulation is issue 12, items 3-6)."""
+"""Time-domain vehicle/track model of seeds 003 and 004: the discretely supported rail (its receptance and
+track modes) and the simulation of a vehicle running on it with non-linear Hertz contact."""
 
 from __future__ import annotations
 
+from .simulation import default_time_step, simulate
 from .track import (DiscreteTrack, seed003_soil, seed003_track, seed004_track, track_modes, track_receptance,
                     wolf_foundation)
 
-__all__ = ["DiscreteTrack", "seed003_soil", "seed003_track", "seed004_track", "track_modes", "track_receptance",
-           "wolf_foundation"]
+__all__ = ["DiscreteTrack", "default_time_step", "seed003_soil", "seed003_track", "seed004_track", "simulate",
+           "track_modes", "track_receptance", "wolf_foundation"]

@@ -1,0 +1,355 @@
+"""Time-domain simulation of a vehicle on the discretely supported rail (issue 12, items 3, 4 and 6).
+
+Checks against limits that do not come from the code under test: the static equilibrium (weights, Hertz's
+law in closed form), the frequency-domain model of the equivalent continuous track, the exact energy balance
+of the integration scheme, convergence with the time step and a longer track, and unilateral contact.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+import tgvkit as tg
+from tgvkit.params import GRAVITY
+from tgvkit.timedomain import DiscreteTrack, default_time_step, seed003_track, simulate
+
+from conftest import ALL_TYPES
+
+TRAM = 100.0 / 3.6  # seed 003's reference speed [m/s]
+
+
+@pytest.fixture(scope="module")
+def quarter():
+    """The reference vehicle of seed 003 Table 1 (Table 2 vehicle 1)."""
+    return tg.database.vehicle("Quarter car 1 (Brussels tram)")
+
+
+def hertz_approach(load, radius):
+    """Seed 001 eq. (29) with seed 000 eq. (10), written out here: d = (N / K_Hz)^(2/3), K_Hz = G^-1.5,
+    G = 3.86e-8 R^-0.115 (worn tyre), for one wheel's load N."""
+    g = 3.86e-8 * radius**-0.115
+    return (load / g**-1.5) ** (2.0 / 3.0)
+
+
+def finely_supported(track: DiscreteTrack, parts: int) -> DiscreteTrack:
+    """The same track with ``parts`` times as many supports, each ``1 / parts`` as stiff, damped and heavy:
+    the same support per unit length, nearly continuous."""
+    f = 1.0 / parts
+    return dataclasses.replace(track, sleeper_spacing=track.sleeper_spacing * f, pad_stiffness=track.pad_stiffness * f,
+                               pad_damping=track.pad_damping * f, sleeper_mass=track.sleeper_mass * f,
+                               ballast_stiffness=track.ballast_stiffness * f,
+                               ballast_damping=track.ballast_damping * f)
+
+
+def continuous(track: DiscreteTrack) -> tg.BallastedTrack:
+    """The continuous track (both rails, per unit length) of a discrete one on a rigid foundation."""
+    per_length = 2.0 / track.sleeper_spacing
+    return tg.BallastedTrack(rail_mass=2 * track.rail_mass, rail_bending_stiffness=2 * track.rail_bending_stiffness,
+                             rail_loss_factor=0.0, pad_stiffness=track.pad_stiffness * per_length, pad_loss_factor=0.0,
+                             sleeper_mass=track.sleeper_mass * per_length, ballast_mass=0.0,
+                             ballast_stiffness=track.ballast_stiffness * per_length, ballast_loss_factor=0.0,
+                             half_width=1.35, pad_damping=track.pad_damping * per_length,
+                             ballast_damping=track.ballast_damping * per_length)
+
+
+def harmonic(time, force, frequency, after):
+    """Complex amplitude F of ``force ~ F0 + Re(F exp(i omega t))`` fitted over ``time > after``."""
+    m = time > after
+    w = 2 * np.pi * frequency
+    basis = np.c_[np.ones(m.sum()), np.cos(w * time[m]), np.sin(w * time[m])]
+    c = np.linalg.lstsq(basis, force[m], rcond=None)[0]
+    return c[1] - 1j * c[2]
+
+
+# -- statics ----------------------------------------------------------------------------------------------------------
+
+def test_at_rest_settles_to_static_equilibrium(quarter):
+    # dropped onto the unloaded track with gravity switched on at t = 0, the damped quarter car (body bounce
+    # 1.8 Hz, 34 % damped) settles within 3 s to 1e-5 of its motion; the step resolves the 10-300 Hz transients
+    # of the settling, not the contact resonance, which the implicit scheme passes stably
+    track = seed003_track()
+    r = simulate(quarter, track, 0.0, duration=3.0, time_step=2e-4, start="unloaded", record_points=[0.0])
+    weight = quarter.total_mass * GRAVITY
+    assert r.contact_force.values[-1, 0] == pytest.approx(weight, rel=1e-4)
+    approach = r.displacement.sel(dof="wheelset1").values[-1] - r.rail_displacement.values[-1, 0]
+    assert approach == pytest.approx(hertz_approach(weight / 2, quarter.wheel_radius), rel=1e-3)
+    # the same state as the static solution that simulate starts from by default
+    s = simulate(quarter, track, 0.0, duration=0.01, record_points=[0.0])
+    np.testing.assert_allclose(r.displacement.values[-1], s.displacement.values[-1], rtol=1e-4)
+    # the ground carries the weight: the sleeper forces sum to it
+    assert s.sleeper_force.values[-1].sum() == pytest.approx(weight, rel=1e-9)
+
+
+@pytest.mark.parametrize("vehicle_type", ALL_TYPES)
+def test_every_vehicle_type_starts_in_equilibrium(make_vehicle, vehicle_type):
+    vehicle = make_vehicle(vehicle_type)
+    r = simulate(vehicle, seed003_track(), 0.0, duration=0.02)
+    np.testing.assert_allclose(r.contact_force.values, np.broadcast_to(vehicle.wheelset_loads, r.contact_force.shape),
+                               rtol=1e-9)
+    assert np.abs(r.velocity.values).max() < 1e-9
+    assert r.attrs["newton_failures"] == 0
+
+
+def test_database_coach_runs_without_extra_input(mk3):
+    # the Mk3 coach at 160 km/h on the tram track: started from its static equilibrium, the moving loads
+    # (the damped track's bowl lags behind each wheel) shift the load among the wheelsets by about 1 % and
+    # excite the body's 0.9-1.1 Hz modes (measured); the vertical momentum balance of the whole vehicle holds
+    # at every step: sum of the wheelset forces = weight - sum of m z'' (the rigid translation s of the
+    # degrees of freedom, s^T K = 0), to the Newton tolerance (1e-13 m in q, times 4 / dt^2 in the accelerations:
+    # 6e-9 of the weight found)
+    r = simulate(mk3, seed003_track(), 160 / 3.6, distance=2.0)
+    assert r.contact_force.shape[1] == 4
+    np.testing.assert_allclose(r.contact_force.values, np.broadcast_to(mk3.wheelset_loads, r.contact_force.shape),
+                               rtol=3e-2)
+    shift = np.array([0.0 if "pitch" in name else 1.0 for name in mk3.degrees_of_freedom])
+    inertia = r.acceleration.values @ (tg.vehicle.mass_matrix(mk3).values @ shift)
+    weight = mk3.total_mass * GRAVITY
+    np.testing.assert_allclose(r.contact_force.values.sum(axis=1), weight - inertia, rtol=1e-7)
+
+
+# -- against the frequency-domain model -------------------------------------------------------------------------------
+
+def test_smooth_continuous_rail_keeps_the_static_load(quarter):
+    # supports every 9 cm: what remains is the start from rest at 20 m/s and the 222 Hz support passing,
+    # 4e-4 of the load (measured); a 0.72 m spacing gives 2e-3
+    track = finely_supported(seed003_track(foundation=False), 8)
+    r = simulate(quarter, track, 20.0, distance=2.0, elements_per_bay=2)
+    weight = quarter.total_mass * GRAVITY
+    assert np.abs(r.contact_force.values / weight - 1).max() < 1e-3
+
+
+@pytest.mark.parametrize("wavelength", [1.0, 0.1])
+def test_linearised_run_matches_wheel_rail_forces(quarter, wavelength):
+    # a 10 um sinusoid at 20 m/s (20 and 200 Hz) on supports every 9 cm against tg.interaction.wheel_rail_forces
+    # on the continuous track of the same support per metre on a rigid foundation: 0.25 % apart (measured),
+    # the discreteness of the supports and the elements; 1 % allowed. The profile is h = a sin(2 pi x / lambda),
+    # height up, whose phasor is -i a; the frequency domain's irregularity is positive down (MODEL.md section 2:
+    # (A_v + A_r + A_c) P = -r), so the force phasor is fd * (i a).
+    base = seed003_track(foundation=False)
+    track = finely_supported(base, 8)
+    speed, amplitude = 20.0, 1e-5
+    profile = tg.irregularity.sinusoid(amplitude=amplitude, wavelength=wavelength, dx=wavelength / 40,
+                                       profile_length=12.0)
+    r = simulate(quarter, track, speed, irregularity=profile, distance=10.0, contact="linear", elements_per_bay=2)
+    f = speed / wavelength
+    td = harmonic(r.time.values, r.contact_force.values[:, 0], f, after=0.25)
+    fd = complex(tg.interaction.wheel_rail_forces(quarter, continuous(base), None, speed, [f]).values[0, 0])
+    assert abs(td - 1j * amplitude * fd) < 1e-2 * abs(amplitude * fd)
+
+
+# -- the integration scheme -------------------------------------------------------------------------------------------
+
+def undamped(quarter):
+    vehicle = dataclasses.replace(quarter, primary=tg.Suspension(quarter.primary.stiffness),
+                                  secondary=tg.Suspension(quarter.secondary.stiffness))
+    track = dataclasses.replace(seed003_track(foundation=False), pad_damping=0.0, ballast_damping=0.0)
+    return vehicle, track
+
+
+def balance(r):
+    return (r.energy_kinetic + r.energy_potential + r.energy_dissipated - r.drive_work
+            - r.attrs["initial_energy"]).values
+
+
+def test_energy_balance_at_rest(quarter):
+    # dropped undamped: the average-acceleration scheme conserves the energy of the linear parts exactly and
+    # the Hertz spring's to O(dt^2): 1e-4 J of 1.7 kJ exchanged (measured); only the absorbing ends dissipate
+    vehicle, track = undamped(quarter)
+    r = simulate(vehicle, track, 0.0, duration=0.5, start="unloaded", energy=True)
+    assert np.abs(balance(r)).max() < 1e-6 * r.energy_kinetic.values.max()
+    assert r.energy_dissipated.values[-1] < 1e-5 * r.energy_kinetic.values.max()
+
+
+def test_energy_balance_moving(quarter):
+    # running over a 0.1 mm sinusoid: the drive that keeps the speed does the work 2 P v (h' - w_x) per wheelset;
+    # the balance closes to 1e-6 of that work (measured), the Hertz spring's O(dt^2) and a term dP dN du / 4
+    vehicle, track = undamped(quarter)
+    profile = tg.irregularity.sinusoid(amplitude=1e-4, wavelength=0.5, dx=0.01, profile_length=12.0)
+    r = simulate(vehicle, track, 20.0, irregularity=profile, distance=8.0, energy=True)
+    work = np.abs(r.drive_work.values).max()
+    assert work > 1.0
+    assert np.abs(balance(r)).max() < 1e-4 * work
+
+
+@pytest.fixture(scope="module")
+def plate_runs(quarter):
+    """The quarter car at 100 km/h over seed 004's plate (10 mm x 50 mm) at the default step and finer."""
+    track = seed003_track()
+    plate = tg.irregularity.plate_defect(wheel_radius=quarter.wheel_radius, start=5.0, dx=0.002, profile_length=12.0)
+    dt = default_time_step(quarter, track, TRAM, dx=0.002)
+    return {k: simulate(quarter, track, TRAM, irregularity=plate, distance=7.0, time_step=dt / k) for k in (1, 2, 8)}
+
+
+def test_default_step_converges_the_contact_force(plate_runs):
+    # peak 2.67 MN (52 times the static load) and 40 ms in the air: the default step is within 0.2 % of the
+    # converged peak (measured; dt / 8 as the reference), dt / 2 within 0.1 %
+    peak = {k: r.contact_force.values.max() for k, r in plate_runs.items()}
+    assert abs(peak[1] / peak[8] - 1) < 1e-2
+    assert abs(peak[2] / peak[8] - 1) < abs(peak[1] / peak[8] - 1)
+    loss = {k: float(r.contact_loss.values[0]) for k, r in plate_runs.items()}
+    assert loss[1] == pytest.approx(loss[8], rel=1e-2)
+
+
+def test_class2_profile_converged_with_the_step(quarter):
+    track = seed003_track()
+    profile = tg.irregularity.profile("aar", 40.0, 0.01, seed=3, track_class=2)
+    dt = default_time_step(quarter, track, TRAM, dx=0.01)
+    a = simulate(quarter, track, TRAM, irregularity=profile, distance=15.0, time_step=dt)
+    b = simulate(quarter, track, TRAM, irregularity=profile, distance=15.0, time_step=dt / 4)
+    fa = a.contact_force.values[:, 0]
+    fb = np.interp(a.time.values, b.time.values, b.contact_force.values[:, 0])
+    assert np.abs(fa - fb).max() < 1e-2 * (fb.max() - fb.min())
+
+
+def test_severe_ramp_loses_contact_and_force_stays_compressive(quarter):
+    # a 5 mm step up over 5 cm at 100 km/h throws the wheel: 13 ms in the air (measured); over seed 002's 1 m
+    # the wheel stays on the rail
+    track = seed003_track()
+    steep = tg.irregularity.ramp(height=0.005, length=0.05, start=5.0, dx=0.005, profile_length=10.0)
+    r = simulate(quarter, track, TRAM, irregularity=steep, distance=8.0)
+    assert r.contact_loss.values[0] > 5e-3
+    assert r.contact_force.values.min() == 0.0
+    gentle = tg.irregularity.ramp(height=0.005, length=1.0, start=5.0, dx=0.005, profile_length=10.0)
+    assert simulate(quarter, track, TRAM, irregularity=gentle, distance=8.0).contact_loss.values[0] == 0.0
+
+
+# -- the track's ends and the moving window ---------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def class2(quarter):
+    """The quarter car at 100 km/h over 20 m of an AAR class 2 profile (seed 003's reference case)."""
+    profile = tg.irregularity.profile("aar", 40.0, 0.01, seed=3, track_class=2)
+    return profile, simulate(quarter, seed003_track(), TRAM, irregularity=profile, distance=20.0,
+                             record_points=[10.0, 10.36])
+
+
+def test_the_rail_beyond_the_margin_hardly_matters(quarter, class2):
+    # the rail beyond the default margin (24 m of free rail, then the absorbing zone) reaches the wheel through
+    # the track's pass band: twice the margin moves the contact force by 1.3e-3 of its range (measured)
+    profile, ref = class2
+    long = simulate(quarter, seed003_track(), TRAM, irregularity=profile, distance=20.0,
+                    margin=2 * tg.timedomain.simulation.MARGIN_LENGTH)
+    force = ref.contact_force.values
+    assert np.abs(long.contact_force.values - force).max() < 3e-3 * np.ptp(force)
+
+
+def test_moving_window_equals_whole_rail(quarter, class2):
+    # the window drops the rail more than a margin behind the vehicle, which the whole rail keeps ringing:
+    # 1e-3 of the range apart (measured); rail and sleepers agree likewise while the vehicle is near them
+    profile, a = class2
+    b = simulate(quarter, seed003_track(), TRAM, irregularity=profile, distance=20.0, record_points=[10.0, 10.36],
+                 moving_window=False)
+    force = b.contact_force.values
+    assert np.abs(a.contact_force.values - force).max() < 3e-3 * np.ptp(force)
+    near = np.abs(a.wheelset_position.values[:, 0] - 10.0) < 5.0
+    rail = b.rail_displacement.values[near]
+    assert np.abs(a.rail_displacement.values[near] - rail).max() < 3e-3 * np.abs(rail).max()
+    k = int(np.argmin(np.abs(a.sleeper_position.values - 10.08)))
+    sleeper = b.sleeper_force.values[near, k]
+    assert np.abs(a.sleeper_force.values[near, k] - sleeper).max() < 3e-3 * np.abs(sleeper).max()
+
+
+# -- suspensions ------------------------------------------------------------------------------------------------------
+
+def test_linear_damper_curve_equals_dashpot(quarter):
+    c = quarter.primary.damping
+    curved = dataclasses.replace(quarter, primary=tg.Suspension(quarter.primary.stiffness,
+                                                                damper_curve=([0.0, 1.0], [0.0, c])))
+    profile = tg.irregularity.profile("aar", 20.0, 0.01, seed=1, track_class=2)
+    a = simulate(quarter, seed003_track(), TRAM, irregularity=profile, distance=5.0)
+    b = simulate(curved, seed003_track(), TRAM, irregularity=profile, distance=5.0)
+    np.testing.assert_allclose(b.contact_force.values, a.contact_force.values, rtol=1e-9)
+
+
+def test_stiff_series_spring_equals_dashpot(quarter):
+    c = quarter.secondary.damping
+    maxwell = dataclasses.replace(quarter, secondary=tg.Suspension(quarter.secondary.stiffness, damping=c,
+                                                                   series_stiffness=1e14))
+    profile = tg.irregularity.profile("aar", 20.0, 0.01, seed=1, track_class=2)
+    a = simulate(quarter, seed003_track(), TRAM, irregularity=profile, distance=5.0)
+    b = simulate(maxwell, seed003_track(), TRAM, irregularity=profile, distance=5.0)
+    np.testing.assert_allclose(b.displacement.values, a.displacement.values, rtol=1e-6, atol=1e-12)
+
+
+def saturating(quarter):
+    """The quarter car with a secondary damper that gives its linear 30 kN s/m up to 1 kN and little more."""
+    c = quarter.secondary.damping
+    return dataclasses.replace(quarter, secondary=tg.Suspension(
+        quarter.secondary.stiffness, damper_curve=([0.0, 1e3 / c, 10.0], [0.0, 1e3, 1e3 + 1.0])))
+
+
+def test_saturating_damper_settles_more_slowly(quarter):
+    # dropped onto the track, the body falls at up to 0.3 m/s: the saturated damper dissipates less and the body
+    # is still moving when the linear one has settled
+    track = seed003_track()
+    kw = dict(duration=1.5, time_step=2e-4, start="unloaded")
+    a = simulate(quarter, track, 0.0, **kw).velocity.sel(dof="body_bounce").values
+    b = simulate(saturating(quarter), track, 0.0, **kw).velocity.sel(dof="body_bounce").values
+    late = slice(-2500, None)  # the last 0.5 s
+    assert np.abs(b[late]).max() > 3 * np.abs(a[late]).max()
+    assert np.abs(b).max() > 0.2
+
+
+def test_energy_balance_with_a_nonlinear_damper(quarter):
+    # the damper's work (mean force times mean velocity, the scheme's own) closes the balance as a dashpot does
+    vehicle = dataclasses.replace(saturating(quarter), primary=tg.Suspension(quarter.primary.stiffness))
+    _, track = undamped(quarter)
+    profile = tg.irregularity.sinusoid(amplitude=2e-3, wavelength=2.0, dx=0.01, profile_length=12.0)
+    r = simulate(vehicle, track, 20.0, irregularity=profile, distance=8.0, energy=True)
+    assert r.energy_dissipated.values[-1] > 10.0
+    assert np.abs(balance(r)).max() < 1e-4 * max(np.abs(r.drive_work.values).max(), r.energy_dissipated.values[-1])
+
+
+# -- bad input --------------------------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("kwargs, error, fragment", [
+    (dict(speed=-1.0), ValueError, "speed"),
+    (dict(contact="rigid"), ValueError, "contact must be"),
+    (dict(start="moving"), ValueError, "start must be"),
+    (dict(distance=5.0, duration=1.0), TypeError, "not both"),
+    (dict(speed=0.0, distance=5.0), ValueError, "distance needs speed > 0"),
+    (dict(time_step=0.0), ValueError, "time_step"),
+    (dict(elements_per_bay=3), ValueError, "elements_per_bay must be even"),
+    (dict(record_points=[1e4]), ValueError, "record_points must lie"),
+    (dict(irregularity=np.zeros(10)), TypeError, "irregularity must be a profile"),
+])
+def test_bad_input_is_named(quarter, kwargs, error, fragment):
+    args = dict(speed=TRAM, duration=0.01)
+    args.update(kwargs)
+    if "distance" in kwargs and "duration" not in kwargs:
+        del args["duration"]
+    speed = args.pop("speed")
+    with pytest.raises(error, match=fragment):
+        simulate(quarter, seed003_track(), speed, **args)
+
+
+def test_profile_shorter_than_the_run_is_refused(quarter):
+    ramp = tg.irregularity.ramp(height=0.005, length=1.0, start=1.0, dx=0.01, profile_length=5.0)
+    with pytest.raises(ValueError, match="shorter than the run"):
+        simulate(quarter, seed003_track(), TRAM, irregularity=ramp, distance=10.0)
+
+
+def test_hysteretic_suspension_is_refused(quarter):
+    lossy = dataclasses.replace(quarter, primary=tg.Suspension(6e6, loss_factor=0.1))
+    with pytest.raises(ValueError, match="no causal time-domain form"):
+        simulate(lossy, seed003_track(), TRAM, duration=0.01)
+
+
+def test_wrong_objects_are_refused(quarter):
+    with pytest.raises(TypeError, match="DiscreteTrack"):
+        simulate(quarter, tg.examples.seed000_track(), TRAM, duration=0.01)
+    with pytest.raises(TypeError, match="Vehicle"):
+        simulate("quarter", seed003_track(), TRAM, duration=0.01)
+
+
+def test_result_is_labelled(quarter):
+    r = simulate(quarter, seed003_track(), TRAM, duration=0.02)
+    for name in ("contact_force", "contact_loss", "displacement", "rail_displacement", "sleeper_force"):
+        assert r[name].attrs["units"] and r[name].attrs["long_name"]
+    assert r.time.attrs["units"] == "s" and r.sleeper_position.attrs["units"] == "m"
+    assert list(r.dof.values) == list(quarter.degrees_of_freedom)
+    assert math.isclose(r.attrs["time_step"] * r.time.size, 0.02, rel_tol=1e-12)

@@ -1,0 +1,626 @@
+"""Time-domain simulation of a vehicle on the discretely supported rail with non-linear Hertz contact
+(seeds 003 and 004; seed 002 for the non-linear dampers).
+
+The model
+---------
+Symmetric about the track's centre line: the two wheels of a wheelset carry
+equal loads, and each rail is the :class:`~tgvkit.timedomain.DiscreteTrack`
+(one rail on its half-sleepers). The vehicle is any :class:`tgvkit.Vehicle`
+(its whole mass, on both rails); each rail carries half of every wheelset's
+contact force.
+
+- Rail: Euler-Bernoulli beam elements (Hermite cubics, consistent mass),
+  ``elements_per_bay`` per sleeper bay, on a chain pad - sleeper - ballast
+  (- ballast mass - foundation) at every sleeper, as in
+  :func:`~tgvkit.timedomain.track_receptance`, with viscous dashpots.
+- Track ends: the rail runs ``margin`` (:data:`MARGIN_LENGTH`) beyond the
+  wheelsets' first and last positions, then an absorbing zone of
+  :data:`ABSORBING_LENGTH` in which dashpots from the rail to the ground
+  (:data:`ABSORBING_DAMPING`, critical at 100 Hz) and a stiffness-proportional
+  damping of the rail's elements (:data:`ABSORBING_STIFFNESS_DAMPING`,
+  critical at 1 kHz) grow as ``s^2`` towards the end, so that waves leaving
+  the loaded part, long and short, are absorbed rather than reflected.
+- Vehicle: the rigid bodies of :func:`tgvkit.vehicle.assemble` with gravity;
+  a suspension's spring and dashpot (seed 000 eq. 1), a dashpot with a series
+  spring (eq. 2, a Maxwell element with its force as an internal variable) or
+  a non-linear dashpot (:attr:`tgvkit.Suspension.damper_curve`). Hysteretic
+  loss factors have no causal time-domain form and are refused.
+- Contact (per wheel): ``N = K_Hz d^1.5`` for ``d > 0``, else 0 (seed 001
+  eq. 29, seed 002 eq. 35), ``K_Hz`` from :func:`tgvkit.contact.hertz_constant`;
+  the approach ``d = z_wheel - w_rail(x_c) + r(x_c)`` with the rail
+  displacement interpolated on its element by the Hermite shape functions at
+  the moving contact point ``x_c`` and ``r`` the profile's height (positive up).
+  ``contact="linear"``: ``N = N_0 + k_H (d - d_0)``, the tangent at the static
+  load (:func:`tgvkit.contact.linearised_hertz_stiffness`), bilateral.
+- Integration: Newmark's average acceleration (trapezoidal, unconditionally
+  stable, no numerical dissipation; it conserves the energy of an undamped
+  linear system). The track's effective matrix is factored once (banded
+  Cholesky); at each step a Newton iteration solves the vehicle and the
+  contact forces with the track condensed to its flexibility at the contact
+  points. The whole loop runs in Numba (:mod:`tgvkit._kernels.timedomain`).
+- Start: the static equilibrium of the vehicle on the track under gravity
+  (``start="static"``, solved by Newton on the whole system), or everything at
+  rest and unloaded, the wheels touching, gravity applied at t = 0
+  (``start="unloaded"``).
+
+Coordinates: ``x`` along the track in the direction of travel, the
+profile's ``distance``; sleepers at ``x = k L`` (integer k); at t = 0 the
+rearmost wheelset is at ``x = 0``, the leading one at the vehicle's
+wheelbase. Displacements and forces positive downward (MODEL.md section 1).
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+
+import numpy as np
+import scipy.linalg
+import scipy.sparse
+import scipy.sparse.linalg
+import xarray as xr
+
+from .. import _validate as v
+from .. import contact as _contact
+from .. import vehicle as _vehicle
+from .._kernels import timedomain as _k
+from .._labels import coord, stamp
+from ..params import GRAVITY, Vehicle
+from .track import DiscreteTrack
+
+__all__ = ["ABSORBING_LENGTH", "ABSORBING_DAMPING", "MARGIN_LENGTH", "simulate", "default_time_step"]
+
+#: length of the absorbing zone at each end of the rail [m] (a whole number of bays, at least this)
+ABSORBING_LENGTH = 8.0
+#: rail-to-ground damping per unit length at the ends [N s m-2 per kg m-1 of rail]: 2 zeta omega with zeta = 1 at
+#: 100 Hz, a mass-proportional damping that absorbs the T1-T2 range of seed 003 (88-341 Hz) over a few metres
+ABSORBING_DAMPING = 2.0 * 2.0 * math.pi * 100.0
+#: stiffness-proportional damping of the rail's elements at the ends [s]: 2 zeta / omega with zeta = 1 at 1 kHz;
+#: it absorbs the fast, short bending waves of the contact resonance that mass-proportional damping lets through
+ABSORBING_STIFFNESS_DAMPING = 2.0 / (2.0 * math.pi * 1000.0)
+#: free rail between the wheelsets' extreme positions and each absorbing zone [m]. What the rail beyond does
+#: reaches the wheels through the waves of the track's pass band (above T1): for the seed 003 quarter car over a
+#: class 2 profile the contact force moves by 0.9 %, 0.5 % and 0.17 % of its range with 6, 12 and 24 m against
+#: 60 m (the absorbing zone's length and damping change this by less than 0.1 %)
+MARGIN_LENGTH = 24.0
+#: steps per period of the highest frequency that the default step resolves (Newmark's period error
+#: (omega dt)^2 / 12: 0.8 % at 20 steps per period)
+STEPS_PER_PERIOD = 20
+
+
+def _check(owner, vehicle, track):
+    if not isinstance(vehicle, Vehicle):
+        raise TypeError(f"{owner}: vehicle must be a tgvkit.Vehicle; got {type(vehicle).__name__}")
+    if not isinstance(track, DiscreteTrack):
+        raise TypeError(f"{owner}: track must be a tgvkit.DiscreteTrack; got {type(track).__name__}")
+
+
+# -- the vehicle ------------------------------------------------------------------------------------------------------
+
+def _vehicle_system(vehicle: Vehicle):
+    """Mass, damping and stiffness matrices, gravity, wheel rows, Maxwell and non-linear dampers of a vehicle."""
+    mass, springs, rows = _vehicle.assemble(vehicle)
+    n = mass.shape[0]
+    stiff = np.zeros((n, n))
+    damp = np.zeros((n, n))
+    maxwell, curves = [], []
+    for suspension, row in springs:
+        if suspension.loss_factor > 0:
+            raise ValueError(
+                f"simulate: vehicle {vehicle.name or vehicle.vehicle_type!r} has a suspension with a hysteretic "
+                f"loss factor ({suspension.loss_factor!r}), which has no causal time-domain form; replace it by a "
+                "viscous damping (for example c = eta k / omega at the suspension's frequency omega)")
+        stiff += suspension.stiffness * np.outer(row, row)
+        if suspension.damper_curve is not None:
+            curves.append((row, suspension.damper_curve))
+        elif suspension.series_stiffness is not None and suspension.damping > 0:
+            maxwell.append((row, suspension.series_stiffness, suspension.damping))
+        elif suspension.damping > 0:
+            damp += suspension.damping * np.outer(row, row)
+    # a rigid vertical translation: 1 on every bounce and wheelset coordinate, 0 on the pitches
+    shift = np.array([0.0 if "pitch" in name else 1.0 for name in vehicle.degrees_of_freedom])
+    gravity = GRAVITY * mass @ shift
+    return mass, damp, stiff, gravity, rows, maxwell, curves
+
+
+# -- the track --------------------------------------------------------------------------------------------------------
+
+class _Track:
+    """The assembled finite rail: banded M, C, K and the dof maps."""
+
+    def __init__(self, track: DiscreteTrack, first: int, last: int, per_bay: int, absorbing_bays: int):
+        self.track = track
+        self.first, self.last, self.per_bay = first, last, per_bay
+        bays = last - first
+        n_el = bays * per_bay
+        self.h = track.sleeper_spacing / per_bay
+        self.x0 = first * track.sleeper_spacing
+        flexible = not math.isinf(track.foundation_stiffness)
+        per_support = 2 if flexible else 1
+        # dof numbering along the rail: node i -> w, theta, then (at a sleeper) sleeper, (ballast)
+        node_w = np.empty(n_el + 1, dtype=np.int64)
+        sup_s = np.empty(bays + 1, dtype=np.int64)
+        sup_b = np.full(bays + 1, -1, dtype=np.int64)
+        k = 0
+        for i in range(n_el + 1):
+            node_w[i] = k
+            k += 2
+            if i % per_bay == 0:
+                j = i // per_bay
+                sup_s[j] = k
+                k += 1
+                if flexible:
+                    sup_b[j] = k
+                    k += 1
+        self.n = k
+        self.node_w, self.sup_s, self.sup_b = node_w, sup_s, sup_b
+        self.p = 3 + per_support  # half-bandwidth: w_i .. theta_i+1 across a support's dofs
+        h, ei, m = self.h, track.rail_bending_stiffness, track.rail_mass
+        ke = ei / h**3 * np.array([[12, 6 * h, -12, 6 * h], [6 * h, 4 * h * h, -6 * h, 2 * h * h],
+                                   [-12, -6 * h, 12, -6 * h], [6 * h, 2 * h * h, -6 * h, 4 * h * h]])
+        me = m * h / 420.0 * np.array([[156, 22 * h, 54, -13 * h], [22 * h, 4 * h * h, 13 * h, -3 * h * h],
+                                       [54, 13 * h, 156, -22 * h], [-13 * h, -3 * h * h, -22 * h, 4 * h * h]])
+        kb = np.zeros((self.p + 1, self.n))
+        mb = np.zeros_like(kb)
+        cb = np.zeros_like(kb)
+
+        def add(band, i, j, value):
+            if i < j:
+                i, j = j, i
+            band[i - j, j] += value
+
+        def link(i, j, k_, c_):
+            """A spring-dashpot between dofs i and j (j = -1: the ground)."""
+            add(kb, i, i, k_)
+            add(cb, i, i, c_)
+            if j >= 0:
+                add(kb, j, j, k_)
+                add(cb, j, j, c_)
+                add(kb, i, j, -k_)
+                add(cb, i, j, -c_)
+
+        zone = absorbing_bays * track.sleeper_spacing
+        length = n_el * h
+        for e in range(n_el):
+            d = [node_w[e], node_w[e] + 1, node_w[e + 1], node_w[e + 1] + 1]
+            centre = (e + 0.5) * h
+            depth = max(zone - min(centre, length - centre), 0.0) / zone
+            for a in range(4):
+                for b in range(a + 1):
+                    add(kb, d[a], d[b], ke[a, b])
+                    add(mb, d[a], d[b], me[a, b])
+                    if depth > 0:
+                        add(cb, d[a], d[b], ABSORBING_STIFFNESS_DAMPING * depth**2 * ke[a, b])
+        centre = 0  # staggered pads: sleeper k (global) has the alternate pad when k is odd
+        sup_k = np.empty(bays + 1)
+        sup_c = np.empty(bays + 1)
+        for j in range(bays + 1):
+            w = node_w[j * per_bay]
+            alternate = track.staggered and (first + j - centre) % 2 == 1
+            kp = track.alternate_pad_stiffness if alternate else track.pad_stiffness
+            cp = track.alternate_pad_damping if alternate else track.pad_damping
+            link(w, sup_s[j], kp, cp)
+            add(mb, sup_s[j], sup_s[j], track.sleeper_mass)
+            if flexible:
+                link(sup_s[j], sup_b[j], track.ballast_stiffness, track.ballast_damping)
+                add(mb, sup_b[j], sup_b[j], track.ballast_mass)
+                link(sup_b[j], -1, track.foundation_stiffness, track.foundation_damping)
+                sup_k[j], sup_c[j] = track.foundation_stiffness, track.foundation_damping
+            else:
+                link(sup_s[j], -1, track.ballast_stiffness, track.ballast_damping)
+                sup_k[j], sup_c[j] = track.ballast_stiffness, track.ballast_damping
+        # absorbing ends: rail dashpots to the ground, lumped at the nodes, growing as s^2
+        for i in range(n_el + 1):
+            x = i * h
+            depth = max(zone - min(x, length - x), 0.0) / zone
+            if depth > 0:
+                weight = h if 0 < i < n_el else 0.5 * h
+                add(cb, node_w[i], node_w[i], ABSORBING_DAMPING * m * depth**2 * weight)
+        self.kb, self.mb, self.cb = kb, mb, cb
+        coo = self.sparse(cb).tocoo()
+        self.ci, self.cj, self.cval = coo.row.astype(np.int64), coo.col.astype(np.int64), coo.data.copy()
+        self.dofs_per_bay = 2 * per_bay + per_support
+        self.force_dof = sup_b if flexible else sup_s
+        self.sup_k, self.sup_c = sup_k, sup_c
+        self.sleeper_x = (first + np.arange(bays + 1)) * track.sleeper_spacing
+
+    def sparse(self, band):
+        """The full symmetric sparse matrix of a band."""
+        n = self.n
+        diags = [band[0]] + [band[d, : n - d] for d in range(1, self.p + 1)]
+        lower = scipy.sparse.diags(diags, [0] + [-d for d in range(1, self.p + 1)], shape=(n, n), format="csr")
+        return (lower + lower.T - scipy.sparse.diags(band[0])).tocsr()
+
+    def shape_row(self, x):
+        """The sparse row N(x) that interpolates the rail displacement at x."""
+        s = x - self.x0
+        e = min(max(int(math.floor(s / self.h)), 0), self.node_w.size - 2)
+        shape, slope = np.zeros(4), np.zeros(4)
+        _k.hermite(s / self.h - e, self.h, shape, slope)
+        row = np.zeros(self.n)
+        w0, w1 = self.node_w[e], self.node_w[e + 1]
+        row[[w0, w0 + 1, w1, w1 + 1]] = shape
+        return row
+
+
+# -- the static state -------------------------------------------------------------------------------------------------
+
+def _static(tr: _Track, kv, gv, trow, positions, heights, laws):
+    """Newton on the whole static system: the track (K u = sum N^T P), the vehicle (K_v q = g - 2 T^T P)
+    and the contacts (P = law(T q - N u + r)); P per wheel, ``laws[j](d) -> (force, slope)`` and
+    ``laws[j].approach(force) -> d``."""
+    k_t = tr.sparse(tr.kb)
+    shapes = scipy.sparse.csr_matrix(np.array([tr.shape_row(x) for x in positions]))
+    nw, nv = trow.shape
+    # first guess: the wheel loads on a rigid rail (exact for a statically determinate vehicle), the track's
+    # deflection under them, and the vehicle's deformation, moved along its rigid modes (the null space of K_v)
+    # to give each contact its approach
+    p = np.maximum(np.linalg.lstsq(2.0 * trow.T, gv, rcond=None)[0], 1e-6 * np.abs(gv).max())
+    u = scipy.sparse.linalg.spsolve(k_t.tocsc(), shapes.T @ p)
+    q = np.linalg.lstsq(kv, gv - 2.0 * trow.T @ p, rcond=None)[0]
+    gap = np.array([law.approach(pj) for law, pj in zip(laws, p)]) - (trow @ q - shapes @ u + heights)
+    rigid = scipy.linalg.null_space(kv)
+    q = q + rigid @ np.linalg.lstsq(trow @ rigid, gap, rcond=None)[0]
+    for _ in range(100):
+        d = trow @ q - shapes @ u + heights
+        f, kd = np.array([law(x) for law, x in zip(laws, d)]).T
+        residual = np.concatenate([k_t @ u - shapes.T @ p, kv @ q - gv + 2.0 * trow.T @ p, p - f])
+        if np.max(np.abs(residual)) <= 1e-10 * np.max(np.abs(gv)):
+            return u, q, p
+        jac = scipy.sparse.bmat([
+            [k_t, None, -shapes.T],
+            [None, scipy.sparse.csr_matrix(kv), scipy.sparse.csr_matrix(2.0 * trow.T)],
+            [scipy.sparse.diags(kd) @ shapes, scipy.sparse.csr_matrix(-kd[:, None] * trow),
+             scipy.sparse.identity(nw)]], format="csc")
+        delta = scipy.sparse.linalg.spsolve(jac, -residual)
+        u += delta[: tr.n]
+        q += delta[tr.n: tr.n + nv]
+        p += delta[tr.n + nv:]
+    raise RuntimeError("simulate: the static equilibrium of the vehicle on the track did not converge")
+
+
+class _Law:
+    """The contact law of one wheel: ``law(d) -> (force, slope)``; ``law.approach(force) -> d``."""
+
+    def __init__(self, mode, k_hz, n0, d0):
+        self.mode, self.k_hz, self.n0, self.d0 = mode, k_hz, n0, d0
+
+    def __call__(self, d):
+        return _k.contact_law(float(d), self.mode, self.k_hz, self.n0, self.d0)
+
+    def approach(self, force):
+        if self.mode == 0:
+            return (force / self.k_hz) ** (2.0 / 3.0)
+        return self.d0 + (force - self.n0) / (1.5 * self.n0 / self.d0)
+
+
+# -- the step ---------------------------------------------------------------------------------------------------------
+
+def default_time_step(vehicle: Vehicle, track: DiscreteTrack, speed: float = 0.0, *, dx: float | None = None,
+                      contact: str = "hertz") -> float:
+    """The default time step [s] of :func:`simulate`.
+
+    The highest frequency that matters is the wheel bouncing on the contact
+    spring against the rail (the P1 resonance): the wheel (half the wheelset)
+    on the linearised Hertz spring ``k_H`` at the static wheel load
+    (:func:`tgvkit.contact.linearised_hertz_stiffness`) against the rail mass
+    of half a sleeper bay, ``f_1 = sqrt(k_H (1/m_w + 1/m_r)) / 2 pi``, or the
+    fourth harmonic of the sleeper-passing frequency ``speed / L``, whichever
+    is higher. The step resolves it with :data:`STEPS_PER_PERIOD` steps per
+    period, and the wheel does not skip samples of the profile:
+    ``dt <= dx / speed``. At this step the contact force over the reference
+    cases (the seed 003 quarter car over a class 2 profile and over the plate
+    defect of seed 004) changes by less than 1 % of its range when the step is
+    halved (``tests/test_timedomain_simulate.py``).
+    """
+    k_hz = _contact.hertz_constant(vehicle.wheel_radius)
+    load = vehicle.wheelset_loads.min() / 2.0
+    k_lin = _contact.linearised_hertz_stiffness(k_hz, load)
+    m_w = vehicle.wheelset_mass / 2.0 if vehicle.vehicle_type != 2 else vehicle.bogie_mass / 4.0
+    m_r = 0.5 * track.rail_mass * track.sleeper_spacing
+    f1 = math.sqrt(k_lin * (1.0 / m_w + 1.0 / m_r)) / (2.0 * math.pi)
+    f_top = max(f1, 4.0 * speed / track.sleeper_spacing)
+    dt = 1.0 / (STEPS_PER_PERIOD * f_top)
+    if dx is not None and speed > 0:
+        dt = min(dt, dx / speed)
+    return dt
+
+
+def _profile(irregularity, x_lo, x_hi):
+    """Samples (x, height) of the profile covering [x_lo, x_hi], or a flat rail."""
+    if irregularity is None:
+        return np.array([x_lo - 1.0, x_hi + 1.0]), np.zeros(2), None
+    if not isinstance(irregularity, xr.DataArray) or irregularity.dims != ("distance",):
+        raise TypeError("simulate: irregularity must be a profile over 'distance' (tg.irregularity.profile, "
+                        f"plate_defect, ramp, sinusoid or combine); got {type(irregularity).__name__}")
+    x = v.array("simulate: irregularity distance", irregularity["distance"].values)
+    hgt = v.array("simulate: irregularity", irregularity.values)
+    if x.size < 2 or np.any(np.diff(x) <= 0):
+        raise ValueError("simulate: the irregularity's distance must be increasing with at least 2 samples")
+    if x[0] > x_lo + 1e-9 or x[-1] < x_hi - 1e-9:
+        raise ValueError(
+            f"simulate: the irregularity covers x = {x[0]:g} ... {x[-1]:g} m, shorter than the run: the wheelsets "
+            f"pass x = {x_lo:g} ... {x_hi:g} m (the rear wheelset starts at x = 0); lengthen the profile or "
+            "shorten distance / duration")
+    return x, hgt, float(np.median(np.diff(x)))
+
+
+def simulate(vehicle: Vehicle, track: DiscreteTrack, speed: float, *, irregularity=None, distance=None,
+             duration=None, time_step=None, contact: str = "hertz", record_points=None, start: str = "static",
+             elements_per_bay: int = 4, record_every: int = 1, energy: bool = False,
+             margin: float | None = None, moving_window: bool = True, tyre: str = "worn") -> xr.Dataset:
+    """Run a vehicle along the discretely supported rail in time (seeds 003 and 004).
+
+    See the module docstring for the model. The vehicle starts with its
+    rearmost wheelset at x = 0 and travels at constant ``speed`` for
+    ``distance`` or ``duration``.
+
+    Parameters
+    ----------
+    vehicle : tgvkit.Vehicle
+        Any type (the quarter car of seed 003 eq. 1 and types I-V); its whole
+        mass on the two rails.
+    track : DiscreteTrack
+        One rail on its supports (both rails alike).
+    speed : float
+        [m s-1], >= 0 (0: the vehicle at rest).
+    irregularity : xarray.DataArray, optional
+        A rail profile over ``distance`` [m] (height positive up):
+        :func:`tgvkit.irregularity.profile`, ``plate_defect``, ``ramp``,
+        ``sinusoid`` or their ``combine``; it must cover every wheelset's path.
+    distance, duration : float, optional
+        Length [m] or time [s] of the run, one of them (``distance`` needs
+        ``speed > 0``). Default: the whole profile (its end reached by the
+        leading wheelset), or 1 s without one.
+    time_step : float, optional
+        [s]; default :func:`default_time_step` (the contact force converged to 1 %).
+    contact : {"hertz", "linear"}
+        Non-linear unilateral Hertz law, or linearised about the static load.
+    record_points : array_like, optional
+        Positions x [m] of the rail points whose displacement is recorded;
+        default: the sleeper nearest the middle of the run and the mid-span after it.
+    start : {"static", "unloaded"}
+        Static equilibrium under gravity (default), or at rest and unloaded with gravity applied at t = 0.
+    elements_per_bay : int
+        Rail elements per sleeper bay, even, >= 2 (default 4: the peak force over seed 004's plate within
+        0.2 % of 12 elements per bay).
+    record_every : int
+        Keep every n-th step in the output (default 1: every step).
+    energy : bool
+        Also return the energy balance (kinetic, potential, dissipated, drive work).
+    margin : float, optional
+        Free rail [m] beyond the wheelsets' extreme positions at each end, before the absorbing zone
+        (rounded up to whole bays); default :data:`MARGIN_LENGTH`.
+    moving_window : bool
+        Model only a window of rail that moves with the vehicle (default), of the vehicle's length plus
+        ``margin`` and the absorbing zone at each end: the cost per step does not grow with the run.
+        The rail beyond the window is at rest (its displacement and sleeper forces record 0 there). False,
+        or ``energy=True``: the whole rail of the run.
+    tyre : {"worn", "coned"}
+        Wheel profile of the Hertz constant (:func:`tgvkit.contact.hertz_constant`).
+
+    Returns
+    -------
+    xarray.Dataset
+        Over ``time`` [s]:
+
+        - ``contact_force`` (time, wheelset) [N]: the wheelset's (both wheels') force on the rails;
+        - ``contact_loss`` (wheelset) [s]: total time out of contact;
+        - ``displacement``, ``velocity``, ``acceleration`` (time, dof) of the vehicle's degrees of
+          freedom [m, rad and their rates], from the unloaded state (the static sag included);
+        - ``rail_displacement`` (time, point) [m] at ``record_points``;
+        - ``sleeper_force`` (time, sleeper) [N]: the force each sleeper (both rail seats) puts into the
+          ground, the force in its lowest spring and dashpot (the foundation, or the ballast on a rigid
+          base), with the coordinate ``sleeper_position`` [m];
+        - ``wheelset_position`` (time, wheelset) [m];
+        - with ``energy=True``: ``energy_kinetic``, ``energy_potential`` (strain, contact and gravity),
+          ``energy_dissipated`` and ``drive_work`` [J], whose balance
+          ``kinetic + potential + dissipated - drive`` is constant.
+
+        ``attrs``: the static wheelset loads, the time step, the number of steps whose Newton iteration did
+        not converge (0 normally) and the inputs.
+    """
+    owner = "simulate"
+    _check(owner, vehicle, track)
+    speed = v.positive(owner, "speed", speed, allow_zero=True)
+    if contact not in ("hertz", "linear"):
+        raise ValueError(f"{owner}: contact must be 'hertz' or 'linear'; got {contact!r}")
+    if start not in ("static", "unloaded"):
+        raise ValueError(f"{owner}: start must be 'static' or 'unloaded'; got {start!r}")
+    if start == "unloaded" and contact == "linear":
+        raise ValueError(f"{owner}: start='unloaded' needs contact='hertz' (the linearised law is about the "
+                         "static load)")
+    per_bay = v.count(owner, "elements_per_bay", elements_per_bay, minimum=2)
+    if per_bay % 2:
+        raise ValueError(f"{owner}: elements_per_bay must be even (mid-span is a node); got {per_bay}")
+    every = v.count(owner, "record_every", record_every)
+    margin = MARGIN_LENGTH if margin is None else v.positive(owner, "margin", margin)
+    if vehicle.number_of_wheelsets < 1:
+        raise ValueError(f"{owner}: the vehicle has no wheelset")
+    offsets = vehicle.wheelset_positions - vehicle.wheelset_positions.min()  # rear wheelset at x = 0
+    front = float(offsets.max())
+    if distance is not None and duration is not None:
+        raise TypeError(f"{owner}: give distance or duration, not both")
+    if distance is not None:
+        distance = v.positive(owner, "distance", distance)
+        if speed == 0:
+            raise ValueError(f"{owner}: distance needs speed > 0; give duration for a vehicle at rest")
+        duration = distance / speed
+    elif duration is not None:
+        duration = v.positive(owner, "duration", duration)
+    elif irregularity is not None and speed > 0:
+        end = float(np.asarray(irregularity["distance"])[-1])
+        duration = max(end - front, 0.0) / speed
+        if duration <= 0:
+            raise ValueError(f"{owner}: the irregularity ends at {end:g} m, before the leading wheelset "
+                             f"(at {front:g} m); give distance or duration")
+    else:
+        duration = 1.0
+    travel = speed * duration
+    px, ph, dx = _profile(irregularity, 0.0, front + travel)
+    if time_step is None:
+        dt = default_time_step(vehicle, track, speed, dx=dx, contact=contact)
+    else:
+        dt = v.positive(owner, "time_step", time_step)
+    n_steps = int(math.ceil(duration / dt - 1e-9))
+    dt = duration / n_steps
+    if dx is not None and speed * dt > 4 * dx:
+        warnings.warn(f"{owner}: at time_step {dt:g} s the wheel moves {speed * dt:g} m per step, more than 4 "
+                      f"samples of the irregularity (dx = {dx:g} m); its shorter wavelengths are skipped",
+                      stacklevel=2)
+    L = track.sleeper_spacing
+    free = int(math.ceil(margin / L - 1e-9))
+    absorbing = max(int(math.ceil(ABSORBING_LENGTH / L - 1e-9)), 4)
+    first = -(free + absorbing)  # sleeper k at x = k L; the rear wheelset starts on sleeper 0
+    last = int(math.ceil((front + travel) / L)) + free + absorbing
+    period = 2 if track.staggered else 1
+    window = moving_window and not energy and speed > 0
+    if window:
+        bays = int(math.ceil(front / L)) + 2 * (free + absorbing) + period
+        window = bays < last - first  # a window no shorter than the whole run gains nothing
+    tr = _Track(track, first, first + bays if window else last, per_bay, absorbing)
+    n_sleepers = last - first + 1
+    n_out = n_steps // every
+    nv = len(vehicle.degrees_of_freedom)
+    nw = vehicle.number_of_wheelsets
+    v.memory(owner, "the recorded time histories", 8.0 * n_out * (2 * nw + 3 * nv + n_sleepers + 8)
+             + 8.0 * tr.n * (4 * nw + 12))
+
+    mv, cv, kv, gv, trow, maxwell, curves = _vehicle_system(vehicle)
+    k_hz = _contact.hertz_constant(vehicle.wheel_radius, tyre=tyre)
+    static_wheel = vehicle.wheelset_loads / 2.0
+    d0 = (static_wheel / k_hz) ** (2.0 / 3.0)
+    mode = 0 if contact == "hertz" else 1
+
+    heights0 = np.array([_k.profile_at(px, ph, x, 0)[0] for x in offsets])
+    u = np.zeros(tr.n)
+    q = np.zeros(nv)
+    p = np.zeros(nw)
+    if start == "static":
+        # the static state of the Hertz law; the linearised law is its tangent there
+        laws = [_Law(0, k_hz, static_wheel[j], d0[j]) for j in range(nw)]
+        u, q, p = _static(tr, kv, gv, trow, offsets, heights0, laws)
+    else:
+        # wheels touching: the approach is zero at t = 0
+        q = np.linalg.lstsq(trow, -heights0, rcond=None)[0]
+    # the linear law is about the static state found here
+    n0 = p.copy() if mode == 1 else static_wheel
+    d0_run = (trow @ q - np.array([tr.shape_row(x) for x in offsets]) @ u + heights0) if mode == 1 else d0
+    keff = tr.kb + (2.0 / dt) * tr.cb + (4.0 / dt**2) * tr.mb
+    chol = np.zeros((keff.shape[1], keff.shape[0]))
+    bad = _k.band_cholesky(keff, chol)
+    if bad >= 0:
+        raise RuntimeError(f"{owner}: the track's effective matrix is not positive definite (dof {bad})")
+    mx_rows = np.array([r for r, _, _ in maxwell]).reshape(len(maxwell), nv)
+    mx_alpha = np.array([1.0 / ks + dt / (2.0 * c) for _, ks, c in maxwell])
+    mx_beta = np.array([1.0 / ks - dt / (2.0 * c) for _, ks, c in maxwell])
+    nt = max([len(c[0]) for _, c in curves], default=2)
+    nd_rows = np.array([r for r, _ in curves]).reshape(len(curves), nv)
+    nd_v = np.zeros((len(curves), nt))
+    nd_f = np.zeros((len(curves), nt))
+    nd_n = np.array([len(c[0]) for _, c in curves], dtype=np.int64)
+    for i, (_, (vel, force)) in enumerate(curves):
+        nd_v[i, : len(vel)] = vel
+        nd_f[i, : len(vel)] = force
+    if record_points is None:
+        middle = 0.5 * (front + travel)
+        k_mid = round(middle / L)
+        record_points = [k_mid * L, (k_mid + 0.5) * L]
+    rec = v.array(f"{owner}: record_points", record_points)
+    if rec.ndim != 1 or rec.size == 0:
+        raise ValueError(f"{owner}: record_points must be a 1-D sequence of positions [m]")
+    lo, hi = first * L, last * L
+    if np.any(rec < lo) or np.any(rec > hi):
+        raise ValueError(f"{owner}: record_points must lie on the modelled rail, x = {lo:g} ... {hi:g} m; got "
+                         f"{rec.tolist()}")
+    out_p = np.zeros((n_out, nw))
+    out_q = np.zeros((n_out, nv))
+    out_qd = np.zeros((n_out, nv))
+    out_qdd = np.zeros((n_out, nv))
+    out_rail = np.zeros((n_out, rec.size))
+    out_sleeper = np.zeros((n_out, n_sleepers))
+    out_loss = np.zeros(nw)
+    out_energy = np.zeros((n_out if energy else 0, 4))
+    a = np.zeros(tr.n)
+    vel = np.zeros(tr.n)
+    qd = np.zeros(nv)
+    qdd = np.zeros(nv)
+    fm = np.zeros(len(maxwell))
+    e0 = _energy0(tr, u, mv, kv, gv, q, trow, offsets, heights0, k_hz, mode, n0, d0_run) if energy else 0.0
+    shift = (tr.dofs_per_bay * period, period * L, period, (free + absorbing + period) * L) if window \
+        else (0, 0.0, 0, 0.0)
+    failed = _k.integrate(
+        chol, tr.mb, tr.kb, tr.ci, tr.cj, tr.cval, tr.node_w, tr.h, tr.x0, *shift,
+        tr.force_dof, tr.sup_k, tr.sup_c, 0, rec,
+        mv, cv, kv, gv, np.ascontiguousarray(trow, dtype=float), mx_rows, mx_alpha, mx_beta, nd_rows, nd_v, nd_f,
+        nd_n, offsets.astype(float), speed, k_hz, mode, np.asarray(n0, float), np.asarray(d0_run, float), px, ph,
+        dt, n_steps, every, u, vel, a, q, qd, qdd, p, fm,
+        out_p, out_q, out_qd, out_qdd, out_rail, out_sleeper, out_loss, out_energy, energy)
+    if failed:
+        warnings.warn(f"{owner}: the Newton iteration of the contact did not converge in {failed} of {n_steps} "
+                      "steps; reduce time_step", stacklevel=2)
+    time = (np.arange(n_out) + 1) * every * dt
+    return _result(vehicle, track, speed, time, out_p, out_loss, out_q, out_qd, out_qdd, out_rail, rec,
+                   out_sleeper, (first + np.arange(n_sleepers)) * L, offsets, out_energy, e0, energy, dt, failed, contact, start,
+                   static_wheel, irregularity, per_bay)
+
+
+def _energy0(tr, u, mv, kv, gv, q, trow, offsets, heights, k_hz, mode, n0, d0):
+    """The energy of the initial state (at rest): strain, gravity and contact."""
+    strain = float(u @ (tr.sparse(tr.kb) @ u))  # 2 rails x 1/2
+    epot = strain + 0.5 * q @ kv @ q - gv @ q
+    d = trow @ q - np.array([tr.shape_row(x) for x in offsets]) @ u + heights
+    if mode == 1:
+        k = 1.5 * n0 / d0
+        econ = np.sum(2.0 * (n0 * (d - d0) + 0.5 * k * (d - d0) ** 2))
+    else:
+        econ = np.sum(2.0 * 0.4 * k_hz * np.maximum(d, 0.0) ** 2.5)
+    return float(epot + econ)
+
+
+def _result(vehicle, track, speed, time, out_p, out_loss, out_q, out_qd, out_qdd, out_rail, rec, out_sleeper,
+            sleeper_x, offsets, out_energy, e0, energy, dt, failed, contact, start, static_wheel, irregularity,
+            per_bay):
+    nw = vehicle.number_of_wheelsets
+    wheelset = coord("wheelset", np.arange(1, nw + 1))
+    dof = xr.Variable(("dof",), np.array(vehicle.degrees_of_freedom), attrs={"long_name": "degree of freedom"})
+    t = xr.Variable(("time",), time, attrs={"units": "s", "long_name": "time"})
+    point = xr.Variable(("point",), rec, attrs={"units": "m", "long_name": "position x of the recorded rail point"})
+    sleeper = xr.Variable(("sleeper",), np.arange(sleeper_x.size), attrs={"long_name": "sleeper index"})
+    pos = xr.Variable(("sleeper",), sleeper_x, attrs={"units": "m", "long_name": "sleeper position x"})
+    # wheelset 1 leads: its offset from the rear wheelset is the largest
+    order = np.argsort(-vehicle.wheelset_positions, kind="stable")
+    positions = offsets[None, :] + speed * time[:, None]
+    ds = xr.Dataset(
+        {
+            "contact_force": (("time", "wheelset"), out_p[:, order],
+                              {"units": "N", "long_name": "wheel-rail contact force of the wheelset (both wheels)"}),
+            "contact_loss": (("wheelset",), out_loss[order],
+                             {"units": "s", "long_name": "total time out of contact"}),
+            "displacement": (("time", "dof"), out_q, {"units": "m or rad", "long_name": "vehicle displacement"}),
+            "velocity": (("time", "dof"), out_qd, {"units": "m s-1 or rad s-1", "long_name": "vehicle velocity"}),
+            "acceleration": (("time", "dof"), out_qdd,
+                             {"units": "m s-2 or rad s-2", "long_name": "vehicle acceleration"}),
+            "rail_displacement": (("time", "point"), out_rail, {"units": "m", "long_name": "rail displacement"}),
+            "sleeper_force": (("time", "sleeper"), out_sleeper,
+                              {"units": "N", "long_name": "force of the sleeper (both rail seats) on the ground"}),
+            "wheelset_position": (("time", "wheelset"), positions[:, order],
+                                  {"units": "m", "long_name": "position x of the wheelset"}),
+        },
+        coords={"time": t, "wheelset": wheelset, "dof": dof, "point": point, "sleeper": sleeper,
+                "sleeper_position": pos},
+    )
+    if energy:
+        e = out_energy
+        ds["energy_kinetic"] = (("time",), e[:, 0], {"units": "J", "long_name": "kinetic energy"})
+        ds["energy_potential"] = (("time",), e[:, 1], {"units": "J", "long_name": "strain, contact and gravity "
+                                                                                   "potential energy"})
+        ds["energy_dissipated"] = (("time",), e[:, 2], {"units": "J", "long_name": "energy dissipated by the "
+                                                                                   "dashpots since t = 0"})
+        ds["drive_work"] = (("time",), e[:, 3], {"units": "J", "long_name": "work of the drive that keeps the "
+                                                                            "speed, since t = 0"})
+        ds.attrs["initial_energy"] = e0
+    ds.attrs.update(static_wheelset_load=(2.0 * static_wheel[order]).tolist(), time_step=dt,
+                    newton_failures=int(failed))
+    return stamp(ds, vehicle=vehicle, track=track, speed=speed, contact=contact, start=start,
+                 elements_per_bay=per_bay, irregularity=None if irregularity is None else irregularity.name)

@@ -465,7 +465,8 @@ def integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_dofs, 
                 hermite(s / h - e, h, rshape, rslope)
                 i0 = node_w[e]
                 i1 = node_w[e + 1]
-                out_rail[slot, r] = rshape[0] * u[i0] + rshape[1] * u[i0 + 1] + rshape[2] * u[i1] + rshape[3] * u[i1 + 1]
+                out_rail[slot, r] = (rshape[0] * u[i0] + rshape[1] * u[i0 + 1] + rshape[2] * u[i1]
+                                     + rshape[3] * u[i1 + 1])
             for s_ in range(nsup):
                 g = sup_first + s_
                 if 0 <= g < out_sleeper.shape[1]:

@@ -95,6 +95,11 @@ def _check(owner, vehicle, track):
         raise TypeError(f"{owner}: track must be a tgvkit.DiscreteTrack; got {type(track).__name__}")
 
 
+#: the time loop that :func:`simulate` calls (:func:`tgvkit._kernels.timedomain.integrate`);
+#: ``benchmarks/timedomain.py`` puts a NumPy implementation of the same step here to time one against the other
+_INTEGRATE = _k.integrate
+
+
 # -- the vehicle ------------------------------------------------------------------------------------------------------
 
 def _vehicle_system(vehicle: Vehicle):
@@ -549,7 +554,7 @@ def simulate(vehicle: Vehicle, track: DiscreteTrack, speed: float, *, irregulari
     e0 = _energy0(tr, u, mv, kv, gv, q, trow, offsets, heights0, k_hz, mode, n0, d0_run) if energy else 0.0
     shift = (tr.dofs_per_bay * period, period * L, period, (free + absorbing + period) * L) if window \
         else (0, 0.0, 0, 0.0)
-    failed = _k.integrate(
+    failed = _INTEGRATE(
         chol, tr.mb, tr.kb, tr.ci, tr.cj, tr.cval, tr.node_w, tr.h, tr.x0, *shift,
         tr.force_dof, tr.sup_k, tr.sup_c, 0, rec,
         mv, cv, kv, gv, np.ascontiguousarray(trow, dtype=float), mx_rows, mx_alpha, mx_beta, nd_rows, nd_v, nd_f,
@@ -561,8 +566,8 @@ def simulate(vehicle: Vehicle, track: DiscreteTrack, speed: float, *, irregulari
                       "steps; reduce time_step", stacklevel=2)
     time = (np.arange(n_out) + 1) * every * dt
     return _result(vehicle, track, speed, time, out_p, out_loss, out_q, out_qd, out_qdd, out_rail, rec,
-                   out_sleeper, (first + np.arange(n_sleepers)) * L, offsets, out_energy, e0, energy, dt, failed, contact, start,
-                   static_wheel, irregularity, per_bay)
+                   out_sleeper, (first + np.arange(n_sleepers)) * L, offsets, out_energy, e0, energy, dt, failed,
+                   contact, start, static_wheel, irregularity, per_bay)
 
 
 def _energy0(tr, u, mv, kv, gv, q, trow, offsets, heights, k_hz, mode, n0, d0):

@@ -253,6 +253,28 @@ def test_moving_window_equals_whole_rail(quarter, class2):
     assert np.abs(a.sleeper_force.values[near, k] - sleeper).max() < 3e-3 * np.abs(sleeper).max()
 
 
+def test_staggered_pads(quarter):
+    # alternate pads equal to the others: the same track, run on the two-bay window period (one bay longer,
+    # shifted every other bay): 2e-4 of the force's range apart (measured), as the margin tests allow
+    track = seed003_track()
+    same = dataclasses.replace(track, alternate_pad_stiffness=track.pad_stiffness)
+    a = simulate(quarter, track, TRAM, distance=20.0)
+    b = simulate(quarter, same, TRAM, distance=20.0)
+    force = a.contact_force.values
+    assert np.abs(b.contact_force.values - force).max() < 1e-3 * np.ptp(force)
+    # soft and stiff pads in turn (seed 003 Figure 15): the load now varies at half the sleeper-passing
+    # frequency, v / 2L = 19.3 Hz, which a uniform track does not excite
+    stagger = dataclasses.replace(track, pad_stiffness=180e6, alternate_pad_stiffness=45e6)
+    c = simulate(quarter, stagger, TRAM, distance=20.0)
+
+    def line(r, f):
+        return abs(harmonic(r.time.values, r.contact_force.values[:, 0], f, after=0.2))
+
+    half = TRAM / (2 * track.sleeper_spacing)
+    assert line(c, half) > 100 * line(a, half)
+    assert line(c, half) > 20.0  # [N]; 53 N measured, against 0.14 N on the uniform track
+
+
 # -- suspensions ------------------------------------------------------------------------------------------------------
 
 def test_linear_damper_curve_equals_dashpot(quarter):
@@ -353,3 +375,12 @@ def test_result_is_labelled(quarter):
     assert r.time.attrs["units"] == "s" and r.sleeper_position.attrs["units"] == "m"
     assert list(r.dof.values) == list(quarter.degrees_of_freedom)
     assert math.isclose(r.attrs["time_step"] * r.time.size, 0.02, rel_tol=1e-12)
+
+
+def test_seed002_wagon():
+    damped = tg.timedomain.seed002_wagon(laden=True)
+    assert damped.primary.damper_curve is not None and damped.primary.damping == pytest.approx(3.0e4)
+    bare = tg.timedomain.seed002_wagon(laden=True, damper=False)
+    assert bare.primary.damping == 0.0 and bare.vehicle_type == 3
+    # laden: 27 t per axle (the body mass of Tab. 1 taken as the car body's)
+    assert bare.axle_load == pytest.approx((100000 + 2 * 2070 + 4 * 1500) * GRAVITY / 4)

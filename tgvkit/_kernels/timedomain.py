@@ -67,6 +67,67 @@ def band_solve(rows, b, x):
 
 
 @njit
+def _add(band, i, j, value):
+    if i < j:
+        i, j = j, i
+    band[i - j, j] += value
+
+
+@njit
+def _link(kband, cband, i, j, k, c):
+    """A spring-dashpot between dofs i and j (j = -1: the ground) into the lower bands."""
+    _add(kband, i, i, k)
+    _add(cband, i, i, c)
+    if j >= 0:
+        _add(kband, j, j, k)
+        _add(cband, j, j, c)
+        _add(kband, i, j, -k)
+        _add(cband, i, j, -c)
+
+
+@njit
+def assemble_rail(kband, mband, cband, node_w, ke, me, h, zone, stiffness_damping, mass_damping):
+    """The rail's beam elements (stiffness ``ke``, consistent mass ``me``, dofs (w, theta) of two nodes) into
+    the lower bands, and the absorbing ends over ``zone`` [m] at each end: a stiffness-proportional damping
+    ``stiffness_damping s^2 ke`` of the elements and dashpots to the ground ``mass_damping s^2`` per metre,
+    lumped at the nodes, s growing from 0 to 1 towards the ends."""
+    n_el = node_w.size - 1
+    length = n_el * h
+    for e in range(n_el):
+        centre = (e + 0.5) * h
+        depth = max(zone - min(centre, length - centre), 0.0) / zone
+        for a in range(4):
+            da = node_w[e + a // 2] + a % 2
+            for b in range(a + 1):
+                db = node_w[e + b // 2] + b % 2
+                _add(kband, da, db, ke[a, b])
+                _add(mband, da, db, me[a, b])
+                if depth > 0.0:
+                    _add(cband, da, db, stiffness_damping * depth * depth * ke[a, b])
+    for i in range(n_el + 1):
+        x = i * h
+        depth = max(zone - min(x, length - x), 0.0) / zone
+        if depth > 0.0:
+            weight = h if 0 < i < n_el else 0.5 * h
+            _add(cband, node_w[i], node_w[i], mass_damping * depth * depth * weight)
+
+
+@njit
+def assemble_supports(kband, mband, cband, rail, sleeper, ballast, pad_k, pad_c, sleeper_m, ballast_k, ballast_c,
+                      ballast_m, foundation_k, foundation_c):
+    """The supports into the lower bands: at each sleeper j the pad (``pad_k[j]``, ``pad_c[j]``) between the
+    rail dof ``rail[j]`` and the sleeper dof, the sleeper mass, the ballast to the ballast dof (or to the ground
+    when ``ballast[j] < 0``: a rigid foundation), the ballast mass and the foundation to the ground."""
+    for j in range(rail.size):
+        _link(kband, cband, rail[j], sleeper[j], pad_k[j], pad_c[j])
+        _add(mband, sleeper[j], sleeper[j], sleeper_m)
+        _link(kband, cband, sleeper[j], ballast[j], ballast_k, ballast_c)
+        if ballast[j] >= 0:
+            _add(mband, ballast[j], ballast[j], ballast_m)
+            _link(kband, cband, ballast[j], -1, foundation_k, foundation_c)
+
+
+@njit
 def band_matvec(band, x, out, add):
     """``out (+)= A x`` for a symmetric banded A (``add``: accumulate)."""
     p = band.shape[0] - 1

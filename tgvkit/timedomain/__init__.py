@@ -4,8 +4,9 @@ track modes) and the simulation of a vehicle running on it with non-linear Hertz
 from __future__ import annotations
 
 from .simulation import default_time_step, simulate
+from .wagon import SEED002_DAMPER, seed002_wagon
 from .track import (DiscreteTrack, seed003_soil, seed003_track, seed004_track, track_modes, track_receptance,
                     wolf_foundation)
 
-__all__ = ["DiscreteTrack", "default_time_step", "seed003_soil", "seed003_track", "seed004_track", "simulate",
-           "track_modes", "track_receptance", "wolf_foundation"]
+__all__ = ["DiscreteTrack", "SEED002_DAMPER", "default_time_step", "seed002_wagon", "seed003_soil", "seed003_track",
+           "seed004_track", "simulate", "track_modes", "track_receptance", "wolf_foundation"]

@@ -169,58 +169,22 @@ class _Track:
         mb = np.zeros_like(kb)
         cb = np.zeros_like(kb)
 
-        def add(band, i, j, value):
-            if i < j:
-                i, j = j, i
-            band[i - j, j] += value
-
-        def link(i, j, k_, c_):
-            """A spring-dashpot between dofs i and j (j = -1: the ground)."""
-            add(kb, i, i, k_)
-            add(cb, i, i, c_)
-            if j >= 0:
-                add(kb, j, j, k_)
-                add(cb, j, j, c_)
-                add(kb, i, j, -k_)
-                add(cb, i, j, -c_)
-
-        zone = absorbing_bays * track.sleeper_spacing
-        length = n_el * h
-        for e in range(n_el):
-            d = [node_w[e], node_w[e] + 1, node_w[e + 1], node_w[e + 1] + 1]
-            centre = (e + 0.5) * h
-            depth = max(zone - min(centre, length - centre), 0.0) / zone
-            for a in range(4):
-                for b in range(a + 1):
-                    add(kb, d[a], d[b], ke[a, b])
-                    add(mb, d[a], d[b], me[a, b])
-                    if depth > 0:
-                        add(cb, d[a], d[b], ABSORBING_STIFFNESS_DAMPING * depth**2 * ke[a, b])
-        centre = 0  # staggered pads: sleeper k (global) has the alternate pad when k is odd
-        sup_k = np.empty(bays + 1)
-        sup_c = np.empty(bays + 1)
-        for j in range(bays + 1):
-            w = node_w[j * per_bay]
-            alternate = track.staggered and (first + j - centre) % 2 == 1
-            kp = track.alternate_pad_stiffness if alternate else track.pad_stiffness
-            cp = track.alternate_pad_damping if alternate else track.pad_damping
-            link(w, sup_s[j], kp, cp)
-            add(mb, sup_s[j], sup_s[j], track.sleeper_mass)
-            if flexible:
-                link(sup_s[j], sup_b[j], track.ballast_stiffness, track.ballast_damping)
-                add(mb, sup_b[j], sup_b[j], track.ballast_mass)
-                link(sup_b[j], -1, track.foundation_stiffness, track.foundation_damping)
-                sup_k[j], sup_c[j] = track.foundation_stiffness, track.foundation_damping
-            else:
-                link(sup_s[j], -1, track.ballast_stiffness, track.ballast_damping)
-                sup_k[j], sup_c[j] = track.ballast_stiffness, track.ballast_damping
-        # absorbing ends: rail dashpots to the ground, lumped at the nodes, growing as s^2
-        for i in range(n_el + 1):
-            x = i * h
-            depth = max(zone - min(x, length - x), 0.0) / zone
-            if depth > 0:
-                weight = h if 0 < i < n_el else 0.5 * h
-                add(cb, node_w[i], node_w[i], ABSORBING_DAMPING * m * depth**2 * weight)
+        _k.assemble_rail(kb, mb, cb, node_w, ke, me, h, absorbing_bays * track.sleeper_spacing,
+                         ABSORBING_STIFFNESS_DAMPING, ABSORBING_DAMPING * m)
+        # staggered pads: sleeper k (global index) has the alternate pad when k is odd
+        alternate = track.staggered & ((first + np.arange(bays + 1)) % 2 == 1)
+        pad_k = np.where(alternate, track.alternate_pad_stiffness or 0.0, track.pad_stiffness)
+        pad_c = np.where(alternate, track.alternate_pad_damping or 0.0, track.pad_damping)
+        _k.assemble_supports(kb, mb, cb, node_w[::per_bay].copy(), sup_s, sup_b, pad_k, pad_c, track.sleeper_mass,
+                             track.ballast_stiffness, track.ballast_damping, track.ballast_mass,
+                             track.foundation_stiffness if flexible else 0.0,
+                             track.foundation_damping if flexible else 0.0)
+        if flexible:
+            sup_k = np.full(bays + 1, track.foundation_stiffness)
+            sup_c = np.full(bays + 1, track.foundation_damping)
+        else:
+            sup_k = np.full(bays + 1, track.ballast_stiffness)
+            sup_c = np.full(bays + 1, track.ballast_damping)
         self.kb, self.mb, self.cb = kb, mb, cb
         coo = self.sparse(cb).tocoo()
         self.ci, self.cj, self.cval = coo.row.astype(np.int64), coo.col.astype(np.int64), coo.data.copy()

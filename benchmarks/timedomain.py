@@ -112,7 +112,8 @@ def numpy_integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_
     cur_el = np.full(nw, -1)
     unit = np.zeros((n, 4))
     rear = wheel_x0.min()
-    jvv = a0 * mv + a1 * cv + kv
+    jlin = a0 * mv + a1 * cv + kv
+    jvv = jlin
     if nm:
         jvv = jvv + (mx_rows.T / mx_alpha) @ mx_rows
     scale = max(1.0, float(np.abs(n0).max()))
@@ -156,14 +157,15 @@ def numpy_integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_
         # flex[j, k] = N_j^T K_eff^-1 N_k
         flex = np.einsum("ja,kb,kbja->jk", shape, shape, col[:, :, dofs])
         # -- Newton on the vehicle and the contact forces --
-        q_new = q.copy()
+        # the kernel's linear part (a0 M + a1 C + K) (q_n+1 - q_n) + known, and its Taylor first guess
+        known = kv @ q - mv @ (a2 * qd + qdd) - cv @ qd - gv
+        q_new = q + dt * qd + 0.5 * dt * dt * qdd
         p_new = p.copy()
         converged = False
         for _ in range(100):
             dq = q_new - q
             qd_new = a1 * dq - qd
-            qdd_new = a0 * dq - a2 * qd - qdd
-            res[:nv] = mv @ qdd_new + cv @ qd_new + kv @ q_new - gv + two_trow_t @ p_new
+            res[:nv] = known + jlin @ dq + two_trow_t @ p_new
             jac[:nv, :nv] = jvv
             jac[:nv, nv:] = two_trow_t
             if nm:

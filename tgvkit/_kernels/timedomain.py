@@ -42,10 +42,14 @@ def band_cholesky(band, rows):
 def band_solve(rows, b, x):
     """``x = A^-1 b`` from the factor of :func:`band_cholesky` (``b`` and ``x`` may be the same array).
 
-    Each row's sum leaves the term of the previous unknown for last, so that only one multiply-add waits
-    for it (the solve is latency-bound)."""
+    The solve is latency-bound: each row waits for the previous unknown. Each row's sum leaves that term for
+    last, and for the track's half-bandwidth 5 the sweeps keep the last five unknowns in registers
+    (:func:`_solve5`, four times faster than the general loop)."""
     n = rows.shape[0]
     p = rows.shape[1] - 1
+    if p == 5 and n > 10:
+        _solve5(rows, b, x)
+        return
     for i in range(n):
         m = min(p, i)
         acc = 0.0
@@ -64,6 +68,34 @@ def band_solve(rows, b, x):
         if m >= 1:
             s -= rows[i + 1, 1] * x[i + 1]
         x[i] = s * rows[i, 0]
+
+
+@njit
+def _solve5(rows, b, x):
+    """:func:`band_solve` for the half-bandwidth 5, the last five unknowns of each sweep in locals."""
+    n = rows.shape[0]
+    for i in range(5):
+        s = b[i]
+        for d in range(1, i + 1):
+            s -= rows[i, d] * x[i - d]
+        x[i] = s * rows[i, 0]
+    x1, x2, x3, x4, x5 = x[4], x[3], x[2], x[1], x[0]
+    for i in range(5, n):
+        t = b[i] - rows[i, 5] * x5 - rows[i, 4] * x4 - rows[i, 3] * x3 - rows[i, 2] * x2
+        xi = (t - rows[i, 1] * x1) * rows[i, 0]
+        x[i] = xi
+        x5, x4, x3, x2, x1 = x4, x3, x2, x1, xi
+    for i in range(n - 1, n - 6, -1):
+        s = x[i]
+        for d in range(1, n - i):
+            s -= rows[i + d, d] * x[i + d]
+        x[i] = s * rows[i, 0]
+    y1, y2, y3, y4, y5 = x[n - 5], x[n - 4], x[n - 3], x[n - 2], x[n - 1]
+    for i in range(n - 6, -1, -1):
+        t = x[i] - rows[i + 5, 5] * y5 - rows[i + 4, 4] * y4 - rows[i + 3, 3] * y3 - rows[i + 2, 2] * y2
+        xi = (t - rows[i + 1, 1] * y1) * rows[i, 0]
+        x[i] = xi
+        y5, y4, y3, y2, y1 = y4, y3, y2, y1, xi
 
 
 @njit
@@ -129,19 +161,61 @@ def assemble_supports(kband, mband, cband, rail, sleeper, ballast, pad_k, pad_c,
 
 @njit
 def band_matvec(band, x, out, add):
-    """``out (+)= A x`` for a symmetric banded A (``add``: accumulate)."""
+    """``out (+)= A x`` for a symmetric banded A (``add``: accumulate), diagonal by diagonal."""
     p = band.shape[0] - 1
     n = band.shape[1]
-    if not add:
+    if add:
         for i in range(n):
-            out[i] = 0.0
-    for i in range(n):
-        out[i] += band[0, i] * x[i]
-        for d in range(1, min(p, n - 1 - i) + 1):
+            out[i] += band[0, i] * x[i]
+    else:
+        for i in range(n):
+            out[i] = band[0, i] * x[i]
+    for d in range(1, p + 1):
+        for i in range(n - d):
             a = band[d, i]
-            if a != 0.0:
-                out[i + d] += a * x[i]
-                out[i] += a * x[i + d]
+            out[i + d] += a * x[i]
+            out[i] += a * x[i + d]
+
+
+@njit
+def dense_solve(a, b, x, piv):
+    """``x = a^-1 b`` by Gaussian elimination with partial pivoting, in place in ``a`` (small systems: the
+    Newton step of the vehicle and the contacts, without LAPACK's call and allocation). Returns False for a
+    singular matrix."""
+    n = b.size
+    for i in range(n):
+        x[i] = b[i]
+        piv[i] = i
+    for k in range(n):
+        m = k
+        big = abs(a[k, k])
+        for i in range(k + 1, n):
+            if abs(a[i, k]) > big:
+                big = abs(a[i, k])
+                m = i
+        if big == 0.0:
+            return False
+        if m != k:
+            for j in range(n):
+                t = a[k, j]
+                a[k, j] = a[m, j]
+                a[m, j] = t
+            t = x[k]
+            x[k] = x[m]
+            x[m] = t
+        inv = 1.0 / a[k, k]
+        for i in range(k + 1, n):
+            f = a[i, k] * inv
+            if f != 0.0:
+                for j in range(k + 1, n):
+                    a[i, j] -= f * a[k, j]
+                x[i] -= f * x[k]
+    for i in range(n - 1, -1, -1):
+        s = x[i]
+        for j in range(i + 1, n):
+            s -= a[i, j] * x[j]
+        x[i] = s / a[i, i]
+    return True
 
 
 @njit
@@ -203,14 +277,38 @@ def contact_law(d, mode, kh, n0, d0):
     return kh * d * r, 1.5 * kh * r
 
 
+#: entries of a column of K_eff^-1 below this fraction of its largest are left out of the updates: the inertia
+#: term 4 M / dt^2 makes the columns decay by orders of magnitude per node, so they are this small a few
+#: elements from the wheel, far below the round-off of the entries that matter
+COLUMN_CUTOFF = 1e-18
+
+
 @njit
 def _columns(chol, node_w, e, col, work):
-    """The four columns of K_eff^-1 for the dofs of element e: ``col[b] = K_eff^-1 e_dof(b)``."""
+    """The four columns of K_eff^-1 for the dofs of element e: ``col[b] = K_eff^-1 e_dof(b)``; returns the
+    range (lo, hi) of rows outside which every entry is below :data:`COLUMN_CUTOFF` of the largest."""
     dofs = (node_w[e], node_w[e] + 1, node_w[e + 1], node_w[e + 1] + 1)
+    n = work.size
+    big = 0.0
     for b in range(4):
         work[:] = 0.0
         work[dofs[b]] = 1.0
         band_solve(chol, work, col[b])
+        for i in range(n):
+            big = max(big, abs(col[b, i]))
+    tol = COLUMN_CUTOFF * big
+    lo = n
+    hi = 0
+    for b in range(4):
+        for i in range(n):
+            if abs(col[b, i]) > tol:
+                lo = min(lo, i)
+                break
+        for i in range(n - 1, -1, -1):
+            if abs(col[b, i]) > tol:
+                hi = max(hi, i + 1)
+                break
+    return lo, min(max(hi, lo), n)
 
 
 @njit
@@ -273,9 +371,10 @@ def integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_dofs, 
     rhs = np.empty(n)
     y = np.empty(n)
     work = np.empty(n)
-    u_new = np.empty(n)
     col = np.zeros((nw, 4, n))
     cur_el = np.full(nw, -1)
+    col_lo = np.zeros(nw, dtype=np.int64)
+    col_hi = np.zeros(nw, dtype=np.int64)
     shape = np.zeros((nw, 4))
     slope = np.zeros((nw, 4))
     dofs = np.zeros((nw, 4), dtype=np.int64)
@@ -287,6 +386,8 @@ def integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_dofs, 
     m_tot = nv + nw
     jac = np.zeros((m_tot, m_tot))
     res = np.zeros(m_tot)
+    delta = np.zeros(m_tot)
+    piv = np.zeros(m_tot, dtype=np.int64)
     q_new = np.empty(nv)
     qd_new = np.empty(nv)
     qdd_new = np.empty(nv)
@@ -309,7 +410,9 @@ def integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_dofs, 
     rear = wheel_x0[0]
     for j in range(nw):
         rear = min(rear, wheel_x0[j])
-    jvv = a0 * mv + a1 * cv + kv
+    jlin = a0 * mv + a1 * cv + kv
+    jvv = jlin.copy()
+    known = np.zeros(nv)
     for m in range(nm):
         for i in range(nv):
             for j in range(nv):
@@ -347,7 +450,7 @@ def integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_dofs, 
             xi = s / h - e
             hermite(xi, h, shape[j], slope[j])
             if e != cur_el[j]:
-                _columns(chol, node_w, e, col[j], work)
+                col_lo[j], col_hi[j] = _columns(chol, node_w, e, col[j], work)
                 cur_el[j] = e
             dofs[j, 0] = node_w[e]
             dofs[j, 1] = node_w[e] + 1
@@ -368,19 +471,24 @@ def integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_dofs, 
                         acc += shape[j, aa] * shape[k, b] * col[k, b, dofs[j, aa]]
                 flex[j, k] = acc
         # -- Newton on the vehicle and the contact forces --
+        # the linear part of the vehicle's residual, M q''_n+1 + C q'_n+1 + K q_n+1 - g, is
+        # (a0 M + a1 C + K) (q_n+1 - q_n) + known; the first guess is the Taylor step of the last state
         for i in range(nv):
-            q_new[i] = q[i]
+            acc = -gv[i]
+            for k in range(nv):
+                acc += kv[i, k] * q[k] - mv[i, k] * (a2 * qd[k] + qdd[k]) - cv[i, k] * qd[k]
+            known[i] = acc
+            q_new[i] = q[i] + dt * qd[i] + 0.5 * dt * dt * qdd[i]
         for j in range(nw):
             p_new[j] = p[j]
         converged = False
         for it in range(100):
             for i in range(nv):
                 qd_new[i] = a1 * (q_new[i] - q[i]) - qd[i]
-                qdd_new[i] = a0 * (q_new[i] - q[i]) - a2 * qd[i] - qdd[i]
             for i in range(nv):
-                acc = -gv[i]
+                acc = known[i]
                 for k in range(nv):
-                    acc += mv[i, k] * qdd_new[k] + cv[i, k] * qd_new[k] + kv[i, k] * q_new[k]
+                    acc += jlin[i, k] * (q_new[k] - q[k])
                 for j in range(nw):
                     acc += 2.0 * trow[j, i] * p_new[j]
                 res[i] = acc
@@ -418,7 +526,10 @@ def integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_dofs, 
                 for k in range(nw):
                     jac[nv + j, nv + k] = kd * flex[j, k]
                 jac[nv + j, nv + j] += 1.0
-            delta = np.linalg.solve(jac, -res)
+            for i in range(m_tot):
+                res[i] = -res[i]
+            if not dense_solve(jac, res, delta, piv):
+                break
             big_q = 0.0
             for i in range(nv):
                 q_new[i] += delta[i]
@@ -441,16 +552,16 @@ def integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_dofs, 
             for i in range(nv):
                 de += mx_rows[m, i] * (q_new[i] - q[i])
             fm_new[m] = (de + fm[m] * mx_beta[m]) / mx_alpha[m]
-        for i in range(n):
-            u_new[i] = y[i]
+        # u_n+1 = y + sum_j P_j N_j K_eff^-1 (in y, over the rows where the columns are not negligible)
         for j in range(nw):
             if p_new[j] != 0.0:
                 for b in range(4):
                     w = p_new[j] * shape[j, b]
                     if w != 0.0:
                         cb = col[j, b]
-                        for i in range(n):
-                            u_new[i] += w * cb[i]
+                        for i in range(col_lo[j], col_hi[j]):
+                            y[i] += w * cb[i]
+        u_new = y
         if energy:
             # dissipation with the midpoint velocities (exact for the average-acceleration scheme); the work of
             # the drive that keeps the speed, 2 P v (h' - w_x) at each wheel (both rails)

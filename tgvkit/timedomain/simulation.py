@@ -159,7 +159,9 @@ class _Track:
                     k += 1
         self.n = k
         self.node_w, self.sup_s, self.sup_b = node_w, sup_s, sup_b
-        self.p = 3 + per_support  # half-bandwidth: w_i .. theta_i+1 across a support's dofs
+        # half-bandwidth: w_i .. theta_i+1 across a support's dofs (3 + 2); a rigid foundation's 4 is stored as
+        # 5 with a zero diagonal, for the solve's unrolled sweeps (tgvkit._kernels.timedomain.band_solve)
+        self.p = 5
         h, ei, m = self.h, track.rail_bending_stiffness, track.rail_mass
         ke = ei / h**3 * np.array([[12, 6 * h, -12, 6 * h], [6 * h, 4 * h * h, -6 * h, 2 * h * h],
                                    [-12, -6 * h, 12, -6 * h], [6 * h, 2 * h * h, -6 * h, 4 * h * h]])

@@ -5,8 +5,8 @@
 >>> tg.vehicle.natural_frequencies(coach)          # doctest: +SKIP
 """
 
-from . import (constants, contact, coupling, damping, database, examples, ground, interaction, io, irregularity, params,
-               spectra, study, timedomain, track, vehicle, waves)
+from . import (constants, contact, coupling, damping, database, examples, freefield, ground, indicators, interaction,
+               io, irregularity, params, spectra, study, timedomain, track, vehicle, waves)
 from ._version import __version__
 from .params import (
     BallastedTrack,
@@ -43,7 +43,9 @@ __all__ = [
     "damping",
     "database",
     "examples",
+    "freefield",
     "ground",
+    "indicators",
     "interaction",
     "io",
     "irregularity",

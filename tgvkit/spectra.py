@@ -27,14 +27,13 @@ from . import _validate
 from ._labels import coord, stamp
 from . import constants as C
 from . import coupling
+from .indicators import REFERENCE_VELOCITY, third_octave_levels  # noqa: F401 - re-exported (moved to indicators)
+from .indicators import band_edges
 from .interaction import as_train, wheel_rail_forces
 from .track import decoupled_wavenumber, strip_load, wavenumber_ground_response, wavenumber_receptance
 
 __all__ = ["transfer", "table_coverage", "doppler_wavenumber", "load_spectrum", "displacement_spectra", "pass_by_spectrum", "passing_frequencies", "power_spectra", "excitation_set", "third_octave_bands",
            "third_octave_levels", "REFERENCE_VELOCITY"]
-
-#: reference velocity of the velocity levels [m s-1]
-REFERENCE_VELOCITY = 1e-9
 
 
 def excitation_set() -> np.ndarray:
@@ -349,57 +348,7 @@ def power_spectra(train, track, ground, speed, frequency, offset, *, irregularit
 
 def third_octave_bands(low=1.0, high=100.0) -> tuple:
     """IEC 61260 base-10 one-third octave bands covering [low, high] Hz: (centres, lower edges, upper edges)."""
-    n = np.arange(int(np.floor(10 * np.log10(low / 1000.0))), int(np.ceil(10 * np.log10(high / 1000.0))) + 1)
-    centre = 1000.0 * 10 ** (n / 10)
-    keep = (centre >= low * 10 ** (-0.05)) & (centre <= high * 10**0.05)
-    centre = centre[keep]
-    return centre, centre * 10 ** (-0.05), centre * 10**0.05
-
-
-def third_octave_levels(psd, frequency, *, reference=REFERENCE_VELOCITY) -> xr.DataArray:
-    """One-third octave band velocity levels ``10 log10(int_band PSD df / v_ref^2)`` [dB re 1e-9 m/s].
-
-    ``psd``: a velocity PSD [m2 s-2 Hz-1] on ``frequency`` (1-D, increasing,
-    along the first axis), integrated over each band by the trapezoid rule on
-    the PSD linearly interpolated at the band edges. Bands not wholly inside
-    the frequency range are left out; a range too short for any band raises
-    ValueError. A band with no power (a PSD of zeros) has the level -inf dB.
-    """
-    f = _validate.array("third_octave_levels.frequency", frequency)
-    p = np.asarray(psd, dtype=float)
-    ref = _validate.positive("third_octave_levels", "reference", reference)
-    if p.ndim == 0 or p.shape[0] != f.size or np.any(np.diff(f) <= 0):
-        raise ValueError("third_octave_levels: frequency must be increasing and match the PSD's first axis")
-    if f[0] <= 0:
-        raise ValueError(f"third_octave_levels.frequency must be > 0 Hz (bands are logarithmic); got {f[0]!r}")
-    if not np.all(np.isfinite(p)) or np.any(p < 0):
-        raise ValueError("third_octave_levels.psd must be finite and >= 0 (a power spectral density); got "
-                         f"{p[~(np.isfinite(p) & (p >= 0))].ravel()[:3].tolist()}")
-    centre, lo, hi = third_octave_bands(f[0], f[-1])
-    inside = (lo >= f[0]) & (hi <= f[-1])
-    centre, lo, hi = centre[inside], lo[inside], hi[inside]
-    flat = p.reshape(f.size, -1)
-    levels = np.empty((centre.size, flat.shape[1]))
-    for i, (a, b) in enumerate(zip(lo, hi)):
-        grid = np.concatenate([[a], f[(f > a) & (f < b)], [b]])
-        vals = np.array([np.interp(grid, f, flat[:, j]) for j in range(flat.shape[1])]).T
-        # an empty band (a PSD of zeros) has no level: -inf dB, said so in attrs rather than warned per band
-        with np.errstate(divide="ignore"):
-            levels[i] = 10 * np.log10(np.trapezoid(vals, grid, axis=0) / ref**2)
-    if centre.size == 0:
-        raise ValueError(f"third_octave_levels: no one-third octave band lies wholly inside {f[0]:g}-{f[-1]:g} Hz")
-    dims = ("band",) + (tuple(psd.dims[1:]) if isinstance(psd, xr.DataArray) else
-                        tuple(f"dim_{k}" for k in range(1, p.ndim)))
-    da = xr.DataArray(levels.reshape((centre.size,) + p.shape[1:]), dims=dims,
-                      coords={"band": xr.Variable(("band",), centre, attrs={"units": "Hz",
-                                                  "long_name": "one-third octave band centre (IEC 61260)"})},
-                      name="velocity_level", attrs={"units": "dB", "long_name": "one-third octave velocity level",
-                                                    "reference_velocity": ref})
-    if isinstance(psd, xr.DataArray):
-        for name in psd.dims[1:]:
-            if name in psd.coords:
-                da = da.assign_coords({name: psd.coords[name]})
-    return da
+    return band_edges(low, high)  # one band table, shared with tgvkit.indicators
 
 
 def passing_frequencies(train, speed) -> dict:

@@ -1,0 +1,363 @@
+"""Free-field vibration from stationary loads with time histories: the sleeper forces of the time-domain
+model (seeds 003 and 004) propagated through the layered ground of :mod:`tgvkit.ground`.
+
+The second step of the decoupled approach of seeds 003 and 004: each support
+is a stationary vertical point load on the ground's surface (at the track's
+centre line, or split between the rail seats, ``source_offsets``), whose
+response at a receiver is the ground's point-load transfer function
+(:func:`transfer`). The responses are superposed in frequency and brought
+back to time by FFT, on a record padded so that nothing wraps around.
+
+The transfer functions (seed 000's ground model, MODEL.md section 2) are
+Hankel transforms of the axisymmetric surface compliances ``G_zz(k)`` and
+``G_rz(k)`` (:func:`tgvkit.ground.radial`):
+
+.. math::
+
+    w(r) = \\frac{1}{2\\pi} \\int_0^\\infty G_{zz} J_0(k r) k\\, dk, \\qquad
+    u_r(r) = \\frac{i}{2\\pi} \\int_0^\\infty G_{rz} J_1(k r) k\\, dk,
+
+with the static (Boussinesq) part of the top material, ``A / k`` and
+``B / k``, subtracted and added back in closed form as in
+:func:`tgvkit.ground.point_load_response`. Unlike there, the integrals are
+evaluated by a Filon-type rule: the smooth factor (``(G_zz - A/k) k``, and
+``(G_rz - B/k) k^2`` against ``J_1(k r) / k``) is linear between the nodes of
+one wavenumber grid for every frequency and distance, and the Bessel factor is
+integrated exactly (``int J_0 = Ji_0``, ``int k J_0(kr) dk = k J_1(kr) / r``,
+``int J_1(x) / x dx = Ji_0(x) - J_1(x)``, ``int J_1(kr) dk = -J_0(kr) / r``,
+with ``Ji_0(x) = int_0^x J_0``). The grid need only follow the compliance
+(geometric steps of ``eta / 64`` through the surface-wave poles), not the
+Bessel oscillation at the largest distance, so one grid and one set of Bessel
+weights serve all frequencies and distances.
+
+Conventions (MODEL.md section 1): SI units, ``exp(+i omega t)``, loads and
+vertical displacement positive downward; ``u`` along the track (x), ``v``
+across it (y), ``w`` vertical.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import scipy.special
+import xarray as xr
+
+from . import _validate as v
+from . import ground as _ground
+from ._labels import stamp
+from .params import Ground
+
+__all__ = ["Transfer", "transfer", "ground_velocity", "MAX_FREQUENCY", "STEPS_PER_POLE"]
+
+#: default upper frequency of the propagation [Hz]: the band of ground-borne vibration (KB weighting, PPV) and
+#: of seed 003's finite element soil
+MAX_FREQUENCY = 150.0
+#: wavenumber nodes per relative width eta of a surface-wave pole (geometric steps of eta / 64 through them).
+#: The rule is second order: against :func:`tgvkit.ground.point_load_response` on refined grids, at 2-120 Hz and
+#: 2-15 m, 16, 32 and 64 give 0.4 %, 0.1 % and 0.03 % on seed 003's half-space (eta 0.05) and 7 %, 1.9 % and
+#: 0.5 % on seed 000's layered ground (eta 0.1, whose layer makes the compliance vary faster than its poles)
+STEPS_PER_POLE = 64
+
+
+def _grid(ground: Ground, max_frequency: float, min_frequency: float, r_min: float, depth: float) -> np.ndarray:
+    """The wavenumber nodes [rad m-1] of :func:`transfer`: uniform up to half the lowest pole of the lowest
+    non-zero frequency, geometric through the poles of every frequency up to ``max_frequency`` (ratio 1 + eta / 64),
+    then geometric with 1 % steps out to where the static remainder is negligible."""
+    eta = max(ground.min_loss_factor, 1e-3)
+    c_min, c_max = ground.min_rayleigh_speed, ground.max_shear_wave_speed
+    k_pole_hi = 1.3 * 2 * math.pi * max_frequency / (0.9 * c_min)
+    k_pole_lo = min(0.1 / r_min, 0.5 * 2 * math.pi * min_frequency / c_max)
+    k_end = max(20 * k_pole_hi, 60.0 / r_min) + (40.0 / depth if depth > 0 else 0.0)
+    ratio = 1.0 + eta / STEPS_PER_POLE
+    n_geo = int(math.ceil(math.log(k_pole_hi / k_pole_lo) / math.log(ratio)))
+    geo = k_pole_lo * ratio ** np.arange(n_geo + 1)
+    tail = geo[-1] * 1.01 ** np.arange(1, int(math.ceil(math.log(k_end / geo[-1]) / math.log(1.01))) + 1)
+    near = np.linspace(1e-6 * k_pole_lo, k_pole_lo, 33)[:-1]  # (G_zz is infinite at k = 0 and omega = 0)
+    return np.concatenate([near, geo, tail])
+
+
+def _weights(k: np.ndarray, r: np.ndarray):
+    """Filon weights (nk, nr): ``int h(k) J_0(k r) dk = sum_i h(k_i) W0[i]`` and ``int h(k) J_1(k r) / k dk =
+    sum_i h(k_i) W1[i]`` for h linear between the nodes (the last node's panel ends the integral)."""
+    x = k[:, None] * r[None, :]
+    j0, j1 = scipy.special.j0(x), scipy.special.j1(x)
+    ij0 = scipy.special.itj0y0(x)[0]
+    # antiderivatives in k: of J0(kr): Ji0(kr) / r; of k J0(kr): k J1(kr) / r;
+    # of J1(kr) / k: Ji0(kr) - J1(kr); of J1(kr): -J0(kr) / r
+    f0 = ij0 / r
+    f1 = k[:, None] * j1 / r
+    g0 = ij0 - j1
+    g1 = -j0 / r
+    dk = np.diff(k)[:, None]
+    m0, m1 = np.diff(f0, axis=0), np.diff(f1, axis=0)
+    n0, n1 = np.diff(g0, axis=0), np.diff(g1, axis=0)
+    ka, kb = k[:-1, None], k[1:, None]
+    w0 = np.zeros_like(x)
+    w1 = np.zeros_like(x)
+    # h(k) = h_a (kb - k) / dk + h_b (k - ka) / dk on each panel
+    w0[:-1] += (kb * m0 - m1) / dk
+    w0[1:] += (m1 - ka * m0) / dk
+    w1[:-1] += (kb * n0 - n1) / dk
+    w1[1:] += (n1 - ka * n0) / dk
+    return w0, w1
+
+
+class Transfer:
+    """Point-load transfer functions of a ground between a set of sources and receivers, on the frequency grid
+    of a padded record: computed once, reused for every force history that fits (:func:`ground_velocity`).
+
+    Attributes
+    ----------
+    frequency : numpy.ndarray
+        ``n / duration`` for n = 0, 1, ... up to ``max_frequency`` [Hz].
+    duration : float
+        The padded record's length [s].
+    sources, receivers : numpy.ndarray
+        (x, y) of the load points and the receivers [m], shapes (ns, 2) and (nr, 2).
+    w, u, v : numpy.ndarray
+        Complex, (frequency, source, receiver) [m N-1]: the displacement components at each receiver due to a
+        unit harmonic vertical load (downward) at each source.
+    """
+
+    def __init__(self, ground, sources, receivers, frequency, duration, depth, w, u, v, grid_points):
+        self.ground, self.sources, self.receivers = ground, sources, receivers
+        self.frequency, self.duration, self.depth = frequency, duration, depth
+        self.w, self.u, self.v = w, u, v
+        self.grid_points = grid_points
+
+    @property
+    def max_frequency(self) -> float:
+        return float(self.frequency[-1])
+
+    def __repr__(self):
+        return (f"Transfer({self.sources.shape[0]} sources, {self.receivers.shape[0]} receivers, "
+                f"{self.frequency.size} frequencies to {self.max_frequency:g} Hz, record {self.duration:g} s)")
+
+
+def _points(owner, name, values, *, columns=2) -> np.ndarray:
+    arr = np.asarray(values, dtype=float)
+    if arr.ndim == 1 and columns == 2 and arr.size == 2:
+        arr = arr[None, :]
+    if arr.ndim != 2 or arr.shape[1] != columns or arr.shape[0] == 0 or not np.all(np.isfinite(arr)):
+        raise ValueError(f"{owner}: {name} must be a non-empty sequence of finite (x, y) points [m]; got shape "
+                         f"{np.shape(values)}")
+    return arr
+
+
+def transfer(ground: Ground, sources, receivers, *, duration: float, max_frequency: float = MAX_FREQUENCY,
+             depth: float = 0.0) -> Transfer:
+    """The transfer functions from vertical point loads at ``sources`` to ``receivers``, at the frequencies
+    ``n / duration`` up to ``max_frequency``.
+
+    Parameters
+    ----------
+    ground : Ground
+        Any layered ground (every layer needs a loss factor > 0: the surface-wave poles lie on the real axis
+        otherwise).
+    sources, receivers : array_like
+        (x, y) points [m], shape (n, 2) (or one point).
+    duration : float
+        Length of the padded record [s]: the frequency step is ``1 / duration``.
+    max_frequency : float
+        [Hz], default :data:`MAX_FREQUENCY`.
+    depth : float
+        Receiver depth [m] (the loads are on the surface).
+    """
+    owner = "freefield.transfer"
+    if not isinstance(ground, Ground):
+        raise TypeError(f"{owner}: ground must be a tgvkit.Ground; got {type(ground).__name__}")
+    if ground.min_loss_factor <= 0:
+        raise ValueError(f"{owner}: every layer of the ground needs a loss factor > 0 (the surface-wave poles lie "
+                         "on the real wavenumber axis otherwise)")
+    src = _points(owner, "sources", sources)
+    rcv = _points(owner, "receivers", receivers)
+    duration = v.positive(owner, "duration", duration)
+    f_max = v.positive(owner, "max_frequency", max_frequency)
+    depth = v.positive(owner, "depth", depth, allow_zero=True)
+    n_f = int(math.floor(f_max * duration + 1e-9)) + 1
+    v.memory(owner, "the transfer functions", 3 * 16.0 * n_f * src.shape[0] * rcv.shape[0])
+    freq = np.arange(n_f) / duration
+    dx = rcv[None, :, 0] - src[:, None, 0]
+    dy = rcv[None, :, 1] - src[:, None, 1]
+    dist = np.hypot(dx, dy)
+    if depth == 0 and np.any(dist == 0):
+        raise ValueError(f"{owner}: a receiver on the surface coincides with a source (the response of a point "
+                         "load is infinite under it); move it or give depth > 0")
+    r, inverse = np.unique(np.maximum(dist, 1e-9).ravel(), return_inverse=True)
+    k = _grid(ground, f_max, 1.0 / duration, float(r.min()) if depth == 0 else max(float(r.min()), depth), depth)
+    v.memory(owner, "the Bessel weights", 2 * 8.0 * k.size * r.size * 3)
+    w0, w1 = _weights(k, r)
+    arrays = _ground.kernel_arrays(ground, 0.0, depth)
+    omega = 2 * np.pi * freq
+    res = _ground.radial(arrays, k, omega)
+    gzz, grz = res[3], res[1]
+    if depth == 0:
+        a, b = _ground.static_constants(ground, omega)[:2]
+        a = np.broadcast_to(a, omega.shape)[:, None]
+        b = np.broadcast_to(b, omega.shape)[:, None]
+        hz = gzz * k - a          # (G_zz - A / k) k
+        hr = grz * k * k - b * k  # (G_rz - B / k) k^2
+        wr = (hz @ w0 + a / r) / (2 * np.pi)
+        ur = 1j * (hr @ w1 + b / r) / (2 * np.pi)
+    else:
+        wr = (gzz * k) @ w0 / (2 * np.pi)
+        ur = 1j * ((grz * k * k) @ w1) / (2 * np.pi)
+    shape = (freq.size,) + dist.shape
+    w = wr[:, inverse].reshape(shape)
+    radial = ur[:, inverse].reshape(shape)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        cos, sin = np.where(dist > 0, dx / dist, 0.0), np.where(dist > 0, dy / dist, 0.0)
+    return Transfer(ground, src, rcv, freq, duration, depth, w, radial * cos[None], radial * sin[None], k.size)
+
+
+def _sources(owner, forces, source_offsets):
+    """The force histories (time, source) and the source points (x, y), split over ``source_offsets``."""
+    if not isinstance(forces, xr.DataArray) or forces.ndim != 2 or "time" not in forces.dims:
+        raise TypeError(f"{owner}: forces must be a DataArray over (time, source), such as the sleeper_force "
+                        "of tg.timedomain.simulate; got "
+                        f"{type(forces).__name__}{' with dims ' + str(forces.dims) if hasattr(forces, 'dims') else ''}")
+    dim = [d for d in forces.dims if d != "time"][0]
+    forces = forces.transpose("time", dim)
+    if "sleeper_position" in forces.coords:
+        x = np.asarray(forces["sleeper_position"].values, dtype=float)
+        y = np.zeros_like(x)
+    elif "x" in forces.coords:
+        x = np.asarray(forces["x"].values, dtype=float)
+        y = np.asarray(forces["y"].values, dtype=float) if "y" in forces.coords else np.zeros_like(x)
+    else:
+        raise ValueError(f"{owner}: forces need the source positions: a coordinate 'sleeper_position' or 'x' "
+                         f"(and 'y') along {dim!r}")
+    t = v.array(f"{owner}: forces time", forces["time"].values)
+    values = np.asarray(forces.values, dtype=float)
+    if not np.all(np.isfinite(values)):
+        raise ValueError(f"{owner}: forces must be finite")
+    if t.size < 4 or np.any(np.diff(t) <= 0) or np.ptp(np.diff(t)) > 1e-6 * np.mean(np.diff(t)):
+        raise ValueError(f"{owner}: forces need at least 4 uniformly spaced times")
+    offsets = v.array(f"{owner}: source_offsets", source_offsets)
+    # each source's force in equal parts at y + each offset
+    points = np.concatenate([np.c_[x, y + o] for o in offsets])
+    values = np.concatenate([values / offsets.size] * offsets.size, axis=1)
+    return t, values, points
+
+
+def ground_velocity(forces, ground: Ground, receivers, *, depth: float = 0.0, sampling=None,
+                    max_frequency: float = MAX_FREQUENCY, at=None, source_offsets=(0.0,),
+                    quantities=("velocity",), transfer_functions: Transfer | None = None) -> xr.Dataset:
+    """The ground's motion at receivers due to stationary vertical loads with time histories.
+
+    Parameters
+    ----------
+    forces : xarray.DataArray
+        (time, source) [N], downward on the ground: the ``sleeper_force`` of
+        :func:`tgvkit.timedomain.simulate` (sources at ``sleeper_position``,
+        on the track's centre line), or any loads with coordinates ``x`` (and
+        ``y``, default 0) along the source dim. Uniform time steps. The loads
+        of the first instant are taken as applied long before (their static
+        response is in the displacement, none in the velocity); after the
+        record they return to those values, which the result, ending with the
+        record, does not see.
+    ground : Ground
+        Loss factor > 0 in every layer.
+    receivers : array_like
+        (x, y) points [m], shape (n, 2); or 1-D distances from the track's
+        centre line, at ``x = at``.
+    depth : float
+        Receiver depth [m].
+    sampling : float, optional
+        Output sampling rate [Hz]; default ``4 max_frequency``.
+    max_frequency : float
+        The response is band-limited to this [Hz] (default :data:`MAX_FREQUENCY`), with a raised-cosine taper
+        over its last fifth that keeps the Gibbs ringing of impacts small.
+    at : float, optional
+        x [m] of the receivers given as distances; default: the source nearest the middle of the sources.
+    source_offsets : sequence of float
+        Lateral offsets [m] over which each source's force is split in equal parts: ``(0.0,)`` (default) a
+        point on the centre line, ``(-0.75, 0.75)`` the two rail seats of a standard-gauge sleeper.
+    quantities : sequence of {"displacement", "velocity", "acceleration"}
+    transfer_functions : Transfer, optional
+        From an earlier call (``result.attrs`` do not hold it: keep the object from :func:`transfer`); reused
+        when its sources and receivers are these and its record is long enough.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``u``, ``v``, ``w`` (velocity, [m s-1]) and, on request, ``u_displacement`` ... ``w_acceleration``,
+        over (``time``, ``receiver``), on the forces' time span, with the receivers' ``x`` and ``y`` as
+        coordinates.
+    """
+    owner = "ground_velocity"
+    if not isinstance(ground, Ground):
+        raise TypeError(f"{owner}: ground must be a tgvkit.Ground; got {type(ground).__name__}")
+    t, values, points = _sources(owner, forces, source_offsets)
+    f_max = v.positive(owner, "max_frequency", max_frequency)
+    rate = 4 * f_max if sampling is None else v.positive(owner, "sampling", sampling)
+    if rate < 2 * f_max:
+        raise ValueError(f"{owner}: sampling must be at least 2 max_frequency = {2 * f_max:g} Hz; got {rate:g}")
+    for q in quantities:
+        if q not in ("displacement", "velocity", "acceleration"):
+            raise ValueError(f"{owner}: quantities must be among 'displacement', 'velocity', 'acceleration'; "
+                             f"got {q!r}")
+    rcv = np.asarray(receivers, dtype=float)
+    if rcv.ndim == 1:
+        d = v.array(f"{owner}: receivers", rcv)
+        if at is None:
+            xs = np.unique(points[:, 0])
+            x_at = float(xs[np.argmin(np.abs(xs - np.median(xs)))])
+        else:
+            x_at = v.number(owner, "at", at)
+        rcv = np.c_[np.full(d.size, x_at), d]
+    rcv = _points(owner, "receivers", rcv)
+    dt = float(np.mean(np.diff(t)))
+    span = t[-1] - t[0] + dt
+    # padding: the slowest wave across the farthest source-receiver distance, and back, and the ring-down
+    r_max = float(np.max(np.hypot(rcv[None, :, 0] - points[:, None, 0], rcv[None, :, 1] - points[:, None, 1])))
+    pad = 4 * r_max / ground.min_rayleigh_speed + 0.5
+    tr = transfer_functions
+    if tr is None or tr.duration < span + pad * 0.999 or tr.max_frequency < f_max * (1 - 1e-9) \
+            or tr.sources.shape != points.shape or not np.allclose(tr.sources, points) \
+            or tr.receivers.shape != rcv.shape or not np.allclose(tr.receivers, rcv) or tr.depth != depth:
+        duration = _fft_length(span + pad, dt) * dt
+        tr = transfer(ground, points, rcv, duration=duration, max_frequency=f_max, depth=depth)
+    n = int(round(tr.duration / dt))
+    # the loads at the record's start were applied long before (a vehicle that has come from afar): their
+    # static response is added to the displacement, and only the change from them is transformed
+    initial = values[0].copy()
+    spectrum = np.fft.rfft(values - initial, n=n, axis=0)[: tr.frequency.size]  # (f, source), from t[0]
+    freq = tr.frequency
+    # the raised-cosine taper over the top fifth of the band
+    edge = 0.8 * f_max
+    taper = np.where(freq <= edge, 1.0, 0.5 * (1 + np.cos(np.pi * np.clip((freq - edge) / (f_max - edge), 0, 1))))
+    n_out = int(math.ceil(tr.duration * rate))
+    t_out = np.arange(int(math.floor(span * rate))) / rate
+    omega = 2 * np.pi * freq
+    out = {}
+    units = {"displacement": "m", "velocity": "m s-1", "acceleration": "m s-2"}
+    for comp, h in (("u", tr.u), ("v", tr.v), ("w", tr.w)):
+        disp = np.einsum("fs,fsr->fr", spectrum, h) * taper[:, None]
+        for q in quantities:
+            factor = {"displacement": np.ones_like(omega), "velocity": 1j * omega,
+                      "acceleration": -(omega**2)}[q][:, None]
+            full = np.zeros((n_out // 2 + 1, rcv.shape[0]), dtype=complex)
+            full[: freq.size] = disp * factor
+            # irfft on n_out samples over the record: a factor n_out / n for the change of sample count
+            series = np.fft.irfft(full, n=n_out, axis=0)[: t_out.size] * (n_out / n)
+            if q == "displacement":
+                series = series + (initial @ h[0]).real[None, :]
+            name = comp if q == "velocity" else f"{comp}_{q}"
+            direction = {"u": "along the track (x)", "v": "across the track (y)", "w": "vertical (down)"}[comp]
+            out[name] = (("time", "receiver"), series, {"units": units[q], "long_name": f"{q} {direction}"})
+    coords = {"time": xr.Variable(("time",), t[0] + t_out, attrs={"units": "s", "long_name": "time"}),
+              "receiver": xr.Variable(("receiver",), np.arange(rcv.shape[0]), attrs={"long_name": "receiver"}),
+              "x": xr.Variable(("receiver",), rcv[:, 0], attrs={"units": "m", "long_name": "receiver x"}),
+              "y": xr.Variable(("receiver",), rcv[:, 1], attrs={"units": "m", "long_name": "receiver y"})}
+    ds = xr.Dataset(out, coords=coords)
+    ds.attrs.update(max_frequency=f_max, sampling=rate, record=tr.duration, wavenumber_nodes=tr.grid_points)
+    return stamp(ds, ground=ground, depth=depth, source_offsets=[float(o) for o in np.atleast_1d(source_offsets)])
+
+
+def _fft_length(seconds: float, dt: float) -> int:
+    """A 5-smooth number of samples covering ``seconds`` at ``dt``."""
+    import scipy.fft
+
+    return scipy.fft.next_fast_len(int(math.ceil(seconds / dt)), real=True)

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 from .params import BallastedTrack, Ground, LateralTrack, Layer, TorsionalTrack
 
-__all__ = ["track", "ground", "seed000_track", "seed000_ground", "lateral_track", "torsional_track", "winkler_track",
-           "traincritspeed_track", "traincritspeed_ground", "traincritspeed_half_space"]
+__all__ = ["track", "ground", "seed000_track", "seed000_ground", "seed003_ground", "seed004_ground", "lateral_track",
+           "torsional_track", "winkler_track", "traincritspeed_track", "traincritspeed_ground",
+           "traincritspeed_half_space"]
 
 
 def seed000_track() -> BallastedTrack:
@@ -134,10 +135,61 @@ def traincritspeed_half_space(loss_factor: float = 0.0) -> Ground:
     return Ground(layers=(), base=Layer(float("inf"), 30e6, 0.35, 2000.0, loss_factor))
 
 
+def seed003_ground(loss_factor: float = 0.05) -> Ground:
+    """The soil of seed 003 Table 1 as a homogeneous half-space: E = 146 MPa, nu = 0.28, rho = 2000 kg m-3.
+
+    Seed 003 damps its finite element soil viscously (stiffness-proportional,
+    beta = 0.0003 s, a loss factor ``omega beta``: 0.02 at 10 Hz, 0.09 at 50 Hz);
+    the layers here are hysteretic, and ``loss_factor`` (default 0.05, ``omega beta``
+    at 27 Hz) stands for it. Shear wave speed 169 m/s.
+    """
+    return Ground(layers=(), base=Layer(float("inf"), 146e6, 0.28, 2000.0, loss_factor))
+
+
+def seed004_ground(loss_factor: float = 0.05) -> Ground:
+    """The Haren site of seed 004 Table 3 (VLIM project): five layers over a half-space, digits restored.
+
+    The extraction drops the digits 0 and 5 (seeds' README); the values
+    below are those consistent with the printed wave speeds, through
+    ``c_S = sqrt(E / (2 rho (1 + nu)))`` and ``c_P / c_S = sqrt(2 (1 - nu) / (1 - 2 nu))``:
+
+    ===========  =========  ======  ======  ===============  ========
+    layer        E [MPa]    nu      h [m]   c_P, c_S [m/s]   printed
+    ===========  =========  ======  ======  ===============  ========
+    1            61         0.13    1.2     184, 120         184, "12"
+    2            84         0.13    1.8     215, 140         "21", "17"
+    3            287        0.13    1.0     400, 260         "4", "26"
+    4            373        0.27    1.0     500, 280         "", "28"
+    5            450        0.33    1.0     600, 300         "6", "3"
+    half-space   482        0.48    -       1458, 286        "148", 286
+    ===========  =========  ======  ======  ===============  ========
+
+    rho = 1876 kg m-3 in the layers, 1992 kg m-3 in the half-space. Layer
+    2's printed c_S ("17") does not follow from its E, nu and rho (140 m/s)
+    nor from its c_P; its E and c_P are kept. Layers 3-5 print their
+    thickness as "1.", read as 1.0 m (1.5 m would lose its 5 the same way).
+    The half-space prints E = "46" MPa, but its printed c_S = 286 m/s (no
+    digit lost) with nu = 0.48 gives E = 482 MPa and c_P = 1458 m/s (printed
+    "148", its 5 lost) and a Rayleigh speed of 273 m/s (printed 274), kept
+    here. The layers' printed Rayleigh speeds (114, 133, 247, 269 m/s) are
+    5 % above those of their own E, nu and rho (108, 126, 234, 258 m/s). Seed 004's damping is viscous, beta = "0.4" (read as 0.0004 s,
+    seed 003's order); ``loss_factor`` (default 0.05, ``omega beta`` at 20 Hz)
+    stands for it in every layer.
+    """
+    rho = 1876.0
+    return Ground(
+        layers=(Layer(1.2, 61e6, 0.13, rho, loss_factor), Layer(1.8, 84e6, 0.13, rho, loss_factor),
+                Layer(1.0, 287e6, 0.13, rho, loss_factor), Layer(1.0, 373e6, 0.27, rho, loss_factor),
+                Layer(1.0, 450e6, 0.33, rho, loss_factor)),
+        base=Layer(float("inf"), 2 * 1992.0 * 1.48 * 286.0**2, 0.48, 1992.0, loss_factor),
+    )
+
+
 # the named examples of track() and ground(): short name -> the function that builds it
 _TRACKS = {"seed000": seed000_track, "lateral": lateral_track, "torsional": torsional_track,
            "traincritspeed": traincritspeed_track}
-_GROUNDS = {"seed000": seed000_ground, "traincritspeed": traincritspeed_ground,
+_GROUNDS = {"seed000": seed000_ground, "seed003": seed003_ground, "seed004": seed004_ground,
+            "traincritspeed": traincritspeed_ground,
             "traincritspeed-half-space": traincritspeed_half_space}
 
 
@@ -177,7 +229,8 @@ def track(name: str):
 
 
 def ground(name: str) -> Ground:
-    """The example ground called ``name``: ``"seed000"``, ``"traincritspeed"`` or ``"traincritspeed-half-space"``.
+    """The example ground called ``name``: ``"seed000"``, ``"seed003"``, ``"seed004"``, ``"traincritspeed"`` or
+    ``"traincritspeed-half-space"``.
 
     A short name or the name of its function (``"seed000_ground"``), compared
     as in :func:`track`; a name not among them raises a ``ValueError`` that
@@ -191,6 +244,7 @@ def ground(name: str) -> Ground:
     Returns
     -------
     Ground
-        ``seed000_ground()``, ``traincritspeed_ground()`` or ``traincritspeed_half_space()`` (elastic).
+        ``seed000_ground()``, ``seed003_ground()``, ``seed004_ground()``, ``traincritspeed_ground()`` or
+        ``traincritspeed_half_space()`` (elastic).
     """
     return _named("ground", _GROUNDS, name)

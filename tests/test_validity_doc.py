@@ -28,7 +28,8 @@ LINES = re.sub(r"^```.*?^```", lambda m: "\n" * m.group(0).count("\n"), TEXT, fl
 #: the modules whose ``__all__`` the document inventories (the brief's list, and tg.timedomain, which
 #: tgvkit/__init__.py exports)
 MODULES = ("params", "waves", "damping", "ground", "coupling", "track", "vehicle", "contact", "interaction",
-           "irregularity", "spectra", "database", "io", "examples", "study", "timedomain", "indicators", "freefield")
+           "irregularity", "spectra", "database", "io", "examples", "study", "timedomain", "indicators", "freefield",
+           "sweep")
 
 #: top-level exports that are modules outside the inventory (mentioned, not inventoried)
 NOT_INVENTORIED = {"constants", "plotting", "__version__"}

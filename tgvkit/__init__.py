@@ -6,7 +6,7 @@
 """
 
 from . import (constants, contact, coupling, damping, database, examples, freefield, ground, indicators, interaction,
-               io, irregularity, params, spectra, study, timedomain, track, vehicle, waves)
+               io, irregularity, params, spectra, study, sweep, timedomain, track, vehicle, waves)
 from ._version import __version__
 from .params import (
     BallastedTrack,
@@ -52,6 +52,7 @@ __all__ = [
     "params",
     "spectra",
     "study",
+    "sweep",
     "timedomain",
     "track",
     "waves",

@@ -1,0 +1,136 @@
+"""Parameter sweeps (issue 14, item 1): the grid's order, failures, resuming, one ground table per ground,
+and the same result from local processes, this process and a dask.distributed cluster."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+import tgvkit as tg
+from tgvkit import sweep
+
+
+def deflection_function():
+    """A sweepable function (defined here, so that it is pickled by value for the workers)."""
+
+    def deflection(speed, pad_stiffness):
+        if speed > 100:
+            raise ValueError(f"no such train: {speed} m/s")
+        track = dataclasses.replace(tg.examples.seed000_track(), pad_stiffness=pad_stiffness)
+        return tg.track.moving_load(track, None, speed, x=[0.0, 1.0])["rail"]
+
+    return deflection
+
+
+GRID = {"pad_stiffness": [3.5e8, 1e8], "speed": [40.0, 20.0, 200.0]}
+
+
+def direct(pad, speed):
+    track = dataclasses.replace(tg.examples.seed000_track(), pad_stiffness=pad)
+    return tg.track.moving_load(track, None, speed, x=[0.0, 1.0])["rail"].values
+
+
+@pytest.fixture(scope="module")
+def local():
+    with pytest.warns(sweep.SweepWarning, match="2 of 6 cases failed"):
+        return sweep.run(deflection_function(), GRID, processes=2, progress=False)
+
+
+def test_grid_order_and_values(local):
+    assert local["rail"].dims == ("pad_stiffness", "speed", "x")
+    assert list(local.pad_stiffness.values) == GRID["pad_stiffness"]  # the grid's order, not sorted
+    assert list(local.speed.values) == GRID["speed"]
+    for i, pad in enumerate(GRID["pad_stiffness"]):
+        for j, speed in enumerate(GRID["speed"][:2]):
+            np.testing.assert_array_equal(local["rail"].values[i, j], direct(pad, speed))
+
+
+def test_failures_are_recorded(local):
+    assert local.failed.values.tolist() == [[False, False, True], [False, False, True]]
+    assert "no such train: 200.0 m/s" in str(local.error.values[0, 2])
+    assert local.error.values[0, 0] == ""
+    assert np.isnan(local["rail"].values[:, 2]).all()
+    assert local.attrs["sweep_failures"] == 2
+
+
+def test_in_process_and_on_a_dask_cluster_agree(local):
+    distributed = pytest.importorskip("distributed")
+    with pytest.warns(sweep.SweepWarning):
+        here = sweep.run(deflection_function(), GRID, processes=0, progress=False)
+    np.testing.assert_array_equal(here["rail"].values, local["rail"].values)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+        with pytest.warns(sweep.SweepWarning):
+            remote = sweep.run(deflection_function(), GRID, client=client, progress=False)
+        # a scheduler address works as well
+        with pytest.warns(sweep.SweepWarning):
+            by_address = sweep.run(deflection_function(), GRID, client=cluster.scheduler_address, progress=False)
+    np.testing.assert_array_equal(remote["rail"].values, local["rail"].values)
+    np.testing.assert_array_equal(by_address["rail"].values, local["rail"].values)
+    assert remote.error.values.tolist() == local.error.values.tolist()
+
+
+def test_restart_computes_only_what_is_missing(tmp_path):
+    calls = tmp_path / "calls"
+    calls.mkdir()
+
+    def counted(speed, pad_stiffness):
+        (calls / f"{speed}-{pad_stiffness}").write_text("x")
+        return deflection_function()(speed, pad_stiffness)
+
+    grid = {"speed": [20.0, 30.0], "pad_stiffness": [1e8, 2e8]}
+    first = sweep.run(counted, {"speed": [20.0], "pad_stiffness": [1e8, 2e8]}, out=tmp_path / "out", processes=0,
+                      progress=False)
+    assert len(list(calls.iterdir())) == 2 and len(list((tmp_path / "out").glob("*.nc"))) == 2
+    second = sweep.run(counted, grid, out=tmp_path / "out", processes=0, progress=False)
+    assert len(list(calls.iterdir())) == 4  # only the two new cases ran
+    np.testing.assert_array_equal(second["rail"].values[0], first["rail"].values[0])
+
+    def broken(speed, pad_stiffness):
+        raise RuntimeError("must not be called")
+
+    third = sweep.run(broken, grid, out=tmp_path / "out", processes=0, progress=False)
+    np.testing.assert_array_equal(third["rail"].values, second["rail"].values)
+
+
+def test_scenario_sweep_builds_one_table_per_ground():
+    study = tg.Scenario("Mk3 coach", "seed000", "seed000", speeds=[25.0])
+    grid = {"pad_stiffness": [2e8, 3.5e8], "speed": [20.0, 30.0]}
+    ds = sweep.run(study, grid, quantity="moving_load", x=[0.0], processes=0, progress=False)
+    assert ds.attrs["table_builds"] == 1
+    track = dataclasses.replace(tg.examples.seed000_track(), pad_stiffness=2e8)
+    ref = tg.track.moving_load(track, tg.examples.seed000_ground(), 30.0, x=[0.0])["rail"].values
+    np.testing.assert_allclose(ds["rail"].values[0, 1], ref, rtol=2e-3)  # the table's interpolation
+    # two grounds (the top layer's modulus), in two worker processes: one table each
+    two = sweep.run(study, {"layer1_youngs_modulus": [30e6, 60e6], "speed": [20.0]}, quantity="moving_load",
+                    x=[0.0], processes=2, progress=False)
+    assert two.attrs["table_builds"] == 2
+    assert not two.failed.any()
+
+
+def test_scenario_parameters():
+    study = tg.Scenario("Mk3 coach", "seed000", "seed000", speeds=[25.0],
+                        irregularity={"model": "aar", "track_class": 4})
+    changed, speed = sweep.scenario_changes(study, speed=30.0, ballast_stiffness=2e8, layer1_thickness=3.0,
+                                            base_loss_factor=0.05, irregularity_track_class=5, vehicle="Mk3 coach")
+    assert speed == 30.0 and changed.track.ballast_stiffness == 2e8
+    assert changed.ground.layers[0].thickness == 3.0 and changed.ground.base.loss_factor == 0.05
+    assert changed.irregularity == {"model": "aar", "track_class": 5}
+    with pytest.raises(ValueError, match="unknown scenario parameter 'pad'"):
+        sweep.scenario_changes(study, pad=1.0)
+    with pytest.raises(ValueError, match="unknown ground parameter 'layer7_thickness'"):
+        sweep.scenario_changes(study, layer7_thickness=1.0)
+
+
+def test_bad_grids():
+    f = deflection_function()
+    with pytest.raises(TypeError, match="non-empty dict"):
+        sweep.run(f, {}, progress=False)
+    with pytest.raises(ValueError, match="repeats a value"):
+        sweep.run(f, {"speed": [1.0, 1.0], "pad_stiffness": [1e8]}, progress=False)
+    with pytest.raises(ValueError, match="needs quantity="):
+        sweep.run(tg.Scenario("Mk3 coach", "seed000", None, speeds=[25.0]), {"speed": [20.0]}, progress=False)
+    with pytest.raises(TypeError, match="must be callable"):
+        sweep.run(42, {"speed": [20.0]}, progress=False)

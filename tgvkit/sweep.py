@@ -1,0 +1,416 @@
+"""Parameter sweeps: a tgvkit computation over the outer product of parameter values, on this machine's
+processes or on a dask.distributed cluster, gathered into one Dataset.
+
+>>> import dataclasses
+>>> import tgvkit as tg
+>>> def deflection(speed, pad_stiffness):
+...     track = dataclasses.replace(tg.examples.seed000_track(), pad_stiffness=pad_stiffness)
+...     return tg.track.moving_load(track, None, speed, x=[0.0])["rail"]
+>>> ds = tg.sweep.run(deflection, {"speed": [20.0, 40.0], "pad_stiffness": [1e8, 3.5e8]})  # doctest: +SKIP
+
+Two kinds of work:
+
+- a function of named parameters returning an xarray object (or a number),
+  called once per grid point with the point's values as keyword arguments;
+- a :class:`tgvkit.Scenario` and the name of one of its methods
+  (``quantity=``): each grid point is the scenario with the changes of
+  :func:`scenario_changes` (a speed, a track field such as ``pad_stiffness``,
+  ``vehicle``, a layer's field ``layer1_youngs_modulus``, an irregularity
+  parameter ``irregularity_track_class``), and the cases that share a ground run
+  one after the other in one task, so that the ground table is built once per
+  distinct ground and not once per case (:meth:`Scenario.with_changes` keeps
+  it).
+
+Where the cases run: in worker processes of this machine (``processes``,
+default the number of cores), not threads: the glue around the compiled
+kernels (xarray, NumPy, the quadrature set-up) holds the GIL, so threads
+would serialise; each worker's Numba kernels get the machine's cores divided
+by the workers, so that they do not fight. With ``client=`` (a
+``dask.distributed.Client`` or a scheduler address) the same tasks run on that
+cluster. ``processes=0`` runs the cases here, one after the other.
+
+A case that raises is recorded (``error``, its message; ``failed``) with NaN
+in its cells, and the others go on; the call ends with one warning that
+counts and lists the failures. With ``out=`` every finished case is written
+at once (netCDF, one file per case) and a run restarted with the same ``out``
+reads the finished cases and computes only the rest.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import itertools
+import json
+import os
+import warnings
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from . import io as _io
+
+__all__ = ["run", "scenario_changes", "SweepWarning"]
+
+
+class SweepWarning(UserWarning):
+    """Some cases of a sweep failed (the result records which and why)."""
+
+
+# -- the grid ---------------------------------------------------------------------------------------------------------
+
+def _grid(grid) -> tuple[list, list]:
+    if not isinstance(grid, dict) or not grid:
+        raise TypeError(f"sweep.run: grid must be a non-empty dict of parameter name -> values; got {grid!r}")
+    names, values = [], []
+    for name, vals in grid.items():
+        if not isinstance(name, str) or not name.isidentifier():
+            raise ValueError(f"sweep.run: grid names must be identifiers (keyword arguments); got {name!r}")
+        if isinstance(vals, (str, bytes)) or np.ndim(vals) == 0:
+            vals = [vals]
+        vals = list(vals.tolist() if isinstance(vals, np.ndarray) else vals)
+        if not vals:
+            raise ValueError(f"sweep.run: grid[{name!r}] is empty")
+        if len({json.dumps(_plain(v), sort_keys=True) for v in vals}) != len(vals):
+            raise ValueError(f"sweep.run: grid[{name!r}] repeats a value: {vals}")
+        names.append(name)
+        values.append(vals)
+    return names, values
+
+
+def _plain(value):
+    """A JSON-able form of a parameter value (for file names, attrs and equality)."""
+    if isinstance(value, (np.generic,)):
+        return value.item()
+    if isinstance(value, (int, float, str, bool)) or value is None:
+        return value
+    if dataclasses.is_dataclass(value):
+        from ._labels import to_plain
+
+        return to_plain(value)
+    return repr(value)
+
+
+def _case_name(names, point) -> str:
+    text = json.dumps({n: _plain(v) for n, v in zip(names, point)}, sort_keys=True)
+    return "case_" + hashlib.sha1(text.encode()).hexdigest()[:16]
+
+
+# -- scenarios --------------------------------------------------------------------------------------------------------
+
+def scenario_changes(scenario, **parameters):
+    """The scenario of one grid point: ``scenario`` with ``parameters`` applied, and the speed to call with.
+
+    Names understood:
+
+    - ``speed`` [m s-1]: the speed of the call (the scenario's speeds become that one);
+    - ``vehicle`` or ``train``: a database name or object (:class:`tgvkit.Scenario`'s ``train``);
+    - ``ground``: an example's name or a :class:`tgvkit.Ground`;
+    - any field of the scenario's track (``pad_stiffness``, ``ballast_stiffness``, ``rail_bending_stiffness``...);
+    - ``layer<N>_<field>``: a field of layer N of the ground (1 the top; ``base_<field>`` the half-space),
+      e.g. ``layer1_youngs_modulus``, ``layer1_thickness``;
+    - ``irregularity_<parameter>``: a parameter of the scenario's irregularity (``irregularity_track_class``),
+      or ``irregularity`` a whole dict ``{"model": ..., ...}``.
+
+    Returns
+    -------
+    (Scenario, float or None)
+    """
+    from .params import Ground
+
+    changes, speed = {}, None
+    track = scenario.track
+    ground = scenario.ground
+    irregularity = None if scenario.irregularity is None else dict(scenario.irregularity)
+    layers = None
+    for name, value in parameters.items():
+        if name == "speed":
+            speed = float(value)
+            changes["speeds"] = [speed]
+        elif name in ("vehicle", "train"):
+            changes["train"] = value
+        elif name == "ground":
+            ground = value
+        elif name == "irregularity":
+            irregularity = dict(value)
+        elif name.startswith("irregularity_"):
+            if irregularity is None:
+                raise ValueError(f"sweep: {name} needs a scenario with an irregularity")
+            irregularity[name[len("irregularity_"):]] = value
+        elif name.startswith("layer") or name.startswith("base_"):
+            if not isinstance(ground, Ground):
+                raise ValueError(f"sweep: {name} needs a scenario on a layered ground; got ground {ground!r}")
+            head, _, field = name.partition("_")
+            if layers is None:
+                layers = list(ground.layers) + [ground.base]
+            index = len(layers) - 1 if head == "base" else int(head[len("layer"):]) - 1 if head[5:].isdigit() else -2
+            if not 0 <= index < len(layers) or field not in {f.name for f in dataclasses.fields(layers[index])}:
+                raise ValueError(f"sweep: unknown ground parameter {name!r} (layer1_... layer{len(layers) - 1}_..., "
+                                 "base_..., with a Layer field)")
+            layers[index] = dataclasses.replace(layers[index], **{field: value})
+        elif dataclasses.is_dataclass(track) and name in {f.name for f in dataclasses.fields(track)}:
+            track = dataclasses.replace(track, **{name: value})
+        else:
+            raise ValueError(f"sweep: unknown scenario parameter {name!r}: speed, vehicle, train, ground, a track "
+                             f"field ({', '.join(f.name for f in dataclasses.fields(track))}), layer<N>_<field>, "
+                             "base_<field>, irregularity or irregularity_<parameter>")
+    if layers is not None:
+        ground = dataclasses.replace(ground, layers=tuple(layers[:-1]), base=layers[-1])
+    if track is not scenario.track:
+        changes["track"] = track
+    if ground is not scenario.ground:
+        changes["ground"] = ground
+    if irregularity != scenario.irregularity:
+        changes["irregularity"] = irregularity
+    return scenario.with_changes(**changes) if changes else scenario, speed
+
+
+# -- running the cases ------------------------------------------------------------------------------------------------
+
+def _as_dataset(result) -> xr.Dataset:
+    if isinstance(result, xr.Dataset):
+        return result
+    if isinstance(result, xr.DataArray):
+        return result.to_dataset(name=result.name or "result")
+    if np.ndim(result) == 0 and np.isscalar(result) or isinstance(result, np.generic):
+        return xr.Dataset({"result": ((), result)})
+    raise TypeError(f"sweep: the computation must return an xarray Dataset or DataArray, or a number; got "
+                    f"{type(result).__name__}")
+
+
+def _task(payload: bytes):
+    """One task, in a worker: the cases of one group, one after the other; [(index, Dataset or error)]."""
+    import cloudpickle
+
+    work, cases, names, out, threads = cloudpickle.loads(payload)
+    if threads:
+        try:
+            import numba
+
+            numba.set_num_threads(max(1, min(threads, numba.config.NUMBA_NUM_THREADS)))
+        except Exception:  # noqa: BLE001 - a worker without numba threads keeps its own setting
+            pass
+    results = []
+    kind, target, quantity, call = work
+    scenario = target
+    for index, point in cases:
+        params = dict(zip(names, point))
+        try:
+            if kind == "function":
+                ds = _as_dataset(target(**params))
+            else:
+                scenario, speed = scenario_changes(scenario if kind == "scenario-chain" else target, **params)
+                method = getattr(scenario, quantity)
+                ds = _as_dataset(method(speed, **call) if speed is not None else method(**call))
+            if out is not None:
+                path = Path(out) / f"{_case_name(names, point)}.nc"
+                ds_out = ds.copy()
+                ds_out.attrs = dict(ds.attrs, sweep_case=json.dumps({n: _plain(v) for n, v in params.items()}))
+                _io.save(ds_out, path)
+            results.append((index, ds, None))
+        except Exception as err:  # noqa: BLE001 - a failed case is recorded, not raised
+            results.append((index, None, f"{type(err).__name__}: {err}"))
+    builds = scenario.table_builds - target.table_builds if kind != "function" else 0
+    return results, builds
+
+
+def run(function, grid, *, client=None, out=None, processes=None, quantity=None, progress=True,
+        **call) -> xr.Dataset:
+    """Evaluate a computation over the outer product of ``grid`` and gather one Dataset.
+
+    Parameters
+    ----------
+    function : callable or Scenario
+        A function of the grid's names (keyword arguments) returning an
+        xarray Dataset, a DataArray or a number; or a :class:`tgvkit.Scenario`
+        with ``quantity`` the name of the method to call (``"moving_load"``,
+        ``"power_spectra"``, ``"wheel_rail_forces"``...), ``call`` its keyword
+        arguments, and the grid's names those of :func:`scenario_changes`.
+    grid : dict
+        Parameter name -> values (a sequence; a single value is one value).
+        The result has one dimension per name, in this order, with the
+        values as coordinates (numbers as they are; other values, such as
+        vehicle names, as strings).
+    client : dask.distributed.Client or str, optional
+        Run the tasks on that cluster (a scheduler address such as
+        ``"tcp://10.0.0.1:8786"`` is connected to, and the connection closed
+        at the end).
+    out : path, optional
+        Folder for one netCDF file per finished case; a restarted run reads them and computes only the rest.
+    processes : int, optional
+        Worker processes on this machine (default: the number of cores); 0 runs the cases in this process.
+    progress : bool
+        A progress bar (``tqdm.auto``) over the cases.
+
+    Returns
+    -------
+    xarray.Dataset
+        The computation's variables with the grid's dimensions first; ``error`` (the message of a failed
+        case, "" otherwise) and ``failed`` over the grid; ``attrs["sweep_grid"]`` (JSON of the grid), the
+        attributes common to every case, ``attrs["sweep_failures"]`` and, for a Scenario,
+        ``attrs["table_builds"]`` (the ground tables built by this run, all workers together).
+    """
+    import cloudpickle
+    from tqdm.auto import tqdm
+
+    from .study import Scenario
+
+    names, values = _grid(grid)
+    shape = tuple(len(v) for v in values)
+    points = list(itertools.product(*values))
+    if isinstance(function, Scenario):
+        if not isinstance(quantity, str) or not callable(getattr(function, quantity, None)) \
+                or quantity.startswith("_"):
+            raise ValueError(f"sweep.run: a Scenario needs quantity= the name of one of its methods "
+                             f"(moving_load, wheel_rail_forces, displacement_spectra, power_spectra); got {quantity!r}")
+        for name in names:  # check every name before any work
+            scenario_changes(function, **{name: values[names.index(name)][0]})
+        # the cases that share a ground run in one task: one table per distinct ground
+        ground_keys = [n for n in names if n == "ground" or n.startswith("layer") or n.startswith("base_")]
+        groups = {}
+        for i, point in enumerate(points):
+            key = json.dumps([_plain(point[names.index(n)]) for n in ground_keys])
+            groups.setdefault(key, []).append((i, point))
+        work = ("scenario-chain", function, quantity, call)
+    elif callable(function):
+        if quantity is not None or call:
+            raise TypeError("sweep.run: quantity and extra keyword arguments are for a Scenario")
+        groups = {str(i): [(i, p)] for i, p in enumerate(points)}
+        work = ("function", function, None, {})
+    else:
+        raise TypeError(f"sweep.run: function must be callable or a tgvkit.Scenario; got {type(function).__name__}")
+
+    results = [None] * len(points)
+    errors = [""] * len(points)
+    done = set()
+    if out is not None:
+        out = Path(out)
+        out.mkdir(parents=True, exist_ok=True)
+        for i, point in enumerate(points):
+            path = out / f"{_case_name(names, point)}.nc"
+            if path.exists():
+                try:
+                    results[i] = _io.load(path)
+                    results[i].attrs.pop("sweep_case", None)
+                    done.add(i)
+                except Exception:  # noqa: BLE001 - an unreadable file (a run cut while writing) is redone
+                    path.unlink()
+    tasks = []
+    for members in groups.values():
+        todo = [(i, p) for i, p in members if i not in done]
+        if todo:
+            tasks.append(todo)
+    n_todo = sum(len(t) for t in tasks)
+    bar = tqdm(total=len(points), initial=len(points) - n_todo, desc="sweep", disable=not progress)
+
+    builds = [0]
+
+    def collect(answer):
+        batch, n_built = answer
+        builds[0] += n_built
+        for index, ds, error in batch:
+            results[index] = ds
+            errors[index] = error or ""
+            bar.update(1)
+
+    out_str = None if out is None else str(out)
+    if client is None and (processes == 0 or len(tasks) <= 1 and processes is None):
+        for todo in tasks:
+            collect(_task(cloudpickle.dumps((work, todo, names, out_str, 0))))
+    elif client is None:
+        import concurrent.futures
+        import multiprocessing
+
+        n_proc = (os.cpu_count() or 1) if processes is None else int(processes)
+        if n_proc < 1:
+            raise ValueError(f"sweep.run: processes must be >= 0; got {processes!r}")
+        n_proc = min(n_proc, len(tasks))
+        threads = max(1, (os.cpu_count() or 1) // n_proc)
+        with concurrent.futures.ProcessPoolExecutor(n_proc, mp_context=multiprocessing.get_context("spawn")) as pool:
+            futures = [pool.submit(_task, cloudpickle.dumps((work, todo, names, out_str, threads))) for todo in tasks]
+            for future in concurrent.futures.as_completed(futures):
+                collect(future.result())
+    else:
+        from distributed import Client, as_completed
+
+        own = isinstance(client, str)
+        cl = Client(client) if own else client
+        try:
+            futures = [cl.submit(_task, cloudpickle.dumps((work, todo, names, out_str, 0)), pure=False)
+                       for todo in tasks]
+            for future in as_completed(futures):
+                collect(future.result())
+        finally:
+            if own:
+                cl.close()
+    bar.close()
+    ds = _assemble(names, values, shape, results, errors)
+    if not callable(function) or isinstance(function, Scenario):
+        ds.attrs["table_builds"] = builds[0]
+    failures = [(dict(zip(names, points[i])), errors[i]) for i in range(len(points)) if errors[i]]
+    if failures:
+        listed = "; ".join(f"{p}: {e}" for p, e in failures[:5]) + (" ..." if len(failures) > 5 else "")
+        warnings.warn(f"sweep.run: {len(failures)} of {len(points)} cases failed: {listed}", SweepWarning,
+                      stacklevel=2)
+    return ds
+
+
+def _coordinate(name, vals):
+    arr = np.asarray([_plain(v) for v in vals])
+    if arr.dtype == object or arr.dtype.kind not in "iufbU":
+        arr = np.asarray([str(_plain(v)) for v in vals])
+    return xr.Variable((name,), arr, attrs={"long_name": f"swept parameter {name}"})
+
+
+def _assemble(names, values, shape, results, errors) -> xr.Dataset:
+    """One Dataset over the grid's dims from the cases' Datasets (NaN where a case failed)."""
+    good = [r for r in results if r is not None]
+    coords = {n: _coordinate(n, v) for n, v in zip(names, values)}
+    failed = np.array([bool(e) for e in errors]).reshape(shape)
+    messages = np.array(errors, dtype=object).reshape(shape).astype(str)
+    data = {"error": (tuple(names), messages, {"long_name": "error of a failed case ('' for none)"}),
+            "failed": (tuple(names), failed, {"long_name": "the case raised"})}
+    attrs = {}
+    if good:
+        template = good[0]
+        for var in template.data_vars:
+            arrays = []
+            for r in results:
+                if r is not None and var in r.data_vars and r[var].shape == template[var].shape:
+                    arrays.append(np.asarray(r[var].values))
+                else:
+                    fill = np.full(template[var].shape, np.nan, dtype=np.result_type(template[var].dtype, float))
+                    arrays.append(fill)
+            dtype = np.result_type(*[a.dtype for a in arrays])
+            stacked = np.stack([a.astype(dtype) for a in arrays]).reshape(shape + template[var].shape)
+            data[var] = (tuple(names) + template[var].dims, stacked, dict(template[var].attrs))
+        for name, c in template.coords.items():
+            if name in coords:
+                continue
+            same = all(name in r.coords and r[name].shape == c.shape and _same(r[name].values, c.values)
+                       for r in good)
+            if same:
+                coords[name] = c.variable
+            elif all(name in r.coords and r[name].shape == c.shape for r in good):
+                # a coordinate that differs between the cases (a speed the function sets) goes over the grid
+                arrays = [np.asarray(r[name].values) if r is not None else
+                          np.full(c.shape, np.nan, dtype=np.result_type(c.dtype, float)) for r in results]
+                dtype = np.result_type(*[a.dtype for a in arrays])
+                coords[name] = xr.Variable(tuple(names) + c.dims, np.stack([a.astype(dtype) for a in arrays])
+                                           .reshape(shape + c.shape), dict(c.attrs))
+        for key, value in template.attrs.items():
+            if all(r.attrs.get(key) is not None and _same(r.attrs.get(key), value) for r in good):
+                attrs[key] = value
+    ds = xr.Dataset(data, coords=coords)
+    ds.attrs.update(attrs)
+    ds.attrs["sweep_grid"] = json.dumps({n: [_plain(x) for x in v] for n, v in zip(names, values)})
+    ds.attrs["sweep_failures"] = int(failed.sum())
+    return ds
+
+
+def _same(a, b) -> bool:
+    try:
+        return bool(np.all(np.asarray(a) == np.asarray(b))) and np.shape(a) == np.shape(b)
+    except Exception:  # noqa: BLE001
+        return False

@@ -134,3 +134,35 @@ def test_bad_grids():
         sweep.run(tg.Scenario("Mk3 coach", "seed000", None, speeds=[25.0]), {"speed": [20.0]}, progress=False)
     with pytest.raises(TypeError, match="must be callable"):
         sweep.run(42, {"speed": [20.0]}, progress=False)
+
+
+def test_notebook_sweep_from_the_command_line(tmp_path, monkeypatch):
+    # python -m tgvkit sweep on notebook 02 over three pad stiffnesses (fast): three executed notebooks, one
+    # combined netCDF, one CSV of the scalar results; a stiffer pad raises the critical speed
+    pytest.importorskip("papermill")
+    import pandas as pd
+
+    from tgvkit import cli
+
+    monkeypatch.setenv("MPLBACKEND", "Agg")
+    notebook = cli.notebook_folder() / "02_speed_sweep.ipynb"
+    status = cli.main(["sweep", str(notebook), "--param", "pad_stiffness=1e8,3.5e8,1e9", "--param", "fast=true",
+                       "--out", str(tmp_path / "out"), "--jobs", "2"])
+    assert status == 0
+    executed = sorted((tmp_path / "out").glob("*/02_speed_sweep.ipynb"))
+    assert len(executed) == 3
+    table = pd.read_csv(tmp_path / "out" / "sweep.csv")
+    assert table["pad_stiffness"].tolist() == [1e8, 3.5e8, 1e9]
+    assert table["critical_speed"].is_monotonic_increasing and table["error"].isna().all()
+    combined = tg.io.load(tmp_path / "out" / "sweep.nc")
+    assert combined["amplification"].dims[:2] == ("pad_stiffness", "fast")
+
+
+def test_notebook_sweep_refuses_unknown_parameters(tmp_path, capsys):
+    from tgvkit import cli
+
+    notebook = cli.notebook_folder() / "02_speed_sweep.ipynb"
+    assert cli.main(["sweep", str(notebook), "--param", "pad=1,2", "--out", str(tmp_path)]) == 2
+    assert "has no parameter 'pad'" in capsys.readouterr().err
+    assert cli.main(["sweep", str(notebook), "--param", "pad_stiffness", "--out", str(tmp_path)]) == 2
+    assert sweep.parse_values("1e8,3, [5.0, 10.0],true,Mk3 coach") == [1e8, 3, [5.0, 10.0], True, "Mk3 coach"]

@@ -1,4 +1,6 @@
-"""Command line: ``python -m tgvkit reproduce [--fast] [--out DIR]`` runs every notebook through papermill.
+"""Command line: ``python -m tgvkit reproduce [--fast] [--out DIR]`` runs every notebook through papermill;
+``python -m tgvkit sweep NOTEBOOK --param NAME=v1,v2 ... [--out DIR] [--scheduler ADDRESS] [--jobs N]`` runs one
+notebook over a grid of its parameters (:func:`tgvkit.sweep.notebook`).
 
 Each notebook runs with its ``parameters`` cell set to ``fast`` and to an
 ``out_path`` inside ``DIR/<notebook name>/`` (the file name of the
@@ -235,6 +237,15 @@ def _parser() -> _Parser:
     rep.add_argument("--out", default="reproduced", help="output folder (default: ./reproduced)")
     rep.add_argument("--only", nargs="*", help="run only the notebooks whose names start with these")
     rep.add_argument("--notebooks", help="folder of notebooks (default: the project's)")
+    swp = sub.add_parser("sweep", parents=[debug],
+                         help="run one notebook through papermill over a grid of its parameters")
+    swp.add_argument("notebook", help="the notebook (.ipynb)")
+    swp.add_argument("--param", action="append", default=[], metavar="NAME=v1,v2,...",
+                     help="a parameter and its values (repeat for a grid); values are Python literals, "
+                          "true/false, or strings")
+    swp.add_argument("--out", default="sweep", help="output folder (default: ./sweep)")
+    swp.add_argument("--scheduler", help="a dask.distributed scheduler address: run the cases on that cluster")
+    swp.add_argument("--jobs", type=int, help="notebooks run at once on this machine (default: the cores)")
     return parser
 
 
@@ -244,6 +255,8 @@ def main(argv=None) -> int:
     debug = getattr(args, "debug", False)
     prog = f"{PROG} {args.command}"
     try:
+        if args.command == "sweep":
+            return _sweep_command(args, prog)
         return _reproduce_command(args, prog, debug)
     except UsageError as exc:
         if debug:
@@ -279,6 +292,49 @@ def _reproduce_command(args, prog: str, debug: bool) -> int:
     print(f"{prog}: {len(failed)} of {len(report)} notebooks failed ({names}); "
           f"tracebacks in {index.parent}/<notebook>/error.txt, summary in {index}", file=sys.stderr)
     return 1
+
+
+def _sweep_command(args, prog: str) -> int:
+    import warnings
+
+    from . import sweep
+
+    if not args.param:
+        raise UsageError("give at least one --param NAME=v1,v2,...")
+    grid = {}
+    for item in args.param:
+        name, sep, values = item.partition("=")
+        if not sep or not name.strip().isidentifier():
+            raise UsageError(f"--param must read NAME=v1,v2,...; got {item!r}")
+        try:
+            grid[name.strip()] = sweep.parse_values(values)
+        except ValueError as exc:
+            raise UsageError(f"--param {item!r}: {exc}") from None
+    if args.jobs is not None and args.jobs < 1:
+        raise UsageError(f"--jobs must be >= 1; got {args.jobs}")
+    notebook = _resolve(args.notebook)
+    if not notebook.is_file():
+        raise UsageError(f"no notebook {args.notebook}")
+    out = _resolve(args.out)
+    if out.exists() and not out.is_dir():
+        raise UsageError(f"--out {args.out} is a file")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", sweep.SweepWarning)  # the failures are reported below
+        try:
+            ds = sweep.notebook(notebook, grid, out=out, client=args.scheduler, processes=args.jobs)
+        except ValueError as exc:
+            if "has no parameter" in str(exc):
+                raise UsageError(str(exc)) from None
+            raise
+    n = int(ds["failed"].size)
+    failed = int(ds["failed"].sum())
+    print(f"{n - failed} of {n} cases ran; combined results {out / 'sweep.nc'}, table {out / 'sweep.csv'}")
+    if failed:
+        for message in sorted({str(m) for m in ds["error"].values.ravel() if m}):
+            print(f"  failed: {message}", file=sys.stderr)
+        print(f"{prog}: {failed} of {n} cases failed (their errors are in {out / 'sweep.csv'})", file=sys.stderr)
+        return 1
+    return 0
 
 
 if __name__ == "__main__":

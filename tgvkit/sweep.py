@@ -51,7 +51,7 @@ import xarray as xr
 
 from . import io as _io
 
-__all__ = ["run", "scenario_changes", "SweepWarning"]
+__all__ = ["run", "scenario_changes", "notebook", "parse_values", "SweepWarning"]
 
 
 class SweepWarning(UserWarning):
@@ -414,3 +414,123 @@ def _same(a, b) -> bool:
         return bool(np.all(np.asarray(a) == np.asarray(b))) and np.shape(a) == np.shape(b)
     except Exception:  # noqa: BLE001
         return False
+
+
+# -- notebooks ----------------------------------------------------------------------------------------------------------
+
+def parse_values(text: str) -> list:
+    """The values of ``--param NAME=v1,v2,...``: comma-separated (not inside brackets), each a Python literal
+    where it reads as one (``1e8``, ``3``, ``[5.0, 10.0]``, ``'Mk3 coach'``), ``true``/``false`` as booleans,
+    anything else a string."""
+    import ast
+
+    parts, depth, current = [], 0, ""
+    for ch in text:
+        if ch in "[(":
+            depth += 1
+        elif ch in "])":
+            depth -= 1
+        if ch == "," and depth == 0:
+            parts.append(current)
+            current = ""
+        else:
+            current += ch
+    parts.append(current)
+    values = []
+    for part in (p.strip() for p in parts):
+        if not part:
+            raise ValueError(f"empty value in {text!r}")
+        if part.lower() in ("true", "false"):
+            values.append(part.lower() == "true")
+            continue
+        try:
+            values.append(ast.literal_eval(part))
+        except (ValueError, SyntaxError):
+            values.append(part)
+    return values
+
+
+def _case_folder(names, point) -> str:
+    """A readable, file-safe folder name for one grid point (with the case's hash, for uniqueness)."""
+    import re
+
+    text = ",".join(f"{n}={_plain(v)}" for n, v in zip(names, point))
+    safe = re.sub(r"[^A-Za-z0-9_.=,+-]", "_", text)[:80]
+    return f"{safe}-{_case_name(names, point)[5:13]}"
+
+
+def _notebook_results(path: Path) -> xr.Dataset:
+    """A notebook's results file as a Dataset: netCDF as it is, a CSV table as columns (one row: scalars)."""
+    if path.suffix == ".nc":
+        return _io.load(path)
+    if path.suffix == ".csv":
+        import pandas as pd
+
+        frame = pd.read_csv(path)
+        if len(frame) == 1:
+            return xr.Dataset({c: ((), frame[c].iloc[0]) for c in frame.columns})
+        return xr.Dataset.from_dataframe(frame)
+    raise ValueError(f"sweep: cannot read the notebook's results file {path.name} (netCDF or CSV)")
+
+
+def notebook(path, grid, *, out, client=None, processes=None, kernel: str = "python3", progress=True):
+    """Run a notebook through papermill once per point of ``grid`` and gather what it writes.
+
+    Each point runs in its own kernel with the notebook's ``parameters`` cell
+    set to the point's values and ``out_path`` to a file (the notebook's
+    default file name) in ``out/<case>/``, where the executed notebook goes
+    too. The results file of each case (netCDF, or a CSV table) is read back;
+    :func:`run` gathers them (failures recorded, finished cases skipped on a
+    restart with the same ``out``) into ``out/sweep.nc``, and the variables
+    with the grid's dimensions only (the scalar results) with each case's
+    error into ``out/sweep.csv``.
+
+    Returns
+    -------
+    xarray.Dataset
+        The combined results (also in ``out/sweep.nc``).
+    """
+    import papermill
+
+    nb = Path(path).resolve()
+    if not nb.is_file() or nb.suffix != ".ipynb":
+        raise FileNotFoundError(f"sweep: no notebook {path!s}")
+    params = papermill.inspect_notebook(str(nb))
+    unknown = [n for n in grid if n not in params]
+    if unknown:
+        raise ValueError(f"sweep: {nb.name} has no parameter {', '.join(map(repr, unknown))}; its parameters: "
+                         f"{', '.join(params)}")
+    default = params.get("out_path", {}).get("default")
+    out_name = Path(default.strip("'\"")).name if default else None
+    out = Path(out).resolve()
+    out.mkdir(parents=True, exist_ok=True)
+    names = list(grid)
+
+    def case(**point):
+        import papermill as pm
+
+        folder = out / _case_folder(names, [point[n] for n in names])
+        folder.mkdir(parents=True, exist_ok=True)
+        values = dict(point)
+        if out_name is not None:
+            values["out_path"] = str(folder / out_name)
+        env = dict(os.environ, MPLBACKEND="Agg")
+        old = os.environ.copy()
+        os.environ.update(env)
+        try:
+            pm.execute_notebook(str(nb), str(folder / nb.name), parameters=values, kernel_name=kernel,
+                                progress_bar=False, cwd=str(folder))
+        finally:
+            os.environ.clear()
+            os.environ.update(old)
+        if out_name is None:
+            return xr.Dataset()
+        return _notebook_results(folder / out_name)
+
+    ds = run(case, grid, client=client, out=out / "cases", processes=processes, progress=progress)
+    _io.save(ds, out / "sweep.nc")
+    scalars = [v for v in ds.data_vars if set(ds[v].dims) <= set(names) and v not in ("error", "failed")
+               and ds[v].dtype.kind in "iufb"]
+    table = ds[scalars + ["error"]].to_dataframe().reset_index()
+    table.to_csv(out / "sweep.csv", index=False)
+    return ds

@@ -5,7 +5,9 @@
 # ground) at speeds across the ground's surface-wave speeds: the rail deflection under the moving axle
 # loads relative to its static value, the ground vibration at chosen offsets, the Mach number and Mach
 # angle of the load against the ground's Rayleigh speed (seed 001 eqs. 17-18), and the wave field at a
-# sub- and a super-Rayleigh speed (as seed 003 Figure 9). Results go to `out_path` (netCDF).
+# sub- and a super-Rayleigh speed (as seed 003 Figure 9). Results go to `out_path` (netCDF). The pad and
+# ballast stiffness can be set (`pad_stiffness`, `ballast_stiffness`), so that
+# `python -m tgvkit sweep notebooks/02_speed_sweep.ipynb --param pad_stiffness=1e8,3.5e8,1e9` sweeps them.
 
 # %% tags=["parameters"]
 fast = False
@@ -16,8 +18,11 @@ ground_name = "seed000"
 speed_min = 10.0
 speed_max = 150.0
 offsets = [5.0, 10.0, 20.0]
+pad_stiffness = None  # [N m-2]; None: the track's own (seed 000: 3.5e8)
+ballast_stiffness = None  # [N m-2]; None: the track's own (seed 000: 3.15e8)
 
 # %%
+import dataclasses
 from pathlib import Path
 
 import matplotlib.pyplot as plt
@@ -31,6 +36,9 @@ out_path = Path(out_path)
 out_path.parent.mkdir(parents=True, exist_ok=True)
 train = tg.database.train(vehicle)
 track = tg.examples.track(track_name)
+changes = {k: float(v) for k, v in (("pad_stiffness", pad_stiffness), ("ballast_stiffness", ballast_stiffness))
+           if v is not None}
+track = dataclasses.replace(track, **changes)
 ground = tg.examples.ground(ground_name)
 speeds = np.linspace(speed_min, speed_max, 10 if fast else 40)
 c_rayleigh = min(layer.rayleigh_speed for layer in ground.all_layers)
@@ -70,7 +78,10 @@ result = xr.Dataset(
      "mach_number": (("speed",), mach, {"units": "1", "long_name": "speed over the smallest Rayleigh speed"}),
      "mach_angle": (("speed",), mach_angle, {"units": "degree", "long_name": "Mach angle (seed 001 eq. 18)"}),
      "peak_displacement": (("speed", "offset"), peaks, {"units": "m", "long_name": "largest vertical ground "
-                           "displacement during the pass-by (quasi-static axle loads)"})},
+                           "displacement during the pass-by (quasi-static axle loads)"}),
+     "critical_speed": ((), critical, {"units": "m s-1", "long_name": "critical speed of the track (coupled)"}),
+     "largest_amplification": ((), float(amplification.max()), {"units": "1",
+                               "long_name": "largest rail deflection amplification of the sweep"})},
     coords={"speed": ("speed", speeds, {"units": "m s-1", "long_name": "train speed"}),
             "offset": ("offset", offsets, {"units": "m", "long_name": "distance from the track centre line"})},
     attrs={"critical_speed": critical, "vehicle": vehicle, "rayleigh_speed": c_rayleigh,

@@ -107,8 +107,19 @@ def test_sleeper_forces_of_a_simulation():
     tr = freefield.transfer(SOIL, np.c_[forces.sleeper_position.values, np.zeros(forces.sleeper.size)],
                             np.c_[np.full(2, out.x.values[0]), [2.0, 8.0]], duration=out.attrs["record"],
                             max_frequency=60.0)
-    again = freefield.ground_velocity(forces, SOIL, [2.0, 8.0], max_frequency=60.0, transfer_functions=tr)
+    built = []
+    original = freefield.transfer
+    try:
+        freefield.transfer = lambda *a, **k: built.append(1) or original(*a, **k)
+        again = freefield.ground_velocity(forces, SOIL, [2.0, 8.0], max_frequency=60.0, transfer_functions=tr)
+    finally:
+        freefield.transfer = original
+    assert not built  # reused, not rebuilt
     np.testing.assert_allclose(again.w.values, out.w.values, rtol=1e-12, atol=1e-18)
+    # the samples are evenly spaced at the rate in attrs, and the record holds a whole number of them
+    np.testing.assert_allclose(np.diff(out.time.values), 1.0 / out.attrs["sampling"], rtol=1e-9)
+    assert out.attrs["record"] * out.attrs["sampling"] == pytest.approx(round(out.attrs["record"]
+                                                                            * out.attrs["sampling"]), abs=1e-6)
 
 
 def test_loads_held_from_the_start_are_static():

@@ -175,6 +175,67 @@ def test_speed_sweep_notebook(tmp_path):
 
 
 @pytest.mark.notebook
+def test_vehicle_types_notebook(tmp_path):
+    """Notebook 04 (fast): it asserts seed 003's vehicle-type trends (and where the model departs) itself;
+    here the table it wrote."""
+    import numpy as np
+
+    csv = tmp_path / "vehicles" / "vehicle_types.csv"
+    run("04_vehicle_types.ipynb", tmp_path, fast=True, out_path=str(csv))
+    table = pd.read_csv(csv)
+    assert set(table["vehicle"]) == {"Brussels tram", "German ICE", "Corail", "Thalys HST", "freight train"}
+    distances = sorted(set(table["distance_m"]))
+    assert len(table) == 5 * len(distances) and distances[0] == 2.0 and distances[-1] == 15.0
+    assert table["speed_m_s"].to_list() == pytest.approx([100 / 3.6] * len(table))
+    # the axle loads are the quarter cars' masses times g (seed 003 Table 2: 52 ... 197 kN)
+    per_vehicle = table.groupby("vehicle").first()
+    assert per_vehicle.loc["Brussels tram", "axle_load_kN"] == pytest.approx(5220 * 9.80665 / 1e3, rel=1e-6)
+    # PPV and KB_F,max fall with distance, every vehicle
+    for _, rows in table.groupby("vehicle"):
+        rows = rows.sort_values("distance_m")
+        assert (np.diff(rows["ppv_mm_s"]) < 0).all() and (np.diff(rows["kb_f_max_mm_s"]) < 0).all()
+    # the Thalys gives the highest ground vibration at every distance (seed 003 section 4.1)
+    worst = table.loc[table.groupby("distance_m")["ppv_mm_s"].idxmax(), "vehicle"]
+    assert set(worst) == {"Thalys HST"}
+    # the rail deflection follows the axle load: freight, Thalys, Corail the three highest, in that order
+    assert list(per_vehicle["rail_deflection_peak_mm"].nlargest(3).index) == ["freight train", "Thalys HST", "Corail"]
+    for png in ("vehicle_body_acceleration.png", "vehicle_rail_deflection.png", "vehicle_ground_vibration.png"):
+        assert (csv.parent / png).stat().st_size > 5000
+
+
+@pytest.mark.notebook
+def test_freight_damper_notebook(tmp_path):
+    """Notebook 07 (fast): it asserts seed 002's trends (and where the model departs) itself; here its table."""
+    csv = tmp_path / "freight" / "freight_damper.csv"
+    run("07_freight_damper.ipynb", tmp_path, fast=True, out_path=str(csv))
+    table = pd.read_csv(csv)
+    assert len(table) == 12
+    assert set(table["irregularity"]) == {"ramp", "sinusoid", "psd"}
+    assert set(table["load"]) == {"tare", "laden"} and set(table["damper"]) == {"on", "off"}
+    assert (table["newton_failures"] == 0).all()
+    cases = table.set_index(["irregularity", "load", "damper"])
+    # the static wheelset loads of seed 002 Table 1: (body + 2 bogie frames + 4 wheelsets) g / 4
+    for load, body in (("tare", 22000.0), ("laden", 100000.0)):
+        expected = (body + 2 * 2070.0 + 4 * 1500.0) * 9.80665 / 4 / 1e3
+        assert cases.loc[("ramp", load, "on"), "static_load_kN"] == pytest.approx(expected, rel=1e-3)
+    # over the ramp the damper lowers the front wheelset's peak force, tare and laden
+    for load in ("tare", "laden"):
+        assert cases.loc[("ramp", load, "on"), "front_max_kN"] < cases.loc[("ramp", load, "off"), "front_max_kN"]
+    # the tare wagon leaves the rail over the ramp with and without the damper; the laden one never does
+    loss = table.filter(like="loss_ws")
+    assert (loss[(table["irregularity"] == "ramp") & (table["load"] == "tare")].to_numpy() > 0).all()
+    assert (loss[table["load"] == "laden"].to_numpy() == 0).all()
+    assert (table.loc[table["load"] == "laden", "front_min_kN"] > 0).all()
+    # the damper shortens the primary suspension's travel in every case
+    on = cases.xs("on", level="damper")
+    off = cases.xs("off", level="damper")
+    assert (on["ps_travel_mm"] < off["ps_travel_mm"]).all()
+    assert (off["ps_damper_max_kN"] == 0).all() and (on["ps_damper_max_kN"] > 0).all()
+    for png in ("inputs.png", "ramp.png", "sinusoid.png", "psd.png"):
+        assert (csv.parent / png).stat().st_size > 5000
+
+
+@pytest.mark.notebook
 def test_reproduce_command(tmp_path):
     """`python -m tgvkit reproduce`: a failing notebook is reported and the others still run; kernels use Agg."""
     import json

@@ -110,7 +110,7 @@ class Transfer:
     Attributes
     ----------
     frequency : numpy.ndarray
-        ``n / duration`` for n = 0, 1, ... up to ``max_frequency`` [Hz].
+        ``n / duration`` for n = 0, 1, ... to the first at or above ``max_frequency`` [Hz].
     duration : float
         The padded record's length [s].
     sources, receivers : numpy.ndarray
@@ -148,7 +148,7 @@ def _points(owner, name, values, *, columns=2) -> np.ndarray:
 def transfer(ground: Ground, sources, receivers, *, duration: float, max_frequency: float = MAX_FREQUENCY,
              depth: float = 0.0) -> Transfer:
     """The transfer functions from vertical point loads at ``sources`` to ``receivers``, at the frequencies
-    ``n / duration`` up to ``max_frequency``.
+    ``n / duration`` from 0 to the first at or above ``max_frequency``.
 
     Parameters
     ----------
@@ -175,7 +175,7 @@ def transfer(ground: Ground, sources, receivers, *, duration: float, max_frequen
     duration = v.positive(owner, "duration", duration)
     f_max = v.positive(owner, "max_frequency", max_frequency)
     depth = v.positive(owner, "depth", depth, allow_zero=True)
-    n_f = int(math.floor(f_max * duration + 1e-9)) + 1
+    n_f = int(math.ceil(f_max * duration - 1e-9)) + 1  # the last frequency at or above max_frequency
     v.memory(owner, "the transfer functions", 3 * 16.0 * n_f * src.shape[0] * rcv.shape[0])
     freq = np.arange(n_f) / duration
     dx = rcv[None, :, 0] - src[:, None, 0]
@@ -265,7 +265,8 @@ def ground_velocity(forces, ground: Ground, receivers, *, depth: float = 0.0, sa
     depth : float
         Receiver depth [m].
     sampling : float, optional
-        Output sampling rate [Hz]; default ``4 max_frequency``.
+        Output sampling rate [Hz], at most the forces' own; default ``4 max_frequency`` (raised to a whole
+        number of samples over the padded record: ``attrs["sampling"]`` is the one used).
     max_frequency : float
         The response is band-limited to this [Hz] (default :data:`MAX_FREQUENCY`), with a raised-cosine taper
         over its last fifth that keeps the Gibbs ringing of impacts small.
@@ -314,27 +315,40 @@ def ground_velocity(forces, ground: Ground, receivers, *, depth: float = 0.0, sa
     r_max = float(np.max(np.hypot(rcv[None, :, 0] - points[:, None, 0], rcv[None, :, 1] - points[:, None, 1])))
     pad = 4 * r_max / ground.min_rayleigh_speed + 0.5
     tr = transfer_functions
+    if tr is not None and not isinstance(tr, Transfer):
+        raise TypeError(f"{owner}: transfer_functions must be a tgvkit.freefield.Transfer; got {type(tr).__name__}")
+    # a given Transfer serves when it has these sources, receivers and depth, a record long enough and a whole
+    # number of the forces' steps, and frequencies up to max_frequency
     if tr is None or tr.duration < span + pad * 0.999 or tr.max_frequency < f_max * (1 - 1e-9) \
+            or abs(tr.duration / dt - round(tr.duration / dt)) > 1e-6 * tr.duration / dt \
             or tr.sources.shape != points.shape or not np.allclose(tr.sources, points) \
             or tr.receivers.shape != rcv.shape or not np.allclose(tr.receivers, rcv) or tr.depth != depth:
         duration = _fft_length(span + pad, dt) * dt
         tr = transfer(ground, points, rcv, duration=duration, max_frequency=f_max, depth=depth)
     n = int(round(tr.duration / dt))
+    if rate > 1.0 / dt * (1 + 1e-9):
+        raise ValueError(f"{owner}: sampling {rate:g} Hz is above the forces' own {1 / dt:g} Hz")
     # the loads at the record's start were applied long before (a vehicle that has come from afar): their
     # static response is added to the displacement, and only the change from them is transformed
     initial = values[0].copy()
     spectrum = np.fft.rfft(values - initial, n=n, axis=0)[: tr.frequency.size]  # (f, source), from t[0]
-    freq = tr.frequency
-    # the raised-cosine taper over the top fifth of the band
+    keep = tr.frequency <= f_max * (1 + 1e-9) + 1.0 / tr.duration  # a longer Transfer: its band to f_max
+    freq = tr.frequency[keep]
+    spectrum = spectrum[: freq.size]
+    # the raised-cosine taper over the top fifth of the band (0 from max_frequency on)
     edge = 0.8 * f_max
     taper = np.where(freq <= edge, 1.0, 0.5 * (1 + np.cos(np.pi * np.clip((freq - edge) / (f_max - edge), 0, 1))))
-    n_out = int(math.ceil(tr.duration * rate))
-    t_out = np.arange(int(math.floor(span * rate))) / rate
+    # the output samples: a whole number over the record, at the rate asked for or just above it
+    n_out = int(math.ceil(tr.duration * rate - 1e-9))
+    step = tr.duration / n_out
+    t_out = np.arange(int(math.floor(span / step + 1e-9))) * step
+    if freq.size > n_out // 2 + 1:
+        raise ValueError(f"{owner}: sampling {rate:g} Hz cannot hold the band to {freq[-1]:g} Hz")
     omega = 2 * np.pi * freq
     out = {}
     units = {"displacement": "m", "velocity": "m s-1", "acceleration": "m s-2"}
     for comp, h in (("u", tr.u), ("v", tr.v), ("w", tr.w)):
-        disp = np.einsum("fs,fsr->fr", spectrum, h) * taper[:, None]
+        disp = np.einsum("fs,fsr->fr", spectrum, h[: freq.size]) * taper[:, None]
         for q in quantities:
             factor = {"displacement": np.ones_like(omega), "velocity": 1j * omega,
                       "acceleration": -(omega**2)}[q][:, None]
@@ -352,7 +366,7 @@ def ground_velocity(forces, ground: Ground, receivers, *, depth: float = 0.0, sa
               "x": xr.Variable(("receiver",), rcv[:, 0], attrs={"units": "m", "long_name": "receiver x"}),
               "y": xr.Variable(("receiver",), rcv[:, 1], attrs={"units": "m", "long_name": "receiver y"})}
     ds = xr.Dataset(out, coords=coords)
-    ds.attrs.update(max_frequency=f_max, sampling=rate, record=tr.duration, wavenumber_nodes=tr.grid_points)
+    ds.attrs.update(max_frequency=f_max, sampling=1.0 / step, record=tr.duration, wavenumber_nodes=tr.grid_points)
     return stamp(ds, ground=ground, depth=depth, source_offsets=[float(o) for o in np.atleast_1d(source_offsets)])
 
 

@@ -1,0 +1,366 @@
+# %% [markdown]
+# # Vehicle types: seed 003 section 4.1 (Table 2, Figures 3-5)
+#
+# The five quarter cars of seed 003 Table 2 (Brussels tram, German ICE, Corail, Thalys HST, freight train)
+# at 100 km/h on the reference track of seed 003 Table 1 (EB50T rail, sleepers every 0.72 m, Wolf's
+# foundation on the Table 1 soil), over the same AAR class 2 rail profile. Two steps, as in the seed:
+#
+# 1. vehicle and track in time (`tg.timedomain.simulate`): the car body acceleration (Figure 3), the rail
+#    deflection at mid-span (Figure 4), and the forces the sleepers put into the ground;
+# 2. those forces on the seed 003 soil (a homogeneous half-space, `tg.examples.seed003_ground`), propagated
+#    to the surface at 2-15 m from the track (`tg.freefield.ground_velocity`), and the indicators of seed 003
+#    eqs. (4)-(6): PPV and KB_F,max of the vertical velocity (Figure 5).
+#
+# The transfer functions from the sleepers to the receivers are the expensive part; all five vehicles share
+# the sleepers, the receivers and the ground, so they are computed once and reused. Parameters: `fast`
+# (fewer receivers, a lower frequency limit), `out_path` (the table, CSV; the figures go next to it).
+
+# %% tags=["parameters"]
+fast = False
+out_path = "vehicle_types.csv"
+
+# %%
+import math
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+import scipy.fft
+
+import tgvkit as tg
+
+out_path = Path(out_path)
+out_path.parent.mkdir(parents=True, exist_ok=True)
+dpi = 60 if fast else 150
+pd.set_option("display.width", 200)
+
+speed = 100.0 / 3.6  # [m/s], seed 003's reference speed
+run = 36.0           # [m] travelled by the wheelset
+half_window = 14.0   # [m]: the sleepers within this of the receivers' x radiate into the ground
+distances = np.array([2.0, 6.0, 15.0]) if fast else np.array([2.0, 4.0, 6.0, 8.0, 10.0, 15.0])
+max_frequency = 80.0 if fast else 150.0  # [Hz] of the ground propagation
+record_every = 10    # keep every 10th step (about 3 kHz, far above max_frequency)
+
+table = tg.database.vehicles()
+table = table[table["family"] == "seed 003 quarter cars"].set_index("name")
+names = list(table.index)
+short = {name: name.split("(")[1].rstrip(")") for name in names}
+vehicles = {name: tg.database.vehicle(name) for name in names}
+track = tg.timedomain.seed003_track()
+ground = tg.examples.seed003_ground()
+L = track.sleeper_spacing
+# one profile for all five (class 2, seed 003 Table 1), covering the run
+profile = tg.irregularity.profile("aar", run + 4.0, 0.01, seed=3, track_class=2)
+# one time step for all five: the same time grid, so one set of transfer functions fits every force history
+time_step = min(tg.timedomain.default_time_step(v, track, speed, dx=0.01) for v in vehicles.values())
+x_mid = round(0.5 * run / L) * L  # the receivers' x: a sleeper in the middle of the run
+mid_spans = x_mid + L * (np.arange(-8, 8) + 0.5)  # rail deflection recorded at 16 mid-spans around it
+print(f"{len(names)} vehicles at {speed * 3.6:g} km/h over {run:g} m; time step {time_step:.3e} s; "
+      f"receivers at x = {x_mid:g} m, {distances.tolist()} m from the track; profile rms "
+      f"{float(profile.std()) * 1e3:.2f} mm")
+
+# %% [markdown]
+# ## The vehicles: Table 2 against the model
+#
+# The model's axle load is the quarter car's mass times g; its natural frequencies are those of
+# `tg.vehicle.natural_frequencies` with the wheelset fixed. Seed 003's Table 2 prints its own.
+
+# %%
+seed_modes = pd.DataFrame({"seed_body_mode_Hz": [1.7, 2.2, 2.6, 0.9, 2.2],
+                           "seed_bogie_mode_Hz": [18.2, 4.3, 7.1, 7.3, 38.7]}, index=names)
+modes = tg.database.natural_frequency_table()
+modes = modes[modes["name"].isin(names)]
+vehicle_table = pd.DataFrame({
+    "axle_load_kN": table["axle_load"] / 1e3,
+    "published_axle_load_kN": table["published_axle_load"] / 1e3,
+    "wheelset_mass_kg": table["wheelset_mass"],
+    "body_mode_Hz": modes[modes["dominant_dof"] == "body_bounce"].set_index("name")["frequency"],
+    "bogie_mode_Hz": modes[modes["dominant_dof"] == "bogie_bounce"].set_index("name")["frequency"],
+}).join(seed_modes)
+print(f"sleeper-passing frequency v / L = {speed / L:.2f} Hz (seed 003 eq. 7: 38.6 Hz)")
+vehicle_table.round(2)
+
+# %% [markdown]
+# Two entries of Table 2 do not follow from its own masses and stiffnesses: the Corail's axle load (the
+# masses give 120 kN, Table 2 prints 100 kN) and several bogie modes, the freight train's above all (with
+# the wheelset fixed, `sqrt((k1 + k2) / m_b)` gives 29.1 Hz, not 38.7 Hz). The model uses the masses and
+# stiffnesses as printed.
+#
+# ## Step 1: vehicle and track in time
+
+# %%
+runs = {name: tg.timedomain.simulate(vehicles[name], track, speed, irregularity=profile, distance=run,
+                                     time_step=time_step, record_points=mid_spans, record_every=record_every)
+        for name in names}
+rows = {}
+for name, ds in runs.items():
+    body = ds["acceleration"].sel(dof="body_bounce")
+    peaks = ds["rail_displacement"].max("time")  # downward positive: the deflection as the wheel passes
+    force = ds["contact_force"].isel(wheelset=0)
+    rows[name] = {"body_acceleration_rms_m_s2": float(np.sqrt((body**2).mean())),
+                  "body_acceleration_peak_m_s2": float(np.abs(body).max()),
+                  "rail_deflection_peak_mm": float(peaks.max()) * 1e3,
+                  "rail_deflection_mean_peak_mm": float(peaks.mean()) * 1e3,
+                  "contact_force_std_kN": float(force.std()) / 1e3,
+                  "contact_loss_s": float(ds["contact_loss"].sum())}
+track_table = pd.DataFrame(rows).T
+track_table.round(3)
+
+# %% [markdown]
+# ### Car body acceleration (seed 003 Figure 3)
+
+# %%
+t_pass = x_mid / speed  # the wheelset passes the receivers' x
+fig, (ax_t, ax_f) = plt.subplots(2, 1, figsize=(8, 7))
+for name, ds in runs.items():
+    body = ds["acceleration"].sel(dof="body_bounce")
+    ax_t.plot(ds["time"], body, label=short[name], lw=0.8)
+    spectrum = np.abs(np.fft.rfft(body.values - body.values.mean())) * 2 / body.size
+    freq = np.fft.rfftfreq(body.size, float(ds["time"][1] - ds["time"][0]))
+    ax_f.semilogy(freq, spectrum, lw=0.8, label=short[name])
+ax_t.set(xlabel="time [s]", ylabel="car body acceleration [m/s$^2$]", title="time history")
+ax_f.set(xlabel="frequency [Hz]", ylabel="amplitude [m/s$^2$]", xlim=(0, 100), ylim=(1e-5, None),
+         title="spectrum")
+ax_t.legend(fontsize=8, ncol=5)
+fig.suptitle("Car body acceleration by vehicle type (seed 003 Figure 3)")
+fig.tight_layout()
+fig.savefig(out_path.with_name("vehicle_body_acceleration.png"), dpi=dpi, bbox_inches="tight")
+
+# %% [markdown]
+# ### Rail deflection at mid-span (seed 003 Figure 4)
+
+# %%
+point = float(mid_spans[8])  # the mid-span after the receivers' sleeper
+fig, (ax_t, ax_f) = plt.subplots(2, 1, figsize=(8, 7))
+for name, ds in runs.items():
+    w = ds["rail_displacement"].sel(point=point)
+    ax_t.plot(ds["time"] - t_pass, -w * 1e3, label=short[name], lw=0.8)  # upward positive, as the seed plots
+    spectrum = np.abs(np.fft.rfft(w.values)) * 2 / w.size
+    freq = np.fft.rfftfreq(w.size, float(ds["time"][1] - ds["time"][0]))
+    ax_f.semilogy(freq, spectrum, lw=0.8, label=short[name])
+ax_t.set(xlabel="time from the pass [s]", ylabel="rail displacement, up [mm]", xlim=(-0.25, 0.25),
+         title=f"time history at the mid-span x = {point:g} m")
+ax_f.set(xlabel="frequency [Hz]", ylabel="amplitude [m]", xlim=(0, 100), ylim=(1e-8, None), title="spectrum")
+ax_t.legend(fontsize=8, ncol=5)
+fig.suptitle("Rail deflection by vehicle type (seed 003 Figure 4)")
+fig.tight_layout()
+fig.savefig(out_path.with_name("vehicle_rail_deflection.png"), dpi=dpi, bbox_inches="tight")
+
+# %% [markdown]
+# ## Step 2: the sleeper forces through the ground
+#
+# The sleepers within `half_window` of the receivers' x radiate; when the run starts and ends the wheelset
+# is more than 4 m from the nearest of them, so they start and end at rest (the wheelset comes from afar and
+# goes away). The transfer functions are built once for the record that `ground_velocity` needs (the
+# forces' span plus the padding it adds, `4 r_max / c_R + 0.5` s) and passed to every call.
+
+# %%
+forces = {}
+for name, ds in runs.items():
+    near = np.abs(ds["sleeper_position"].values - x_mid) <= half_window + 1e-9
+    forces[name] = ds["sleeper_force"].isel(sleeper=np.flatnonzero(near))
+first = forces[names[0]]
+sources = np.c_[first["sleeper_position"].values, np.zeros(first.sizes["sleeper"])]
+receivers = np.c_[np.full(distances.size, x_mid), distances]
+step = float(np.mean(np.diff(first["time"].values)))
+span = float(first["time"][-1] - first["time"][0]) + step
+r_max = float(np.hypot(receivers[None, :, 0] - sources[:, None, 0], receivers[None, :, 1]).max())
+record = span + 4 * r_max / ground.min_rayleigh_speed + 0.5
+duration = scipy.fft.next_fast_len(math.ceil(record / step), real=True) * step
+transfer = tg.freefield.transfer(ground, sources, receivers, duration=duration, max_frequency=max_frequency)
+print(transfer)
+
+# %%
+velocity = {name: tg.freefield.ground_velocity(forces[name], ground, distances, at=x_mid,
+                                               max_frequency=max_frequency, transfer_functions=transfer)["w"]
+            for name in names}
+ppv = pd.DataFrame({name: tg.indicators.ppv(w).values * 1e3 for name, w in velocity.items()}, index=distances)
+kb = pd.DataFrame({name: tg.indicators.kb_f_max(w).values * 1e3 for name, w in velocity.items()}, index=distances)
+ppv.index.name = kb.index.name = "distance_m"
+print("PPV [mm/s]")
+print(ppv.rename(columns=short).round(3))
+print("KB_F,max [mm/s]")
+print(kb.rename(columns=short).round(3))
+
+# %% [markdown]
+# ### PPV and KB_F,max against distance (seed 003 Figure 5)
+
+# %%
+fig = plt.figure(figsize=(12, 8))
+grid = fig.add_gridspec(2, 2 * len(names))
+for i, (name, w) in enumerate(velocity.items()):
+    ax = fig.add_subplot(grid[0, 2 * i: 2 * i + 2])
+    ax.plot(w["time"] - t_pass, w.isel(receiver=0) * 1e3, lw=0.6)
+    ax.set(title=short[name], xlabel="time from the pass [s]", xlim=(-0.75, 0.75))
+    if i == 0:
+        ax.set_ylabel(f"velocity at {distances[0]:g} m [mm/s]")
+for j, (frame, label) in enumerate(((ppv, "PPV [mm/s]"), (kb, "KB$_{F,max}$ [mm/s]"))):
+    ax = fig.add_subplot(grid[1, j * len(names): (j + 1) * len(names)])
+    for name in names:
+        ax.semilogy(frame.index, frame[name], "o-", label=short[name])
+    ax.set(xlabel="distance from the track [m]", ylabel=label)
+    ax.legend(fontsize=8)
+fig.suptitle("Vertical ground velocity by vehicle type (seed 003 Figure 5)")
+fig.tight_layout()
+fig.savefig(out_path.with_name("vehicle_ground_vibration.png"), dpi=dpi, bbox_inches="tight")
+
+# %% [markdown]
+# ## The table
+#
+# One row per vehicle and distance: the ground indicators, with the vehicle's own results repeated.
+
+# %%
+long = pd.concat({"ppv_mm_s": ppv.stack(), "kb_f_max_mm_s": kb.stack()}, axis=1)
+long.index.names = ["distance_m", "name"]
+result = long.reset_index().join(vehicle_table.join(track_table), on="name")
+result.insert(1, "vehicle", result["name"].map(short))
+result = result.sort_values(["name", "distance_m"]).reset_index(drop=True)
+result["speed_m_s"] = speed
+result["max_frequency_Hz"] = max_frequency
+result.to_csv(out_path, index=False)
+print(f"wrote {len(result)} rows to {out_path}")
+vehicle_table.join(track_table).rename(index=short).round(3)
+
+# %% [markdown]
+# ## Checks: the trends seed 003 states
+#
+# **Ground vibration falls with distance**, for every vehicle, in both indicators.
+
+# %%
+for name in names:
+    print(f"{short[name]:14s} PPV {np.round(ppv[name].values, 3)}  KB_F,max {np.round(kb[name].values, 3)} mm/s")
+    assert np.all(np.diff(ppv[name].values) < 0), name
+    assert np.all(np.diff(kb[name].values) < 0), name
+
+# %% [markdown]
+# **Car body acceleration** (seed 003: the Thalys gives the lowest level, rms 0.14 m/s²; the Corail, 0.37, and
+# the freight train, 0.32, the highest). The model gives the same order; its levels are several times the
+# seed's. The car body answers at its bounce mode, 0.9-2.2 Hz, that is to wavelengths of 13-32 m at 100 km/h,
+# where the AAR spectrum is largest and grows as the fourth power of the wavelength; the seed gives neither the
+# profile's length nor its band. The cell after the check reruns the vehicles over the same profile without
+# its wavelengths above 10 m: the levels come down towards the seed's, the order stays.
+
+# %%
+rms = track_table["body_acceleration_rms_m_s2"]
+print("car body rms [m/s2]: " + ", ".join(f"{short[n]} {rms[n]:.3f}" for n in names)
+      + "; seed 003: Thalys 0.14, Corail 0.37, freight 0.32")
+assert rms.idxmin() == names[3], rms.idxmin()  # the Thalys
+assert set(rms.nlargest(2).index) == {names[2], names[4]}, rms.nlargest(2).index  # Corail and freight
+
+# %%
+short_waves = tg.irregularity.profile("aar", run + 4.0, 0.01, seed=3, track_class=2, band=(0.1, 50.0))
+rms_short = pd.Series({name: float(np.sqrt((tg.timedomain.simulate(
+    vehicles[name], track, speed, irregularity=short_waves, distance=run, time_step=time_step,
+    record_every=record_every)["acceleration"].sel(dof="body_bounce") ** 2).mean())) for name in names})
+print(f"profile without wavelengths above 10 m (rms {float(short_waves.std()) * 1e3:.2f} mm instead of "
+      f"{float(profile.std()) * 1e3:.2f} mm): car body rms [m/s2] "
+      + ", ".join(f"{short[n]} {rms_short[n]:.3f}" for n in names))
+assert (rms_short < rms).all()
+assert rms_short.idxmin() == names[3]
+
+# %% [markdown]
+# **Rail deflection** (seed 003: the axle load is clearly the main parameter; the Thalys and the freight
+# train give the highest levels). In the model the peak deflection follows the axle load: the freight train
+# (193 kN) the highest, then the Thalys, both above the Corail, and the three heavy vehicles far above the two
+# light ones; per unit axle load it varies little (the dynamic part of the contact force adds to the static).
+# The tram and the ICE differ by 5 % in axle load, less than the dynamic part, so their order is left
+# unchecked (it swaps with the profile's random phases).
+
+# %%
+peak = track_table["rail_deflection_peak_mm"]
+load = vehicle_table["axle_load_kN"]
+print("peak rail deflection [mm]: " + ", ".join(f"{short[n]} {peak[n]:.3f} ({peak[n] / load[n] * 100:.3f} "
+                                                 f"per 100 kN)" for n in names))
+assert list(peak.nlargest(3).index) == list(load.nlargest(3).index) == [names[4], names[3], names[2]]
+assert peak[names[:2]].max() < peak[names[2:]].min()
+
+# %% [markdown]
+# **Heavier vehicles give larger ground vibration**: the two light vehicles (tram and ICE, 51-54 kN, wheelsets
+# of 320-500 kg) lie below the three heavy ones (120-193 kN, 1200-2027 kg) at every distance, in PPV and in
+# KB_F,max.
+
+# %%
+light, heavy = names[:2], names[2:]
+for frame, label in ((ppv, "PPV"), (kb, "KB_F,max")):
+    top_light, low_heavy = frame[light].max(axis=1), frame[heavy].min(axis=1)
+    print(f"{label}: largest of the light vehicles {np.round(top_light.values, 3)}, smallest of the heavy "
+          f"{np.round(low_heavy.values, 3)} mm/s")
+    assert (top_light < low_heavy).all()
+
+# %% [markdown]
+# **The Thalys is the worst, the freight train moderate** (seed 003: the Thalys gives the highest ground
+# vibration in PPV and KB_F,max, "in contrast to the freight train, the heaviest but generating reasonable
+# ground vibrations"). The model agrees: the Thalys is the highest at every distance, and the freight train,
+# with the largest axle load, stays below it.
+#
+# The seed's reason is that the freight train's bogie mode (38.7 Hz in Table 2) coincides with the
+# sleeper-passing frequency (38.6 Hz) and absorbs the track's response there. With Table 2's masses and
+# stiffnesses that mode is at 29.1 Hz (wheelset fixed), so in the model it is not tuned to 38.6 Hz; the
+# model's reason is in the contact force: the Thalys, with the heaviest wheelset (2027 kg) on the softest
+# primary suspension (1.15 MN/m), puts the largest dynamic force into the band of the sleeper-passing
+# frequency and of the wheelset's resonance on the track, 25-50 Hz, which the ground carries to the
+# receivers; the freight train's dynamic force lies mostly below 10 Hz (car body and bogie on its stiff
+# primary suspension, 22.8 MN/m), where the ground velocity is small and the KB weighting removes it.
+
+# %%
+thalys, freight, corail = names[3], names[4], names[2]
+for frame, label in ((ppv, "PPV"), (kb, "KB_F,max")):
+    worst = frame.idxmax(axis=1)
+    print(f"{label}: the highest at {distances.tolist()} m: {[short[n] for n in worst]}; Thalys / freight "
+          f"{np.round((frame[thalys] / frame[freight]).values, 2)}")
+    assert (worst == thalys).all()
+    assert (frame[freight] < frame[thalys]).all()
+
+
+def band_force(ds, low, high):
+    """The rms [N] of the contact force's variation within [low, high) Hz."""
+    p = ds["contact_force"].isel(wheelset=0).values
+    spectrum = np.fft.rfft(p - p.mean())
+    freq = np.fft.rfftfreq(p.size, float(ds["time"][1] - ds["time"][0]))
+    inside = (freq >= low) & (freq < high)
+    return float(np.sqrt(2 * np.sum(np.abs(spectrum[inside]) ** 2)) / p.size)
+
+
+bands = [(0.0, 10.0), (10.0, 25.0), (25.0, 50.0), (50.0, 150.0)]
+band_table = pd.DataFrame({f"{lo:g}-{hi:g} Hz": [band_force(runs[n], lo, hi) / 1e3 for n in names]
+                           for lo, hi in bands}, index=[short[n] for n in names])
+print("rms of the contact force's variation by band [kN]")
+print(band_table.round(2))
+assert band_table["25-50 Hz"].idxmax() == short[thalys]
+assert band_table.loc[short[freight], "25-50 Hz"] < band_table.loc[short[thalys], "25-50 Hz"]
+assert band_table.loc[short[freight], "0-10 Hz"] == band_table["0-10 Hz"].max()
+
+# %% [markdown]
+# **Corail and freight train in KB_F,max** (seed 003: their levels "converge to the same values",
+# Figure 5(c)). In the model they are of the same order but do not meet: the Corail's KB_F,max stays some
+# 20-40 % above the freight train's (more so in the fast run, whose propagation stops at a lower frequency),
+# while their PPVs, over this profile, are closer. The check is what the model supports: the two within a
+# factor of 1.6 at every distance, and nearer to each other than the freight train is to the Thalys.
+
+# %%
+ratio_kb = kb[corail] / kb[freight]
+ratio_ppv = ppv[corail] / ppv[freight]
+print(f"Corail / freight: KB_F,max {np.round(ratio_kb.values, 2)}, PPV {np.round(ratio_ppv.values, 2)}; "
+      f"Thalys / Corail KB_F,max {np.round((kb[thalys] / kb[corail]).values, 2)}")
+assert ((ratio_kb > 1 / 1.6) & (ratio_kb < 1.6)).all()
+assert (np.abs(np.log(ratio_kb)) < np.abs(np.log(kb[thalys] / kb[freight]))).all()
+
+# %% [markdown]
+# **Levels.** The model's PPV at 2 m, about 2-10 mm/s, is several times the seed's (the axes of Figure 5(a) read
+# 1-2 mm/s), and it falls more slowly with distance: by 3-4.5 from 2 to 15 m, where the axes of Figure 5(b)
+# span 0.1 to about 2 mm/s over 2-14 m, roughly a decade. Part is the excitation (the profile, as for the
+# car body: the contact force's standard deviation is 13-21 % of the static load here), part the soil's
+# damping: seed 003 damps its finite element soil viscously
+# (beta = 0.0003 s, a loss factor 2 pi f beta of 0.07 at the 38.6 Hz of the sleeper passing and 0.19 at
+# 100 Hz), which attenuates the higher frequencies with distance much more than the constant loss factor
+# 0.05 used here; its finite element mesh also filters the high frequencies. The trends, not the levels,
+# are what this notebook compares.
+
+# %%
+decay = ppv.iloc[0] / ppv.iloc[-1]
+print(f"PPV at {distances[0]:g} m / at {distances[-1]:g} m: "
+      + ", ".join(f"{short[n]} {decay[n]:.2f}" for n in names))
+print("contact force std / static load: " + ", ".join(
+    f"{short[n]} {track_table.loc[n, 'contact_force_std_kN'] / load[n]:.3f}" for n in names))
+assert (decay > 1).all()

@@ -32,7 +32,7 @@ MODULES = ("params", "waves", "damping", "ground", "coupling", "track", "vehicle
            "sweep")
 
 #: top-level exports that are modules outside the inventory (mentioned, not inventoried)
-NOT_INVENTORIED = {"constants", "plotting", "__version__"}
+NOT_INVENTORIED = {"constants", "plotting", "widgets", "__version__"}
 
 PROBE = re.compile(r"^ {0,3}- probe: `(?P<expr>.+?)` -> (?P<outcome>.+?)\s*$")
 RAISES = re.compile(r'^(?P<name>[A-Za-z_]\w*): "(?P<fragment>.*)"$')

@@ -58,13 +58,14 @@ __all__ = [
     "waves",
     "vehicle",
     "plotting",
+    "widgets",
 ]
 
 
 def __getattr__(name):
-    # matplotlib is imported only when a figure is asked for
-    if name == "plotting":
+    # matplotlib (and ipywidgets) are imported only when a figure or an explorer is asked for
+    if name in ("plotting", "widgets"):
         import importlib
 
-        return importlib.import_module(".plotting", __name__)
+        return importlib.import_module(f".{name}", __name__)
     raise AttributeError(f"module 'tgvkit' has no attribute {name!r}")

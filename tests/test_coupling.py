@@ -111,3 +111,47 @@ def test_strip_quadrature_stays_small_near_beta_zero():
         edges, steps = coupling.strip_quadrature(ground, beta, 2 * np.pi * f - beta * c, 1.35)
         points = (3 * np.ceil(np.clip(np.diff(edges, axis=1), 0, None) / (3 * steps))).sum(axis=1)
         assert points.max() < 5000, (c, f, points)
+
+
+def test_static_strip_compliance_on_a_rigid_base_at_beta_zero():
+    # a layer on a rigid base carries a static line load with a finite displacement (G_zz -> h / M at k -> 0,
+    # no logarithm): H(0, 0) = (1/pi) int_0^inf G_zz(gamma, 0) sinc(gamma b) d gamma. Against that integral by
+    # scipy's adaptive quadrature of the kernel's G_zz (QAWF for the oscillatory tail), an independent
+    # quadrature of the same integrand: measured 1.5e-7; 1e-5 allows for quad's own tolerance. It was refused as
+    # infinite ("on a half-space grows logarithmically") before
+    from scipy.integrate import quad
+
+    ground = tg.Ground((tg.Layer(2.0, 30e6, 0.3, 1800.0, 0.05),), "rigid")
+    b = 1.35
+
+    def gzz(gamma):
+        return tg.ground.vertical_compliance(ground, [gamma], 0.0).values[0, 0].real
+
+    near, _ = quad(lambda g: gzz(g) * np.sinc(g * b / np.pi), 0.0, 40.0, limit=400, epsabs=0, epsrel=1e-10)
+    tail, _ = quad(lambda g: gzz(g) / (g * b), 40.0, np.inf, weight="sin", wvar=b, epsabs=1e-18)
+    exact = (near + tail) / np.pi
+    got = tg.coupling.strip_compliance(ground, [0.0, 1e-9], 0.0, half_width=b).values
+    assert got[0].imag == 0.0 and got[0].real == pytest.approx(exact, rel=1e-5)
+    assert got[0] == pytest.approx(got[1], rel=1e-6)  # continuous at beta = 0
+    # still refused on a half-space, where it is infinite
+    with pytest.raises(ValueError, match="grows logarithmically"):
+        tg.coupling.strip_compliance(HALF_SPACE, [0.0], 0.0, half_width=b)
+
+
+def test_a_refused_strip_quadrature_names_its_cause():
+    # more than MAX_STRIP_POINTS per wavenumber is refused; the reason names what makes the points: a large
+    # wavenumber (the integral runs to 10 |beta| at steps ~ 1/(2b)), a wide strip (steps pi / (16 b)), a high
+    # |omega| (6 Rayleigh wavenumbers), or the poles of a contrasted lightly damped ground, and the allowed
+    # range it gives (linear in the cause) is accepted
+    ground = tg.examples.seed000_ground()
+    with pytest.raises(ValueError, match=r"wavenumber_x = 10000 rad/m is too large .*up to about 4.9\d*e\+03 rad/m"):
+        tg.coupling.strip_compliance(ground, [1e4], 10.0, half_width=1.35)
+    assert np.isfinite(tg.coupling.strip_compliance(ground, [4.8e3], 10.0, half_width=1.35).values).all()
+    with pytest.raises(ValueError, match=r"half_width = 10000 m is too wide .*up to about 4.3e\+03 m"):
+        tg.coupling.strip_compliance(ground, [0.5], 10.0, half_width=1e4)
+    assert np.isfinite(tg.coupling.strip_compliance(ground, [0.5], 10.0, half_width=4.2e3).values).all()
+    with pytest.raises(ValueError, match=r"\|omega\| is too high for this ground"):
+        tg.track.rail_deflection(tg.examples.seed000_track(), ground, [1e4])
+    soft = tg.Ground((tg.Layer(2.0, 300e6, 0.3, 2000, 1e-3), tg.Layer(2.0, 1e5, 0.3, 1800, 1e-3)), ground.base)
+    with pytest.raises(ValueError, match="over the surface-wave poles.*raise the loss factor or reduce the contrast"):
+        tg.coupling.strip_compliance(soft, [0.01], 100.0, half_width=1.35)

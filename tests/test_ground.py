@@ -446,3 +446,142 @@ def test_grids_too_coarse_warn():
         tg.ground.point_load_response(g, 20.0, [5.0], max_wavenumber=2.0)
     with pytest.raises(ValueError, match="loss factor > 0"):
         tg.ground.point_load_response(half_space(eta=0.0), 20.0, [5.0])
+
+
+# ------------------------------------------------------------------ thin layers, tiny k, elastic wave speeds
+
+def _mp_layer_stiffness(k, omega, lam, mu, rho, h, digits=60):
+    """The P-SV stiffness of one layer, K = S D^-1 from the plane-wave (or, static, the Papkovich-Neuber)
+    basis in ``digits`` decimal digits: the basis degenerates as k h -> 0 (digits lost ~ 2 log10(1 / (k h)))
+    but 60 digits leave more than 30 down to k h = 1e-9. An independent route to the kernel's stiffness."""
+    import mpmath as mp
+
+    mp.mp.dps = digits
+    k, omega, rho, h = mp.mpf(k), mp.mpf(omega), mp.mpf(rho), mp.mpf(h)
+    lam, mu = mp.mpc(lam), mp.mpc(mu)
+    i = mp.mpc(0, 1)
+    if omega == 0:
+        kappa = 3 - 4 * lam / (2 * (lam + mu))
+        cols = [(i * k, 0, -k, 0, -k, 0), (0, i * k, -kappa, -k, -k, 0),
+                (i * k, 0, k, 0, k, h), (0, i * k, -kappa, k, k, h)]
+    else:
+        nup = mp.sqrt(k * k - omega**2 * rho / (lam + 2 * mu))
+        nus = mp.sqrt(k * k - omega**2 * rho / mu)
+        nup, nus = (nup if mp.re(nup) >= 0 else -nup), (nus if mp.re(nus) >= 0 else -nus)
+        cols = [(i * k, 0, -nup, 0, -nup, 0), (nus, 0, i * k, 0, -nus, 0),
+                (i * k, 0, nup, 0, nup, h), (-nus, 0, i * k, 0, nus, h)]
+    d, s = mp.matrix(4, 4), mp.matrix(4, 4)
+    for c, (au, bu, aw, bw, q, zref) in enumerate(cols):
+        for face, z in enumerate((0, h)):
+            zt = z - zref
+            amp = mp.exp(q * zt)
+            u, w = (au + bu * zt) * amp, (aw + bw * zt) * amp
+            du, dw = (bu + q * (au + bu * zt)) * amp, (bw + q * (aw + bw * zt)) * amp
+            sign = -1 if face == 0 else 1
+            d[2 * face, c], d[2 * face + 1, c] = u, w
+            s[2 * face, c] = sign * mu * (du + i * k * w)
+            s[2 * face + 1, c] = sign * (lam * (i * k * u + dw) + 2 * mu * dw)
+    kmat = s * mp.inverse(d)
+    return np.array([[complex(kmat[r, c]) for c in range(4)] for r in range(4)])
+
+
+def _kernel_layer_stiffness(k, omega, lam, mu, rho, h):
+    from tgvkit._kernels import ground as kernel
+
+    out = np.zeros((4, 4), dtype=complex)
+    kernel.psv_stiffness(k, omega, lam, mu, rho, h, 2, out, np.zeros((5, 4, 4), dtype=complex),
+                         np.zeros((4, 4), dtype=complex))
+    return out
+
+
+@pytest.mark.parametrize("static", [True, False])
+def test_layer_stiffness_is_accurate_at_small_k_h(static):
+    # below x = max(k, |nu_P|, |nu_S|) h = THIN (0.1) the kernel takes a layer's stiffness from its propagator's
+    # Taylor series instead of the wave basis, which loses ~1/x^2 (static: 1.9e-7 at x = 1e-9, 2.7e-10 at
+    # 1e-6, 1.3e-13 at 1e-3, 5.3e-15 at 1e-2, 3.1e-15 at 0.1; measured against this reference). Measured for
+    # the series: <= 6e-16 on x = 1e-9 ... 1, 1.4e-15 at 2, 1.7e-14 at 3 (exp(2 x) eps), for the basis from 0.1
+    # on <= 6e-15, so the switch at 0.1 costs nothing on either side; 1e-14 (of the largest entry) bounds both
+    from tgvkit._kernels import ground as kernel
+
+    assert kernel.THIN == 0.1
+    E, nu, rho, h = 30e6, 0.3, 1800.0, 10.0
+    factor = 1 + 0.05j
+    mu, lam = E / (2 * (1 + nu)) * factor, E * nu / ((1 + nu) * (1 - 2 * nu)) * factor
+    cs = math.sqrt(E / (2 * (1 + nu)) / rho)
+    for x in (1e-12, 1e-9, 1e-6, 1e-3, 0.01, 0.1 - 1e-9, 0.1 + 1e-9, 0.5, 1.0, 2.0, 5.0):
+        k = x / h
+        omega = 0.0 if static else 0.5 * x / h * cs
+        ref = _mp_layer_stiffness(k, omega, lam, mu, rho, h)
+        got = _kernel_layer_stiffness(k, omega, lam, mu, rho, h)
+        assert np.abs(got - ref).max() <= 1e-14 * np.abs(ref).max(), x
+
+
+@pytest.mark.parametrize("wave", ["S", "P"])
+def test_elastic_layer_stiffness_at_its_wave_speed(wave):
+    # an elastic layer at |omega| = k c exactly: nu = 0 makes the down- and up-going waves one; the cosh /
+    # sinh pair of the kernel stays independent. Against 60 digits 1e-30 off the wave speed (the limit is
+    # continuous there): measured 1.2e-15 (S) and 1e-15 (P) at k h = 5, 6.3e-14 for P at k h = 30 (cond of the
+    # mixed basis grows with k h); 1e-13 bounds them
+    E, nu, rho = 30e6, 0.3, 1800.0
+    mu, lam = E / (2 * (1 + nu)), E * nu / ((1 + nu) * (1 - 2 * nu))
+    speed = math.sqrt(mu / rho) if wave == "S" else math.sqrt((lam + 2 * mu) / rho)
+    import mpmath as mp
+
+    for h, k in ((10.0, 0.5), (10.0, 3.0), (1.0, 0.7)):
+        ref = _mp_layer_stiffness(k, mp.mpf(k * speed) * (1 - mp.mpf(10) ** -30), lam + 0j, mu + 0j, rho, h)
+        got = _kernel_layer_stiffness(k, k * speed, lam + 0j, mu + 0j, rho, h)
+        assert np.abs(got - ref).max() <= 1e-13 * np.abs(ref).max(), (h, k)
+
+
+@pytest.mark.parametrize("thickness", [1e-15, 1e-100])
+def test_a_vanishing_layer_changes_nothing(thickness):
+    # a layer of thickness h -> 0 adds a stiffness of order M / h between two interfaces that then move as
+    # one: the flexibility tends to that of the ground without it, with a relative O(h k) (1e-15 here),
+    # so round-off (1e-14 after the elimination) is all that may differ. It failed with a zero pivot
+    # (a SystemError from numba) at 1e-15 m before the propagator form of thin layers
+    g = tg.examples.seed000_ground()
+    thin = tg.Ground((tg.Layer(thickness, 30e6, 0.47, 1550.0, 0.1),) + g.layers, g.base)
+    for f in (0.0, 10.0):
+        a = tg.ground.flexibility(thin, [0.0, 0.5, 2.0], [0.3, 1.0], f).values
+        b = tg.ground.flexibility(g, [0.0, 0.5, 2.0], [0.3, 1.0], f).values
+        np.testing.assert_allclose(a, b, rtol=1e-12, atol=1e-12 * np.abs(b).max())
+    moving = tg.track.moving_load(tg.examples.seed000_track(), thin, 20.0, x=[0.0])["rail"].values
+    reference_ = tg.track.moving_load(tg.examples.seed000_track(), g, 20.0, x=[0.0])["rail"].values
+    # through the track: the strip quadrature is laid out from the layering (an extra interface), so the two
+    # agree to its accuracy, not to round-off: measured 1.1e-8 (the quadrature's own target is 1e-4)
+    np.testing.assert_allclose(moving, reference_, rtol=1e-6)
+
+
+def test_elastic_half_space_at_its_shear_wave_speed():
+    # |omega| = k c_S exactly on an elastic half-space (nu_S = 0): the Rayleigh function
+    # F = (2k^2 - k_S^2)^2 - 4 k^2 nu_P nu_S is k^4 there, so w/pz = -k_S^2 nu_P / (mu F) = -sqrt(1 - cS^2/cP^2)
+    # / (mu k) and u_r/p_r = -k_S^2 nu_S / (mu F) = 0, while u_t/p_t = 1/(mu nu_S) is infinite (an integrable
+    # branch point). It raised ZeroDivisionError inside numba before; now the limits, to round-off
+    g = tg.examples.traincritspeed_half_space(0.0)
+    b = g.base
+    k = 1.0
+    f = b.shear_wave_speed * k / (2 * np.pi)
+    w = gzz(g, k, f)[0, 0]
+    exact = -math.sqrt(1 - (b.shear_wave_speed / b.compression_wave_speed) ** 2) / (b.shear_modulus * k)
+    assert w == pytest.approx(exact, rel=1e-7)  # c_S from E, nu, rho: nu_S ~ sqrt(eps) k, a relative 1e-8
+    flex = tg.ground.flexibility(g, [0.0, 0.6], [1.0, 0.8], f).values[:, :, 0]
+    assert not np.isnan(flex).any()
+    # at (beta, gamma) = (0, 1) the radial direction is y: G_xx = u_t/p_t (infinite or huge), G_yy = u_r/p_r (0)
+    assert np.abs(flex[0, 0, 0, 0]) > 1e3 * np.abs(flex[2, 2, 0, 0])
+    assert np.abs(flex[1, 1, 0, 0]) < 1e-6 * np.abs(flex[2, 2, 0, 0])
+    # the moving form reaches it at omega = -beta c (gamma = 0): finite P-SV, no exception
+    moving = tg.ground.flexibility(g, [0.5], [0.0], 0.0, speed=b.shear_wave_speed).values
+    assert moving[2, 2, 0, 0, 0] == pytest.approx(exact / 0.5, rel=1e-7)
+
+
+def test_static_compliance_over_a_layer_at_tiny_k_is_boussinesq_of_the_base():
+    # a static load of wavelength 2 pi / k >> h sees the half-space: w/pz -> (1 - nu_b)/(mu_b k) + O(h / M).
+    # The stiffness elimination subtracted numbers of order M / h to leave mu_b k (all digits lost below
+    # k ~ 1e-12); the condensation through the layers' propagators keeps them, and the load is scaled so
+    # that nothing overflows at k = 1e-300
+    g = tg.examples.seed000_ground()
+    b = g.base
+    k = np.array([1e-12, 1e-50, 1e-200, 1e-300])
+    w = gzz(g, k, 0.0)[0]
+    np.testing.assert_allclose(k * w.real, (1 - b.poisson_ratio) / b.shear_modulus, rtol=1e-10)
+    assert np.isinf(gzz(g, 1e-320, 0.0)[0, 0].real)  # subnormal k is taken as 0 (documented)

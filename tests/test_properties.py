@@ -275,10 +275,6 @@ SOFT_SANDWICH = tg.Ground((tg.Layer(1.0, 147331549.0, 0.25, 1500.0, 0.125),
                           tg.Layer(INF, 162065070.0, 0.375, 1500.0, 0.125))
 
 
-@pytest.mark.xfail(strict=True, reason="dispersion's default bracketing (ground.py, n_scan = 32 + 8 N) spreads its "
-                   "points over the whole slowness range while modes crowd between a layer's and the "
-                   "half-space's shear wave speeds or meet at osculations: two roots in one bracket are both "
-                   "skipped (even mode 0) and the rest renumbered")
 @budget(0.5)
 @example(ground=CLOSE_CONTRAST, f=44.0)
 @example(ground=SOFT_SANDWICH, f=2.25)
@@ -292,8 +288,6 @@ def test_default_dispersion_scan_finds_every_mode(ground, f):
     np.testing.assert_allclose(c[np.isfinite(c)], dense[np.isfinite(dense)], rtol=1e-9)
 
 
-@pytest.mark.xfail(strict=True, reason="_kernels/ground.py psv_stiffness: w1sq = SMALL k^2 mu / rho underflows to 0 "
-                   "for k below ~1e-154 and t = omega^2 / w1sq raises ZeroDivisionError (a SystemError from numba)")
 @budget(0.5)
 @example(ground=SEED_GROUND, f=10.0, exponent=160.0)
 @given(ground=grounds, f=frequencies, exponent=st.floats(6.0, 320.0))
@@ -305,10 +299,6 @@ def test_compliance_is_continuous_at_k_zero(ground, f, exponent):
     np.testing.assert_allclose(w[1], w[0], rtol=1e-6)
 
 
-@pytest.mark.xfail(strict=True, reason="_kernels/ground.py _psv_exact, omega = 0: the static Papkovich-Neuber basis "
-                   "exp(-+k z), z exp(-+k z) of a layer becomes degenerate as k h -> 0 (for h = 10 m: 1e-4 off "
-                   "at k = 1e-7, 1e-2 at 1e-8, 100 % at 1e-9; then a ZeroDivisionError, a SystemError from "
-                   "numba, below k ~ 1e-15); only k = 0 itself is special-cased")
 @budget(0.5)
 @example(ground=SEED_GROUND, exponent=16.0)
 @given(ground=grounds, exponent=st.floats(9.0, 300.0))
@@ -447,11 +437,6 @@ SOFT_HALF_SPACE = tg.Ground((), tg.Layer(INF, 5e6, 0.25, 1500.0, 0.125))
 STIFF_CRUST = tg.Ground((tg.Layer(2.0, 1e8, 0.25, 1500.0, 0.1),), tg.Layer(INF, 5e6, 0.25, 1500.0, 0.1))
 
 
-@pytest.mark.xfail(strict=True, reason="track.py default_wavenumbers: the beta step is 2 pi / (8 x_extent) with "
-                   "x_extent = max(|x|, 1 m) (moving_load), so x = [0] repeats the field every 8 m; on a ground the "
-                   "field under the track is still sizeable there (MODEL.md section 6) and its periodic images bias "
-                   "w(0): 13 % before ffc3be1 (images of the 1/r tail near beta = 0, now graded), still up to "
-                   "~1.6 % after it (15 % of random cases above 1 %)")
 @budget(0.3)
 @example(track=SEED_TRACK, ground=SOFT_HALF_SPACE, u=0.0)
 @example(track=SEED_TRACK, ground=STIFF_CRUST, u=0.0)

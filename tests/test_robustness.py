@@ -154,3 +154,66 @@ def test_hysteretic_damping_at_rest_is_elastic_by_design():
     a = complex(tg.track.moving_load(viscous, None, 0.0, x=[0.0])["rail"].values[0])
     b = complex(tg.track.moving_load(viscous, None, 1e-6, x=[0.0])["rail"].values[0])
     assert b == pytest.approx(a, rel=1e-6)
+
+
+RIGID_BASE = tg.Ground((tg.Layer(2.0, 30e6, 0.3, 1800.0, 0.05),), "rigid")
+
+
+@pytest.mark.parametrize("call, error, fragment", [
+    (lambda: tg.ground.default_grid(GROUND, 10.0, n=0), ValueError, "default_grid.n must be >= 2"),
+    (lambda: tg.ground.default_grid(GROUND, np.nan), ValueError, "default_grid.frequency must be finite"),
+    (lambda: tg.ground.default_grid(GROUND, 10.0, extent=0.0), ValueError, "default_grid.extent must be > 0"),
+    (lambda: tg.ground.load_response(GROUND, 10.0, n=64, x=[], offset=[0.0]), ValueError, "x must not be empty"),
+    (lambda: tg.ground.mode_count(GROUND, np.nan), ValueError, "must be finite and >= 0"),
+    (lambda: tg.ground.mode_count(GROUND, -1.0), ValueError, "must be finite and >= 0"),
+    (lambda: tg.ground.static_constants(GROUND, np.nan), ValueError, "omega must be finite"),
+    (lambda: tg.coupling.strip_integral(GROUND, [0.0], 0.0, 1.35), ValueError, "is infinite"),
+    (lambda: tg.coupling.strip_integral(GROUND, [0.5], 2 * np.pi * 10, 0.0), ValueError, "half_width must be > 0"),
+    (lambda: tg.coupling.ground_transfer(GROUND, [0.0], 0.0, [5.0], half_width=1.35), ValueError, "is infinite"),
+    (lambda: tg.coupling.ground_transfer(GROUND, [0.5], 62.8, [np.nan], half_width=1.35), ValueError,
+     "offsets must be finite"),
+    (lambda: tg.coupling.ground_transfer(GROUND, [0.5], 62.8, [], half_width=1.35), ValueError,
+     "offsets must not be empty"),
+    (lambda: tg.coupling.table_for(GROUND), ValueError, "needs at least one"),
+    (lambda: tg.coupling.damped(None), TypeError, "ground must be a Ground"),
+    (lambda: tg.track.wavenumber_receptance(TRACK, GROUND, [0.0], 0.0), ValueError, "is infinite"),
+    (lambda: tg.track.wavenumber_ground_response(TRACK, None, [0.5], 62.8, [5.0]), ValueError, "needs a Ground"),
+    (lambda: tg.track.table_coverage(TRACK, GROUND, "20"), TypeError, "must be numbers"),
+    (lambda: tg.track.default_wavenumbers(TRACK, GROUND, x_extent=0.0), ValueError, "x_extent must be > 0"),
+    (lambda: tg.track.default_wavenumbers(TRACK, GROUND, n_max=0), ValueError, "n_max must be >= 1"),
+])
+def test_working_functions_name_the_bad_argument(call, error, fragment):
+    # each of these failed with a bare NumPy or Python error, or returned NaN or zeros (docs/validity.md,
+    # the former Known gap "Unchecked arguments of the working functions")
+    with pytest.raises(error, match=fragment):
+        call()
+
+
+def test_beta_zero_at_omega_zero_on_a_rigid_base_is_the_limit():
+    # on a rigid base a static line load has a finite response: beta = 0 takes the stand-in 1e-4 rad/m, within
+    # 1e-6 of beta -> 0 (the strip compliance at 1e-9 rad/m); the track on it is then finite too (it was a
+    # LinAlgError from the NaN strip compliance)
+    h0 = tg.coupling.strip_integral(RIGID_BASE, [0.0], 0.0, 1.35)[0]
+    h1 = tg.coupling.strip_integral(RIGID_BASE, [1e-9], 0.0, 1.35)[0]
+    assert h0 == pytest.approx(h1, rel=1e-6)
+    w0 = tg.coupling.ground_transfer(RIGID_BASE, [0.0], 0.0, [0.0, 5.0], half_width=1.35)["w"][0]
+    w1 = tg.coupling.ground_transfer(RIGID_BASE, [1e-9], 0.0, [0.0, 5.0], half_width=1.35)["w"][0]
+    # (at 5 m the field is 1 % of the centre's and its quadrature noise, 4e-7 of the centre value at any beta
+    # from 1e-3 to 1e-9 rad/m, is 5e-5 of it: the tolerance is taken on the largest value)
+    np.testing.assert_allclose(w0, w1, rtol=1e-5, atol=1e-5 * np.abs(w1).max())
+    rail = tg.track.wavenumber_receptance(TRACK, RIGID_BASE, [0.0, 1e-9], [0.0, 0.0])["rail"]
+    assert np.isfinite(rail).all() and rail[0] == pytest.approx(rail[1], rel=1e-6)
+    # and at omega != 0, beta = 0 is finite and continuous on a half-space as well (it was NaN)
+    hs = tg.coupling.strip_integral(GROUND, [0.0, 1e-3], 2 * np.pi * 10, 1.35)
+    assert np.isfinite(hs).all() and hs[0] == pytest.approx(hs[1], rel=1e-5)
+
+
+@pytest.mark.parametrize("samples", [2, 3, 10])
+def test_crossing_with_few_samples_steps_over_the_stop_band(samples):
+    # with 2 or 3 samples the first bracket spans the free track's stop band (78-283 Hz for seed 000), where
+    # its phase velocity is NaN and SciPy's root finder failed; the bracket is sampled again instead, and the
+    # crossing is the one 400 samples find, to the tolerance (1e-9; measured 2e-10)
+    coarse = tg.track.crossing(TRACK, GROUND, samples=samples)
+    fine = tg.track.crossing(TRACK, GROUND)
+    assert coarse["frequency"] == pytest.approx(fine["frequency"], rel=1e-8)
+    assert coarse["speed"] == pytest.approx(fine["speed"], rel=1e-8)

@@ -79,3 +79,18 @@ NEGLIGIBLE_FORCE = 1e-9
 #: where beta = 0 exactly (a spectral frequency equal to a load's) the strip integral's static part is
 #: logarithmic; a wavelength of 60 km (1e-4 rad/m) stands in for it
 DOPPLER_STAND_IN = 1e-4
+
+#: the dispersion root scan (tg.ground.dispersion's default bracketing): 32 points plus this many per mode
+#: evenly in slowness, and DISPERSION_POINTS_PER_PI more per pi of each layer's vertical phase, placed
+#: evenly in its vertical slowness (dense where modes crowd, just above each layer's wave speeds)
+DISPERSION_POINTS_PER_MODE_BASE = 8
+DISPERSION_POINTS_PER_PI = 8
+#: the most bracketing points the dispersion scan may take at one frequency before it is refused with the
+#: thickness of the layer that needs them (a 1e7-point scan takes about a second per frequency)
+MAX_DISPERSION_POINTS = 2e6
+
+#: on a ground, the x extent [m] the track's default wavenumber grid resolves is at least this (the default
+#: output range of tg.track.moving_load) and 4 times the depth of the layering (up to 4 times this), whatever
+#: the output points: the grid's period, 8 times the extent, keeps the periodic images of the field under the
+#: track below about 2e-5 of w(0) (moving_load at x = [0] against rail_deflection)
+GROUND_EXTENT_FLOOR = 40.0

@@ -206,7 +206,8 @@ def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refineme
     edges, steps = np.stack(columns, axis=1), np.stack(steps, axis=1)
     if poles_at is not None and poles_at[2].any():
         edges, steps = _pole_segments(edges, steps, *poles_at)
-    _check_cost(ground, edges, steps, refinement)
+    _check_cost(ground, edges, steps, refinement, beta=beta, omega=omega, half_width=b, pole_step=pole_step,
+                fine=fine, h_min=h_min)
     if refinement != 1.0:
         r = _validate.positive("strip_quadrature", "refinement", refinement)
         edges[:, -1] *= r
@@ -214,20 +215,58 @@ def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refineme
     return edges, steps
 
 
-def _check_cost(ground, edges, steps, refinement):
+def _check_cost(ground, edges, steps, refinement, *, beta, omega, half_width, pole_step, fine, h_min):
     """Refuse, before any work, strip quadratures that would take more than
-    :data:`tgvkit.constants.MAX_STRIP_POINTS` points per row (they would run for hours): a ground of extreme
-    contrast (a very soft layer against a stiff one) with light damping."""
+    :data:`tgvkit.constants.MAX_STRIP_POINTS` points per row (they would run for hours), with what makes the
+    points: the surface-wave poles (a ground of extreme contrast with light damping), a large wavenumber
+    (the integral runs out to 10 |beta|), or a wide strip (steps of pi / (16 b))."""
     with np.errstate(divide="ignore", invalid="ignore"):
         per_segment = np.where(np.diff(edges, axis=1) > 0, np.ceil(np.diff(edges, axis=1) / (3 * steps)) * 3, 0)
-    points = float(np.max(per_segment.sum(axis=1))) * refinement if per_segment.size else 0.0
-    if points > C.MAX_STRIP_POINTS:
+    if not per_segment.size:
+        return
+    per_row = per_segment.sum(axis=1) * refinement
+    worst = int(np.argmax(per_row))
+    points = float(per_row[worst])
+    if points <= C.MAX_STRIP_POINTS:
+        return
+    at = f"at wavenumber_x = {beta[worst]:.6g} rad/m, omega = {omega[worst]:.6g} rad/s, half_width = {half_width:g} m"
+    need = (f"would need {points:.3g} quadrature points per wavenumber (limit {C.MAX_STRIP_POINTS:.0e}, "
+            "tgvkit.constants.MAX_STRIP_POINTS)")
+    # the points spent at the pole step (finer than the layering's), against the rest
+    on_poles = float(np.sum(per_segment[worst][steps[worst] <= pole_step[worst] * (1 + 1e-12)])) \
+        if pole_step[worst] < fine else 0.0
+    if on_poles * refinement > 0.5 * points:
         raise ValueError(
             f"the strip integrals would need {points:.3g} quadrature points per wavenumber (limit "
-            f"{C.MAX_STRIP_POINTS:.0e}): the slowest Rayleigh speed {ground.min_rayleigh_speed:.3g} m/s against "
-            f"the fastest shear wave {ground.max_shear_wave_speed:.3g} m/s, with a loss factor of "
-            f"{ground.min_loss_factor:g}, makes the surface-wave poles too many and too narrow; raise the loss "
-            "factor or reduce the contrast")
+            f"{C.MAX_STRIP_POINTS:.0e}) {at}, {on_poles * refinement:.3g} of them over the surface-wave poles: "
+            f"the slowest Rayleigh speed {ground.min_rayleigh_speed:.3g} m/s against the fastest shear wave "
+            f"{ground.max_shear_wave_speed:.3g} m/s, with a loss factor of {ground.min_loss_factor:g}, makes them "
+            "too many and too narrow; raise the loss factor or reduce the contrast")
+    share = C.MAX_STRIP_POINTS / points
+    # what sets the extent of the integral (the points grow in proportion to it at a fixed step)
+    ext_beta = C.STEPS_PER_BETA * abs(beta[worst])
+    ext_wave = C.STRIP_TAIL_WAVES * abs(omega[worst]) / ground.min_rayleigh_speed
+    ext_strip = max(C.STRIP_TAIL_WIDTHS / half_width, C.LAYERING_EXTENT / h_min)
+    if ext_wave >= max(ext_beta, ext_strip):
+        raise ValueError(
+            f"the strip integrals {at} {need}: |omega| is too high for this ground (the integral runs out to 6 "
+            f"Rayleigh wavenumbers |omega| / c_R,min = {ext_wave:.3g} rad/m, c_R,min = "
+            f"{ground.min_rayleigh_speed:.3g} m/s; at speed c, omega = Omega - beta c); allowed here: |omega| up to "
+            f"about {abs(omega[worst]) * share:.3g} rad/s")
+    if ext_beta >= ext_strip:
+        raise ValueError(
+            f"the strip integrals {at} {need}: wavenumber_x = {beta[worst]:.6g} rad/m is too large for half_width "
+            f"= {half_width:g} m (the integral runs out to 10 |wavenumber_x| in steps of about 1 / (2 half_width)); "
+            f"allowed here: |wavenumber_x| up to about {abs(beta[worst]) * share:.3g} rad/m (|wavenumber_x| * "
+            f"half_width up to about {abs(beta[worst]) * share * half_width:.3g})")
+    if 2 * np.pi / (C.STEPS_PER_STRIP_PERIOD_FINE * half_width) <= h_min / C.STEPS_PER_LAYER:
+        raise ValueError(
+            f"the strip integrals {at} {need}: half_width = {half_width:g} m is too wide (steps of "
+            f"pi / (16 half_width) = {fine:.3g} rad/m out to gamma = {edges[worst, -1]:.3g} rad/m); allowed here: "
+            f"half_width up to about {half_width * share:.3g} m")
+    raise ValueError(
+        f"the strip integrals {at} {need}: steps of h_min / 20 = {fine:.3g} rad/m with the thinnest layer "
+        f"h_min = {h_min:g} m, out to gamma = {edges[worst, -1]:.3g} rad/m")
 
 
 #: most surface-wave modes whose poles :func:`_poles` places per row; rows with more keep the uniform pole step
@@ -326,6 +365,22 @@ def note_floor(result, ground):
     return result
 
 
+def _beta_zero(ground, beta, omega, load, owner, *, all_zero_rows):
+    """beta with the rows at beta = 0 moved to :data:`tgvkit.constants.DOPPLER_STAND_IN` (the closed-form static
+    part is logarithmic there, the sum finite and smooth in beta); refused where it is infinite: beta = 0 and
+    omega = 0 over a half-space (a static line load). ``all_zero_rows``: every beta = 0 row, or only the static
+    ones (on a rigid base)."""
+    if not isinstance(ground, Ground):
+        raise TypeError(f"{owner}: ground must be a Ground; got {type(ground).__name__}")
+    zero = (beta == 0) & (load != "rocking")
+    static = zero & (omega == 0)
+    if static.any() and not ground.rigid_base:
+        raise ValueError(f"{owner} at beta = 0 and omega = 0 is infinite (the static displacement of a line load on "
+                         "a half-space grows logarithmically without bound): give beta != 0 or omega != 0")
+    move = zero if all_zero_rows else static
+    return np.where(move, C.DOPPLER_STAND_IN, beta) if move.any() else beta
+
+
 def strip_integral(ground: Ground, beta, omega, half_width: float, *, load="vertical", static_only=None,
                    table=None, refinement=1.0) -> np.ndarray:
     """The strip compliance at paired rows ``(beta_i, omega_i)`` [rad m-1, rad s-1] (the work of
@@ -340,9 +395,10 @@ def strip_integral(ground: Ground, beta, omega, half_width: float, *, load="vert
     from scipy.special import iti0k0, k0
 
     mode = _load(load)
-    beta = np.ascontiguousarray(beta, dtype=float)
-    omega = np.ascontiguousarray(np.asarray(omega, dtype=float) * np.ones_like(beta))
-    b = float(half_width)
+    beta = np.ascontiguousarray(_validate.array("strip_integral.beta", beta), dtype=float)
+    omega = np.ascontiguousarray(_validate.array("strip_integral.omega", omega) * np.ones_like(beta))
+    b = _validate.positive("strip_integral", "half_width", half_width)
+    beta = np.ascontiguousarray(_beta_zero(ground, beta, omega, load, "strip_integral", all_zero_rows=True))
     table = _ground_table(table, ground, 0.0)
     ground = damped(ground)
     edges, steps = strip_quadrature(ground, beta, omega, b, refinement=refinement, graded=mode != 1)
@@ -452,11 +508,12 @@ def strip_compliance(ground: Ground, wavenumber_x, frequency=0.0, *, half_width,
     _load(load)
     omega = 2 * np.pi * f - beta * c
     zero = beta == 0
-    if load != "rocking" and np.any(zero & (omega == 0)):
+    if load != "rocking" and not ground.rigid_base and np.any(zero & (omega == 0)):
         raise ValueError("strip_compliance at beta = 0 and omega = 0 is infinite (the static displacement of a line "
                          "load on a half-space grows logarithmically without bound)")
-    # at beta = 0 with omega != 0 the compliance is finite and smooth in beta; the closed-form static part is
-    # not: it is evaluated at a wavelength of 60 km instead (beta = 1e-3 rad/m differs by 5e-6)
+    # at beta = 0 with omega != 0 (or static on a rigid base) the compliance is finite and smooth in beta; the
+    # closed-form static part is not: it is evaluated at a wavelength of 60 km instead (beta = 1e-3 rad/m
+    # differs by 5e-6; static on a rigid base, 1e-4 rad/m is within 1e-6 of beta -> 0)
     values = strip_integral(ground, np.where(zero & (load != "rocking"), C.DOPPLER_STAND_IN, beta), omega, b,
                             load=load)
     long_name = ("rotation per unit moment of a rocking strip load" if load == "rocking"
@@ -556,10 +613,11 @@ def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, 
     and extends the ranges r times (for convergence checks).
     """
     mode = _load(load)
-    beta = np.ascontiguousarray(beta, dtype=float)
-    omega = np.ascontiguousarray(np.asarray(omega, dtype=float) * np.ones_like(beta))
-    ys = np.ascontiguousarray(np.atleast_1d(np.asarray(offsets, dtype=float)))
-    b = float(half_width)
+    beta = np.ascontiguousarray(_validate.array("ground_transfer.beta", beta), dtype=float)
+    omega = np.ascontiguousarray(_validate.array("ground_transfer.omega", omega) * np.ones_like(beta))
+    ys = np.ascontiguousarray(_validate.array("ground_transfer.offsets", offsets))
+    b = _validate.positive("ground_transfer", "half_width", half_width)
+    beta = np.ascontiguousarray(_beta_zero(ground, beta, omega, load, "ground_transfer", all_zero_rows=False))
     table = _ground_table(table, ground, depth)
     ground = damped(ground)
     subtract = mode == 0 and float(depth) == 0.0
@@ -713,6 +771,9 @@ def table_for(ground: Ground, *ranges, depth=0.0, points_per_width=4.0):
     (from :func:`coverage`), with a margin of 1 %, at ``depth``; ``None`` (with a GridWarning) when it would
     exceed :data:`tgvkit.constants.TABLE_MEMORY_LIMIT` (an elastic or very lightly damped ground), so that
     the callers evaluate the ground directly."""
+    if not ranges:
+        raise ValueError("table_for needs at least one (k_min, k_max, v_max) range (from tgvkit.coupling.coverage or "
+                         "tgvkit.track.table_coverage); got none")
     k_lo = min(r[0] for r in ranges)
     k_hi = max(r[1] for r in ranges)
     v_hi = max(r[2] for r in ranges)

@@ -198,10 +198,13 @@ def _rotate(res, cos, sin, out):
     """The 3x3 (x, y, z) flexibility from the radial results ``res`` (5, ...) (as the kernel's ``_rotate``)."""
     grr, grz, gzr, gzz, gtt = res
     along = sin == 0  # k = 0 or gamma = 0: no mixing, and no 0 * inf for the static uniform load
+    def times(r, z):  # real times complex part by part, 0 where r is (inf + 0j stays so; the kernel's _rotate)
+        return np.where(r == 0, 0.0, r * z.real + 1j * (r * z.imag))
+
     with np.errstate(invalid="ignore"):
-        out[0, 0] = np.where(along, grr, cos * cos * grr + sin * sin * gtt)
-        out[1, 1] = np.where(along, gtt, sin * sin * grr + cos * cos * gtt)
-        out[0, 1] = out[1, 0] = np.where(along, 0.0, cos * sin * (grr - gtt))
+        out[0, 0] = np.where(along, grr, times(cos * cos, grr) + times(sin * sin, gtt))
+        out[1, 1] = np.where(along, gtt, times(sin * sin, grr) + times(cos * cos, gtt))
+        out[0, 1] = out[1, 0] = np.where(along, 0.0, times(cos * sin, grr - gtt))
     out[0, 2] = cos * grz
     out[1, 2] = np.where(along, 0.0, sin * grz)
     out[2, 0] = cos * gzr
@@ -300,9 +303,12 @@ def mode_count(ground: Ground, frequency) -> np.ndarray:
     speed adds none). An estimate for sizing the root search, not a count.
     """
     alpha, beta, rho, d = _wave_arrays(ground)
+    f = np.asarray(frequency, dtype=float)
+    if not np.all(np.isfinite(f)) or np.any(f < 0):
+        raise ValueError(f"mode_count.frequency must be finite and >= 0 [Hz]; got {frequency!r}")
     slow = (np.sqrt(np.maximum(1 / beta[:-1] ** 2 - 1 / beta[-1] ** 2, 0.0))
             + np.sqrt(np.maximum(1 / alpha[:-1] ** 2 - 1 / beta[-1] ** 2, 0.0)))
-    return 2 * np.asarray(frequency, dtype=float) * float(np.sum(d * slow))
+    return 2 * f * float(np.sum(d * slow))
 
 
 def phase_velocities(ground: Ground, frequency, modes: int = 1, *, samples=None, tolerance: float = 1e-12,
@@ -320,9 +326,16 @@ def phase_velocities(ground: Ground, frequency, modes: int = 1, *, samples=None,
     if not isinstance(modes, (int, np.integer)) or isinstance(modes, bool) or modes < 1:
         raise ValueError(f"modes must be a whole number >= 1; got {modes!r}")
     if samples is None:
-        n_scan = (32 + 8 * np.ceil(mode_count(ground, freq))).astype(np.int64)
+        count = mode_count(ground, freq)
+        _check_scan_size(ground, freq, count)
+        n_scan = (32 + C.DISPERSION_POINTS_PER_MODE_BASE * np.ceil(count)).astype(np.int64)
+        per_pi = C.DISPERSION_POINTS_PER_PI
     elif isinstance(samples, (int, np.integer)) and not isinstance(samples, bool) and samples >= 16:
+        if samples > C.MAX_DISPERSION_POINTS:
+            raise ValueError(f"samples must be <= {C.MAX_DISPERSION_POINTS:g} (tgvkit.constants.MAX_DISPERSION_POINTS); "
+                             f"got {samples!r}")
         n_scan = np.full(freq.size, int(samples), dtype=np.int64)
+        per_pi = 0
     else:
         raise ValueError(f"samples must be a whole number >= 16 or None; got {samples!r}")
     if not (1e-15 <= tolerance <= 1e-3):
@@ -340,9 +353,27 @@ def phase_velocities(ground: Ground, frequency, modes: int = 1, *, samples=None,
         n_scan = np.where(c_hi > c_min, np.maximum(np.ceil(share * n_scan), 2), 0).astype(np.int64)
     result = np.empty((freq.size, int(modes)))
     kernel = _kd.rayleigh_modes if freq.size * modes < SERIAL_DISPERSION else _kd.rayleigh_modes_parallel
-    kernel(np.ascontiguousarray(2 * np.pi * freq), c_min, np.ascontiguousarray(c_hi), n_scan, alpha, beta, rho, d,
-           float(tolerance), result)
+    kernel(np.ascontiguousarray(2 * np.pi * freq), c_min, np.ascontiguousarray(c_hi), n_scan, per_pi, alpha, beta,
+           rho, d, float(tolerance), result)
     return result
+
+
+def _check_scan_size(ground: Ground, freq: np.ndarray, count: np.ndarray) -> None:
+    """Refuse a root scan of more than MAX_DISPERSION_POINTS points at a frequency (very thick slow layers: a
+    1e9 m layer has ~1e7 modes at 10 Hz and took 30-40 s; from ~1e19 m the count overflowed int64 into NaN),
+    naming the layer that makes it."""
+    points = 32 + (C.DISPERSION_POINTS_PER_MODE_BASE + C.DISPERSION_POINTS_PER_PI) * np.asarray(count, dtype=float)
+    worst = int(np.argmax(points))
+    if not points[worst] <= C.MAX_DISPERSION_POINTS:
+        alpha, beta, rho, d = _wave_arrays(ground)
+        slow = (np.sqrt(np.maximum(1 / beta[:-1] ** 2 - 1 / beta[-1] ** 2, 0.0))
+                + np.sqrt(np.maximum(1 / alpha[:-1] ** 2 - 1 / beta[-1] ** 2, 0.0)))
+        layer = int(np.argmax(d * slow))
+        raise ValueError(
+            f"dispersion: at {freq[worst]:g} Hz the ground has about {count[worst]:.3g} modes below the half-space's "
+            f"shear wave speed, mostly from layer {layer} (thickness {d[layer]:g} m); the root scan would need "
+            f"{points[worst]:.3g} points (limit {C.MAX_DISPERSION_POINTS:g}, tgvkit.constants.MAX_DISPERSION_POINTS): "
+            "use thinner layers (a layer this thick is a half-space for surface waves) or lower frequencies")
 
 
 def dispersion(ground: Ground, frequency, modes: int = 3, *, samples=None, tolerance: float = 1e-12) -> xr.Dataset:
@@ -354,12 +385,21 @@ def dispersion(ground: Ground, frequency, modes: int = 3, *, samples=None, toler
     half-space: bracketed on points spaced evenly in slowness, scanned from
     the slow end until ``modes`` roots are found, and refined by Brent's
     method to ``tolerance`` (relative), all in one compiled call. By default
-    the bracketing uses ``32 + 8 N`` points at each frequency, where N is
-    the number of modes that propagate there (:func:`mode_count`): 8 points
-    per mean spacing of the modes. Two modes closer together than one step
-    would be missed; give ``samples`` (a fixed number of points) to scan
-    finer. ``tests/test_dispersion.py`` checks the default against 4000
-    points on 1-300 Hz.
+    the bracketing uses ``32 + 8 N`` points at each frequency evenly in
+    slowness, where N is the number of modes that propagate there
+    (:func:`mode_count`), and 8 more per pi of each layer's vertical phase
+    ``omega h sqrt(1/v^2 - 1/c^2)`` (v its S and P speeds), evenly in that
+    vertical slowness: the modes crowd just above each layer's wave speeds,
+    where the phase grows like ``sqrt(c - v)``
+    (:func:`tgvkit._kernels.dispersion.scan_points`). A local minimum of
+    ``|secular|`` at a scan point with no sign change on either side is
+    searched (golden section) for a pair of roots closer than one step,
+    as near an osculation of two modes. ``samples`` gives a plain scan of
+    that many points evenly in slowness instead. A scan of more than
+    :data:`tgvkit.constants.MAX_DISPERSION_POINTS` points at a frequency
+    (very thick slow layers) is refused with the layer's thickness.
+    ``tests/test_dispersion.py`` checks the default against 4000 points on
+    1-300 Hz and against disba where modes crowd.
 
     Mode 0 is the fundamental (slowest) mode; a mode that does not exist at
     a frequency (below its cut-off) is NaN. Small problems (fewer than
@@ -375,7 +415,7 @@ def dispersion(ground: Ground, frequency, modes: int = 3, *, samples=None, toler
     modes : int
         Number of modes, >= 1.
     samples : int, optional
-        Bracketing points at every frequency, >= 16.
+        Bracketing points at every frequency, 16 to ``MAX_DISPERSION_POINTS``.
     tolerance : float
         Relative tolerance of each root, in [1e-15, 1e-3].
 
@@ -473,6 +513,8 @@ def damped(ground: Ground) -> Ground:
     result is the limit of vanishing damping to within about the floor
     (``tests/test_critical_speed.py``). Other grounds are returned unchanged.
     """
+    if not isinstance(ground, Ground):
+        raise TypeError(f"damped: ground must be a Ground; got {type(ground).__name__}")
     floor = C.LOSS_FACTOR_FLOOR_ELASTIC
     if ground.min_loss_factor >= floor:
         return ground
@@ -594,6 +636,11 @@ def static_constants(ground: Ground, omega) -> tuple:
     a half-space of the top material, divided by its complex modulus factor at
     omega. Units m2 N-1 (times k: m3 N-1).
     """
+    if not isinstance(ground, Ground):
+        raise TypeError(f"static_constants: ground must be a Ground; got {type(ground).__name__}")
+    w = np.asarray(omega, dtype=float) if not isinstance(omega, str) else omega
+    if isinstance(w, str) or not np.all(np.isfinite(w)):
+        raise ValueError(f"static_constants.omega must be finite [rad/s]; got {omega!r}")
     return _top_constants(ground, omega)
 
 
@@ -776,7 +823,15 @@ def default_grid(ground: Ground, frequency, speed=0.0, *, n=512, extent=None, ha
     (the largest distance wanted [m]) the step also keeps the periodic images
     of the inverse FFT at four times that distance.
     """
-    f = np.abs(np.atleast_1d(np.asarray(frequency, dtype=float))).max()
+    if not isinstance(ground, Ground):
+        raise TypeError(f"default_grid: ground must be a Ground; got {type(ground).__name__}")
+    f = np.abs(_validate.frequencies("default_grid.frequency", frequency)).max()
+    speed = _validate.positive("default_grid", "speed", speed, allow_zero=True)
+    n = _validate.count("default_grid", "n", n, minimum=2)
+    half_length = _validate.positive("default_grid", "half_length", half_length, allow_zero=True)
+    half_width = _validate.positive("default_grid", "half_width", half_width, allow_zero=True)
+    if extent is not None:
+        extent = _validate.positive("default_grid", "extent", extent)
     c_r = ground.min_rayleigh_speed
     omega = 2 * np.pi * f
     k_r = omega / max(c_r - speed, 0.3 * c_r) if speed < c_r else omega / c_r
@@ -830,6 +885,10 @@ def load_response(ground: Ground, frequency, *, speed=0.0, half_length=0.0, half
     b = _validate.positive("load_response", "half_width", half_width, allow_zero=True)
     if not isinstance(n, (int, np.integer)) or n < 8 or n % 2:
         raise ValueError(f"n must be an even whole number >= 8; got {n!r}")
+    if x is not None:
+        x = _validate.array("load_response.x", x)
+    if offset is not None:
+        offset = _validate.array("load_response.offset", offset)
     auto_b, auto_g = default_grid(ground, freq, c, n=n, half_length=a, half_width=b,
                                   extent=None if x is None and offset is None else
                                   max(np.abs(np.atleast_1d(x if x is not None else 0.0)).max(),

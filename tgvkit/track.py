@@ -290,7 +290,9 @@ def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_exten
     neglected tail of the rail receptance ~ 1/(EI beta^4) is then ~3e-5 of
     the static deflection) and covers the ground's Rayleigh wavenumber
     (Doppler-shifted); the step resolves ``x_extent`` (periodic images at 8
-    times it) and the damped peaks of the integrand. With ``graded`` (default:
+    times it; on a ground at least 40 m and 4 times the layering's depth, up
+    to 160 m: see :data:`tgvkit.constants.GROUND_EXTENT_FLOOR`) and the damped
+    peaks of the integrand. With ``graded`` (default:
     on a ground, for the ground's field) the cells
     next to beta = 0 are graded geometrically down to 1e-9 of the step
     (:data:`GRADED_CELLS` cells each side, midpoints in ln beta): the
@@ -300,6 +302,18 @@ def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_exten
     rows. ``weights`` holds each point's cell width (the step, away from 0).
     ``refinement`` r divides the step by r and extends the grid r times.
     """
+    x_extent = _validate.positive("default_wavenumbers", "x_extent", x_extent)
+    if ground is not None:
+        # the field under the track spreads over the layering and the track's length: with a period of 8 m
+        # (moving_load at x = [0], extent 1 m) its periodic images biased w(0) by up to 1.6 %. The extent is at
+        # least C.GROUND_EXTENT_FLOOR (40 m, the default output range) and 4 times the depth of the layering,
+        # up to 4 times the floor: for a 5 m crust of 334 MPa over 5 MPa (the worst case the fuzzer found) the
+        # images are 1e-3 of w(0) at an extent of 10 m, 2e-4 at 20 m, 2e-5 at 40 m, 2e-6 at 320 m
+        depth = float(ground.interface_depths[-1]) if ground.layers else 0.0
+        x_extent = max(x_extent, min(max(C.GROUND_EXTENT_FLOOR, 4.0 * depth), 4.0 * C.GROUND_EXTENT_FLOOR))
+    n_max = _validate.count("default_wavenumbers", "n_max", n_max, minimum=1)
+    speed = _validate.positive("default_wavenumbers", "speed", speed, allow_zero=True)
+    load_frequency = _validate.single("default_wavenumbers", "load_frequency", load_frequency)
     track = _equivalent(track)
     k_eff, m = _winkler_parameters(track)
     beta_track = (k_eff / track.rail_bending_stiffness) ** 0.25
@@ -393,7 +407,7 @@ def table_coverage(track, ground, speed, *, load_frequency=0.0, x_extent=40.0, w
     _check(track, ground)
     if ground is None:
         raise ValueError("table_coverage needs a Ground (a rigid foundation has no ground to tabulate)")
-    speeds = np.atleast_1d(np.asarray(speed, dtype=float))
+    speeds = _validate.array("table_coverage.speed", speed, finite=False)
     freqs = _validate.frequencies("load_frequency", load_frequency)
     if not np.all(np.isfinite(speeds)) or np.any(speeds < 0):
         raise ValueError(f"speed must be finite and >= 0 [m/s]; got {speed!r}")
@@ -1021,6 +1035,9 @@ def wavenumber_ground_response(track, ground, beta, omega, offset, *, depth=0.0,
     either may be None (direct evaluation). ``receptance``: the :func:`wavenumber_receptance` of these
     rows when already at hand (the track's part does not depend on the offsets).
     """
+    if ground is None:
+        raise ValueError("wavenumber_ground_response needs a Ground (ground=None is a rigid foundation, which has no "
+                         "ground response; wavenumber_receptance gives the track's)")
     beta = np.asarray(beta, dtype=float)
     omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
     if receptance is None:
@@ -1141,13 +1158,29 @@ def crossing(track, ground, *, frequency_range=(0.05, 500.0), samples=400, toler
         f = np.atleast_1d(f)
         return _free_phase_velocity(track, f, "free") - phase_velocities(ground, f, 1)[:, 0]
 
-    diff = difference(freq)
-    for i in range(freq.size - 1):
-        if np.isfinite(diff[i]) and np.isfinite(diff[i + 1]) and diff[i] * diff[i + 1] <= 0 and diff[i] != diff[i + 1]:
-            f = brentq(lambda x: float(difference(x)[0]), freq[i], freq[i + 1], rtol=tolerance,
-                       xtol=tolerance * freq[i])
-            c = float(_free_phase_velocity(track, [f], "free")[0])
-            return {"speed": c, "frequency": float(f), "wavenumber": 2 * np.pi * f / c}
+    def first_root(freq, diff, depth):
+        # the first sign change between finite values; a bracket whose inside is NaN somewhere (the free
+        # track's stop band, 78-283 Hz for seed 000, which a coarse scan can step across) is sampled again
+        # more finely instead of being handed to Brent's method, which cannot pass a NaN
+        for i in range(freq.size - 1):
+            a, b = diff[i], diff[i + 1]
+            if not (np.isfinite(a) and np.isfinite(b) and a * b <= 0 and a != b):
+                continue
+            inner = np.geomspace(freq[i], freq[i + 1], 33)
+            inner_diff = difference(inner)
+            if np.all(np.isfinite(inner_diff)):
+                return brentq(lambda x: float(difference(x)[0]), freq[i], freq[i + 1], rtol=tolerance,
+                              xtol=tolerance * freq[i])
+            if depth < 6:
+                found = first_root(inner, inner_diff, depth + 1)
+                if found is not None:
+                    return found
+        return None
+
+    f = first_root(freq, difference(freq), 0)
+    if f is not None:
+        c = float(_free_phase_velocity(track, [f], "free")[0])
+        return {"speed": c, "frequency": float(f), "wavenumber": 2 * np.pi * f / c}
     warnings.warn(f"the free track's branch does not meet the ground's fundamental mode in {lo:g}-{hi:g} Hz",
                   GridWarning, stacklevel=2)
     return {"speed": math.nan, "frequency": math.nan, "wavenumber": math.nan}

@@ -24,6 +24,10 @@ import numpy as np
 
 from .._numba import njit, prange
 from .ground import N_OUT, make_workspace, point
+
+# Numba's cache keys a kernel by the text of its own file, and the kernels here compile ground.point (and its
+# Workspace and its constants, THIN) into themselves: a change there must change this file too (Workspace with
+# prop, sprop, thin, zc; THIN = 0.1).
 from .table import lookup, lookup_rz_zz, rocking_weight
 
 

@@ -142,18 +142,94 @@ def _brent(lo, hi, flo, fhi, omega, alpha, beta, rho, d, rtol):
 
 
 @njit(error_model="numpy")
-def _modes_at(omega, c_lo, c_hi, n_scan, alpha, beta, rho, d, rtol, out):
-    """The first ``out.size`` roots in c on (c_lo, c_hi) at one frequency, ascending; NaN where none."""
+def scan_points(omega, c_lo, c_hi, n_base, per_pi, alpha, beta, d):
+    """The bracketing points in c on [c_lo, c_hi], ascending.
+
+    ``n_base`` points evenly in slowness, and, if ``per_pi > 0``, for each layer and wave type (speed v) slower
+    than ``c_hi``, ``per_pi`` points per pi of its vertical phase ``omega d q``, evenly in ``q = sqrt(1/v^2 -
+    1/c^2)`` (``c = 1 / sqrt(1/v^2 - q^2)``): the modes of a layer follow each other about every pi of that
+    phase, and crowd just above its wave speed, where q grows like sqrt(c - v) (a soft layer over a
+    half-space of nearly its speed, or the near-osculations of a soft layer between stiff ones).
+    """
+    n_extra = 0
+    if per_pi > 0:
+        for i in range(d.size):
+            for v in (beta[i], alpha[i]):
+                if v < c_hi:
+                    q_hi = math.sqrt(1.0 / v**2 - 1.0 / c_hi**2)
+                    n_extra += int(math.ceil(per_pi * omega * d[i] * q_hi / math.pi))
+    out = np.empty(n_base + n_extra)
+    s_lo, s_hi = 1.0 / c_lo, 1.0 / c_hi
+    for j in range(n_base):
+        out[j] = 1.0 / (s_lo + (s_hi - s_lo) * j / (n_base - 1))
+    m = n_base
+    if per_pi > 0:
+        for i in range(d.size):
+            for v in (beta[i], alpha[i]):
+                if v < c_hi:
+                    q_hi = math.sqrt(1.0 / v**2 - 1.0 / c_hi**2)
+                    n = int(math.ceil(per_pi * omega * d[i] * q_hi / math.pi))
+                    for j in range(n):
+                        q = q_hi * (j + 1.0) / (n + 1.0)
+                        c = 1.0 / math.sqrt(1.0 / v**2 - q * q)
+                        out[m] = max(c_lo, min(c, c_hi))
+                        m += 1
+        out.sort()
+    return out
+
+
+@njit(error_model="numpy")
+def _split_pair(a, b, cb, fb, fc, omega, alpha, beta, rho, d):
+    """A point of [a, c] where the secular function has the sign opposite to f(b), for a local minimum of |f|
+    at an interior scan point b (f(a), f(b), f(c) of one sign, |f(b)| the least): two close roots in one
+    bracket. Golden-section search of sign * f; returns NaN if the minimum keeps its sign (no root)."""
+    sgn = 1.0 if fb > 0.0 else -1.0
+    lo, hi = a, cb
+    x, fx = b, sgn * fb
+    g = 0.3819660112501051
+    for _ in range(60):
+        # probe the larger side of x
+        if hi - x > x - lo:
+            u = x + g * (hi - x)
+        else:
+            u = x - g * (x - lo)
+        fu = sgn * secular(u, omega, alpha, beta, rho, d)
+        if fu < 0.0:
+            return u
+        if fu < fx:
+            if u > x:
+                lo = x
+            else:
+                hi = x
+            x, fx = u, fu
+        else:
+            if u > x:
+                hi = u
+            else:
+                lo = u
+        if hi - lo <= 1e-12 * x:
+            break
+    return np.nan
+
+
+@njit(error_model="numpy")
+def _modes_at(omega, c_lo, c_hi, n_scan, per_pi, alpha, beta, rho, d, rtol, out):
+    """The first ``out.size`` roots in c on (c_lo, c_hi) at one frequency, ascending; NaN where none.
+
+    Sign changes between the points of :func:`scan_points` bracket the roots; a local minimum of |f| at a
+    scan point without a sign change on either side is searched for two roots closer than one step."""
     out[:] = np.nan
     if n_scan < 2 or c_hi <= c_lo:
         return
+    pts = scan_points(omega, c_lo, c_hi, n_scan, per_pi, alpha, beta, d)
     found = 0
-    s_lo, s_hi = 1.0 / c_lo, 1.0 / c_hi
-    prev_c = c_lo
+    c2, f2 = np.nan, np.nan  # the point before prev
+    prev_c = pts[0]
     prev_f = secular(prev_c, omega, alpha, beta, rho, d)
-    for j in range(1, n_scan):
-        # evenly in slowness: the modes crowd together at the low speeds
-        cj = 1.0 / (s_lo + (s_hi - s_lo) * j / (n_scan - 1))
+    for j in range(1, pts.size):
+        cj = pts[j]
+        if cj <= prev_c:
+            continue
         fj = secular(cj, omega, alpha, beta, rho, d)
         if fj == 0.0:
             out[found] = cj
@@ -161,24 +237,38 @@ def _modes_at(omega, c_lo, c_hi, n_scan, alpha, beta, rho, d, rtol, out):
         elif prev_f * fj < 0.0:
             out[found] = _brent(prev_c, cj, prev_f, fj, omega, alpha, beta, rho, d, rtol)
             found += 1
+        elif (f2 * prev_f > 0.0 and prev_f * fj > 0.0 and abs(prev_f) < abs(f2) and abs(prev_f) < abs(fj)):
+            mid = _split_pair(c2, prev_c, cj, prev_f, fj, omega, alpha, beta, rho, d)
+            if not np.isnan(mid):
+                fm = secular(mid, omega, alpha, beta, rho, d)
+                lo, flo = c2, f2
+                hi, fhi = cj, fj
+                out[found] = _brent(lo, mid, flo, fm, omega, alpha, beta, rho, d, rtol)
+                found += 1
+                if found == out.size:
+                    return
+                out[found] = _brent(mid, hi, fm, fhi, omega, alpha, beta, rho, d, rtol)
+                found += 1
         if found == out.size:
             return
+        c2, f2 = prev_c, prev_f
         prev_c, prev_f = cj, fj
 
 
 @njit(error_model="numpy")
-def rayleigh_modes(omega, c_lo, c_hi, n_scan, alpha, beta, rho, d, rtol, out):
+def rayleigh_modes(omega, c_lo, c_hi, n_scan, per_pi, alpha, beta, rho, d, rtol, out):
     """Phase velocities of the first ``out.shape[1]`` Rayleigh modes at each omega (serial), on
-    ``(c_lo, c_hi[i])`` with ``n_scan[i]`` bracketing points at ``omega[i]``."""
+    ``(c_lo, c_hi[i])`` with ``n_scan[i]`` bracketing points evenly in slowness at ``omega[i]`` and
+    ``per_pi`` more per pi of each layer's phase (:func:`scan_points`)."""
     for i in range(omega.size):
-        _modes_at(omega[i], c_lo, c_hi[i], n_scan[i], alpha, beta, rho, d, rtol, out[i])
+        _modes_at(omega[i], c_lo, c_hi[i], n_scan[i], per_pi, alpha, beta, rho, d, rtol, out[i])
 
 
 @njit(parallel=True, error_model="numpy")
-def rayleigh_modes_parallel(omega, c_lo, c_hi, n_scan, alpha, beta, rho, d, rtol, out):
+def rayleigh_modes_parallel(omega, c_lo, c_hi, n_scan, per_pi, alpha, beta, rho, d, rtol, out):
     """:func:`rayleigh_modes` with the frequencies shared among threads (for large problems)."""
     for i in prange(omega.size):
-        _modes_at(omega[i], c_lo, c_hi[i], n_scan[i], alpha, beta, rho, d, rtol, out[i])
+        _modes_at(omega[i], c_lo, c_hi[i], n_scan[i], per_pi, alpha, beta, rho, d, rtol, out[i])
 
 
 @njit(error_model="numpy")

@@ -1,6 +1,7 @@
 """Regression tests of the robustness issue: each bad or edge input gives a clear error or a correct result."""
 
 import dataclasses
+import re
 
 import numpy as np
 import pytest
@@ -217,3 +218,105 @@ def test_crossing_with_few_samples_steps_over_the_stop_band(samples):
     fine = tg.track.crossing(TRACK, GROUND)
     assert coarse["frequency"] == pytest.approx(fine["frequency"], rel=1e-8)
     assert coarse["speed"] == pytest.approx(fine["speed"], rel=1e-8)
+
+
+VEHICLE = tg.database.vehicle("Mk3 coach")
+AAR = {"model": "aar", "track_class": 4}
+
+
+@pytest.mark.parametrize("call, error, fragment", [
+    (lambda: tg.spectra.doppler_wavenumber(0.0, 1.0, 0.0), ValueError, "doppler_wavenumber.c must be finite and > 0"),
+    (lambda: tg.spectra.transfer(TRACK, GROUND, [0.0], 0.0, [5.0]), ValueError,
+     "line load on a half-space is infinite"),
+    (lambda: tg.spectra.transfer(TRACK, GROUND, [0.5, 0.0], [62.8, 0.0], [5.0]), ValueError,
+     "line load on a half-space is infinite"),
+    (lambda: tg.spectra.load_spectrum(TRACK, None, 20.0, [1.0, 2.0], [5.0]), ValueError,
+     "load_spectrum.load_frequency takes one value"),
+    (lambda: tg.spectra.load_spectrum(TRACK, None, 20.0, 0.0, [5.0], x=np.nan), ValueError,
+     "load_spectrum.x must be a finite number"),
+    (lambda: tg.spectra.third_octave_bands(0.0, 100.0), ValueError, "third_octave_bands.low must be > 0"),
+    (lambda: tg.spectra.third_octave_bands(np.nan, 100.0), ValueError, "third_octave_bands.low must be a finite"),
+    (lambda: tg.spectra.third_octave_bands(1.0, np.nan), ValueError, "third_octave_bands.high must be a finite"),
+    (lambda: tg.spectra.third_octave_bands(100.0, 1.0), ValueError, "third_octave_bands: low must be <= high"),
+    (lambda: tg.indicators.band_edges(0.0, 10.0), ValueError, "band_edges.low must be > 0"),
+    (lambda: tg.spectra.power_spectra(VEHICLE, TRACK, None, 25.0, [10.0], [5.0], irregularity=AAR,
+                                      excitation_frequency=[10.0, 10.0]), ValueError,
+     "excitation_frequency must not repeat"),
+    (lambda: tg.vehicle.bogie_rows(VEHICLE, 2), ValueError, "bogie_rows.j must be 0"),
+    (lambda: tg.vehicle.bogie_rows(VEHICLE, -1), ValueError, "bogie_rows.j must be 0"),
+    (lambda: tg.vehicle.bogie_rows(VEHICLE, True), ValueError, "bogie_rows.j must be 0"),
+    (lambda: tg.irregularity.wavenumber_psd("aar", [1e-300], track_class=4), ValueError,
+     "wavenumber_psd: the 'aar' spectrum overflows at wavenumbers"),
+    (lambda: tg.irregularity.time_psd("aar", [1e-300], 25.0, track_class=4), ValueError,
+     "time_psd: the 'aar' spectrum overflows at frequencies"),
+    (lambda: tg.irregularity.variance("aar", band=(1e-300, 1.0), track_class=4), ValueError,
+     "variance: the 'aar' spectrum overflows"),
+    (lambda: tg.damping.modulus_factor(0.1, 1.0, model="viscous", reference_frequency=0.0), ValueError,
+     "modulus_factor.reference_frequency must be > 0"),
+    (lambda: tg.damping.modulus_factor(-0.1, 1.0), ValueError, "modulus_factor.loss_factor must be finite and >= 0"),
+    (lambda: tg.damping.modulus_factor([0.1, np.nan], 1.0, model="viscous"), ValueError,
+     "modulus_factor.loss_factor must be finite"),
+    (lambda: tg.Layer(2.0, 1e300, 0.3, 1e-300), ValueError, "youngs_modulus = 1e+300 Pa and density = 1e-300"),
+    (lambda: tg.Layer(2.0, 1e-300, 0.3, 1e300), ValueError, "shear_wave_speed = 0.0"),
+])
+def test_spectra_vehicle_irregularity_damping_layer_name_the_bad_argument(call, error, fragment):
+    # each of these divided by zero, overflowed to inf or NaN, returned nothing, or quietly used one value of
+    # several (docs/validity.md, the former Known gap 4)
+    with pytest.raises(error, match=re.escape(fragment)):
+        call()
+
+
+def test_transfer_at_beta_zero_is_evaluated_directly_and_continuous():
+    # no ground table starts at k = 0 (table_for refused the rows): a row at beta = 0 is evaluated directly.
+    # On a rigid base the static line load is finite (and within 1e-6 of beta = 1e-6 rad/m); on a half-space
+    # at omega != 0 it is finite too; the other rows keep their tabulated values (to the table's 1e-3)
+    for ground, omega in ((RIGID_BASE, 0.0), (GROUND, 2 * np.pi * 10)):
+        mixed = tg.spectra.transfer(TRACK, ground, [0.0, 1e-6, 0.5], omega, [0.0, 5.0])
+        near = tg.spectra.transfer(TRACK, ground, [1e-6, 0.5], omega, [0.0, 5.0])
+        for name in ("rail", "interface", "w"):
+            assert np.isfinite(mixed[name]).all()
+            np.testing.assert_allclose(mixed[name][1:], near[name], rtol=1e-10)
+            np.testing.assert_allclose(mixed[name][0], mixed[name][1], rtol=1e-4,
+                                       atol=1e-4 * np.abs(mixed[name][:2]).max())
+    alone = tg.spectra.transfer(TRACK, RIGID_BASE, [0.0], 0.0, [0.0, 5.0])
+    np.testing.assert_allclose(alone["w"], tg.spectra.transfer(TRACK, RIGID_BASE, [0.0, 0.5], 0.0, [0.0, 5.0])["w"][:1],
+                               rtol=1e-12)
+
+
+def test_checked_values_are_unchanged():
+    # the checks refuse only what was wrong: good values give what they gave
+    assert tg.spectra.load_spectrum(TRACK, None, 20.0, [1.0], [5.0]).attrs["load_frequency"] == 1.0
+    assert tg.spectra.third_octave_bands(1.0, 1.0)[0].tolist() == [1.0]
+    assert tg.damping.modulus_factor(np.array([0.0, 0.1]), 2 * np.pi, model="viscous").tolist() == [1, 1 + 0.1j]
+    assert tg.irregularity.wavenumber_psd("aar", [1.0], track_class=4).values[0] == pytest.approx(
+        tg.irregularity.psd("aar", [1 / (2 * np.pi)], track_class=4).values[0] / (2 * np.pi), rel=1e-15)
+    assert tg.vehicle.bogie_rows(VEHICLE, np.int64(1))[0].sum() == 1
+
+
+def test_moving_load_phase_matrix_is_refused_before_allocation():
+    # 1e8 positions by the default grid: 146 GiB, refused with the size (it was NumPy's MemoryError after the
+    # track's receptance had been evaluated); a given grid is checked likewise
+    with pytest.raises(ValueError, match="moving_load: the phase matrix of 100000000 positions x by .* GiB"):
+        tg.track.moving_load(TRACK, None, 25.0, x=np.zeros(10**8))
+    beta = (np.arange(-2**20, 2**20) + 0.5) * 1e-3
+    with pytest.raises(ValueError, match="moving_load: the phase matrix of 1000 positions x by 2097152"):
+        tg.track.moving_load(TRACK, None, 25.0, x=np.linspace(-1.0, 1.0, 1000), wavenumbers=(beta, 1e-3))
+
+
+@pytest.mark.parametrize("kwargs", [dict(x=[0.0], offset=[0.0]), dict(), dict(x=[0.0, 1.0], offset=[-1.0, 0.0]),
+                                    dict(x=[0.0], offset=[0.0], source_depth=1.0, depth=1.0)])
+def test_receiver_under_a_point_load_is_refused(kwargs):
+    # the 1/r field of a point load is infinite under it: it gave inf + NaN j (at the surface) or a
+    # grid-dependent finite value (below it); freefield.transfer refuses the same case
+    with pytest.raises(ValueError, match="load_response: a receiver at x = 0, offset = 0 .* point load is infinite"):
+        tg.ground.load_response(GROUND, 0.0, n=64, **kwargs)
+
+
+def test_point_load_off_its_own_position_is_finite():
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", tg.ground.GridWarning)
+        below = tg.ground.load_response(GROUND, 0.0, n=64, x=[0.0], offset=[0.0], depth=1.0)["w"]
+        beside = tg.ground.load_response(GROUND, 0.0, n=64, x=[0.0, 1.0], offset=[1.0])["w"]
+    assert np.isfinite(below).all() and np.isfinite(beside).all()

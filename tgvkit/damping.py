@@ -23,6 +23,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import _validate
+
 __all__ = ["MODELS", "modulus_factor", "model_code", "check_model"]
 
 #: the damping models and the kernels' code for each
@@ -59,9 +61,18 @@ def modulus_factor(loss_factor, angular_frequency, *, model="hysteretic", refere
         omega [rad s-1], any sign.
     model : {"hysteretic", "viscous"}
     reference_frequency : float
-        f_ref [Hz] of the viscous model.
+        f_ref [Hz] of the viscous model, finite and > 0.
+
+    A negative or non-finite loss factor (an active element, or NaN) and a
+    zero, negative or non-finite reference frequency raise ValueError.
     """
     w = np.asarray(angular_frequency, dtype=float)
-    if model_code(model) == 0:
-        return 1.0 + 1j * np.asarray(loss_factor) * np.sign(w)
-    return 1.0 + 1j * np.asarray(loss_factor) * w / (2 * np.pi * reference_frequency)
+    code = model_code(model)
+    eta = np.asarray(loss_factor, dtype=float)
+    ok = np.isfinite(eta) & (eta >= 0)
+    if not np.all(ok):
+        raise ValueError(f"modulus_factor.loss_factor must be finite and >= 0; got {eta[~ok].ravel()[:3].tolist()}")
+    if code == 0:
+        return 1.0 + 1j * eta * np.sign(w)
+    f_ref = _validate.positive("modulus_factor", "reference_frequency", reference_frequency)
+    return 1.0 + 1j * eta * w / (2 * np.pi * f_ref)

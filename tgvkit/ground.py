@@ -908,6 +908,15 @@ def load_response(ground: Ground, frequency, *, speed=0.0, half_length=0.0, half
     for name, arr in (("x", xs), ("offset", ys)):
         if arr.ndim != 1 or not np.all(np.isfinite(arr)):
             raise ValueError(f"{name} must be a 1-D sequence of finite distances [m]")
+    on_plane = (_validate.number("load_response", "depth", depth)
+                == _validate.number("load_response", "source_depth", source_depth))
+    if a == 0 and b == 0 and on_plane and np.any(xs == 0) and np.any(ys == 0):
+        # the 1/r field of a point load is infinite under it; the truncated sum would give inf (at the surface)
+        # or a grid-dependent finite number (below it)
+        raise ValueError("load_response: a receiver at x = 0, offset = 0 on the load's plane (depth = source_depth = "
+                         f"{float(depth):g} m) lies under the point load (half_length = half_width = 0), where the "
+                         "response of a point load is infinite; give x and offset that avoid (0, 0) (the default "
+                         "grid includes it), or a half_length or half_width > 0")
     # grid checks
     eta = ground.min_loss_factor
     c_r = ground.min_rayleigh_speed

@@ -295,12 +295,18 @@ def kb_f_max(velocity, **kw) -> xr.DataArray:
 # ------------------------------------------------------------------------------------------ one-third octaves
 
 
-def band_edges(low: float = 1.0, high: float = 100.0) -> tuple:
+def band_edges(low: float = 1.0, high: float = 100.0, *, owner: str = "band_edges") -> tuple:
     """IEC 61260-1 base-10 one-third octave bands covering [low, high] Hz: (centres, lower, upper edges).
 
     Exact mid-band frequencies ``1000 * 10^(x/10)`` (G = 10^(3/10), b = 3),
     edges ``f_m * 10^(-+1/20)``; a band is kept when its centre lies within
-    half a band of [low, high]."""
+    half a band of [low, high]. ``low`` and ``high`` finite, > 0 (the bands are
+    logarithmic), low <= high: else ValueError naming ``owner`` (the public
+    function that asked)."""
+    low = _validate.positive(owner, "low", low)
+    high = _validate.positive(owner, "high", high)
+    if low > high:
+        raise ValueError(f"{owner}: low must be <= high [Hz]; got low = {low!r}, high = {high!r}")
     n = np.arange(int(np.floor(10 * np.log10(low / 1000.0))), int(np.ceil(10 * np.log10(high / 1000.0))) + 1)
     centre = 1000.0 * 10 ** (n / 10)
     keep = (centre >= low * 10 ** (-0.05)) & (centre <= high * 10**0.05)

@@ -140,6 +140,21 @@ def _spatial_frequencies(values) -> np.ndarray:
     return phi
 
 
+def _finite_psd(owner: str, model: str, phi: np.ndarray, params: dict, shown=None, what="spatial frequencies",
+                unit="cycles/m") -> np.ndarray:
+    """S(phi) of :func:`_spatial_psd`, refused where it overflows (every public PSD goes through here).
+
+    ``shown`` are the caller's own values (wavenumbers, frequencies) at the points phi, for the message."""
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        values = _spatial_psd(model, phi, params)
+    bad = ~np.isfinite(values)
+    if np.any(bad):
+        at = (phi if shown is None else np.broadcast_to(shown, phi.shape))[bad]
+        raise ValueError(f"{owner}: the {model!r} spectrum overflows at {what} {at[:3].tolist()} {unit} "
+                         f"(it grows without bound towards 0); give larger {what}")
+    return values
+
+
 def psd(model: str, spatial_frequency, **params) -> xr.DataArray:
     """One-sided spatial PSD of the vertical rail profile, ``S(phi)`` [m3] (m2 per cycle/m).
 
@@ -162,12 +177,7 @@ def psd(model: str, spatial_frequency, **params) -> xr.DataArray:
         Dims (``spatial_frequency``,).
     """
     phi = _spatial_frequencies(spatial_frequency)
-    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-        values = _spatial_psd(model, phi, params)
-    if not np.all(np.isfinite(values)):
-        bad = phi[~np.isfinite(values)]
-        raise ValueError(f"psd: the {model!r} spectrum overflows at spatial frequencies {bad[:3].tolist()} cycles/m "
-                         "(it grows without bound towards 0); give larger spatial frequencies")
+    values = _finite_psd("psd", model, phi, params)
     da = xr.DataArray(values, dims=("spatial_frequency",), coords={"spatial_frequency": coord("spatial_frequency", phi)},
                       name="psd", attrs={"units": "m3", "long_name": f"one-sided rail profile PSD ({model})"})
     return stamp(da, model=model, **params)
@@ -176,7 +186,8 @@ def psd(model: str, spatial_frequency, **params) -> xr.DataArray:
 def wavenumber_psd(model: str, wavenumber, **params) -> xr.DataArray:
     """The same PSD per unit wavenumber, ``S(Omega) = S(phi = Omega / 2 pi) / (2 pi)`` [m2 per rad/m]."""
     omega = _spatial_frequencies(wavenumber)
-    values = _spatial_psd(model, omega / (2 * np.pi), params) / (2 * np.pi)
+    values = _finite_psd("wavenumber_psd", model, omega / (2 * np.pi), params, omega, "wavenumbers",
+                         "rad/m") / (2 * np.pi)
     da = xr.DataArray(values, dims=("wavenumber_x",), coords={"wavenumber_x": coord("wavenumber_x", omega)},
                       name="psd", attrs={"units": "m3 rad-1", "long_name": f"one-sided rail profile PSD ({model})"})
     return stamp(da, model=model, **params)
@@ -186,7 +197,7 @@ def time_psd(model: str, frequency, speed: float, **params) -> xr.DataArray:
     """The PSD seen by a wheel at ``speed``: ``S(f) = S(phi = f / v) / v`` [m2 Hz-1] (seed 001 eq. 21)."""
     v = _validate.positive("time_psd", "speed", speed)
     f = _spatial_frequencies(frequency)
-    values = _spatial_psd(model, f / v, params) / v
+    values = _finite_psd("time_psd", model, f / v, params, f, "frequencies", f"Hz at {v:g} m/s") / v
     da = xr.DataArray(values, dims=("frequency",), coords={"frequency": coord("frequency", f)},
                       name="psd", attrs={"units": "m2 Hz-1", "long_name": f"rail profile PSD at {v:g} m/s ({model})"})
     return stamp(da, model=model, speed=v, **params)
@@ -203,14 +214,19 @@ def variance(model: str, band=(1 / 300, 1 / 1.5), **params) -> float:
     lo, hi = (float(b) for b in band)
     if not 0 < lo < hi < math.inf:
         raise ValueError(f"band must satisfy 0 < low < high < inf [cycles/m]; got {band!r}")
-    _spatial_psd(model, np.array([lo]), params)  # validates the parameters
+    # validates the parameters, and refuses a band whose ends overflow (every model is monotone towards 0)
+    _finite_psd("variance", model, np.array([lo, hi]), params, what="band ends")
 
     def f(phi):
         return float(_spatial_psd(model, np.array([phi]), params)[0])
 
     # in ln phi: the PSDs fall by decades across the band
-    value, _ = quad(lambda u: f(math.exp(u)) * math.exp(u), math.log(lo), math.log(hi), limit=400, epsabs=0,
-                    epsrel=1e-10)
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        value, _ = quad(lambda u: f(math.exp(u)) * math.exp(u), math.log(lo), math.log(hi), limit=400, epsabs=0,
+                        epsrel=1e-10)
+    if not math.isfinite(value):
+        raise ValueError(f"variance: the {model!r} spectrum's integral over the band {band!r} cycles/m overflows "
+                         "(it grows without bound towards 0); give a larger low end")
     return value
 
 

@@ -59,6 +59,10 @@ def transfer(track, ground, beta, omega, offset, *, depth=0.0, table=None, metho
     :func:`table_coverage`), or ``{depth: table}`` with the surface's and
     the receivers'; by default one is made for the rows. ``receptance``: the
     track's :func:`tgvkit.track.wavenumber_receptance` of these rows, when at hand.
+
+    Rows at beta = 0 are evaluated directly (no table starts at k = 0). At beta = 0 and omega = 0 the
+    static displacement of a line load on a half-space is infinite (logarithmic): ValueError; on a rigid
+    base it is finite and returned.
     """
     beta = np.asarray(beta, dtype=float)
     omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
@@ -67,6 +71,31 @@ def transfer(track, ground, beta, omega, offset, *, depth=0.0, table=None, metho
         rec = wavenumber_receptance(track, None, beta, omega)
         zeros = np.zeros((beta.size, ys.size), dtype=complex)
         return {"rail": rec["rail"], "interface": rec["interface"], "u": zeros, "v": zeros, "w": zeros}
+    zero = beta == 0
+    if not ground.rigid_base and np.any(zero & (omega == 0)):
+        raise ValueError("transfer: at beta = 0 and omega = 0 the static displacement of a line load on a half-space "
+                         "is infinite (it grows logarithmically without bound): give beta != 0 or omega != 0 "
+                         f"(doppler_wavenumber stands in {C.DOPPLER_STAND_IN:g} rad/m for beta = 0)")
+    if np.any(zero):
+        # a table's wavenumber range cannot start at k = 0: those rows are evaluated directly
+        direct = {0.0: None, float(depth): None}
+        if np.all(zero):
+            table, method = direct, "direct"
+        else:
+            beta, omega, zero = beta.ravel(), omega.ravel(), zero.ravel()
+
+            def part(mask, tab, how):
+                rec = None if receptance is None else {k: np.asarray(v).ravel()[mask] for k, v in receptance.items()}
+                return transfer(track, ground, beta[mask], omega[mask], ys, depth=depth, table=tab, method=how,
+                                refinement=refinement, receptance=rec)
+
+            at_zero, others = part(zero, direct, "direct"), part(~zero, table, method)
+            out = {}
+            for name, value in others.items():
+                full = np.empty((beta.size,) + value.shape[1:], dtype=np.result_type(value, at_zero[name]))
+                full[zero], full[~zero] = at_zero[name], value
+                out[name] = full
+            return out
     tables = table if isinstance(table, dict) else {0.0: table} if table is not None else {}
     if 0.0 not in tables:
         tables[0.0] = coupling.table_for(ground, table_coverage(track, ground, beta, omega, depth=0.0,
@@ -105,8 +134,14 @@ def doppler_wavenumber(omega_load, omega, c):
     moving at c [m s-1].
 
     Where beta = 0 (a frequency equal to the load's) the strip integral's static part is logarithmic; a
-    wavelength of 60 km (:data:`tgvkit.constants.DOPPLER_STAND_IN`, 1e-4 rad/m) stands in for it.
+    wavelength of 60 km (:data:`tgvkit.constants.DOPPLER_STAND_IN`, 1e-4 rad/m) stands in for it. ``c`` must
+    be > 0: a load at rest is heard at its own frequency only (no Doppler spread to map).
     """
+    c = _validate._numeric("doppler_wavenumber.c", c)  # a scalar or an array of speeds, broadcast with omega
+    good = np.isfinite(c) & (c > 0)
+    if not np.all(good):
+        raise ValueError("doppler_wavenumber.c must be finite and > 0 [m/s] (a load at rest has no Doppler "
+                         f"wavenumber); got {np.atleast_1d(c)[~np.atleast_1d(good)][:3].tolist()}")
     beta = (omega_load - omega) / c
     return np.where(beta == 0, C.DOPPLER_STAND_IN, beta)
 
@@ -120,8 +155,9 @@ def load_spectrum(track, ground, speed, load_frequency, frequency, offset=(0.0,)
     """
     c = _validate.positive("load_spectrum", "speed", speed)
     f = _validate.frequencies("frequency", frequency, allow_zero=False)
-    fl = float(_validate.frequencies("load_frequency", load_frequency)[0])
+    fl = _validate.single("load_spectrum", "load_frequency", load_frequency)
     ys = _validate.array("offset", offset)
+    x = _validate.number("load_spectrum", "x", x)
     omega = 2 * np.pi * f
     beta = doppler_wavenumber(2 * np.pi * fl, omega, c)
     tr = transfer(track, ground, beta, omega, ys, depth=depth, method=method, refinement=refinement)
@@ -286,6 +322,11 @@ def power_spectra(train, track, ground, speed, frequency, offset, *, irregularit
     if np.any(fe <= 0):
         raise ValueError("excitation_frequency must be > 0 [Hz] (the quasi-static part is always included)")
     fe = np.sort(fe)
+    if np.any(np.diff(fe) == 0):
+        # each excitation frequency stands for the band of wavenumbers up to its neighbours: a repeated one
+        # would get a zero width and its dynamic part would vanish without a word
+        raise ValueError("power_spectra.excitation_frequency must not repeat a value; got "
+                         f"{np.unique(fe[1:][np.diff(fe) == 0])[:4].tolist()} more than once")
     if not isinstance(irregularity, dict) or "model" not in irregularity:
         raise TypeError("irregularity must be a dict {'model': ..., **parameters} of tgvkit.irregularity.psd")
     params = dict(irregularity)
@@ -348,7 +389,7 @@ def power_spectra(train, track, ground, speed, frequency, offset, *, irregularit
 
 def third_octave_bands(low=1.0, high=100.0) -> tuple:
     """IEC 61260 base-10 one-third octave bands covering [low, high] Hz: (centres, lower edges, upper edges)."""
-    return band_edges(low, high)  # one band table, shared with tgvkit.indicators
+    return band_edges(low, high, owner="third_octave_bands")  # one band table, shared with tgvkit.indicators
 
 
 def passing_frequencies(train, speed) -> dict:

@@ -509,19 +509,30 @@ def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers
         raise ValueError(f"method must be 'auto', 'direct' or 'tabulated'; got {method!r}")
     if table is not None and not isinstance(table, GroundTable):
         raise TypeError(f"table must be a GroundTable; got {type(table).__name__}")
+    if wavenumbers is not None:
+        _check_grid(track, wavenumbers[0], wavenumbers[1], extent)
+
+    def phase_memory(n_beta):
+        # the x-by-beta phase matrix of _to_space (complex), before anything is allocated or evaluated
+        _validate.memory("moving_load", f"the phase matrix of {xs.size} positions x by {n_beta} wavenumbers",
+                         16.0 * xs.size * n_beta)
+
+    phase_memory((wavenumbers if wavenumbers is not None else
+                  default_wavenumbers(track, ground, speeds[0], f, x_extent=extent, graded=ground is not None))[0].size)
+    _validate.memory("moving_load", f"the result on {speeds.size} speeds x {xs.size} positions x",
+                     16.0 * speeds.size * xs.size)
     if ground is not None and table is None and (method == "tabulated" or (method == "auto" and speeds.size > 2)):
         with _warnings_once():
             table = ground_table(track, ground, speeds, load_frequency=f, x_extent=extent, wavenumbers=wavenumbers)
     if method == "direct":
         table = None
-    if wavenumbers is not None:
-        _check_grid(track, wavenumbers[0], wavenumbers[1], extent)
     rail = np.empty((speeds.size, xs.size), dtype=complex)
     inter = np.empty_like(rail)
     with _warnings_once():
         for i, c in enumerate(progress(speeds, "moving load")):
             beta, step = (wavenumbers if wavenumbers is not None
                           else default_wavenumbers(track, ground, c, f, x_extent=extent, graded=ground is not None))
+            phase_memory(beta.size)
             omega = 2 * np.pi * f - beta * c
             rec = wavenumber_receptance(track, ground, beta, omega, table=table)
             rail[i] = _to_space(rec["rail"], beta, step, xs)

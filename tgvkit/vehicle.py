@@ -146,6 +146,8 @@ def assemble(vehicle: Vehicle, *, shared=(False, False)) -> tuple:
 
 def bogie_rows(vehicle: Vehicle, j: int) -> tuple:
     """Rows giving the vertical displacement and the pitch of bogie j (0 front, 1 rear) of a bogie vehicle."""
+    if isinstance(j, bool) or not isinstance(j, (int, np.integer)) or j not in (0, 1):
+        raise ValueError(f"bogie_rows.j must be 0 (front bogie) or 1 (rear bogie); got {j!r}")
     n = len(vehicle.degrees_of_freedom)
     e = [_unit(n, i) for i in range(n)]
     if vehicle.vehicle_type in (1, 2):

@@ -62,6 +62,14 @@ class Layer:
         set_(self, "poisson_ratio", v.in_interval("Layer", "poisson_ratio", self.poisson_ratio, -1.0, 0.5))
         set_(self, "density", v.positive("Layer", "density", self.density))
         set_(self, "loss_factor", v.positive("Layer", "loss_factor", self.loss_factor, allow_zero=True))
+        # the wave speeds follow from the ratio of the moduli to the density: one that overflows (or underflows
+        # to 0) would reach the kernels as inf or 0
+        for name in ("shear_wave_speed", "compression_wave_speed"):
+            speed = getattr(self, name)
+            if not (math.isfinite(speed) and speed > 0):
+                raise ValueError(f"Layer: youngs_modulus = {self.youngs_modulus!r} Pa and density = {self.density!r} "
+                                 f"kg/m3 give {name} = {speed!r} m/s, which is not a finite number > 0; give a "
+                                 "modulus and a density of physical magnitude")
 
     @classmethod
     def from_wave_speeds(cls, thickness, shear_wave_speed, compression_wave_speed, density, loss_factor=0.0):

@@ -204,6 +204,40 @@ def test_vehicle_types_notebook(tmp_path):
 
 
 @pytest.mark.notebook
+def test_speed_and_track_notebook(tmp_path):
+    """Notebook 05 (fast): it asserts seed 003's speed and track trends (and where the model departs) itself;
+    here the main table and the recomputed Table 9 it wrote."""
+    csv = tmp_path / "speed" / "speed_and_track.csv"
+    run("05_speed_and_track.ipynb", tmp_path, fast=True, out_path=str(csv))
+    table = pd.read_csv(csv).set_index(["parameter", "case"])
+    speeds = table.loc["vehicle speed"]
+    assert {"100 km/h", "600 km/h"} <= set(speeds.index)
+    assert speeds.loc["600 km/h", "speed_m_s"] == pytest.approx(600 / 3.6)
+    # PPV rises with speed, and the super-Rayleigh 600 km/h lies above every sub-Rayleigh speed (seed 003 Figure 8)
+    assert speeds.loc["600 km/h", "ppv_5m_mm_s"] > speeds["ppv_5m_mm_s"].drop("600 km/h").max()
+    # stiffer railpads and ballast: less rail deflection, more ground vibration (seed 003 section 5.1)
+    for param, soft, stiff in (("railpad", "case 2 (very soft)", "case 5 (stiff)"),
+                               ("ballast", "case 2 (soft)", "case 5 (stiff)")):
+        assert table.loc[(param, stiff), "rail_deflection_peak_mm"] < table.loc[(param, soft), "rail_deflection_peak_mm"]
+        assert table.loc[(param, stiff), "ppv_5m_mm_s"] > table.loc[(param, soft), "ppv_5m_mm_s"]
+    # staggered pads: between the nominal and the soft pads in deflection and in ground vibration
+    st = table.loc["staggered pads"]
+    assert st.loc["nominal", "rail_deflection_peak_mm"] < st.loc["staggered", "rail_deflection_peak_mm"] \
+        < st.loc["soft", "rail_deflection_peak_mm"]
+    assert st.loc["soft", "ppv_5m_mm_s"] < st.loc["staggered", "ppv_5m_mm_s"] < st.loc["nominal", "ppv_5m_mm_s"]
+    table9 = pd.read_csv(csv.parent / "table9.csv", index_col="parameter")
+    assert {"vehicle speed", "railpad", "ballast", "sleeper mass", "sleeper spacing", "rail type",
+            "staggered pads", "axle load"} <= set(table9.index)
+    arrows = {"⇑", "↑", "–", "↓", "⇓"}
+    for label in ("car body acceleration", "rail deflection", "PPV 5 m", "KB_F,max 5 m"):
+        assert set(table9[f"{label} model"]) <= arrows and f"{label} seed" in table9.columns
+    assert table9.loc["railpad", "PPV 5 m model"] in ("⇑", "↑") and table9.loc["railpad", "rail deflection model"] == "⇓"
+    assert table9.loc["sleeper spacing", "rail deflection seed"] == "↑"
+    for png in ("speed_vehicle_track.png", "speed_ground_vibration.png", "track_parameters.png"):
+        assert (csv.parent / png).stat().st_size > 5000
+
+
+@pytest.mark.notebook
 def test_freight_damper_notebook(tmp_path):
     """Notebook 07 (fast): it asserts seed 002's trends (and where the model departs) itself; here its table."""
     csv = tmp_path / "freight" / "freight_damper.csv"
@@ -232,6 +266,37 @@ def test_freight_damper_notebook(tmp_path):
     assert (on["ps_travel_mm"] < off["ps_travel_mm"]).all()
     assert (off["ps_damper_max_kN"] == 0).all() and (on["ps_damper_max_kN"] > 0).all()
     for png in ("inputs.png", "ramp.png", "sinusoid.png", "psd.png"):
+        assert (csv.parent / png).stat().st_size > 5000
+
+
+@pytest.mark.notebook
+def test_brussels_tram_notebook(tmp_path):
+    """Notebook 06 (fast): it asserts seed 004's trends (and where the model departs) itself; here its table."""
+    import numpy as np
+
+    csv = tmp_path / "tram" / "brussels_tram.csv"
+    run("06_brussels_tram.ipynb", tmp_path, fast=True, out_path=str(csv))
+    table = pd.read_csv(csv)
+    assert set(table["case"]) == {"plate", "rough", "plate_resilient", "plate_trailer_wheels",
+                                  "plate_resilient_tread_only"}
+    distances = sorted(set(table["distance_m"]))
+    assert distances[0] == 2.0 and distances[-1] == 20.0
+    assert sorted(set(table.loc[table["case"] == "plate", "speed_km_h"])) == [20.0, 30.0]
+    assert table["speed_m_s"].to_numpy() == pytest.approx(table["speed_km_h"].to_numpy() / 3.6)
+    assert (table["newton_failures"] == 0).all() and (table["ppv_mm_s"] > 0).all()
+    ppv = table.set_index(["case", "speed_km_h", "distance_m"])["ppv_mm_s"].sort_index()
+    # PPV falls with distance in every case (over the plate from each distance to the next)
+    for (case, _), rows in table.groupby(["case", "speed_km_h"]):
+        values = rows.sort_values("distance_m")["ppv_mm_s"].to_numpy()
+        assert values[-1] < 0.5 * values[0]
+        if case.startswith("plate"):
+            assert (np.diff(values) < 0).all()
+    # the plate dominates the rough rail; resilient wheels bring the motor wheels near the trailer wheels
+    assert (ppv["plate"] > ppv["rough"]).all()
+    assert (ppv["plate", 30.0] > 2 * ppv["plate_resilient", 30.0]).all()
+    ratio = ppv["plate_resilient", 30.0] / ppv["plate_trailer_wheels", 30.0]
+    assert ((ratio > 0.5) & (ratio < 2)).all()
+    for png in ("tram_contact_force.png", "tram_ground_velocity.png", "tram_ppv.png"):
         assert (csv.parent / png).stat().st_size > 5000
 
 

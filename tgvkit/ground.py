@@ -932,6 +932,13 @@ def load_response(ground: Ground, frequency, *, speed=0.0, half_length=0.0, half
                         f"wavenumber {k_r:.3g} rad/m")
     if (a > 0 and n // 2 * db * a < 2 * np.pi) or (b > 0 and n // 2 * dg * b < 2 * np.pi):
         problems.append("the load's spectrum is cut before its second zero")
+    if eta == 0 and c >= c_r * (1 - 1e-9) and np.any(freq == 0):
+        # a constant load on an elastic ground at or above its slowest Rayleigh speed: the surface waves' poles
+        # lie on the real axis (the response at c_R is unbounded, above it the vanishing-damping limit needs
+        # their residues), so the grid's sum is not a physical value
+        problems.append(f"a constant load at {c:g} m/s, at or above the elastic ground's Rayleigh speed "
+                        f"{c_r:.6g} m/s, meets the surface waves' poles on the real axis: the sum depends on the "
+                        "grid; give the ground a loss factor > 0")
     if np.abs(xs).max() > 2 * np.pi / db / 4 or np.abs(ys).max() > 2 * np.pi / dg / 4:
         problems.append("output points lie beyond a quarter of the period 2 pi / dbeta (aliasing)")
     if problems:

@@ -521,6 +521,7 @@ def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers
                   default_wavenumbers(track, ground, speeds[0], f, x_extent=extent, graded=ground is not None))[0].size)
     _validate.memory("moving_load", f"the result on {speeds.size} speeds x {xs.size} positions x",
                      16.0 * speeds.size * xs.size)
+    _warn_real_poles("moving_load", track, ground, speeds, f)
     if ground is not None and table is None and (method == "tabulated" or (method == "auto" and speeds.size > 2)):
         with _warnings_once():
             table = ground_table(track, ground, speeds, load_frequency=f, x_extent=extent, wavenumbers=wavenumbers)
@@ -748,7 +749,33 @@ def rail_deflection(track, ground, speed, *, points_per_decade=None) -> np.ndarr
     """
     _check(track, ground)
     speeds = _speeds("rail_deflection", speed)
+    _warn_real_poles("rail_deflection", track, ground, speeds, 0.0)
     return _deflection(track, ground, speeds, points_per_decade)[0]
+
+
+def _warn_real_poles(owner, track, ground, speeds, load_frequency):
+    """Warn (GridWarning, once) when a constant load moves at or above the critical speed of an undamped track
+    on a rigid foundation: the free track's bending waves then put poles on the real wavenumber axis, and the
+    response is unbounded (at the critical speed) or set by the quadrature grid (above it). The critical
+    speed is the smallest phase velocity ``2 pi f / beta`` of :func:`free_wavenumbers` over 0.05-5000 Hz."""
+    if ground is not None or load_frequency != 0 or not np.any(np.asarray(speeds) > 0):
+        return
+    try:
+        if support_loss_factor(track, 1.0) != 0:
+            return
+        f = np.geomspace(0.05, 5000.0, 600)
+        beta = free_wavenumbers(track, f)
+    except (TypeError, ValueError, AttributeError):  # a track without a bending-wave model of its own
+        return
+    with np.errstate(invalid="ignore", divide="ignore"):
+        c_cr = float(np.nanmin(2 * np.pi * f[:, None] / np.where(beta > 0, beta, np.nan)))
+    # (the frequency grid finds the minimum to about 1e-5: a speed within 1e-4 below it counts as at it)
+    if np.isfinite(c_cr) and np.any(np.asarray(speeds) >= c_cr * (1 - 1e-4)):
+        warnings.warn(f"{owner}: an undamped track on a rigid foundation at or above its critical speed "
+                      f"{c_cr:.6g} m/s: the free track's waves put poles on the real wavenumber axis, and the "
+                      "response there is unbounded (at that speed) or set by the quadrature grid (above it), not "
+                      "a physical value; give the track some damping (a loss factor or a dashpot)", GridWarning,
+                      stacklevel=3)
 
 
 def critical_speed(track, ground, *, definition="coupled", speeds=None, tolerance=None) -> xr.Dataset:

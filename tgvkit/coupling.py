@@ -111,7 +111,11 @@ def _check_cover(table, beta, omega, edges):
     points below its smallest wavenumber (the rows nearest beta = 0) are evaluated directly."""
     used = edges[:, -1] > 0
     lo, _ = table.wavenumber_range
-    rows = used & (np.abs(beta) >= lo)
+    # the phase velocity is required of the rows well inside the table's wavenumbers: coverage() leaves the
+    # rows below its k_floor to direct evaluation, and the table's grid reaches a little below that floor
+    # (its 1 % margin and its rounding to whole ln k steps); the kernel evaluates every point the table does
+    # not cover directly (green, strip_remainder), so those rows are exact, not extrapolated
+    rows = used & (np.abs(beta) >= 1.25 * lo)
     table.check(table.ground, np.maximum(np.abs(beta[used]), lo), np.hypot(beta[used], edges[used, -1]),
                 np.where(rows[used], np.abs(omega[used]), 0.0))
 

@@ -415,7 +415,7 @@ def table_coverage(track, ground, speed, *, load_frequency=0.0, x_extent=40.0, w
     for c in speeds:
         for f in freqs:
             beta, weights = (wavenumbers if wavenumbers is not None
-                             else default_wavenumbers(track, ground, c, f, x_extent=x_extent, graded=transfer))
+                             else default_wavenumbers(track, ground, c, f, x_extent=x_extent))
             ranges.append(_table_range(track, ground, beta, 2 * np.pi * f - beta * c, np.max(weights),
                                        transfer=transfer, depth=depth))
     return ranges

@@ -25,7 +25,7 @@ from .params import Ground, Layer
 
 __all__ = ["Layer", "Ground", "rayleigh_speed", "flexibility", "vertical_compliance", "dispersion", "phase_velocities", "secular", "mode_count",
            "kernel_arrays", "point_load_response", "load_response", "default_grid", "GridWarning",
-           "strip_compliance", "GroundTable", "tabulate", "static_constants", "TableTooLarge", "damped"]
+           "strip_compliance", "GroundTable", "tabulate", "static_constants", "TableTooLarge", "damped", "radial"]
 
 COMPONENTS = ("x", "y", "z")
 
@@ -237,7 +237,15 @@ def vertical_compliance(ground: Ground, wavenumber, frequency, *, source_depth=0
 
 
 def radial(arrays: dict, k: np.ndarray, omega: np.ndarray, *, stress: bool = False) -> np.ndarray:
-    """Kernel results in the radial frame on an (omega, k) grid: array (5 or 10, nf, nk), see the kernel module."""
+    """Kernel results in the radial frame on an (omega, k) grid: array (5 or 10, nf, nk) [m3 N-1].
+
+    ``arrays`` from :func:`kernel_arrays`; ``k`` radial wavenumbers [rad m-1]
+    and ``omega`` angular frequencies [rad s-1] (both 1-D, not checked here: the
+    callers validate them). Entries 0-4 are ``(G_rr, G_rz, G_zr, G_zz, G_tt)``,
+    the response at the receiver depth to a unit load at the source depth of
+    ``arrays`` (``[3]`` is :func:`vertical_compliance`'s ``G_zz``). The raw route of :func:`vertical_compliance` and
+    :func:`tgvkit.freefield.transfer` (which needs ``G_rz`` too).
+    """
     nres = _kg.N_OUT_STRESS if stress else _kg.N_OUT
     # repeated wavenumbers (a radial grid from hypot(beta, gamma), say) are solved once
     unique, inverse = np.unique(np.asarray(k, dtype=float), return_inverse=True)

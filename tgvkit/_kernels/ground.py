@@ -518,13 +518,15 @@ def _psv_forward(nl, nint, src, ws, scale, unit):
                 c[a, b] = v
                 y[i, a, b] = unit if (i == src and a == b) else 0.0
         if i >= 1:
-            # y_i -= L_i C_{i-1}^-1 y_{i-1}
-            for a in range(2):
-                for b in range(2):
-                    s = 0j
-                    for q in range(2):
-                        s += psv_blocks[i - 1][2 + a, q] * cinv[i - 1, q, b]
-                    tmp[a, b] = s
+            # y_i -= L_i C_{i-1}^-1 y_{i-1}; tmp = L C^-1 already holds from the condensation above, except
+            # below a thin layer, whose branch used tmp for the propagator's denominator
+            if ws.thin[i - 1] == 1:
+                for a in range(2):
+                    for b in range(2):
+                        s = 0j
+                        for q in range(2):
+                            s += psv_blocks[i - 1][2 + a, q] * cinv[i - 1, q, b]
+                        tmp[a, b] = s
             for a in range(2):
                 for b in range(2):
                     s2 = 0j

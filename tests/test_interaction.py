@@ -113,3 +113,28 @@ def test_bad_input(mk3):
     with pytest.raises(ValueError, match="must not contain 0 Hz"):
         tg.interaction.wheel_rail_forces(mk3, None, None, 10.0, [0.0, 5.0])
     assert interaction is tg.interaction
+
+
+def test_rail_receptance_from_a_kept_deflection():
+    # a study keeps the rail deflections at the union of its trains' separations; the receptance taken from
+    # them is the one computed for the train alone, and a deflection without a separation is refused
+    coach = tg.database.vehicle("Mk3 coach")
+    track, ground = tg.examples.seed000_track(), tg.examples.seed000_ground()
+    fe = np.array([2.0, 10.0, 40.0])
+    dx = tg.interaction.separations(coach)
+    assert dx.size == 9 and np.allclose(dx, -dx[::-1])  # 0, 2.6, 13.4, 16, 18.6 m both ways
+    table = tg.coupling.table_for(ground, *tg.interaction.table_coverage(coach, track, ground, 30.0, fe))
+    alone = tg.interaction.rail_receptance(coach, track, ground, 30.0, fe, table=table)
+    x = np.union1d(dx, [-7.0, 1.0, 33.0])
+    kept = tg.track.moving_loads(track, ground, 30.0, fe, x=x, table=table)
+    got = tg.interaction.rail_receptance(coach, track, ground, 30.0, fe, deflection=kept)
+    np.testing.assert_allclose(got.values, alone.values, rtol=1e-12, atol=1e-12 * np.abs(alone.values).max())
+    forces = tg.interaction.wheel_rail_forces(coach, track, ground, 30.0, fe, deflection=kept)
+    np.testing.assert_allclose(forces.values, tg.interaction.wheel_rail_forces(coach, track, ground, 30.0, fe,
+                                                                               table=table).values, rtol=1e-10)
+    with pytest.raises(ValueError, match="no x at the separations"):
+        tg.interaction.rail_receptance(coach, track, ground, 30.0, fe, deflection=kept.isel(x=slice(1, None)))
+    with pytest.raises(ValueError, match="same excitation frequencies"):
+        tg.interaction.rail_receptance(coach, track, ground, 30.0, fe[:2], deflection=kept)
+    with pytest.raises(ValueError, match="speed"):
+        tg.interaction.rail_receptance(coach, track, ground, 31.0, fe, deflection=kept)

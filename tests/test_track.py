@@ -441,3 +441,41 @@ def test_coupled_dispersion():
     assert peaks.size >= 1
     assert np.nanmin(np.abs(peaks[:, None] / ground_modes[None, :] - 1)) < 0.02
     assert ds["coupled_phase_velocity"].attrs["units"] == "m s-1"
+
+
+def test_moving_loads_is_moving_load_at_each_frequency():
+    # one pass over the rows of several load frequencies gives each one's moving_load (same table, same grids)
+    track, ground = tg.examples.seed000_track(), tg.examples.seed000_ground()
+    fe = np.array([0.0, 2.0, 50.0])
+    x = np.array([-16.0, -2.6, 0.0, 2.6, 16.0])
+    table = tg.track.ground_table(track, ground, 25.0, load_frequency=fe, x_extent=16.0)
+    both = tg.track.moving_loads(track, ground, 25.0, fe, x=x, table=table)
+    assert both["rail"].dims == ("excitation_frequency", "x") and both["rail"].attrs["units"] == "m N-1"
+    for n, f in enumerate(fe):
+        one = tg.track.moving_load(track, ground, 25.0, load_frequency=f, x=x, table=table)
+        for name in ("rail", "interface"):
+            np.testing.assert_allclose(both[name].values[n], one[name].values, rtol=1e-12,
+                                       atol=1e-12 * np.abs(one[name].values).max())
+    with pytest.raises(ValueError, match="method"):
+        tg.track.moving_loads(track, ground, 25.0, fe, x=x, method="fast")
+
+
+def test_harmonic_loads_need_few_graded_cells(monkeypatch):
+    # a harmonic load's integrand is bounded and smooth at beta = 0 (its nearest branch point is at
+    # |Omega| / (c_P + c)): the default grid grades only 8 halvings past that scale, and agrees with the full
+    # 30-cell grading to 1e-7 of the deflection (measured 1e-8) down to 0.25 Hz
+    track, ground = tg.examples.seed000_track(), tg.examples.seed000_ground()
+    fe = np.array([0.25, 3.0, 50.0])
+    x = np.array([0.0, 2.6, -16.0, 18.6])
+    table = tg.track.ground_table(track, ground, 25.0, load_frequency=fe, x_extent=18.6)
+    short = tg.track.moving_loads(track, ground, 25.0, fe, x=x, table=table)["rail"].values
+    n_short = [tg.track.default_wavenumbers(track, ground, 25.0, f, x_extent=18.6)[0].size for f in fe]
+    monkeypatch.setattr(tg.track, "GRADED_CELLS_PAST_BRANCH", 100)
+    full = tg.track.moving_loads(track, ground, 25.0, fe, x=x, table=table)["rail"].values
+    n_full = [tg.track.default_wavenumbers(track, ground, 25.0, f, x_extent=18.6)[0].size for f in fe]
+    assert all(a < b for a, b in zip(n_short, n_full))
+    err = np.abs(short - full).max(axis=1) / np.abs(full).max(axis=1)
+    assert err.max() < 1e-7
+    # a constant load keeps every cell (its integrand is logarithmic at beta = 0 on a half-space)
+    beta, weights = tg.track.default_wavenumbers(track, ground, 25.0, 0.0)
+    assert (np.abs(beta) < weights.max() / 2).sum() == 2 * tg.track.GRADED_CELLS

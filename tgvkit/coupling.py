@@ -385,6 +385,17 @@ def _beta_zero(ground, beta, omega, load, owner, *, all_zero_rows):
     return np.where(move, C.DOPPLER_STAND_IN, beta) if move.any() else beta
 
 
+#: the stride of :func:`_interleaved`
+INTERLEAVE_STRIDE = 64
+
+
+def _interleaved(n):
+    """A permutation of range(n) taking every INTERLEAVE_STRIDE-th row in turn (rows 0, 64, 128, ..., 1, 65,
+    ...): any contiguous block of it samples the whole range."""
+    return np.concatenate([np.arange(j, n, INTERLEAVE_STRIDE) for j in range(min(INTERLEAVE_STRIDE, n))]) \
+        if n else np.arange(0)
+
+
 def strip_integral(ground: Ground, beta, omega, half_width: float, *, load="vertical", static_only=None,
                    table=None, refinement=1.0) -> np.ndarray:
     """The strip compliance at paired rows ``(beta_i, omega_i)`` [rad m-1, rad s-1] (the work of
@@ -405,25 +416,43 @@ def strip_integral(ground: Ground, beta, omega, half_width: float, *, load="vert
     beta = np.ascontiguousarray(_beta_zero(ground, beta, omega, load, "strip_integral", all_zero_rows=True))
     table = _ground_table(table, ground, 0.0)
     ground = damped(ground)
-    edges, steps = strip_quadrature(ground, beta, omega, b, refinement=refinement, graded=mode != 1)
-    if static_only is not None and load != "rocking":
-        edges[np.asarray(static_only, dtype=bool)] = 0.0
+    # the rows that keep only their static part need no quadrature (nor its cost check): remainder 0
+    summed = (np.ones(beta.size, dtype=bool) if static_only is None or load == "rocking"
+              else ~np.broadcast_to(np.asarray(static_only, dtype=bool), beta.shape))
+    rows = np.flatnonzero(summed)
+    if rows.size < beta.size:
+        # the static rows' quadratures are not needed, but refused if one would be too costly (a load far
+        # faster than the ground's waves, where the static part would not be the whole): their costliest
+        # rows, the highest |omega| and |beta|, are checked
+        static = np.flatnonzero(~summed)
+        probe = np.unique(static[[np.argmax(np.abs(omega[static])), np.argmax(np.abs(beta[static]))]])
+        strip_quadrature(ground, beta[probe], omega[probe], b, refinement=refinement)
     a_zz, _, a_rr, a_tt = (np.broadcast_to(c, beta.shape) for c in static_constants(ground, omega))
-    a_rows = np.zeros((beta.size, 2), dtype=np.complex128)
-    if load == "lateral":
-        a_rows[:, 0], a_rows[:, 1] = a_rr, a_tt
-    else:
-        a_rows[:, 0] = a_zz
-    if table is not None:
-        _check_cover(table, beta, omega, edges)
-    out = np.empty(beta.size, dtype=np.complex128)
-    args, _ = _arrays(ground)
-    _kc.strip_remainder(beta, omega, b, mode, a_rows, np.ascontiguousarray(edges), np.ascontiguousarray(steps),
-                        *args, *_table_args(table), out)
+    out = np.zeros(beta.size, dtype=np.complex128)
+    gamma_end = np.zeros(beta.size)
+    if rows.size:
+        # the kernel shares its rows among the threads in contiguous blocks, and the costly rows (near
+        # beta = 0, over the poles) lie together: the rows go in an interleaved order, so that each block
+        # holds some of each
+        rows = rows[_interleaved(rows.size)]
+        b_rows, w_rows = beta[rows], omega[rows]
+        edges, steps = strip_quadrature(ground, b_rows, w_rows, b, refinement=refinement, graded=mode != 1)
+        a_rows = np.zeros((rows.size, 2), dtype=np.complex128)
+        if load == "lateral":
+            a_rows[:, 0], a_rows[:, 1] = a_rr[rows], a_tt[rows]
+        else:
+            a_rows[:, 0] = a_zz[rows]
+        if table is not None:
+            _check_cover(table, b_rows, w_rows, edges)
+        args, _ = _arrays(ground)
+        part = np.empty(rows.size, dtype=np.complex128)
+        _kc.strip_remainder(b_rows, w_rows, b, mode, a_rows, np.ascontiguousarray(edges),
+                            np.ascontiguousarray(steps), *args, *_table_args(table), part)
+        out[rows], gamma_end[rows] = part, edges[:, -1]
     if load == "rocking":
         # the tail beyond gamma_max: G_zz ~ A / gamma and |Q|^2 ~ 2 / gamma^2 on average give A / gamma_max^2
         # (1/pi), with the work-equivalent rotation's factor 9 / (4 b^4) (see strip_compliance)
-        return 9 / (4 * b**4) * (out + a_zz / (np.pi * edges[:, -1] ** 2))
+        return 9 / (4 * b**4) * (out + a_zz / (np.pi * gamma_end**2))
     # the static parts in closed form, u = |beta| b: (1/pi) int_0^inf sinc(gamma b) / k d gamma = Phi(u) / (pi u)
     # with Phi(u) = int_0^u K0; the beta^2 / k^3 and gamma^2 / k^3 parts are Phi / u - K0(u) and K0(u)
     u = np.abs(beta) * b

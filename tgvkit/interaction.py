@@ -31,11 +31,12 @@ from ._labels import coord, stamp
 from .contact import hertz_stiffness
 from .coupling import note_floor, table_for
 from .params import Ground, Train, Vehicle
-from .track import moving_load, progress
+from .track import moving_loads
 from .track import table_coverage as track_table_coverage
 from .vehicle import assemble, bogie_rows, suspension_stiffness
 
-__all__ = ["as_train", "table_coverage", "train_receptance", "rail_receptance", "wheel_rail_forces", "vehicle_response"]
+__all__ = ["as_train", "table_coverage", "train_receptance", "separations", "rail_receptance", "wheel_rail_forces",
+           "vehicle_response"]
 
 
 def as_train(train) -> Train:
@@ -141,7 +142,14 @@ def table_coverage(train, track, ground, speed, excitation_frequency) -> list:
                                  x_extent=max(float(np.abs(dx).max()), 1.0))
 
 
-def rail_receptance(train, track, ground, speed, excitation_frequency, *, table=None) -> xr.DataArray:
+def separations(train) -> np.ndarray:
+    """The distinct wheelset separations ``a_k - a_l`` of a train [m] (sorted): the positions at which
+    :func:`rail_receptance` needs the rail's deflection under a moving load."""
+    return _separations(as_train(train))[0]
+
+
+def rail_receptance(train, track, ground, speed, excitation_frequency, *, table=None,
+                    deflection=None) -> xr.DataArray:
     """The rail receptance between the train's wheelsets in the moving frame [m N-1].
 
     ``A[k, l] = w(a_k - a_l)``: the rail displacement at wheelset k due to a
@@ -150,6 +158,12 @@ def rail_receptance(train, track, ground, speed, excitation_frequency, *, table=
     the load). For a stationary train it is symmetric (the moving-frame
     response of a stationary load is even); a moving one is not.
     ``track=None`` is a rigid rail (A = 0).
+
+    The deflections at every excitation frequency are computed in one pass
+    (:func:`tgvkit.track.moving_loads`). ``deflection``: such a result at
+    these excitation frequencies and this speed whose ``x`` holds every
+    separation of the train (:func:`separations`), when at hand: a study
+    keeps one for all its trains, which share it whatever their geometry.
 
     Returns
     -------
@@ -164,12 +178,14 @@ def rail_receptance(train, track, ground, speed, excitation_frequency, *, table=
     out = np.zeros((fe.size, nw, nw), dtype=complex)
     if track is not None:
         dx, inverse = _separations(train)
-        if ground is not None and table is None and fe.size > 2:
-            table = table_for(ground, *table_coverage(train, track, ground, c, fe))
-        for n, f in enumerate(progress(fe, "rail receptance")):
-            w = moving_load(track, ground, c, load_frequency=f, x=dx, table=table,
-                                   method="tabulated" if table is not None else "direct")["rail"].values
-            out[n] = w[inverse].reshape(nw, nw)
+        if deflection is None:
+            if ground is not None and table is None and fe.size > 2:
+                table = table_for(ground, *table_coverage(train, track, ground, c, fe))
+            w = moving_loads(track, ground, c, fe, x=dx, table=table,
+                             method="tabulated" if table is not None else "direct")["rail"].values
+        else:
+            w = _deflection_at(deflection, fe, dx, c)
+        out[:] = w[:, inverse].reshape(fe.size, nw, nw)
     da = xr.DataArray(out, dims=("excitation_frequency", "wheelset", "wheelset_load"),
                       coords={"excitation_frequency": coord("excitation_frequency", fe),
                               "wheelset": coord("wheelset", np.arange(1, nw + 1)),
@@ -181,13 +197,34 @@ def rail_receptance(train, track, ground, speed, excitation_frequency, *, table=
     return note_floor(da, ground)
 
 
+def _deflection_at(deflection, fe, dx, speed):
+    """The rail deflection of a :func:`tgvkit.track.moving_loads` result at (fe, dx), refusing one that does
+    not hold them."""
+    if not hasattr(deflection, "coords") or "rail" not in deflection or "x" not in deflection.coords:
+        raise TypeError("deflection must be a tgvkit.track.moving_loads Dataset")
+    have_fe = deflection["excitation_frequency"].values
+    if have_fe.shape != fe.shape or not np.allclose(have_fe, fe, rtol=1e-12, atol=0.0):
+        raise ValueError("deflection must be at the same excitation frequencies")
+    got = deflection.attrs.get("speed")
+    if got is not None and not np.isclose(float(got), speed, rtol=1e-12):
+        raise ValueError(f"deflection is at speed {float(got):g} m/s, not {speed:g} m/s")
+    xs = deflection["x"].values
+    at = np.searchsorted(xs, dx)
+    at = np.clip(at, 0, xs.size - 1)
+    hit = np.abs(xs[at] - dx) <= 1e-9 * max(1.0, float(np.abs(dx).max()))
+    if not np.all(hit):
+        raise ValueError(f"deflection has no x at the separations {dx[~hit][:4].tolist()} m (x must be sorted "
+                         "and hold every separation of the train: tgvkit.interaction.separations)")
+    return deflection["rail"].values[:, at]
+
+
 def _contact_flexibility(train) -> np.ndarray:
     loads = train.wheelset_loads
     radii = [train.vehicles[m[0][0]].wheel_radius for m in train.wheelset_members]
     return np.array([1.0 / hertz_stiffness(p, r) for p, r in zip(loads, radii)])
 
 
-def _solve(train, track, ground, speed, excitation_frequency, table):
+def _solve(train, track, ground, speed, excitation_frequency, table, deflection=None):
     train = as_train(train)
     c = _validate.positive("wheel_rail_forces", "speed", speed)
     fe = _validate.frequencies("excitation_frequency", excitation_frequency, allow_zero=False)
@@ -195,7 +232,7 @@ def _solve(train, track, ground, speed, excitation_frequency, table):
         raise ValueError("excitation_frequency must be > 0 [Hz] (an irregularity met at speed c > 0)")
     if ground is not None and not isinstance(ground, Ground):
         raise TypeError(f"ground must be a Ground or None; got {type(ground).__name__}")
-    a_rail = rail_receptance(train, track, ground, c, fe, table=table).values
+    a_rail = rail_receptance(train, track, ground, c, fe, table=table, deflection=deflection).values
     omega = 2 * np.pi * fe
     reduced, t, basis, offsets = _dynamic(train, omega)
     x = np.linalg.solve(reduced, np.broadcast_to(t.T, (fe.size,) + t.T.shape))
@@ -210,7 +247,8 @@ def _solve(train, track, ground, speed, excitation_frequency, table):
     return train, c, fe, forces, q_full, offsets
 
 
-def wheel_rail_forces(train, track, ground, speed, excitation_frequency, *, table=None) -> xr.DataArray:
+def wheel_rail_forces(train, track, ground, speed, excitation_frequency, *, table=None,
+                      deflection=None) -> xr.DataArray:
     """Dynamic wheel-rail forces due to a rail irregularity of unit amplitude [N m-1].
 
     Parameters
@@ -225,6 +263,8 @@ def wheel_rail_forces(train, track, ground, speed, excitation_frequency, *, tabl
         Omega / 2 pi [Hz], > 0; the irregularity's wavenumber is ``2 pi f / c``.
     table : GroundTable, optional
         For the rail receptances (one is made for more than two frequencies).
+    deflection : xarray.Dataset, optional
+        The rail deflections for the receptances, when at hand (see :func:`rail_receptance`).
 
     Returns
     -------
@@ -234,7 +274,7 @@ def wheel_rail_forces(train, track, ground, speed, excitation_frequency, *, tabl
         coordinates ``axle_load`` (the quasi-static loads [N]) and
         ``position`` (the wheelsets' positions at t = 0 [m]).
     """
-    train, c, fe, forces, _, _ = _solve(train, track, ground, speed, excitation_frequency, table)
+    train, c, fe, forces, _, _ = _solve(train, track, ground, speed, excitation_frequency, table, deflection)
     nw = train.number_of_wheelsets
     da = xr.DataArray(forces, dims=("excitation_frequency", "wheelset"),
                       coords={"excitation_frequency": coord("excitation_frequency", fe),

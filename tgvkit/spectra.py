@@ -173,7 +173,8 @@ def load_spectrum(track, ground, speed, load_frequency, frequency, offset=(0.0,)
 
 
 def displacement_spectra(train, track, ground, speed, excitation_frequency, frequency, offset, *, x=0.0, depth=0.0,
-                         amplitude=1e-4, table=None, method="auto", forces=None, receptance=None) -> xr.Dataset:
+                         amplitude=1e-4, table=None, method="auto", forces=None, receptance=None,
+                         transfers=None) -> xr.Dataset:
     """Doppler displacement spectra of the rail, the interface and the ground at a fixed point (TGV output 3).
 
     Parameters
@@ -204,6 +205,11 @@ def displacement_spectra(train, track, ground, speed, excitation_frequency, freq
         excitation frequencies and the track's
         :func:`tgvkit.track.wavenumber_receptance` of the Doppler rows, when
         already at hand (neither depends on the offsets): a study passes them.
+    transfers : dict, optional
+        :func:`transfer` of this case's Doppler rows (``beta`` of
+        :func:`doppler_wavenumber` for every excitation frequency, then every
+        frequency, flattened) at ``offset``, when at hand: it depends on neither
+        the train nor the irregularity, so a study keeps it for all its trains.
 
     Returns
     -------
@@ -228,7 +234,7 @@ def displacement_spectra(train, track, ground, speed, excitation_frequency, freq
     omega_e = 2 * np.pi * fe
     omega = np.broadcast_to(2 * np.pi * f[None, :], (fe.size, f.size))
     beta = doppler_wavenumber(omega_e[:, None], omega, c)
-    if ground is not None and table is None:
+    if ground is not None and table is None and (transfers is None or (forces is None and (~static).any())):
         # one surface table for the wheel-rail forces and the transfer
         from .interaction import table_coverage as forces_coverage
 
@@ -243,8 +249,16 @@ def displacement_spectra(train, track, ground, speed, excitation_frequency, freq
         elif not np.array_equal(forces["excitation_frequency"].values, fe[~static]):
             raise ValueError("forces must be wheel_rail_forces at the nonzero excitation frequencies")
         loads[~static] = amp * forces.values
-    tr = transfer(track, ground, beta.ravel(), omega.ravel(), ys, depth=depth, table=table, method=method,
-                  receptance=receptance)
+    if transfers is None:
+        tr = transfer(track, ground, beta.ravel(), omega.ravel(), ys, depth=depth, table=table, method=method,
+                      receptance=receptance)
+    else:
+        tr = transfers
+        if (not isinstance(tr, dict) or not {"rail", "interface", "u", "v", "w"} <= set(tr)
+                or np.shape(tr["w"]) != (beta.size, ys.size) or np.shape(tr["rail"]) != (beta.size,)):
+            raise ValueError("transfers must be tgvkit.spectra.transfer of this case's Doppler rows "
+                             f"({fe.size} excitation x {f.size} frequencies = {beta.size} rows) at its {ys.size} "
+                             "offsets")
     phase = np.exp(1j * beta[..., None] * (x0 - a[None, None, :]))  # (fe, f, wheelset)
     weight = np.einsum("efl,el->ef", phase, loads) / c
     shape = (fe.size, f.size)

@@ -52,7 +52,7 @@ from ._labels import coord, stamp
 from .ground import GridWarning, GroundTable
 from .params import BallastedTrack, EmbankmentTrack, Ground, LateralTrack, SlabTrack, TorsionalTrack
 
-__all__ = ["dynamic_stiffness", "wavenumber_receptance", "receptance", "moving_load", "ground_response", "ground_table",
+__all__ = ["dynamic_stiffness", "wavenumber_receptance", "receptance", "moving_load", "moving_loads", "ground_response", "ground_table",
            "train_ground_response", "wavenumber_ground_response", "table_coverage", "strip_load", "decoupled_wavenumber", "progress",
            "critical_speed", "crossing", "rail_deflection", "dispersion", "free_wavenumbers",
            "winkler_critical_speed", "embankment_stiffness", "default_wavenumbers", "support_loss_factor"]
@@ -349,7 +349,16 @@ def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_exten
     if graded is None:
         graded = ground is not None
     if graded:
-        edges = step * GRADING ** np.arange(GRADED_CELLS + 1)
+        cells = GRADED_CELLS
+        if load_frequency != 0 and ground is not None:
+            # a harmonic load's integrand is bounded at beta = 0 and smooth out to its nearest branch point,
+            # the fastest compression wave's |beta| = |Omega| / (c_P + c): the cells need only reach a few
+            # halvings below that scale (8 cells past it: 1e-8 of the rail deflection against 30 cells, at
+            # 0.25-120 Hz on the seed 000 track and ground)
+            scale = omega / (ground.max_compression_wave_speed + speed)
+            cells = int(np.clip(np.ceil(np.log2(max(step / scale, 1.0))) + GRADED_CELLS_PAST_BRANCH, 0,
+                                GRADED_CELLS))
+        edges = step * GRADING ** np.arange(cells + 1)
         graded = np.concatenate([np.sqrt(edges[:-1] * edges[1:]), [edges[-1] / 2]])
         graded_w = np.concatenate([edges[:-1] - edges[1:], [edges[-1]]])
         half = np.concatenate([graded[::-1], half[1:]])
@@ -360,6 +369,8 @@ def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_exten
 #: the cells next to beta = 0 of :func:`default_wavenumbers` on a ground: widths step * GRADING^j
 GRADING = 0.5
 GRADED_CELLS = 30
+#: for a harmonic load, the halvings of the step past the scale of its nearest branch point (see there)
+GRADED_CELLS_PAST_BRANCH = 8
 
 
 def _check_grid(track, beta, step, extent):
@@ -395,8 +406,13 @@ def progress(values, what):
 
 def _to_space(values, beta, weights, x):
     """(1/2 pi) sum values(beta) exp(i beta x) d beta over the midpoint grid (cell widths ``weights``)."""
-    phase = np.exp(1j * np.outer(x, beta))
-    return phase @ (values * weights).T / (2 * np.pi)
+    arg = np.outer(x, beta)
+    # (real cos and sin of the phase and real products: numpy's complex exp and a complex matrix cost
+    # several times more)
+    vw = (values * weights).T / (2 * np.pi)
+    vr, vi = np.ascontiguousarray(vw.real), np.ascontiguousarray(vw.imag)
+    cos, sin = np.cos(arg), np.sin(arg)
+    return (cos @ vr - sin @ vi) + 1j * (cos @ vi + sin @ vr)
 
 
 def table_coverage(track, ground, speed, *, load_frequency=0.0, x_extent=40.0, wavenumbers=None, transfer=False,
@@ -549,6 +565,88 @@ def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers
         ds = ds.isel(speed=0)
     ds.attrs["method"] = "tabulated" if table is not None else "direct"
     ds = stamp(ds, track=track, ground=ground if ground is not None else "rigid", load_frequency=f)
+    return coupling.note_floor(ds, ground)
+
+
+#: rows of :func:`moving_loads` solved per pass (bounds the strip quadrature's segment arrays, ~1 kB a row)
+MOVING_LOADS_CHUNK = 50_000
+
+
+def moving_loads(track, ground, speed, load_frequency, *, x=None, method="auto", table=None) -> xr.Dataset:
+    """:func:`moving_load` at several load frequencies and one speed, their wavenumber rows solved in one pass.
+
+    Each load frequency keeps its own default grid (:func:`default_wavenumbers`
+    for the extent of ``x``) and its result is that of :func:`moving_load`
+    with the same table (``tests/test_track.py`` checks 1e-12); the rows of
+    all of them go through the strip integrals together, which saves the
+    per-call work of many small calls (a train's rail receptances at the
+    excitation frequencies of seed 000's output 4 are 95 of them).
+
+    Parameters
+    ----------
+    track, ground, x, table :
+        As for :func:`moving_load`.
+    speed : float
+        Load speed c [m s-1], >= 0.
+    load_frequency : array_like
+        Omega / 2 pi [Hz], a 1-D sequence.
+    method : {"auto", "direct", "tabulated"}
+        As for :func:`moving_load`; ``"auto"`` tabulates for more than two load frequencies.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``rail`` and ``interface``, complex [m N-1], dims (``excitation_frequency``, ``x``): the load
+        frequencies are the coordinate's values (MODEL.md's fixed name for a frequency of excitation).
+    """
+    _check(track, ground)
+    c = _validate.positive("moving_loads", "speed", speed, allow_zero=True)
+    freqs = _validate.frequencies("moving_loads.load_frequency", load_frequency)
+    xs = np.arange(-160, 161) * 0.25 if x is None else _validate.array("moving_loads.x", x)
+    extent = max(float(np.abs(xs).max()), 1.0)
+    if method not in ("auto", "direct", "tabulated"):
+        raise ValueError(f"method must be 'auto', 'direct' or 'tabulated'; got {method!r}")
+    if table is not None and not isinstance(table, GroundTable):
+        raise TypeError(f"table must be a GroundTable; got {type(table).__name__}")
+    grids = [default_wavenumbers(track, ground, c, f, x_extent=extent, graded=ground is not None) for f in freqs]
+    n_rows = sum(g[0].size for g in grids)
+    _validate.memory("moving_loads", f"the phase matrices of {xs.size} positions x by {n_rows} wavenumbers",
+                     16.0 * xs.size * max(g[0].size for g in grids))
+    _validate.memory("moving_loads", f"the track's response on {n_rows} wavenumber rows", 64.0 * n_rows)
+    for f in np.unique(freqs):
+        _warn_real_poles("moving_loads", track, ground, [c], f)
+    if ground is not None and table is None and (method == "tabulated" or (method == "auto" and freqs.size > 2)):
+        with _warnings_once():
+            table = coupling.table_for(ground, *[_table_range(track, ground, beta, 2 * np.pi * f - beta * c,
+                                                              np.max(weights))
+                                                 for f, (beta, weights) in zip(freqs, grids)])
+    if method == "direct":
+        table = None
+    beta_all = np.concatenate([g[0] for g in grids])
+    omega_all = np.concatenate([2 * np.pi * f - g[0] * c for f, g in zip(freqs, grids)])
+    rec = {"rail": np.empty(n_rows, dtype=complex), "interface": np.empty(n_rows, dtype=complex)}
+    with _warnings_once():
+        for start in range(0, n_rows, MOVING_LOADS_CHUNK):
+            part = slice(start, start + MOVING_LOADS_CHUNK)
+            got = wavenumber_receptance(track, ground, beta_all[part], omega_all[part], table=table)
+            rec["rail"][part], rec["interface"][part] = got["rail"], got["interface"]
+    rail = np.empty((freqs.size, xs.size), dtype=complex)
+    inter = np.empty_like(rail)
+    start = 0
+    for n, (beta, weights) in enumerate(grids):
+        rows = slice(start, start + beta.size)
+        rail[n] = _to_space(rec["rail"][rows], beta, weights, xs)
+        inter[n] = _to_space(rec["interface"][rows], beta, weights, xs)
+        start += beta.size
+    units, what = _output_labels(track)
+    ds = xr.Dataset(
+        {"rail": (("excitation_frequency", "x"), rail, {"units": units, "long_name": f"rail {what}"}),
+         "interface": (("excitation_frequency", "x"), inter, {"units": units,
+                                                              "long_name": f"track-ground interface {what}"})},
+        coords={"excitation_frequency": coord("excitation_frequency", freqs), "x": coord("x", xs)},
+    )
+    ds.attrs["method"] = "tabulated" if table is not None else "direct"
+    ds = stamp(ds, track=track, ground=ground if ground is not None else "rigid", speed=c)
     return coupling.note_floor(ds, ground)
 
 

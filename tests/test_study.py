@@ -87,3 +87,156 @@ def test_rigid_foundation_needs_no_table():
     assert s.table() is None
     s.wheel_rail_forces()
     assert s.table_builds == 0
+
+
+# ---------------------------------------------------------------------------- a study's inputs from a user
+
+def test_inputs_by_name():
+    assert tg.study.train("mk3 COACH") == tg.database.train("Mk3 coach")
+    assert tg.study.train("Thalys").number_of_wheelsets == 26
+    assert tg.study.vehicle("Mk3 coach") == tg.database.vehicle("Mk3 coach")
+    assert tg.study.track("seed000") == tg.examples.seed000_track()
+    assert tg.study.track("Seed 003") == tg.timedomain.seed003_track()  # the time-domain tracks too
+    assert tg.study.ground("seed000") == tg.examples.seed000_ground()
+    assert tg.study.ground(None) is None  # a rigid foundation
+    # objects pass as they are; a vehicle becomes a one-vehicle train
+    track = tg.examples.traincritspeed_track()
+    assert tg.study.track(track) is track
+    coach = tg.database.vehicle("Mk3 coach")
+    assert tg.study.train(coach).vehicles == (coach,)
+
+
+@pytest.mark.parametrize("kind, obj", [
+    ("train", tg.database.train("Thalys")),
+    ("vehicle", tg.timedomain.seed002_wagon(damper=True)),  # a suspension with a damper curve
+    ("track", tg.examples.seed000_track()),
+    ("track", tg.timedomain.seed004_track()),
+    ("ground", tg.examples.seed004_ground()),
+])
+def test_inputs_as_dicts_and_yaml_round_trip(kind, obj, tmp_path):
+    import json
+
+    import yaml
+
+    function = getattr(tg.study, kind)
+    plain = tg.study.to_plain(obj)
+    assert plain["class"] == type(obj).__name__
+    data = json.loads(json.dumps(plain))  # plain data: what a notebook parameter or a JSON file carries
+    assert function(data) == obj
+    path = tmp_path / f"{kind}.yaml"
+    path.write_text(yaml.safe_dump(data))
+    assert function(path) == obj  # a path
+    assert function(str(path)) == obj  # a path as a string
+    assert function(yaml.safe_dump(data)) == obj  # YAML text
+    assert function(yaml.safe_dump(data, default_flow_style=True).strip()) == obj  # one line, flow style
+
+
+def test_a_yaml_file_may_hold_a_name_and_a_scenario_takes_every_form(tmp_path):
+    path = tmp_path / "ground.yml"
+    path.write_text("seed003\n")
+    assert tg.study.ground(path) == tg.examples.seed003_ground()
+    track = tmp_path / "track.yaml"
+    track.write_text("'seed 000'  # a name, quoted or not\n")
+    s = tg.Scenario(tg.study.to_plain(tg.database.vehicle("Mk3 coach")), str(track), path, speeds=[10.0])
+    assert s.track == tg.examples.seed000_track() and s.ground == tg.examples.seed003_ground()
+    # a name stays a name in to_dict; what a file or a dict held is written out as parameters
+    d = s.to_dict()
+    assert d["track"]["class"] == "BallastedTrack" and d["ground"]["class"] == "Ground"
+    assert tg.Scenario.from_dict(d).to_dict() == d
+
+
+def test_unknown_names_list_the_names():
+    with pytest.raises(ValueError, match="'seed000'.*'traincritspeed'.*'seed003'.*'seed004'") as err:
+        tg.study.track("ballast")
+    assert "unknown example track 'ballast'" in str(err.value)
+    with pytest.raises(ValueError, match="'seed000'.*'seed003'.*'seed004'.*'traincritspeed-half-space'"):
+        tg.study.ground("clay")
+    # a database name: a KeyError (as before) and a ValueError whose message reads as written (not quoted)
+    with pytest.raises(tg.database.NotFoundError) as err:
+        tg.study.train("Thalis")
+    assert isinstance(err.value, KeyError) and isinstance(err.value, ValueError)
+    message = str(err.value)
+    assert message.startswith("no train or vehicle named 'Thalis' in the database; closest: 'Thalys'")
+    assert "the names: " in message and "'Mk3 coach'" in message and "'Shimms wagon (laden)'" in message
+    with pytest.raises(KeyError, match="no vehicle named 'x'.*the names: .*'Mk3 coach'"):
+        tg.study.vehicle("x")
+    with pytest.raises(ValueError, match="the names"):
+        tg.Scenario("x", "seed000", "seed000", speeds=[10.0])
+
+
+def test_wrong_inputs_say_what_is_accepted(tmp_path):
+    with pytest.raises(TypeError, match="track must be a BallastedTrack, .* a name, a dict of parameters"):
+        tg.study.track(3.5e8)
+    with pytest.raises(TypeError, match="ground must be a Ground, an example.s name or None"):
+        tg.study.ground(["seed000"])
+    with pytest.raises(TypeError, match="train must be a Train, a Vehicle"):
+        tg.Scenario(42, "seed000", "seed000", speeds=[10.0])
+    with pytest.raises(TypeError, match="the dict describes a Ground; track must be"):
+        tg.study.track(tg.study.to_plain(tg.examples.seed000_ground()))
+    with pytest.raises(ValueError, match="needs a 'class' key"):
+        tg.study.ground({"layers": [], "base": {}})
+    with pytest.raises(FileNotFoundError, match="no YAML file"):
+        tg.study.ground(tmp_path / "missing.yaml")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("- 1\n- 2\n")
+    with pytest.raises(ValueError, match="must hold a name or a mapping"):
+        tg.study.track(bad)
+    with pytest.raises(ValueError, match="unknown parameter class 'Tram'"):
+        tg.study.train({"class": "Tram"})
+
+
+def test_a_train_change_reuses_the_deflections_and_the_transfer(monkeypatch):
+    # the rail deflections under moving loads and the transfer of the Doppler rows do not depend on the
+    # train: a scenario prepared for two trains gives the second one's spectra without computing either
+    # again, equal to those of a scenario of its own
+    fe, f = np.array([2.0, 8.0, 30.0]), np.array([4.0, 12.0, 40.0])
+    irr = {"model": "fra", "roughness": "low"}
+    base = tg.Scenario("Mk3 coach", "seed000", "seed000", speeds=[30.0], frequencies=f, excitation_frequencies=fe,
+                       offsets=[5.0, 10.0], irregularity=irr)
+    base.prepare(trains=["ICE central car"])
+    calls = {"moving_loads": 0, "transfer": 0}
+    for module, name in ((tg.track, "moving_loads"), (tg.spectra, "transfer")):
+        original = getattr(module, name)
+
+        def counted(*args, _original=original, _name=name, **kwargs):
+            calls[_name] += 1
+            return _original(*args, **kwargs)
+
+        monkeypatch.setattr(module, name, counted)
+    other = base.with_changes(train="ICE central car")
+    got = other.power_spectra()
+    forces = other.wheel_rail_forces()
+    assert calls == {"moving_loads": 0, "transfer": 0}
+    monkeypatch.undo()
+    alone = tg.Scenario("ICE central car", "seed000", "seed000", speeds=[30.0], frequencies=f,
+                        excitation_frequencies=fe, offsets=[5.0, 10.0], irregularity=irr)
+    for name in ("rail_velocity_psd", "w_velocity_psd"):
+        np.testing.assert_allclose(got[name].values, alone.power_spectra()[name].values, rtol=1e-9)
+    np.testing.assert_allclose(forces.values, alone.wheel_rail_forces().values, rtol=1e-9)
+    # a vehicle with separations the store lacks, within its extent: only those are computed (on the same
+    # grids) and merged
+    am96 = base.with_changes(train="AM96 HVB")
+    before = base._shared[("deflection", 30.0, tuple(fe.tolist()))]["x"].size
+    np.testing.assert_allclose(am96.wheel_rail_forces().values,
+                               tg.interaction.wheel_rail_forces(tg.database.train("AM96 HVB"), base.track,
+                                                                base.ground, 30.0, fe).values, rtol=1e-9)
+    merged = base._shared[("deflection", 30.0, tuple(fe.tolist()))]["x"].values
+    assert merged.size > before and np.all(np.diff(merged) > 0)
+    # a train whose separations the store lacks extends it (one more moving_loads pass), and is right too
+    longer = base.with_changes(train="Thalys")
+    thalys = tg.interaction.wheel_rail_forces(tg.database.train("Thalys"), base.track, base.ground, 30.0, fe)
+    np.testing.assert_allclose(longer.wheel_rail_forces().values, thalys.values, rtol=1e-9,
+                               atol=1e-9 * np.abs(thalys.values).max())
+
+
+def test_yaml_numbers_without_a_sign_in_the_exponent_are_numbers():
+    # PyYAML (YAML 1.1) keeps 3.5e8 a string; a user's file is read with the YAML 1.2 rule
+    text = ("{class: EmbankmentTrack, rail_mass: 60.0, rail_bending_stiffness: 6.3e6, rail_loss_factor: 0.01, "
+            "pad_stiffness: 3.5e8, pad_loss_factor: 0.15, sleeper_mass: 245.0, ballast_mass: 600.0, "
+            "ballast_stiffness: 1.5e8, ballast_loss_factor: 1.0, half_width: 1.35, embankment_top_half_width: 1.0, "
+            "embankment_height: 2.0, embankment_youngs_modulus: 1e8, embankment_density: 1900.0, "
+            "embankment_loss_factor: 0.1}")
+    got = tg.study.track(text)
+    assert isinstance(got, tg.EmbankmentTrack) and got.embankment_youngs_modulus == 1e8
+    assert got.pad_stiffness == 3.5e8 and isinstance(got.rail_bending_stiffness, float)
+    assert tg.study.track(got) is got

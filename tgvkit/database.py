@@ -29,11 +29,24 @@ from . import vehicle as _vehicle
 from .contact import hertz_stiffness
 from .params import Suspension, Train, Vehicle
 
-__all__ = ["ASSUMED_WHEEL_RADIUS", "DatabaseError", "load", "path", "train", "trains", "vehicle", "vehicles"]
+__all__ = ["ASSUMED_WHEEL_RADIUS", "DatabaseError", "NotFoundError", "load", "path", "train", "trains", "vehicle",
+           "vehicles"]
 
 
 class DatabaseError(ValueError):
     """A database entry is malformed; the message names the entry and the key."""
+
+
+class NotFoundError(DatabaseError, KeyError):
+    """No entry of that name; the message gives the closest names and lists them all.
+
+    A ``ValueError`` (as a :class:`DatabaseError`) and a ``KeyError`` (what the
+    lookups raised before); its message reads as written, not quoted as a
+    ``KeyError``'s would be.
+    """
+
+    def __str__(self):
+        return str(self.args[0]) if self.args else ""
 
 
 #: Wheel (rolling) radius [m] given to a vehicle whose source prints none: the Mk3 coach's, seed 000
@@ -445,13 +458,15 @@ def _lookup(table: dict, name: str, what: str):
         lowered = _key(name)
         close = [k for k in table if lowered in _key(k)][:5]
     hint = f"; closest: {', '.join(repr(c) for c in close)}" if close else ""
-    raise KeyError(f"no {what} named {name!r} in the database{hint}")
+    raise NotFoundError(f"no {what} named {name!r} in the database{hint}; the names: "
+                        f"{', '.join(repr(k) for k in table)}")
 
 
 def vehicle(name: str, path=None) -> Vehicle:
     """The :class:`~tgvkit.Vehicle` of a database entry, by name in any case and spacing.
 
-    ``KeyError`` lists the closest names; ``TypeError`` if ``name`` is not a string.
+    :class:`NotFoundError` (a ``KeyError`` and a ``ValueError``) gives the closest names and lists them all;
+    ``TypeError`` if ``name`` is not a string.
     """
     _check_name("vehicle", name)
     entries, _ = _load(path, "vehicle", "path")

@@ -8,6 +8,14 @@ every call of the study (:func:`tgvkit.coupling.coverage` decides what that
 is), and passes it to each call: repeated calls, other offsets, another
 irregularity, a new speed or stiffness cost the table once.
 
+A study's train, track and ground come from the user in any of the forms that
+:func:`train`, :func:`vehicle`, :func:`track` and :func:`ground` accept (the
+notebooks' parameters go through them too): the object itself, a name (from
+the database or :mod:`tgvkit.examples`), a dict of parameters in the plain
+form of :func:`to_plain` (what :meth:`Scenario.to_dict` writes), or a YAML
+file or text of such a dict. An unknown name raises an error that lists the
+names.
+
 >>> import tgvkit as tg
 >>> s = tg.Scenario("Mk3 coach", "seed000", "seed000", speeds=[25.0, 83.0])   # doctest: +SKIP
 >>> s.moving_load(x=[0.0])                                                     # doctest: +SKIP
@@ -16,26 +24,39 @@ irregularity, a new speed or stiffness cost the table once.
 from __future__ import annotations
 
 import dataclasses
+import os
+from pathlib import Path
 
 import numpy as np
+import xarray as xr
 
-from . import _validate, coupling, examples, interaction, params, spectra, track
+from . import _validate, coupling, examples, interaction, params, spectra
+from . import constants as C
+from . import track as _track_model
 from ._labels import to_plain
 
-__all__ = ["Scenario", "from_plain"]
+__all__ = ["Scenario", "from_plain", "to_plain", "train", "vehicle", "track", "ground"]
+
+
+def _plain_class(name):
+    """The parameter class called ``name``: a :mod:`tgvkit.params` class or the time-domain ``DiscreteTrack``."""
+    cls = getattr(params, name, None)
+    if cls is None and name == "DiscreteTrack":
+        from .timedomain import DiscreteTrack as cls
+    if cls is None or not dataclasses.is_dataclass(cls):
+        known = sorted(n for n in params.__all__ if dataclasses.is_dataclass(getattr(params, n))) + ["DiscreteTrack"]
+        raise ValueError(f"unknown parameter class {name!r} (known: {sorted(known)})")
+    return cls
 
 
 def from_plain(obj):
-    """Rebuild parameter objects from :func:`tgvkit._labels.to_plain`'s data: dicts with a ``"class"`` key
-    become the :mod:`tgvkit.params` class of that name (fields that are not init arguments are skipped),
-    lists become tuples, ``"inf"`` and ``"-inf"`` become infinities."""
+    """Rebuild parameter objects from :func:`to_plain`'s data: dicts with a ``"class"`` key become the
+    :mod:`tgvkit.params` class of that name (or the time-domain ``DiscreteTrack``; fields that are not init
+    arguments are skipped), lists become tuples, ``"inf"`` and ``"-inf"`` become infinities."""
     if isinstance(obj, dict):
         if "class" in obj:
             name = obj["class"]
-            cls = getattr(params, name, None)
-            if cls is None or not dataclasses.is_dataclass(cls):
-                raise ValueError(f"unknown parameter class {name!r} (known: "
-                                 f"{sorted(n for n in params.__all__ if dataclasses.is_dataclass(getattr(params, n)))})")
+            cls = _plain_class(name)
             init = {f.name for f in dataclasses.fields(cls) if f.init}
             unknown = set(obj) - init - {"class"} - {f.name for f in dataclasses.fields(cls)}
             if unknown:
@@ -49,24 +70,210 @@ def from_plain(obj):
     return obj
 
 
-def _train(value):
-    if isinstance(value, str):
-        from . import database
+# ---------------------------------------------------------------------------- a study's inputs from a user
 
-        return database.train(value)
+_YAML_SUFFIXES = (".yaml", ".yml")
+
+
+def _is_yaml_text(value: str) -> bool:
+    # a name never spans lines nor starts a YAML mapping; a one-line mapping is written in flow style, {...}
+    return "\n" in value.strip() or value.lstrip().startswith("{")
+
+
+def _yaml_path(value) -> Path | None:
+    """The YAML file ``value`` names (a path, or a one-line string ending in .yaml/.yml), or None."""
+    if isinstance(value, os.PathLike):
+        return Path(value)
+    if isinstance(value, str) and not _is_yaml_text(value) and value.strip().lower().endswith(_YAML_SUFFIXES):
+        return Path(value.strip()).expanduser()
+    return None
+
+
+def _is_name(value) -> bool:
+    return isinstance(value, str) and _yaml_path(value) is None and not _is_yaml_text(value)
+
+
+def _loader():
+    """PyYAML's safe loader that also reads ``3.5e8`` as a float (YAML 1.2; PyYAML's 1.1 rules want
+    ``3.5e+8`` and keep ``3.5e8`` a string, which a parameter class would then refuse)."""
+    import re
+
+    import yaml
+
+    class Loader(yaml.SafeLoader):
+        pass
+
+    Loader.add_implicit_resolver("tag:yaml.org,2002:float", re.compile(
+        r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"), list("-+0123456789."))
+    return Loader
+
+
+def _data(kind: str, value):
+    """``value`` as data: a YAML file (a path, or a string ending in .yaml/.yml) or YAML text is loaded (safely:
+    no Python tags); anything else is returned as it is."""
+    import yaml
+
+    path = _yaml_path(value)
+    if path is not None:
+        if not path.is_file():
+            raise FileNotFoundError(f"{kind}: no YAML file {str(path)!r}")
+        text = path.read_text(encoding="utf-8")
+        where = f"{kind}: YAML file {str(path)!r}"
+    elif isinstance(value, str) and _is_yaml_text(value):
+        text, where = value, f"{kind}: YAML text"
+    else:
+        return value
+    try:
+        data = yaml.load(text, Loader=_loader())  # noqa: S506 (a SafeLoader)
+    except yaml.YAMLError as exc:
+        raise ValueError(f"{where} is not valid YAML: {exc}") from None
+    if not isinstance(data, (str, dict)):
+        raise ValueError(f"{where} must hold a name or a mapping of parameters (with a 'class' key, as "
+                         f"tg.study.to_plain writes); got {type(data).__name__}")
+    return data
+
+
+def _input(kind: str, value, classes: tuple, by_name, *, described: str):
+    """The parameter object a user gives as ``value``: an object of ``classes`` as is, a name (``by_name``), a
+    plain dict (:func:`from_plain`), a YAML file or YAML text of either."""
+    if isinstance(value, classes):
+        return value
+    data = _data(kind, value)
+    if isinstance(data, str):
+        return by_name(data.strip())
+    if isinstance(data, dict):
+        if "class" not in data:
+            raise ValueError(f"{kind}: a dict of parameters needs a 'class' key (one of "
+                             f"{', '.join(c.__name__ for c in classes)}), as tg.study.to_plain writes it; "
+                             f"got the keys {sorted(map(str, data))}")
+        obj = from_plain(data)
+        if not isinstance(obj, classes):
+            raise TypeError(f"{kind}: the dict describes a {type(obj).__name__}; {kind} must be "
+                            f"{' or '.join(c.__name__ for c in classes)}")
+        return obj
+    raise TypeError(f"{kind} must be {described}; got {type(value).__name__}")
+
+
+_INPUT_FORMS = "a name, a dict of parameters (tg.study.to_plain's form), a YAML file's path or YAML text"
+
+
+def train(value) -> params.Train:
+    """The train of a study from what a user gives: a consist or a vehicle, by name or as parameters.
+
+    Parameters
+    ----------
+    value : Train, Vehicle, str, dict or path
+        A :class:`~tgvkit.Train` (as is) or a :class:`~tgvkit.Vehicle` (a
+        one-vehicle train); a name in the database, a consist or a vehicle
+        in any case and spacing (:func:`tgvkit.database.train`); a dict of
+        parameters in the form :func:`to_plain` writes (``{"class": "Train",
+        ...}`` or ``{"class": "Vehicle", ...}``); the path of a YAML file
+        (``.yaml`` / ``.yml``) holding such a dict or a name; or that YAML text.
+
+    Raises
+    ------
+    tgvkit.database.NotFoundError
+        An unknown name (a ``KeyError`` and a ``ValueError``); the message lists the names.
+    TypeError
+        A value of another type, or a dict of another class.
+    """
+    from . import database
+
+    value = _input("train", value, (params.Train, params.Vehicle), database.train,
+                   described=f"a Train, a Vehicle, {_INPUT_FORMS}")
     return interaction.as_train(value)
 
 
-def _track(value):
-    return examples.track(value) if isinstance(value, str) else value
+def vehicle(value) -> params.Vehicle:
+    """One vehicle from what a user gives: a :class:`~tgvkit.Vehicle` (as is), a name in the database
+    (:func:`tgvkit.database.vehicle`), a dict of parameters (``{"class": "Vehicle", ...}``, :func:`to_plain`'s
+    form), a YAML file's path or YAML text (as :func:`train`)."""
+    from . import database
+
+    return _input("vehicle", value, (params.Vehicle,), database.vehicle, described=f"a Vehicle, {_INPUT_FORMS}")
 
 
-def _ground(value):
-    if value is None or isinstance(value, params.Ground):
-        return value
-    if isinstance(value, str):
-        return examples.ground(value)
-    raise TypeError(f"ground must be a Ground, an example's name or None; got {type(value).__name__}")
+def _discrete_tracks() -> dict:
+    from . import timedomain
+
+    # the discretely supported tracks of the time-domain model, named as tg.examples names its tracks
+    return {"seed003": timedomain.seed003_track, "seed004": timedomain.seed004_track}
+
+
+def _key(name: str) -> str:
+    return "".join(name.split()).replace("_", "").replace("-", "").lower()
+
+
+def _track_by_name(name: str):
+    try:
+        return examples.track(name)
+    except ValueError as exc:
+        for short, function in _discrete_tracks().items():
+            if _key(name) in (_key(short), _key(function.__name__)):
+                return function()
+        listed = ", ".join(f"{short!r} (tg.timedomain.{function.__name__}, discrete supports)"
+                           for short, function in _discrete_tracks().items())
+        raise ValueError(f"{exc}; or a time-domain track: {listed}") from None
+
+
+def track(value):
+    """The track of a study from what a user gives: a track object (as is), an example's name, or parameters.
+
+    Parameters
+    ----------
+    value : track object, str, dict or path
+        A track (``BallastedTrack``, ``SlabTrack``, ... or the time-domain
+        ``DiscreteTrack``, as is); an example's name
+        (:func:`tgvkit.examples.track`: ``"seed000"``, ``"lateral"``,
+        ``"torsional"``, ``"traincritspeed"``; or ``"seed003"`` / ``"seed004"``,
+        the discretely supported tracks of :mod:`tgvkit.timedomain`); a dict
+        in the form :func:`to_plain` writes (``{"class": "BallastedTrack",
+        ...}``); the path of a YAML file holding such a dict or a name; or that
+        YAML text.
+
+    Raises
+    ------
+    ValueError
+        An unknown name; the message lists the names.
+    TypeError
+        A value of another type, or a dict of a class that is not a track.
+    """
+    from .timedomain import DiscreteTrack
+
+    classes = (params.BallastedTrack, params.SlabTrack, params.EmbankmentTrack, params.LateralTrack,
+               params.TorsionalTrack, DiscreteTrack)
+    return _input("track", value, classes, _track_by_name,
+                  described="a BallastedTrack, SlabTrack, EmbankmentTrack, LateralTrack or TorsionalTrack (or a "
+                            f"time-domain DiscreteTrack), {_INPUT_FORMS}")
+
+
+def ground(value):
+    """The ground of a study from what a user gives: a :class:`~tgvkit.Ground` (as is), ``None`` (a rigid
+    foundation), an example's name (:func:`tgvkit.examples.ground`: ``"seed000"``, ``"seed003"``, ``"seed004"``,
+    ``"traincritspeed"``, ``"traincritspeed-half-space"``), a dict (``{"class": "Ground", ...}``,
+    :func:`to_plain`'s form), a YAML file's path or YAML text (as :func:`track`).
+
+    Raises
+    ------
+    ValueError
+        An unknown name; the message lists the names.
+    TypeError
+        A value of another type, or a dict of another class.
+    """
+    if value is None:
+        return None
+    return _input("ground", value, (params.Ground,), examples.ground,
+                  described="a Ground, an example's name or None (a rigid foundation); or a dict of parameters "
+                            "(tg.study.to_plain's form), a YAML file's path or YAML text")
+
+
+# Scenario's arguments share the functions' names
+_INPUTS = {"train": train, "track": track, "ground": ground}
+
+
+def _reach(train_) -> float:
+    """The longest wheelset separation of a train [m]."""
+    return float(np.abs(interaction.separations(train_)).max())
 
 
 def _array(name, values, *, positive=True):
@@ -83,13 +290,14 @@ class Scenario:
 
     Parameters
     ----------
-    train : Train, Vehicle or str
-        The consist, or a name from the database (:func:`tgvkit.database.train`).
-    track : track object or str
-        A track, or an example's name (:func:`tgvkit.examples.track`).
-    ground : Ground, str or None
-        A ground, an example's name (:func:`tgvkit.examples.ground`) or None
-        (a rigid foundation).
+    train : Train, Vehicle, str, dict or path
+        The consist, a name from the database, a dict of parameters or a YAML
+        file (:func:`train`).
+    track : track object, str, dict or path
+        A track, an example's name, a dict or a YAML file (:func:`track`).
+    ground : Ground, str, dict, path or None
+        A ground, an example's name, a dict, a YAML file (:func:`ground`) or
+        None (a rigid foundation).
     speeds : array_like
         Train speeds of the study [m s-1], > 0.
     frequencies : array_like
@@ -118,9 +326,7 @@ class Scenario:
     def __init__(self, train, track, ground, *, speeds, frequencies=None, excitation_frequencies=None,
                  offsets=(10.0,), depth=0.0, irregularity=None):
         self._inputs = dict(train=train, track=track, ground=ground)
-        self.train = _train(train)
-        self.track = _track(track)
-        self.ground = _ground(ground)
+        self.train, self.track, self.ground = (_INPUTS[key](value) for key, value in self._inputs.items())
         self.speeds = _array("speeds", speeds)
         self.frequencies = _array("frequencies", np.arange(1.0, 101.0) if frequencies is None else frequencies)
         self.excitation_frequencies = (spectra.excitation_set() if excitation_frequencies is None
@@ -135,6 +341,10 @@ class Scenario:
         self._covered = set()
         self._unit_spectra = {}  # displacement spectra for a unit irregularity, per (speed, offsets, x)
         self._track_parts = {}  # wheel-rail forces and the track on the Doppler rows, per speed
+        # what does not depend on the train, shared with the scenarios of with_changes that keep the track,
+        # the ground and the depth: the rail deflections under moving loads ("deflection", speed, fe) and the
+        # transfer of the Doppler rows ("receptance" | "transfer", speed, frequencies[, offsets])
+        self._shared = {}
         self.table_builds = 0  # how many ground tables this scenario has built (sweeps and tests read it)
 
     # ------------------------------------------------------------------ serialisation
@@ -143,7 +353,8 @@ class Scenario:
         """The scenario's inputs as plain data (names stay names; objects become ``{"class": ...}`` dicts)."""
         def plain(key, obj):
             given = self._inputs[key]
-            return given if isinstance(given, str) else to_plain(obj)
+            # a name stays a name; a YAML file or text is written out as the parameters it held
+            return given if _is_name(given) else to_plain(obj)
 
         return {"train": plain("train", self.train), "track": plain("track", self.track),
                 "ground": plain("ground", self.ground) if self.ground is not None else None,
@@ -217,7 +428,7 @@ class Scenario:
             if depth == 0:
                 ranges += interaction.table_coverage(self.train, self.track, self.ground, c,
                                                      self.excitation_frequencies)
-                ranges += track.table_coverage(self.track, self.ground, c, x_extent=40.0)
+                ranges += _track_model.table_coverage(self.track, self.ground, c, x_extent=40.0)
         return ranges
 
     def _ensure(self, depth, ranges):
@@ -268,46 +479,104 @@ class Scenario:
         if self.ground is not None:
             extent = max(float(np.abs(np.atleast_1d(x)).max()), 1.0)
             self.table(0.0)  # the study's own coverage first, so that the table is built once
-            table = self._ensure(0.0, track.table_coverage(self.track, self.ground, speeds,
+            table = self._ensure(0.0, _track_model.table_coverage(self.track, self.ground, speeds,
                                                            load_frequency=load_frequency, x_extent=extent))
-        return track.moving_load(self.track, self.ground, speeds, x=x, load_frequency=load_frequency, table=table,
-                                 method="direct" if self.ground is None else "tabulated")
+        return _track_model.moving_load(self.track, self.ground, speeds, x=x, load_frequency=load_frequency,
+                                        table=table, method="direct" if self.ground is None else "tabulated")
 
     def wheel_rail_forces(self, speed=None):
         """Wheel-rail forces per unit irregularity (:func:`tgvkit.interaction.wheel_rail_forces`)."""
         c, extra = self._speed(speed)
-        table = self.table(0.0, speeds=extra) if self.ground is not None else None
-        return interaction.wheel_rail_forces(self.train, self.track, self.ground, c, self.excitation_frequencies,
-                                             table=table)
+        forces = interaction.wheel_rail_forces(self.train, self.track, self.ground, c,
+                                               np.sort(self.excitation_frequencies),
+                                               deflection=self._deflection(c, extra))
+        return forces.sel(excitation_frequency=self.excitation_frequencies)
 
     def displacement_spectra(self, speed=None, *, offsets=None, x=0.0, amplitude=1e-4):
         """Doppler displacement spectra (:func:`tgvkit.spectra.displacement_spectra`) at the scenario's
         excitation and spectral frequencies, at its offsets (or ``offsets``)."""
         c, extra = self._speed(speed)
+        ys = self.offsets if offsets is None else _validate.array("Scenario.offsets", offsets)
         fe = np.concatenate([[0.0], np.sort(self.excitation_frequencies)])
         tables = self._tables_for(extra)
-        forces, receptance = self._track_part(c, self.frequencies, tables)
-        return spectra.displacement_spectra(self.train, self.track, self.ground, c, fe, self.frequencies,
-                                            self.offsets if offsets is None else offsets, x=x, depth=self.depth,
-                                            amplitude=amplitude, table=tables, forces=forces, receptance=receptance)
+        forces, receptance = self._track_part(c, self.frequencies, tables, extra)
+        return spectra.displacement_spectra(self.train, self.track, self.ground, c, fe, self.frequencies, ys, x=x,
+                                            depth=self.depth, amplitude=amplitude, table=tables, forces=forces,
+                                            receptance=receptance,
+                                            transfers=self._transfer(c, self.frequencies, ys, tables, receptance))
 
-    def _track_part(self, c, frequency, tables):
+    def _deflection(self, c, extra=None, trains=()):
+        """The rail deflections under moving loads at the excitation frequencies and speed c
+        (:func:`tgvkit.track.moving_loads`) at every wheelset separation of this train and ``trains``: kept,
+        and extended (recomputed once for the union) when a train brings new separations."""
+        if self.track is None:
+            return None
+        fe = np.sort(self.excitation_frequencies)
+        need = np.unique(np.round(np.concatenate([interaction.separations(t) for t in (self.train, *trains)]), 9))
+        key = ("deflection", c, tuple(fe.tolist()))
+        have = self._shared.get(key)
+        if have is not None and np.all(np.isin(need, have["x"].values)):
+            return have
+        # separations within the kept extent are computed on its grids and merged; a farther one (a longer
+        # train) recomputes the whole on the grids of the new extent
+        kept = have is not None and float(np.abs(need).max()) <= have.attrs["x_extent"]
+        x = np.setdiff1d(need, have["x"].values) if kept else (
+            need if have is None else np.union1d(have["x"].values, need))
+        extent = max(float(np.abs(x).max()), 1.0, have.attrs["x_extent"] if have is not None else 0.0)
+        table = None
+        if self.ground is not None:
+            self.table(0.0, speeds=extra)  # the study's own coverage first, so that the table is built once
+            table = self._ensure(0.0, _track_model.table_coverage(self.track, self.ground, c, load_frequency=fe,
+                                                                  x_extent=extent))
+        new = _track_model.moving_loads(self.track, self.ground, c, fe, x=x, table=table, x_extent=extent,
+                                        method="direct" if table is None else "tabulated")
+        if kept:
+            attrs = new.attrs
+            new = xr.concat([have, new], dim="x").sortby("x")
+            new.attrs = attrs
+        new.attrs["x_extent"] = extent
+        self._shared[key] = new
+        return new
+
+    def _track_part(self, c, frequency, tables, extra=None):
         """The wheel-rail forces and the track's response on the Doppler rows at speed c: they do not depend on
-        the offsets or the irregularity, and are kept per (speed, spectral frequencies)."""
-        key = (c, tuple(np.asarray(frequency, dtype=float).tolist()))
+        the offsets or the irregularity, and are kept per (speed, spectral frequencies); the track's response
+        does not depend on the train either, and is shared."""
+        freq = tuple(np.asarray(frequency, dtype=float).tolist())
+        key = (c, freq)
         if key not in self._track_parts:
             fe = np.sort(self.excitation_frequencies)
             forces = interaction.wheel_rail_forces(self.train, self.track, self.ground, c, fe,
-                                                   table=tables.get(0.0) if isinstance(tables, dict) else tables)
+                                                   deflection=self._deflection(c, extra))
             receptance = None
             if self.ground is not None:
-                omega = np.broadcast_to(2 * np.pi * np.asarray(frequency)[None, :], (fe.size + 1, len(frequency)))
-                beta = spectra.doppler_wavenumber(2 * np.pi * np.concatenate([[0.0], fe])[:, None], omega, c)
-                surface = tables.get(0.0) if isinstance(tables, dict) else tables
-                receptance = track.wavenumber_receptance(self.track, self.ground, beta.ravel(), omega.ravel(),
-                                                         table=surface)
+                shared = ("receptance", c, freq, tuple(fe.tolist()))
+                if shared not in self._shared:
+                    beta, omega = self._rows(c, frequency)
+                    surface = tables.get(0.0) if isinstance(tables, dict) else tables
+                    self._shared[shared] = _track_model.wavenumber_receptance(self.track, self.ground, beta, omega,
+                                                                       table=surface)
+                receptance = self._shared[shared]
             self._track_parts[key] = (forces, receptance)
         return self._track_parts[key]
+
+    def _rows(self, c, frequency):
+        """The Doppler rows (beta, omega) of excitation frequencies [0, *sorted] and ``frequency``, flattened."""
+        fe = np.concatenate([[0.0], np.sort(self.excitation_frequencies)])
+        omega = np.broadcast_to(2 * np.pi * np.asarray(frequency, dtype=float)[None, :], (fe.size, len(frequency)))
+        return spectra.doppler_wavenumber(2 * np.pi * fe[:, None], omega, c).ravel(), omega.ravel()
+
+    def _transfer(self, c, frequency, offsets, tables, receptance):
+        """:func:`tgvkit.spectra.transfer` of the Doppler rows at the offsets: shared (it does not depend on
+        the train)."""
+        fe = np.sort(self.excitation_frequencies)
+        key = ("transfer", c, tuple(np.asarray(frequency, dtype=float).tolist()), tuple(fe.tolist()),
+               tuple(np.asarray(offsets, dtype=float).tolist()))
+        if key not in self._shared:
+            beta, omega = self._rows(c, frequency)
+            self._shared[key] = spectra.transfer(self.track, self.ground, beta, omega, offsets, depth=self.depth,
+                                                 table=tables, receptance=receptance)
+        return self._shared[key]
 
     def power_spectra(self, speed=None, *, offsets=None, irregularity=None, x=0.0, pass_by_time=None):
         """Power spectra of the pass-by (:func:`tgvkit.spectra.power_spectra`, seed 000 output 4)."""
@@ -322,13 +591,32 @@ class Scenario:
         if key not in self._unit_spectra:
             both = np.concatenate([self.frequencies, -self.frequencies])
             tables = self._tables_for(extra)
-            forces, receptance = self._track_part(c, both, tables)
+            forces, receptance = self._track_part(c, both, tables, extra)
             self._unit_spectra[key] = spectra.displacement_spectra(
                 self.train, self.track, self.ground, c, np.concatenate([[0.0], fe]), both, ys, x=x,
-                depth=self.depth, amplitude=1.0, table=tables, forces=forces, receptance=receptance)
+                depth=self.depth, amplitude=1.0, table=tables, forces=forces, receptance=receptance,
+                transfers=self._transfer(c, both, ys, tables, receptance))
         return spectra.power_spectra(self.train, self.track, self.ground, c, self.frequencies, ys, irregularity=irr,
                                      excitation_frequency=fe, x=x, depth=self.depth, pass_by_time=pass_by_time,
                                      unit_spectra=self._unit_spectra[key])
+
+    def prepare(self, *, trains=(), speeds=None, power_spectra=True) -> Scenario:
+        """Compute, at each speed (default: the scenario's), what later calls reuse: the ground table(s), the
+        rail deflections at the wheelset separations of this train and of ``trains`` (names or objects; a
+        :meth:`with_changes` to one of them then costs only its vehicles' solve), and with ``power_spectra``
+        the transfer of the Doppler rows to the offsets. Returns the scenario."""
+        others = [train(t) for t in trains]
+        for c in (self.speeds if speeds is None else _array("speeds", speeds)):
+            c, extra = self._speed(float(c))
+            tables = self._tables_for(extra)
+            self._deflection(c, extra, others)
+            if power_spectra and self.irregularity is not None:
+                self.power_spectra(c)
+            elif power_spectra:
+                both = np.concatenate([self.frequencies, -self.frequencies])
+                _, receptance = self._track_part(c, both, tables, extra)
+                self._transfer(c, both, self.offsets, tables, receptance)
+        return self
 
     def with_changes(self, **changes) -> Scenario:
         """A new scenario with some inputs changed (``speeds=...``, ``track=...``); a scenario with the
@@ -344,5 +632,16 @@ class Scenario:
         if new.ground == self.ground and new.track.half_width == self.track.half_width:
             # a table depends on the ground (and its depth) only; the coverage is checked at every call
             new._tables, new._ranges, new.table_builds = dict(self._tables), dict(self._ranges), self.table_builds
+            if (new.track == self.track and new.depth == self.depth
+                    and np.array_equal(new.frequencies, self.frequencies)
+                    and np.array_equal(new.excitation_frequencies, self.excitation_frequencies)
+                    and _reach(new.train) <= max(_reach(self.train), C.GROUND_EXTENT_FLOOR)):
+                # the speeds this one has covered are covered for the new one too: its coverage differs only
+                # through the train's longest separation, which the grids floor at GROUND_EXTENT_FLOOR
+                new._covered = set(self._covered)
+        if new.ground == self.ground and new.track == self.track and new.depth == self.depth:
+            # the rail deflections and the transfers do not depend on the train (their keys hold the speeds
+            # and frequencies): the same store, so that what one scenario adds the others find
+            new._shared = self._shared
         return new
 

@@ -1,10 +1,12 @@
-"""Notebooks run through papermill with fast=True; the tests read what they wrote.
+"""Notebooks run as ``python -m tgvkit reproduce --fast`` runs them (papermill, fast=True); the tests read what
+they wrote, and the executed notebooks: their figures inline, no progress bar saved.
 
 The committed notebooks are made from their jupytext sources in notebooks/src
 by tools/make_notebooks.py; a test checks that they match and carry no outputs.
 """
 
 import importlib.util
+import re
 from pathlib import Path
 
 import pandas as pd
@@ -16,16 +18,50 @@ ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = ROOT / "notebooks"
 
 
-def run(name, tmp_path, **parameters):
-    out = tmp_path / name
-    papermill.execute_notebook(str(NOTEBOOKS / name), str(out), parameters=parameters, kernel_name="python3",
-                               progress_bar=False, cwd=str(tmp_path))
-    return out
+def run(name, tmp_path):
+    """Run one notebook as ``reproduce --fast`` does (its runner, its environment for the kernel) into
+    ``tmp_path/<stem>/``, check its outputs (:func:`check_outputs`), and return that folder."""
+    from tgvkit import cli
+
+    stem = Path(name).stem
+    (entry,) = cli.reproduce(tmp_path, fast=True, only=[stem])
+    assert entry["status"] == "ok", entry["traceback"]
+    folder = tmp_path / stem
+    check_outputs(folder / name, folder)
+    return folder
+
+
+# a tqdm bar as text: "desc:  40%|####      | 4/10 [00:01<00:02, 3.1it/s]" (or its widget's text/plain)
+_BAR = re.compile(r"(\d+)%\|")
+
+
+def outputs(nb):
+    """(cell index, output) of every code cell's outputs."""
+    return [(i, o) for i, c in enumerate(nb.cells) if c.cell_type == "code" for o in c.get("outputs", [])]
+
+
+def check_outputs(executed, folder):
+    """The executed notebook holds its figures as PNG outputs (as many as the PNG files it wrote: each figure
+    is shown, not only saved) and no progress bar (the runner turns them off; one would be saved at 0 %)."""
+    import nbformat
+
+    nb = nbformat.read(executed, as_version=4)
+    images = [i for i, o in outputs(nb) if "image/png" in o.get("data", {})]
+    files = sorted(folder.rglob("*.png"))
+    assert images, f"{executed.name}: no figure among its outputs"
+    assert len(images) == len(files), f"{executed.name}: {len(images)} figures shown, {len(files)} written"
+    for i, o in outputs(nb):
+        text = o.get("text", "") + str(o.get("data", {}).get("text/plain", ""))
+        bars = _BAR.findall(text)
+        assert "0" not in bars, f"{executed.name}, cell {i}: a progress bar saved at 0 %: {text[:120]!r}"
+        assert not bars, f"{executed.name}, cell {i}: a progress bar in the outputs: {text[:120]!r}"
+    return len(images)
 
 
 @pytest.fixture(autouse=True)
 def agg_backend(monkeypatch):
-    """Kernels started by papermill inherit this environment: figures to files, none displayed."""
+    """MPLBACKEND=Agg in the environment, as ``.ci/run`` exports it: the runners must override it for their
+    kernels, or the executed notebooks would hold no figure."""
     monkeypatch.setenv("MPLBACKEND", "Agg")
 
 
@@ -57,7 +93,31 @@ def test_notebooks_match_their_sources():
     # and byte for byte, as the generator's --check compares them
     assert make.check() == []
     parameters = [c for c in cells(make.build(NOTEBOOKS / "src" / "02_speed_sweep.py")) if "parameters" in c[2]]
-    assert len(parameters) == 1 and "track_name" in parameters[0][1]
+    assert len(parameters) == 1 and "\ntrack = " in parameters[0][1]
+
+
+# the notebooks' own vehicle, track and ground parameters (notebook 03 is the database itself and has none)
+INPUTS = {"01_mk3_example": ("vehicle", "track", "ground"), "02_speed_sweep": ("vehicle", "track", "ground"),
+          "04_vehicle_types": ("track", "ground"), "05_speed_and_track": ("vehicle", "track", "ground"),
+          "06_brussels_tram": ("vehicle", "trailer_vehicle", "track", "ground"), "07_freight_damper": ("track",)}
+
+
+@pytest.mark.parametrize("stem", sorted(INPUTS))
+def test_notebook_parameters_take_the_users_inputs(stem):
+    """Each vehicle, track and ground parameter goes through tg.study (a name, a dict or a YAML file), and the
+    parameters cell says what it accepts."""
+    make = generator()
+    (parameters,) = [c[1] for c in cells(make.build(NOTEBOOKS / "src" / f"{stem}.py")) if "parameters" in c[2]]
+    code = "\n".join(c[1] for c in cells(make.build(NOTEBOOKS / "src" / f"{stem}.py")) if c[0] == "code")
+    assert "dict of parameters" in parameters and "YAML file" in parameters
+    for name in INPUTS[stem]:
+        assert re.search(rf"^{name} = ", parameters, re.M), (stem, name)
+        kind = {"trailer_vehicle": "vehicle"}.get(name, name)
+        if stem in ("01_mk3_example", "02_speed_sweep") and kind == "vehicle":
+            kind = "train"
+        assert re.search(rf"= tg\.study\.{kind}\({name}\)", code), (stem, name)
+    # and nothing else looks them up on its own
+    assert not re.search(r"tg\.examples\.(seed\d+_)?(track|ground)\(|tg\.timedomain\.seed00\d_track\(\)", code), stem
 
 
 def test_committed_notebooks_have_no_outputs():
@@ -71,12 +131,13 @@ def test_committed_notebooks_have_no_outputs():
 
 
 def test_notebook_cells_leave_the_backend_alone():
-    """No matplotlib.use in a cell (figures show inline in Jupyter) and no private tgvkit names."""
-    import re
-
+    """No cell sets a backend (figures show inline in Jupyter; the batch runners set it through the
+    environment), each figure saved is shown, and no private tgvkit names."""
     for path in sorted((NOTEBOOKS / "src").glob("*.py")):
         text = path.read_text()
-        assert "matplotlib.use" not in text, path.name
+        assert not re.search(r"matplotlib\.use|switch_backend|%matplotlib|MPLBACKEND", text), path.name
+        if path.stem in INPUTS or path.stem == "03_vehicle_database":  # their figures, drawn and saved in cells
+            assert text.count(".savefig(") <= text.count("plt.show()"), path.name
         assert not re.search(r"\btg\._|tgvkit\._", text), path.name
 
 
@@ -108,8 +169,7 @@ def test_generator_is_deterministic_and_check_names_stale_notebooks(tmp_path, ca
 
 @pytest.mark.notebook
 def test_vehicle_database_notebook(tmp_path):
-    csv = tmp_path / "database" / "vehicles.csv"
-    run("03_vehicle_database.ipynb", tmp_path, fast=True, out_path=str(csv))
+    csv = run("03_vehicle_database.ipynb", tmp_path) / "vehicle_database.csv"
     table = pd.read_csv(csv, index_col="name")
     assert len(table) >= 25
     assert table["source"].notna().all()
@@ -129,8 +189,7 @@ def test_mk3_example_notebook(tmp_path):
 
     import tgvkit as tg
 
-    nc = tmp_path / "mk3" / "mk3_example.nc"
-    run("01_mk3_example.ipynb", tmp_path, fast=True, out_path=str(nc))
+    nc = run("01_mk3_example.ipynb", tmp_path) / "mk3_example.nc"
     ds = tg.io.load(nc)
     assert set(ds["speed"].values) == {25.0, 83.0}
     assert np.iscomplexobj(ds["force"].values)
@@ -150,8 +209,7 @@ def test_speed_sweep_notebook(tmp_path):
 
     import tgvkit as tg
 
-    nc = tmp_path / "sweep" / "speed_sweep.nc"
-    run("02_speed_sweep.ipynb", tmp_path, fast=True, out_path=str(nc))
+    nc = run("02_speed_sweep.ipynb", tmp_path) / "speed_sweep.nc"
     ds = tg.io.load(nc)
     amp = ds["amplification"]
     # the seed 000 track and ground: the largest rail deflection near the critical speed (98.9 m/s)
@@ -180,8 +238,7 @@ def test_vehicle_types_notebook(tmp_path):
     here the table it wrote."""
     import numpy as np
 
-    csv = tmp_path / "vehicles" / "vehicle_types.csv"
-    run("04_vehicle_types.ipynb", tmp_path, fast=True, out_path=str(csv))
+    csv = run("04_vehicle_types.ipynb", tmp_path) / "vehicle_types.csv"
     table = pd.read_csv(csv)
     assert set(table["vehicle"]) == {"Brussels tram", "German ICE", "Corail", "Thalys HST", "freight train"}
     distances = sorted(set(table["distance_m"]))
@@ -207,8 +264,7 @@ def test_vehicle_types_notebook(tmp_path):
 def test_speed_and_track_notebook(tmp_path):
     """Notebook 05 (fast): it asserts seed 003's speed and track trends (and where the model departs) itself;
     here the main table and the recomputed Table 9 it wrote."""
-    csv = tmp_path / "speed" / "speed_and_track.csv"
-    run("05_speed_and_track.ipynb", tmp_path, fast=True, out_path=str(csv))
+    csv = run("05_speed_and_track.ipynb", tmp_path) / "speed_and_track.csv"
     table = pd.read_csv(csv).set_index(["parameter", "case"])
     speeds = table.loc["vehicle speed"]
     assert {"100 km/h", "600 km/h"} <= set(speeds.index)
@@ -240,8 +296,7 @@ def test_speed_and_track_notebook(tmp_path):
 @pytest.mark.notebook
 def test_freight_damper_notebook(tmp_path):
     """Notebook 07 (fast): it asserts seed 002's trends (and where the model departs) itself; here its table."""
-    csv = tmp_path / "freight" / "freight_damper.csv"
-    run("07_freight_damper.ipynb", tmp_path, fast=True, out_path=str(csv))
+    csv = run("07_freight_damper.ipynb", tmp_path) / "freight_damper.csv"
     table = pd.read_csv(csv)
     assert len(table) == 12
     assert set(table["irregularity"]) == {"ramp", "sinusoid", "psd"}
@@ -274,8 +329,7 @@ def test_brussels_tram_notebook(tmp_path):
     """Notebook 06 (fast): it asserts seed 004's trends (and where the model departs) itself; here its table."""
     import numpy as np
 
-    csv = tmp_path / "tram" / "brussels_tram.csv"
-    run("06_brussels_tram.ipynb", tmp_path, fast=True, out_path=str(csv))
+    csv = run("06_brussels_tram.ipynb", tmp_path) / "brussels_tram.csv"
     table = pd.read_csv(csv)
     assert set(table["case"]) == {"plate", "rough", "plate_resilient", "plate_trailer_wheels",
                                   "plate_resilient_tread_only"}
@@ -302,7 +356,8 @@ def test_brussels_tram_notebook(tmp_path):
 
 @pytest.mark.notebook
 def test_reproduce_command(tmp_path):
-    """`python -m tgvkit reproduce`: a failing notebook is reported and the others still run; kernels use Agg."""
+    """`python -m tgvkit reproduce`: a failing notebook is reported and the others still run; the kernels draw
+    inline (over the shell's MPLBACKEND=Agg) and show no progress bar."""
     import json
     import os
     import shutil
@@ -316,15 +371,20 @@ def test_reproduce_command(tmp_path):
     broken["cells"].append({"cell_type": "code", "execution_count": None, "id": "boom", "metadata": {},
                             "outputs": [], "source": ["raise RuntimeError('deliberate failure')"]})
     (folder / "00_broken.ipynb").write_text(json.dumps(broken))
-    # the backend the kernel draws with, written to a file (the kernel runs in DIR/<notebook>/)
-    source = "import pathlib\n\nimport matplotlib\n\npathlib.Path('backend.txt').write_text(matplotlib.get_backend())"
+    # the backend the kernel draws with, written to a file (the kernel runs in DIR/<notebook>/); a figure left
+    # open and one shown; progress bars of tqdm.auto (a notebook widget in a kernel), one left unfinished
+    source = ("import pathlib\n\nimport matplotlib\nimport matplotlib.pyplot as plt\nfrom tqdm.auto import tqdm\n\n"
+              "pathlib.Path('backend.txt').write_text(matplotlib.get_backend())\n"
+              "for i in tqdm(range(5), desc='loop'):\n    pass\n"
+              "bar = tqdm(total=10, leave=False)\nbar.update(3)\n"
+              "plt.plot([0, 1])\nplt.figure()\nplt.plot([1, 0])\nplt.show()\nplt.plot([0, 2])")
     backend = {"cells": [{"cell_type": "code", "execution_count": None, "id": "backend", "metadata": {},
                           "outputs": [], "source": source}],
                "metadata": broken["metadata"], "nbformat": 4, "nbformat_minor": 5}
     (folder / "01_backend.ipynb").write_text(json.dumps(backend))
     out = tmp_path / "out"
-    # without MPLBACKEND in its environment (as from a shell): the command sets it for its kernels
-    env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
+    # with MPLBACKEND=Agg in its environment, as .ci/run exports it: the command overrides it for its kernels
+    env = {k: v for k, v in os.environ.items() if not k.startswith("TQDM_")} | {"MPLBACKEND": "Agg"}
     proc = subprocess.run([sys.executable, "-m", "tgvkit", "reproduce", "--fast", "--out", str(out),
                            "--notebooks", str(folder)], capture_output=True, text=True, timeout=600, env=env)
     assert proc.returncode == 1, proc.stderr
@@ -332,6 +392,13 @@ def test_reproduce_command(tmp_path):
     assert "00_broken.ipynb: failed" in index and "deliberate failure" in index
     assert "03_vehicle_database.ipynb: ok" in index
     assert "01_backend.ipynb: ok" in index
-    assert (out / "01_backend" / "backend.txt").read_text().lower() == "agg"
+    assert (out / "01_backend" / "backend.txt").read_text() == "module://matplotlib_inline.backend_inline"
+    import nbformat
+
+    executed = nbformat.read(out / "01_backend" / "01_backend.ipynb", as_version=4)
+    assert [o.output_type for _, o in outputs(executed) if "image/png" in o.get("data", {})] == ["display_data"] * 3
+    assert not any(_BAR.search(o.get("text", "") + str(o.get("data", {}).get("text/plain", "")))
+                   for _, o in outputs(executed))
     assert (out / "03_vehicle_database" / "vehicle_database.csv").exists()
-    assert (out / "03_vehicle_database" / "03_vehicle_database.ipynb").exists()
+    # the executed notebook of the command itself holds its three figures, and no progress bar
+    assert check_outputs(out / "03_vehicle_database" / "03_vehicle_database.ipynb", out / "03_vehicle_database") == 3

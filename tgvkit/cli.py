@@ -18,9 +18,13 @@ no notebooks, an unknown ``--only``, an ``--out`` that cannot be written),
 found before anything runs. Errors are one line on stderr; ``--debug`` adds
 the Python tracebacks.
 
-The kernels it starts draw with matplotlib's ``Agg`` backend (``MPLBACKEND=Agg``):
-the figures go to files, and the notebooks themselves leave the backend to
-Jupyter, where they show inline.
+The notebooks leave the backend to Jupyter, where figures show inline. The
+kernels this command starts get matplotlib's inline backend through the
+environment (``MPLBACKEND=module://matplotlib_inline.backend_inline``, over an
+``MPLBACKEND=Agg`` of the shell), so the executed notebooks hold their
+figures as PNG outputs; the notebooks write the figure files as well. Their
+progress bars are off (``TQDM_DISABLE=1``, and ``TQDM_DELAY``: see
+:func:`_environment`): a notebook saves a bar as it stood when drawn, 0 %.
 """
 
 from __future__ import annotations
@@ -66,9 +70,24 @@ def _default_out_name(path: Path) -> str | None:
         return None
 
 
+#: the environment of a batch run's kernels (``reproduce``, ``sweep``): see :func:`_environment`
+BATCH_ENVIRONMENT = {"MPLBACKEND": "module://matplotlib_inline.backend_inline", "TQDM_DISABLE": "1",
+                     "TQDM_DELAY": "1e9"}
+
+
 @contextlib.contextmanager
 def _environment(**variables):
-    """Set environment variables for the kernels started inside (they inherit os.environ), then restore it."""
+    """Set environment variables for the kernels started inside (they inherit os.environ), then restore it.
+
+    Without arguments, those of a batch run's kernels: figures inline, so that
+    the executed notebook holds them (the ``MPLBACKEND`` of the shell, often
+    ``Agg``, is overridden), and no progress bars. ``TQDM_DISABLE=1`` turns
+    off tqdm's console bars; its notebook bars ignore it (tqdm 4.70.1's
+    ``tqdm.notebook`` passes ``disable`` itself, which outranks the
+    environment), so ``TQDM_DELAY`` is set as well: a bar would first show
+    after 1e9 s, that is never in a run, and the computation is unchanged.
+    """
+    variables = variables or BATCH_ENVIRONMENT
     saved = {name: os.environ.get(name) for name in variables}
     os.environ.update(variables)
     try:
@@ -134,7 +153,7 @@ def reproduce(out: Path, *, fast: bool = False, notebooks: Path | None = None, o
     notebook that fails, or a file that is not a notebook, gets status
     ``"failed"``, a one-line ``error`` and its ``traceback``; the others still
     run, and ``out/index.md`` lists them all. The kernels run with
-    ``MPLBACKEND=Agg`` (figures to files, none displayed).
+    the inline backend (the executed notebooks hold their figures) and no progress bars (:func:`_environment`).
 
     Raises
     ------
@@ -175,7 +194,7 @@ def _run(path: Path, out: Path, *, fast: bool, kernel: str) -> dict:
             params["out_path"] = str(target / name)
         stage = ""
         # papermill starts each kernel as a subprocess, which inherits this process's environment
-        with _environment(MPLBACKEND="Agg"):
+        with _environment():
             papermill.execute_notebook(str(path), str(target / path.name), parameters=params,
                                        kernel_name=kernel, progress_bar=False, cwd=str(target))
     except Exception as exc:  # a failing notebook must not stop the others
@@ -246,6 +265,8 @@ def _parser() -> _Parser:
     swp.add_argument("--out", default="sweep", help="output folder (default: ./sweep)")
     swp.add_argument("--scheduler", help="a dask.distributed scheduler address: run the cases on that cluster")
     swp.add_argument("--jobs", type=int, help="notebooks run at once on this machine (default: the cores)")
+    app = sub.add_parser("app", parents=[debug], help="serve the interactive explorers with Voila (Ctrl-C stops it)")
+    app.add_argument("--port", type=int, help="local port (default: the first free one from 8866)")
     return parser
 
 
@@ -257,6 +278,12 @@ def main(argv=None) -> int:
     try:
         if args.command == "sweep":
             return _sweep_command(args, prog)
+        if args.command == "app":
+            from . import app
+
+            if args.port is not None and not 1 <= args.port <= 65535:
+                raise UsageError(f"--port must lie in 1 ... 65535; got {args.port}")
+            return app.serve(port=args.port)
         return _reproduce_command(args, prog, debug)
     except UsageError as exc:
         if debug:

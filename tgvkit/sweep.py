@@ -50,6 +50,7 @@ import numpy as np
 import xarray as xr
 
 from . import io as _io
+from .cli import BATCH_ENVIRONMENT
 
 __all__ = ["run", "scenario_changes", "notebook", "parse_values", "SweepWarning"]
 
@@ -514,7 +515,7 @@ def notebook(path, grid, *, out, client=None, processes=None, kernel: str = "pyt
         values = dict(point)
         if out_name is not None:
             values["out_path"] = str(folder / out_name)
-        env = dict(os.environ, MPLBACKEND="Agg")
+        env = dict(os.environ, **BATCH_ENVIRONMENT)  # figures inline in the executed notebooks, no progress bars
         old = os.environ.copy()
         os.environ.update(env)
         try:

@@ -9,11 +9,18 @@
 #   to excitation frequencies of 10, 50 and 90 Hz (Figures 12, 14);
 #
 # and checks the three conclusions of section 5 on the computed numbers. Parameters: `fast` (fewer
-# frequencies), `out_path` (netCDF; the figures go next to it).
+# frequencies), `out_path` (netCDF; the figures go next to it), the vehicle, track and ground (your own: see the
+# parameters cell; the checks of section 5 are seed 000's, made for its inputs), the speeds, the irregularity's
+# amplitude and the offset.
 
 # %% tags=["parameters"]
 fast = False
 out_path = "mk3_example.nc"
+# vehicle, track, ground: a name (tg.database.train, tg.examples.track, tg.examples.ground), a dict of parameters
+# (tg.study.to_plain's form, as a Scenario's to_dict writes it) or the path of a YAML file of one (tg.study)
+vehicle = "Mk3 coach"
+track = "seed000"
+ground = "seed000"
 speeds = [25.0, 83.0]
 amplitude = 1e-4
 offset = 10.0
@@ -29,8 +36,11 @@ import tgvkit as tg
 
 out_path = Path(out_path)
 out_path.parent.mkdir(parents=True, exist_ok=True)
-coach = tg.database.vehicle("Mk3 coach")
-track, ground = tg.examples.seed000_track(), tg.examples.seed000_ground()
+coach = tg.study.train(vehicle)
+track = tg.study.track(track)
+ground = tg.study.ground(ground)
+foundation = "a rigid foundation" if ground is None else f"{len(ground.all_layers)} layers (the last a half-space)"
+print(f"{coach.name or 'train'}: {coach.number_of_wheelsets} wheelsets on a {type(track).__name__}, {foundation}")
 shown = [10.0, 50.0, 90.0]
 excitation = tg.spectra.excitation_set()
 if fast:
@@ -80,6 +90,7 @@ np.atleast_1d(axes)[0].legend()
 fig.suptitle("Dynamic wheel-rail forces (seed 000 Figures 11 and 13)")
 fig.tight_layout()
 fig.savefig(out_path.with_name("mk3_forces.png"), dpi=60 if fast else 150)
+plt.show()
 
 # %%
 fig, axes = plt.subplots(1, len(speeds), figsize=(11, 4), sharey=True)
@@ -94,6 +105,7 @@ np.atleast_1d(axes)[0].legend()
 fig.suptitle(f"Vertical displacement at {offset:g} m on the surface (seed 000 Figures 12 and 14)")
 fig.tight_layout()
 fig.savefig(out_path.with_name("mk3_power_spectra.png"), dpi=60 if fast else 150)
+plt.show()
 
 # %% [markdown]
 # ## The conclusions of seed 000 section 5

@@ -5,16 +5,20 @@
 # ground) at speeds across the ground's surface-wave speeds: the rail deflection under the moving axle
 # loads relative to its static value, the ground vibration at chosen offsets, the Mach number and Mach
 # angle of the load against the ground's Rayleigh speed (seed 001 eqs. 17-18), and the wave field at a
-# sub- and a super-Rayleigh speed (as seed 003 Figure 9). Results go to `out_path` (netCDF). The pad and
-# ballast stiffness can be set (`pad_stiffness`, `ballast_stiffness`), so that
-# `python -m tgvkit sweep notebooks/02_speed_sweep.ipynb --param pad_stiffness=1e8,3.5e8,1e9` sweeps them.
+# sub- and a super-Rayleigh speed (as seed 003 Figure 9). Results go to `out_path` (netCDF). The vehicle, track
+# and ground can be your own (see the parameters cell); the pad and ballast stiffness can be set
+# (`pad_stiffness`, `ballast_stiffness`), so that
+# `python -m tgvkit sweep notebooks/02_speed_sweep.ipynb --param pad_stiffness=1e8,3.5e8,1e9` sweeps them. At the
+# end, an explorer of the speed and the track stiffness.
 
 # %% tags=["parameters"]
 fast = False
 out_path = "speed_sweep.nc"
+# vehicle, track, ground: a name (tg.database.train, tg.examples.track, tg.examples.ground), a dict of parameters
+# (tg.study.to_plain's form, as a Scenario's to_dict writes it) or the path of a YAML file of one (tg.study)
 vehicle = "Mk3 coach"
-track_name = "seed000"
-ground_name = "seed000"
+track = "seed000"
+ground = "seed000"
 speed_min = 10.0
 speed_max = 150.0
 offsets = [5.0, 10.0, 20.0]
@@ -34,15 +38,15 @@ import tgvkit as tg
 
 out_path = Path(out_path)
 out_path.parent.mkdir(parents=True, exist_ok=True)
-train = tg.database.train(vehicle)
-track = tg.examples.track(track_name)
+train = tg.study.train(vehicle)
+track = tg.study.track(track)
 changes = {k: float(v) for k, v in (("pad_stiffness", pad_stiffness), ("ballast_stiffness", ballast_stiffness))
            if v is not None}
 track = dataclasses.replace(track, **changes)
-ground = tg.examples.ground(ground_name)
+ground = tg.study.ground(ground)
 speeds = np.linspace(speed_min, speed_max, 10 if fast else 40)
 c_rayleigh = min(layer.rayleigh_speed for layer in ground.all_layers)
-print(f"{train.name or vehicle}: {train.number_of_wheelsets} wheelsets; ground Rayleigh speeds "
+print(f"{train.name or 'train'}: {train.number_of_wheelsets} wheelsets; ground Rayleigh speeds "
       f"{[round(layer.rayleigh_speed, 1) for layer in ground.all_layers]} m/s")
 
 # %% [markdown]
@@ -84,7 +88,7 @@ result = xr.Dataset(
                                "long_name": "largest rail deflection amplification of the sweep"})},
     coords={"speed": ("speed", speeds, {"units": "m s-1", "long_name": "train speed"}),
             "offset": ("offset", offsets, {"units": "m", "long_name": "distance from the track centre line"})},
-    attrs={"critical_speed": critical, "vehicle": vehicle, "rayleigh_speed": c_rayleigh,
+    attrs={"critical_speed": critical, "vehicle": train.name or "train", "rayleigh_speed": c_rayleigh,
            "track": critical_result.attrs["track"], "ground": critical_result.attrs["ground"]})
 tg.io.save(result, out_path)
 result
@@ -102,6 +106,7 @@ ax2.set(xlabel="speed [m/s]", ylabel="peak |w| [m]", title="Ground displacement 
 ax2.legend()
 fig.tight_layout()
 fig.savefig(out_path.with_name("speed_sweep.png"), dpi=60 if fast else 150)
+plt.show()
 
 # %% [markdown]
 # ## The quasi-static pass-by spectrum of the rail deflection (seed 001 eqs. 7-11, Figures 10-13)
@@ -128,9 +133,10 @@ axes[0].set_ylabel("|W| [m s]")
 axes[0].legend()
 fig.tight_layout()
 fig.savefig(out_path.with_name("pass_by_spectrum.png"), dpi=60 if fast else 150)
+plt.show()
 # (each model's own track and ground stamps differ and are dropped; what both share is kept)
 tg.io.save(xr.concat(list(spectra.values()), dim=xr.Variable("model", list(spectra)), combine_attrs="drop_conflicts"),
-           out_path.with_name("pass_by_spectrum.nc"))
+           out_path.with_name("pass_by_spectrum.nc"));
 
 # %% [markdown]
 # ## Wave fields below and above the Rayleigh speed
@@ -158,3 +164,23 @@ for ax, c in zip(axes, pair):
 axes[0].set_ylabel("offset [m]")
 fig.colorbar(m, ax=axes, label="w per unit load [m/N]")
 fig.savefig(out_path.with_name("wave_fields.png"), dpi=60 if fast else 150)
+plt.show()
+
+# %% [markdown]
+# ## Explore: speed and track stiffness
+#
+# Move a slider (released, it recomputes): the train speed and the pad and ballast stiffness of this track,
+# against the rail deflection under a moving unit load and the ground displacement at the first offset. The
+# sliders start at this notebook's track; the ground table is built once, at the first update (a second or
+# two), and each update after it reuses it. With `fast=True` (the batch runs: `reproduce --fast`, sweeps) the
+# explorer is left out, so that those runs do not pay for its table; in an executed notebook the sliders would
+# need a running kernel anyway.
+
+# %%
+if fast:
+    print("fast=True: the explorer is left out (it builds a ground table of its own); run with fast=False for it")
+elif hasattr(track, "pad_stiffness") and hasattr(track, "ballast_stiffness") and ground is not None:
+    explorer = tg.widgets.TrackExplorer(track, ground, offset=offsets[0])
+    display(explorer.widget())
+else:
+    print(f"the explorer needs a track with pad and ballast stiffness on a ground; here: {type(track).__name__}")

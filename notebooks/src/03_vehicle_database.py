@@ -71,6 +71,7 @@ doubtful[["body_pitch_frequency"]].join(tg.database.vehicles().set_index("name")
 # %%
 ax = tg.plotting.unsprung_mass(table)
 ax.figure.savefig(out_path.with_name("unsprung_mass.png"), dpi=dpi, bbox_inches="tight")
+plt.show()
 
 # %% [markdown]
 # ## Natural frequencies on rigid rails
@@ -78,6 +79,7 @@ ax.figure.savefig(out_path.with_name("unsprung_mass.png"), dpi=dpi, bbox_inches=
 # %%
 ax = tg.plotting.natural_frequencies(modes)
 ax.figure.savefig(out_path.with_name("natural_frequencies.png"), dpi=dpi, bbox_inches="tight")
+plt.show()
 
 # %% [markdown]
 # ## Axle layouts of the consists
@@ -87,6 +89,7 @@ consists = {name: tg.database.train(name) for name in tg.database.trains()["name
 consists["Mk3 coach"] = tg.database.train("Mk3 coach")
 ax = tg.plotting.axle_layout(consists)
 ax.figure.savefig(out_path.with_name("axle_layouts.png"), dpi=dpi, bbox_inches="tight")
+plt.show()
 tg.database.trains()[["name", "cars", "wheelsets", "length", "total_load"]]
 
 # %% [markdown]

@@ -13,11 +13,17 @@
 #
 # The transfer functions from the sleepers to the receivers are the expensive part; all five vehicles share
 # the sleepers, the receivers and the ground, so they are computed once and reused. Parameters: `fast`
-# (fewer receivers, a lower frequency limit), `out_path` (the table, CSV; the figures go next to it).
+# (fewer receivers, a lower frequency limit), `out_path` (the table, CSV; the figures go next to it), `track`
+# and `ground` (your own: see the parameters cell; the checks against seed 003 are made for its inputs). The
+# vehicles are seed 003's five quarter cars: the notebook compares them.
 
 # %% tags=["parameters"]
 fast = False
 out_path = "vehicle_types.csv"
+# track, ground: a name ("seed003": tg.timedomain.seed003_track; tg.examples.ground), a dict of parameters (tg.study.to_plain's form) or the path of a YAML file
+# of one (tg.study.track, tg.study.ground)
+track = "seed003"
+ground = "seed003"
 
 # %%
 import math
@@ -47,8 +53,8 @@ table = table[table["family"] == "seed 003 quarter cars"].set_index("name")
 names = list(table.index)
 short = {name: name.split("(")[1].rstrip(")") for name in names}
 vehicles = {name: tg.database.vehicle(name) for name in names}
-track = tg.timedomain.seed003_track()
-ground = tg.examples.seed003_ground()
+track = tg.study.track(track)
+ground = tg.study.ground(ground)
 L = track.sleeper_spacing
 # one profile for all five (class 2, seed 003 Table 1), covering the run
 profile = tg.irregularity.profile("aar", run + 4.0, 0.01, seed=3, track_class=2)
@@ -126,6 +132,7 @@ ax_t.legend(fontsize=8, ncol=5)
 fig.suptitle("Car body acceleration by vehicle type (seed 003 Figure 3)")
 fig.tight_layout()
 fig.savefig(out_path.with_name("vehicle_body_acceleration.png"), dpi=dpi, bbox_inches="tight")
+plt.show()
 
 # %% [markdown]
 # ### Rail deflection at mid-span (seed 003 Figure 4)
@@ -146,6 +153,7 @@ ax_t.legend(fontsize=8, ncol=5)
 fig.suptitle("Rail deflection by vehicle type (seed 003 Figure 4)")
 fig.tight_layout()
 fig.savefig(out_path.with_name("vehicle_rail_deflection.png"), dpi=dpi, bbox_inches="tight")
+plt.show()
 
 # %% [markdown]
 # ## Step 2: the sleeper forces through the ground
@@ -204,6 +212,7 @@ for j, (frame, label) in enumerate(((ppv, "PPV [mm/s]"), (kb, "KB$_{F,max}$ [mm/
 fig.suptitle("Vertical ground velocity by vehicle type (seed 003 Figure 5)")
 fig.tight_layout()
 fig.savefig(out_path.with_name("vehicle_ground_vibration.png"), dpi=dpi, bbox_inches="tight")
+plt.show()
 
 # %% [markdown]
 # ## The table

@@ -19,11 +19,19 @@
 # The transfer functions from the sleepers to the receivers are the expensive part: one set serves every case
 # with the same sleepers, receivers and record (all speeds; all track variants with 0.72 m sleepers), the
 # 0.60 m spacing has its own. Parameters: `fast` (fewer cases and receivers, a lower frequency limit),
-# `out_path` (the main table, CSV; Table 9 and the figures go next to it).
+# `out_path` (the main table, CSV; Table 9 and the figures go next to it), the reference `vehicle`, `track` and
+# `ground` (your own: see the parameters cell; the track variants are made from that track, and the checks
+# against seed 003 are made for its inputs).
 
 # %% tags=["parameters"]
 fast = False
 out_path = "speed_and_track.csv"
+# vehicle: a database name (tg.database.vehicle); track, ground: a name ("seed003": tg.timedomain.seed003_track;
+# tg.examples.ground); each also a dict of parameters (tg.study.to_plain's form) or the path of a YAML file of
+# one (tg.study.vehicle, tg.study.track, tg.study.ground)
+vehicle = "Quarter car 1 (Brussels tram)"
+track = "seed003"
+ground = "seed003"
 
 # %%
 import dataclasses
@@ -45,9 +53,9 @@ out_path.parent.mkdir(parents=True, exist_ok=True)
 dpi = 60 if fast else 150
 pd.set_option("display.width", 200)
 
-vehicle = tg.database.vehicle("Quarter car 1 (Brussels tram)")
-track = tg.timedomain.seed003_track()
-ground = tg.examples.seed003_ground()
+vehicle = tg.study.vehicle(vehicle)
+track = tg.study.track(track)
+ground = tg.study.ground(ground)
 c_R = ground.base.rayleigh_speed
 c_S = ground.base.shear_wave_speed
 reference_speed = 100.0 / 3.6
@@ -235,6 +243,7 @@ axes[0, 0].legend(fontsize=7, ncol=2)
 fig.suptitle("Car body acceleration and rail deflection against speed (seed 003 Figures 6-7)")
 fig.tight_layout()
 fig.savefig(out_path.with_name("speed_vehicle_track.png"), dpi=dpi, bbox_inches="tight")
+plt.show()
 
 # %% [markdown]
 # ### Ground vibration against speed (seed 003 Figure 8)
@@ -260,6 +269,7 @@ for j, (name, label) in enumerate((("ppv", "PPV [mm/s]"), ("kb_f_max", "KB$_{F,m
 fig.suptitle("Vertical ground velocity against speed (seed 003 Figure 8; dotted: c_R)")
 fig.tight_layout()
 fig.savefig(out_path.with_name("speed_ground_vibration.png"), dpi=dpi, bbox_inches="tight")
+plt.show()
 
 # %% [markdown]
 # ### The Mach front at 600 km/h (seed 003 Figure 9, eq. (9))
@@ -469,7 +479,7 @@ cases["axle load", "reference"], cases["axle load", "x3.9"] = (vehicle, track), 
 values["axle load", "reference"] = float(vehicle.wheelset_loads[0])
 values["axle load", "x3.9"] = float(heavy.wheelset_loads[0])
 cases["sleeper spacing", "0.72 m"] = (vehicle, track)
-cases["sleeper spacing", "0.60 m"] = (vehicle, tg.timedomain.seed003_track(sleeper_spacing=0.60))
+cases["sleeper spacing", "0.60 m"] = (vehicle, dataclasses.replace(track, sleeper_spacing=0.60))
 values["sleeper spacing", "0.72 m"], values["sleeper spacing", "0.60 m"] = 0.72, 0.60
 print(f"{len(cases)} track cases ({len({id(c[1]) for c in cases.values()})} distinct runs)")
 
@@ -559,6 +569,7 @@ axes[2, 0].set_ylabel("KB$_{F,max}$ [mm/s]")
 fig.suptitle("Track parameters at 100 km/h (seed 003 Figures 13-17)")
 fig.tight_layout()
 fig.savefig(out_path.with_name("track_parameters.png"), dpi=dpi, bbox_inches="tight")
+plt.show()
 
 # %% [markdown]
 # ## The main table

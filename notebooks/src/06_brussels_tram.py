@@ -33,11 +33,20 @@
 # The transfer functions from the sleepers to the receivers are the expensive part: every run has the same
 # length (the defect at the same place), time step and sleepers, so one set, built for the slowest speed's
 # record, serves them all. Parameters: `fast` (2 speeds, 3 distances, propagation to 60 Hz), `out_path`
-# (the table, CSV; the figures go next to it).
+# (the table, CSV; the figures go next to it), the car and its trailer-wheel variant (the resilient wheels are
+# made from the two), the track and the ground (your own: see the parameters cell; the checks against seed 004
+# are made for its inputs).
 
 # %% tags=["parameters"]
 fast = False
 out_path = "brussels_tram.csv"
+# vehicle, trailer_vehicle: database names (tg.database.vehicle); track, ground: a name ("seed004":
+# tg.timedomain.seed004_track; tg.examples.ground); each also a dict of parameters (tg.study.to_plain's form) or
+# the path of a YAML file of one (tg.study.vehicle, tg.study.track, tg.study.ground)
+vehicle = "T2000 front/rear car"
+trailer_vehicle = "T2000 front/rear car (trailer wheels)"
+track = "seed004"
+ground = "seed004"
 
 # %%
 import dataclasses
@@ -64,14 +73,14 @@ record_every = 10   # keep every 10th step (about 2.5 kHz, far above max_frequen
 lead = 3.0          # [m] of rail before the first wheel's impact and after the last one's
 dx = 0.002          # [m] profile step (the plate's climb, l0 = 96 mm, in 48 steps)
 
-car = tg.database.vehicle("T2000 front/rear car")
-trailer = tg.database.vehicle("T2000 front/rear car (trailer wheels)")
+car = tg.study.vehicle(vehicle)
+trailer = tg.study.vehicle(trailer_vehicle)
 motor = car.wheelset_mass - trailer.wheelset_mass  # [kg] per wheelset that the resilient layer carries
 tread_only = dataclasses.replace(car, wheelset_mass=trailer.wheelset_mass, bogie_mass=car.bogie_mass + 2 * motor,
                                  name="T2000 front car, resilient wheels (tread mass only)")
 resilient = dataclasses.replace(tread_only, primary=trailer.primary, name="T2000 front car, resilient wheels")
-track = tg.timedomain.seed004_track()
-ground = tg.examples.seed004_ground()
+track = tg.study.track(track)
+ground = tg.study.ground(ground)
 L = track.sleeper_spacing
 
 length = float(np.ptp(car.wheelset_positions))  # the car's first to last wheelset, 9.5 m
@@ -139,6 +148,7 @@ axes[0].legend(fontsize=8)
 fig.suptitle("Wheel-rail force over the plate, front car")
 fig.tight_layout()
 fig.savefig(out_path.with_name("tram_contact_force.png"), dpi=dpi, bbox_inches="tight")
+plt.show()
 
 # %% [markdown]
 # ## Step 2: the sleeper forces through the ground
@@ -192,6 +202,7 @@ axes[0].set_ylabel(f"vertical velocity at {distances[0]:g} m [mm/s]")
 fig.suptitle("Vertical ground velocity at 2 m from the track, front car over the plate")
 fig.tight_layout()
 fig.savefig(out_path.with_name("tram_ground_velocity.png"), dpi=dpi, bbox_inches="tight")
+plt.show()
 
 # %% [markdown]
 # ### PPV against distance and speed (seed 004 Figure 10)
@@ -206,6 +217,7 @@ for ax, case, title in ((axes[0], "plate", "(a) over the plate defect"), (axes[1
 fig.suptitle("Vertical PPV, front car of the T2000 (seed 004 Figure 10)")
 fig.tight_layout()
 fig.savefig(out_path.with_name("tram_ppv.png"), dpi=dpi, bbox_inches="tight")
+plt.show()
 
 # %% [markdown]
 # ## The table

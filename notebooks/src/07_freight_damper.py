@@ -29,11 +29,17 @@
 # - the run lengths: seed 002 runs 20 s (889 m); here a run ends once the wagon's response to a local
 #   defect has been seen (and the random profile is shorter), to keep the notebook quick.
 #
-# Parameters: `fast` (shorter runs), `out_path` (the table, CSV; the figures go next to it).
+# Parameters: `fast` (shorter runs), `out_path` (the table, CSV; the figures go next to it), the `track` (your
+# own: see the parameters cell; the checks are made for the seed 003 track), the speed and the random profile.
+# The wagons are seed 002's (`tg.timedomain.seed002_wagon`, tare and laden, with and without the damper): the
+# notebook compares them. Wagon and track only: nothing here propagates into the ground.
 
 # %% tags=["parameters"]
 fast = False
 out_path = "freight_damper.csv"
+# track: a name ("seed003": tg.timedomain.seed003_track), a dict of parameters (tg.study.to_plain's form) or the
+# path of a YAML file of one (tg.study.track)
+track = "seed003"
 speed = 160 / 3.6
 psd_seed = 2
 roughness = "low"
@@ -50,7 +56,7 @@ import tgvkit as tg
 out_path = Path(out_path)
 out_path.parent.mkdir(parents=True, exist_ok=True)
 dpi = 60 if fast else 150
-track = tg.timedomain.seed003_track()
+track = tg.study.track(track)
 wagons = {(load, damper): tg.timedomain.seed002_wagon(laden=load == "laden", damper=damper)
           for load in ("tare", "laden") for damper in (True, False)}
 wagon = wagons["tare", True]
@@ -96,6 +102,7 @@ for ax, (kind, p) in zip(axes[1:], profiles.items()):
     ax.set(title=kind, xlabel="distance [m]", ylabel="height [mm]")
 fig.tight_layout()
 fig.savefig(out_path.with_name("inputs.png"), dpi=dpi)
+plt.show()
 
 # %% [markdown]
 # ## The runs
@@ -197,6 +204,7 @@ def case_figure(kind):
     fig.suptitle(f"{kind} at {speed * 3.6:.0f} km/h, seed 003 track")
     fig.tight_layout()
     fig.savefig(out_path.with_name(f"{kind}.png"), dpi=dpi)
+    plt.show()
 
 
 case_figure("ramp")

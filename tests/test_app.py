@@ -1,0 +1,200 @@
+"""The served app (``python -m tgvkit app``): its notebook, its address, HTTP, a real browser, and Ctrl-C.
+
+The browser test drives Debian's Chromium (``TGVKIT_CHROMIUM``, else ``chromium`` on the PATH) through
+Playwright's sync API; ``.ci/run`` installs the package when it is missing. Playwright's own browser
+downloads are not used (the machine's network is closed), hence ``executable_path``.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import queue
+import re
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import threading
+import time
+import urllib.request
+import warnings
+from pathlib import Path
+
+import psutil
+import pytest
+
+import tgvkit.app
+import tgvkit.cli
+import tgvkit.widgets
+
+# without these Chromium waits on connections the closed network refuses (sync, updates, QUIC)
+CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                 "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+# a page that has not shown every figure after LOAD_SECONDS is loaded again, LOADS times at most (see below)
+LOADS, LOAD_SECONDS = 5, 90
+ADDRESS = re.compile(r"^tgvkit app: (http://127\.0\.0\.1:(\d+)/)$")
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@contextlib.contextmanager
+def _app(tmp_path, timeout=120.0):
+    """``python -m tgvkit app --port <free port>``; yields (process, address, stderr file)."""
+    port = _free_port()
+    stderr = tmp_path / "app-stderr.txt"
+    with open(stderr, "w") as err:
+        proc = subprocess.Popen([sys.executable, "-m", "tgvkit", "app", "--port", str(port)],
+                                stdout=subprocess.PIPE, stderr=err, stdin=subprocess.DEVNULL, text=True)
+    lines = queue.Queue()
+    threading.Thread(target=lambda: [lines.put(line) for line in proc.stdout], daemon=True).start()
+    try:
+        deadline = time.monotonic() + timeout
+        while True:
+            try:
+                match = ADDRESS.match(lines.get(timeout=0.5).rstrip("\n"))
+            except queue.Empty:
+                match = None
+                if proc.poll() is not None or time.monotonic() > deadline:
+                    pytest.fail(f"no address line (exit status {proc.poll()}, {timeout:g} s allowed); "
+                                f"stderr:\n{stderr.read_text()}")
+            if match:
+                break
+        assert int(match.group(2)) == port
+        yield proc, match.group(1), stderr
+    finally:
+        if proc.poll() is None:  # the test failed before stopping it: leave nothing running
+            with contextlib.suppress(psutil.NoSuchProcess):
+                for child in psutil.Process(proc.pid).children(recursive=True):
+                    child.kill()
+            proc.kill()
+            proc.wait()
+
+
+def _interrupt(proc, stderr, timeout=30.0, kernel_busy=False):
+    """Ctrl-C (SIGINT): exit status 0 within ``timeout``, Voila and its kernels gone, no traceback.
+
+    ``kernel_busy``: a kernel was still running the cells. ipykernel then logs the reply it could not send
+    on its closed socket (a traceback of its own, on the app's stderr); none may come from tgvkit.
+    """
+    children = psutil.Process(proc.pid).children(recursive=True)
+    assert children, "the app started no Voila process"
+    t0 = time.monotonic()
+    proc.send_signal(signal.SIGINT)
+    status = proc.wait(timeout)
+    seconds = time.monotonic() - t0
+    print(f"stopped in {seconds:.1f} s, exit status {status}")
+    assert status == 0, stderr.read_text()
+    _, alive = psutil.wait_procs(children, timeout=10)
+    assert not alive, f"still running after the app stopped: {alive}"
+    text = stderr.read_text()
+    if kernel_busy:
+        assert f'File "{Path(tgvkit.__file__).parent}' not in text and "KeyboardInterrupt" not in text, text
+    else:
+        assert "Traceback" not in text, text
+
+
+def test_notebook_has_every_explorer():
+    nb = tgvkit.app.notebook()
+    code = "\n".join(cell.source for cell in nb.cells if cell.cell_type == "code")
+    names = [cls.__name__ for cls in tgvkit.app.explorers()]
+    assert {"TrackExplorer", "SoilExplorer"} <= set(names)
+    assert set(names) <= set(tgvkit.widgets.__all__)
+    for name in names:
+        assert f"tg.widgets.{name}().widget()" in code
+    headings = [cell.source for cell in nb.cells if cell.cell_type == "markdown" and cell.source.startswith("## ")]
+    assert len(headings) == len(names)
+
+
+def test_bad_port_is_a_usage_error(capsys):
+    assert tgvkit.cli.main(["app", "--port", "70000"]) == 2
+    assert "--port" in capsys.readouterr().err
+
+
+def test_app_answers_http_and_stops_on_ctrl_c(tmp_path):
+    with _app(tmp_path) as (proc, address, stderr):
+        # Voila streams the page as a kernel runs the cells: read up to the first cell's heading, then stop
+        # the app with that kernel still busy on the explorers
+        with urllib.request.urlopen(address, timeout=120) as response:
+            assert response.status == 200
+            page = b""
+            while b"tgvkit explorers" not in page:
+                chunk = response.read1(65536)
+                assert chunk, f"the page ended without its heading:\n{page.decode()[-2000:]}"
+                page += chunk
+        assert b"<title>tgvkit</title>" in page
+        _interrupt(proc, stderr, kernel_busy=True)
+
+
+def _chromium() -> str:
+    """The Chromium binary: ``TGVKIT_CHROMIUM`` (which must exist when set), else ``chromium`` on the PATH."""
+    path = os.environ.get("TGVKIT_CHROMIUM")
+    if path:
+        assert os.access(path, os.X_OK), f"TGVKIT_CHROMIUM={path!r} is not an executable"
+        return path
+    path = shutil.which("chromium")
+    if path is None:
+        pytest.skip("no Chromium: install Debian's chromium package (.ci/run does) or set TGVKIT_CHROMIUM")
+    return path
+
+
+@pytest.mark.browser
+def test_browser_slider_redraws_the_plot(tmp_path):
+    chromium = _chromium()
+    from playwright.sync_api import sync_playwright
+
+    n = len(tgvkit.app.explorers())
+    with _app(tmp_path) as (proc, address, stderr), sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=chromium, args=CHROMIUM_ARGS, headless=True)
+        try:
+            page = browser.new_page(viewport={"width": 1100, "height": 3200})  # the whole page: it scrolls inside
+            t0 = time.monotonic()
+            # Voila streams the page while the kernel runs the cells: wait for the figures, not for "load".
+            # The first updates build the ground tables (seconds; a minute or more when Numba compiles or the
+            # machine is busy). Now and then a load stalls with the kernel idle (a cell's execute_reply
+            # missed, it seems: plain nbclient waits the same way, now and then, on a notebook of generic
+            # widgets); a reload starts a new kernel, and is reported as a warning.
+            images = page.locator(".widget-output img")
+            for attempt in range(1, LOADS + 1):
+                page.goto(address, wait_until="commit", timeout=60_000)
+                deadline = time.monotonic() + LOAD_SECONDS
+                while images.count() < n and time.monotonic() < deadline:
+                    page.wait_for_timeout(500)
+                if images.count() == n:
+                    break
+                page.screenshot(path=tmp_path / f"app-stalled-{attempt}.png", full_page=True)
+                warnings.warn(f"load {attempt}: {images.count()} of {n} figures after {LOAD_SECONDS} s; reloading")
+            else:
+                pytest.fail(f"{images.count()} of {n} figures after {LOADS} loads of {LOAD_SECONDS} s; "
+                            "the page reads:\n" + page.locator("body").inner_text()[-3000:])
+            print(f"{n} explorers rendered in {time.monotonic() - t0:.1f} s")
+            page.screenshot(path=tmp_path / "app.png", full_page=True)
+            assert page.locator("h2").count() == n  # a heading per explorer
+
+            # the first explorer: its first slider, and the figure in its output
+            box = page.locator(".widget-vbox").filter(has=page.locator(".widget-output img")).first
+            handle = box.locator(".widget-slider .noUi-handle").first
+            image = box.locator(".widget-output img").first
+            before = image.get_attribute("src")
+            value = handle.get_attribute("aria-valuenow")
+            box.screenshot(path=tmp_path / "explorer-before.png")
+            t0 = time.monotonic()
+            handle.focus()
+            handle.press("ArrowRight")  # one step; released at once, as continuous_update=False needs
+            deadline = time.monotonic() + 120
+            while (after := image.get_attribute("src", timeout=120_000)) == before:
+                assert time.monotonic() < deadline, "the figure did not change within 120 s of the slider move"
+                page.wait_for_timeout(250)
+            print(f"slider {value} -> {handle.get_attribute('aria-valuenow')}: "
+                  f"redrawn in {time.monotonic() - t0:.1f} s")
+            assert handle.get_attribute("aria-valuenow") != value
+            assert after.startswith("data:image/png;base64,") and after != before
+            box.screenshot(path=tmp_path / "explorer-after.png")
+        finally:
+            browser.close()
+        _interrupt(proc, stderr)

@@ -59,7 +59,7 @@ def main():
           f"{t_full / t_ref:7.2f}")
     print(f"peak memory (max RSS): {peak:.0f} MB")
     v = full["w_velocity_psd"].sel(offset=10.0)
-    print(f"check: ground velocity PSD at 10 m, 10/40/80 Hz: "
+    print("check: ground velocity PSD at 10 m, 10/40/80 Hz: "
           + ", ".join(f"{float(v.sel(frequency=f)):.3e}" for f in (10.0, 40.0, 80.0)) + " m2 s-2 Hz-1")
     ok = t_full < 60 and peak < 2048
     print(f"target: < 60 s and < 2 GB -> {'met' if ok else 'NOT met'}")

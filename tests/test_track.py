@@ -479,3 +479,24 @@ def test_harmonic_loads_need_few_graded_cells(monkeypatch):
     # a constant load keeps every cell (its integrand is logarithmic at beta = 0 on a half-space)
     beta, weights = tg.track.default_wavenumbers(track, ground, 25.0, 0.0)
     assert (np.abs(beta) < weights.max() / 2).sum() == 2 * tg.track.GRADED_CELLS
+
+
+def test_a_kept_ground_transfer_serves_other_stiffnesses():
+    # the transfer to the ground does not depend on the track's stiffnesses: kept once, it gives another pad's
+    # ground response as computed afresh
+    import dataclasses
+
+    track, ground = tg.examples.seed000_track(), tg.examples.seed000_ground()
+    beta, _ = tg.track.default_wavenumbers(track, ground, 40.0, x_extent=10.0)
+    omega = -beta * 40.0
+    ys = [5.0, 10.0]
+    table = tg.coupling.table_for(ground, tg.spectra.table_coverage(track, ground, beta, omega))
+    kept = tg.coupling.ground_transfer(ground, beta, omega, ys, half_width=track.half_width, table=table)
+    soft = dataclasses.replace(track, pad_stiffness=1e8)
+    fresh = tg.track.wavenumber_ground_response(soft, ground, beta, omega, ys, table=table, surface_table=table)
+    got = tg.track.wavenumber_ground_response(soft, ground, beta, omega, ys, table=table, surface_table=table,
+                                              transfer=kept)
+    for name in ("rail", "u", "w"):
+        np.testing.assert_allclose(got[name], fresh[name], rtol=1e-12, atol=1e-12 * np.abs(fresh[name]).max())
+    with pytest.raises(ValueError, match="transfer must be"):
+        tg.track.wavenumber_ground_response(soft, ground, beta, omega, ys[:1], table=table, transfer=kept)

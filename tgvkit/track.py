@@ -572,7 +572,8 @@ def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers
 MOVING_LOADS_CHUNK = 50_000
 
 
-def moving_loads(track, ground, speed, load_frequency, *, x=None, method="auto", table=None) -> xr.Dataset:
+def moving_loads(track, ground, speed, load_frequency, *, x=None, method="auto", table=None,
+                 x_extent=None) -> xr.Dataset:
     """:func:`moving_load` at several load frequencies and one speed, their wavenumber rows solved in one pass.
 
     Each load frequency keeps its own default grid (:func:`default_wavenumbers`
@@ -592,6 +593,10 @@ def moving_loads(track, ground, speed, load_frequency, *, x=None, method="auto",
         Omega / 2 pi [Hz], a 1-D sequence.
     method : {"auto", "direct", "tabulated"}
         As for :func:`moving_load`; ``"auto"`` tabulates for more than two load frequencies.
+    x_extent : float, optional
+        The extent the grids resolve [m] (default: the largest ``|x|``); a
+        larger one gives the grids of a call at farther positions, so that
+        positions added later agree with those computed before.
 
     Returns
     -------
@@ -604,6 +609,8 @@ def moving_loads(track, ground, speed, load_frequency, *, x=None, method="auto",
     freqs = _validate.frequencies("moving_loads.load_frequency", load_frequency)
     xs = np.arange(-160, 161) * 0.25 if x is None else _validate.array("moving_loads.x", x)
     extent = max(float(np.abs(xs).max()), 1.0)
+    if x_extent is not None:
+        extent = max(extent, _validate.positive("moving_loads", "x_extent", x_extent))
     if method not in ("auto", "direct", "tabulated"):
         raise ValueError(f"method must be 'auto', 'direct' or 'tabulated'; got {method!r}")
     if table is not None and not isinstance(table, GroundTable):
@@ -1161,7 +1168,8 @@ def _user_dgamma(offset, track):
 
 
 def wavenumber_ground_response(track, ground, beta, omega, offset, *, depth=0.0, table=None, surface_table=None,
-                               method="auto", gamma_grid=None, refinement=1.0, receptance=None) -> dict:
+                               method="auto", gamma_grid=None, refinement=1.0, receptance=None,
+                               transfer=None) -> dict:
     """The track and the ground per unit rail load at paired rows (beta_i, omega_i), transformed back in y.
 
     ``rail``, ``interface``, ``ground_force`` (n,) (:func:`wavenumber_receptance`) and ``u``, ``v``,
@@ -1169,7 +1177,10 @@ def wavenumber_ground_response(track, ground, beta, omega, offset, *, depth=0.0,
     (:func:`tgvkit.coupling.ground_transfer`): multiply by ``ground_force`` for the response to the
     unit rail load. ``surface_table`` serves the strip integrals, ``table`` (at ``depth``) the transfer;
     either may be None (direct evaluation). ``receptance``: the :func:`wavenumber_receptance` of these
-    rows when already at hand (the track's part does not depend on the offsets).
+    rows when already at hand (the track's part does not depend on the offsets). ``transfer``: the
+    :func:`tgvkit.coupling.ground_transfer` of every one of these rows at ``offset`` (``half_width`` and
+    ``load`` of this track, at ``depth``), when at hand: it depends on the ground and the track's width,
+    not on the track's stiffnesses or masses, so an explorer of those keeps it per speed.
     """
     if ground is None:
         raise ValueError("wavenumber_ground_response needs a Ground (ground=None is a rigid foundation, which has no "
@@ -1184,6 +1195,14 @@ def wavenumber_ground_response(track, ground, beta, omega, offset, *, depth=0.0,
     force = np.abs(out["ground_force"])
     rows = force >= C.NEGLIGIBLE_FORCE * force.max()
     ys = np.atleast_1d(np.asarray(offset, dtype=float))
+    if transfer is not None:
+        if not isinstance(transfer, dict) or any(np.shape(transfer.get(name)) != (beta.size, ys.size)
+                                                 for name in ("u", "v", "w")):
+            raise ValueError(f"transfer must be tgvkit.coupling.ground_transfer of all {beta.size} rows at the "
+                             f"{ys.size} offsets")
+        for name in ("u", "v", "w"):
+            out[name] = np.where(rows[:, None], transfer[name], 0.0)
+        return out
     part = coupling.ground_transfer(ground, beta[rows], omega[rows], ys, half_width=track.half_width,
                                     load=strip_load(track), depth=depth, table=table, method=method,
                                     gamma_grid=gamma_grid, refinement=refinement)

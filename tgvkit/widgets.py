@@ -10,7 +10,26 @@ area that redraws the figure when a slider is released
 - :class:`TrackExplorer` (a): speed and track stiffness (pad, ballast)
   against the rail deflection under a moving axle load and the ground
   displacement at an offset; the ground table is built once, on the first
-  update (a few seconds), and every update after it reuses it.
+  update, for every speed of the slider (1-2 s), and the ground transfer
+  of a speed's wavenumber rows, which does not depend on the stiffnesses,
+  is kept per speed: the first visit of a speed costs it (0.1-1 s), a
+  stiffness change at a visited speed only the strip integrals and the
+  track solve (0.07-0.4 s; a soft track near the critical speeds takes a
+  finer step and its own transfer, 0.5-0.8 s), with a status line saying
+  when a transfer is computed; the rail and the ground come from one
+  evaluation of the track's wavenumber rows.
+- :class:`VehicleExplorer` (b): a vehicle from the database (a drop-down
+  list of :func:`tgvkit.database.vehicles`; a whole train is a study, not
+  an explorer's job) and the speed against the wheel-rail forces (per unit
+  irregularity and with a rail irregularity spectrum) and the ground's
+  vibration spectrum at an offset, from one :class:`tgvkit.Scenario`
+  prepared per speed for every vehicle of the list
+  (:meth:`~tgvkit.Scenario.prepare`: the ground table, built once for every
+  speed of the slider, the rail deflections at every vehicle's wheelset
+  separations, the transfer): the first update at a speed costs that
+  preparation (2-3 s; 5-6 s for the first, which builds the table), with a
+  progress line in the widget, and a vehicle change at a prepared speed
+  tens of milliseconds (:meth:`~tgvkit.Scenario.with_changes`).
 - :class:`SoilExplorer` (c): the top layer's Young's modulus and thickness
   against the ground's dispersion curves, the free track's, and the critical
   speed (Mezher's crossing definition, milliseconds; the coupled one on
@@ -26,23 +45,65 @@ import warnings
 
 import numpy as np
 
-from . import examples, ground as _ground, track as _track
+from . import coupling as _coupling, database, examples, ground as _ground, interaction as _interaction
+from . import irregularity as _irregularity, track as _track
+from .study import Scenario
 
-__all__ = ["TrackExplorer", "SoilExplorer"]
+__all__ = ["TrackExplorer", "VehicleExplorer", "SoilExplorer"]
+
+
+@dataclasses.dataclass(frozen=True)
+class _Choice:
+    """A categorical parameter of an explorer: one of ``options`` (strings), shown as a drop-down list."""
+
+    options: tuple
+    default: str
+    label: str
+
+    def resolve(self, owner: str, name: str, value) -> str:
+        """The option ``value`` stands for (exact, else in any case and spacing); ValueError listing them."""
+        if isinstance(value, str):
+            if value in self.options:
+                return value
+            key = " ".join(value.split()).casefold()
+            found = [o for o in self.options if " ".join(o.split()).casefold() == key]
+            if found:
+                return found[0]
+        raise ValueError(f"{owner}.update: unknown {name} {value!r}; known: {', '.join(map(repr, self.options))}")
 
 
 class _Explorer:
-    """Common parts: the parameters (name -> (low, high, step, default, label)), the last data, the widget."""
+    """Common parts: the parameters, the last data, the widget.
+
+    ``parameters`` maps a name to ``(low, high, step, default, label)`` for a number (a slider) or to a
+    :class:`_Choice` for a category (a drop-down list); a subclass may set it per instance before calling
+    ``super().__init__()`` (the vehicle names come from the database).
+    """
 
     parameters: dict = {}
 
     def __init__(self):
-        self.values = {name: spec[3] for name, spec in self.parameters.items()}
+        self.values = {name: spec.default if isinstance(spec, _Choice) else spec[3]
+                       for name, spec in self.parameters.items()}
         self.data = None
         self.last_update_seconds = float("nan")
-        self.sliders = {}
+        self.sliders = {}  # the controls by parameter name: sliders and drop-down lists
         self.output = None
         self.figure = None
+
+    def _checked(self, name, value):
+        spec = self.parameters[name]
+        owner = type(self).__name__
+        if isinstance(spec, _Choice):
+            return spec.resolve(owner, name, value)
+        low, high = spec[:2]
+        try:
+            number = float(value)
+        except (TypeError, ValueError):
+            raise ValueError(f"{owner}.update: {name} must be a number in [{low:g}, {high:g}]; got {value!r}") from None
+        if not low <= number <= high:
+            raise ValueError(f"{owner}.update: {name} must lie in [{low:g}, {high:g}]; got {value!r}")
+        return number
 
     def update(self, **values):
         """Compute the data for these parameter values (the others kept); returns the data dict."""
@@ -50,30 +111,33 @@ class _Explorer:
         if unknown:
             raise ValueError(f"{type(self).__name__}.update: unknown parameters {sorted(unknown)}; known: "
                              f"{sorted(self.parameters)}")
-        for name, value in values.items():
-            low, high = self.parameters[name][:2]
-            if not low <= float(value) <= high:
-                raise ValueError(f"{type(self).__name__}.update: {name} must lie in [{low:g}, {high:g}]; got {value!r}")
-        self.values.update({k: float(v) for k, v in values.items()})
+        checked = {name: self._checked(name, value) for name, value in values.items()}
+        self.values.update(checked)
         t0 = time.perf_counter()
         self.data = self._compute(**self.values)
         self.last_update_seconds = time.perf_counter() - t0
         return self.data
 
     def widget(self):
-        """The sliders and the figure (an ``ipywidgets.VBox``); moving a slider recomputes and redraws."""
+        """The controls and the figure (an ``ipywidgets.VBox``); moving a slider (or choosing in a drop-down
+        list) recomputes and redraws."""
         import ipywidgets as w
         import matplotlib.pyplot as plt
         from IPython.display import display
 
         self.output = w.Output()
         self.status = w.Label(value="")
-        for name, (low, high, step, default, label) in self.parameters.items():
-            slider = w.FloatSlider(value=self.values[name], min=low, max=high, step=step, description=label,
-                                   continuous_update=False, readout_format=".3g",
-                                   style={"description_width": "initial"}, layout=w.Layout(width="480px"))
-            slider.observe(self._on_change, names="value")
-            self.sliders[name] = slider
+        for name, spec in self.parameters.items():
+            if isinstance(spec, _Choice):
+                control = w.Dropdown(options=list(spec.options), value=self.values[name], description=spec.label,
+                                     style={"description_width": "initial"}, layout=w.Layout(width="480px"))
+            else:
+                low, high, step, _, label = spec
+                control = w.FloatSlider(value=self.values[name], min=low, max=high, step=step, description=label,
+                                        continuous_update=False, readout_format=".3g",
+                                        style={"description_width": "initial"}, layout=w.Layout(width="480px"))
+            control.observe(self._on_change, names="value")
+            self.sliders[name] = control
 
         def draw():
             with self.output:
@@ -83,15 +147,26 @@ class _Explorer:
                 plt.close(self.figure)  # shown once, in the output; the object stays readable
 
         self._draw_now = draw
-        self.status.value = "preparing ..."
+        self._announce({})
         self.update()
         self.status.value = f"updated in {self.last_update_seconds:.2f} s"
         draw()
         return w.VBox([*self.sliders.values(), self.status, self.output])
 
+    def pending(self, **values):
+        """The text the status line shows while an update to these values runs when it costs more than the
+        usual update (a preparation, a new ground), else None."""
+        return None
+
+    def _announce(self, changed):
+        """Show in the status line what the update to ``changed`` will do (and, when long, its cost)."""
+        values = dict(self.values)
+        values.update({name: self._checked(name, value) for name, value in changed.items()})
+        self.status.value = self.pending(**values) or "computing ..."
+
     def _on_change(self, change):
         name = next(n for n, s in self.sliders.items() if s is change["owner"])
-        self.status.value = "computing ..."
+        self._announce({name: change["new"]})
         self.update(**{name: change["new"]})
         self.status.value = f"updated in {self.last_update_seconds:.2f} s"
         self._draw_now()
@@ -108,6 +183,40 @@ class TrackExplorer(_Explorer):
         Distance of the ground point from the track's centre line [m].
     x : array_like, optional
         Positions along the track relative to the load [m] (default -30 ... 30 m, 61 points).
+
+    cache_transfer : bool
+        Keep the ground transfer per speed (default); False computes it at
+        every update (the plain :func:`tgvkit.track.wavenumber_ground_response`,
+        for checks).
+
+    Notes
+    -----
+    The ground table covers the slider's speeds (5 ... 150 m/s every 5 m/s)
+    and the transfer to the ground, for the extent of ``x``, for the
+    explorer's track and the stiffest of the sliders. An update takes the
+    explorer's grid (:meth:`grid`: the grid of :func:`tgvkit.track.moving_load`
+    and :func:`tgvkit.track.ground_response` for the changed track, speed and
+    extent, :func:`tgvkit.track.default_wavenumbers`, with its step put on a
+    ladder so that the tracks of one speed share their rows), solves the
+    track on it once (:func:`tgvkit.track.wavenumber_ground_response`) and
+    sums both the rail deflection and the ground displacement from those
+    rows, for one track solve instead of two.
+
+    The ground transfer of the rows (:func:`tgvkit.coupling.ground_transfer`,
+    the larger part of an update above 40 m/s) depends on the ground, the
+    speed and the track's width, not on the pad or the ballast: it is kept
+    per speed (and step) and passed as ``transfer=``, with the same numbers
+    as computing it (the tests check it to 1e-12). Its rows are computed at
+    the first visit of a speed, and again where a stiffness change needs
+    rows not kept: a stiffer track's grid reaches farther (only the new rows,
+    a tenth of a second), a soft track near the critical speeds takes a finer
+    step (a new set, 0.5-0.8 s). The status line of the widget says so, with
+    the rows and an estimate (:meth:`pending` gives the text). Measured on
+    this 2-core machine (shared, so ranges): the first update (table and the
+    transfer at 40 m/s) 0.9-2.1 s; the first visit of a speed 0.13-0.2 s at
+    20 m/s, 0.56-1.0 s at 60-140 m/s; a stiffness change at a visited speed
+    0.07-0.18 s with its rows kept, 0.19-0.40 s with a stiffer track's new
+    rows, 0.47-0.81 s with a soft track's finer step.
     """
 
     parameters = {
@@ -116,27 +225,125 @@ class TrackExplorer(_Explorer):
         "ballast_stiffness": (5e7, 3e9, 5e7, 3.15e8, "ballast stiffness [N/m2]"),
     }
 
-    def __init__(self, track=None, ground=None, *, offset: float = 10.0, x=None):
+    #: the steps of the wavenumber grids: the extent's step times 2^(-level/STEP_LEVELS), the largest one at or
+    #: below the step :func:`tgvkit.track.default_wavenumbers` takes for the track, so that the tracks whose
+    #: steps fall on one level share their rows (and the kept transfer)
+    STEP_LEVELS = 4
+
+    def __init__(self, track=None, ground=None, *, offset: float = 10.0, x=None, cache_transfer: bool = True):
         self.track = examples.seed000_track() if track is None else track
         self.ground = examples.seed000_ground() if ground is None else ground
         self.offset = float(offset)
         self.x = np.linspace(-30.0, 30.0, 61) if x is None else np.asarray(x, dtype=float)
+        self.cache_transfer = bool(cache_transfer)
         super().__init__()
         for name in ("pad_stiffness", "ballast_stiffness"):
             self.values[name] = float(getattr(self.track, name))
         self._table = None
+        self._extent = max(float(np.abs(self.x).max()), 1.0)
+        # the step of the extent (that of a load far below the critical speeds), the top of the ladder
+        self._base_step = float(_track.default_wavenumbers(self.track, self.ground, 0.0, 0.0,
+                                                           x_extent=self._extent)[1][-1])
+        self._transfers = {}  # (speed, level) -> {"n": regular cells each side, "u", "v", "w": all the rows}
+        self.transfer_rows_computed = 0  # rows of ground transfer computed so far (the tests read it)
+        self._seconds_per_row = {}  # speed -> the last transfer's cost per row [s]
+
+    def grid(self, track, speed):
+        """The explorer's wavenumber grid for ``track`` at ``speed``: ``(beta, weights, level, n)``.
+
+        :func:`tgvkit.track.default_wavenumbers`'s grid (the same reach, graded cells next to 0), on the
+        ladder's step at or below its step (the same grid where the track's step is the extent's: away from
+        the critical speeds); ``n`` regular cells each side. The grids of one level at one speed are nested
+        (a stiffer track's reaches farther), so one transfer of their rows serves every stiffness.
+        """
+        beta0, w0 = _track.default_wavenumbers(track, self.ground, speed, 0.0, x_extent=self._extent)
+        step, top = float(w0[-1]), float(beta0[-1] + w0[-1] / 2)
+        level = max(0, int(np.ceil(self.STEP_LEVELS * np.log2(self._base_step / step) - 1e-9)))
+        s = self._base_step * 2.0 ** (-level / self.STEP_LEVELS)
+        n = max(int(np.ceil(top / s - 1e-9)), 2)
+        edges = s * _track.GRADING ** np.arange(_track.GRADED_CELLS + 1)
+        graded = np.concatenate([np.sqrt(edges[:-1] * edges[1:]), [edges[-1] / 2]])  # as default_wavenumbers
+        graded_w = np.concatenate([edges[:-1] - edges[1:], [edges[-1]]])
+        half = np.concatenate([graded[::-1], (np.arange(1, n) + 0.5) * s])
+        cells = np.concatenate([graded_w[::-1], np.full(n - 1, s)])
+        return np.concatenate([-half[::-1], half]), np.concatenate([cells[::-1], cells]), level, n
+
+    def _ground_transfer(self, beta, speed):
+        t0 = time.perf_counter()
+        out = _coupling.ground_transfer(self.ground, beta, -beta * speed, [self.offset],
+                                        half_width=self.track.half_width, load=_track.strip_load(self.track),
+                                        table=self._table)
+        if beta.size >= 1000:  # the estimate of the next transfer's cost in the status line, per speed
+            self._seconds_per_row[speed] = (time.perf_counter() - t0) / beta.size
+        self.transfer_rows_computed += beta.size
+        return out
+
+    def _transfer(self, speed, level, n, beta):
+        """The ground transfer of every row of the grid (``n`` regular cells each side), kept per speed and
+        level; a grid reaching farther than the kept one computes only its new rows."""
+        kept = self._transfers.get((speed, level))
+        if kept is None:
+            kept = self._transfers[(speed, level)] = {"n": n, **self._ground_transfer(beta, speed)}
+        elif n > kept["n"]:
+            new = beta[beta.size - (n - kept["n"]):]  # the new cells on the positive side; the same below 0
+            both = np.concatenate([-new[::-1], new])
+            part = self._ground_transfer(both, speed)
+            m = new.size
+            for name in ("u", "v", "w"):
+                kept[name] = np.concatenate([part[name][:m], kept[name], part[name][m:]])
+            kept["n"] = n
+        drop = kept["n"] - n
+        return {name: kept[name][drop:kept[name].shape[0] - drop] for name in ("u", "v", "w")}
+
+    def _new_rows(self, speed, pad_stiffness, ballast_stiffness):
+        """How many rows of ground transfer the update to these values will compute (0: all kept)."""
+        if not self.cache_transfer:
+            return 0
+        track = dataclasses.replace(self.track, pad_stiffness=pad_stiffness, ballast_stiffness=ballast_stiffness)
+        beta, _, level, n = self.grid(track, speed)
+        kept = self._transfers.get((speed, level))
+        return beta.size if kept is None else 2 * max(n - kept["n"], 0)
+
+    def _rate(self, speed):
+        """The cost of a row of ground transfer at ``speed`` [s]: that measured at the nearest speed, else
+        1.5e-4 s (measured above 40 m/s on a 2-core machine; a third of it at 20 m/s)."""
+        if not self._seconds_per_row:
+            return 1.5e-4
+        return self._seconds_per_row[min(self._seconds_per_row, key=lambda c: abs(c - speed))]
+
+    def pending(self, speed, pad_stiffness, ballast_stiffness):
+        """What the update to these values will cost beyond the track solve, or None: the table (the first
+        update) or the ground transfer of rows not kept yet (a speed not visited, a softer track near the
+        critical speeds, a stiffer track's farther rows), with an estimate from the transfers so far."""
+        rows = self._new_rows(speed, pad_stiffness, ballast_stiffness)
+        if self._table is None:
+            return f"building the ground table for every speed of the slider, then {rows} rows of ground " \
+                   f"transfer at {speed:g} m/s (about 2 s) ..."
+        if rows == 0:
+            return None
+        return (f"computing the ground transfer of {rows} new rows at {speed:g} m/s "
+                f"(about {max(self._rate(speed) * rows, 0.1):.1f} s) ...")
 
     def _compute(self, speed, pad_stiffness, ballast_stiffness):
-        if self._table is None:  # once: a table covering every speed of the slider
-            low, high = self.parameters["speed"][:2]
-            self._table = _track.ground_table(self.track, self.ground, np.linspace(low, high, 30),
-                                              x_extent=float(np.abs(self.x).max()), transfer=True)
+        if self._table is None:  # once: a table covering every speed of the slider, the stiffest track's too
+            low, high, step = self.parameters["speed"][:3]
+            speeds = np.arange(low, high + step / 2, step)
+            stiffest = dataclasses.replace(self.track, pad_stiffness=self.parameters["pad_stiffness"][1],
+                                           ballast_stiffness=self.parameters["ballast_stiffness"][1])
+            ranges = [r for t in (self.track, stiffest)
+                      for r in _track.table_coverage(t, self.ground, speeds, x_extent=self._extent, transfer=True)]
+            self._table = _coupling.table_for(self.ground, *ranges)
         track = dataclasses.replace(self.track, pad_stiffness=pad_stiffness, ballast_stiffness=ballast_stiffness)
-        rail = _track.moving_load(track, self.ground, speed, x=self.x, table=self._table, method="tabulated")
-        field = _track.ground_response(track, self.ground, speed, x=self.x, offset=[self.offset], table=self._table)
-        return {"x": self.x, "rail": np.real(rail["rail"].values.ravel()),
-                "ground": np.real(field["w"].values.reshape(-1)[: self.x.size]),
-                "speed": speed, "offset": self.offset}
+        # the rows of moving_load and ground_response at once: the track part is solved once for both; the
+        # ground transfer does not depend on the stiffnesses and is kept per speed
+        beta, weights, level, n = self.grid(track, speed)
+        transfer = self._transfer(speed, level, n, beta) if self.cache_transfer else None
+        rows = _track.wavenumber_ground_response(track, self.ground, beta, -beta * speed, [self.offset],
+                                                 table=self._table, surface_table=self._table, transfer=transfer)
+        phase = np.exp(1j * np.outer(self.x, beta)) * (weights / (2 * np.pi))
+        return {"x": self.x, "rail": np.real(phase @ rows["rail"]),
+                "ground": np.real(phase @ (rows["w"][:, 0] * rows["ground_force"])),
+                "speed": speed, "offset": self.offset, "rows": beta.size}
 
     def _draw(self, data):
         import matplotlib.pyplot as plt
@@ -150,6 +357,197 @@ class TrackExplorer(_Explorer):
         b.set_xlabel("x relative to the load [m]")
         b.invert_yaxis()
         a.set_title(f"unit load moving at {data['speed']:g} m/s")
+        fig.tight_layout()
+        return fig
+
+
+def _names():
+    """The database's vehicles, in the database's order."""
+    return tuple(database.vehicles()["name"])
+
+
+class VehicleExplorer(_Explorer):
+    """A vehicle of the database, and the speed, against wheel-rail forces and ground spectra.
+
+    The drop-down list holds the database's vehicles (:func:`tgvkit.database.vehicles`), each as a
+    one-vehicle train, not its consists: a long train's wheelsets bring hundreds of separations whose rail
+    deflections take seconds to tens of seconds per train and speed (a Thalys set about 26 s), which is a
+    study's work (:class:`tgvkit.Scenario`, :func:`tgvkit.sweep.run`), not an explorer's.
+
+    One :class:`tgvkit.Scenario` (``explorer.base``) holds the track, the ground, the speeds of the slider,
+    the frequencies, the offset and the irregularity, with the vehicle of the list whose wheelsets are the
+    farthest apart (its ground table covers every vehicle of the list). The first update at a speed
+    prepares that speed for every vehicle of the list,
+    ``base.prepare(trains=<the list>, speeds=[speed])``: the ground table (built once, for every speed of
+    the slider, at the first update), the rail deflections at the union of every vehicle's wheelset
+    separations, the transfer of the Doppler rows to the offset and the first spectra; the widget's status
+    line says so while it runs ("preparing 45 m/s for 34 vehicles (about 3 s) ..."; ``explorer.pending``
+    gives that text before an update). A vehicle change at a prepared speed is then
+    ``base.with_changes(train=vehicle, speeds=[speed])`` (kept per vehicle and speed, the scenario shown
+    is ``explorer.scenario``), which finds the prepared deflections and transfer, and costs only that
+    vehicle's solve and its spectra: tens of milliseconds.
+
+    The figure: (i) the dynamic wheel-rail force per unit irregularity
+    amplitude [N m-1] (root mean square over the wheelsets) against the
+    excitation frequency, (ii) the force PSD with the irregularity spectrum,
+    ``|P|^2 S(f)`` [N2 Hz-1] with ``S`` :func:`tgvkit.irregularity.time_psd`
+    at the speed, and (iii) the PSD of the vertical ground velocity at the
+    offset during the pass-by [m2 s-2 Hz-1] (:func:`tgvkit.spectra.power_spectra`:
+    the quasi-static axle loads and the irregularity).
+
+    Parameters
+    ----------
+    vehicle : str, optional
+        The first vehicle shown (a name of the list; default the Mk3 coach, or the list's first).
+    track, ground : optional
+        Default: the seed 000 track and ground (``tg.examples``).
+    speed : float
+        The first speed [m s-1], on the slider (10 ... 100 m/s, every 5 m/s).
+    offset : float
+        Distance of the ground point from the track's centre line [m].
+    irregularity : dict, optional
+        ``{"model": ..., **parameters}`` of :func:`tgvkit.irregularity.psd`
+        (default ``{"model": "fra", "roughness": "low"}``).
+    excitation_frequencies, frequencies : array_like, optional
+        Excitation frequencies of the irregularity and spectral frequencies
+        of the ground spectrum [Hz]. Defaults, coarse enough for an explorer:
+        40 excitation frequencies every 2 Hz from 2 to 80 Hz, and 60 spectral
+        frequencies evenly spaced from 2 to 80 Hz (a study would take
+        :func:`tgvkit.spectra.excitation_set` and 1 ... 100 Hz, as
+        :class:`tgvkit.Scenario` does).
+    pass_by_time : float
+        The pass-by time [s] of the ground PSD for a single wheelset (the
+        quarter cars have no wheelset span); a vehicle's is its span over the speed.
+    vehicles : sequence of str, optional
+        The names of the list: vehicles of the database (default: all of
+        them, :func:`tgvkit.database.vehicles`); a consist's name is refused.
+
+    Notes
+    -----
+    Measured on this 2-core machine (shared, so ranges) with the default grids and the 34 vehicles of the
+    database: the first update (the ground table for every speed, then the preparation of the first
+    speed) 5.0-5.7 s; the first update at another speed, its preparation, 1.7-3.0 s (longer at higher
+    speeds); a vehicle change at a prepared speed 0.04-0.07 s, and a return to a vehicle and speed shown
+    before under 0.01 s. ``last_update_seconds`` says how long each update took and
+    ``preparation_seconds`` how long each speed's preparation did.
+    """
+
+    def __init__(self, vehicle: str | None = None, track=None, ground=None, *, speed: float = 25.0,
+                 offset: float = 10.0, irregularity=None, excitation_frequencies=None, frequencies=None,
+                 pass_by_time: float = 1.0, vehicles=None):
+        known = _names()
+        names = known if vehicles is None else tuple(str(v) for v in vehicles)
+        if not names:
+            raise ValueError("VehicleExplorer needs at least one vehicle name")
+        catalogue = _Choice(known, known[0], "vehicle")
+        try:
+            names = tuple(catalogue.resolve("VehicleExplorer", "vehicle", n) for n in names)
+        except ValueError as err:
+            trains = set(database.trains()["name"])
+            if any(str(n) in trains for n in names):
+                raise ValueError(f"{err} (a consist is a study, tg.Scenario, not an explorer's: its list holds "
+                                 f"vehicles)") from None
+            raise
+        low, high, step = 10.0, 100.0, 5.0
+        self.parameters = {"vehicle": _Choice(names, names[0], "vehicle"),
+                           "speed": (low, high, step, 25.0, "speed [m/s]")}
+        super().__init__()
+        if vehicle is None:
+            vehicle = "Mk3 coach" if "Mk3 coach" in names else names[0]
+        self.values.update(vehicle=self._checked("vehicle", vehicle), speed=self._checked("speed", speed))
+        self.track = examples.seed000_track() if track is None else track
+        self.ground = examples.seed000_ground() if ground is None else ground
+        self.offset = float(offset)
+        self.irregularity = dict(irregularity or {"model": "fra", "roughness": "low"})
+        self.pass_by_time = float(pass_by_time)
+        fe = np.linspace(2.0, 80.0, 40) if excitation_frequencies is None else excitation_frequencies
+        f = np.linspace(2.0, 80.0, 60) if frequencies is None else frequencies
+        speeds = np.union1d(np.arange(low, high + step / 2, step), [self.values["speed"]])
+        self._settings = dict(speeds=speeds, frequencies=f, excitation_frequencies=fe, offsets=[self.offset],
+                              irregularity=self.irregularity)
+        self._vehicles = {}  # name -> Vehicle (a one-vehicle train in the scenarios), read on demand
+        self.base = None  # the prepared scenario: its table, deflections and transfers serve every vehicle
+        self.scenario = None  # the scenario of the vehicle shown
+        self._scenarios = {}  # (vehicle, speed) -> scenario, on the base's shared store
+        self.prepared_speeds = []  # the speeds prepared, in order
+        self.preparation_seconds = []  # how long each preparation took (the first one includes the table)
+
+    def _vehicle(self, name):
+        if name not in self._vehicles:
+            self._vehicles[name] = database.vehicle(name)
+        return self._vehicles[name]
+
+    def _estimate(self):
+        """The expected cost of preparing one more speed [s]: the last preparation's, else a measured guess."""
+        if len(self.preparation_seconds) > 1:
+            return self.preparation_seconds[-1]
+        if self.preparation_seconds:  # the first one built the table too
+            return 0.5 * self.preparation_seconds[0]
+        return 5.0
+
+    def pending(self, vehicle, speed):
+        """The text of the preparation the update to these values will run, or None (a prepared speed)."""
+        if speed in self.prepared_speeds:
+            return None
+        names = self.parameters["vehicle"].options
+        what = "building the ground table and preparing" if self.base is None else "preparing"
+        return (f"{what} {speed:g} m/s for {len(names)} vehicle{'s' if len(names) > 1 else ''} "
+                f"(about {self._estimate():.0f} s) ...")
+
+    def _prepare(self, speed):
+        """The base scenario (the first time) and ``speed`` prepared for every vehicle of the list."""
+        names = self.parameters["vehicle"].options
+        t0 = time.perf_counter()
+        if self.base is None:
+            # the vehicle whose wheelsets are farthest apart: its table's coverage holds every other one's
+            span = {n: float(np.abs(_interaction.separations(self._vehicle(n))).max()) for n in names}
+            widest = max(names, key=span.get)
+            self.base = Scenario(self._vehicle(widest), self.track, self.ground, **self._settings)
+        self.base.prepare(trains=[self._vehicle(n) for n in names], speeds=[speed])
+        self.prepared_speeds.append(speed)
+        self.preparation_seconds.append(time.perf_counter() - t0)
+
+    def _compute(self, vehicle, speed):
+        if speed not in self.prepared_speeds:
+            self._prepare(speed)
+        key = (vehicle, speed)
+        if key not in self._scenarios:
+            # this vehicle at this speed alone, on the base's table and its shared deflections and transfers
+            self._scenarios[key] = self.base.with_changes(train=self._vehicle(vehicle), speeds=[speed])
+        self.scenario = s = self._scenarios[key]
+        forces = s.wheel_rail_forces(speed)
+        single = s.train.number_of_wheelsets == 1
+        spectra = s.power_spectra(speed, pass_by_time=self.pass_by_time if single else None)
+        fe = forces["excitation_frequency"].values
+        magnitude = np.abs(forces.values)
+        rms = np.sqrt(np.mean(magnitude ** 2, axis=1))
+        model = self.irregularity["model"]
+        params = {k: v for k, v in self.irregularity.items() if k != "model"}
+        psd = _irregularity.time_psd(model, fe, speed, **params).values
+        return {"vehicle": vehicle, "speed": speed, "offset": self.offset, "excitation_frequency": fe,
+                "force_per_irregularity": magnitude, "force_rms": rms,
+                "force_psd": rms ** 2 * psd,  # the mean over the wheelsets of |P|^2 S
+                "irregularity_psd": psd, "frequency": spectra["frequency"].values,
+                "ground_velocity_psd": spectra["w_velocity_psd"].sel(offset=self.offset).values,
+                "pass_by_time": float(spectra.attrs["pass_by_time"]), "wheelsets": int(magnitude.shape[1]),
+                "table_builds": s.table_builds}
+
+    def _draw(self, data):
+        import matplotlib.pyplot as plt
+
+        fig, (a, b, c) = plt.subplots(3, 1, figsize=(7, 8))
+        fe = data["excitation_frequency"]
+        a.semilogy(fe, data["force_rms"])
+        a.set_ylabel("|P| per unit irregularity [N/m]")
+        a.set_xlabel("excitation frequency [Hz]")
+        a.set_title(f"{data['vehicle']} at {data['speed']:g} m/s (rms over {data['wheelsets']} wheelsets)")
+        b.semilogy(fe, data["force_psd"], color="C2")
+        b.set_ylabel("force PSD [N2/Hz]")
+        b.set_xlabel("excitation frequency [Hz]")
+        b.set_title(f"with the irregularity {self.irregularity}", fontsize=9)
+        c.semilogy(data["frequency"], data["ground_velocity_psd"], color="C1")
+        c.set_ylabel(f"ground velocity PSD at {data['offset']:g} m [(m/s)2/Hz]")
+        c.set_xlabel("frequency [Hz]")
         fig.tight_layout()
         return fig
 

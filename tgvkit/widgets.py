@@ -182,7 +182,7 @@ class TrackExplorer(_Explorer):
     offset : float
         Distance of the ground point from the track's centre line [m].
     x : array_like, optional
-        Positions along the track relative to the load [m] (default -30 ... 30 m, 61 points).
+        Positions along the track relative to the load [m] (default -30 ... 30 m every 0.25 m).
 
     cache_transfer : bool
         Keep the ground transfer per speed (default); False computes it at
@@ -234,7 +234,8 @@ class TrackExplorer(_Explorer):
         self.track = examples.seed000_track() if track is None else track
         self.ground = examples.seed000_ground() if ground is None else ground
         self.offset = float(offset)
-        self.x = np.linspace(-30.0, 30.0, 61) if x is None else np.asarray(x, dtype=float)
+        # every 0.25 m: the rail's deflection peaks over about a metre
+        self.x = np.linspace(-30.0, 30.0, 241) if x is None else np.asarray(x, dtype=float)
         self.cache_transfer = bool(cache_transfer)
         super().__init__()
         for name in ("pad_stiffness", "ballast_stiffness"):
@@ -340,9 +341,15 @@ class TrackExplorer(_Explorer):
         transfer = self._transfer(speed, level, n, beta) if self.cache_transfer else None
         rows = _track.wavenumber_ground_response(track, self.ground, beta, -beta * speed, [self.offset],
                                                  table=self._table, surface_table=self._table, transfer=transfer)
-        phase = np.exp(1j * np.outer(self.x, beta)) * (weights / (2 * np.pi))
-        return {"x": self.x, "rail": np.real(phase @ rows["rail"]),
-                "ground": np.real(phase @ (rows["w"][:, 0] * rows["ground_force"])),
+        # Re sum_j v_j exp(i beta_j x) dbeta_j / 2 pi by real products (numpy's complex exp costs more)
+        arg = np.outer(self.x, beta)
+        cos, sin = np.cos(arg) * (weights / (2 * np.pi)), np.sin(arg) * (weights / (2 * np.pi))
+
+        def real_part(v):
+            return cos @ v.real - sin @ v.imag
+
+        return {"x": self.x, "rail": real_part(rows["rail"]),
+                "ground": real_part(rows["w"][:, 0] * rows["ground_force"]),
                 "speed": speed, "offset": self.offset, "rows": beta.size}
 
     def _draw(self, data):

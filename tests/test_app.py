@@ -19,7 +19,6 @@ import sys
 import threading
 import time
 import urllib.request
-import warnings
 from pathlib import Path
 
 import psutil
@@ -32,8 +31,8 @@ import tgvkit.widgets
 # without these Chromium waits on connections the closed network refuses (sync, updates, QUIC)
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                  "--disable-background-networking", "--disable-component-update", "--disable-sync"]
-# a page that has not shown every figure after LOAD_SECONDS is loaded again, LOADS times at most (see below)
-LOADS, LOAD_SECONDS = 5, 90
+# a page that has not shown every figure after LOAD_SECONDS fails the test (see below)
+LOAD_SECONDS = 300
 ADDRESS = re.compile(r"^tgvkit app: (http://127\.0\.0\.1:(\d+)/)$")
 
 
@@ -156,22 +155,17 @@ def test_browser_slider_redraws_the_plot(tmp_path):
             t0 = time.monotonic()
             # Voila streams the page while the kernel runs the cells: wait for the figures, not for "load".
             # The first updates build the ground tables (seconds; a minute or more when Numba compiles or the
-            # machine is busy). Now and then a load stalls with the kernel idle (a cell's execute_reply
-            # missed, it seems: plain nbclient waits the same way, now and then, on a notebook of generic
-            # widgets); a reload starts a new kernel, and is reported as a warning.
+            # machine is busy). One load: the app's Voila waits for replies in slices (tgvkit._jupyter), so a
+            # page does not stall, and a stall would fail here
             images = page.locator(".widget-output img")
-            for attempt in range(1, LOADS + 1):
-                page.goto(address, wait_until="commit", timeout=60_000)
-                deadline = time.monotonic() + LOAD_SECONDS
-                while images.count() < n and time.monotonic() < deadline:
-                    page.wait_for_timeout(500)
-                if images.count() == n:
-                    break
-                page.screenshot(path=tmp_path / f"app-stalled-{attempt}.png", full_page=True)
-                warnings.warn(f"load {attempt}: {images.count()} of {n} figures after {LOAD_SECONDS} s; reloading")
-            else:
-                pytest.fail(f"{images.count()} of {n} figures after {LOADS} loads of {LOAD_SECONDS} s; "
-                            "the page reads:\n" + page.locator("body").inner_text()[-3000:])
+            page.goto(address, wait_until="commit", timeout=60_000)
+            deadline = time.monotonic() + LOAD_SECONDS
+            while images.count() < n and time.monotonic() < deadline:
+                page.wait_for_timeout(500)
+            if images.count() < n:
+                page.screenshot(path=tmp_path / "app-stalled.png", full_page=True)
+                pytest.fail(f"{images.count()} of {n} figures after {LOAD_SECONDS} s; the page reads:\n"
+                            + page.locator("body").inner_text()[-3000:])
             print(f"{n} explorers rendered in {time.monotonic() - t0:.1f} s")
             page.screenshot(path=tmp_path / "app.png", full_page=True)
             assert page.locator("h2").count() == n  # a heading per explorer
@@ -198,3 +192,39 @@ def test_browser_slider_redraws_the_plot(tmp_path):
         finally:
             browser.close()
         _interrupt(proc, stderr)
+
+
+def test_sliced_replies_keep_the_channel_semantics():
+    # the workaround of tgvkit._jupyter: a reply is returned when it is there, a timeout still raises Empty,
+    # and installing it twice changes nothing
+    import asyncio
+    from queue import Empty
+
+    from jupyter_client.channels import AsyncZMQSocketChannel
+    from jupyter_client.manager import start_new_async_kernel
+
+    from tgvkit import _jupyter
+
+    _jupyter.sliced_replies()
+    method = AsyncZMQSocketChannel.get_msg
+    _jupyter.sliced_replies()
+    assert AsyncZMQSocketChannel.get_msg is method and method._tgvkit_sliced
+
+    async def run():
+        km, kc = await start_new_async_kernel(kernel_name="python3")
+        try:
+            t0 = time.monotonic()
+            with pytest.raises(Empty):
+                await kc.get_shell_msg(timeout=0.2)
+            assert 0.15 < time.monotonic() - t0 < 2.0
+            msg_id = kc.execute("import time; time.sleep(1.2); 6 * 7")  # longer than one slice
+            while True:
+                reply = await kc.get_shell_msg(timeout=60)
+                if reply["parent_header"].get("msg_id") == msg_id:
+                    break
+            assert reply["msg_type"] == "execute_reply" and reply["content"]["status"] == "ok"
+        finally:
+            kc.stop_channels()
+            await km.shutdown_kernel(now=True)
+
+    asyncio.run(run())

@@ -183,7 +183,7 @@ def serve(port: int | None = None, open_browser: bool = False, *, startup_timeou
         path = Path(folder) / _NOTEBOOK_NAME
         nbformat.write(notebook(), str(path))
         # allow_errors: an explorer that fails shows its traceback and the others still run
-        command = [sys.executable, "-m", "voila", str(path), f"--port={port}", f"--Voila.ip={HOST}",
+        command = [sys.executable, "-m", "tgvkit._jupyter", str(path), f"--port={port}", f"--Voila.ip={HOST}",
                    "--Voila.port_retries=0", "--no-browser", "--show_tracebacks=True",
                    "--VoilaExecutor.allow_errors=True", "--Voila.log_level=WARN"]
         env = dict(os.environ, MPLBACKEND=_INLINE_BACKEND)

@@ -40,6 +40,8 @@ import time
 import traceback
 from pathlib import Path
 
+from ._jupyter import sliced_replies
+
 __all__ = ["main", "reproduce", "notebook_folder", "UsageError"]
 
 PROG = "python -m tgvkit"
@@ -194,6 +196,7 @@ def _run(path: Path, out: Path, *, fast: bool, kernel: str) -> dict:
             params["out_path"] = str(target / name)
         stage = ""
         # papermill starts each kernel as a subprocess, which inherits this process's environment
+        sliced_replies()  # (a notebook with Output widgets could otherwise wait forever: see tgvkit._jupyter)
         with _environment():
             papermill.execute_notebook(str(path), str(target / path.name), parameters=params,
                                        kernel_name=kernel, progress_bar=False, cwd=str(target))

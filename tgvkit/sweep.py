@@ -510,6 +510,10 @@ def notebook(path, grid, *, out, client=None, processes=None, kernel: str = "pyt
     def case(**point):
         import papermill as pm
 
+        from ._jupyter import sliced_replies
+
+        sliced_replies()  # a notebook with Output widgets could otherwise wait forever (tgvkit._jupyter)
+
         folder = out / _case_folder(names, [point[n] for n in names])
         folder.mkdir(parents=True, exist_ok=True)
         values = dict(point)

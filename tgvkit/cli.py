@@ -1,6 +1,7 @@
 """Command line: ``python -m tgvkit reproduce [--fast] [--out DIR]`` runs every notebook through papermill;
 ``python -m tgvkit sweep NOTEBOOK --param NAME=v1,v2 ... [--out DIR] [--scheduler ADDRESS] [--jobs N]`` runs one
-notebook over a grid of its parameters (:func:`tgvkit.sweep.notebook`).
+notebook over a grid of its parameters (:func:`tgvkit.sweep.notebook`); ``python -m tgvkit app [--port N]``
+serves the explorers with Voila (:func:`tgvkit.app.serve`).
 
 Each notebook runs with its ``parameters`` cell set to ``fast`` and to an
 ``out_path`` inside ``DIR/<notebook name>/`` (the file name of the

@@ -166,3 +166,44 @@ def test_notebook_sweep_refuses_unknown_parameters(tmp_path, capsys):
     assert "has no parameter 'pad'" in capsys.readouterr().err
     assert cli.main(["sweep", str(notebook), "--param", "pad_stiffness", "--out", str(tmp_path)]) == 2
     assert sweep.parse_values("1e8,3, [5.0, 10.0],true,Mk3 coach") == [1e8, 3, [5.0, 10.0], True, "Mk3 coach"]
+
+
+def test_a_sweep_killed_midway_resumes_with_the_missing_cases(tmp_path):
+    # a case that kills its process (os._exit, as an out-of-memory kill would) ends the run; the cases
+    # finished before it are on disk, and a run with the same out computes only the others
+    import subprocess
+    import sys
+    import textwrap
+
+    calls = tmp_path / "calls"
+    calls.mkdir()
+    script = textwrap.dedent(f"""
+        import os, pathlib
+        import tgvkit as tg
+        from tgvkit import sweep
+
+        def case(speed, pad_stiffness):
+            pathlib.Path({str(calls)!r}, f"{{speed}}-{{pad_stiffness}}").write_text("x")
+            if speed == 30.0 and pad_stiffness == 2e8:
+                os._exit(3)
+            return tg.track.moving_load(tg.examples.seed000_track(), None, speed, x=[0.0])["rail"]
+
+        sweep.run(case, {{"speed": [20.0, 30.0], "pad_stiffness": [1e8, 2e8]}}, out={str(tmp_path / "out")!r},
+                  processes=0, progress=False)
+    """)
+    run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300)
+    assert run.returncode == 3, run.stderr
+    done = sorted(p.name for p in calls.iterdir())
+    assert done == ["20.0-100000000.0", "20.0-200000000.0", "30.0-100000000.0", "30.0-200000000.0"]
+    assert len(list((tmp_path / "out").glob("*.nc"))) == 3  # the killed case wrote nothing
+    for p in calls.iterdir():
+        p.unlink()
+
+    def case(speed, pad_stiffness):
+        (calls / f"{speed}-{pad_stiffness}").write_text("x")
+        return tg.track.moving_load(tg.examples.seed000_track(), None, speed, x=[0.0])["rail"]
+
+    result = sweep.run(case, {"speed": [20.0, 30.0], "pad_stiffness": [1e8, 2e8]}, out=tmp_path / "out",
+                       processes=0, progress=False)
+    assert sorted(p.name for p in calls.iterdir()) == ["30.0-200000000.0"]  # only the missing case ran
+    assert not result.failed.values.any() and np.isfinite(np.abs(result["rail"].values)).all()

@@ -52,7 +52,7 @@ from ._labels import coord, stamp
 from .ground import GridWarning, GroundTable
 from .params import BallastedTrack, EmbankmentTrack, Ground, LateralTrack, SlabTrack, TorsionalTrack
 
-__all__ = ["dynamic_stiffness", "wavenumber_receptance", "receptance", "moving_load", "moving_loads", "ground_response", "ground_table",
+__all__ = ["dynamic_stiffness", "wavenumber_receptance", "receptance", "moving_load", "moving_loads", "midpoint_grid", "ground_response", "ground_table",
            "train_ground_response", "wavenumber_ground_response", "table_coverage", "strip_load", "decoupled_wavenumber", "progress",
            "critical_speed", "crossing", "rail_deflection", "dispersion", "free_wavenumbers",
            "winkler_critical_speed", "embankment_stiffness", "default_wavenumbers", "support_loss_factor"]
@@ -344,10 +344,9 @@ def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_exten
                       f"(step {beta_max / n_max:.3g} rad/m)", GridWarning, stacklevel=3)
         n = n_max
         step = beta_max / n
-    half = (np.arange(n) + 0.5) * step
-    weights = np.full(n, step)
     if graded is None:
         graded = ground is not None
+    cells = 0
     if graded:
         cells = GRADED_CELLS
         if load_frequency != 0 and ground is not None:
@@ -358,6 +357,19 @@ def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_exten
             scale = omega / (ground.max_compression_wave_speed + speed)
             cells = int(np.clip(np.ceil(np.log2(max(step / scale, 1.0))) + GRADED_CELLS_PAST_BRANCH, 0,
                                 GRADED_CELLS))
+    return midpoint_grid(step, n, graded_cells=cells)
+
+
+def midpoint_grid(step: float, n: int, *, graded_cells: int = 0) -> tuple:
+    """The symmetric midpoint grid of :func:`default_wavenumbers`: ``(beta, weights)`` [rad m-1], ``n`` cells
+    of width ``step`` each side of 0, the cell next to 0 split into ``graded_cells`` cells of widths
+    ``step * GRADING^j`` (midpoints in ln beta) and the rest."""
+    step = _validate.positive("midpoint_grid", "step", step)
+    n = _validate.count("midpoint_grid", "n", n)
+    cells = _validate.count("midpoint_grid", "graded_cells", graded_cells, minimum=0)
+    half = (np.arange(n) + 0.5) * step
+    weights = np.full(n, step)
+    if cells:
         edges = step * GRADING ** np.arange(cells + 1)
         graded = np.concatenate([np.sqrt(edges[:-1] * edges[1:]), [edges[-1] / 2]])
         graded_w = np.concatenate([edges[:-1] - edges[1:], [edges[-1]]])

@@ -262,12 +262,8 @@ class TrackExplorer(_Explorer):
         level = max(0, int(np.ceil(self.STEP_LEVELS * np.log2(self._base_step / step) - 1e-9)))
         s = self._base_step * 2.0 ** (-level / self.STEP_LEVELS)
         n = max(int(np.ceil(top / s - 1e-9)), 2)
-        edges = s * _track.GRADING ** np.arange(_track.GRADED_CELLS + 1)
-        graded = np.concatenate([np.sqrt(edges[:-1] * edges[1:]), [edges[-1] / 2]])  # as default_wavenumbers
-        graded_w = np.concatenate([edges[:-1] - edges[1:], [edges[-1]]])
-        half = np.concatenate([graded[::-1], (np.arange(1, n) + 0.5) * s])
-        cells = np.concatenate([graded_w[::-1], np.full(n - 1, s)])
-        return np.concatenate([-half[::-1], half]), np.concatenate([cells[::-1], cells]), level, n
+        beta, weights = _track.midpoint_grid(s, n, graded_cells=_track.GRADED_CELLS)
+        return beta, weights, level, n
 
     def _ground_transfer(self, beta, speed):
         t0 = time.perf_counter()

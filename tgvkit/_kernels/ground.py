@@ -411,6 +411,17 @@ def sh_stiffness(k, omega, mu, rho, h, faces, out):
 
 
 @njit
+def _lower_times_inverse(block, cinv, out):
+    """``out = L C^-1`` for a layer's 4 x 4 block (``L = block[2:, :2]``) and ``C^-1`` of the face above."""
+    for a in range(2):
+        for b in range(2):
+            s = 0j
+            for q in range(2):
+                s += block[2 + a, q] * cinv[q, b]
+            out[a, b] = s
+
+
+@njit
 def _inv2(a, out):
     """Inverse of a 2x2 matrix, scaled so that its determinant neither underflows nor overflows (a static
     half-space at k = 1e-300 has a stiffness of order mu k)."""
@@ -496,12 +507,7 @@ def _psv_forward(nl, nint, src, ws, scale, unit):
             z[1, 1] = (c[1, 1] * tmp[0, 0] - c[1, 0] * tmp[0, 1]) / det_d
         else:
             # z = K_bb - L C^-1 U;  L = K_{i-1}[2:, :2], U = K_{i-1}[:2, 2:]
-            for a in range(2):
-                for b in range(2):
-                    s = 0j
-                    for q in range(2):
-                        s += psv_blocks[i - 1][2 + a, q] * cinv[i - 1, q, b]
-                    tmp[a, b] = s
+            _lower_times_inverse(psv_blocks[i - 1], cinv[i - 1], tmp)
             for a in range(2):
                 for b in range(2):
                     s1 = 0j
@@ -521,12 +527,7 @@ def _psv_forward(nl, nint, src, ws, scale, unit):
             # y_i -= L_i C_{i-1}^-1 y_{i-1}; tmp = L C^-1 already holds from the condensation above, except
             # below a thin layer, whose branch used tmp for the propagator's denominator
             if ws.thin[i - 1] == 1:
-                for a in range(2):
-                    for b in range(2):
-                        s = 0j
-                        for q in range(2):
-                            s += psv_blocks[i - 1][2 + a, q] * cinv[i - 1, q, b]
-                        tmp[a, b] = s
+                _lower_times_inverse(psv_blocks[i - 1], cinv[i - 1], tmp)
             for a in range(2):
                 for b in range(2):
                     s2 = 0j

@@ -33,7 +33,7 @@ from .ground import N_OUT, make_workspace, point
 
 # Numba's cache keys a kernel by the text of its own file, and the kernels here compile ground.point (and its
 # Workspace and its constants, THIN) into themselves: a change there must change this file too (Workspace with
-# prop, sprop, thin, zc; THIN = 0.1; the P-SV solve reuses L C^-1).
+# prop, sprop, thin, zc; THIN = 0.1; the P-SV solve reuses L C^-1, _lower_times_inverse).
 
 #: the tabulated components, in the order of the ground kernel's results: k G_rr, k G_rz, k G_zr, k G_zz, k G_tt
 N_TABLE = N_OUT

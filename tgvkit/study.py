@@ -438,22 +438,28 @@ class Scenario:
             return self._tables[depth]
         every = list(ranges) + ([have] if have is not None else [])
         union = (min(r[0] for r in every), max(r[1] for r in every), max(r[2] for r in every))
-        self._tables[depth] = coupling.table_for(self.ground, union, depth=depth)
+        self._tables[depth] = coupling.tables_for(self.ground, union, depth=depth)
         self._ranges[depth] = union
         self.table_builds += 1
         return self._tables[depth]
 
-    def table(self, depth=None, *, speeds=None):
+    def table(self, depth=None, *, speeds=None, others=()):
         """The ground table at ``depth`` (default: the scenario's depth; 0 for the surface, which the strip
         integrals use), covering the scenario (and ``speeds`` [m s-1], if given); built once, extended when a
-        call needs more."""
+        call needs more. ``others``: scenarios on the same ground (other tracks, trains or speeds, such as
+        the cases of a sweep) whose needs the table is to cover as well, so that it is built once for all."""
         if self.ground is None:
             return None
         depth = self.depth if depth is None else float(depth)
         wanted = self.speeds if speeds is None else np.union1d(self.speeds, np.atleast_1d(speeds))
         todo = [float(c) for c in wanted if (depth, float(c)) not in self._covered]
-        if todo or depth not in self._tables:
-            self._ensure(depth, self._needed(todo or wanted, depth))
+        extra = []
+        for other in others:
+            if not isinstance(other, Scenario) or other.ground != self.ground:
+                raise ValueError("Scenario.table: others must be Scenarios on the same ground")
+            extra += other._needed(other.speeds, depth)
+        if todo or extra or depth not in self._tables:
+            self._ensure(depth, self._needed(todo or wanted, depth) + extra)
             self._covered.update((depth, c) for c in todo)
         return self._tables[depth]
 

@@ -180,6 +180,22 @@ def _as_dataset(result) -> xr.Dataset:
                     f"{type(result).__name__}")
 
 
+def _cover(target, cases, names):
+    """Extend the target scenario's ground tables once to what the cases on its ground need (their tracks and
+    speeds), so that the cases, which inherit them (Scenario.with_changes), build none of their own."""
+    others = []
+    for _, point in cases:
+        try:
+            case, speed = scenario_changes(target, **dict(zip(names, point)))
+        except Exception:  # noqa: BLE001 - the case records its own error when it runs
+            continue
+        if case.ground == target.ground:
+            others.append(case.with_changes(speeds=[speed]) if speed is not None else case)
+    if others:
+        for depth in {0.0, target.depth}:
+            target.table(depth, others=others)
+
+
 def _task(payload: bytes):
     """One task, in a worker: the cases of one group, one after the other; [(index, Dataset or error)]."""
     import cloudpickle
@@ -195,6 +211,9 @@ def _task(payload: bytes):
     results = []
     kind, target, quantity, call = work
     scenario = target
+    before = 0 if kind == "function" else target.table_builds
+    if kind != "function" and target.ground is not None:
+        _cover(target, cases, names)
     for index, point in cases:
         params = dict(zip(names, point))
         try:
@@ -212,7 +231,7 @@ def _task(payload: bytes):
             results.append((index, ds, None))
         except Exception as err:  # noqa: BLE001 - a failed case is recorded, not raised
             results.append((index, None, f"{type(err).__name__}: {err}"))
-    builds = scenario.table_builds - target.table_builds if kind != "function" else 0
+    builds = scenario.table_builds - before if kind != "function" else 0
     return results, builds
 
 

@@ -42,7 +42,8 @@ def main():
         return tg.spectra.power_spectra(coach, track, ground, args.speed, frequency, y, irregularity=irregularity,
                                         excitation_frequency=excitation)
 
-    case([10.0, 20.0], [10.0])  # compile the kernels
+    case([10.0, 20.0], [10.0])  # compile the kernels (the exact sums)
+    case([10.0, 20.0], offsets[:16])  # and the FFT path
     t0 = time.perf_counter()
     case([10.0], [10.0])
     t_ref = time.perf_counter() - t0

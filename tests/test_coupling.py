@@ -63,6 +63,72 @@ def test_fft_and_direct_transfers_agree():
         assert np.abs(fft[name] - direct[name]).max() < 1e-2 * scale, name
 
 
+def _doppler_rows(f):
+    """Twelve rows of one frequency f [Hz]: a constant load and eleven excitations (1.5 ... 41.5 Hz) at 25 m/s."""
+    fe = np.concatenate([[0.0], 1.5 + 4.0 * np.arange(11)])
+    omega = np.full(fe.size, 2 * np.pi * f)
+    return (2 * np.pi * fe - omega) / 25.0, omega
+
+
+@pytest.mark.parametrize("f", [20.0, -20.0, 3.0])
+@pytest.mark.parametrize("load", ["vertical", "lateral", "rocking"])
+def test_lines_of_one_frequency_against_the_ground_kernel(f, load, monkeypatch):
+    """Rows sharing one frequency take G from a line in ln k at that frequency (evaluated by the ground
+    kernel, cubic in between, at a ground table's step: 4 nodes per pole half-width): against the kernel at
+    every point, on the surface and 2.5 m below, by exact sums and by FFT. Error per largest displacement of
+    the set: measured at most 9.4e-5 (lateral at 20 Hz), below 1e-8 at 3 Hz; asserted 2e-4. (The
+    evanescent values far from the track are small differences of large terms, so the norm is the set's
+    largest value, as for the 2-D table, whose noise there is the same.)"""
+    ground, b = tg.examples.seed000_ground(), 1.35
+    beta, omega = _doppler_rows(f)
+    assert coupling.lined_rows(ground, beta, omega, coupling.gamma_reach(ground, beta, omega, b, load=load)).all()
+    for depth in (0.0, 2.5):
+        for ys, method in ((np.array([0.0, 5.0, 20.0]), "direct"), (np.arange(32) * 0.5, "fft")):
+            lined = coupling.ground_transfer(ground, beta, omega, ys, half_width=b, load=load, depth=depth,
+                                             method=method)
+            with monkeypatch.context() as m:
+                m.setattr(tg.constants, "LINE_MIN_ROWS", 10**9)
+                kernel = coupling.ground_transfer(ground, beta, omega, ys, half_width=b, load=load, depth=depth,
+                                                  method=method)
+            scale = max(np.abs(kernel[n]).max() for n in "uvw")
+            for n in "uvw":
+                assert np.abs(lined[n] - kernel[n]).max() < 2e-4 * scale, (depth, method, n)
+
+
+def test_lines_are_kept_and_extended_to_the_same_values():
+    """A second call whose rows reach further extends the lines kept from the first (only the new nodes are
+    evaluated): the same values as from lines made afresh, to rounding."""
+    ground, b = tg.examples.seed000_ground(), 1.35
+    beta, omega = _doppler_rows(20.0)
+    ys = np.array([2.0, 8.0])
+    coupling._line_cache.clear()
+    coupling.ground_transfer(ground, beta[:6], omega[:6] * 0 + omega[0], ys, half_width=b)  # too few rows
+    coupling.ground_transfer(ground, beta[:9], omega[:9], ys, half_width=b)  # shorter lines
+    kept = coupling.ground_transfer(ground, beta, omega, ys, half_width=b)
+    coupling._line_cache.clear()
+    fresh = coupling.ground_transfer(ground, beta, omega, ys, half_width=b)
+    for n in "uvw":
+        np.testing.assert_allclose(kept[n], fresh[n], rtol=1e-13, atol=1e-13 * np.abs(fresh[n]).max())
+
+
+def test_a_transfer_of_lined_rows_below_the_surface_needs_no_table(monkeypatch):
+    """Below the surface a table would serve the transfer alone; lined rows need none (tables_for gives None):
+    tg.spectra.transfer then agrees with the kernel evaluated at every point of the transfer (the strip
+    integrals on the same surface table): measured 1.1e-4 (the receivers on the layer's base), asserted
+    3e-4. (A 2-D table for the transfer instead differs from the kernel by 5e-4 on the surface here, where
+    the lines differ by 6e-6.)"""
+    track, ground = tg.examples.seed000_track(), tg.examples.seed000_ground()
+    beta, omega = _doppler_rows(20.0)
+    assert tg.spectra.table_coverage(track, ground, beta, omega, depth=2.0) == (np.inf, 0.0, 0.0)
+    surface = coupling.tables_for(ground, tg.spectra.table_coverage(track, ground, beta, omega))
+    lined = tg.spectra.transfer(track, ground, beta, omega, [3.0, 10.0], depth=2.0)
+    monkeypatch.setattr(tg.constants, "LINE_MIN_ROWS", 10**9)
+    kernel = tg.spectra.transfer(track, ground, beta, omega, [3.0, 10.0], depth=2.0, table={0.0: surface, 2.0: None})
+    scale = max(np.abs(kernel[n]).max() for n in "uvw")
+    for n in "uvw":
+        assert np.abs(lined[n] - kernel[n]).max() < 3e-4 * scale, n
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("speed", [40.0, 90.0])
 def test_default_ground_response_is_converged(speed):

@@ -27,6 +27,16 @@ LOSS_FACTOR_FLOOR_ELASTIC = 1e-3
 TABLE_MEMORY_LIMIT = 2 * 2**30
 #: the ground tables and the track's wavenumber grid floor the loss factor here: their size grows as 1/eta^2
 LOSS_FACTOR_FLOOR_TABLE = 1e-3
+#: a ground table's nodes per half-width of a surface-wave pole (relative half-width eta / 2): steps
+#: d ln k = d asinh(v / v0) = eta / 8 keep its interpolation error of the rail deflection below 1e-3
+#: (tests/test_track.py); the lines of one frequency (tgvkit.coupling) take the same step in ln k
+TABLE_POINTS_PER_WIDTH = 4.0
+#: rows sharing one frequency, at least this many, take the ground's flexibility from a line of that frequency
+#: (a 1-D table in ln k evaluated by the ground kernel) instead of the 2-D table or the kernel itself
+LINE_MIN_ROWS = 8
+#: ... when the line has at most this many nodes per row it serves: a node costs one ground-kernel evaluation
+#: (about 3 us), a row hundreds to thousands of interpolations (about 20-70 ns each)
+LINE_NODES_PER_ROW = 64
 
 #: the static field 1/sqrt(beta^2 + gamma^2) varies on the scale |beta|: steps of |beta| / 10 out to 2 |beta|
 STEPS_PER_BETA = 10

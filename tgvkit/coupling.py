@@ -39,6 +39,7 @@ truncated tail of the gamma integral costs nothing.
 from __future__ import annotations
 
 import math
+import threading
 import warnings
 
 import numpy as np
@@ -48,14 +49,15 @@ import xarray as xr
 from . import _validate
 from . import constants as C
 from ._kernels import coupling as _kc
+from ._kernels import table as _kt
 from ._labels import coord, stamp
 from .ground import (GridWarning, GroundTable, TableTooLarge, damped, kernel_arrays, phase_velocities, static_constants,
                      tabulate)
 from .params import Ground
 
 __all__ = ["STRIP_LOADS", "strip_compliance", "strip_integral", "strip_quadrature", "transfer_quadrature",
-           "ground_transfer", "static_transfer", "coverage", "table_for", "gamma_reach",
-           "damped", "note_floor"]
+           "ground_transfer", "static_transfer", "coverage", "table_for", "tables_for", "gamma_reach", "line_step",
+           "line_plan", "lined_rows", "damped", "note_floor"]
 
 #: the strip loads the tracks put on the ground, and the kernels' numbering of them
 STRIP_LOADS = {"vertical": 0, "lateral": 1, "rocking": 2}
@@ -132,6 +134,14 @@ def _row_scales(ground, beta, omega, half_width):
     return k_wave, h_min, pole_gamma, np.abs(beta)
 
 
+def _strip_ends(beta, k_wave, h_min, pole_gamma, b):
+    """Per row where the layering's segments end and where the strip integral ends (its largest gamma)."""
+    layer_end = np.maximum(pole_gamma, C.STEPS_PER_BETA * np.abs(beta)) + C.LAYERING_EXTENT / h_min
+    gamma_max = np.maximum(layer_end, np.sqrt(np.maximum(
+        np.maximum(C.STRIP_TAIL_WAVES * k_wave, C.STRIP_TAIL_WIDTHS / b) ** 2 - beta * beta, 0.0)))
+    return layer_end, gamma_max
+
+
 def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refinement=1.0, graded=False) -> tuple:
     """The gamma segments of the strip integrals per row: ``(edges, steps)``, arrays (n, nseg + 1), (n, nseg).
 
@@ -176,10 +186,7 @@ def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refineme
             poles_at = (found[0][keep], found[1][keep], use)
     # (the uniform pole step covers 0 ... pole_gamma; the graded rows have none)
     step_gamma = pole_gamma if poles_at is None else np.where(poles_at[2], 0.0, pole_gamma)
-    pole_end = np.maximum(pole_gamma, C.STEPS_PER_BETA * abs_beta)
-    layer_end = pole_end + C.LAYERING_EXTENT / h_min
-    gamma_max = np.maximum(layer_end, np.sqrt(np.maximum(
-        np.maximum(C.STRIP_TAIL_WAVES * k_wave, C.STRIP_TAIL_WIDTHS / b) ** 2 - beta * beta, 0.0)))
+    layer_end, gamma_max = _strip_ends(beta, k_wave, h_min, pole_gamma, b)
     fine = min(2 * np.pi / (C.STEPS_PER_STRIP_PERIOD_FINE * b), h_min / C.STEPS_PER_LAYER)
     smooth = 2 * np.pi / (C.STEPS_PER_STRIP_PERIOD_TAIL * b)
     # (rows whose poles lie at k < |beta| have none on the gamma axis: no pole step there, which matters
@@ -344,14 +351,10 @@ def _pole_segments(edges, steps, gamma, width, rows):
     points = np.where(np.isfinite(points), np.clip(points, 0.0, gmax), np.nan)
     merged = np.sort(np.concatenate([sub_e, points], axis=1), axis=1)  # NaN sort last
     merged = np.where(np.isnan(merged), gmax, merged)
-    mid = 0.5 * (merged[:, :-1] + merged[:, 1:])
-    # the step of the original segment holding each new one
-    seg = np.clip(np.sum(sub_e[:, None, 1:-1] <= mid[:, :, None], axis=2), 0, sub_s.shape[1] - 1)
-    base = np.take_along_axis(sub_s, seg, axis=1)
-    with np.errstate(invalid="ignore"):
-        near = np.nanmin(np.maximum(np.abs(mid[:, :, None] - gamma[:, None, :]) / 4.5, width[:, None, :] / 8),
-                         axis=2, initial=np.inf)
-    new_steps = np.minimum(base, near)
+    # the step of the original segment holding each new one, or finer near a pole
+    new_steps = np.empty((idx.size, merged.shape[1] - 1))
+    _kc.graded_steps(np.ascontiguousarray(sub_e), np.ascontiguousarray(sub_s), np.ascontiguousarray(merged),
+                     np.ascontiguousarray(gamma, dtype=float), np.ascontiguousarray(width, dtype=float), new_steps)
     width_out = merged.shape[1]
     out_e = np.repeat(edges[:, -1:], width_out, axis=1)
     out_s = np.repeat(steps[:, -1:], width_out - 1, axis=1)
@@ -623,6 +626,123 @@ def _fft_plan(ground, beta, omega, half_width, offsets, depth, subtract, refinem
     return m, np.full(beta.size, n), dy, y0
 
 
+def line_step(ground: Ground) -> float:
+    """The step in ln k of the lines of one frequency (:func:`line_plan`): a table's
+    (:func:`tgvkit.ground.tabulate`), ``eta / (2 TABLE_POINTS_PER_WIDTH)`` for the smallest loss factor eta."""
+    return max(damped(ground).min_loss_factor, C.LOSS_FACTOR_FLOOR_TABLE) / (2 * C.TABLE_POINTS_PER_WIDTH)
+
+
+def line_plan(ground: Ground, omega, k_bottom, k_top) -> tuple:
+    """Which rows take the ground's flexibility from a line of their frequency, and the lines.
+
+    Rows sharing one frequency omega (exactly), :data:`tgvkit.constants.LINE_MIN_ROWS` or more, visit
+    ``G(k, omega)`` on one line of fixed omega between their smallest and largest wavenumbers
+    ``k_bottom``, ``k_top`` [rad m-1]: a 1-D table in ln k at the step :func:`line_step` (three extra
+    nodes past each end for the cubic stencil, the ends rounded out to multiples of :data:`LINE_ALIGN`
+    steps), evaluated by the ground kernel, serves them all where it has
+    at most :data:`tgvkit.constants.LINE_NODES_PER_ROW` nodes per row. Returns ``(row_line, omega_u,
+    lnk0, nodes)``: per row the index of its line (-1: none), per line its frequency, first ln k and
+    number of nodes.
+    """
+    omega = np.asarray(omega, dtype=float)
+    k_bottom = np.asarray(k_bottom, dtype=float) * np.ones_like(omega)
+    k_top = np.asarray(k_top, dtype=float) * np.ones_like(omega)
+    row_line = np.full(omega.size, -1, dtype=np.int64)
+    empty = (row_line, np.zeros(0), np.zeros(0), np.zeros(0, dtype=np.int64))
+    if omega.size < C.LINE_MIN_ROWS:
+        return empty
+    step = line_step(ground)
+    freqs, inverse, counts = np.unique(omega, return_inverse=True, return_counts=True)
+    k_lo = np.full(freqs.size, np.inf)
+    np.minimum.at(k_lo, inverse, k_bottom)
+    k_hi = np.zeros(freqs.size)
+    np.maximum.at(k_hi, inverse, k_top)
+    ok = (k_lo > 0) & (k_hi >= k_lo) & np.isfinite(k_hi)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        # (the ends on a lattice of LINE_ALIGN nodes, so that rows of nearly the same range share a line: the
+        # line cache of _line_args)
+        i_lo = np.where(ok, np.floor((np.log(np.where(ok, k_lo, 1.0)) / step - 3) / LINE_ALIGN) * LINE_ALIGN, 0.0)
+        i_hi = np.where(ok, np.ceil((np.log(np.where(ok, k_hi, 1.0)) / step + 4) / LINE_ALIGN) * LINE_ALIGN, np.inf)
+        nodes = i_hi - i_lo
+    keep = ok & (counts >= C.LINE_MIN_ROWS) & (nodes <= C.LINE_NODES_PER_ROW * counts)
+    if not keep.any():
+        return empty
+    index = np.cumsum(keep) - 1
+    row_line = np.where(keep[inverse], index[inverse], -1).astype(np.int64)
+    return row_line, freqs[keep], step * i_lo[keep], nodes[keep].astype(np.int64)
+
+
+def lined_rows(ground: Ground, beta, omega, reach) -> np.ndarray:
+    """The rows whose transfer (:func:`ground_transfer`, out to ``gamma = reach`` per row) takes the
+    ground's flexibility from a line of their frequency (:func:`line_plan`), not from a table: those a
+    table need not cover (:func:`tgvkit.spectra.table_coverage`)."""
+    beta = np.abs(np.asarray(beta, dtype=float))
+    omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
+    return line_plan(ground, omega, beta, np.hypot(beta, reach))[0] >= 0
+
+
+#: a line's first and last nodes lie on multiples of this many steps (:func:`line_plan`)
+LINE_ALIGN = 16
+#: the lines evaluated last are kept, per (ground, depth, frequency), up to this many nodes in all (80 bytes
+#: each): a study's next call, with other offsets, visits the same lines
+LINE_CACHE_NODES = 1 << 19
+_line_cache: dict = {}
+_line_lock = threading.Lock()
+
+
+def _line_args(ground, depth, plan):
+    """The kernels' line arguments (row_line, lines, start, lnk0, step, nodes) for a :func:`line_plan`:
+    the lines evaluated by the ground kernel, or taken from those evaluated last and extended where the plan
+    reaches further (the lines then may reach beyond the plan's ranges)."""
+    row_line, freqs, lnk0, nodes = plan
+    step = line_step(ground)
+    lo = np.rint(lnk0 / step).astype(np.int64)
+    hi = lo + nodes
+    keys = [(ground, float(depth), step, f) for f in freqs.tolist()]
+    with _line_lock:
+        have = [_line_cache.pop(key, None) for key in keys]
+    pieces = []  # (line, first node, count, before the cached part)
+    for u, old in enumerate(have):
+        if old is None:
+            pieces.append((u, int(lo[u]), int(hi[u] - lo[u]), True))
+            continue
+        c_lo, values = old
+        c_hi = c_lo + values.shape[1]
+        lo[u], hi[u] = min(lo[u], c_lo), max(hi[u], c_hi)
+        if lo[u] < c_lo:
+            pieces.append((u, int(lo[u]), int(c_lo - lo[u]), True))
+        if hi[u] > c_hi:
+            pieces.append((u, int(c_hi), int(hi[u] - c_hi), False))
+    if pieces:
+        counts = np.array([p[2] for p in pieces], dtype=np.int64)
+        first = np.concatenate([[0], np.cumsum(counts)[:-1]]).astype(np.int64)
+        owner = np.repeat(np.arange(len(pieces)), counts).astype(np.int64)
+        built = np.empty((_kt.N_TABLE, int(counts.sum())), dtype=np.complex128)
+        a = kernel_arrays(damped(ground), 0.0, depth)
+        _kt.build_lines(np.array([freqs[p[0]] for p in pieces]), step * np.array([float(p[1]) for p in pieces]),
+                        step, first, owner, a["h"], a["lam"], a["mu"], a["rho"], a["eta"], a["half_space"],
+                        a["damping"], a["omega_ref"], a["rcv"], built)
+        for (u, _, count, below), f0 in zip(pieces, first.tolist()):
+            part = built[:, f0:f0 + count]
+            if have[u] is None:
+                have[u] = (int(lo[u]), part)
+            else:
+                c_lo, values = have[u]
+                have[u] = (int(lo[u]), np.concatenate([part, values], axis=1)) if below else \
+                    (c_lo, np.concatenate([values, part], axis=1))
+    with _line_lock:
+        for key, line in zip(keys, have):
+            _line_cache[key] = line  # the most recent last
+        cached = sum(line[1].shape[1] for line in _line_cache.values())
+        while cached > LINE_CACHE_NODES and len(_line_cache) > len(keys):
+            cached -= _line_cache.pop(next(iter(_line_cache)))[1].shape[1]
+    nodes = (hi - lo).astype(np.int64)
+    start = np.concatenate([[0], np.cumsum(nodes)[:-1]]).astype(np.int64) if nodes.size else np.zeros(0, np.int64)
+    lines = (np.concatenate([line[1] for line in have], axis=1) if have
+             else np.zeros((_kt.N_TABLE, 1), dtype=np.complex128))
+    return row_line, np.ascontiguousarray(lines), start, step * lo.astype(float), step, nodes
+
+
 def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, load="vertical", depth=0.0,
                     table=None, method="auto", gamma_grid=None, refinement=1.0) -> dict:
     """The ground's displacement at offsets y per unit strip force per unit length, at paired rows
@@ -679,37 +799,59 @@ def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, 
         if isinstance(ng, bool) or not isinstance(ng, (int, np.integer)) or ng < 1:
             raise ValueError(f"n_gamma must be a whole number >= 1; got {ng!r}")
         method = "direct"
+    fft_groups = []
+    k_bottom = np.abs(beta)
+    k_top = np.zeros(beta.size)
     if method != "direct" and uniform is not None:
         m, n, dy, y0 = _fft_plan(ground, beta, omega, b, ys, depth, subtract, refinement)
         fits = (m * n <= FFT_MAX_POINTS) & direct
         direct = direct & ~fits
-        index = np.rint((ys - y0) / dy).astype(int)
         for mm, nn in sorted(set(zip(m[fits].tolist(), n[fits].tolist()))):
             rows = np.flatnonzero(fits & (m == mm) & (n == nn))
-            _fft_rows(rows, mm, nn, dy, y0, index, beta, omega, mode, b, subtract, a_top, b_top, kappa2, args, rcv,
-                      table, out)
-    if direct.any():
-        rows = np.flatnonzero(direct)
+            dgamma = 2 * np.pi * mm / (mm * nn * dy)
+            k_bottom[rows] = np.hypot(beta[rows], 0.5 * dgamma)
+            k_top[rows] = np.hypot(beta[rows], (mm * nn / 2) * dgamma)
+            fft_groups.append((rows, mm, nn))
+    rows_direct = np.flatnonzero(direct)
+    if rows_direct.size:
         if gamma_grid is None:
-            edges, steps = transfer_quadrature(ground, beta[rows], omega[rows], b, ys, depth=depth, subtract=subtract,
-                                               refinement=refinement)
+            edges, steps = transfer_quadrature(ground, beta[rows_direct], omega[rows_direct], b, ys, depth=depth,
+                                               subtract=subtract, refinement=refinement)
         else:
-            edges = np.tile([0.0, ng * dg], (rows.size, 1))
-            steps = np.full((rows.size, 1), dg)
+            edges = np.tile([0.0, ng * dg], (rows_direct.size, 1))
+            steps = np.full((rows_direct.size, 1), dg)
+        k_top[rows_direct] = np.hypot(beta[rows_direct], edges[:, -1])
+        # the first Gauss-Legendre node of the first segment (the smallest k, where beta is the stand-in 1e-4)
+        width = edges[:, 1] - edges[:, 0]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            panel = np.where(width > 0, width / np.ceil(width / (3 * steps[:, 0])), 0.0)
+        k_bottom[rows_direct] = np.hypot(beta[rows_direct], edges[:, 0] + 0.5 * (1 - math.sqrt(0.6)) * panel)
+    # rows of one frequency (the Doppler rows of every excitation at a spectral frequency) share a line of G
+    lined = (k_top > 0) & (k_bottom > 0)
+    plan = line_plan(ground, omega[lined], k_bottom[lined], k_top[lined])
+    row_line, lines, start, lnk0, step, nodes = _line_args(ground, depth, plan)
+    row_line = np.where(lined, 0, -1)
+    row_line[lined] = plan[0]
+    tab = _table_args(table)
+    line = (np.ascontiguousarray(row_line), lines, start, lnk0, step, nodes)
+    for rows, mm, nn in fft_groups:
+        _fft_rows(rows, mm, nn, dy, y0, np.rint((ys - y0) / dy).astype(int), beta, omega, mode, b, subtract, a_top,
+                  b_top, kappa2, args, rcv, tab, line, out)
+    if rows_direct.size:
+        rows = rows_direct
         part = np.empty((3, rows.size, ys.size), dtype=complex)
         _kc.transfer_rows(np.ascontiguousarray(beta[rows]), np.ascontiguousarray(omega[rows]),
                           np.ascontiguousarray(edges), np.ascontiguousarray(steps), ys, mode, b, subtract,
-                          a_top[rows], b_top[rows], kappa2[rows], *args, rcv, *_table_args(table), part)
+                          a_top[rows], b_top[rows], kappa2[rows], *args, rcv, *tab,
+                          np.ascontiguousarray(row_line[rows]), lines, start, lnk0, step, nodes, part)
         out[:, rows] = part
     if subtract:
-        closed = static_transfer(beta, np.sqrt(beta**2 + kappa2), ys, b)
-        for i in range(3):
-            coef = a_top if i == 2 else b_top
-            out[i] += coef[:, None] * closed[i]
+        _add_static(out, beta, np.sqrt(beta**2 + kappa2), ys, b, a_top, b_top)
     return {"u": out[0], "v": out[1], "w": out[2]}
 
 
-def _fft_rows(rows, m, n, dy, y0, index, beta, omega, mode, b, subtract, a_top, b_top, kappa2, args, rcv, table, out):
+def _fft_rows(rows, m, n, dy, y0, index, beta, omega, mode, b, subtract, a_top, b_top, kappa2, args, rcv, tab, line,
+              out):
     """The FFT path of :func:`ground_transfer` for rows sharing one (m, N): in chunks of rows."""
     size = m * n
     delta = dy / m
@@ -720,16 +862,20 @@ def _fft_rows(rows, m, n, dy, y0, index, beta, omega, mode, b, subtract, a_top, 
     j = np.arange(-half, half)
     p = index * m
     shift = np.exp(1j * j * dgamma * y0)
-    phase = np.exp(0.5j * dgamma * (y0 + p * delta))
-    chunk = max(1, int(2**24 // (3 * size)))
-    for start in range(0, rows.size, chunk):
-        r = rows[start:start + chunk]
+    phase = np.exp(0.5j * dgamma * (y0 + p * delta)) * (size * dgamma / (2 * np.pi))
+    row_line, lines, start, lnk0, step, nodes = line
+    # chunks of about 2 MB per component (in cache across the kernel and the FFT)
+    chunk = max(1, int(2**17 // size))
+    full = np.empty((3, min(chunk, rows.size), size), dtype=complex)
+    for first in range(0, rows.size, chunk):
+        r = rows[first:first + chunk]
+        buf = full[:, :r.size]
         # numpy's ifft sums exp(+2 pi i j p / N) / N over j = 0 ... N-1: j >= 0 first, then j < 0
-        full = np.empty((3, r.size, size), dtype=complex)
         _kc.transfer_line(np.ascontiguousarray(beta[r]), np.ascontiguousarray(omega[r]), dgamma, half, mode, b,
-                          subtract, a_top[r], b_top[r], kappa2[r], *args, rcv, *_table_args(table), shift, full)
-        spec = scipy.fft.ifft(full, axis=2, overwrite_x=True, workers=-1)
-        out[:, r] = spec[:, :, p % size] * (phase * (size * dgamma / (2 * np.pi)))
+                          subtract, a_top[r], b_top[r], kappa2[r], *args, rcv, *tab, np.ascontiguousarray(row_line[r]),
+                          lines, start, lnk0, step, nodes, shift, buf)
+        spec = scipy.fft.ifft(buf, axis=2, overwrite_x=True, workers=-1)
+        out[:, r] = spec[:, :, p % size] * phase
 
 
 def static_transfer(beta, a, offsets, half_width: float) -> np.ndarray:
@@ -743,28 +889,43 @@ def static_transfer(beta, a, offsets, half_width: float) -> np.ndarray:
       ``E(u) = sign(u) (1 - exp(-|u|))``;
     - v: ``gamma / (a^2 + gamma^2)`` gives ``i [exp(-a |y - b|) - exp(-a |y + b|)] / (4 a b)``.
     """
+    beta = np.asarray(beta, dtype=float)
+    a = np.asarray(a, dtype=float)
+    out = np.zeros((3, a.size, np.size(offsets)), dtype=complex)
+    ones = np.ones(a.size, dtype=complex)
+    _add_static(out, beta, a, np.asarray(offsets, dtype=float), float(half_width), ones, ones)
+    return out
+
+
+#: rows of :func:`_add_static` at a time (its temporaries stay a few MB)
+STATIC_CHUNK = 2048
+
+
+def _add_static(out, beta, a, y, b, a_top, b_top):
+    """``out[2] += a_top w``, ``out[:2] += b_top (u, v)`` with (u, v, w) the closed forms of
+    :func:`static_transfer` per row, in chunks of rows."""
     from scipy.special import iti0k0
 
-    beta = np.asarray(beta, dtype=float)[:, None]
-    a = np.asarray(a, dtype=float)[:, None]
-    y = np.asarray(offsets, dtype=float)[None, :]
-    b = float(half_width)
-
-    def phi(u):
-        return np.sign(u) * iti0k0(np.abs(u))[1]
-
-    def e(u):
-        return np.sign(u) * -np.expm1(-np.abs(u))
-
-    out = np.zeros((3, a.shape[0], y.shape[1]), dtype=complex)
-    # each field falls like exp(-a (|y| - b)) outside the strip: below exp(-EVANESCENT) it is left at 0
-    keep = a * (np.abs(y) - b) < C.EVANESCENT
-    a, beta, y = (np.broadcast_to(v, keep.shape)[keep] for v in (a, beta, y))
-    with np.errstate(divide="ignore", invalid="ignore"):
-        out[2][keep] = (phi(a * (y + b)) - phi(a * (y - b))) / (2 * np.pi * a * b)
-        out[0][keep] = beta * (e(a * (y + b)) - e(a * (y - b))) / (4 * a * a * b)
-        out[1][keep] = 1j * (np.exp(-a * np.abs(y - b)) - np.exp(-a * np.abs(y + b))) / (4 * a * b)
-    return out
+    for first in range(0, a.size, STATIC_CHUNK):
+        r = slice(first, first + STATIC_CHUNK)
+        ar, br = a[r, None], beta[r, None]
+        # each field falls like exp(-a (|y| - b)) outside the strip: below exp(-EVANESCENT) it is left out
+        keep = ar * (np.abs(y[None, :]) - b) < C.EVANESCENT
+        rows, cols = np.nonzero(keep)
+        ak, bk, yk = ar[rows, 0], br[rows, 0], y[cols]
+        u1, u2 = ak * (yk + b), ak * (yk - b)
+        s1, s2 = np.sign(u1), np.sign(u2)
+        u1, u2 = np.abs(u1), np.abs(u2)
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            w = (s1 * iti0k0(u1)[1] - s2 * iti0k0(u2)[1]) / (2 * np.pi * ak * b)
+            m1, m2 = -np.expm1(-u1), -np.expm1(-u2)  # 1 - exp(-|u|), without cancellation
+            u = bk * (s1 * m1 - s2 * m2) / (4 * ak * ak * b)
+            v = 1j * (m1 - m2) / (4 * ak * b)
+        at, bt = a_top[r][rows], b_top[r][rows]
+        rows = rows + first
+        out[2, rows, cols] += at * w
+        out[0, rows, cols] += bt * u
+        out[1, rows, cols] += bt * v
 
 
 # --------------------------------------------------------------------------- ground tables
@@ -786,10 +947,12 @@ def coverage(ground: Ground, beta, omega, half_width: float, *, static_only=None
     k_lo, k_hi, v_hi = math.inf, 0.0, 0.0
     if rows.any():
         bb, ww = beta[rows], omega[rows]
-        edges = strip_quadrature(ground, bb, ww, half_width, refinement=refinement)[0]
+        # the strip quadrature's last edge (strip_quadrature's edges[:, -1]), without its segments
+        k_wave, h_min, pole_gamma, _ = _row_scales(ground, bb, ww, float(half_width))
+        end = _strip_ends(bb, k_wave, h_min, pole_gamma, float(half_width))[1] * refinement
         k_base = np.maximum(np.abs(bb), k_floor)
         k_lo = float(k_base.min())
-        k_hi = float(np.hypot(bb, edges[:, -1]).max())
+        k_hi = float(np.hypot(bb, end).max())
         v_hi = float((np.abs(ww) / k_base).max())
     if reach is not None:
         k_base = np.maximum(np.abs(beta), k_floor)
@@ -799,11 +962,11 @@ def coverage(ground: Ground, beta, omega, half_width: float, *, static_only=None
     return k_lo, k_hi, v_hi
 
 
-def table_for(ground: Ground, *ranges, depth=0.0, points_per_width=4.0):
+def table_for(ground: Ground, *ranges, depth=0.0, points_per_width=C.TABLE_POINTS_PER_WIDTH):
     """One :class:`tgvkit.ground.GroundTable` covering every ``(k_min, k_max, v_max)`` of ``ranges``
     (from :func:`coverage`), with a margin of 1 %, at ``depth``; ``None`` (with a GridWarning) when it would
     exceed :data:`tgvkit.constants.TABLE_MEMORY_LIMIT` (an elastic or very lightly damped ground), so that
-    the callers evaluate the ground directly."""
+    the callers evaluate the ground directly. See :func:`tables_for` for ranges that may be empty."""
     if not ranges:
         raise ValueError("table_for needs at least one (k_min, k_max, v_max) range (from tgvkit.coupling.coverage or "
                          "tgvkit.track.table_coverage); got none")
@@ -819,6 +982,13 @@ def table_for(ground: Ground, *ranges, depth=0.0, points_per_width=4.0):
     except TableTooLarge as err:
         warnings.warn(f"{err}: evaluating the ground directly instead", GridWarning, stacklevel=3)
         return None
+
+
+def tables_for(ground: Ground, *ranges, depth=0.0):
+    """:func:`table_for` of the ranges that are not empty (``(inf, 0, 0)``: rows that need no table, from
+    :func:`coverage` or :func:`tgvkit.spectra.table_coverage`), or None when all are."""
+    ranges = [r for r in ranges if r[0] <= r[1]]
+    return table_for(ground, *ranges, depth=depth) if ranges else None
 
 
 def gamma_reach(ground: Ground, beta, omega, half_width: float, *, depth=0.0, load="vertical",

@@ -535,7 +535,7 @@ def damped(ground: Ground) -> Ground:
 
 
 def tabulate(ground: Ground, *, wavenumber_range, max_phase_velocity, receiver_depth=0.0,
-             points_per_width=4.0) -> GroundTable:
+             points_per_width=C.TABLE_POINTS_PER_WIDTH) -> GroundTable:
     """Tabulate the ground's response to vertical surface loads for reuse across speeds (issue 4, item 3).
 
     The flexibility ``G(k, omega)`` does not depend on the speed or the load

@@ -98,35 +98,45 @@ def transfer(track, ground, beta, omega, offset, *, depth=0.0, table=None, metho
             return out
     tables = table if isinstance(table, dict) else {0.0: table} if table is not None else {}
     if 0.0 not in tables:
-        tables[0.0] = coupling.table_for(ground, table_coverage(track, ground, beta, omega, depth=0.0,
-                                                                refinement=refinement))
+        tables[0.0] = coupling.tables_for(ground, table_coverage(track, ground, beta, omega, depth=0.0,
+                                                                 refinement=refinement))
     if float(depth) not in tables:
-        tables[float(depth)] = coupling.table_for(ground, table_coverage(track, ground, beta, omega, depth=depth,
-                                                                         refinement=refinement), depth=depth)
+        tables[float(depth)] = coupling.tables_for(ground, table_coverage(track, ground, beta, omega, depth=depth,
+                                                                          refinement=refinement), depth=depth)
     rows = wavenumber_ground_response(track, ground, beta, omega, ys, depth=depth,
                                              table=tables[float(depth)], surface_table=tables[0.0], method=method,
                                              refinement=refinement, receptance=receptance)
     force = rows.pop("ground_force")
     for name in ("u", "v", "w"):
-        rows[name] = rows[name] * force[:, None]
+        rows[name] *= force[:, None]  # (in place: the arrays are this call's own)
     return rows
 
 
 def table_coverage(track, ground, beta, omega, *, depth=0.0, refinement=1.0) -> tuple:
-    """The wavenumbers and phase velocities ``(k_min, k_max, v_max)`` that :func:`transfer` visits for these
-    rows: at ``depth`` 0 the strip integrals and the transfer, below it the transfer alone
-    (:func:`tgvkit.coupling.coverage`)."""
+    """The wavenumbers and phase velocities ``(k_min, k_max, v_max)`` that :func:`transfer` visits in a
+    table for these rows: at ``depth`` 0 the strip integrals and the transfer, below it the transfer alone
+    (:func:`tgvkit.coupling.coverage`); rows whose transfer takes the ground from a line of their frequency
+    (:func:`tgvkit.coupling.lined_rows`) need none for it. ``(inf, 0, 0)`` when no row needs a table
+    (:func:`tgvkit.coupling.tables_for` then gives None)."""
     mode = strip_load(track)
-    reach = float(coupling.gamma_reach(ground, beta, omega, track.half_width, depth=depth, load=mode,
-                                       refinement=refinement).max())
+    beta = np.asarray(beta, dtype=float).ravel()
+    omega = (np.asarray(omega, dtype=float) * np.ones(np.shape(beta))).ravel()
+    reach = coupling.gamma_reach(ground, beta, omega, track.half_width, depth=depth, load=mode, refinement=refinement)
     if depth != 0:
         static_only = np.ones(np.size(beta), dtype=bool)  # the strip integrals use the surface table
     elif mode == "rocking":
         static_only = None  # no closed-form static part: every row is summed
     else:
         static_only = np.abs(beta) > decoupled_wavenumber(track)
-    return coupling.coverage(ground, beta, omega, track.half_width, static_only=static_only, reach=reach,
+    strips = coupling.coverage(ground, beta, omega, track.half_width, static_only=static_only, refinement=refinement)
+    # the rows whose transfer takes G from a line of their frequency need no table for it
+    tabled = ~coupling.lined_rows(ground, beta, omega, reach)
+    if not tabled.any():
+        return strips
+    rows = coupling.coverage(ground, beta[tabled], omega[tabled], track.half_width,
+                             static_only=np.ones(int(tabled.sum()), dtype=bool), reach=float(reach[tabled].max()),
                              refinement=refinement)
+    return min(strips[0], rows[0]), max(strips[1], rows[1]), max(strips[2], rows[2])
 
 
 def doppler_wavenumber(omega_load, omega, c):
@@ -241,7 +251,7 @@ def displacement_spectra(train, track, ground, speed, excitation_frequency, freq
         ranges = [table_coverage(track, ground, beta.ravel(), omega.ravel())]
         if (~static).any():
             ranges += forces_coverage(train, track, ground, c, fe[~static])
-        table = coupling.table_for(ground, *ranges)
+        table = coupling.tables_for(ground, *ranges)
     surface = table.get(0.0) if isinstance(table, dict) else table
     if (~static).any():
         if forces is None:
@@ -266,8 +276,12 @@ def displacement_spectra(train, track, ground, speed, excitation_frequency, freq
     for name in ("rail", "interface"):
         data[name] = (("excitation_frequency", "frequency"), weight * tr[name].reshape(shape))
     for name in ("u", "v", "w"):
-        data[name] = (("excitation_frequency", "frequency", "offset"),
-                      weight[..., None] * tr[name].reshape(shape + (ys.size,)))
+        ground_rows = tr[name].reshape(shape + (ys.size,))
+        if transfers is None:
+            ground_rows *= weight[..., None]  # in place: this call's own transfer (hundreds of MB in output 4)
+        else:
+            ground_rows = weight[..., None] * ground_rows
+        data[name] = (("excitation_frequency", "frequency", "offset"), ground_rows)
     longs = {"rail": "rail displacement spectrum", "interface": "track-ground interface displacement spectrum",
              "u": "ground displacement spectrum along the track", "v": "ground displacement spectrum across the track",
              "w": "vertical ground displacement spectrum (down)"}

@@ -450,7 +450,7 @@ def table_coverage(track, ground, speed, *, load_frequency=0.0, x_extent=40.0, w
 
 
 def ground_table(track, ground, speed, *, load_frequency=0.0, x_extent=40.0, wavenumbers=None,
-                 transfer=False, depth=0.0, points_per_width=4.0) -> GroundTable:
+                 transfer=False, depth=0.0, points_per_width=C.TABLE_POINTS_PER_WIDTH) -> GroundTable:
     """A :class:`tgvkit.ground.GroundTable` covering :func:`moving_load` on this track and ground.
 
     It covers the wavenumbers and phase velocities that the strip integrals of
@@ -1219,6 +1219,9 @@ def wavenumber_ground_response(track, ground, beta, omega, offset, *, depth=0.0,
                                     load=strip_load(track), depth=depth, table=table, method=method,
                                     gamma_grid=gamma_grid, refinement=refinement)
     for name in ("u", "v", "w"):
+        if rows.all():
+            out[name] = part[name]  # (no copy: a large case's arrays are hundreds of MB)
+            continue
         full = np.zeros((beta.size, ys.size), dtype=complex)
         full[rows] = part[name]
         out[name] = full

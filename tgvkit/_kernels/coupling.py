@@ -26,11 +26,14 @@ from .._numba import njit, prange
 from .ground import N_OUT, make_workspace, point
 
 # Numba's cache keys a kernel by the text of its own file, and the kernels here compile ground.point (and its
-# Workspace and its constants, THIN) into themselves: a change there must change this file too (Workspace with
-# prop, sprop, thin, zc; THIN = 0.1; the P-SV solve reuses L C^-1, _lower_times_inverse).
-from .table import lookup, lookup_rz_zz, rocking_weight
+# Workspace and its constants, THIN) and the table's lookups into themselves: a change there must change this
+# file too (Workspace with prop, sprop, thin, zc; THIN = 0.1; the P-SV solve reuses L C^-1,
+# _lower_times_inverse; table: lookup, lookup_rz_zz, lookup_zz, line_values, line_rz_zz on _cubic weights).
+from .table import line_rz_zz, line_values, lookup, lookup_rz_zz, lookup_zz, rocking_weight
 
 
+#: panels between exact evaluations of exp(i gamma y) in transfer_rows (a complex rotation in between)
+RESYNC = 64
 #: three-point Gauss-Legendre nodes and weights on [-1, 1]
 GL_NODES = np.array([-np.sqrt(0.6), 0.0, np.sqrt(0.6)])
 GL_WEIGHTS = np.array([5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0])
@@ -121,7 +124,12 @@ def strip_remainder(beta, omega, half_width, mode, a_static, edges, steps, h, la
                 k2 = b2 + g * g
                 k = np.sqrt(k2)
                 w_i = omega[i]
-                if use_table and w_i != 0.0 and k >= kmin and k <= kmax and abs(w_i) <= vmax * k:
+                tabled = use_table and w_i != 0.0 and k >= kmin and k <= kmax and abs(w_i) <= vmax * k
+                if tabled and mode == 0:
+                    x = g * half_width
+                    total += (lookup_zz(table, lnk0, dlnk, ds, v0, k, w_i) - a_static[i, 0] / k) * (np.sin(x) / x) * d
+                    continue
+                if tabled:
                     for n_c in range(nc):
                         res[comps[n_c]] = lookup(table, comps[n_c], lnk0, dlnk, ds, v0, k, w_i, wk, wv)
                 else:
@@ -138,16 +146,48 @@ def strip_remainder(beta, omega, half_width, mode, a_static, edges, steps, h, la
 
 
 @njit
+def graded_steps(edges, steps, merged, gamma, width, out):
+    """The steps of :func:`tgvkit.coupling._pole_segments`: per row r and new segment m (between
+    ``merged[r, m]`` and ``merged[r, m + 1]``, midpoint ``g``) the smaller of the original step of the segment of
+    ``edges[r]`` holding g and, over the row's poles (NaN: none), ``max(|g - gamma_p| / 4.5, width_p / 8)``."""
+    n_rows, n_new = out.shape
+    n_seg = steps.shape[1]
+    for r in range(n_rows):
+        for m in range(n_new):
+            g = 0.5 * (merged[r, m] + merged[r, m + 1])
+            seg = 0
+            for e in range(1, edges.shape[1] - 1):
+                if edges[r, e] <= g:
+                    seg += 1
+            if seg > n_seg - 1:
+                seg = n_seg - 1
+            step = steps[r, seg]
+            for p in range(gamma.shape[1]):
+                if np.isfinite(gamma[r, p]):
+                    near = max(abs(g - gamma[r, p]) / 4.5, width[r, p] / 8)
+                    if near < step:
+                        step = near
+            out[r, m] = step
+
+
+@njit
 def _row_values(b, omega, g, mode, half_width, subtract, a_top, b_top, kappa2, comps, use_table, table, lnk0,
                 dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta, half_space, damping, omega_ref, rcv, res, ws,
                 wk, wv, val):
     """``val[c]`` = (u, v, w)(beta, gamma > 0) per unit strip load, times Q(gamma), less the regularised
     static part when ``subtract`` (vertical load on the surface)."""
-    k2 = b * b + g * g
-    k = np.sqrt(k2)
+    k = np.sqrt(b * b + g * g)
     green(k, omega, comps, use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta,
           half_space, damping, omega_ref, rcv, res, ws, wk, wv)
-    q = strip_transform(g, half_width, mode)
+    _combine(b, g, strip_transform(g, half_width, mode), mode, subtract, a_top, b_top, kappa2, res, val)
+
+
+@njit
+def _combine(b, g, q, mode, subtract, a_top, b_top, kappa2, res, val):
+    """``val`` of :func:`_row_values` from the flexibility ``res`` at (k = sqrt(beta^2 + gamma^2), omega) and
+    the strip's transform q."""
+    k2 = b * b + g * g
+    k = np.sqrt(k2)
     c = b / k
     s = g / k
     if mode == 1:
@@ -192,12 +232,13 @@ def _parity(mode, comp):
 @njit(parallel=True)
 def transfer_rows(beta, omega, edges, steps, offsets, mode, half_width, subtract, a_top, b_top, kappa2, h, lam, mu,
                   rho, eta, half_space, damping, omega_ref, rcv, use_table, table, lnk0, dlnk, ds, v0, kmin, kmax,
-                  vmax, out):
+                  vmax, row_line, lines, line_start, line_lnk0, line_step, line_nodes, out):
     """``out[c, i, o] = (1/2 pi) int G_c(beta_i, gamma, omega_i) Q(gamma) exp(i gamma y_o) d gamma`` (less the
     regularised static part with ``subtract``), on row i's own segments, summed exactly at every offset.
 
     Both signs of gamma come from the parity of each component: even ones give ``2 cos(gamma y)``, odd
-    ones ``2i sin(gamma y)``.
+    ones ``2i sin(gamma y)``. Rows with ``row_line[i] = u >= 0`` take G from line u
+    (:func:`tgvkit._kernels.table.build_lines`, at their omega), the others from the table or the kernel.
     """
     nb = beta.size
     nl = h.size
@@ -212,11 +253,14 @@ def transfer_rows(beta, omega, edges, steps, offsets, mode, half_width, subtract
         nc = _components(mode, comps)
         val = np.zeros(3, dtype=np.complex128)
         acc = np.zeros((3, ny), dtype=np.complex128)
+        phasor = np.zeros((3, ny), dtype=np.complex128)
+        rot = np.zeros(ny, dtype=np.complex128)
         parity = np.empty(3, dtype=np.int64)
         for comp in range(3):
             parity[comp] = _parity(mode, comp)
         b = beta[i]
         w = omega[i]
+        u = row_line[i]
         fast = mode == 0 and use_table and w != 0.0
         for seg in range(nseg):
             g0 = edges[i, seg]
@@ -235,7 +279,15 @@ def transfer_rows(beta, omega, edges, steps, offsets, mode, half_width, subtract
                 d = 0.5 * panel * GL_WEIGHTS[node]
                 k2 = b * b + g * g
                 k = np.sqrt(k2)
-                if fast and k >= kmin and k <= kmax and abs(w) <= vmax * k:
+                if u >= 0 and mode == 0:
+                    grz, gzz = line_rz_zz(lines, line_start[u], line_lnk0[u], line_step, line_nodes[u], k2)
+                    _vertical(b, g, k2, grz, gzz, strip_transform(g, half_width, 0), subtract, a_top[i], b_top[i],
+                              kappa2[i], val)
+                elif u >= 0:
+                    line_values(lines, line_start[u], line_lnk0[u], line_step, line_nodes[u], k, comps, nc, res, wk)
+                    _combine(b, g, strip_transform(g, half_width, mode), mode, subtract, a_top[i], b_top[i],
+                             kappa2[i], res, val)
+                elif fast and k >= kmin and k <= kmax and abs(w) <= vmax * k:
                     # the vertical load from the table: both columns from one set of weights
                     grz, gzz = lookup_rz_zz(table, lnk0, dlnk, ds, v0, k, w, wk, wv)
                     _vertical(b, g, k2, grz, gzz, strip_transform(g, half_width, 0), subtract, a_top[i], b_top[i],
@@ -244,10 +296,21 @@ def transfer_rows(beta, omega, edges, steps, offsets, mode, half_width, subtract
                     _row_values(b, w, g, mode, half_width, subtract, a_top[i], b_top[i], kappa2[i], comps[:nc],
                                 use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta,
                                 half_space, damping, omega_ref, rcv, res, ws, wk, wv, val)
+                # exp(i gamma y) of each node advances by exp(i panel y) from panel to panel (recomputed every
+                # RESYNC panels: the recurrence's rounding stays below 1e-13)
+                exact = j % RESYNC == 0
+                if jj == 0:
+                    for o in range(ny):
+                        rot[o] = np.exp(1j * panel * offsets[o])
                 for o in range(ny):
-                    arg = g * offsets[o]
-                    cs = np.cos(arg) * d
-                    sn = np.sin(arg) * d
+                    if exact:
+                        arg = g * offsets[o]
+                        e = complex(np.cos(arg), np.sin(arg))
+                    else:
+                        e = phasor[node, o]
+                    phasor[node, o] = e * rot[o]
+                    cs = e.real * d
+                    sn = e.imag * d
                     for comp in range(3):
                         if parity[comp] == 1:
                             acc[comp, o] += val[comp] * cs
@@ -260,8 +323,8 @@ def transfer_rows(beta, omega, edges, steps, offsets, mode, half_width, subtract
 
 @njit(parallel=True)
 def transfer_line(beta, omega, dgamma, nhalf, mode, half_width, subtract, a_top, b_top, kappa2, h, lam, mu, rho, eta,
-                  half_space, damping, omega_ref, rcv, use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, shift,
-                  out):
+                  half_space, damping, omega_ref, rcv, use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax,
+                  row_line, lines, line_start, line_lnk0, line_step, line_nodes, shift, out):
     """The integrand of :func:`transfer_rows` on the uniform grid ``gamma_j = (j + 1/2) dgamma``, both signs,
     in the order of an inverse FFT and multiplied by ``shift`` (the offsets' origin): ``out[c, i, j]`` for
     ``j = 0 ... N - 1`` holds ``gamma_j`` for ``j < N/2`` and ``gamma_{j - N}`` above (``N = 2 nhalf``)."""
@@ -281,12 +344,36 @@ def transfer_line(beta, omega, dgamma, nhalf, mode, half_width, subtract, a_top,
         val = np.zeros(3, dtype=np.complex128)
         b = beta[i]
         w = omega[i]
+        u = row_line[i]
         fast = mode == 0 and use_table and w != 0.0
         for j in range(nhalf):
             g = (j + 0.5) * dgamma
             k2 = b * b + g * g
             k = np.sqrt(k2)
-            if fast and k >= kmin and k <= kmax and abs(w) <= vmax * k:
+            if u >= 0 and mode == 0:
+                # the vertical load from its line: the costliest loop of output 4, written out
+                grz, gzz = line_rz_zz(lines, line_start[u], line_lnk0[u], line_step, line_nodes[u], k2)
+                rk = 1.0 / k
+                cu = b * rk * grz
+                cv = g * rk * grz
+                if subtract:
+                    r2 = 1.0 / (k2 + kappa2[i])
+                    gzz = gzz - a_top[i] * np.sqrt(r2)
+                    cu = cu - b_top[i] * b * r2
+                    cv = cv - b_top[i] * g * r2
+                sp = shift[nhalf + j] * q[j]
+                sm = shift[nhalf - 1 - j] * q[j]
+                out[0, i, j] = cu * sp
+                out[0, i, size - 1 - j] = cu * sm
+                out[1, i, j] = cv * sp
+                out[1, i, size - 1 - j] = -cv * sm  # v is odd in gamma (_parity)
+                out[2, i, j] = gzz * sp
+                out[2, i, size - 1 - j] = gzz * sm
+                continue
+            if u >= 0:
+                line_values(lines, line_start[u], line_lnk0[u], line_step, line_nodes[u], k, comps, nc, res, wk)
+                _combine(b, g, q[j], mode, subtract, a_top[i], b_top[i], kappa2[i], res, val)
+            elif fast and k >= kmin and k <= kmax and abs(w) <= vmax * k:
                 grz, gzz = lookup_rz_zz(table, lnk0, dlnk, ds, v0, k, w, wk, wv)
                 _vertical(b, g, k2, grz, gzz, q[j], subtract, a_top[i], b_top[i], kappa2[i], val)
             else:

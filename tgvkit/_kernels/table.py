@@ -58,17 +58,21 @@ def build(lnk, s, v0, h, lam, mu, rho, eta, half_space, damping, omega_ref, src,
 @njit
 def _weights(t, n, w):
     """Start index and four Lagrange weights for the fractional grid position t on n nodes."""
+    i0, w[0], w[1], w[2], w[3] = _cubic(t, n)
+    return i0
+
+
+@njit
+def _cubic(t, n):
+    """Start index and the four Lagrange weights (as scalars) for the fractional grid position t on n nodes."""
     i0 = int(np.floor(t)) - 1
     if i0 < 0:
         i0 = 0
     if i0 > n - 4:
         i0 = n - 4
     u = t - i0  # position within the stencil i0 ... i0 + 3
-    w[0] = -(u - 1.0) * (u - 2.0) * (u - 3.0) / 6.0
-    w[1] = u * (u - 2.0) * (u - 3.0) / 2.0
-    w[2] = -u * (u - 1.0) * (u - 3.0) / 2.0
-    w[3] = u * (u - 1.0) * (u - 2.0) / 6.0
-    return i0
+    return (i0, -(u - 1.0) * (u - 2.0) * (u - 3.0) / 6.0, u * (u - 2.0) * (u - 3.0) / 2.0,
+            -u * (u - 1.0) * (u - 3.0) / 2.0, u * (u - 1.0) * (u - 2.0) / 6.0)
 
 
 @njit
@@ -116,6 +120,21 @@ def lookup_rz_zz(table, lnk0, dlnk, ds, v0, k, omega, wk, wv):
 
 
 @njit
+def lookup_zz(table, lnk0, dlnk, ds, v0, k, omega):
+    """``G_zz(k, omega)`` from the table (the vertical strip integral's one column), as :func:`lookup`."""
+    ik, a0, a1, a2, a3 = _cubic((np.log(k) - lnk0) / dlnk, table.shape[1])
+    js, b0, b1, b2, b3 = _cubic(np.arcsinh(abs(omega) / (k * v0)) / ds, table.shape[2])
+    acc = 0j
+    for a in range(4):
+        wa = a0 if a == 0 else a1 if a == 1 else a2 if a == 2 else a3
+        r = table[3, ik + a]
+        acc += wa * (b0 * r[js] + b1 * r[js + 1] + b2 * r[js + 2] + b3 * r[js + 3])
+    if omega < 0.0:
+        acc = np.conj(acc)
+    return acc / k
+
+
+@njit
 def rocking_weight(g, b):
     """``|Q(gamma)|^2`` of the rocking pressure ``y / b`` on ``|y| <= b``: ``Q = -2i (sin x - x cos x) / (b gamma^2)``."""
     x = g * b
@@ -134,3 +153,54 @@ def points(k, omega, table, lnk0, dlnk, ds, v0, out):
         wv = np.empty(4)
         for q in range(table.shape[0]):
             out[q, i] = lookup(table, q, lnk0, dlnk, ds, v0, k[i], omega[i], wk, wv)
+
+
+# --------------------------------------------------------------------------- lines: one frequency each
+#
+# Rows that share one frequency (the Doppler rows of every excitation at one spectral frequency) visit
+# G(k, omega) along one line of fixed omega. There a 1-D table in ln k, evaluated by the ground kernel at
+# that omega (exact, omega = 0 and omega < 0 included), replaces the 2-D table's interpolation in two
+# directions by one. The lines lie end to end in one array: line u holds ``lines[q, start[u] + i] =
+# k G_q(k_i, omega_u)`` at ``ln k_i = lnk0[u] + i step``, ``i < nodes[u]``.
+
+#: nodes evaluated per task of the parallel loop (one workspace each)
+LINE_CHUNK = 32
+
+
+@njit(parallel=True)
+def build_lines(omega, lnk0, step, start, owner, h, lam, mu, rho, eta, half_space, damping, omega_ref, rcv, out):
+    """``out[q, t] = k G_q(k, omega[u])`` at ``k = exp(lnk0[u] + (t - start[u]) step)``, ``u = owner[t]``."""
+    nl = h.size
+    total = owner.size
+    for task in prange((total + LINE_CHUNK - 1) // LINE_CHUNK):
+        ws = make_workspace(nl)
+        res = np.zeros(N_OUT, dtype=np.complex128)
+        for t in range(task * LINE_CHUNK, min((task + 1) * LINE_CHUNK, total)):
+            u = owner[t]
+            k = np.exp(lnk0[u] + (t - start[u]) * step)
+            point(k, omega[u], h, lam, mu, rho, eta, half_space, damping, omega_ref, 0, rcv, False, res, ws)
+            for q in range(N_OUT):
+                out[q, t] = k * res[q]
+
+
+@njit
+def line_values(lines, start, lnk0, step, nodes, k, comps, nc, res, wk):
+    """``res[comps[:nc]]`` = G at k from the line at ``start`` (cubic in ln k; k within its nodes)."""
+    i0 = start + _weights((np.log(k) - lnk0) / step, nodes, wk)
+    for n in range(nc):
+        q = comps[n]
+        acc = 0j
+        for a in range(4):
+            acc += wk[a] * lines[q, i0 + a]
+        res[q] = acc / k
+
+
+@njit
+def line_rz_zz(lines, start, lnk0, step, nodes, k2):
+    """``(G_rz, G_zz)`` at ``k = sqrt(k2)`` from the line at ``start`` (the vertical load's columns)."""
+    i0, w0, w1, w2, w3 = _cubic((0.5 * np.log(k2) - lnk0) / step, nodes)
+    p = start + i0
+    rz = w0 * lines[1, p] + w1 * lines[1, p + 1] + w2 * lines[1, p + 2] + w3 * lines[1, p + 3]
+    zz = w0 * lines[3, p] + w1 * lines[3, p + 1] + w2 * lines[3, p + 2] + w3 * lines[3, p + 3]
+    rk = 1.0 / np.sqrt(k2)
+    return rz * rk, zz * rk

@@ -95,6 +95,22 @@ def test_lines_of_one_frequency_against_the_ground_kernel(f, load, monkeypatch):
                 assert np.abs(lined[n] - kernel[n]).max() < 2e-4 * scale, (depth, method, n)
 
 
+@pytest.mark.parametrize("load", ["vertical", "lateral", "rocking"])
+def test_strip_integrals_of_one_frequency_from_lines(load, monkeypatch):
+    """The strip integrals of rows sharing one frequency (every row summed) from a line of it, against the
+    kernel at every point: measured at most 9.4e-5 of the largest value (lateral at 20 Hz; vertical 2.5e-6),
+    asserted 2e-4 as for the transfer."""
+    ground, b = tg.examples.seed000_ground(), 1.35
+    for f in (20.0, -20.0, 3.0):
+        beta, omega = _doppler_rows(f)
+        assert coupling.strip_lined_rows(ground, beta, omega, b).all()
+        lined = coupling.strip_integral(ground, beta, omega, b, load=load)
+        with monkeypatch.context() as m:
+            m.setattr(tg.constants, "LINE_MIN_ROWS", 10**9)
+            kernel = coupling.strip_integral(ground, beta, omega, b, load=load)
+        assert np.abs(lined - kernel).max() < 2e-4 * np.abs(kernel).max(), f
+
+
 def test_lines_are_kept_and_extended_to_the_same_values():
     """A second call whose rows reach further extends the lines kept from the first (only the new nodes are
     evaluated): the same values as from lines made afresh, to rounding."""

@@ -57,7 +57,7 @@ from .params import Ground
 
 __all__ = ["STRIP_LOADS", "strip_compliance", "strip_integral", "strip_quadrature", "transfer_quadrature",
            "ground_transfer", "static_transfer", "coverage", "table_for", "tables_for", "gamma_reach", "line_step",
-           "line_plan", "lined_rows", "damped", "note_floor"]
+           "line_plan", "lined_rows", "strip_lined_rows", "damped", "note_floor"]
 
 #: the strip loads the tracks put on the ground, and the kernels' numbering of them
 STRIP_LOADS = {"vertical": 0, "lateral": 1, "rocking": 2}
@@ -406,9 +406,10 @@ def strip_integral(ground: Ground, beta, omega, half_width: float, *, load="vert
 
     Rows where ``static_only`` is True keep only the closed-form static part
     (for wavenumbers where the caller has shown the remainder does not matter;
-    not for rocking, which has none). With a :class:`tgvkit.ground.GroundTable`
-    for the surface the flexibility is interpolated from it where it covers the
-    point.
+    not for rocking, which has none). Summed rows that share one frequency take
+    the flexibility from a line of it (:func:`strip_lined_rows`); the others, with a
+    :class:`tgvkit.ground.GroundTable` for the surface, interpolate it from the
+    table where it covers the point.
     """
     from scipy.special import iti0k0, k0
 
@@ -445,12 +446,16 @@ def strip_integral(ground: Ground, beta, omega, half_width: float, *, load="vert
             a_rows[:, 0], a_rows[:, 1] = a_rr[rows], a_tt[rows]
         else:
             a_rows[:, 0] = a_zz[rows]
-        if table is not None:
-            _check_cover(table, b_rows, w_rows, edges)
+        # rows sharing one frequency (the Doppler rows of a spectrum) take G from a line of it
+        plan = line_plan(ground, w_rows, np.abs(b_rows), np.hypot(b_rows, edges[:, -1]))
+        line = _line_args(ground, 0.0, plan)
+        tabled = plan[0] < 0
+        if table is not None and tabled.any():
+            _check_cover(table, b_rows[tabled], w_rows[tabled], edges[tabled])
         args, _ = _arrays(ground)
         part = np.empty(rows.size, dtype=np.complex128)
         _kc.strip_remainder(b_rows, w_rows, b, mode, a_rows, np.ascontiguousarray(edges),
-                            np.ascontiguousarray(steps), *args, *_table_args(table), part)
+                            np.ascontiguousarray(steps), *args, *_table_args(table), *line, part)
         out[rows], gamma_end[rows] = part, edges[:, -1]
     if load == "rocking":
         # the tail beyond gamma_max: G_zz ~ A / gamma and |Q|^2 ~ 2 / gamma^2 on average give A / gamma_max^2
@@ -679,6 +684,17 @@ def lined_rows(ground: Ground, beta, omega, reach) -> np.ndarray:
     beta = np.abs(np.asarray(beta, dtype=float))
     omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
     return line_plan(ground, omega, beta, np.hypot(beta, reach))[0] >= 0
+
+
+def strip_lined_rows(ground: Ground, beta, omega, half_width: float, *, refinement=1.0) -> np.ndarray:
+    """The rows whose strip integral (:func:`strip_integral`, every row given summed) takes the ground's
+    flexibility from a line of their frequency (:func:`line_plan`): those a table need not cover."""
+    beta = np.asarray(beta, dtype=float)
+    omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
+    ground = damped(ground)
+    k_wave, h_min, pole_gamma, _ = _row_scales(ground, beta, omega, float(half_width))
+    end = _strip_ends(beta, k_wave, h_min, pole_gamma, float(half_width))[1] * refinement
+    return line_plan(ground, omega, np.abs(beta), np.hypot(beta, end))[0] >= 0
 
 
 #: a line's first and last nodes lie on multiples of this many steps (:func:`line_plan`)

@@ -128,6 +128,13 @@ def table_coverage(track, ground, beta, omega, *, depth=0.0, refinement=1.0) -> 
         static_only = None  # no closed-form static part: every row is summed
     else:
         static_only = np.abs(beta) > decoupled_wavenumber(track)
+    # the summed rows whose strip integral takes G from a line of their frequency need no table for it
+    summed = np.ones(beta.size, dtype=bool) if static_only is None else ~static_only
+    if summed.any():
+        lined = np.zeros(beta.size, dtype=bool)
+        lined[summed] = coupling.strip_lined_rows(ground, beta[summed], omega[summed], track.half_width,
+                                                  refinement=refinement)
+        static_only = ~summed | lined
     strips = coupling.coverage(ground, beta, omega, track.half_width, static_only=static_only, refinement=refinement)
     # the rows whose transfer takes G from a line of their frequency need no table for it
     tabled = ~coupling.lined_rows(ground, beta, omega, reach)

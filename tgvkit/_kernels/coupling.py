@@ -78,7 +78,8 @@ def _components(mode, comps):
 
 @njit(parallel=True)
 def strip_remainder(beta, omega, half_width, mode, a_static, edges, steps, h, lam, mu, rho, eta, half_space,
-                    damping, omega_ref, use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, out):
+                    damping, omega_ref, use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, row_line, lines,
+                    line_start, line_lnk0, line_step, line_nodes, out):
     """The strip integrals of the track-ground coupling without their static parts, per row i.
 
     ``(1/pi) int f(gamma) d gamma`` over ``[0, edges[i, -1]]`` by 3-point Gauss-Legendre panels on the segments
@@ -90,7 +91,8 @@ def strip_remainder(beta, omega, half_width, mode, a_static, edges, steps, h, la
     - 2, rocking: ``G_zz |Q(gamma)|^2 (4 b^4 / 9)`` (no static part: the integrand is regular at 0).
 
     ``a_static[i] = (A, 0)`` or ``(C, D)``: the high-wavenumber (static) limits, which the caller
-    integrates in closed form.
+    integrates in closed form. Rows with ``row_line[i] >= 0`` take G from that line (as in
+    :func:`transfer_rows`), the others from the table where it covers the point, else from the kernel.
     """
     nb = beta.size
     nl = h.size
@@ -109,6 +111,7 @@ def strip_remainder(beta, omega, half_width, mode, a_static, edges, steps, h, la
             nc = 2
         total = 0j
         b2 = beta[i] * beta[i]
+        u = row_line[i]
         for seg in range(nseg):
             g0 = edges[i, seg]
             g1 = edges[i, seg + 1]
@@ -124,6 +127,19 @@ def strip_remainder(beta, omega, half_width, mode, a_static, edges, steps, h, la
                 k2 = b2 + g * g
                 k = np.sqrt(k2)
                 w_i = omega[i]
+                if u >= 0:
+                    x = g * half_width
+                    if mode == 0:
+                        gzz = line_rz_zz(lines, line_start[u], line_lnk0[u], line_step, line_nodes[u], k2)[1]
+                        total += (gzz - a_static[i, 0] / k) * (np.sin(x) / x) * d
+                        continue
+                    line_values(lines, line_start[u], line_lnk0[u], line_step, line_nodes[u], k, comps, nc, res, wk)
+                    if mode == 1:
+                        gyy = (g * g * res[0] + b2 * res[4]) / k2
+                        total += (gyy - (a_static[i, 0] * g * g + a_static[i, 1] * b2) / (k2 * k)) * (np.sin(x) / x) * d
+                    else:
+                        total += res[3] * rocking_weight(g, half_width) * d
+                    continue
                 tabled = use_table and w_i != 0.0 and k >= kmin and k <= kmax and abs(w_i) <= vmax * k
                 if tabled and mode == 0:
                     x = g * half_width

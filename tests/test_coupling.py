@@ -63,6 +63,24 @@ def test_fft_and_direct_transfers_agree():
         assert np.abs(fft[name] - direct[name]).max() < 1e-2 * scale, name
 
 
+@pytest.mark.parametrize("load", ["vertical", "lateral", "rocking"])
+def test_offsets_from_the_centre_line_by_cosine_and_sine_transforms(load):
+    """Uniform offsets from y = 0 go by the cosine and sine transforms of the gamma > 0 half (each component
+    even or odd in gamma); the same offsets from 1e-300 m take the complex FFT of both halves on the same grid:
+    equal to rounding (measured 6e-16), on the surface and below it."""
+    ground, b = tg.examples.seed000_ground(), 1.35
+    fe = np.concatenate([[0.0], tg.spectra.excitation_set()])
+    omega = np.full(fe.size, 2 * np.pi * 40.0)
+    beta = np.where(fe == 40.0, 1e-4, (2 * np.pi * fe - omega) / 25.0)
+    ys = np.arange(256) * 0.25
+    for depth in (0.0, 3.0):
+        halves = coupling.ground_transfer(ground, beta, omega, ys, half_width=b, load=load, method="fft", depth=depth)
+        both = coupling.ground_transfer(ground, beta, omega, ys + 1e-300, half_width=b, load=load, method="fft",
+                                        depth=depth)
+        for n in "uvw":
+            assert np.abs(halves[n] - both[n]).max() < 1e-13 * np.abs(both[n]).max(), (depth, n)
+
+
 def _doppler_rows(f):
     """Twelve rows of one frequency f [Hz]: a constant load and eleven excitations (1.5 ... 41.5 Hz) at 25 m/s."""
     fe = np.concatenate([[0.0], 1.5 + 4.0 * np.arange(11)])

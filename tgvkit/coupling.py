@@ -775,8 +775,11 @@ def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, 
     ``method``: ``"direct"`` sums each row on its own segments
     (:func:`transfer_quadrature`) exactly at every offset; ``"fft"`` (offsets
     uniformly spaced) samples a uniform gamma grid per row (:func:`_fft_plan`)
-    and transforms it by FFT, as the TGV program does; ``"auto"`` takes the
-    FFT for 16 or more uniformly spaced offsets. ``gamma_grid = (dgamma, n)``
+    and transforms it by FFT, as the TGV program does (offsets from y = 0 by
+    the cosine and sine transforms of the gamma > 0 half, of half the length);
+    ``"auto"`` takes the FFT for 16 or more uniformly spaced offsets. Rows
+    sharing one frequency take G from a line of it (:func:`line_plan`), the
+    others from ``table`` where it covers the point, else from the kernel. ``gamma_grid = (dgamma, n)``
     imposes the midpoint rule on n points each side of 0 with step dgamma
     [rad m-1] instead (direct sums). ``refinement`` r divides the steps by r
     and extends the ranges r times (for convergence checks).
@@ -873,15 +876,37 @@ def _fft_rows(rows, m, n, dy, y0, index, beta, omega, mode, b, subtract, a_top, 
     delta = dy / m
     dgamma = 2 * np.pi / (size * delta)
     half = size // 2
+    p = index * m
+    row_line, lines, start, lnk0, step, nodes = line
+    # chunks of about 2 MB per component (in cache across the kernel and the transform)
+    chunk = max(1, int(2**17 // size))
+    scale = dgamma / (2 * np.pi)
+    if y0 == 0.0:
+        # offsets from the centre line: each component even or odd in gamma, so that the sum over both signs
+        # is a cosine or a sine transform of the gamma > 0 half, sum_j F_j 2 cos(pi p (2j + 1) / N) (DCT-II)
+        # or 2i sin(...) (DST-II, shifted by one), of half the FFT's length
+        full = np.empty((3, min(chunk, rows.size), half), dtype=complex)
+        odd = [_kc.parity(mode, comp) < 0 for comp in range(3)]
+        for first in range(0, rows.size, chunk):
+            r = rows[first:first + chunk]
+            buf = full[:, :r.size]
+            _kc.transfer_line(np.ascontiguousarray(beta[r]), np.ascontiguousarray(omega[r]), dgamma, half, mode, b,
+                              subtract, a_top[r], b_top[r], kappa2[r], *args, rcv, *tab,
+                              np.ascontiguousarray(row_line[r]), lines, start, lnk0, step, nodes, np.ones(1, complex),
+                              False, buf)
+            for comp in range(3):
+                if odd[comp]:
+                    spec = scipy.fft.dst(buf[comp], type=2, axis=1, workers=-1)
+                    vals = np.where(p > 0, 1j * spec[:, np.maximum(p - 1, 0)], 0.0)
+                else:
+                    vals = scipy.fft.dct(buf[comp], type=2, axis=1, workers=-1)[:, p]
+                out[comp, r] = vals * scale
+        return
     # gamma_j = (j + 1/2) dgamma, j = -N/2 ... N/2 - 1; y_p = y0 + p delta:
     # sum_j F_j exp(i gamma_j y_p) = exp(i dgamma y_p / 2) sum_j [F_j exp(i j dgamma y0)] exp(2 pi i j p / N)
     j = np.arange(-half, half)
-    p = index * m
     shift = np.exp(1j * j * dgamma * y0)
-    phase = np.exp(0.5j * dgamma * (y0 + p * delta)) * (size * dgamma / (2 * np.pi))
-    row_line, lines, start, lnk0, step, nodes = line
-    # chunks of about 2 MB per component (in cache across the kernel and the FFT)
-    chunk = max(1, int(2**17 // size))
+    phase = np.exp(0.5j * dgamma * (y0 + p * delta)) * (size * scale)
     full = np.empty((3, min(chunk, rows.size), size), dtype=complex)
     for first in range(0, rows.size, chunk):
         r = rows[first:first + chunk]
@@ -889,7 +914,7 @@ def _fft_rows(rows, m, n, dy, y0, index, beta, omega, mode, b, subtract, a_top, 
         # numpy's ifft sums exp(+2 pi i j p / N) / N over j = 0 ... N-1: j >= 0 first, then j < 0
         _kc.transfer_line(np.ascontiguousarray(beta[r]), np.ascontiguousarray(omega[r]), dgamma, half, mode, b,
                           subtract, a_top[r], b_top[r], kappa2[r], *args, rcv, *tab, np.ascontiguousarray(row_line[r]),
-                          lines, start, lnk0, step, nodes, shift, buf)
+                          lines, start, lnk0, step, nodes, shift, True, buf)
         spec = scipy.fft.ifft(buf, axis=2, overwrite_x=True, workers=-1)
         out[:, r] = spec[:, :, p % size] * phase
 

@@ -236,7 +236,7 @@ def _vertical(b, g, k2, grz, gzz, q, subtract, a_top, b_top, kappa2, val):
 
 
 @njit
-def _parity(mode, comp):
+def parity(mode, comp):
     """+1 where the component is even in gamma (cos transform), -1 where odd (i sin transform)."""
     if mode == 0:
         return -1 if comp == 1 else 1
@@ -271,9 +271,9 @@ def transfer_rows(beta, omega, edges, steps, offsets, mode, half_width, subtract
         acc = np.zeros((3, ny), dtype=np.complex128)
         phasor = np.zeros((3, ny), dtype=np.complex128)
         rot = np.zeros(ny, dtype=np.complex128)
-        parity = np.empty(3, dtype=np.int64)
+        signs = np.empty(3, dtype=np.int64)
         for comp in range(3):
-            parity[comp] = _parity(mode, comp)
+            signs[comp] = parity(mode, comp)
         b = beta[i]
         w = omega[i]
         u = row_line[i]
@@ -328,7 +328,7 @@ def transfer_rows(beta, omega, edges, steps, offsets, mode, half_width, subtract
                     cs = e.real * d
                     sn = e.imag * d
                     for comp in range(3):
-                        if parity[comp] == 1:
+                        if signs[comp] == 1:
                             acc[comp, o] += val[comp] * cs
                         else:
                             acc[comp, o] += val[comp] * (1j * sn)
@@ -340,10 +340,13 @@ def transfer_rows(beta, omega, edges, steps, offsets, mode, half_width, subtract
 @njit(parallel=True)
 def transfer_line(beta, omega, dgamma, nhalf, mode, half_width, subtract, a_top, b_top, kappa2, h, lam, mu, rho, eta,
                   half_space, damping, omega_ref, rcv, use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax,
-                  row_line, lines, line_start, line_lnk0, line_step, line_nodes, shift, out):
+                  row_line, lines, line_start, line_lnk0, line_step, line_nodes, shift, mirror, out):
     """The integrand of :func:`transfer_rows` on the uniform grid ``gamma_j = (j + 1/2) dgamma``, both signs,
     in the order of an inverse FFT and multiplied by ``shift`` (the offsets' origin): ``out[c, i, j]`` for
-    ``j = 0 ... N - 1`` holds ``gamma_j`` for ``j < N/2`` and ``gamma_{j - N}`` above (``N = 2 nhalf``)."""
+    ``j = 0 ... N - 1`` holds ``gamma_j`` for ``j < N/2`` and ``gamma_{j - N}`` above (``N = 2 nhalf``). Rows
+    with ``row_line[i] >= 0`` take G from that line, as in :func:`transfer_rows`. Without ``mirror``:
+    ``gamma_j > 0`` alone, ``out[c, i, j]`` for ``j < nhalf``, unshifted (for the cosine and sine transforms
+    of offsets from y = 0; each component is even or odd in gamma, :func:`parity`)."""
     nb = beta.size
     nl = h.size
     size = 2 * nhalf
@@ -377,12 +380,17 @@ def transfer_line(beta, omega, dgamma, nhalf, mode, half_width, subtract, a_top,
                     gzz = gzz - a_top[i] * np.sqrt(r2)
                     cu = cu - b_top[i] * b * r2
                     cv = cv - b_top[i] * g * r2
+                if not mirror:
+                    out[0, i, j] = cu * q[j]
+                    out[1, i, j] = cv * q[j]
+                    out[2, i, j] = gzz * q[j]
+                    continue
                 sp = shift[nhalf + j] * q[j]
                 sm = shift[nhalf - 1 - j] * q[j]
                 out[0, i, j] = cu * sp
                 out[0, i, size - 1 - j] = cu * sm
                 out[1, i, j] = cv * sp
-                out[1, i, size - 1 - j] = -cv * sm  # v is odd in gamma (_parity)
+                out[1, i, size - 1 - j] = -cv * sm  # v is odd in gamma (parity)
                 out[2, i, j] = gzz * sp
                 out[2, i, size - 1 - j] = gzz * sm
                 continue
@@ -397,5 +405,8 @@ def transfer_line(beta, omega, dgamma, nhalf, mode, half_width, subtract, a_top,
                             use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta, half_space,
                             damping, omega_ref, rcv, res, ws, wk, wv, val)
             for comp in range(3):
+                if not mirror:
+                    out[comp, i, j] = val[comp]
+                    continue
                 out[comp, i, j] = val[comp] * shift[nhalf + j]
-                out[comp, i, size - 1 - j] = _parity(mode, comp) * val[comp] * shift[nhalf - 1 - j]
+                out[comp, i, size - 1 - j] = parity(mode, comp) * val[comp] * shift[nhalf - 1 - j]

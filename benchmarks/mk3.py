@@ -44,12 +44,26 @@ def main():
 
     case([10.0, 20.0], [10.0])  # compile the kernels (the exact sums)
     case([10.0, 20.0], offsets[:16])  # and the FFT path
+    # the ground table each run builds (shared by all its excitations and offsets), timed apart
+    tables = []
+    tabulate = tg.coupling.tabulate
+
+    def timed_tabulate(*a, **k):
+        t = time.perf_counter()
+        table = tabulate(*a, **k)
+        tables.append((time.perf_counter() - t, table.values.shape[1] * table.values.shape[2]))
+        return table
+
+    tg.coupling.tabulate = timed_tabulate
     t0 = time.perf_counter()
     case([10.0], [10.0])
     t_ref = time.perf_counter() - t0
+    ref_tables = list(tables)
     t0 = time.perf_counter()
     full = case(None, offsets)
     t_full = time.perf_counter() - t0
+    full_tables = tables[len(ref_tables):]
+    tg.coupling.tabulate = tabulate
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     n_exc = tg.spectra.excitation_set().size
     print(f"cores: {os.cpu_count()}, numba threads: {tg._numba.numba.get_num_threads()}; Mk3 coach at "
@@ -58,6 +72,10 @@ def main():
     print(f"{'reference: 1 excitation frequency, 1 offset':58s} {t_ref:9.2f} {1.0:7.2f}")
     print(f"{f'output 4: {n_exc} excitation + quasi-static, 100 frequencies, 256 offsets':58s} {t_full:9.2f} "
           f"{t_full / t_ref:7.2f}")
+    for name, run, t in (("reference", ref_tables, t_ref), ("output 4", full_tables, t_full)):
+        built = sum(b for b, _ in run)
+        print(f"  {name}: ground table {built:.2f} s ({sum(n for _, n in run) / 1e6:.2f} M nodes), the rest "
+              f"{t - built:.2f} s")
     print(f"peak memory (max RSS): {peak:.0f} MB")
     v = full["w_velocity_psd"].sel(offset=10.0)
     print("check: ground velocity PSD at 10 m, 10/40/80 Hz: "

@@ -645,7 +645,8 @@ def line_plan(ground: Ground, omega, k_bottom, k_top) -> tuple:
     ``k_bottom``, ``k_top`` [rad m-1]: a 1-D table in ln k at the step :func:`line_step` (three extra
     nodes past each end for the cubic stencil, the ends rounded out to multiples of :data:`LINE_ALIGN`
     steps), evaluated by the ground kernel, serves them all where it has
-    at most :data:`tgvkit.constants.LINE_NODES_PER_ROW` nodes per row. Returns ``(row_line, omega_u,
+    at most :data:`tgvkit.constants.LINE_NODES_PER_ROW` nodes per row (and all the lines together within
+    :data:`tgvkit.constants.TABLE_MEMORY_LIMIT`, else none is made). Returns ``(row_line, omega_u,
     lnk0, nodes)``: per row the index of its line (-1: none), per line its frequency, first ln k and
     number of nodes.
     """
@@ -670,7 +671,8 @@ def line_plan(ground: Ground, omega, k_bottom, k_top) -> tuple:
         i_hi = np.where(ok, np.ceil((np.log(np.where(ok, k_hi, 1.0)) / step + 4) / LINE_ALIGN) * LINE_ALIGN, np.inf)
         nodes = i_hi - i_lo
     keep = ok & (counts >= C.LINE_MIN_ROWS) & (nodes <= C.LINE_NODES_PER_ROW * counts)
-    if not keep.any():
+    # (lines that would take more than a table's memory limit are not made: the rows keep the table)
+    if not keep.any() or float(nodes[keep].sum()) * _kt.N_TABLE * 16 > C.TABLE_MEMORY_LIMIT:
         return empty
     index = np.cumsum(keep) - 1
     row_line = np.where(keep[inverse], index[inverse], -1).astype(np.int64)

@@ -43,7 +43,7 @@ def main():
                                         excitation_frequency=excitation)
 
     case([10.0, 20.0], [10.0])  # compile the kernels (the exact sums)
-    case([10.0, 20.0], offsets[:16])  # and the FFT path
+    case(tg.spectra.excitation_set()[:8], offsets[:16])  # and the FFT path, with lines (8 rows per frequency)
     # the ground table each run builds (shared by all its excitations and offsets), timed apart
     tables = []
     tabulate = tg.coupling.tabulate

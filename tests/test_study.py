@@ -240,3 +240,28 @@ def test_yaml_numbers_without_a_sign_in_the_exponent_are_numbers():
     assert isinstance(got, tg.EmbankmentTrack) and got.embankment_youngs_modulus == 1e8
     assert got.pad_stiffness == 3.5e8 and isinstance(got.rail_bending_stiffness, float)
     assert tg.study.track(got) is got
+
+
+def test_repeated_calls_on_lined_rows_give_the_same_numbers():
+    """Eight excitations share each spectral frequency, so that the Doppler rows take the ground from lines,
+    and sixteen offsets from y = 0 go by the cosine and sine transforms; the large arrays are multiplied in
+    place where they are a call's own: a second call on the scenario (its kept transfer) gives the first's
+    numbers exactly, and the plain call (its own table on the same lattice, the same lines) the same to rounding
+    (measured 2e-16; asserted 1e-9)."""
+    fe = [2.0, 4.0, 6.0, 8.0, 11.0, 14.0, 17.0, 20.5]
+    offsets = np.arange(16) * 0.5
+    study = tg.Scenario("Mk3 coach", "seed000", "seed000", speeds=[25.0], frequencies=[5.0, 20.0, 40.0],
+                        excitation_frequencies=fe, offsets=offsets, irregularity=IRREGULARITY)
+    rows = np.repeat(2 * np.pi * np.array([5.0, 20.0, 40.0]), 9)
+    assert tg.coupling.lined_rows(study.ground, np.full(rows.size, 0.5), rows, 10.0).all()
+    first = study.displacement_spectra()
+    again = study.displacement_spectra()
+    ps, ps_again = study.power_spectra(), study.power_spectra()
+    for name in ("rail", "u", "v", "w"):
+        np.testing.assert_array_equal(first[name].values, again[name].values)
+        np.testing.assert_array_equal(ps[f"{name}_velocity_psd"].values, ps_again[f"{name}_velocity_psd"].values)
+    plain = tg.spectra.displacement_spectra(study.train, study.track, study.ground, 25.0, [0.0] + fe,
+                                            [5.0, 20.0, 40.0], offsets)
+    for name in ("u", "v", "w"):
+        np.testing.assert_allclose(first[name].values, plain[name].values, rtol=1e-9,
+                                   atol=1e-9 * abs(plain[name]).max())

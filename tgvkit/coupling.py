@@ -880,10 +880,11 @@ def _fft_rows(rows, m, n, dy, y0, index, beta, omega, mode, b, subtract, a_top, 
     half = size // 2
     p = index * m
     row_line, lines, start, lnk0, step, nodes = line
-    # chunks of about 2 MB per component (in cache across the kernel and the transform)
+    # chunks of 2**17 gamma points per component (2 MB)
     chunk = max(1, int(2**17 // size))
     scale = dgamma / (2 * np.pi)
     if y0 == 0.0:
+        chunk = 2 * chunk  # (half the points per row)
         # offsets from the centre line: each component even or odd in gamma, so that the sum over both signs
         # is a cosine or a sine transform of the gamma > 0 half, sum_j F_j 2 cos(pi p (2j + 1) / N) (DCT-II)
         # or 2i sin(...) (DST-II, shifted by one), of half the FFT's length

@@ -116,8 +116,9 @@ def table_coverage(track, ground, beta, omega, *, depth=0.0, refinement=1.0) -> 
     """The wavenumbers and phase velocities ``(k_min, k_max, v_max)`` that :func:`transfer` visits in a
     table for these rows: at ``depth`` 0 the strip integrals and the transfer, below it the transfer alone
     (:func:`tgvkit.coupling.coverage`); rows whose transfer takes the ground from a line of their frequency
-    (:func:`tgvkit.coupling.lined_rows`) need none for it. ``(inf, 0, 0)`` when no row needs a table
-    (:func:`tgvkit.coupling.tables_for` then gives None)."""
+    (:func:`tgvkit.coupling.lined_rows`) need none for it, and the points of rows at the stand-in for
+    beta = 0 below a quarter of the next smallest |beta| are evaluated directly. ``(inf, 0, 0)`` when no
+    row needs a table (:func:`tgvkit.coupling.tables_for` then gives None)."""
     mode = strip_load(track)
     beta = np.asarray(beta, dtype=float).ravel()
     omega = (np.asarray(omega, dtype=float) * np.ones(np.shape(beta))).ravel()
@@ -135,14 +136,20 @@ def table_coverage(track, ground, beta, omega, *, depth=0.0, refinement=1.0) -> 
         lined[summed] = coupling.strip_lined_rows(ground, beta[summed], omega[summed], track.half_width,
                                                   refinement=refinement)
         static_only = ~summed | lined
-    strips = coupling.coverage(ground, beta, omega, track.half_width, static_only=static_only, refinement=refinement)
+    # rows at the stand-in for beta = 0 (a spectral frequency equal to a load's) visit k down to 1e-4 rad/m, at
+    # phase velocities up to |omega| / 1e-4: their points below a quarter of the next smallest |beta| are
+    # evaluated directly (the kernels never extrapolate a table), which keeps the table to the other rows' range
+    others = np.abs(beta)[np.abs(beta) > C.DOPPLER_STAND_IN]
+    k_floor = 0.25 * float(others.min()) if others.size else 0.0
+    strips = coupling.coverage(ground, beta, omega, track.half_width, static_only=static_only, k_floor=k_floor,
+                               refinement=refinement)
     # the rows whose transfer takes G from a line of their frequency need no table for it
     tabled = ~coupling.lined_rows(ground, beta, omega, reach)
     if not tabled.any():
         return strips
     rows = coupling.coverage(ground, beta[tabled], omega[tabled], track.half_width,
                              static_only=np.ones(int(tabled.sum()), dtype=bool), reach=float(reach[tabled].max()),
-                             refinement=refinement)
+                             k_floor=k_floor, refinement=refinement)
     return min(strips[0], rows[0]), max(strips[1], rows[1]), max(strips[2], rows[2])
 
 

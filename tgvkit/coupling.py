@@ -850,8 +850,8 @@ def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, 
     # rows of one frequency (the Doppler rows of every excitation at a spectral frequency) share a line of G
     lined = (k_top > 0) & (k_bottom > 0)
     plan = line_plan(ground, omega[lined], k_bottom[lined], k_top[lined])
-    row_line, lines, start, lnk0, step, nodes = _line_args(ground, depth, plan)
-    row_line = np.where(lined, 0, -1)
+    _, lines, start, lnk0, step, nodes = _line_args(ground, depth, plan)
+    row_line = np.full(beta.size, -1, dtype=np.int64)  # the plan's map, over every row
     row_line[lined] = plan[0]
     tab = _table_args(table)
     line = (np.ascontiguousarray(row_line), lines, start, lnk0, step, nodes)

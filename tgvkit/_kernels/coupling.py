@@ -28,8 +28,8 @@ from .ground import N_OUT, make_workspace, point
 # Numba's cache keys a kernel by the text of its own file, and the kernels here compile ground.point (and its
 # Workspace and its constants, THIN) and the table's lookups into themselves: a change there must change this
 # file too (Workspace with prop, sprop, thin, zc; THIN = 0.1; the P-SV solve reuses L C^-1,
-# _lower_times_inverse; table: lookup, lookup_rz_zz, lookup_zz, line_values, line_rz_zz on _cubic weights).
-from .table import line_rz_zz, line_values, lookup, lookup_rz_zz, lookup_zz, rocking_weight
+# _lower_times_inverse; table: lookup, lookup_rz_zz, line_values, line_rz_zz on _cubic weights).
+from .table import line_rz_zz, line_values, lookup, lookup_rz_zz, rocking_weight
 
 
 #: panels between exact evaluations of exp(i gamma y) in transfer_rows (a complex rotation in between)
@@ -140,12 +140,7 @@ def strip_remainder(beta, omega, half_width, mode, a_static, edges, steps, h, la
                     else:
                         total += res[3] * rocking_weight(g, half_width) * d
                     continue
-                tabled = use_table and w_i != 0.0 and k >= kmin and k <= kmax and abs(w_i) <= vmax * k
-                if tabled and mode == 0:
-                    x = g * half_width
-                    total += (lookup_zz(table, lnk0, dlnk, ds, v0, k, w_i) - a_static[i, 0] / k) * (np.sin(x) / x) * d
-                    continue
-                if tabled:
+                if use_table and w_i != 0.0 and k >= kmin and k <= kmax and abs(w_i) <= vmax * k:
                     for n_c in range(nc):
                         res[comps[n_c]] = lookup(table, comps[n_c], lnk0, dlnk, ds, v0, k, w_i, wk, wv)
                 else:

@@ -120,21 +120,6 @@ def lookup_rz_zz(table, lnk0, dlnk, ds, v0, k, omega, wk, wv):
 
 
 @njit
-def lookup_zz(table, lnk0, dlnk, ds, v0, k, omega):
-    """``G_zz(k, omega)`` from the table (the vertical strip integral's one column), as :func:`lookup`."""
-    ik, a0, a1, a2, a3 = _cubic((np.log(k) - lnk0) / dlnk, table.shape[1])
-    js, b0, b1, b2, b3 = _cubic(np.arcsinh(abs(omega) / (k * v0)) / ds, table.shape[2])
-    acc = 0j
-    for a in range(4):
-        wa = a0 if a == 0 else a1 if a == 1 else a2 if a == 2 else a3
-        r = table[3, ik + a]
-        acc += wa * (b0 * r[js] + b1 * r[js + 1] + b2 * r[js + 2] + b3 * r[js + 3])
-    if omega < 0.0:
-        acc = np.conj(acc)
-    return acc / k
-
-
-@njit
 def rocking_weight(g, b):
     """``|Q(gamma)|^2`` of the rocking pressure ``y / b`` on ``|y| <= b``: ``Q = -2i (sin x - x cos x) / (b gamma^2)``."""
     x = g * b

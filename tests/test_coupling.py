@@ -113,6 +113,55 @@ def test_lines_of_one_frequency_against_the_ground_kernel(f, load, monkeypatch):
                 assert np.abs(lined[n] - kernel[n]).max() < 2e-4 * scale, (depth, method, n)
 
 
+def _quadrants(f):
+    """The rows of :func:`_doppler_rows` at (+-beta, +-omega): four sets that mirror one another."""
+    beta, omega = _doppler_rows(f)
+    return np.concatenate([beta, -beta, beta, -beta]), np.concatenate([omega, omega, -omega, -omega])
+
+
+def test_mirrored_rows_against_the_flexibility():
+    """Rows (+-beta, +-omega) are computed once, at (|beta|, |omega|) (48 rows, 12 computed, from lines of
+    20 Hz), the others from the ground's symmetry under x -> -x (u odd in beta, v and w even) and its
+    reality (the conjugate at -omega). Against a midpoint sum, at each row's own signed beta and omega, of
+    tg.ground.flexibility 2.5 m down (no closed-form static part there; the integrand has fallen below
+    exp(-37) at gamma = 15): measured at most 4.7e-7 of each component's largest value; asserted 1e-3 (with u's
+    sign or the conjugate left out, it fails)."""
+    ground, b, depth = tg.examples.seed000_ground(), 1.35, 2.5
+    beta, omega = _quadrants(20.0)
+    ys = np.array([0.0, 3.0, 8.0])
+    got = coupling.ground_transfer(ground, beta, omega, ys, half_width=b, depth=depth, method="direct")
+    dg = 0.004
+    gamma = (np.arange(-3750, 3750) + 0.5) * dg
+    q = np.sin(gamma * b) / (gamma * b)
+    for row in (3, 15, 27, 39, 8, 44):  # one beta in each quadrant, and two others
+        g = tg.ground.flexibility(ground, [beta[row]], gamma, omega[row] / (2 * np.pi),
+                                  receiver_depth=depth).values[:, 2, 0, 0, :]
+        ref = (g * q) @ np.exp(1j * gamma[:, None] * ys[None, :]) * dg / (2 * np.pi)
+        for i, n in enumerate("uvw"):
+            assert np.abs(got[n][row] - ref[i]).max() < 1e-3 * np.abs(ref[i]).max(), (row, n)
+
+
+def test_mirrored_strip_integrals_against_the_flexibility():
+    """The strip integrals of mirrored rows (one computed, from a line of 20 Hz; the conjugate at -omega):
+    against ``(1/pi) int_0^inf G_zz sinc(gamma b) d gamma`` of tg.ground.flexibility at each row's own beta
+    and omega, its static part ``A / k`` (tg.ground.static_constants) in closed form and the remainder by a
+    midpoint sum to gamma = 60: measured 1.3e-6; asserted 1e-3 (without the conjugate: 0.12)."""
+    from scipy.special import iti0k0
+
+    ground, b = tg.examples.seed000_ground(), 1.35
+    beta, omega = _quadrants(20.0)
+    got = coupling.strip_integral(ground, beta, omega, b)
+    dg = 0.002
+    gamma = (np.arange(30000) + 0.5) * dg
+    for row in (3, 15, 27, 39):
+        a = tg.ground.static_constants(ground, omega[row])[0]
+        g = tg.ground.flexibility(ground, [beta[row]], gamma, omega[row] / (2 * np.pi)).values[2, 2, 0, 0]
+        k = np.hypot(beta[row], gamma)
+        u = abs(beta[row]) * b
+        ref = np.sum((g - a / k) * np.sin(gamma * b) / (gamma * b)) * dg / np.pi + a * iti0k0(u)[1] / (np.pi * u)
+        assert abs(got[row] - ref) < 1e-3 * abs(ref), row
+
+
 @pytest.mark.parametrize("load", ["vertical", "lateral", "rocking"])
 def test_strip_integrals_of_one_frequency_from_lines(load, monkeypatch):
     """The strip integrals of rows sharing one frequency (every row summed) from a line of it, against the

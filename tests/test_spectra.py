@@ -116,3 +116,35 @@ def test_pass_by_spectrum_of_axle_loads(mk3):
     assert ds.attrs["bogie_passing_frequency"] == pytest.approx(c / (2 * mk3.bogie_half_spacing))
     train = tg.Train((mk3, mk3), spacing=23.0)
     assert tg.spectra.passing_frequencies(train, c)["car"] == pytest.approx(c / 23.0)
+
+
+def test_power_spectra_in_blocks_of_frequencies(mk3, monkeypatch):
+    """power_spectra computes its unit spectra in blocks of spectral frequencies (each with its -f, on one
+    table per depth and one set of wheel-rail forces), so that one block's transfer is in memory at a time:
+    blocks of two frequencies give the numbers of one displacement_spectra call over all of them, on the
+    surface and 1.5 m down (measured: identical; asserted 1e-9, as the rows skipped for a negligible force on
+    the ground are chosen per block), and build one table per depth."""
+    track, ground = tg.examples.seed000_track(), tg.examples.seed000_ground()
+    c, f, fe = 25.0, np.array([5.0, 10.0, 20.0, 40.0, 63.0]), np.array([2.0, 8.0, 20.0])
+    ys = np.arange(16) * 0.5
+    irr = {"model": "fra", "roughness": "low"}
+    builds = []
+    tabulate = tg.coupling.tabulate
+    monkeypatch.setattr(tg.coupling, "tabulate", lambda *a, **k: builds.append(1) or tabulate(*a, **k))
+    for depth in (0.0, 1.5):
+        with monkeypatch.context() as m:
+            # two frequencies (and their -f) a block: three blocks
+            m.setattr(tg.constants, "SPECTRUM_BLOCK_BYTES", 2 * 2 * 4 * ys.size * 3 * 16)
+            builds.clear()
+            blocks = tg.spectra.power_spectra(mk3, track, ground, c, f, ys, irregularity=irr,
+                                              excitation_frequency=fe, depth=depth)
+            assert len(builds) == (1 if depth == 0 else 2)
+        unit = tg.spectra.displacement_spectra(mk3, track, ground, c, np.concatenate([[0.0], fe]),
+                                               np.concatenate([f, -f]), ys, depth=depth, amplitude=1.0)
+        one = tg.spectra.power_spectra(mk3, track, ground, c, f, ys, irregularity=irr, excitation_frequency=fe,
+                                       depth=depth, unit_spectra=unit)
+        for name, value in one.data_vars.items():
+            np.testing.assert_allclose(blocks[name].values, value.values, rtol=1e-9,
+                                       atol=1e-9 * np.abs(value.values).max(), err_msg=f"{name} at {depth} m")
+        assert blocks["w_velocity"].attrs == one["w_velocity"].attrs
+        np.testing.assert_array_equal(blocks["offset"].values, ys)

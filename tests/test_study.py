@@ -253,7 +253,7 @@ def test_repeated_calls_on_lined_rows_give_the_same_numbers():
     study = tg.Scenario("Mk3 coach", "seed000", "seed000", speeds=[25.0], frequencies=[5.0, 20.0, 40.0],
                         excitation_frequencies=fe, offsets=offsets, irregularity=IRREGULARITY)
     rows = np.repeat(2 * np.pi * np.array([5.0, 20.0, 40.0]), 9)
-    assert tg.coupling.lined_rows(study.ground, np.full(rows.size, 0.5), rows, 10.0).all()
+    assert tg.coupling.lined_rows(study.ground, np.tile(np.linspace(0.3, 0.7, 9), 3), rows, 10.0).all()
     first = study.displacement_spectra()
     again = study.displacement_spectra()
     ps, ps_again = study.power_spectra(), study.power_spectra()

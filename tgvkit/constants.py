@@ -104,3 +104,9 @@ MAX_DISPERSION_POINTS = 2e6
 #: the output points: the grid's period, 8 times the extent, keeps the periodic images of the field under the
 #: track below about 2e-5 of w(0) (moving_load at x = [0] against rail_deflection)
 GROUND_EXTENT_FLOOR = 40.0
+
+#: tg.spectra.power_spectra computes the unit spectra in blocks of spectral frequencies whose ground transfer
+#: (3 components x rows x offsets, complex) takes at most this many bytes: below glibc's largest threshold for
+#: mapping an allocation on its own (32 MiB), so that each block reuses the memory of the one before instead
+#: of mapping and touching fresh pages (output 4: 10 of 100 frequencies a block, 23 MB instead of 236 MB)
+SPECTRUM_BLOCK_BYTES = 24 * 2**20

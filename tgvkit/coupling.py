@@ -388,6 +388,49 @@ def _beta_zero(ground, beta, omega, load, owner, *, all_zero_rows):
     return np.where(move, C.DOPPLER_STAND_IN, beta) if move.any() else beta
 
 
+def _mirrors(beta, omega):
+    """Rows that mirror one another, ``(rep, inverse)``: row i shares its ground response with row
+    ``rep[inverse[i]]``, the first of those with the same ``(|beta|, |omega|)`` (|beta| to within 4 units in
+    the last place: ``(Omega_n - omega) / c`` and ``(Omega_m + omega) / c`` may round apart).
+
+    The ground is symmetric under ``x -> -x`` (the strip compliance, v and w even in beta, u odd) and real
+    (the response at ``(-beta, -omega)`` is the conjugate of that at ``(beta, omega)``), so the four rows
+    ``(+-beta, +-omega)`` follow from the one at ``(|beta|, |omega|)``: the Doppler rows of a spectrum at f
+    and -f meet wherever two excitation frequencies differ by 2 f.
+    """
+    ab, aw = np.abs(beta), np.abs(omega)
+    order = np.lexsort((ab, aw))
+    sb, sw = ab[order], aw[order]
+    new = np.ones(ab.size, dtype=bool)
+    new[1:] = (sw[1:] != sw[:-1]) | (sb[1:] - sb[:-1] > 4 * np.finfo(float).eps * sb[1:])
+    inverse = np.empty(ab.size, dtype=np.int64)
+    inverse[order] = np.cumsum(new) - 1
+    return order[new], inverse
+
+
+def _mirror_rows(out, rep, inverse, beta, omega, odd):
+    """Fill the rows of ``out`` (components, rows, ...), whose rows ``rep`` hold the response at
+    ``(|beta|, |omega|)``, with every row's own (see :func:`_mirrors`): copied from its representative,
+    conjugated where omega < 0, and the components ``odd`` in beta negated where beta < 0 and omega > 0 or
+    beta > 0 and omega < 0. In chunks of rows (a spectrum's arrays are hundreds of MB)."""
+    src = rep[inverse]
+    copy = np.flatnonzero(src != np.arange(src.size))
+    for first in range(0, copy.size, STATIC_CHUNK):
+        r = copy[first:first + STATIC_CHUNK]
+        out[:, r] = out[:, src[r]]  # (the representatives are read before any row is changed below)
+    negative = omega < 0
+    flip = (beta < 0) != negative
+    for first in range(0, src.size, STATIC_CHUNK):
+        r = slice(first, first + STATIC_CHUNK)
+        rows = first + np.flatnonzero(negative[r])
+        if rows.size:
+            out[:, rows] = out[:, rows].conj()
+        rows = first + np.flatnonzero(flip[r])
+        if rows.size:
+            for comp in odd:
+                out[comp, rows] *= -1
+
+
 #: the stride of :func:`_interleaved`
 INTERLEAVE_STRIDE = 64
 
@@ -435,17 +478,23 @@ def strip_integral(ground: Ground, beta, omega, half_width: float, *, load="vert
     out = np.zeros(beta.size, dtype=np.complex128)
     gamma_end = np.zeros(beta.size)
     if rows.size:
+        # rows that mirror one another, (+-beta, +-omega), share one integral, at (|beta|, |omega|), conjugate
+        # where omega < 0 (_mirrors)
+        rep, inverse = _mirrors(beta[rows], omega[rows])
+        summed_rows = rows
         # the kernel shares its rows among the threads in contiguous blocks, and the costly rows (near
         # beta = 0, over the poles) lie together: the rows go in an interleaved order, so that each block
         # holds some of each
-        rows = rows[_interleaved(rows.size)]
-        b_rows, w_rows = beta[rows], omega[rows]
+        order = _interleaved(rep.size)
+        rows = rows[rep[order]]
+        b_rows, w_rows = np.abs(beta[rows]), np.abs(omega[rows])
         edges, steps = strip_quadrature(ground, b_rows, w_rows, b, refinement=refinement, graded=mode != 1)
         a_rows = np.zeros((rows.size, 2), dtype=np.complex128)
+        c_zz, _, c_rr, c_tt = (np.broadcast_to(c, w_rows.shape) for c in static_constants(ground, w_rows))
         if load == "lateral":
-            a_rows[:, 0], a_rows[:, 1] = a_rr[rows], a_tt[rows]
+            a_rows[:, 0], a_rows[:, 1] = c_rr, c_tt
         else:
-            a_rows[:, 0] = a_zz[rows]
+            a_rows[:, 0] = c_zz
         # rows sharing one frequency (the Doppler rows of a spectrum) take G from a line of it
         plan = line_plan(ground, w_rows, np.abs(b_rows), np.hypot(b_rows, edges[:, -1]))
         line = _line_args(ground, 0.0, plan)
@@ -456,7 +505,11 @@ def strip_integral(ground: Ground, beta, omega, half_width: float, *, load="vert
         part = np.empty(rows.size, dtype=np.complex128)
         _kc.strip_remainder(b_rows, w_rows, b, mode, a_rows, np.ascontiguousarray(edges),
                             np.ascontiguousarray(steps), *args, *_table_args(table), *line, part)
-        out[rows], gamma_end[rows] = part, edges[:, -1]
+        at_rep, end_rep = np.empty_like(part), np.empty(part.size)
+        at_rep[order], end_rep[order] = part, edges[:, -1]
+        part = at_rep[inverse]
+        out[summed_rows] = np.where(omega[summed_rows] < 0, part.conj(), part)
+        gamma_end[summed_rows] = end_rep[inverse]
     if load == "rocking":
         # the tail beyond gamma_max: G_zz ~ A / gamma and |Q|^2 ~ 2 / gamma^2 on average give A / gamma_max^2
         # (1/pi), with the work-equivalent rotation's factor 9 / (4 b^4) (see strip_compliance)
@@ -682,10 +735,14 @@ def line_plan(ground: Ground, omega, k_bottom, k_top) -> tuple:
 def lined_rows(ground: Ground, beta, omega, reach) -> np.ndarray:
     """The rows whose transfer (:func:`ground_transfer`, out to ``gamma = reach`` per row) takes the
     ground's flexibility from a line of their frequency (:func:`line_plan`), not from a table: those a
-    table need not cover (:func:`tgvkit.spectra.table_coverage`)."""
+    table need not cover (:func:`tgvkit.spectra.table_coverage`). Rows that mirror one another,
+    ``(+-beta, +-omega)``, count once, at ``(|beta|, |omega|)``, as there."""
     beta = np.abs(np.asarray(beta, dtype=float))
     omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
-    return line_plan(ground, omega, beta, np.hypot(beta, reach))[0] >= 0
+    reach = np.asarray(reach, dtype=float) * np.ones_like(beta)
+    rep, inverse = _mirrors(beta, omega)
+    b = beta[rep]
+    return (line_plan(ground, np.abs(omega[rep]), b, np.hypot(b, reach[rep]))[0] >= 0)[inverse]
 
 
 def strip_lined_rows(ground: Ground, beta, omega, half_width: float, *, refinement=1.0) -> np.ndarray:
@@ -694,9 +751,12 @@ def strip_lined_rows(ground: Ground, beta, omega, half_width: float, *, refineme
     beta = np.asarray(beta, dtype=float)
     omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
     ground = damped(ground)
+    # (rows that mirror one another count once, at (|beta|, |omega|), as there)
+    rep, inverse = _mirrors(beta, omega)
+    beta, omega = np.abs(beta[rep]), np.abs(omega[rep])
     k_wave, h_min, pole_gamma, _ = _row_scales(ground, beta, omega, float(half_width))
     end = _strip_ends(beta, k_wave, h_min, pole_gamma, float(half_width))[1] * refinement
-    return line_plan(ground, omega, np.abs(beta), np.hypot(beta, end))[0] >= 0
+    return (line_plan(ground, omega, beta, np.hypot(beta, end))[0] >= 0)[inverse]
 
 
 #: a line's first and last nodes lie on multiples of this many steps (:func:`line_plan`)
@@ -794,6 +854,12 @@ def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, 
     beta = np.ascontiguousarray(_beta_zero(ground, beta, omega, load, "ground_transfer", all_zero_rows=False))
     table = _ground_table(table, ground, depth)
     ground = damped(ground)
+    # rows that mirror one another, (+-beta, +-omega), are computed once, at (|beta|, |omega|) (_mirrors)
+    rep, inverse = _mirrors(beta, omega)
+    signed = beta, omega
+    beta, omega = np.abs(beta), np.abs(omega)
+    computed = np.zeros(beta.size, dtype=bool)
+    computed[rep] = True
     subtract = mode == 0 and float(depth) == 0.0
     args, rcv = _arrays(ground, depth)
     kappa2 = np.ascontiguousarray((omega / ground.min_rayleigh_speed) ** 2)
@@ -813,7 +879,7 @@ def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, 
     # exp(-d (|y| - b)); below exp(-30) it is left out (the closed form of the static part still comes in)
     y_min = max(float(np.abs(ys).min()) - b, 0.0)
     decay = (np.abs(beta) - C.POLE_MARGIN * np.abs(omega) / ground.min_rayleigh_speed) * y_min / max(refinement, 1.0)
-    direct = decay < C.EVANESCENT
+    direct = (decay < C.EVANESCENT) & computed
     if gamma_grid is not None:
         dg, ng = gamma_grid
         dg = _validate.positive("ground_transfer", "dgamma", dg)
@@ -867,7 +933,8 @@ def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, 
                           np.ascontiguousarray(row_line[rows]), lines, start, lnk0, step, nodes, part)
         out[:, rows] = part
     if subtract:
-        _add_static(out, beta, np.sqrt(beta**2 + kappa2), ys, b, a_top, b_top)
+        _add_static(out, beta, np.sqrt(beta**2 + kappa2), ys, b, a_top, b_top, rows=rep)
+    _mirror_rows(out, rep, inverse, *signed, odd=(0,))  # (u is odd in beta)
     return {"u": out[0], "v": out[1], "w": out[2]}
 
 
@@ -945,13 +1012,14 @@ def static_transfer(beta, a, offsets, half_width: float) -> np.ndarray:
 STATIC_CHUNK = 2048
 
 
-def _add_static(out, beta, a, y, b, a_top, b_top):
+def _add_static(out, beta, a, y, b, a_top, b_top, rows=None):
     """``out[2] += a_top w``, ``out[:2] += b_top (u, v)`` with (u, v, w) the closed forms of
-    :func:`static_transfer` per row, in chunks of rows."""
+    :func:`static_transfer` per row (the rows ``rows``, default all), in chunks of rows."""
     from scipy.special import iti0k0
 
-    for first in range(0, a.size, STATIC_CHUNK):
-        r = slice(first, first + STATIC_CHUNK)
+    every = np.arange(a.size) if rows is None else np.asarray(rows)
+    for first in range(0, every.size, STATIC_CHUNK):
+        r = every[first:first + STATIC_CHUNK]
         ar, br = a[r, None], beta[r, None]
         # each field falls like exp(-a (|y| - b)) outside the strip: below exp(-EVANESCENT) it is left out
         keep = ar * (np.abs(y[None, :]) - b) < C.EVANESCENT
@@ -966,7 +1034,7 @@ def _add_static(out, beta, a, y, b, a_top, b_top):
             u = bk * (s1 * m1 - s2 * m2) / (4 * ak * ak * b)
             v = 1j * (m1 - m2) / (4 * ak * b)
         at, bt = a_top[r][rows], b_top[r][rows]
-        rows = rows + first
+        rows = r[rows]
         out[2, rows, cols] += at * w
         out[0, rows, cols] += bt * u
         out[1, rows, cols] += bt * v

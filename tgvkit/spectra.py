@@ -259,13 +259,8 @@ def displacement_spectra(train, track, ground, speed, excitation_frequency, freq
     omega = np.broadcast_to(2 * np.pi * f[None, :], (fe.size, f.size))
     beta = doppler_wavenumber(omega_e[:, None], omega, c)
     if ground is not None and table is None and (transfers is None or (forces is None and (~static).any())):
-        # one surface table for the wheel-rail forces and the transfer
-        from .interaction import table_coverage as forces_coverage
-
-        ranges = [table_coverage(track, ground, beta.ravel(), omega.ravel())]
-        if (~static).any():
-            ranges += forces_coverage(train, track, ground, c, fe[~static])
-        table = coupling.tables_for(ground, *ranges)
+        table = _case_table(train, track, ground, c, fe, f, depth=depth if transfers is None else 0.0,
+                            forces=forces is None)
     surface = table.get(0.0) if isinstance(table, dict) else table
     if (~static).any():
         if forces is None:
@@ -305,6 +300,24 @@ def displacement_spectra(train, track, ground, speed, excitation_frequency, freq
     ds = stamp(ds, train=train, track=track, ground=ground if ground is not None else "rigid", speed=c, x=x0,
                depth=float(depth), amplitude=amp)
     return coupling.note_floor(ds, ground)
+
+
+def _case_table(train, track, ground, c, fe, f, *, depth=0.0, forces=True):
+    """The tables of a case's Doppler rows (excitation frequencies ``fe`` by frequencies ``f`` [Hz]): one
+    surface table for the transfer and, with ``forces``, the wheel-rail forces at the nonzero ``fe``; below
+    the surface ``{0.0: that, depth: one for the transfer there}``."""
+    from .interaction import table_coverage as forces_coverage
+
+    omega = np.broadcast_to(2 * np.pi * f[None, :], (fe.size, f.size)).ravel()
+    beta = doppler_wavenumber(np.repeat(2 * np.pi * fe, f.size), omega, c)
+    ranges = [table_coverage(track, ground, beta, omega)]
+    if forces and (fe > 0).any():
+        ranges += forces_coverage(train, track, ground, c, fe[fe > 0])
+    surface = coupling.tables_for(ground, *ranges)
+    if float(depth) == 0.0:
+        return surface
+    return {0.0: surface, float(depth): coupling.tables_for(
+        ground, table_coverage(track, ground, beta, omega, depth=depth), depth=depth)}
 
 
 def power_spectra(train, track, ground, speed, frequency, offset, *, irregularity, excitation_frequency=None, x=0.0,
@@ -380,23 +393,38 @@ def power_spectra(train, track, ground, speed, frequency, offset, *, irregularit
                             [beta_e[-1] + 0.5 * (beta_e[-1] - beta_e[-2]) if fe.size > 1 else 2 * beta_e[-1]]])
     dbeta = np.diff(edges)
     s_r = wavenumber_psd(model, beta_e, **params).values
+    fe0 = np.concatenate([[0.0], fe])
     both = np.concatenate([f, -f])
-    if unit_spectra is None:
-        unit_spectra = displacement_spectra(train, track, ground, c, np.concatenate([[0.0], fe]), both, offset, x=x,
-                                            depth=depth, amplitude=1.0, table=table, method=method)
-    elif (not np.array_equal(unit_spectra["excitation_frequency"].values, np.concatenate([[0.0], fe]))
-          or not np.array_equal(unit_spectra["frequency"].values, both)):
-        raise ValueError("unit_spectra must be displacement_spectra at excitation frequencies [0, *sorted(fe)] and "
-                         "frequencies [f, -f] with amplitude 1")
-    spec = unit_spectra
-    n = f.size
-    out = {}
-    for name in ("rail", "u", "v", "w"):
-        s = spec[name].values
-        quasi = np.abs(s[0, :n]) ** 2
-        weights = (0.5 * s_r * dbeta)[:, None] if s.ndim == 2 else (0.5 * s_r * dbeta)[:, None, None]
-        dyn = np.sum((np.abs(s[1:, :n]) ** 2 + np.abs(s[1:, n:]) ** 2) * weights, axis=0)
-        out[name] = (2 * quasi, 2 * dyn)
+    ys = _validate.array("offset", offset)
+    if unit_spectra is not None:
+        ys = unit_spectra["offset"].values
+        if (not np.array_equal(unit_spectra["excitation_frequency"].values, fe0)
+                or not np.array_equal(unit_spectra["frequency"].values, both)):
+            raise ValueError("unit_spectra must be displacement_spectra at excitation frequencies [0, *sorted(fe)] "
+                             "and frequencies [f, -f] with amplitude 1")
+        blocks = [(slice(None), unit_spectra)]
+    else:
+        # the unit spectra in blocks of spectral frequencies (each with its -f), so that the transfer of one
+        # block at a time is in memory (hundreds of MB at once in output 4), on one table and one set of
+        # wheel-rail forces
+        if ground is not None and table is None:
+            table = _case_table(train, track, ground, c, fe0, both, depth=depth)
+        forces = wheel_rail_forces(train, track, ground, c, fe, table=table.get(0.0) if isinstance(table, dict)
+                                   else table)
+        per = max(1, int(C.SPECTRUM_BLOCK_BYTES // (fe0.size * 2 * max(ys.size, 1) * 3 * 16)))
+        blocks = ((slice(i, i + per), displacement_spectra(
+            train, track, ground, c, fe0, np.concatenate([f[i:i + per], -f[i:i + per]]), ys, x=x, depth=depth,
+            amplitude=1.0, table=table, method=method, forces=forces)) for i in range(0, f.size, per))
+    weights = 0.5 * s_r * dbeta
+    out = {name: [np.empty(f.shape if name == "rail" else (f.size, ys.size)) for _ in range(2)]
+           for name in ("rail", "u", "v", "w")}
+    for part, spec in blocks:
+        n = spec["frequency"].size // 2
+        for name in ("rail", "u", "v", "w"):
+            s = spec[name].values
+            w = weights[:, None] if s.ndim == 2 else weights[:, None, None]
+            out[name][0][part] = 2 * np.abs(s[0, :n]) ** 2
+            out[name][1][part] = 2 * np.sum((np.abs(s[1:, :n]) ** 2 + np.abs(s[1:, n:]) ** 2) * w, axis=0)
     w2 = (2 * np.pi * f) ** 2
     if pass_by_time is None:
         if train.length == 0:
@@ -422,7 +450,7 @@ def power_spectra(train, track, ground, speed, frequency, offset, *, irregularit
                                                                  "acceleration energy spectrum (eq. 13)"})
         data[f"{name}_velocity_psd"] = (dims, total * scale / t_pass, {"units": "m2 s-2 Hz-1", "long_name":
                                                                        f"{what}: velocity PSD over the pass-by"})
-    ds = xr.Dataset(data, coords={"frequency": coord("frequency", f), "offset": spec["offset"]})
+    ds = xr.Dataset(data, coords={"frequency": coord("frequency", f), "offset": coord("offset", ys)})
     ds.attrs["pass_by_time"] = t_pass
     ds = stamp(ds, train=train, track=track, ground=ground if ground is not None else "rigid", speed=c,
                irregularity=irregularity)

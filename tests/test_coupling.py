@@ -119,23 +119,30 @@ def _quadrants(f):
     return np.concatenate([beta, -beta, beta, -beta]), np.concatenate([omega, omega, -omega, -omega])
 
 
-def test_mirrored_rows_against_the_flexibility():
+@pytest.mark.parametrize("load", ["vertical", "lateral", "rocking"])
+def test_mirrored_rows_against_the_flexibility(load):
     """Rows (+-beta, +-omega) are computed once, at (|beta|, |omega|) (48 rows, 12 computed, from lines of
     20 Hz), the others from the ground's symmetry under x -> -x (u odd in beta, v and w even) and its
     reality (the conjugate at -omega). Against a midpoint sum, at each row's own signed beta and omega, of
-    tg.ground.flexibility 2.5 m down (no closed-form static part there; the integrand has fallen below
-    exp(-37) at gamma = 15): measured at most 4.7e-7 of each component's largest value; asserted 1e-3 (with u's
-    sign or the conjugate left out, it fails)."""
+    tg.ground.flexibility 2.5 m down times the strip load's transform (the kernel's module docstring; no
+    closed-form static part there; the integrand has fallen below exp(-37) at gamma = 15): measured at most
+    4.7e-7 (vertical), 1.3e-6 (lateral), 5.1e-7 (rocking) of each component's largest value; asserted 1e-3
+    (with u's sign or the conjugate left out, it fails)."""
     ground, b, depth = tg.examples.seed000_ground(), 1.35, 2.5
     beta, omega = _quadrants(20.0)
     ys = np.array([0.0, 3.0, 8.0])
-    got = coupling.ground_transfer(ground, beta, omega, ys, half_width=b, depth=depth, method="direct")
+    got = coupling.ground_transfer(ground, beta, omega, ys, half_width=b, load=load, depth=depth, method="direct")
     dg = 0.004
     gamma = (np.arange(-3750, 3750) + 0.5) * dg
-    q = np.sin(gamma * b) / (gamma * b)
+    x = gamma * b
+    if load == "rocking":  # pz = 3 y / (2 b^3) per unit moment
+        q = 1.5 / b**2 * (-2j) * (np.sin(x) - x * np.cos(x)) / (gamma**2 * b)
+    else:
+        q = np.sin(x) / x
+    column = 1 if load == "lateral" else 2
     for row in (3, 15, 27, 39, 8, 44):  # one beta in each quadrant, and two others
         g = tg.ground.flexibility(ground, [beta[row]], gamma, omega[row] / (2 * np.pi),
-                                  receiver_depth=depth).values[:, 2, 0, 0, :]
+                                  receiver_depth=depth).values[:, column, 0, 0, :]
         ref = (g * q) @ np.exp(1j * gamma[:, None] * ys[None, :]) * dg / (2 * np.pi)
         for i, n in enumerate("uvw"):
             assert np.abs(got[n][row] - ref[i]).max() < 1e-3 * np.abs(ref[i]).max(), (row, n)

@@ -449,7 +449,9 @@ def strip_integral(ground: Ground, beta, omega, half_width: float, *, load="vert
 
     Rows where ``static_only`` is True keep only the closed-form static part
     (for wavenumbers where the caller has shown the remainder does not matter;
-    not for rocking, which has none). Summed rows that share one frequency take
+    not for rocking, which has none). Summed rows that mirror one another,
+    ``(+-beta, +-omega)``, are integrated once (the integral is even in beta and
+    its conjugate at -omega). Summed rows that share one frequency take
     the flexibility from a line of it (:func:`strip_lined_rows`); the others, with a
     :class:`tgvkit.ground.GroundTable` for the surface, interpolate it from the
     table where it covers the point.
@@ -840,6 +842,10 @@ def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, 
     and transforms it by FFT, as the TGV program does (offsets from y = 0 by
     the cosine and sine transforms of the gamma > 0 half, of half the length);
     ``"auto"`` takes the FFT for 16 or more uniformly spaced offsets. Rows
+    that mirror one another, ``(+-beta, +-omega)``, are computed once, at
+    ``(|beta|, |omega|)``: u is odd in beta, v and w even, and the response at
+    -omega the conjugate (the Doppler rows of a spectrum at f and -f meet
+    wherever two excitation frequencies differ by 2 f). Rows
     sharing one frequency take G from a line of it (:func:`line_plan`), the
     others from ``table`` where it covers the point, else from the kernel. ``gamma_grid = (dgamma, n)``
     imposes the midpoint rule on n points each side of 0 with step dgamma

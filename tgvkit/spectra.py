@@ -355,7 +355,10 @@ def power_spectra(train, track, ground, speed, frequency, offset, *, irregularit
         The :func:`displacement_spectra` of this case for a unit irregularity
         (excitation frequencies 0 and ``excitation_frequency``, frequencies
         ``frequency`` and ``-frequency``, ``amplitude=1``), when already at hand:
-        another irregularity then costs only its weighting.
+        another irregularity then costs only its weighting. Without it they are
+        computed here in blocks of spectral frequencies, at most
+        :data:`tgvkit.constants.SPECTRUM_BLOCK_BYTES` of ground transfer at a
+        time, on one table per depth and one set of wheel-rail forces.
 
     Returns
     -------

@@ -9,7 +9,7 @@ Prints the time (Numba compiled beforehand) and the peak memory, against a
 reference run in the same process: the same case at one excitation frequency
 and one offset.
 
-    python benchmarks/mk3.py [--speed 25]
+    python benchmarks/mk3.py [--speed 25] [--work]
 
 Targets: under 60 s and 2 GB (issue 5); under 10 s and at most 2 times the reference (issue 9).
 """
@@ -31,6 +31,8 @@ import tgvkit as tg
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--speed", type=float, default=25.0)
+    parser.add_argument("--work", action="store_true", help="also count the work each case needs (strip "
+                        "integrals' gamma points, transfer rows)")
     args = parser.parse_args()
     coach = tg.database.vehicle("Mk3 coach")
     track, ground = tg.examples.seed000_track(), tg.examples.seed000_ground()
@@ -55,15 +57,34 @@ def main():
         return table
 
     tg.coupling.tabulate = timed_tabulate
+    # and the wheel-rail forces (the rail receptances at every excitation frequency) and the transfer to the
+    # ground at the offsets, each apart
+    stages = {"forces": [], "transfer": []}
+    originals = {"forces": tg.spectra.wheel_rail_forces, "transfer": tg.spectra.transfer}
+
+    def timer(name):
+        def run(*a, **k):
+            t = time.perf_counter()
+            out = originals[name](*a, **k)
+            stages[name].append(time.perf_counter() - t)
+            return out
+        return run
+
+    tg.spectra.wheel_rail_forces, tg.spectra.transfer = timer("forces"), timer("transfer")
     t0 = time.perf_counter()
     case([10.0], [10.0])
     t_ref = time.perf_counter() - t0
     ref_tables = list(tables)
+    ref_stages = {name: sum(t) for name, t in stages.items()}
+    for t in stages.values():
+        t.clear()
     t0 = time.perf_counter()
     full = case(None, offsets)
     t_full = time.perf_counter() - t0
     full_tables = tables[len(ref_tables):]
+    full_stages = {name: sum(t) for name, t in stages.items()}
     tg.coupling.tabulate = tabulate
+    tg.spectra.wheel_rail_forces, tg.spectra.transfer = originals["forces"], originals["transfer"]
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     n_exc = tg.spectra.excitation_set().size
     print(f"cores: {os.cpu_count()}, numba threads: {tg._numba.numba.get_num_threads()}; Mk3 coach at "
@@ -72,10 +93,12 @@ def main():
     print(f"{'reference: 1 excitation frequency, 1 offset':58s} {t_ref:9.2f} {1.0:7.2f}")
     print(f"{f'output 4: {n_exc} excitation + quasi-static, 100 frequencies, 256 offsets':58s} {t_full:9.2f} "
           f"{t_full / t_ref:7.2f}")
-    for name, run, t in (("reference", ref_tables, t_ref), ("output 4", full_tables, t_full)):
+    for name, run, t, st in (("reference", ref_tables, t_ref, ref_stages),
+                             ("output 4", full_tables, t_full, full_stages)):
         built = sum(b for b, _ in run)
-        print(f"  {name}: ground table {built:.2f} s ({sum(n for _, n in run) / 1e6:.2f} M nodes), the rest "
-              f"{t - built:.2f} s")
+        print(f"  {name}: ground table {built:.2f} s ({sum(n for _, n in run) / 1e6:.2f} M nodes), wheel-rail "
+              f"forces {st['forces']:.2f} s, transfer {st['transfer']:.2f} s, the rest "
+              f"{t - built - st['forces'] - st['transfer']:.2f} s")
     print(f"peak memory (max RSS): {peak:.0f} MB")
     v = full["w_velocity_psd"].sel(offset=10.0)
     print("check: ground velocity PSD at 10 m, 10/40/80 Hz: "
@@ -84,6 +107,35 @@ def main():
     print(f"target: < 60 s and < 2 GB -> {'met' if ok else 'NOT met'}")
     ok = t_full < 10 and t_full < 2 * t_ref
     print(f"target: < 10 s and < 2 x the reference -> {'met' if ok else 'NOT met'}")
+    if args.work:
+        work(coach, track, ground, args.speed, frequency, offsets)
+
+
+def work(coach, track, ground, speed, frequency, offsets):
+    """The work each case needs whatever the implementation: the strip integrals of the rail receptances
+    (their rows and gamma points, tgvkit.coupling.strip_quadrature) and the distinct rows of the transfer."""
+    b = track.half_width
+    print("work (tg.coupling.strip_quadrature's points on the default grids; rows of the transfer):")
+    for name, fe in (("reference", np.array([10.0])), ("output 4", tg.spectra.excitation_set())):
+        dx = tg.interaction.separations(coach)
+        extent = max(float(np.abs(dx).max()), 1.0)
+        rows = summed = points = 0
+        for f in fe:
+            beta, _ = tg.track.default_wavenumbers(track, ground, speed, f, x_extent=extent, graded=True)
+            keep = np.abs(beta) <= tg.track.decoupled_wavenumber(track)
+            omega = 2 * np.pi * f - beta[keep] * speed
+            edges, steps = tg.coupling.strip_quadrature(ground, beta[keep], omega, b, graded=True)
+            with np.errstate(invalid="ignore", divide="ignore"):
+                panels = np.where(steps > 0, np.ceil(np.diff(edges, axis=1) / (3 * steps)), 0.0)
+            rows, summed, points = rows + beta.size, summed + keep.sum(), points + 3 * panels.sum()
+        fe0 = np.concatenate([[0.0], fe])
+        w = np.tile(2 * np.pi * np.concatenate([frequency, -frequency]), fe0.size)
+        beta = tg.spectra.doppler_wavenumber(np.repeat(2 * np.pi * fe0, 2 * frequency.size), w, speed)
+        distinct = np.unique(np.round(np.c_[np.abs(beta), np.abs(w)], 12), axis=0).shape[0]
+        n_y = 1 if name == "reference" else offsets.size
+        print(f"  {name}: rail receptances {rows} wavenumber rows, {summed} with a strip integral, "
+              f"{points / 1e6:.1f} M gamma points; transfer {beta.size} rows ({distinct} distinct up to "
+              f"(+-beta, +-omega)) to {n_y} offsets")
 
 
 if __name__ == "__main__":

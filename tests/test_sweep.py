@@ -4,6 +4,7 @@ and the same result from local processes, this process and a dask.distributed cl
 from __future__ import annotations
 
 import dataclasses
+import os
 
 import numpy as np
 import pytest
@@ -22,6 +23,17 @@ def deflection_function():
         return tg.track.moving_load(track, None, speed, x=[0.0, 1.0])["rail"]
 
     return deflection
+
+
+def numba_threads_function():
+    """A case that reports the Numba threads its task runs with (pickled by value, as above)."""
+
+    def threads(case):
+        import numba
+
+        return float(numba.get_num_threads())
+
+    return threads
 
 
 GRID = {"pad_stiffness": [3.5e8, 1e8], "speed": [40.0, 20.0, 200.0]}
@@ -67,6 +79,9 @@ def test_in_process_and_on_a_dask_cluster_agree(local):
         # a scheduler address works as well
         with pytest.warns(sweep.SweepWarning):
             by_address = sweep.run(deflection_function(), GRID, client=cluster.scheduler_address, progress=False)
+        # each task's kernels get its host's cores divided by the task slots there (two workers, one each)
+        threads = sweep.run(numba_threads_function(), {"case": [0, 1, 2, 3]}, client=client, progress=False)
+    assert threads["result"].values.tolist() == [max(1, (os.cpu_count() or 1) // 2)] * 4
     np.testing.assert_array_equal(remote["rail"].values, local["rail"].values)
     np.testing.assert_array_equal(by_address["rail"].values, local["rail"].values)
     assert remote.error.values.tolist() == local.error.values.tolist()

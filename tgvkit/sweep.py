@@ -27,7 +27,9 @@ kernels (xarray, NumPy, the quadrature set-up) holds the GIL, so threads
 would serialise; each worker's Numba kernels get the machine's cores divided
 by the workers, so that they do not fight. With ``client=`` (a
 ``dask.distributed.Client`` or a scheduler address) the same tasks run on that
-cluster. ``processes=0`` runs the cases here, one after the other.
+cluster, each task's kernels on the cores of its worker's host divided by the
+task slots of all the workers there. ``processes=0`` runs the cases here, one
+after the other.
 
 A case that raises is recorded (``error``, its message; ``failed``) with NaN
 in its cells, and the others go on; the call ends with one warning that
@@ -196,11 +198,29 @@ def _cover(target, cases, names):
             target.table(depth, others=others)
 
 
+def _dask_threads(client) -> dict:
+    """The Numba threads of a task on each worker of a dask cluster ``{address: n}``: the cores of the
+    worker's host divided by the task slots (threads) of all the workers on that host, at least 1, so that
+    the kernels of concurrent tasks do not fight (each worker's Numba would otherwise take every core of
+    its host). Workers that join later keep their own setting."""
+    workers = client.scheduler_info(n_workers=-1)["workers"]
+    cores = client.run(os.cpu_count)
+    slots = {}
+    for w in workers.values():
+        slots[w["host"]] = slots.get(w["host"], 0) + int(w["nthreads"])
+    return {address: max(1, int(cores[address]) // max(slots[w["host"]], 1))
+            for address, w in workers.items() if cores.get(address)}
+
+
 def _task(payload: bytes):
     """One task, in a worker: the cases of one group, one after the other; [(index, Dataset or error)]."""
     import cloudpickle
 
     work, cases, names, out, threads = cloudpickle.loads(payload)
+    if isinstance(threads, dict):  # on a dask cluster: this worker's share (_dask_threads)
+        from distributed import get_worker
+
+        threads = threads.get(get_worker().address, 0)
     if threads:
         try:
             import numba
@@ -357,7 +377,8 @@ def run(function, grid, *, client=None, out=None, processes=None, quantity=None,
         own = isinstance(client, str)
         cl = Client(client) if own else client
         try:
-            futures = [cl.submit(_task, cloudpickle.dumps((work, todo, names, out_str, 0)), pure=False)
+            threads = _dask_threads(cl)
+            futures = [cl.submit(_task, cloudpickle.dumps((work, todo, names, out_str, threads)), pure=False)
                        for todo in tasks]
             for future in as_completed(futures):
                 collect(future.result())

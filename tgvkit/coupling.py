@@ -424,7 +424,8 @@ def _mirror_rows(out, rep, inverse, beta, omega, odd):
         r = slice(first, first + STATIC_CHUNK)
         rows = first + np.flatnonzero(negative[r])
         if rows.size:
-            out[:, rows] = out[:, rows].conj()
+            block = out[:, rows]
+            out[:, rows] = np.conjugate(block, out=block)
         rows = first + np.flatnonzero(flip[r])
         if rows.size:
             for comp in odd:

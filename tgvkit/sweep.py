@@ -28,7 +28,9 @@ would serialise; each worker's Numba kernels get the machine's cores divided
 by the workers, so that they do not fight. With ``client=`` (a
 ``dask.distributed.Client`` or a scheduler address) the same tasks run on that
 cluster, each task's kernels on the cores of its worker's host divided by the
-task slots of all the workers there. ``processes=0`` runs the cases here, one
+task slots of all the workers there. The work (the function and what it
+captures, such as a ground table, or the scenario and its tables) goes to each
+worker once, not with every task. ``processes=0`` runs the cases here, one
 after the other.
 
 A case that raises is recorded (``error``, its message; ``failed``) with NaN
@@ -212,11 +214,32 @@ def _dask_threads(client) -> dict:
             for address, w in workers.items() if cores.get(address)}
 
 
-def _task(payload: bytes):
-    """One task, in a worker: the cases of one group, one after the other; [(index, Dataset or error)]."""
+#: the pickled work of a local worker process (:func:`_keep_work`)
+_process_work = None
+
+
+def _keep_work(work: bytes):
+    """A local worker process's initializer: keep the pickled work for all its tasks."""
+    global _process_work
+    _process_work = work
+
+
+def _kept_work_task(payload: bytes):
+    """:func:`_task` on the work this process keeps."""
+    return _task(payload, _process_work)
+
+
+def _task(payload: bytes, work: bytes | None = None):
+    """One task, in a worker: the cases of one group, one after the other; [(index, Dataset or error)].
+    ``payload``: the pickled ``(work, cases, names, out, threads)``, or without the work when ``work`` (the
+    pickled work, sent to each worker of a cluster once) is given."""
     import cloudpickle
 
-    work, cases, names, out, threads = cloudpickle.loads(payload)
+    if work is None:
+        work, cases, names, out, threads = cloudpickle.loads(payload)
+    else:
+        work = cloudpickle.loads(work)
+        cases, names, out, threads = cloudpickle.loads(payload)
     if isinstance(threads, dict):  # on a dask cluster: this worker's share (_dask_threads)
         from distributed import get_worker
 
@@ -367,8 +390,12 @@ def run(function, grid, *, client=None, out=None, processes=None, quantity=None,
             raise ValueError(f"sweep.run: processes must be >= 0; got {processes!r}")
         n_proc = min(n_proc, len(tasks))
         threads = max(1, (os.cpu_count() or 1) // n_proc)
-        with concurrent.futures.ProcessPoolExecutor(n_proc, mp_context=multiprocessing.get_context("spawn")) as pool:
-            futures = [pool.submit(_task, cloudpickle.dumps((work, todo, names, out_str, threads))) for todo in tasks]
+        # (the work goes to each process once, when it starts, not with every task)
+        with concurrent.futures.ProcessPoolExecutor(n_proc, mp_context=multiprocessing.get_context("spawn"),
+                                                    initializer=_keep_work,
+                                                    initargs=(cloudpickle.dumps(work),)) as pool:
+            futures = [pool.submit(_kept_work_task, cloudpickle.dumps((todo, names, out_str, threads)))
+                       for todo in tasks]
             for future in concurrent.futures.as_completed(futures):
                 collect(future.result())
     else:
@@ -378,7 +405,10 @@ def run(function, grid, *, client=None, out=None, processes=None, quantity=None,
         cl = Client(client) if own else client
         try:
             threads = _dask_threads(cl)
-            futures = [cl.submit(_task, cloudpickle.dumps((work, todo, names, out_str, threads)), pure=False)
+            # the work (the function and what it captures, such as a ground table, or the scenario and its
+            # tables) goes to each worker once, not with every task
+            shared = cl.scatter(cloudpickle.dumps(work), broadcast=True, hash=False)
+            futures = [cl.submit(_task, cloudpickle.dumps((todo, names, out_str, threads)), shared, pure=False)
                        for todo in tasks]
             for future in as_completed(futures):
                 collect(future.result())

@@ -136,6 +136,20 @@ def work(coach, track, ground, speed, frequency, offsets):
         print(f"  {name}: rail receptances {rows} wavenumber rows, {summed} with a strip integral, "
               f"{points / 1e6:.1f} M gamma points; transfer {beta.size} rows ({distinct} distinct up to "
               f"(+-beta, +-omega)) to {n_y} offsets")
+    # the alternative of a frequency grid shared by all excitations: a beta step of 2 pi 0.0625 Hz / c puts
+    # the strip integrals' rows of every excitation (multiples of 0.25 Hz) on one 0.0625 Hz lattice of
+    # frequencies, so that they could take G from lines of one frequency (tg.coupling.line_plan)
+    fe = tg.spectra.excitation_set()
+    step = 2 * np.pi * 0.0625 / speed
+    limit = tg.track.decoupled_wavenumber(track)
+    beta0 = (np.arange(-int(limit / step) - 1, int(limit / step) + 1) + 0.5) * step
+    beta0 = beta0[np.abs(beta0) <= limit]
+    beta = np.tile(beta0, fe.size)
+    omega = np.round(np.repeat(2 * np.pi * fe, beta0.size) - beta * speed, 9)
+    edges, _ = tg.coupling.strip_quadrature(ground, beta, omega, b, graded=True)
+    plan = tg.coupling.line_plan(ground, omega, np.abs(beta), np.hypot(beta, edges[:, -1]))
+    print(f"  output 4 on a shared frequency lattice (0.0625 Hz): {beta.size} strip integrals on "
+          f"{np.unique(omega).size} frequencies, {plan[1].size} lines of {plan[3].sum() / 1e6:.2f} M nodes in all")
 
 
 if __name__ == "__main__":

@@ -207,7 +207,8 @@ def sweep_notebook(path, body=DOUBLES, parameters="speed = 1.0\nout_path = 'resu
 @pytest.mark.notebook
 def test_sweep_rerun_of_a_finished_sweep(tmp_path, capsys):
     """A finished sweep run again computes nothing (any --jobs, and with --scheduler without connecting) and
-    rebuilds sweep.nc and sweep.csv from the case files (it failed with ZeroDivisionError for --jobs >= 1)."""
+    rebuilds sweep.nc and sweep.csv from the case files (probe cli_sweep_rerun_finished: it failed with
+    ZeroDivisionError for --jobs >= 1)."""
     pytest.importorskip("papermill")
     import xarray as xr
 

@@ -299,7 +299,8 @@ def counting_function(calls):
 
 @pytest.mark.parametrize("processes", [2, 0, None])
 def test_rerun_of_a_finished_sweep_computes_nothing(tmp_path, processes):
-    # processes=2 failed with ZeroDivisionError (min(processes, 0 tasks) worker processes)
+    # probe sw_resume_all_done_processes: processes=2 failed with ZeroDivisionError (min(processes, 0 tasks)
+    # worker processes)
     calls = tmp_path / "calls"
     calls.mkdir()
     grid = {"speed": [10.0, 20.0], "pad_stiffness": [1e8, 2e8]}

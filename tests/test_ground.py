@@ -1,7 +1,9 @@
 """Layered ground: analytical limits, independent values (disba, a transfer-matrix reference) and
 properties of the flexibility (MODEL.md section 5)."""
 
+import dataclasses
 import math
+import warnings
 
 import numpy as np
 import pytest
@@ -339,6 +341,180 @@ def test_point_load_static_half_space_is_boussinesq():
     assert ds["w"].dims == ("frequency", "distance") and ds["w"].attrs["units"] == "m N-1"
 
 
+# closed forms of the static point load (per unit load, downward), written here independently of the code:
+# Boussinesq (1885) for the load on the surface and Mindlin (1936) for the load at depth c, receiver at (r, z),
+# R1 = sqrt(r^2 + (z - c)^2), R2 = sqrt(r^2 + (z + c)^2)
+
+
+def boussinesq(mu, nu, r, z):
+    """(w, u_r) at depth z, radius r under a unit vertical load on the surface of a half-space."""
+    big_r = np.hypot(r, z)
+    w = (2 * (1 - nu) + z**2 / big_r**2) / (4 * np.pi * mu * big_r)
+    u = (r * z / big_r**3 - (1 - 2 * nu) * r / (big_r * (big_r + z))) / (4 * np.pi * mu)
+    return w, u
+
+
+def mindlin(mu, nu, r, z, c):
+    """(w, u_r) at (r, z) due to a unit vertical load at depth c inside a half-space (Mindlin 1936, eqs. for
+    the vertical force; u_r positive away from the load's axis)."""
+    r1, r2 = np.hypot(r, z - c), np.hypot(r, z + c)
+    k = 1 / (16 * np.pi * mu * (1 - nu))
+    w = k * ((3 - 4 * nu) / r1 + (8 * (1 - nu) ** 2 - (3 - 4 * nu)) / r2 + (z - c) ** 2 / r1**3
+             + ((3 - 4 * nu) * (z + c) ** 2 - 2 * c * z) / r2**3 + 6 * c * z * (z + c) ** 2 / r2**5)
+    u = k * r * ((z - c) / r1**3 + (3 - 4 * nu) * (z - c) / r2**3 - 4 * (1 - nu) * (1 - 2 * nu) / (r2 * (r2 + z + c))
+                 + 6 * c * z * (z + c) / r2**5)
+    return w, u
+
+
+def test_the_closed_forms_of_the_tests_are_mindlins():
+    # the references themselves: Mindlin's field tends to Boussinesq's as c -> 0, its surface is free of
+    # traction and the jump of sigma_zz across the load's plane carries the unit load (centred differences of
+    # step 1e-4 m: 1e-7 of the stresses)
+    mu, nu, c, h = 3e7, 0.3, 1.3, 1e-4
+    lam = 2 * mu * nu / (1 - 2 * nu)
+    for r, z in ((0.5, 0.8), (2.0, 3.0)):
+        np.testing.assert_allclose(mindlin(mu, nu, r, z, 1e-9), boussinesq(mu, nu, r, z), rtol=1e-7)
+
+    def stresses(r, z):
+        w = lambda r, z: mindlin(mu, nu, r, z, c)[0]  # noqa: E731
+        u = lambda r, z: mindlin(mu, nu, r, z, c)[1]  # noqa: E731
+        du_dr = (u(r + h, z) - u(r - h, z)) / (2 * h)
+        du_dz = (u(r, z + h) - u(r, z - h)) / (2 * h)
+        dw_dr = (w(r + h, z) - w(r - h, z)) / (2 * h)
+        dw_dz = (w(r, z + h) - w(r, z - h)) / (2 * h)
+        szz = lam * (du_dr + u(r, z) / r + dw_dz) + 2 * mu * dw_dz
+        return szz, mu * (du_dz + dw_dr)
+
+    for r in (0.3, 1.0, 4.0):
+        szz, srz = stresses(r, 0.0)
+        scale = 1 / (4 * np.pi * (r * r + c * c))  # the size of the stresses there
+        assert abs(szz) < 1e-6 * scale and abs(srz) < 1e-6 * scale
+    from scipy.integrate import quad
+
+    eps = 1e-3
+    jump = quad(lambda r: 2 * np.pi * r * (stresses(r, c + eps)[0] - stresses(r, c - eps)[0]), 1e-6, 200.0,
+                points=[eps, 10 * eps, 0.1, 1.0], limit=400)[0]
+    assert jump == pytest.approx(-1.0, rel=2e-3)  # (the load is downward: sigma_zz drops by 1 across it)
+
+
+@pytest.mark.parametrize("r, z", [(0.01, 1.0), (0.1, 1.0), (0.02, 1.5), (0.3, 0.7), (5.0, 0.5), (0.001, 3.0)])
+def test_point_load_at_depth_is_boussinesq(r, z):
+    # 0 Hz on a half-space: Boussinesq at depth, through the code's subtraction of the top material's static
+    # field (the remainder vanishes only if the kernel's compliance at depth is Boussinesq's), and with the
+    # half-space cut at 0.4 m by an interface between equal materials, where the receiver lies below the top
+    # layer and nothing is subtracted: the Hankel integrals whole, at r << z too. The grid's own error is
+    # below 1e-6 (test_point_load_default_grid_is_converged)
+    soil = tg.examples.seed003_ground()
+    mu, nu = soil.base.shear_modulus, soil.base.poisson_ratio
+    cut = tg.Ground((dataclasses.replace(soil.base, thickness=0.4),), soil.base)
+    w_ref, u_ref = boussinesq(mu, nu, r, z)
+    for ground, tol in ((soil, 1e-9), (cut, 1e-6)):
+        ds = tg.ground.point_load_response(ground, 0.0, [r], depth=z)
+        assert complex(ds["w"].values[0, 0]) == pytest.approx(w_ref, rel=tol)
+        assert complex(ds["radial"].values[0, 0]) == pytest.approx(u_ref, rel=tol, abs=tol * abs(w_ref))
+
+
+@pytest.mark.parametrize("r, z, c", [(0.5, 2.0, 1.0), (0.05, 1.0, 1.2), (1.0, 0.0, 0.8), (0.7, 1.5, 1.5),
+                                     (3.0, 0.2, 2.5), (0.01, 4.0, 0.5)])
+def test_buried_point_load_is_mindlin(r, z, c):
+    # 0 Hz, load at depth c in a half-space: the code subtracts Kelvin's full-space field and integrates the
+    # free surface's images numerically; against Mindlin's closed form. Tolerance 1e-6: the grid's error
+    # (converged to 1e-8 when refined 3 times)
+    soil = tg.examples.seed003_ground()
+    mu, nu = soil.base.shear_modulus, soil.base.poisson_ratio
+    ds = tg.ground.point_load_response(soil, 0.0, [r], depth=z, source_depth=c)
+    w_ref, u_ref = mindlin(mu, nu, r, z, c)
+    assert complex(ds["w"].values[0, 0]) == pytest.approx(w_ref, rel=1e-6)
+    assert complex(ds["radial"].values[0, 0]) == pytest.approx(u_ref, rel=1e-6, abs=1e-6 * abs(w_ref))
+
+
+@pytest.mark.parametrize("f", [0.0, 10.0, 40.0])
+def test_point_load_reciprocity_between_depth_and_surface(f):
+    # Betti: w at depth z due to a load on the surface = w on the surface due to the load at depth z, on the
+    # layered ground of [TGV] (z in the layer and in the half-space): the two routes subtract different static
+    # fields (Boussinesq's at depth, Kelvin's or none) and share only the kernel
+    g = tg.examples.seed000_ground()
+    r = [0.05, 1.0, 6.0]
+    for z in (1.0, 3.0):
+        down = tg.ground.point_load_response(g, f, r, depth=z)["w"].values
+        up = tg.ground.point_load_response(g, f, r, source_depth=z)["w"].values
+        np.testing.assert_allclose(down, up, rtol=1e-5)
+
+
+def test_ph_plr_depth_1cm_static():
+    # probe case: 0 Hz, depth 1 m, r = 1 cm on seed 003's soil; was 1.68e-11 against 3.40e-9 (200 times low: a
+    # step set by the Bessel function alone, 20 rad/m, against an integrand exp(-k z) that varies on 1 rad/m)
+    soil = tg.examples.seed003_ground()
+    w = complex(tg.ground.point_load_response(soil, 0.0, [0.01], depth=1.0)["w"].values[0, 0])
+    w_ref = boussinesq(soil.base.shear_modulus, soil.base.poisson_ratio, 0.01, 1.0)[0]
+    assert w == pytest.approx(w_ref, rel=0.02)  # the acceptance; test_point_load_at_depth_is_boussinesq: 1e-9
+    assert w == pytest.approx(3.404e-9, rel=1e-3)
+
+
+def test_ph_plr_depth_10cm_static():
+    # probe case: r = 10 cm, depth 1 m, 0 Hz: was 3.9 % low
+    soil = tg.examples.seed003_ground()
+    w = complex(tg.ground.point_load_response(soil, 0.0, [0.1], depth=1.0)["w"].values[0, 0])
+    w_ref = boussinesq(soil.base.shear_modulus, soil.base.poisson_ratio, 0.1, 1.0)[0]
+    assert w == pytest.approx(w_ref, rel=1e-6)
+
+
+@pytest.mark.parametrize("r, z", [(0.01, 1.0), (0.03, 2.0), (0.5, 1.0), (4.0, 0.3)])
+def test_ph_plr_depth_1cm_10hz(r, z):
+    # probe case (r = 1 cm, depth 1 m, 10 Hz: was 3.7e-10 - 9.3e-10j against 3.20e-9 - 1.10e-9j), and points the
+    # probe did not use: against freefield.transfer, an independent quadrature (Filon's rule on its own grid,
+    # second order: 1e-3 on this soil by its own account, freefield.STEPS_PER_POLE) of the same compliances;
+    # and the default grid against one refined three times (1e-6)
+    from tgvkit import freefield
+
+    soil = tg.examples.seed003_ground()
+    ds = tg.ground.point_load_response(soil, 10.0, [r], depth=z)
+    tr = freefield.transfer(soil, [[0.0, 0.0]], [[r, 0.0]], duration=0.1, max_frequency=10.0, depth=z)
+    assert tr.frequency[1] == 10.0
+    np.testing.assert_allclose(ds["w"].values[0], tr.w[1, 0], rtol=2e-3)
+    np.testing.assert_allclose(ds["radial"].values[0], tr.u[1, 0], rtol=2e-3, atol=2e-3 * abs(tr.w[1, 0, 0]))
+    fine = tg.ground.point_load_response(soil, 10.0, [r], depth=z, wavenumber_step=ds.attrs["wavenumber_step"] / 3,
+                                         max_wavenumber=3 * ds.attrs["max_wavenumber"])
+    np.testing.assert_allclose(ds["w"].values, fine["w"].values, rtol=1e-5)
+
+
+def test_ph_plr_rigid_static():
+    # probe case: 0 Hz on a 2 m layer over a rigid base, r = 5 m: was -1.905e-11 against -1.955e-11 (2.6 %:
+    # the midpoint rule's end correction h^2 f'(0) / 24 at k = 0, where k G_zz - A has a slope, against a
+    # result 1 % of its closed-form part). Now Gauss-Legendre panels: against the same panels refined 10 times
+    # (1e-6, and 1e-8 of the field at 1 m where it has fallen to 5e-4 of that at 8 m) and freefield.transfer
+    # (5e-4 of the field at 1 m: its own error, measured 3e-4 at 5 m), at r = 5 m and at points the probe did
+    # not use
+    from tgvkit import freefield
+
+    ground = tg.Ground((tg.Layer(2.0, 30e6, 0.3, 1800.0, 0.05),), "rigid")
+    r = np.array([1.0, 5.0, 8.0])
+    ds = tg.ground.point_load_response(ground, 0.0, r)
+    assert complex(ds["w"].values[0, 1]) == pytest.approx(-1.9553e-11, rel=2e-4)
+    fine = tg.ground.point_load_response(ground, 0.0, r, wavenumber_step=ds.attrs["wavenumber_step"] / 10,
+                                         max_wavenumber=2 * ds.attrs["max_wavenumber"])
+    scale = abs(ds["w"].values).max()
+    np.testing.assert_allclose(ds["w"].values, fine["w"].values, rtol=1e-6, atol=1e-8 * scale)
+    tr = freefield.transfer(ground, [[0.0, 0.0]], np.c_[r, np.zeros(3)], duration=0.1, max_frequency=10.0)
+    np.testing.assert_allclose(ds["w"].values[0], tr.w[0, 0], rtol=5e-4, atol=1e-5 * scale)
+
+
+def test_point_load_grid_too_coarse_warns():
+    g = tg.examples.seed000_ground()
+    with pytest.warns(tg.ground.GridWarning, match="wavenumber_step .* is coarser than"):
+        tg.ground.point_load_response(g, 20.0, [5.0], wavenumber_step=0.5)
+    with pytest.raises(ValueError, match="interface"):
+        tg.ground.point_load_response(g, 20.0, [5.0], depth=2.0, source_depth=2.0)
+    with pytest.raises(ValueError, match="rigid base"):
+        tg.ground.point_load_response(tg.Ground((tg.Layer(2.0, 30e6, 0.3, 1800.0, 0.05),), "rigid"), 0.0, [1.0],
+                                      source_depth=2.0)
+    # off the load's plane a receiver on its axis is finite: Boussinesq's (3 - 2 nu) / (4 pi mu z)
+    soil = tg.examples.seed003_ground()
+    w = tg.ground.point_load_response(soil, 0.0, [0.0], depth=1.0)["w"].values[0, 0]
+    nu = soil.base.poisson_ratio
+    assert w == pytest.approx((3 - 2 * nu) / (4 * np.pi * soil.base.shear_modulus), rel=1e-9)
+
+
 def test_point_load_default_grid_is_converged():
     # halving the step and doubling the range changes w by < 1e-3 and the radial part by < 1e-2 (its
     # remainder decays more slowly): the defaults resolve the case
@@ -424,6 +600,85 @@ def test_slow_moving_static_load_and_the_hysteretic_lag():
     assert np.abs(even - still / 1.01).max() < 1e-3 * np.abs(still).max()
     assert np.abs(odd).max() > 0.01 * np.abs(still).max()
     assert np.abs(slow.imag).max() < 1e-6 * np.abs(slow).max()  # a real load gives a real field
+
+
+def moving_point_load_on_half_space(ground, speed, x, y, panels=4000):
+    """w(x, y) [m N-1] of a constant unit point load moving at ``speed`` on a half-space, in the moving frame,
+    by an angular integral (an independent route to load_response's 2-D sum).
+
+    With omega = -beta c the integrand is homogeneous, G_zz = F(theta) / k (F = G_zz at k = 1 in the
+    direction theta of (beta, gamma)), so that with int_0^inf exp(i k s) dk = pi delta(s) + i / s,
+
+        w = [pi (F(phi + pi/2) + F(phi - pi/2)) + i PV int F(theta) / cos(theta - phi) d theta] / (4 pi^2 rho),
+
+    (rho, phi) the polar coordinates of (x, y); the principal values at theta = phi +- pi/2 are taken in pairs
+    theta = s +- t, and the panels of t break where theta crosses beta = 0 (the hysteretic factor's jump).
+    """
+    def F(theta):
+        return tg.ground.vertical_compliance(ground, [1.0], -speed * np.cos(theta) / (2 * np.pi)).values[:, 0]
+
+    gx, gw = np.array([-np.sqrt(0.6), 0.0, np.sqrt(0.6)]), np.array([5 / 9, 8 / 9, 5 / 9])
+    rho, phi = np.hypot(x, y), np.arctan2(y, x)
+
+    def pv(s, sign):
+        cuts = [((j - s) * sg) % (2 * np.pi) for j in (np.pi / 2, -np.pi / 2) for sg in (1, -1)]
+        edges = np.unique([0.0, np.pi / 2] + [t for t in cuts if 0 < t < np.pi / 2])
+        total = 0j
+        for a, b in zip(edges[:-1], edges[1:]):
+            e = np.linspace(a, b, max(int(panels * (b - a) / (np.pi / 2)), 8) + 1)
+            half, mid = np.diff(e) / 2, (e[1:] + e[:-1]) / 2
+            t, w = (mid[:, None] + half[:, None] * gx).ravel(), (half[:, None] * gw).ravel()
+            total += (sign * (F(s + t) - F(s - t)) / np.sin(t) * w).sum()
+        return total
+
+    s1, s2 = phi + np.pi / 2, phi + 3 * np.pi / 2
+    delta = np.pi * (F(np.array([s1]))[0] + F(np.array([s2]))[0])
+    return (delta + 1j * (pv(s1, -1) + pv(s2, 1))) / (4 * np.pi**2 * rho)
+
+
+def test_moving_point_load_at_the_rayleigh_speed_against_its_angular_integral():
+    # a constant point load at the Rayleigh speed of a half-space with loss factor 0.05: its integrand peaks
+    # along the track's axis over a half-width sqrt(eta) |beta| across it (the ridge), down to k = 0. The sum
+    # with the refined cells around k = 0 against the angular integral, off the axis: 1 % (measured 0.2 %: the
+    # remaining dependence on the step; exp(-kappa k_max y) = 2e-5 at the largest wavenumber)
+    g = tg.examples.traincritspeed_half_space(0.05)
+    c = g.base.rayleigh_speed
+    step = 8 * np.pi / 512
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", tg.ground.GridWarning)  # the grid the warnings ask for: none
+        ds = tg.ground.load_response(g, 0.0, speed=c, n=1024, dbeta=step, dgamma=step, x=[-2.0, 0.0, 2.0],
+                                     offset=[2.0])
+    for i, x in enumerate((-2.0, 0.0, 2.0)):
+        ref = moving_point_load_on_half_space(g, c, x, 2.0)
+        assert complex(ds["w"].values[0, i, 0]) == pytest.approx(ref, rel=0.01, abs=0.01 * 1e-8)
+
+
+def test_ph_lr_at_rayleigh_damped():
+    # probe case: a point load at the Rayleigh speed of a damped half-space (eta 0.05), w(x = 2 m, offset 0)
+    # was 1.86, 2.97, 3.51 (default n = 512), 3.77 nm/N at n = 128 ... 1024 without a warning. Two defects:
+    # (1) the sum near k = 0, where the integrand is F(theta) / k with F peaked along the axis, was first order
+    # in the step: the cells there are now refined (4.028, 4.028, 4.027 nm/N at n = 256, 512, 1024: 2e-4);
+    # (2) on the track's axis the point load's field is singular at this speed (the ridge runs along beta to
+    # every k: the sum depends on the largest wavenumber), which now gives a GridWarning with the fix: a load
+    # of some length, or offsets off the axis with the wavenumbers the warning asks for
+    g = tg.examples.traincritspeed_half_space(0.05)
+    c = g.base.rayleigh_speed
+    values = []
+    for n in (256, 512, 1024):
+        with pytest.warns(tg.ground.GridWarning, match="singular on the track's axis .* give half_length > 0"):
+            values.append(complex(tg.ground.load_response(g, 0.0, speed=c, n=n, x=[2.0], offset=[0.0])["w"]
+                                  .values[0, 0, 0]))
+    np.testing.assert_allclose(values, values[-1], rtol=1e-3)
+    with pytest.warns(tg.ground.GridWarning, match=r"decays at offset 2 m only beyond 22.4 rad/m"):
+        tg.ground.load_response(g, 0.0, speed=c, x=[2.0], offset=[2.0])
+    # the fix for the axis: a 1 m square load, converged in the step and the range to 1 %
+    # (n = 512 and 1024 at k_max = 8 pi and 16 pi: -3.040 and -3.055 nm/N)
+    kw = dict(speed=c, x=[2.0], offset=[0.0], half_length=0.5, half_width=0.5)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", tg.ground.GridWarning)
+        a = tg.ground.load_response(g, 0.0, n=512, dbeta=8 * np.pi / 256, dgamma=8 * np.pi / 256, **kw)
+        b = tg.ground.load_response(g, 0.0, n=1024, dbeta=16 * np.pi / 512, dgamma=16 * np.pi / 512, **kw)
+    assert complex(a["w"].values[0, 0, 0]) == pytest.approx(complex(b["w"].values[0, 0, 0]), rel=0.01)
 
 
 def test_rectangle_static_fields():

@@ -660,21 +660,173 @@ def _top_constants(ground: Ground, omega) -> tuple:
 
 
 
-def point_load_response(ground: Ground, frequency, distance, *, depth=0.0, wavenumber_step=None,
+#: Gauss-Legendre nodes and weights on [-1, 1] of the Hankel panels of :func:`point_load_response`
+_GAUSS_X = np.array([-math.sqrt(0.6), 0.0, math.sqrt(0.6)])
+_GAUSS_W = np.array([5 / 9, 8 / 9, 5 / 9])
+#: the most wavenumber nodes :func:`point_load_response` takes per frequency
+MAX_HANKEL_NODES = 2_000_000
+
+
+def _static_point_field(layer: Layer, factor, kind: str, z: float, c: float):
+    r"""The static field of a vertical point load in a homogeneous body of ``layer``'s material, damped by the
+    modulus ``factor``: functions ``(kw(k), kr(k), w(r), u(r))``.
+
+    ``kw = k G_zz`` and ``kr = k G_rz`` in the wavenumber domain (for the Hankel transforms of
+    :func:`point_load_response`) and ``w``, ``u`` their transforms in closed form [m N-1]. ``kind``
+    "boussinesq": the load on the surface of a half-space, receiver at depth z [Boussinesq1885],
+
+    .. math::
+
+        k G_{zz} = \frac{e^{-kz}}{2\mu}\,[2(1-\nu) + kz], \quad k G_{rz} = \frac{i e^{-kz}}{2\mu}\,[(1-2\nu) - kz],
+        \quad w = \frac{1}{4\pi\mu R}\Big[2(1-\nu) + \frac{z^2}{R^2}\Big], \quad
+        u_r = \frac{1}{4\pi\mu}\Big[\frac{rz}{R^3} - \frac{(1-2\nu)\,r}{R(R+z)}\Big];
+
+    "kelvin": the load at depth c in a full space, receiver at depth z (a = z - c) [Kelvin1848],
+
+    .. math::
+
+        k G_{zz} = \frac{[(3-4\nu) + k|a|]\,e^{-k|a|}}{8\mu(1-\nu)}, \quad
+        k G_{rz} = \frac{-i a k\,e^{-k|a|}}{8\mu(1-\nu)}, \quad
+        w = \frac{1}{16\pi\mu(1-\nu)}\Big[\frac{3-4\nu}{R} + \frac{a^2}{R^3}\Big], \quad
+        u_r = \frac{r a}{16\pi\mu(1-\nu) R^3},
+
+    with ``R = sqrt(r^2 + z^2)`` (``sqrt(r^2 + a^2)``) and ``mu`` the complex shear modulus. Both are the
+    large-k limits of the kernel's compliance (``tests/test_ground.py`` checks them against it).
+    """
+    mu = layer.shear_modulus * factor
+    nu = layer.poisson_ratio
+    if kind == "boussinesq":
+        def kw(k):
+            return np.exp(-k * z) * (2 * (1 - nu) + k * z) / (2 * mu)
+
+        def kr(k):
+            return 1j * np.exp(-k * z) * ((1 - 2 * nu) - k * z) / (2 * mu)
+
+        def w(r):
+            big_r = np.hypot(r, z)
+            return (2 * (1 - nu) / big_r + z * z / big_r**3) / (4 * np.pi * mu)
+
+        def u(r):
+            big_r = np.hypot(r, z)
+            return (r * z / big_r**3 - (1 - 2 * nu) * r / (big_r * (big_r + z))) / (4 * np.pi * mu)
+
+        return kw, kr, w, u
+    a = z - c
+    scale = 8 * mu * (1 - nu)
+
+    def kw(k):
+        return ((3 - 4 * nu) + k * abs(a)) * np.exp(-k * abs(a)) / scale
+
+    def kr(k):
+        return -1j * a * k * np.exp(-k * abs(a)) / scale
+
+    def w(r):
+        big_r = np.hypot(r, a)
+        return ((3 - 4 * nu) / big_r + a * a / big_r**3) / (2 * np.pi * scale)
+
+    def u(r):
+        big_r = np.hypot(r, a)
+        return r * a / big_r**3 / (2 * np.pi * scale)
+
+    return kw, kr, w, u
+
+
+def _hankel_plan(ground: Ground, depth: float, source_depth: float) -> dict:
+    """What the integrands of :func:`point_load_response` subtract, and their length scales [m].
+
+    ``kind`` "boussinesq" (the load on the surface, the receiver in the top material), "kelvin" (load and
+    receiver in one layer or the half-space) or None; ``layer`` the material of the subtracted static
+    field; ``decay`` the shortest length L of the ``exp(-k L)`` the remainder (or, with nothing
+    subtracted, the whole integrand) decays with beyond the surface waves (inf if none); ``scale`` the
+    longest length D over which the integrand varies like ``exp(-k D)`` near k = 0 (the depths and twice
+    the deepest interface's: its reflection).
+    """
+    z, c = depth, source_depth
+    interfaces = ground.interface_depths  # 0 first, the top of the base last
+    bottom = interfaces[-1]
+    materials = ground.layers + (ground.base,)  # the base last (rigid: no material)
+
+    def layer_of(d):
+        """Indices of the materials (layers, then the base) whose closed interval holds depth d."""
+        held = [j for j in range(len(ground.layers)) if interfaces[j] <= d <= interfaces[j + 1]]
+        if d >= bottom and not ground.rigid_base:
+            held.append(len(ground.layers))
+        return held
+
+    common = sorted(set(layer_of(z)) & set(layer_of(c)))
+    kind, layer, decay = None, None, abs(z - c) if z != c else math.inf
+    if c == 0 and common:
+        # the load on the surface: Boussinesq's field of the top material; the remainder is the layering's
+        # reflections, exp(-k (2 h1 - z)), and the dynamic part
+        kind, layer = "boussinesq", materials[0]
+        decay = 2 * interfaces[1] - z if ground.layers or ground.rigid_base else math.inf
+    elif common:
+        j = common[0]
+        top = interfaces[j]
+        base = interfaces[j + 1] if j < len(ground.layers) else math.inf
+        if z == c and z > 0 and z in interfaces[1:]:
+            raise ValueError(f"point_load_response: the source and the receiver lie on the interface at {z:g} m "
+                             "between two materials, where the near field of a point load is that of neither: "
+                             "move depth or source_depth off the interface (by 1 mm, say)")
+        # the load inside one material: Kelvin's full-space field; the remainder is the images in the faces of
+        # the layer (the free surface or interfaces), exp(-k (z + c - 2 top)) and exp(-k (2 base - z - c))
+        kind, layer = "kelvin", materials[j]
+        decay = min(z + c - 2 * top, 2 * base - z - c)
+    if decay <= 0:
+        decay = math.inf  # (an image on the plane itself: none beyond the static field's own)
+    deepest = bottom if (ground.layers or ground.rigid_base) else 0.0
+    return {"kind": kind, "layer": layer, "decay": decay, "scale": max(z + c, 2 * deepest)}
+
+
+def _hankel_panels(k_split, k_end, fine, bessel, scale, limit, relative=0.05):
+    """Panel edges [rad m-1] on [0, k_end]: width ``fine`` up to ``k_split`` (the surface waves' poles and
+    branch points), then widening geometrically (``relative k``: the poles' tails, ``exp(-k D)``) up to the
+    Bessel functions' width ``bessel``, then uniform. Without the poles (``k_split = 0``, 0 Hz) the panels
+    start at ``1 / (2 scale)``, where ``exp(-k scale)`` varies (D = ``scale``). None if that takes more than
+    ``limit`` panels (counted before anything is allocated)."""
+    plan = []  # (kind, start, stop, count)
+    k = 0.0
+    if k_split > 0:
+        plan.append(("linear", 0.0, k_split, math.ceil(k_split / fine)))
+        k = k_split
+    elif scale > 0 and 1 / (2 * scale) < bessel:
+        near = 1 / (2 * scale)
+        k = min(k_end, near / relative)  # uniform steps of 1 / (2 D) up to where relative ones take over
+        plan.append(("linear", 0.0, k, math.ceil(k / near)))
+    if 0 < k < k_end:
+        k_cap = min(k_end, max(k, bessel / relative))  # geometric steps up to where they reach the Bessel width
+        if k_cap > k:
+            plan.append(("geometric", k, k_cap, math.ceil(math.log(k_cap / k) / math.log1p(relative))))
+            k = k_cap
+    if k_end > k:
+        plan.append(("linear", k, k_end, math.ceil((k_end - k) / bessel)))
+    if not plan or sum(n for *_, n in plan) > limit:
+        return None
+    pieces = [np.zeros(1)]
+    for kind, a, b, n in plan:
+        pieces.append((np.linspace if kind == "linear" else np.geomspace)(a, b, max(int(n), 1) + 1)[1:])
+    return np.concatenate(pieces)
+
+
+def point_load_response(ground: Ground, frequency, distance, *, depth=0.0, source_depth=0.0, wavenumber_step=None,
                         max_wavenumber=None) -> xr.Dataset:
-    """Response to a vertical harmonic point load on the surface, by Hankel transform [m N-1].
+    """Response to a vertical harmonic point load, by Hankel transform [m N-1].
 
     .. math::
 
         w(r) = \\frac{1}{2\\pi} \\int_0^\\infty G_{zz}(k)\\, J_0(k r)\\, k\\, dk, \\qquad
         u_r(r) = \\frac{i}{2\\pi} \\int_0^\\infty G_{rz}(k)\\, J_1(k r)\\, k\\, dk
 
-    evaluated by the midpoint rule on the real k axis. At the surface the
-    static Boussinesq limit of the top material, ``A/k`` and ``B/k``, is
-    subtracted from the integrands and added back in closed form
-    (``A / (2 pi r)``, ``i B / (2 pi r)``), so the remainder decays like k^-3.
-    The poles of the surface waves lie off the real axis only through the
-    damping: every layer needs a loss factor > 0.
+    for a unit load (downward) at depth ``source_depth`` (on the surface by default) and receivers at
+    ``depth``. The static field of the material around the load is subtracted from the integrands and
+    added back in closed form: Boussinesq's at depth z for a load on the surface (with the receiver in the
+    top material; ``A / (2 pi r)``, ``i B / (2 pi r)`` on the surface), Kelvin's for a load and a receiver
+    inside one layer (:func:`_static_point_field`), so that the remainder decays like k^-3 or
+    exponentially. The remainder is integrated by three-point Gauss-Legendre panels on the real k axis:
+    narrow over the surface waves' poles, narrow near k = 0 where the integrand varies like
+    ``exp(-k D)`` (D the depths and twice the deepest interface's), never wider than an eighth of the
+    Bessel functions' period at the largest distance, out to where the remainder has decayed. The poles
+    lie off the real axis only through the damping: every layer needs a loss factor > 0.
 
     Parameters
     ----------
@@ -682,78 +834,131 @@ def point_load_response(ground: Ground, frequency, distance, *, depth=0.0, waven
     frequency : float or array_like
         Frequencies [Hz].
     distance : array_like
-        Horizontal distances from the load r [m], > 0.
+        Horizontal distances from the load r [m], > 0 (or >= 0 off the load's plane).
     depth : float
-        Receiver depth [m] (the load is on the surface).
+        Receiver depth [m].
+    source_depth : float
+        Depth of the load [m] (0: on the surface).
     wavenumber_step, max_wavenumber : float, optional
-        The k grid [rad m-1]; by default fine enough to resolve the Bessel
-        oscillation at the largest distance and the narrowest surface-wave
-        pole, and long enough for the smallest distance. A grid coarser than
-        that gives a :class:`GridWarning`.
+        The panels' width and the end of the k range [rad m-1]; by default fine enough to resolve the
+        narrowest surface-wave pole, the depths and the Bessel oscillation at the largest distance, and
+        long enough for the smallest distance and the depths. A grid coarser or shorter than that gives
+        a :class:`GridWarning`.
 
     Returns
     -------
     xarray.Dataset
-        Variables ``w`` (vertical, downward) and ``radial`` (away from the
-        load), complex, dims (``frequency``, ``distance``).
+        Variables ``w`` (vertical, downward) and ``radial`` (away from the load), complex, dims
+        (``frequency``, ``distance``).
     """
+    import warnings
+
     from scipy.special import j0, j1
 
     freq = _validate.frequencies("frequency", frequency)
-    r = np.atleast_1d(np.asarray(distance, dtype=float))
-    if r.ndim != 1 or r.size == 0 or not np.all(np.isfinite(r)) or np.any(r <= 0):
-        raise ValueError("distance must be a non-empty 1-D sequence of finite distances > 0 [m]")
     depth = _validate.positive("point_load_response", "depth", depth, allow_zero=True)
-    arrays = kernel_arrays(ground, 0.0, depth)
+    source_depth = _validate.positive("point_load_response", "source_depth", source_depth, allow_zero=True)
+    r = np.atleast_1d(np.asarray(distance, dtype=float))
+    on_plane = depth == source_depth
+    if r.ndim != 1 or r.size == 0 or not np.all(np.isfinite(r)) or np.any(r < 0) or (on_plane and np.any(r == 0)):
+        raise ValueError("distance must be a non-empty 1-D sequence of finite distances > 0 [m] (>= 0 off the "
+                         "load's plane: depth != source_depth)")
+    arrays = kernel_arrays(ground, source_depth, depth)
+    if ground.rigid_base and source_depth >= ground.interface_depths[-1]:
+        raise ValueError(f"point_load_response: source_depth = {source_depth:g} m is on the rigid base (its top is "
+                         f"at {ground.interface_depths[-1]:g} m), which no load there moves; give a smaller "
+                         "source_depth")
     eta = ground.min_loss_factor
     if eta <= 0:
         raise ValueError("point_load_response needs a loss factor > 0 in every layer: the surface-wave poles "
                          "would lie on the real wavenumber axis")
+    plan = _hankel_plan(ground, depth, source_depth)
     c_min = ground.min_rayleigh_speed
     c_max = ground.max_shear_wave_speed
-    bessel_step = 2 * np.pi / (32 * r.max())
+    r_max = float(r.max())
+    r_min = float(r.min())
+    bessel = 2 * np.pi / (8 * r_max) if r_max > 0 else math.inf
+    user_step = None if wavenumber_step is None else _validate.positive("point_load_response", "wavenumber_step",
+                                                                         wavenumber_step)
+    user_end = None if max_wavenumber is None else _validate.positive("point_load_response", "max_wavenumber",
+                                                                       max_wavenumber)
+    separation = abs(depth - source_depth)
     w = np.empty((freq.size, r.size), dtype=complex)
     u = np.empty_like(w)
     steps = []
+    short = []
     for i, f in enumerate(freq):
         omega = 2 * np.pi * f
         k_wave = abs(omega) / c_min
-        # the surface-wave poles lie in [|omega|/c_max, |omega|/c_min]; the narrowest is |omega|/c_max wide
-        # times eta/2: a fine segment over them, then the Bessel step out to the end
-        pole_step = min(eta * abs(omega) / (8 * c_max), bessel_step) if omega != 0 else bessel_step
-        k_end = max(16 * k_wave, 150 / r.min()) + (40 / depth if depth > 0 else 0.0)
-        if wavenumber_step is not None:
-            pole_step = bessel_step = _validate.positive("point_load_response", "wavenumber_step", wavenumber_step)
-        if max_wavenumber is not None:
-            needed = k_end
-            k_end = _validate.positive("point_load_response", "max_wavenumber", max_wavenumber)
-            if k_end < 0.99 * needed:
-                import warnings
-
-                warnings.warn(f"max_wavenumber {k_end:.3g} rad/m is short of the {needed:.3g} rad/m this case "
-                              "needs", GridWarning, stacklevel=2)
-        k_split = min(1.3 * k_wave, k_end)
-        n1 = int(np.ceil(k_split / pole_step)) if k_split > 0 else 0
-        n2 = int(np.ceil((k_end - k_split) / bessel_step))
-        if n1 + n2 > 2_000_000:
-            raise ValueError(f"the wavenumber grid would need {n1 + n2} points; give wavenumber_step or "
-                             "max_wavenumber")
-        edges = np.concatenate([np.linspace(0.0, k_split, n1 + 1), np.linspace(k_split, k_end, n2 + 1)[1:]])
-        k = 0.5 * (edges[1:] + edges[:-1])
-        dk = np.diff(edges)
-        steps.append((pole_step, bessel_step, k_end))
-        res = radial(arrays, k, np.array([omega]))[:, 0]
-        gzz, grz = res[3], res[1]
-        kr = k[:, None] * r[None, :]
-        weight0 = (j0(kr) * (k * dk)[:, None]) / (2 * np.pi)
-        weight1 = (j1(kr) * (k * dk)[:, None]) / (2 * np.pi)
-        if depth == 0:
-            a, b = _top_static_constants(ground, omega)
-            w[i] = (gzz - a / k) @ weight0 + a / (2 * np.pi * r)
-            u[i] = 1j * ((grz - b / k) @ weight1) + 1j * b / (2 * np.pi * r)
+        # the loss at this frequency (a viscous ground's grows with it) sets the poles' widths: the narrowest
+        # is |omega| / c_max wide times eta / 2
+        loss = eta if ground.damping == "hysteretic" else eta * abs(omega) / (2 * np.pi * ground.reference_frequency)
+        fine = min(min(loss, 1.0) * abs(omega) / (4 * c_max), bessel) if omega != 0 else bessel
+        if plan["scale"] > 0:
+            fine = min(fine, 1 / (2 * plan["scale"]))
+        # the end: the remainder of the static field falls like k^-3 (150 / r_min leaves the Bessel tail
+        # negligible), every exponential exp(-k L) by e^-40 at 40 / L
+        tail = []
+        if plan["kind"] is not None:
+            tail.append(150 / r_min if r_min > 0 else math.inf)
+            if separation > 0:
+                tail[-1] = min(tail[-1], 40 / separation)
+        elif separation > 0:
+            tail.append(40 / separation)
+        if math.isfinite(plan["decay"]):
+            tail.append(40 / plan["decay"])
+        k_end = max([16 * k_wave] + tail)
+        if not math.isfinite(k_end):
+            raise ValueError("point_load_response: a receiver at distance 0 needs a receiver depth off the load's "
+                             "plane")
+        if user_step is not None:
+            if user_step > 1.01 * fine:
+                short.append(f"wavenumber_step {user_step:.3g} rad/m is coarser than the {fine:.3g} rad/m this "
+                             f"case needs at {f:g} Hz")
+            fine = user_step
+        if user_end is not None:
+            if user_end < 0.99 * k_end:
+                short.append(f"max_wavenumber {user_end:.3g} rad/m is short of the {k_end:.3g} rad/m this case "
+                             f"needs at {f:g} Hz")
+            k_end = user_end
+        limit = MAX_HANKEL_NODES // 3
+        if user_step is not None:
+            edges = _hankel_panels(0.0, k_end, fine, fine, 0.0, limit)
         else:
-            w[i] = gzz @ weight0
-            u[i] = 1j * (grz @ weight1)
+            edges = _hankel_panels(min(1.3 * k_wave, k_end), k_end, fine, bessel, plan["scale"], limit)
+        if edges is None:
+            raise ValueError(f"point_load_response: the wavenumber grid would need more than {MAX_HANKEL_NODES:g} "
+                             f"points at {f:g} Hz (tgvkit.ground.MAX_HANKEL_NODES; distances {r_min:g} to "
+                             f"{r_max:g} m, depth {depth:g} m, source_depth {source_depth:g} m, up to {k_end:.3g} "
+                             "rad/m): give fewer or nearer distances, or a wavenumber_step and max_wavenumber")
+        half = 0.5 * np.diff(edges)
+        mid = 0.5 * (edges[1:] + edges[:-1])
+        k = (mid[:, None] + half[:, None] * _GAUSS_X[None, :]).ravel()
+        dk = (half[:, None] * _GAUSS_W[None, :]).ravel()
+        steps.append((float((2 * half).min()), float(edges[-1])))
+        res = radial(arrays, k, np.array([omega]))[:, 0]
+        hz, hr = k * res[3], k * res[1]  # k G_zz, k G_rz
+        closed_w = np.zeros(r.size, dtype=complex)
+        closed_u = np.zeros(r.size, dtype=complex)
+        if plan["kind"] is not None:
+            factor = complex(_modulus_factor(ground, plan["layer"].loss_factor, omega))
+            kw, kr, cw, cu = _static_point_field(plan["layer"], factor, plan["kind"], depth, source_depth)
+            hz = hz - kw(k)
+            hr = hr - kr(k)
+            closed_w = cw(r).astype(complex)
+            closed_u = cu(r).astype(complex)
+        # the Bessel factors in blocks of nodes (the full matrix of a long grid and many distances is large)
+        acc_w = np.zeros(r.size, dtype=complex)
+        acc_u = np.zeros(r.size, dtype=complex)
+        block = max(1, 2**21 // r.size)
+        for s in range(0, k.size, block):
+            kr_ = k[s:s + block, None] * r[None, :]
+            acc_w += (hz[s:s + block] * dk[s:s + block]) @ j0(kr_)
+            acc_u += (hr[s:s + block] * dk[s:s + block]) @ j1(kr_)
+        w[i] = acc_w / (2 * np.pi) + closed_w
+        u[i] = 1j * acc_u / (2 * np.pi) + closed_u
+    if short:
+        warnings.warn("point_load_response grid: " + "; ".join(dict.fromkeys(short)), GridWarning, stacklevel=2)
     coords = {"frequency": coord("frequency", freq), "distance": coord("distance", r)}
     ds = xr.Dataset(
         {
@@ -762,8 +967,8 @@ def point_load_response(ground: Ground, frequency, distance, *, depth=0.0, waven
         },
         coords=coords,
     )
-    ds.attrs.update(wavenumber_step=min(st[0] for st in steps), max_wavenumber=max(st[2] for st in steps))
-    return stamp(ds, ground=ground, depth=depth)
+    ds.attrs.update(wavenumber_step=min(st[0] for st in steps), max_wavenumber=max(st[1] for st in steps))
+    return stamp(ds, ground=ground, depth=depth, source_depth=source_depth)
 
 
 def _cell_average_inverse_k(half_b: float, half_g: float) -> float:
@@ -851,6 +1056,127 @@ def default_grid(ground: Ground, frequency, speed=0.0, *, n=512, extent=None, ha
     return step, step
 
 
+#: refinement levels of the cells around k = 0 of :func:`load_response` at 0 Hz (each divides the step by 4)
+ORIGIN_LEVELS = 5
+#: :func:`load_response` warns of a moving point load's ridge (:func:`_ridge_width`) narrower than this, from
+#: about 0.9 times the Rayleigh speed up; its field across the track needs wavenumbers to RIDGE_DECAY / (kappa y)
+RIDGE_WARNING_WIDTH = 0.5
+RIDGE_DECAY = 10.0
+
+
+def _ridge_width(ground: Ground, speed: float) -> float:
+    """The angular half-width [rad] of the narrowest ridge of a constant load's integrand ``F(theta) / k`` near
+    k = 0 (theta the direction of (beta, gamma) from the track's axis), from the slowest Rayleigh speed c_R and
+    the smallest loss factor eta.
+
+    With omega = -beta c the phase velocity along a direction is ``c cos(theta)``; the Rayleigh pole
+    ``c_R (1 + i eta / 2)`` makes ``F`` peak where ``c cos(theta) = c_R``: on the track's axis, half-width
+    ``sqrt(eta + 2 (1 - c / c_R))``, for c at or below c_R; at ``theta_p = acos(c_R / c)``, half-width about
+    ``eta / (2 theta_p)``, above it. A viscous ground's loss vanishes with omega there: eta is taken as 0.
+    """
+    eta = ground.min_loss_factor if ground.damping == "hysteretic" else 0.0
+    c_r = ground.min_rayleigh_speed
+    if speed <= c_r:
+        return min(1.0, math.sqrt(eta + 2 * (1 - speed / c_r)))
+    theta = math.acos(c_r / speed)
+    return min(1.0, eta / (2 * math.sqrt(theta * theta + eta / 4))) if eta > 0 else 0.0
+
+
+def _origin_levels(ground: Ground, speed: float, n: int) -> dict:
+    """How :func:`load_response` refines the cells around k = 0 at 0 Hz: ``cells`` J (the refined square's
+    half-side in steps: the ridges of :func:`_ridge_width`, relative width kappa, are resolved by the grid
+    from 2 / kappa steps out), ``levels`` and, where J would exceed n / 8, the warning with the n that
+    resolves them."""
+    kappa = _ridge_width(ground, speed)
+    need = 8 if kappa >= 0.25 else 4 * math.ceil((2 / kappa) / 4) if kappa > 0 else math.inf
+    cap = max(4 * (n // 32), 4)
+    warning = ""
+    what = (f"the constant load's ridge at {speed:g} m/s (the Rayleigh speed {ground.min_rayleigh_speed:.6g} m/s, "
+            f"loss factor {ground.min_loss_factor:g}{', viscous' if ground.damping == 'viscous' else ''}: "
+            f"half-width {kappa:.3g} rad across the track's axis)")
+    if not math.isfinite(need):
+        warning = (f"{what} has no width: no grid resolves it around k = 0 and the sum there depends on the grid; "
+                   "give the ground a (hysteretic) loss factor > 0")
+    elif need > cap:
+        warning = (f"{what} is narrower than the steps over the {2 * need} steps around k = 0 it needs (at most "
+                   f"n / 4 = {2 * cap} are refined): the sum there depends on the grid; give n >= {8 * need}")
+    return {"cells": int(min(need, cap)), "levels": ORIGIN_LEVELS, "warning": warning}
+
+
+def _subtracted_constants(ground: Ground, f: float, beta: np.ndarray, c: float) -> tuple:
+    """``(A, B)`` of the static field that :func:`load_response` sums in closed form at frequency f [Hz]."""
+    omega_rows = 2 * np.pi * f - beta * c
+    if np.all(omega_rows == omega_rows[0]):
+        return _top_static_constants(ground, omega_rows[0])
+    # a moving load: the limit's modulus factor varies with omega = Omega - beta c; the elastic limit
+    # (hysteretic: its mean over both signs) is subtracted, the rest left to the sum
+    a_sub, b_sub = _top_static_constants(ground, 0.0)
+    if ground.damping == "hysteretic":
+        scale = 1.0 / (1.0 + ground.all_layers[0].loss_factor ** 2)
+        a_sub, b_sub = a_sub * scale, b_sub * scale
+    return a_sub, b_sub
+
+
+def _remainder(ground: Ground, block: np.ndarray, beta, gamma, db, dg, a_sub, b_sub, surface) -> np.ndarray:
+    """The summand of :func:`load_response` (3, nbeta, ngamma) from ``G_iz`` (``block``) on a grid of steps
+    (db, dg) whose origin is its node (0, 0), if it has one: there the cell average of A/k stands for a static
+    load's infinite value, and on the surface the static field (A, B) is subtracted."""
+    block = block.copy()
+    ib, ig = np.flatnonzero(beta == 0), np.flatnonzero(gamma == 0)
+    cell = _cell_average_inverse_k(db / 2, dg / 2)
+    at_origin = ib.size and ig.size
+    if at_origin and not np.all(np.isfinite(block[:, ib[0], ig[0]])):
+        # static load over a half-space: G_zz ~ A/k at the origin; its cell average replaces inf
+        block[:, ib[0], ig[0]] = 0.0
+        block[2, ib[0], ig[0]] = _elastic_static_constants(ground.base)[0] * cell
+    if surface:
+        # the static limit of the top material, A/k and B (beta, gamma)/k^2, is summed in closed form: the
+        # truncated sum of a 1/k spectrum would leave an error of order 1/sqrt(k_max r)
+        kk = np.hypot(beta[:, None], gamma[None, :])
+        with np.errstate(divide="ignore", invalid="ignore"):
+            inv_k = np.where(kk > 0, 1 / kk, 0.0)
+        origin = block[2, ib[0], ig[0]] if at_origin else 0.0
+        block[2] -= a_sub * inv_k
+        block[0] -= b_sub * beta[:, None] * inv_k**2
+        block[1] -= b_sub * gamma[None, :] * inv_k**2
+        if at_origin:
+            block[2, ib[0], ig[0]] = origin - a_sub * cell  # the cell average of G - A/k at the origin
+    return block
+
+
+def _origin_correction(ground, c, a, b, source_depth, depth, db, dg, xs, ys, a_sub, b_sub, surface, cells,
+                       levels) -> np.ndarray:
+    """The change (3, nx, ny) to :func:`load_response`'s sum at 0 Hz when the square of ``cells`` steps around
+    k = 0 is summed on steps 4 times finer, and its central square (``cells`` fine steps) again, ``levels``
+    times: each level replaces the trapezoidal sum on the square by one on a 4 times finer grid (the nodes of
+    the coarser are among its own). The trapezoidal sum near a singularity ``F(theta) / k`` is first order in
+    the step, so ``levels`` = 5 divides the error the origin leaves by about 1000."""
+    corr = np.zeros((3, xs.size, ys.size), dtype=complex)
+    idx = np.arange(-4 * cells, 4 * cells + 1)
+    hb, hg = db, dg
+    for _ in range(levels):
+        fb, fg = hb / 4, hg / 4
+        beta, gamma = idx * fb, idx * fg
+        g = flexibility(ground, beta, gamma, [0.0], source_depth=source_depth, receiver_depth=depth,
+                        speed=c).values[:, 2, 0]
+        spectrum = np.sinc(beta * a / np.pi)[:, None] * np.sinc(gamma * b / np.pi)[None, :]
+        fine = _remainder(ground, g, beta, gamma, fb, fg, a_sub, b_sub, surface) * spectrum
+        coarse = _remainder(ground, g[:, ::4, ::4], beta[::4], gamma[::4], hb, hg, a_sub, b_sub, surface) * \
+            spectrum[::4, ::4]
+        for vals, (sb, sg), (bb, gg) in ((fine, (fb, fg), (beta, gamma)),
+                                         (coarse, (-hb, hg), (beta[::4], gamma[::4]))):
+            wb = np.ones(bb.size)
+            wb[[0, -1]] = 0.5
+            wg = np.ones(gg.size)
+            wg[[0, -1]] = 0.5
+            ex = np.exp(1j * np.outer(xs, bb)) * wb[None, :]
+            ey = np.exp(1j * np.outer(gg, ys)) * wg[:, None]
+            for comp in range(3):
+                corr[comp] += ex @ vals[comp] @ ey * (sb * sg / (4 * np.pi**2))
+        hb, hg = fb, fg
+    return corr
+
+
 def load_response(ground: Ground, frequency, *, speed=0.0, half_length=0.0, half_width=0.0, source_depth=0.0,
                   depth=0.0, n=512, dbeta=None, dgamma=None, pad=4, x=None, offset=None) -> xr.Dataset:
     """Displacement of the ground due to a vertical harmonic load, moving or not ([TGV] ``irail = 0``).
@@ -871,13 +1197,27 @@ def load_response(ground: Ground, frequency, *, speed=0.0, half_length=0.0, half
     (the trapezoidal rule; likewise gamma), the grid of the TGV program
     (``dbeta``, ``dgama``). The integrable singularity
     of a static load at ``k = 0`` over a half-space is replaced by its cell
-    average. Default output points: ``x = m dx``, ``dx = 2 pi / (pad n dbeta)``
-    (the program's zero-padded 2048-point transform for n = 512, pad = 4),
-    likewise ``offset``; or give ``x`` and ``offset``.
+    average. A constant load (0 Hz, moving or not) over a half-space has the
+    integrand ``F(theta) / k`` near k = 0, ``F`` a function of the direction
+    that peaks along the track's axis near the Rayleigh speed (half-width
+    ``sqrt(eta)`` there, :func:`_ridge_width`): the trapezoidal sum is first
+    order in the step there, so the square of at least 8 steps (2 / kappa for
+    a ridge of half-width kappa) around k = 0 is summed again on steps 4 times
+    finer, and its centre again, :data:`ORIGIN_LEVELS` times
+    (:func:`_origin_correction`). Default output points: ``x = m dx``,
+    ``dx = 2 pi / (pad n dbeta)`` (the program's zero-padded 2048-point
+    transform for n = 512, pad = 4), likewise ``offset``; or give ``x`` and
+    ``offset``.
 
     A grid that cannot resolve the case (poles narrower than the step, surface
     waves or the load's spectrum beyond the largest wavenumber, output beyond
-    a quarter of the period ``2 pi / dbeta``) gives a :class:`GridWarning`.
+    a quarter of the period ``2 pi / dbeta``, a refined square around k = 0
+    wider than n / 8 steps) gives a :class:`GridWarning`. So does a constant
+    point load near or above the Rayleigh speed (a ridge narrower than
+    :data:`RIDGE_WARNING_WIDTH`): its ridge runs along the axis to every k,
+    so that its field on the track's axis (offset 0) is singular and at an
+    offset y needs wavenumbers up to ``RIDGE_DECAY / (kappa y)``; a
+    ``half_length`` > 0 cuts it.
 
     Returns
     -------
@@ -949,55 +1289,58 @@ def load_response(ground: Ground, frequency, *, speed=0.0, half_length=0.0, half
                         "grid; give the ground a loss factor > 0")
     if np.abs(xs).max() > 2 * np.pi / db / 4 or np.abs(ys).max() > 2 * np.pi / dg / 4:
         problems.append("output points lie beyond a quarter of the period 2 pi / dbeta (aliasing)")
+    surface = float(source_depth) == 0.0 and float(depth) == 0.0
+    # a constant load (0 Hz) over a half-space: G ~ F(theta) / k at the origin, with F sharp across the track's
+    # axis near the Rayleigh speed; the cells around the origin are refined (_origin_levels)
+    refine = None
+    if np.any(freq == 0) and not ground.rigid_base:
+        refine = _origin_levels(ground, c, n)
+        if refine["warning"]:
+            problems.append(refine["warning"])
+        kappa = _ridge_width(ground, c)
+        if c > 0 and a == 0 and kappa < RIDGE_WARNING_WIDTH:
+            # near and above the Rayleigh speed the ridge F(theta) / k runs along the track's axis (beta) to
+            # every k, narrowing across it like kappa |beta|: across the track at offset y it has decayed by
+            # exp(-kappa k |y|), on the axis never (a point load's field is singular there); only a load's length
+            # (sinc(beta a), half_length a) cuts it
+            y_min = float(np.abs(ys).min())
+            k_cut = n // 2 * min(db, dg)
+            if y_min == 0:
+                problems.append(f"a point load at {c:g} m/s, near or above the Rayleigh speed "
+                                f"{ground.min_rayleigh_speed:.6g} m/s (ridge half-width {kappa:.3g}), has a field "
+                                "singular on the track's axis (offset 0), where the sum depends on the largest "
+                                "wavenumber: give half_length > 0 (the ridge is then cut at 4 / half_length), or "
+                                "offsets off the axis")
+            elif k_cut * kappa * y_min < RIDGE_DECAY:
+                problems.append(f"the ridge of a point load at {c:g} m/s, near or above the Rayleigh speed "
+                                f"{ground.min_rayleigh_speed:.6g} m/s, decays at offset {y_min:g} m only beyond "
+                                f"{RIDGE_DECAY / (kappa * y_min):.3g} rad/m, and the sum stops at {k_cut:.3g} rad/m: "
+                                f"give n * dgamma / 2 and n * dbeta / 2 >= {RIDGE_DECAY / (kappa * y_min):.3g} rad/m "
+                                "(a larger n), or half_length > 0")
     if problems:
         warnings.warn("load_response grid: " + "; ".join(problems), GridWarning, stacklevel=2)
 
     flex = flexibility(ground, beta, gamma, freq, source_depth=source_depth, receiver_depth=depth, speed=c)
     g = flex.values[:, 2]  # (component, frequency, beta, gamma) due to pz
     spectrum = (np.sinc(beta * a / np.pi) * ends)[:, None] * (np.sinc(gamma * b / np.pi) * ends)[None, :]
-    i0 = int(np.flatnonzero(m == 0)[0])
     ex = np.exp(1j * np.outer(xs, beta))
     ey = np.exp(1j * np.outer(gamma, ys))
     out = np.empty((3, freq.size, xs.size, ys.size), dtype=complex)
-    surface = float(source_depth) == 0.0 and float(depth) == 0.0
     if surface:
-        # the static limit of the top material, A/k and B (beta, gamma)/k^2, is summed in closed form: the
-        # truncated sum of a 1/k spectrum would leave an error of order 1/sqrt(k_max r)
-        kk = np.hypot(beta[:, None], gamma[None, :])
-        with np.errstate(divide="ignore", invalid="ignore"):
-            inv_k = np.where(kk > 0, 1 / kk, 0.0)
-        bx, gy = beta[:, None] * inv_k**2, gamma[None, :] * inv_k**2
         mean_inv_r, mean_x, mean_y = _rectangle_static_fields(xs, ys, a, b)
-    cell = _cell_average_inverse_k(db / 2, dg / 2)
     for nf, f in enumerate(freq):
-        block = g[:, nf].copy()
-        if not np.all(np.isfinite(block[:, i0, i0])):
-            # static load over a half-space: G_zz ~ A/k at the origin; its cell average replaces inf
-            a_hs = _elastic_static_constants(ground.base)[0]
-            block[:, i0, i0] = 0.0
-            block[2, i0, i0] = a_hs * cell
+        a_sub, b_sub = _subtracted_constants(ground, f, beta, c) if surface else (0.0, 0.0)
+        block = _remainder(ground, g[:, nf], beta, gamma, db, dg, a_sub, b_sub, surface)
         closed = np.zeros((3, xs.size, ys.size), dtype=complex)
         if surface:
-            omega_rows = 2 * np.pi * f - beta * c
-            if np.all(omega_rows == omega_rows[0]):
-                a_sub, b_sub = _top_static_constants(ground, omega_rows[0])
-            else:
-                # a moving load: the limit's modulus factor varies with omega = Omega - beta c; the elastic
-                # limit (hysteretic: its mean over both signs) is subtracted, the rest left to the sum
-                a_sub, b_sub = _top_static_constants(ground, 0.0)
-                if ground.damping == "hysteretic":
-                    scale = 1.0 / (1.0 + ground.all_layers[0].loss_factor ** 2)
-                    a_sub, b_sub = a_sub * scale, b_sub * scale
-            origin = block[2, i0, i0]
-            block[2] -= a_sub * inv_k
-            block[0] -= b_sub * bx
-            block[1] -= b_sub * gy
-            block[2, i0, i0] = origin - a_sub * cell  # the cell average of G - A/k at the origin
             closed[2] = a_sub / (2 * np.pi) * mean_inv_r
             closed[0] = 1j * b_sub / (2 * np.pi) * mean_x
             closed[1] = 1j * b_sub / (2 * np.pi) * mean_y
         for comp in range(3):
             out[comp, nf] = ex @ (block[comp] * spectrum) @ ey * (db * dg / (4 * np.pi**2)) + closed[comp]
+        if f == 0 and refine is not None:
+            out[:, nf] += _origin_correction(ground, c, a, b, source_depth, depth, db, dg, xs, ys, a_sub, b_sub,
+                                             surface, refine["cells"], refine["levels"])
     coords = {"frequency": coord("frequency", freq), "x": coord("x", xs), "offset": coord("offset", ys)}
     names = {"u": "displacement along the track", "v": "displacement across the track",
              "w": "vertical displacement (down)"}

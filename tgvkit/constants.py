@@ -51,6 +51,15 @@ LAYERING_EXTENT = 12.0
 LAYER_SCALE_FLOOR = 0.25
 #: the most quadrature points a strip integral may take per wavenumber before it is refused with the reason
 MAX_STRIP_POINTS = 2e5
+#: the most points at which one strip-integral or transfer call may evaluate the ground's flexibility directly
+#: (no table or line serves them: an elastic ground, evaluated at LOSS_FACTOR_FLOOR_ELASTIC, whose table would
+#: not fit) before it is refused with the count and the time it would take (about 1.6 us a point per layer on
+#: one core: 5e6 points of a three-layer ground are some 25 s). The test suite's largest is 3e5; raise it to
+#: run a larger case (an elastic ground at its Rayleigh speed: 2e7)
+MAX_DIRECT_GROUND_POINTS = 5e6
+#: the cost of one direct evaluation of the ground per layer (and half-space) [s] on one core, for the
+#: estimate in that refusal
+DIRECT_POINT_SECONDS_PER_LAYER = 1.6e-6
 #: the step over the layering: 20 per thinnest layer, and 32 per period 2 pi / b of the strip's sinc
 #: (3-point Gauss-Legendre panels; the midpoint rule needed twice as many)
 STEPS_PER_LAYER = 20

@@ -280,6 +280,36 @@ def _check_cost(ground, edges, steps, refinement, *, beta, omega, half_width, po
         f"h_min = {h_min:g} m, out to gamma = {edges[worst, -1]:.3g} rad/m")
 
 
+def _check_direct_points(owner, ground, loss_factor, edges, steps, direct, extra=0.0):
+    """Refuse, before any work, a call that would evaluate the ground directly (``direct`` rows: no table or
+    line serves them) at more than :data:`tgvkit.constants.MAX_DIRECT_GROUND_POINTS` points, with the count,
+    the time it would take and what makes it (``loss_factor`` the ground's own, before the elastic floor)."""
+    if not np.any(direct) and not extra:
+        return
+    with np.errstate(divide="ignore", invalid="ignore"):
+        widths = np.diff(edges[direct], axis=1)
+        points = float(np.where(widths > 0, np.ceil(widths / (3 * steps[direct])) * 3, 0).sum()) + extra
+    limit = C.MAX_DIRECT_GROUND_POINTS
+    if points <= limit:
+        return
+    materials = len(ground.layers) + (0 if ground.rigid_base else 1)
+    seconds = points * C.DIRECT_POINT_SECONDS_PER_LAYER * materials
+    if loss_factor < C.LOSS_FACTOR_FLOOR_ELASTIC:
+        cause = (f"the ground's loss factor {loss_factor:g} is evaluated at the floor {C.LOSS_FACTOR_FLOOR_ELASTIC:g} "
+                 "(tg.constants.LOSS_FACTOR_FLOOR_ELASTIC), whose narrow surface-wave peaks need fine steps "
+                 "(near its Rayleigh speed, or with an undamped track, on many wavenumbers) and no ground table "
+                 "at that loss factor fits in memory")
+    else:
+        cause = (f"the ground's smallest loss factor {loss_factor:g} makes narrow surface-wave peaks that need "
+                 "fine steps on many wavenumbers, with no ground table to serve them")
+    raise ValueError(
+        f"{owner} would evaluate the ground's flexibility directly at {points:.3g} points on {int(np.sum(direct))} "
+        f"wavenumber rows, about {seconds:.0f} s on one core (limit tg.constants.MAX_DIRECT_GROUND_POINTS = "
+        f"{limit:.3g}): {cause}. To run it, raise the limit above {points:.2g} (math.inf removes it; the "
+        "spectra and ground responses make several such calls, each checked); a loss factor of 0.01 takes "
+        "roughly ten times fewer points")
+
+
 #: most surface-wave modes whose poles :func:`_poles` places per row; rows with more keep the uniform pole step
 MAX_GRADED_MODES = 8
 #: rows whose uniform pole step takes more points than this try the grading (loss factors below about 0.05)
@@ -465,6 +495,7 @@ def strip_integral(ground: Ground, beta, omega, half_width: float, *, load="vert
     b = _validate.positive("strip_integral", "half_width", half_width)
     beta = np.ascontiguousarray(_beta_zero(ground, beta, omega, load, "strip_integral", all_zero_rows=True))
     table = _ground_table(table, ground, 0.0)
+    loss_factor = ground.min_loss_factor
     ground = damped(ground)
     # the rows that keep only their static part need no quadrature (nor its cost check): remainder 0
     summed = (np.ones(beta.size, dtype=bool) if static_only is None or load == "rocking"
@@ -504,6 +535,8 @@ def strip_integral(ground: Ground, beta, omega, half_width: float, *, load="vert
         tabled = plan[0] < 0
         if table is not None and tabled.any():
             _check_cover(table, b_rows[tabled], w_rows[tabled], edges[tabled])
+        if table is None:
+            _check_direct_points("strip_integral", ground, loss_factor, edges, steps, tabled)
         args, _ = _arrays(ground)
         part = np.empty(rows.size, dtype=np.complex128)
         _kc.strip_remainder(b_rows, w_rows, b, mode, a_rows, np.ascontiguousarray(edges),
@@ -645,14 +678,16 @@ def _reach(ground, beta, omega, half_width, depth, subtract, refinement=1.0):
 
 
 def transfer_quadrature(ground: Ground, beta, omega, half_width: float, offsets, *, depth=0.0,
-                        subtract=True, refinement=1.0) -> tuple:
+                        subtract=True, refinement=1.0, graded=False) -> tuple:
     """The gamma segments ``(edges, steps)`` of :func:`ground_transfer` summed exactly at arbitrary offsets.
 
-    Those of :func:`strip_quadrature` out to the reach (:func:`_reach`), with
-    every step at most ``2 pi / (16 max|y|)`` so that ``exp(i gamma y)`` is
-    resolved at the farthest offset.
+    Those of :func:`strip_quadrature` (``graded`` as there: the P-SV loads'
+    rows slower than the half-space's shear wave graded towards their poles)
+    out to the reach (:func:`_reach`), with every step at most
+    ``2 pi / (16 max|y|)`` so that ``exp(i gamma y)`` is resolved at the
+    farthest offset.
     """
-    edges, steps = strip_quadrature(ground, beta, omega, half_width, refinement=refinement)
+    edges, steps = strip_quadrature(ground, beta, omega, half_width, refinement=refinement, graded=graded)
     reach = _reach(ground, beta, omega, half_width, depth, subtract, refinement)
     edges = np.minimum(edges, reach[:, None])
     edges[:, -1] = reach
@@ -860,6 +895,7 @@ def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, 
     b = _validate.positive("ground_transfer", "half_width", half_width)
     beta = np.ascontiguousarray(_beta_zero(ground, beta, omega, load, "ground_transfer", all_zero_rows=False))
     table = _ground_table(table, ground, depth)
+    loss_factor = ground.min_loss_factor
     ground = damped(ground)
     # rows that mirror one another, (+-beta, +-omega), are computed once, at (|beta|, |omega|) (_mirrors)
     rep, inverse = _mirrors(beta, omega)
@@ -909,8 +945,10 @@ def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, 
     rows_direct = np.flatnonzero(direct)
     if rows_direct.size:
         if gamma_grid is None:
+            # (graded towards the poles as the strip integrals are: on an elastic ground, floored at a loss factor
+            # of 1e-3, the uniform pole step took 1e4 points per row at the Rayleigh speed)
             edges, steps = transfer_quadrature(ground, beta[rows_direct], omega[rows_direct], b, ys, depth=depth,
-                                               subtract=subtract, refinement=refinement)
+                                               subtract=subtract, refinement=refinement, graded=mode != 1)
         else:
             edges = np.tile([0.0, ng * dg], (rows_direct.size, 1))
             steps = np.full((rows_direct.size, 1), dg)
@@ -928,6 +966,15 @@ def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, 
     row_line[lined] = plan[0]
     tab = _table_args(table)
     line = (np.ascontiguousarray(row_line), lines, start, lnk0, step, nodes)
+    if table is None:
+        # the FFT rows sample half their grid (gamma > 0) each, unless a line serves them
+        fft_points = float(sum(np.sum(row_line[rows] < 0) * mm * nn / 2 for rows, mm, nn in fft_groups))
+        if rows_direct.size:
+            _check_direct_points("ground_transfer", ground, loss_factor, edges, steps, row_line[rows_direct] < 0,
+                                 fft_points)
+        else:
+            _check_direct_points("ground_transfer", ground, loss_factor, np.zeros((0, 2)), np.ones((0, 1)),
+                                 np.zeros(0, dtype=bool), fft_points)
     for rows, mm, nn in fft_groups:
         _fft_rows(rows, mm, nn, dy, y0, np.rint((ys - y0) / dy).astype(int), beta, omega, mode, b, subtract, a_top,
                   b_top, kappa2, args, rcv, tab, line, out)

@@ -133,3 +133,26 @@ def test_bad_input():
     with pytest.raises(ValueError, match="height must be below the wheel radius"):
         irr.plate_defect([0.0], height=0.5, length=0.1, wheel_radius=0.4)
     assert tg.irregularity is irr
+
+
+@pytest.mark.parametrize("frequency, shown", [([0.0, 1.0], "[0.0]"), ([-1.0, 1.0], "[-1.0]")])
+def test_ph_zero_time_psd_and_ph_neg_time_psd(frequency, shown):
+    # probe cases ph_zero_time_psd and ph_neg_time_psd: time_psd at 0 Hz and -1 Hz was refused as
+    # 'spatial_frequency must be ... > 0 [cycles/m]', another argument and unit than the caller's. The PSDs are
+    # one-sided, defined for positive arguments only (the "aar" and "power_law" forms are infinite at 0): the
+    # error names frequency [Hz], the values, the rule and the fix
+    with pytest.raises(ValueError, match=r"time_psd: frequency must be .* > 0 \[Hz\]; got " + re_escape(shown)
+                       + r".*one-sided.*give positive frequency"):
+        irr.time_psd("aar", frequency, 25.0, track_class=4)
+    with pytest.raises(ValueError, match=r"wavenumber_psd: wavenumber must be .* > 0 \[rad/m\]; got " + re_escape(shown)):
+        irr.wavenumber_psd("fra", frequency, roughness="low")
+    with pytest.raises(ValueError, match=r"psd: spatial_frequency must be .* > 0 \[cycles/m\]"):
+        irr.psd("db", frequency, level="low")
+    # the positive values alone are fine
+    assert np.all(np.isfinite(irr.time_psd("aar", [1.0], 25.0, track_class=4).values))
+
+
+def re_escape(text):
+    import re
+
+    return re.escape(text)

@@ -133,10 +133,23 @@ def _spatial_psd(model: str, phi: np.ndarray, params: dict) -> np.ndarray:
     return out
 
 
-def _spatial_frequencies(values) -> np.ndarray:
-    phi = np.atleast_1d(np.asarray(values, dtype=float))
-    if phi.ndim != 1 or phi.size == 0 or not np.all(np.isfinite(phi)) or np.any(phi <= 0):
-        raise ValueError("spatial_frequency must be a non-empty 1-D sequence of finite values > 0 [cycles/m]")
+def _spatial_frequencies(values, owner="psd", name="spatial_frequency", unit="cycles/m") -> np.ndarray:
+    """``values`` as a 1-D array of finite values > 0; a ValueError names ``owner``'s argument ``name`` [unit],
+    the values that break the rule and the fix (the PSDs are one-sided: defined for positive arguments)."""
+    try:
+        phi = np.atleast_1d(np.asarray(values, dtype=float))
+    except (TypeError, ValueError):
+        raise ValueError(f"{owner}: {name} must be a non-empty 1-D sequence of finite values > 0 [{unit}]; got "
+                         f"{values!r}") from None
+    if phi.ndim != 1 or phi.size == 0:
+        raise ValueError(f"{owner}: {name} must be a non-empty 1-D sequence of finite values > 0 [{unit}]; got shape "
+                         f"{phi.shape}")
+    bad = ~np.isfinite(phi) | (phi <= 0)
+    if np.any(bad):
+        shown = phi[bad][:3].tolist()
+        raise ValueError(f"{owner}: {name} must be a non-empty 1-D sequence of finite values > 0 [{unit}]; got "
+                         f"{shown}{' ...' if bad.sum() > 3 else ''}: the PSD is one-sided (the variance of the profile "
+                         f"over {name} > 0, the mean at 0 not a spectral density); give positive {name} only")
     return phi
 
 
@@ -185,7 +198,7 @@ def psd(model: str, spatial_frequency, **params) -> xr.DataArray:
 
 def wavenumber_psd(model: str, wavenumber, **params) -> xr.DataArray:
     """The same PSD per unit wavenumber, ``S(Omega) = S(phi = Omega / 2 pi) / (2 pi)`` [m2 per rad/m]."""
-    omega = _spatial_frequencies(wavenumber)
+    omega = _spatial_frequencies(wavenumber, "wavenumber_psd", "wavenumber", "rad/m")
     values = _finite_psd("wavenumber_psd", model, omega / (2 * np.pi), params, omega, "wavenumbers",
                          "rad/m") / (2 * np.pi)
     da = xr.DataArray(values, dims=("wavenumber_x",), coords={"wavenumber_x": coord("wavenumber_x", omega)},
@@ -196,7 +209,7 @@ def wavenumber_psd(model: str, wavenumber, **params) -> xr.DataArray:
 def time_psd(model: str, frequency, speed: float, **params) -> xr.DataArray:
     """The PSD seen by a wheel at ``speed``: ``S(f) = S(phi = f / v) / v`` [m2 Hz-1] ([Kouroussis2014] eq. 21)."""
     v = _validate.positive("time_psd", "speed", speed)
-    f = _spatial_frequencies(frequency)
+    f = _spatial_frequencies(frequency, "time_psd", "frequency", "Hz")
     values = _finite_psd("time_psd", model, f / v, params, f, "frequencies", f"Hz at {v:g} m/s") / v
     da = xr.DataArray(values, dims=("frequency",), coords={"frequency": coord("frequency", f)},
                       name="psd", attrs={"units": "m2 Hz-1", "long_name": f"rail profile PSD at {v:g} m/s ({model})"})

@@ -526,3 +526,33 @@ def test_transfer_draws_a_progress_bar_over_its_frequencies(monkeypatch):
     assert calls == [[31, "free field", "frequency", 31]] and steps == [3] * 10 + [1]
     np.testing.assert_allclose(chunked.w, one_block.w, rtol=1e-13)
     np.testing.assert_allclose(chunked.u, one_block.u, rtol=1e-13, atol=1e-13 * np.abs(one_block.u).max())
+
+
+def test_given_transfer_functions_serve_when_they_cover_the_output():
+    """Transfer functions built for record_extent's duration serve the forces they were built for (and any force
+    history needing a shorter padded record, in any whole number of its steps); ones too short are not used
+    silently: a RecordWarning says why and new ones are computed."""
+    import warnings
+
+    ground = tg.examples.seed003_ground()
+    t = np.arange(300) * 1e-3
+    x = np.array([0.0, 0.6, 1.2])
+    forces = xr.DataArray(1e4 * np.outer(np.sin(np.pi * t / t[-1]) ** 2, [1.0, 0.5, 0.2]), dims=("time", "sleeper"),
+                          coords={"time": t, "sleeper_position": ("sleeper", x)})
+    extent = tg.freefield.record_extent(forces, ground, [5.0], at=0.6, max_frequency=60.0)
+    sources, receivers = np.c_[x, np.zeros(3)], [[0.6, 5.0]]
+    fits = tg.freefield.transfer(ground, sources, receivers, duration=extent["duration"], max_frequency=60.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", tg.freefield.RecordWarning)
+        given = tg.freefield.ground_velocity(forces, ground, [5.0], at=0.6, max_frequency=60.0, transfer_functions=fits)
+        # forces sampled twice as coarsely need less than this record, in another number of steps: it serves too
+        coarse = tg.freefield.ground_velocity(forces.isel(time=slice(None, None, 2)), ground, [5.0], at=0.6,
+                                              max_frequency=60.0, transfer_functions=fits)
+    own = tg.freefield.ground_velocity(forces, ground, [5.0], at=0.6, max_frequency=60.0)
+    np.testing.assert_allclose(given["w"].values, own["w"].values, rtol=0, atol=1e-12 * np.abs(own["w"]).max())
+    assert coarse.attrs["record"] == fits.duration
+    short = tg.freefield.transfer(ground, sources, receivers, duration=0.5 * extent["duration"], max_frequency=60.0)
+    with pytest.warns(tg.freefield.RecordWarning, match="shorter than the .* these forces need"):
+        again = tg.freefield.ground_velocity(forces, ground, [5.0], at=0.6, max_frequency=60.0,
+                                             transfer_functions=short)
+    np.testing.assert_allclose(again["w"].values, own["w"].values, rtol=0, atol=1e-12 * np.abs(own["w"]).max())

@@ -579,9 +579,14 @@ class _Extent:
     def end(self) -> float:
         return self.forces_end + self.arrival + self.decay
 
+    def needed(self, dt: float) -> float:
+        """The shortest padded record [s] that holds the output and the pad (what given transfer functions must
+        cover, whatever their number of steps)."""
+        return self.end - self.start + self.pad + dt
+
     def duration(self, dt: float) -> float:
         """The padded record [s]: a 5-smooth number of the forces' steps covering the output and the pad."""
-        return _fft_length(self.end - self.start + self.pad + dt, dt) * dt
+        return _fft_length(self.needed(dt), dt) * dt
 
 
 def _extent(owner, t, values, points, rcv, ground, f_max, depth, decay) -> _Extent:
@@ -658,14 +663,23 @@ def record_extent(forces, ground: Ground, receivers, *, depth: float = 0.0, max_
             "decay_rule": ext.decay_rule, "duration": ext.duration(dt)}
 
 
-def _suits(tr, points, rcv, depth, f_max, dt, duration) -> bool:
-    """Whether given transfer functions serve: these sources, receivers and depth, a record at least
-    ``duration`` long holding a whole number of the forces' steps, frequencies up to max_frequency."""
+def _unsuited(tr, points, rcv, depth, f_max, dt, duration) -> str:
+    """Why given transfer functions do not serve ("" when they do): they need these sources, receivers and
+    depth, a record at least ``duration`` long holding a whole number of the forces' steps, and frequencies up
+    to max_frequency."""
     steps = tr.duration / dt
-    return not (tr.duration < duration * 0.999 or tr.max_frequency < f_max * (1 - 1e-9)
-                or abs(steps - round(steps)) > 1e-6 * steps
-                or tr.sources.shape != points.shape or not np.allclose(tr.sources, points)
-                or tr.receivers.shape != rcv.shape or not np.allclose(tr.receivers, rcv) or tr.depth != depth)
+    if tr.sources.shape != points.shape or not np.allclose(tr.sources, points):
+        return "other sources"
+    if tr.receivers.shape != rcv.shape or not np.allclose(tr.receivers, rcv) or tr.depth != depth:
+        return "other receivers"
+    if tr.max_frequency < f_max * (1 - 1e-9):
+        return f"a band to {tr.max_frequency:g} Hz, below max_frequency {f_max:g} Hz"
+    if abs(steps - round(steps)) > 1e-6 * steps:
+        return f"a record of {tr.duration:g} s, not a whole number of the forces' {dt:g} s steps"
+    if tr.duration < duration * 0.999:
+        return (f"a record of {tr.duration:g} s, shorter than the {duration:.4g} s these forces need "
+                "(record_extent(...)['duration'] gives it)")
+    return ""
 
 
 def ground_velocity(forces, ground: Ground, receivers, *, depth: float = 0.0, sampling=None, max_frequency=None,
@@ -759,7 +773,12 @@ def ground_velocity(forces, ground: Ground, receivers, *, depth: float = 0.0, sa
                          f"({tr.ground!r}); pass the ground they were built for, or leave transfer_functions out")
     cut = None
     duration = ext.duration(dt)
-    if tr is None or not _suits(tr, points, rcv, depth, f_max, dt, duration):
+    # (given transfer functions serve when they cover the output and its pad, in any whole number of steps)
+    unsuited = "" if tr is None else _unsuited(tr, points, rcv, depth, f_max, dt, ext.needed(dt))
+    if unsuited:
+        warnings.warn(f"{owner}: the transfer_functions given do not serve these forces ({unsuited}): computing "
+                      "new ones, the expensive part, at this call", RecordWarning, stacklevel=2)
+    if tr is None or unsuited:
         duration, cut = _within_limits(owner, ground, points, rcv, depth, f_max, dt, ext, duration)
         tr = transfer(ground, points, rcv, duration=duration, max_frequency=f_max, depth=depth)
     n = int(round(tr.duration / dt))

@@ -55,7 +55,8 @@ from .params import BallastedTrack, EmbankmentTrack, Ground, LateralTrack, SlabT
 __all__ = ["dynamic_stiffness", "wavenumber_receptance", "receptance", "moving_load", "moving_loads", "midpoint_grid", "ground_response", "ground_table",
            "train_ground_response", "wavenumber_ground_response", "table_coverage", "strip_load", "decoupled_wavenumber", "progress",
            "critical_speed", "crossing", "rail_deflection", "dispersion", "free_wavenumbers",
-           "winkler_critical_speed", "embankment_stiffness", "default_wavenumbers", "support_loss_factor"]
+           "winkler_critical_speed", "embankment_stiffness", "default_wavenumbers", "support_loss_factor",
+           "track_poles"]
 
 TRACKS = (BallastedTrack, SlabTrack, EmbankmentTrack, LateralTrack, TorsionalTrack)
 
@@ -284,24 +285,37 @@ def _given_grid(owner, ground, wavenumbers):
 
 def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_extent=40.0, n_max=32768,
                         refinement=1.0, graded=None):
-    """Symmetric midpoint wavenumber grid (beta [rad m-1], weights [rad m-1]) for the track integrals.
+    """Wavenumber nodes and weights (beta [rad m-1], weights [rad m-1]) for the track integrals.
 
-    The largest wavenumber is 20 times the track's ``(k/EI)^(1/4)`` (the
-    neglected tail of the rail receptance ~ 1/(EI beta^4) is then ~3e-5 of
-    the static deflection) and covers the ground's Rayleigh wavenumber
-    (Doppler-shifted); the step resolves ``x_extent`` (periodic images at 8
-    times it; on a ground at least 40 m and 4 times the layering's depth, up
-    to 160 m: see :data:`tgvkit.constants.GROUND_EXTENT_FLOOR`) and the damped
-    peaks of the integrand. With ``graded`` (default:
-    on a ground, for the ground's field) the cells
-    next to beta = 0 are graded geometrically down to 1e-9 of the step
-    (:data:`GRADED_CELLS` cells each side, midpoints in ln beta): the
-    integrand of a load on a half-space is logarithmic there (a static line
-    load), and the plain midpoint rule's error on it, the 1/L images of the
-    field's slow tail (about 2 ln 2 y / L of the field at offset y for a grid
-    of period L), is removed at the cost of a few rows. ``weights`` holds
-    each point's cell width (the step, away from 0). ``refinement`` r divides
-    the step by r and extends the grid r times.
+    A midpoint rule, uniform away from the integrand's peaks and refined at each of them:
+
+    - the largest wavenumber is 20 times the larger of the track's ``(k/EI)^(1/4)`` and the rail's free
+      bending wavenumber at the load frequency, ``(m_R Omega^2 / EI)^(1/4)`` (the neglected tail of the
+      rail receptance ~ 1/(EI beta^4) is then ~3e-5 of the response), and covers the ground's Rayleigh
+      wavenumber (Doppler-shifted);
+    - the step resolves ``x_extent`` (periodic images at 8 times it; on a ground at least 40 m and 4 times
+      the layering's depth, up to 160 m: see :data:`tgvkit.constants.GROUND_EXTENT_FLOOR`) and, for harmonic
+      loads and near a critical speed, the track's damped peaks at the scale of ``(k/EI)^(1/4)`` (and the
+      ground's);
+    - the narrow peaks of the track's own waves, the poles of its receptance on a rigid foundation
+      (:func:`track_poles`: the roots of ``det K(beta, Omega - beta c)``, with every element's damping,
+      rail, pads, ballast, embankment and dashpots alike) that lie within :data:`POLE_REFINE_STEPS` steps of
+      the real axis, are resolved by a smooth map of the grid: the midpoint rule in
+      ``u(beta) = beta / step + sum_p (N / pi) arctan((beta - Re beta_p) / Im beta_p)``, which puts
+      :data:`POLE_POINTS` nodes across each pole's Lorentzian and leaves the grid uniform (and its
+      periodic images where they were) away from it; the weights are ``du / u'(beta)``;
+    - a hysteretic integrand jumps where ``omega = Omega - beta c`` changes sign (``beta = Omega / c``; at
+      0 for a constant load): a cell edge lies there, and the three cells next to it on each side carry the
+      end corrections of the midpoint rule (weights 26/24, 21/24, 25/24 of their own), which remove the
+      error ``h^2 / 24 [g']`` that the jump leaves (``g = alpha exp(i beta x)``: it grows with ``x``).
+
+    With ``graded`` (default: on a ground, for the ground's field) the cells next to beta = 0 are graded
+    geometrically down to 1e-9 of the step (:data:`GRADED_CELLS` cells each side, midpoints in ln beta): the
+    integrand of a load on a half-space is logarithmic there (a static line load), and the plain midpoint
+    rule's error on it, the 1/L images of the field's slow tail (about 2 ln 2 y / L of the field at offset y
+    for a grid of period L), is removed at the cost of a few rows. ``weights`` holds each node's weight (the
+    step, away from 0 and from the poles). ``refinement`` r divides the step by r, extends the grid r times
+    and puts r times the nodes on each pole.
     """
     x_extent = _validate.positive("default_wavenumbers", "x_extent", x_extent)
     if ground is not None:
@@ -315,11 +329,15 @@ def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_exten
     n_max = _validate.count("default_wavenumbers", "n_max", n_max, minimum=1)
     speed = _validate.positive("default_wavenumbers", "speed", speed, allow_zero=True)
     load_frequency = _validate.single("default_wavenumbers", "load_frequency", load_frequency)
+    r = _validate.positive("default_wavenumbers", "refinement", refinement)
     track = _equivalent(track)
     k_eff, m = _winkler_parameters(track)
     beta_track = (k_eff / track.rail_bending_stiffness) ** 0.25
-    beta_max = 20.0 * beta_track
     omega = 2 * np.pi * abs(load_frequency)
+    # the rail's free bending wave at the load frequency: at high frequency the rail rides on its pads
+    # alone and its waves are far beyond (k/EI)^(1/4) (9.9 rad/m at 5 kHz on the track of [TGV])
+    beta_free = (track.rail_mass * omega**2 / track.rail_bending_stiffness) ** 0.25
+    beta_max = 20.0 * max(beta_track, beta_free)
     # the damping of the track's bending-wave peak: that of its most lossy support element at the peak's
     # frequency (the load's, or beta_track c for a moving load), so that a viscous element gives the same
     # grid whatever frequency its loss factor is referred to
@@ -337,7 +355,6 @@ def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_exten
     if load_frequency != 0 or speed >= 0.5 * min(v_track, v_ground):
         eta = max(min(etas), C.LOSS_FACTOR_FLOOR_TABLE)
         step = min(step, eta * beta_track / 8)
-    r = _validate.positive("default_wavenumbers", "refinement", refinement)
     step, beta_max = step / r, beta_max * r
     n = int(np.ceil(beta_max / step))
     if n > n_max:
@@ -345,6 +362,7 @@ def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_exten
                       f"(step {beta_max / n_max:.3g} rad/m)", GridWarning, stacklevel=3)
         n = n_max
         step = beta_max / n
+    beta_max = n * step
     if graded is None:
         graded = ground is not None
     cells = 0
@@ -358,7 +376,209 @@ def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_exten
             scale = omega / (ground.max_compression_wave_speed + speed)
             cells = int(np.clip(np.ceil(np.log2(max(step / scale, 1.0))) + GRADED_CELLS_PAST_BRANCH, 0,
                                 GRADED_CELLS))
-    return midpoint_grid(step, n, graded_cells=cells)
+    # the narrow peaks the uniform step does not resolve, and where omega changes sign
+    poles = list(track_poles(track, speed, load_frequency))
+    if ground is not None:
+        poles += _ground_cones(ground, speed, load_frequency, beta_max)
+    poles = [p for p in poles if abs(p.real) < beta_max and abs(p.imag) < POLE_REFINE_STEPS * step]
+    jump = 2 * np.pi * load_frequency / speed if speed > 0 else None
+    if jump is not None and jump != 0 and abs(jump) < beta_max:
+        # nodes close to the jump, so that what the end corrections leave, ~ h^4 g^(3) with g^(3) ~ x^3 g,
+        # is small at every x (with the base step alone it left 1e-2 at x = 2 m, 5 Hz, 60 m/s)
+        poles.append(complex(jump, step))
+    return _mapped_grid(step, beta_max, poles, r * POLE_POINTS, jump=jump, graded_cells=cells)
+
+
+#: poles of the track's receptance within this many base steps of the real axis get nodes of their own
+#: (a Lorentzian of half-width w on a uniform grid of step h is off by about exp(-2 pi w / h): 1e-11 at 4 h)
+POLE_REFINE_STEPS = 4.0
+#: nodes across each such pole (the whole arctan map, half of them within its half-width)
+POLE_POINTS = 48
+#: the end corrections of the midpoint rule next to an edge where the integrand jumps: the weights of the
+#: first three cells times (26, 21, 25) / 24 (from g'(edge) by the quadratic through their midpoints)
+END_CORRECTION = (26.0 / 24.0, 21.0 / 24.0, 25.0 / 24.0)
+
+
+def _mapped_grid(step, beta_max, poles, points, *, jump=None, graded_cells=0):
+    """Nodes and weights of :func:`default_wavenumbers` on [-beta_max, beta_max]: the mapped midpoint rule of
+    ``u(beta) = beta / step + sum_p (points / pi) arctan((beta - Re p) / |Im p|)`` on the intervals between
+    the edges -beta_max, 0, ``jump`` (where omega changes sign) and beta_max, each split into whole cells of
+    equal width in u; the cell next to 0 graded (``graded_cells``), and end corrections next to ``jump``
+    (and next to 0 for a jump there, ``jump == 0``, on an ungraded grid)."""
+    centres = np.array([p.real for p in poles], dtype=float)
+    widths = np.array([max(abs(p.imag), 1e-3 * step) for p in poles], dtype=float)
+    scale = points / np.pi
+
+    def u_of(beta):
+        beta = np.asarray(beta, dtype=float)
+        return beta / step + scale * np.arctan((beta[..., None] - centres) / widths).sum(axis=-1)
+
+    def density(beta):
+        beta = np.asarray(beta, dtype=float)
+        d = (beta[..., None] - centres) / widths
+        return 1.0 / step + (scale / widths / (1.0 + d * d)).sum(axis=-1)
+
+    # tabulate u on a grid that resolves every pole, then invert by interpolation and Newton's method
+    aux = [np.linspace(-beta_max, beta_max, int(2 * beta_max / step) + 2)]
+    theta = np.linspace(-0.5 * np.pi, 0.5 * np.pi, 4 * int(points) + 3)[1:-1]
+    aux += [c + w * np.tan(theta) for c, w in zip(centres, widths)]
+    aux = np.unique(np.clip(np.concatenate(aux), -beta_max, beta_max))
+    u_aux = u_of(aux)
+
+    def invert(u):
+        beta = np.interp(u, u_aux, aux)
+        for _ in range(6):
+            beta = np.clip(beta - (u_of(beta) - u) / density(beta), -beta_max, beta_max)
+        return beta
+
+    edges = [-beta_max, 0.0, beta_max]
+    if jump is not None and jump != 0 and abs(jump) < beta_max:
+        edges.append(float(jump))
+    edges = np.unique(edges)
+    nodes, weights = [], []
+    for a, b in zip(edges[:-1], edges[1:]):
+        ua, ub = float(u_of(a)), float(u_of(b))
+        n = max(int(np.ceil((ub - ua) * (1 - 1e-12))), 1)
+        du = (ub - ua) / n
+        beta = invert(ua + (np.arange(n) + 0.5) * du)
+        w = du / density(beta)
+        for edge, side in ((a, 1), (b, -1)):
+            corrected = jump is not None and edge == jump and (edge != 0 or not graded_cells)
+            if corrected and n >= 2 * len(END_CORRECTION):
+                # (from the end on the right: the grading below may have lengthened the arrays)
+                k = np.arange(len(END_CORRECTION)) if side > 0 else -1 - np.arange(len(END_CORRECTION))
+                w[k] *= END_CORRECTION
+            if edge == 0 and graded_cells:
+                # the cell next to 0, [0, e], split into cells of widths e GRADING^j (midpoints in ln beta)
+                k = 0 if side > 0 else n - 1
+                e = abs(float(invert(ua + du) if side > 0 else invert(ub - du)))
+                cut = e * GRADING ** np.arange(graded_cells + 1)
+                mids = np.concatenate([np.sqrt(cut[:-1] * cut[1:]), [cut[-1] / 2]])
+                cell = np.concatenate([cut[:-1] - cut[1:], [cut[-1]]])
+                # (ascending beta: reversed on the positive side)
+                mids, cell = (mids[::-1], cell[::-1]) if side > 0 else (-mids, cell)
+                beta = np.concatenate([beta[:k], mids, beta[k + 1:]])
+                w = np.concatenate([w[:k], cell, w[k + 1:]])
+        nodes.append(beta)
+        weights.append(w)
+    return np.concatenate(nodes), np.concatenate(weights)
+
+
+def track_poles(track, speed=0.0, load_frequency=0.0) -> np.ndarray:
+    """Poles [rad m-1] of the track's receptance on a rigid foundation under a moving harmonic load.
+
+    The roots in beta of ``det K(beta, Omega - beta c)`` (:func:`dynamic_stiffness` with the interface
+    fixed), a polynomial of degree up to 8 (4 from the rail's bending, 2 from each mass), with every
+    element's damping; for hysteretic damping, ``sign(omega)`` is fixed on each side of
+    ``beta = Omega / c`` and each side's roots are kept where they lie on that side (with a margin of
+    their distance from the real axis). Complex, sorted by real part. A :class:`tgvkit.SlabTrack`'s slab
+    does not move on a rigid foundation: the rail on its pads.
+    """
+    t = _equivalent(track)
+    c = _validate.positive("track_poles", "speed", speed, allow_zero=True)
+    big_omega = 2 * np.pi * _validate.single("track_poles", "load_frequency", load_frequency)
+    scale = (_winkler_parameters(t)[0] / t.rail_bending_stiffness) ** 0.25
+    out = []
+    if t.damping != "hysteretic":
+        signs = (1.0,)
+    else:
+        signs = (1.0, -1.0) if (c > 0 or big_omega == 0) else (np.sign(big_omega),)
+    for sign in signs:
+        det = _rigid_determinant(t, big_omega, c, sign, scale)
+        if not np.any(det):
+            continue
+        nz = np.flatnonzero(np.abs(det) > 1e-14 * np.abs(det).max())
+        det = det[: nz[-1] + 1]
+        if det.size < 2:
+            continue
+        roots = np.polynomial.polynomial.polyroots(det) * scale
+        if t.damping == "hysteretic" and c > 0:
+            # the side where sign(Omega - beta c) = sign
+            jump = big_omega / c
+            margin = 3 * np.abs(roots.imag)
+            roots = roots[(roots.real < jump + margin) if sign > 0 else (roots.real > jump - margin)]
+        elif t.damping == "hysteretic" and c == 0 and big_omega == 0:
+            roots = roots[:0]
+        out.append(roots)
+    roots = np.concatenate(out) if out else np.zeros(0, dtype=complex)
+    roots = roots[np.isfinite(roots)]
+    return roots[np.argsort(roots.real)]
+
+
+#: points of the scan in beta that brackets the cones of :func:`_ground_cones`
+CONE_SCAN = 4096
+
+
+def _ground_cones(ground, speed, load_frequency, beta_max) -> list:
+    """Where the strip compliance of a load ``exp(i Omega t)`` moving at ``speed`` peaks in beta: the
+    wavenumbers at which the load's Doppler-shifted frequency ``omega = Omega - beta c`` travels with a
+    surface-wave mode of the ground, ``|beta| c_m(|omega|) = |omega|``, and with the half-space's shear
+    wave (its branch point); for a constant load these are the cones of :func:`_cones`. Each as
+    ``beta + i eta |beta| / 2`` (the half-width of a mode of loss factor eta, the ground's smallest,
+    floored as the coupling floors it), from a scan of ``|beta| <= beta_max`` refined by linear
+    interpolation (the modes from :func:`_mode_curves`, 0.05-500 Hz)."""
+    if ground.rigid_base:
+        return []
+    from .coupling import damped
+
+    eta = damped(ground).min_loss_factor
+    lnf, modes = _mode_curves(ground)
+    beta = np.linspace(-beta_max, beta_max, CONE_SCAN)
+    omega = 2 * np.pi * load_frequency - beta * speed
+    f = np.abs(omega) / (2 * np.pi)
+    inside = (f >= 0.05) & (f <= 500.0)
+    lnf_b = np.log(np.where(inside, f, 1.0))
+    speeds = [np.where(inside, np.interp(lnf_b, lnf, np.where(np.isfinite(c), c, -1.0), left=-1.0, right=-1.0),
+                       -1.0) for c in modes.T]
+    speeds.append(np.where(inside, ground.base.shear_wave_speed, -1.0))
+    found = []
+    for c_m in speeds:
+        ok = c_m > 0
+        g = np.abs(beta) * c_m - np.abs(omega)
+        i = np.flatnonzero(ok[:-1] & ok[1:] & (g[:-1] * g[1:] < 0))
+        for j in i:
+            b = beta[j] + (beta[j + 1] - beta[j]) * g[j] / (g[j] - g[j + 1])
+            found.append(complex(b, 0.5 * eta * abs(b)))
+    return found
+
+
+def _rigid_determinant(t, big_omega, c, sign, scale):
+    """Coefficients (ascending powers of z = beta / scale) of det K(beta, Omega - beta c) on a rigid
+    foundation, ``sign`` the sign of omega for hysteretic damping."""
+    P = np.polynomial.polynomial
+    w = np.array([big_omega, -c * scale], dtype=complex)  # omega as a polynomial in z
+    w2 = P.polymul(w, w)
+
+    def factor(eta):
+        if t.damping == "hysteretic":
+            return np.array([1.0 + 1j * eta * sign])
+        w_ref = 2 * np.pi * t.reference_frequency
+        return np.array([1.0, 0.0]) + 1j * eta * w / w_ref
+
+    def add(*polys):
+        out = np.zeros(max(len(p) for p in polys), dtype=complex)
+        for p in polys:
+            out[: len(p)] += p
+        return out
+
+    z4 = np.array([0, 0, 0, 0, scale**4], dtype=complex)
+    rail = add(P.polymul(t.rail_bending_stiffness * factor(t.rail_loss_factor), z4), -t.rail_mass * w2)
+    pad = add(t.pad_stiffness * factor(t.pad_loss_factor), 1j * t.pad_damping * w)
+    if isinstance(t, SlabTrack):
+        return add(rail, pad)
+    ballast = add(t.ballast_stiffness * factor(t.ballast_loss_factor), 1j * t.ballast_damping * w)
+    k00 = add(rail, pad)
+    k01 = -pad
+    k11 = add(pad, -t.sleeper_mass * w2, ballast, -t.ballast_mass / 3 * w2)
+    if not isinstance(t, EmbankmentTrack):
+        return add(P.polymul(k00, k11), -P.polymul(k01, k01))
+    emb = embankment_stiffness(t) * factor(t.embankment_loss_factor)
+    me = t.embankment_density * t.embankment_height * (t.embankment_top_half_width + t.half_width)
+    k12 = add(-ballast, -t.ballast_mass / 6 * w2)
+    k22 = add(ballast, -t.ballast_mass / 3 * w2, emb, -me / 3 * w2)
+    # det [[k00, k01, 0], [k01, k11, k12], [0, k12, k22]]
+    return add(P.polymul(k00, add(P.polymul(k11, k22), -P.polymul(k12, k12))),
+               -P.polymul(P.polymul(k01, k01), k22))
 
 
 def midpoint_grid(step: float, n: int, *, graded_cells: int = 0) -> tuple:

@@ -86,6 +86,18 @@ EVANESCENT = 30.0
 #: rows whose force on the ground is below 1e-9 of the largest contribute nothing measurable
 NEGLIGIBLE_FORCE = 1e-9
 
+#: tgvkit.coupling.static_error takes this many times the first dynamic term of the strip compliance at large
+#: |beta| (a k_S^2 / beta^2, tgvkit.coupling.dynamic_coefficient) as its estimate: the whole remainder is below
+#: that from beta = 1.5 k_R on (tests/test_coupling.py)
+STATIC_ERROR_SAFETY = 2.0
+#: a row of the coupled track solved on its own (tg.track.wavenumber_receptance without weights) keeps only
+#: the static strip compliance where that changes none of its rail, interface and ground force by more than
+#: this (relative, estimated with tgvkit.coupling.static_error)
+STATIC_ROW_TOLERANCE = 1e-4
+#: rows that are nodes of an integral over beta (with weights) keep only the static part where, together, that
+#: changes the integral of the |rail|, |interface| and |ground force| by no more than this share of each
+STATIC_INTEGRAL_TOLERANCE = 1e-5
+
 #: where beta = 0 exactly (a spectral frequency equal to a load's) the strip integral's static part is
 #: logarithmic; a wavelength of 60 km (1e-4 rad/m) stands in for it
 DOPPLER_STAND_IN = 1e-4

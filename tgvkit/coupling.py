@@ -57,7 +57,8 @@ from .params import Ground
 
 __all__ = ["STRIP_LOADS", "strip_compliance", "strip_integral", "strip_quadrature", "transfer_quadrature",
            "ground_transfer", "static_transfer", "coverage", "table_for", "tables_for", "gamma_reach", "line_step",
-           "line_plan", "lined_rows", "strip_lined_rows", "damped", "note_floor"]
+           "line_plan", "lined_rows", "strip_lined_rows", "damped", "note_floor", "dynamic_coefficient",
+           "second_coefficient", "static_error"]
 
 #: the strip loads the tracks put on the ground, and the kernels' numbering of them
 STRIP_LOADS = {"vertical": 0, "lateral": 1, "rocking": 2}
@@ -524,11 +525,95 @@ def strip_integral(ground: Ground, beta, omega, half_width: float, *, load="vert
         ratio = np.where(u > 0, iti0k0(u)[1] / np.where(u > 0, u, 1.0), np.inf)
         if load == "vertical":
             static = a_zz * ratio / np.pi
+            if not summed.all():
+                # the rows that keep the static part also keep its first dynamic term, G_zz ~ (A / k) (1 + a
+                # k_S^2 / k^2) (dynamic_coefficient), whose strip integral is a k_S^2 A (Phi(u) / u - K0(u)) /
+                # (pi beta^2): what is left is O(k_S^4 / beta^4) (static_error)
+                kz = np.where(u > 0, k0(np.where(u > 0, u, 1.0)), np.inf)
+                first = dynamic_coefficient(ground) * _shear_wavenumber2(ground, omega) * a_zz * (ratio - kz) / (
+                    np.pi * beta**2)
+                static = np.where(summed | (u == 0), static, static + first)
         else:
             kz = np.where(u > 0, k0(np.where(u > 0, u, 1.0)), np.inf)
             static = np.where(u > 0, (a_rr * kz + a_tt * (ratio - kz)) / np.pi, np.inf)
     # the tail of the remainder beyond gamma_max, O(k_wave^2 / gamma_max^3), is neglected
     return out + static
+
+
+def dynamic_coefficient(ground: Ground, load="vertical") -> float:
+    """The first dynamic term of the strip compliance at large |beta|: ``H / H_static - 1 ~ a k_S^2 / beta^2``.
+
+    From the expansion of the surface flexibility of a half-space of the top
+    material for ``k >> k_S`` (``k_S = omega / c_S``),
+    ``G_zz = (A / k) (1 + a_zz k_S^2 / k^2 + ...)`` with, for
+    ``r = (c_S / c_P)^2``,
+
+    .. math::
+
+        a_{zz} = \\frac{3/2 - 2 r + 3 r^2 / 2}{2 (1 - r)}, \\qquad
+        a_{rr} = \\frac{3/2 - r + r^2 / 2}{2 (1 - r)} - \\frac{1}{2}, \\qquad a_{tt} = \\frac{1}{2}
+
+    (the Rayleigh function ``(2 k^2 - k_S^2)^2 - 4 k^2 nu_P nu_S`` and the numerators ``k_S^2 nu_P``,
+    ``k_S^2 nu_S`` and, for SH, ``1 / (mu nu_S)``, each to first order in ``k_S^2 / k^2``). ``a_zz`` for the
+    vertical strip load; for the lateral one the larger of ``a_rr`` and ``a_tt``, its coefficient where
+    ``|beta| b`` is large. ``tests/test_coupling.py`` checks them against the summed strip integrals.
+    """
+    _load(load)
+    top = ground.all_layers[0]
+    r = (top.shear_wave_speed / top.compression_wave_speed) ** 2
+    rayleigh = (1.5 - r + 0.5 * r * r) / (2 * (1 - r))
+    if load == "lateral":
+        return max(rayleigh - 0.5, 0.5)
+    return rayleigh - 0.5 * r
+
+
+def _shear_wavenumber2(ground, omega):
+    """``k_S^2 = omega^2 rho / mu*`` of the top material, its damped shear modulus at omega (complex)."""
+    from .damping import modulus_factor
+
+    top = ground.all_layers[0]
+    factor = modulus_factor(top.loss_factor, omega, model=ground.damping,
+                            reference_frequency=ground.reference_frequency)
+    return np.asarray(omega, dtype=float) ** 2 / (top.shear_wave_speed**2 * factor)
+
+
+def second_coefficient(ground: Ground) -> float:
+    """The second dynamic term of the vertical surface flexibility at large k, ``G_zz = (A / k) (1 + a_1 x +
+    a_2 x^2 + ...)``, ``x = k_S^2 / k^2``: ``a_2 = b^2 - r b / 2 + (1 - 2 r^2) / 8`` with
+    ``b = (3/2 - r + r^2/2) / (2 (1 - r))`` (:func:`dynamic_coefficient`, same expansion one order further)."""
+    top = ground.all_layers[0]
+    r = (top.shear_wave_speed / top.compression_wave_speed) ** 2
+    b = (1.5 - r + 0.5 * r * r) / (2 * (1 - r))
+    return b * b - 0.5 * r * b + (1 - 2 * r * r) / 8
+
+
+def static_error(ground: Ground, beta, omega, half_width: float, *, load="vertical") -> np.ndarray:
+    """An upper estimate of ``|H / H_static - 1|`` per row: how far the closed-form static part of the strip
+    compliance (:func:`strip_integral` with ``static_only``) is from the whole, at paired rows.
+
+    ``STATIC_ERROR_SAFETY a |k_S|^2 / beta^2`` (:func:`dynamic_coefficient`, ``k_S`` the top material's
+    damped shear wavenumber at omega; measured ``0.63 (k_R / beta)^2`` on a half-space, 2 times less than
+    the estimate, from ``beta = 1.5 k_R`` on), capped at 1; and 1 (the static part is not to be trusted)
+    where the layering still shapes the compliance, ``|beta| h_1 < 12`` with ``h_1`` the top layer's
+    thickness (:data:`tgvkit.constants.LAYERING_EXTENT`), where the surface-wave poles are,
+    ``|beta| <= 1.3 |omega| / c_R,min``, and for the rocking load (which has no closed-form static part).
+    """
+    beta = np.abs(np.asarray(beta, dtype=float))
+    omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
+    _load(load)
+    if load == "rocking":
+        return np.ones_like(beta)
+    ground = damped(ground)
+    top = ground.all_layers[0]
+    x = np.abs(_shear_wavenumber2(ground, omega))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x = x / beta**2
+        # (the vertical load's static rows keep the first dynamic term: the second is what is left)
+        term = abs(second_coefficient(ground)) * x * x if load == "vertical" else dynamic_coefficient(ground, load) * x
+        error = np.minimum(C.STATIC_ERROR_SAFETY * term, 1.0)
+    thickness = top.thickness if ground.layers else math.inf
+    near = (beta * thickness < C.LAYERING_EXTENT) | (beta <= C.POLE_MARGIN * np.abs(omega) / ground.min_rayleigh_speed)
+    return np.where(near | ~np.isfinite(error), 1.0, error)
 
 
 def strip_compliance(ground: Ground, wavenumber_x, frequency=0.0, *, half_width, speed=0.0,

@@ -56,7 +56,7 @@ __all__ = ["dynamic_stiffness", "wavenumber_receptance", "receptance", "moving_l
            "train_ground_response", "wavenumber_ground_response", "table_coverage", "strip_load", "decoupled_wavenumber", "progress",
            "critical_speed", "crossing", "rail_deflection", "dispersion", "free_wavenumbers",
            "winkler_critical_speed", "embankment_stiffness", "default_wavenumbers", "support_loss_factor",
-           "track_poles"]
+           "track_poles", "summed_rows"]
 
 TRACKS = (BallastedTrack, SlabTrack, EmbankmentTrack, LateralTrack, TorsionalTrack)
 
@@ -176,7 +176,12 @@ def decoupled_wavenumber(track) -> float:
     return (100 * t.pad_stiffness / t.rail_bending_stiffness) ** 0.25
 
 
-def wavenumber_receptance(track, ground, beta, omega, *, half_width=None, table=None, refinement=1.0) -> dict:
+#: the outputs of :func:`wavenumber_receptance` on a ground
+OUTPUTS = ("rail", "interface", "ground_force")
+
+
+def wavenumber_receptance(track, ground, beta, omega, *, half_width=None, table=None, refinement=1.0,
+                          weights=None, outputs=OUTPUTS) -> dict:
     """Fourier-transformed rail and interface displacement per unit rail load [m2 N-1].
 
     ``{"rail": array, "interface": array}`` for paired ``beta``, ``omega``: the
@@ -186,6 +191,18 @@ def wavenumber_receptance(track, ground, beta, omega, *, half_width=None, table=
     track puts on the ground [m-1 per unit rail load]. With a
     :class:`tgvkit.ground.GroundTable` the ground's flexibility is
     interpolated from it instead of evaluated.
+
+    The strip compliance is summed in full (:func:`tgvkit.coupling.strip_integral`) at every
+    ``|beta| <= decoupled_wavenumber(track)`` and beyond wherever the ground's dynamics still matter
+    for ``outputs``: a row keeps only the closed-form static part where the estimate of what that
+    changes (:func:`tgvkit.coupling.static_error`, propagated through the track's solve) is below
+    :data:`tgvkit.constants.STATIC_ROW_TOLERANCE` of each of its outputs, or, with ``weights`` (the rows
+    are the nodes of an integral over beta with these weights), below
+    :data:`tgvkit.constants.STATIC_INTEGRAL_TOLERANCE` of the integral of each output's magnitude, all such
+    rows together. Beyond the decoupled wavenumber the rail hardly feels the ground, but the interface and
+    the force on the ground do wherever a surface wave's wavenumber lies there (above about 60 Hz on a
+    ground with a shear wave speed of 150 m/s) or the top layer is thin. A given ``table`` that does not
+    cover the rows summed beyond the decoupled wavenumber leaves them to direct evaluation.
     """
     beta = np.asarray(beta, dtype=float)
     omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
@@ -198,18 +215,124 @@ def wavenumber_receptance(track, ground, beta, omega, *, half_width=None, table=
         rhs[:, 0] = 1.0
         sol = np.linalg.solve(sub, rhs[..., None])[..., 0]
         return {"rail": sol[:, 0], "interface": np.zeros(beta.size, dtype=complex)}
-    sol, h = _coupled(track, ground, k, beta, omega, half_width, table, refinement)
+    b = track.half_width if half_width is None else half_width
+    summed = summed_rows(track, ground, beta, omega, half_width=b, weights=weights, outputs=outputs, stiffness=k)
+    return _receptance(track, ground, beta, omega, table, summed, half_width=b, refinement=refinement, stiffness=k)
+
+
+def _receptance(track, ground, beta, omega, table, summed, *, half_width=None, refinement=1.0, stiffness=None):
+    """:func:`wavenumber_receptance` on a ground with the rows ``summed`` (:func:`summed_rows`) given."""
+    if ground is None:
+        return wavenumber_receptance(track, None, beta, omega)
+    k = dynamic_stiffness(track, beta, omega)[0] if stiffness is None else stiffness
+    n = k.shape[0]
+    sol, h = _coupled(track, ground, k, beta, omega, half_width, table, refinement, summed=summed)
     # the force per unit length the track puts on the ground (per unit rail load)
     force = np.where(np.isfinite(h), sol[:, n - 1] / np.where(h == 0, 1.0, h), 0.0)
     return {"rail": sol[:, 0], "interface": sol[:, n - 1], "ground_force": force}
 
 
-def _coupled(track, ground, k, beta, omega, half_width=None, table=None, refinement=1.0):
-    """Solve the track stiffness ``k`` plus the ground at the interface for a unit rail load: (solution, H)."""
+def _solve(k, h):
+    """The track's stiffness ``k`` (n, n, rows) with ``1 / h`` at the interface, for a unit rail load."""
     n = k.shape[0]
-    h = coupling.strip_integral(ground, beta, omega, track.half_width if half_width is None else half_width,
-                                load=strip_load(track), static_only=np.abs(beta) > decoupled_wavenumber(track),
-                                table=table, refinement=refinement)
+    k = k.copy()
+    with np.errstate(divide="ignore"):
+        k[n - 1, n - 1] += np.where(np.isfinite(h), 1.0 / h, 0.0)
+    rhs = np.zeros((h.size, n, 1), dtype=complex)
+    rhs[:, 0, 0] = 1.0
+    sol = np.linalg.solve(np.moveaxis(k, -1, 0), rhs)[..., 0]
+    force = np.where(np.isfinite(h), sol[:, n - 1] / np.where(h == 0, 1.0, h), 0.0)
+    return {"rail": sol[:, 0], "interface": sol[:, n - 1], "ground_force": force}
+
+
+def summed_rows(track, ground, beta, omega, *, half_width=None, weights=None, outputs=OUTPUTS,
+                stiffness=None) -> np.ndarray:
+    """The rows whose strip compliance :func:`wavenumber_receptance` sums in full (the others keep its
+    closed-form static part): a boolean array.
+
+    Every row with ``|beta| <= decoupled_wavenumber(track)`` and every row beyond where the static part
+    would change one of ``outputs`` (of ``"rail"``, ``"interface"``, ``"ground_force"``) by more than the
+    tolerance: the change is that of the solution when the static compliance is scaled by
+    ``1 + static_error`` (:func:`tgvkit.coupling.static_error`), measured per row against
+    :data:`tgvkit.constants.STATIC_ROW_TOLERANCE` of the row's own value (rows whose value is below
+    :data:`tgvkit.constants.NEGLIGIBLE_FORCE` of the largest are not counted), or with ``weights``, for
+    all the static rows together, against :data:`tgvkit.constants.STATIC_INTEGRAL_TOLERANCE` of the
+    weighted sum of the output's magnitude. The rocking load has no closed-form static part: all rows.
+    """
+    beta = np.asarray(beta, dtype=float)
+    omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
+    load = strip_load(track)
+    summed = np.abs(beta) <= decoupled_wavenumber(track)
+    if load == "rocking":
+        return np.ones(beta.size, dtype=bool)
+    candidates = np.flatnonzero(~summed)
+    unknown = [name for name in outputs if name not in OUTPUTS]
+    if unknown:
+        raise ValueError(f"outputs must be among {OUTPUTS}; got {unknown!r}")
+    if not candidates.size or not outputs:
+        return summed
+    b = track.half_width if half_width is None else float(half_width)
+    k = dynamic_stiffness(track, beta, omega)[0] if stiffness is None else stiffness
+    rows = np.arange(beta.size) if weights is not None else candidates
+    static = coupling.strip_integral(ground, beta[rows], omega[rows], b, load=load,
+                                     static_only=np.ones(rows.size, dtype=bool))
+    base = _solve(k[..., rows], static)
+    at = np.searchsorted(rows, candidates)
+    error = coupling.static_error(ground, beta[candidates], omega[candidates], b, load=load)
+    scaled = _solve(k[..., candidates], static[at] * (1.0 + error))
+    need = np.zeros(candidates.size, dtype=bool)
+    if weights is None:
+        for name in outputs:
+            value = np.abs(base[name][at])
+            change = np.abs(scaled[name] - base[name][at])
+            counted = value >= C.NEGLIGIBLE_FORCE * np.abs(base[name]).max()
+            need |= counted & (change > C.STATIC_ROW_TOLERANCE * value)
+    else:
+        w = np.abs(np.asarray(weights, dtype=float) * np.ones_like(beta))
+        shares = []
+        for name in outputs:
+            norm = float(np.sum(np.abs(base[name]) * w))
+            change = np.abs(scaled[name] - base[name][at]) * w[candidates]
+            shares.append(change / norm if norm > 0 else np.zeros_like(change))
+        shares = np.array(shares)  # (outputs, candidates)
+        order = np.argsort(-shares.max(axis=0))
+        # the static rows are the tail of this order: the shortest tail whose every output's share is small
+        tails = np.cumsum(shares[:, order[::-1]], axis=1)[:, ::-1]  # tails[:, i]: rows order[i:] static
+        ok = np.all(tails <= C.STATIC_INTEGRAL_TOLERANCE, axis=0)
+        first = int(np.argmax(ok)) if ok.any() else order.size
+        need[order[:first]] = True
+    summed[candidates[need]] = True
+    return summed
+
+
+def _coupled(track, ground, k, beta, omega, half_width=None, table=None, refinement=1.0, summed=None):
+    """Solve the track stiffness ``k`` plus the ground at the interface for a unit rail load: (solution, H).
+
+    ``summed``: the rows whose strip compliance is summed in full (default: ``|beta|`` up to the
+    decoupled wavenumber); a given ``table`` must cover those up to the decoupled wavenumber, and the
+    others it does not cover are evaluated directly."""
+    n = k.shape[0]
+    b = track.half_width if half_width is None else half_width
+    load = strip_load(track)
+    core = np.abs(beta) <= decoupled_wavenumber(track)
+    if summed is None:
+        summed = core
+    extra = summed & ~core
+    if table is None or not extra.any() or load == "rocking":
+        h = coupling.strip_integral(ground, beta, omega, b, load=load, static_only=~summed, table=table,
+                                    refinement=refinement)
+    else:
+        h = coupling.strip_integral(ground, beta, omega, b, load=load, static_only=~(summed & core), table=table,
+                                    refinement=refinement)
+        rows = np.flatnonzero(extra)
+        try:
+            part = coupling.strip_integral(ground, beta[rows], omega[rows], b, load=load, table=table,
+                                           refinement=refinement)
+        except ValueError as err:
+            if "covers" not in str(err) and "phase velocit" not in str(err):
+                raise
+            part = coupling.strip_integral(ground, beta[rows], omega[rows], b, load=load, refinement=refinement)
+        h[rows] = part
     with np.errstate(divide="ignore"):
         k[n - 1, n - 1] += np.where(np.isfinite(h), 1.0 / h, 0.0)
     rhs = np.zeros((beta.size, n, 1), dtype=complex)
@@ -318,6 +441,26 @@ def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_exten
     and puts r times the nodes on each pole.
     """
     x_extent = _validate.positive("default_wavenumbers", "x_extent", x_extent)
+    n_max = _validate.count("default_wavenumbers", "n_max", n_max, minimum=1)
+    speed = _validate.positive("default_wavenumbers", "speed", speed, allow_zero=True)
+    load_frequency = _validate.single("default_wavenumbers", "load_frequency", load_frequency)
+    r = _validate.positive("default_wavenumbers", "refinement", refinement)
+    if graded is None:
+        graded = ground is not None
+    # (the module's constants are part of the key: a test or a study may change them)
+    constants = (GRADED_CELLS, GRADED_CELLS_PAST_BRANCH, GRADING, POLE_POINTS, CONE_POINTS, POLE_REFINE_STEPS,
+                 C.PERIOD_OVER_EXTENT, C.GROUND_EXTENT_FLOOR, C.LOSS_FACTOR_FLOOR_TABLE)
+    beta, weights, capped = _default_grid(track, ground, speed, load_frequency, x_extent, n_max, r, bool(graded),
+                                          constants)
+    if capped:
+        warnings.warn(capped, GridWarning, stacklevel=2)
+    return beta.copy(), weights.copy()
+
+
+@functools.lru_cache(maxsize=256)
+def _default_grid(track, ground, speed, load_frequency, x_extent, n_max, r, graded, constants):
+    """:func:`default_wavenumbers` for checked arguments (kept: a study asks for the same grids again),
+    with the text of the cap's warning (or None)."""
     if ground is not None:
         # the field under the track spreads over the layering and the track's length: with a period of 8 m
         # (moving_load at x = [0], extent 1 m) its periodic images biased w(0) by up to 1.6 %. The extent is at
@@ -326,10 +469,6 @@ def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_exten
         # images are 1e-3 of w(0) at an extent of 10 m, 2e-4 at 20 m, 2e-5 at 40 m, 2e-6 at 320 m
         depth = float(ground.interface_depths[-1]) if ground.layers else 0.0
         x_extent = max(x_extent, min(max(C.GROUND_EXTENT_FLOOR, 4.0 * depth), 4.0 * C.GROUND_EXTENT_FLOOR))
-    n_max = _validate.count("default_wavenumbers", "n_max", n_max, minimum=1)
-    speed = _validate.positive("default_wavenumbers", "speed", speed, allow_zero=True)
-    load_frequency = _validate.single("default_wavenumbers", "load_frequency", load_frequency)
-    r = _validate.positive("default_wavenumbers", "refinement", refinement)
     track = _equivalent(track)
     k_eff, m = _winkler_parameters(track)
     beta_track = (k_eff / track.rail_bending_stiffness) ** 0.25
@@ -357,14 +496,13 @@ def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_exten
         step = min(step, eta * beta_track / 8)
     step, beta_max = step / r, beta_max * r
     n = int(np.ceil(beta_max / step))
+    capped = None
     if n > n_max:
-        warnings.warn(f"the track wavenumber grid would need {2 * n} points; capped at {2 * n_max} "
-                      f"(step {beta_max / n_max:.3g} rad/m)", GridWarning, stacklevel=3)
+        capped = (f"the track wavenumber grid would need {2 * n} points; capped at {2 * n_max} "
+                  f"(step {beta_max / n_max:.3g} rad/m)")
         n = n_max
         step = beta_max / n
     beta_max = n * step
-    if graded is None:
-        graded = ground is not None
     cells = 0
     if graded:
         cells = GRADED_CELLS
@@ -377,41 +515,55 @@ def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_exten
             cells = int(np.clip(np.ceil(np.log2(max(step / scale, 1.0))) + GRADED_CELLS_PAST_BRANCH, 0,
                                 GRADED_CELLS))
     # the narrow peaks the uniform step does not resolve, and where omega changes sign
-    poles = list(track_poles(track, speed, load_frequency))
+    poles = [(p, POLE_POINTS) for p in track_poles(track, speed, load_frequency)]
     if ground is not None:
-        poles += _ground_cones(ground, speed, load_frequency, beta_max)
-    poles = [p for p in poles if abs(p.real) < beta_max and abs(p.imag) < POLE_REFINE_STEPS * step]
+        poles += [(p, CONE_POINTS) for p in _ground_cones(ground, speed, load_frequency, beta_max)]
+    poles = [(p, r * n) for p, n in poles if abs(p.real) < beta_max and abs(p.imag) < POLE_REFINE_STEPS * step]
     jump = 2 * np.pi * load_frequency / speed if speed > 0 else None
     if jump is not None and jump != 0 and abs(jump) < beta_max:
         # nodes close to the jump, so that what the end corrections leave, ~ h^4 g^(3) with g^(3) ~ x^3 g,
         # is small at every x (with the base step alone it left 1e-2 at x = 2 m, 5 Hz, 60 m/s)
-        poles.append(complex(jump, step))
-    return _mapped_grid(step, beta_max, poles, r * POLE_POINTS, jump=jump, graded_cells=cells)
+        poles.append((complex(jump, step), r * POLE_POINTS))
+    # a stationary load's integrand is even in beta, a constant load's even up to conjugation: their grids are
+    # symmetric (so that the mirrored rows share their strip integrals, tgvkit.coupling._mirrors)
+    beta, weights = _mapped_grid(step, beta_max, poles, jump=jump, graded_cells=cells,
+                                 symmetric=speed == 0 or load_frequency == 0)
+    beta.flags.writeable = weights.flags.writeable = False
+    return beta, weights, capped
 
 
 #: poles of the track's receptance within this many base steps of the real axis get nodes of their own
-#: (a Lorentzian of half-width w on a uniform grid of step h is off by about exp(-2 pi w / h): 1e-11 at 4 h)
-POLE_REFINE_STEPS = 4.0
-#: nodes across each such pole (the whole arctan map, half of them within its half-width)
+#: (a Lorentzian of half-width w on a uniform grid of step h is off by about exp(-2 pi w / h): 3e-6 at 2 h)
+POLE_REFINE_STEPS = 2.0
+#: nodes across each such pole (the whole arctan map, half of them within its half-width): 48 keep the
+#: rail within 2e-4 of a converged sum at 20-5000 Hz (tests/test_trackgrid.py)
 POLE_POINTS = 48
+#: ... and across each of the ground's cones (:func:`_ground_cones`), whose rows cost a strip integral each
+CONE_POINTS = 32
 #: the end corrections of the midpoint rule next to an edge where the integrand jumps: the weights of the
 #: first three cells times (26, 21, 25) / 24 (from g'(edge) by the quadratic through their midpoints)
 END_CORRECTION = (26.0 / 24.0, 21.0 / 24.0, 25.0 / 24.0)
 
 
-def _mapped_grid(step, beta_max, poles, points, *, jump=None, graded_cells=0):
+def _mapped_grid(step, beta_max, poles, *, jump=None, graded_cells=0, symmetric=False):
     """Nodes and weights of :func:`default_wavenumbers` on [-beta_max, beta_max]: the mapped midpoint rule of
-    ``u(beta) = beta / step + sum_p (points / pi) arctan((beta - Re p) / |Im p|)`` on the intervals between
+    ``u(beta) = beta / step + sum_p (N_p / pi) arctan((beta - Re p) / |Im p|)`` (``poles``: pairs (p, N_p))
+    on the intervals between
     the edges -beta_max, 0, ``jump`` (where omega changes sign) and beta_max, each split into whole cells of
     equal width in u; the cell next to 0 graded (``graded_cells``), and end corrections next to ``jump``
-    (and next to 0 for a jump there, ``jump == 0``, on an ungraded grid)."""
-    centres = np.array([p.real for p in poles], dtype=float)
-    widths = np.array([max(abs(p.imag), 1e-3 * step) for p in poles], dtype=float)
-    scale = points / np.pi
+    (and next to 0 for a jump there, ``jump == 0``, on an ungraded grid). ``symmetric``: the poles taken
+    with their mirror images and the grid made of its positive half and that half mirrored."""
+    if symmetric:
+        mirrored = [(complex(abs(p.real), abs(p.imag)), n) for p, n in poles]
+        poles = mirrored + [(complex(-p.real, p.imag), n) for p, n in mirrored]
+    centres = np.array([p.real for p, _ in poles], dtype=float)
+    widths = np.array([max(abs(p.imag), 1e-3 * step) for p, _ in poles], dtype=float)
+    scale = np.array([n for _, n in poles], dtype=float) / np.pi
+    points = int(scale.max() * np.pi) if scale.size else 0
 
     def u_of(beta):
         beta = np.asarray(beta, dtype=float)
-        return beta / step + scale * np.arctan((beta[..., None] - centres) / widths).sum(axis=-1)
+        return beta / step + (scale * np.arctan((beta[..., None] - centres) / widths)).sum(axis=-1)
 
     def density(beta):
         beta = np.asarray(beta, dtype=float)
@@ -427,14 +579,21 @@ def _mapped_grid(step, beta_max, poles, points, *, jump=None, graded_cells=0):
 
     def invert(u):
         beta = np.interp(u, u_aux, aux)
-        for _ in range(6):
-            beta = np.clip(beta - (u_of(beta) - u) / density(beta), -beta_max, beta_max)
+        if not centres.size:
+            return beta
+        for _ in range(8):
+            change = (u_of(beta) - u) / density(beta)
+            beta = np.clip(beta - change, -beta_max, beta_max)
+            if np.abs(change).max() <= 1e-14 * beta_max:
+                break
         return beta
 
     edges = [-beta_max, 0.0, beta_max]
     if jump is not None and jump != 0 and abs(jump) < beta_max:
         edges.append(float(jump))
     edges = np.unique(edges)
+    if symmetric:
+        edges = edges[edges >= 0]
     nodes, weights = [], []
     for a, b in zip(edges[:-1], edges[1:]):
         ua, ub = float(u_of(a)), float(u_of(b))
@@ -461,7 +620,10 @@ def _mapped_grid(step, beta_max, poles, points, *, jump=None, graded_cells=0):
                 w = np.concatenate([w[:k], cell, w[k + 1:]])
         nodes.append(beta)
         weights.append(w)
-    return np.concatenate(nodes), np.concatenate(weights)
+    beta, weights = np.concatenate(nodes), np.concatenate(weights)
+    if symmetric:
+        beta, weights = np.concatenate([-beta[::-1], beta]), np.concatenate([weights[::-1], weights])
+    return beta, weights
 
 
 def track_poles(track, speed=0.0, load_frequency=0.0) -> np.ndarray:
@@ -664,7 +826,7 @@ def table_coverage(track, ground, speed, *, load_frequency=0.0, x_extent=40.0, w
         for f in freqs:
             beta, weights = (wavenumbers if wavenumbers is not None
                              else default_wavenumbers(track, ground, c, f, x_extent=x_extent))
-            ranges.append(_table_range(track, ground, beta, 2 * np.pi * f - beta * c, np.max(weights),
+            ranges.append(_table_range(track, ground, beta, 2 * np.pi * f - beta * c, weights,
                                        transfer=transfer, depth=depth))
     return ranges
 
@@ -696,11 +858,15 @@ def ground_table(track, ground, speed, *, load_frequency=0.0, x_extent=40.0, wav
     return coupling.table_for(ground, *ranges, depth=depth if transfer else 0.0, points_per_width=points_per_width)
 
 
-def _table_range(track, ground, beta, omega, step, *, transfer=False, depth=0.0, refinement=1.0):
-    """The ground-table coverage of one beta grid (:func:`tgvkit.coupling.coverage`): the strip integrals
-    of the rows that need more than their static part, and with ``transfer`` the transfer to the ground."""
+def _table_range(track, ground, beta, omega, weights, *, transfer=False, depth=0.0, refinement=1.0,
+                 outputs=OUTPUTS):
+    """The ground-table coverage of one beta grid with these quadrature ``weights`` (or one step)
+    (:func:`tgvkit.coupling.coverage`): the strip integrals of the rows that need more than their static
+    part (:func:`summed_rows`), and with ``transfer`` the transfer to the ground."""
+    step = float(np.max(weights))
     # (rocking has no closed-form static part: every row is summed)
-    static_only = None if strip_load(track) == "rocking" else np.abs(beta) > decoupled_wavenumber(track)
+    static_only = None if strip_load(track) == "rocking" else ~summed_rows(track, ground, beta, omega,
+                                                                           weights=weights, outputs=outputs)
     reach = None
     if transfer:
         reach = float(coupling.gamma_reach(ground, beta, omega, track.half_width, depth=depth,
@@ -783,7 +949,8 @@ def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers
                           else default_wavenumbers(track, ground, c, f, x_extent=extent, graded=ground is not None))
             phase_memory(beta.size)
             omega = 2 * np.pi * f - beta * c
-            rec = wavenumber_receptance(track, ground, beta, omega, table=table)
+            rec = wavenumber_receptance(track, ground, beta, omega, table=table, weights=step,
+                                        outputs=("rail", "interface"))
             rail[i] = _to_space(rec["rail"], beta, step, xs)
             inter[i] = _to_space(rec["interface"], beta, step, xs)
     coords = {"speed": coord("speed", speeds), "x": coord("x", xs)}
@@ -838,6 +1005,7 @@ def moving_loads(track, ground, speed, load_frequency, *, x=None, method="auto",
         docs/model.md).
     """
     _check(track, ground)
+    keep = ("rail", "interface")
     c = _validate.positive("moving_loads", "speed", speed, allow_zero=True)
     freqs = _validate.frequencies("moving_loads.load_frequency", load_frequency)
     xs = np.arange(-160, 161) * 0.25 if x is None else _validate.array("moving_loads.x", x)
@@ -858,7 +1026,7 @@ def moving_loads(track, ground, speed, load_frequency, *, x=None, method="auto",
     if ground is not None and table is None and (method == "tabulated" or (method == "auto" and freqs.size > 2)):
         with _warnings_once():
             table = coupling.table_for(ground, *[_table_range(track, ground, beta, 2 * np.pi * f - beta * c,
-                                                              np.max(weights))
+                                                              weights, outputs=keep)
                                                  for f, (beta, weights) in zip(freqs, grids)])
     if method == "direct":
         table = None
@@ -866,9 +1034,14 @@ def moving_loads(track, ground, speed, load_frequency, *, x=None, method="auto",
     omega_all = np.concatenate([2 * np.pi * f - g[0] * c for f, g in zip(freqs, grids)])
     rec = {"rail": np.empty(n_rows, dtype=complex), "interface": np.empty(n_rows, dtype=complex)}
     with _warnings_once():
+        # (each frequency's integrals decide which of its rows need the ground's dynamics)
+        summed = None if ground is None else np.concatenate([
+            summed_rows(track, ground, beta, 2 * np.pi * f - beta * c, weights=weights, outputs=keep)
+            for f, (beta, weights) in zip(freqs, grids)])
         for start in range(0, n_rows, MOVING_LOADS_CHUNK):
             part = slice(start, start + MOVING_LOADS_CHUNK)
-            got = wavenumber_receptance(track, ground, beta_all[part], omega_all[part], table=table)
+            got = _receptance(track, ground, beta_all[part], omega_all[part], table,
+                              None if summed is None else summed[part])
             rec["rail"][part], rec["interface"][part] = got["rail"], got["interface"]
     rail = np.empty((freqs.size, xs.size), dtype=complex)
     inter = np.empty_like(rail)
@@ -1057,7 +1230,7 @@ def _deflection(track, ground, speeds, points_per_decade=None):
     nodes = [_deflection_nodes(track, ground, c, points_per_decade) for c in speeds]
     rows = np.concatenate([n[0] for n in nodes])
     omega = -np.concatenate([n[0] * c for n, c in zip(nodes, speeds)])
-    alpha = wavenumber_receptance(track, ground, rows, omega)["rail"].real
+    alpha = wavenumber_receptance(track, ground, rows, omega, outputs=("rail",))["rail"].real
     tail = 1.0 / (3 * _equivalent(track).rail_bending_stiffness * nodes[0][3] ** 3)
     out, terms, start = np.empty(len(speeds)), [], 0
     for i, (beta, weights, lo, _) in enumerate(nodes):
@@ -1369,12 +1542,12 @@ def ground_response(track, ground, speed, *, load_frequency=0.0, x=0.0, offset=(
     surface = table if depth == 0 else None
     if table is None:
         # one table for the strip integrals and the transfer (and one for the surface below it)
-        table = coupling.table_for(ground, _table_range(track, ground, beta, omega, np.max(step), transfer=True,
+        table = coupling.table_for(ground, _table_range(track, ground, beta, omega, step, transfer=True,
                                                          depth=depth, refinement=refinement), depth=depth)
         surface = table if depth == 0 else coupling.table_for(ground, _table_range(
-            track, ground, beta, omega, np.max(step), refinement=refinement))
+            track, ground, beta, omega, step, refinement=refinement))
     rows = wavenumber_ground_response(track, ground, beta, omega, ys, depth=depth, table=table,
-                                      surface_table=surface, refinement=refinement,
+                                      surface_table=surface, refinement=refinement, weights=step,
                                       gamma_grid=None if dgamma is None and n_gamma is None else
                                       (dgamma if dgamma is not None else _user_dgamma(ys, track), n_gamma or 1024))
     ex = np.exp(1j * np.outer(xs, beta)) * (step / (2 * np.pi))
@@ -1402,7 +1575,7 @@ def _user_dgamma(offset, track):
 
 def wavenumber_ground_response(track, ground, beta, omega, offset, *, depth=0.0, table=None, surface_table=None,
                                method="auto", gamma_grid=None, refinement=1.0, receptance=None,
-                               transfer=None) -> dict:
+                               transfer=None, weights=None) -> dict:
     """The track and the ground per unit rail load at paired rows (beta_i, omega_i), transformed back in y.
 
     ``rail``, ``interface``, ``ground_force`` (n,) (:func:`wavenumber_receptance`) and ``u``, ``v``,
@@ -1413,7 +1586,9 @@ def wavenumber_ground_response(track, ground, beta, omega, offset, *, depth=0.0,
     rows when already at hand (the track's part does not depend on the offsets). ``transfer``: the
     :func:`tgvkit.coupling.ground_transfer` of every one of these rows at ``offset`` (``half_width`` and
     ``load`` of this track, at ``depth``), when at hand: it depends on the ground and the track's width,
-    not on the track's stiffnesses or masses, so an explorer of those keeps it per speed.
+    not on the track's stiffnesses or masses, so an explorer of those keeps it per speed. ``weights``:
+    the quadrature weights when the rows are the nodes of an integral over beta (as for
+    :func:`wavenumber_receptance`).
     """
     if ground is None:
         raise ValueError("wavenumber_ground_response needs a Ground (ground=None is a rigid foundation, which has no "
@@ -1421,7 +1596,8 @@ def wavenumber_ground_response(track, ground, beta, omega, offset, *, depth=0.0,
     beta = np.asarray(beta, dtype=float)
     omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
     if receptance is None:
-        receptance = wavenumber_receptance(track, ground, beta, omega, table=surface_table, refinement=refinement)
+        receptance = wavenumber_receptance(track, ground, beta, omega, table=surface_table, refinement=refinement,
+                                           weights=weights)
     out = dict(receptance)
     # rows whose force on the ground is below 1e-9 of the largest (the rail's bending has taken the load)
     # contribute nothing measurable: they are skipped
@@ -1675,7 +1851,7 @@ def _coupled_waves(track, ground, freq, n):
     for f in freq:
         w = 2 * np.pi * f
         beta = np.geomspace(w / (4 * c_max), max(4 * w / c_min, 10 * beta_track), n)
-        a = np.abs(wavenumber_receptance(track, ground, beta, np.full(n, w))["rail"])
+        a = np.abs(wavenumber_receptance(track, ground, beta, np.full(n, w), outputs=("rail",))["rail"])
         # maxima that stand out by at least 1 % (not the ripple of a nearly rigid ground)
         top = find_peaks(np.log(a), prominence=0.01)[0]
         peaks = []

@@ -520,9 +520,10 @@ def _default_grid(track, ground, speed, load_frequency, x_extent, n_max, r, grad
         poles += [(p, CONE_POINTS) for p in _ground_cones(ground, speed, load_frequency, beta_max)]
     poles = [(p, r * n) for p, n in poles if abs(p.real) < beta_max and abs(p.imag) < POLE_REFINE_STEPS * step]
     jump = 2 * np.pi * load_frequency / speed if speed > 0 else None
-    if jump is not None and jump != 0 and abs(jump) < beta_max:
-        # nodes close to the jump, so that what the end corrections leave, ~ h^4 g^(3) with g^(3) ~ x^3 g,
-        # is small at every x (with the base step alone it left 1e-2 at x = 2 m, 5 Hz, 60 m/s)
+    if jump is not None and abs(jump) < beta_max and (jump != 0 or not cells):
+        # nodes close to the jump, so that what the end corrections leave, ~ h^4 g^(3) with g^(3) ~ x^3 g and
+        # the scale of the track's poles, is small at every x (with the base step alone it left 1e-2 at
+        # x = 2 m, 5 Hz, 60 m/s, and for a constant load at 10 m/s 1.7 %; a graded grid has its own cells at 0)
         poles.append((complex(jump, step), r * POLE_POINTS))
     # a stationary load's integrand is even in beta, a constant load's even up to conjugation: their grids are
     # symmetric (so that the mirrored rows share their strip integrals, tgvkit.coupling._mirrors)
@@ -555,7 +556,7 @@ def _mapped_grid(step, beta_max, poles, *, jump=None, graded_cells=0, symmetric=
     with their mirror images and the grid made of its positive half and that half mirrored."""
     if symmetric:
         mirrored = [(complex(abs(p.real), abs(p.imag)), n) for p, n in poles]
-        poles = mirrored + [(complex(-p.real, p.imag), n) for p, n in mirrored]
+        poles = mirrored + [(complex(-p.real, p.imag), n) for p, n in mirrored if p.real != 0]
     centres = np.array([p.real for p, _ in poles], dtype=float)
     widths = np.array([max(abs(p.imag), 1e-3 * step) for p, _ in poles], dtype=float)
     scale = np.array([n for _, n in poles], dtype=float) / np.pi

@@ -579,9 +579,9 @@ def _mapped_grid(step, beta_max, poles, *, jump=None, graded_cells=0, symmetric=
     u_aux = u_of(aux)
 
     def invert(u):
-        beta = np.interp(u, u_aux, aux)
         if not centres.size:
-            return beta
+            return np.asarray(u, dtype=float) * step  # (exactly the uniform grid of midpoint_grid)
+        beta = np.interp(u, u_aux, aux)
         for _ in range(8):
             change = (u_of(beta) - u) / density(beta)
             beta = np.clip(beta - change, -beta_max, beta_max)
@@ -600,8 +600,10 @@ def _mapped_grid(step, beta_max, poles, *, jump=None, graded_cells=0, symmetric=
         ua, ub = float(u_of(a)), float(u_of(b))
         n = max(int(np.ceil((ub - ua) * (1 - 1e-12))), 1)
         du = (ub - ua) / n
+        if not centres.size and abs(du - 1.0) < 1e-9:
+            du = 1.0  # (whole steps: the nodes and weights of midpoint_grid, to the last bit)
         beta = invert(ua + (np.arange(n) + 0.5) * du)
-        w = du / density(beta)
+        w = du / density(beta) if centres.size else np.full(n, du * step)
         for edge, side in ((a, 1), (b, -1)):
             corrected = jump is not None and edge == jump and (edge != 0 or not graded_cells)
             if corrected and n >= 2 * len(END_CORRECTION):

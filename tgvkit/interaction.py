@@ -181,7 +181,7 @@ def rail_receptance(train, track, ground, speed, excitation_frequency, *, table=
         if deflection is None:
             if ground is not None and table is None and fe.size > 2:
                 table = table_for(ground, *table_coverage(train, track, ground, c, fe))
-            w = moving_loads(track, ground, c, fe, x=dx, table=table,
+            w = moving_loads(track, ground, c, fe, x=dx, table=table, outputs=("rail",),
                              method="tabulated" if table is not None else "direct")["rail"].values
         else:
             w = _deflection_at(deflection, fe, dx, c)

@@ -259,18 +259,25 @@ def summed_rows(track, ground, beta, omega, *, half_width=None, weights=None, ou
     all the static rows together, against :data:`tgvkit.constants.STATIC_INTEGRAL_TOLERANCE` of the
     weighted sum of the output's magnitude. The rocking load has no closed-form static part: all rows.
     """
+    return _selections(track, ground, beta, omega, [tuple(outputs)], half_width=half_width, weights=weights,
+                       stiffness=stiffness)[0]
+
+
+def _selections(track, ground, beta, omega, output_sets, *, half_width=None, weights=None, stiffness=None):
+    """:func:`summed_rows` for each set of outputs in ``output_sets``, from one pair of solves."""
     beta = np.asarray(beta, dtype=float)
     omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
     load = strip_load(track)
-    summed = np.abs(beta) <= decoupled_wavenumber(track)
+    core = np.abs(beta) <= decoupled_wavenumber(track)
+    for outputs in output_sets:
+        unknown = [name for name in outputs if name not in OUTPUTS]
+        if unknown:
+            raise ValueError(f"outputs must be among {OUTPUTS}; got {unknown!r}")
     if load == "rocking":
-        return np.ones(beta.size, dtype=bool)
-    candidates = np.flatnonzero(~summed)
-    unknown = [name for name in outputs if name not in OUTPUTS]
-    if unknown:
-        raise ValueError(f"outputs must be among {OUTPUTS}; got {unknown!r}")
-    if not candidates.size or not outputs:
-        return summed
+        return [np.ones(beta.size, dtype=bool) for _ in output_sets]
+    candidates = np.flatnonzero(~core)
+    if not candidates.size or not any(output_sets):
+        return [core.copy() for _ in output_sets]
     b = track.half_width if half_width is None else float(half_width)
     k = dynamic_stiffness(track, beta, omega)[0] if stiffness is None else stiffness
     rows = np.arange(beta.size) if weights is not None else candidates
@@ -280,29 +287,63 @@ def summed_rows(track, ground, beta, omega, *, half_width=None, weights=None, ou
     at = np.searchsorted(rows, candidates)
     error = coupling.static_error(ground, beta[candidates], omega[candidates], b, load=load)
     scaled = _solve(k[..., candidates], static[at] * (1.0 + error))
-    need = np.zeros(candidates.size, dtype=bool)
-    if weights is None:
-        for name in outputs:
-            value = np.abs(base[name][at])
-            change = np.abs(scaled[name] - base[name][at])
-            counted = value >= C.NEGLIGIBLE_FORCE * np.abs(base[name]).max()
-            need |= counted & (change > C.STATIC_ROW_TOLERANCE * value)
-    else:
-        w = np.abs(np.asarray(weights, dtype=float) * np.ones_like(beta))
-        shares = []
-        for name in outputs:
-            norm = float(np.sum(np.abs(base[name]) * w))
-            change = np.abs(scaled[name] - base[name][at]) * w[candidates]
-            shares.append(change / norm if norm > 0 else np.zeros_like(change))
-        shares = np.array(shares)  # (outputs, candidates)
-        order = np.argsort(-shares.max(axis=0))
-        # the static rows are the tail of this order: the shortest tail whose every output's share is small
-        tails = np.cumsum(shares[:, order[::-1]], axis=1)[:, ::-1]  # tails[:, i]: rows order[i:] static
-        ok = np.all(tails <= C.STATIC_INTEGRAL_TOLERANCE, axis=0)
-        first = int(np.argmax(ok)) if ok.any() else order.size
-        need[order[:first]] = True
-    summed[candidates[need]] = True
-    return summed
+    w = None if weights is None else np.abs(np.asarray(weights, dtype=float) * np.ones_like(beta))
+    out = []
+    for outputs in output_sets:
+        need = np.zeros(candidates.size, dtype=bool)
+        if not outputs:
+            pass
+        elif w is None:
+            for name in outputs:
+                value = np.abs(base[name][at])
+                change = np.abs(scaled[name] - base[name][at])
+                counted = value >= C.NEGLIGIBLE_FORCE * np.abs(base[name]).max()
+                need |= counted & (change > C.STATIC_ROW_TOLERANCE * value)
+        else:
+            shares = []
+            for name in outputs:
+                norm = float(np.sum(np.abs(base[name]) * w))
+                change = np.abs(scaled[name] - base[name][at]) * w[candidates]
+                shares.append(change / norm if norm > 0 else np.zeros_like(change))
+            shares = np.array(shares)  # (outputs, candidates)
+            order = np.argsort(-shares.max(axis=0))
+            # the static rows are the tail of this order: the shortest tail whose every output's share is small
+            tails = np.cumsum(shares[:, order[::-1]], axis=1)[:, ::-1]  # tails[:, i]: rows order[i:] static
+            ok = np.all(tails <= C.STATIC_INTEGRAL_TOLERANCE, axis=0)
+            first = int(np.argmax(ok)) if ok.any() else order.size
+            need[order[:first]] = True
+        summed = core.copy()
+        summed[candidates[need]] = True
+        out.append(summed)
+    return out
+
+
+def _grid_rows(track, ground, beta, omega, weights, interface=True):
+    """The rows of an integral over beta (quadrature ``weights``) that :func:`moving_load` and
+    :func:`moving_loads` sum in full: ``(for the rail, for the interface)``. The rail's are chosen for the
+    rail alone, so that the rail does not depend on whether the interface is wanted; the interface's add
+    those it needs (:func:`summed_rows`)."""
+    if ground is None:
+        return None, None
+    if not interface:
+        rail = summed_rows(track, ground, beta, omega, weights=weights, outputs=("rail",))
+        return rail, rail
+    rail, both = _selections(track, ground, beta, omega, [("rail",), ("rail", "interface")], weights=weights)
+    return rail, rail | both
+
+
+def _grid_receptance(track, ground, beta, omega, table, rail_rows, interface_rows):
+    """Rail and interface at the rows of an integral: each from its own summed rows (:func:`_grid_rows`);
+    the rows only the interface needs are solved again for it."""
+    if ground is None:
+        return wavenumber_receptance(track, None, beta, omega)
+    got = dict(_receptance(track, ground, beta, omega, table, rail_rows))
+    extra = np.flatnonzero(interface_rows & ~rail_rows)
+    if extra.size:
+        more = _receptance(track, ground, beta[extra], omega[extra], table, np.ones(extra.size, dtype=bool))
+        got["interface"] = got["interface"].copy()
+        got["interface"][extra] = more["interface"]
+    return got
 
 
 def _coupled(track, ground, k, beta, omega, half_width=None, table=None, refinement=1.0, summed=None):
@@ -813,10 +854,11 @@ def _to_space(values, beta, weights, x):
 
 
 def table_coverage(track, ground, speed, *, load_frequency=0.0, x_extent=40.0, wavenumbers=None, transfer=False,
-                   depth=0.0) -> list:
+                   depth=0.0, outputs=OUTPUTS) -> list:
     """The ground-table ranges ``(k_min, k_max, v_max)`` that :func:`moving_load` (and, with ``transfer``,
     :func:`ground_response` at ``depth``) visit for these speeds and load frequencies, one per
-    (speed, load frequency), for :func:`tgvkit.coupling.table_for`."""
+    (speed, load frequency), for :func:`tgvkit.coupling.table_for`; the rows summed for ``outputs``
+    (:func:`summed_rows`: ``("rail",)`` for the wheel-rail forces)."""
     _check(track, ground)
     if ground is None:
         raise ValueError("table_coverage needs a Ground (a rigid foundation has no ground to tabulate)")
@@ -830,7 +872,7 @@ def table_coverage(track, ground, speed, *, load_frequency=0.0, x_extent=40.0, w
             beta, weights = (wavenumbers if wavenumbers is not None
                              else default_wavenumbers(track, ground, c, f, x_extent=x_extent))
             ranges.append(_table_range(track, ground, beta, 2 * np.pi * f - beta * c, weights,
-                                       transfer=transfer, depth=depth))
+                                       transfer=transfer, depth=depth, outputs=outputs))
     return ranges
 
 
@@ -862,14 +904,15 @@ def ground_table(track, ground, speed, *, load_frequency=0.0, x_extent=40.0, wav
 
 
 def _table_range(track, ground, beta, omega, weights, *, transfer=False, depth=0.0, refinement=1.0,
-                 outputs=OUTPUTS):
+                 outputs=OUTPUTS, summed=None):
     """The ground-table coverage of one beta grid with these quadrature ``weights`` (or one step)
     (:func:`tgvkit.coupling.coverage`): the strip integrals of the rows that need more than their static
     part (:func:`summed_rows`), and with ``transfer`` the transfer to the ground."""
     step = float(np.max(weights))
     # (rocking has no closed-form static part: every row is summed)
-    static_only = None if strip_load(track) == "rocking" else ~summed_rows(track, ground, beta, omega,
-                                                                           weights=weights, outputs=outputs)
+    if summed is None and strip_load(track) != "rocking":
+        summed = summed_rows(track, ground, beta, omega, weights=weights, outputs=outputs)
+    static_only = None if strip_load(track) == "rocking" else ~summed
     reach = None
     if transfer:
         reach = float(coupling.gamma_reach(ground, beta, omega, track.half_width, depth=depth,
@@ -952,8 +995,7 @@ def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers
                           else default_wavenumbers(track, ground, c, f, x_extent=extent, graded=ground is not None))
             phase_memory(beta.size)
             omega = 2 * np.pi * f - beta * c
-            rec = wavenumber_receptance(track, ground, beta, omega, table=table, weights=step,
-                                        outputs=("rail", "interface"))
+            rec = _grid_receptance(track, ground, beta, omega, table, *_grid_rows(track, ground, beta, omega, step))
             rail[i] = _to_space(rec["rail"], beta, step, xs)
             inter[i] = _to_space(rec["interface"], beta, step, xs)
     coords = {"speed": coord("speed", speeds), "x": coord("x", xs)}
@@ -975,7 +1017,7 @@ MOVING_LOADS_CHUNK = 50_000
 
 
 def moving_loads(track, ground, speed, load_frequency, *, x=None, method="auto", table=None,
-                 x_extent=None) -> xr.Dataset:
+                 x_extent=None, outputs=("rail", "interface")) -> xr.Dataset:
     """:func:`moving_load` at several load frequencies and one speed, their wavenumber rows solved in one pass.
 
     Each load frequency keeps its own default grid (:func:`default_wavenumbers`
@@ -999,16 +1041,24 @@ def moving_loads(track, ground, speed, load_frequency, *, x=None, method="auto",
         The extent the grids resolve [m] (default: the largest ``|x|``); a
         larger one gives the grids of a call at farther positions, so that
         positions added later agree with those computed before.
+    outputs : tuple of str
+        ``("rail", "interface")`` or ``("rail",)``: the variables returned. On a ground the interface
+        needs the ground's dynamics at more rows than the rail (:func:`summed_rows`); the rail is the
+        same either way (its rows are chosen for it alone), and without the interface those rows are
+        not solved (the wheel-rail forces need the rail only).
 
     Returns
     -------
     xarray.Dataset
-        ``rail`` and ``interface``, complex [m N-1], dims (``excitation_frequency``, ``x``): the load
+        ``rail`` and ``interface`` (``outputs``), complex [m N-1], dims (``excitation_frequency``, ``x``): the load
         frequencies are the coordinate's values (the fixed coordinate name for a frequency of excitation,
         docs/model.md).
     """
     _check(track, ground)
-    keep = ("rail", "interface")
+    outputs = (outputs,) if isinstance(outputs, str) else tuple(outputs)
+    if outputs not in (("rail", "interface"), ("rail",)):
+        raise ValueError(f"moving_loads.outputs must be ('rail', 'interface') or ('rail',); got {outputs!r}")
+    interface = "interface" in outputs
     c = _validate.positive("moving_loads", "speed", speed, allow_zero=True)
     freqs = _validate.frequencies("moving_loads.load_frequency", load_frequency)
     xs = np.arange(-160, 161) * 0.25 if x is None else _validate.array("moving_loads.x", x)
@@ -1026,25 +1076,27 @@ def moving_loads(track, ground, speed, load_frequency, *, x=None, method="auto",
     _validate.memory("moving_loads", f"the track's response on {n_rows} wavenumber rows", 64.0 * n_rows)
     for f in np.unique(freqs):
         _warn_real_poles("moving_loads", track, ground, [c], f)
+    # (each frequency's integrals decide which of its rows need the ground's dynamics)
+    selections = [_grid_rows(track, ground, beta, 2 * np.pi * f - beta * c, weights, interface)
+                  for f, (beta, weights) in zip(freqs, grids)]
     if ground is not None and table is None and (method == "tabulated" or (method == "auto" and freqs.size > 2)):
         with _warnings_once():
             table = coupling.table_for(ground, *[_table_range(track, ground, beta, 2 * np.pi * f - beta * c,
-                                                              weights, outputs=keep)
-                                                 for f, (beta, weights) in zip(freqs, grids)])
+                                                              weights, summed=chosen[1])
+                                                 for f, (beta, weights), chosen in zip(freqs, grids, selections)])
     if method == "direct":
         table = None
     beta_all = np.concatenate([g[0] for g in grids])
     omega_all = np.concatenate([2 * np.pi * f - g[0] * c for f, g in zip(freqs, grids)])
     rec = {"rail": np.empty(n_rows, dtype=complex), "interface": np.empty(n_rows, dtype=complex)}
     with _warnings_once():
-        # (each frequency's integrals decide which of its rows need the ground's dynamics)
-        summed = None if ground is None else np.concatenate([
-            summed_rows(track, ground, beta, 2 * np.pi * f - beta * c, weights=weights, outputs=keep)
-            for f, (beta, weights) in zip(freqs, grids)])
+        rail_rows = None if ground is None else np.concatenate([chosen[0] for chosen in selections])
+        inter_rows = None if ground is None else np.concatenate([chosen[1] for chosen in selections])
         for start in range(0, n_rows, MOVING_LOADS_CHUNK):
             part = slice(start, start + MOVING_LOADS_CHUNK)
-            got = _receptance(track, ground, beta_all[part], omega_all[part], table,
-                              None if summed is None else summed[part])
+            got = _grid_receptance(track, ground, beta_all[part], omega_all[part], table,
+                                   None if ground is None else rail_rows[part],
+                                   None if ground is None else inter_rows[part])
             rec["rail"][part], rec["interface"][part] = got["rail"], got["interface"]
     rail = np.empty((freqs.size, xs.size), dtype=complex)
     inter = np.empty_like(rail)
@@ -1060,7 +1112,7 @@ def moving_loads(track, ground, speed, load_frequency, *, x=None, method="auto",
          "interface": (("excitation_frequency", "x"), inter, {"units": units,
                                                               "long_name": f"track-ground interface {what}"})},
         coords={"excitation_frequency": coord("excitation_frequency", freqs), "x": coord("x", xs)},
-    )
+    )[list(outputs)]
     ds.attrs["method"] = "tabulated" if table is not None else "direct"
     ds = stamp(ds, track=track, ground=ground if ground is not None else "rigid", speed=c)
     return coupling.note_floor(ds, ground)

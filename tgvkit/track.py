@@ -922,7 +922,7 @@ def _table_range(track, ground, beta, omega, weights, *, transfer=False, depth=0
 
 
 def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers=None, method="auto",
-                table=None) -> xr.Dataset:
+                table=None, outputs=("rail", "interface")) -> xr.Dataset:
     """Rail and interface displacement due to a unit load moving along the rail, in the moving frame.
 
     A load ``exp(i Omega t)`` (``load_frequency`` = Omega / 2 pi; 0 for a
@@ -952,14 +952,22 @@ def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers
         tabulates for more than two speeds.
     table : GroundTable, optional
         A table to use (implies ``"tabulated"``), e.g. one shared by several calls.
+    outputs : tuple of str
+        ``("rail", "interface")`` or ``("rail",)``, as for :func:`moving_loads`: on a ground the
+        interface needs the ground's dynamic compliance at more rows than the rail (all of them for a
+        load faster than the top layer's shear wave), and the rail alone costs less; the rail is the same
+        either way.
 
     Returns
     -------
     xarray.Dataset
-        ``rail`` and ``interface``, complex, dims (``speed``, ``x``) (``x``
+        ``rail`` and ``interface`` (``outputs``), complex, dims (``speed``, ``x``) (``x``
         alone for a scalar speed).
     """
     _check(track, ground)
+    outputs = (outputs,) if isinstance(outputs, str) else tuple(outputs)
+    if outputs not in (("rail", "interface"), ("rail",)):
+        raise ValueError(f"moving_load.outputs must be ('rail', 'interface') or ('rail',); got {outputs!r}")
     speeds = _speeds("moving_load", speed)
     f = _validate.single("moving_load", "load_frequency", load_frequency)
     xs = np.arange(-160, 161) * 0.25 if x is None else _validate.array("moving_load.x", x)
@@ -995,7 +1003,8 @@ def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers
                           else default_wavenumbers(track, ground, c, f, x_extent=extent, graded=ground is not None))
             phase_memory(beta.size)
             omega = 2 * np.pi * f - beta * c
-            rec = _grid_receptance(track, ground, beta, omega, table, *_grid_rows(track, ground, beta, omega, step))
+            rec = _grid_receptance(track, ground, beta, omega, table,
+                                   *_grid_rows(track, ground, beta, omega, step, "interface" in outputs))
             rail[i] = _to_space(rec["rail"], beta, step, xs)
             inter[i] = _to_space(rec["interface"], beta, step, xs)
     coords = {"speed": coord("speed", speeds), "x": coord("x", xs)}
@@ -1004,7 +1013,7 @@ def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers
         {"rail": (("speed", "x"), rail, {"units": units, "long_name": f"rail {what}"}),
          "interface": (("speed", "x"), inter, {"units": units, "long_name": f"track-ground interface {what}"})},
         coords=coords,
-    )
+    )[list(outputs)]
     if np.ndim(speed) == 0:
         ds = ds.isel(speed=0)
     ds.attrs["method"] = "tabulated" if table is not None else "direct"

@@ -247,11 +247,12 @@ def test_the_damping_sign_jump_lies_on_a_cell_edge(track):
     x = np.array([-2.0, 0.0, 2.0])
     beta, weights = tg.track.default_wavenumbers(track, None, 60.0, 5.0, x_extent=2.0)
     jump = 2 * np.pi * 5.0 / 60.0
-    edges = np.concatenate([[beta[0] - weights[0] / 2], beta + weights / 2])
-    assert np.min(np.abs(beta - jump)) > 0  # no node on the jump
+    # the nodes on either side of the jump are the midpoints of cells that end there: as far from it as the
+    # cells' widths make them, with as much weight below it as the cells below hold
+    below, above = beta[beta < jump].max(), beta[beta > jump].min()
+    assert jump - below < weights[beta < jump][-1] and above - jump < weights[beta > jump][0]
     got = tg.track.moving_load(track, None, 60.0, load_frequency=5.0, x=x)["rail"].values
     np.testing.assert_allclose(got, rigid_reference(track, 60.0, 5.0, x), rtol=1e-3)
-    assert edges.size == beta.size + 1
 
 
 @pytest.mark.parametrize("track", [TRACK, LATERAL], ids=["ballasted", "lateral"])

@@ -55,7 +55,8 @@ from .params import BallastedTrack, EmbankmentTrack, Ground, LateralTrack, SlabT
 __all__ = ["dynamic_stiffness", "wavenumber_receptance", "receptance", "moving_load", "moving_loads", "midpoint_grid", "ground_response", "ground_table",
            "train_ground_response", "wavenumber_ground_response", "table_coverage", "strip_load", "decoupled_wavenumber", "progress",
            "critical_speed", "crossing", "rail_deflection", "dispersion", "free_wavenumbers",
-           "winkler_critical_speed", "embankment_stiffness", "default_wavenumbers", "support_loss_factor"]
+           "winkler_critical_speed", "embankment_stiffness", "default_wavenumbers", "support_loss_factor",
+           "track_poles", "summed_rows"]
 
 TRACKS = (BallastedTrack, SlabTrack, EmbankmentTrack, LateralTrack, TorsionalTrack)
 
@@ -175,7 +176,12 @@ def decoupled_wavenumber(track) -> float:
     return (100 * t.pad_stiffness / t.rail_bending_stiffness) ** 0.25
 
 
-def wavenumber_receptance(track, ground, beta, omega, *, half_width=None, table=None, refinement=1.0) -> dict:
+#: the outputs of :func:`wavenumber_receptance` on a ground
+OUTPUTS = ("rail", "interface", "ground_force")
+
+
+def wavenumber_receptance(track, ground, beta, omega, *, half_width=None, table=None, refinement=1.0,
+                          weights=None, outputs=OUTPUTS) -> dict:
     """Fourier-transformed rail and interface displacement per unit rail load [m2 N-1].
 
     ``{"rail": array, "interface": array}`` for paired ``beta``, ``omega``: the
@@ -185,6 +191,18 @@ def wavenumber_receptance(track, ground, beta, omega, *, half_width=None, table=
     track puts on the ground [m-1 per unit rail load]. With a
     :class:`tgvkit.ground.GroundTable` the ground's flexibility is
     interpolated from it instead of evaluated.
+
+    The strip compliance is summed in full (:func:`tgvkit.coupling.strip_integral`) at every
+    ``|beta| <= decoupled_wavenumber(track)`` and beyond wherever the ground's dynamics still matter
+    for ``outputs``: a row keeps only the closed-form static part where the estimate of what that
+    changes (:func:`tgvkit.coupling.static_error`, propagated through the track's solve) is below
+    :data:`tgvkit.constants.STATIC_ROW_TOLERANCE` of each of its outputs, or, with ``weights`` (the rows
+    are the nodes of an integral over beta with these weights), below
+    :data:`tgvkit.constants.STATIC_INTEGRAL_TOLERANCE` of the integral of each output's magnitude, all such
+    rows together. Beyond the decoupled wavenumber the rail hardly feels the ground, but the interface and
+    the force on the ground do wherever a surface wave's wavenumber lies there (above about 60 Hz on a
+    ground with a shear wave speed of 150 m/s) or the top layer is thin. A given ``table`` that does not
+    cover the rows summed beyond the decoupled wavenumber leaves them to direct evaluation.
     """
     beta = np.asarray(beta, dtype=float)
     omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
@@ -197,18 +215,165 @@ def wavenumber_receptance(track, ground, beta, omega, *, half_width=None, table=
         rhs[:, 0] = 1.0
         sol = np.linalg.solve(sub, rhs[..., None])[..., 0]
         return {"rail": sol[:, 0], "interface": np.zeros(beta.size, dtype=complex)}
-    sol, h = _coupled(track, ground, k, beta, omega, half_width, table, refinement)
+    b = track.half_width if half_width is None else half_width
+    summed = summed_rows(track, ground, beta, omega, half_width=b, weights=weights, outputs=outputs, stiffness=k)
+    return _receptance(track, ground, beta, omega, table, summed, half_width=b, refinement=refinement, stiffness=k)
+
+
+def _receptance(track, ground, beta, omega, table, summed, *, half_width=None, refinement=1.0, stiffness=None):
+    """:func:`wavenumber_receptance` on a ground with the rows ``summed`` (:func:`summed_rows`) given."""
+    if ground is None:
+        return wavenumber_receptance(track, None, beta, omega)
+    k = dynamic_stiffness(track, beta, omega)[0] if stiffness is None else stiffness
+    n = k.shape[0]
+    sol, h = _coupled(track, ground, k, beta, omega, half_width, table, refinement, summed=summed)
     # the force per unit length the track puts on the ground (per unit rail load)
     force = np.where(np.isfinite(h), sol[:, n - 1] / np.where(h == 0, 1.0, h), 0.0)
     return {"rail": sol[:, 0], "interface": sol[:, n - 1], "ground_force": force}
 
 
-def _coupled(track, ground, k, beta, omega, half_width=None, table=None, refinement=1.0):
-    """Solve the track stiffness ``k`` plus the ground at the interface for a unit rail load: (solution, H)."""
+def _solve(k, h):
+    """The track's stiffness ``k`` (n, n, rows) with ``1 / h`` at the interface, for a unit rail load."""
     n = k.shape[0]
-    h = coupling.strip_integral(ground, beta, omega, track.half_width if half_width is None else half_width,
-                                load=strip_load(track), static_only=np.abs(beta) > decoupled_wavenumber(track),
-                                table=table, refinement=refinement)
+    k = k.copy()
+    with np.errstate(divide="ignore"):
+        k[n - 1, n - 1] += np.where(np.isfinite(h), 1.0 / h, 0.0)
+    rhs = np.zeros((h.size, n, 1), dtype=complex)
+    rhs[:, 0, 0] = 1.0
+    sol = np.linalg.solve(np.moveaxis(k, -1, 0), rhs)[..., 0]
+    force = np.where(np.isfinite(h), sol[:, n - 1] / np.where(h == 0, 1.0, h), 0.0)
+    return {"rail": sol[:, 0], "interface": sol[:, n - 1], "ground_force": force}
+
+
+def summed_rows(track, ground, beta, omega, *, half_width=None, weights=None, outputs=OUTPUTS,
+                stiffness=None) -> np.ndarray:
+    """The rows whose strip compliance :func:`wavenumber_receptance` sums in full (the others keep its
+    closed-form static part): a boolean array.
+
+    Every row with ``|beta| <= decoupled_wavenumber(track)`` and every row beyond where the static part
+    would change one of ``outputs`` (of ``"rail"``, ``"interface"``, ``"ground_force"``) by more than the
+    tolerance: the change is that of the solution when the static compliance is scaled by
+    ``1 + static_error`` (:func:`tgvkit.coupling.static_error`), measured per row against
+    :data:`tgvkit.constants.STATIC_ROW_TOLERANCE` of the row's own value (rows whose value is below
+    :data:`tgvkit.constants.NEGLIGIBLE_FORCE` of the largest are not counted), or with ``weights``, for
+    all the static rows together, against :data:`tgvkit.constants.STATIC_INTEGRAL_TOLERANCE` of the
+    weighted sum of the output's magnitude. The rocking load has no closed-form static part: all rows.
+    """
+    return _selections(track, ground, beta, omega, [tuple(outputs)], half_width=half_width, weights=weights,
+                       stiffness=stiffness)[0]
+
+
+def _selections(track, ground, beta, omega, output_sets, *, half_width=None, weights=None, stiffness=None):
+    """:func:`summed_rows` for each set of outputs in ``output_sets``, from one pair of solves."""
+    beta = np.asarray(beta, dtype=float)
+    omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
+    load = strip_load(track)
+    core = np.abs(beta) <= decoupled_wavenumber(track)
+    for outputs in output_sets:
+        unknown = [name for name in outputs if name not in OUTPUTS]
+        if unknown:
+            raise ValueError(f"outputs must be among {OUTPUTS}; got {unknown!r}")
+    if load == "rocking":
+        return [np.ones(beta.size, dtype=bool) for _ in output_sets]
+    candidates = np.flatnonzero(~core)
+    if not candidates.size or not any(output_sets):
+        return [core.copy() for _ in output_sets]
+    b = track.half_width if half_width is None else float(half_width)
+    k = dynamic_stiffness(track, beta, omega)[0] if stiffness is None else stiffness
+    rows = np.arange(beta.size) if weights is not None else candidates
+    static = coupling.strip_integral(ground, beta[rows], omega[rows], b, load=load,
+                                     static_only=np.ones(rows.size, dtype=bool))
+    base = _solve(k[..., rows], static)
+    at = np.searchsorted(rows, candidates)
+    error = coupling.static_error(ground, beta[candidates], omega[candidates], b, load=load)
+    scaled = _solve(k[..., candidates], static[at] * (1.0 + error))
+    w = None if weights is None else np.abs(np.asarray(weights, dtype=float) * np.ones_like(beta))
+    out = []
+    for outputs in output_sets:
+        need = np.zeros(candidates.size, dtype=bool)
+        if not outputs:
+            pass
+        elif w is None:
+            for name in outputs:
+                value = np.abs(base[name][at])
+                change = np.abs(scaled[name] - base[name][at])
+                counted = value >= C.NEGLIGIBLE_FORCE * np.abs(base[name]).max()
+                need |= counted & (change > C.STATIC_ROW_TOLERANCE * value)
+        else:
+            shares = []
+            for name in outputs:
+                norm = float(np.sum(np.abs(base[name]) * w))
+                change = np.abs(scaled[name] - base[name][at]) * w[candidates]
+                shares.append(change / norm if norm > 0 else np.zeros_like(change))
+            shares = np.array(shares)  # (outputs, candidates)
+            order = np.argsort(-shares.max(axis=0))
+            # the static rows are the tail of this order: the shortest tail whose every output's share is small
+            tails = np.cumsum(shares[:, order[::-1]], axis=1)[:, ::-1]  # tails[:, i]: rows order[i:] static
+            ok = np.all(tails <= C.STATIC_INTEGRAL_TOLERANCE, axis=0)
+            first = int(np.argmax(ok)) if ok.any() else order.size
+            need[order[:first]] = True
+        summed = core.copy()
+        summed[candidates[need]] = True
+        out.append(summed)
+    return out
+
+
+def _grid_rows(track, ground, beta, omega, weights, interface=True):
+    """The rows of an integral over beta (quadrature ``weights``) that :func:`moving_load` and
+    :func:`moving_loads` sum in full: ``(for the rail, for the interface)``. The rail's are chosen for the
+    rail alone, so that the rail does not depend on whether the interface is wanted; the interface's add
+    those it needs (:func:`summed_rows`)."""
+    if ground is None:
+        return None, None
+    if not interface:
+        rail = summed_rows(track, ground, beta, omega, weights=weights, outputs=("rail",))
+        return rail, rail
+    rail, both = _selections(track, ground, beta, omega, [("rail",), ("rail", "interface")], weights=weights)
+    return rail, rail | both
+
+
+def _grid_receptance(track, ground, beta, omega, table, rail_rows, interface_rows):
+    """Rail and interface at the rows of an integral: each from its own summed rows (:func:`_grid_rows`);
+    the rows only the interface needs are solved again for it."""
+    if ground is None:
+        return wavenumber_receptance(track, None, beta, omega)
+    got = dict(_receptance(track, ground, beta, omega, table, rail_rows))
+    extra = np.flatnonzero(interface_rows & ~rail_rows)
+    if extra.size:
+        more = _receptance(track, ground, beta[extra], omega[extra], table, np.ones(extra.size, dtype=bool))
+        got["interface"] = got["interface"].copy()
+        got["interface"][extra] = more["interface"]
+    return got
+
+
+def _coupled(track, ground, k, beta, omega, half_width=None, table=None, refinement=1.0, summed=None):
+    """Solve the track stiffness ``k`` plus the ground at the interface for a unit rail load: (solution, H).
+
+    ``summed``: the rows whose strip compliance is summed in full (default: ``|beta|`` up to the
+    decoupled wavenumber); a given ``table`` must cover those up to the decoupled wavenumber, and the
+    others it does not cover are evaluated directly."""
+    n = k.shape[0]
+    b = track.half_width if half_width is None else half_width
+    load = strip_load(track)
+    core = np.abs(beta) <= decoupled_wavenumber(track)
+    if summed is None:
+        summed = core
+    extra = summed & ~core
+    if table is None or not extra.any() or load == "rocking":
+        h = coupling.strip_integral(ground, beta, omega, b, load=load, static_only=~summed, table=table,
+                                    refinement=refinement)
+    else:
+        h = coupling.strip_integral(ground, beta, omega, b, load=load, static_only=~(summed & core), table=table,
+                                    refinement=refinement)
+        rows = np.flatnonzero(extra)
+        try:
+            part = coupling.strip_integral(ground, beta[rows], omega[rows], b, load=load, table=table,
+                                           refinement=refinement)
+        except ValueError as err:
+            if "covers" not in str(err) and "phase velocit" not in str(err):
+                raise
+            part = coupling.strip_integral(ground, beta[rows], omega[rows], b, load=load, refinement=refinement)
+        h[rows] = part
     with np.errstate(divide="ignore"):
         k[n - 1, n - 1] += np.where(np.isfinite(h), 1.0 / h, 0.0)
     rhs = np.zeros((beta.size, n, 1), dtype=complex)
@@ -284,26 +449,59 @@ def _given_grid(owner, ground, wavenumbers):
 
 def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_extent=40.0, n_max=32768,
                         refinement=1.0, graded=None):
-    """Symmetric midpoint wavenumber grid (beta [rad m-1], weights [rad m-1]) for the track integrals.
+    """Wavenumber nodes and weights (beta [rad m-1], weights [rad m-1]) for the track integrals.
 
-    The largest wavenumber is 20 times the track's ``(k/EI)^(1/4)`` (the
-    neglected tail of the rail receptance ~ 1/(EI beta^4) is then ~3e-5 of
-    the static deflection) and covers the ground's Rayleigh wavenumber
-    (Doppler-shifted); the step resolves ``x_extent`` (periodic images at 8
-    times it; on a ground at least 40 m and 4 times the layering's depth, up
-    to 160 m: see :data:`tgvkit.constants.GROUND_EXTENT_FLOOR`) and the damped
-    peaks of the integrand. With ``graded`` (default:
-    on a ground, for the ground's field) the cells
-    next to beta = 0 are graded geometrically down to 1e-9 of the step
-    (:data:`GRADED_CELLS` cells each side, midpoints in ln beta): the
-    integrand of a load on a half-space is logarithmic there (a static line
-    load), and the plain midpoint rule's error on it, the 1/L images of the
-    field's slow tail (about 2 ln 2 y / L of the field at offset y for a grid
-    of period L), is removed at the cost of a few rows. ``weights`` holds
-    each point's cell width (the step, away from 0). ``refinement`` r divides
-    the step by r and extends the grid r times.
+    A midpoint rule, uniform away from the integrand's peaks and refined at each of them:
+
+    - the largest wavenumber is 20 times the larger of the track's ``(k/EI)^(1/4)`` and the rail's free
+      bending wavenumber at the load frequency, ``(m_R Omega^2 / EI)^(1/4)`` (the neglected tail of the
+      rail receptance ~ 1/(EI beta^4) is then ~3e-5 of the response), and covers the ground's Rayleigh
+      wavenumber (Doppler-shifted);
+    - the step resolves ``x_extent`` (periodic images at 8 times it; on a ground at least 40 m and 4 times
+      the layering's depth, up to 160 m: see :data:`tgvkit.constants.GROUND_EXTENT_FLOOR`) and, for harmonic
+      loads and near a critical speed, the track's damped peaks at the scale of ``(k/EI)^(1/4)`` (and the
+      ground's);
+    - the narrow peaks of the track's own waves, the poles of its receptance on a rigid foundation
+      (:func:`track_poles`: the roots of ``det K(beta, Omega - beta c)``, with every element's damping,
+      rail, pads, ballast, embankment and dashpots alike) that lie within :data:`POLE_REFINE_STEPS` steps of
+      the real axis, are resolved by a smooth map of the grid: the midpoint rule in
+      ``u(beta) = beta / step + sum_p (N / pi) arctan((beta - Re beta_p) / Im beta_p)``, which puts
+      :data:`POLE_POINTS` nodes across each pole's Lorentzian and leaves the grid uniform (and its
+      periodic images where they were) away from it; the weights are ``du / u'(beta)``;
+    - a hysteretic integrand jumps where ``omega = Omega - beta c`` changes sign (``beta = Omega / c``; at
+      0 for a constant load): a cell edge lies there, and the three cells next to it on each side carry the
+      end corrections of the midpoint rule (weights 26/24, 21/24, 25/24 of their own), which remove the
+      error ``h^2 / 24 [g']`` that the jump leaves (``g = alpha exp(i beta x)``: it grows with ``x``).
+
+    With ``graded`` (default: on a ground, for the ground's field) the cells next to beta = 0 are graded
+    geometrically down to 1e-9 of the step (:data:`GRADED_CELLS` cells each side, midpoints in ln beta): the
+    integrand of a load on a half-space is logarithmic there (a static line load), and the plain midpoint
+    rule's error on it, the 1/L images of the field's slow tail (about 2 ln 2 y / L of the field at offset y
+    for a grid of period L), is removed at the cost of a few rows. ``weights`` holds each node's weight (the
+    step, away from 0 and from the poles). ``refinement`` r divides the step by r, extends the grid r times
+    and puts r times the nodes on each pole.
     """
     x_extent = _validate.positive("default_wavenumbers", "x_extent", x_extent)
+    n_max = _validate.count("default_wavenumbers", "n_max", n_max, minimum=1)
+    speed = _validate.positive("default_wavenumbers", "speed", speed, allow_zero=True)
+    load_frequency = _validate.single("default_wavenumbers", "load_frequency", load_frequency)
+    r = _validate.positive("default_wavenumbers", "refinement", refinement)
+    if graded is None:
+        graded = ground is not None
+    # (the module's constants are part of the key: a test or a study may change them)
+    constants = (GRADED_CELLS, GRADED_CELLS_PAST_BRANCH, GRADING, POLE_POINTS, CONE_POINTS, POLE_REFINE_STEPS,
+                 C.PERIOD_OVER_EXTENT, C.GROUND_EXTENT_FLOOR, C.LOSS_FACTOR_FLOOR_TABLE)
+    beta, weights, capped = _default_grid(track, ground, speed, load_frequency, x_extent, n_max, r, bool(graded),
+                                          constants)
+    if capped:
+        warnings.warn(capped, GridWarning, stacklevel=2)
+    return beta.copy(), weights.copy()
+
+
+@functools.lru_cache(maxsize=256)
+def _default_grid(track, ground, speed, load_frequency, x_extent, n_max, r, graded, constants):
+    """:func:`default_wavenumbers` for checked arguments (kept: a study asks for the same grids again),
+    with the text of the cap's warning (or None)."""
     if ground is not None:
         # the field under the track spreads over the layering and the track's length: with a period of 8 m
         # (moving_load at x = [0], extent 1 m) its periodic images biased w(0) by up to 1.6 %. The extent is at
@@ -312,14 +510,14 @@ def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_exten
         # images are 1e-3 of w(0) at an extent of 10 m, 2e-4 at 20 m, 2e-5 at 40 m, 2e-6 at 320 m
         depth = float(ground.interface_depths[-1]) if ground.layers else 0.0
         x_extent = max(x_extent, min(max(C.GROUND_EXTENT_FLOOR, 4.0 * depth), 4.0 * C.GROUND_EXTENT_FLOOR))
-    n_max = _validate.count("default_wavenumbers", "n_max", n_max, minimum=1)
-    speed = _validate.positive("default_wavenumbers", "speed", speed, allow_zero=True)
-    load_frequency = _validate.single("default_wavenumbers", "load_frequency", load_frequency)
     track = _equivalent(track)
     k_eff, m = _winkler_parameters(track)
     beta_track = (k_eff / track.rail_bending_stiffness) ** 0.25
-    beta_max = 20.0 * beta_track
     omega = 2 * np.pi * abs(load_frequency)
+    # the rail's free bending wave at the load frequency: at high frequency the rail rides on its pads
+    # alone and its waves are far beyond (k/EI)^(1/4) (9.9 rad/m at 5 kHz on the track of [TGV])
+    beta_free = (track.rail_mass * omega**2 / track.rail_bending_stiffness) ** 0.25
+    beta_max = 20.0 * max(beta_track, beta_free)
     # the damping of the track's bending-wave peak: that of its most lossy support element at the peak's
     # frequency (the load's, or beta_track c for a moving load), so that a viscous element gives the same
     # grid whatever frequency its loss factor is referred to
@@ -337,16 +535,15 @@ def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_exten
     if load_frequency != 0 or speed >= 0.5 * min(v_track, v_ground):
         eta = max(min(etas), C.LOSS_FACTOR_FLOOR_TABLE)
         step = min(step, eta * beta_track / 8)
-    r = _validate.positive("default_wavenumbers", "refinement", refinement)
     step, beta_max = step / r, beta_max * r
     n = int(np.ceil(beta_max / step))
+    capped = None
     if n > n_max:
-        warnings.warn(f"the track wavenumber grid would need {2 * n} points; capped at {2 * n_max} "
-                      f"(step {beta_max / n_max:.3g} rad/m)", GridWarning, stacklevel=3)
+        capped = (f"the track wavenumber grid would need {2 * n} points; capped at {2 * n_max} "
+                  f"(step {beta_max / n_max:.3g} rad/m)")
         n = n_max
         step = beta_max / n
-    if graded is None:
-        graded = ground is not None
+    beta_max = n * step
     cells = 0
     if graded:
         cells = GRADED_CELLS
@@ -358,7 +555,236 @@ def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_exten
             scale = omega / (ground.max_compression_wave_speed + speed)
             cells = int(np.clip(np.ceil(np.log2(max(step / scale, 1.0))) + GRADED_CELLS_PAST_BRANCH, 0,
                                 GRADED_CELLS))
-    return midpoint_grid(step, n, graded_cells=cells)
+    # the narrow peaks the uniform step does not resolve, and where omega changes sign
+    poles = [(p, POLE_POINTS) for p in track_poles(track, speed, load_frequency)]
+    if ground is not None:
+        poles += [(p, CONE_POINTS) for p in _ground_cones(ground, speed, load_frequency, beta_max)]
+    poles = [(p, r * n) for p, n in poles if abs(p.real) < beta_max and abs(p.imag) < POLE_REFINE_STEPS * step]
+    jump = 2 * np.pi * load_frequency / speed if speed > 0 else None
+    if jump is not None and abs(jump) < beta_max and (jump != 0 or not cells):
+        # nodes close to the jump, so that what the end corrections leave, ~ h^4 g^(3) with g^(3) ~ x^3 g and
+        # the scale of the track's poles, is small at every x (with the base step alone it left 1e-2 at
+        # x = 2 m, 5 Hz, 60 m/s, and for a constant load at 10 m/s 1.7 %; a graded grid has its own cells at 0)
+        poles.append((complex(jump, step), r * POLE_POINTS))
+    # a stationary load's integrand is even in beta, a constant load's even up to conjugation: their grids are
+    # symmetric (so that the mirrored rows share their strip integrals, tgvkit.coupling._mirrors)
+    beta, weights = _mapped_grid(step, beta_max, poles, jump=jump, graded_cells=cells,
+                                 symmetric=speed == 0 or load_frequency == 0)
+    beta.flags.writeable = weights.flags.writeable = False
+    return beta, weights, capped
+
+
+#: poles of the track's receptance within this many base steps of the real axis get nodes of their own
+#: (a Lorentzian of half-width w on a uniform grid of step h is off by about exp(-2 pi w / h): 3e-6 at 2 h)
+POLE_REFINE_STEPS = 2.0
+#: nodes across each such pole (the whole arctan map, half of them within its half-width): 48 keep the
+#: rail within 2e-4 of a converged sum at 20-5000 Hz (tests/test_trackgrid.py)
+POLE_POINTS = 48
+#: ... and across each of the ground's cones (:func:`_ground_cones`), whose rows cost a strip integral each
+CONE_POINTS = 32
+#: the end corrections of the midpoint rule next to an edge where the integrand jumps: the weights of the
+#: first three cells times (26, 21, 25) / 24 (from g'(edge) by the quadratic through their midpoints)
+END_CORRECTION = (26.0 / 24.0, 21.0 / 24.0, 25.0 / 24.0)
+
+
+def _mapped_grid(step, beta_max, poles, *, jump=None, graded_cells=0, symmetric=False):
+    """Nodes and weights of :func:`default_wavenumbers` on [-beta_max, beta_max]: the mapped midpoint rule of
+    ``u(beta) = beta / step + sum_p (N_p / pi) arctan((beta - Re p) / |Im p|)`` (``poles``: pairs (p, N_p))
+    on the intervals between
+    the edges -beta_max, 0, ``jump`` (where omega changes sign) and beta_max, each split into whole cells of
+    equal width in u; the cell next to 0 graded (``graded_cells``), and end corrections next to ``jump``
+    (and next to 0 for a jump there, ``jump == 0``, on an ungraded grid). ``symmetric``: the poles taken
+    with their mirror images and the grid made of its positive half and that half mirrored."""
+    if symmetric:
+        mirrored = [(complex(abs(p.real), abs(p.imag)), n) for p, n in poles]
+        poles = mirrored + [(complex(-p.real, p.imag), n) for p, n in mirrored if p.real != 0]
+    centres = np.array([p.real for p, _ in poles], dtype=float)
+    widths = np.array([max(abs(p.imag), 1e-3 * step) for p, _ in poles], dtype=float)
+    scale = np.array([n for _, n in poles], dtype=float) / np.pi
+    points = int(scale.max() * np.pi) if scale.size else 0
+
+    def u_of(beta):
+        beta = np.asarray(beta, dtype=float)
+        return beta / step + (scale * np.arctan((beta[..., None] - centres) / widths)).sum(axis=-1)
+
+    def density(beta):
+        beta = np.asarray(beta, dtype=float)
+        d = (beta[..., None] - centres) / widths
+        return 1.0 / step + (scale / widths / (1.0 + d * d)).sum(axis=-1)
+
+    # tabulate u on a grid that resolves every pole, then invert by interpolation and Newton's method
+    aux = [np.linspace(-beta_max, beta_max, int(2 * beta_max / step) + 2)]
+    theta = np.linspace(-0.5 * np.pi, 0.5 * np.pi, 4 * int(points) + 3)[1:-1]
+    aux += [c + w * np.tan(theta) for c, w in zip(centres, widths)]
+    aux = np.unique(np.clip(np.concatenate(aux), -beta_max, beta_max))
+    u_aux = u_of(aux)
+
+    def invert(u):
+        if not centres.size:
+            return np.asarray(u, dtype=float) * step  # (exactly the uniform grid of midpoint_grid)
+        beta = np.interp(u, u_aux, aux)
+        for _ in range(8):
+            change = (u_of(beta) - u) / density(beta)
+            beta = np.clip(beta - change, -beta_max, beta_max)
+            if np.abs(change).max() <= 1e-14 * beta_max:
+                break
+        return beta
+
+    edges = [-beta_max, 0.0, beta_max]
+    if jump is not None and jump != 0 and abs(jump) < beta_max:
+        edges.append(float(jump))
+    edges = np.unique(edges)
+    if symmetric:
+        edges = edges[edges >= 0]
+    nodes, weights = [], []
+    for a, b in zip(edges[:-1], edges[1:]):
+        ua, ub = float(u_of(a)), float(u_of(b))
+        n = max(int(np.ceil((ub - ua) * (1 - 1e-12))), 1)
+        du = (ub - ua) / n
+        if not centres.size and abs(du - 1.0) < 1e-9:
+            du = 1.0  # (whole steps: the nodes and weights of midpoint_grid, to the last bit)
+        beta = invert(ua + (np.arange(n) + 0.5) * du)
+        w = du / density(beta) if centres.size else np.full(n, du * step)
+        for edge, side in ((a, 1), (b, -1)):
+            corrected = jump is not None and edge == jump and (edge != 0 or not graded_cells)
+            if corrected and n >= 2 * len(END_CORRECTION):
+                # (from the end on the right: the grading below may have lengthened the arrays)
+                k = np.arange(len(END_CORRECTION)) if side > 0 else -1 - np.arange(len(END_CORRECTION))
+                w[k] *= END_CORRECTION
+            if edge == 0 and graded_cells:
+                # the cell next to 0, [0, e], split into cells of widths e GRADING^j (midpoints in ln beta)
+                k = 0 if side > 0 else n - 1
+                e = abs(float(invert(ua + du) if side > 0 else invert(ub - du)))
+                cut = e * GRADING ** np.arange(graded_cells + 1)
+                mids = np.concatenate([np.sqrt(cut[:-1] * cut[1:]), [cut[-1] / 2]])
+                cell = np.concatenate([cut[:-1] - cut[1:], [cut[-1]]])
+                # (ascending beta: reversed on the positive side)
+                mids, cell = (mids[::-1], cell[::-1]) if side > 0 else (-mids, cell)
+                beta = np.concatenate([beta[:k], mids, beta[k + 1:]])
+                w = np.concatenate([w[:k], cell, w[k + 1:]])
+        nodes.append(beta)
+        weights.append(w)
+    beta, weights = np.concatenate(nodes), np.concatenate(weights)
+    if symmetric:
+        beta, weights = np.concatenate([-beta[::-1], beta]), np.concatenate([weights[::-1], weights])
+    return beta, weights
+
+
+def track_poles(track, speed=0.0, load_frequency=0.0) -> np.ndarray:
+    """Poles [rad m-1] of the track's receptance on a rigid foundation under a moving harmonic load.
+
+    The roots in beta of ``det K(beta, Omega - beta c)`` (:func:`dynamic_stiffness` with the interface
+    fixed), a polynomial of degree up to 8 (4 from the rail's bending, 2 from each mass), with every
+    element's damping; for hysteretic damping, ``sign(omega)`` is fixed on each side of
+    ``beta = Omega / c`` and each side's roots are kept where they lie on that side (with a margin of
+    their distance from the real axis). Complex, sorted by real part. A :class:`tgvkit.SlabTrack`'s slab
+    does not move on a rigid foundation: the rail on its pads.
+    """
+    t = _equivalent(track)
+    c = _validate.positive("track_poles", "speed", speed, allow_zero=True)
+    big_omega = 2 * np.pi * _validate.single("track_poles", "load_frequency", load_frequency)
+    scale = (_winkler_parameters(t)[0] / t.rail_bending_stiffness) ** 0.25
+    out = []
+    if t.damping != "hysteretic":
+        signs = (1.0,)
+    else:
+        signs = (1.0, -1.0) if (c > 0 or big_omega == 0) else (np.sign(big_omega),)
+    for sign in signs:
+        det = _rigid_determinant(t, big_omega, c, sign, scale)
+        if not np.any(det):
+            continue
+        nz = np.flatnonzero(np.abs(det) > 1e-14 * np.abs(det).max())
+        det = det[: nz[-1] + 1]
+        if det.size < 2:
+            continue
+        roots = np.polynomial.polynomial.polyroots(det) * scale
+        if t.damping == "hysteretic" and c > 0:
+            # the side where sign(Omega - beta c) = sign
+            jump = big_omega / c
+            margin = 3 * np.abs(roots.imag)
+            roots = roots[(roots.real < jump + margin) if sign > 0 else (roots.real > jump - margin)]
+        elif t.damping == "hysteretic" and c == 0 and big_omega == 0:
+            roots = roots[:0]
+        out.append(roots)
+    roots = np.concatenate(out) if out else np.zeros(0, dtype=complex)
+    roots = roots[np.isfinite(roots)]
+    return roots[np.argsort(roots.real)]
+
+
+#: points of the scan in beta that brackets the cones of :func:`_ground_cones`
+CONE_SCAN = 4096
+
+
+def _ground_cones(ground, speed, load_frequency, beta_max) -> list:
+    """Where the strip compliance of a load ``exp(i Omega t)`` moving at ``speed`` peaks in beta: the
+    wavenumbers at which the load's Doppler-shifted frequency ``omega = Omega - beta c`` travels with a
+    surface-wave mode of the ground, ``|beta| c_m(|omega|) = |omega|``, and with the half-space's shear
+    wave (its branch point); for a constant load these are the cones of :func:`_cones`. Each as
+    ``beta + i eta |beta| / 2`` (the half-width of a mode of loss factor eta, the ground's smallest,
+    floored as the coupling floors it), from a scan of ``|beta| <= beta_max`` refined by linear
+    interpolation (the modes from :func:`_mode_curves`, 0.05-500 Hz)."""
+    if ground.rigid_base:
+        return []
+    from .coupling import damped
+
+    eta = damped(ground).min_loss_factor
+    lnf, modes = _mode_curves(ground)
+    beta = np.linspace(-beta_max, beta_max, CONE_SCAN)
+    omega = 2 * np.pi * load_frequency - beta * speed
+    f = np.abs(omega) / (2 * np.pi)
+    inside = (f >= 0.05) & (f <= 500.0)
+    lnf_b = np.log(np.where(inside, f, 1.0))
+    speeds = [np.where(inside, np.interp(lnf_b, lnf, np.where(np.isfinite(c), c, -1.0), left=-1.0, right=-1.0),
+                       -1.0) for c in modes.T]
+    speeds.append(np.where(inside, ground.base.shear_wave_speed, -1.0))
+    found = []
+    for c_m in speeds:
+        ok = c_m > 0
+        g = np.abs(beta) * c_m - np.abs(omega)
+        i = np.flatnonzero(ok[:-1] & ok[1:] & (g[:-1] * g[1:] < 0))
+        for j in i:
+            b = beta[j] + (beta[j + 1] - beta[j]) * g[j] / (g[j] - g[j + 1])
+            found.append(complex(b, 0.5 * eta * abs(b)))
+    return found
+
+
+def _rigid_determinant(t, big_omega, c, sign, scale):
+    """Coefficients (ascending powers of z = beta / scale) of det K(beta, Omega - beta c) on a rigid
+    foundation, ``sign`` the sign of omega for hysteretic damping."""
+    P = np.polynomial.polynomial
+    w = np.array([big_omega, -c * scale], dtype=complex)  # omega as a polynomial in z
+    w2 = P.polymul(w, w)
+
+    def factor(eta):
+        if t.damping == "hysteretic":
+            return np.array([1.0 + 1j * eta * sign])
+        w_ref = 2 * np.pi * t.reference_frequency
+        return np.array([1.0, 0.0]) + 1j * eta * w / w_ref
+
+    def add(*polys):
+        out = np.zeros(max(len(p) for p in polys), dtype=complex)
+        for p in polys:
+            out[: len(p)] += p
+        return out
+
+    z4 = np.array([0, 0, 0, 0, scale**4], dtype=complex)
+    rail = add(P.polymul(t.rail_bending_stiffness * factor(t.rail_loss_factor), z4), -t.rail_mass * w2)
+    pad = add(t.pad_stiffness * factor(t.pad_loss_factor), 1j * t.pad_damping * w)
+    if isinstance(t, SlabTrack):
+        return add(rail, pad)
+    ballast = add(t.ballast_stiffness * factor(t.ballast_loss_factor), 1j * t.ballast_damping * w)
+    k00 = add(rail, pad)
+    k01 = -pad
+    k11 = add(pad, -t.sleeper_mass * w2, ballast, -t.ballast_mass / 3 * w2)
+    if not isinstance(t, EmbankmentTrack):
+        return add(P.polymul(k00, k11), -P.polymul(k01, k01))
+    emb = embankment_stiffness(t) * factor(t.embankment_loss_factor)
+    me = t.embankment_density * t.embankment_height * (t.embankment_top_half_width + t.half_width)
+    k12 = add(-ballast, -t.ballast_mass / 6 * w2)
+    k22 = add(ballast, -t.ballast_mass / 3 * w2, emb, -me / 3 * w2)
+    # det [[k00, k01, 0], [k01, k11, k12], [0, k12, k22]]
+    return add(P.polymul(k00, add(P.polymul(k11, k22), -P.polymul(k12, k12))),
+               -P.polymul(P.polymul(k01, k01), k22))
 
 
 def midpoint_grid(step: float, n: int, *, graded_cells: int = 0) -> tuple:
@@ -428,10 +854,11 @@ def _to_space(values, beta, weights, x):
 
 
 def table_coverage(track, ground, speed, *, load_frequency=0.0, x_extent=40.0, wavenumbers=None, transfer=False,
-                   depth=0.0) -> list:
+                   depth=0.0, outputs=OUTPUTS) -> list:
     """The ground-table ranges ``(k_min, k_max, v_max)`` that :func:`moving_load` (and, with ``transfer``,
     :func:`ground_response` at ``depth``) visit for these speeds and load frequencies, one per
-    (speed, load frequency), for :func:`tgvkit.coupling.table_for`."""
+    (speed, load frequency), for :func:`tgvkit.coupling.table_for`; the rows summed for ``outputs``
+    (:func:`summed_rows`: ``("rail",)`` for the wheel-rail forces)."""
     _check(track, ground)
     if ground is None:
         raise ValueError("table_coverage needs a Ground (a rigid foundation has no ground to tabulate)")
@@ -444,8 +871,8 @@ def table_coverage(track, ground, speed, *, load_frequency=0.0, x_extent=40.0, w
         for f in freqs:
             beta, weights = (wavenumbers if wavenumbers is not None
                              else default_wavenumbers(track, ground, c, f, x_extent=x_extent))
-            ranges.append(_table_range(track, ground, beta, 2 * np.pi * f - beta * c, np.max(weights),
-                                       transfer=transfer, depth=depth))
+            ranges.append(_table_range(track, ground, beta, 2 * np.pi * f - beta * c, weights,
+                                       transfer=transfer, depth=depth, outputs=outputs))
     return ranges
 
 
@@ -476,11 +903,16 @@ def ground_table(track, ground, speed, *, load_frequency=0.0, x_extent=40.0, wav
     return coupling.table_for(ground, *ranges, depth=depth if transfer else 0.0, points_per_width=points_per_width)
 
 
-def _table_range(track, ground, beta, omega, step, *, transfer=False, depth=0.0, refinement=1.0):
-    """The ground-table coverage of one beta grid (:func:`tgvkit.coupling.coverage`): the strip integrals
-    of the rows that need more than their static part, and with ``transfer`` the transfer to the ground."""
+def _table_range(track, ground, beta, omega, weights, *, transfer=False, depth=0.0, refinement=1.0,
+                 outputs=OUTPUTS, summed=None):
+    """The ground-table coverage of one beta grid with these quadrature ``weights`` (or one step)
+    (:func:`tgvkit.coupling.coverage`): the strip integrals of the rows that need more than their static
+    part (:func:`summed_rows`), and with ``transfer`` the transfer to the ground."""
+    step = float(np.max(weights))
     # (rocking has no closed-form static part: every row is summed)
-    static_only = None if strip_load(track) == "rocking" else np.abs(beta) > decoupled_wavenumber(track)
+    if summed is None and strip_load(track) != "rocking":
+        summed = summed_rows(track, ground, beta, omega, weights=weights, outputs=outputs)
+    static_only = None if strip_load(track) == "rocking" else ~summed
     reach = None
     if transfer:
         reach = float(coupling.gamma_reach(ground, beta, omega, track.half_width, depth=depth,
@@ -490,7 +922,7 @@ def _table_range(track, ground, beta, omega, step, *, transfer=False, depth=0.0,
 
 
 def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers=None, method="auto",
-                table=None) -> xr.Dataset:
+                table=None, outputs=("rail", "interface")) -> xr.Dataset:
     """Rail and interface displacement due to a unit load moving along the rail, in the moving frame.
 
     A load ``exp(i Omega t)`` (``load_frequency`` = Omega / 2 pi; 0 for a
@@ -520,14 +952,22 @@ def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers
         tabulates for more than two speeds.
     table : GroundTable, optional
         A table to use (implies ``"tabulated"``), e.g. one shared by several calls.
+    outputs : tuple of str
+        ``("rail", "interface")`` or ``("rail",)``, as for :func:`moving_loads`: on a ground the
+        interface needs the ground's dynamic compliance at more rows than the rail (all of them for a
+        load faster than the top layer's shear wave), and the rail alone costs less; the rail is the same
+        either way.
 
     Returns
     -------
     xarray.Dataset
-        ``rail`` and ``interface``, complex, dims (``speed``, ``x``) (``x``
+        ``rail`` and ``interface`` (``outputs``), complex, dims (``speed``, ``x``) (``x``
         alone for a scalar speed).
     """
     _check(track, ground)
+    outputs = (outputs,) if isinstance(outputs, str) else tuple(outputs)
+    if outputs not in (("rail", "interface"), ("rail",)):
+        raise ValueError(f"moving_load.outputs must be ('rail', 'interface') or ('rail',); got {outputs!r}")
     speeds = _speeds("moving_load", speed)
     f = _validate.single("moving_load", "load_frequency", load_frequency)
     xs = np.arange(-160, 161) * 0.25 if x is None else _validate.array("moving_load.x", x)
@@ -563,7 +1003,8 @@ def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers
                           else default_wavenumbers(track, ground, c, f, x_extent=extent, graded=ground is not None))
             phase_memory(beta.size)
             omega = 2 * np.pi * f - beta * c
-            rec = wavenumber_receptance(track, ground, beta, omega, table=table)
+            rec = _grid_receptance(track, ground, beta, omega, table,
+                                   *_grid_rows(track, ground, beta, omega, step, "interface" in outputs))
             rail[i] = _to_space(rec["rail"], beta, step, xs)
             inter[i] = _to_space(rec["interface"], beta, step, xs)
     coords = {"speed": coord("speed", speeds), "x": coord("x", xs)}
@@ -572,7 +1013,7 @@ def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers
         {"rail": (("speed", "x"), rail, {"units": units, "long_name": f"rail {what}"}),
          "interface": (("speed", "x"), inter, {"units": units, "long_name": f"track-ground interface {what}"})},
         coords=coords,
-    )
+    )[list(outputs)]
     if np.ndim(speed) == 0:
         ds = ds.isel(speed=0)
     ds.attrs["method"] = "tabulated" if table is not None else "direct"
@@ -585,7 +1026,7 @@ MOVING_LOADS_CHUNK = 50_000
 
 
 def moving_loads(track, ground, speed, load_frequency, *, x=None, method="auto", table=None,
-                 x_extent=None) -> xr.Dataset:
+                 x_extent=None, outputs=("rail", "interface")) -> xr.Dataset:
     """:func:`moving_load` at several load frequencies and one speed, their wavenumber rows solved in one pass.
 
     Each load frequency keeps its own default grid (:func:`default_wavenumbers`
@@ -609,15 +1050,24 @@ def moving_loads(track, ground, speed, load_frequency, *, x=None, method="auto",
         The extent the grids resolve [m] (default: the largest ``|x|``); a
         larger one gives the grids of a call at farther positions, so that
         positions added later agree with those computed before.
+    outputs : tuple of str
+        ``("rail", "interface")`` or ``("rail",)``: the variables returned. On a ground the interface
+        needs the ground's dynamics at more rows than the rail (:func:`summed_rows`); the rail is the
+        same either way (its rows are chosen for it alone), and without the interface those rows are
+        not solved (the wheel-rail forces need the rail only).
 
     Returns
     -------
     xarray.Dataset
-        ``rail`` and ``interface``, complex [m N-1], dims (``excitation_frequency``, ``x``): the load
+        ``rail`` and ``interface`` (``outputs``), complex [m N-1], dims (``excitation_frequency``, ``x``): the load
         frequencies are the coordinate's values (the fixed coordinate name for a frequency of excitation,
         docs/model.md).
     """
     _check(track, ground)
+    outputs = (outputs,) if isinstance(outputs, str) else tuple(outputs)
+    if outputs not in (("rail", "interface"), ("rail",)):
+        raise ValueError(f"moving_loads.outputs must be ('rail', 'interface') or ('rail',); got {outputs!r}")
+    interface = "interface" in outputs
     c = _validate.positive("moving_loads", "speed", speed, allow_zero=True)
     freqs = _validate.frequencies("moving_loads.load_frequency", load_frequency)
     xs = np.arange(-160, 161) * 0.25 if x is None else _validate.array("moving_loads.x", x)
@@ -635,20 +1085,27 @@ def moving_loads(track, ground, speed, load_frequency, *, x=None, method="auto",
     _validate.memory("moving_loads", f"the track's response on {n_rows} wavenumber rows", 64.0 * n_rows)
     for f in np.unique(freqs):
         _warn_real_poles("moving_loads", track, ground, [c], f)
+    # (each frequency's integrals decide which of its rows need the ground's dynamics)
+    selections = [_grid_rows(track, ground, beta, 2 * np.pi * f - beta * c, weights, interface)
+                  for f, (beta, weights) in zip(freqs, grids)]
     if ground is not None and table is None and (method == "tabulated" or (method == "auto" and freqs.size > 2)):
         with _warnings_once():
             table = coupling.table_for(ground, *[_table_range(track, ground, beta, 2 * np.pi * f - beta * c,
-                                                              np.max(weights))
-                                                 for f, (beta, weights) in zip(freqs, grids)])
+                                                              weights, summed=chosen[1])
+                                                 for f, (beta, weights), chosen in zip(freqs, grids, selections)])
     if method == "direct":
         table = None
     beta_all = np.concatenate([g[0] for g in grids])
     omega_all = np.concatenate([2 * np.pi * f - g[0] * c for f, g in zip(freqs, grids)])
     rec = {"rail": np.empty(n_rows, dtype=complex), "interface": np.empty(n_rows, dtype=complex)}
     with _warnings_once():
+        rail_rows = None if ground is None else np.concatenate([chosen[0] for chosen in selections])
+        inter_rows = None if ground is None else np.concatenate([chosen[1] for chosen in selections])
         for start in range(0, n_rows, MOVING_LOADS_CHUNK):
             part = slice(start, start + MOVING_LOADS_CHUNK)
-            got = wavenumber_receptance(track, ground, beta_all[part], omega_all[part], table=table)
+            got = _grid_receptance(track, ground, beta_all[part], omega_all[part], table,
+                                   None if ground is None else rail_rows[part],
+                                   None if ground is None else inter_rows[part])
             rec["rail"][part], rec["interface"][part] = got["rail"], got["interface"]
     rail = np.empty((freqs.size, xs.size), dtype=complex)
     inter = np.empty_like(rail)
@@ -664,7 +1121,7 @@ def moving_loads(track, ground, speed, load_frequency, *, x=None, method="auto",
          "interface": (("excitation_frequency", "x"), inter, {"units": units,
                                                               "long_name": f"track-ground interface {what}"})},
         coords={"excitation_frequency": coord("excitation_frequency", freqs), "x": coord("x", xs)},
-    )
+    )[list(outputs)]
     ds.attrs["method"] = "tabulated" if table is not None else "direct"
     ds = stamp(ds, track=track, ground=ground if ground is not None else "rigid", speed=c)
     return coupling.note_floor(ds, ground)
@@ -837,7 +1294,7 @@ def _deflection(track, ground, speeds, points_per_decade=None):
     nodes = [_deflection_nodes(track, ground, c, points_per_decade) for c in speeds]
     rows = np.concatenate([n[0] for n in nodes])
     omega = -np.concatenate([n[0] * c for n, c in zip(nodes, speeds)])
-    alpha = wavenumber_receptance(track, ground, rows, omega)["rail"].real
+    alpha = wavenumber_receptance(track, ground, rows, omega, outputs=("rail",))["rail"].real
     tail = 1.0 / (3 * _equivalent(track).rail_bending_stiffness * nodes[0][3] ** 3)
     out, terms, start = np.empty(len(speeds)), [], 0
     for i, (beta, weights, lo, _) in enumerate(nodes):
@@ -1149,12 +1606,12 @@ def ground_response(track, ground, speed, *, load_frequency=0.0, x=0.0, offset=(
     surface = table if depth == 0 else None
     if table is None:
         # one table for the strip integrals and the transfer (and one for the surface below it)
-        table = coupling.table_for(ground, _table_range(track, ground, beta, omega, np.max(step), transfer=True,
+        table = coupling.table_for(ground, _table_range(track, ground, beta, omega, step, transfer=True,
                                                          depth=depth, refinement=refinement), depth=depth)
         surface = table if depth == 0 else coupling.table_for(ground, _table_range(
-            track, ground, beta, omega, np.max(step), refinement=refinement))
+            track, ground, beta, omega, step, refinement=refinement))
     rows = wavenumber_ground_response(track, ground, beta, omega, ys, depth=depth, table=table,
-                                      surface_table=surface, refinement=refinement,
+                                      surface_table=surface, refinement=refinement, weights=step,
                                       gamma_grid=None if dgamma is None and n_gamma is None else
                                       (dgamma if dgamma is not None else _user_dgamma(ys, track), n_gamma or 1024))
     ex = np.exp(1j * np.outer(xs, beta)) * (step / (2 * np.pi))
@@ -1182,7 +1639,7 @@ def _user_dgamma(offset, track):
 
 def wavenumber_ground_response(track, ground, beta, omega, offset, *, depth=0.0, table=None, surface_table=None,
                                method="auto", gamma_grid=None, refinement=1.0, receptance=None,
-                               transfer=None) -> dict:
+                               transfer=None, weights=None) -> dict:
     """The track and the ground per unit rail load at paired rows (beta_i, omega_i), transformed back in y.
 
     ``rail``, ``interface``, ``ground_force`` (n,) (:func:`wavenumber_receptance`) and ``u``, ``v``,
@@ -1193,7 +1650,9 @@ def wavenumber_ground_response(track, ground, beta, omega, offset, *, depth=0.0,
     rows when already at hand (the track's part does not depend on the offsets). ``transfer``: the
     :func:`tgvkit.coupling.ground_transfer` of every one of these rows at ``offset`` (``half_width`` and
     ``load`` of this track, at ``depth``), when at hand: it depends on the ground and the track's width,
-    not on the track's stiffnesses or masses, so an explorer of those keeps it per speed.
+    not on the track's stiffnesses or masses, so an explorer of those keeps it per speed. ``weights``:
+    the quadrature weights when the rows are the nodes of an integral over beta (as for
+    :func:`wavenumber_receptance`).
     """
     if ground is None:
         raise ValueError("wavenumber_ground_response needs a Ground (ground=None is a rigid foundation, which has no "
@@ -1201,7 +1660,8 @@ def wavenumber_ground_response(track, ground, beta, omega, offset, *, depth=0.0,
     beta = np.asarray(beta, dtype=float)
     omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
     if receptance is None:
-        receptance = wavenumber_receptance(track, ground, beta, omega, table=surface_table, refinement=refinement)
+        receptance = wavenumber_receptance(track, ground, beta, omega, table=surface_table, refinement=refinement,
+                                           weights=weights)
     out = dict(receptance)
     # rows whose force on the ground is below 1e-9 of the largest (the rail's bending has taken the load)
     # contribute nothing measurable: they are skipped
@@ -1455,7 +1915,7 @@ def _coupled_waves(track, ground, freq, n):
     for f in freq:
         w = 2 * np.pi * f
         beta = np.geomspace(w / (4 * c_max), max(4 * w / c_min, 10 * beta_track), n)
-        a = np.abs(wavenumber_receptance(track, ground, beta, np.full(n, w))["rail"])
+        a = np.abs(wavenumber_receptance(track, ground, beta, np.full(n, w), outputs=("rail",))["rail"])
         # maxima that stand out by at least 1 % (not the ripple of a nearly rigid ground)
         top = find_peaks(np.log(a), prominence=0.01)[0]
         peaks = []

@@ -3,6 +3,8 @@ and against a brute-force sum, and the converged default grids (issue: converged
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
@@ -311,3 +313,60 @@ def test_a_refused_strip_quadrature_names_its_cause():
     soft = tg.Ground((tg.Layer(2.0, 300e6, 0.3, 2000, 1e-3), tg.Layer(2.0, 1e5, 0.3, 1800, 1e-3)), ground.base)
     with pytest.raises(ValueError, match="over the surface-wave poles.*raise the loss factor or reduce the contrast"):
         tg.coupling.strip_compliance(soft, [0.01], 100.0, half_width=1.35)
+
+
+def test_dynamic_transfer_against_a_numerical_integral():
+    # (1/2 pi) int Q(gamma) / (a^2 + gamma^2)^{n + 1/2} exp(i gamma y) d gamma, n = 1, 2, on a fine midpoint
+    # grid out to gamma = 800 (the integrands fall like gamma^-4 and faster: the truncated tail is below
+    # 1e-12 of the value at y = 0), at offsets inside, on the edge of and outside the strip: 1e-7
+    b, a = 1.2, 0.7
+    g = (np.arange(400_000) + 0.5) * 2e-3
+    q = np.sinc(g * b / np.pi)
+    ys = np.array([0.0, 0.6, 1.2, 4.0, 15.0])
+    got = coupling.dynamic_transfer([a], ys, b)[:, 0]
+    for n in (1, 2):
+        ref = np.array([(q / (a * a + g * g) ** (n + 0.5) * np.cos(g * y)).sum() * 2e-3 / np.pi for y in ys])
+        np.testing.assert_allclose(got[n - 1], ref, rtol=1e-7)
+
+
+def test_the_remainder_after_the_dynamic_terms_falls_like_k_to_the_minus_7():
+    # G_zz of a half-space less A / sqrt(k^2 + kappa^2) + C / (k^2 + kappa^2)^{3/2} + D / (k^2 + kappa^2)^{5/2}
+    # (dynamic_constants) is of order k^-7: doubling k from 10 k_S divides it by 2^7 = 128 (within 15 %, the
+    # next order's share at 10 k_S); without the two terms it would fall like k^-3 (a factor 8)
+    ground = tg.Ground(layers=(), base=tg.Layer(thickness=math.inf, youngs_modulus=1.6e8, poisson_ratio=0.35,
+                                                density=1900.0, loss_factor=0.05))
+    omega = 2 * np.pi * 30.0
+    top = ground.all_layers[0]
+    k_s = omega / top.shear_wave_speed
+    kappa2 = (omega / ground.min_rayleigh_speed) ** 2
+    a_top = tg.ground.static_constants(ground, omega)[0]
+    c, d = coupling.dynamic_constants(ground, omega, a_top, kappa2)
+    rest = []
+    for k in (10 * k_s, 20 * k_s):
+        flex = tg.ground.flexibility(ground, k, 0.0, omega / (2 * np.pi))
+        g_zz = complex(flex.sel(component="z", load_component="z").squeeze())
+        r2 = k * k + kappa2
+        rest.append(g_zz - a_top / np.sqrt(r2) - c / r2**1.5 - d / r2**2.5)
+    assert abs(rest[0] / rest[1]) == pytest.approx(128, rel=0.15)
+
+
+def test_far_field_floor_of_the_quasi_static_transfer():
+    # the quasi-static rows (beta = -omega / c) of a load at 30 and 40 m/s on the [TGV] track and ground, at
+    # 11-19 m: the evanescent field falls to 1e-14 of its value on the track; the default quadrature's floor
+    # stays below 1e-6 of that value (it was 1.6e-5 when the gamma integral's truncated k^-3 tail set it), and
+    # where the field is above 1e-6 of it, within 1 % (it was 26 % off). Reference: direct evaluation at
+    # refinement 4 (its own floor measured at 1e-13)
+    track, ground = tg.examples.seed000_track(), tg.examples.seed000_ground()
+    ys = np.array([0.0, 11.0, 16.0, 19.0])
+    f = np.array([2.0, 4.0, 7.0, 10.0, 14.0, 22.0, 35.0, 55.0, 90.0])
+    for c in (30.0, 40.0):
+        omega = 2 * np.pi * f
+        beta = -omega / c
+        got = tg.spectra.transfer(track, ground, beta, omega, ys)["w"]
+        ref = tg.spectra.transfer(track, ground, beta, omega, ys, table={0.0: None}, method="direct",
+                                  refinement=4)["w"]
+        on_track = np.abs(ref[:, :1])
+        err = np.abs(got - ref)[:, 1:]
+        assert (err / on_track).max() < 1e-6
+        big = np.abs(ref[:, 1:]) > 1e-6 * on_track
+        assert (err[big] / np.abs(ref[:, 1:][big])).max() < 0.01

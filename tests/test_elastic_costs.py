@@ -53,8 +53,9 @@ def test_ph_ps_zero_loss_elastic():
 def test_ph_gr_at_rayleigh_elastic():
     # probe case: ground_response at the elastic ground's Rayleigh speed, one offset: over 300 s. Its transfer
     # took 4.4e8 points (the uniform pole step, 1e4 points a row on 32798 rows); graded towards the poles as the
-    # strip integrals are, 2.1e7: still some 100 s, refused after the strip integrals (1.3e6 points, a few s)
-    with pytest.raises(ValueError, match="ground_transfer " + REFUSED):
+    # strip integrals are, 2.1e7: still some 100 s. Since the coupled track keeps the ground's dynamic compliance
+    # beyond the decoupled cut, its strip integrals come first with 2.1e7 points (they took 1.3e6): refused there
+    with pytest.raises(ValueError, match="strip_integral " + REFUSED):
         tg.track.ground_response(TRACK, ELASTIC, C_R, offset=[5.0], x=[0.0])
 
 

@@ -800,11 +800,15 @@ def test_a_vanishing_layer_changes_nothing(thickness):
         a = tg.ground.flexibility(thin, [0.0, 0.5, 2.0], [0.3, 1.0], f).values
         b = tg.ground.flexibility(g, [0.0, 0.5, 2.0], [0.3, 1.0], f).values
         np.testing.assert_allclose(a, b, rtol=1e-12, atol=1e-12 * np.abs(b).max())
-    moving = tg.track.moving_load(tg.examples.seed000_track(), thin, 20.0, x=[0.0])["rail"].values
-    reference_ = tg.track.moving_load(tg.examples.seed000_track(), g, 20.0, x=[0.0])["rail"].values
-    # through the track: the strip quadrature is laid out from the layering (an extra interface), so the two
-    # agree to its accuracy, not to round-off: measured 1.1e-8 (the quadrature's own target is 1e-4)
-    np.testing.assert_allclose(moving, reference_, rtol=1e-6)
+    # through the strip integrals under a track: the quadrature is laid out from the layering (an extra
+    # interface, its scale floored at 0.25 m), so the two agree to its accuracy, not to round-off (its own
+    # target is 1e-4). (moving_load on the thin ground is refused as too costly since the track's grids follow
+    # the rail's free wavenumber: 5.6e6 direct points against the limit of 5e6.)
+    beta = np.array([0.2, 0.8, 3.0, 10.0])
+    omega = 2 * np.pi * np.array([0.0, 5.0, 20.0, 60.0])
+    h_thin = tg.coupling.strip_integral(thin, beta, omega, 1.35)
+    h_ref = tg.coupling.strip_integral(g, beta, omega, 1.35)
+    np.testing.assert_allclose(h_thin, h_ref, rtol=1e-4)
 
 
 def test_elastic_half_space_at_its_shear_wave_speed():

@@ -56,7 +56,7 @@ from .ground import (GridWarning, GroundTable, TableTooLarge, damped, kernel_arr
 from .params import Ground
 
 __all__ = ["STRIP_LOADS", "strip_compliance", "strip_integral", "strip_quadrature", "transfer_quadrature",
-           "ground_transfer", "static_transfer", "coverage", "table_for", "tables_for", "gamma_reach", "line_step",
+           "ground_transfer", "static_transfer", "dynamic_transfer", "dynamic_constants", "coverage", "table_for", "tables_for", "gamma_reach", "line_step",
            "line_plan", "lined_rows", "strip_lined_rows", "damped", "note_floor", "dynamic_coefficient",
            "second_coefficient", "static_error"]
 
@@ -994,8 +994,9 @@ def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, 
     if subtract:
         a_top, b_top = (np.ascontiguousarray(np.broadcast_to(c, beta.shape).astype(complex))
                         for c in static_constants(ground, omega)[:2])
+        c_top, d_top = (np.ascontiguousarray(c) for c in dynamic_constants(ground, omega, a_top, kappa2))
     else:
-        a_top = b_top = np.zeros(beta.size, dtype=complex)
+        a_top = b_top = c_top = d_top = np.zeros(beta.size, dtype=complex)
     if method not in ("auto", "direct", "fft"):
         raise ValueError(f"method must be 'auto', 'direct' or 'fft'; got {method!r}")
     uniform = _uniform(ys)
@@ -1062,23 +1063,23 @@ def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, 
                                  np.zeros(0, dtype=bool), fft_points)
     for rows, mm, nn in fft_groups:
         _fft_rows(rows, mm, nn, dy, y0, np.rint((ys - y0) / dy).astype(int), beta, omega, mode, b, subtract, a_top,
-                  b_top, kappa2, args, rcv, tab, line, out)
+                  b_top, c_top, d_top, kappa2, args, rcv, tab, line, out)
     if rows_direct.size:
         rows = rows_direct
         part = np.empty((3, rows.size, ys.size), dtype=complex)
         _kc.transfer_rows(np.ascontiguousarray(beta[rows]), np.ascontiguousarray(omega[rows]),
                           np.ascontiguousarray(edges), np.ascontiguousarray(steps), ys, mode, b, subtract,
-                          a_top[rows], b_top[rows], kappa2[rows], *args, rcv, *tab,
+                          a_top[rows], b_top[rows], c_top[rows], d_top[rows], kappa2[rows], *args, rcv, *tab,
                           np.ascontiguousarray(row_line[rows]), lines, start, lnk0, step, nodes, part)
         out[:, rows] = part
     if subtract:
-        _add_static(out, beta, np.sqrt(beta**2 + kappa2), ys, b, a_top, b_top, rows=rep)
+        _add_static(out, beta, np.sqrt(beta**2 + kappa2), ys, b, a_top, b_top, (c_top, d_top), rows=rep)
     _mirror_rows(out, rep, inverse, *signed, odd=(0,))  # (u is odd in beta)
     return {"u": out[0], "v": out[1], "w": out[2]}
 
 
-def _fft_rows(rows, m, n, dy, y0, index, beta, omega, mode, b, subtract, a_top, b_top, kappa2, args, rcv, tab, line,
-              out):
+def _fft_rows(rows, m, n, dy, y0, index, beta, omega, mode, b, subtract, a_top, b_top, c_top, d_top, kappa2, args, rcv,
+              tab, line, out):
     """The FFT path of :func:`ground_transfer` for rows sharing one (m, N): in chunks of rows."""
     size = m * n
     delta = dy / m
@@ -1100,7 +1101,7 @@ def _fft_rows(rows, m, n, dy, y0, index, beta, omega, mode, b, subtract, a_top, 
             r = rows[first:first + chunk]
             buf = full[:, :r.size]
             _kc.transfer_line(np.ascontiguousarray(beta[r]), np.ascontiguousarray(omega[r]), dgamma, half, mode, b,
-                              subtract, a_top[r], b_top[r], kappa2[r], *args, rcv, *tab,
+                              subtract, a_top[r], b_top[r], c_top[r], d_top[r], kappa2[r], *args, rcv, *tab,
                               np.ascontiguousarray(row_line[r]), lines, start, lnk0, step, nodes, np.ones(1, complex),
                               False, buf)
             for comp in range(3):
@@ -1122,7 +1123,7 @@ def _fft_rows(rows, m, n, dy, y0, index, beta, omega, mode, b, subtract, a_top, 
         buf = full[:, :r.size]
         # numpy's ifft sums exp(+2 pi i j p / N) / N over j = 0 ... N-1: j >= 0 first, then j < 0
         _kc.transfer_line(np.ascontiguousarray(beta[r]), np.ascontiguousarray(omega[r]), dgamma, half, mode, b,
-                          subtract, a_top[r], b_top[r], kappa2[r], *args, rcv, *tab, np.ascontiguousarray(row_line[r]),
+                          subtract, a_top[r], b_top[r], c_top[r], d_top[r], kappa2[r], *args, rcv, *tab, np.ascontiguousarray(row_line[r]),
                           lines, start, lnk0, step, nodes, shift, True, buf)
         spec = scipy.fft.ifft(buf, axis=2, overwrite_x=True, workers=-1)
         out[:, r] = spec[:, :, p % size] * phase
@@ -1147,14 +1148,64 @@ def static_transfer(beta, a, offsets, half_width: float) -> np.ndarray:
     return out
 
 
+def dynamic_transfer(a, offsets, half_width: float) -> np.ndarray:
+    """Closed forms of the first two dynamic terms of :func:`ground_transfer`'s w per unit C and D:
+    (2, n, n_offset).
+
+    ``(1/2pi) int Q / (a^2 + gamma^2)^{n + 1/2} e^{i gamma y} d gamma = [F_n(y + b) - F_n(y - b)] / (2 b)``,
+    ``F_n`` odd, for n = 1, 2:
+
+    - ``F_1(s) = Psi_1(a s) / (pi a^3)``, ``Psi_1(u) = int_0^u K_0 - u K_0(u)``, from
+      ``(1/pi) int_0^inf cos(gamma s) / (a^2 + gamma^2)^{3/2} d gamma = s K_1(a s) / (pi a)``;
+    - ``F_2(s) = Psi_2(a s) / (3 pi a^5)``, ``Psi_2(u) = 3 int_0^u K_0 - 3 u K_0(u) - u^2 K_1(u)``, from
+      ``s^2 K_2(a s) / (3 pi a^2)``
+
+    (s >= 0; ``d/du [u K_1] = -u K_0`` and ``K_2 = K_0 + 2 K_1 / u`` give the antiderivatives).
+    """
+    a = np.asarray(a, dtype=float)
+    out = np.zeros((3, a.size, np.size(offsets)), dtype=complex)
+    zeros, ones = np.zeros(a.size, dtype=complex), np.ones(a.size, dtype=complex)
+    y, b = np.asarray(offsets, dtype=float), float(half_width)
+    _add_static(out, np.zeros(a.size), a, y, b, zeros, zeros, (ones, zeros))
+    first = out[2].copy()
+    out[:] = 0.0
+    _add_static(out, np.zeros(a.size), a, y, b, zeros, zeros, (zeros, ones))
+    return np.stack([first, out[2]])
+
+
+def dynamic_constants(ground: Ground, omega, a_top, kappa2) -> tuple:
+    r"""``(C, D)`` per row: the remainder of the vertical surface flexibility after the regularised static
+    part, ``G_zz - A / sqrt(k^2 + kappa^2) = C / k^3 + (D - 3 C kappa^2 / 2) / k^5 + ...`` for ``k >> k_S``
+    and ``k h_1 >> 1``, written as ``C / (k^2 + kappa^2)^{3/2} + D / (k^2 + kappa^2)^{5/2}``:
+
+    .. math:: C = A (a_1 k_S^2 + \kappa^2 / 2), \qquad
+        D = A (a_2 k_S^4 + \tfrac32 a_1 k_S^2 \kappa^2 + \tfrac38 \kappa^4)
+
+    (``G_zz = (A / k)(1 + a_1 x + a_2 x^2 + ...)``, ``x = k_S^2 / k^2``: :func:`dynamic_coefficient`,
+    :func:`second_coefficient`; ``k_S`` the top material's damped shear wavenumber). :func:`ground_transfer`
+    subtracts both and adds them back in closed form (:func:`dynamic_transfer`): the summed remainder falls
+    like k^-7 instead of k^-3, and the gamma integral's truncation at the reach leaves a floor far below
+    the evanescent field's decay (the quasi-static response of a coach at 25-50 m/s at 10-20 m off the track
+    stopped at 1e-5 of its value on the track without them)."""
+    x = _shear_wavenumber2(ground, np.asarray(omega, dtype=float))
+    a1, a2 = dynamic_coefficient(ground, "vertical"), second_coefficient(ground)
+    a_top = np.asarray(a_top)
+    k2 = np.asarray(kappa2)
+    shape = np.ones(np.shape(a_top))
+    c = (a_top * (a1 * x + 0.5 * k2)).astype(complex) * shape
+    d = (a_top * (a2 * x * x + 1.5 * a1 * x * k2 + 0.375 * k2 * k2)).astype(complex) * shape
+    return c, d
+
+
 #: rows of :func:`_add_static` at a time (its temporaries stay a few MB)
 STATIC_CHUNK = 2048
 
 
-def _add_static(out, beta, a, y, b, a_top, b_top, rows=None):
-    """``out[2] += a_top w``, ``out[:2] += b_top (u, v)`` with (u, v, w) the closed forms of
-    :func:`static_transfer` per row (the rows ``rows``, default all), in chunks of rows."""
-    from scipy.special import iti0k0
+def _add_static(out, beta, a, y, b, a_top, b_top, dynamic=None, rows=None):
+    """``out[2] += a_top w + c_top w_1 + d_top w_2``, ``out[:2] += b_top (u, v)`` with (u, v, w) the closed
+    forms of :func:`static_transfer` and (w_1, w_2) those of :func:`dynamic_transfer` per row (the rows
+    ``rows``, default all; ``dynamic = (c_top, d_top)`` or None), in chunks of rows."""
+    from scipy.special import iti0k0, k0, k1
 
     every = np.arange(a.size) if rows is None else np.asarray(rows)
     for first in range(0, every.size, STATIC_CHUNK):
@@ -1173,8 +1224,24 @@ def _add_static(out, beta, a, y, b, a_top, b_top, rows=None):
             u = bk * (s1 * m1 - s2 * m2) / (4 * ak * ak * b)
             v = 1j * (m1 - m2) / (4 * ak * b)
         at, bt = a_top[r][rows], b_top[r][rows]
+        if dynamic is not None:
+            # Psi_1 and Psi_2 of dynamic_transfer at |u|, odd in u
+            terms = []
+            for uu in (u1, u2):
+                pos = uu > 0
+                safe = np.where(pos, uu, 1.0)
+                i0 = iti0k0(uu)[1]
+                uk0 = np.where(pos, uu * k0(safe), 0.0)
+                uuk1 = np.where(pos, uu * uu * k1(safe), 0.0)
+                terms.append((i0 - uk0, 3 * (i0 - uk0) - uuk1))
+            ct, dt = dynamic[0][r][rows], dynamic[1][r][rows]
+            with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+                w1 = (s1 * terms[0][0] - s2 * terms[1][0]) / (2 * np.pi * ak**3 * b)
+                w2 = (s1 * terms[0][1] - s2 * terms[1][1]) / (6 * np.pi * ak**5 * b)
         rows = r[rows]
         out[2, rows, cols] += at * w
+        if dynamic is not None:
+            out[2, rows, cols] += ct * w1 + dt * w2
         out[0, rows, cols] += bt * u
         out[1, rows, cols] += bt * v
 

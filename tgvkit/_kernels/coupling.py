@@ -182,7 +182,7 @@ def graded_steps(edges, steps, merged, gamma, width, out):
 
 
 @njit
-def _row_values(b, omega, g, mode, half_width, subtract, a_top, b_top, kappa2, comps, use_table, table, lnk0,
+def _row_values(b, omega, g, mode, half_width, subtract, a_top, b_top, c_top, d_top, kappa2, comps, use_table, table, lnk0,
                 dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta, half_space, damping, omega_ref, rcv, res, ws,
                 wk, wv, val):
     """``val[c]`` = (u, v, w)(beta, gamma > 0) per unit strip load, times Q(gamma), less the regularised
@@ -190,11 +190,11 @@ def _row_values(b, omega, g, mode, half_width, subtract, a_top, b_top, kappa2, c
     k = np.sqrt(b * b + g * g)
     green(k, omega, comps, use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta,
           half_space, damping, omega_ref, rcv, res, ws, wk, wv)
-    _combine(b, g, strip_transform(g, half_width, mode), mode, subtract, a_top, b_top, kappa2, res, val)
+    _combine(b, g, strip_transform(g, half_width, mode), mode, subtract, a_top, b_top, c_top, d_top, kappa2, res, val)
 
 
 @njit
-def _combine(b, g, q, mode, subtract, a_top, b_top, kappa2, res, val):
+def _combine(b, g, q, mode, subtract, a_top, b_top, c_top, d_top, kappa2, res, val):
     """``val`` of :func:`_row_values` from the flexibility ``res`` at (k = sqrt(beta^2 + gamma^2), omega) and
     the strip's transform q."""
     k2 = b * b + g * g
@@ -208,21 +208,21 @@ def _combine(b, g, q, mode, subtract, a_top, b_top, kappa2, res, val):
         val[1] = (s * s * grr + c * c * gtt) * q
         val[2] = s * res[2] * q
         return
-    _vertical(b, g, k2, res[1], res[3], q, subtract, a_top, b_top, kappa2, val)
+    _vertical(b, g, k2, res[1], res[3], q, subtract, a_top, b_top, c_top, d_top, kappa2, val)
 
 
 @njit
-def _vertical(b, g, k2, grz, gzz, q, subtract, a_top, b_top, kappa2, val):
+def _vertical(b, g, k2, grz, gzz, q, subtract, a_top, b_top, c_top, d_top, kappa2, val):
     """``val`` = (u, v, w) of a vertical strip load at (beta, gamma) from ``G_rz``, ``G_zz`` and Q, less,
     with ``subtract``, the top material's static field regularised at k -> 0 on the scale kappa (closed form
-    added back by the caller): ``A / sqrt(k^2 + kappa^2)``, ``B beta / (k^2 + kappa^2)``,
-    ``B gamma / (k^2 + kappa^2)``."""
+    added back by the caller): ``A / sqrt(k^2 + kappa^2) + C / (k^2 + kappa^2)^{3/2} + D / (k^2 + kappa^2)^{5/2}``
+    (its first two dynamic terms too), ``B beta / (k^2 + kappa^2)``, ``B gamma / (k^2 + kappa^2)``."""
     k = np.sqrt(k2)
     cu = b / k * grz
     cv = g / k * grz
     if subtract:
         r2 = k2 + kappa2
-        gzz = gzz - a_top / np.sqrt(r2)
+        gzz = gzz - (a_top + (c_top + d_top / r2) / r2) / np.sqrt(r2)
         cu = cu - b_top * b / r2
         cv = cv - b_top * g / r2
     val[0] = cu * q
@@ -241,7 +241,7 @@ def parity(mode, comp):
 
 
 @njit(parallel=True)
-def transfer_rows(beta, omega, edges, steps, offsets, mode, half_width, subtract, a_top, b_top, kappa2, h, lam, mu,
+def transfer_rows(beta, omega, edges, steps, offsets, mode, half_width, subtract, a_top, b_top, c_top, d_top, kappa2, h, lam, mu,
                   rho, eta, half_space, damping, omega_ref, rcv, use_table, table, lnk0, dlnk, ds, v0, kmin, kmax,
                   vmax, row_line, lines, line_start, line_lnk0, line_step, line_nodes, out):
     """``out[c, i, o] = (1/2 pi) int G_c(beta_i, gamma, omega_i) Q(gamma) exp(i gamma y_o) d gamma`` (less the
@@ -292,19 +292,19 @@ def transfer_rows(beta, omega, edges, steps, offsets, mode, half_width, subtract
                 k = np.sqrt(k2)
                 if u >= 0 and mode == 0:
                     grz, gzz = line_rz_zz(lines, line_start[u], line_lnk0[u], line_step, line_nodes[u], k2)
-                    _vertical(b, g, k2, grz, gzz, strip_transform(g, half_width, 0), subtract, a_top[i], b_top[i],
+                    _vertical(b, g, k2, grz, gzz, strip_transform(g, half_width, 0), subtract, a_top[i], b_top[i], c_top[i], d_top[i],
                               kappa2[i], val)
                 elif u >= 0:
                     line_values(lines, line_start[u], line_lnk0[u], line_step, line_nodes[u], k, comps, nc, res, wk)
-                    _combine(b, g, strip_transform(g, half_width, mode), mode, subtract, a_top[i], b_top[i],
+                    _combine(b, g, strip_transform(g, half_width, mode), mode, subtract, a_top[i], b_top[i], c_top[i], d_top[i],
                              kappa2[i], res, val)
                 elif fast and k >= kmin and k <= kmax and abs(w) <= vmax * k:
                     # the vertical load from the table: both columns from one set of weights
                     grz, gzz = lookup_rz_zz(table, lnk0, dlnk, ds, v0, k, w, wk, wv)
-                    _vertical(b, g, k2, grz, gzz, strip_transform(g, half_width, 0), subtract, a_top[i], b_top[i],
+                    _vertical(b, g, k2, grz, gzz, strip_transform(g, half_width, 0), subtract, a_top[i], b_top[i], c_top[i], d_top[i],
                               kappa2[i], val)
                 else:
-                    _row_values(b, w, g, mode, half_width, subtract, a_top[i], b_top[i], kappa2[i], comps[:nc],
+                    _row_values(b, w, g, mode, half_width, subtract, a_top[i], b_top[i], c_top[i], d_top[i], kappa2[i], comps[:nc],
                                 use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta,
                                 half_space, damping, omega_ref, rcv, res, ws, wk, wv, val)
                 # exp(i gamma y) of each node advances by exp(i panel y) from panel to panel (recomputed every
@@ -333,7 +333,7 @@ def transfer_rows(beta, omega, edges, steps, offsets, mode, half_width, subtract
 
 
 @njit(parallel=True)
-def transfer_line(beta, omega, dgamma, nhalf, mode, half_width, subtract, a_top, b_top, kappa2, h, lam, mu, rho, eta,
+def transfer_line(beta, omega, dgamma, nhalf, mode, half_width, subtract, a_top, b_top, c_top, d_top, kappa2, h, lam, mu, rho, eta,
                   half_space, damping, omega_ref, rcv, use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax,
                   row_line, lines, line_start, line_lnk0, line_step, line_nodes, shift, mirror, out):
     """The integrand of :func:`transfer_rows` on the uniform grid ``gamma_j = (j + 1/2) dgamma``, both signs,
@@ -372,7 +372,7 @@ def transfer_line(beta, omega, dgamma, nhalf, mode, half_width, subtract, a_top,
                 cv = g * rk * grz
                 if subtract:
                     r2 = 1.0 / (k2 + kappa2[i])
-                    gzz = gzz - a_top[i] * np.sqrt(r2)
+                    gzz = gzz - (a_top[i] + (c_top[i] + d_top[i] * r2) * r2) * np.sqrt(r2)
                     cu = cu - b_top[i] * b * r2
                     cv = cv - b_top[i] * g * r2
                 if not mirror:
@@ -391,12 +391,12 @@ def transfer_line(beta, omega, dgamma, nhalf, mode, half_width, subtract, a_top,
                 continue
             if u >= 0:
                 line_values(lines, line_start[u], line_lnk0[u], line_step, line_nodes[u], k, comps, nc, res, wk)
-                _combine(b, g, q[j], mode, subtract, a_top[i], b_top[i], kappa2[i], res, val)
+                _combine(b, g, q[j], mode, subtract, a_top[i], b_top[i], c_top[i], d_top[i], kappa2[i], res, val)
             elif fast and k >= kmin and k <= kmax and abs(w) <= vmax * k:
                 grz, gzz = lookup_rz_zz(table, lnk0, dlnk, ds, v0, k, w, wk, wv)
-                _vertical(b, g, k2, grz, gzz, q[j], subtract, a_top[i], b_top[i], kappa2[i], val)
+                _vertical(b, g, k2, grz, gzz, q[j], subtract, a_top[i], b_top[i], c_top[i], d_top[i], kappa2[i], val)
             else:
-                _row_values(b, w, g, mode, half_width, subtract, a_top[i], b_top[i], kappa2[i], comps[:nc],
+                _row_values(b, w, g, mode, half_width, subtract, a_top[i], b_top[i], c_top[i], d_top[i], kappa2[i], comps[:nc],
                             use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta, half_space,
                             damping, omega_ref, rcv, res, ws, wk, wv, val)
             for comp in range(3):

@@ -47,7 +47,8 @@ _repr.maxlist = _repr.maxdict = 6
 _repr.maxlevel = 2
 
 
-def _show(value) -> str:
+def show(value) -> str:
+    """``value`` for an error message: at most 60 characters, 6 items, 2 levels."""
     return _repr.repr(value)
 
 
@@ -121,7 +122,7 @@ class _Loader(yaml.SafeLoader):
                 key = self.construct_object(key_node)
                 line = key_node.start_mark.line + 1
                 if key in seen:
-                    raise _Refused(None, None, f"key {_show(key)} appears twice in one mapping (first on line "
+                    raise _Refused(None, None, f"key {show(key)} appears twice in one mapping (first on line "
                                    f"{seen[key]}); YAML forbids duplicate keys, keep one", key_node.start_mark)
                 seen[key] = line
         return super().construct_mapping(node, deep)
@@ -133,7 +134,7 @@ class _Loader(yaml.SafeLoader):
                 return int(text[2:], 8 if text[1] == "o" else 16)
             return int(text)
         except ValueError:  # Python's limit of 4300 digits, or an explicit !!int of something else
-            raise _Refused(None, None, f"{_show(text)} is not an integer tgvkit can read (decimal, 0o octal "
+            raise _Refused(None, None, f"{show(text)} is not an integer tgvkit can read (decimal, 0o octal "
                            "or 0x hexadecimal, at most 4300 digits)", node.start_mark) from None
 
 

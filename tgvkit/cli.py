@@ -36,11 +36,11 @@ import contextlib
 import os
 import re
 import sys
-import tempfile
 import time
 import traceback
 from pathlib import Path
 
+from ._files import unwritable
 from ._jupyter import BATCH_ENVIRONMENT, sliced_replies
 
 __all__ = ["main", "reproduce", "notebook_folder", "UsageError"]
@@ -135,11 +135,8 @@ def _out_folder(out, what: str = "out folder") -> Path:
     out = _resolve(out)
     if out.exists() and not out.is_dir():
         raise UsageError(f"{what} {str(out)!r} is an existing file, not a folder")
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-        with tempfile.TemporaryFile(dir=out):  # os.access misses read-only file systems and ACLs
-            pass
-    except OSError as exc:
+    exc = unwritable(out)
+    if exc is not None:
         raise UsageError(f"{what} {str(out)!r} cannot be written: {exc.strerror or exc}; give a folder you can "
                          "write to") from exc
     return out

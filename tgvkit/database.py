@@ -17,7 +17,6 @@ import functools
 import math
 import os
 import re
-import reprlib
 from importlib import resources
 from pathlib import Path
 from types import MappingProxyType
@@ -71,14 +70,7 @@ _TRAIN_KEYS = {"cars", "spacing", "articulated", "axle_loads", *_TRAIN_TEXT}
 _VEHICLE_FIELDS = set(Vehicle.__dataclass_fields__)
 
 # error messages show at most this much of a value (a bad value may be a long list)
-_repr = reprlib.Repr()
-_repr.maxstring = _repr.maxother = 60
-_repr.maxlist = _repr.maxdict = 6
-_repr.maxlevel = 2
-
-
-def _show(value) -> str:
-    return _repr.repr(value)
+_show = _yaml.show
 
 
 def _key(name: str) -> str:

@@ -66,6 +66,7 @@ import numpy as np
 import xarray as xr
 
 from . import io as _io
+from ._files import unwritable
 from ._jupyter import BATCH_ENVIRONMENT
 
 __all__ = ["run", "scenario_changes", "notebook", "parse_values", "SweepWarning", "SweepStale"]
@@ -133,8 +134,6 @@ def _plain(value):
 
 def _out_folder(owner: str, out) -> Path:
     """``out`` as an absolute folder, made if missing and checked writable, or an error naming it."""
-    import tempfile
-
     if not isinstance(out, (str, os.PathLike)) or not str(out).strip():
         raise TypeError(f"{owner}: out must be a folder path (a non-empty str or os.PathLike); got {out!r} "
                         f"({type(out).__name__})")
@@ -146,11 +145,8 @@ def _out_folder(owner: str, out) -> Path:
     if inside is not None:
         raise ValueError(f"{owner}: out {str(path)!r} lies inside the file {str(inside)!r}, not a folder; give a "
                          "folder path")
-    try:
-        path.mkdir(parents=True, exist_ok=True)
-        with tempfile.TemporaryFile(dir=path):  # os.access misses read-only file systems and ACLs
-            pass
-    except OSError as exc:
+    exc = unwritable(path)
+    if exc is not None:
         raise ValueError(f"{owner}: out {str(path)!r} cannot be made or written ({exc.strerror or exc}); give a "
                          "folder you can write to") from None
     return path

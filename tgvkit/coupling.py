@@ -769,8 +769,8 @@ def transfer_quadrature(ground: Ground, beta, omega, half_width: float, offsets,
     Those of :func:`strip_quadrature` (``graded`` as there: the P-SV loads'
     rows slower than the half-space's shear wave graded towards their poles)
     out to the reach (:func:`_reach`), with every step at most
-    ``2 pi / (16 max|y|)`` so that ``exp(i gamma y)`` is resolved at the
-    farthest offset.
+    ``2 pi / (8 max|y|)`` (:data:`tgvkit.constants.STEPS_PER_OFFSET_PERIOD` points per period of
+    ``exp(i gamma y)`` at the farthest offset).
     """
     edges, steps = strip_quadrature(ground, beta, omega, half_width, refinement=refinement, graded=graded)
     reach = _reach(ground, beta, omega, half_width, depth, subtract, refinement)

@@ -11,6 +11,8 @@ import warnings
 
 import numpy as np
 import pytest
+import scipy.optimize
+import scipy.special
 import xarray as xr
 
 import tgvkit as tg
@@ -67,6 +69,108 @@ def test_harmonic_force_reaches_the_transfer_functions_amplitude():
     assert out.w.attrs["units"] == "m s-1" and out.time.attrs["units"] == "s"
 
 
+def _lamb_rayleigh_wave(layer, f, r):
+    """The Rayleigh-wave term of the vertical surface displacement [m N-1] at distances r from a unit harmonic
+    vertical point load (downward, exp(+i omega t)) at frequency f on a homogeneous half-space of hysteretic
+    moduli (1 + i eta): Lamb's problem by residues, written here from the textbook kernel and not from tgvkit's.
+
+    The surface compliance of the half-space is G_zz(k) = -k_s^2 nu_p / (mu D(k)), with the Rayleigh function
+    D(k) = (2 k^2 - k_s^2)^2 - 4 k^2 nu_p nu_s, nu_j = sqrt(k^2 - k_j^2), Re nu_j >= 0 (its static limit is
+    (1 - nu) / (mu k), downward for a downward load: Boussinesq). With J_0 = (H_0^(1) + H_0^(2)) / 2 and the
+    evenness of G_zz, w(r) = (1 / 4 pi) int_{-inf}^{inf} G_zz H_0^(2)(k r) k dk; H_0^(2)(k r) ~ exp(-i k r) decays in
+    the lower half-plane, where exp(+i omega t) with damping puts the outgoing pole k_R (k_R = omega / c_R over
+    sqrt(1 + i eta): every speed scales by sqrt(1 + i eta)). Closing the contour there (clockwise, -2 pi i) the
+    pole gives w_R = (i / 2) k_R k_s^2 nu_p(k_R) / (mu D'(k_R)) H_0^(2)(k_R r); the branch cuts from k_p and k_s
+    give the body waves, which at the surface fall off faster than the Rayleigh wave.
+    """
+    nu = layer.poisson_ratio
+    kappa2 = (1 - 2 * nu) / (2 * (1 - nu))  # (c_S / c_P)^2
+    # the Rayleigh equation in x = (c_R / c_S)^2, solved here (not tgvkit's Rayleigh speed)
+    x = scipy.optimize.brentq(lambda x: (2 - x) ** 2 - 4 * np.sqrt(1 - x) * np.sqrt(1 - kappa2 * x), 0.5, 0.99,
+                              xtol=1e-15)
+    omega = 2 * np.pi * f
+    mu = layer.shear_modulus * (1 + 1j * layer.loss_factor)
+    ks2 = omega**2 * layer.density / mu
+    kp2 = kappa2 * ks2
+    k_r = np.sqrt(ks2 / x)
+    nu_p, nu_s = np.sqrt(k_r**2 - kp2), np.sqrt(k_r**2 - ks2)
+    d_prime = 8 * k_r * (2 * k_r**2 - ks2) - 8 * k_r * nu_p * nu_s - 4 * k_r**3 * (nu_s / nu_p + nu_p / nu_s)
+    return 0.5j * k_r * ks2 * nu_p / (mu * d_prime) * scipy.special.hankel2(0, k_r * np.asarray(r)), k_r
+
+
+def test_far_field_is_lambs_rayleigh_wave_with_its_phase():
+    # the transfer function far from a harmonic load against the Rayleigh-wave term of Lamb's problem, in
+    # amplitude and phase (complex ratio): independent of tgvkit's ground kernels (the textbook half-space
+    # compliance and its residue, _lamb_rayleigh_wave), so a wrong sign, a conjugated phase (e.g. the damping's
+    # sign: the pole on the other side, an incoming wave) or a wrong speed fails it, where the comparison with
+    # point_load_response, on the same kernels, need not (a damping law of the other sign, in the kernels and
+    # the closed-form static parts alike, passes test_transfer_matches_point_load_response and is 200 % off
+    # here). What the Rayleigh term leaves out is the body waves,
+    # whose share at the surface falls as (k_R r)^-3/2 undamped; the damping attenuates the Rayleigh wave faster
+    # than the P wave and slows that to about 0.6 / (k_R r) here (1.9e-2, 7.8e-3, 7.8e-3, 4.2e-3 found at
+    # k_R r = 32, 64, 64, 129, the phase within 0.015 rad): 1 / (k_R r) allowed. A loss factor of 0.01 keeps the
+    # far field above the body waves' share (eta = 0.05 leaves 2 % at k_R r = 64-129)
+    ground = tg.Ground((), tg.Layer(np.inf, 146e6, 0.28, 2000.0, 0.01))
+    r = np.array([40.0, 80.0])
+    tr = freefield.transfer(ground, [[0.0, 0.0]], np.c_[np.zeros(2), r], duration=0.05, max_frequency=40.0)
+    np.testing.assert_allclose(tr.frequency, [0.0, 20.0, 40.0])
+    for i in (1, 2):
+        lamb, k_r = _lamb_rayleigh_wave(ground.base, tr.frequency[i], r)
+        error = np.abs(tr.w[i, 0] / lamb - 1)
+        assert np.all(error < 1 / (k_r.real * r)), (tr.frequency[i], error, np.angle(tr.w[i, 0] / lamb))
+
+
+def test_velocity_is_the_time_derivative_of_the_displacement():
+    # two Gaussian pulses (sigma 15 ms, one up, one down; nothing above 0.8 max_frequency, where the taper
+    # starts: exp(-(2 pi 80 Hz sigma)^2 / 2) = 7e-13), on the transfer functions of the API: the displacement is
+    # the product H F of the forces' transform (numpy's rfft, exp(-i omega t), the docs' convention) and the
+    # transfer functions, built here; the velocity must be its time derivative, taken here by central
+    # differences on the output's samples (no convention in it: a sign flip, a conjugate or a missing i of the
+    # velocity fail). Central differences of a component at f are low by (omega dt)^2 / 6: 1.5e-3 at the
+    # velocity's ~15 Hz (1.8e-3 of the peak found, 1.1e-4 on a 4 times finer grid): 5e-3 allowed
+    dt = 1e-3
+    t = np.arange(0.0, 0.4, dt)
+    up, down = (np.exp(-0.5 * ((t - centre) / 0.015) ** 2) for centre in (0.12, 0.2))
+    forces = loads(t, np.c_[1e4 * up, -6e3 * down], [0.0, 3.0])
+    receivers = [[0.0, 5.0], [1.0, 12.0]]
+    ext = freefield.record_extent(forces, SOIL, receivers, max_frequency=100.0)
+    tr = freefield.transfer(SOIL, [[0.0, 0.0], [3.0, 0.0]], receivers, duration=ext["duration"], max_frequency=100.0)
+    out = freefield.ground_velocity(forces, SOIL, receivers, max_frequency=100.0, sampling=1 / dt,
+                                    transfer_functions=tr, quantities=("displacement", "velocity"))
+    assert out.attrs["sampling"] == pytest.approx(1 / dt)  # the output on the forces' own samples
+    n = round(tr.duration / dt)
+    spectrum = np.fft.rfft(forces.values, n=n, axis=0)[: tr.frequency.size]
+    full = np.zeros((n // 2 + 1, 2), dtype=complex)
+    full[: tr.frequency.size] = np.einsum("fs,fsr->fr", spectrum, tr.w)
+    displacement = np.fft.irfft(full, n=n, axis=0)[: out.time.size]
+    # (the output's displacement is the velocity's integral from the first instant, where no load acts: the
+    # periodic transform's value there, the wrap of the hysteretic tail, is not in it)
+    displacement -= displacement[0]
+    derivative = (displacement[2:] - displacement[:-2]) / (2 * dt)
+    error = np.abs(out.w.values[1:-1] - derivative).max(axis=0) / np.abs(derivative).max(axis=0)
+    assert np.all(error < 5e-3), error
+    # and the output's displacement is that displacement (the same sum by another path: to rounding)
+    error = np.abs(out.w_displacement.values - displacement).max(axis=0) / np.abs(displacement).max(axis=0)
+    assert np.all(error < 1e-9), error
+
+
+def test_velocity_integrates_to_boussinesq_under_a_held_downward_load():
+    # 10 kN ramped on (a 20 ms half cosine from 0.05 s) and held: the velocity itself (not the displacement
+    # output, which has a path of its own) summed over the output's samples (the integral of a band-limited
+    # record sampled far above its band) is the displacement's change, Boussinesq's (1 - nu) F / (2 pi mu r),
+    # downward (> 0) for a downward load. It exceeds it by the hysteretic law's slow creep (its step response
+    # grows as (eta / pi) ln t: 0.64 % and 0.24 % found at 10 and 20 m by the output's end): 1.5 % allowed; a
+    # flipped velocity is 200 % off
+    t = np.arange(0.0, 0.6, 1e-3)
+    force = 1e4 * 0.5 * (1 - np.cos(np.pi * np.clip((t - 0.05) / 0.02, 0.0, 1.0)))
+    r = np.array([10.0, 20.0])
+    out = freefield.ground_velocity(loads(t, force, 0.0), SOIL, r, max_frequency=100.0)
+    mu, nu = SOIL.base.shear_modulus, SOIL.base.poisson_ratio
+    boussinesq = (1 - nu) * 1e4 / (2 * np.pi * mu * r)
+    change = out.w.values.sum(axis=0) / out.attrs["sampling"]
+    np.testing.assert_allclose(change, boussinesq, rtol=1.5e-2)
+
+
 def test_nothing_arrives_before_the_p_wave():
     # a 20 ms Hann pulse at t = 0.3 s, seen at 20 m: before the P wave could arrive (t < 0.3 + r / c_P) the
     # velocity is below 1e-2 of its peak (what precedes it is the band limit's ringing and the hysteretic
@@ -100,20 +204,36 @@ def test_sleeper_forces_of_a_simulation():
     tram = tg.database.vehicle("Quarter car 1 (Brussels tram)")
     run = tg.timedomain.simulate(tram, tg.timedomain.seed003_track(), 100 / 3.6, distance=6.0, record_every=25)
     forces = run.sleeper_force
-    out = freefield.ground_velocity(forces, SOIL, [2.0, 8.0], max_frequency=60.0,
+    # receivers 2 and 8 m beside the wheel's start (x = 0): it rolls 6 m away from them, so their static
+    # displacement changes by much (-34 and -2.6 um under the 51 kN wheel)
+    receivers = [[0.0, 2.0], [0.0, 8.0]]
+    out = freefield.ground_velocity(forces, SOIL, receivers, max_frequency=60.0,
                                     quantities=("displacement", "velocity"))
-    ppv = np.abs(out.w.values).max(axis=0)
-    assert np.all(np.isfinite(out.w.values)) and ppv[0] > ppv[1] > 0
-    assert out.w_displacement.values[0, 0] > 0  # the static sag under the loads of the first instant
+    # Boussinesq's static displacement of the sleeper forces, each a point load on the centre line (the closed
+    # form, not the transfer functions)
+    mu, nu = SOIL.base.shear_modulus, SOIL.base.poisson_ratio
+    r = np.hypot(forces.sleeper_position.values[:, None], np.array([2.0, 8.0])[None, :])
+    static = (1 - nu) / (2 * np.pi * mu * r)  # (sleeper, receiver) [m N-1]
+    first, last = forces.values[0] @ static, forces.values[-1] @ static
+    # the loads of the first instant were applied long before: the displacement starts at their static sag
+    # (the 0 Hz transfer function is Boussinesq's to 1e-6, test_static_limit_is_boussinesq)
+    np.testing.assert_allclose(out.w_displacement.values[0], first, rtol=1e-6)
+    # the velocity, summed over the output's samples, is the net change of the displacement: from the first
+    # instant's loads to the last's, held (the output ends when the waves have passed), Boussinesq's change,
+    # negative (upward) as the wheel rolls away. It differs by the hysteretic law's slow creep (its step response
+    # grows as (eta / pi) ln t, test_a_load_stepped_up_and_held_settles_at_its_static_response; 1.2 % and 0.7 %
+    # found): 3 % allowed. A flipped velocity is 200 % off, an output that took the first loads as stepped on at
+    # the first instant (not held) would give the last loads' whole displacement, +16 and +10 um
+    change = out.w.values.sum(axis=0) / out.attrs["sampling"]
+    np.testing.assert_allclose(change, last - first, rtol=3e-2)
     # a transfer computed once serves another history of the same sources and receivers
     tr = freefield.transfer(SOIL, np.c_[forces.sleeper_position.values, np.zeros(forces.sleeper.size)],
-                            np.c_[np.full(2, out.x.values[0]), [2.0, 8.0]], duration=out.attrs["record"],
-                            max_frequency=60.0)
+                            receivers, duration=out.attrs["record"], max_frequency=60.0)
     built = []
     original = freefield.transfer
     try:
         freefield.transfer = lambda *a, **k: built.append(1) or original(*a, **k)
-        again = freefield.ground_velocity(forces, SOIL, [2.0, 8.0], max_frequency=60.0, transfer_functions=tr)
+        again = freefield.ground_velocity(forces, SOIL, receivers, max_frequency=60.0, transfer_functions=tr)
     finally:
         freefield.transfer = original
     assert not built  # reused, not rebuilt

@@ -5,6 +5,7 @@ import warnings
 
 import numpy as np
 import pytest
+import scipy.optimize
 
 import tgvkit as tg
 from tgvkit import coupling
@@ -67,7 +68,8 @@ def test_coupled_lies_below_the_crossing_by_more_on_softer_ground():
 
 
 def test_coupled_result_is_a_curve_with_its_peak():
-    ds = tg.track.critical_speed(TRACK, tg.examples.traincritspeed_ground(0.1))
+    ground = tg.examples.traincritspeed_ground(0.1)
+    ds = tg.track.critical_speed(TRACK, ground)
     c = float(ds["critical_speed"])
     assert 75.5 < c < 76.7  # 76.1 m/s measured
     curve = ds["deflection"]
@@ -75,8 +77,44 @@ def test_coupled_result_is_a_curve_with_its_peak():
     assert float(curve.max()) == pytest.approx(float(ds["peak_deflection"]), rel=1e-9)
     assert float(ds["speed"][int(np.argmax(curve.values))]) == pytest.approx(c, rel=1e-9)
     assert float(ds["amplification"]) == pytest.approx(float(ds["peak_deflection"] / ds["static_deflection"]))
-    assert 1.3 < float(ds["amplification"]) < 2.0
-    assert 5 < float(ds["frequency"]) < 20  # the dominant wave, about 10 Hz
+    # against a brute-force sweep written here: the rail deflection w(c) = (1/pi) int_0^inf Re alpha(beta, -beta c)
+    # d beta from the coupled receptance (tg.track.wavenumber_receptance), by the trapezoidal rule in ln beta on
+    # 240 nodes from 1e-5 to 80 rad/m, plus beta_lo Re alpha(beta_lo) below them and 1 / (3 EI beta_hi^3) beyond
+    # (alpha -> 1 / (EI beta^4)); not rail_deflection's Gauss panels, cone edges or search. Its quadrature
+    # agrees with rail_deflection's to 2e-6 (480 nodes change it by 7e-9). The peak over speed: the quartic
+    # through 5 speeds 1 % apart about the critical speed, whose maximum lies within 2.4e-4 of it (the search's
+    # tolerance is 1e-3); the static deflection the limit c -> 0+, at 1e-3 m/s. Amplification and peak within
+    # 1e-4 (1e-6 found)
+    beta = np.geomspace(1e-5, 80.0, 240)
+    speeds = np.r_[c * (1 + 0.01 * np.arange(-2, 3)), 1e-3]
+    rail = tg.track.wavenumber_receptance(TRACK, ground, np.tile(beta, speeds.size),
+                                          -np.concatenate([beta * s for s in speeds]), outputs=("rail",))["rail"]
+    alpha = rail.real.reshape(speeds.size, beta.size)
+    w = (np.trapezoid(alpha * beta, np.log(beta), axis=1) + beta[0] * alpha[:, 0]
+         + 1 / (3 * TRACK.rail_bending_stiffness * beta[-1] ** 3)) / np.pi
+    quartic = np.polynomial.Polynomial.fit(speeds[:5], w[:5], 4)
+    fine = np.linspace(speeds[0], speeds[4], 40001)
+    c_peak, w_peak = fine[np.argmax(quartic(fine))], quartic(fine).max()
+    assert c == pytest.approx(c_peak, rel=1e-3)
+    assert float(ds["peak_deflection"]) == pytest.approx(w_peak, rel=1e-4)
+    assert float(ds["static_deflection"]) == pytest.approx(w[5], rel=1e-4)
+    assert float(ds["amplification"]) == pytest.approx(w_peak / w[5], rel=1e-4)  # 1.62
+    # the dominant wave: c beta / 2 pi at the largest term beta |Re alpha| of the integral, here on 201 nodes
+    # 0.5 % apart over 0.5-1.4 rad/m (its maximum, at 0.850 rad/m, refined by a parabola in ln beta): 10.29 Hz.
+    # critical_speed takes the largest of its quadrature's nodes, and the peak is flat (the term is within 0.5 %
+    # of its maximum over 0.81-0.89 rad/m) where its nodes lie 9.5 % apart (0.814, 0.891): its frequency can be
+    # half a gap, 4.8 %, from the maximum (9.85 Hz, 4.3 % low, found): 5 % allowed, and the term at its
+    # wavenumber within 1 % of the maximum (0.4 % found)
+    near = np.geomspace(0.5, 1.4, 201)
+    term = near * np.abs(tg.track.wavenumber_receptance(TRACK, ground, near, -near * c, outputs=("rail",))["rail"].real)
+    i = int(np.argmax(term))
+    y = np.log(term[i - 1 : i + 2])
+    beta_peak = near[i] * (near[1] / near[0]) ** (0.5 * (y[0] - y[2]) / (y[0] - 2 * y[1] + y[2]))
+    assert float(ds["frequency"]) == pytest.approx(c * beta_peak / (2 * np.pi), rel=5e-2)
+    named = float(ds["wavenumber"])
+    at_named = named * abs(tg.track.wavenumber_receptance(TRACK, ground, [named], [-named * c],
+                                                          outputs=("rail",))["rail"][0].real)
+    assert at_named > 0.99 * term.max()
     assert ds.attrs["definition"] == "coupled"
     # the order of a given sweep does not matter
     speeds = np.linspace(60, 90, 7)
@@ -84,6 +122,70 @@ def test_coupled_result_is_a_curve_with_its_peak():
     down = float(tg.track.critical_speed(TRACK, tg.examples.traincritspeed_ground(0.1),
                                          speeds=speeds[::-1])["critical_speed"])
     assert up == down
+
+
+def _winkler_deflection(mass, bending_stiffness, beam_loss, stiffness, foundation_loss, speed):
+    """Deflection under a unit constant load moving at ``speed`` on a beam EI (1 + i eta_b sgn omega) on a Winkler
+    foundation k (1 + i eta_k sgn omega) [m N-1], in closed form (written here, not tgvkit's quadrature).
+
+    In the moving frame a wavenumber beta > 0 oscillates at omega = -beta c < 0, so the receptance is
+    1 / (A beta^4 - m c^2 beta^2 + B), A = EI (1 - i eta_b), B = k (1 - i eta_k), and w(0) = (1/pi) int_0^inf Re of
+    it (the integrand for -beta is its conjugate). Factor A (beta^2 + p^2)(beta^2 + q^2) with Re p, Re q > 0 (no
+    root on the real axis: the imaginary part, -EI eta_b beta^4 - k eta_k, never vanishes) and
+    int_-inf^inf d beta / ((beta^2 + p^2)(beta^2 + q^2)) = pi / (p q (p + q)): p q = sqrt(B / A),
+    p + q = sqrt(2 sqrt(B / A) - m c^2 / A), principal roots (continuous from c = 0, where p, q =
+    (B / A)^(1/4) exp(+-i pi / 4), as the polynomial's imaginary part never vanishes), so
+
+        w(0) = Re 1 / (2 A p q (p + q)).
+
+    At c = 0 and no loss this is Timoshenko's lambda / (2 k), lambda = (k / 4 EI)^(1/4); at the undamped critical
+    speed c_0 = (4 k EI / m^2)^(1/4), 2 sqrt(B / A) - m c_0^2 / A -> -i (eta_k + eta_b) sqrt(k / EI) for small
+    losses, and the amplification over the static deflection tends to 1 / sqrt(eta_k + eta_b) (the square-root
+    resonance of a moving load, not an oscillator's 1 / (2 zeta)); the peak over c lies a little below c_0.
+    """
+    a = bending_stiffness * (1 - 1j * beam_loss)
+    b = stiffness * (1 - 1j * foundation_loss)
+    pq = np.sqrt(b / a)
+    p_plus_q = np.sqrt(2 * pq - mass * speed**2 / a)
+    return float((1 / (2 * a * pq * p_plus_q)).real)
+
+
+@pytest.mark.parametrize("track, beam", [
+    # a slab track on a rigid foundation: the slab does not move, the rail rides on its pads
+    (tg.SlabTrack(120.0, 1.26e7, 0.01, 3.5e8, 0.15, 2000.0, 5e8, 0.02, 1.5), (120.0, 1.26e7, 0.01, 3.5e8, 0.15)),
+    # Krylov's track: massless sleepers on a rigid ballast (1e20 N/m2: the stiffness in series changes by 1e-12)
+    (tg.examples.winkler_track(1e8, 6.4e6, 60.0, loss_factor=0.1), (60.0, 6.4e6, 0.0, 1e8, 0.1)),
+])
+def test_rigid_foundation_is_a_damped_winkler_beam(track, beam):
+    # on a rigid foundation the coupled definition is a damped beam on a Winkler foundation, in closed form
+    # (_winkler_deflection): its critical speed is where the closed form peaks (found here by a bounded search
+    # to 1e-9, near the undamped (4 k EI / m^2)^(1/4), 1052 m/s for the slab and 918 m/s for Krylov's track, which
+    # the losses pull down by 2.5 % and 1.5 %); critical_speed finds its peak to its tolerance 1e-3 (1.8e-4 and
+    # 2.4e-4 found). Its peak and static deflections (the latter the limit c -> 0+, the damped static deflection)
+    # and their ratio (2.75 and 3.51) are the rail_deflection quadrature's (240 points per decade on a rigid
+    # foundation), within 1e-4 of the closed form (5e-6 and 2.4e-5 found). The frequency is c beta / 2 pi of the
+    # largest term beta |Re alpha| of the deflection's integral: against the maximum of the closed-form term on
+    # a fine grid (0.001 % steps) it is off by the quadrature's node spacing (6 Gauss nodes per 1/40 decade: half
+    # the largest gap is 0.7 %): 1 % allowed (0.13 % and 0.37 % found; a doubled frequency would be 100 %)
+    mass, ei, beam_loss, k, foundation_loss = beam
+    undamped = (4 * k * ei / mass**2) ** 0.25
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", tg.ground.GridWarning)  # the peak lies inside the default sweep
+        ds = tg.track.critical_speed(track, None)
+    peak = scipy.optimize.minimize_scalar(
+        lambda c: -_winkler_deflection(mass, ei, beam_loss, k, foundation_loss, c), bounds=(0.8 * undamped, undamped),
+        method="bounded", options={"xatol": 1e-9 * undamped})
+    c_peak = float(peak.x)
+    static = _winkler_deflection(mass, ei, beam_loss, k, foundation_loss, 1e-9 * undamped)
+    assert float(ds["critical_speed"]) == pytest.approx(c_peak, rel=1e-3)
+    assert float(ds["peak_deflection"]) == pytest.approx(-peak.fun, rel=1e-4)
+    assert float(ds["static_deflection"]) == pytest.approx(static, rel=1e-4)
+    assert float(ds["amplification"]) == pytest.approx(-peak.fun / static, rel=1e-4)
+    c = float(ds["critical_speed"])
+    beta = np.geomspace(1e-2, 1e2, 400001) * (k / ei) ** 0.25
+    term = beta * np.abs((1 / (ei * (1 - 1j * beam_loss) * beta**4 - mass * c**2 * beta**2
+                               + k * (1 - 1j * foundation_loss))).real)
+    assert float(ds["frequency"]) == pytest.approx(c * beta[np.argmax(term)] / (2 * np.pi), rel=1e-2)
 
 
 def test_elastic_soil_continues_the_damped_values():
@@ -194,10 +296,7 @@ def test_review_findings():
     # rail on its pads, not on rail and slab together
     slab = tg.SlabTrack(120.0, 1.26e7, 0.01, 3.5e8, 0.15, 2000.0, 5e8, 0.02, 1.5)
     assert np.isnan(tg.track.free_wavenumbers(slab, [1.0, 10.0])).all()
-    with warnings.catch_warnings():
-        warnings.simplefilter("error", tg.ground.GridWarning)  # the peak lies inside the default sweep
-        ds = tg.track.critical_speed(slab, None)
-    assert 900 < float(ds["critical_speed"]) < 1200  # measured 1052 m/s
+    # (its critical speed against the closed form: test_rigid_foundation_is_a_damped_winkler_beam)
     # a lateral track meets Love waves: the crossing is refused with the reason
     with pytest.raises(ValueError, match="Love"):
         tg.track.critical_speed(tg.examples.lateral_track(), tg.examples.seed000_ground(), definition="crossing")

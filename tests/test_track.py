@@ -108,11 +108,20 @@ def test_track_types_and_their_limits():
                               **kw)
     assert tg.track.embankment_stiffness(rect) == pytest.approx(2 * 1e8 * 3.0 / 2.0)
     assert tg.track.embankment_stiffness(trap) == pytest.approx(2 * 1e8 * 1.5 / (2.0 * np.log(2.0)))
-    # on a rigid foundation the embankment adds a spring in series: the static deflection grows by P/k
+    # on a rigid foundation the embankment adds a spring k_E in series: statically the rail is a beam on a
+    # Winkler foundation of 1/k = 1/k_p + 1/k_B (+ 1/k_E), w(0) = lambda/(2k), lambda = (k/(4 EI))^(1/4)
+    # (seed 001 eq. 8), so a unit load's deflection grows by lambda_e/(2 k_e) - lambda_b/(2 k_b) (not by
+    # 1/k_E: the load spreads over the rail's length 1/lambda, which grows too). Fine grid: each deflection
+    # within 1e-5 of the closed form (measured 7e-6), the increment (28 % of w_e) within 1e-4 (3e-5)
     ballasted = tg.BallastedTrack(M, EI, 0.0, K, 0.1, 490.0, 1200.0, 3.15e8, 1.0, 3.0)
-    w_b = tg.track.moving_load(ballasted, None, 0.0, x=[0.0])["rail"].values[0].real
-    w_e = tg.track.moving_load(rect, None, 0.0, x=[0.0])["rail"].values[0].real
-    assert w_e > w_b
+    w_b = tg.track.moving_load(ballasted, None, 0.0, x=[0.0], wavenumbers=fine_grid())["rail"].values[0].real
+    w_e = tg.track.moving_load(rect, None, 0.0, x=[0.0], wavenumbers=fine_grid())["rail"].values[0].real
+    k_b = 1 / (1 / K + 1 / 3.15e8)
+    k_e = 1 / (1 / K + 1 / 3.15e8 + 1 / (2 * 1e8 * 3.0 / 2.0))
+    winkler = [(k / (4 * EI)) ** 0.25 / (2 * k) for k in (k_b, k_e)]
+    assert w_b == pytest.approx(winkler[0], rel=1e-5)
+    assert w_e == pytest.approx(winkler[1], rel=1e-5)
+    assert w_e - w_b == pytest.approx(winkler[1] - winkler[0], rel=1e-4)
 
 
 def test_strip_compliance_against_a_brute_force_integral():
@@ -133,16 +142,91 @@ def test_strip_compliance_against_a_brute_force_integral():
         assert abs(got / (total / np.pi) - 1) < tol
 
 
-def test_coupled_track_deflection_grows_toward_the_surface_wave_speeds():
-    """Seed 000 track and ground: the moving constant load deflects the rail more as it nears the
-    ground's surface-wave speeds (77 m/s in the layer, up to 234 m/s at low frequency)."""
-    track, ground = tg.examples.seed000_track(), tg.examples.seed000_ground()
-    sweep = tg.track.moving_load(track, ground, [25.0, 60.0, 83.0], x=[0.0])["rail"].values[:, 0]
-    static = tg.track.moving_load(track, None, 25.0, x=[0.0])["rail"].values[0]
-    amp = np.abs(sweep)
-    assert amp[0] < amp[1] < amp[2]
-    assert amp[2] / amp[0] > 1.2
-    assert np.abs(sweep).min() > np.abs(static)  # the ground adds its own compliance
+# --- an independent reference for the coupled track: the half-space's closed-form compliance, a plain
+# quadrature of the strip integral and the track's 3 x 3 equations eliminated by hand (nothing of
+# tgvkit.coupling, tgvkit.ground or tgvkit.track's solve is used) ---
+
+def half_space_gzz(k, omega, youngs_modulus, poisson_ratio, density, loss_factor):
+    """Vertical surface compliance G_zz(k, omega) [m3/N] of a hysteretic half-space, exp(+i omega t),
+    downward positive: the Rayleigh-function closed form nu_P k_S^2 / (mu [4 k^2 nu_P nu_S - (2 k^2 - k_S^2)^2]),
+    divided through by k_S^2 so that it stays exact as omega -> 0 (no cancellation at k >> k_S):
+    with r = (c_S/c_P)^2, 4 k^2 nu_P nu_S - (2 k^2 - k_S^2)^2 = k_S^2 D,
+    D = 4 k^2 (1 - ((1 + r) k^2 - r k_S^2) / (nu_P nu_S + k^2)) - k_S^2."""
+    mu = youngs_modulus / (2 * (1 + poisson_ratio)) * (1 + 1j * loss_factor * np.sign(omega))
+    r = (1 - 2 * poisson_ratio) / (2 * (1 - poisson_ratio))
+    ks2 = density * omega**2 / mu
+    nu_p, nu_s = np.sqrt(k**2 - r * ks2), np.sqrt(k**2 - ks2)  # principal roots: Re >= 0
+    d = 4 * k**2 * (1 - ((1 + r) * k**2 - r * ks2) / (nu_p * nu_s + k**2)) - ks2
+    return nu_p / (mu * d)
+
+
+def plain_strip_compliance(beta, omega, b, soil, du=0.005, step_b=0.1, reach_b=1000.0):
+    """H(beta, omega) = (1/pi) int_0^inf G_zz(sqrt(beta^2 + g^2), omega) sin(g b)/(g b) dg (docs/model.md,
+    Track-ground coupling) by the midpoint rule: in u with g = beta sinh(u) (relative steps du, which
+    follow the 1/k of G_zz near g = 0) up to where the step is step_b / b, uniform in g beyond, to
+    g b = reach_b. Subsonic rows only (|omega| < beta c_R): the integrand has no pole on the path."""
+    out = np.empty(beta.size, dtype=complex)
+    h = step_b / b
+    g1 = h / du
+    for i, (be, om) in enumerate(zip(beta, omega)):
+        n1 = int(np.ceil(np.arcsinh(g1 / be) / du))
+        u = (np.arange(n1) + 0.5) * np.arcsinh(g1 / be) / n1
+        n2 = int(np.ceil((reach_b / b - g1) / h))
+        g = np.concatenate([be * np.sinh(u), g1 + (np.arange(n2) + 0.5) * (reach_b / b - g1) / n2])
+        w = np.concatenate([be * np.cosh(u) * np.arcsinh(g1 / be) / n1, np.full(n2, (reach_b / b - g1) / n2)])
+        out[i] = np.sum(half_space_gzz(np.hypot(be, g), om, *soil) * np.sinc(g * b / np.pi) * w) / np.pi
+    return out
+
+
+def hand_rail_receptance(t, beta, omega, h):
+    """The ballasted track's rail receptance (docs/model.md, The track: rail, pad, sleeper, ballast bar
+    with consistent mass m_B/3, m_B/6, interface with 1/H), the tridiagonal system eliminated from the
+    interface up."""
+    s = np.sign(omega)
+    ei = t.rail_bending_stiffness * (1 + 1j * t.rail_loss_factor * s)
+    kp = t.pad_stiffness * (1 + 1j * t.pad_loss_factor * s) + 1j * omega * t.pad_damping
+    kb = t.ballast_stiffness * (1 + 1j * t.ballast_loss_factor * s) + 1j * omega * t.ballast_damping
+    w2, mb = omega**2, t.ballast_mass
+    interface = kb - mb * w2 / 3 + 1 / h
+    sleeper = kp + kb - (t.sleeper_mass + mb / 3) * w2 - (kb + mb * w2 / 6) ** 2 / interface
+    return 1 / (ei * beta**4 - t.rail_mass * w2 + kp - kp**2 / sleeper)
+
+
+def hand_moving_deflection(t, soil, c, n=400, lo=1e-10, hi=1e3, **strip):
+    """w(0) = (1/2 pi) int alpha(beta, -beta c) d beta of a constant unit load at speed c: alpha(-beta) is
+    conj(alpha(beta)) (sgn omega flips, the ground's compliance at -omega is the conjugate), so
+    w(0) = (1/pi) Re int_0^inf, by the midpoint rule in ln(beta) over lo..hi (the parts outside are
+    below 1e-8 of w: alpha ~ ln(1/beta) at 0, 1/(EI beta^4) at infinity)."""
+    s = np.linspace(np.log(lo), np.log(hi), n + 1)
+    beta = np.exp(0.5 * (s[1:] + s[:-1]))
+    omega = -beta * c
+    alpha = hand_rail_receptance(t, beta, omega, plain_strip_compliance(beta, omega, t.half_width, soil, **strip))
+    return float(np.sum(alpha * beta).real * (s[1] - s[0]) / np.pi)
+
+
+def test_coupled_moving_load_deflection_against_an_independent_half_space_reference():
+    """Seed 000's ballasted track on seed 003's half-space (c_S = 169 m/s, c_R = 155 m/s): the rail
+    deflection under a constant unit load at 40, 70 and 120 m/s against hand_moving_deflection above.
+
+    The reference converges (measured): doubling the ln(beta) nodes changes it by 1e-11, halving du and
+    the gamma step by 1e-8, doubling the gamma reach by 2e-7, widening lo..hi from 1e-6..100 by 5e-6;
+    its strip compliance alone agrees with tg.coupling.strip_integral to 1e-7..1e-5. tgvkit's default
+    grid is 2.4e-5, 2.3e-5, 1.9e-5 below it: tolerance 1e-4. The ground (about half of the deflection)
+    and its speed dependence (+3.9 % from 40 to 70 m/s, +24 % to 120 m/s) are thus checked to
+    2e-4 of themselves; a ground entering with half its stiffness (1/(2H)) is 46-62 % off, a strip
+    compliance 1 % too large 0.6 %."""
+    track, ground = tg.examples.seed000_track(), tg.examples.seed003_ground()
+    base = ground.base
+    soil = (base.youngs_modulus, base.poisson_ratio, base.density, base.loss_factor)
+    # the closed form's static limit is Boussinesq's (1 - nu)/(mu* k) (docs/model.md), mu* = mu (1 + i eta)
+    mu = base.youngs_modulus / (2 * (1 + base.poisson_ratio)) * (1 + 1j * base.loss_factor)
+    assert half_space_gzz(np.array([0.7]), 1e-9, *soil)[0] == pytest.approx((1 - base.poisson_ratio) / (mu * 0.7),
+                                                                              rel=1e-12)
+    speeds = [40.0, 70.0, 120.0]
+    got = tg.track.moving_load(track, ground, speeds, x=[0.0])["rail"].values[:, 0]
+    ref = np.array([hand_moving_deflection(track, soil, c) for c in speeds])
+    np.testing.assert_allclose(got.real, ref, rtol=1e-4)
+    assert np.abs(got.imag).max() < 1e-8 * ref.max()  # w(0) is real: alpha(-beta) = conj(alpha(beta))
 
 
 @pytest.mark.slow

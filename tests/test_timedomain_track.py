@@ -163,25 +163,106 @@ def test_table5_t2_rises_with_pad_stiffness():
     assert np.ptp(t1[1:]) < 0.05 * t1[2]  # seed: 86-89 Hz for the four stiffer pads
 
 
-def test_table7_t1_rises_with_ballast_stiffness():
-    # seed 003 Table 7, ordered by ballast stiffness: T1 = 58, 88, 94, 128, 143 Hz; T2 341-361 Hz
-    cases = [(12e6, 12e3), (32e6, 52e3), (40e6, 40e3), (120e6, 40e3), (190e6, 100e3)]
-    modes = [track_modes(dataclasses.replace(seed003_track(), ballast_stiffness=k, ballast_damping=d))
-             for k, d in cases]
-    t1 = np.array([m.frequency.sel(mode="T1").item() for m in modes])
-    t2 = np.array([m.frequency.sel(mode="T2").item() for m in modes])
-    assert np.all(np.diff(t1) > 0)
-    assert t1[-1] / t1[0] > 2  # seed: 2.5
-    assert np.ptp(t2) < 0.15 * t2[1]  # seed: 6 %
+POLY = np.polynomial.polynomial
 
 
-def test_table8_modes_fall_with_sleeper_mass():
-    # seed 003 Table 8: T1 = 100, 88, 68, 59 Hz and T2 = 395, 341, 296, 282 Hz for 52, 90.84, 200, 290 kg
-    # (whole sleepers: half of each per rail, as for the reference, see seed003_track)
-    modes = [track_modes(dataclasses.replace(seed003_track(), sleeper_mass=m / 2)) for m in (52.0, 90.84, 200.0, 290.0)]
-    for name in ("T1", "T2"):
-        f = np.array([m.frequency.sel(mode=name).item() for m in modes])
-        assert np.all(np.diff(f) < 0)
+def hand_modes(rail_mass, sleeper_mass, pad, support):
+    """T1, T2 (frequency |s|/2 pi [Hz], damping ratio -Re s/|s|) of the rail mass m_r L on the pad (k_p, d_p)
+    on the sleeper on a support impedance num(s)/den(s) (coefficient lists in s, lowest first), from the roots
+    of det [[m_r L s^2 + Z_p, -Z_p], [-Z_p, m s^2 + Z_p + num/den]] * den, Z = k + d s: written here,
+    independently of tgvkit.timedomain's generalised eigenproblem."""
+    num, den = support
+    rail = POLY.polyadd([0.0, 0.0, rail_mass], pad)
+    sleeper = POLY.polyadd(POLY.polymul(POLY.polyadd([0.0, 0.0, sleeper_mass], pad), den), num)
+    s = POLY.polyroots(POLY.polysub(POLY.polymul(rail, sleeper), POLY.polymul(POLY.polymul(pad, pad), den)))
+    s = s[s.imag > 0]
+    s = s[np.argsort(np.abs(s))][:2]
+    return np.abs(s) / (2 * math.pi), -s.real / np.abs(s)
+
+
+def seed003_modes(track, rule="exact"):
+    """hand_modes of a DiscreteTrack on its foundation: ballast Z_b and foundation Z_f in series through a
+    massless node (``"exact"``: Z_b Z_f / (Z_b + Z_f), the chain Figure 1 of seed 003 draws), or lumped term
+    by term (``"termwise"``: one spring 1/k = 1/k_b + 1/k_f and one dashpot 1/d = 1/d_b + 1/d_f on a rigid
+    base, as [Kouroussis2010] eqs. (7)-(8) combine them)."""
+    zb, zf = [track.ballast_stiffness, track.ballast_damping], [track.foundation_stiffness, track.foundation_damping]
+    if rule == "exact":
+        support = (POLY.polymul(zb, zf), POLY.polyadd(zb, zf))
+    else:
+        support = ([1 / (1 / zb[0] + 1 / zf[0]), 1 / (1 / zb[1] + 1 / zf[1])], [1.0])
+    return hand_modes(track.rail_mass * track.sleeper_spacing, track.sleeper_mass,
+                      [track.pad_stiffness, track.pad_damping], support)
+
+
+#: [Kouroussis2012] Table 7: k_b [N/m], d_b [N s/m], then T1 [Hz], zeta_T1, T2 [Hz], zeta_T2 as printed
+TABLE7 = [(32e6, 52e3, 88.0, 0.41, 341.0, 0.45), (12e6, 12e3, 58.0, 0.18, 341.0, 0.38),
+          (40e6, 40e3, 94.0, 0.31, 346.0, 0.43), (120e6, 40e3, 128.0, 0.20, 361.0, 0.42),
+          (190e6, 100e3, 143.0, 0.26, 361.0, 0.51)]
+
+
+def test_table7_against_hand_eigenvalues_and_the_published_modes():
+    """[Kouroussis2012] Table 7 (ballast stiffness and damping, cases 1-5).
+
+    1. track_modes against the hand-computed eigenvalues of the same lumped chain (rail mass of a bay, pad,
+       sleeper, ballast and Wolf foundation in series through a massless node): 1e-6 (measured 4e-8, the
+       conditioning of the degree-5 polynomial's roots).
+    2. The published values. track_modes gives T1 = 87.8, 57.7, 94.8, 139.1, 153.4 Hz and T2 = 341.2, 340.6,
+       346.2, 374.8, 374.9 Hz: cases 1-3 within 1 % (printed to 1 Hz), cases 4-5 8.6 % and 7.3 % above on T1
+       and 3.8-3.9 % on T2, with damping ratios 0.27 and 0.36 against 0.20 and 0.26. Why: the table is the
+       chain with the ballast and the foundation lumped TERM BY TERM, 1/k = 1/k_b + 1/k_f and
+       1/d = 1/d_b + 1/d_f on a rigid base ([Kouroussis2010] eqs. (7)-(8), its identification of the same
+       site), which reproduces all five cases: T1 = 87.7, 57.7, 94.3, 128.2, 142.4 Hz, T2 = 341.2, 340.6,
+       345.9, 361.1, 360.4 Hz (within 0.6 %), damping ratios within 0.01 except case 5's zeta_T1 (0.33
+       against 0.26, unexplained; the printed 0.26 may be a slip). That lumping is the exact series of two
+       spring-dashpot pairs only when they share a time constant d/k: the reference ballast (1.6 ms) and the
+       foundation (177 kN s/m / 123 MN/m = 1.4 ms) nearly do, which is why Tables 5 and 8 and cases 1-3
+       cannot tell the two apart (< 0.6 %), while cases 4 (0.33 ms) and 5 (0.53 ms) can: there the exact
+       series is stiffer at T1 (the foundation's dashpot, omega d_f = 1.6e8 N/m at 140 Hz, outweighs k_f).
+       tgvkit's chain is the one seed 003's Figure 1 draws (k_b, d_b then k_f, d_f), so its eigenvalues are
+       the right ones for that model; the published stiff-ballast modes are those of the simplified
+       lumping. The test asserts that the whole departure is this one: tgvkit / published equals exact /
+       termwise to 1 % in every case, and tgvkit is within 10 % of the table (T1 8.6 % at most)."""
+    published = np.array([row[2:] for row in TABLE7])
+    got, exact, termwise = [], [], []
+    for kb, db, *_ in TABLE7:
+        track = dataclasses.replace(seed003_track(), ballast_stiffness=kb, ballast_damping=db)
+        ds = track_modes(track)
+        got.append([ds.frequency.values[0], ds.damping_ratio.values[0], ds.frequency.values[1],
+                    ds.damping_ratio.values[1]])
+        for out, rule in ((exact, "exact"), (termwise, "termwise")):
+            f, z = seed003_modes(track, rule)
+            out.append([f[0], z[0], f[1], z[1]])
+    got, exact, termwise = np.array(got), np.array(exact), np.array(termwise)
+    freq, zeta = [0, 2], [1, 3]
+    # 1. the model against its own hand-computed eigenvalues
+    np.testing.assert_allclose(got[:, freq], exact[:, freq], rtol=1e-6)
+    np.testing.assert_allclose(got[:, zeta], exact[:, zeta], atol=1e-6)
+    # 2. the term-by-term lumping reproduces the table (frequencies printed to 1 Hz: 1 %; ratios to 1 point)
+    np.testing.assert_allclose(termwise[:, freq], published[:, freq], rtol=0.01)
+    mask = np.ones((5, 2), dtype=bool)
+    mask[4, 0] = False  # case 5's zeta_T1: 0.33 against the printed 0.26 (see the docstring)
+    assert np.all(np.abs(termwise[:, zeta] - published[:, zeta])[mask] <= 0.011)
+    # ... so that tgvkit departs from the table by exactly the difference between the two lumpings
+    np.testing.assert_allclose(got[:, freq] / published[:, freq], exact[:, freq] / termwise[:, freq], rtol=0.01)
+    np.testing.assert_allclose(got[:3, freq], published[:3, freq], rtol=0.01)  # cases 1-3 (measured 0.9 %)
+    np.testing.assert_allclose(got[:, freq], published[:, freq], rtol=0.10)  # cases 4-5: 8.6 % at most
+
+
+def test_table8_modes_against_the_published_values():
+    # [Kouroussis2012] Table 8, whole sleepers of 52, 90.84, 200, 290 kg (half of each per rail, as for the
+    # reference, see seed003_track): T1 = 100, 88, 68, 59 Hz / 45, 41, 33, 29 %, T2 = 395, 341, 296, 282 Hz /
+    # 60, 45, 34, 31 %, printed to 1 Hz and 1 point. track_modes gives 100.4, 87.8, 68.3, 59.4 Hz and 394.3,
+    # 341.2, 295.3, 282.2 Hz (within 0.7 %), damping ratios within 0.4 points: 1 % and 1 point
+    masses = (52.0, 90.84, 200.0, 290.0)
+    t1, z1, t2, z2 = [100.0, 88.0, 68.0, 59.0], [0.45, 0.41, 0.33, 0.29], [395.0, 341.0, 296.0, 282.0], \
+        [0.60, 0.45, 0.34, 0.31]
+    modes = [track_modes(dataclasses.replace(seed003_track(), sleeper_mass=m / 2)) for m in masses]
+    f = np.array([m.frequency.values[:2] for m in modes])
+    z = np.array([m.damping_ratio.values[:2] for m in modes])
+    np.testing.assert_allclose(f[:, 0], t1, rtol=0.01)
+    np.testing.assert_allclose(f[:, 1], t2, rtol=0.01)
+    np.testing.assert_allclose(z[:, 0], z1, atol=0.01)
+    np.testing.assert_allclose(z[:, 1], z2, atol=0.01)
 
 
 # -- convergence ------------------------------------------------------------------------------------------------------
@@ -215,13 +296,43 @@ def test_convergence_with_elements_per_bay(position):
     assert err[6] < 5e-4
 
 
-def test_default_reference_regression():
-    # full-array regression of the default receptance over seed 003 Figure 11's band (computed by this code)
+def periodic_track_receptance(track, frequency, n=1024):
+    """Receptance above a sleeper of the INFINITE undamped Euler-Bernoulli rail on identical discrete supports,
+    exactly (independent of the finite elements): with g(x) = -(e^{-k|x|} + i e^{-ik|x|}) / (4 EI k^3), the
+    free rail's response to a unit load (EI k^4 = m_r omega^2; e^{-ik|x|} outgoing for exp(+i omega t)), the
+    support displacements w_j = g(jL) - Z_s sum_n w_n g((j - n)L) have the Bloch transform
+    W(q) = 1 / (Z_s + 1 / Gamma(q)), Gamma(q) = sum_j g(jL) e^{-iqjL} in closed form
+    (sum_j a^|j| e^{-i theta j} = (1 - a^2)/(1 - 2a cos theta + a^2), theta = qL, which for a = e^{-ikL} on
+    the unit circle is i sin(kL)/(cos kL - cos theta)), and w_0 = (L/2 pi) int W dq over one zone, a
+    periodic integrand: the midpoint rule converges exponentially (n = 1024 and 16384 agree to 1e-15).
+    Z_s: the pad on the sleeper on the ballast and foundation in series (Z = k + i omega d)."""
+    out = []
+    for f in np.atleast_1d(frequency):
+        w = 2 * math.pi * f
+        k = (track.rail_mass * w**2 / track.rail_bending_stiffness) ** 0.25
+        zb = track.ballast_stiffness + 1j * w * track.ballast_damping
+        zf = track.foundation_stiffness + 1j * w * track.foundation_damping
+        sleeper = zb * zf / (zb + zf) - track.sleeper_mass * w**2
+        zp = track.pad_stiffness + 1j * w * track.pad_damping
+        zs = zp * sleeper / (zp + sleeper)
+        c = np.cos((np.arange(n) + 0.5) / n * 2 * math.pi - math.pi)
+        a, phi = math.exp(-k * track.sleeper_spacing), k * track.sleeper_spacing
+        gamma = -((1 - a * a) / (1 - 2 * a * c + a * a)
+                  + 1j * (1j * math.sin(phi) / (math.cos(phi) - c))) / (4 * track.rail_bending_stiffness * k**3)
+        out.append(np.mean(1 / (zs + 1 / gamma)))
+    return np.array(out)
+
+
+def test_default_receptance_against_the_exact_periodic_track():
+    # The default finite track (160 bays, 6 Hermite elements per bay, absorbing ends) against the exact
+    # receptance of the infinite periodically supported rail (periodic_track_receptance) over seed 003
+    # Figure 11's band: measured 1e-9, 5e-7, 1.2e-5, 4.3e-5 at 20, 88, 341, 600 Hz, the elements' h^4 error
+    # (3e-6 at 600 Hz with 12 per bay and 320 bays, 16 times less): 1e-4. The pinned-pinned frequency is left
+    # out (the undamped rail's zero-group-velocity resonance: see test_convergence_with_track_length).
     f = np.array([20.0, 88.0, 341.0, 600.0])
     alpha = track_receptance(seed003_track(), f).values
     assert np.all(abs(alpha) > 1e-10) and np.all(abs(alpha) < 1e-7)  # Figure 11's axis range
-    ref = track_receptance(seed003_track(), f, bays=80, elements_per_bay=12).values
-    np.testing.assert_allclose(alpha, ref, rtol=1e-3)
+    np.testing.assert_allclose(alpha, periodic_track_receptance(seed003_track(), f), rtol=1e-4)
 
 
 # -- bad input --------------------------------------------------------------------------------------------------------

@@ -146,8 +146,28 @@ def test_third_octave_bands_are_the_iec_base_10_bands():
     levels = ind.third_octave_bands(vel, band_range=(1.0, 250.0))
     x = np.arange(-30, -5)  # 1 Hz ... 250 Hz: f_m = 1000 * 10^(x/10)
     np.testing.assert_allclose(levels["band"].values, 1000.0 * 10 ** (x / 10), rtol=1e-12)
-    np.testing.assert_allclose(levels["lower_frequency"].values * levels["upper_frequency"].values,
-                               levels["band"].values ** 2, rtol=1e-12)
+    # IEC 61260-1 base 10: edges f_m 10^(-+1/20) (base 2, f_m 2^(-+1/6), has the same product f_1 f_2 = f_m^2
+    # but edges 4e-4 apart, and exact centres 1000 * 2^(x/3): 0.9766 Hz for the 1 Hz band, 2.4 % off)
+    np.testing.assert_allclose(levels["lower_frequency"].values, levels["band"].values * 10 ** -0.05, rtol=1e-12)
+    np.testing.assert_allclose(levels["upper_frequency"].values, levels["band"].values * 10 ** 0.05, rtol=1e-12)
+    # written out (IEC 61260-1: f_m = 1000 * 10^(x/10), to 6 figures), at 1, 10, 100 Hz and the 250 Hz band
+    # (f_m = 251.189 Hz; base 2 would put it at 250.000 Hz with edges 222.72, 280.62 Hz about 250 * 2^(-+1/6))
+    for centre, lower, upper in [(1.0, 0.891251, 1.12202), (10.0, 8.91251, 11.2202), (100.0, 89.1251, 112.202),
+                                 (251.189, 223.872, 281.838)]:
+        band = levels.sel(band=centre, method="nearest")
+        assert float(band["band"]) == pytest.approx(centre, rel=2e-6)
+        assert float(band["lower_frequency"]) == pytest.approx(lower, rel=2e-6)
+        assert float(band["upper_frequency"]) == pytest.approx(upper, rel=2e-6)
+    # the 1 kHz band's edges 891.25 and 1122.02 Hz (base 2: 890.90, 1122.46), from the band table itself
+    centre, lower, upper = ind.band_edges(900.0, 1100.0)
+    assert centre.tolist() == [1000.0]
+    assert lower[0] == pytest.approx(891.251, rel=2e-6) and upper[0] == pytest.approx(1122.02, rel=2e-6)
+    # the PSD levels integrate over the same edges: a flat 1 (m/s)^2/Hz reads 180 + 10 log10(f_m (10^(1/20) -
+    # 10^(-1/20))) dB re 1e-9 m/s, 183.6317 dB in the 10 Hz band (base-2 edges: 0.015 dB more)
+    psd = ind.third_octave_levels(np.ones(400), np.linspace(0.5, 200.0, 400))
+    width = psd["band"].values * (10**0.05 - 10**-0.05)
+    np.testing.assert_allclose(psd.values, 180.0 + 10 * np.log10(width), rtol=0, atol=1e-6)
+    assert float(psd.sel(band=10.0, method="nearest")) == pytest.approx(183.6317, abs=1e-4)
     assert list(levels["nominal_frequency"].values[:12]) == [1.0, 1.25, 1.6, 2.0, 2.5, 3.15, 4.0, 5.0, 6.3, 8.0,
                                                              10.0, 12.5]
     assert levels["nominal_frequency"].values[-1] == 250.0

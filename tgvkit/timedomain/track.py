@@ -202,8 +202,9 @@ def seed003_track(*, sleeper_spacing: float = 0.72, foundation: bool = True) -> 
     Departures from the printed table, and why:
 
     - sleeper mass 45.42 kg, half of Table 1's 90.84 kg: with it the track
-      modes of :func:`track_modes` reproduce Tables 5-8 (88 Hz / 41 %,
-      341 Hz / 45 % for the reference) to 1 %; with 90.84 kg they come out
+      modes of :func:`track_modes` reproduce Tables 5 and 8 (88 Hz / 41 %,
+      341 Hz / 45 % for the reference) to 1 % (Tables 6 and 7: see
+      :func:`track_modes`); with 90.84 kg they come out
       10-12 % low. [Kouroussis2010] Table 2 prints 45.42 kg ("4.42") for the same track.
       Table 8's sleeper masses are likewise whole sleepers.
     - foundation (``foundation=True``, default): Figure 1 has the soil spring
@@ -441,7 +442,12 @@ def track_modes(track: DiscreteTrack) -> xr.Dataset:
     cases depart: sleeper spacing 0.60 m (Table 6) gives T2 = 358 Hz against
     395 Hz (the paper prints the same 395 Hz for the 52 kg sleeper of Table 8,
     perhaps a copying slip), and the two stiffest ballasts of Table 7 give
-    T1 = 139 and 153 Hz against 128 and 143 Hz. With the printed 90.84 kg
+    T1 = 139 and 153 Hz against 128 and 143 Hz: the table is the chain with
+    the ballast and the foundation lumped term by term (1/k = 1/k_b + 1/k_f,
+    1/d = 1/d_b + 1/d_f on a rigid base, as [Kouroussis2010] eqs. (7)-(8)),
+    which reproduces its five cases to 0.6 % and equals the series of the two
+    spring-dashpot pairs drawn in Figure 1, kept here, only where they share a
+    time constant d/k (the stiff ballasts do not). With the printed 90.84 kg
     sleeper on a rigid base the reference would be 79 Hz / 39 %, 299 Hz / 36 %.
 
     Pinned-pinned: the closed form ``(pi / (2 L^2)) sqrt(EI / m_r)``, the rail

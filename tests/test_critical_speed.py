@@ -101,16 +101,16 @@ def test_coupled_result_is_a_curve_with_its_peak():
     assert float(ds["amplification"]) == pytest.approx(w_peak / w[5], rel=1e-4)  # 1.62
     # the dominant wave: c beta / 2 pi at the largest term beta |Re alpha| of the integral, here on 201 nodes
     # 0.5 % apart over 0.5-1.4 rad/m (its maximum, at 0.850 rad/m, refined by a parabola in ln beta): 10.29 Hz.
-    # critical_speed takes the largest of its quadrature's nodes, and the peak is flat (the term is within 0.5 %
-    # of its maximum over 0.81-0.89 rad/m) where its nodes lie 9.5 % apart (0.814, 0.891): its frequency can be
-    # half a gap, 4.8 %, from the maximum (9.85 Hz, 4.3 % low, found): 5 % allowed, and the term at its
-    # wavenumber within 1 % of the maximum (0.4 % found)
+    # critical_speed refines the largest of its quadrature's nodes the same way; the peak is flat (the term is
+    # within 0.5 % of its maximum over 0.81-0.89 rad/m) and its nodes lie 9.5 % apart (0.814, 0.891), so the
+    # parabola through them is the coarser one: 1 % allowed (the node alone gave 9.85 Hz, 4.3 % low), and the
+    # term at its wavenumber within 1 % of the maximum
     near = np.geomspace(0.5, 1.4, 201)
     term = near * np.abs(tg.track.wavenumber_receptance(TRACK, ground, near, -near * c, outputs=("rail",))["rail"].real)
     i = int(np.argmax(term))
     y = np.log(term[i - 1 : i + 2])
     beta_peak = near[i] * (near[1] / near[0]) ** (0.5 * (y[0] - y[2]) / (y[0] - 2 * y[1] + y[2]))
-    assert float(ds["frequency"]) == pytest.approx(c * beta_peak / (2 * np.pi), rel=5e-2)
+    assert float(ds["frequency"]) == pytest.approx(c * beta_peak / (2 * np.pi), rel=1e-2)
     named = float(ds["wavenumber"])
     at_named = named * abs(tg.track.wavenumber_receptance(TRACK, ground, [named], [-named * c],
                                                           outputs=("rail",))["rail"][0].real)

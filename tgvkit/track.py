@@ -1353,6 +1353,24 @@ def _warn_real_poles(owner, track, ground, speeds, load_frequency):
                       stacklevel=3)
 
 
+def _vertex(beta, term) -> float:
+    """The wavenumber of the largest ``term`` over ``beta`` [rad m-1]: the largest node, refined by the parabola
+    in ln beta through it and its two neighbours (the quadrature's nodes lie up to 10 % apart where the peak
+    is flat; the node alone put the frequency 4 % low)."""
+    order = np.argsort(beta)
+    beta, term = np.asarray(beta, dtype=float)[order], np.asarray(term, dtype=float)[order]
+    j = int(np.argmax(term))
+    if j == 0 or j == beta.size - 1 or not np.all(beta[j - 1:j + 2] > 0):
+        return float(beta[j])
+    x, t = np.log(beta[j - 1:j + 2]), term[j - 1:j + 2]
+    d1, d2 = x[1] - x[0], x[1] - x[2]
+    den = d1 * (t[1] - t[2]) - d2 * (t[1] - t[0])
+    if den == 0:
+        return float(beta[j])
+    vertex = x[1] - 0.5 * (d1 * d1 * (t[1] - t[2]) - d2 * d2 * (t[1] - t[0])) / den
+    return float(np.exp(np.clip(vertex, x[0], x[2])))
+
+
 def critical_speed(track, ground, *, definition="coupled", speeds=None, tolerance=None) -> xr.Dataset:
     """The critical speed of a track, by one of two definitions [m s-1].
 
@@ -1401,7 +1419,8 @@ def critical_speed(track, ground, *, definition="coupled", speeds=None, toleranc
         Scalars ``critical_speed`` [m s-1], ``frequency`` [Hz] and
         ``wavenumber`` [rad m-1] where it occurs (``"crossing"``: of the
         crossing; ``"coupled"``: of the largest term of the deflection's
-        wavenumber integral at the critical speed, the wave that dominates
+        wavenumber integral at the critical speed, refined between the
+        quadrature's nodes by a parabola in ln beta, the wave that dominates
         the response, with ``frequency = c beta / 2 pi``); for ``"coupled"``
         also ``deflection`` over ``speed`` (the sweep and the refinement), its
         peak ``peak_deflection`` and ``static_deflection`` [m N-1], and
@@ -1484,7 +1503,7 @@ def critical_speed(track, ground, *, definition="coupled", speeds=None, toleranc
         static = float(abs(_deflection(track, ground, np.array([1e-6 * grid[0]]))[0][0]))
         # the wave that dominates: the largest term beta |Re alpha| of the integral per ln beta
         beta, alpha = terms[best]
-        beta_peak = float(beta[int(np.argmax(beta * np.abs(alpha)))])
+        beta_peak = _vertex(beta, beta * np.abs(alpha))
     curve = np.array(sorted(seen.items()))
     peak = seen[best]
     ds = xr.Dataset(

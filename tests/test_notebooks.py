@@ -275,7 +275,10 @@ def test_speed_sweep_notebook(tmp_path):
     amp = ds["amplification"]
     # the seed 000 track and ground: the largest rail deflection near the critical speed (98.9 m/s)
     assert 90.0 < float(amp["speed"][int(np.argmax(amp.values))]) < 110.0 and 1.5 < float(amp.max()) < 1.9
-    assert ds.attrs["critical_speed"] == pytest.approx(98.9, abs=1.0)
+    # the notebook carries tg.track.critical_speed's value for its inputs (98.9 m/s; that function is checked
+    # against a brute-force sweep and a closed form in tests/test_critical_speed.py)
+    ref = float(tg.track.critical_speed(tg.examples.seed000_track(), tg.examples.seed000_ground())["critical_speed"])
+    assert ds.attrs["critical_speed"] == pytest.approx(ref, rel=1e-9)
     # the Mach number and angle against the smallest Rayleigh speed (77.2 m/s)
     mach = ds["mach_number"].values
     np.testing.assert_allclose(mach, ds["speed"].values / ds.attrs["rayleigh_speed"])

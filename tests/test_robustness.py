@@ -1,6 +1,7 @@
 """Regression tests of the robustness issue: each bad or edge input gives a clear error or a correct result."""
 
 import dataclasses
+import math
 import re
 
 import numpy as np
@@ -149,8 +150,20 @@ def test_hysteretic_damping_at_rest_is_elastic_by_design():
     # the damped one; with a viscous track the two sides meet
     at_rest = complex(tg.track.moving_load(TRACK, None, 0.0, x=[0.0])["rail"].values[0])
     creeping = complex(tg.track.moving_load(TRACK, None, 1e-6, x=[0.0])["rail"].values[0])
-    # measured: 4.06e-9 at rest, 3.25e-9 creeping (the ballast's loss factor of 1 stiffens |k (1 + i)|)
-    assert abs(creeping) / abs(at_rest) == pytest.approx(0.80, abs=0.01)
+    # against the closed form of a point load on a Winkler beam, w = Re[(k*)^(-3/4) (EI*)^(-1/4)] / (2 sqrt 2)
+    # with the pad and the ballast in series (static: the sleeper is a node), elastic at rest and with
+    # k* = k (1 + i eta), EI* = EI (1 + i eta_r) creeping (the halves beta > 0 and beta < 0 are conjugates, so
+    # the deflection is the real part): 4.0616e-9 and 3.2529e-9 m/N, a ratio of 0.8009 (the ballast's loss
+    # factor of 1); the quadrature agrees to 1.4e-5, 2e-4 allowed
+    kp, kb, ei = TRACK.pad_stiffness, TRACK.ballast_stiffness, TRACK.rail_bending_stiffness
+
+    def winkler(eta_p, eta_b, eta_r):
+        k = 1 / (1 / (kp * (1 + 1j * eta_p)) + 1 / (kb * (1 + 1j * eta_b)))
+        return (k ** -0.75 * (ei * (1 + 1j * eta_r)) ** -0.25).real / (2 * math.sqrt(2))
+
+    assert at_rest.real == pytest.approx(winkler(0.0, 0.0, 0.0), rel=2e-4)
+    assert creeping.real == pytest.approx(winkler(TRACK.pad_loss_factor, TRACK.ballast_loss_factor,
+                                                  TRACK.rail_loss_factor), rel=2e-4)
     viscous = dataclasses.replace(TRACK, damping="viscous")
     a = complex(tg.track.moving_load(viscous, None, 0.0, x=[0.0])["rail"].values[0])
     b = complex(tg.track.moving_load(viscous, None, 1e-6, x=[0.0])["rail"].values[0])

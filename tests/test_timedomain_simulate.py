@@ -272,7 +272,9 @@ def test_staggered_pads(quarter):
 
     half = TRAM / (2 * track.sleeper_spacing)
     assert line(c, half) > 100 * line(a, half)
-    assert line(c, half) > 20.0  # [N]; 53 N measured, against 0.14 N on the uniform track
+    # (53 N measured on this run, against 0.14 N on the uniform track: a snapshot of this code, with no
+    # independent value; it guards against the line vanishing, not against its size being wrong)
+    assert line(c, half) > 20.0  # [N]
 
 
 # -- suspensions ------------------------------------------------------------------------------------------------------

@@ -138,8 +138,13 @@ def test_reference_modes_against_seed003():
     for track in (seed004_track(), seed004_track(foundation=False)):
         np.testing.assert_allclose(track_modes(track).frequency.values[:2], [88.0, 341.0], rtol=0.01)
     # the docstring's other claim: the printed 90.84 kg sleeper on a rigid base is 10-12 % low
+    # (79.3 and 299.5 Hz, against the hand-computed eigenvalues of the chain on a rigid base, hand_modes below)
     rigid = dataclasses.replace(seed003_track(foundation=False), sleeper_mass=90.84)
-    np.testing.assert_allclose(track_modes(rigid).frequency.values[:2], [79.31, 299.46], rtol=2e-3)
+    hand, _ = hand_modes(rigid.rail_mass * rigid.sleeper_spacing, rigid.sleeper_mass,
+                         [rigid.pad_stiffness, rigid.pad_damping], ([rigid.ballast_stiffness, rigid.ballast_damping],
+                                                                    [1.0]))
+    np.testing.assert_allclose(track_modes(rigid).frequency.values[:2], hand, rtol=1e-6)
+    assert hand[0] < 0.91 * 88.0 and hand[1] < 0.91 * 341.0  # 10-12 % low
 
 
 @pytest.mark.parametrize("kp, dp, t1, z1, t2, z2", [(6e6, 5e3, 57, 0.18, 135, 0.59), (60e6, 52e3, 86, 0.40, 285, 0.85),

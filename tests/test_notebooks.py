@@ -6,6 +6,7 @@ by tools/make_notebooks.py; a test checks that they match and carry no outputs.
 """
 
 import importlib.util
+import os
 import re
 from pathlib import Path
 
@@ -21,13 +22,20 @@ NOTEBOOKS = ROOT / "notebooks"
 def run(name, tmp_path, **parameters):
     """Run one notebook as ``reproduce --fast --checks strict`` does (its runner, its environment for the
     kernel) into ``tmp_path/<stem>/``, check its outputs (:func:`check_outputs`), its figures
-    (:func:`check_figures`) and its checks table (:func:`check_table`), and return that folder."""
+    (:func:`check_figures`) and its checks table (:func:`check_table`), and return that folder.
+
+    Where ``TGVKIT_REPRODUCED`` names the folder of such a run of this checkout (``.ci/run`` sets it to its
+    own ``reproduce --fast --checks strict`` output, which exits 1 when a notebook fails), the notebook's
+    outputs there are checked instead of running it again."""
     from tgvkit import cli
 
     stem = Path(name).stem
-    (entry,) = cli.reproduce(tmp_path, fast=True, only=[stem], checks="strict")
-    assert entry["status"] == "ok", entry["traceback"]
-    folder = tmp_path / stem
+    done = os.environ.get("TGVKIT_REPRODUCED")
+    folder = Path(done) / stem if done else None
+    if folder is None or not (folder / name).is_file():
+        (entry,) = cli.reproduce(tmp_path, fast=True, only=[stem], checks="strict")
+        assert entry["status"] == "ok", entry["traceback"]
+        folder = tmp_path / stem
     check_outputs(folder / name, folder)
     check_figures(folder)
     return folder

@@ -592,12 +592,18 @@ def dynamic_coefficient(ground: Ground, load="vertical") -> float:
     ``|beta| b`` is large. ``tests/test_coupling.py`` checks them against the summed strip integrals.
     """
     _load(load)
-    top = ground.all_layers[0]
-    r = (top.shear_wave_speed / top.compression_wave_speed) ** 2
-    rayleigh = (1.5 - r + 0.5 * r * r) / (2 * (1 - r))
+    r, rayleigh = _expansion(ground)
     if load == "lateral":
         return max(rayleigh - 0.5, 0.5)
     return rayleigh - 0.5 * r
+
+
+def _expansion(ground):
+    """``(r, b)`` of the top material's expansion at large k: ``r = (c_S / c_P)^2`` and the Rayleigh
+    function's ``b = (3/2 - r + r^2/2) / (2 (1 - r))`` (:func:`dynamic_coefficient`, :func:`second_coefficient`)."""
+    top = ground.all_layers[0]
+    r = (top.shear_wave_speed / top.compression_wave_speed) ** 2
+    return r, (1.5 - r + 0.5 * r * r) / (2 * (1 - r))
 
 
 def _shear_wavenumber2(ground, omega):
@@ -614,9 +620,7 @@ def second_coefficient(ground: Ground) -> float:
     """The second dynamic term of the vertical surface flexibility at large k, ``G_zz = (A / k) (1 + a_1 x +
     a_2 x^2 + ...)``, ``x = k_S^2 / k^2``: ``a_2 = b^2 - r b / 2 + (1 - 2 r^2) / 8`` with
     ``b = (3/2 - r + r^2/2) / (2 (1 - r))`` (:func:`dynamic_coefficient`, same expansion one order further)."""
-    top = ground.all_layers[0]
-    r = (top.shear_wave_speed / top.compression_wave_speed) ** 2
-    b = (1.5 - r + 0.5 * r * r) / (2 * (1 - r))
+    r, b = _expansion(ground)
     return b * b - 0.5 * r * b + (1 - 2 * r * r) / 8
 
 
@@ -1218,8 +1222,9 @@ def _add_static(out, beta, a, y, b, a_top, b_top, dynamic=None, rows=None):
         u1, u2 = ak * (yk + b), ak * (yk - b)
         s1, s2 = np.sign(u1), np.sign(u2)
         u1, u2 = np.abs(u1), np.abs(u2)
+        i1, i2 = iti0k0(u1)[1], iti0k0(u2)[1]  # int_0^|u| K_0, Phi of static_transfer
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-            w = (s1 * iti0k0(u1)[1] - s2 * iti0k0(u2)[1]) / (2 * np.pi * ak * b)
+            w = (s1 * i1 - s2 * i2) / (2 * np.pi * ak * b)
             m1, m2 = -np.expm1(-u1), -np.expm1(-u2)  # 1 - exp(-|u|), without cancellation
             u = bk * (s1 * m1 - s2 * m2) / (4 * ak * ak * b)
             v = 1j * (m1 - m2) / (4 * ak * b)
@@ -1227,10 +1232,9 @@ def _add_static(out, beta, a, y, b, a_top, b_top, dynamic=None, rows=None):
         if dynamic is not None:
             # Psi_1 and Psi_2 of dynamic_transfer at |u|, odd in u
             terms = []
-            for uu in (u1, u2):
+            for uu, i0 in ((u1, i1), (u2, i2)):
                 pos = uu > 0
                 safe = np.where(pos, uu, 1.0)
-                i0 = iti0k0(uu)[1]
                 uk0 = np.where(pos, uu * k0(safe), 0.0)
                 uuk1 = np.where(pos, uu * uu * k1(safe), 0.0)
                 terms.append((i0 - uk0, 3 * (i0 - uk0) - uuk1))

@@ -270,6 +270,34 @@ def test_table8_modes_against_the_published_values():
     np.testing.assert_allclose(z[:, 1], z2, atol=0.01)
 
 
+def test_table6_spacing_modes_and_why_the_printed_t2_cannot_be():
+    """[Kouroussis2012] Table 6, sleepers 0.60 m apart (case 2): T1 = 92 Hz / 43 %, T2 = 395 Hz / 45 %.
+
+    track_modes gives T1 = 91.6 Hz / 43.5 % and T2 = 358.3 Hz / 45.4 %: T1 and both damping ratios as
+    printed, T2 9 % below. No chain of this kind can give 395 Hz. Respacing changes only the rail mass of a
+    bay, m_r L (the pad, sleeper and support are per sleeper), so the undamped mass matrix M(L2) =
+    diag(m_r L2, m) lies between M(L1) and (L2 / L1) M(L1) and, by the min-max theorem, every undamped
+    eigenfrequency rises by a factor between 1 and sqrt(L1 / L2) = 1.095 from 0.72 m to 0.60 m: 341 Hz can
+    become at most 373.6 Hz. The printed 395 Hz (1.158 times 341) is the T2 of Table 8's 52 kg wooden
+    sleeper, printed again here: a copying slip, not a property of the track."""
+    wide, close = seed003_track(), seed003_track(sleeper_spacing=0.60)
+    ds = track_modes(close)
+    np.testing.assert_allclose(ds.frequency.values[0], 92.0, rtol=0.01)
+    np.testing.assert_allclose(ds.damping_ratio.values[:2], [0.43, 0.45], atol=0.01)
+    f, z = seed003_modes(close)
+    np.testing.assert_allclose(ds.frequency.values[:2], f, rtol=1e-6)  # the hand eigenvalues of the chain
+    np.testing.assert_allclose(ds.damping_ratio.values[:2], z, atol=1e-6)
+    bound = math.sqrt(wide.sleeper_spacing / close.sleeper_spacing)
+
+    def undamped(track):
+        return track_modes(dataclasses.replace(track, pad_damping=0.0, ballast_damping=0.0,
+                                               foundation_damping=0.0)).frequency.values[:2]
+
+    ratio = undamped(close) / undamped(wide)
+    assert np.all(ratio >= 1.0) and np.all(ratio <= bound)  # measured 1.045 (T1), 1.049 (T2)
+    assert 395.0 / 341.0 > bound * 1.05  # the printed pair lies outside what respacing can do
+
+
 # -- convergence ------------------------------------------------------------------------------------------------------
 
 FREQS = np.array([5.0, 50.0, 88.0, 200.0, 341.0, 500.0, 700.0, 1000.0, 1500.0])

@@ -441,7 +441,8 @@ def track_modes(track: DiscreteTrack) -> xr.Dataset:
     88 Hz / 41 % and 341 Hz / 45 %, and Tables 5 and 8 to 1 Hz and 1 %. Two
     cases depart: sleeper spacing 0.60 m (Table 6) gives T2 = 358 Hz against
     395 Hz (the paper prints the same 395 Hz for the 52 kg sleeper of Table 8,
-    perhaps a copying slip), and the two stiffest ballasts of Table 7 give
+    a copying slip: respacing changes only the rail mass of a bay, which bounds
+    the rise of every undamped mode by sqrt(0.72 / 0.60) = 1.095, 373.6 Hz), and the two stiffest ballasts of Table 7 give
     T1 = 139 and 153 Hz against 128 and 143 Hz: the table is the chain with
     the ballast and the foundation lumped term by term (1/k = 1/k_b + 1/k_f,
     1/d = 1/d_b + 1/d_f on a rigid base, as [Kouroussis2010] eqs. (7)-(8)),

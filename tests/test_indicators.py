@@ -128,6 +128,23 @@ def test_kb_weighting_removes_a_constant_velocity():
     np.testing.assert_allclose(with_offset.values, ind.kb_f(vel).sel(time=slice(1.5, 2.5)).values, rtol=1e-4)
 
 
+def test_kb_f_of_a_velocity_step_follows_the_closed_form():
+    # v = 1 m/s from t = 0: the KB weighting s / (s + w0) gives exp(-w0 t), whose running mean square
+    # (1/tau) int_0^t exp(-(t-s)/tau) exp(-2 w0 s) ds = (exp(-t/tau) - exp(-2 w0 t)) / (2 w0 tau - 1). The
+    # sampled step jumps between the zero before the record and its first sample, a step at t = -dt/2 for the
+    # band-limited weighting: the closed form times exp(-w0 dt / 2) (the first-order part, 1.7 % at 1 kHz);
+    # what is left is of second order in w0 dt, measured 1.9e-4: 1e-3. The step down at the record's end must
+    # not wrap round onto its start (the weighting's zero padding): over 1.5 s the record's first second
+    # would read nearly zero if it did.
+    fs, f0, tau = 1000.0, 5.6, 0.125
+    t = np.arange(2000) / fs
+    kb = ind.kb_f(history(np.ones(t.size), fs), f0=f0, tau=tau)
+    w0 = 2 * np.pi * f0
+    closed = np.sqrt((np.exp(-t / tau) - np.exp(-2 * w0 * t)) / (2 * w0 * tau - 1)) * np.exp(-w0 / fs / 2)
+    part = (t >= 0.01) & (t <= 1.5)
+    np.testing.assert_allclose(kb.values[part], closed[part], rtol=1e-3)
+
+
 # ------------------------------------------------------------------------------------------ one-third octaves
 
 
@@ -289,6 +306,9 @@ def test_third_octave_levels_moved_from_spectra():
     assert tg.spectra.REFERENCE_VELOCITY == ind.REFERENCE_VELOCITY == 1e-9
     f = np.linspace(0.5, 120.0, 5000)
     lv = ind.third_octave_levels(np.full(f.size, 1e-12), f)
+    # only the bands wholly inside 0.5-120 Hz: 0.63 Hz (0.56-0.71 Hz) to 100 Hz (89-112 Hz); not 0.5 Hz
+    # (from 0.447 Hz) nor 125 Hz (to 141 Hz)
+    np.testing.assert_allclose(lv["band"].values, 1000.0 * 10 ** (np.arange(-32, -9) / 10), rtol=1e-12)
     width = lv["band"].values * (10**0.05 - 10**-0.05)
     np.testing.assert_allclose(lv.values, 10 * np.log10(1e-12 * width / 1e-18), rtol=1e-10)
     centre, _, _ = tg.spectra.third_octave_bands(1.0, 100.0)

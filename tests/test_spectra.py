@@ -148,3 +148,24 @@ def test_power_spectra_in_blocks_of_frequencies(mk3, monkeypatch):
                                        atol=1e-9 * np.abs(value.values).max(), err_msg=f"{name} at {depth} m")
         assert blocks["w_velocity"].attrs == one["w_velocity"].attrs
         np.testing.assert_array_equal(blocks["offset"].values, ys)
+
+
+def test_passing_frequencies_of_a_mixed_train_follow_its_leading_vehicle(mk3, make_vehicle):
+    # [Kouroussis2014] eqs. 9-11 with the leading vehicle's geometry (the docstring): f = v / L, L_a = 2 a,
+    # L_b = 2 b of the first vehicle, L_c the first spacing; a trailing coach of other dimensions changes nothing
+    c = 200 / 3.6
+    other = make_vehicle(1, wheelset_half_spacing=1.5, bogie_half_spacing=7.0)
+    got = tg.spectra.passing_frequencies(tg.Train((mk3, other), spacing=23.0), c)
+    assert got["axle"] == pytest.approx(c / (2 * mk3.wheelset_half_spacing), rel=1e-12)
+    assert got["bogie"] == pytest.approx(c / (2 * mk3.bogie_half_spacing), rel=1e-12)
+    assert got["car"] == pytest.approx(c / 23.0, rel=1e-12)
+    assert tg.spectra.passing_frequencies(tg.Train((other, mk3), spacing=23.0), c)["axle"] == pytest.approx(
+        c / 3.0, rel=1e-12)
+
+
+def test_a_load_at_rest_and_a_zero_frequency_are_refused_by_name(mk3):
+    # beta = (Omega - omega) / c has no value at c = 0; the Doppler spectra are per unit frequency, at f != 0
+    with pytest.raises(ValueError, match="doppler_wavenumber.c must be finite and > 0"):
+        tg.spectra.doppler_wavenumber(10.0, [5.0], 0.0)
+    with pytest.raises(ValueError, match="frequency"):
+        tg.spectra.displacement_spectra(mk3, winkler(), None, 50.0, [0.0], [0.0, 5.0], [0.0])

@@ -1,0 +1,42 @@
+# Mutants that survive tools/mutation.py because they change no result: each with its source line, the
+# mutated line (as cosmic-ray's diff prints them) and why it is equivalent. A surviving mutant that is not
+# here is a blind spot of the tests: kill it with a test against an independent value, or, if it is
+# equivalent, add it here with the reason.
+
+indicators:
+  - line: "pad = int(math.ceil(40.0 / (2 * math.pi * f0 * dt)))"
+    mutant: "pad = int(math.ceil(40.0 / (2 / math.pi * f0 * dt)))"
+    reason: >-
+      pi^2 = 9.9 times more zero padding of the KB weighting's FFT: the tail left to wrap round is smaller
+      still (exp(-395) instead of exp(-40)), the same numbers at more cost
+  - line: "n = np.arange(int(np.floor(10 * np.log10(low / 1000.0))), int(np.ceil(10 * np.log10(high / 1000.0))) + 1)"
+    mutant: "n = np.arange(int(np.floor(10 * np.log10(low / 1000.0))), int(np.ceil(10 * np.log10(high * 1000.0))) + 1)"
+    reason: >-
+      a longer list of candidate band numbers; the next line keeps only the centres up to high 10^0.05, so
+      the bands returned are the same
+  - line: "if x.shape[-1] > 1:"
+    mutant: "if x.shape[-1] >= 1:"
+    reason: >-
+      for a one-sample record the branch filters the empty x[..., 1:] (scipy's lfilter returns an empty
+      array) and leaves out = 0, as skipping it does
+  - line: "if x.shape[-1] > 1:"
+    mutant: "if x.shape[-1] > 0:"
+    reason: the same as ">= 1" (shape is an integer)
+  - line: "return np.maximum(out, 0.0)"
+    mutant: "return np.maximum(out, -1.0)"
+    reason: >-
+      the clip never acts: the recursion's coefficients a = exp(-u), c = 1 - (1 - a)/u and
+      1 - a - c = (1 - a)/u - a (u = dt/tau) are all >= 0 (the last as e^u >= 1 + u) and its input is a
+      square, so the running mean square is a sum of non-negative terms; a guard kept for clarity
+  - line: "x = np.rint(10 * np.log10(centre / 1000.0)).astype(int)"
+    mutant: "x = np.rint(10 * np.log10(centre / 999.0)).astype(int)"
+    reason: >-
+      shifts 10 log10(centre / 1000), an integer for the exact base-10 centres, by 0.004 before rounding to
+      the nearest integer: the same band numbers
+
+spectra:
+  - line: "def _case_table(train, track, ground, c, fe, f, *, depth=0.0, forces=True):"
+    mutant: "def _case_table(train, track, ground, c, fe, f, /, depth=0.0, forces=True):"
+    reason: >-
+      the keyword-only marker turned positional-only marker: every caller of this private helper passes
+      depth and forces by keyword, which both signatures accept

@@ -1,0 +1,266 @@
+"""Mutation testing of the physics modules with cosmic-ray: plant small bugs, run the module's tests, count the kills.
+
+Each physics module (``MODULES`` below) is copied with the tests into a scratch folder; cosmic-ray enumerates
+its mutants (an operator swapped, a number changed, a comparison turned, a loop skipped, ...), this script
+keeps the operators that can make a *plausible* wrong result (not the bitwise and shift swaps, which raise a
+``TypeError`` on floats and would inflate the score) and a random sample of them (fixed seed), and cosmic-ray
+runs the module's tests on each mutant in the copy, ``pytest -x`` so that a killed mutant costs one failing
+test. A mutant whose tests time out is killed (an endless loop is a caught bug). Not run by CI: it is slow
+(a mutant of a Numba kernel recompiles its file), see CONTRIBUTING.md::
+
+    python tools/mutation.py                         # every module, 40 mutants each, 2 workers
+    python tools/mutation.py ground track -n 100     # two modules, 100 mutants each
+    python tools/mutation.py --all coupling          # every mutant of one module (hours)
+    python tools/mutation.py --report mutation       # the table and the survivors of an earlier run
+
+The results go to ``--out`` (``mutation/`` by default): ``<module>.sqlite`` (cosmic-ray's session: ``cr-report``
+reads it), ``summary.csv`` (the score per module) and ``survivors.md`` (each surviving mutant's diff, to kill
+with a new test or to explain as an equivalent mutant). A survivor listed in ``tools/equivalent_mutants.yaml``
+(its module, source line and mutated line, with the reason it changes no result) is counted apart from the
+killed ones and the survivors, and left out of the score.
+"""
+
+from __future__ import annotations
+
+import argparse
+import concurrent.futures
+import csv
+import os
+import random
+import shlex
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+# module -> (its file, the tests that exercise it); the tests are those of the module's own sub-model and of
+# the modules built on it that check its numbers, without the ``slow`` ones (as ``pytest -m "not slow"``)
+MODULES = {
+    "ground": ("tgvkit/ground.py", ["tests/test_ground.py", "tests/test_elastic_costs.py"]),
+    "kernels.ground": ("tgvkit/_kernels/ground.py", ["tests/test_ground.py", "tests/test_elastic_costs.py"]),
+    "kernels.dispersion": ("tgvkit/_kernels/dispersion.py", ["tests/test_dispersion.py", "tests/test_ground.py"]),
+    "coupling": ("tgvkit/coupling.py", ["tests/test_coupling.py", "tests/test_elastic_costs.py"]),
+    "kernels.coupling": ("tgvkit/_kernels/coupling.py", ["tests/test_coupling.py", "tests/test_elastic_costs.py"]),
+    "kernels.table": ("tgvkit/_kernels/table.py", ["tests/test_ground.py", "tests/test_coupling.py"]),
+    "track": ("tgvkit/track.py", ["tests/test_track.py", "tests/test_critical_speed.py"]),
+    "interaction": ("tgvkit/interaction.py", ["tests/test_interaction.py", "tests/test_defects.py"]),
+    "spectra": ("tgvkit/spectra.py", ["tests/test_spectra.py"]),
+    "freefield": ("tgvkit/freefield.py", ["tests/test_freefield.py", "tests/test_freefield_properties.py"]),
+    "indicators": ("tgvkit/indicators.py", ["tests/test_indicators.py"]),
+    "timedomain.simulation": ("tgvkit/timedomain/simulation.py",
+                              ["tests/test_timedomain_simulate.py", "tests/test_timedomain_robustness.py",
+                               "tests/test_timedomain_properties.py"]),
+    "timedomain.track": ("tgvkit/timedomain/track.py",
+                         ["tests/test_timedomain_track.py", "tests/test_timedomain_simulate.py"]),
+    "kernels.timedomain": ("tgvkit/_kernels/timedomain.py",
+                           ["tests/test_timedomain_simulate.py", "tests/test_timedomain_track.py",
+                            "tests/test_timedomain_properties.py"]),
+}
+
+# swaps that on float code only raise (TypeError) or are not plausible slips; RemoveDecorator takes the Numba
+# decorator off a kernel, which gives the same numbers in pure Python (an equivalent mutant by construction)
+EXCLUDED_OPERATORS = [
+    r"core/ReplaceBinaryOperator_.*_(BitAnd|BitOr|BitXor|LShift|RShift|Mod|FloorDiv)$",
+    r"core/ReplaceBinaryOperator_(BitAnd|BitOr|BitXor|LShift|RShift|Mod|FloorDiv)_.*",
+    r"core/ReplaceComparisonOperator_.*_(Is|IsNot)$",
+    r"core/ReplaceUnaryOperator_.*_(Invert|Not)$",
+    r"core/ReplaceUnaryOperator_Invert_.*",
+    r"core/RemoveDecorator",
+]
+
+EQUIVALENTS = ROOT / "tools" / "equivalent_mutants.yaml"
+
+
+def _copy_repository(destination: Path) -> None:
+    """The package, its data, documents and tests, without caches, into ``destination``."""
+    # Numba's cache (*.nbi, *.nbc) is kept: copy2 keeps the sources' times, so the copy loads the kernels
+    # instead of compiling them again; only the mutated file's kernels compile
+    ignore = shutil.ignore_patterns("*.pyc", ".pytest_cache")
+    for name in ("tgvkit", "tests", "data", "docs", "notebooks"):
+        shutil.copytree(ROOT / name, destination / name, ignore=ignore)
+    for name in ("pyproject.toml", "README.md"):
+        shutil.copy2(ROOT / name, destination / name)
+
+
+def _pytest(tests: list[str]) -> list[str]:
+    return [sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", "-o", "addopts=", "-m",
+            "not slow", *tests]
+
+
+def _config(copy: Path, source: str, tests: list[str], timeout: float) -> Path:
+    command = " ".join(shlex.quote(a) for a in _pytest(tests))
+    excluded = ", ".join(f"'{e}'" for e in EXCLUDED_OPERATORS)
+    text = (f'[cosmic-ray]\nmodule-path = "{copy / source}"\ntimeout = {timeout}\nexcluded-modules = []\n'
+            f'test-command = "{command}"\n[cosmic-ray.distributor]\nname = "local"\n'
+            f"[cosmic-ray.filters.operators-filter]\nexclude-operators = [{excluded}]\n")
+    path = copy / "cosmic-ray.toml"
+    path.write_text(text)
+    return path
+
+
+def _sample(session: Path, size: int | None, seed: int) -> int:
+    """Mark all but a random sample of ``size`` of the pending mutants skipped; returns the number kept."""
+    from cosmic_ray.work_db import WorkDB, use_db
+    from cosmic_ray.work_item import WorkerOutcome, WorkResult
+
+    with use_db(str(session), WorkDB.Mode.open) as db:
+        pending = sorted(item.job_id for item in db.pending_work_items)
+        if size is None or size >= len(pending):
+            return len(pending)
+        keep = set(random.Random(seed).sample(pending, size))
+        db.set_multiple_results([j for j in pending if j not in keep],
+                                WorkResult(output="not in the sample", worker_outcome=WorkerOutcome.SKIPPED))
+        return size
+
+
+def run_module(name: str, out: Path, size: int | None, seed: int) -> dict:
+    """Run one module's mutation session in a scratch copy; returns its summary row."""
+    source, tests = MODULES[name]
+    session = out / f"{name}.sqlite"
+    session.unlink(missing_ok=True)
+    start = time.perf_counter()
+    with tempfile.TemporaryDirectory(prefix=f"mutation-{name}-") as scratch:
+        copy = Path(scratch)
+        _copy_repository(copy)
+        env = dict(os.environ, PYTHONPATH=str(copy), MPLBACKEND="Agg", NUMBA_NUM_THREADS="1")
+        # the unmutated tests first: a failure here makes the scores void; their time sets the timeout (three
+        # times it, and a minute for the kernels of a mutated Numba file to compile)
+        tick = time.perf_counter()
+        baseline = subprocess.run(_pytest(tests), cwd=copy, env=env, capture_output=True, text=True)
+        if baseline.returncode != 0:
+            raise RuntimeError(f"{name}: the unmutated tests fail:\n{baseline.stdout[-3000:]}")
+        config = _config(copy, source, tests, timeout=3 * (time.perf_counter() - tick) + 60)
+        crt = Path(sys.executable).parent
+        subprocess.run([crt / "cosmic-ray", "init", config, session], cwd=copy, env=env, check=True,
+                       capture_output=True)
+        subprocess.run([crt / "cr-filter-operators", session, config], cwd=copy, env=env, check=True,
+                       capture_output=True)
+        kept = _sample(session, size, seed)
+        subprocess.run([crt / "cosmic-ray", "exec", config, session], cwd=copy, env=env, check=True,
+                       capture_output=True)
+    row = summarise(name, session)
+    row["seconds"] = round(time.perf_counter() - start)
+    row["sampled"] = kept
+    return row
+
+
+def _equivalents() -> dict[tuple[str, str, str], str]:
+    """``tools/equivalent_mutants.yaml``: per module, the mutants shown to change no result, each as the source
+    line, the mutated line and the reason; keyed by the lines' text (not line numbers, which move)."""
+    import yaml
+
+    found = {}
+    if EQUIVALENTS.exists():
+        for module, entries in (yaml.safe_load(EQUIVALENTS.read_text()) or {}).items():
+            for e in entries:
+                found[(module, e["line"].strip(), e["mutant"].strip())] = e["reason"]
+    return found
+
+
+def _lines(diff: str) -> tuple[str, str]:
+    """The source line and the mutated line of a one-line mutation diff."""
+    old = next((x[1:] for x in diff.splitlines() if x.startswith("-") and not x.startswith("---")), "")
+    new = next((x[1:] for x in diff.splitlines() if x.startswith("+") and not x.startswith("+++")), "")
+    return old.strip(), new.strip()
+
+
+def _results(session: Path):
+    from cosmic_ray.work_db import WorkDB, use_db
+    from cosmic_ray.work_item import TestOutcome, WorkerOutcome
+
+    with use_db(str(session), WorkDB.Mode.open) as db:
+        for item, result in db.completed_work_items:
+            if result.worker_outcome == WorkerOutcome.SKIPPED:
+                continue
+            mutation = item.mutations[0]
+            yield (mutation.operator_name, mutation.start_pos[0], mutation.occurrence,
+                   result.test_outcome == TestOutcome.SURVIVED, result.diff or "")
+
+
+def summarise(name: str, session: Path) -> dict:
+    equivalent = _equivalents()
+    killed = survived = explained = 0
+    for _, _, _, alive, diff in _results(session):
+        if not alive:
+            killed += 1
+        elif (name, *_lines(diff)) in equivalent:
+            explained += 1
+        else:
+            survived += 1
+    judged = killed + survived
+    return {"module": name, "killed": killed, "survived": survived, "equivalent": explained,
+            "score": round(killed / judged, 3) if judged else float("nan")}
+
+
+def survivors_markdown(names: list[str], out: Path) -> str:
+    equivalent = _equivalents()
+    lines = ["# Surviving mutants", ""]
+    for name in names:
+        session = out / f"{name}.sqlite"
+        if not session.exists():
+            continue
+        for operator, line, occurrence, alive, diff in _results(session):
+            if alive:
+                reason = equivalent.get((name, *_lines(diff)))
+                lines += [f"## {name} line {line}: {operator} ({occurrence})"
+                          + (f" -- equivalent: {reason}" if reason else ""), "", "```diff", diff.strip(), "```", ""]
+    return "\n".join(lines)
+
+
+def report(names: list[str], out: Path, rows: list[dict] | None = None) -> None:
+    rows = rows or [dict(summarise(n, out / f"{n}.sqlite"), seconds="", sampled="")
+                    for n in names if (out / f"{n}.sqlite").exists()]
+    with open(out / "summary.csv", "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=["module", "sampled", "killed", "survived", "equivalent", "score",
+                                               "seconds"])
+        writer.writeheader()
+        writer.writerows(rows)
+    (out / "survivors.md").write_text(survivors_markdown([r["module"] for r in rows], out))
+    killed = sum(r["killed"] for r in rows)
+    judged = killed + sum(r["survived"] for r in rows)
+    print(f"{'module':24s} {'killed':>7s} {'survived':>9s} {'equiv.':>7s} {'score':>7s}")
+    for r in rows:
+        print(f"{r['module']:24s} {r['killed']:7d} {r['survived']:9d} {r['equivalent']:7d} {r['score']:7.1%}")
+    if judged:
+        print(f"{'all':24s} {killed:7d} {judged - killed:9d} {'':7s} {killed / judged:7.1%}   (target 90 %)")
+    print(f"survivors' diffs: {out / 'survivors.md'}")
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("modules", nargs="*", help=f"modules to mutate (default all): {', '.join(MODULES)}")
+    parser.add_argument("-n", "--sample", type=int, default=40, help="mutants per module (random, fixed seed)")
+    parser.add_argument("--all", action="store_true", help="every mutant, not a sample")
+    parser.add_argument("--seed", type=int, default=2026)
+    parser.add_argument("--workers", type=int, default=2, help="modules run at once, one per core")
+    parser.add_argument("--out", type=Path, default=ROOT / "mutation")
+    parser.add_argument("--report", action="store_true", help="only print the results of an earlier run")
+    args = parser.parse_args(argv)
+    names = args.modules or list(MODULES)
+    unknown = [n for n in names if n not in MODULES]
+    if unknown:
+        parser.error(f"unknown module(s) {unknown}; choose from {list(MODULES)}")
+    args.out.mkdir(parents=True, exist_ok=True)
+    if args.report:
+        report(names, args.out)
+        return 0
+    size = None if args.all else args.sample
+    rows = []
+    with concurrent.futures.ThreadPoolExecutor(args.workers) as pool:
+        futures = {pool.submit(run_module, n, args.out, size, args.seed): n for n in names}
+        for future in concurrent.futures.as_completed(futures):
+            row = future.result()
+            rows.append(row)
+            print(f"{row['module']}: {row['killed']} killed, {row['survived']} survived, "
+                  f"{row['equivalent']} equivalent of {row['sampled']} in {row['seconds']} s", flush=True)
+    rows.sort(key=lambda r: names.index(r["module"]))
+    report(names, args.out, rows)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

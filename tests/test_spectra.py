@@ -74,23 +74,36 @@ def test_third_octave_levels_of_a_flat_psd():
     assert lv.attrs["reference_velocity"] == 1e-9
 
 
-def test_power_spectra_follow_equation_11(mk3):
-    """Seed 000 eq. (11) on two excitation frequencies: the one-sided spectrum is twice the quasi-static
-    |S(f; 0)|^2 plus, per excitation, (|S(f; W)|^2 + |S(-f; W)|^2) / 2 times the profile PSD per rad/m and
-    the wavenumber width it stands for (1e-10); eqs. (12)-(13) for velocity and acceleration; the PSD is
-    the spectrum over the pass-by time."""
+def midpoint_cells(beta):
+    """The wavenumber width each excitation stands for, as power_spectra's docstring states it: cells between
+    the midpoints of neighbours, the first from half a spacing below (not below 0), the last to half a
+    spacing above; a single excitation at beta stands for [0, 2 beta]."""
+    if beta.size == 1:
+        return np.array([2 * beta[0]])
+    mid = 0.5 * (beta[1:] + beta[:-1])
+    edges = np.concatenate([[max(beta[0] - 0.5 * (beta[1] - beta[0]), 0.0)], mid,
+                            [beta[-1] + 0.5 * (beta[-1] - beta[-2])]])
+    return np.diff(edges)
+
+
+@pytest.mark.parametrize("fe", [[10.0, 20.0], [15.0], [4.0, 10.0, 20.0]])
+def test_power_spectra_follow_equation_11(mk3, fe):
+    """Seed 000 eq. (11) on one, two and three (unequally spaced) excitation frequencies: the one-sided
+    spectrum is twice the quasi-static |S(f; 0)|^2 plus, per excitation, (|S(f; W)|^2 + |S(-f; W)|^2) / 2
+    times the profile PSD per rad/m and the wavenumber width it stands for (1e-10); eqs. (12)-(13) for
+    velocity and acceleration; the PSD is the spectrum over the pass-by time."""
     track = tg.examples.seed000_track()
     c, f = 30.0, np.array([8.0, 20.0])
-    fe = np.array([10.0, 20.0])
+    fe = np.array(fe)
     irr = {"model": "aar", "track_class": 5}
     ps = tg.spectra.power_spectra(mk3, track, None, c, f, [0.0], irregularity=irr, excitation_frequency=fe)
-    s = tg.spectra.displacement_spectra(mk3, track, None, c, [0.0, 10.0, 20.0], np.concatenate([f, -f]), [0.0],
-                                        amplitude=1.0)["rail"].values
+    s = tg.spectra.displacement_spectra(mk3, track, None, c, np.concatenate([[0.0], fe]), np.concatenate([f, -f]),
+                                        [0.0], amplitude=1.0)["rail"].values
     beta = 2 * np.pi * fe / c
-    dbeta = np.array([beta[1] - beta[0]] * 2)  # midpoint cells of two equally spaced wavenumbers
+    dbeta = midpoint_cells(beta)
     s_r = tg.irregularity.wavenumber_psd("aar", beta, track_class=5).values
     expected = 2 * np.abs(s[0, :2]) ** 2 + 2 * sum(
-        0.5 * (np.abs(s[k + 1, :2]) ** 2 + np.abs(s[k + 1, 2:]) ** 2) * s_r[k] * dbeta[k] for k in range(2))
+        0.5 * (np.abs(s[k + 1, :2]) ** 2 + np.abs(s[k + 1, 2:]) ** 2) * s_r[k] * dbeta[k] for k in range(fe.size))
     np.testing.assert_allclose(ps["rail_displacement"].values, expected, rtol=1e-10)
     w2 = (2 * np.pi * f) ** 2
     np.testing.assert_allclose(ps["rail_velocity"].values, w2 * expected, rtol=1e-12)
@@ -98,6 +111,10 @@ def test_power_spectra_follow_equation_11(mk3):
     t_pass = np.ptp(mk3.wheelset_positions) / c
     np.testing.assert_allclose(ps["rail_velocity_psd"].values, w2 * expected / t_pass, rtol=1e-12)
     assert ps["rail_quasi_static_displacement"].values == pytest.approx(2 * np.abs(s[0, :2]) ** 2, rel=1e-12)
+    # the ground's outputs say they are the ground's
+    for name in ("u", "v", "w"):
+        assert ps[f"{name}_displacement"].attrs["long_name"].startswith(f"ground {name}")
+    assert ps["rail_displacement"].attrs["long_name"].startswith("rail")
 
 
 def test_pass_by_spectrum_of_axle_loads(mk3):
@@ -169,3 +186,23 @@ def test_a_load_at_rest_and_a_zero_frequency_are_refused_by_name(mk3):
         tg.spectra.doppler_wavenumber(10.0, [5.0], 0.0)
     with pytest.raises(ValueError, match="frequency"):
         tg.spectra.displacement_spectra(mk3, winkler(), None, 50.0, [0.0], [0.0, 5.0], [0.0])
+
+
+def test_load_spectrum_interface_at_the_quasi_static_limit():
+    # a unit load at 0.01 Hz heard at its own frequency (beta at the stand-in 1e-4 rad/m, omega = 0.063 rad/s)
+    # on a layer over a rigid base: the track passes the whole load to the ground, so c W_interface e^{-i beta x}
+    # is the ground's strip compliance (tg.coupling.strip_compliance; measured 9e-6: 1e-4) and the rail lies
+    # the pad and the ballast in series above it, 1/k_p* + 1/k_b* with the hysteretic k* = k (1 + i eta)
+    # (measured 5e-8, the inertia (omega^2 m / k ~ 1e-8) and the bending at the stand-in: 1e-6)
+    track = tg.examples.seed000_track()
+    ground = tg.Ground((tg.Layer(2.0, 30e6, 0.3, 1800.0, 0.05),), "rigid")
+    c, f, x = 40.0, 0.01, 3.0
+    ds = tg.spectra.load_spectrum(track, ground, c, f, [f], x=x, method="direct")
+    beta = tg.constants.DOPPLER_STAND_IN
+    unweight = c * np.exp(-1j * beta * x)
+    rail, interface = ds["rail"].values[0] * unweight, ds["interface"].values[0] * unweight
+    series = 1 / (track.pad_stiffness * (1 + 1j * track.pad_loss_factor)) + 1 / (
+        track.ballast_stiffness * (1 + 1j * track.ballast_loss_factor))
+    assert rail - interface == pytest.approx(series, rel=1e-6)
+    strip = complex(tg.coupling.strip_compliance(ground, [beta], 2 * np.pi * f, half_width=1.35).values.ravel()[0])
+    assert interface == pytest.approx(strip, rel=1e-4)

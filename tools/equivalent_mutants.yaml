@@ -40,3 +40,9 @@ spectra:
     reason: >-
       the keyword-only marker turned positional-only marker: every caller of this private helper passes
       depth and forces by keyword, which both signatures accept
+  - line: "direct = {0.0: None, float(depth): None}"
+    mutant: "direct = { 1.0: None, float(depth): None}"
+    reason: >-
+      with every row at beta = 0 the method is "direct", which uses no table: the mutant only makes transfer
+      work out an unused surface table's coverage first (the same rail, interface and ground values to the
+      last digit, checked on a layer over a rigid base and on the seed 000 half-space)

@@ -11,7 +11,8 @@ test. A mutant whose tests time out is killed (an endless loop is a caught bug).
     python tools/mutation.py                         # every module, 40 mutants each, 2 workers
     python tools/mutation.py ground track -n 100     # two modules, 100 mutants each
     python tools/mutation.py --all coupling          # every mutant of one module (hours)
-    python tools/mutation.py --report mutation       # the table and the survivors of an earlier run
+    python tools/mutation.py --report                # the table and the survivors of an earlier run
+    python tools/mutation.py --rerun indicators      # its survivors again, after new tests (or equivalents)
 
 The results go to ``--out`` (``mutation/`` by default): ``<module>.sqlite`` (cosmic-ray's session: ``cr-report``
 reads it), ``summary.csv`` (the score per module) and ``survivors.md`` (each surviving mutant's diff, to kill
@@ -117,11 +118,37 @@ def _sample(session: Path, size: int | None, seed: int) -> int:
         return size
 
 
-def run_module(name: str, out: Path, size: int | None, seed: int) -> dict:
-    """Run one module's mutation session in a scratch copy; returns its summary row."""
+def _reopen(session: Path, copy: Path, name: str) -> int:
+    """Point an earlier session at a new copy and mark its unexplained survivors pending again (to run them
+    on the tests as they are now); returns how many."""
+    import sqlite3
+
+    equivalent = _equivalents()
+    again = [job for job, diff in _survivor_jobs(session) if (name, *_lines(diff)) not in equivalent]
+    with sqlite3.connect(session) as db:
+        db.execute("UPDATE mutation_specs SET module_path = ?", (str(copy / MODULES[name][0]),))
+        db.executemany("DELETE FROM work_results WHERE job_id = ?", [(j,) for j in again])
+    return len(again)
+
+
+def _survivor_jobs(session: Path):
+    from cosmic_ray.work_db import WorkDB, use_db
+    from cosmic_ray.work_item import TestOutcome
+
+    with use_db(str(session), WorkDB.Mode.open) as db:
+        return [(item.job_id, result.diff or "") for item, result in db.completed_work_items
+                if result.test_outcome == TestOutcome.SURVIVED]
+
+
+def run_module(name: str, out: Path, size: int | None, seed: int, rerun: bool = False) -> dict:
+    """Run one module's mutation session in a scratch copy; returns its summary row. ``rerun``: only the
+    unexplained survivors of the session in ``out``, on the current tests."""
     source, tests = MODULES[name]
     session = out / f"{name}.sqlite"
-    session.unlink(missing_ok=True)
+    if not rerun:
+        session.unlink(missing_ok=True)
+    elif not session.exists():
+        raise FileNotFoundError(f"{name}: no earlier session {session} to run the survivors of")
     start = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix=f"mutation-{name}-") as scratch:
         copy = Path(scratch)
@@ -130,21 +157,25 @@ def run_module(name: str, out: Path, size: int | None, seed: int) -> dict:
         # the unmutated tests first: a failure here makes the scores void; their time sets the timeout (three
         # times it, and a minute for the kernels of a mutated Numba file to compile)
         tick = time.perf_counter()
-        baseline = subprocess.run(_pytest(tests), cwd=copy, env=env, capture_output=True, text=True)
+        baseline = subprocess.run(_pytest(tests), check=False, cwd=copy, env=env, capture_output=True, text=True)
         if baseline.returncode != 0:
             raise RuntimeError(f"{name}: the unmutated tests fail:\n{baseline.stdout[-3000:]}")
         config = _config(copy, source, tests, timeout=3 * (time.perf_counter() - tick) + 60)
         crt = Path(sys.executable).parent
-        subprocess.run([crt / "cosmic-ray", "init", config, session], cwd=copy, env=env, check=True,
-                       capture_output=True)
-        subprocess.run([crt / "cr-filter-operators", session, config], cwd=copy, env=env, check=True,
-                       capture_output=True)
-        kept = _sample(session, size, seed)
+        if rerun:
+            kept = _reopen(session, copy, name)
+        else:
+            subprocess.run([crt / "cosmic-ray", "init", config, session], cwd=copy, env=env, check=True,
+                           capture_output=True)
+            subprocess.run([crt / "cr-filter-operators", session, config], cwd=copy, env=env, check=True,
+                           capture_output=True)
+            kept = _sample(session, size, seed)
         subprocess.run([crt / "cosmic-ray", "exec", config, session], cwd=copy, env=env, check=True,
                        capture_output=True)
     row = summarise(name, session)
     row["seconds"] = round(time.perf_counter() - start)
-    row["sampled"] = kept
+    row["sampled"] = row["killed"] + row["survived"] + row["equivalent"]
+    row["ran"] = kept
     return row
 
 
@@ -239,6 +270,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--workers", type=int, default=2, help="modules run at once, one per core")
     parser.add_argument("--out", type=Path, default=ROOT / "mutation")
     parser.add_argument("--report", action="store_true", help="only print the results of an earlier run")
+    parser.add_argument("--rerun", action="store_true",
+                        help="run the unexplained survivors of an earlier run again, on the tests as they are now")
     args = parser.parse_args(argv)
     names = args.modules or list(MODULES)
     unknown = [n for n in names if n not in MODULES]
@@ -251,12 +284,13 @@ def main(argv: list[str] | None = None) -> int:
     size = None if args.all else args.sample
     rows = []
     with concurrent.futures.ThreadPoolExecutor(args.workers) as pool:
-        futures = {pool.submit(run_module, n, args.out, size, args.seed): n for n in names}
+        futures = {pool.submit(run_module, n, args.out, size, args.seed, args.rerun): n for n in names}
         for future in concurrent.futures.as_completed(futures):
             row = future.result()
             rows.append(row)
             print(f"{row['module']}: {row['killed']} killed, {row['survived']} survived, "
-                  f"{row['equivalent']} equivalent of {row['sampled']} in {row['seconds']} s", flush=True)
+                  f"{row['equivalent']} equivalent of {row['sampled']} ({row.pop('ran')} run in {row['seconds']} s)",
+                  flush=True)
     rows.sort(key=lambda r: names.index(r["module"]))
     report(names, args.out, rows)
     return 0

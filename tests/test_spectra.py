@@ -206,3 +206,39 @@ def test_load_spectrum_interface_at_the_quasi_static_limit():
     assert rail - interface == pytest.approx(series, rel=1e-6)
     strip = complex(tg.coupling.strip_compliance(ground, [beta], 2 * np.pi * f, half_width=1.35).values.ravel()[0])
     assert interface == pytest.approx(strip, rel=1e-4)
+
+
+def test_pass_by_spectrum_groups_of_a_mixed_train(mk3, make_vehicle):
+    # [Kouroussis2014] eqs. 7-11 on a Winkler track: each group's spectrum is
+    # |sum_l P_l exp(-i beta a_l)| / (c |EI beta^4 - m omega^2 + k|), beta = -omega / c, over the group's
+    # wheelsets: the whole train; the leading vehicle's (here a one-wheelset vehicle, so also its first
+    # wheelset and its "bogie"); closed form to 1e-9 as in test_pass_by_spectrum_of_axle_loads
+    lead = make_vehicle(5)
+    train = tg.Train((lead, mk3), spacing=15.0)
+    c = 120 / 3.6
+    f = np.array([0.7, 3.0, 11.0])
+    ds = tg.spectra.pass_by_spectrum(train, winkler(), None, c, f)
+    w = 2 * np.pi * f
+    beta = -w / c
+    receptance = 1 / (c * np.abs(EI * beta**4 - M * w**2 + K))
+    a, p = train.wheelset_positions, train.wheelset_loads
+
+    def closed(idx):
+        return np.abs(np.exp(-1j * np.outer(beta, a[idx])) @ p[idx]) * receptance
+
+    np.testing.assert_allclose(ds["train"].values, closed(slice(None)), rtol=1e-9)
+    for name in ("wheelset", "bogie", "vehicle"):
+        np.testing.assert_allclose(ds[name].values, closed([0]), rtol=1e-9)
+    assert p[0] != p[1]  # the groups are told apart by their loads
+
+
+def test_displacement_spectra_take_given_transfers(mk3):
+    # the Doppler rows' transfers, when given (tgvkit.study reuses them), give the numbers of the plain call
+    c, fe, f, ys = 30.0, np.array([0.0, 12.0]), np.array([4.0, -9.0]), [0.0, 6.0]
+    plain = tg.spectra.displacement_spectra(mk3, winkler(), None, c, fe, f, ys)
+    beta = tg.spectra.doppler_wavenumber(2 * np.pi * fe[:, None], 2 * np.pi * f[None, :], c)
+    omega = np.broadcast_to(2 * np.pi * f[None, :], beta.shape)
+    rows = tg.spectra.transfer(winkler(), None, beta.ravel(), omega.ravel(), ys)
+    given = tg.spectra.displacement_spectra(mk3, winkler(), None, c, fe, f, ys, transfers=rows)
+    for name in ("rail", "interface", "w"):
+        np.testing.assert_allclose(given[name].values, plain[name].values, rtol=1e-12)

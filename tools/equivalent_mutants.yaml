@@ -46,3 +46,10 @@ spectra:
       with every row at beta = 0 the method is "direct", which uses no table: the mutant only makes transfer
       work out an unused surface table's coverage first (the same rail, interface and ground values to the
       last digit, checked on a layer over a rigid base and on the seed 000 half-space)
+
+interaction:
+  - line: "def rail_receptance(train, track, ground, speed, excitation_frequency, *, table=None,"
+    mutant: "def rail_receptance(train, track, ground, speed, excitation_frequency, /, table=None,"
+    reason: >-
+      the keyword-only marker turned positional-only marker: table and the arguments after it are still
+      accepted by keyword (only more permissively by position too); every call gives the same numbers

@@ -12,7 +12,7 @@ test. A mutant whose tests time out is killed (an endless loop is a caught bug).
     python tools/mutation.py ground track -n 100     # two modules, 100 mutants each
     python tools/mutation.py --all coupling          # every mutant of one module (hours)
     python tools/mutation.py --report                # the table and the survivors of an earlier run
-    python tools/mutation.py --rerun indicators      # its survivors again, after new tests (or equivalents)
+    python tools/mutation.py --rerun indicators      # its survivors again, on the current tests and WIDER_TESTS
 
 The results go to ``--out`` (``mutation/`` by default): ``<module>.sqlite`` (cosmic-ray's session: ``cr-report``
 reads it), ``summary.csv`` (the score per module) and ``survivors.md`` (each surviving mutant's diff, to kill
@@ -61,6 +61,14 @@ MODULES = {
                            ["tests/test_timedomain_simulate.py", "tests/test_timedomain_track.py",
                             "tests/test_timedomain_properties.py"]),
 }
+
+# the survivors of a first pass meet these too on --rerun (the validity probes, the robustness cases and the
+# properties check every module; too slow to run on every mutant)
+WIDER_TESTS = ["tests/test_validity_doc.py", "tests/test_robustness.py", "tests/test_properties.py"]
+WIDER_FOR = {"track": ["tests/test_trackgrid.py"], "coupling": ["tests/test_track.py", "tests/test_trackgrid.py"],
+             "kernels.coupling": ["tests/test_track.py"], "spectra": ["tests/test_study.py"],
+             "interaction": ["tests/test_vehicle.py", "tests/test_timedomain_simulate.py"],
+             "freefield": ["tests/test_timedomain_simulate.py"]}
 
 # swaps that on float code only raise (TypeError) or are not plausible slips; RemoveDecorator takes the Numba
 # decorator off a kernel, which gives the same numbers in pure Python (an equivalent mutant by construction)
@@ -144,6 +152,8 @@ def run_module(name: str, out: Path, size: int | None, seed: int, rerun: bool = 
     """Run one module's mutation session in a scratch copy; returns its summary row. ``rerun``: only the
     unexplained survivors of the session in ``out``, on the current tests."""
     source, tests = MODULES[name]
+    if rerun:
+        tests = tests + [t for t in WIDER_FOR.get(name, []) + WIDER_TESTS if t not in tests]
     session = out / f"{name}.sqlite"
     if not rerun:
         session.unlink(missing_ok=True)

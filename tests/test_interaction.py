@@ -136,5 +136,24 @@ def test_rail_receptance_from_a_kept_deflection():
         tg.interaction.rail_receptance(coach, track, ground, 30.0, fe, deflection=kept.isel(x=slice(1, None)))
     with pytest.raises(ValueError, match="same excitation frequencies"):
         tg.interaction.rail_receptance(coach, track, ground, 30.0, fe[:2], deflection=kept)
+    with pytest.raises(ValueError, match="same excitation frequencies"):  # as many, but half a hertz off
+        tg.interaction.rail_receptance(coach, track, ground, 30.0, fe + 0.5, deflection=kept)
     with pytest.raises(ValueError, match="speed"):
         tg.interaction.rail_receptance(coach, track, ground, 31.0, fe, deflection=kept)
+
+
+def test_an_articulated_junction_moves_as_one_bogie(make_vehicle):
+    # two coaches on a shared bogie: the rear bogie of the first and the front bogie of the second are one body
+    # and their wheelsets the same two wheelsets (6 in the train, not 8), so their responses are the same
+    # numbers (to rounding, 1e-12), at frequencies where the two bodies move differently (the first leads)
+    coach = make_vehicle(1)
+    train = tg.Train((coach, coach), articulated=(True,))
+    assert train.number_of_wheelsets == 6
+    fe = [1.5, 3.0, 12.0]
+    front, rear = (tg.interaction.vehicle_response(train, None, None, 30.0, fe, vehicle=i) for i in (0, 1))
+    shared = front.sel(dof=["bogie2_bounce", "bogie2_pitch", "wheelset3", "wheelset4"]).values
+    np.testing.assert_allclose(rear.sel(dof=["bogie1_bounce", "bogie1_pitch", "wheelset1", "wheelset2"]).values,
+                               shared, rtol=0, atol=1e-12 * np.abs(shared).max())
+    assert np.abs(front.sel(dof="body_bounce") - rear.sel(dof="body_bounce")).max() > 1e-3
+    with pytest.raises(ValueError, match=r"vehicle must index the train's vehicles \(0 \.\.\. 1\); got 2"):
+        tg.interaction.vehicle_response(train, None, None, 30.0, fe, vehicle=2)

@@ -557,6 +557,26 @@ def test_fft_field_against_hankel_for_a_point_load():
     np.testing.assert_allclose(along_x["w"].values[0, :, 0], fft["w"].values[0, 0], rtol=1e-10)
 
 
+def test_fft_u_along_x_against_hankel_radial_for_a_point_load():
+    """u on the line y = 0 on both sides of a stationary point load against the Hankel ``radial``.
+
+    ``radial`` is positive away from the load and ``u`` along +x, so by the axial symmetry u(x, 0) =
+    radial(x) ahead of the load (x > 0) and u(x, 0) = -radial(|x|) behind it (x < 0): the comparison
+    checks u's sign on each side, not only that it is odd.
+    """
+    g = tg.examples.seed000_ground()
+    r = np.array([3.0, 6.0, 10.0, 15.0])
+    radial = tg.ground.point_load_response(g, 20.0, r)["radial"].values[0]
+    x = np.concatenate([-r[::-1], r])
+    u = tg.ground.load_response(g, 20.0, x=x, offset=[0.0], n=1024, dbeta=0.0254, dgamma=0.0254)["u"].values[0, :, 0]
+    expected = np.concatenate([-radial[::-1], radial])
+    # the same grid as test_fft_field_against_hankel_for_a_point_load (k_max = 13 rad/m, period 247 m), whose
+    # truncation and periodicity errors were measured here at 0.26 % of the largest |radial| (0.5 % at 15 m
+    # pointwise); 1 % of the largest value, as for w there, leaves room for round-off and is 200 times smaller
+    # than a flipped sign and 50 times smaller than a u off by half of its value
+    assert np.abs(u - expected).max() / np.abs(radial).max() < 0.01
+
+
 def test_stationary_field_symmetry_and_moving_asymmetry():
     g = tg.examples.seed000_ground()
     x = np.array([-6.0, -2.0, 2.0, 6.0])

@@ -171,6 +171,38 @@ def test_velocity_integrates_to_boussinesq_under_a_held_downward_load():
     np.testing.assert_allclose(change, boussinesq, rtol=1.5e-2)
 
 
+def _boussinesq_horizontal(points, sources, forces):
+    """(u, v) [m] at surface ``points`` (n, 2) due to downward point loads ``forces`` [N] at ``sources`` (ns, 2) on
+    SOIL: Boussinesq's radial surface displacement u_r = -(1 - 2 nu) F / (4 pi mu r), towards the load (negative
+    away from it) for a downward load, resolved on x and y by the direction from each source to each point."""
+    mu, nu = SOIL.base.shear_modulus, SOIL.base.poisson_ratio
+    d = np.asarray(points, dtype=float)[None, :, :] - np.asarray(sources, dtype=float)[:, None, :]
+    r = np.hypot(d[..., 0], d[..., 1])
+    u_r = -(1 - 2 * nu) * np.asarray(forces, dtype=float)[:, None] / (4 * np.pi * mu * r)
+    return (u_r * d[..., 0] / r).sum(axis=0), (u_r * d[..., 1] / r).sum(axis=0)
+
+
+def test_horizontal_velocity_integrates_to_boussinesq_under_a_held_downward_load():
+    # the horizontal twin of test_velocity_integrates_to_boussinesq_under_a_held_downward_load: 10 kN ramped on
+    # and held at the origin, receivers in two quadrants (u and v of both signs, |v| != |u|): the velocities u, v
+    # summed over the output's samples, and the displacements' last samples, are Boussinesq's radial surface
+    # displacement resolved on x and y, towards the load. They exceed it by the hysteretic law's slow creep
+    # (its step response grows as (eta / pi) ln t, eta / pi = 1.6 %: 1.18 % and 1.16 % found at 10 and 20 m for
+    # both, the share of the static field that moves being larger horizontally than vertically): 2 % allowed;
+    # a flipped component is 200 % off, u and v swapped 33 % or more, a factor 2 100 %
+    t = np.arange(0.0, 0.6, 1e-3)
+    force = 1e4 * 0.5 * (1 - np.cos(np.pi * np.clip((t - 0.05) / 0.02, 0.0, 1.0)))
+    receivers = np.array([[6.0, 8.0], [-12.0, 16.0]])
+    out = freefield.ground_velocity(loads(t, force, 0.0), SOIL, receivers, max_frequency=100.0,
+                                    quantities=("displacement", "velocity"))
+    u, v = _boussinesq_horizontal(receivers, [[0.0, 0.0]], [1e4])
+    for name, expected in (("u", u), ("v", v)):
+        change = out[name].values.sum(axis=0) / out.attrs["sampling"]
+        np.testing.assert_allclose(change, expected, rtol=2e-2, err_msg=name)
+        np.testing.assert_allclose(out[f"{name}_displacement"].values[-1], expected, rtol=2e-2, err_msg=name)
+        assert out[name].attrs["units"] == "m s-1" and out[f"{name}_displacement"].attrs["units"] == "m"
+
+
 def test_nothing_arrives_before_the_p_wave():
     # a 20 ms Hann pulse at t = 0.3 s, seen at 20 m: before the P wave could arrive (t < 0.3 + r / c_P) the
     # velocity is below 1e-2 of its peak (what precedes it is the band limit's ringing and the hysteretic

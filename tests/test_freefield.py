@@ -287,6 +287,24 @@ def test_loads_held_from_the_start_are_static():
     assert np.abs(out.w.values).max() < 1e-12 * static
 
 
+def test_horizontal_displacement_of_loads_held_from_the_start_is_boussinesq():
+    # the horizontal twin of test_loads_held_from_the_start_are_static: two constant loads, held before and after
+    # the record, receivers in two quadrants: u and v do not move, and u_displacement, v_displacement are the sums
+    # of Boussinesq's radial surface displacement towards each load (_boussinesq_horizontal). The 0 Hz transfer
+    # functions are Boussinesq's closed form added back (test_static_limit_is_boussinesq: 1e-6; 4e-16 found here)
+    t = np.arange(0.0, 0.5, 1e-3)
+    sources, forces = [[0.0, 0.0], [2.0, 0.0]], [2e4, 1e4]
+    receivers = [[3.0, 4.0], [-6.0, -8.0]]
+    out = freefield.ground_velocity(loads(t, np.tile(forces, (t.size, 1)), [0.0, 2.0]), SOIL, receivers,
+                                    max_frequency=40.0, quantities=("displacement", "velocity"))
+    u, v = _boussinesq_horizontal(receivers, sources, forces)
+    assert u[0] < 0 < u[1] and v[0] < 0 < v[1]  # towards the loads: -x, -y at (3, 4); +x, +y at (-6, -8)
+    np.testing.assert_allclose(out.u_displacement.values, np.broadcast_to(u, out.u_displacement.shape), rtol=1e-6)
+    np.testing.assert_allclose(out.v_displacement.values, np.broadcast_to(v, out.v_displacement.shape), rtol=1e-6)
+    assert np.abs(out.u.values).max() < 1e-12 * np.abs(u).max()
+    assert np.abs(out.v.values).max() < 1e-12 * np.abs(v).max()
+
+
 @pytest.mark.parametrize("kwargs, error, fragment", [
     (dict(max_frequency=-1.0), ValueError, "max_frequency must be > 0"),
     (dict(sampling=10.0), ValueError, "sampling must be at least"),

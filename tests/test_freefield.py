@@ -154,6 +154,28 @@ def test_velocity_is_the_time_derivative_of_the_displacement():
     assert np.all(error < 1e-9), error
 
 
+def test_acceleration_is_the_time_derivative_of_the_velocity():
+    # the pulses of test_velocity_is_the_time_derivative_of_the_displacement, receivers off both axes (u, v and w
+    # all move): each component's acceleration against the central differences of its velocity, taken here on the
+    # output's samples (no convention in it: a flipped sign, a missing i or a conjugate fail by 100 % or more).
+    # Central differences of a component at f are low by (omega dt)^2 / 6; on an output sampled at 4 kHz, 1.6e-4
+    # of the peak found (2.6e-3 at 1 kHz, 6.4e-4 at 2 kHz: the dt^2 of the truncation error): 1e-3 allowed
+    dt = 1e-3
+    t = np.arange(0.0, 0.4, dt)
+    up, down = (np.exp(-0.5 * ((t - centre) / 0.015) ** 2) for centre in (0.12, 0.2))
+    forces = loads(t, np.c_[1e4 * up, -6e3 * down], [0.0, 3.0])
+    out = freefield.ground_velocity(forces, SOIL, [[-4.0, 5.0], [9.0, -12.0]], max_frequency=100.0,
+                                    sampling=4000.0, quantities=("velocity", "acceleration"))
+    step = 1.0 / out.attrs["sampling"]
+    for name in ("u", "v", "w"):
+        velocity = out[name].values
+        derivative = (velocity[2:] - velocity[:-2]) / (2 * step)
+        difference = np.abs(out[f"{name}_acceleration"].values[1:-1] - derivative).max(axis=0)
+        error = difference / np.abs(derivative).max(axis=0)
+        assert np.all(error < 1e-3), (name, error)
+        assert out[f"{name}_acceleration"].attrs["units"] == "m s-2"
+
+
 def test_velocity_integrates_to_boussinesq_under_a_held_downward_load():
     # 10 kN ramped on (a 20 ms half cosine from 0.05 s) and held: the velocity itself (not the displacement
     # output, which has a path of its own) summed over the output's samples (the integral of a band-limited

@@ -341,6 +341,39 @@ def test_ground_under_the_track_moves_with_the_interface():
         assert np.abs(field["w"].values[:, 0]).max() < np.abs(field["w"].values[:, 1]).max()
 
 
+def test_train_ground_response_is_the_sum_over_its_axles(make_vehicle):
+    """A two-axle wagon (type 4, wheelsets at +-3 m from its centre, the leading one ahead, at +3 m) with
+    unequal axle loads: the train's field against the superposition P_1 w(x - 3) + P_2 w(x + 3) written here
+    from tgvkit.track.ground_response, the single unit load moving with the train (x in the moving frame,
+    positive ahead), for u, v and w at an offset on and off the centre line. Some x - a_l coincide
+    (x = -3, 0, 3 give -6, -3, 0, 0, 3, 6), which exercises the train's evaluation once per distinct point.
+
+    The reference is one ground_response call at all the x - a_l, so on the beta grid the train's call
+    chooses for the same extent: the two are the same sums term by term, equal to rounding (0 found; also
+    4e-16 with one call per axle on their own grids); 1e-12 of the largest value allowed. A second axle
+    put at +3 m (its sign lost) is off by 71 % of the largest w (380 % of u), the axle loads swapped or
+    x + a_l for x - a_l by 28 % (150 % of u)."""
+    wagon = make_vehicle(4)
+    loads = (7.0e4, 5.0e4)
+    train = tg.Train((wagon,), axle_loads=loads)
+    half = wagon.wheelset_half_spacing
+    np.testing.assert_array_equal(train.wheelset_positions, [half, -half])  # the convention: leading first
+    track, ground = tg.examples.seed000_track(), tg.examples.seed000_ground()
+    x = np.array([-8.0, -3.0, 0.0, 1.5, 3.0, 8.0])
+    offset = [0.0, 5.0]
+    field = tg.track.train_ground_response(train, track, ground, 40.0, x=x, offset=offset)
+    one = tg.track.ground_response(track, ground, 40.0, x=np.concatenate([x - half, x + half]), offset=offset)
+    for name in ("u", "v", "w"):
+        single = one[name].values
+        expected = loads[0] * single[: x.size] + loads[1] * single[x.size:]
+        assert np.abs(field[name].values - expected).max() < 1e-12 * np.abs(expected).max(), name
+        assert field[name].dims == ("x", "offset") and field[name].attrs["units"] == "m"
+        assert field[name].attrs["long_name"] == one[name].attrs["long_name"] + " under the train's axle loads"
+    np.testing.assert_array_equal(field["x"].values, x)
+    np.testing.assert_array_equal(field["offset"].values, offset)
+    assert field.attrs["speed"] == 40.0 and field.attrs["depth"] == 0.0
+
+
 def test_free_track_waves_of_a_winkler_beam():
     # EI beta^4 = m omega^2 - k above the cut-on sqrt(k/m); the phase velocity's minimum is v_min (eq. 14)
     track = winkler_track()

@@ -50,6 +50,36 @@ def test_ground_transfer_against_a_brute_force_sum():
         np.testing.assert_allclose(got["u"][i], u, rtol=2e-3, atol=2e-3 * np.abs(u).max())
 
 
+def test_ground_transfer_v_against_a_brute_force_sum():
+    """v, across the track, of the vertical strip load, against the plain midpoint sum written here,
+    v = (1/2pi) int (gamma / k) G_rz Q e^{i gamma y} d gamma = (i / pi) int_0^inf (gamma / k) G_rz Q sin(gamma y)
+    d gamma (G_yz = sin(theta) G_rz: odd in gamma, so the sine half), at an offset under the strip (0.7 m, b =
+    1.35 m) and one beyond it (5 m). Rows of a load at 40 m/s (omega = -40 beta, sub-Rayleigh: no pole on the
+    gamma axis, the integrands smooth) and two mirrored ones summed at their own signed (beta, omega), which
+    ground_transfer takes from (|beta|, |omega|): (-1, +40) the conjugate of (1, -40), (-3, -120) equal to
+    (3, -120) (v even in beta). The sum to gamma = 400 on steps of 4e-3 is converged to 3e-5 of the largest
+    value of a row (against steps of 1e-3 to 1600 rad/m: its truncation; steps of 2e-3 change nothing).
+    ground_transfer's default segments are 3.4e-3 off it on the beta = 3 rows, at 0.7 m (6e-4 at beta = 1, below
+    5e-6 at beta <= 0.3); refinement=4 brings that to 2e-5, so it is the default quadrature's own error, inside
+    the 1 % it promises: 5e-3 of the row's largest value allowed. On the first row a flipped v or a v odd in
+    beta is 200 % off, a flipped static part (static_transfer's v) 120 %, a v left unconjugated at omega < 0
+    20 % (its imaginary part is a tenth of it there)."""
+    ground, b = tg.examples.seed000_ground(), 1.35
+    beta = np.array([0.05, 0.3, 1.0, 3.0, -1.0, -3.0])
+    omega = np.array([-2.0, -12.0, -40.0, -120.0, 40.0, -120.0])
+    ys = np.array([0.7, 5.0])
+    got = coupling.ground_transfer(ground, beta, omega, ys, half_width=b, method="direct")
+    arrays = tg.ground.kernel_arrays(ground)
+    step = 4e-3
+    g = (np.arange(100_000) + 0.5) * step
+    q = np.sinc(g * b / np.pi) * step / np.pi
+    for i, (bb, ww) in enumerate(zip(beta, omega)):
+        k = np.hypot(bb, g)
+        g_rz = tg.ground.radial(arrays, k, np.array([ww]))[1, 0]
+        v = np.array([1j * (g / k * g_rz * q * np.sin(g * y)).sum() for y in ys])
+        assert np.abs(got["v"][i] - v).max() < 5e-3 * np.abs(v).max(), (bb, ww, got["v"][i], v)
+
+
 def test_fft_and_direct_transfers_agree():
     """Uniform offsets by FFT over a uniform gamma grid (the TGV program's way) against the exact sums on
     per-row segments: 1e-2 of the largest value (the FFT grid's period and range are the program's)."""

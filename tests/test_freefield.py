@@ -154,6 +154,28 @@ def test_velocity_is_the_time_derivative_of_the_displacement():
     assert np.all(error < 1e-9), error
 
 
+def test_acceleration_is_the_time_derivative_of_the_velocity():
+    # the pulses of test_velocity_is_the_time_derivative_of_the_displacement, receivers off both axes (u, v and w
+    # all move): each component's acceleration against the central differences of its velocity, taken here on the
+    # output's samples (no convention in it: a flipped sign, a missing i or a conjugate fail by 100 % or more).
+    # Central differences of a component at f are low by (omega dt)^2 / 6; on an output sampled at 4 kHz, 1.6e-4
+    # of the peak found (2.6e-3 at 1 kHz, 6.4e-4 at 2 kHz: the dt^2 of the truncation error): 1e-3 allowed
+    dt = 1e-3
+    t = np.arange(0.0, 0.4, dt)
+    up, down = (np.exp(-0.5 * ((t - centre) / 0.015) ** 2) for centre in (0.12, 0.2))
+    forces = loads(t, np.c_[1e4 * up, -6e3 * down], [0.0, 3.0])
+    out = freefield.ground_velocity(forces, SOIL, [[-4.0, 5.0], [9.0, -12.0]], max_frequency=100.0,
+                                    sampling=4000.0, quantities=("velocity", "acceleration"))
+    step = 1.0 / out.attrs["sampling"]
+    for name in ("u", "v", "w"):
+        velocity = out[name].values
+        derivative = (velocity[2:] - velocity[:-2]) / (2 * step)
+        difference = np.abs(out[f"{name}_acceleration"].values[1:-1] - derivative).max(axis=0)
+        error = difference / np.abs(derivative).max(axis=0)
+        assert np.all(error < 1e-3), (name, error)
+        assert out[f"{name}_acceleration"].attrs["units"] == "m s-2"
+
+
 def test_velocity_integrates_to_boussinesq_under_a_held_downward_load():
     # 10 kN ramped on (a 20 ms half cosine from 0.05 s) and held: the velocity itself (not the displacement
     # output, which has a path of its own) summed over the output's samples (the integral of a band-limited
@@ -169,6 +191,38 @@ def test_velocity_integrates_to_boussinesq_under_a_held_downward_load():
     boussinesq = (1 - nu) * 1e4 / (2 * np.pi * mu * r)
     change = out.w.values.sum(axis=0) / out.attrs["sampling"]
     np.testing.assert_allclose(change, boussinesq, rtol=1.5e-2)
+
+
+def _boussinesq_horizontal(points, sources, forces):
+    """(u, v) [m] at surface ``points`` (n, 2) due to downward point loads ``forces`` [N] at ``sources`` (ns, 2) on
+    SOIL: Boussinesq's radial surface displacement u_r = -(1 - 2 nu) F / (4 pi mu r), towards the load (negative
+    away from it) for a downward load, resolved on x and y by the direction from each source to each point."""
+    mu, nu = SOIL.base.shear_modulus, SOIL.base.poisson_ratio
+    d = np.asarray(points, dtype=float)[None, :, :] - np.asarray(sources, dtype=float)[:, None, :]
+    r = np.hypot(d[..., 0], d[..., 1])
+    u_r = -(1 - 2 * nu) * np.asarray(forces, dtype=float)[:, None] / (4 * np.pi * mu * r)
+    return (u_r * d[..., 0] / r).sum(axis=0), (u_r * d[..., 1] / r).sum(axis=0)
+
+
+def test_horizontal_velocity_integrates_to_boussinesq_under_a_held_downward_load():
+    # the horizontal twin of test_velocity_integrates_to_boussinesq_under_a_held_downward_load: 10 kN ramped on
+    # and held at the origin, receivers in two quadrants (u and v of both signs, |v| != |u|): the velocities u, v
+    # summed over the output's samples, and the displacements' last samples, are Boussinesq's radial surface
+    # displacement resolved on x and y, towards the load. They exceed it by the hysteretic law's slow creep
+    # (its step response grows as (eta / pi) ln t, eta / pi = 1.6 %: 1.18 % and 1.16 % found at 10 and 20 m for
+    # both, the share of the static field that moves being larger horizontally than vertically): 2 % allowed;
+    # a flipped component is 200 % off, u and v swapped 33 % or more, a factor 2 100 %
+    t = np.arange(0.0, 0.6, 1e-3)
+    force = 1e4 * 0.5 * (1 - np.cos(np.pi * np.clip((t - 0.05) / 0.02, 0.0, 1.0)))
+    receivers = np.array([[6.0, 8.0], [-12.0, 16.0]])
+    out = freefield.ground_velocity(loads(t, force, 0.0), SOIL, receivers, max_frequency=100.0,
+                                    quantities=("displacement", "velocity"))
+    u, v = _boussinesq_horizontal(receivers, [[0.0, 0.0]], [1e4])
+    for name, expected in (("u", u), ("v", v)):
+        change = out[name].values.sum(axis=0) / out.attrs["sampling"]
+        np.testing.assert_allclose(change, expected, rtol=2e-2, err_msg=name)
+        np.testing.assert_allclose(out[f"{name}_displacement"].values[-1], expected, rtol=2e-2, err_msg=name)
+        assert out[name].attrs["units"] == "m s-1" and out[f"{name}_displacement"].attrs["units"] == "m"
 
 
 def test_nothing_arrives_before_the_p_wave():
@@ -253,6 +307,24 @@ def test_loads_held_from_the_start_are_static():
     static = (1 - nu) / (2 * np.pi * mu) * (2e4 / 4.0 + 1e4 / np.hypot(2.0, 4.0))
     np.testing.assert_allclose(out.w_displacement.values, static, rtol=1e-6)
     assert np.abs(out.w.values).max() < 1e-12 * static
+
+
+def test_horizontal_displacement_of_loads_held_from_the_start_is_boussinesq():
+    # the horizontal twin of test_loads_held_from_the_start_are_static: two constant loads, held before and after
+    # the record, receivers in two quadrants: u and v do not move, and u_displacement, v_displacement are the sums
+    # of Boussinesq's radial surface displacement towards each load (_boussinesq_horizontal). The 0 Hz transfer
+    # functions are Boussinesq's closed form added back (test_static_limit_is_boussinesq: 1e-6; 4e-16 found here)
+    t = np.arange(0.0, 0.5, 1e-3)
+    sources, forces = [[0.0, 0.0], [2.0, 0.0]], [2e4, 1e4]
+    receivers = [[3.0, 4.0], [-6.0, -8.0]]
+    out = freefield.ground_velocity(loads(t, np.tile(forces, (t.size, 1)), [0.0, 2.0]), SOIL, receivers,
+                                    max_frequency=40.0, quantities=("displacement", "velocity"))
+    u, v = _boussinesq_horizontal(receivers, sources, forces)
+    assert u[0] < 0 < u[1] and v[0] < 0 < v[1]  # towards the loads: -x, -y at (3, 4); +x, +y at (-6, -8)
+    np.testing.assert_allclose(out.u_displacement.values, np.broadcast_to(u, out.u_displacement.shape), rtol=1e-6)
+    np.testing.assert_allclose(out.v_displacement.values, np.broadcast_to(v, out.v_displacement.shape), rtol=1e-6)
+    assert np.abs(out.u.values).max() < 1e-12 * np.abs(u).max()
+    assert np.abs(out.v.values).max() < 1e-12 * np.abs(v).max()
 
 
 @pytest.mark.parametrize("kwargs, error, fragment", [

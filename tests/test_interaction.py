@@ -29,6 +29,60 @@ def test_single_wheelset_on_a_rigid_rail_against_its_closed_form(make_vehicle):
     np.testing.assert_allclose(q.values[:, 0] / q.values[:, 1], kc / (kc - 5000.0 * w**2), rtol=1e-12)
 
 
+def hertz_stiffness(axle_load, radius):
+    """docs/model.md (Wheel-rail interaction) written out here: k_H = (3 / G) (P0 / 2)^(1/3), the two wheels of
+    a wheelset in parallel, G = 3.86e-8 R^-0.115 m N^-2/3 (worn tyre, the default)."""
+    return 3.0 / (3.86e-8 * radius**-0.115) * (axle_load / 2.0) ** (1.0 / 3.0)
+
+
+@pytest.mark.parametrize("vehicle_type", [5, "quarter"])
+def test_single_wheelset_displacements_on_a_rigid_rail_against_their_closed_form(make_vehicle, vehicle_type):
+    """The displacements of a single-wheelset vehicle per unit irregularity (vehicle_response) from the chain's
+    closed form, not only their ratio.
+
+    The chain seen from the wheelset: a mass m above a suspension k* has the dynamic stiffness
+    Z = k* Z_m / (k* + Z_m), Z_m = -m W^2 + (what is above m); the wheelset's receptance is
+    alpha = 1 / (-m_W W^2 + Z) and the mass above a suspension moves by k* / (k* + Z_m) times the mass below.
+    On a rigid rail the force on the rail is P = -r / (alpha + 1 / k_H) (r = 1: the wheelset at x = 0), the
+    wheelset moves by z_W = -alpha P = alpha r / (alpha + 1 / k_H) (the wheel is pushed up by the force on it,
+    -P) and the compression of the Hertz spring, z_W - r, is P / k_H. Type 5: body on the primary suspension;
+    the quarter car: body on the secondary over a bogie on the primary. Written with the make_vehicle defaults
+    (primary 1e6 N/m, 1e4 N s/m; secondary 5e5 N/m, 3e4 N s/m). 1e-12: the code solves the same 2x2 or 3x3
+    system (measured 7e-16), so only round-off separates them.
+    """
+    veh = make_vehicle(vehicle_type)
+    fe = np.array([0.5, 3.0, 20.0, 90.0])
+    w = 2 * np.pi * fe
+    primary = 1.0e6 + 1j * w * 1.0e4
+    if vehicle_type == 5:
+        above = [(5000.0, primary)]  # (mass above the suspension, the suspension's stiffness), from the top
+        mass_w = 1000.0
+    else:
+        above = [(4000.0, 0.5e6 + 1j * w * 3.0e4), (900.0, primary)]
+        mass_w = 320.0
+    z_above, transfers = 0.0, []
+    for mass, spring in above:
+        z_mass = -mass * w**2 + z_above
+        transfers.append(spring / (spring + z_mass))  # z_mass_above / z_mass_below
+        z_above = spring * z_mass / (spring + z_mass)
+    alpha = 1.0 / (-mass_w * w**2 + z_above)
+    load = 9.80665 * (sum(m for m, _ in above) + mass_w)
+    assert veh.axle_load == pytest.approx(load, rel=1e-12)
+    k_h = hertz_stiffness(load, veh.wheel_radius)
+    force = -1.0 / (alpha + 1.0 / k_h)
+    z_w = -alpha * force
+    q = tg.interaction.vehicle_response(veh, None, None, 30.0, fe)
+    assert q.dims == ("excitation_frequency", "dof") and q["dof"].values[-1] == "wheelset1"
+    np.testing.assert_allclose(q.sel(dof="wheelset1").values, z_w, rtol=1e-12)
+    # the compression z_W - r = P / k_H: 3e-5 ... 5e-2 of r here, so the subtraction costs up to 5 digits: 1e-9
+    np.testing.assert_allclose(q.sel(dof="wheelset1").values - 1.0, force / k_h, rtol=1e-9)
+    # each mass above moves by the product of the transfers below it (body last)
+    z = z_w
+    for name, transfer in zip(("bogie_bounce", "body_bounce")[2 - len(above):], transfers[::-1]):
+        z = z * transfer
+        np.testing.assert_allclose(q.sel(dof=name).values, z, rtol=1e-12)
+
+
 def test_train_receptance_is_the_vehicles_receptance_without_jacobs_bogies(mk3):
     train = tg.Train((mk3, mk3), spacing=23.0)
     f = [2.0, 10.0]

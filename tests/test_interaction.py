@@ -83,6 +83,84 @@ def test_single_wheelset_displacements_on_a_rigid_rail_against_their_closed_form
         np.testing.assert_allclose(q.sel(dof=name).values, z, rtol=1e-12)
 
 
+def _ballasted_rail_rows(track, beta, omega, compliance):
+    """The rail's wavenumber receptance of the ballasted track on a ground, written from docs/model.md (The
+    track): rail, sleeper and interface joined by the pad (a spring) and the ballast (a spring with the
+    consistent mass of a bar, m_B / 3 at each end and m_B / 6 coupling), hysteretic factors 1 + i eta sgn(omega),
+    the ground's 1 / H at the interface; a unit force on the rail."""
+    def factor(eta):
+        return 1.0 + 1j * eta * np.sign(omega)
+
+    w2 = omega**2
+    pad = track.pad_stiffness * factor(track.pad_loss_factor)
+    ballast = track.ballast_stiffness * factor(track.ballast_loss_factor)
+    mb = track.ballast_mass
+    k = np.zeros((beta.size, 3, 3), dtype=complex)
+    k[:, 0, 0] = track.rail_bending_stiffness * factor(track.rail_loss_factor) * beta**4 - track.rail_mass * w2 + pad
+    k[:, 0, 1] = k[:, 1, 0] = -pad
+    k[:, 1, 1] = pad - track.sleeper_mass * w2 + ballast - mb * w2 / 3
+    k[:, 1, 2] = k[:, 2, 1] = -ballast - mb * w2 / 6
+    k[:, 2, 2] = ballast - mb * w2 / 3 + 1.0 / compliance
+    rhs = np.zeros((beta.size, 3, 1), dtype=complex)
+    rhs[:, 0] = 1.0
+    return np.linalg.solve(k, rhs)[:, 0, 0]
+
+
+def _moving_rail_receptance(track, ground, speed, frequency, *, per_decade=8, order=8):
+    """w(0) of a unit load exp(i W t) moving at c on the track and ground, (1 / 2 pi) int alpha(b, W - b c) db,
+    by Gauss-Legendre panels of its own (not tgvkit's wavenumber grids): edges log-spaced in |beta| from 1e-2 to
+    10 rad/m (the ground's cones, where the load keeps pace with a surface wave, have half-widths of eta |b| / 2)
+    and doubling beyond to 640 rad/m, an edge at b = W / c where the hysteretic integrand jumps, and the tail
+    beyond as 1 / (EI* b^4) in closed form. The strip compliance is tg.coupling.strip_integral summed in full
+    out to 10 rad/m (tests/test_coupling.py holds it against a brute-force integral); beyond, where the rail's
+    bending carries the load (the decoupled wavenumber is 7.3 rad/m), its static part alone. Measured against
+    a sum with six times the panels per decade, down to 1e-3 rad/m, and the full compliance at every row: 6e-7
+    at 10 and 40 Hz."""
+    omega_load = 2 * np.pi * frequency
+    side = np.concatenate([[0.0], np.geomspace(1e-2, 10.0, 3 * per_decade + 1), 10.0 * 2.0 ** np.arange(1, 7)])
+    edges = np.unique(np.concatenate([-side, side, [omega_load / speed]]))
+    t, w = np.polynomial.legendre.leggauss(order)
+    half = 0.5 * np.diff(edges)[:, None]
+    beta = (0.5 * (edges[:-1] + edges[1:])[:, None] + half * t).ravel()
+    weights = (half * w).ravel()
+    omega = omega_load - beta * speed
+    h = tg.coupling.strip_integral(ground, beta, omega, track.half_width, static_only=np.abs(beta) > 10.0)
+    rail = _ballasted_rail_rows(track, beta, omega, h)
+    ei, eta, top = track.rail_bending_stiffness, track.rail_loss_factor, edges[-1]
+    # beyond +top omega < 0, beyond -top omega > 0
+    tail = (1.0 / (ei * (1 - 1j * eta)) + 1.0 / (ei * (1 + 1j * eta))) / (3 * top**3)
+    return (rail @ weights + tail) / (2 * np.pi)
+
+
+def test_single_wheelset_on_a_layered_ground_against_its_closed_form(make_vehicle):
+    """A type 5 vehicle at 30 m/s on the seed 000 track and its layered ground (2 m of 30 MPa over 360 MPa): the
+    force on the rail is P = -r / (alpha_V + alpha_R + 1 / k_H) (docs/model.md, Wheel-rail interaction; r = 1,
+    the wheelset at x = 0), with the vehicle's receptance alpha_V in closed form (body M on k* over the
+    wheelset m: (k* - M W^2) / ((k* - M W^2)(k* - m W^2) - k*^2)), k_H from the Hertz law written out, and the
+    moving rail receptance alpha_R from a wavenumber quadrature of this test's own (_moving_rail_receptance),
+    not the track module's grids and rows. alpha_R is 4 % and 18 % of the sum at 10 and 40 Hz, 1 / k_H 0.14 %
+    and 3 %.
+
+    Tolerance: tgvkit's rail receptance is held within 2e-4 of independent quadratures
+    (tests/test_trackgrid.py; the neglected tail of its grid is ~3e-5 of w(0)), measured here 1.3e-5 and
+    6.2e-5 against this reference (itself converged to 6e-7), and the force takes |alpha_R / sum| of that
+    (measured 5e-7 and 1.1e-5): 5e-5, which 2e-4 in the receptance at 40 Hz would still meet. Dropping the
+    Hertz spring moves the force by 1.4e-3 and 3e-2, a factor 2 in alpha_V by 0.5.
+    """
+    veh = make_vehicle(5)
+    track, ground = tg.examples.seed000_track(), tg.examples.seed000_ground()
+    c = 30.0
+    fe = np.array([10.0, 40.0])
+    w = 2 * np.pi * fe
+    kc = 1.0e6 + 1j * w * 1.0e4
+    alpha_v = (kc - 5000.0 * w**2) / ((kc - 5000.0 * w**2) * (kc - 1000.0 * w**2) - kc**2)
+    alpha_r = np.array([_moving_rail_receptance(track, ground, c, f) for f in fe])
+    k_h = hertz_stiffness(9.80665 * 6000.0, veh.wheel_radius)
+    expected = -1.0 / (alpha_v + alpha_r + 1.0 / k_h)
+    got = tg.interaction.wheel_rail_forces(veh, track, ground, c, fe)
+    np.testing.assert_allclose(got.values[:, 0], expected, rtol=5e-5)
+
+
 def test_train_receptance_is_the_vehicles_receptance_without_jacobs_bogies(mk3):
     train = tg.Train((mk3, mk3), spacing=23.0)
     f = [2.0, 10.0]

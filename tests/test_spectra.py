@@ -1,5 +1,7 @@
 """Doppler spectra of moving loads, the train's displacement and power spectra, third-octave levels."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -58,6 +60,64 @@ def test_displacement_spectra_of_the_mk3_coach(mk3):
     twice = tg.spectra.displacement_spectra(mk3, track, ground, c, [50.0], f, [10.0], amplitude=2e-4)
     np.testing.assert_allclose(twice["w"].values[0], 2 * ds["w"].values[1], rtol=1e-6)
     assert np.all(np.abs(ds["w"].values[0, :, 0]) < np.abs(ds["rail"].values[0]))
+
+
+def test_displacement_spectra_of_a_single_wheelset_on_a_winkler_beam(make_vehicle):
+    """Both parts of displacement_spectra against closed forms: a type 5 vehicle (body 5000 kg on 1e6 N/m and
+    1e4 N s/m over a 1000 kg wheelset, at x = 0 at t = 0) at c = 30 m/s on a Winkler beam on a rigid foundation
+    with a viscous pad, D(beta, omega) = EI beta^4 - M omega^2 + K + i C omega, observed at x0 = 2.5 m.
+
+    Doppler relation (docs/model.md, Conventions; spectra.py): a load P exp(i W t) at x = c t loads the beam with
+    the transform int int P exp(i W t) delta(x - c t) exp(-i (b x + w t)) dx dt = 2 pi P delta(W - b c - w), so
+    the beam's transform is 2 pi P delta(w - W + b c) / D(b, w), and at the fixed point x0
+
+        W(x0, w) = (1 / 2 pi) int 2 pi P delta(c (b - beta)) exp(i b x0) / D(b, w) db
+                 = P exp(i beta x0) / (c D(beta, w)),   beta = (W - w) / c.
+
+    Quasi-static part (W = 0): P = the axle load g (5000 + 1000) kg, beta = -w / c. Dynamic part: P = amplitude
+    times the wheel-rail force per unit irregularity, F = -r / (alpha_V + alpha_R + 1 / k_H) (r = 1), with
+    alpha_V the two-mass closed form, k_H = (3 / G)(P0 / 2)^(1/3), G = 3.86e-8 R^-0.115, and alpha_R the moving
+    harmonic load's w(0) = (1 / 2 pi) int db / D(b, W - b c): D is a quartic in b with no real root here
+    (below the cut-on and the critical speed; the dashpot keeps it off the axis), so by residues in the upper
+    half plane alpha_R = i sum 1 / D'(b_p).
+
+    Tolerances: the quasi-static part is the beam's own solve at the Doppler rows (measured 3.5e-12): 1e-9. The
+    dynamic part carries the rail receptance of the track's wavenumber grid, whose neglected tail ~1/(EI b^4) is
+    3.3e-5 ... 3.7e-5 of w(0) (measured), into the force by |alpha_R / sum| (0.001, 0.18 and 2.6 at 5, 40 and
+    110 Hz, near the wheel's resonance on the beam): measured 5e-8, 6.6e-6 and 8.5e-5; 2e-4.
+    """
+    damping = 4.0e4  # N s/m2, about 10 % of critical for the rail on K
+    track = dataclasses.replace(winkler(), pad_damping=damping)
+    veh = make_vehicle(5)
+    c, x0, amp = 30.0, 2.5, 1e-4
+    fe = np.array([5.0, 40.0, 110.0])
+    f = np.array([-20.0, 3.0, 7.5, 33.0, 55.0, 120.0])
+    big_w, w = 2 * np.pi * fe, 2 * np.pi * f
+
+    def d(beta, omega):
+        return EI * beta**4 - M * omega**2 + K + 1j * damping * omega
+
+    alpha_r = []
+    for wl in big_w:
+        # D(b, W - b c) = EI b^4 - M c^2 b^2 + (2 M W c - i C c) b + K - M W^2 + i C W
+        poly = [EI, 0.0, -M * c**2, 2 * M * wl * c - 1j * damping * c, K - M * wl**2 + 1j * damping * wl]
+        roots = np.roots(poly)
+        assert np.all(np.abs(roots.imag) > 1.0)  # well off the real axis
+        alpha_r.append(1j * np.sum(1.0 / np.polyval(np.polyder(poly), roots[roots.imag > 0])))
+    kc = 1.0e6 + 1j * big_w * 1.0e4
+    alpha_v = (kc - 5000.0 * big_w**2) / ((kc - 5000.0 * big_w**2) * (kc - 1000.0 * big_w**2) - kc**2)
+    axle_load = 9.80665 * 6000.0
+    k_h = 3.0 / (3.86e-8 * veh.wheel_radius**-0.115) * (axle_load / 2.0) ** (1.0 / 3.0)
+    force = -1.0 / (alpha_v + np.array(alpha_r) + 1.0 / k_h)
+
+    ds = tg.spectra.displacement_spectra(veh, track, None, c, np.concatenate([[0.0], fe]), f, [0.0], x=x0,
+                                         amplitude=amp)
+    beta = -w / c
+    np.testing.assert_allclose(ds["rail"].values[0], axle_load * np.exp(1j * beta * x0) / (c * d(beta, w)),
+                               rtol=1e-9)
+    for row, wl, p in zip(ds["rail"].values[1:], big_w, force):
+        beta = (wl - w) / c
+        np.testing.assert_allclose(row, amp * p * np.exp(1j * beta * x0) / (c * d(beta, w)), rtol=2e-4)
 
 
 def test_third_octave_levels_of_a_flat_psd():

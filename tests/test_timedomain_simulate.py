@@ -111,6 +111,63 @@ def test_database_coach_runs_without_extra_input(mk3):
     np.testing.assert_allclose(r.contact_force.values.sum(axis=1), weight - inertia, rtol=1e-7)
 
 
+def beam_on_discrete_springs(track: DiscreteTrack, load_position, load, sleepers, points=()):
+    """The exact static deflection of one rail (EI, free ends) on springs k_s = (1/k_p + 1/k_b + 1/k_f)^-1 at
+    x = k L for the integers k in ``sleepers``, under a point ``load`` at ``load_position``: between two
+    consecutive nodes (the sleepers, the load point and ``points``) an unloaded Euler-Bernoulli beam is exactly
+    a cubic, so the beam stiffness of each segment (the Hermite matrix EI/h^3 [[12, 6h, -12, 6h], ...])
+    assembled over the nodes gives the exact nodal deflections. Returns (nodes x, deflections, k_s)."""
+    ei, spacing = track.rail_bending_stiffness, track.sleeper_spacing
+    k_s = 1.0 / (1.0 / track.pad_stiffness + 1.0 / track.ballast_stiffness + 1.0 / track.foundation_stiffness)
+    xs = np.union1d(np.asarray(sleepers) * spacing, [load_position, *points])
+    n = xs.size
+    k = np.zeros((2 * n, 2 * n))
+    for e, h in enumerate(np.diff(xs)):
+        block = ei / h**3 * np.array([[12.0, 6 * h, -12.0, 6 * h], [6 * h, 4 * h * h, -6 * h, 2 * h * h],
+                                      [-12.0, -6 * h, 12.0, -6 * h], [6 * h, 2 * h * h, -6 * h, 4 * h * h]])
+        k[2 * e: 2 * e + 4, 2 * e: 2 * e + 4] += block
+    at = 2 * np.searchsorted(xs, np.asarray(sleepers) * spacing)
+    k[at, at] += k_s
+    f = np.zeros(2 * n)
+    f[2 * np.searchsorted(xs, load_position)] = load
+    return xs, np.linalg.solve(k, f)[0::2], k_s
+
+
+def test_creeping_vehicle_loads_the_sleepers_as_the_static_beam_on_discrete_springs(quarter):
+    """The quarter car creeping at 0.2 m/s on a smooth rail over the seed 003 track (with its foundation),
+    from x = 0 to 0.3 L (L = 0.72 m), inside a rail element: at the end of the run each sleeper's force on the
+    ground (both rail seats) is 2 k_s w_k of the exact static solution of the rail on discrete springs under
+    half the weight (beam_on_discrete_springs, 40 bays each side: the deflection decays over
+    (4 EI L / k_s)^(1/4) = 0.88 m), and so is the rail's displacement at the recorded element nodes.
+
+    Tolerance: what separates them is the creep itself, the dashpots' forces d v w' of the bowl moving with the
+    load (the lag grows with the speed: the largest sleeper-force error is 2.8e-5, 1.1e-4 and 5.7e-4 of the
+    largest force at 0.05, 0.2 and 1 m/s, measured; the rail at the nodes 1.1e-4 of the largest deflection);
+    5e-4 of the largest allows a few times the 0.2 m/s figures, and moving each sleeper's force to its
+    neighbour is 0.52 of the largest. The sum of the sleeper forces is the contact force, the track's inertia
+    and the absorbing ends' dashpots negligible while creeping (measured 5e-9): 1e-7.
+    """
+    track = seed003_track()
+    spacing = track.sleeper_spacing
+    end = 0.3 * spacing
+    nodes = np.array([-1.0, 0.0, 0.5, 1.0, 2.0]) * spacing  # element nodes (4 elements per bay)
+    r = simulate(quarter, track, 0.2, distance=end, record_points=nodes)
+    assert r.wheelset_position.values[-1, 0] == pytest.approx(end, rel=1e-12)
+    weight = quarter.total_mass * GRAVITY
+    sleepers = np.arange(-40, 41)
+    xs, w, k_s = beam_on_discrete_springs(track, end, weight / 2.0, sleepers, nodes)
+    expected = np.zeros(r.sleeper.size)
+    index = np.rint(r.sleeper_position.values / spacing).astype(int)
+    inside = (index >= sleepers[0]) & (index <= sleepers[-1])
+    expected[inside] = 2.0 * k_s * w[np.searchsorted(xs, index[inside] * spacing)]
+    got = r.sleeper_force.values[-1]
+    np.testing.assert_allclose(got, expected, rtol=0, atol=5e-4 * expected.max())
+    assert got.argmax() == np.argmax(expected) and expected.max() > 0.3 * weight  # the sleeper under the load
+    rail = w[np.searchsorted(xs, nodes)]
+    np.testing.assert_allclose(r.rail_displacement.values[-1], rail, rtol=0, atol=5e-4 * w.max())
+    assert got.sum() == pytest.approx(r.contact_force.values[-1, 0], rel=1e-7)
+
+
 # -- against the frequency-domain model -------------------------------------------------------------------------------
 
 def test_smooth_continuous_rail_keeps_the_static_load(quarter):

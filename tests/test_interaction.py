@@ -29,6 +29,138 @@ def test_single_wheelset_on_a_rigid_rail_against_its_closed_form(make_vehicle):
     np.testing.assert_allclose(q.values[:, 0] / q.values[:, 1], kc / (kc - 5000.0 * w**2), rtol=1e-12)
 
 
+def hertz_stiffness(axle_load, radius):
+    """docs/model.md (Wheel-rail interaction) written out here: k_H = (3 / G) (P0 / 2)^(1/3), the two wheels of
+    a wheelset in parallel, G = 3.86e-8 R^-0.115 m N^-2/3 (worn tyre, the default)."""
+    return 3.0 / (3.86e-8 * radius**-0.115) * (axle_load / 2.0) ** (1.0 / 3.0)
+
+
+@pytest.mark.parametrize("vehicle_type", [5, "quarter"])
+def test_single_wheelset_displacements_on_a_rigid_rail_against_their_closed_form(make_vehicle, vehicle_type):
+    """The displacements of a single-wheelset vehicle per unit irregularity (vehicle_response) from the chain's
+    closed form, not only their ratio.
+
+    The chain seen from the wheelset: a mass m above a suspension k* has the dynamic stiffness
+    Z = k* Z_m / (k* + Z_m), Z_m = -m W^2 + (what is above m); the wheelset's receptance is
+    alpha = 1 / (-m_W W^2 + Z) and the mass above a suspension moves by k* / (k* + Z_m) times the mass below.
+    On a rigid rail the force on the rail is P = -r / (alpha + 1 / k_H) (r = 1: the wheelset at x = 0), the
+    wheelset moves by z_W = -alpha P = alpha r / (alpha + 1 / k_H) (the wheel is pushed up by the force on it,
+    -P) and the compression of the Hertz spring, z_W - r, is P / k_H. Type 5: body on the primary suspension;
+    the quarter car: body on the secondary over a bogie on the primary. Written with the make_vehicle defaults
+    (primary 1e6 N/m, 1e4 N s/m; secondary 5e5 N/m, 3e4 N s/m). 1e-12: the code solves the same 2x2 or 3x3
+    system (measured 7e-16), so only round-off separates them.
+    """
+    veh = make_vehicle(vehicle_type)
+    fe = np.array([0.5, 3.0, 20.0, 90.0])
+    w = 2 * np.pi * fe
+    primary = 1.0e6 + 1j * w * 1.0e4
+    if vehicle_type == 5:
+        above = [(5000.0, primary)]  # (mass above the suspension, the suspension's stiffness), from the top
+        mass_w = 1000.0
+    else:
+        above = [(4000.0, 0.5e6 + 1j * w * 3.0e4), (900.0, primary)]
+        mass_w = 320.0
+    z_above, transfers = 0.0, []
+    for mass, spring in above:
+        z_mass = -mass * w**2 + z_above
+        transfers.append(spring / (spring + z_mass))  # z_mass_above / z_mass_below
+        z_above = spring * z_mass / (spring + z_mass)
+    alpha = 1.0 / (-mass_w * w**2 + z_above)
+    load = 9.80665 * (sum(m for m, _ in above) + mass_w)
+    assert veh.axle_load == pytest.approx(load, rel=1e-12)
+    k_h = hertz_stiffness(load, veh.wheel_radius)
+    force = -1.0 / (alpha + 1.0 / k_h)
+    z_w = -alpha * force
+    q = tg.interaction.vehicle_response(veh, None, None, 30.0, fe)
+    assert q.dims == ("excitation_frequency", "dof") and q["dof"].values[-1] == "wheelset1"
+    np.testing.assert_allclose(q.sel(dof="wheelset1").values, z_w, rtol=1e-12)
+    # the compression z_W - r = P / k_H: 3e-5 ... 5e-2 of r here, so the subtraction costs up to 5 digits: 1e-9
+    np.testing.assert_allclose(q.sel(dof="wheelset1").values - 1.0, force / k_h, rtol=1e-9)
+    # each mass above moves by the product of the transfers below it (body last)
+    z = z_w
+    for name, transfer in zip(("bogie_bounce", "body_bounce")[2 - len(above):], transfers[::-1]):
+        z = z * transfer
+        np.testing.assert_allclose(q.sel(dof=name).values, z, rtol=1e-12)
+
+
+def _ballasted_rail_rows(track, beta, omega, compliance):
+    """The rail's wavenumber receptance of the ballasted track on a ground, written from docs/model.md (The
+    track): rail, sleeper and interface joined by the pad (a spring) and the ballast (a spring with the
+    consistent mass of a bar, m_B / 3 at each end and m_B / 6 coupling), hysteretic factors 1 + i eta sgn(omega),
+    the ground's 1 / H at the interface; a unit force on the rail."""
+    def factor(eta):
+        return 1.0 + 1j * eta * np.sign(omega)
+
+    w2 = omega**2
+    pad = track.pad_stiffness * factor(track.pad_loss_factor)
+    ballast = track.ballast_stiffness * factor(track.ballast_loss_factor)
+    mb = track.ballast_mass
+    k = np.zeros((beta.size, 3, 3), dtype=complex)
+    k[:, 0, 0] = track.rail_bending_stiffness * factor(track.rail_loss_factor) * beta**4 - track.rail_mass * w2 + pad
+    k[:, 0, 1] = k[:, 1, 0] = -pad
+    k[:, 1, 1] = pad - track.sleeper_mass * w2 + ballast - mb * w2 / 3
+    k[:, 1, 2] = k[:, 2, 1] = -ballast - mb * w2 / 6
+    k[:, 2, 2] = ballast - mb * w2 / 3 + 1.0 / compliance
+    rhs = np.zeros((beta.size, 3, 1), dtype=complex)
+    rhs[:, 0] = 1.0
+    return np.linalg.solve(k, rhs)[:, 0, 0]
+
+
+def _moving_rail_receptance(track, ground, speed, frequency, *, per_decade=8, order=8):
+    """w(0) of a unit load exp(i W t) moving at c on the track and ground, (1 / 2 pi) int alpha(b, W - b c) db,
+    by Gauss-Legendre panels of its own (not tgvkit's wavenumber grids): edges log-spaced in |beta| from 1e-2 to
+    10 rad/m (the ground's cones, where the load keeps pace with a surface wave, have half-widths of eta |b| / 2)
+    and doubling beyond to 640 rad/m, an edge at b = W / c where the hysteretic integrand jumps, and the tail
+    beyond as 1 / (EI* b^4) in closed form. The strip compliance is tg.coupling.strip_integral summed in full
+    out to 10 rad/m (tests/test_coupling.py holds it against a brute-force integral); beyond, where the rail's
+    bending carries the load (the decoupled wavenumber is 7.3 rad/m), its static part alone. Measured against
+    a sum with six times the panels per decade, down to 1e-3 rad/m, and the full compliance at every row: 6e-7
+    at 10 and 40 Hz."""
+    omega_load = 2 * np.pi * frequency
+    side = np.concatenate([[0.0], np.geomspace(1e-2, 10.0, 3 * per_decade + 1), 10.0 * 2.0 ** np.arange(1, 7)])
+    edges = np.unique(np.concatenate([-side, side, [omega_load / speed]]))
+    t, w = np.polynomial.legendre.leggauss(order)
+    half = 0.5 * np.diff(edges)[:, None]
+    beta = (0.5 * (edges[:-1] + edges[1:])[:, None] + half * t).ravel()
+    weights = (half * w).ravel()
+    omega = omega_load - beta * speed
+    h = tg.coupling.strip_integral(ground, beta, omega, track.half_width, static_only=np.abs(beta) > 10.0)
+    rail = _ballasted_rail_rows(track, beta, omega, h)
+    ei, eta, top = track.rail_bending_stiffness, track.rail_loss_factor, edges[-1]
+    # beyond +top omega < 0, beyond -top omega > 0
+    tail = (1.0 / (ei * (1 - 1j * eta)) + 1.0 / (ei * (1 + 1j * eta))) / (3 * top**3)
+    return (rail @ weights + tail) / (2 * np.pi)
+
+
+def test_single_wheelset_on_a_layered_ground_against_its_closed_form(make_vehicle):
+    """A type 5 vehicle at 30 m/s on the seed 000 track and its layered ground (2 m of 30 MPa over 360 MPa): the
+    force on the rail is P = -r / (alpha_V + alpha_R + 1 / k_H) (docs/model.md, Wheel-rail interaction; r = 1,
+    the wheelset at x = 0), with the vehicle's receptance alpha_V in closed form (body M on k* over the
+    wheelset m: (k* - M W^2) / ((k* - M W^2)(k* - m W^2) - k*^2)), k_H from the Hertz law written out, and the
+    moving rail receptance alpha_R from a wavenumber quadrature of this test's own (_moving_rail_receptance),
+    not the track module's grids and rows. alpha_R is 4 % and 18 % of the sum at 10 and 40 Hz, 1 / k_H 0.14 %
+    and 3 %.
+
+    Tolerance: tgvkit's rail receptance is held within 2e-4 of independent quadratures
+    (tests/test_trackgrid.py; the neglected tail of its grid is ~3e-5 of w(0)), measured here 1.3e-5 and
+    6.2e-5 against this reference (itself converged to 6e-7), and the force takes |alpha_R / sum| of that
+    (measured 5e-7 and 1.1e-5): 5e-5, which 2e-4 in the receptance at 40 Hz would still meet. Dropping the
+    Hertz spring moves the force by 1.4e-3 and 3e-2, a factor 2 in alpha_V by 0.5.
+    """
+    veh = make_vehicle(5)
+    track, ground = tg.examples.seed000_track(), tg.examples.seed000_ground()
+    c = 30.0
+    fe = np.array([10.0, 40.0])
+    w = 2 * np.pi * fe
+    kc = 1.0e6 + 1j * w * 1.0e4
+    alpha_v = (kc - 5000.0 * w**2) / ((kc - 5000.0 * w**2) * (kc - 1000.0 * w**2) - kc**2)
+    alpha_r = np.array([_moving_rail_receptance(track, ground, c, f) for f in fe])
+    k_h = hertz_stiffness(9.80665 * 6000.0, veh.wheel_radius)
+    expected = -1.0 / (alpha_v + alpha_r + 1.0 / k_h)
+    got = tg.interaction.wheel_rail_forces(veh, track, ground, c, fe)
+    np.testing.assert_allclose(got.values[:, 0], expected, rtol=5e-5)
+
+
 def test_train_receptance_is_the_vehicles_receptance_without_jacobs_bogies(mk3):
     train = tg.Train((mk3, mk3), spacing=23.0)
     f = [2.0, 10.0]

@@ -53,3 +53,16 @@ interaction:
     reason: >-
       the keyword-only marker turned positional-only marker: table and the arguments after it are still
       accepted by keyword (only more permissively by position too); every call gives the same numbers
+
+track:
+  - line: "c_cr = float(np.nanmin(2 * np.pi * f[:, None] / np.where(beta > 0, beta, np.nan)))"
+    mutant: "c_cr = float(np.nanmin(2 * np.pi * f[:, None] / np.where(beta >= 0, beta, np.nan)))"
+    reason: >-
+      a free wavenumber of exactly 0 at a frequency f > 0 gives the speed +inf, which never is the minimum
+      (the frequency grid starts at 0.05 Hz, so 0/0 cannot occur); the warning's speed is the same
+  - line: "q = -0.5 * (b + np.copysign(np.sqrt(np.where(disc >= 0, disc, np.nan)), b))"
+    mutant: "q = -0.5 * (b + np.copysign(np.sqrt(np.where(disc != 0, disc, np.nan)), b))"
+    reason: >-
+      a negative discriminant still gives NaN (the square root of a negative float, under errstate), and
+      only a discriminant of exactly 0 (a double root of a fitted quadratic in floating point) is treated
+      differently

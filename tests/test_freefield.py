@@ -748,3 +748,22 @@ def test_given_transfer_functions_serve_when_they_cover_the_output():
         again = tg.freefield.ground_velocity(forces, ground, [5.0], at=0.6, max_frequency=60.0,
                                              transfer_functions=short)
     np.testing.assert_allclose(again["w"].values, own["w"].values, rtol=0, atol=1e-12 * np.abs(own["w"]).max())
+
+
+def test_input_forms_and_where_the_warning_points():
+    # transfer's one point may be given as a bare (x, y) pair: the same numbers as [[x, y]]; a DataArray of
+    # other dims is refused naming them; a RecordWarning points at the caller's line (stacklevel), not into
+    # tgvkit
+    nested = freefield.transfer(SOIL, [[0.0, 0.0]], [[0.0, 6.0]], duration=0.5, max_frequency=40.0)
+    pair = freefield.transfer(SOIL, (0.0, 0.0), (0.0, 6.0), duration=0.5, max_frequency=40.0)
+    np.testing.assert_array_equal(pair.sources, nested.sources)
+    np.testing.assert_array_equal(pair.receivers, nested.receivers)
+    t = np.arange(0.0, 0.3, 1e-3)
+    forces = loads(t, 1e4 * np.sin(2 * np.pi * 8 * t) * (t < 0.1), 0.0)
+    wrong = xr.DataArray(np.zeros((3, 2)), dims=("instant", "source"))
+    with pytest.raises(TypeError, match=r"got DataArray with dims \('instant', 'source'\)"):
+        freefield.ground_velocity(wrong, SOIL, [[0.0, 6.0]])
+    ringing = tg.Ground((tg.Layer(3.0, 146e6, 0.28, 2000.0, 0.05),), "rigid")  # as in the test above
+    with pytest.warns(freefield.RecordWarning, match="has not decayed") as record:
+        freefield.ground_velocity(forces, ringing, [[0.0, 10.0]], max_frequency=40.0, decay=0.0)
+    assert record[0].filename == __file__

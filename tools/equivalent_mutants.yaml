@@ -66,3 +66,13 @@ track:
       a negative discriminant still gives NaN (the square root of a negative float, under errstate), and
       only a discriminant of exactly 0 (a double root of a fitted quadratic in floating point) is treated
       differently
+
+freefield:
+  - line: "keep = tr.frequency <= f_max * (1 + 1e-9) + 1.0 / tr.duration  # a longer Transfer: its band to f_max"
+    mutant: "keep = tr.frequency <= f_max * (1 + 1e-9) + 1.0 ** tr.duration  # a longer Transfer: its band to f_max"
+    reason: >-
+      keeps a given Transfer's bins up to f_max + 1 Hz instead of f_max + 1/duration: the raised-cosine taper
+      two lines below is 0 from f_max on, so the extra bins add nothing
+  - line: "_BLOCK_BYTES = 64 * 2**20"
+    mutant: "_BLOCK_BYTES = 65 * 2**20"
+    reason: the size of the blocks the frequencies are computed in (memory, not numbers)

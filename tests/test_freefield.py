@@ -500,8 +500,9 @@ def test_record_cut_at_the_work_limit_warns(monkeypatch):
     assert out.attrs["end"] > t[-1] + ext["arrival"]  # the arrival is still in
     # lowered below what the arrival itself needs: refused before the work, with the cost and the limit
     monkeypatch.setattr(freefield, "MAX_EVALUATIONS", 0.3 * work)
-    with pytest.raises(ValueError, match=r"ground-kernel evaluations .* limit .*even the slowest arrival"):
+    with pytest.raises(ValueError, match=r"ground-kernel evaluations .* limit .*even the slowest arrival") as err:
         freefield.ground_velocity(forces, SOIL, [[0.0, 40.0]], max_frequency=40.0)
+    assert f"x {len(SOIL.layers) + 1} layers;" in str(err.value)  # the cost's factors, as counted
 
 
 # ------------------------------------------------------------------------- the README's tram run

@@ -76,3 +76,13 @@ freefield:
   - line: "_BLOCK_BYTES = 64 * 2**20"
     mutant: "_BLOCK_BYTES = 65 * 2**20"
     reason: the size of the blocks the frequencies are computed in (memory, not numbers)
+  - line: "block = min(n_f, max(chunk, (_BLOCK_BYTES // (16 * k.size)) // chunk * chunk))"
+    mutant: "block = min(n_f, max(chunk, (_BLOCK_BYTES // (16 + k.size)) // chunk * chunk))"
+    reason: >-
+      more frequencies per block of the transfer's computation (memory); each frequency is computed alone,
+      so the numbers are the same
+  - line: "moving = spread > _STILL * spread.max() if spread.max() > 0 else np.zeros(spread.shape, dtype=bool)"
+    mutant: "moving = spread >= _STILL * spread.max() if spread.max() > 0 else np.zeros(spread.shape, dtype=bool)"
+    reason: >-
+      differs only for a source whose force range equals the threshold exactly (a tie of floats); with
+      spread.max() > 0 the threshold is > 0, so still sources stay still

@@ -38,6 +38,52 @@ def test_crossing_reproduces_traincritspeed(ground, published):
     assert ground_c == pytest.approx(c, rel=1e-4)
 
 
+def _closed_form_free_track_speed(track, frequency):
+    """Phase velocity [m/s] of the free ballasted track (docs/model.md: rail on pads on sleepers on a ballast bar
+    with consistent mass m_B/3, m_B/6, nothing under it, undamped), by eliminating the interface and then the
+    sleeper (Schur complements) rather than tgvkit's determinant polynomial: EI beta^4 = m_R w^2 - k_p + k_p^2 / D_S."""
+    w2 = (2 * np.pi * frequency) ** 2
+    k_p, k_b, m_b = track.pad_stiffness, track.ballast_stiffness, track.ballast_mass
+    interface = k_b - m_b * w2 / 3  # the free interface's diagonal (1/H = 0)
+    sleeper = k_p - track.sleeper_mass * w2 + k_b - m_b * w2 / 3 - (k_b + m_b * w2 / 6) ** 2 / interface
+    x = (track.rail_mass * w2 - k_p + k_p**2 / sleeper) / track.rail_bending_stiffness
+    return 2 * np.pi * frequency / x**0.25 if x > 0 else np.nan
+
+
+@pytest.mark.parametrize("ground", [tg.examples.traincritspeed_ground(), tg.examples.traincritspeed_half_space()],
+                         ids=["layered", "half-space"])
+def test_crossing_against_a_closed_form_track_and_disba(ground):
+    # the crossing found here from other routes: the free track's phase velocity in closed form (above) and the
+    # ground's fundamental Rayleigh mode from disba (km, km/s, g/cm3; a half-space as disba's last layer), their
+    # difference's root by brentq in 2-30 Hz (the track starts at 0 m/s, below the ground's ~70-110 m/s, and
+    # passes it near 8-10 Hz)
+    disba = pytest.importorskip("disba")
+    layers = ground.layers + (ground.base,)
+    model = np.array([[layer.thickness / 1e3 if np.isfinite(layer.thickness) else 1.0,
+                       layer.compression_wave_speed / 1e3, layer.shear_wave_speed / 1e3, layer.density / 1e3]
+                      for layer in layers]).T
+    pd = disba.PhaseDispersion(*model)
+
+    def rayleigh(f):
+        return float(pd(np.array([1 / f]), mode=0, wave="rayleigh").velocity[0]) * 1e3
+
+    f = scipy.optimize.brentq(lambda f: _closed_form_free_track_speed(TRACK, f) - rayleigh(f), 2.0, 30.0,
+                              xtol=1e-10, rtol=1e-12)
+    c = _closed_form_free_track_speed(TRACK, f)
+    k = 2 * np.pi * f / c
+    ds = tg.track.critical_speed(TRACK, ground, definition="crossing")
+    found = tg.track.crossing(TRACK, ground)
+    # disba stops its bisection at a relative 1e-6 in c (tests/test_dispersion.py); at the crossing the two
+    # curves' slopes differ by about 4.4 m/s per Hz (layered; more on the half-space), so 1e-6 of 78 m/s moves the
+    # root by 2e-5 Hz, 2e-6 of f; the closed-form track agrees with tgvkit's to 1e-13. Measured: f 1.2e-6,
+    # c 6e-7, k 6e-7 (layered), 2.5e-7, 1.2e-7, 1.2e-7 (half-space); 1e-5 leaves five times the bound
+    for result in ({name: float(ds[key]) for name, key in (("speed", "critical_speed"), ("frequency", "frequency"),
+                                                            ("wavenumber", "wavenumber"))}, found):
+        assert result["frequency"] == pytest.approx(f, rel=1e-5)
+        assert result["speed"] == pytest.approx(c, rel=1e-5)
+        assert result["wavenumber"] == pytest.approx(k, rel=1e-5)
+
+
 def test_free_track_goes_to_zero_speed_at_zero_frequency():
     # EI beta^4 = m_total omega^2 at low frequency: c = (EI / m_total)^(1/4) sqrt(omega); TrainCritSpeed's test
     # value at omega = 0.1 rad/s is 3.1244 m/s

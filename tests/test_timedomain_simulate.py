@@ -274,6 +274,51 @@ def test_severe_ramp_loses_contact_and_force_stays_compressive(quarter):
     assert simulate(quarter, track, TRAM, irregularity=gentle, distance=8.0).contact_loss.values[0] == 0.0
 
 
+def test_contact_loss_is_the_free_flight_off_a_step_down(quarter):
+    # a 4 mm step down over 2 mm at 10 m/s: the rail drops away from the wheel faster than the wheel can follow,
+    # so the wheel flies from the step's start (its Hertz approach, 0.04 mm, is gone within one 5 us step) until
+    # it meets the lowered rail once (no rebound at this depth: one interval of zero force). Reference, written
+    # here: the quarter car in free flight, body - secondary - bogie - primary - wheelset under gravity (no
+    # contact force), M z'' = M g - K z - C z', by solve_ivp from the state recorded just before the step, to the
+    # first time the wheel reaches d + the rail's own displacement under it (interpolated from record points every
+    # 2 mm; the unloaded rail springs back to 0.07 mm above rest, which moves the landing by 1 %; the constant-force
+    # ballistic sqrt(2 d / (g + F_primary / m_w)) is 4.5 % short, as the primary spring unloads by 20 kN in flight).
+    # contact_loss counts whole steps: +-1 step (5 us) at each end, and the lift-off lags the step's start by up to
+    # 2 steps; measured 7.3 us over 6.86 ms (1.1e-3); 3e-5 s covers those 4 steps and the rail's interpolation
+    import scipy.integrate
+
+    d, speed, x0, dt = 0.004, 10.0, 1.0, 5e-6
+    drop = -tg.irregularity.ramp(np.arange(0.0, 2.0, 0.0005), height=d, length=0.002, start=x0)
+    points = x0 + np.arange(0.0, 0.15, 0.002)
+    r = simulate(quarter, seed003_track(), speed, irregularity=drop, distance=1.3, time_step=dt, record_points=points)
+    t = r.time.values
+    assert np.count_nonzero(np.diff(np.flatnonzero(r.contact_force.values[:, 0] <= 0)) > 1) == 0  # one flight
+    i = int(np.searchsorted(t, x0 / speed)) - 1
+    assert list(r.dof.values) == ["body_bounce", "bogie_bounce", "wheelset1"]
+    mass = np.array([quarter.body_mass, quarter.bogie_mass, quarter.wheelset_mass])
+    k2, c2 = quarter.secondary.stiffness, quarter.secondary.damping
+    k1, c1 = quarter.primary.stiffness, quarter.primary.damping
+    stiffness = np.array([[k2, -k2, 0.0], [-k2, k2 + k1, -k1], [0.0, -k1, k1]])
+    damping = np.array([[c2, -c2, 0.0], [-c2, c2 + c1, -c1], [0.0, -c1, c1]])
+
+    def flight(s, y):
+        return np.concatenate([y[3:], GRAVITY - (stiffness @ y[:3] + damping @ y[3:]) / mass])
+
+    rail = r.rail_displacement.values
+
+    def landed(s, y):
+        now = t[i] + s
+        under = np.interp(speed * now, points, [np.interp(now, t, rail[:, j]) for j in range(points.size)])
+        return y[2] - d - under
+
+    landed.terminal, landed.direction = True, 1
+    sol = scipy.integrate.solve_ivp(flight, (0.0, 0.05), np.concatenate([r.displacement.values[i],
+                                                                          r.velocity.values[i]]),
+                                    events=landed, rtol=1e-10, atol=1e-13, max_step=1e-4)
+    expected = t[i] + sol.t_events[0][0] - x0 / speed
+    assert float(r.contact_loss.values[0]) == pytest.approx(expected, abs=3e-5)
+
+
 # -- the track's ends and the moving window ---------------------------------------------------------------------------
 
 @pytest.fixture(scope="module")

@@ -326,6 +326,42 @@ def test_static_strip_compliance_on_a_rigid_base_at_beta_zero():
         tg.coupling.strip_compliance(HALF_SPACE, [0.0], 0.0, half_width=b)
 
 
+def test_static_rocking_strip_compliance_on_a_rigid_base_at_beta_zero():
+    # the rocking pressure p y / b on |y| <= b per unit moment (moment 2 b^2 p / 3) has the transform
+    # (3 / (2 b^2)) Q, Q = int_{-b}^{b} (y / b) exp(-i gamma y) dy = -2i (sin x - x cos x) / (b gamma^2), x = gamma b,
+    # and the work-matched rotation (3 / (2 b^3)) int w y dy picks out b conj(Q): H_theta = 9 / (4 b^4) (1/pi)
+    # int_0^inf G_zz(gamma, 0) |Q|^2 d gamma. By scipy's adaptive quadrature of the kernel's G_zz on [0, 40] and,
+    # beyond, (sin x - x cos x)^2 = (1 + x^2) / 2 + (x^2 - 1) / 2 cos 2x - x sin 2x with QAWF for the cosine and
+    # sine parts (the tail is 4e-4 of the whole); quad's error estimates are below 1e-10 of the result. Measured
+    # against strip_compliance: 1.9e-5, which is tgvkit's 3-point Gauss panels and its tail cut at 40 / b (the
+    # lateral and rocking checks of tests/test_track.py find 4e-5 and 6e-5 against a brute-force sum); 1e-4
+    from scipy.integrate import quad
+
+    ground = tg.Ground((tg.Layer(2.0, 30e6, 0.3, 1800.0, 0.05),), "rigid")
+    b = 1.35
+
+    def gzz(gamma):
+        return tg.ground.vertical_compliance(ground, [gamma], 0.0).values[0, 0].real
+
+    def weight(gamma):  # |Q|^2, by its series below x = 1e-3 where the difference cancels
+        x = gamma * b
+        if x < 1e-3:
+            return 4 * b**4 * gamma**2 / 9 * (1 - x * x / 5)
+        return 4 * (np.sin(x) - x * np.cos(x)) ** 2 / (b**2 * gamma**4)
+
+    cut = 40.0
+    near, _ = quad(lambda g: gzz(g) * weight(g), 0.0, cut, limit=400, epsabs=0, epsrel=1e-9)
+    flat, _ = quad(lambda g: gzz(g) * 2 * (1 + (g * b) ** 2) / (b**2 * g**4), cut, np.inf, epsabs=1e-20,
+                   epsrel=1e-9, limit=400)
+    cosine, _ = quad(lambda g: gzz(g) * 2 * ((g * b) ** 2 - 1) / (b**2 * g**4), cut, np.inf, weight="cos",
+                     wvar=2 * b, epsabs=1e-20)
+    sine, _ = quad(lambda g: -gzz(g) * 4 * b / (b**2 * g**3), cut, np.inf, weight="sin", wvar=2 * b, epsabs=1e-20)
+    exact = 9 / (4 * b**4) * (near + flat + cosine + sine) / np.pi
+    got = tg.coupling.strip_compliance(ground, [0.0, 1e-4], 0.0, half_width=b, load="rocking").values
+    assert got[0].imag == 0.0 and got[0].real == pytest.approx(exact, rel=1e-4)
+    assert got[1] == pytest.approx(got[0], rel=1e-6)  # continuous at beta = 0
+
+
 def test_a_refused_strip_quadrature_names_its_cause():
     # more than MAX_STRIP_POINTS per wavenumber is refused; the reason names what makes the points: a large
     # wavenumber (the integral runs to 10 |beta| at steps ~ 1/(2b)), a wide strip (steps pi / (16 b)), a high

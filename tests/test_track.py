@@ -341,6 +341,42 @@ def test_ground_under_the_track_moves_with_the_interface():
         assert np.abs(field["w"].values[:, 0]).max() < np.abs(field["w"].values[:, 1]).max()
 
 
+def test_ground_field_off_the_centre_line_against_a_brute_force_sum():
+    """u, v, w at (x, y) off the track's centre line (x = -3, 0, 5 m ahead of a 40 m/s load, y = 0.7 m under
+    the strip, 3 and 6 m beyond it, on the surface), against the 2-D Fourier sum written here on the same
+    beta grid (0.1 rad/m to +-8): the track's force per unit length on the ground, ground_force of
+    tg.track.wavenumber_receptance, times the ground's G (tg.ground.radial: u = (beta/k) G_rz, v = (gamma/k)
+    G_rz, w = G_zz) and the strip's sinc(gamma b), summed over gamma on midpoints (steps of 2e-3 to 1 rad/m,
+    where G ~ 1/k peaks on the smallest beta rows, then 2e-2 to 30 rad/m), one-sided (w, u even in gamma: the
+    cosine half; v odd: i times the sine half), then (1/2 pi) sum exp(i beta x) over beta. Against the same
+    sum on steps of 1e-3 and 1e-2 to 80 rad/m that sum is 7.7e-4 of each component's largest value off (its
+    truncation at 30 rad/m: 1/gamma^2 tails on the surface), ground_response 1.0e-4 off the finer one
+    (6e-5 with refinement=4); measured 7.8e-4 against the coarse sum: 3e-3 allowed."""
+    track, ground = tg.examples.seed000_track(), tg.examples.seed000_ground()
+    c, db = 40.0, 0.1
+    beta = (np.arange(-80, 80) + 0.5) * db
+    omega = -beta * c
+    x, ys = np.array([-3.0, 0.0, 5.0]), np.array([0.7, 3.0, 6.0])
+    got = tg.track.ground_response(track, ground, c, x=x, offset=ys, wavenumbers=(beta, db))
+    force = tg.track.wavenumber_receptance(track, ground, beta, omega, weights=db)["ground_force"]
+    arrays = tg.ground.kernel_arrays(ground)
+    g = np.concatenate([(np.arange(500) + 0.5) * 2e-3, 1.0 + (np.arange(1450) + 0.5) * 2e-2])
+    dg = np.where(g < 1.0, 2e-3, 2e-2)
+    q = np.sinc(g * track.half_width / np.pi) * dg / np.pi
+    cos, sin = np.cos(np.outer(g, ys)), np.sin(np.outer(g, ys))
+    rows = {n: np.zeros((beta.size, ys.size), dtype=complex) for n in "uvw"}
+    for i, (bb, ww) in enumerate(zip(beta, omega)):
+        k = np.hypot(bb, g)
+        res = tg.ground.radial(arrays, k, np.array([ww]))[:, 0]
+        rows["w"][i] = (res[3] * q) @ cos
+        rows["u"][i] = (bb / k * res[1] * q) @ cos
+        rows["v"][i] = 1j * ((g / k * res[1] * q) @ sin)
+    ex = np.exp(1j * np.outer(x, beta)) * db / (2 * np.pi)
+    for n in "uvw":
+        ref = ex @ (rows[n] * force[:, None])
+        assert np.abs(got[n].values - ref).max() < 3e-3 * np.abs(ref).max(), (n, got[n].values, ref)
+
+
 def test_train_ground_response_is_the_sum_over_its_axles(make_vehicle):
     """A two-axle wagon (type 4, wheelsets at +-3 m from its centre, the leading one ahead, at +3 m) with
     unequal axle loads: the train's field against the superposition P_1 w(x - 3) + P_2 w(x + 3) written here

@@ -168,6 +168,30 @@ def test_creeping_vehicle_loads_the_sleepers_as_the_static_beam_on_discrete_spri
     assert got.sum() == pytest.approx(r.contact_force.values[-1, 0], rel=1e-7)
 
 
+def test_a_pass_at_speed_loads_the_sleepers_with_the_contact_force_s_impulse(quarter):
+    """Momentum balance over a pass: the quarter car at 100 km/h over three waves of a 0.5 mm, 2 m undulation
+    (13.9 Hz, the contact force 25 % off the weight and the sum of the sleeper forces as far off it, the track's
+    inertia at work) on the seed 003 track, from the static start to 3 m past the undulation. The track starts
+    at rest and ends nearly so, so the time integral of the sum of the sleeper forces (both rail seats) is that
+    of the contact force: what is left is the track's momentum at the end (the sum of the sleeper forces is
+    still 2e-4 of the weight off the contact force there) and the impulse of the absorbing ends' dashpots:
+    measured 2.9e-4 of the integral of |P - W|, the dynamic impulse; 3e-3 allowed (sleeper forces of one rail
+    seat are 50 % of the whole integral off). (A dashpot term's integral, c times the change of a
+    displacement, is 0 over such a pass: the balance does not see the dashpots.)"""
+    track = seed003_track()
+    profile = tg.irregularity.sinusoid(amplitude=5e-4, wavelength=2.0, start=1.0, waves=3, dx=0.01,
+                                       profile_length=10.0)
+    r = simulate(quarter, track, TRAM, irregularity=profile)
+    weight = quarter.total_mass * GRAVITY
+    t = r.time.values
+    p = r.contact_force.values.sum(axis=1)
+    s = r.sleeper_force.values.sum(axis=1)
+    assert np.abs(p - weight).max() > 0.2 * weight  # a dynamic pass
+    dynamic = np.trapezoid(np.abs(p - weight), t)
+    assert abs(np.trapezoid(s - p, t)) < 3e-3 * dynamic
+    assert abs(s[-1] - p[-1]) < 1e-3 * weight  # at rest again
+
+
 # -- against the frequency-domain model -------------------------------------------------------------------------------
 
 def test_smooth_continuous_rail_keeps_the_static_load(quarter):

@@ -410,6 +410,26 @@ def test_train_ground_response_is_the_sum_over_its_axles(make_vehicle):
     assert field.attrs["speed"] == 40.0 and field.attrs["depth"] == 0.0
 
 
+def test_train_ground_response_on_the_centre_line_is_the_interface_under_each_axle(make_vehicle):
+    """A second route to the train's field: on the centre line under the track the ground moves with the
+    track-ground interface, so the train's w at offset 0 is sum_l P_l w_interface(x - a_l) of
+    tg.track.moving_load (its interface from the strip compliance H, on its own default beta grid: no
+    transform in gamma of the ground field, no ground_response). The two-axle wagon of the test above (unequal
+    loads, +-3 m) at 40 m/s on the seed 000 track and ground. What separates the two is the centre-line
+    compatibility of the two gamma routes (held to 3e-3 of the largest on a coarse grid by the test above) and
+    the two default grids: measured 6.5e-6 of the largest w; 2e-4 allowed (one axle's sign lost is 71 % off,
+    the loads swapped 28 %)."""
+    wagon = make_vehicle(4)
+    loads = (7.0e4, 5.0e4)
+    train = tg.Train((wagon,), axle_loads=loads)
+    track, ground = tg.examples.seed000_track(), tg.examples.seed000_ground()
+    x = np.array([-8.0, -3.0, 0.0, 1.5, 3.0, 8.0])
+    field = tg.track.train_ground_response(train, track, ground, 40.0, x=x, offset=[0.0])["w"].values[:, 0]
+    a = train.wheelset_positions
+    ref = sum(p * tg.track.moving_load(track, ground, 40.0, x=x - al)["interface"].values for p, al in zip(loads, a))
+    assert np.abs(field - ref).max() < 2e-4 * np.abs(ref).max(), (field, ref)
+
+
 def test_free_track_waves_of_a_winkler_beam():
     # EI beta^4 = m omega^2 - k above the cut-on sqrt(k/m); the phase velocity's minimum is v_min (eq. 14)
     track = winkler_track()

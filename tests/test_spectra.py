@@ -177,6 +177,32 @@ def test_power_spectra_follow_equation_11(mk3, fe):
     assert ps["rail_displacement"].attrs["long_name"].startswith("rail")
 
 
+# the dynamic part's moving loads (not asserted here) warn of a capped beta grid on this fine frequency grid
+@pytest.mark.filterwarnings("ignore::tgvkit.ground.GridWarning")
+def test_quasi_static_energy_spectrum_against_parseval():
+    """Parseval for the quasi-static part: the integral over f > 0 of the one-sided energy spectrum of the
+    rail (2 |S(f; 0)|^2 [m2 s2], whose integral the docstring states is int w^2 dt) against int w(t)^2 dt of
+    the pass-by deflection at a fixed point, w(t) = P w_1(x0 - c t), built here from tg.track.moving_load's
+    profile w_1(x) of one unit load (the moving frame, in space: int w^2 dt = (P^2 / c) int w_1^2 dx). One
+    wheelset, the quarter car's weight P, at 30 m/s over the undamped Winkler beam on a rigid foundation.
+    The f sum: midpoints of 0.05 Hz to 200 Hz (the spectrum is a few Hz wide about 11 Hz, c times the beam's
+    wavenumber (k / EI)^(1/4) / 2 pi, and falls as f^-8 beyond: 1e-10 of its peak at 200 Hz); the x sum:
+    midpoints of 5 mm over +-10 m (16 of the beam's lengths (4 EI / k)^(1/4) = 0.61 m). Measured 2e-8;
+    1e-5 allowed (the spectrum not doubled, one-sided, is 50 % off, a missing 1 / c a factor 900)."""
+    track = winkler()
+    train = tg.Train((tg.database.vehicle("Quarter car 1 (Brussels tram)"),))
+    assert train.wheelset_loads.size == 1
+    c, df, dx = 30.0, 0.05, 0.005
+    f = (np.arange(4000) + 0.5) * df
+    ps = tg.spectra.power_spectra(train, track, None, c, f, [0.0], irregularity={"model": "aar", "track_class": 5},
+                                  excitation_frequency=[10.0], pass_by_time=1.0)
+    energy = ps["rail_quasi_static_displacement"].values.sum() * df
+    x = (np.arange(-2000, 2000) + 0.5) * dx
+    w1 = tg.track.moving_load(track, None, c, x=x)["rail"].values
+    expected = train.wheelset_loads[0] ** 2 / c * np.sum(np.abs(w1) ** 2) * dx
+    assert energy == pytest.approx(expected, rel=1e-5)
+
+
 def test_pass_by_spectrum_of_axle_loads(mk3):
     """Seed 001 eqs. (7)-(11) on a Winkler track: the single wheelset's spectrum is P / (c (EI b^4 - m w^2 + k))
     at b = w / c (1e-9); a bogie's two axles cancel at the odd multiples of half the axle passing

@@ -192,6 +192,31 @@ def test_a_pass_at_speed_loads_the_sleepers_with_the_contact_force_s_impulse(qua
     assert abs(s[-1] - p[-1]) < 1e-3 * weight  # at rest again
 
 
+def test_sleeper_forces_at_speed_carry_the_contact_force_of_a_slow_undulation(quarter):
+    """Momentum balance at each instant: the sum of the sleeper forces is the contact force less the rate of
+    the track's momentum. The quarter car at 100 km/h over five waves of a 1 mm, 10 m undulation (2.78 Hz: the
+    contact force's harmonic 2 % of the weight) on the seed 003 track; the harmonics at 2.78 Hz of the two sums
+    fitted over the last two waves. At this frequency the track's inertia is small: omega^2 times the mass that
+    moves with the bowl (rail and sleepers over a few metres, some 600 kg) over the track's stiffness under the
+    wheel (~1e8 N/m) is 2e-3, and the two harmonics differ by 1.2e-3 of the contact force's (measured); 6e-3
+    allowed. The foundation's dashpots are not negligible: omega c_f / k_f = 2.5 %, and sleeper forces without
+    them are 2.5e-2 off (measured)."""
+    track = seed003_track()
+    wavelength, waves = 10.0, 5
+    end = 1.0 + waves * wavelength
+    profile = tg.irregularity.sinusoid(amplitude=1e-3, wavelength=wavelength, start=1.0, waves=waves, dx=0.02,
+                                       profile_length=end + 0.02)  # (the last sample at the end)
+    r = simulate(quarter, track, TRAM, irregularity=profile)
+    t = r.time.values
+    assert t[-1] == pytest.approx(end / TRAM, rel=1e-3)  # the run ends with the undulation
+    f = TRAM / wavelength
+    after = t[-1] - 2 * wavelength / TRAM
+    p = harmonic(t, r.contact_force.values.sum(axis=1), f, after)
+    s = harmonic(t, r.sleeper_force.values.sum(axis=1), f, after)
+    assert abs(p) > 0.01 * quarter.total_mass * GRAVITY
+    assert abs(s - p) < 6e-3 * abs(p), (s, p)
+
+
 # -- against the frequency-domain model -------------------------------------------------------------------------------
 
 def test_smooth_continuous_rail_keeps_the_static_load(quarter):

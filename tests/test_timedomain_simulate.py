@@ -176,8 +176,9 @@ def test_a_pass_at_speed_loads_the_sleepers_with_the_contact_force_s_impulse(qua
     of the contact force: what is left is the track's momentum at the end (the sum of the sleeper forces is
     still 2e-4 of the weight off the contact force there) and the impulse of the absorbing ends' dashpots:
     measured 2.9e-4 of the integral of |P - W|, the dynamic impulse; 3e-3 allowed (sleeper forces of one rail
-    seat are 50 % of the whole integral off). (A dashpot term's integral, c times the change of a
-    displacement, is 0 over such a pass: the balance does not see the dashpots.)"""
+    seat are 50 % of the whole integral off). A dashpot term's integral, c times the change of a
+    displacement, is 0 over such a pass, so the integral does not see the dashpots; the end, at rest again
+    (2e-4 of the weight measured, 1e-3 allowed), does: without the foundation's dashpots 1.7e-3."""
     track = seed003_track()
     profile = tg.irregularity.sinusoid(amplitude=5e-4, wavelength=2.0, start=1.0, waves=3, dx=0.01,
                                        profile_length=10.0)

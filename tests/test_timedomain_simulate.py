@@ -168,6 +168,56 @@ def test_creeping_vehicle_loads_the_sleepers_as_the_static_beam_on_discrete_spri
     assert got.sum() == pytest.approx(r.contact_force.values[-1, 0], rel=1e-7)
 
 
+def test_a_pass_at_speed_loads_the_sleepers_with_the_contact_force_s_impulse(quarter):
+    """Momentum balance over a pass: the quarter car at 100 km/h over three waves of a 0.5 mm, 2 m undulation
+    (13.9 Hz, the contact force 25 % off the weight and the sum of the sleeper forces as far off it, the track's
+    inertia at work) on the seed 003 track, from the static start to 3 m past the undulation. The track starts
+    at rest and ends nearly so, so the time integral of the sum of the sleeper forces (both rail seats) is that
+    of the contact force: what is left is the track's momentum at the end (the sum of the sleeper forces is
+    still 2e-4 of the weight off the contact force there) and the impulse of the absorbing ends' dashpots:
+    measured 2.9e-4 of the integral of |P - W|, the dynamic impulse; 3e-3 allowed (sleeper forces of one rail
+    seat are 50 % of the whole integral off). A dashpot term's integral, c times the change of a
+    displacement, is 0 over such a pass, so the integral does not see the dashpots; the end, at rest again
+    (2e-4 of the weight measured, 1e-3 allowed), does: without the foundation's dashpots 1.7e-3."""
+    track = seed003_track()
+    profile = tg.irregularity.sinusoid(amplitude=5e-4, wavelength=2.0, start=1.0, waves=3, dx=0.01,
+                                       profile_length=10.0)
+    r = simulate(quarter, track, TRAM, irregularity=profile)
+    weight = quarter.total_mass * GRAVITY
+    t = r.time.values
+    p = r.contact_force.values.sum(axis=1)
+    s = r.sleeper_force.values.sum(axis=1)
+    assert np.abs(p - weight).max() > 0.2 * weight  # a dynamic pass
+    dynamic = np.trapezoid(np.abs(p - weight), t)
+    assert abs(np.trapezoid(s - p, t)) < 3e-3 * dynamic
+    assert abs(s[-1] - p[-1]) < 1e-3 * weight  # at rest again
+
+
+def test_sleeper_forces_at_speed_carry_the_contact_force_of_a_slow_undulation(quarter):
+    """Momentum balance at each instant: the sum of the sleeper forces is the contact force less the rate of
+    the track's momentum. The quarter car at 100 km/h over five waves of a 1 mm, 10 m undulation (2.78 Hz: the
+    contact force's harmonic 2 % of the weight) on the seed 003 track; the harmonics at 2.78 Hz of the two sums
+    fitted over the last two waves. At this frequency the track's inertia is small: omega^2 times the mass that
+    moves with the bowl (rail and sleepers over a few metres, some 600 kg) over the track's stiffness under the
+    wheel (~1e8 N/m) is 2e-3, and the two harmonics differ by 1.2e-3 of the contact force's (measured); 6e-3
+    allowed. The foundation's dashpots are not negligible: omega c_f / k_f = 2.5 %, and sleeper forces without
+    them are 2.5e-2 off (measured)."""
+    track = seed003_track()
+    wavelength, waves = 10.0, 5
+    end = 1.0 + waves * wavelength
+    profile = tg.irregularity.sinusoid(amplitude=1e-3, wavelength=wavelength, start=1.0, waves=waves, dx=0.02,
+                                       profile_length=end + 0.02)  # (the last sample at the end)
+    r = simulate(quarter, track, TRAM, irregularity=profile)
+    t = r.time.values
+    assert t[-1] == pytest.approx(end / TRAM, rel=1e-3)  # the run ends with the undulation
+    f = TRAM / wavelength
+    after = t[-1] - 2 * wavelength / TRAM
+    p = harmonic(t, r.contact_force.values.sum(axis=1), f, after)
+    s = harmonic(t, r.sleeper_force.values.sum(axis=1), f, after)
+    assert abs(p) > 0.01 * quarter.total_mass * GRAVITY
+    assert abs(s - p) < 6e-3 * abs(p), (s, p)
+
+
 # -- against the frequency-domain model -------------------------------------------------------------------------------
 
 def test_smooth_continuous_rail_keeps_the_static_load(quarter):

@@ -365,3 +365,14 @@ def test_review_findings():
     # an undamped track on a rigid foundation: the peak is unbounded, and the call says so
     with pytest.warns(tg.ground.GridWarning, match="unbounded"):
         tg.track.critical_speed(tg.examples.winkler_track(1e8, 6.4e6, 60.0), None)
+
+
+@pytest.mark.parametrize("peak", [0.93, 1.0, 1.06])
+def test_the_peak_wavenumber_is_the_vertex_of_the_parabola_in_ln_beta(peak):
+    # critical_speed refines its dominant wavenumber by the parabola through the largest node and its two
+    # neighbours (tg.track._vertex): on a term that is exactly a parabola in ln beta it returns the vertex
+    # (to rounding, 1e-12), whether it lies left or right of the largest node or on it
+    beta = np.array([0.5, 0.8, 0.9, 1.0, 1.1, 1.3])
+    term = 5.0 - (np.log(beta) - np.log(peak)) ** 2
+    assert tg.track._vertex(beta, term) == pytest.approx(peak, rel=1e-12)
+    assert tg.track._vertex(beta[::-1], term[::-1]) == pytest.approx(peak, rel=1e-12)  # any order

@@ -450,6 +450,19 @@ def test_free_track_waves_of_a_winkler_beam():
     assert tg.track.free_wavenumbers(slab, [500.0], foundation="free").shape == (1, 2)
     assert tg.track.free_wavenumbers(slab, [500.0]).shape == (1, 1)
     assert np.isnan(tg.track.free_wavenumbers(slab, [1.0, 10.0])).all()  # below the rail's cut-on
+    # the free slab track's two branches in closed form: with X = beta^4, (EI_r X - m_r w^2 + k_p)
+    # (EI_s X - m_s w^2 + k_p) = k_p^2, a quadratic in X, written out here (1e-8, as for the rail above)
+    f = np.array([5.0, 50.0, 300.0, 800.0])
+    w2 = (2 * np.pi * f) ** 2
+    ei_s, m_s = slab.slab_bending_stiffness, slab.slab_mass
+    a, b = EI * ei_s, EI * (K - m_s * w2) + ei_s * (K - M * w2)
+    c = (K - M * w2) * (K - m_s * w2) - K**2
+    root = np.sqrt(b * b - 4 * a * c)
+    x = np.stack([(-b - root) / (2 * a), (-b + root) / (2 * a)], axis=1)
+    exact = np.sort(np.where(x > 0, x, np.nan) ** 0.25, axis=1)
+    got = tg.track.free_wavenumbers(slab, f, foundation="free")
+    np.testing.assert_array_equal(np.isnan(got), np.isnan(exact))
+    np.testing.assert_allclose(got[~np.isnan(got)], exact[~np.isnan(exact)], rtol=1e-8)
 
 
 def test_strip_compliance_with_viscous_ground_damping():

@@ -66,7 +66,6 @@ track:
       a negative discriminant still gives NaN (the square root of a negative float, under errstate), and
       only a discriminant of exactly 0 (a double root of a fitted quadratic in floating point) is treated
       differently
-
 freefield:
   - line: "keep = tr.frequency <= f_max * (1 + 1e-9) + 1.0 / tr.duration  # a longer Transfer: its band to f_max"
     mutant: "keep = tr.frequency <= f_max * (1 + 1e-9) + 1.0 ** tr.duration  # a longer Transfer: its band to f_max"
@@ -86,3 +85,11 @@ freefield:
     reason: >-
       differs only for a source whose force range equals the threshold exactly (a tie of floats); with
       spread.max() > 0 the threshold is > 0, so still sources stay still
+
+timedomain.simulation:
+  - line: "elif suspension.damping > 0:"
+    mutant: "elif suspension.damping != 0:"
+    reason: tg.Suspension refuses a negative damping (ValueError), so != 0 and > 0 select the same suspensions
+  - line: "sup_b = np.full(bays + 1, -1, dtype=np.int64)"
+    mutant: "sup_b = np.full(bays + 2, -1, dtype=np.int64)"
+    reason: one more unused entry (-1, no ballast node) after the last support; only indices 0 ... bays are read

@@ -287,5 +287,14 @@ def test_an_articulated_junction_moves_as_one_bogie(make_vehicle):
     np.testing.assert_allclose(rear.sel(dof=["bogie1_bounce", "bogie1_pitch", "wheelset1", "wheelset2"]).values,
                                shared, rtol=0, atol=1e-12 * np.abs(shared).max())
     assert np.abs(front.sel(dof="body_bounce") - rear.sel(dof="body_bounce")).max() > 1e-3
+    # a junction of two vehicle types (a type 3, no secondary suspension and its wheelsets at other dofs,
+    # behind the type 1): still the same two wheelsets
+    other = make_vehicle(3, bogie_half_spacing=coach.bogie_half_spacing,
+                         wheelset_half_spacing=coach.wheelset_half_spacing)
+    mixed = tg.Train((coach, other), articulated=(True,))
+    first, second = (tg.interaction.vehicle_response(mixed, None, None, 30.0, fe, vehicle=i) for i in (0, 1))
+    shared = first.sel(dof=["wheelset3", "wheelset4"]).values
+    np.testing.assert_allclose(second.sel(dof=["wheelset1", "wheelset2"]).values, shared, rtol=0,
+                               atol=1e-12 * np.abs(shared).max())
     with pytest.raises(ValueError, match=r"vehicle must index the train's vehicles \(0 \.\.\. 1\); got 2"):
         tg.interaction.vehicle_response(train, None, None, 30.0, fe, vehicle=2)

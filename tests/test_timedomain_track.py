@@ -415,3 +415,64 @@ def test_bad_inputs():
         wolf_foundation(seed003_soil(), -1.0, 0.26)
     with pytest.raises(TypeError, match="Layer"):
         wolf_foundation({"E": 146e6}, 1.3, 0.26)
+
+
+def test_rail_element_matrices_pass_the_rigid_body_and_symmetry_checks():
+    # the finite-element checks of the rail's assembled Hermite beam (Przemieniecki's consistent mass): K and M
+    # symmetric; K does no work in a rigid translation (w = 1, theta = 0) or a rigid rotation (w = x,
+    # theta = 1; downward w, so theta = dw/dx); the consistent mass of a translation is the rail's mass over
+    # the length (m L) and of the rotation int m x^2 dx. All to rounding (1e-12 of the largest term).
+    from tgvkit.timedomain.track import _BAND, _beam_bands
+
+    track = seed003_track()
+    bays, per_bay = 4, 3
+    kr, _, mb = _beam_bands(track, bays, per_bay, absorbing_bays=0)
+    n = kr.shape[1]
+
+    def dense(ab):
+        out = np.zeros((n, n))
+        for i in range(n):
+            for j in range(max(0, i - _BAND), min(n, i + _BAND + 1)):
+                out[i, j] = ab[_BAND + i - j, j]
+        return out
+
+    k, m = dense(kr), dense(mb)
+    length = bays * track.sleeper_spacing
+    x = np.linspace(0.0, length, n // 2)
+    translation = np.zeros(n)
+    translation[0::2] = 1.0
+    rotation = np.zeros(n)
+    rotation[0::2], rotation[1::2] = x, 1.0
+    scale = np.abs(k).max()
+    np.testing.assert_allclose(k, k.T, rtol=0, atol=1e-12 * scale)
+    np.testing.assert_allclose(m, m.T, rtol=0, atol=1e-12 * np.abs(m).max())
+    np.testing.assert_allclose(k @ translation, 0.0, atol=1e-12 * scale)
+    np.testing.assert_allclose(k @ rotation, 0.0, atol=1e-12 * scale * length)
+    assert translation @ m @ translation == pytest.approx(track.rail_mass * length, rel=1e-12)
+    assert rotation @ m @ rotation == pytest.approx(track.rail_mass * length**3 / 3, rel=1e-12)
+
+
+@pytest.mark.parametrize("p, n", [(5, 40), (5, 8), (3, 30), (1, 12)])
+def test_banded_cholesky_solve_against_numpy(p, n):
+    # the time-domain step's banded Cholesky factor and solve (tgvkit._kernels.timedomain): the track's
+    # half-bandwidth 5 takes the unrolled sweep (_solve5) when n > 10, every other case the general loop;
+    # both against numpy.linalg.solve of the dense SPD matrix (a random banded matrix made diagonally dominant,
+    # condition ~10: 1e-12)
+    from tgvkit._kernels.timedomain import band_cholesky, band_solve
+
+    rng = np.random.default_rng(p * 100 + n)
+    dense = np.zeros((n, n))
+    for d in range(1, p + 1):
+        off = rng.uniform(-1.0, 1.0, n - d)
+        dense += np.diag(off, -d) + np.diag(off, d)
+    dense += np.diag(np.abs(dense).sum(axis=1) + rng.uniform(1.0, 2.0, n))
+    band = np.array([np.concatenate([np.diag(dense, -d), np.zeros(d)]) for d in range(p + 1)])
+    rows = np.zeros((n, p + 1))
+    assert band_cholesky(band, rows) == -1
+    b = rng.standard_normal(n)
+    x = np.empty(n)
+    band_solve(rows, b, x)
+    np.testing.assert_allclose(x, np.linalg.solve(dense, b), rtol=0, atol=1e-12 * np.abs(x).max())
+    # a matrix that is not positive definite is reported at its first non-positive pivot
+    band[0, 3] = -1.0
+    assert band_cholesky(band, np.zeros((n, p + 1))) == 3

@@ -53,6 +53,15 @@ interaction:
     reason: >-
       the keyword-only marker turned positional-only marker: table and the arguments after it are still
       accepted by keyword (only more permissively by position too); every call gives the same numbers
+  - line: "if ground is not None and table is None and fe.size > 2:"
+    mutant: "if ground is not None and table is None and fe.size < 2:"
+    reason: >-
+      which evaluation of the ground the rail receptance takes, a table (for many excitation frequencies) or
+      the direct kernel: the two agree to 2e-6 of the largest term (the Mk3 coach on seed 000's track and
+      ground at 2, 10, 40 Hz, measured), far inside every tolerance; a speed choice
+  - line: "k = suspension_stiffness(springs, mass.shape[0], omega) - omega[:, None, None] ** 2 * mass[None]"
+    mutant: "k = suspension_stiffness(springs, mass.shape[ -1], omega) - omega[:, None, None] ** 2 * mass[None]"
+    reason: the train's mass matrix is square, so its first and last dimensions are the same
 
 track:
   - line: "c_cr = float(np.nanmin(2 * np.pi * f[:, None] / np.where(beta > 0, beta, np.nan)))"
@@ -93,3 +102,10 @@ timedomain.simulation:
   - line: "sup_b = np.full(bays + 1, -1, dtype=np.int64)"
     mutant: "sup_b = np.full(bays + 2, -1, dtype=np.int64)"
     reason: one more unused entry (-1, no ballast node) after the last support; only indices 0 ... bays are read
+
+kernels.timedomain:
+  - line: "q_new[i] = q[i] + dt * qd[i] + 0.5 * dt * dt * qdd[i]"
+    mutant: "q_new[i] = q[i] + dt * qd[i] + 0.5 ** dt * dt * qdd[i]"
+    reason: >-
+      the first guess of the Newton iteration on the vehicle and the contact forces (the Taylor step of the
+      last state): a guess off by dt^2 qdd / 2 converges to the same state, to the iteration's tolerance

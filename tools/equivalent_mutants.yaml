@@ -109,3 +109,4 @@ kernels.timedomain:
     reason: >-
       the first guess of the Newton iteration on the vehicle and the contact forces (the Taylor step of the
       last state): a guess off by dt^2 qdd / 2 converges to the same state, to the iteration's tolerance
+      (the tram's contact force over 0.3 s on seed 003's track: 1.3e-12 of its largest value, measured)

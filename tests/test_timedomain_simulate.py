@@ -248,6 +248,27 @@ def test_linearised_run_matches_wheel_rail_forces(quarter, wavelength):
     assert abs(td - 1j * amplitude * fd) < 1e-2 * abs(amplitude * fd)
 
 
+def test_linearised_contact_is_linear_in_the_irregularity(quarter):
+    # contact="linear" is the Hertz law linearised about the static load: the whole model is then linear, so the
+    # part of the contact force that the profile adds to the smooth rail's (the sleeper passing) doubles with the
+    # profile's amplitude (to the Newton iteration's tolerance: 1e-8 of it); under the Hertz law it does not (a
+    # 25-50 um profile against the ~50 um static approach: per cent)
+    track = seed003_track(foundation=False)
+
+    def force(amplitude, contact):
+        profile = None if amplitude == 0 else tg.irregularity.sinusoid(amplitude=amplitude, wavelength=0.5,
+                                                                      dx=0.0125, profile_length=3.0)
+        r = simulate(quarter, track, 20.0, irregularity=profile, distance=2.0, contact=contact, elements_per_bay=2,
+                     time_step=2e-5)
+        return r.contact_force.values[:, 0]
+
+    for contact, linear in (("linear", True), ("hertz", False)):
+        smooth = force(0.0, contact)
+        one, two = force(2.5e-5, contact) - smooth, force(5e-5, contact) - smooth
+        departure = np.abs(two - 2 * one).max() / np.abs(two).max()
+        assert departure < 1e-8 if linear else departure > 1e-3
+
+
 # -- the integration scheme -------------------------------------------------------------------------------------------
 
 def undamped(quarter):

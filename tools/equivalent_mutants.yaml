@@ -110,3 +110,16 @@ kernels.timedomain:
       the first guess of the Newton iteration on the vehicle and the contact forces (the Taylor step of the
       last state): a guess off by dt^2 qdd / 2 converges to the same state, to the iteration's tolerance
       (the tram's contact force over 0.3 s on seed 003's track: 1.3e-12 of its largest value, measured)
+  - line: "slope[1] = 1.0 - 4.0 * xi + 3.0 * x2"
+    mutant: "slope[1] = 1.0 - 4.0 * xi + 3.0 + x2"
+    reason: >-
+      hermite's slopes are computed for its callers but no caller reads them (the contact and the record
+      points use the shape functions only): dead output, to be removed with the slopes' array
+  - line: "if big == 0.0:"
+    mutant: "if big <= 0.0:"
+    reason: big is an absolute value (>= 0), so <= 0 and == 0 are the same test
+
+kernels.coupling:
+  - line: "_vertical(b, g, k2, grz, gzz, strip_transform(g, half_width, 0), subtract, a_top[i], b_top[i], c_top[i], d_top[i],"
+    mutant: "_vertical(b, g, k2, grz, gzz, strip_transform(g, half_width, -1), subtract, a_top[i], b_top[i], c_top[i], d_top[i],"
+    reason: strip_transform treats every mode but 2 (rocking) as the uniform strip, so -1 is mode 0

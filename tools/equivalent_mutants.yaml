@@ -102,6 +102,11 @@ timedomain.simulation:
   - line: "sup_b = np.full(bays + 1, -1, dtype=np.int64)"
     mutant: "sup_b = np.full(bays + 2, -1, dtype=np.int64)"
     reason: one more unused entry (-1, no ballast node) after the last support; only indices 0 ... bays are read
+  - line: "self.sleeper_x = (first + np.arange(bays + 1)) * track.sleeper_spacing"
+    mutant: "self.sleeper_x = (first + np.arange(bays ** 1)) * track.sleeper_spacing"
+    reason: >-
+      an attribute of the assembled track that no code read (the result's sleeper positions come from the
+      run's window): removed from the code after this mutation run found it
 
 kernels.timedomain:
   - line: "q_new[i] = q[i] + dt * qd[i] + 0.5 * dt * dt * qdd[i]"

@@ -216,7 +216,6 @@ class _Track:
         self.dofs_per_bay = 2 * per_bay + per_support
         self.force_dof = sup_b if flexible else sup_s
         self.sup_k, self.sup_c = sup_k, sup_c
-        self.sleeper_x = (first + np.arange(bays + 1)) * track.sleeper_spacing
 
     def sparse(self, band):
         """The full symmetric sparse matrix of a band."""

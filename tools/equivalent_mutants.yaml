@@ -128,3 +128,11 @@ kernels.coupling:
   - line: "_vertical(b, g, k2, grz, gzz, strip_transform(g, half_width, 0), subtract, a_top[i], b_top[i], c_top[i], d_top[i],"
     mutant: "_vertical(b, g, k2, grz, gzz, strip_transform(g, half_width, -1), subtract, a_top[i], b_top[i], c_top[i], d_top[i],"
     reason: strip_transform treats every mode but 2 (rocking) as the uniform strip, so -1 is mode 0
+  - line: "elif fast and k >= kmin and k <= kmax and abs(w) <= vmax * k:"
+    mutant: "elif fast and k >= kmin and k <= kmax and abs(w) < vmax * k:"
+    reason: >-
+      a point exactly on the table's phase-velocity edge is evaluated directly instead of from the table: the
+      same value to the table's accuracy, and only for a tie of floats
+  - line: "if jj == 0:"
+    mutant: "if jj <= 0:"
+    reason: jj is a loop index from 0 (range), so <= 0 and == 0 are the same test

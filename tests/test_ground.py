@@ -864,3 +864,19 @@ def test_static_compliance_over_a_layer_at_tiny_k_is_boussinesq_of_the_base():
     w = gzz(g, k, 0.0)[0]
     np.testing.assert_allclose(k * w.real, (1 - b.poisson_ratio) / b.shear_modulus, rtol=1e-10)
     assert np.isinf(gzz(g, 1e-320, 0.0)[0, 0].real)  # subnormal k is taken as 0 (documented)
+
+
+@pytest.mark.filterwarnings("ignore::tgvkit.ground.GridWarning")  # a coarse grid on purpose: the test is its points
+def test_default_output_grid_of_load_response_is_the_fft_grid():
+    # with x and offset left out, load_response returns the FFT's own points, x_m = 2 pi m / (pad n dbeta), and
+    # the field there is the one asked for at those points explicitly (1e-6; a 0.3 m square load, as the
+    # symmetry test below uses, since the default grid holds the point under the load)
+    g = tg.examples.seed000_ground()
+    kw = dict(n=256, dbeta=0.05, dgamma=0.05, pad=2, half_length=0.3, half_width=0.3)
+    full = tg.ground.load_response(g, 20.0, **kw)
+    x, y = full["x"].values, full["offset"].values
+    np.testing.assert_allclose(np.diff(x), 2 * np.pi / (2 * 256 * 0.05), rtol=1e-12)
+    np.testing.assert_allclose(np.diff(y), 2 * np.pi / (2 * 256 * 0.05), rtol=1e-12)
+    pick, j0 = [140, 150, 175], int(np.argmin(np.abs(y)))
+    at = tg.ground.load_response(g, 20.0, x=x[pick], offset=[y[j0]], **kw)
+    np.testing.assert_allclose(full["w"].values[0, pick, j0], at["w"].values[0, :, 0], rtol=1e-6)

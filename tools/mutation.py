@@ -184,7 +184,7 @@ def run_module(name: str, out: Path, size: int | None, seed: int, rerun: bool = 
                        capture_output=True)
     row = summarise(name, session)
     row["seconds"] = round(time.perf_counter() - start)
-    row["sampled"] = row["killed"] + row["survived"] + row["equivalent"]
+    row["sampled"] = row["killed"] + row["survived"] + row["equivalent"] + row["pending"]
     row["ran"] = kept
     return row
 
@@ -222,6 +222,15 @@ def _results(session: Path):
                    result.test_outcome == TestOutcome.SURVIVED, result.diff or "")
 
 
+def _pending(session: Path) -> int:
+    """Mutants of the session without a result: not run yet (an interrupted pass, or survivors reopened by
+    ``--rerun`` and not run again)."""
+    from cosmic_ray.work_db import WorkDB, use_db
+
+    with use_db(str(session), WorkDB.Mode.open) as db:
+        return len(list(db.pending_work_items))
+
+
 def summarise(name: str, session: Path) -> dict:
     equivalent = _equivalents()
     killed = survived = explained = 0
@@ -234,7 +243,7 @@ def summarise(name: str, session: Path) -> dict:
             survived += 1
     judged = killed + survived
     return {"module": name, "killed": killed, "survived": survived, "equivalent": explained,
-            "score": round(killed / judged, 3) if judged else float("nan")}
+            "pending": _pending(session), "score": round(killed / judged, 3) if judged else float("nan")}
 
 
 def survivors_markdown(names: list[str], out: Path) -> str:
@@ -256,18 +265,21 @@ def report(names: list[str], out: Path, rows: list[dict] | None = None) -> None:
     rows = rows or [dict(summarise(n, out / f"{n}.sqlite"), seconds="", sampled="")
                     for n in names if (out / f"{n}.sqlite").exists()]
     with open(out / "summary.csv", "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=["module", "sampled", "killed", "survived", "equivalent", "score",
-                                               "seconds"])
+        writer = csv.DictWriter(f, fieldnames=["module", "sampled", "killed", "survived", "equivalent", "pending",
+                                               "score", "seconds"])
         writer.writeheader()
         writer.writerows(rows)
     (out / "survivors.md").write_text(survivors_markdown([r["module"] for r in rows], out))
     killed = sum(r["killed"] for r in rows)
     judged = killed + sum(r["survived"] for r in rows)
-    print(f"{'module':24s} {'killed':>7s} {'survived':>9s} {'equiv.':>7s} {'score':>7s}")
+    pending = sum(r["pending"] for r in rows)
+    print(f"{'module':24s} {'killed':>7s} {'survived':>9s} {'equiv.':>7s} {'not run':>8s} {'score':>7s}")
     for r in rows:
-        print(f"{r['module']:24s} {r['killed']:7d} {r['survived']:9d} {r['equivalent']:7d} {r['score']:7.1%}")
+        print(f"{r['module']:24s} {r['killed']:7d} {r['survived']:9d} {r['equivalent']:7d} {r['pending']:8d} "
+              f"{r['score']:7.1%}")
     if judged:
-        print(f"{'all':24s} {killed:7d} {judged - killed:9d} {'':7s} {killed / judged:7.1%}   (target 90 %)")
+        print(f"{'all':24s} {killed:7d} {judged - killed:9d} {'':7s} {pending:8d} {killed / judged:7.1%}   "
+              f"(target 90 %; {killed / (judged + pending):.1%} if every mutant not run survived)")
     print(f"survivors' diffs: {out / 'survivors.md'}")
 
 

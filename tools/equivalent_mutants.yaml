@@ -136,3 +136,10 @@ kernels.coupling:
   - line: "if jj == 0:"
     mutant: "if jj <= 0:"
     reason: jj is a loop index from 0 (range), so <= 0 and == 0 are the same test
+
+kernels.dispersion:
+  - line: "elif (f2 * prev_f > 0.0 and prev_f * fj > 0.0 and abs(prev_f) < abs(f2) and abs(prev_f) < abs(fj)):"
+    mutant: "elif (f2 / prev_f > 0.0 and prev_f * fj > 0.0 and abs(prev_f) < abs(f2) and abs(prev_f) < abs(fj)):"
+    reason: >-
+      a quotient has the sign of the product; at prev_f = 0 the next test (prev_f * fj > 0) is false either
+      way, so the condition is the same

@@ -66,7 +66,8 @@ MODULES = {
 # properties check every module; too slow to run on every mutant)
 WIDER_TESTS = ["tests/test_validity_doc.py", "tests/test_robustness.py", "tests/test_properties.py"]
 WIDER_FOR = {"track": ["tests/test_trackgrid.py"], "coupling": ["tests/test_track.py", "tests/test_trackgrid.py"],
-             "kernels.coupling": ["tests/test_track.py"], "spectra": ["tests/test_study.py"],
+             "kernels.coupling": ["tests/test_track.py"], "kernels.table": ["tests/test_track.py"],
+             "spectra": ["tests/test_study.py"],
              "interaction": ["tests/test_vehicle.py", "tests/test_timedomain_simulate.py"],
              "freefield": ["tests/test_timedomain_simulate.py"]}
 

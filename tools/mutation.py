@@ -46,7 +46,7 @@ MODULES = {
     "kernels.dispersion": ("tgvkit/_kernels/dispersion.py", ["tests/test_dispersion.py", "tests/test_ground.py"]),
     "coupling": ("tgvkit/coupling.py", ["tests/test_coupling.py", "tests/test_elastic_costs.py"]),
     "kernels.coupling": ("tgvkit/_kernels/coupling.py", ["tests/test_coupling.py", "tests/test_elastic_costs.py"]),
-    "kernels.table": ("tgvkit/_kernels/table.py", ["tests/test_ground.py", "tests/test_coupling.py"]),
+    "kernels.table": ("tgvkit/_kernels/table.py", ["tests/test_track.py", "tests/test_coupling.py"]),
     "track": ("tgvkit/track.py", ["tests/test_track.py", "tests/test_critical_speed.py"]),
     "interaction": ("tgvkit/interaction.py", ["tests/test_interaction.py", "tests/test_defects.py"]),
     "spectra": ("tgvkit/spectra.py", ["tests/test_spectra.py"]),
@@ -66,7 +66,7 @@ MODULES = {
 # properties check every module; too slow to run on every mutant)
 WIDER_TESTS = ["tests/test_validity_doc.py", "tests/test_robustness.py", "tests/test_properties.py"]
 WIDER_FOR = {"track": ["tests/test_trackgrid.py"], "coupling": ["tests/test_track.py", "tests/test_trackgrid.py"],
-             "kernels.coupling": ["tests/test_track.py"], "kernels.table": ["tests/test_track.py"],
+             "kernels.coupling": ["tests/test_track.py"], "kernels.table": ["tests/test_ground.py"],
              "spectra": ["tests/test_study.py"],
              "interaction": ["tests/test_vehicle.py", "tests/test_timedomain_simulate.py"],
              "freefield": ["tests/test_timedomain_simulate.py"]}

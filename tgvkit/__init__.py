@@ -7,6 +7,7 @@
 
 from . import (checks, constants, contact, coupling, damping, database, examples, freefield, ground, indicators, interaction,
                io, irregularity, params, spectra, study, sweep, timedomain, track, vehicle, waves)
+from . import passby, sensitivity, signals, variants  # (their names stay in the submodules: tg.passby.PassBy, ...)
 from ._version import __version__
 from .params import (
     BallastedTrack,

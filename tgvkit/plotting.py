@@ -26,9 +26,10 @@ import numpy as np
 import pandas as pd
 
 from .params import Train
+from .signals import amplitude_spectrum
 
 __all__ = ["DPI", "PAGE_WIDTH", "MAX_PANELS", "MAX_DECADES", "figure", "limit_log_axes", "problems", "save",
-           "axle_layout", "natural_frequencies", "unsprung_mass"]
+           "axle_layout", "natural_frequencies", "unsprung_mass", "history_and_spectrum"]
 
 #: resolution of the saved figures [dots per inch]
 DPI = 150
@@ -234,6 +235,34 @@ def save(fig, path, *, dpi: int = DPI, **kw):
             _warned.add(kind)
             warnings.warn(f"plotting.save: {path.name}: {problem}", stacklevel=2)
     return path
+
+
+def history_and_spectrum(ax_time, ax_spectrum, signal, *, shift: float = 0.0, scale: float = 1.0,
+                         remove_mean: bool = True, **line):
+    """Draw a history against time and its one-sided amplitude spectrum (:func:`tgvkit.signals.amplitude_spectrum`,
+    on a logarithmic axis) on two panels: the car body's acceleration or the rail's deflection of a run, say.
+
+    Parameters
+    ----------
+    ax_time, ax_spectrum : matplotlib.axes.Axes
+        The panels (``ax_time`` None: the spectrum alone).
+    signal : xarray.DataArray
+        Over a uniformly sampled ``time`` [s] alone.
+    shift : float
+        [s] taken from the time axis (the instant a wheel passes, say).
+    scale : float
+        Multiplies the history as drawn (1e3 for mm, -1 for upward positive), not its spectrum, which stays in the
+        signal's units.
+    remove_mean : bool
+        As for :func:`tgvkit.signals.amplitude_spectrum`.
+    **line
+        For both lines (``lw``, ``label``, ``color``...).
+    """
+    if ax_time is not None:
+        ax_time.plot(signal["time"] - shift, signal * scale, **line)
+    spectrum = amplitude_spectrum(signal, remove_mean=remove_mean)
+    ax_spectrum.semilogy(spectrum["frequency"], spectrum, **line)
+    return ax_spectrum
 
 
 def _axes(ax, figsize):

@@ -7,19 +7,16 @@
 #
 # 1. vehicle and track in time (`tg.timedomain.simulate`): the car body acceleration (Figure 3), the rail
 #    deflection at mid-span (Figure 4), and the forces the sleepers put into the ground;
-# 2. those forces on the paper's soil (a homogeneous half-space, `tg.examples.seed003_ground`), propagated
-#    to the surface at 2-15 m from the track (`tg.freefield.ground_velocity`), and the indicators of
-#    [Kouroussis2012] eqs. (4)-(6): PPV and KB_F,max of the vertical velocity (Figure 5).
+# 2. those forces on the paper's soil (a homogeneous half-space, `tg.examples.seed003_ground`), propagated to the
+#    surface at 2-15 m from the track (`tg.freefield.ground_velocity`), and the indicators of eqs. (4)-(6): PPV and
+#    KB_F,max of the vertical velocity (Figure 5). The transfer functions from the sleepers to the receivers, the
+#    expensive part, are computed once for all the vehicles.
 #
-# The transfer functions from the sleepers to the receivers are the expensive part; all the vehicles share
-# the sleepers, the receivers and the ground, so they are computed once and reused.
-#
-# Your own site: the track and ground (a name, a dict or a YAML file), the vehicles (database names), the
-# speed, the distances, the profile's class and the frequency limit of the propagation are parameters. The
-# notebook finishes on any of them; the paper's statements were made for its inputs, and the checks table
-# (`*_checks.csv`) says which checks apply (`applies`). Parameters: `fast` (fewer receivers, a lower frequency
-# limit), `checks` (`"strict"` raises at the end if a check that applies does not hold), `out_path` (the
-# table, CSV; the figures and the checks go next to it).
+# Your own site: the track and ground (a name, a dict or a YAML file), the vehicles (database names), the speed,
+# the distances, the profile's class and the frequency limit are parameters; the paper's statements were made
+# for its inputs, and the checks table (`*_checks.csv`) says which checks apply (`applies`). Parameters: `fast`
+# (fewer receivers, a lower frequency limit), `checks` (`"strict"` raises at the end if a check that applies does
+# not hold), `out_path` (the table, CSV; the figures and the checks go next to it).
 
 # %% tags=["parameters"]
 fast = False
@@ -66,13 +63,10 @@ short = {name: name.split("(")[1].rstrip(")") if "(" in name else name for name 
 vehicles = {name: tg.database.vehicle(name) for name in names}
 track = tg.study.track(track)
 ground = tg.study.ground(ground)
-if not isinstance(track, tg.DiscreteTrack):
-    raise ValueError(f"this study runs in the time domain: give a discretely supported track (tg.DiscreteTrack); "
-                     f"got {type(track).__name__}")
-if ground is None:
-    raise ValueError("this study computes the vibration of the ground: give a layered ground, not a rigid foundation")
-if not speed > 0:
-    raise ValueError(f"speed must be > 0 m/s; got {speed!r}")
+if not isinstance(track, tg.DiscreteTrack) or ground is None or not speed > 0:
+    raise ValueError("this study runs in the time domain and computes the vibration of the ground: give a discretely "
+                     f"supported track (tg.DiscreteTrack), a layered ground and a speed > 0 m/s; got "
+                     f"{type(track).__name__}, {ground} and {speed!r}")
 source_inputs = all([tg.checks.is_source(track, tg.study.track("seed003")),
                      tg.checks.is_source(ground, tg.study.ground("seed003")),
                      tg.checks.is_source(speed, 100.0 / 3.6), names == paper, track_class == 2, profile_seed == 3])
@@ -127,74 +121,55 @@ runs = {name: tg.timedomain.simulate(vehicles[name], track, speed, irregularity=
         for name in names}
 rows = {}
 for name, ds in runs.items():
-    body = ds["acceleration"].sel(dof="body_bounce")
-    peaks = ds["rail_displacement"].max("time")  # downward positive: the deflection as the wheel passes
-    force = ds["contact_force"].isel(wheelset=0)
-    rows[name] = {"body_acceleration_rms_m_s2": float(np.sqrt((body**2).mean())),
-                  "body_acceleration_peak_m_s2": float(np.abs(body).max()),
-                  "rail_deflection_peak_mm": float(peaks.max()) * 1e3,
-                  "rail_deflection_mean_peak_mm": float(peaks.mean()) * 1e3,
-                  "contact_force_std_kN": float(force.std()) / 1e3,
-                  "contact_loss_s": float(ds["contact_loss"].sum())}
+    s = tg.timedomain.records.run_indicators(ds)
+    rows[name] = {"body_acceleration_rms_m_s2": float(s["body_acceleration_rms"]),
+                  "body_acceleration_peak_m_s2": float(s["body_acceleration_peak"]),
+                  "rail_deflection_peak_mm": float(s["rail_deflection_peak"]) * 1e3,
+                  "rail_deflection_mean_peak_mm": float(s["rail_deflection_mean_peak"]) * 1e3,
+                  "contact_force_std_kN": float(s["contact_force_std"]) / 1e3,
+                  "contact_loss_s": float(s["contact_loss_total"])}
 track_table = pd.DataFrame(rows).T
 track_table.round(3)
 
 # %% [markdown]
-# ### Car body acceleration ([Kouroussis2012] Figure 3)
+# ### Car body acceleration and rail deflection at mid-span ([Kouroussis2012] Figures 3 and 4)
+#
+# Each against time and as its amplitude spectrum (`tg.plotting.history_and_spectrum`).
 
 # %%
 t_pass = x_mid / speed  # the wheelset passes the receivers' x
-fig, (ax_t, ax_f) = tg.plotting.figure(2, 1, height=6.5)
-for name, ds in runs.items():
-    body = ds["acceleration"].sel(dof="body_bounce")
-    ax_t.plot(ds["time"], body, label=short[name], lw=0.8)
-    spectrum = np.abs(np.fft.rfft(body.values - body.values.mean())) * 2 / body.size
-    freq = np.fft.rfftfreq(body.size, float(ds["time"][1] - ds["time"][0]))
-    ax_f.semilogy(freq, spectrum, lw=0.8, label=short[name])
-ax_t.set(xlabel="time [s]", ylabel="car body acceleration [m/s$^2$]", title="time history")
-ax_f.set(xlabel="frequency [Hz]", ylabel="amplitude [m/s$^2$]", xlim=(0, 100), ylim=(1e-5, None),
-         title="spectrum")
-ax_t.legend(fontsize=8, ncol=5)
-fig.suptitle(f"Car body acceleration by vehicle type at {speed * 3.6:.0f} km/h ([Kouroussis2012] Figure 3)")
-fig.tight_layout()
-tg.plotting.save(fig, out_path.with_name("vehicle_body_acceleration.png"))
-plt.show()
-
-# %% [markdown]
-# ### Rail deflection at mid-span ([Kouroussis2012] Figure 4)
-
-# %%
 point = float(mid_spans[8])  # the mid-span after the receivers' sleeper
-fig, (ax_t, ax_f) = tg.plotting.figure(2, 1, height=6.5)
-for name, ds in runs.items():
-    w = ds["rail_displacement"].sel(point=point)
-    ax_t.plot(ds["time"] - t_pass, -w * 1e3, label=short[name], lw=0.8)  # upward positive, as the paper plots
-    spectrum = np.abs(np.fft.rfft(w.values)) * 2 / w.size
-    freq = np.fft.rfftfreq(w.size, float(ds["time"][1] - ds["time"][0]))
-    ax_f.semilogy(freq, spectrum, lw=0.8, label=short[name])
-ax_t.set(xlabel="time from the pass [s]", ylabel="rail displacement, up [mm]", xlim=(-0.25, 0.25),
-         title=f"time history at the mid-span x = {point:g} m")
-ax_f.set(xlabel="frequency [Hz]", ylabel="amplitude [m]", xlim=(0, 100), ylim=(1e-8, None), title="spectrum")
-ax_t.legend(fontsize=8, ncol=5)
-fig.suptitle(f"Rail deflection by vehicle type at {speed * 3.6:.0f} km/h ([Kouroussis2012] Figure 4)")
-fig.tight_layout()
-tg.plotting.save(fig, out_path.with_name("vehicle_rail_deflection.png"))
-plt.show()
+for file, what, number, history, draw, time_axis, amplitude in (
+        ("vehicle_body_acceleration", "Car body acceleration", 3, lambda ds: ds["acceleration"].sel(dof="body_bounce"),
+         {}, dict(xlabel="time [s]", ylabel="car body acceleration [m/s$^2$]", title="time history"),
+         dict(ylabel="amplitude [m/s$^2$]", ylim=(1e-5, None))),
+        ("vehicle_rail_deflection", "Rail deflection", 4, lambda ds: ds["rail_displacement"].sel(point=point),
+         dict(shift=t_pass, scale=-1e3, remove_mean=False),  # upward positive, as the paper plots
+         dict(xlabel="time from the pass [s]", ylabel="rail displacement, up [mm]", xlim=(-0.25, 0.25),
+              title=f"time history at the mid-span x = {point:g} m"), dict(ylabel="amplitude [m]", ylim=(1e-8, None)))):
+    fig, (ax_t, ax_f) = tg.plotting.figure(2, 1, height=6.5)
+    for name, ds in runs.items():
+        tg.plotting.history_and_spectrum(ax_t, ax_f, history(ds), label=short[name], lw=0.8, **draw)
+    ax_t.set(**time_axis)
+    ax_f.set(xlabel="frequency [Hz]", xlim=(0, 100), title="spectrum", **amplitude)
+    ax_t.legend(fontsize=8, ncol=5)
+    fig.suptitle(f"{what} by vehicle type at {speed * 3.6:.0f} km/h ([Kouroussis2012] Figure {number})")
+    fig.tight_layout()
+    tg.plotting.save(fig, out_path.with_name(f"{file}.png"))
+    plt.show()
 
 # %% [markdown]
 # ## Step 2: the sleeper forces through the ground
 #
-# The sleepers within `half_window` of the receivers' x radiate; when the run starts and ends the wheelset
-# is more than 4 m from the nearest of them, so they start and end at rest (the wheelset comes from afar and
-# goes away). The transfer functions are built once for the record that `ground_velocity` needs
-# (`tg.freefield.record_extent`: the forces' span, the slowest wave's travel to the farthest receiver and the
-# ground's decay, for the vehicle that needs the longest) and passed to every call.
+# The sleepers within `half_window` of the receivers' x radiate (`tg.timedomain.records.sleeper_forces`); when the
+# run starts and ends the wheelset is more than 4 m from the nearest of them, so they start and end at rest. The
+# transfer functions are built once for the record that `ground_velocity` needs (`tg.freefield.record_extent`:
+# the forces' span, the slowest wave's travel to the farthest receiver and the ground's decay, for the vehicle
+# that needs the longest) and passed to every call.
 
 # %%
-forces = {}
-for name, ds in runs.items():
-    near = np.abs(ds["sleeper_position"].values - x_mid) <= half_window + 1e-9
-    forces[name] = ds["sleeper_force"].isel(sleeper=np.flatnonzero(near))
+forces = {name: tg.timedomain.records.sleeper_forces(ds, x_mid - half_window, x_mid + half_window)
+          for name, ds in runs.items()}
 first = forces[names[0]]
 sources = np.c_[first["sleeper_position"].values, np.zeros(first.sizes["sleeper"])]
 receivers = np.c_[np.full(distances.size, x_mid), distances]
@@ -210,10 +185,7 @@ velocity = {name: tg.freefield.ground_velocity(forces[name], ground, distances, 
 ppv = pd.DataFrame({name: tg.indicators.ppv(w).values * 1e3 for name, w in velocity.items()}, index=distances)
 kb = pd.DataFrame({name: tg.indicators.kb_f_max(w).values * 1e3 for name, w in velocity.items()}, index=distances)
 ppv.index.name = kb.index.name = "distance_m"
-print("PPV [mm/s]")
-print(ppv.rename(columns=short).round(3))
-print("KB_F,max [mm/s]")
-print(kb.rename(columns=short).round(3))
+print(f"PPV [mm/s]\n{ppv.rename(columns=short).round(3)}\nKB_F,max [mm/s]\n{kb.rename(columns=short).round(3)}")
 
 # %% [markdown]
 # ### PPV and KB_F,max against distance ([Kouroussis2012] Figure 5)
@@ -261,11 +233,15 @@ vehicle_table.join(track_table).rename(index=short).round(3)
 # %% [markdown]
 # ## Checks: the trends [Kouroussis2012] states
 #
-# Each check names the vehicles of the paper it compares; where one of them is not in this study's `vehicles`,
-# it is skipped (a line says so). First, the model's own: the time integration converged at every step, and
-# the ground vibration at the nearest receiver exceeds that at the farthest.
+# Each check names the vehicles of the paper it compares; where one of them is not in this study's `vehicles`, it
+# is skipped (a line says so). First the model's own: the time integration converged at every step, and the ground
+# vibration at the nearest receiver exceeds that at the farthest. Then **ground vibration falls with distance**,
+# for every vehicle, in both indicators (Figure 5).
 
 # %%
+K12 = "[Kouroussis2012]"
+
+
 def present(*keys):
     """Whether the vehicles of these roles are in the study (a line says which check is skipped if not)."""
     missing = [k for k in keys if role[k] is None]
@@ -282,119 +258,93 @@ if distances.size > 1:
     check.add(f"PPV at {distances[0]:g} m exceeds PPV at {distances[-1]:g} m, every vehicle", bool((decay > 1).all()),
               computed={short[n]: decay[n] for n in names}, expected="ratio > 1",
               source="geometric spreading and material damping", scope="model")
-
-# %% [markdown]
-# **Ground vibration falls with distance**, for every vehicle, in both indicators ([Kouroussis2012] Figure 5).
-
-# %%
-for name in names:
-    print(f"{short[name]:14s} PPV {np.round(ppv[name].values, 3)}  KB_F,max {np.round(kb[name].values, 3)} mm/s")
-if distances.size > 1:
     falls = {short[n]: bool(np.all(np.diff(ppv[n].values) < 0) and np.all(np.diff(kb[n].values) < 0)) for n in names}
     check.add("PPV and KB_F,max fall with distance, every vehicle", all(falls.values()), computed=falls,
-              expected="falling at every distance", source="[Kouroussis2012] Figure 5")
+              expected="falling at every distance", source=f"{K12} Figure 5")
 
 # %% [markdown]
-# **Car body acceleration** ([Kouroussis2012]: the Thalys gives the lowest level, rms 0.14 m/s²; the Corail,
-# 0.37, and the freight train, 0.32, the highest). The model gives the same order; its levels are several times
-# the paper's. The car body answers at its bounce mode, 0.9-2.2 Hz, that is to wavelengths of 13-32 m at
-# 100 km/h, where the AAR spectrum is largest and grows as the fourth power of the wavelength; the paper gives
-# neither the profile's length nor its band. The cell after the check reruns the vehicles over the same profile
-# without its wavelengths above 10 m: the levels come down towards the paper's, the order stays.
+# **Car body acceleration** (the paper: the Thalys gives the lowest level, rms 0.14 m/s²; the Corail, 0.37, and the
+# freight train, 0.32, the highest). The model gives the same order; its levels are several times the paper's. The
+# car body answers at its bounce mode, 0.9-2.2 Hz, that is to wavelengths of 13-32 m at 100 km/h, where the AAR
+# spectrum is largest and grows as the fourth power of the wavelength; the paper gives neither the profile's length
+# nor its band. The vehicles rerun over the same profile without its wavelengths above 10 m: the levels come down
+# towards the paper's, the order stays.
 
 # %%
 rms = track_table["body_acceleration_rms_m_s2"]
 print("car body rms [m/s2]: " + ", ".join(f"{short[n]} {rms[n]:.3f}" for n in names)
-      + "; [Kouroussis2012]: Thalys 0.14, Corail 0.37, freight 0.32")
+      + f"; {K12}: Thalys 0.14, Corail 0.37, freight 0.32")
 if present("thalys", "corail", "freight"):
     check.add("the Thalys gives the lowest car body acceleration", rms.idxmin() == role["thalys"],
-              computed=f"lowest: {short[rms.idxmin()]}", expected="Thalys HST", source="[Kouroussis2012] Figure 3")
+              computed=f"lowest: {short[rms.idxmin()]}", expected="Thalys HST", source=f"{K12} Figure 3")
     check.add("the Corail and the freight train give the highest car body acceleration",
-              set(rms.nlargest(2).index) == {role["corail"], role["freight"]},
-              computed=f"highest two: {', '.join(short[n] for n in rms.nlargest(2).index)}",
-              expected="Corail, freight train", source="[Kouroussis2012] Figure 3")
-
-# %%
+              set(rms.nlargest(2).index) == {role["corail"], role["freight"]}, expected="Corail, freight train",
+              computed=f"highest two: {', '.join(short[n] for n in rms.nlargest(2).index)}", source=f"{K12} Figure 3")
 short_waves = tg.irregularity.profile("aar", run + 4.0, 0.01, seed=profile_seed, track_class=track_class,
                                       band=(0.1, 50.0))
-rms_short = pd.Series({name: float(np.sqrt((tg.timedomain.simulate(
+rms_short = pd.Series({name: float(tg.timedomain.records.run_indicators(tg.timedomain.simulate(
     vehicles[name], track, speed, irregularity=short_waves, distance=run, time_step=time_step,
-    record_every=record_every)["acceleration"].sel(dof="body_bounce") ** 2).mean())) for name in names})
+    record_every=record_every))["body_acceleration_rms"]) for name in names})
 print(f"profile without wavelengths above 10 m (rms {float(short_waves.std()) * 1e3:.2f} mm instead of "
-      f"{float(profile.std()) * 1e3:.2f} mm): car body rms [m/s2] "
-      + ", ".join(f"{short[n]} {rms_short[n]:.3f}" for n in names))
+      f"{float(profile.std()) * 1e3:.2f} mm): car body rms [m/s2] " + ", ".join(f"{short[n]} {rms_short[n]:.3f}" for n in names))
 check.add("without the wavelengths above 10 m the car body acceleration is lower, every vehicle",
-          bool((rms_short < rms).all()), computed={short[n]: rms_short[n] / rms[n] for n in names},
-          expected="ratio < 1", source="the body modes (0.9-2.2 Hz) answer to 13-32 m at 100 km/h "
-          "([Kouroussis2012] Table 2)")
+          bool((rms_short < rms).all()), computed={short[n]: rms_short[n] / rms[n] for n in names}, expected="ratio < 1",
+          source=f"the body modes (0.9-2.2 Hz) answer to 13-32 m at 100 km/h ({K12} Table 2)")
 if present("thalys"):
     check.add("without the long wavelengths the Thalys still gives the lowest car body acceleration",
               rms_short.idxmin() == role["thalys"], computed=f"lowest: {short[rms_short.idxmin()]}",
-              expected="Thalys HST", source="[Kouroussis2012] Figure 3")
+              expected="Thalys HST", source=f"{K12} Figure 3")
 
 # %% [markdown]
-# **Rail deflection** ([Kouroussis2012]: the axle load is clearly the main parameter; the Thalys and the freight
-# train give the highest levels). In the model the peak deflection follows the axle load: the freight train
-# (193 kN) the highest, then the Thalys, both above the Corail, and the three heavy vehicles far above the two
-# light ones; per unit axle load it varies little (the dynamic part of the contact force adds to the static).
-# The tram and the ICE differ by 5 % in axle load, less than the dynamic part, so their order is left
-# unchecked (it swaps with the profile's random phases).
+# **Rail deflection** (the paper: the axle load is clearly the main parameter; the Thalys and the freight train give
+# the highest levels). In the model the peak deflection follows the axle load: the freight train (193 kN) the
+# highest, then the Thalys, both above the Corail, and the three heavy vehicles far above the two light ones; per
+# unit axle load it varies little (the dynamic part of the contact force adds to the static). The tram and the ICE
+# differ by 5 % in axle load, less than the dynamic part, so their order is left unchecked (it swaps with the
+# profile's random phases). **Heavier vehicles give larger ground vibration**: the two light vehicles (tram and ICE,
+# 51-54 kN, wheelsets of 320-500 kg) lie below the three heavy ones (120-193 kN, 1200-2027 kg) at every distance, in
+# PPV and in KB_F,max.
 
 # %%
-peak = track_table["rail_deflection_peak_mm"]
-load = vehicle_table["axle_load_kN"]
-print("peak rail deflection [mm]: " + ", ".join(f"{short[n]} {peak[n]:.3f} ({peak[n] / load[n] * 100:.3f} "
-                                                 f"per 100 kN)" for n in names))
+peak, load = track_table["rail_deflection_peak_mm"], vehicle_table["axle_load_kN"]
+print("peak rail deflection [mm]: " + ", ".join(f"{short[n]} {peak[n]:.3f} ({peak[n] / load[n] * 100:.3f} per 100 kN)"
+                                                 for n in names))
 if present("tram", "ice", "corail", "thalys", "freight"):
-    heaviest = [role["freight"], role["thalys"], role["corail"]]
+    light, heavy = [role["tram"], role["ice"]], [role["freight"], role["thalys"], role["corail"]]
     check.add("the peak rail deflection follows the axle load: freight train, Thalys, Corail",
-              list(peak.nlargest(3).index) == list(load.nlargest(3).index) == heaviest,
+              list(peak.nlargest(3).index) == list(load.nlargest(3).index) == heavy,
               computed=", ".join(short[n] for n in peak.nlargest(3).index), expected="freight train, Thalys HST, Corail",
-              source="[Kouroussis2012] Figure 4")
-    light, heavy = [role["tram"], role["ice"]], heaviest
-    check.add("the two light vehicles deflect the rail less than the three heavy ones",
-              peak[light].max() < peak[heavy].min(),
+              source=f"{K12} Figure 4")
+    check.add("the two light vehicles deflect the rail less than the three heavy ones", peak[light].max() < peak[heavy].min(),
               computed=f"largest light {peak[light].max():.3f} mm, smallest heavy {peak[heavy].min():.3f} mm",
-              expected="light < heavy", source="[Kouroussis2012] Figure 4")
-
-# %% [markdown]
-# **Heavier vehicles give larger ground vibration**: the two light vehicles (tram and ICE, 51-54 kN, wheelsets
-# of 320-500 kg) lie below the three heavy ones (120-193 kN, 1200-2027 kg) at every distance, in PPV and in
-# KB_F,max.
-
-# %%
-if present("tram", "ice", "corail", "thalys", "freight"):
-    light, heavy = [role["tram"], role["ice"]], [role["corail"], role["thalys"], role["freight"]]
+              expected="light < heavy", source=f"{K12} Figure 4")
     for frame, label in ((ppv, "PPV"), (kb, "KB_F,max")):
         top_light, low_heavy = frame[light].max(axis=1), frame[heavy].min(axis=1)
         print(f"{label}: largest of the light vehicles {np.round(top_light.values, 3)}, smallest of the heavy "
               f"{np.round(low_heavy.values, 3)} mm/s")
         check.add(f"the light vehicles give less {label} than the heavy ones at every distance",
                   bool((top_light < low_heavy).all()), computed=f"light / heavy at most {(top_light / low_heavy).max():.3g}",
-                  expected="< 1", source="[Kouroussis2012] section 4.1")
+                  expected="< 1", source=f"{K12} section 4.1")
 
 # %% [markdown]
-# **The Thalys is the worst, the freight train moderate** ([Kouroussis2012]: the Thalys gives the highest ground
-# vibration in PPV and KB_F,max, "in contrast to the freight train, the heaviest but generating reasonable
-# ground vibrations"). The model agrees: the Thalys is the highest at every distance, and the freight train,
-# with the largest axle load, stays below it.
-#
-# The paper's reason is that the freight train's bogie mode (38.7 Hz in Table 2) coincides with the
-# sleeper-passing frequency (38.6 Hz) and absorbs the track's response there. With Table 2's masses and
-# stiffnesses that mode is at 29.1 Hz (wheelset fixed), so in the model it is not tuned to 38.6 Hz; the
-# model's reason is in the contact force: the Thalys, with the heaviest wheelset (2027 kg) on the softest
-# primary suspension (1.15 MN/m), puts the largest dynamic force into the band of the sleeper-passing
-# frequency and of the wheelset's resonance on the track, 25-50 Hz, which the ground carries to the
-# receivers; the freight train's dynamic force lies mostly below 10 Hz (car body and bogie on its stiff
-# primary suspension, 22.8 MN/m), where the ground velocity is small and the KB weighting removes it.
+# **The Thalys is the worst, the freight train moderate** (the paper: the Thalys gives the highest ground vibration
+# in PPV and KB_F,max, "in contrast to the freight train, the heaviest but generating reasonable ground
+# vibrations"). The model agrees: the Thalys is the highest at every distance, and the freight train, with the
+# largest axle load, stays below it. The paper's reason is that the freight train's bogie mode (38.7 Hz in Table 2)
+# coincides with the sleeper-passing frequency (38.6 Hz) and absorbs the track's response there. With Table 2's
+# masses and stiffnesses that mode is at 29.1 Hz (wheelset fixed), so in the model it is not tuned to 38.6 Hz; the
+# model's reason is in the contact force (`tg.indicators.band_rms` by band): the Thalys, with the heaviest wheelset
+# (2027 kg) on the softest primary suspension (1.15 MN/m), puts the largest dynamic force into the band of the
+# sleeper-passing frequency and of the wheelset's resonance on the track, 25-50 Hz, which the ground carries to the
+# receivers; the freight train's dynamic force lies mostly below 10 Hz (car body and bogie on its stiff primary
+# suspension, 22.8 MN/m), where the ground velocity is small and the KB weighting removes it.
 
 # %%
 bands = [(0.0, 10.0), (10.0, 25.0), (25.0, 50.0), (50.0, 150.0)]
 band_table = pd.DataFrame({f"{lo:g}-{hi:g} Hz": [tg.indicators.band_rms(
     runs[n]["contact_force"].isel(wheelset=0), lo, hi) / 1e3 for n in names] for lo, hi in bands},
     index=[short[n] for n in names])
-print("rms of the contact force's variation by band [kN]")
-print(band_table.round(2))
+print(f"rms of the contact force's variation by band [kN]\n{band_table.round(2)}")
 if present("thalys", "freight"):
     thalys, freight = role["thalys"], role["freight"]
     for frame, label in ((ppv, "PPV"), (kb, "KB_F,max")):
@@ -402,63 +352,51 @@ if present("thalys", "freight"):
         print(f"{label}: the highest at {distances.tolist()} m: {[short[n] for n in worst]}; Thalys / freight "
               f"{np.round((frame[thalys] / frame[freight]).values, 2)}")
         check.add(f"the Thalys gives the highest {label} at every distance", bool((worst == thalys).all()),
-                  computed=", ".join(short[n] for n in worst), expected="Thalys HST everywhere",
-                  source="[Kouroussis2012] section 4.1")
+                  computed=", ".join(short[n] for n in worst), expected="Thalys HST everywhere", source=f"{K12} section 4.1")
         check.add(f"the freight train's {label} stays below the Thalys's", bool((frame[freight] < frame[thalys]).all()),
                   computed=f"freight / Thalys at most {(frame[freight] / frame[thalys]).max():.3g}", expected="< 1",
-                  source="[Kouroussis2012] section 4.1")
+                  source=f"{K12} section 4.1")
+    band = band_table.loc[[short[freight], short[thalys]]]
     check.add("the Thalys puts the largest dynamic force into 25-50 Hz", band_table["25-50 Hz"].idxmax() == short[thalys],
               computed=f"largest: {band_table['25-50 Hz'].idxmax()}", expected="Thalys HST",
-              source="the model's reason for [Kouroussis2012] section 4.1 (above)")
-    check.add("the freight train's dynamic force lies mostly below 10 Hz",
-              band_table.loc[short[freight], "25-50 Hz"] < band_table.loc[short[thalys], "25-50 Hz"]
-              and band_table.loc[short[freight], "0-10 Hz"] == band_table["0-10 Hz"].max(),
-              computed=f"{band_table.loc[short[freight], '0-10 Hz']:.3g} kN below 10 Hz (the largest), "
-              f"{band_table.loc[short[freight], '25-50 Hz']:.3g} kN in 25-50 Hz",
+              source=f"the model's reason for {K12} section 4.1 (above)")
+    check.add("the freight train's dynamic force lies mostly below 10 Hz", band.iloc[0]["25-50 Hz"] < band.iloc[1]["25-50 Hz"]
+              and band.iloc[0]["0-10 Hz"] == band_table["0-10 Hz"].max(), computed=f"{band.iloc[0]['0-10 Hz']:.3g} kN "
+              f"below 10 Hz (the largest), {band.iloc[0]['25-50 Hz']:.3g} kN in 25-50 Hz",
               expected="the largest below 10 Hz, below the Thalys in 25-50 Hz",
-              source="the model's reason for [Kouroussis2012] section 4.1 (above)")
+              source=f"the model's reason for {K12} section 4.1 (above)")
 
 # %% [markdown]
-# **Corail and freight train in KB_F,max** ([Kouroussis2012]: their levels "converge to the same values",
-# Figure 5(c)). In the model they are of the same order but do not meet: the Corail's KB_F,max stays some
-# 20-40 % above the freight train's (more so in the fast run, whose propagation stops at a lower frequency),
-# while their PPVs, over this profile, are closer. The check is what the model supports: the two within a
-# factor of 1.6 at every distance, and nearer to each other than the freight train is to the Thalys.
+# **Corail and freight train in KB_F,max** (the paper: their levels "converge to the same values", Figure 5(c)). In
+# the model they are of the same order but do not meet: the Corail's KB_F,max stays some 20-40 % above the freight
+# train's (more so in the fast run, whose propagation stops at a lower frequency), while their PPVs, over this
+# profile, are closer. The check is what the model supports: the two within a factor of 1.6 at every distance, and
+# nearer to each other than the freight train is to the Thalys.
+#
+# **Levels.** The model's PPV at 2 m, about 2-10 mm/s, is several times the paper's (the axes of Figure 5(a) read
+# 1-2 mm/s), and it falls more slowly with distance: by 3-4.5 from 2 to 15 m, where the axes of Figure 5(b) span 0.1
+# to about 2 mm/s over 2-14 m, roughly a decade. Part is the excitation (the profile, as for the car body: the
+# contact force's standard deviation is 13-21 % of the static load here), part the soil's damping: [Kouroussis2012]
+# damps its finite element soil viscously (beta = 0.0003 s, a loss factor 2 pi f beta of 0.07 at the 38.6 Hz of the
+# sleeper passing and 0.19 at 100 Hz), which attenuates the higher frequencies with distance much more than the
+# constant loss factor 0.05 used here; its finite element mesh also filters the high frequencies. The trends, not
+# the levels, are what this notebook compares.
 
 # %%
 if present("corail", "freight", "thalys"):
     corail = role["corail"]
-    ratio_kb = kb[corail] / kb[freight]
-    ratio_ppv = ppv[corail] / ppv[freight]
+    ratio_kb, ratio_ppv = kb[corail] / kb[freight], ppv[corail] / ppv[freight]
     print(f"Corail / freight: KB_F,max {np.round(ratio_kb.values, 2)}, PPV {np.round(ratio_ppv.values, 2)}; "
           f"Thalys / Corail KB_F,max {np.round((kb[thalys] / kb[corail]).values, 2)}")
     check.add("the Corail's and the freight train's KB_F,max are within a factor of 1.6",
               bool(((ratio_kb > 1 / 1.6) & (ratio_kb < 1.6)).all()), computed=ratio_kb.values,
-              expected="1/1.6 ... 1.6", source="[Kouroussis2012] Figure 5(c)")
+              expected="1/1.6 ... 1.6", source=f"{K12} Figure 5(c)")
     check.add("the Corail's KB_F,max is nearer the freight train's than the Thalys's is",
-              bool((np.abs(np.log(ratio_kb)) < np.abs(np.log(kb[thalys] / kb[freight]))).all()),
+              bool((np.abs(np.log(ratio_kb)) < np.abs(np.log(kb[thalys] / kb[freight]))).all()), expected="nearer",
               computed=f"Corail / freight {np.round(ratio_kb.values, 2)}, Thalys / freight "
-              f"{np.round((kb[thalys] / kb[freight]).values, 2)}", expected="nearer", source="[Kouroussis2012] Figure 5(c)")
-
-# %% [markdown]
-# **Levels.** The model's PPV at 2 m, about 2-10 mm/s, is several times the paper's (the axes of Figure 5(a)
-# read 1-2 mm/s), and it falls more slowly with distance: by 3-4.5 from 2 to 15 m, where the axes of
-# Figure 5(b) span 0.1 to about 2 mm/s over 2-14 m, roughly a decade. Part is the excitation (the profile, as
-# for the car body: the contact force's standard deviation is 13-21 % of the static load here), part the soil's
-# damping: [Kouroussis2012] damps its finite element soil viscously (beta = 0.0003 s, a loss factor 2 pi f beta
-# of 0.07 at the 38.6 Hz of the sleeper passing and 0.19 at 100 Hz), which attenuates the higher frequencies
-# with distance much more than the constant loss factor 0.05 used here; its finite element mesh also filters
-# the high frequencies. The trends, not the levels, are what this notebook compares.
-
-# %%
+              f"{np.round((kb[thalys] / kb[freight]).values, 2)}", source=f"{K12} Figure 5(c)")
 if distances.size > 1:
-    print(f"PPV at {distances[0]:g} m / at {distances[-1]:g} m: "
-          + ", ".join(f"{short[n]} {decay[n]:.2f}" for n in names))
+    print(f"PPV at {distances[0]:g} m / at {distances[-1]:g} m: " + ", ".join(f"{short[n]} {decay[n]:.2f}" for n in names))
 print("contact force std / static load: " + ", ".join(
     f"{short[n]} {track_table.loc[n, 'contact_force_std_kN'] / load[n]:.3f}" for n in names))
-
-# %% [markdown]
-# ## The checks
-
-# %%
 check.finish(out_path.with_name("vehicle_types_checks.csv"))

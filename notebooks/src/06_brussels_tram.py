@@ -1,52 +1,43 @@
 # %% [markdown]
 # # The Brussels tram: [Kouroussis2010] (Tables 2-3, Figures 8-12)
 #
-# The T2000 tram on the Haren site: the track of [Kouroussis2010] Table 2 (`tg.timedomain.seed004_track`,
-# digits restored, on the foundation of eqs. 9-10) and the five layers over a half-space of Table 3
+# The T2000 tram on the Haren site: the track of [Kouroussis2010] Table 2 (`tg.timedomain.seed004_track`, digits
+# restored, on the foundation of eqs. 9-10) and the five layers over a half-space of Table 3
 # (`tg.examples.seed004_ground`). Two steps, as in the paper:
 #
-# 1. vehicle and track in time (`tg.timedomain.simulate`) over
-#    - the **plate defect** of [Kouroussis2010] eq. (4) (10 mm high, 50 mm long, the digits the extraction
-#      lost read as in `tg.irregularity.plate_defect`), welded on a rail of AAR class 3 (the Haren rail,
-#      section 4.2; the paper adds the local defect to the distributed irregularity, section 3.2);
-#    - the **rough rail** alone (AAR class 3, no defect);
-# 2. the sleeper forces on the layered ground (`tg.freefield.ground_velocity`), the vertical velocity at the
-#    surface 2-20 m from the track, level with the plate, and its PPV ([Kouroussis2010] Figure 10), speeds
-#    10-70 km/h.
+# 1. vehicle and track in time (`tg.timedomain.simulate`) over the **plate defect** of eq. (4) (10 mm high, 50 mm
+#    long, the digits the extraction lost read as in `tg.irregularity.plate_defect`), welded on a rail of AAR class
+#    3 (the Haren rail, section 4.2; the paper adds the local defect to the distributed irregularity, section 3.2),
+#    and over the **rough rail** alone (AAR class 3, no defect);
+# 2. the sleeper forces on the layered ground (`tg.freefield.ground_velocity`), the vertical velocity at the surface
+#    2-20 m from the track, level with the plate, and its PPV (Figure 10), speeds 10-70 km/h. Every run has the same
+#    length (the defect at the same place), time step and sleepers, so one set of transfer functions, built for the
+#    slowest speed's record, serves them all.
 #
-# **One car.** `simulate` takes one `tg.Vehicle`: the front car of the database (`T2000 front/rear car`, a
-# type I car with the motor wheels on both bogies). Its leading bogie crosses the plate first; its rear
-# bogie follows 7.8 m later, so the record holds four impacts, where the whole tram has six
-# ([Kouroussis2010] section 4.3). The type I car carries 37.5 kN per axle, not the 8.3 t of the motor axles
-# in [Kouroussis2010] Figure 5 (the database entry's note: an articulated tram approximated by two-bogie
-# cars).
+# **One car.** `simulate` takes one `tg.Vehicle`: the front car of the database (`T2000 front/rear car`, a type I car
+# with the motor wheels on both bogies). Its leading bogie crosses the plate first; its rear bogie follows 7.8 m
+# later, so the record holds four impacts, where the whole tram has six (section 4.3). The type I car carries
+# 37.5 kN per axle, not the 8.3 t of the motor axles in Figure 5 (the database entry's note: an articulated tram
+# approximated by two-bogie cars).
 #
-# **Resilient wheels** ([Kouroussis2010] section 4.5): the motors sit inside the wheels and are unsprung; a
-# resilient wheel puts a soft layer between the tread and the hub, so the motor rides on it. Modelled in the
-# type I car as (a) the unsprung mass cut to the tread, taken as the trailer wheels' wheelset mass (160 kg,
-# [Kouroussis2014] Table A1) and the rest of the motor wheelset (865 kg) moved onto the bogie frame, so the
-# static axle loads do not change; (b) the link from tread to bogie softened to the trailer wheels' primary
-# suspension (5.88 MN/m, 6 kN s/m per wheelset): the resilient layer in series with the rubber primary. The
-# paper gives neither the layer's stiffness nor the tread's mass; (b) is the softness its statement implies
-# (the motor wheels "comparable to the trailing wheels"). The variant with (a) only is run at 30 km/h to show
-# what the mass alone does. The reference for the "trailing wheels' level" is the database's trailer-wheel
-# car (`T2000 front/rear car (trailer wheels)`).
+# **Resilient wheels** (section 4.5): the motors sit inside the wheels and are unsprung; a resilient wheel puts a
+# soft layer between the tread and the hub, so the motor rides on it (`tg.variants.resilient_wheels`): (a) the
+# unsprung mass cut to the tread, taken as the trailer wheels' wheelset mass (160 kg, [Kouroussis2014] Table A1),
+# the rest of the motor wheelset (865 kg) moved onto the bogie frame, so the static axle loads do not change; (b)
+# the link from tread to bogie softened to the trailer wheels' primary suspension (5.88 MN/m, 6 kN s/m per
+# wheelset): the resilient layer in series with the rubber primary. The paper gives neither the layer's stiffness
+# nor the tread's mass; (b) is the softness its statement implies (the motor wheels "comparable to the trailing
+# wheels"). The variant with (a) only runs at 30 km/h to show what the mass alone does. The reference for the
+# "trailing wheels' level" is the database's trailer-wheel car (`T2000 front/rear car (trailer wheels)`).
 #
-# The transfer functions from the sleepers to the receivers are the expensive part: every run has the same
-# length (the defect at the same place), time step and sleepers, so one set, built for the slowest speed's
-# record, serves them all.
-#
-# What [Kouroussis2010] states is checked on the computed numbers, as a table (`*_checks.csv`), where the
-# model agrees and where it departs, with what the model must satisfy on any inputs (no failed Newton step,
-# the static loads, one set of transfer functions for every run).
-#
-# Your own site: the car and its trailer-wheel variant (the resilient wheels are made from the two), the
-# track and the ground (a name, a dict or a YAML file: see the parameters cell), the speeds, the distances,
-# the frequency band, the plate and the rail's roughness class. The notebook finishes on any of them;
-# [Kouroussis2010]'s statements were made for its inputs, and the checks table says which checks apply
-# (`applies`) to the inputs given. `checks="strict"` stops at the end if a check that applies does not hold.
-# Parameters: `fast` (2 speeds, 3 distances, propagation to 60 Hz, when those are not given), `out_path`
-# (the table, CSV; the figures and the checks go next to it).
+# What [Kouroussis2010] states is checked on the computed numbers, as a table (`*_checks.csv`), where the model
+# agrees and where it departs, with what the model must satisfy on any inputs (no failed Newton step, the static
+# loads, one set of transfer functions for every run). Your own site: the car and its trailer-wheel variant, the
+# track and the ground (see the parameters cell), the speeds, the distances, the frequency band, the plate and the
+# rail's roughness class; the checks table says which checks apply (`applies`) to the inputs given.
+# `checks="strict"` stops at the end if a check that applies does not hold. Parameters: `fast` (2 speeds, 3
+# distances, propagation to 60 Hz, when those are not given), `out_path` (the table, CSV; the figures and the
+# checks go next to it).
 
 # %% tags=["parameters"]
 fast = False
@@ -69,7 +60,6 @@ plate_length = 0.050  # [m] along the rail
 rail_class = 3  # AAR class of the rail's roughness (1 worst ... 6 best; the Haren rail: 3)
 
 # %%
-import dataclasses
 import math
 import textwrap
 from pathlib import Path
@@ -85,21 +75,13 @@ out_path.parent.mkdir(parents=True, exist_ok=True)
 pd.set_option("display.width", 200)
 
 
-def values(name, given, default):
-    """A list parameter as sorted distinct floats > 0: ``default`` for None, the text papermill's -p gives read
-    (tg.study.numbers)."""
+def values(name, given, default, *, one=False):
+    """A parameter as sorted distinct floats > 0 (one float with ``one``): ``default`` for None, the text
+    papermill's -p gives read (tg.study.numbers)."""
     arr = np.unique(tg.study.numbers(default if given is None else given, name))
-    if np.any(arr <= 0):
-        raise ValueError(f"{name} must hold numbers > 0; got {given!r}")
-    return arr
-
-
-def number(name, given, default):
-    """A number parameter > 0 (``default`` for None)."""
-    arr = values(name, given, [default])
-    if arr.size != 1:
-        raise ValueError(f"{name} must be one number; got {given!r}")
-    return float(arr[0])
+    if np.any(arr <= 0) or one and arr.size != 1:
+        raise ValueError(f"{name} must hold {'one number' if one else 'numbers'} > 0; got {given!r}")
+    return float(arr[0]) if one else arr
 
 
 # the notebook's defaults: [Kouroussis2010]'s speeds and distances, the fast run's subsets of them
@@ -108,8 +90,8 @@ default_distances = [2.0, 8.0, 20.0] if fast else [2.0, 4.0, 6.0, 8.0, 10.0, 15.
 default_max_frequency = 60.0 if fast else 100.0
 speeds_kmh = values("speeds_kmh", speeds_kmh, default_speeds).tolist()
 distances = values("distances", distances, default_distances)
-max_frequency = number("max_frequency", max_frequency, default_max_frequency)
-resilient_speed_kmh = number("resilient_speed_kmh", resilient_speed_kmh, 30.0)
+max_frequency = values("max_frequency", max_frequency, default_max_frequency, one=True)
+resilient_speed_kmh = values("resilient_speed_kmh", resilient_speed_kmh, 30.0, one=True)
 half_window = 12.0  # [m]: the sleepers within this of the receivers' x radiate into the ground
 record_every = 10   # keep every 10th step (about 2.5 kHz, far above max_frequency)
 lead = 3.0          # [m] of rail before the first wheel's impact and after the last one's
@@ -119,37 +101,17 @@ car = tg.study.vehicle(vehicle)
 trailer = tg.study.vehicle(trailer_vehicle)
 track = tg.study.track(track)
 ground = tg.study.ground(ground)
-if not isinstance(track, tg.timedomain.DiscreteTrack):
-    raise ValueError(f"this study runs the car in time on discrete supports: give a tg.timedomain.DiscreteTrack "
-                     f"(e.g. 'seed004', or its dict); got a {type(track).__name__}")
-if not isinstance(ground, tg.Ground) or ground.min_loss_factor <= 0:
-    raise ValueError("this study propagates the sleeper forces through the ground: give a layered ground whose "
-                     "layers all have a loss factor > 0, not a rigid foundation")
-if car.primary is None or trailer.primary is None:
-    raise ValueError("the resilient wheels soften the primary suspension: vehicle and trailer_vehicle need one on "
-                     f"each wheelset (types I, III, IV, V or a quarter car); got types {car.vehicle_type} and "
-                     f"{trailer.vehicle_type}")
-if trailer.vehicle_type != car.vehicle_type or not np.allclose(trailer.wheelset_positions, car.wheelset_positions):
-    raise ValueError("trailer_vehicle must be the car with trailer wheels: the same type and wheelset positions; "
-                     f"got {trailer.wheelset_positions} m against {car.wheelset_positions} m")
-if trailer.wheelset_mass > car.wheelset_mass:
-    raise ValueError("the resilient wheels move the motor (the car's wheelset mass less the trailer wheels') onto "
-                     f"the frame above: trailer_vehicle's wheelsets ({trailer.wheelset_mass:g} kg) must not be "
-                     f"heavier than the car's ({car.wheelset_mass:g} kg)")
+if not isinstance(track, tg.timedomain.DiscreteTrack) or not isinstance(ground, tg.Ground) or ground.min_loss_factor <= 0:
+    raise ValueError("this study runs the car in time on discrete supports and propagates the sleeper forces through "
+                     "the ground: give a tg.timedomain.DiscreteTrack (e.g. 'seed004', or its dict) and a layered ground "
+                     f"whose layers all have a loss factor > 0; got a {type(track).__name__} and {ground}")
 if not 0 < plate_height < car.wheel_radius or not plate_length > 0:
     raise ValueError(f"plate_height must lie in (0, the wheel radius {car.wheel_radius:g} m) and plate_length be "
                      f"> 0; got {plate_height!r} and {plate_length!r}")
-if rail_class not in tg.irregularity.AAR:
-    raise ValueError(f"rail_class must be an AAR class, one of {sorted(tg.irregularity.AAR)}; got {rail_class!r}")
-# the resilient wheels: the tread keeps the trailer wheels' mass, the rest of the motor wheelset rides on the frame
-# above it (the bogie; the body of a car without bogies), then on the trailer wheels' primary suspension
-motor = car.wheelset_mass - trailer.wheelset_mass  # [kg] per wheelset that the resilient layer carries
-frame = "bogie_mass" if car.number_of_bogies else "body_mass"
-per_frame = car.number_of_wheelsets // max(car.number_of_bogies, 1)
-tread_only = dataclasses.replace(car, wheelset_mass=trailer.wheelset_mass,
-                                 **{frame: getattr(car, frame) + per_frame * motor},
-                                 name=f"{car.name or 'car'}, resilient wheels (tread mass only)")
-resilient = dataclasses.replace(tread_only, primary=trailer.primary, name=f"{car.name or 'car'}, resilient wheels")
+# the resilient wheels (tg.variants.resilient_wheels): the tread keeps the trailer wheels' mass, the rest of the
+# motor wheelset rides on the frame above it, then (resilient) on the trailer wheels' primary suspension
+tread_only = tg.variants.resilient_wheels(car, trailer, soften=False)
+resilient = tg.variants.resilient_wheels(car, trailer)
 L = track.sleeper_spacing
 # the resilient wheels' comparison ([Kouroussis2010] Figure 12: 30 km/h), at the nearest speed computed
 compare = float(speeds_kmh[int(np.argmin(np.abs(np.array(speeds_kmh) - resilient_speed_kmh)))])
@@ -177,10 +139,10 @@ pd.DataFrame({v.name: {"wheelset_mass_kg": v.wheelset_mass, "bogie_mass_kg": v.b
 # ## Run and record lengths
 #
 # **The one place where the lengths of the runs and of the ground's record are set.** The car starts with its
-# rear wheelset at x = 0 and its leading one `lead` = 3 m before the plate; the run ends with the rear
-# wheelset `lead` past it. Every run takes a whole number of recorded steps, so that all records have the same
-# sampling step, to the last digit, as one set of transfer functions needs. The ground's record is the
-# slowest run's, padded as `tg.freefield.ground_velocity` pads it (`record_duration`).
+# rear wheelset at x = 0 and its leading one `lead` = 3 m before the plate; the run ends with the rear wheelset
+# `lead` past it. Every run takes a whole number of recorded steps (`tg.timedomain.records.record_duration`), so
+# that all records have the same sampling step, to the last digit, as one set of transfer functions needs. The
+# ground's record is the one the longest run needs (`tg.freefield.record_extent`).
 
 # %%
 # one time step for all runs (the lightest wheelset's), so that one set of transfer functions fits every record
@@ -192,15 +154,6 @@ plate_span = 2 * math.sqrt(plate_height * (2 * car.wheel_radius - plate_height))
 x_receivers = x_plate + plate_span / 2          # receivers level with the plate's middle
 run = x_plate + plate_span + lead               # the rear wheelset ends `lead` past the plate
 profile_length = run + length + 1.0
-
-
-def distance(speed_kmh):
-    """The run [m] at this speed: `run`, lengthened by less than a step so that it takes a whole number of
-    `record_every` time steps (every record then has the same sampling step, to the last digit, as the
-    transfer functions need)."""
-    c = speed_kmh / 3.6
-    return math.ceil(run / (c * time_step * record_every)) * record_every * time_step * c
-
 
 rough = tg.irregularity.profile("aar", profile_length, dx, seed=4, track_class=rail_class)
 plate = tg.irregularity.combine(
@@ -227,22 +180,24 @@ print(f"plate at x = {x_plate:.2f} m ({plate_span * 1e3:.0f} mm of wheel path), 
 # ## Step 1: vehicle and track in time
 
 # %%
-runs = {(case, s): tg.timedomain.simulate(v, track, s / 3.6, irregularity=profile, distance=distance(s),
-                                          time_step=time_step, record_every=record_every)
+runs = {(case, s): tg.timedomain.simulate(v, track, s / 3.6, irregularity=profile, time_step=time_step,
+                                          duration=tg.timedomain.records.record_duration(
+                                              run, s / 3.6, time_step, record_every=record_every),
+                                          record_every=record_every)
         for case, (v, profile, speeds) in cases.items() for s in speeds}
-track_rows = {key: {"peak_contact_force_kN": float(ds["contact_force"].max()) / 1e3,
-                    "contact_loss_s": float(ds["contact_loss"].max()),
-                    "newton_failures": int(ds.attrs.get("newton_failures", 0))} for key, ds in runs.items()}
-track_table = pd.DataFrame(track_rows).T
+indicators = {key: tg.timedomain.records.run_indicators(ds) for key, ds in runs.items()}
+track_table = pd.DataFrame({key: {"peak_contact_force_kN": float(s["contact_force_peak"]) / 1e3,
+                                  "contact_loss_s": float(s["contact_loss_longest"]),
+                                  "newton_failures": int(s["newton_failures"])} for key, s in indicators.items()}).T
 track_table.index.names = ["case", "speed_km_h"]
 track_table.round(3)
 
 # %% [markdown]
 # What the model must satisfy on any inputs: no time step whose Newton iteration failed; the static wheelset
-# loads are each car's weight over its wheelsets, and the resilient variants keep the car's (the motor moved,
-# not removed); over a run the sleepers pass the car's weight into the ground (the forces the ground is given
-# below): their impulse is the weight's less the change of the car's vertical momentum (the car still bounces
-# after the plate), but for the track's own momentum and the record's sampling (every `record_every`-th step).
+# loads are each car's weight over its wheelsets, and the resilient variants keep the car's (the motor moved, not
+# removed); over a run the sleepers pass the car's weight into the ground: their impulse is the weight's less the
+# change of the car's vertical momentum (the car still bounces after the plate), but for the track's own momentum
+# and the record's sampling (`tg.timedomain.records.impulse_balance`).
 
 # %%
 check.add("no time step of any run has a failed Newton iteration", bool((track_table["newton_failures"] == 0).all()),
@@ -254,25 +209,7 @@ with np.errstate(divide="ignore", invalid="ignore"):
                                      / (tg.params.GRAVITY * vehicles[case].total_mass) - 1)))
                  for (case, _), ds in runs.items())
 
-
-def momentum(v, ds):
-    """The car's vertical momentum [N s] over a run: each mass times the vertical velocity of its point (the rows
-    of tg.vehicle.assemble; the pitch inertias carry none)."""
-    mass, _, _ = tg.vehicle.assemble(v)
-    translation = np.array([0.0 if dof.endswith("pitch") else 1.0 for dof in v.degrees_of_freedom])
-    return ds["velocity"].values @ mass @ translation
-
-
-def imbalance(v, ds):
-    """The sleeper forces' impulse over the run against the car's weight over it less its change of momentum,
-    relative to the weight's impulse: 0 but for the track's own momentum and the record's sampling."""
-    weight = tg.params.GRAVITY * v.total_mass
-    duration = ds["time"].size * float(ds["time"][1] - ds["time"][0])
-    p = momentum(v, ds)
-    return float(ds["sleeper_force"].sum("sleeper").mean()) / weight - 1 + (p[-1] - p[0]) / (weight * duration)
-
-
-momenta = {key: imbalance(vehicles[key[0]], ds) for key, ds in runs.items()}
+momenta = {key: tg.timedomain.records.impulse_balance(vehicles[key[0]], ds) for key, ds in runs.items()}
 worst = max(momenta, key=lambda key: abs(momenta[key]))
 print("momentum balance of the sleeper forces, largest relative deviations: " + ", ".join(
     f"{case} {s:g} km/h {momenta[case, s]:.2g}" for case, s in sorted(momenta, key=lambda k: -abs(momenta[k]))[:4]))
@@ -314,31 +251,27 @@ plt.show()
 # (longest) record serve them all.
 
 # %%
-def near(ds):
-    """The sleepers of a run within `half_window` of the receivers' x."""
-    return np.flatnonzero(np.abs(ds["sleeper_position"].values - x_receivers) <= half_window)
-
-
-first = runs["plate", speeds_kmh[0]]  # the slowest speed: the longest record
-sources = np.c_[first["sleeper_position"].values[near(first)], np.zeros(near(first).size)]
+forces = {key: tg.timedomain.records.sleeper_forces(ds, x_receivers - half_window, x_receivers + half_window)
+          for key, ds in runs.items()}  # the sleepers within `half_window` of the receivers' x
+first = forces["plate", speeds_kmh[0]]  # the slowest speed: the longest record
+sources = np.c_[first["sleeper_position"].values, np.zeros(first.sizes["sleeper"])]
 receivers = np.c_[np.full(distances.size, x_receivers), distances]
 # the padded record that ground_velocity needs for the run that needs the longest (tg.freefield.record_extent:
 # the forces' span, the slowest wave's travel and the ground's decay)
-duration = max(tg.freefield.record_extent(ds["sleeper_force"].isel(sleeper=near(ds)), ground, receivers,
-                                          max_frequency=max_frequency)["duration"] for ds in runs.values())
+duration = max(tg.freefield.record_extent(f, ground, receivers, max_frequency=max_frequency)["duration"]
+               for f in forces.values())
 transfer = tg.freefield.transfer(ground, sources, receivers, duration=duration, max_frequency=max_frequency)
 print(transfer)
 step = float(first["time"][1] - first["time"][0])
-fits = [np.array_equal(ds["sleeper_position"].values[near(ds)], sources[:, 0])
-        and math.isclose(float(ds["time"][1] - ds["time"][0]), step, rel_tol=1e-9) for ds in runs.values()]
+fits = [np.array_equal(f["sleeper_position"].values, sources[:, 0])
+        and math.isclose(float(f["time"][1] - f["time"][0]), step, rel_tol=1e-9) for f in forces.values()]
 check.add("every run has the transfer functions' sleepers and sampling step (one set serves all)", all(fits),
           computed=f"{sum(fits)} of {len(fits)} runs", expected="every run", source="the runs' lengths (above)",
           scope="model")
 
 # %%
-velocity = {key: tg.freefield.ground_velocity(ds["sleeper_force"].isel(sleeper=near(ds)), ground, receivers,
-                                              max_frequency=transfer.max_frequency, transfer_functions=transfer)["w"]
-            for key, ds in runs.items()}
+velocity = {key: tg.freefield.ground_velocity(f, ground, receivers, max_frequency=transfer.max_frequency,
+                                              transfer_functions=transfer)["w"] for key, f in forces.items()}
 ppv = pd.DataFrame({key: tg.indicators.ppv(w).values * 1e3 for key, w in velocity.items()}, index=distances).T
 ppv.index.names = ["case", "speed_km_h"]
 ppv.columns.name = "distance_m"
@@ -400,195 +333,148 @@ tg.plotting.save(fig, out_path.with_name("tram_ppv.png"))
 plt.show()
 
 # %% [markdown]
-# ## The table
+# ## The table, and the checks of the trends [Kouroussis2010] states
 #
-# One row per case, speed and distance.
+# The table: one row per case, speed and distance. **PPV falls with distance** (Figure 10: "regularly decreases ...
+# with the distance"). Over the plate it falls from each distance to the next, every case and speed. Over the rough
+# rail it falls overall (the farthest receiver well below the nearest, a negative slope in log-log,
+# `tg.signals.power_law_exponent`), but not at every step at every speed (in the full run it rises from 4 to 6 m at
+# 50 km/h and from 2 to 4 m at 60 km/h): the forces come from every sleeper of the 24 m window, not from one point
+# level with the receivers, and reach the receivers through the layered ground with different paths; the bump was
+# not analysed further.
 
 # %%
-names = {case: v.name for case, v in vehicles.items()}
+K10 = "[Kouroussis2010]"
 result = ppv.stack().rename("ppv_mm_s").reset_index().join(track_table, on=["case", "speed_km_h"])
-result.insert(1, "vehicle", result["case"].map(names))
+result.insert(1, "vehicle", result["case"].map({case: v.name for case, v in vehicles.items()}))
 result["speed_m_s"] = result["speed_km_h"] / 3.6
 result["max_frequency_Hz"] = transfer.max_frequency
 result["plate_height_mm"] = np.where(result["case"].str.startswith("plate"), plate_height * 1e3, 0.0)
 result.to_csv(out_path, index=False)
 print(f"wrote {len(result)} rows to {out_path}")
-ppv.round(2)
-
-# %% [markdown]
-# ## Checks: the trends [Kouroussis2010] states
-#
-# **PPV falls with distance** ([Kouroussis2010] Figure 10: "regularly decreases ... with the distance"). Over
-# the plate it falls from each distance to the next, every case and speed. Over the rough rail it falls
-# overall (the farthest receiver well below the nearest, a negative slope in log-log), but not at every step
-# at every speed (in the full run it rises from 4 to 6 m at 50 km/h and from 2 to 4 m at 60 km/h): the forces
-# come from every sleeper of the 24 m window, not from one point level with the receivers, and reach the
-# receivers through the layered ground with different paths; the bump was not analysed further.
-
-# %%
-figure10 = "[Kouroussis2010] Figure 10: PPV regularly decreases with the distance"
-
-
-def slope(row):
-    """The log-log slope of PPV against distance (NaN where a PPV is not > 0)."""
-    values = np.asarray(row, dtype=float)
-    return np.polyfit(np.log(distances), np.log(values), 1)[0] if np.all(values > 0) else np.nan
-
-
+figure10 = f"{K10} Figure 10: PPV regularly decreases with the distance"
 if distances.size > 1:
-    for key, row in ppv.iterrows():
-        print(f"{key[0]:27s} {key[1]:4g} km/h: PPV {np.round(row.values, 3)} mm/s, log-log slope {slope(row):.2f}")
+    slopes = pd.Series(tg.signals.power_law_exponent(ppv.to_numpy(), distances), index=ppv.index)  # NaN: a PPV <= 0
+    print(f"log-log slope of PPV against distance:\n{slopes.unstack('case').round(2)}")
     for case in cases:
         rows = ppv.loc[case]
         with np.errstate(divide="ignore", invalid="ignore"):
             fall = rows.iloc[:, -1].to_numpy() / rows.iloc[:, 0].to_numpy()
-        slopes = np.array([slope(r) for _, r in rows.iterrows()])
         check.add(f"{labels[case]}: PPV falls with distance at every speed, the farthest below half the nearest",
-                  bool(np.all(fall < 0.5) and np.all(slopes < 0)),
-                  computed=f"farthest / nearest at most {np.max(fall):.3g}, log-log slope at most {np.max(slopes):.2f}",
-                  expected="< 0.5 and a negative slope", source=figure10)
+                  bool(np.all(fall < 0.5) and np.all(slopes[case] < 0)), expected="< 0.5 and a negative slope",
+                  computed=f"farthest / nearest at most {np.max(fall):.3g}, log-log slope at most {np.max(slopes[case]):.2f}",
+                  source=figure10)
         if case.startswith("plate"):
             rise = np.diff(rows.to_numpy(), axis=1)
-            check.add(f"{labels[case]}: PPV falls from each distance to the next, at every speed",
-                      bool(np.all(rise < 0)), computed=f"largest change to the next distance {np.max(rise):.3g} mm/s",
-                      expected="< 0", source=figure10)
+            check.add(f"{labels[case]}: PPV falls from each distance to the next, at every speed", bool(np.all(rise < 0)),
+                      computed=f"largest change to the next distance {np.max(rise):.3g} mm/s", expected="< 0",
+                      source=figure10)
 else:
     print(f"one distance ({distances[0]:g} m): the checks of PPV against distance are skipped")
+ppv.round(2)
 
 # %% [markdown]
-# **Over the plate, PPV against speed.** [Kouroussis2010] (section 4.4, measured and computed): PPV falls as
-# the speed rises from 20 to 30 km/h, and goes on falling to 70 km/h. **The model disagrees**: its PPV rises
-# from 20 to 30 km/h at every distance, and the lowest speed does not give the largest PPV (in the full run it
-# rises from 10 to 60 km/h and levels off at 70 km/h). The paper's reason is the spectrum of the defect seen
-# in time, `H(f) = H_x(f / v) / v`: for a linear response, the level at a vehicle mode (the bogie pitch,
-# 26.6 Hz) falls as `1/v`. That holds only where the defect is short against the wavelength,
-# `f < v / (2 l0 + l)`: 23 Hz at 20 km/h for the 0.24 m of wheel path over this plate, so most of the band the
-# ground carries (to 60-100 Hz) lies above it, where the input grows with speed. And the response is not
-# linear: the 10 mm plate throws the wheels off the rail (the table's contact loss), the impact on the step up
-# grows with the vertical speed `v dh/dx` that the edge imposes on the wheel, and the peak contact force
-# doubles from 20 to 30 km/h. Lower plates (1-5 mm, tried while writing this notebook) do not change that:
-# from 20 to 30 km/h the PPV stays level (within a few per cent) or rises. What the model and physics
-# support, and the check: PPV over the plate does not fall from 20 to 30 km/h.
+# **Over the plate, PPV against speed.** [Kouroussis2010] (section 4.4, measured and computed): PPV falls as the
+# speed rises from 20 to 30 km/h, and goes on falling to 70 km/h. **The model disagrees**: its PPV rises from 20 to
+# 30 km/h at every distance, and the lowest speed does not give the largest PPV (in the full run it rises from 10 to
+# 60 km/h and levels off at 70 km/h). The paper's reason is the spectrum of the defect seen in time,
+# `H(f) = H_x(f / v) / v`: for a linear response, the level at a vehicle mode (the bogie pitch, 26.6 Hz) falls as
+# `1/v`. That holds only where the defect is short against the wavelength, `f < v / (2 l0 + l)`: 23 Hz at 20 km/h
+# for the 0.24 m of wheel path over this plate, so most of the band the ground carries (to 60-100 Hz) lies above it,
+# where the input grows with speed. And the response is not linear: the 10 mm plate throws the wheels off the rail
+# (the table's contact loss), the impact on the step up grows with the vertical speed `v dh/dx` that the edge
+# imposes on the wheel, and the peak contact force doubles from 20 to 30 km/h. Lower plates (1-5 mm, tried while
+# writing this notebook) do not change that: from 20 to 30 km/h the PPV stays level (within a few per cent) or
+# rises. What the model and physics support, and the check: PPV over the plate does not fall from 20 to 30 km/h.
+#
+# **Rough rail: PPV rises with speed** (Figure 10(b): the PSD seen in time grows with speed, and the quasi-static
+# part with it). The model agrees, between the lowest and the highest speed at every distance.
 
 # %%
-departs = "[Kouroussis2010] section 4.4 (the model departs: there PPV falls with speed)"
+departs = f"{K10} section 4.4 (the model departs: there PPV falls with speed)"
 force = track_table["peak_contact_force_kN"]
-have = [s for s in (20.0, 30.0) if np.isclose(speeds_kmh, s).any()]
-if len(have) == 2:
+if np.isclose(speeds_kmh, 20.0).any() and np.isclose(speeds_kmh, 30.0).any():
     low, high = ppv.loc[("plate", 20.0)], ppv.loc[("plate", 30.0)]
     with np.errstate(divide="ignore", invalid="ignore"):
         gain = high.to_numpy() / low.to_numpy()
-    print(f"plate: PPV at 20 km/h {np.round(low.values, 2)}, at 30 km/h {np.round(high.values, 2)} mm/s "
-          f"(ratio {np.round(gain, 2)}); peak contact force {force['plate', 20.0]:.0f} and "
-          f"{force['plate', 30.0]:.0f} kN; [Kouroussis2010]: PPV falls")
-    check.add("over the plate PPV does not fall from 20 to 30 km/h: it rises at every distance",
-              bool((high > low).all()), computed=gain, expected="PPV at 30 km/h / at 20 km/h > 1 at every distance",
-              source=departs)
-    check.add("over the plate the peak contact force rises from 20 to 30 km/h",
-              bool(force["plate", 30.0] > force["plate", 20.0]),
+    print(f"plate: PPV at 20 km/h {np.round(low.values, 2)}, at 30 km/h {np.round(high.values, 2)} mm/s; {K10}: PPV falls")
+    check.add("over the plate PPV does not fall from 20 to 30 km/h: it rises at every distance", bool((high > low).all()),
+              computed=gain, expected="PPV at 30 km/h / at 20 km/h > 1 at every distance", source=departs)
+    check.add("over the plate the peak contact force rises from 20 to 30 km/h", bool(force["plate", 30.0] > force["plate", 20.0]),
               computed=f"{force['plate', 20.0]:.4g} kN at 20 km/h, {force['plate', 30.0]:.4g} kN at 30 km/h",
               expected="higher at 30 km/h", source=departs)
 else:
     print(f"speeds {speeds_kmh} km/h: the checks from 20 to 30 km/h need both and are skipped")
 if len(speeds_kmh) > 1:
-    plate_by_speed = ppv.loc["plate"]
-    print(f"plate, PPV at {distances[0]:g} m against speed: "
-          + ", ".join(f"{s:g} km/h {plate_by_speed.loc[s].iloc[0]:.1f}" for s in speeds_kmh))
+    plate_by_speed = ppv.loc["plate"].iloc[:, 0]
+    print(f"plate, PPV at {distances[0]:g} m against speed: " + ", ".join(f"{s:g} km/h {plate_by_speed[s]:.1f}"
+                                                                         for s in speeds_kmh))
     check.add(f"over the plate the lowest speed does not give the largest PPV at {distances[0]:g} m",
-              bool(plate_by_speed.iloc[:, 0].idxmax() != speeds_kmh[0]),
-              computed=f"largest at {plate_by_speed.iloc[:, 0].idxmax():g} km/h",
+              bool(plate_by_speed.idxmax() != speeds_kmh[0]), computed=f"largest at {plate_by_speed.idxmax():g} km/h",
               expected=f"not at {speeds_kmh[0]:g} km/h", source=departs)
+    slow, quick = ppv.loc[("rough", speeds_kmh[0])], ppv.loc[("rough", speeds_kmh[-1])]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        gain = quick.to_numpy() / slow.to_numpy()
+    check.add(f"over the rough rail PPV is higher at {speeds_kmh[-1]:g} than at {speeds_kmh[0]:g} km/h, every distance",
+              bool((quick > slow).all()), computed=gain, expected="ratio highest / lowest speed > 1",
+              source=f"{K10} Figure 10(b)")
 else:
     print("one speed: the checks of PPV against speed are skipped")
 
 # %% [markdown]
-# **Rough rail: PPV rises with speed** ([Kouroussis2010] Figure 10(b): the PSD seen in time grows with speed,
-# and the quasi-static part with it). The model agrees, between the lowest and the highest speed at every
-# distance.
+# **The defect dominates** (the paper: the rough rail's level "is indeed smaller than the one imposed by the local
+# defect but, at high speed, the order of magnitude becomes the same"). The model has the rough rail below the plate
+# at every speed and distance, and the gap narrows as the speed rises (the rough rail's PPV grows faster with speed
+# than the plate's), but in the full run it is still 7-25 times at 70 km/h, not the same order: the plate's PPV
+# rises with speed instead of falling towards the rough rail's. The checks: the rough rail below the plate
+# everywhere, and the median ratio over the distances smaller at the highest speed than at the lowest. Levels: the
+# model's PPV over the plate (about 100-400 mm/s at 2 m in the full run) is far above what [Kouroussis2010] reports
+# (its figures are lost; it says the defect's levels "widely exceed" the DIN 4150-3 and SN 640312a limits, of order
+# 5-20 mm/s); over the rough rail 1-17 mm/s at 2 m. The plate's height, read as 10 mm from "1" (the extraction drops
+# zeros), is the least certain input (`plate_height`): 1 mm would bring the levels near the paper's order.
+#
+# **Resilient wheels** (section 4.5, Figure 12, 30 km/h: the motor wheels with resilient wheels give a level
+# comparable to the trailing wheels'). The model agrees: with the motors sprung on the resilient layer the PPV falls
+# several times at every distance, to within a factor 2 of the trailer-wheel car's; cutting the unsprung mass alone
+# (the tread-only variant, the stiff rubber primary kept) gives a smaller reduction, since the 44 MN/m primary still
+# ties the bogie, now carrying the motors, to the wheel below 80 Hz.
 
 # %%
-if len(speeds_kmh) > 1:
-    slow, quick = ppv.loc[("rough", speeds_kmh[0])], ppv.loc[("rough", speeds_kmh[-1])]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        gain = quick.to_numpy() / slow.to_numpy()
-    print(f"rough rail: PPV at {speeds_kmh[0]:g} km/h {np.round(slow.values, 3)}, at {speeds_kmh[-1]:g} km/h "
-          f"{np.round(quick.values, 3)} mm/s (ratio {np.round(gain, 2)})")
-    check.add(f"over the rough rail PPV is higher at {speeds_kmh[-1]:g} than at {speeds_kmh[0]:g} km/h, every distance",
-              bool((quick > slow).all()), computed=gain, expected="ratio highest / lowest speed > 1",
-              source="[Kouroussis2010] Figure 10(b)")
-else:
-    print("one speed: the rough rail's PPV against speed is not checked")
-
-# %% [markdown]
-# **The defect dominates** ([Kouroussis2010]: the rough rail's level "is indeed smaller than the one imposed
-# by the local defect but, at high speed, the order of magnitude becomes the same"). The model has the rough
-# rail below the plate at every speed and distance, and the gap narrows as the speed rises (the rough rail's
-# PPV grows faster with speed than the plate's), but in the full run it is still 7-25 times at 70 km/h, not
-# the same order: the plate's PPV rises with speed instead of falling towards the rough rail's. The checks:
-# the rough rail below the plate everywhere, and the median ratio over the distances smaller at the highest
-# speed than at the lowest. Levels: the model's PPV over the plate (about 100-400 mm/s at 2 m in the full run)
-# is far above what [Kouroussis2010] reports (its figures are lost; it says the defect's levels "widely
-# exceed" the DIN 4150-3 and SN 640312a limits, of order 5-20 mm/s); over the rough rail 1-17 mm/s at 2 m.
-# The plate's height, read as 10 mm from "1" (the extraction drops zeros), is the least certain input
-# (`plate_height`): 1 mm would bring the levels near the paper's order.
-
-# %%
-dominates = "[Kouroussis2010] section 4.4: the rough rail's level is smaller than the defect's"
+dominates = f"{K10} section 4.4: the rough rail's level is smaller than the defect's"
 with np.errstate(divide="ignore", invalid="ignore"):
     ratio = ppv.loc["plate"].astype(np.float64) / ppv.loc["rough"].astype(np.float64)
-print(f"plate / rough rail PPV: at {speeds_kmh[0]:g} km/h {np.round(ratio.iloc[0].values, 1)}, at "
-      f"{speeds_kmh[-1]:g} km/h {np.round(ratio.iloc[-1].values, 1)}")
 check.add("the rough rail's PPV lies below the plate's at every speed and distance", bool((ratio > 1).all().all()),
           computed=f"plate / rough rail at least {np.nanmin(ratio.to_numpy()):.3g}", expected="> 1", source=dominates)
 if len(speeds_kmh) > 1:
-    print(f"median over the distances: {ratio.iloc[0].median():.1f} at {speeds_kmh[0]:g} km/h, "
+    print(f"plate / rough rail PPV, median over the distances: {ratio.iloc[0].median():.1f} at {speeds_kmh[0]:g} km/h, "
           f"{ratio.iloc[-1].median():.1f} at {speeds_kmh[-1]:g} km/h")
     check.add("the gap between the plate and the rough rail narrows as the speed rises",
-              bool(ratio.iloc[-1].median() < ratio.iloc[0].median()),
+              bool(ratio.iloc[-1].median() < ratio.iloc[0].median()), expected="smaller at the highest speed",
               computed=f"median plate / rough rail {ratio.iloc[0].median():.3g} at {speeds_kmh[0]:g} km/h, "
-              f"{ratio.iloc[-1].median():.3g} at {speeds_kmh[-1]:g} km/h", expected="smaller at the highest speed",
-              source=f"{dominates}; at high speed of the same order")
-
-# %% [markdown]
-# **Resilient wheels** ([Kouroussis2010] section 4.5, Figure 12, 30 km/h: the motor wheels with resilient
-# wheels give a level comparable to the trailing wheels'). The model agrees: with the motors sprung on the
-# resilient layer the PPV falls several times at every distance, to within a factor 2 of the trailer-wheel
-# car's; cutting the unsprung mass alone (the tread-only variant, the stiff rubber primary kept) gives a
-# smaller reduction, since the 44 MN/m primary still ties the bogie, now carrying the motors, to the wheel
-# below 80 Hz.
-
-# %%
-figure12 = "[Kouroussis2010] section 4.5, Figure 12"
+              f"{ratio.iloc[-1].median():.3g} at {speeds_kmh[-1]:g} km/h", source=f"{dominates}; at high speed of the same order")
+figure12 = f"{K10} section 4.5, Figure 12"
 orig, res, trail, tread = (ppv.loc[(c, compare)].astype(np.float64) for c in
                            ("plate", "plate_resilient", "plate_trailer_wheels", "plate_resilient_tread_only"))
 with np.errstate(divide="ignore", invalid="ignore"):
     cut, near_trailer = (orig / res).to_numpy(), (res / trail).to_numpy()
 print(f"{compare:g} km/h over the plate, PPV [mm/s]: original {np.round(orig.values, 2)}, tread mass only "
       f"{np.round(tread.values, 2)}, resilient {np.round(res.values, 2)}, trailer wheels {np.round(trail.values, 2)}")
-print(f"original / resilient {np.round(cut, 2)}; resilient / trailer wheels {np.round(near_trailer, 2)}")
 check.add(f"at {compare:g} km/h the resilient wheels cut the PPV more than twice at every distance",
           bool(np.all(cut > 2)), computed=cut, expected="original / resilient > 2", source=figure12)
 check.add(f"at {compare:g} km/h the resilient wheels bring the PPV within a factor 2 of the trailer wheels'",
           bool(np.all((near_trailer > 0.5) & (near_trailer < 2))), computed=near_trailer,
           expected="resilient / trailer wheels in 0.5 ... 2", source=f"{figure12}: comparable to the trailing wheels")
 check.add(f"at {compare:g} km/h the tread mass alone lowers the PPV less than the resilient wheels",
-          bool((tread < orig).all() and (res < tread).all()),
+          bool((tread < orig).all() and (res < tread).all()), expected="resilient < tread mass only < original, every distance",
           computed=f"original {np.round(orig.values, 3)}, tread mass only {np.round(tread.values, 3)}, resilient "
-          f"{np.round(res.values, 3)} mm/s", expected="resilient < tread mass only < original, every distance",
-          source=f"{figure12} (the model: the stiff primary ties the motors to the wheel)")
+          f"{np.round(res.values, 3)} mm/s", source=f"{figure12} (the model: the stiff primary ties the motors to the wheel)")
 res_all, orig_all = ppv.loc["plate_resilient"], ppv.loc["plate"].loc[ppv.loc["plate_resilient"].index]
 if len(res_all) > 1:
     with np.errstate(divide="ignore", invalid="ignore"):
         every = orig_all.iloc[:, 0].to_numpy() / res_all.iloc[:, 0].to_numpy()
-    print(f"every speed, original / resilient at {distances[0]:g} m: {np.round(every, 2)}")
     check.add("the resilient wheels lower the PPV at every speed and distance", bool((res_all < orig_all).all().all()),
               computed=f"original / resilient at {distances[0]:g} m: {np.round(every, 2).tolist()}",
               expected="resilient < original", source=figure12)
 else:
     print(f"the resilient wheels run at {compare:g} km/h only (fast): not compared at every speed")
-
-# %% [markdown]
-# ## The checks
-
-# %%
 check.finish(out_path.with_name("brussels_tram_checks.csv"))

@@ -2,44 +2,36 @@
 # # The Shimms freight wagon of [Buonsanti]: the vertical damper, tare and laden
 #
 # [Buonsanti] runs a Shimms wagon (Tables 1-2: 22 t tare or 100 t laden body, 2070 kg bogie frames, 1500 kg
-# wheelsets, primary springs of 6.17e5 N/m, bogies pinned to the body) at 160 km/h over three rail
-# irregularities, with and without its vertical dampers, and shows the front wheelset's force and the primary
-# suspension's (PS) force and displacement against time (its Figures 10-23). It concludes that "the damper
-# maintains the road-track contact and reduces the solicitations transmitted to the track". This notebook
-# runs the same twelve cases with the time-domain model (`tg.timedomain.simulate`: the multibody wagon on the
-# discretely supported rail, non-linear unilateral Hertz contact):
-#
-# - the wagon, tare and laden (the database's Shimms entries, TGV type III), damper on and off: the damper
-#   on is the wagon of `tg.timedomain.seed002_wagon`, the damper law in parallel with each wheelset's
-#   primary spring;
-# - the irregularities of [Buonsanti] section 3.1: a smoothed ramp of 5 mm over 1 m (a step up that stays
-#   up), a sinusoid of 1 mm amplitude and 5 m wavelength, and a random profile of the PSD of its eq. (36)
-#   ("fra", low irregularity level A_v = 4.032e-7);
-# - the speed 160 km/h (44.4 m/s).
+# wheelsets, primary springs of 6.17e5 N/m, bogies pinned to the body) at 160 km/h over three rail irregularities,
+# with and without its vertical dampers, and shows the front wheelset's force and the primary suspension's (PS)
+# force and displacement against time (its Figures 10-23). It concludes that "the damper maintains the road-track
+# contact and reduces the solicitations transmitted to the track". This notebook runs the same twelve cases with
+# the time-domain model (`tg.timedomain.simulate`: the multibody wagon on the discretely supported rail,
+# non-linear unilateral Hertz contact): the wagon tare and laden (the database's Shimms entries, TGV type III),
+# damper on (`tg.variants.with_primary_damper`: the wagon of `tg.timedomain.seed002_wagon`, the damper law in
+# parallel with each wheelset's primary spring) and off; over the irregularities of section 3.1, a smoothed ramp
+# of 5 mm over 1 m (a step up that stays up), a sinusoid of 1 mm amplitude and 5 m wavelength, and a random profile
+# of the PSD of its eq. (36) ("fra", low irregularity level A_v = 4.032e-7); at 160 km/h (44.4 m/s).
 #
 # What is assumed, because [Buonsanti] does not give it:
 #
-# - **the damper law**: [Buonsanti] treats the vertical dampers as non-linear viscous elements with the law
-#   of its Figure 7, which the extraction lost. `tg.timedomain.SEED002_DAMPER` is an assumed hydraulic
-#   damper (30 kN s/m up to a blow-off at 0.1 m/s, 5 kN s/m beyond), one per wheelset, in parallel with its
-#   primary spring;
+# - **the damper law**: [Buonsanti] treats the vertical dampers as non-linear viscous elements with the law of its
+#   Figure 7, which the extraction lost. `tg.timedomain.SEED002_DAMPER` is an assumed hydraulic damper (30 kN s/m
+#   up to a blow-off at 0.1 m/s, 5 kN s/m beyond), one per wheelset, in parallel with its primary spring;
 # - **the track**: [Buonsanti] gives none; this is the ballasted track of [Kouroussis2012]
 #   (`tg.timedomain.seed003_track`);
-# - the ramp's curve (a half cosine), the sinusoid's start and number of waves (it fills the run), and the
-#   random profile's phases (`psd_seed`); [Buonsanti]'s Figures 9, 14 and 19 are lost;
-# - the run lengths: [Buonsanti] runs 20 s (889 m); here a run ends once the wagon's response to a local
-#   defect has been seen (and the random profile is shorter), to keep the notebook quick.
+# - the ramp's curve (a half cosine), the sinusoid's start and number of waves (it fills the run), and the random
+#   profile's phases (`psd_seed`); [Buonsanti]'s Figures 9, 14 and 19 are lost;
+# - the run lengths: [Buonsanti] runs 20 s (889 m); here a run ends once the wagon's response to a local defect has
+#   been seen (and the random profile is shorter), to keep the notebook quick.
 #
-# What [Buonsanti] states is checked on the computed numbers, as a table (`*_checks.csv`), with what the
-# model must satisfy on any inputs (no failed Newton step, the static loads, the suspension's static force).
-#
-# Your own site: the two wagons (any vehicle with a primary suspension on each wheelset: a name, a dict or a
-# YAML file, see the parameters cell), the damper law, the track (a discretely supported one), the speed and
-# the irregularities. The notebook finishes on any of them; [Buonsanti]'s statements were made for its
-# inputs, and the checks table says which checks apply (`applies`) to the inputs given. `checks="strict"`
-# stops at the end if a check that applies does not hold. Parameters: `fast` (shorter runs), `out_path` (the
-# table, CSV; the figures and the checks go next to it). Wagon and track only: nothing here propagates into
-# the ground.
+# What [Buonsanti] states is checked on the computed numbers, as a table (`*_checks.csv`), with what the model must
+# satisfy on any inputs (no failed Newton step, the static loads, the suspension's static force). Your own site:
+# the two wagons (any vehicle with a primary suspension on each wheelset), the damper law, the track (a discretely
+# supported one), the speed and the irregularities; the checks table says which checks apply (`applies`) to the
+# inputs given. `checks="strict"` stops at the end if a check that applies does not hold. Parameters: `fast`
+# (shorter runs), `out_path` (the table, CSV; the figures and the checks go next to it). Wagon and track only:
+# nothing here propagates into the ground.
 
 # %% tags=["parameters"]
 fast = False
@@ -65,7 +57,6 @@ roughness = "low"  # the random profile's level, [Buonsanti] eq. (36): "low", "h
 psd_seed = 2  # the random profile's phases
 
 # %%
-import dataclasses
 import textwrap
 from pathlib import Path
 
@@ -86,38 +77,17 @@ if not isinstance(track, tg.timedomain.DiscreteTrack):
 tare_wagon = tg.study.vehicle(tare_vehicle)
 laden_wagon = tg.study.vehicle(laden_vehicle)
 given = {"tare": tare_wagon, "laden": laden_wagon}
-for load, v in given.items():
-    if v.primary is None:
-        raise ValueError(f"{load}_vehicle: the damper goes in parallel with the primary suspension of each wheelset; "
-                         f"{v.name or 'the vehicle'} (type {v.vehicle_type}) has none")
 if isinstance(damper_law, str):  # from the command line (papermill -p): YAML text, "[[0, 0.1, 1], [0, 3e3, 7.5e3]]"
     damper_law = yaml.safe_load(damper_law)
-try:
-    law = tg.timedomain.SEED002_DAMPER if damper_law is None else tuple(tuple(float(x) for x in row)
-                                                                         for row in damper_law)
-    tg.Suspension(1.0, damper_curve=law)  # its checks: a table from (0, 0), rates increasing, forces not falling
-except (TypeError, ValueError) as exc:
-    raise ValueError(f"damper_law must be ((rates [m/s]), (forces [N])), a damper's table; got {damper_law!r}: "
-                     f"{exc}") from None
+law = tg.timedomain.SEED002_DAMPER if damper_law is None else damper_law
+# each wagon with the damper law in parallel with each primary spring (on), or its springs alone (off)
+wagons = {(load, damper): tg.variants.with_primary_damper(v, law if damper else None)
+          for load, v in given.items() for damper in (True, False)}
 speed = float(speed_kmh) / 3.6  # [m/s]
 for name, value in (("speed_kmh", speed_kmh), ("ramp_height", ramp_height), ("ramp_length", ramp_length),
                     ("sinusoid_amplitude", sinusoid_amplitude), ("sinusoid_wavelength", sinusoid_wavelength)):
     if not (np.isfinite(value) and value > 0):
         raise ValueError(f"{name} must be a finite number > 0; got {value!r}")
-
-
-def with_damper(vehicle, damper):
-    """The vehicle with the damper law in parallel with each primary spring (on), or its springs alone (off)."""
-    spring = vehicle.primary
-    if damper:
-        primary = dataclasses.replace(spring, damping=0.0, series_stiffness=None, damper_curve=law)
-    else:
-        primary = dataclasses.replace(spring, damping=0.0, series_stiffness=None, damper_curve=None)
-    return dataclasses.replace(vehicle, primary=primary,
-                               name=f"{vehicle.name or 'vehicle'}, damper {'on' if damper else 'off'}")
-
-
-wagons = {(load, damper): with_damper(v, damper) for load, v in given.items() for damper in (True, False)}
 wagon = wagons["tare", True]
 source_inputs = all([tg.checks.is_source(given["tare"], tg.study.vehicle("Shimms wagon (tare)")),
                      tg.checks.is_source(given["laden"], tg.study.vehicle("Shimms wagon (laden)")),
@@ -168,32 +138,19 @@ def irregularity(kind):
     return tg.irregularity.profile("fra", length, dx, seed=psd_seed, roughness=roughness)
 
 
-def damper_force(curve, rate):
-    """The force [N] of a damper table (a tg.Suspension's damper_curve, both signs) at elongation rates [m/s]:
-    piecewise linear, extended linearly beyond the table's ends, as tg.Suspension defines it."""
-    velocities, forces = (np.asarray(c, dtype=float) for c in curve)
-    rate = np.asarray(rate, dtype=float)
-    force = np.interp(rate, velocities, forces)
-    low = (forces[1] - forces[0]) / (velocities[1] - velocities[0])
-    high = (forces[-1] - forces[-2]) / (velocities[-1] - velocities[-2])
-    force = np.where(rate < velocities[0], forces[0] + low * (rate - velocities[0]), force)
-    return np.where(rate > velocities[-1], forces[-1] + high * (rate - velocities[-1]), force)
-
-
 profiles = {kind: irregularity(kind) for kind in distance}
 titles = {"ramp": f"ramp, {ramp_height * 1e3:g} mm over {ramp_length:g} m",
           "sinusoid": f"sinusoid, {sinusoid_amplitude * 1e3:g} mm, {sinusoid_wavelength:g} m wavelength",
           "psd": f"random profile ([Buonsanti] eq. 36, {roughness})"}
 fig, axes = tg.plotting.figure(2, 2, height=5.4)
 rate = np.linspace(-0.5, 0.5, 201)
-curve = wagon.primary.damper_curve
+force = tg.variants.damper_force(wagon.primary, rate)  # the law, as the simulation integrates it
 slope = wagon.primary.damping
-axes[0, 0].plot(rate, damper_force(curve, rate) / 1e3, "k", label=f"the {law_label}")
+axes[0, 0].plot(rate, force / 1e3, "k", label=f"the {law_label}")
 axes[0, 0].plot(rate, slope * rate / 1e3, ":", color="grey", label=f"{slope / 1e3:.3g} kN s/m (slope at 0)")
 axes[0, 0].set(title="damper law, assumed ([Buonsanti] Fig. 7 lost)" if law_label == "assumed law" else
                "damper law, given", xlabel="elongation rate [m/s]",
-               ylabel="damper force [kN]", ylim=(-1.2 * np.abs(damper_force(curve, rate)).max() / 1e3,
-                                                 1.2 * np.abs(damper_force(curve, rate)).max() / 1e3))
+               ylabel="damper force [kN]", ylim=(-1.2 * np.abs(force).max() / 1e3, 1.2 * np.abs(force).max() / 1e3))
 axes[0, 0].legend(fontsize=8)
 for ax, (kind, p) in zip(axes.flat[1:], profiles.items()):
     ax.plot(p["distance"], p * 1e3)
@@ -207,39 +164,24 @@ plt.show()
 # %% [markdown]
 # ## The runs
 #
-# Twelve simulations. From each: the front wheelset's contact force (both wheels), the time out of contact
-# of every wheelset, the car body's acceleration, and the front primary suspension's elongation `e` (the
-# row of `tg.vehicle.assemble`, positive when the wheelset moves down from the bogie) and its force
-# `-(k e + F_d(de/dt))`, compression positive: the spring's part and the damper's part (the law above).
-# The static equilibrium is the start: the PS force starts at the static share of the sprung weight.
-# Every second time step is kept (`record_every=2`, 13 kHz; the contact loss is counted at every step).
+# Twelve simulations. From each: the front wheelset's contact force (both wheels), the time out of contact of every
+# wheelset, the car body's acceleration, and the front primary suspension's elongation `e` (positive when the
+# wheelset moves down from the bogie) and its force `-(k e + F_d(de/dt))`, compression positive: the spring's part
+# and the damper's part (the law above; `tg.timedomain.records.primary_suspension`). The static equilibrium is the
+# start: the PS force starts at the static share of the sprung weight. Every second time step is kept
+# (`record_every=2`, 13 kHz; the contact loss is counted at every step).
 #
-# The sinusoid starts at 0 with its full slope, a kink in the rail that the wheel meets like a small ramp
-# (the peak near t = 0.03 s in its figure). The table's force and PS numbers for the sinusoid are taken
-# once the front wheelset is two wavelengths past the start (x > 20 m), so that they describe the
-# undulation; the entry peak is printed apart. The ramp and the random profile count the whole run, and the
-# time out of contact is always the whole run's.
+# The sinusoid starts at 0 with its full slope, a kink in the rail that the wheel meets like a small ramp (the peak
+# near t = 0.03 s in its figure). The table's force and PS numbers for the sinusoid are taken once the front
+# wheelset is two wavelengths past the start (x > 20 m), so that they describe the undulation; the entry peak is
+# printed apart. The ramp and the random profile count the whole run, and the time out of contact is always the
+# whole run's. What the model must satisfy on any inputs: no time step whose Newton iteration failed; the static
+# wheelset loads are the wagon's weight shared by its wheelsets (`g M / N`), and at the start, on a flat rail, the
+# front primary spring carries that load less the wheelset's own weight. [Buonsanti]'s Tables 1-2 give the static
+# wheelset loads: `(body + 2 bogie frames + 4 wheelsets) g / 4`.
 
 
 # %%
-def primary_force(vehicle, ds):
-    """The front primary suspension's elongation [m] and its rate [m/s], its spring's and damper's forces [N].
-
-    Forces positive in compression. The front primary suspension is the first element whose elongation
-    moves with the leading wheelset.
-    """
-    _, springs, wheel_rows = tg.vehicle.assemble(vehicle)
-    suspension, row = next((s, r) for s, r in springs if abs(r @ wheel_rows[0]) > 0)
-    elongation = ds["displacement"].values @ row
-    rate = ds["velocity"].values @ row
-    damper = np.zeros_like(rate)
-    if suspension.damper_curve is not None:
-        damper = damper_force(suspension.damper_curve, rate)
-    elif suspension.damping > 0:
-        damper = suspension.damping * rate
-    return elongation, rate, -suspension.stiffness * elongation, -damper
-
-
 runs, rows, static_checks = {}, [], {}
 for kind, run_length in distance.items():
     for (load, damper), vehicle in wagons.items():
@@ -247,8 +189,9 @@ for kind, run_length in distance.items():
                                     record_every=2)
         front = ds["contact_force"].sel(wheelset=1).values
         static = ds.attrs["static_wheelset_load"][0]
-        elongation, rate, spring, damping = primary_force(vehicle, ds)
-        ps = spring + damping
+        primary = tg.timedomain.records.primary_suspension(vehicle, ds)  # the front wheelset's, compression > 0
+        elongation, rate, spring, damping, ps = (primary[q].values for q in (
+            "elongation", "elongation_rate", "spring_force", "damper_force", "force"))
         body = ds["acceleration"].sel(dof="body_bounce").values
         runs[kind, load, damper] = {"time": ds["time"].values, "force": front, "ps_force": ps,
                                     "ps_damper": damping, "ps_travel": elongation - elongation[0]}
@@ -274,15 +217,6 @@ for kind, run_length in distance.items():
 table = pd.DataFrame(rows)
 table.to_csv(out_path, index=False)
 print(f"wrote {len(table)} cases to {out_path}")
-table.drop(columns=["window_start_m", "newton_failures"]).round(2)
-
-# %% [markdown]
-# What the model must satisfy on any inputs: no time step whose Newton iteration failed; the static
-# wheelset loads are the wagon's weight shared by its wheelsets (`g M / N`), and at the start, on a flat rail,
-# the front primary spring carries that load less the wheelset's own weight. [Buonsanti]'s Tables 1-2 give the
-# static wheelset loads: `(body + 2 bogie frames + 4 wheelsets) g / 4`.
-
-# %%
 failures = table.set_index(["irregularity", "load", "damper"])["newton_failures"]
 check.add("no time step of any run has a failed Newton iteration", bool((failures == 0).all()),
           computed=f"{int(failures.sum())} failed steps in {len(failures)} runs", expected="0",
@@ -312,6 +246,7 @@ for load, body in (("tare", 22000.0), ("laden", 100000.0)):
     check.within(f"the static wheelset load of the {load} wagon [kN]",
                  farthest(table.loc[table["load"] == load, "static_load_kN"], expected), expected, rel=1e-3,
                  source="[Buonsanti] Tables 1-2: (body + 2 bogie frames + 4 wheelsets) g / 4")
+table.drop(columns=["window_start_m", "newton_failures"]).round(2)
 
 # %% [markdown]
 # ## The front wheelset and the primary suspension against time (as [Buonsanti] Figures 10-23)
@@ -371,21 +306,16 @@ case_figure("psd")
 # [Buonsanti]: "the damper maintains the road-track contact and reduces the solicitations transmitted to the
 # track" (over the ramp, its Figures 12-13), and the laden wagon's larger forces.
 #
-# (1) The damper reduces the solicitations: with the damper the front wheelset's peak force over the ramp
-# is lower, and the RMS of its dynamic force is lower in every case; and it shortens the primary
-# suspension's travel.
+# (1) The damper reduces the solicitations: with the damper the front wheelset's peak force over the ramp is
+# lower, and the RMS of its dynamic force is lower in every case; and it shortens the primary suspension's travel
+# (the values on / off in the checks table). (2) The laden wagon's forces are larger: its static load is 3.4 times
+# the tare's and its largest and smallest forces are above the tare's in every case; it never leaves the rail.
 
 # %%
 cases = table.set_index(["irregularity", "load", "damper"])
 conclusion = "[Buonsanti] conclusions"
 for kind in distance:
-    on, off = cases.xs((kind, "on"), level=("irregularity", "damper")), cases.xs((kind, "off"),
-                                                                                 level=("irregularity", "damper"))
-    for load in ("tare", "laden"):
-        print(f"{kind:8s} {load:5s}: peak {on.loc[load].front_max_kN:6.1f} kN with the damper, "
-              f"{off.loc[load].front_max_kN:6.1f} without; dynamic RMS {on.loc[load].front_dynamic_rms_kN:5.2f} and "
-              f"{off.loc[load].front_dynamic_rms_kN:5.2f} kN; PS travel {on.loc[load].ps_travel_mm:5.2f} and "
-              f"{off.loc[load].ps_travel_mm:5.2f} mm")
+    on, off = (cases.xs((kind, d), level=("irregularity", "damper")) for d in ("on", "off"))
 
     def pairs(column, unit):
         return "; ".join(f"{load} {on.loc[load, column]:.3g} / {off.loc[load, column]:.3g} {unit}"
@@ -402,19 +332,8 @@ for kind in distance:
         check.add(f"{titles[kind]}: the damper lowers the front wheelset's peak force, tare and laden",
                   bool((on.front_max_kN < off.front_max_kN).all()), computed=pairs("front_max_kN", "kN"),
                   expected="lower with the damper (on / off)", source="[Buonsanti] Figures 12-13")
-
-# %% [markdown]
-# (2) The laden wagon's forces are larger: its static load is 3.4 times the tare's and its largest and
-# smallest forces are above the tare's in every case; it never leaves the rail.
-
-# %%
 for kind in distance:
-    tare, laden = cases.xs((kind, "tare"), level=("irregularity", "load")), cases.xs((kind, "laden"),
-                                                                                     level=("irregularity", "load"))
-    for damper in ("on", "off"):
-        print(f"{kind:8s} damper {damper:3s}: front max {tare.loc[damper].front_max_kN:6.1f} kN tare, "
-              f"{laden.loc[damper].front_max_kN:6.1f} laden; min {tare.loc[damper].front_min_kN:6.1f} and "
-              f"{laden.loc[damper].front_min_kN:6.1f} kN")
+    tare, laden = (cases.xs((kind, load), level=("irregularity", "load")) for load in ("tare", "laden"))
     check.add(f"{titles[kind]}: the laden wagon's largest and smallest front forces are above the tare's",
               bool(((laden.front_max_kN > tare.front_max_kN) & (laden.front_min_kN > tare.front_min_kN)).all()),
               computed="; ".join(f"damper {d}: max {laden.loc[d].front_max_kN:.4g} / {tare.loc[d].front_max_kN:.4g}, "
@@ -422,10 +341,7 @@ for kind in distance:
                                  for d in ("on", "off")),
               expected="laden / tare > 1, damper on and off", source="[Buonsanti] Figures 12-13, 15-17, 20-21")
 laden = table[table["load"] == "laden"]
-loss = table.filter(like="loss_ws")
-laden_loss = loss[table["load"] == "laden"].to_numpy()
-print(f"laden: smallest front force {laden.front_min_kN.min():.1f} kN, longest loss of contact "
-      f"{laden_loss.max():.2f} ms")
+laden_loss = table.filter(like="loss_ws")[table["load"] == "laden"].to_numpy()
 check.add("the laden wagon never leaves the rail", bool((laden["front_min_kN"] > 0).all() and (laden_loss == 0).all()),
           computed=f"smallest front force {laden.front_min_kN.min():.4g} kN, longest loss {laden_loss.max():.3g} ms",
           expected="force > 0, no loss of contact, every case", source="[Buonsanti] Figures 12-13, 15-17, 20-21")
@@ -456,21 +372,15 @@ path_acceleration = ramp_height * np.pi**2 * speed**2 / (2 * ramp_length**2)
 receptance = tg.timedomain.track_receptance(track, [1.0], position="sleeper")
 track_stiffness = 2 / abs(complex(receptance.values[0]))  # per wheelset: half its force on each rail
 departs = "[Buonsanti] conclusions (the model departs: the damper does not keep the contact)"
-body_on, body_off = [], []
 for load in ("tare", "laden"):
-    on, off = cases.loc[("ramp", load, "on")], cases.loc[("ramp", load, "off")]
-    available = on.static_load_kN * 1e3 / given[load].wheelset_mass
+    on = cases.loc[("ramp", load, "on")]
     print(f"{load:5s}: ramp crest path acceleration {path_acceleration:.1f} m/s2, static load / wheelset mass "
-          f"{available:.1f} m/s2; PS elongation rate up to {on.ps_rate_max:.2f} m/s, damper force at most "
-          f"{on.ps_damper_max_kN:.2f} kN ({on.ps_damper_max_kN * 1e3 / given[load].wheelset_mass:.1f} m/s2 on the "
-          f"wheelset); body acceleration {on.body_acceleration_max:.2f} m/s2 with the damper, "
-          f"{off.body_acceleration_max:.2f} without")
-    body_on.append(on.body_acceleration_max)
-    body_off.append(off.body_acceleration_max)
-check.add("over the ramp the damper raises the body's largest acceleration, tare and laden",
-          bool(np.all(np.array(body_on) > np.array(body_off))),
-          computed="; ".join(f"{load} {a:.3g} / {b:.3g} m/s2" for load, a, b in zip(("tare", "laden"), body_on,
-                                                                                    body_off)),
+          f"{on.static_load_kN * 1e3 / given[load].wheelset_mass:.1f} m/s2; PS elongation rate up to "
+          f"{on.ps_rate_max:.2f} m/s, damper force at most {on.ps_damper_max_kN:.2f} kN "
+          f"({on.ps_damper_max_kN * 1e3 / given[load].wheelset_mass:.1f} m/s2 on the wheelset)")
+body_on, body_off = (cases.xs(("ramp", d), level=("irregularity", "damper"))["body_acceleration_max"] for d in ("on", "off"))
+check.add("over the ramp the damper raises the body's largest acceleration, tare and laden", bool((body_on > body_off).all()),
+          computed="; ".join(f"{load} {body_on[load]:.3g} / {body_off[load]:.3g} m/s2" for load in ("tare", "laden")),
           expected="higher with the damper (on / off)", source="[Buonsanti] conclusions: the damping values depend "
           "on the load conditions (the model on its inputs)")
 critical = 2 * np.sqrt(track_stiffness * wagon.wheelset_mass)
@@ -481,10 +391,6 @@ print(f"wheelset on the track: static stiffness {track_stiffness:.3g} N/m, frequ
       f"({wagon.primary.damping / critical:.1%}) at rest, {end_slope:.3g} N s/m at the end of its table "
       f"({end_slope / critical:.1%})")
 tare_on, tare_off = cases.loc[("ramp", "tare", "on")], cases.loc[("ramp", "tare", "off")]
-print(f"tare over the ramp: front wheelset out of contact {tare_on.loss_ws1_ms:.2f} ms with the damper, "
-      f"{tare_off.loss_ws1_ms:.2f} ms without; smallest force {tare_on.front_min_kN:.1f} and "
-      f"{tare_off.front_min_kN:.1f} kN; body acceleration {tare_on.body_acceleration_max:.2f} and "
-      f"{tare_off.body_acceleration_max:.2f} m/s2")
 check.add("over the ramp the tare wagon's front wheelset leaves the rail with and without the damper",
           bool(tare_on.loss_ws1_ms > 0 and tare_off.loss_ws1_ms > 0),
           computed=f"{tare_on.loss_ws1_ms:.3g} ms with, {tare_off.loss_ws1_ms:.3g} ms without",
@@ -524,9 +430,4 @@ for kind in distance:
     print(f"{kind:8s} largest body acceleration with / without the damper [m/s2]: " + "; ".join(
         f"{load} {cases.loc[(kind, load, 'on')].body_acceleration_max:.2f} / "
         f"{cases.loc[(kind, load, 'off')].body_acceleration_max:.2f}" for load in ("tare", "laden")))
-
-# %% [markdown]
-# ## The checks
-
-# %%
 check.finish(out_path.with_name("freight_damper_checks.csv"))

@@ -7,6 +7,7 @@ from .simulation import default_time_step, simulate
 from .wagon import SEED002_DAMPER, seed002_wagon
 from .track import (DiscreteTrack, seed003_soil, seed003_track, seed004_track, track_modes, track_receptance,
                     wolf_foundation)
+from . import records, track_variants  # the records of a run, [Kouroussis2012]'s track variants (names stay there)
 
 __all__ = ["DiscreteTrack", "SEED002_DAMPER", "default_time_step", "seed002_wagon", "seed003_soil", "seed003_track",
            "seed004_track", "simulate", "track_modes", "track_receptance", "wolf_foundation"]

@@ -77,8 +77,11 @@ def test_with_primary_damper_on_and_off():
     assert on.primary == tg.timedomain.seed002_wagon().primary
     with pytest.raises(ValueError, match="damper's table"):
         tg.variants.with_primary_damper(tare, ((0.0, 0.1), (1.0, 2.0)))
+    fixed = tg.Vehicle(2, body_mass=4e4, wheelset_mass=1500.0, body_pitch_inertia=1e6, bogie_mass=3000.0,
+                       bogie_pitch_inertia=2e3, bogie_half_spacing=9.0, wheelset_half_spacing=1.5,
+                       secondary=tg.Suspension(1e6, 1e4))  # type II: wheelsets fixed in the bogies, no primary
     with pytest.raises(ValueError, match="has none"):
-        tg.variants.with_primary_damper(tg.database.vehicle("TGV power car"), tg.timedomain.SEED002_DAMPER)
+        tg.variants.with_primary_damper(fixed, tg.timedomain.SEED002_DAMPER)
 
 
 def test_damper_force_against_hand_values():

@@ -126,19 +126,12 @@ for (load, damper), w in wagons.items():
 
 
 # %%
-def irregularity(kind):
-    """The rail profile of one case, long enough for every wheelset's path."""
-    length = distance[kind] + wheelbase + 2.0
-    if kind == "ramp":
-        return tg.irregularity.ramp(height=ramp_height, length=ramp_length, start=ramp_start, dx=dx,
-                                    profile_length=length)
-    if kind == "sinusoid":
-        return tg.irregularity.sinusoid(amplitude=sinusoid_amplitude, wavelength=sinusoid_wavelength,
-                                        start=sinusoid_start, dx=dx, profile_length=length)
-    return tg.irregularity.profile("fra", length, dx, seed=psd_seed, roughness=roughness)
-
-
-profiles = {kind: irregularity(kind) for kind in distance}
+length = {kind: run + wheelbase + 2.0 for kind, run in distance.items()}  # each profile covers every wheelset's path
+profiles = {"ramp": tg.irregularity.ramp(height=ramp_height, length=ramp_length, start=ramp_start, dx=dx,
+                                         profile_length=length["ramp"]),
+            "sinusoid": tg.irregularity.sinusoid(amplitude=sinusoid_amplitude, wavelength=sinusoid_wavelength,
+                                                 start=sinusoid_start, dx=dx, profile_length=length["sinusoid"]),
+            "psd": tg.irregularity.profile("fra", length["psd"], dx, seed=psd_seed, roughness=roughness)}
 titles = {"ramp": f"ramp, {ramp_height * 1e3:g} mm over {ramp_length:g} m",
           "sinusoid": f"sinusoid, {sinusoid_amplitude * 1e3:g} mm, {sinusoid_wavelength:g} m wavelength",
           "psd": f"random profile ([Buonsanti] eq. 36, {roughness})"}

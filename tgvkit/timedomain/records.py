@@ -236,8 +236,8 @@ def impulse_balance(vehicle: Vehicle, run: xr.Dataset) -> float:
     ``Delta t_r`` apart), ``M`` the vehicle's mass and ``p`` its vertical momentum (:func:`vertical_momentum`)
     at the record's first and last samples. The sleepers pass the vehicle's weight into the ground, less what
     changes its momentum, so the balance is 0 but for the track's own change of momentum and the sampling of
-    the record (a few 1e-3 over a pass-by of [Kouroussis2010]'s tram; the sleepers outside the record carry
-    nothing).
+    the record (3e-5 measured over the fast runs of notebook 06, [Kouroussis2010]'s tram over a 10 mm plate;
+    1e-6 over a smooth rail).
 
     Parameters
     ----------

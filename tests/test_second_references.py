@@ -6,8 +6,7 @@ reference is written here: closed forms (Boussinesq, the homogeneous half-space'
 published), hand solves of the model's equations (docs/model.md), brute-force sums and transforms, published values,
 and invariants (the ground under the track moves with the interface).
 
-Run from the project: ``cd /work/main && python -m pytest /tmp/h8/test_second_references.py -q -p no:cacheprovider
--o addopts=``.
+The table of which tests check each quantity is in the note of issue 24.
 """
 
 from __future__ import annotations

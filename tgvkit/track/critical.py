@@ -44,13 +44,13 @@ import warnings
 import numpy as np
 import xarray as xr
 
-from . import _progress, _validate
-from . import constants as C
-from . import coupling
-from .damping import modulus_factor
-from ._labels import coord, stamp
-from .ground import GridWarning, GroundTable
-from .params import BallastedTrack, EmbankmentTrack, Ground, LateralTrack, SlabTrack, TorsionalTrack
+from .. import _progress, _validate
+from .. import constants as C
+from .. import coupling
+from ..damping import modulus_factor
+from .._labels import coord, stamp
+from ..ground import GridWarning, GroundTable
+from ..params import BallastedTrack, EmbankmentTrack, Ground, LateralTrack, SlabTrack, TorsionalTrack
 
 __all__ = ["dynamic_stiffness", "wavenumber_receptance", "receptance", "moving_load", "moving_loads", "midpoint_grid", "ground_response", "ground_table",
            "train_ground_response", "wavenumber_ground_response", "table_coverage", "strip_load", "decoupled_wavenumber", "progress",
@@ -725,7 +725,7 @@ def _ground_cones(ground, speed, load_frequency, beta_max) -> list:
     interpolation (the modes from :func:`_mode_curves`, 0.05-500 Hz)."""
     if ground.rigid_base:
         return []
-    from .coupling import damped
+    from ..coupling import damped
 
     eta = damped(ground).min_loss_factor
     lnf, modes = _mode_curves(ground)
@@ -1232,7 +1232,7 @@ CONE_LEVELS = 3
 @functools.lru_cache(maxsize=16)
 def _mode_curves(ground, modes=6):
     """ln f [Hz] on 0.05-500 Hz and the first ``modes`` phase velocities there (NaN below cut-off)."""
-    from .ground import phase_velocities
+    from ..ground import phase_velocities
 
     freq = np.geomspace(0.05, 500.0, 241)
     return np.log(freq), phase_velocities(ground, freq, modes)
@@ -1785,7 +1785,7 @@ def crossing(track, ground, *, frequency_range=(0.05, 500.0), samples=400, toler
     """
     from scipy.optimize import brentq
 
-    from .ground import phase_velocities
+    from ..ground import phase_velocities
 
     _check(track, ground)
     if ground is None:
@@ -1890,7 +1890,7 @@ def dispersion(track, ground, frequency, *, modes=3, coupled=True, n_wavenumbers
     )
     crossings = []
     if ground is not None:
-        from .ground import dispersion as ground_dispersion
+        from ..ground import dispersion as ground_dispersion
 
         ground_modes = ground_dispersion(ground, freq, modes=modes)["phase_velocity"]
         ds["ground_phase_velocity"] = ground_modes
@@ -1982,7 +1982,7 @@ def train_ground_response(train, track, ground, speed, *, x=0.0, offset=(0.0,), 
     xarray.Dataset
         ``u``, ``v``, ``w`` [m], complex, dims (``x``, ``offset``).
     """
-    from .params import Train, Vehicle
+    from ..params import Train, Vehicle
 
     if isinstance(train, Vehicle):
         train = Train((train,))

@@ -656,7 +656,7 @@ def test_harmonic_loads_need_few_graded_cells(monkeypatch):
     table = tg.track.ground_table(track, ground, 25.0, load_frequency=fe, x_extent=18.6)
     short = tg.track.moving_loads(track, ground, 25.0, fe, x=x, table=table)["rail"].values
     n_short = [tg.track.default_wavenumbers(track, ground, 25.0, f, x_extent=18.6)[0].size for f in fe]
-    monkeypatch.setattr(tg.track.critical, "GRADED_CELLS_PAST_BRANCH", 100)
+    monkeypatch.setattr(tg.track.wavenumbers, "GRADED_CELLS_PAST_BRANCH", 100)
     full = tg.track.moving_loads(track, ground, 25.0, fe, x=x, table=table)["rail"].values
     n_full = [tg.track.default_wavenumbers(track, ground, 25.0, f, x_extent=18.6)[0].size for f in fe]
     assert all(a < b for a, b in zip(n_short, n_full))

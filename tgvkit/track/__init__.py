@@ -30,16 +30,16 @@ from .stiffness import (TRACKS, decoupled_wavenumber, dynamic_stiffness, embankm
                         support_loss_factor, winkler_critical_speed)
 from .free_waves import FOUNDATIONS, free_wavenumbers, track_poles
 from .receptances import OUTPUTS, summed_rows, wavenumber_receptance
-from .critical import (CONE_LEVELS, CONE_POINTS, CONE_SCAN, DEFINITIONS, DEFLECTION_POINTS_PER_DECADE,
-                       END_CORRECTION, GRADED_CELLS, GRADED_CELLS_PAST_BRANCH, GRADING, MOVING_LOADS_CHUNK,
-                       POLE_POINTS, POLE_REFINE_STEPS, _vertex, critical_speed, crossing, default_wavenumbers,
-                       dispersion, ground_response, ground_table, midpoint_grid, moving_load, moving_loads,
-                       progress, rail_deflection, receptance, table_coverage, train_ground_response,
+from .wavenumbers import (CONE_POINTS, CONE_SCAN, END_CORRECTION, GRADED_CELLS, GRADED_CELLS_PAST_BRANCH, GRADING,
+                          POLE_POINTS, POLE_REFINE_STEPS, default_wavenumbers, midpoint_grid)
+from .critical import (CONE_LEVELS, DEFINITIONS, DEFLECTION_POINTS_PER_DECADE, MOVING_LOADS_CHUNK, _vertex,
+                       critical_speed, crossing, dispersion, ground_response, ground_table, moving_load,
+                       moving_loads, progress, rail_deflection, receptance, table_coverage, train_ground_response,
                        wavenumber_ground_response)
 
 __all__ = ["dynamic_stiffness", "strip_load", "decoupled_wavenumber", "embankment_stiffness",
            "winkler_critical_speed", "support_loss_factor", "track_poles", "free_wavenumbers",
-           "wavenumber_receptance", "summed_rows", "receptance", "moving_load", "moving_loads", "midpoint_grid",
-           "ground_response", "ground_table", "train_ground_response", "wavenumber_ground_response",
-           "table_coverage", "progress", "critical_speed", "crossing", "rail_deflection", "dispersion",
-           "default_wavenumbers"]
+           "wavenumber_receptance", "summed_rows", "default_wavenumbers", "midpoint_grid", "receptance",
+           "moving_load", "moving_loads", "ground_response", "ground_table", "train_ground_response",
+           "wavenumber_ground_response", "table_coverage", "progress", "critical_speed", "crossing",
+           "rail_deflection", "dispersion"]

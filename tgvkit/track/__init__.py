@@ -32,14 +32,14 @@ from .free_waves import FOUNDATIONS, free_wavenumbers, track_poles
 from .receptances import OUTPUTS, summed_rows, wavenumber_receptance
 from .wavenumbers import (CONE_POINTS, CONE_SCAN, END_CORRECTION, GRADED_CELLS, GRADED_CELLS_PAST_BRANCH, GRADING,
                           POLE_POINTS, POLE_REFINE_STEPS, default_wavenumbers, midpoint_grid)
+from .tables import ground_table, table_coverage
 from .critical import (CONE_LEVELS, DEFINITIONS, DEFLECTION_POINTS_PER_DECADE, MOVING_LOADS_CHUNK, _vertex,
-                       critical_speed, crossing, dispersion, ground_response, ground_table, moving_load,
-                       moving_loads, progress, rail_deflection, receptance, table_coverage, train_ground_response,
-                       wavenumber_ground_response)
+                       critical_speed, crossing, dispersion, ground_response, moving_load, moving_loads, progress,
+                       rail_deflection, receptance, train_ground_response, wavenumber_ground_response)
 
 __all__ = ["dynamic_stiffness", "strip_load", "decoupled_wavenumber", "embankment_stiffness",
            "winkler_critical_speed", "support_loss_factor", "track_poles", "free_wavenumbers",
-           "wavenumber_receptance", "summed_rows", "default_wavenumbers", "midpoint_grid", "receptance",
-           "moving_load", "moving_loads", "ground_response", "ground_table", "train_ground_response",
-           "wavenumber_ground_response", "table_coverage", "progress", "critical_speed", "crossing",
+           "wavenumber_receptance", "summed_rows", "default_wavenumbers", "midpoint_grid", "ground_table",
+           "table_coverage", "receptance", "moving_load", "moving_loads", "ground_response",
+           "train_ground_response", "wavenumber_ground_response", "progress", "critical_speed", "crossing",
            "rail_deflection", "dispersion"]

@@ -49,15 +49,15 @@ from .._labels import coord, stamp
 from ..ground import GridWarning, GroundTable
 from ..params import LateralTrack, SlabTrack, TorsionalTrack
 from .free_waves import _free_phase_velocity, _warn_real_poles, free_wavenumbers
-from .receptances import OUTPUTS, _grid_receptance, _grid_rows, summed_rows, wavenumber_receptance
+from .receptances import _grid_receptance, _grid_rows, wavenumber_receptance
 from .stiffness import (_check, _equivalent, _factor, _speeds, _warnings_once, _winkler_parameters,
                         decoupled_wavenumber, dynamic_stiffness, strip_load, support_loss_factor,
                         winkler_critical_speed)
+from .tables import _table_range, ground_table
 from .wavenumbers import _check_grid, _given_grid, _mode_curves, default_wavenumbers
 
-__all__ = ["receptance", "moving_load", "moving_loads", "ground_response", "ground_table",
-           "train_ground_response", "wavenumber_ground_response", "table_coverage", "progress", "critical_speed",
-           "crossing", "rail_deflection", "dispersion"]
+__all__ = ["receptance", "moving_load", "moving_loads", "ground_response", "train_ground_response",
+           "wavenumber_ground_response", "progress", "critical_speed", "crossing", "rail_deflection", "dispersion"]
 
 
 def _output_labels(track) -> tuple:
@@ -86,74 +86,6 @@ def _to_space(values, beta, weights, x):
     vr, vi = np.ascontiguousarray(vw.real), np.ascontiguousarray(vw.imag)
     cos, sin = np.cos(arg), np.sin(arg)
     return (cos @ vr - sin @ vi) + 1j * (cos @ vi + sin @ vr)
-
-
-def table_coverage(track, ground, speed, *, load_frequency=0.0, x_extent=40.0, wavenumbers=None, transfer=False,
-                   depth=0.0, outputs=OUTPUTS) -> list:
-    """The ground-table ranges ``(k_min, k_max, v_max)`` that :func:`moving_load` (and, with ``transfer``,
-    :func:`ground_response` at ``depth``) visit for these speeds and load frequencies, one per
-    (speed, load frequency), for :func:`tgvkit.coupling.table_for`; the rows summed for ``outputs``
-    (:func:`summed_rows`: ``("rail",)`` for the wheel-rail forces)."""
-    _check(track, ground)
-    if ground is None:
-        raise ValueError("table_coverage needs a Ground (a rigid foundation has no ground to tabulate)")
-    speeds = _validate.array("table_coverage.speed", speed, finite=False)
-    freqs = _validate.frequencies("load_frequency", load_frequency)
-    if not np.all(np.isfinite(speeds)) or np.any(speeds < 0):
-        raise ValueError(f"speed must be finite and >= 0 [m/s]; got {speed!r}")
-    ranges = []
-    for c in speeds:
-        for f in freqs:
-            beta, weights = (wavenumbers if wavenumbers is not None
-                             else default_wavenumbers(track, ground, c, f, x_extent=x_extent))
-            ranges.append(_table_range(track, ground, beta, 2 * np.pi * f - beta * c, weights,
-                                       transfer=transfer, depth=depth, outputs=outputs))
-    return ranges
-
-
-def ground_table(track, ground, speed, *, load_frequency=0.0, x_extent=40.0, wavenumbers=None,
-                 transfer=False, depth=0.0, points_per_width=C.TABLE_POINTS_PER_WIDTH) -> GroundTable:
-    """A :class:`tgvkit.ground.GroundTable` covering :func:`moving_load` on this track and ground.
-
-    It covers the wavenumbers and phase velocities that the strip integrals of
-    every speed (and load frequency) in the arguments visit, on the default
-    grids of :func:`default_wavenumbers` for ``x_extent`` (or on
-    ``wavenumbers``), so one table serves the whole sweep.
-
-    Parameters
-    ----------
-    track, ground :
-        The track and the (elastic) ground.
-    speed, load_frequency : float or array_like
-        The speeds [m s-1] and load frequencies [Hz] to cover.
-    transfer : bool
-        Cover also the transfer to the ground of :func:`ground_response`
-        (its default gamma grid), at ``depth`` [m]; such a table serves
-        ``ground_response`` only (the strip integral needs the surface).
-    points_per_width : float
-        As for :func:`tgvkit.ground.tabulate`.
-    """
-    ranges = table_coverage(track, ground, speed, load_frequency=load_frequency, x_extent=x_extent,
-                            wavenumbers=wavenumbers, transfer=transfer, depth=depth)
-    return coupling.table_for(ground, *ranges, depth=depth if transfer else 0.0, points_per_width=points_per_width)
-
-
-def _table_range(track, ground, beta, omega, weights, *, transfer=False, depth=0.0, refinement=1.0,
-                 outputs=OUTPUTS, summed=None):
-    """The ground-table coverage of one beta grid with these quadrature ``weights`` (or one step)
-    (:func:`tgvkit.coupling.coverage`): the strip integrals of the rows that need more than their static
-    part (:func:`summed_rows`), and with ``transfer`` the transfer to the ground."""
-    step = float(np.max(weights))
-    # (rocking has no closed-form static part: every row is summed)
-    if summed is None and strip_load(track) != "rocking":
-        summed = summed_rows(track, ground, beta, omega, weights=weights, outputs=outputs)
-    static_only = None if strip_load(track) == "rocking" else ~summed
-    reach = None
-    if transfer:
-        reach = float(coupling.gamma_reach(ground, beta, omega, track.half_width, depth=depth,
-                                           load=strip_load(track), refinement=refinement).max())
-    return coupling.coverage(ground, beta, omega, track.half_width, static_only=static_only, reach=reach,
-                             k_floor=float(step) / 4, refinement=refinement)
 
 
 def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers=None, method="auto",

@@ -33,13 +33,14 @@ from .receptances import OUTPUTS, summed_rows, wavenumber_receptance
 from .wavenumbers import (CONE_POINTS, CONE_SCAN, END_CORRECTION, GRADED_CELLS, GRADED_CELLS_PAST_BRANCH, GRADING,
                           POLE_POINTS, POLE_REFINE_STEPS, default_wavenumbers, midpoint_grid)
 from .tables import ground_table, table_coverage
-from .critical import (CONE_LEVELS, DEFINITIONS, DEFLECTION_POINTS_PER_DECADE, MOVING_LOADS_CHUNK, _vertex,
-                       critical_speed, crossing, dispersion, ground_response, moving_load, moving_loads, progress,
-                       rail_deflection, receptance, train_ground_response, wavenumber_ground_response)
+from .loads import MOVING_LOADS_CHUNK, moving_load, moving_loads, progress, receptance
+from .critical import (CONE_LEVELS, DEFINITIONS, DEFLECTION_POINTS_PER_DECADE, _vertex, critical_speed, crossing,
+                       dispersion, ground_response, rail_deflection, train_ground_response,
+                       wavenumber_ground_response)
 
 __all__ = ["dynamic_stiffness", "strip_load", "decoupled_wavenumber", "embankment_stiffness",
            "winkler_critical_speed", "support_loss_factor", "track_poles", "free_wavenumbers",
            "wavenumber_receptance", "summed_rows", "default_wavenumbers", "midpoint_grid", "ground_table",
-           "table_coverage", "receptance", "moving_load", "moving_loads", "ground_response",
-           "train_ground_response", "wavenumber_ground_response", "progress", "critical_speed", "crossing",
-           "rail_deflection", "dispersion"]
+           "table_coverage", "moving_load", "moving_loads", "receptance", "progress", "ground_response",
+           "train_ground_response", "wavenumber_ground_response", "critical_speed", "crossing", "rail_deflection",
+           "dispersion"]

@@ -1,0 +1,336 @@
+"""Loads moving along the rail: the rail and interface displacement in the frame moving with the load, and the
+receptance in x ([TGV] section 3.4.3).
+
+A load ``exp(i Omega t)`` at ``x = c t`` gives ``w(x - c t)``, the wavenumber
+integral of the receptance (:mod:`tgvkit.track.receptances`) at
+``omega = Omega - beta c`` on the grid of :mod:`tgvkit.track.wavenumbers`:
+:func:`moving_load` for one load frequency and any speeds, :func:`moving_loads`
+for one speed and many load frequencies in one pass; on a ground either may
+interpolate the ground from one table (:mod:`tgvkit.track.tables`).
+:func:`receptance` is the response to a unit harmonic rail load over the
+frequency, exact by residues on a rigid foundation at rest.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+from .. import _progress, _validate, coupling
+from .._labels import coord, stamp
+from ..ground import GroundTable
+from ..params import LateralTrack, SlabTrack, TorsionalTrack
+from .free_waves import _warn_real_poles
+from .receptances import _grid_receptance, _grid_rows
+from .stiffness import _check, _equivalent, _factor, _speeds, _warnings_once, dynamic_stiffness
+from .tables import _table_range, ground_table
+from .wavenumbers import _check_grid, _given_grid, default_wavenumbers
+
+__all__ = ["moving_load", "moving_loads", "receptance", "progress"]
+
+
+def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers=None, method="auto",
+                table=None, outputs=("rail", "interface")) -> xr.Dataset:
+    """Rail and interface displacement due to a unit load moving along the rail, in the moving frame.
+
+    A load ``exp(i Omega t)`` (``load_frequency`` = Omega / 2 pi; 0 for a
+    constant load, the quasi-static axle load) at ``x = c t``; the result is
+    ``w(x - c t)`` per unit load [m N-1] at the positions ``x`` of the moving
+    frame (positive ahead of the load).
+
+    Parameters
+    ----------
+    track : BallastedTrack, SlabTrack or EmbankmentTrack
+    ground : Ground or None
+        None for a rigid foundation.
+    speed : float or array_like
+        Load speed(s) c [m s-1], >= 0.
+    load_frequency : float
+        Omega / 2 pi [Hz].
+    x : array_like, optional
+        Positions in the moving frame [m]; default -40 ... 40 m every 0.25 m.
+    wavenumbers : (array, float), optional
+        A symmetric midpoint grid (beta, step) instead of :func:`default_wavenumbers`.
+    method : {"auto", "direct", "tabulated"}
+        How the ground enters: ``"direct"`` evaluates its flexibility for
+        every speed; ``"tabulated"`` evaluates it once on a (k, omega) table
+        (:func:`ground_table`) and interpolates for each speed, which makes
+        a sweep cost little more than one speed (interpolation error below
+        1e-3 of the rail deflection, ``tests/test_track.py``). ``"auto"``
+        tabulates for more than two speeds.
+    table : GroundTable, optional
+        A table to use (implies ``"tabulated"``), e.g. one shared by several calls.
+    outputs : tuple of str
+        ``("rail", "interface")`` or ``("rail",)``, as for :func:`moving_loads`: on a ground the
+        interface needs the ground's dynamic compliance at more rows than the rail (all of them for a
+        load faster than the top layer's shear wave), and the rail alone costs less; the rail is the same
+        either way.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``rail`` and ``interface`` (``outputs``), complex, dims (``speed``, ``x``) (``x``
+        alone for a scalar speed).
+    """
+    _check(track, ground)
+    outputs = (outputs,) if isinstance(outputs, str) else tuple(outputs)
+    if outputs not in (("rail", "interface"), ("rail",)):
+        raise ValueError(f"moving_load.outputs must be ('rail', 'interface') or ('rail',); got {outputs!r}")
+    speeds = _speeds("moving_load", speed)
+    f = _validate.single("moving_load", "load_frequency", load_frequency)
+    xs = np.arange(-160, 161) * 0.25 if x is None else _validate.array("moving_load.x", x)
+    extent = max(float(np.abs(xs).max()), 1.0)
+    wavenumbers = _given_grid("moving_load", ground, wavenumbers)
+    if method not in ("auto", "direct", "tabulated"):
+        raise ValueError(f"method must be 'auto', 'direct' or 'tabulated'; got {method!r}")
+    if table is not None and not isinstance(table, GroundTable):
+        raise TypeError(f"table must be a GroundTable; got {type(table).__name__}")
+    if wavenumbers is not None:
+        _check_grid(track, wavenumbers[0], wavenumbers[1], extent)
+
+    def phase_memory(n_beta):
+        # the x-by-beta phase matrix of _to_space (complex), before anything is allocated or evaluated
+        _validate.memory("moving_load", f"the phase matrix of {xs.size} positions x by {n_beta} wavenumbers",
+                         16.0 * xs.size * n_beta)
+
+    phase_memory((wavenumbers if wavenumbers is not None else
+                  default_wavenumbers(track, ground, speeds[0], f, x_extent=extent, graded=ground is not None))[0].size)
+    _validate.memory("moving_load", f"the result on {speeds.size} speeds x {xs.size} positions x",
+                     16.0 * speeds.size * xs.size)
+    _warn_real_poles("moving_load", track, ground, speeds, f)
+    if ground is not None and table is None and (method == "tabulated" or (method == "auto" and speeds.size > 2)):
+        with _warnings_once():
+            table = ground_table(track, ground, speeds, load_frequency=f, x_extent=extent, wavenumbers=wavenumbers)
+    if method == "direct":
+        table = None
+    rail = np.empty((speeds.size, xs.size), dtype=complex)
+    inter = np.empty_like(rail)
+    with _warnings_once():
+        for i, c in enumerate(progress(speeds, "moving load")):
+            beta, step = (wavenumbers if wavenumbers is not None
+                          else default_wavenumbers(track, ground, c, f, x_extent=extent, graded=ground is not None))
+            phase_memory(beta.size)
+            omega = 2 * np.pi * f - beta * c
+            rec = _grid_receptance(track, ground, beta, omega, table,
+                                   *_grid_rows(track, ground, beta, omega, step, "interface" in outputs))
+            rail[i] = _to_space(rec["rail"], beta, step, xs)
+            inter[i] = _to_space(rec["interface"], beta, step, xs)
+    coords = {"speed": coord("speed", speeds), "x": coord("x", xs)}
+    units, what = _output_labels(track)
+    ds = xr.Dataset(
+        {"rail": (("speed", "x"), rail, {"units": units, "long_name": f"rail {what}"}),
+         "interface": (("speed", "x"), inter, {"units": units, "long_name": f"track-ground interface {what}"})},
+        coords=coords,
+    )[list(outputs)]
+    if np.ndim(speed) == 0:
+        ds = ds.isel(speed=0)
+    ds.attrs["method"] = "tabulated" if table is not None else "direct"
+    ds = stamp(ds, track=track, ground=ground if ground is not None else "rigid", load_frequency=f)
+    return coupling.note_floor(ds, ground)
+
+
+#: rows of :func:`moving_loads` solved per pass (bounds the strip quadrature's segment arrays, ~1 kB a row)
+MOVING_LOADS_CHUNK = 50_000
+
+
+def moving_loads(track, ground, speed, load_frequency, *, x=None, method="auto", table=None,
+                 x_extent=None, outputs=("rail", "interface")) -> xr.Dataset:
+    """:func:`moving_load` at several load frequencies and one speed, their wavenumber rows solved in one pass.
+
+    Each load frequency keeps its own default grid (:func:`default_wavenumbers`
+    for the extent of ``x``) and its result is that of :func:`moving_load`
+    with the same table (``tests/test_track.py`` checks 1e-12); the rows of
+    all of them go through the strip integrals together, which saves the
+    per-call work of many small calls (a train's rail receptances at the
+    excitation frequencies of [TGV] output 4 are 95 of them).
+
+    Parameters
+    ----------
+    track, ground, x, table :
+        As for :func:`moving_load`.
+    speed : float
+        Load speed c [m s-1], >= 0.
+    load_frequency : array_like
+        Omega / 2 pi [Hz], a 1-D sequence.
+    method : {"auto", "direct", "tabulated"}
+        As for :func:`moving_load`; ``"auto"`` tabulates for more than two load frequencies.
+    x_extent : float, optional
+        The extent the grids resolve [m] (default: the largest ``|x|``); a
+        larger one gives the grids of a call at farther positions, so that
+        positions added later agree with those computed before.
+    outputs : tuple of str
+        ``("rail", "interface")`` or ``("rail",)``: the variables returned. On a ground the interface
+        needs the ground's dynamics at more rows than the rail (:func:`summed_rows`); the rail is the
+        same either way (its rows are chosen for it alone), and without the interface those rows are
+        not solved (the wheel-rail forces need the rail only).
+
+    Returns
+    -------
+    xarray.Dataset
+        ``rail`` and ``interface`` (``outputs``), complex [m N-1], dims (``excitation_frequency``, ``x``): the load
+        frequencies are the coordinate's values (the fixed coordinate name for a frequency of excitation,
+        docs/model.md).
+    """
+    _check(track, ground)
+    outputs = (outputs,) if isinstance(outputs, str) else tuple(outputs)
+    if outputs not in (("rail", "interface"), ("rail",)):
+        raise ValueError(f"moving_loads.outputs must be ('rail', 'interface') or ('rail',); got {outputs!r}")
+    interface = "interface" in outputs
+    c = _validate.positive("moving_loads", "speed", speed, allow_zero=True)
+    freqs = _validate.frequencies("moving_loads.load_frequency", load_frequency)
+    xs = np.arange(-160, 161) * 0.25 if x is None else _validate.array("moving_loads.x", x)
+    extent = max(float(np.abs(xs).max()), 1.0)
+    if x_extent is not None:
+        extent = max(extent, _validate.positive("moving_loads", "x_extent", x_extent))
+    if method not in ("auto", "direct", "tabulated"):
+        raise ValueError(f"method must be 'auto', 'direct' or 'tabulated'; got {method!r}")
+    if table is not None and not isinstance(table, GroundTable):
+        raise TypeError(f"table must be a GroundTable; got {type(table).__name__}")
+    grids = [default_wavenumbers(track, ground, c, f, x_extent=extent, graded=ground is not None) for f in freqs]
+    n_rows = sum(g[0].size for g in grids)
+    _validate.memory("moving_loads", f"the phase matrices of {xs.size} positions x by {n_rows} wavenumbers",
+                     16.0 * xs.size * max(g[0].size for g in grids))
+    _validate.memory("moving_loads", f"the track's response on {n_rows} wavenumber rows", 64.0 * n_rows)
+    for f in np.unique(freqs):
+        _warn_real_poles("moving_loads", track, ground, [c], f)
+    # (each frequency's integrals decide which of its rows need the ground's dynamics)
+    selections = [_grid_rows(track, ground, beta, 2 * np.pi * f - beta * c, weights, interface)
+                  for f, (beta, weights) in zip(freqs, grids)]
+    if ground is not None and table is None and (method == "tabulated" or (method == "auto" and freqs.size > 2)):
+        with _warnings_once():
+            table = coupling.table_for(ground, *[_table_range(track, ground, beta, 2 * np.pi * f - beta * c,
+                                                              weights, summed=chosen[1])
+                                                 for f, (beta, weights), chosen in zip(freqs, grids, selections)])
+    if method == "direct":
+        table = None
+    beta_all = np.concatenate([g[0] for g in grids])
+    omega_all = np.concatenate([2 * np.pi * f - g[0] * c for f, g in zip(freqs, grids)])
+    rec = {"rail": np.empty(n_rows, dtype=complex), "interface": np.empty(n_rows, dtype=complex)}
+    with _warnings_once():
+        rail_rows = None if ground is None else np.concatenate([chosen[0] for chosen in selections])
+        inter_rows = None if ground is None else np.concatenate([chosen[1] for chosen in selections])
+        for start in range(0, n_rows, MOVING_LOADS_CHUNK):
+            part = slice(start, start + MOVING_LOADS_CHUNK)
+            got = _grid_receptance(track, ground, beta_all[part], omega_all[part], table,
+                                   None if ground is None else rail_rows[part],
+                                   None if ground is None else inter_rows[part])
+            rec["rail"][part], rec["interface"][part] = got["rail"], got["interface"]
+    rail = np.empty((freqs.size, xs.size), dtype=complex)
+    inter = np.empty_like(rail)
+    start = 0
+    for n, (beta, weights) in enumerate(grids):
+        rows = slice(start, start + beta.size)
+        rail[n] = _to_space(rec["rail"][rows], beta, weights, xs)
+        inter[n] = _to_space(rec["interface"][rows], beta, weights, xs)
+        start += beta.size
+    units, what = _output_labels(track)
+    ds = xr.Dataset(
+        {"rail": (("excitation_frequency", "x"), rail, {"units": units, "long_name": f"rail {what}"}),
+         "interface": (("excitation_frequency", "x"), inter, {"units": units,
+                                                              "long_name": f"track-ground interface {what}"})},
+        coords={"excitation_frequency": coord("excitation_frequency", freqs), "x": coord("x", xs)},
+    )[list(outputs)]
+    ds.attrs["method"] = "tabulated" if table is not None else "direct"
+    ds = stamp(ds, track=track, ground=ground if ground is not None else "rigid", speed=c)
+    return coupling.note_floor(ds, ground)
+
+
+def _rigid_receptance(track, freq, xs):
+    r"""Rail receptance of a track with one bending beam on a rigid foundation, stationary load, by residues.
+
+    With the supports condensed onto the rail, ``alpha(beta) = 1 / (EI beta^4 - EI kappa^4)``,
+    ``kappa^4 = -S(omega) / EI`` (S the supports' dynamic stiffness seen from the rail, minus the rail's
+    inertia), and closing the contour in the upper half plane
+
+    .. math:: w(x) = -\frac{i e^{-i \kappa |x|} + e^{-\kappa |x|}}{4 EI \kappa^3},
+
+    kappa the fourth root in ``-pi/4 < arg <= 0``: the limit of vanishing damping (a propagating wave
+    carries energy away from the load; below cut-on both terms decay). Exact for any loss factor,
+    zero included.
+    """
+    t = _equivalent(track)
+    w = 2 * np.pi * freq
+    k, names = dynamic_stiffness(t, np.zeros(freq.size), w)
+    n = len(names) - 1  # the interface is fixed
+    k = np.moveaxis(k[:n, :n], -1, 0)  # (f, n, n)
+    supports = k[:, 0, 0]
+    if n > 1:
+        supports = supports - np.einsum("fi,fi->f", k[:, 0, 1:], np.linalg.solve(k[:, 1:, 1:], k[:, 1:, 0][..., None])[..., 0])
+    ei = t.rail_bending_stiffness * _factor(t, t.rail_loss_factor, w)
+    kappa4 = -supports / ei
+    # the root with -pi/4 < arg <= 0 (Im kappa^4 <= 0 for a passive track at omega >= 0); a negative real
+    # kappa^4 (no damping, below cut-on) is taken at arg -pi, its limit from below, whatever the sign of its
+    # zero imaginary part. Negative frequencies follow from the reality of the response: conj(alpha(|omega|))
+    negative = w < 0
+    kappa4 = np.where(negative, np.conj(kappa4), kappa4).astype(complex)
+    ei = np.where(negative, np.conj(ei), ei)
+    theta = np.where((kappa4.imag == 0) & (kappa4.real < 0), -np.pi, np.angle(kappa4))
+    kappa = np.abs(kappa4) ** 0.25 * np.exp(0.25j * theta)
+    ax = np.abs(xs)[None, :]
+    kap = kappa[:, None]
+    out = -(1j * np.exp(-1j * kap * ax) + np.exp(-kap * ax)) / (4 * ei[:, None] * kap**3)
+    return np.where(negative[:, None], np.conj(out), out)
+
+
+def receptance(track, ground, frequency, *, speed=0.0, x=0.0, wavenumbers=None) -> xr.Dataset:
+    """Rail and interface receptance of the track to a unit harmonic rail load [m N-1].
+
+    The displacement at ``x`` (in the frame of the load, which moves at
+    ``speed``) due to a unit load ``exp(i 2 pi f t)`` on the rail at x = 0.
+    On a rigid foundation at speed 0 (a track whose only bending beam is
+    the rail) it is exact, by residues (:func:`_rigid_receptance`,
+    ``attrs["method"] = "residues"``), for any damping, none included;
+    otherwise the wavenumber integral of :func:`moving_load`.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``rail`` and ``interface``, complex, dims (``frequency``, ``x``).
+    """
+    _check(track, ground)
+    freq = _validate.frequencies("frequency", frequency)
+    c = _validate.positive("receptance", "speed", _validate.single("receptance", "speed", speed), allow_zero=True)
+    xs = _validate.array("receptance.x", x)
+    if ground is None and c == 0 and wavenumbers is None and not isinstance(_equivalent(track), SlabTrack):
+        rail = _rigid_receptance(track, freq, xs)
+        ds = xr.Dataset({"rail": (("frequency", "x"), rail), "interface": (("frequency", "x"), np.zeros_like(rail))},
+                        coords={"frequency": coord("frequency", freq), "x": coord("x", xs)})
+        ds.attrs["method"] = "residues"
+    else:
+        parts = [moving_load(track, ground, c, load_frequency=f, x=xs, wavenumbers=wavenumbers) for f in freq]
+        ds = xr.concat(parts, dim=xr.Variable("frequency", freq, attrs={"units": "Hz", "long_name": "frequency"}),
+                       combine_attrs="drop_conflicts")
+        ds = ds.drop_vars("speed", errors="ignore")
+    units, what = _output_labels(track)
+    for var in ("rail", "interface"):
+        ds[var].attrs = {"units": units, "long_name": f"{var} receptance: {what}"}
+    return coupling.note_floor(stamp(ds, track=track, ground=ground if ground is not None else "rigid", speed=c),
+                               ground)
+
+
+def _to_space(values, beta, weights, x):
+    """(1/2 pi) sum values(beta) exp(i beta x) d beta over the midpoint grid (cell widths ``weights``)."""
+    arg = np.outer(x, beta)
+    # (real cos and sin of the phase and real products: numpy's complex exp and a complex matrix cost
+    # several times more)
+    vw = (values * weights).T / (2 * np.pi)
+    vr, vi = np.ascontiguousarray(vw.real), np.ascontiguousarray(vw.imag)
+    cos, sin = np.cos(arg), np.sin(arg)
+    return (cos @ vr - sin @ vi) + 1j * (cos @ vi + sin @ vr)
+
+
+def _output_labels(track) -> tuple:
+    """Units and description of the track's displacements per unit load."""
+    if isinstance(track, TorsionalTrack):
+        return "N-1 m-1", "rotation about the track axis per unit moment"
+    if isinstance(track, LateralTrack):
+        return "m N-1", "lateral displacement (+y) per unit lateral load"
+    return "m N-1", "displacement (down) per unit load"
+
+
+def progress(values, what):
+    """``values`` with a progress bar over them when there are more than a few (long sweeps; shown after
+    2 s of work, :mod:`tgvkit._progress`)."""
+    if len(values) <= 3:
+        return values
+    return _progress.iterate(values, desc=what, unit="speed")

@@ -21,7 +21,9 @@ One module per sub-model, each using only those above it:
 - :mod:`~tgvkit.track.ground_field`: the ground's displacement under loads moving along the track and
   under a train's axle loads ([TGV] outputs 0-2).
 
-Every name is importable from ``tgvkit.track`` as well.
+Every name is importable from ``tgvkit.track`` as well. The constants re-exported here are read in the
+module that defines them: a study that changes one sets it there (e.g.
+``tgvkit.track.wavenumbers.POLE_POINTS``).
 """
 
 from __future__ import annotations
@@ -35,12 +37,12 @@ from .wavenumbers import (CONE_POINTS, CONE_SCAN, END_CORRECTION, GRADED_CELLS, 
 from .tables import ground_table, table_coverage
 from .loads import MOVING_LOADS_CHUNK, moving_load, moving_loads, progress, receptance
 from .critical import (CONE_LEVELS, DEFINITIONS, DEFLECTION_POINTS_PER_DECADE, _vertex, critical_speed, crossing,
-                       dispersion, ground_response, rail_deflection, train_ground_response,
-                       wavenumber_ground_response)
+                       dispersion, rail_deflection)
+from .ground_field import ground_response, train_ground_response, wavenumber_ground_response
 
 __all__ = ["dynamic_stiffness", "strip_load", "decoupled_wavenumber", "embankment_stiffness",
            "winkler_critical_speed", "support_loss_factor", "track_poles", "free_wavenumbers",
            "wavenumber_receptance", "summed_rows", "default_wavenumbers", "midpoint_grid", "ground_table",
-           "table_coverage", "moving_load", "moving_loads", "receptance", "progress", "ground_response",
-           "train_ground_response", "wavenumber_ground_response", "critical_speed", "crossing", "rail_deflection",
-           "dispersion"]
+           "table_coverage", "moving_load", "moving_loads", "receptance", "progress", "critical_speed",
+           "crossing", "rail_deflection", "dispersion", "ground_response", "wavenumber_ground_response",
+           "train_ground_response"]

@@ -1,37 +1,14 @@
-"""Vertical track dynamics on a rigid foundation or on the layered ground: receptances, moving loads and
-critical speeds ([TGV] sections 2.2, 3.4.1-3.4.4; [Kouroussis2014] eqs. (7)-(16)).
+"""The critical speed of a track by two definitions, and the rail deflection and dispersion curves they rest on
+([Kouroussis2014] eq. 14 on a rigid foundation; Mezher et al. 2016).
 
-The track is a set of beams along x coupled by vertical springs ([TGV]
-Figure 7): the rail (bending stiffness, mass), the rail pads, the sleepers
-(mass only) or a slab (mass and bending stiffness), the ballast (stiffness
-with a consistent mass, ``m_B/3`` at each end and ``m_B/6`` coupling) and
-optionally an embankment (the same form). It meets the ground on a strip of
-width ``2b`` with the displacement matched on the centre line ([TGV]
-``icouple = 1``, ``chbar``): the ground enters as ``1 / H(beta, omega)`` at the
-interface, :func:`tgvkit.ground.strip_compliance`. ``ground=None`` is a rigid
-foundation (``icouple = 0``).
-
-The program's other two tracks ([TGV] ``irail = 2`` and ``10``) have the
-same form in other coordinates (:func:`_equivalent`): the lateral track
-(:class:`tgvkit.LateralTrack`, rail lateral bending, pads, sleepers and
-ballast in shear) loads the ground with a uniform ``py`` over the strip and
-matches the lateral displacement on the centre line; the torsional track
-(:class:`tgvkit.TorsionalTrack`, rails in opposition, sleepers rocking about
-the track axis) loads it with the rocking pressure ``pz = p y / b``
-(``imotion = 5``) and matches the work-equivalent rotation
-(:func:`tgvkit.ground.strip_compliance`).
-
-A load ``exp(i Omega t)`` moving at speed c (position ``x = c t``) excites each
-wavenumber beta at ``omega = Omega - beta c``; in the frame moving with the
-load
-
-.. math::
-
-    w(x) = \\frac{1}{2\\pi} \\int \\alpha(\\beta, \\Omega - \\beta c)\\, e^{i \\beta x}\\, d\\beta,
-
-evaluated by the midpoint rule on a symmetric grid that skips beta = 0 (where
-a static line load on a half-space has its integrable, logarithmic
-singularity).
+``"coupled"``: the speed of the largest rail deflection under a constant
+moving load on the coupled, damped track and ground (:func:`rail_deflection`,
+the wavenumber integral of :func:`tgvkit.track.receptances.wavenumber_receptance`
+by Gauss-Legendre panels in ln beta), found by a sweep and Brent's method.
+``"crossing"`` (Deltares' TrainCritSpeed): the speed where the free track's
+dispersion curve (:func:`tgvkit.track.free_waves.free_wavenumbers`) meets the
+ground's fundamental Rayleigh mode, :func:`crossing`. :func:`dispersion` sets
+the track's branches, the ground's modes and the coupled waves side by side.
 """
 
 from __future__ import annotations
@@ -44,19 +21,16 @@ import numpy as np
 import xarray as xr
 
 from .. import _validate, coupling
-from .. import constants as C
 from .._labels import coord, stamp
 from ..ground import GridWarning
 from ..params import LateralTrack
 from .free_waves import _free_phase_velocity, _warn_real_poles, free_wavenumbers
 from .receptances import wavenumber_receptance
 from .stiffness import (_check, _equivalent, _speeds, _warnings_once, _winkler_parameters, decoupled_wavenumber,
-                        strip_load, support_loss_factor, winkler_critical_speed)
-from .tables import _table_range
-from .wavenumbers import _given_grid, _mode_curves, default_wavenumbers
+                        support_loss_factor, winkler_critical_speed)
+from .wavenumbers import _mode_curves
 
-__all__ = ["ground_response", "train_ground_response", "wavenumber_ground_response", "critical_speed", "crossing",
-           "rail_deflection", "dispersion"]
+__all__ = ["critical_speed", "crossing", "rail_deflection", "dispersion"]
 
 
 DEFINITIONS = ("coupled", "crossing")
@@ -352,165 +326,6 @@ def critical_speed(track, ground, *, definition="coupled", speeds=None, toleranc
     return coupling.note_floor(stamp(ds, track=track, ground=ground if ground is not None else "rigid"), ground)
 
 
-def ground_response(track, ground, speed, *, load_frequency=0.0, x=0.0, offset=(0.0,), depth=0.0,
-                    wavenumbers=None, dgamma=None, n_gamma=None, table=None, refinement=1.0) -> xr.Dataset:
-    """Displacement of the ground due to a unit load moving along the rail ([TGV] outputs 0-2).
-
-    The track passes the load to the ground as a force per unit length
-    ``F(beta) = w_interface(beta) / H(beta)`` spread uniformly over the strip
-    ``|y| <= b``; the ground displacement is
-
-    .. math::
-
-        u_i(x, y, z) = \\frac{1}{4\\pi^2} \\iint G_{iz}(\\beta, \\gamma, \\Omega - \\beta c; z)\\,
-        \\frac{\\sin \\gamma b}{\\gamma b}\\, F(\\beta)\\, e^{i(\\beta x + \\gamma y)}\\, d\\beta\\, d\\gamma
-
-    in the frame moving with the load (``x`` positive ahead of it).
-
-    Parameters
-    ----------
-    track, ground :
-        The track and the ground (not None: the ground must be elastic).
-    speed : float
-        Load speed [m s-1].
-    load_frequency : float
-        Omega / 2 pi [Hz].
-    x, offset : array_like
-        Positions along the track (moving frame) and distances from the centre line [m].
-    depth : float
-        Depth of the observation plane [m].
-    wavenumbers : (array, float), optional
-        The beta grid, as for :func:`moving_load`.
-    dgamma, n_gamma :
-        A uniform gamma grid instead of the default: ``n_gamma`` midpoints
-        (default 1024) each side of 0, step ``dgamma`` (default: periodic
-        images at 8 times the largest offset). By default each row of the beta
-        grid is integrated on its own segments in gamma
-        (:func:`tgvkit.coupling.transfer_quadrature`: the static field in
-        closed form on the surface, the surface-wave poles, the layering and
-        the oscillation at the farthest offset resolved), which keeps the
-        result within 1 % of a converged one (``tests/test_coupling.py``).
-    refinement : float
-        Divide every default step (beta and gamma) by this factor and extend
-        every default range by it: a convergence check of a result is the same
-        call with ``refinement=2``.
-    table : GroundTable, optional
-        A table made by :func:`tgvkit.ground.tabulate` for this ground and
-        ``depth``, covering the wavenumbers and phase velocities of the grid:
-        the strip integral and the transfer to the observation plane are then
-        interpolated from it, so that a sweep over speeds or load frequencies
-        evaluates the ground once.
-
-    Returns
-    -------
-    xarray.Dataset
-        ``u``, ``v``, ``w`` [m N-1], complex, dims (``x``, ``offset``).
-    """
-    _check(track, ground)
-    if ground is None:
-        raise ValueError("ground_response needs a Ground (a rigid foundation does not move)")
-    c = _validate.positive("ground_response", "speed", _validate.single("ground_response", "speed", speed),
-                           allow_zero=True)
-    f = _validate.single("ground_response", "load_frequency", load_frequency)
-    xs = _validate.array("ground_response.x", x)
-    ys = _validate.array("ground_response.offset", offset)
-    extent = max(float(np.abs(xs).max()), 1.0)
-    wavenumbers = _given_grid("ground_response", ground, wavenumbers)
-    if dgamma is not None:
-        dgamma = _validate.positive("ground_response", "dgamma", dgamma)
-    if n_gamma is not None:
-        n_gamma = _validate.count("ground_response", "n_gamma", n_gamma, minimum=2)
-    beta, step = wavenumbers if wavenumbers is not None else default_wavenumbers(track, ground, c, f,
-                                                                                 x_extent=extent,
-                                                                                 refinement=refinement)
-    omega = 2 * np.pi * f - beta * c
-    # (a given table is checked by tgvkit.coupling: its type, its ground and its depth)
-    surface = table if depth == 0 else None
-    if table is None:
-        # one table for the strip integrals and the transfer (and one for the surface below it)
-        table = coupling.table_for(ground, _table_range(track, ground, beta, omega, step, transfer=True,
-                                                         depth=depth, refinement=refinement), depth=depth)
-        surface = table if depth == 0 else coupling.table_for(ground, _table_range(
-            track, ground, beta, omega, step, refinement=refinement))
-    rows = wavenumber_ground_response(track, ground, beta, omega, ys, depth=depth, table=table,
-                                      surface_table=surface, refinement=refinement, weights=step,
-                                      gamma_grid=None if dgamma is None and n_gamma is None else
-                                      (dgamma if dgamma is not None else _user_dgamma(ys, track), n_gamma or 1024))
-    ex = np.exp(1j * np.outer(xs, beta)) * (step / (2 * np.pi))
-    out = {name: ex @ (rows[name] * rows["ground_force"][:, None]) for name in ("u", "v", "w")}
-    mode = strip_load(track)
-    coords = {"x": coord("x", xs), "offset": coord("offset", ys)}
-    longs = {"u": "ground displacement along the track", "v": "ground displacement across the track",
-             "w": "vertical ground displacement (down)"}
-    units = "m N-1 m-1" if mode == "rocking" else "m N-1"  # per unit moment for the torsional track
-    ds = xr.Dataset({name: (("x", "offset"), val, {"units": units, "long_name": longs[name]})
-                     for name, val in out.items()}, coords=coords)
-    if dgamma is not None or n_gamma is not None:
-        ds.attrs.update(dgamma=float(dgamma if dgamma is not None else _user_dgamma(ys, track)),
-                        n_gamma=int(n_gamma or 1024))
-    else:
-        ds.attrs["gamma_quadrature"] = "adaptive"
-    ds = stamp(ds, track=track, ground=ground, speed=c, load_frequency=f, depth=float(depth))
-    return coupling.note_floor(ds, ground)
-
-
-def _user_dgamma(offset, track):
-    """The gamma step that goes with a given ``n_gamma``: periodic images at 8 times the largest offset."""
-    return 2 * np.pi / (8 * max(float(np.abs(offset).max()), track.half_width))
-
-
-def wavenumber_ground_response(track, ground, beta, omega, offset, *, depth=0.0, table=None, surface_table=None,
-                               method="auto", gamma_grid=None, refinement=1.0, receptance=None,
-                               transfer=None, weights=None) -> dict:
-    """The track and the ground per unit rail load at paired rows (beta_i, omega_i), transformed back in y.
-
-    ``rail``, ``interface``, ``ground_force`` (n,) (:func:`wavenumber_receptance`) and ``u``, ``v``,
-    ``w`` (n, n_offset), the ground's displacement per unit force per unit length under the track
-    (:func:`tgvkit.coupling.ground_transfer`): multiply by ``ground_force`` for the response to the
-    unit rail load. ``surface_table`` serves the strip integrals, ``table`` (at ``depth``) the transfer;
-    either may be None (direct evaluation). ``receptance``: the :func:`wavenumber_receptance` of these
-    rows when already at hand (the track's part does not depend on the offsets). ``transfer``: the
-    :func:`tgvkit.coupling.ground_transfer` of every one of these rows at ``offset`` (``half_width`` and
-    ``load`` of this track, at ``depth``), when at hand: it depends on the ground and the track's width,
-    not on the track's stiffnesses or masses, so an explorer of those keeps it per speed. ``weights``:
-    the quadrature weights when the rows are the nodes of an integral over beta (as for
-    :func:`wavenumber_receptance`).
-    """
-    if ground is None:
-        raise ValueError("wavenumber_ground_response needs a Ground (ground=None is a rigid foundation, which has no "
-                         "ground response; wavenumber_receptance gives the track's)")
-    beta = np.asarray(beta, dtype=float)
-    omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
-    if receptance is None:
-        receptance = wavenumber_receptance(track, ground, beta, omega, table=surface_table, refinement=refinement,
-                                           weights=weights)
-    out = dict(receptance)
-    # rows whose force on the ground is below 1e-9 of the largest (the rail's bending has taken the load)
-    # contribute nothing measurable: they are skipped
-    force = np.abs(out["ground_force"])
-    rows = force >= C.NEGLIGIBLE_FORCE * force.max()
-    ys = np.atleast_1d(np.asarray(offset, dtype=float))
-    if transfer is not None:
-        if not isinstance(transfer, dict) or any(np.shape(transfer.get(name)) != (beta.size, ys.size)
-                                                 for name in ("u", "v", "w")):
-            raise ValueError(f"transfer must be tgvkit.coupling.ground_transfer of all {beta.size} rows at the "
-                             f"{ys.size} offsets")
-        for name in ("u", "v", "w"):
-            out[name] = np.where(rows[:, None], transfer[name], 0.0)
-        return out
-    part = coupling.ground_transfer(ground, beta[rows], omega[rows], ys, half_width=track.half_width,
-                                    load=strip_load(track), depth=depth, table=table, method=method,
-                                    gamma_grid=gamma_grid, refinement=refinement)
-    for name in ("u", "v", "w"):
-        if rows.all():
-            out[name] = part[name]  # (no copy: a large case's arrays are hundreds of MB)
-            continue
-        full = np.zeros((beta.size, ys.size), dtype=complex)
-        full[rows] = part[name]
-        out[name] = full
-    return out
-
-
 def crossing(track, ground, *, frequency_range=(0.05, 500.0), samples=400, tolerance=1e-9) -> dict:
     """Where the free track's first branch meets the ground's fundamental mode (Mezher et al. 2016).
 
@@ -696,55 +511,3 @@ def _coupled_waves(track, ground, freq, n):
     return speeds, heights
 
 
-def train_ground_response(train, track, ground, speed, *, x=0.0, offset=(0.0,), depth=0.0, table=None,
-                          dgamma=None, n_gamma=None) -> xr.Dataset:
-    """Ground displacement due to a train's quasi-static axle loads moving along the rail [m].
-
-    The superposition of :func:`ground_response` over the wheelsets,
-    ``u_i(x) = sum_l P_l u_i^{(1)}(x - a_l)``, with ``a_l`` the wheelset
-    positions and ``P_l`` the static wheelset loads of the train
-    (:attr:`tgvkit.Train.wheelset_positions`, :attr:`tgvkit.Train.wheelset_loads`);
-    the single-load field is evaluated once at every distinct ``x - a_l``.
-
-    Parameters
-    ----------
-    train : Train or Vehicle
-    track, ground :
-        The track and the ground (a Ground, not None).
-    speed : float
-        Train speed [m s-1].
-    x : array_like
-        Positions along the track in the frame moving with the train [m]: x = 0 is the
-        first vehicle's centre, the train runs toward +x.
-    offset, depth, table, dgamma, n_gamma :
-        As for :func:`ground_response`.
-
-    Returns
-    -------
-    xarray.Dataset
-        ``u``, ``v``, ``w`` [m], complex, dims (``x``, ``offset``).
-    """
-    from ..params import Train, Vehicle
-
-    if isinstance(train, Vehicle):
-        train = Train((train,))
-    if not isinstance(train, Train):
-        raise TypeError(f"train must be a Train or a Vehicle; got {type(train).__name__}")
-    xs = np.atleast_1d(np.asarray(x, dtype=float))
-    if xs.ndim != 1 or xs.size == 0 or not np.all(np.isfinite(xs)):
-        raise ValueError("x must be a non-empty 1-D sequence of finite positions [m]")
-    a, p = train.wheelset_positions, train.wheelset_loads
-    # every (x - a_l) the superposition needs, evaluated once
-    shift = np.round(xs[:, None] - a[None, :], 9)
-    points, index = np.unique(shift, return_inverse=True)
-    one = ground_response(track, ground, speed, x=points, offset=offset, depth=depth, table=table, dgamma=dgamma,
-                          n_gamma=n_gamma)
-    index = index.reshape(shift.shape)
-    ds = xr.Dataset(coords={"x": coord("x", xs), "offset": one["offset"]})
-    for name in ("u", "v", "w"):
-        values = np.einsum("xlo,l->xo", one[name].values[index], p)
-        ds[name] = (("x", "offset"), values, {"units": "m", "long_name": one[name].attrs["long_name"] +
-                                               " under the train's axle loads"})
-    ds.attrs.update({k: v for k, v in one.attrs.items() if k in ("dgamma", "n_gamma")})
-    ds = stamp(ds, train=train, track=track, ground=ground, speed=float(speed), depth=float(depth))
-    return coupling.note_floor(ds, ground)

@@ -1,5 +1,5 @@
 """Loads moving along the rail: the rail and interface displacement in the frame moving with the load, and the
-receptance in x ([TGV] section 3.4.3).
+receptance in x.
 
 A load ``exp(i Omega t)`` at ``x = c t`` gives ``w(x - c t)``, the wavenumber
 integral of the receptance (:mod:`tgvkit.track.receptances`) at

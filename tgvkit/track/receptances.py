@@ -1,6 +1,5 @@
 """The rail and interface receptances in the wavenumber domain: the track's dynamic stiffness solved for a
-unit rail load at paired rows (beta, omega), on a rigid foundation or coupled to the ground ([TGV] sections
-3.4.1-3.4.2, ``icouple``).
+unit rail load at paired rows (beta, omega), on a rigid foundation or coupled to the ground ([TGV] ``icouple``).
 
 The track meets the ground on a strip of width ``2b`` with the displacement
 matched on the centre line ([TGV] ``icouple = 1``, ``chbar``): the ground

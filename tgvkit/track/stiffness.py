@@ -1,5 +1,5 @@
 """The track's structure: its dynamic stiffness per unit length in (beta, omega) and what follows from it alone
-([TGV] section 2.2, Figure 7; [Kouroussis2014] eqs. (7)-(14)).
+([TGV] section 2.2, Figure 7; [Kouroussis2014] eq. 14).
 
 The track is a set of beams along x coupled by vertical springs ([TGV]
 Figure 7): the rail (bending stiffness, mass), the rail pads, the sleepers

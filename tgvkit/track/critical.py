@@ -13,7 +13,6 @@ the track's branches, the ground's modes and the coupled waves side by side.
 
 from __future__ import annotations
 
-import functools
 import math
 import warnings
 
@@ -226,6 +225,26 @@ def critical_speed(track, ground, *, definition="coupled", speeds=None, toleranc
         ``amplification`` (their ratio). ``attrs["definition"]``.
     """
     _check(track, ground)
+    tolerance = _critical_tolerance(definition, tolerance)
+    if definition == "crossing":
+        return _crossing_dataset(track, ground, speeds, tolerance)
+    grid = _sweep_speeds(track, ground, speeds)
+    with _warnings_once():
+        if ground is None and support_loss_factor(track, 1.0) == 0:
+            warnings.warn("critical_speed: an undamped track on a rigid foundation has an unbounded deflection at "
+                          "its critical speed; the peak found is that of the quadrature, not a physical value",
+                          GridWarning, stacklevel=3)
+        best, seen, terms = _deflection_peak(track, ground, grid, tolerance)
+        # the limit c -> 0+ (a hysteretic element at rest, c = 0 exactly, would be elastic: tgvkit.damping)
+        static = float(abs(_deflection(track, ground, np.array([1e-6 * grid[0]]))[0][0]))
+        # the wave that dominates: the largest term beta |Re alpha| of the integral per ln beta
+        beta, alpha = terms[best]
+        beta_peak = _vertex(beta, beta * np.abs(alpha))
+    return _coupled_dataset(track, ground, best, seen, static, beta_peak)
+
+
+def _critical_tolerance(definition, tolerance) -> float:
+    """:func:`critical_speed`'s ``definition`` checked and its ``tolerance``, checked or the definition's default."""
     if definition not in DEFINITIONS:
         raise ValueError(f"definition must be one of {DEFINITIONS}; got {definition!r}")
     if tolerance is None:
@@ -236,75 +255,90 @@ def critical_speed(track, ground, *, definition="coupled", speeds=None, toleranc
         raise TypeError(f"tolerance must be a number; got {tolerance!r}") from None
     if not 1e-8 <= tolerance <= 0.1:
         raise ValueError(f"tolerance must be in [1e-8, 0.1]; got {tolerance!r}")
-    scalar = functools.partial(xr.DataArray)
-    if definition == "crossing":
-        if ground is None:
-            raise ValueError("definition='crossing' needs a ground (a rigid foundation has no surface waves)")
-        if speeds is not None:
-            raise ValueError("speeds is for definition='coupled' (the crossing needs no sweep)")
-        found = crossing(track, ground, tolerance=tolerance * 1e-3)
-        ds = xr.Dataset({
-            "critical_speed": scalar(found["speed"], attrs={"units": "m s-1", "long_name": "critical speed: the "
-                                     "free track's dispersion curve meets the ground's fundamental mode"}),
-            "frequency": scalar(found["frequency"], attrs={"units": "Hz", "long_name": "frequency of the crossing"}),
-            "wavenumber": scalar(found["wavenumber"], attrs={"units": "rad m-1",
-                                                             "long_name": "wavenumber of the crossing"}),
-        })
-        ds.attrs["definition"] = "crossing"
-        return stamp(ds, track=track, ground=ground)
-    if speeds is None:
-        if ground is not None and not isinstance(track, LateralTrack):
-            reference = crossing(track, ground)["speed"]
-            grid = np.linspace(0.7, 1.08, 8) * reference
-            if not np.isfinite(reference):
-                raise ValueError("critical_speed: no crossing of the free track and the ground's fundamental mode "
-                                 "to centre the sweep on; give speeds")
-        else:
-            k_eff, m = _winkler_parameters(track)
-            t = _equivalent(track)
-            # (on a rigid foundation a slab does not move: the rail and the sleepers ride on the pads)
-            mass = m + (getattr(t, "sleeper_mass", 0.0) or 0.0)
-            grid = np.linspace(0.5, 1.5, 21) * winkler_critical_speed(k_eff, t.rail_bending_stiffness, mass)
-    else:
+    return tolerance
+
+
+def _crossing_dataset(track, ground, speeds, tolerance) -> xr.Dataset:
+    """:func:`critical_speed` with ``definition="crossing"``: :func:`crossing` as a Dataset."""
+    if ground is None:
+        raise ValueError("definition='crossing' needs a ground (a rigid foundation has no surface waves)")
+    if speeds is not None:
+        raise ValueError("speeds is for definition='coupled' (the crossing needs no sweep)")
+    found = crossing(track, ground, tolerance=tolerance * 1e-3)
+    scalar = xr.DataArray
+    ds = xr.Dataset({
+        "critical_speed": scalar(found["speed"], attrs={"units": "m s-1", "long_name": "critical speed: the "
+                                 "free track's dispersion curve meets the ground's fundamental mode"}),
+        "frequency": scalar(found["frequency"], attrs={"units": "Hz", "long_name": "frequency of the crossing"}),
+        "wavenumber": scalar(found["wavenumber"], attrs={"units": "rad m-1",
+                                                         "long_name": "wavenumber of the crossing"}),
+    })
+    ds.attrs["definition"] = "crossing"
+    return stamp(ds, track=track, ground=ground)
+
+
+def _sweep_speeds(track, ground, speeds) -> np.ndarray:
+    """The speeds of :func:`critical_speed`'s sweep [m s-1], ascending: ``speeds`` (3 or more distinct, > 0), or
+    by default 8 from 0.7 to 1.08 times the crossing speed on a ground (a lateral track: as on a rigid
+    foundation) and 21 from 0.5 to 1.5 times the Winkler speed of the rail and sleepers on a rigid foundation."""
+    if speeds is not None:
         grid = np.unique(np.asarray(speeds, dtype=float))
         if grid.size < 3 or not np.all(np.isfinite(grid)) or np.any(grid <= 0):
             raise ValueError(f"speeds must hold 3 or more distinct finite speeds > 0 [m/s]; got {speeds!r}")
-    with _warnings_once():
-        if ground is None and support_loss_factor(track, 1.0) == 0:
-            warnings.warn("critical_speed: an undamped track on a rigid foundation has an unbounded deflection at "
-                          "its critical speed; the peak found is that of the quadrature, not a physical value",
-                          GridWarning, stacklevel=3)
-        values = np.abs(_deflection(track, ground, grid)[0])
-        seen = dict(zip(grid.tolist(), values.tolist()))
-        terms = {}
-        i = int(np.argmax(values))
-        if i in (0, grid.size - 1):
-            warnings.warn("critical_speed: the largest deflection is at the end of the speed range "
-                          f"({grid[0]:.4g}-{grid[-1]:.4g} m/s); give speeds that bracket it", GridWarning,
-                          stacklevel=3)
-            best = float(grid[i])
-        else:
-            from scipy.optimize import minimize_scalar
+        return grid
+    if ground is not None and not isinstance(track, LateralTrack):
+        reference = crossing(track, ground)["speed"]
+        grid = np.linspace(0.7, 1.08, 8) * reference
+        if not np.isfinite(reference):
+            raise ValueError("critical_speed: no crossing of the free track and the ground's fundamental mode "
+                             "to centre the sweep on; give speeds")
+        return grid
+    k_eff, m = _winkler_parameters(track)
+    t = _equivalent(track)
+    # (on a rigid foundation a slab does not move: the rail and the sleepers ride on the pads)
+    mass = m + (getattr(t, "sleeper_mass", 0.0) or 0.0)
+    return np.linspace(0.5, 1.5, 21) * winkler_critical_speed(k_eff, t.rail_bending_stiffness, mass)
 
-            def negative(c):
-                value, alpha = _deflection(track, ground, np.array([c]))
-                seen[float(c)] = abs(float(value[0]))
-                terms[float(c)] = alpha[0]
-                return -seen[float(c)]
 
-            # (scipy's bounded search stops within about xatol / 3 of the optimum: ask for 2 tolerances)
-            result = minimize_scalar(negative, bounds=(grid[i - 1], grid[i + 1]), method="bounded",
-                                     options={"xatol": 2 * tolerance * grid[i]})
-            best = float(result.x) if -result.fun >= values[i] else float(grid[i])
-        if best not in terms:
-            terms[best] = _deflection(track, ground, np.array([best]))[1][0]
-        # the limit c -> 0+ (a hysteretic element at rest, c = 0 exactly, would be elastic: tgvkit.damping)
-        static = float(abs(_deflection(track, ground, np.array([1e-6 * grid[0]]))[0][0]))
-        # the wave that dominates: the largest term beta |Re alpha| of the integral per ln beta
-        beta, alpha = terms[best]
-        beta_peak = _vertex(beta, beta * np.abs(alpha))
+def _deflection_peak(track, ground, grid, tolerance):
+    """The speed of the largest rail deflection: the largest of the sweep over ``grid``, refined between its
+    neighbours by a bounded Brent search to ``tolerance`` (relative). Returns ``(best, seen, terms)``: the speed,
+    the deflection at every speed evaluated (``{speed: |w(0)|}``) and the terms of the deflection's integral
+    (:func:`_deflection`) at the speeds of the search and at ``best``."""
+    values = np.abs(_deflection(track, ground, grid)[0])
+    seen = dict(zip(grid.tolist(), values.tolist()))
+    terms = {}
+    i = int(np.argmax(values))
+    if i in (0, grid.size - 1):
+        # (stacklevel: the frame the warning named when critical_speed issued it itself)
+        warnings.warn("critical_speed: the largest deflection is at the end of the speed range "
+                      f"({grid[0]:.4g}-{grid[-1]:.4g} m/s); give speeds that bracket it", GridWarning,
+                      stacklevel=4)
+        best = float(grid[i])
+    else:
+        from scipy.optimize import minimize_scalar
+
+        def negative(c):
+            value, alpha = _deflection(track, ground, np.array([c]))
+            seen[float(c)] = abs(float(value[0]))
+            terms[float(c)] = alpha[0]
+            return -seen[float(c)]
+
+        # (scipy's bounded search stops within about xatol / 3 of the optimum: ask for 2 tolerances)
+        result = minimize_scalar(negative, bounds=(grid[i - 1], grid[i + 1]), method="bounded",
+                                 options={"xatol": 2 * tolerance * grid[i]})
+        best = float(result.x) if -result.fun >= values[i] else float(grid[i])
+    if best not in terms:
+        terms[best] = _deflection(track, ground, np.array([best]))[1][0]
+    return best, seen, terms
+
+
+def _coupled_dataset(track, ground, best, seen, static, beta_peak) -> xr.Dataset:
+    """:func:`critical_speed`'s result for ``definition="coupled"``: the critical speed ``best``, the deflections
+    ``seen`` over the speeds evaluated, the static deflection and the wavenumber of the dominant wave."""
     curve = np.array(sorted(seen.items()))
     peak = seen[best]
+    scalar = xr.DataArray
     ds = xr.Dataset(
         {"critical_speed": scalar(best, attrs={"units": "m s-1", "long_name": "critical speed: the speed of the "
                                                "largest rail deflection under a constant moving load"}),

@@ -46,14 +46,14 @@ import numpy as np
 import scipy.fft
 import xarray as xr
 
-from . import _validate
-from . import constants as C
-from ._kernels import coupling as _kc
-from ._kernels import table as _kt
-from ._labels import coord, stamp
-from .ground import (GridWarning, GroundTable, TableTooLarge, damped, kernel_arrays, phase_velocities, static_constants,
+from .. import _validate
+from .. import constants as C
+from .._kernels import coupling as _kc
+from .._kernels import table as _kt
+from .._labels import coord, stamp
+from ..ground import (GridWarning, GroundTable, TableTooLarge, damped, kernel_arrays, phase_velocities, static_constants,
                      tabulate)
-from .params import Ground
+from ..params import Ground
 
 __all__ = ["STRIP_LOADS", "strip_compliance", "strip_integral", "strip_quadrature", "transfer_quadrature",
            "ground_transfer", "static_transfer", "dynamic_transfer", "dynamic_constants", "coverage", "table_for", "tables_for", "gamma_reach", "line_step",
@@ -608,7 +608,7 @@ def _expansion(ground):
 
 def _shear_wavenumber2(ground, omega):
     """``k_S^2 = omega^2 rho / mu*`` of the top material, its damped shear modulus at omega (complex)."""
-    from .damping import modulus_factor
+    from ..damping import modulus_factor
 
     top = ground.all_layers[0]
     factor = modulus_factor(top.loss_factor, omega, model=ground.damping,
@@ -715,7 +715,7 @@ def strip_compliance(ground: Ground, wavenumber_x, frequency=0.0, *, half_width,
     xarray.DataArray
         Complex, dims (``wavenumber_x``,); [m2 N-1] (rocking: [N-1]).
     """
-    from .ground import wavenumbers
+    from ..ground import wavenumbers
 
     beta = wavenumbers("wavenumber_x", wavenumber_x)
     b = _validate.positive("strip_compliance", "half_width", half_width)

@@ -14,14 +14,14 @@ import math
 import numpy as np
 import xarray as xr
 
-from . import _validate
-from . import constants as C
-from ._kernels import dispersion as _kd
-from ._kernels import ground as _kg
-from ._kernels import table as _kt
-from ._labels import coord, stamp
-from .damping import model_code, modulus_factor
-from .params import Ground, Layer
+from .. import _validate
+from .. import constants as C
+from .._kernels import dispersion as _kd
+from .._kernels import ground as _kg
+from .._kernels import table as _kt
+from .._labels import coord, stamp
+from ..damping import model_code, modulus_factor
+from ..params import Ground, Layer
 
 __all__ = ["Layer", "Ground", "rayleigh_speed", "flexibility", "vertical_compliance", "dispersion", "phase_velocities", "secular", "mode_count",
            "kernel_arrays", "point_load_response", "load_response", "default_grid", "GridWarning",
@@ -30,7 +30,7 @@ __all__ = ["Layer", "Ground", "rayleigh_speed", "flexibility", "vertical_complia
 COMPONENTS = ("x", "y", "z")
 
 
-from .waves import rayleigh_speed
+from ..waves import rayleigh_speed
 
 
 def kernel_arrays(ground: Ground, source_depth: float = 0.0, receiver_depth: float = 0.0) -> dict:
@@ -1356,6 +1356,6 @@ def strip_compliance(*args, **kwargs):
 
     Kept here for existing code: the track-ground coupling lives in :mod:`tgvkit.coupling`.
     """
-    from . import coupling
+    from .. import coupling
 
     return coupling.strip_compliance(*args, **kwargs)

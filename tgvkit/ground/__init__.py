@@ -1,5 +1,48 @@
-"""Layered viscoelastic ground (a package; its modules are being split by sub-model)."""
+"""Layered viscoelastic ground: wave speeds, the exact Rayleigh speed and the wavenumber-domain
+flexibility of layers over a half-space or a rigid base ([TGV] section 2.4), the ground's responses to
+point, rectangular and strip loads, its surface-wave modes and its tables.
 
-from .rectangle_load import *  # noqa: F401,F403
-from .rectangle_load import (COMPONENTS, MAX_HANKEL_NODES, ORIGIN_LEVELS, RIDGE_DECAY,  # noqa: F401
-                             RIDGE_WARNING_WIDTH, SERIAL_DISPERSION, __all__, _rectangle_static_fields, wavenumbers)
+One module per sub-model, each importing only those above it in this list:
+
+- :mod:`tgvkit.ground.layers`: the ground as the kernels take it, the damping helpers (:func:`damped`)
+  and :class:`GridWarning`;
+- :mod:`tgvkit.ground.green`: the flexibility (the Green's functions) and its static limits;
+- :mod:`tgvkit.ground.modes`: the surface-wave modes (:func:`dispersion`, :func:`phase_velocities`);
+- :mod:`tgvkit.ground.tables`: the flexibility tabulated (:func:`tabulate`, the lines of one frequency);
+- :mod:`tgvkit.ground.point_load`: a point load's response by Hankel transform;
+- :mod:`tgvkit.ground.rectangle_load`: a rectangular load's response, moving or not, on a wavenumber grid;
+
+The flexibility comes from the stiffness-matrix method of Kausel and Roesset
+(1981) in the kernels of :mod:`tgvkit._kernels.ground`; see docs/model.md.
+"""
+
+from ..params import Ground, Layer
+from ..waves import rayleigh_speed
+from .green import flexibility, radial, static_constants, vertical_compliance
+from .layers import GridWarning, damped, kernel_arrays
+from .modes import dispersion, mode_count, phase_velocities, secular
+from .point_load import point_load_response
+from .rectangle_load import default_grid, load_response
+from .tables import GroundTable, TableTooLarge, tabulate
+
+# names not in __all__ that code, tests and docs reach here (tg.ground.MAX_HANKEL_NODES, ...)
+from .green import COMPONENTS  # noqa: F401
+from .layers import wavenumbers  # noqa: F401
+from .modes import SERIAL_DISPERSION  # noqa: F401
+from .point_load import MAX_HANKEL_NODES  # noqa: F401
+from .rectangle_load import ORIGIN_LEVELS, RIDGE_DECAY, RIDGE_WARNING_WIDTH  # noqa: F401
+from .rectangle_load import _rectangle_static_fields  # noqa: F401 (tests/test_ground.py checks it)
+
+__all__ = ["Layer", "Ground", "rayleigh_speed", "flexibility", "vertical_compliance", "dispersion", "phase_velocities", "secular", "mode_count",
+           "kernel_arrays", "point_load_response", "load_response", "default_grid", "GridWarning",
+           "strip_compliance", "GroundTable", "tabulate", "static_constants", "TableTooLarge", "damped", "radial"]
+
+
+def strip_compliance(*args, **kwargs):
+    """The centre-line compliance of the ground under a strip load; see :func:`tgvkit.coupling.strip_compliance`.
+
+    Kept here for existing code: the track-ground coupling lives in :mod:`tgvkit.coupling`.
+    """
+    from .. import coupling
+
+    return coupling.strip_compliance(*args, **kwargs)

@@ -233,7 +233,7 @@ def test_power_spectra_in_blocks_of_frequencies(mk3, monkeypatch):
     irr = {"model": "fra", "roughness": "low"}
     builds = []
     tabulate = tg.coupling.tabulate
-    monkeypatch.setattr(tg.coupling.transfer, "tabulate", lambda *a, **k: builds.append(1) or tabulate(*a, **k))
+    monkeypatch.setattr(tg.coupling.tables, "tabulate", lambda *a, **k: builds.append(1) or tabulate(*a, **k))
     for depth in (0.0, 1.5):
         with monkeypatch.context() as m:
             # two frequencies (and their -f) a block: three blocks

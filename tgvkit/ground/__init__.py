@@ -11,6 +11,9 @@ One module per sub-model, each importing only those above it in this list:
 - :mod:`tgvkit.ground.tables`: the flexibility tabulated (:func:`tabulate`, the lines of one frequency);
 - :mod:`tgvkit.ground.point_load`: a point load's response by Hankel transform;
 - :mod:`tgvkit.ground.rectangle_load`: a rectangular load's response, moving or not, on a wavenumber grid;
+- :mod:`tgvkit.ground.quadrature`: the quadrature in gamma of the strip integrals;
+- :mod:`tgvkit.ground.strip`: the compliance under a strip load (:func:`strip_compliance`, also
+  :mod:`tgvkit.coupling`'s).
 
 The flexibility comes from the stiffness-matrix method of Kausel and Roesset
 (1981) in the kernels of :mod:`tgvkit._kernels.ground`; see docs/model.md.
@@ -23,6 +26,7 @@ from .layers import GridWarning, damped, kernel_arrays
 from .modes import dispersion, mode_count, phase_velocities, secular
 from .point_load import point_load_response
 from .rectangle_load import default_grid, load_response
+from .strip import strip_compliance
 from .tables import GroundTable, TableTooLarge, tabulate
 
 # names not in __all__ that code, tests and docs reach here (tg.ground.MAX_HANKEL_NODES, ...)
@@ -36,13 +40,3 @@ from .rectangle_load import _rectangle_static_fields  # noqa: F401 (tests/test_g
 __all__ = ["Layer", "Ground", "rayleigh_speed", "flexibility", "vertical_compliance", "dispersion", "phase_velocities", "secular", "mode_count",
            "kernel_arrays", "point_load_response", "load_response", "default_grid", "GridWarning",
            "strip_compliance", "GroundTable", "tabulate", "static_constants", "TableTooLarge", "damped", "radial"]
-
-
-def strip_compliance(*args, **kwargs):
-    """The centre-line compliance of the ground under a strip load; see :func:`tgvkit.coupling.strip_compliance`.
-
-    Kept here for existing code: the track-ground coupling lives in :mod:`tgvkit.coupling`.
-    """
-    from .. import coupling
-
-    return coupling.strip_compliance(*args, **kwargs)

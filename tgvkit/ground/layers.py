@@ -16,7 +16,7 @@ from .. import constants as C
 from ..damping import model_code, modulus_factor
 from ..params import Ground
 
-__all__ = ["kernel_arrays", "wavenumbers", "damped", "layer_modulus_factor", "GridWarning"]
+__all__ = ["kernel_arrays", "kernel_args", "wavenumbers", "damped", "layer_modulus_factor", "GridWarning"]
 
 
 def kernel_arrays(ground: Ground, source_depth: float = 0.0, receiver_depth: float = 0.0) -> dict:
@@ -67,6 +67,11 @@ def kernel_arrays(ground: Ground, source_depth: float = 0.0, receiver_depth: flo
         "src": index(depths["source_depth"]),
         "rcv": index(depths["receiver_depth"]),
     }
+
+
+def kernel_args(ground, depth=0.0):
+    a = kernel_arrays(ground, 0.0, depth)
+    return (a["h"], a["lam"], a["mu"], a["rho"], a["eta"], a["half_space"], a["damping"], a["omega_ref"]), a["rcv"]
 
 
 def wavenumbers(name, values, *, nonnegative=False):

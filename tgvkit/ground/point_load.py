@@ -212,110 +212,24 @@ def point_load_response(ground: Ground, frequency, distance, *, depth=0.0, sourc
     """
     import warnings
 
-    from scipy.special import j0, j1
-
-    freq = _validate.frequencies("frequency", frequency)
-    depth = _validate.positive("point_load_response", "depth", depth, allow_zero=True)
-    source_depth = _validate.positive("point_load_response", "source_depth", source_depth, allow_zero=True)
-    r = np.atleast_1d(np.asarray(distance, dtype=float))
-    on_plane = depth == source_depth
-    if r.ndim != 1 or r.size == 0 or not np.all(np.isfinite(r)) or np.any(r < 0) or (on_plane and np.any(r == 0)):
-        raise ValueError("distance must be a non-empty 1-D sequence of finite distances > 0 [m] (>= 0 off the "
-                         "load's plane: depth != source_depth)")
+    freq, r, depth, source_depth = _point_load_inputs(frequency, distance, depth, source_depth)
     arrays = kernel_arrays(ground, source_depth, depth)
-    if ground.rigid_base and source_depth >= ground.interface_depths[-1]:
-        raise ValueError(f"point_load_response: source_depth = {source_depth:g} m is on the rigid base (its top is "
-                         f"at {ground.interface_depths[-1]:g} m), which no load there moves; give a smaller "
-                         "source_depth")
-    eta = ground.min_loss_factor
-    if eta <= 0:
-        raise ValueError("point_load_response needs a loss factor > 0 in every layer: the surface-wave poles "
-                         "would lie on the real wavenumber axis")
+    _check_point_load_ground(ground, source_depth)
     plan = _hankel_plan(ground, depth, source_depth)
-    c_min = ground.min_rayleigh_speed
-    c_max = ground.max_shear_wave_speed
-    r_max = float(r.max())
-    r_min = float(r.min())
-    bessel = 2 * np.pi / (8 * r_max) if r_max > 0 else math.inf
     user_step = None if wavenumber_step is None else _validate.positive("point_load_response", "wavenumber_step",
                                                                          wavenumber_step)
     user_end = None if max_wavenumber is None else _validate.positive("point_load_response", "max_wavenumber",
                                                                        max_wavenumber)
-    separation = abs(depth - source_depth)
     w = np.empty((freq.size, r.size), dtype=complex)
     u = np.empty_like(w)
     steps = []
     short = []
     for i, f in enumerate(freq):
         omega = 2 * np.pi * f
-        k_wave = abs(omega) / c_min
-        # the loss at this frequency (a viscous ground's grows with it) sets the poles' widths: the narrowest
-        # is |omega| / c_max wide times eta / 2
-        loss = eta if ground.damping == "hysteretic" else eta * abs(omega) / (2 * np.pi * ground.reference_frequency)
-        fine = min(min(loss, 1.0) * abs(omega) / (4 * c_max), bessel) if omega != 0 else bessel
-        if plan["scale"] > 0:
-            fine = min(fine, 1 / (2 * plan["scale"]))
-        # the end: the remainder of the static field falls like k^-3 (150 / r_min leaves the Bessel tail
-        # negligible), every exponential exp(-k L) by e^-40 at 40 / L
-        tail = []
-        if plan["kind"] is not None:
-            tail.append(150 / r_min if r_min > 0 else math.inf)
-            if separation > 0:
-                tail[-1] = min(tail[-1], 40 / separation)
-        elif separation > 0:
-            tail.append(40 / separation)
-        if math.isfinite(plan["decay"]):
-            tail.append(40 / plan["decay"])
-        k_end = max([16 * k_wave] + tail)
-        if not math.isfinite(k_end):
-            raise ValueError("point_load_response: a receiver at distance 0 needs a receiver depth off the load's "
-                             "plane")
-        if user_step is not None:
-            if user_step > 1.01 * fine:
-                short.append(f"wavenumber_step {user_step:.3g} rad/m is coarser than the {fine:.3g} rad/m this "
-                             f"case needs at {f:g} Hz")
-            fine = user_step
-        if user_end is not None:
-            if user_end < 0.99 * k_end:
-                short.append(f"max_wavenumber {user_end:.3g} rad/m is short of the {k_end:.3g} rad/m this case "
-                             f"needs at {f:g} Hz")
-            k_end = user_end
-        limit = MAX_HANKEL_NODES // 3
-        if user_step is not None:
-            edges = _hankel_panels(0.0, k_end, fine, fine, 0.0, limit)
-        else:
-            edges = _hankel_panels(min(1.3 * k_wave, k_end), k_end, fine, bessel, plan["scale"], limit)
-        if edges is None:
-            raise ValueError(f"point_load_response: the wavenumber grid would need more than {MAX_HANKEL_NODES:g} "
-                             f"points at {f:g} Hz (tgvkit.ground.MAX_HANKEL_NODES; distances {r_min:g} to "
-                             f"{r_max:g} m, depth {depth:g} m, source_depth {source_depth:g} m, up to {k_end:.3g} "
-                             "rad/m): give fewer or nearer distances, or a wavenumber_step and max_wavenumber")
-        half = 0.5 * np.diff(edges)
-        mid = 0.5 * (edges[1:] + edges[:-1])
-        k = (mid[:, None] + half[:, None] * _GAUSS_X[None, :]).ravel()
-        dk = (half[:, None] * _GAUSS_W[None, :]).ravel()
-        steps.append((float((2 * half).min()), float(edges[-1])))
-        res = radial(arrays, k, np.array([omega]))[:, 0]
-        hz, hr = k * res[3], k * res[1]  # k G_zz, k G_rz
-        closed_w = np.zeros(r.size, dtype=complex)
-        closed_u = np.zeros(r.size, dtype=complex)
-        if plan["kind"] is not None:
-            factor = complex(layer_modulus_factor(ground, plan["layer"].loss_factor, omega))
-            kw, kr, cw, cu = _static_point_field(plan["layer"], factor, plan["kind"], depth, source_depth)
-            hz = hz - kw(k)
-            hr = hr - kr(k)
-            closed_w = cw(r).astype(complex)
-            closed_u = cu(r).astype(complex)
-        # the Bessel factors in blocks of nodes (the full matrix of a long grid and many distances is large)
-        acc_w = np.zeros(r.size, dtype=complex)
-        acc_u = np.zeros(r.size, dtype=complex)
-        block = max(1, 2**21 // r.size)
-        for s in range(0, k.size, block):
-            kr_ = k[s:s + block, None] * r[None, :]
-            acc_w += (hz[s:s + block] * dk[s:s + block]) @ j0(kr_)
-            acc_u += (hr[s:s + block] * dk[s:s + block]) @ j1(kr_)
-        w[i] = acc_w / (2 * np.pi) + closed_w
-        u[i] = 1j * acc_u / (2 * np.pi) + closed_u
+        fine, k_end, k_split = _hankel_needs(ground, plan, omega, r, depth, source_depth)
+        edges = _hankel_grid(plan, f, fine, k_end, k_split, r, user_step, user_end, short, depth, source_depth)
+        k, dk = _gauss_nodes(edges, steps)
+        w[i], u[i] = _hankel_sums(ground, arrays, plan, omega, k, dk, r, depth, source_depth)
     if short:
         warnings.warn("point_load_response grid: " + "; ".join(dict.fromkeys(short)), GridWarning, stacklevel=2)
     coords = {"frequency": coord("frequency", freq), "distance": coord("distance", r)}
@@ -328,3 +242,131 @@ def point_load_response(ground: Ground, frequency, distance, *, depth=0.0, sourc
     )
     ds.attrs.update(wavenumber_step=min(st[0] for st in steps), max_wavenumber=max(st[1] for st in steps))
     return stamp(ds, ground=ground, depth=depth, source_depth=source_depth)
+
+
+def _point_load_inputs(frequency, distance, depth, source_depth) -> tuple:
+    """The checked frequencies [Hz], distances [m] and depths [m] of :func:`point_load_response`."""
+    freq = _validate.frequencies("frequency", frequency)
+    depth = _validate.positive("point_load_response", "depth", depth, allow_zero=True)
+    source_depth = _validate.positive("point_load_response", "source_depth", source_depth, allow_zero=True)
+    r = np.atleast_1d(np.asarray(distance, dtype=float))
+    on_plane = depth == source_depth
+    if r.ndim != 1 or r.size == 0 or not np.all(np.isfinite(r)) or np.any(r < 0) or (on_plane and np.any(r == 0)):
+        raise ValueError("distance must be a non-empty 1-D sequence of finite distances > 0 [m] (>= 0 off the "
+                         "load's plane: depth != source_depth)")
+    return freq, r, depth, source_depth
+
+
+def _check_point_load_ground(ground: Ground, source_depth: float) -> None:
+    """Refuse a load on the rigid base and an undamped layer (poles on the real axis) in
+    :func:`point_load_response`."""
+    if ground.rigid_base and source_depth >= ground.interface_depths[-1]:
+        raise ValueError(f"point_load_response: source_depth = {source_depth:g} m is on the rigid base (its top is "
+                         f"at {ground.interface_depths[-1]:g} m), which no load there moves; give a smaller "
+                         "source_depth")
+    if ground.min_loss_factor <= 0:
+        raise ValueError("point_load_response needs a loss factor > 0 in every layer: the surface-wave poles "
+                         "would lie on the real wavenumber axis")
+
+
+def _hankel_needs(ground: Ground, plan: dict, omega: float, r, depth: float, source_depth: float) -> tuple:
+    """The panels' width and the end of the k range [rad m-1] that :func:`point_load_response` needs at omega
+    [rad s-1], and where the surface waves' poles and branch points end: ``(fine, k_end, k_split)``."""
+    eta = ground.min_loss_factor
+    c_max = ground.max_shear_wave_speed
+    r_max = float(r.max())
+    r_min = float(r.min())
+    bessel = 2 * np.pi / (8 * r_max) if r_max > 0 else math.inf
+    separation = abs(depth - source_depth)
+    k_wave = abs(omega) / ground.min_rayleigh_speed
+    # the loss at this frequency (a viscous ground's grows with it) sets the poles' widths: the narrowest
+    # is |omega| / c_max wide times eta / 2
+    loss = eta if ground.damping == "hysteretic" else eta * abs(omega) / (2 * np.pi * ground.reference_frequency)
+    fine = min(min(loss, 1.0) * abs(omega) / (4 * c_max), bessel) if omega != 0 else bessel
+    if plan["scale"] > 0:
+        fine = min(fine, 1 / (2 * plan["scale"]))
+    # the end: the remainder of the static field falls like k^-3 (150 / r_min leaves the Bessel tail
+    # negligible), every exponential exp(-k L) by e^-40 at 40 / L
+    tail = []
+    if plan["kind"] is not None:
+        tail.append(150 / r_min if r_min > 0 else math.inf)
+        if separation > 0:
+            tail[-1] = min(tail[-1], 40 / separation)
+    elif separation > 0:
+        tail.append(40 / separation)
+    if math.isfinite(plan["decay"]):
+        tail.append(40 / plan["decay"])
+    k_end = max([16 * k_wave] + tail)
+    if not math.isfinite(k_end):
+        raise ValueError("point_load_response: a receiver at distance 0 needs a receiver depth off the load's "
+                         "plane")
+    return fine, k_end, 1.3 * k_wave
+
+
+def _hankel_grid(plan: dict, f: float, fine: float, k_end: float, k_split: float, r, user_step, user_end,
+                 short: list, depth: float, source_depth: float) -> np.ndarray:
+    """The panel edges [rad m-1] of :func:`point_load_response` at f [Hz]: those the case needs
+    (:func:`_hankel_needs`), or the user's step and end (noting in ``short`` where they fall short)."""
+    r_max = float(r.max())
+    bessel = 2 * np.pi / (8 * r_max) if r_max > 0 else math.inf
+    if user_step is not None:
+        if user_step > 1.01 * fine:
+            short.append(f"wavenumber_step {user_step:.3g} rad/m is coarser than the {fine:.3g} rad/m this "
+                         f"case needs at {f:g} Hz")
+        fine = user_step
+    if user_end is not None:
+        if user_end < 0.99 * k_end:
+            short.append(f"max_wavenumber {user_end:.3g} rad/m is short of the {k_end:.3g} rad/m this case "
+                         f"needs at {f:g} Hz")
+        k_end = user_end
+    limit = MAX_HANKEL_NODES // 3
+    if user_step is not None:
+        edges = _hankel_panels(0.0, k_end, fine, fine, 0.0, limit)
+    else:
+        edges = _hankel_panels(min(k_split, k_end), k_end, fine, bessel, plan["scale"], limit)
+    if edges is None:
+        raise ValueError(f"point_load_response: the wavenumber grid would need more than {MAX_HANKEL_NODES:g} "
+                         f"points at {f:g} Hz (tgvkit.ground.MAX_HANKEL_NODES; distances {float(r.min()):g} to "
+                         f"{r_max:g} m, depth {depth:g} m, source_depth {source_depth:g} m, up to {k_end:.3g} "
+                         "rad/m): give fewer or nearer distances, or a wavenumber_step and max_wavenumber")
+    return edges
+
+
+def _gauss_nodes(edges: np.ndarray, steps: list) -> tuple:
+    """The Gauss-Legendre nodes k and weights dk [rad m-1] of the panels ``edges``; appends (the narrowest
+    panel, the end) to ``steps``."""
+    half = 0.5 * np.diff(edges)
+    mid = 0.5 * (edges[1:] + edges[:-1])
+    k = (mid[:, None] + half[:, None] * _GAUSS_X[None, :]).ravel()
+    dk = (half[:, None] * _GAUSS_W[None, :]).ravel()
+    steps.append((float((2 * half).min()), float(edges[-1])))
+    return k, dk
+
+
+def _hankel_sums(ground: Ground, arrays: dict, plan: dict, omega: float, k, dk, r, depth: float,
+                 source_depth: float) -> tuple:
+    """``(w, u_r)`` at the distances r [m N-1] at omega [rad s-1]: the Hankel transforms of ``k G_zz`` and
+    ``k G_rz`` on the nodes k (weights dk), with the static field of ``plan`` subtracted from the integrands
+    and added back in closed form."""
+    from scipy.special import j0, j1
+
+    res = radial(arrays, k, np.array([omega]))[:, 0]
+    hz, hr = k * res[3], k * res[1]  # k G_zz, k G_rz
+    closed_w = np.zeros(r.size, dtype=complex)
+    closed_u = np.zeros(r.size, dtype=complex)
+    if plan["kind"] is not None:
+        factor = complex(layer_modulus_factor(ground, plan["layer"].loss_factor, omega))
+        kw, kr, cw, cu = _static_point_field(plan["layer"], factor, plan["kind"], depth, source_depth)
+        hz = hz - kw(k)
+        hr = hr - kr(k)
+        closed_w = cw(r).astype(complex)
+        closed_u = cu(r).astype(complex)
+    # the Bessel factors in blocks of nodes (the full matrix of a long grid and many distances is large)
+    acc_w = np.zeros(r.size, dtype=complex)
+    acc_u = np.zeros(r.size, dtype=complex)
+    block = max(1, 2**21 // r.size)
+    for s in range(0, k.size, block):
+        kr_ = k[s:s + block, None] * r[None, :]
+        acc_w += (hz[s:s + block] * dk[s:s + block]) @ j0(kr_)
+        acc_u += (hr[s:s + block] * dk[s:s + block]) @ j1(kr_)
+    return acc_w / (2 * np.pi) + closed_w, 1j * acc_u / (2 * np.pi) + closed_u

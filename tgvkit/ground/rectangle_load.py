@@ -282,6 +282,34 @@ def load_response(ground: Ground, frequency, *, speed=0.0, half_length=0.0, half
     b = _validate.positive("load_response", "half_width", half_width, allow_zero=True)
     if not isinstance(n, (int, np.integer)) or n < 8 or n % 2:
         raise ValueError(f"n must be an even whole number >= 8; got {n!r}")
+    db, dg, beta, gamma, ends, xs, ys = _load_grid(ground, freq, c, a, b, n, dbeta, dgamma, pad, x, offset)
+    _check_under_point_load(a, b, depth, source_depth, xs, ys)
+    problems = _grid_problems(ground, freq, c, a, b, n, db, dg, xs, ys)
+    surface = float(source_depth) == 0.0 and float(depth) == 0.0
+    # a constant load (0 Hz) over a half-space: G ~ F(theta) / k at the origin, with F sharp across the track's
+    # axis near the Rayleigh speed; the cells around the origin are refined (_origin_levels)
+    refine = None
+    if np.any(freq == 0) and not ground.rigid_base:
+        refine = _origin_levels(ground, c, n)
+        if refine["warning"]:
+            problems.append(refine["warning"])
+        problems += _ridge_problems(ground, c, a, n, db, dg, ys)
+    if problems:
+        warnings.warn("load_response grid: " + "; ".join(problems), GridWarning, stacklevel=2)
+    out = _grid_sums(ground, freq, c, a, b, source_depth, depth, beta, gamma, ends, db, dg, xs, ys, surface, refine)
+    coords = {"frequency": coord("frequency", freq), "x": coord("x", xs), "offset": coord("offset", ys)}
+    names = {"u": "displacement along the track", "v": "displacement across the track",
+             "w": "vertical displacement (down)"}
+    ds = xr.Dataset({key: (("frequency", "x", "offset"), out[i], {"units": "m N-1", "long_name": names[key]})
+                     for i, key in enumerate(("u", "v", "w"))}, coords=coords)
+    ds.attrs.update(dbeta=db, dgamma=dg, n=int(n))
+    return stamp(ds, ground=ground, speed=c, half_length=a, half_width=b, source_depth=float(source_depth),
+                 depth=float(depth))
+
+
+def _load_grid(ground: Ground, freq, c, a, b, n, dbeta, dgamma, pad, x, offset) -> tuple:
+    """The wavenumber grid and the output points of :func:`load_response`: ``(db, dg, beta, gamma, ends, xs,
+    ys)``, the steps [rad m-1], the wavenumbers, the trapezoidal end weights and the points x, offset [m]."""
     if x is not None:
         x = _validate.array("load_response.x", x)
     if offset is not None:
@@ -305,6 +333,12 @@ def load_response(ground: Ground, frequency, *, speed=0.0, half_length=0.0, half
     for name, arr in (("x", xs), ("offset", ys)):
         if arr.ndim != 1 or not np.all(np.isfinite(arr)):
             raise ValueError(f"{name} must be a 1-D sequence of finite distances [m]")
+    return db, dg, beta, gamma, ends, xs, ys
+
+
+def _check_under_point_load(a, b, depth, source_depth, xs, ys) -> None:
+    """Refuse a receiver of :func:`load_response` under a point load on its plane, where the response is
+    infinite."""
     on_plane = (_validate.number("load_response", "depth", depth)
                 == _validate.number("load_response", "source_depth", source_depth))
     if a == 0 and b == 0 and on_plane and np.any(xs == 0) and np.any(ys == 0):
@@ -314,7 +348,12 @@ def load_response(ground: Ground, frequency, *, speed=0.0, half_length=0.0, half
                          f"{float(depth):g} m) lies under the point load (half_length = half_width = 0), where the "
                          "response of a point load is infinite; give x and offset that avoid (0, 0) (the default "
                          "grid includes it), or a half_length or half_width > 0")
-    # grid checks
+
+
+def _grid_problems(ground: Ground, freq, c, a, b, n, db, dg, xs, ys) -> list:
+    """What the grid of :func:`load_response` cannot resolve: poles narrower than the step, surface waves or
+    the load's spectrum beyond the largest wavenumber, a constant load on an elastic ground at or above its
+    Rayleigh speed, output points beyond a quarter of the period."""
     eta = ground.min_loss_factor
     c_r = ground.min_rayleigh_speed
     c_max = ground.max_shear_wave_speed
@@ -338,37 +377,42 @@ def load_response(ground: Ground, frequency, *, speed=0.0, half_length=0.0, half
                         "grid; give the ground a loss factor > 0")
     if np.abs(xs).max() > 2 * np.pi / db / 4 or np.abs(ys).max() > 2 * np.pi / dg / 4:
         problems.append("output points lie beyond a quarter of the period 2 pi / dbeta (aliasing)")
-    surface = float(source_depth) == 0.0 and float(depth) == 0.0
-    # a constant load (0 Hz) over a half-space: G ~ F(theta) / k at the origin, with F sharp across the track's
-    # axis near the Rayleigh speed; the cells around the origin are refined (_origin_levels)
-    refine = None
-    if np.any(freq == 0) and not ground.rigid_base:
-        refine = _origin_levels(ground, c, n)
-        if refine["warning"]:
-            problems.append(refine["warning"])
-        kappa = _ridge_width(ground, c)
-        if c > 0 and a == 0 and kappa < RIDGE_WARNING_WIDTH:
-            # near and above the Rayleigh speed the ridge F(theta) / k runs along the track's axis (beta) to
-            # every k, narrowing across it like kappa |beta|: across the track at offset y it has decayed by
-            # exp(-kappa k |y|), on the axis never (a point load's field is singular there); only a load's length
-            # (sinc(beta a), half_length a) cuts it
-            y_min = float(np.abs(ys).min())
-            k_cut = n // 2 * min(db, dg)
-            if y_min == 0:
-                problems.append(f"a point load at {c:g} m/s, near or above the Rayleigh speed "
-                                f"{ground.min_rayleigh_speed:.6g} m/s (ridge half-width {kappa:.3g}), has a field "
-                                "singular on the track's axis (offset 0), where the sum depends on the largest "
-                                "wavenumber: give half_length > 0 (the ridge is then cut at 4 / half_length), or "
-                                "offsets off the axis")
-            elif k_cut * kappa * y_min < RIDGE_DECAY:
-                problems.append(f"the ridge of a point load at {c:g} m/s, near or above the Rayleigh speed "
-                                f"{ground.min_rayleigh_speed:.6g} m/s, decays at offset {y_min:g} m only beyond "
-                                f"{RIDGE_DECAY / (kappa * y_min):.3g} rad/m, and the sum stops at {k_cut:.3g} rad/m: "
-                                f"give n * dgamma / 2 and n * dbeta / 2 >= {RIDGE_DECAY / (kappa * y_min):.3g} rad/m "
-                                "(a larger n), or half_length > 0")
-    if problems:
-        warnings.warn("load_response grid: " + "; ".join(problems), GridWarning, stacklevel=2)
+    return problems
 
+
+def _ridge_problems(ground: Ground, c, a, n, db, dg, ys) -> list:
+    """What the grid of :func:`load_response` leaves of a constant point load's ridge near or above the
+    Rayleigh speed (:func:`_ridge_width`): its singular field on the track's axis, or too short a sum for
+    its decay at the offsets."""
+    problems = []
+    kappa = _ridge_width(ground, c)
+    if c > 0 and a == 0 and kappa < RIDGE_WARNING_WIDTH:
+        # near and above the Rayleigh speed the ridge F(theta) / k runs along the track's axis (beta) to
+        # every k, narrowing across it like kappa |beta|: across the track at offset y it has decayed by
+        # exp(-kappa k |y|), on the axis never (a point load's field is singular there); only a load's length
+        # (sinc(beta a), half_length a) cuts it
+        y_min = float(np.abs(ys).min())
+        k_cut = n // 2 * min(db, dg)
+        if y_min == 0:
+            problems.append(f"a point load at {c:g} m/s, near or above the Rayleigh speed "
+                            f"{ground.min_rayleigh_speed:.6g} m/s (ridge half-width {kappa:.3g}), has a field "
+                            "singular on the track's axis (offset 0), where the sum depends on the largest "
+                            "wavenumber: give half_length > 0 (the ridge is then cut at 4 / half_length), or "
+                            "offsets off the axis")
+        elif k_cut * kappa * y_min < RIDGE_DECAY:
+            problems.append(f"the ridge of a point load at {c:g} m/s, near or above the Rayleigh speed "
+                            f"{ground.min_rayleigh_speed:.6g} m/s, decays at offset {y_min:g} m only beyond "
+                            f"{RIDGE_DECAY / (kappa * y_min):.3g} rad/m, and the sum stops at {k_cut:.3g} rad/m: "
+                            f"give n * dgamma / 2 and n * dbeta / 2 >= {RIDGE_DECAY / (kappa * y_min):.3g} rad/m "
+                            "(a larger n), or half_length > 0")
+    return problems
+
+
+def _grid_sums(ground: Ground, freq, c, a, b, source_depth, depth, beta, gamma, ends, db, dg, xs, ys, surface,
+               refine) -> np.ndarray:
+    """The sums of :func:`load_response` (3, nf, nx, ny) [m N-1]: the flexibility times the load's spectrum
+    on the grid, transformed to the points, with the static field in closed form on the surface and the
+    cells around k = 0 refined at 0 Hz (``refine``, :func:`_origin_levels`)."""
     flex = flexibility(ground, beta, gamma, freq, source_depth=source_depth, receiver_depth=depth, speed=c)
     g = flex.values[:, 2]  # (component, frequency, beta, gamma) due to pz
     spectrum = (np.sinc(beta * a / np.pi) * ends)[:, None] * (np.sinc(gamma * b / np.pi) * ends)[None, :]
@@ -390,11 +434,4 @@ def load_response(ground: Ground, frequency, *, speed=0.0, half_length=0.0, half
         if f == 0 and refine is not None:
             out[:, nf] += _origin_correction(ground, c, a, b, source_depth, depth, db, dg, xs, ys, a_sub, b_sub,
                                              surface, refine["cells"], refine["levels"])
-    coords = {"frequency": coord("frequency", freq), "x": coord("x", xs), "offset": coord("offset", ys)}
-    names = {"u": "displacement along the track", "v": "displacement across the track",
-             "w": "vertical displacement (down)"}
-    ds = xr.Dataset({key: (("frequency", "x", "offset"), out[i], {"units": "m N-1", "long_name": names[key]})
-                     for i, key in enumerate(("u", "v", "w"))}, coords=coords)
-    ds.attrs.update(dbeta=db, dgamma=dg, n=int(n))
-    return stamp(ds, ground=ground, speed=c, half_length=a, half_width=b, source_depth=float(source_depth),
-                 depth=float(depth))
+    return out

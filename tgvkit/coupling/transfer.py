@@ -162,6 +162,38 @@ def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, 
     computed[rep] = True
     subtract = mode == 0 and float(depth) == 0.0
     args, rcv = kernel_args(ground, depth)
+    static = _subtracted_fields(ground, beta, omega, subtract)
+    method, uniform, gamma_grid = _transfer_method(method, ys, gamma_grid)
+    out = np.zeros((3, beta.size, ys.size), dtype=complex)
+    direct = _summed_rows(ground, beta, omega, ys, b, refinement) & computed
+    k_bottom = np.abs(beta)
+    k_top = np.zeros(beta.size)
+    fft_groups, direct, dy, y0 = _fft_groups(ground, beta, omega, b, ys, depth, subtract, refinement, method, uniform,
+                                             direct, k_bottom, k_top)
+    rows_direct = np.flatnonzero(direct)
+    edges, steps = _direct_segments(ground, beta, omega, b, ys, depth, subtract, refinement, mode, gamma_grid,
+                                    rows_direct, k_bottom, k_top)
+    line = _transfer_lines(ground, depth, omega, k_bottom, k_top)
+    if table is None:
+        _check_transfer_cost(ground, loss_factor, fft_groups, rows_direct, edges, steps, line[0])
+    tab = table_args(table)
+    for rows, mm, nn in fft_groups:
+        _fft_rows(rows, mm, nn, dy, y0, np.rint((ys - y0) / dy).astype(int), beta, omega, mode, b, subtract, *static,
+                  args, rcv, tab, line, out)
+    if rows_direct.size:
+        out[:, rows_direct] = _direct_rows(rows_direct, beta, omega, edges, steps, ys, mode, b, subtract, static,
+                                           args, rcv, tab, line)
+    if subtract:
+        a_top, b_top, c_top, d_top, kappa2 = static
+        add_static(out, beta, np.sqrt(beta**2 + kappa2), ys, b, a_top, b_top, (c_top, d_top), rows=rep)
+    mirror_rows(out, rep, inverse, *signed, odd=(0,))  # (u is odd in beta)
+    return {"u": out[0], "v": out[1], "w": out[2]}
+
+
+def _subtracted_fields(ground: Ground, beta, omega, subtract) -> tuple:
+    """``(a_top, b_top, c_top, d_top, kappa2)`` per row of :func:`ground_transfer`: the constants of the
+    regularised static field and of the dynamic terms it subtracts on the surface (zeros otherwise), and the
+    regularisation ``kappa^2 = (|omega| / c_R)^2``."""
     kappa2 = np.ascontiguousarray((omega / ground.min_rayleigh_speed) ** 2)
     if subtract:
         a_top, b_top = (np.ascontiguousarray(np.broadcast_to(c, beta.shape).astype(complex))
@@ -169,27 +201,44 @@ def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, 
         c_top, d_top = (np.ascontiguousarray(c) for c in dynamic_constants(ground, omega, a_top, kappa2))
     else:
         a_top = b_top = c_top = d_top = np.zeros(beta.size, dtype=complex)
+    return a_top, b_top, c_top, d_top, kappa2
+
+
+def _transfer_method(method, ys, gamma_grid) -> tuple:
+    """The checked ``(method, uniform, gamma_grid)`` of :func:`ground_transfer`: a ``gamma_grid`` imposes the
+    direct sums; ``uniform`` is :func:`_uniform` of the offsets."""
     if method not in ("auto", "direct", "fft"):
         raise ValueError(f"method must be 'auto', 'direct' or 'fft'; got {method!r}")
     uniform = _uniform(ys)
     if method == "fft" and uniform is None:
         raise ValueError(f"method='fft' needs {FFT_MIN_OFFSETS} or more uniformly spaced offsets")
-    out = np.zeros((3, beta.size, ys.size), dtype=complex)
-    # rows evanescent at every offset: the integrand is analytic in |Im gamma| < d = |beta| - 1.3 k_wave and
-    # the strip's transform grows like exp(b |Im gamma|), so the transform at y is of order
-    # exp(-d (|y| - b)); below exp(-30) it is left out (the closed form of the static part still comes in)
-    y_min = max(float(np.abs(ys).min()) - b, 0.0)
-    decay = (np.abs(beta) - C.POLE_MARGIN * np.abs(omega) / ground.min_rayleigh_speed) * y_min / max(refinement, 1.0)
-    direct = (decay < C.EVANESCENT) & computed
     if gamma_grid is not None:
         dg, ng = gamma_grid
         dg = _validate.positive("ground_transfer", "dgamma", dg)
         if isinstance(ng, bool) or not isinstance(ng, (int, np.integer)) or ng < 1:
             raise ValueError(f"n_gamma must be a whole number >= 1; got {ng!r}")
-        method = "direct"
+        method, gamma_grid = "direct", (dg, ng)
+    return method, uniform, gamma_grid
+
+
+def _summed_rows(ground: Ground, beta, omega, ys, b, refinement) -> np.ndarray:
+    """The rows of :func:`ground_transfer` not evanescent at every offset (the others are left to the closed
+    forms)."""
+    # rows evanescent at every offset: the integrand is analytic in |Im gamma| < d = |beta| - 1.3 k_wave and
+    # the strip's transform grows like exp(b |Im gamma|), so the transform at y is of order
+    # exp(-d (|y| - b)); below exp(-30) it is left out (the closed form of the static part still comes in)
+    y_min = max(float(np.abs(ys).min()) - b, 0.0)
+    decay = (np.abs(beta) - C.POLE_MARGIN * np.abs(omega) / ground.min_rayleigh_speed) * y_min / max(refinement, 1.0)
+    return decay < C.EVANESCENT
+
+
+def _fft_groups(ground: Ground, beta, omega, b, ys, depth, subtract, refinement, method, uniform, direct, k_bottom,
+                k_top) -> tuple:
+    """The rows of :func:`ground_transfer` transformed by FFT, grouped by their (m, N) (:func:`_fft_plan`):
+    ``(groups, direct, dy, y0)``, ``direct`` the rows left to the direct sums; sets the smallest and largest k
+    of the FFT rows in ``k_bottom``, ``k_top``."""
     fft_groups = []
-    k_bottom = np.abs(beta)
-    k_top = np.zeros(beta.size)
+    dy = y0 = None
     if method != "direct" and uniform is not None:
         m, n, dy, y0 = _fft_plan(ground, beta, omega, b, ys, depth, subtract, refinement)
         fits = (m * n <= FFT_MAX_POINTS) & direct
@@ -200,54 +249,70 @@ def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, 
             k_bottom[rows] = np.hypot(beta[rows], 0.5 * dgamma)
             k_top[rows] = np.hypot(beta[rows], (mm * nn / 2) * dgamma)
             fft_groups.append((rows, mm, nn))
-    rows_direct = np.flatnonzero(direct)
-    if rows_direct.size:
-        if gamma_grid is None:
-            # (graded towards the poles as the strip integrals are: on an elastic ground, floored at a loss factor
-            # of 1e-3, the uniform pole step took 1e4 points per row at the Rayleigh speed)
-            edges, steps = transfer_quadrature(ground, beta[rows_direct], omega[rows_direct], b, ys, depth=depth,
-                                               subtract=subtract, refinement=refinement, graded=mode != 1)
-        else:
-            edges = np.tile([0.0, ng * dg], (rows_direct.size, 1))
-            steps = np.full((rows_direct.size, 1), dg)
-        k_top[rows_direct] = np.hypot(beta[rows_direct], edges[:, -1])
-        # the first Gauss-Legendre node of the first segment (the smallest k, where beta is the stand-in 1e-4)
-        width = edges[:, 1] - edges[:, 0]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            panel = np.where(width > 0, width / np.ceil(width / (3 * steps[:, 0])), 0.0)
-        k_bottom[rows_direct] = np.hypot(beta[rows_direct], edges[:, 0] + 0.5 * (1 - math.sqrt(0.6)) * panel)
+    return fft_groups, direct, dy, y0
+
+
+def _direct_segments(ground: Ground, beta, omega, b, ys, depth, subtract, refinement, mode, gamma_grid, rows,
+                     k_bottom, k_top) -> tuple:
+    """The gamma segments ``(edges, steps)`` of the rows of :func:`ground_transfer` summed directly
+    (:func:`transfer_quadrature`, or the imposed ``gamma_grid``); sets their smallest and largest k in
+    ``k_bottom``, ``k_top``. ``(None, None)`` without such rows."""
+    if not rows.size:
+        return None, None
+    if gamma_grid is None:
+        # (graded towards the poles as the strip integrals are: on an elastic ground, floored at a loss factor
+        # of 1e-3, the uniform pole step took 1e4 points per row at the Rayleigh speed)
+        edges, steps = transfer_quadrature(ground, beta[rows], omega[rows], b, ys, depth=depth,
+                                           subtract=subtract, refinement=refinement, graded=mode != 1)
+    else:
+        dg, ng = gamma_grid
+        edges = np.tile([0.0, ng * dg], (rows.size, 1))
+        steps = np.full((rows.size, 1), dg)
+    k_top[rows] = np.hypot(beta[rows], edges[:, -1])
+    # the first Gauss-Legendre node of the first segment (the smallest k, where beta is the stand-in 1e-4)
+    width = edges[:, 1] - edges[:, 0]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        panel = np.where(width > 0, width / np.ceil(width / (3 * steps[:, 0])), 0.0)
+    k_bottom[rows] = np.hypot(beta[rows], edges[:, 0] + 0.5 * (1 - math.sqrt(0.6)) * panel)
+    return edges, steps
+
+
+def _transfer_lines(ground: Ground, depth, omega, k_bottom, k_top) -> tuple:
+    """The kernels' line arguments of :func:`ground_transfer` (:func:`tgvkit.ground.tables.line_args`), with
+    the plan's map of rows to lines over every row (-1: none)."""
     # rows of one frequency (the Doppler rows of every excitation at a spectral frequency) share a line of G
     lined = (k_top > 0) & (k_bottom > 0)
     plan = line_plan(ground, omega[lined], k_bottom[lined], k_top[lined])
     _, lines, start, lnk0, step, nodes = line_args(ground, depth, plan)
-    row_line = np.full(beta.size, -1, dtype=np.int64)  # the plan's map, over every row
+    row_line = np.full(omega.size, -1, dtype=np.int64)  # the plan's map, over every row
     row_line[lined] = plan[0]
-    tab = table_args(table)
-    line = (np.ascontiguousarray(row_line), lines, start, lnk0, step, nodes)
-    if table is None:
-        # the FFT rows sample half their grid (gamma > 0) each, unless a line serves them
-        fft_points = float(sum(np.sum(row_line[rows] < 0) * mm * nn / 2 for rows, mm, nn in fft_groups))
-        if rows_direct.size:
-            check_direct_points("ground_transfer", ground, loss_factor, edges, steps, row_line[rows_direct] < 0,
-                                 fft_points)
-        else:
-            check_direct_points("ground_transfer", ground, loss_factor, np.zeros((0, 2)), np.ones((0, 1)),
-                                 np.zeros(0, dtype=bool), fft_points)
-    for rows, mm, nn in fft_groups:
-        _fft_rows(rows, mm, nn, dy, y0, np.rint((ys - y0) / dy).astype(int), beta, omega, mode, b, subtract, a_top,
-                  b_top, c_top, d_top, kappa2, args, rcv, tab, line, out)
+    return np.ascontiguousarray(row_line), lines, start, lnk0, step, nodes
+
+
+def _check_transfer_cost(ground: Ground, loss_factor, fft_groups, rows_direct, edges, steps, row_line) -> None:
+    """Refuse a :func:`ground_transfer` without a table that would evaluate the ground directly at too many
+    points (:func:`tgvkit.ground.quadrature.check_direct_points`)."""
+    # the FFT rows sample half their grid (gamma > 0) each, unless a line serves them
+    fft_points = float(sum(np.sum(row_line[rows] < 0) * mm * nn / 2 for rows, mm, nn in fft_groups))
     if rows_direct.size:
-        rows = rows_direct
-        part = np.empty((3, rows.size, ys.size), dtype=complex)
-        _kc.transfer_rows(np.ascontiguousarray(beta[rows]), np.ascontiguousarray(omega[rows]),
-                          np.ascontiguousarray(edges), np.ascontiguousarray(steps), ys, mode, b, subtract,
-                          a_top[rows], b_top[rows], c_top[rows], d_top[rows], kappa2[rows], *args, rcv, *tab,
-                          np.ascontiguousarray(row_line[rows]), lines, start, lnk0, step, nodes, part)
-        out[:, rows] = part
-    if subtract:
-        add_static(out, beta, np.sqrt(beta**2 + kappa2), ys, b, a_top, b_top, (c_top, d_top), rows=rep)
-    mirror_rows(out, rep, inverse, *signed, odd=(0,))  # (u is odd in beta)
-    return {"u": out[0], "v": out[1], "w": out[2]}
+        check_direct_points("ground_transfer", ground, loss_factor, edges, steps, row_line[rows_direct] < 0,
+                            fft_points)
+    else:
+        check_direct_points("ground_transfer", ground, loss_factor, np.zeros((0, 2)), np.ones((0, 1)),
+                            np.zeros(0, dtype=bool), fft_points)
+
+
+def _direct_rows(rows, beta, omega, edges, steps, ys, mode, b, subtract, static, args, rcv, tab, line) -> np.ndarray:
+    """The transfer (3, rows, offsets) of the ``rows`` of :func:`ground_transfer` summed on their own segments
+    exactly at every offset."""
+    a_top, b_top, c_top, d_top, kappa2 = static
+    row_line, lines, start, lnk0, step, nodes = line
+    part = np.empty((3, rows.size, ys.size), dtype=complex)
+    _kc.transfer_rows(np.ascontiguousarray(beta[rows]), np.ascontiguousarray(omega[rows]),
+                      np.ascontiguousarray(edges), np.ascontiguousarray(steps), ys, mode, b, subtract,
+                      a_top[rows], b_top[rows], c_top[rows], d_top[rows], kappa2[rows], *args, rcv, *tab,
+                      np.ascontiguousarray(row_line[rows]), lines, start, lnk0, step, nodes, part)
+    return part
 
 
 def _fft_rows(rows, m, n, dy, y0, index, beta, omega, mode, b, subtract, a_top, b_top, c_top, d_top, kappa2, args, rcv,

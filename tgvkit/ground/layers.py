@@ -70,6 +70,8 @@ def kernel_arrays(ground: Ground, source_depth: float = 0.0, receiver_depth: flo
 
 
 def kernel_args(ground, depth=0.0):
+    """The ground's positional kernel arguments for loads on the surface and receivers at ``depth`` [m]:
+    ``((h, lam, mu, rho, eta, half_space, damping, omega_ref), rcv)`` of :func:`kernel_arrays`."""
     a = kernel_arrays(ground, 0.0, depth)
     return (a["h"], a["lam"], a["mu"], a["rho"], a["eta"], a["half_space"], a["damping"], a["omega_ref"]), a["rcv"]
 
@@ -109,7 +111,8 @@ def damped(ground: Ground) -> Ground:
 
 
 def layer_modulus_factor(ground: Ground, loss_factor: float, omega):
-    """The complex modulus factor of the ground's damping model at omega [rad s-1] (scalar or array)."""
+    """The complex modulus factor of the ground's damping model at omega [rad s-1] (scalar or array) for a
+    material of loss factor ``loss_factor``."""
     return modulus_factor(loss_factor, omega, model=ground.damping, reference_frequency=ground.reference_frequency)
 
 

@@ -38,6 +38,7 @@ STRIP_LOADS = {"vertical": 0, "lateral": 1, "rocking": 2}
 
 
 def load_code(load):
+    """The kernels' number of a strip load (:data:`STRIP_LOADS`); ValueError for another name."""
     if load not in STRIP_LOADS:
         raise ValueError(f"load must be one of {sorted(STRIP_LOADS)}; got {load!r}")
     return STRIP_LOADS[load]

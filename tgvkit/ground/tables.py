@@ -173,6 +173,8 @@ def table_args(table):
 
 
 def checked_table(table, ground, depth):
+    """``table`` (a :class:`GroundTable` or None) if it was made for ``ground`` at receiver depth ``depth`` [m]
+    (TypeError, ValueError otherwise)."""
     if table is None:
         return None
     if not isinstance(table, GroundTable):

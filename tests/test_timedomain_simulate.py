@@ -559,3 +559,40 @@ def test_seed002_wagon():
     assert bare.primary.damping == 0.0 and bare.vehicle_type == 3
     # laden: 27 t per axle (the body mass of Tab. 1 taken as the car body's)
     assert bare.axle_load == pytest.approx((100000 + 2 * 2070 + 4 * 1500) * GRAVITY / 4)
+
+
+# -- the steps of simulate --------------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("foundation", [True, False])
+@pytest.mark.parametrize("vehicle_type", ALL_TYPES)
+def test_static_start_balances_the_weight(make_vehicle, vehicle_type, foundation):
+    # simulate's static equilibrium on its own (issue 26): the wheels carry the vehicle's weight, the lowest
+    # springs of the supports (the foundation, or the ballast on a rigid base) carry the wheels, and each wheel's
+    # force is Hertz's law of its approach, to Newton's tolerance (1e-10 of the weight per equation)
+    from tgvkit.timedomain import simulation as sim
+
+    vehicle = make_vehicle(vehicle_type)
+    track = seed003_track(foundation=foundation)
+    _, _, kv, gv, trow, _, _ = sim._vehicle_system(vehicle)
+    offsets = vehicle.wheelset_positions - vehicle.wheelset_positions.min()
+    tr, _, _, shift = sim._rail("test", track, float(offsets.max()), 0.0, sim.MARGIN_LENGTH, 4, False)
+    assert shift == (0, 0.0, 0, 0.0)
+    k_hz = tg.contact.hertz_constant(vehicle.wheel_radius)
+    u, q, p, _, _ = sim._start_state(tr, kv, gv, trow, offsets, np.zeros(offsets.size), k_hz,
+                                     vehicle.wheelset_loads / 2.0, "static", 0)
+    weight = vehicle.total_mass * GRAVITY
+    assert 2.0 * p.sum() == pytest.approx(weight, rel=1e-9)  # both rails
+    assert (tr.sup_k * u[tr.force_dof]).sum() == pytest.approx(p.sum(), rel=1e-9)  # one rail
+    approach = trow @ q - np.array([tr.shape_row(x) for x in offsets]) @ u
+    np.testing.assert_allclose(p, k_hz * approach**1.5, rtol=1e-9)
+
+
+@pytest.mark.parametrize("duration, time_step", [(0.3, 1e-4), (1.0, 3e-4), (0.0123, 1e-3), (2.0, 2.0)])
+def test_time_steps_divide_the_run(quarter, duration, time_step):
+    # the step is the one asked for, shortened as little as divides the run into whole steps
+    from tgvkit.timedomain import simulation as sim
+
+    dt, n = sim._time_steps("test", quarter, seed003_track(), TRAM, duration, time_step, None, "hertz", 10**8, 1)
+    assert n * dt == pytest.approx(duration, rel=1e-14)
+    assert dt <= time_step * (1 + 1e-12)
+    assert (n - 1) * time_step < duration

@@ -157,8 +157,6 @@ class _Track:
     """The assembled finite rail: banded M, C, K and the dof maps."""
 
     def __init__(self, track: DiscreteTrack, first: int, last: int, per_bay: int, absorbing_bays: int):
-        self.track = track
-        self.first, self.last, self.per_bay = first, last, per_bay
         bays = last - first
         n_el = bays * per_bay
         self.h = track.sleeper_spacing / per_bay
@@ -166,21 +164,11 @@ class _Track:
         flexible = not math.isinf(track.foundation_stiffness)
         per_support = 2 if flexible else 1
         # dof numbering along the rail: node i -> w, theta, then (at a sleeper) sleeper, (ballast)
-        node_w = np.empty(n_el + 1, dtype=np.int64)
-        sup_s = np.empty(bays + 1, dtype=np.int64)
-        sup_b = np.full(bays + 1, -1, dtype=np.int64)
-        k = 0
-        for i in range(n_el + 1):
-            node_w[i] = k
-            k += 2
-            if i % per_bay == 0:
-                j = i // per_bay
-                sup_s[j] = k
-                k += 1
-                if flexible:
-                    sup_b[j] = k
-                    k += 1
-        self.n = k
+        count = 2 + per_support * (np.arange(n_el + 1, dtype=np.int64) % per_bay == 0)
+        node_w = np.concatenate([[0], np.cumsum(count)[:-1]]).astype(np.int64)
+        sup_s = node_w[::per_bay] + 2
+        sup_b = sup_s + 1 if flexible else np.full(bays + 1, -1, dtype=np.int64)
+        self.n = int(count.sum())
         self.node_w, self.sup_s, self.sup_b = node_w, sup_s, sup_b
         # half-bandwidth: w_i .. theta_i+1 across a support's dofs (3 + 2); a rigid foundation's 4 is stored as
         # 5 with a zero diagonal, for the solve's unrolled sweeps (tgvkit._kernels.timedomain.band_solve)
@@ -204,12 +192,9 @@ class _Track:
                              track.ballast_stiffness, track.ballast_damping, track.ballast_mass,
                              track.foundation_stiffness if flexible else 0.0,
                              track.foundation_damping if flexible else 0.0)
-        if flexible:
-            sup_k = np.full(bays + 1, track.foundation_stiffness)
-            sup_c = np.full(bays + 1, track.foundation_damping)
-        else:
-            sup_k = np.full(bays + 1, track.ballast_stiffness)
-            sup_c = np.full(bays + 1, track.ballast_damping)
+        # the lowest spring and dashpot, whose force goes into the ground
+        sup_k = np.full(bays + 1, track.foundation_stiffness if flexible else track.ballast_stiffness)
+        sup_c = np.full(bays + 1, track.foundation_damping if flexible else track.ballast_damping)
         self.kb, self.mb, self.cb = kb, mb, cb
         coo = self.sparse(cb).tocoo()
         self.ci, self.cj, self.cval = coo.row.astype(np.int64), coo.col.astype(np.int64), coo.data.copy()
@@ -515,6 +500,52 @@ def simulate(vehicle: Vehicle, track: DiscreteTrack, speed: float, *, irregulari
         not converge (0 normally) and the inputs.
     """
     owner = "simulate"
+    speed, per_bay, every, max_steps, margin = _check_options(owner, vehicle, track, speed, contact, start,
+                                                              elements_per_bay, record_every, max_steps, margin)
+    offsets = vehicle.wheelset_positions - vehicle.wheelset_positions.min()  # rear wheelset at x = 0
+    front = float(offsets.max())
+    duration = _duration(owner, speed, front, irregularity, distance, duration)
+    travel = speed * duration
+    px, ph, dx = _profile(irregularity, 0.0, front + travel)
+    dt, n_steps = _time_steps(owner, vehicle, track, speed, duration, time_step, dx, contact, max_steps, every)
+    # the system: the vehicle, the rail (its ends, a moving window) and the contact laws
+    mv, cv, kv, gv, trow, maxwell, curves = _vehicle_system(vehicle)
+    if start == "static":
+        _check_static_support(owner, vehicle, kv, trow)
+    tr, first, last, shift = _rail(owner, track, front, travel, margin, per_bay,
+                                   moving_window and not energy and speed > 0)
+    _warn_coarse_step(owner, vehicle, track, speed, dt, dx, contact)
+    L = track.sleeper_spacing
+    n_sleepers = last - first + 1
+    n_out = n_steps // every
+    nv, nw = len(vehicle.degrees_of_freedom), vehicle.number_of_wheelsets
+    v.memory(owner, f"the recorded time histories ({n_out} records: raise record_every={every})",
+             8.0 * n_out * (2 * nw + 3 * nv + n_sleepers + 8) + 8.0 * tr.n * (4 * nw + 12))
+    k_hz = _contact.hertz_constant(vehicle.wheel_radius, tyre=tyre)
+    static_wheel = vehicle.wheelset_loads / 2.0
+    mode = 0 if contact == "hertz" else 1
+    # the state at t = 0: the static equilibrium, or at rest with the wheels touching
+    heights0 = np.array([_k.profile_at(px, ph, x, 0)[0] for x in offsets])
+    u, q, p, n0, d0 = _start_state(tr, kv, gv, trow, offsets, heights0, k_hz, static_wheel, start, mode)
+    # the time loop
+    chol = _effective_factor(owner, tr, dt)
+    rec = _record_points(owner, record_points, front + travel, L, first, last)
+    e0 = _energy0(tr, u, mv, kv, gv, q, trow, offsets, heights0, k_hz, mode, n0, d0) if energy else 0.0
+    failed, outs = _time_loop(tr, chol, shift, rec, (mv, cv, kv, gv, trow), _dampers(maxwell, curves, nv, dt),
+                              offsets, speed, (k_hz, mode, n0, d0), (px, ph), dt, n_steps, every, (u, q, p),
+                              (n_out, n_sleepers), energy)
+    if failed:
+        warnings.warn(f"{owner}: the Newton iteration of the contact did not converge in {failed} of {n_steps} "
+                      "steps; reduce time_step", GridWarning, stacklevel=2)
+    time = (np.arange(n_out) + 1) * every * dt
+    return _result(vehicle, track, speed, time, outs, rec, (first + np.arange(n_sleepers)) * L, offsets, e0, energy,
+                   dt, failed, contact, start, static_wheel, irregularity, per_bay)
+
+
+# -- the steps of simulate --------------------------------------------------------------------------------------------
+
+def _check_options(owner, vehicle, track, speed, contact, start, elements_per_bay, record_every, max_steps, margin):
+    """The checks that need no model; returns speed, elements_per_bay, record_every, max_steps and margin."""
     _check(owner, vehicle, track)
     speed = v.positive(owner, "speed", speed, allow_zero=True)
     if contact not in ("hertz", "linear"):
@@ -532,31 +563,36 @@ def simulate(vehicle: Vehicle, track: DiscreteTrack, speed: float, *, irregulari
     margin = MARGIN_LENGTH if margin is None else v.positive(owner, "margin", margin)
     if vehicle.number_of_wheelsets < 1:
         raise ValueError(f"{owner}: the vehicle has no wheelset")
-    offsets = vehicle.wheelset_positions - vehicle.wheelset_positions.min()  # rear wheelset at x = 0
-    front = float(offsets.max())
+    return speed, per_bay, every, max_steps, margin
+
+
+def _duration(owner, speed, front, irregularity, distance, duration):
+    """The run's duration [s]: ``distance / speed`` or ``duration``; without either, until the leading wheelset
+    (``front`` [m] ahead of the rear one, which starts at x = 0) reaches the irregularity's end, or 1 s."""
     if distance is not None and duration is not None:
         raise TypeError(f"{owner}: give distance or duration, not both")
     if distance is not None:
         distance = v.positive(owner, "distance", distance)
         if speed == 0:
             raise ValueError(f"{owner}: distance needs speed > 0; give duration for a vehicle at rest")
-        duration = distance / speed
-    elif duration is not None:
-        duration = v.positive(owner, "duration", duration)
-    elif irregularity is not None and speed > 0:
+        return distance / speed
+    if duration is not None:
+        return v.positive(owner, "duration", duration)
+    if irregularity is not None and speed > 0:
         end = float(np.asarray(irregularity["distance"])[-1])
         duration = max(end - front, 0.0) / speed
         if duration <= 0:
             raise ValueError(f"{owner}: the irregularity ends at {end:g} m, before the leading wheelset "
                              f"(at {front:g} m); give distance or duration")
-    else:
-        duration = 1.0
-    travel = speed * duration
-    px, ph, dx = _profile(irregularity, 0.0, front + travel)
-    if time_step is None:
-        dt = default_time_step(vehicle, track, speed, dx=dx, contact=contact)
-    else:
-        dt = v.positive(owner, "time_step", time_step)
+        return duration
+    return 1.0
+
+
+def _time_steps(owner, vehicle, track, speed, duration, time_step, dx, contact, max_steps, every):
+    """The time step [s] and the number of steps: ``time_step`` (default :func:`default_time_step`) shortened to
+    divide ``duration``; a run of more than ``max_steps`` steps, or of fewer than ``record_every``, is refused."""
+    dt = default_time_step(vehicle, track, speed, dx=dx, contact=contact) if time_step is None \
+        else v.positive(owner, "time_step", time_step)
     steps = duration / dt  # inf for a step of a few denormals
     if not steps <= max_steps:
         given = "the default time_step" if time_step is None else f"time_step={dt:g} s"
@@ -571,17 +607,16 @@ def simulate(vehicle: Vehicle, track: DiscreteTrack, speed: float, *, irregulari
         raise ValueError(f"{owner}: record_every={every} is more than the run's {n_steps} steps (duration "
                          f"{duration:g} s at time_step {dt:g} s): nothing would be recorded; give record_every <= "
                          f"{n_steps}, or a longer run")
-    mv, cv, kv, gv, trow, maxwell, curves = _vehicle_system(vehicle)
-    if start == "static":
-        _check_static_support(owner, vehicle, kv, trow)
-    L = track.sleeper_spacing
-    free = int(math.ceil(margin / L - 1e-9))
-    absorbing = max(int(math.ceil(ABSORBING_LENGTH / L - 1e-9)), 4)
-    _check_rail_length(owner, track, (free + absorbing) * L, absorbing * L, margin)
+    return dt, n_steps
+
+
+def _warn_coarse_step(owner, vehicle, track, speed, dt, dx, contact):
+    """Warn (for :func:`simulate`'s caller) of a step that skips samples of the profile or that does not resolve
+    what a smooth rail excites (:func:`_smooth_step`)."""
     if dx is not None and speed * dt > 4 * dx:
         warnings.warn(f"{owner}: at time_step {dt:g} s the wheel moves {speed * dt:g} m per step, more than 4 "
                       f"samples of the irregularity (dx = {dx:g} m); its shorter wavelengths are skipped",
-                      GridWarning, stacklevel=2)
+                      GridWarning, stacklevel=3)
     if speed > 0:
         smooth, f_top = _smooth_step(track, speed)
         default = default_time_step(vehicle, track, speed, dx=dx, contact=contact)
@@ -593,60 +628,80 @@ def simulate(vehicle: Vehicle, track: DiscreteTrack, speed: float, *, irregulari
                 f"(the wheel moves {speed * dt:.3g} m, {track.sleeper_spacing / (speed * dt):.3g} steps per sleeper "
                 f"bay): the contact force is not converged. time_step <= {smooth:.3g} s resolves it "
                 f"({SMOOTH_STEPS_PER_PERIOD} steps per period); the default, {default:.3g} s (default_time_step), "
-                "converges the contact force to 1 %", GridWarning, stacklevel=2)
-    first = -(free + absorbing)  # sleeper k at x = k L; the rear wheelset starts on sleeper 0
+                "converges the contact force to 1 %", GridWarning, stacklevel=3)
+
+
+def _rail(owner, track, front, travel, margin, per_bay, moving):
+    """The assembled :class:`_Track` ``tr``, the run's sleepers ``first .. last`` (sleeper k at x = k L) and the
+    shift of a window moving with the vehicle (``moving``, if shorter than the whole rail; zeros for none).
+    Beyond the wheelsets' path, ``margin`` and :data:`ABSORBING_LENGTH` in whole bays (at least 4 absorbing);
+    a track whose rail they leave too short is refused."""
+    L = track.sleeper_spacing
+    free = int(math.ceil(margin / L - 1e-9))
+    absorbing = max(int(math.ceil(ABSORBING_LENGTH / L - 1e-9)), 4)
+    _check_rail_length(owner, track, (free + absorbing) * L, absorbing * L, margin)
+    first = -(free + absorbing)
     last = int(math.ceil((front + travel) / L)) + free + absorbing
     period = 2 if track.staggered else 1
-    window = moving_window and not energy and speed > 0
+    window = moving
     if window:
         bays = int(math.ceil(front / L)) + 2 * (free + absorbing) + period
         window = bays < last - first  # a window no shorter than the whole run gains nothing
     tr = _Track(track, first, first + bays if window else last, per_bay, absorbing)
-    n_sleepers = last - first + 1
-    n_out = n_steps // every
-    nv = len(vehicle.degrees_of_freedom)
-    nw = vehicle.number_of_wheelsets
-    v.memory(owner, f"the recorded time histories ({n_out} records: raise record_every={every})",
-             8.0 * n_out * (2 * nw + 3 * nv + n_sleepers + 8) + 8.0 * tr.n * (4 * nw + 12))
+    shift = (tr.dofs_per_bay * period, period * L, period, (free + absorbing + period) * L) if window \
+        else (0, 0.0, 0, 0.0)
+    return tr, first, last, shift
 
-    k_hz = _contact.hertz_constant(vehicle.wheel_radius, tyre=tyre)
-    static_wheel = vehicle.wheelset_loads / 2.0
+
+def _start_state(tr, kv, gv, trow, offsets, heights, k_hz, static_wheel, start, mode):
+    """Track and vehicle displacements and wheel forces ``u, q, p`` at t = 0 (Hertz's static equilibrium, or
+    unloaded, the wheels touching) and the force and approach ``n0, d0`` per wheel that ``mode``'s law is about."""
+    nw, nv = trow.shape
     d0 = (static_wheel / k_hz) ** (2.0 / 3.0)
-    mode = 0 if contact == "hertz" else 1
-
-    heights0 = np.array([_k.profile_at(px, ph, x, 0)[0] for x in offsets])
-    u = np.zeros(tr.n)
-    q = np.zeros(nv)
-    p = np.zeros(nw)
+    u, q, p = np.zeros(tr.n), np.zeros(nv), np.zeros(nw)
     if start == "static":
         # the static state of the Hertz law; the linearised law is its tangent there
         laws = [_Law(0, k_hz, static_wheel[j], d0[j]) for j in range(nw)]
-        u, q, p = _static(tr, kv, gv, trow, offsets, heights0, laws)
+        u, q, p = _static(tr, kv, gv, trow, offsets, heights, laws)
     else:
         # wheels touching: the approach is zero at t = 0
-        q = np.linalg.lstsq(trow, -heights0, rcond=None)[0]
-    # the linear law is about the static state found here
+        q = np.linalg.lstsq(trow, -heights, rcond=None)[0]
     n0 = p.copy() if mode == 1 else static_wheel
-    d0_run = (trow @ q - np.array([tr.shape_row(x) for x in offsets]) @ u + heights0) if mode == 1 else d0
+    d0_run = (trow @ q - np.array([tr.shape_row(x) for x in offsets]) @ u + heights) if mode == 1 else d0
+    return u, q, p, n0, d0_run
+
+
+def _effective_factor(owner, tr, dt):
+    """The banded Cholesky factor of the track's effective matrix ``K + (2 / dt) C + (4 / dt^2) M`` (Newmark's)."""
     keff = tr.kb + (2.0 / dt) * tr.cb + (4.0 / dt**2) * tr.mb
     chol = np.zeros((keff.shape[1], keff.shape[0]))
     bad = _k.band_cholesky(keff, chol)
     if bad >= 0:
         raise RuntimeError(f"{owner}: the track's effective matrix is not positive definite (dof {bad})")
+    return chol
+
+
+def _dampers(maxwell, curves, nv, dt):
+    """The kernel's arrays of the Maxwell elements (rows, ``alpha, beta = 1 / k' +- dt / 2 c``) and of the
+    damper curves (rows, the tables padded to the longest, their lengths)."""
     mx_rows = np.array([r for r, _, _ in maxwell]).reshape(len(maxwell), nv)
     mx_alpha = np.array([1.0 / ks + dt / (2.0 * c) for _, ks, c in maxwell])
     mx_beta = np.array([1.0 / ks - dt / (2.0 * c) for _, ks, c in maxwell])
     nt = max([len(c[0]) for _, c in curves], default=2)
     nd_rows = np.array([r for r, _ in curves]).reshape(len(curves), nv)
-    nd_v = np.zeros((len(curves), nt))
-    nd_f = np.zeros((len(curves), nt))
+    nd_v, nd_f = np.zeros((len(curves), nt)), np.zeros((len(curves), nt))
     nd_n = np.array([len(c[0]) for _, c in curves], dtype=np.int64)
     for i, (_, (vel, force)) in enumerate(curves):
         nd_v[i, : len(vel)] = vel
         nd_f[i, : len(vel)] = force
+    return mx_rows, mx_alpha, mx_beta, nd_rows, nd_v, nd_f, nd_n
+
+
+def _record_points(owner, record_points, end, L, first, last):
+    """The rail points to record [m], on the modelled rail (sleepers ``first .. last``); default the sleeper
+    nearest the middle of the wheelsets' path (x = 0 to ``end``) and the mid-span after it."""
     if record_points is None:
-        middle = 0.5 * (front + travel)
-        k_mid = round(middle / L)
+        k_mid = round(0.5 * end / L)
         record_points = [k_mid * L, (k_mid + 0.5) * L]
     rec = v.array(f"{owner}: record_points", record_points)
     if rec.ndim != 1 or rec.size == 0:
@@ -655,39 +710,33 @@ def simulate(vehicle: Vehicle, track: DiscreteTrack, speed: float, *, irregulari
     if np.any(rec < lo) or np.any(rec > hi):
         raise ValueError(f"{owner}: record_points must lie on the modelled rail, x = {lo:g} ... {hi:g} m; got "
                          f"{rec.tolist()}")
-    out_p = np.zeros((n_out, nw))
-    out_q = np.zeros((n_out, nv))
-    out_qd = np.zeros((n_out, nv))
-    out_qdd = np.zeros((n_out, nv))
-    out_rail = np.zeros((n_out, rec.size))
-    out_sleeper = np.zeros((n_out, n_sleepers))
-    out_loss = np.zeros(nw)
-    out_energy = np.zeros((n_out if energy else 0, 4))
-    a = np.zeros(tr.n)
-    vel = np.zeros(tr.n)
-    qd = np.zeros(nv)
-    qdd = np.zeros(nv)
-    fm = np.zeros(len(maxwell))
-    e0 = _energy0(tr, u, mv, kv, gv, q, trow, offsets, heights0, k_hz, mode, n0, d0_run) if energy else 0.0
-    shift = (tr.dofs_per_bay * period, period * L, period, (free + absorbing + period) * L) if window \
-        else (0, 0.0, 0, 0.0)
+    return rec
+
+
+def _time_loop(tr, chol, shift, rec, system, dampers, offsets, speed, law, profile, dt, n_steps, every, state, sizes,
+               energy):
+    """Run :data:`_INTEGRATE` from ``state = (u, q, p)`` at rest (updated in place); returns the number of steps
+    whose Newton iteration did not converge and the records (contact forces, vehicle displacements, velocities,
+    accelerations, rail points, sleeper forces, time out of contact, energies) of ``sizes = (records, sleepers)``."""
+    mv, cv, kv, gv, trow = system
+    k_hz, mode, n0, d0 = law
+    u, q, p = state
+    (n_out, n_sleepers), nv, nw = sizes, q.size, p.size
+    outs = (np.zeros((n_out, nw)), np.zeros((n_out, nv)), np.zeros((n_out, nv)), np.zeros((n_out, nv)),
+            np.zeros((n_out, rec.size)), np.zeros((n_out, n_sleepers)), np.zeros(nw),
+            np.zeros((n_out if energy else 0, 4)))
+    vel, a, qd, qdd = np.zeros(tr.n), np.zeros(tr.n), np.zeros(nv), np.zeros(nv)
+    fm = np.zeros(dampers[1].size)  # the Maxwell elements' forces
     counter = np.zeros(1, dtype=np.int64)
     # (a long run draws a progress bar: the kernel runs in a thread, which it frees of the GIL)
     failed = _progress.run_kernel(_INTEGRATE, (
         chol, tr.mb, tr.kb, tr.ci, tr.cj, tr.cval, tr.node_w, tr.h, tr.x0, *shift,
         tr.force_dof, tr.sup_k, tr.sup_c, 0, rec,
-        mv, cv, kv, gv, np.ascontiguousarray(trow, dtype=float), mx_rows, mx_alpha, mx_beta, nd_rows, nd_v, nd_f,
-        nd_n, offsets.astype(float), speed, k_hz, mode, np.asarray(n0, float), np.asarray(d0_run, float), px, ph,
-        dt, n_steps, every, u, vel, a, q, qd, qdd, p, fm,
-        out_p, out_q, out_qd, out_qdd, out_rail, out_sleeper, out_loss, out_energy, energy, counter),
+        mv, cv, kv, gv, np.ascontiguousarray(trow, dtype=float), *dampers,
+        offsets.astype(float), speed, k_hz, mode, np.asarray(n0, float), np.asarray(d0, float), *profile,
+        dt, n_steps, every, u, vel, a, q, qd, qdd, p, fm, *outs, energy, counter),
         counter, n_steps, desc="time steps", unit="step", serial_below=5000)
-    if failed:
-        warnings.warn(f"{owner}: the Newton iteration of the contact did not converge in {failed} of {n_steps} "
-                      "steps; reduce time_step", GridWarning, stacklevel=2)
-    time = (np.arange(n_out) + 1) * every * dt
-    return _result(vehicle, track, speed, time, out_p, out_loss, out_q, out_qd, out_qdd, out_rail, rec,
-                   out_sleeper, (first + np.arange(n_sleepers)) * L, offsets, out_energy, e0, energy, dt, failed,
-                   contact, start, static_wheel, irregularity, per_bay)
+    return failed, outs
 
 
 def _energy0(tr, u, mv, kv, gv, q, trow, offsets, heights, k_hz, mode, n0, d0):
@@ -703,9 +752,10 @@ def _energy0(tr, u, mv, kv, gv, q, trow, offsets, heights, k_hz, mode, n0, d0):
     return float(epot + econ)
 
 
-def _result(vehicle, track, speed, time, out_p, out_loss, out_q, out_qd, out_qdd, out_rail, rec, out_sleeper,
-            sleeper_x, offsets, out_energy, e0, energy, dt, failed, contact, start, static_wheel, irregularity,
-            per_bay):
+def _result(vehicle, track, speed, time, outs, rec, sleeper_x, offsets, e0, energy, dt, failed, contact, start,
+            static_wheel, irregularity, per_bay):
+    """The Dataset of a run from the kernel's records ``outs`` (:func:`_time_loop`)."""
+    out_p, out_q, out_qd, out_qdd, out_rail, out_sleeper, out_loss, out_energy = outs
     nw = vehicle.number_of_wheelsets
     wheelset = coord("wheelset", np.arange(1, nw + 1))
     dof = xr.Variable(("dof",), np.array(vehicle.degrees_of_freedom), attrs={"long_name": "degree of freedom"})
@@ -736,14 +786,11 @@ def _result(vehicle, track, speed, time, out_p, out_loss, out_q, out_qd, out_qdd
                 "sleeper_position": pos},
     )
     if energy:
-        e = out_energy
-        ds["energy_kinetic"] = (("time",), e[:, 0], {"units": "J", "long_name": "kinetic energy"})
-        ds["energy_potential"] = (("time",), e[:, 1], {"units": "J", "long_name": "strain, contact and gravity "
-                                                                                   "potential energy"})
-        ds["energy_dissipated"] = (("time",), e[:, 2], {"units": "J", "long_name": "energy dissipated by the "
-                                                                                   "dashpots since t = 0"})
-        ds["drive_work"] = (("time",), e[:, 3], {"units": "J", "long_name": "work of the drive that keeps the "
-                                                                            "speed, since t = 0"})
+        for i, (name, what) in enumerate((("energy_kinetic", "kinetic energy"),
+                                          ("energy_potential", "strain, contact and gravity potential energy"),
+                                          ("energy_dissipated", "energy dissipated by the dashpots since t = 0"),
+                                          ("drive_work", "work of the drive that keeps the speed, since t = 0"))):
+            ds[name] = (("time",), out_energy[:, i], {"units": "J", "long_name": what})
         ds.attrs["initial_energy"] = e0
     ds.attrs.update(static_wheelset_load=(2.0 * static_wheel[order]).tolist(), time_step=dt,
                     newton_failures=int(failed))

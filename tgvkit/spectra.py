@@ -372,29 +372,13 @@ def power_spectra(train, track, ground, speed, frequency, offset, *, irregularit
 
     train = as_train(train)
     c = _validate.positive("power_spectra", "speed", speed)
-    f = _validate.frequencies("frequency", frequency, allow_zero=False)
-    if np.any(f <= 0):
-        raise ValueError("frequency must be > 0 [Hz] for one-sided power spectra")
-    fe = excitation_set() if excitation_frequency is None else _validate.frequencies(
-        "excitation_frequency", excitation_frequency, allow_zero=False)
-    if np.any(fe <= 0):
-        raise ValueError("excitation_frequency must be > 0 [Hz] (the quasi-static part is always included)")
-    fe = np.sort(fe)
-    if np.any(np.diff(fe) == 0):
-        # each excitation frequency stands for the band of wavenumbers up to its neighbours: a repeated one
-        # would get a zero width and its dynamic part would vanish without a word
-        raise ValueError("power_spectra.excitation_frequency must not repeat a value; got "
-                         f"{np.unique(fe[1:][np.diff(fe) == 0])[:4].tolist()} more than once")
+    f, fe = _power_frequencies(frequency, excitation_frequency)
     if not isinstance(irregularity, dict) or "model" not in irregularity:
         raise TypeError("irregularity must be a dict {'model': ..., **parameters} of tgvkit.irregularity.psd")
     params = dict(irregularity)
     model = params.pop("model")
     beta_e = 2 * np.pi * fe / c
-    # the width of each excitation wavenumber: midpoints between neighbours
-    edges = np.concatenate([[max(beta_e[0] - 0.5 * (beta_e[1] - beta_e[0]), 0.0) if fe.size > 1 else 0.0],
-                            0.5 * (beta_e[1:] + beta_e[:-1]),
-                            [beta_e[-1] + 0.5 * (beta_e[-1] - beta_e[-2]) if fe.size > 1 else 2 * beta_e[-1]]])
-    dbeta = np.diff(edges)
+    dbeta = _wavenumber_widths(beta_e)
     s_r = wavenumber_psd(model, beta_e, **params).values
     fe0 = np.concatenate([[0.0], fe])
     both = np.concatenate([f, -f])
@@ -422,8 +406,53 @@ def power_spectra(train, track, ground, speed, frequency, offset, *, irregularit
         blocks = ((slice(i, i + per), displacement_spectra(
             train, track, ground, c, fe0, np.concatenate([f[i:i + per], -f[i:i + per]]), ys, x=x, depth=depth,
             amplitude=1.0, table=table, method=method, forces=forces)) for i in range(0, f.size, per))
-    weights = 0.5 * s_r * dbeta
-    out = {name: [np.empty(f.shape if name == "rail" else (f.size, ys.size)) for _ in range(2)]
+    out = _energy_spectra(blocks, 0.5 * s_r * dbeta, f.size, ys.size, progress)
+    if pass_by_time is None:
+        if train.length == 0:
+            raise ValueError("power_spectra: a single wheelset has no span; give pass_by_time [s]")
+        t_pass = train.length / c
+    else:
+        t_pass = _validate.positive("power_spectra", "pass_by_time", pass_by_time)
+    ds = _power_dataset(out, f, ys, t_pass)
+    ds = stamp(ds, train=train, track=track, ground=ground if ground is not None else "rigid", speed=c,
+               irregularity=irregularity)
+    return coupling.note_floor(ds, ground)
+
+
+def _power_frequencies(frequency, excitation_frequency):
+    """The spectral frequencies (> 0) and the excitation frequencies (> 0, sorted, distinct) of
+    :func:`power_spectra`."""
+    f = _validate.frequencies("frequency", frequency, allow_zero=False)
+    if np.any(f <= 0):
+        raise ValueError("frequency must be > 0 [Hz] for one-sided power spectra")
+    fe = excitation_set() if excitation_frequency is None else _validate.frequencies(
+        "excitation_frequency", excitation_frequency, allow_zero=False)
+    if np.any(fe <= 0):
+        raise ValueError("excitation_frequency must be > 0 [Hz] (the quasi-static part is always included)")
+    fe = np.sort(fe)
+    if np.any(np.diff(fe) == 0):
+        # each excitation frequency stands for the band of wavenumbers up to its neighbours: a repeated one
+        # would get a zero width and its dynamic part would vanish without a word
+        raise ValueError("power_spectra.excitation_frequency must not repeat a value; got "
+                         f"{np.unique(fe[1:][np.diff(fe) == 0])[:4].tolist()} more than once")
+    return f, fe
+
+
+def _wavenumber_widths(beta):
+    """The width ``Delta beta_k`` that each of the increasing excitation wavenumbers ``beta`` stands for in
+    [TGV] eq. (11): from midway to its neighbour below to midway to its neighbour above, the first and the last
+    reaching as far out as in (the first not below 0); a single one stands for [0, 2 beta]."""
+    edges = np.concatenate([[max(beta[0] - 0.5 * (beta[1] - beta[0]), 0.0) if beta.size > 1 else 0.0],
+                            0.5 * (beta[1:] + beta[:-1]),
+                            [beta[-1] + 0.5 * (beta[-1] - beta[-2]) if beta.size > 1 else 2 * beta[-1]]])
+    return np.diff(edges)
+
+
+def _energy_spectra(blocks, weights, n_f, n_y, progress):
+    """The quasi-static and dynamic parts of [TGV] eq. (11), one-sided (``2 P(f)``), per output (``rail``
+    (n_f,), ``u``, ``v``, ``w`` (n_f, n_y)), summed from the unit spectra ``blocks`` of ``(frequencies,
+    displacement_spectra at [f, -f])`` with the weights ``S_r(beta_k) Delta beta_k / 2`` of the excitations."""
+    out = {name: [np.empty((n_f,) if name == "rail" else (n_f, n_y)) for _ in range(2)]
            for name in ("rail", "u", "v", "w")}
     with progress:
         for part, spec in blocks:
@@ -434,13 +463,14 @@ def power_spectra(train, track, ground, speed, frequency, offset, *, irregularit
                 out[name][0][part] = 2 * np.abs(s[0, :n]) ** 2
                 out[name][1][part] = 2 * np.sum((np.abs(s[1:, :n]) ** 2 + np.abs(s[1:, n:]) ** 2) * w, axis=0)
             progress.update(1)
+    return out
+
+
+def _power_dataset(out, f, ys, t_pass):
+    """The Dataset of :func:`power_spectra` from the parts of :func:`_energy_spectra`: per output the energy
+    spectra of displacement, velocity and acceleration (eqs. 11-13), their parts and the velocity PSD over the
+    pass-by time ``t_pass`` [s]."""
     w2 = (2 * np.pi * f) ** 2
-    if pass_by_time is None:
-        if train.length == 0:
-            raise ValueError("power_spectra: a single wheelset has no span; give pass_by_time [s]")
-        t_pass = train.length / c
-    else:
-        t_pass = _validate.positive("power_spectra", "pass_by_time", pass_by_time)
     data = {}
     for name, (quasi, dyn) in out.items():
         dims = ("frequency",) if quasi.ndim == 1 else ("frequency", "offset")
@@ -461,9 +491,7 @@ def power_spectra(train, track, ground, speed, frequency, offset, *, irregularit
                                                                        f"{what}: velocity PSD over the pass-by"})
     ds = xr.Dataset(data, coords={"frequency": coord("frequency", f), "offset": coord("offset", ys)})
     ds.attrs["pass_by_time"] = t_pass
-    ds = stamp(ds, train=train, track=track, ground=ground if ground is not None else "rigid", speed=c,
-               irregularity=irregularity)
-    return coupling.note_floor(ds, ground)
+    return ds
 
 
 def third_octave_bands(low=1.0, high=100.0) -> tuple:

@@ -42,6 +42,7 @@ from collections import namedtuple
 import numpy as np
 
 from .._numba import njit, prange
+from .linalg import solve
 
 Workspace = namedtuple("Workspace", "psv sh work cinv y x c2 t2 xs cs ys prop sprop thin zc")
 
@@ -100,42 +101,6 @@ def vertical(k, omega, s2):
     kk = k / m
     ww = omega / m
     return m * vertical_wavenumber(kk * kk - ww * ww * s2, omega)
-
-
-@njit
-def _solve(a, b, n, m):
-    """Solve a x = b in place (b <- x) for an n x n complex a and n x m b; partial pivoting."""
-    for col in range(n):
-        piv = col
-        best = abs(a[col, col])
-        for r in range(col + 1, n):
-            if abs(a[r, col]) > best:
-                best = abs(a[r, col])
-                piv = r
-        if piv != col:
-            for c in range(n):
-                t = a[col, c]
-                a[col, c] = a[piv, c]
-                a[piv, c] = t
-            for c in range(m):
-                t = b[col, c]
-                b[col, c] = b[piv, c]
-                b[piv, c] = t
-        inv = 1.0 / a[col, col]
-        for r in range(col + 1, n):
-            f = a[r, col] * inv
-            if f != 0:
-                for c in range(col, n):
-                    a[r, c] -= f * a[col, c]
-                for c in range(m):
-                    b[r, c] -= f * b[col, c]
-    for col in range(n - 1, -1, -1):
-        inv = 1.0 / a[col, col]
-        for c in range(m):
-            s = b[col, c]
-            for j in range(col + 1, n):
-                s -= a[col, j] * b[j, c]
-            b[col, c] = s * inv
 
 
 @njit
@@ -256,7 +221,8 @@ def _psv_exact(k, omega, lam, mu, rho, h, out, dmat, smat, at, faces):
         for j in range(n):
             at[i, j] = dmat[j, i]
             out[i, j] = smat[j, i]
-    _solve(at, out, n, n)
+    if not solve(at, out, n, n):
+        raise ZeroDivisionError("the layer's wave basis is singular")
     for i in range(n):
         for j in range(i + 1, n):
             t = out[i, j]

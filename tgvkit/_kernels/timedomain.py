@@ -13,6 +13,7 @@ import math
 import numpy as np
 
 from .._numba import njit
+from .linalg import solve
 
 
 @njit
@@ -175,47 +176,6 @@ def band_matvec(band, x, out, add):
             a = band[d, i]
             out[i + d] += a * x[i]
             out[i] += a * x[i + d]
-
-
-@njit
-def dense_solve(a, b, x, piv):
-    """``x = a^-1 b`` by Gaussian elimination with partial pivoting, in place in ``a`` (small systems: the
-    Newton step of the vehicle and the contacts, without LAPACK's call and allocation). Returns False for a
-    singular matrix."""
-    n = b.size
-    for i in range(n):
-        x[i] = b[i]
-        piv[i] = i
-    for k in range(n):
-        m = k
-        big = abs(a[k, k])
-        for i in range(k + 1, n):
-            if abs(a[i, k]) > big:
-                big = abs(a[i, k])
-                m = i
-        if big == 0.0:
-            return False
-        if m != k:
-            for j in range(n):
-                t = a[k, j]
-                a[k, j] = a[m, j]
-                a[m, j] = t
-            t = x[k]
-            x[k] = x[m]
-            x[m] = t
-        inv = 1.0 / a[k, k]
-        for i in range(k + 1, n):
-            f = a[i, k] * inv
-            if f != 0.0:
-                for j in range(k + 1, n):
-                    a[i, j] -= f * a[k, j]
-                x[i] -= f * x[k]
-    for i in range(n - 1, -1, -1):
-        s = x[i]
-        for j in range(i + 1, n):
-            s -= a[i, j] * x[j]
-        x[i] = s / a[i, i]
-    return True
 
 
 @njit
@@ -388,8 +348,7 @@ def integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_dofs, 
     m_tot = nv + nw
     jac = np.zeros((m_tot, m_tot))
     res = np.zeros(m_tot)
-    delta = np.zeros(m_tot)
-    piv = np.zeros(m_tot, dtype=np.int64)
+    delta = np.zeros((m_tot, 1))
     q_new = np.empty(nv)
     qd_new = np.empty(nv)
     qdd_new = np.empty(nv)
@@ -530,17 +489,17 @@ def integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_dofs, 
                     jac[nv + j, nv + k] = kd * flex[j, k]
                 jac[nv + j, nv + j] += 1.0
             for i in range(m_tot):
-                res[i] = -res[i]
-            if not dense_solve(jac, res, delta, piv):
+                delta[i, 0] = -res[i]
+            if not solve(jac, delta, m_tot, 1):
                 break
             big_q = 0.0
             for i in range(nv):
-                q_new[i] += delta[i]
-                big_q = max(big_q, abs(delta[i]))
+                q_new[i] += delta[i, 0]
+                big_q = max(big_q, abs(delta[i, 0]))
             big_p = 0.0
             for j in range(nw):
-                p_new[j] += delta[nv + j]
-                big_p = max(big_p, abs(delta[nv + j]))
+                p_new[j] += delta[nv + j, 0]
+                big_p = max(big_p, abs(delta[nv + j, 0]))
             if big_p <= 1e-10 * scale and big_q <= 1e-13:
                 converged = True
                 break

@@ -314,6 +314,13 @@ def integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_dofs, 
 
     ``counter[0]`` is the last step done (read by the caller's progress bar, :func:`tgvkit._progress.run_kernel`).
 
+    It stays one long function on purpose, where splitting it would cost speed: its phases (free response,
+    contact points, Newton, new state, energy, record) share some thirty scratch arrays allocated once before
+    the loop, and each makes one pass over its memory per step with the state in registers (the update of
+    u, v and a is one fused loop over the rail's dofs). As kernels of their own they would pass those arrays
+    on every call of every step, Numba inlining only what LLVM finds small, and the fused loops would
+    become several passes over the state.
+
     Returns the number of steps whose Newton iteration did not converge.
     """
     n = u.size

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 from .params import BallastedTrack, Ground, LateralTrack, Layer, TorsionalTrack
 
 __all__ = ["track", "ground", "seed000_track", "seed000_ground", "seed003_ground", "seed004_ground", "lateral_track",
@@ -9,20 +11,22 @@ __all__ = ["track", "ground", "seed000_track", "seed000_ground", "seed003_ground
            "traincritspeed_half_space"]
 
 
+#: the track of [TGV] Table 6 (both rails, per unit length; Table 8 gives b = 1.35 m), which
+#: :func:`seed000_track`, :func:`lateral_track` and :func:`torsional_track` share
+_TABLE6 = {"rail_mass": 120.0, "rail_bending_stiffness": 1.26e7, "rail_loss_factor": 0.01, "pad_stiffness": 3.5e8,
+           "pad_loss_factor": 0.15, "sleeper_mass": 490.0, "ballast_mass": 1200.0, "ballast_stiffness": 3.15e8,
+           "ballast_loss_factor": 1.0, "half_width": 1.35}
+
+
+def _table6(cls, **values):
+    """A track of class ``cls`` with the values of :data:`_TABLE6` for the fields it has and ``values``."""
+    names = {field.name for field in dataclasses.fields(cls)}
+    return cls(**{name: value for name, value in _TABLE6.items() if name in names}, **values)
+
+
 def seed000_track() -> BallastedTrack:
     """The ballasted track of the TGV Mk3 example ([TGV] Table 6; Table 8 gives b = 1.35 m)."""
-    return BallastedTrack(
-        rail_mass=120.0,
-        rail_bending_stiffness=1.26e7,
-        rail_loss_factor=0.01,
-        pad_stiffness=3.5e8,
-        pad_loss_factor=0.15,
-        sleeper_mass=490.0,
-        ballast_mass=1200.0,
-        ballast_stiffness=3.15e8,
-        ballast_loss_factor=1.0,
-        half_width=1.35,
-    )
+    return _table6(BallastedTrack)
 
 
 def seed000_ground() -> Ground:
@@ -42,18 +46,8 @@ def lateral_track() -> LateralTrack:
     fastening stiffness of 1e8 N/m per metre and a ballast shear stiffness of
     5e7 N/m per metre (about a sixth of its vertical stiffness).
     """
-    return LateralTrack(
-        rail_mass=120.0,
-        rail_lateral_bending_stiffness=2 * 210e9 * 5.13e-6,
-        rail_loss_factor=0.01,
-        pad_lateral_stiffness=1.0e8,
-        pad_loss_factor=0.15,
-        sleeper_mass=490.0,
-        ballast_mass=1200.0,
-        ballast_lateral_stiffness=5.0e7,
-        ballast_loss_factor=1.0,
-        half_width=1.35,
-    )
+    return _table6(LateralTrack, rail_lateral_bending_stiffness=2 * 210e9 * 5.13e-6, pad_lateral_stiffness=1.0e8,
+                   ballast_lateral_stiffness=5.0e7)
 
 
 def torsional_track() -> TorsionalTrack:
@@ -62,19 +56,8 @@ def torsional_track() -> TorsionalTrack:
     Rails at ``e = 0.75 m`` (1.435 m gauge plus the railhead), sleepers 2.6 m
     long with the Table 6 mass per metre, as uniform bars: ``I = m_s L^2 / 12``.
     """
-    return TorsionalTrack(
-        rail_mass=120.0,
-        rail_bending_stiffness=1.26e7,
-        rail_loss_factor=0.01,
-        pad_stiffness=3.5e8,
-        pad_loss_factor=0.15,
-        rail_half_gauge=0.75,
-        sleeper_rotational_inertia=490.0 * 2.6**2 / 12,
-        ballast_mass=1200.0,
-        ballast_stiffness=3.15e8,
-        ballast_loss_factor=1.0,
-        half_width=1.35,
-    )
+    return _table6(TorsionalTrack, rail_half_gauge=0.75,
+                   sleeper_rotational_inertia=_TABLE6["sleeper_mass"] * 2.6**2 / 12)
 
 
 def winkler_track(stiffness, bending_stiffness, mass, *, loss_factor=0.0, half_width=1.35) -> BallastedTrack:
@@ -85,6 +68,8 @@ def winkler_track(stiffness, bending_stiffness, mass, *, loss_factor=0.0, half_w
     1e8 N/m2); use it with ``ground=None``.
     """
     return BallastedTrack(mass, bending_stiffness, 0.0, stiffness, loss_factor, 0.0, 0.0, 1e20, 0.0, half_width)
+
+
 def traincritspeed_track() -> BallastedTrack:
     """The ballasted track of the README of Deltares' TrainCritSpeed (after Mezher et al. 2016).
 

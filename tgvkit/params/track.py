@@ -28,6 +28,14 @@ def _check_fields(obj, spec):
         object.__setattr__(obj, name, value)
 
 
+class _Checked:
+    """Base of the track classes: a frozen dataclass whose class attribute ``_spec`` names its checks,
+    applied on creation by :func:`_check_fields`."""
+
+    def __post_init__(self):
+        _check_fields(self, self._spec)
+
+
 #: Checks of the rail and pad fields that every track type has.
 _RAIL_SPEC = {
         "rail_mass": "positive",
@@ -49,7 +57,7 @@ _BALLAST_SPEC = {
 
 
 @dataclass(frozen=True)
-class BallastedTrack:
+class BallastedTrack(_Checked):
     """Ballasted track: rail, pads, sleepers and ballast as beams on springs ([TGV] ``irail = 3``).
 
     All values per unit length of track (both rails together), [TGV] Table 6.
@@ -106,12 +114,9 @@ class BallastedTrack:
 
     _spec = {**_RAIL_SPEC, "sleeper_mass": "nonnegative", **_BALLAST_SPEC, **_DASHPOT_SPEC}
 
-    def __post_init__(self):
-        _check_fields(self, self._spec)
-
 
 @dataclass(frozen=True)
-class LateralTrack:
+class LateralTrack(_Checked):
     """Lateral dynamics of a ballasted track ([TGV] ``irail = 2``).
 
     The rails bend laterally on the pads' lateral stiffness; the sleepers
@@ -164,26 +169,14 @@ class LateralTrack:
     pad_damping: float = 0.0
     ballast_damping: float = 0.0
 
-    _spec = {
-        "rail_mass": "positive",
-        "rail_lateral_bending_stiffness": "positive",
-        "rail_loss_factor": "nonnegative",
-        "pad_lateral_stiffness": "positive",
-        "pad_loss_factor": "nonnegative",
-        "sleeper_mass": "nonnegative",
-        "ballast_mass": "nonnegative",
-        "ballast_lateral_stiffness": "positive",
-        "ballast_loss_factor": "nonnegative",
-        "half_width": "positive",
-        **_DASHPOT_SPEC,
-    }
-
-    def __post_init__(self):
-        _check_fields(self, self._spec)
+    # the checks of BallastedTrack, on the lateral stiffnesses
+    _spec = {{"rail_bending_stiffness": "rail_lateral_bending_stiffness", "pad_stiffness": "pad_lateral_stiffness",
+              "ballast_stiffness": "ballast_lateral_stiffness"}.get(name, name): kind
+             for name, kind in BallastedTrack._spec.items()}
 
 
 @dataclass(frozen=True)
-class TorsionalTrack:
+class TorsionalTrack(_Checked):
     """Torsional dynamics of a ballasted track: sleeper rocking about the track axis ([TGV] ``irail = 10``).
 
     The two rails, at ``y = +-e`` (``rail_half_gauge``), move vertically in
@@ -235,12 +228,9 @@ class TorsionalTrack:
     _spec = {**_RAIL_SPEC, "rail_half_gauge": "positive", "sleeper_rotational_inertia": "nonnegative", **_BALLAST_SPEC,
              **_DASHPOT_SPEC}
 
-    def __post_init__(self):
-        _check_fields(self, self._spec)
-
 
 @dataclass(frozen=True)
-class SlabTrack:
+class SlabTrack(_Checked):
     """Slab track: rail and pads on a slab beam with bending stiffness ([TGV] ``irail = 5``).
 
     Parameters
@@ -283,9 +273,6 @@ class SlabTrack:
         "pad_damping": "nonnegative",
     }
 
-    def __post_init__(self):
-        _check_fields(self, self._spec)
-
 
 @dataclass(frozen=True)
 class EmbankmentTrack(BallastedTrack):
@@ -326,7 +313,7 @@ class EmbankmentTrack(BallastedTrack):
     }
 
     def __post_init__(self):
-        _check_fields(self, self._spec)
+        super().__post_init__()
         if self.embankment_top_half_width > self.half_width:
             raise ValueError(
                 "EmbankmentTrack.embankment_top_half_width must not exceed half_width (the lower side); "

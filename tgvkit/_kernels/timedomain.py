@@ -237,6 +237,18 @@ def contact_law(d, mode, kh, n0, d0):
     return kh * d * r, 1.5 * kh * r
 
 
+@njit
+def maxwell_forces(rows, alpha, beta, q, q_new, f, f_new):
+    """The forces ``f_new`` of the Maxwell elements (a dashpot c with a series spring k', [TGV] eq. 2) after a
+    step from ``q`` to ``q_new``, by the trapezoidal rule: ``alpha f_new = rows (q_new - q) + beta f`` with
+    ``alpha, beta = 1 / k' +- dt / 2 c``."""
+    for m in range(alpha.size):
+        de = 0.0
+        for i in range(q.size):
+            de += rows[m, i] * (q_new[i] - q[i])
+        f_new[m] = (de + f[m] * beta[m]) / alpha[m]
+
+
 #: entries of a column of K_eff^-1 below this fraction of its largest are left out of the updates: the inertia
 #: term 4 M / dt^2 makes the columns decay by orders of magnitude per node, so they are this small a few
 #: elements from the wheel, far below the round-off of the entries that matter
@@ -466,11 +478,8 @@ def integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_dofs, 
                     jac[i, k] = jvv[i, k]
                 for j in range(nw):
                     jac[i, nv + j] = 2.0 * trow[j, i]
+            maxwell_forces(mx_rows, mx_alpha, mx_beta, q, q_new, fm, fm_new)
             for m in range(nm):
-                de = 0.0
-                for i in range(nv):
-                    de += mx_rows[m, i] * (q_new[i] - q[i])
-                fm_new[m] = (de + fm[m] * mx_beta[m]) / mx_alpha[m]
                 for i in range(nv):
                     res[i] += mx_rows[m, i] * fm_new[m]
             for dd in range(ndp):
@@ -516,11 +525,7 @@ def integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_dofs, 
         for i in range(nv):
             qd_new[i] = a1 * (q_new[i] - q[i]) - qd[i]
             qdd_new[i] = a0 * (q_new[i] - q[i]) - a2 * qd[i] - qdd[i]
-        for m in range(nm):
-            de = 0.0
-            for i in range(nv):
-                de += mx_rows[m, i] * (q_new[i] - q[i])
-            fm_new[m] = (de + fm[m] * mx_beta[m]) / mx_alpha[m]
+        maxwell_forces(mx_rows, mx_alpha, mx_beta, q, q_new, fm, fm_new)
         # u_n+1 = y + sum_j P_j N_j K_eff^-1 (in y, over the rows where the columns are not negligible)
         for j in range(nw):
             if p_new[j] != 0.0:

@@ -13,6 +13,7 @@ import math
 import numpy as np
 
 from .._numba import njit
+from .linalg import solve
 
 
 @njit
@@ -178,47 +179,6 @@ def band_matvec(band, x, out, add):
 
 
 @njit
-def dense_solve(a, b, x, piv):
-    """``x = a^-1 b`` by Gaussian elimination with partial pivoting, in place in ``a`` (small systems: the
-    Newton step of the vehicle and the contacts, without LAPACK's call and allocation). Returns False for a
-    singular matrix."""
-    n = b.size
-    for i in range(n):
-        x[i] = b[i]
-        piv[i] = i
-    for k in range(n):
-        m = k
-        big = abs(a[k, k])
-        for i in range(k + 1, n):
-            if abs(a[i, k]) > big:
-                big = abs(a[i, k])
-                m = i
-        if big == 0.0:
-            return False
-        if m != k:
-            for j in range(n):
-                t = a[k, j]
-                a[k, j] = a[m, j]
-                a[m, j] = t
-            t = x[k]
-            x[k] = x[m]
-            x[m] = t
-        inv = 1.0 / a[k, k]
-        for i in range(k + 1, n):
-            f = a[i, k] * inv
-            if f != 0.0:
-                for j in range(k + 1, n):
-                    a[i, j] -= f * a[k, j]
-                x[i] -= f * x[k]
-    for i in range(n - 1, -1, -1):
-        s = x[i]
-        for j in range(i + 1, n):
-            s -= a[i, j] * x[j]
-        x[i] = s / a[i, i]
-    return True
-
-
-@njit
 def hermite(xi, h, shape, slope):
     """Cubic Hermite shape functions of a beam element of length h at ``xi`` in [0, 1], for the dofs
     (w_i, theta_i, w_i+1, theta_i+1) with ``theta = dw/dx``; ``slope`` gets their x-derivatives."""
@@ -275,6 +235,18 @@ def contact_law(d, mode, kh, n0, d0):
         return 0.0, 0.0
     r = math.sqrt(d)
     return kh * d * r, 1.5 * kh * r
+
+
+@njit
+def maxwell_forces(rows, alpha, beta, q, q_new, f, f_new):
+    """The forces ``f_new`` of the Maxwell elements (a dashpot c with a series spring k', [TGV] eq. 2) after a
+    step from ``q`` to ``q_new``, by the trapezoidal rule: ``alpha f_new = rows (q_new - q) + beta f`` with
+    ``alpha, beta = 1 / k' +- dt / 2 c``."""
+    for m in range(alpha.size):
+        de = 0.0
+        for i in range(q.size):
+            de += rows[m, i] * (q_new[i] - q[i])
+        f_new[m] = (de + f[m] * beta[m]) / alpha[m]
 
 
 #: entries of a column of K_eff^-1 below this fraction of its largest are left out of the updates: the inertia
@@ -354,6 +326,13 @@ def integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_dofs, 
 
     ``counter[0]`` is the last step done (read by the caller's progress bar, :func:`tgvkit._progress.run_kernel`).
 
+    It stays one long function on purpose, where splitting it would cost speed: its phases (free response,
+    contact points, Newton, new state, energy, record) share some thirty scratch arrays allocated once before
+    the loop, and each makes one pass over its memory per step with the state in registers (the update of
+    u, v and a is one fused loop over the rail's dofs). As kernels of their own they would pass those arrays
+    on every call of every step, Numba inlining only what LLVM finds small, and the fused loops would
+    become several passes over the state.
+
     Returns the number of steps whose Newton iteration did not converge.
     """
     n = u.size
@@ -388,8 +367,7 @@ def integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_dofs, 
     m_tot = nv + nw
     jac = np.zeros((m_tot, m_tot))
     res = np.zeros(m_tot)
-    delta = np.zeros(m_tot)
-    piv = np.zeros(m_tot, dtype=np.int64)
+    delta = np.zeros((m_tot, 1))
     q_new = np.empty(nv)
     qd_new = np.empty(nv)
     qdd_new = np.empty(nv)
@@ -500,11 +478,8 @@ def integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_dofs, 
                     jac[i, k] = jvv[i, k]
                 for j in range(nw):
                     jac[i, nv + j] = 2.0 * trow[j, i]
+            maxwell_forces(mx_rows, mx_alpha, mx_beta, q, q_new, fm, fm_new)
             for m in range(nm):
-                de = 0.0
-                for i in range(nv):
-                    de += mx_rows[m, i] * (q_new[i] - q[i])
-                fm_new[m] = (de + fm[m] * mx_beta[m]) / mx_alpha[m]
                 for i in range(nv):
                     res[i] += mx_rows[m, i] * fm_new[m]
             for dd in range(ndp):
@@ -530,17 +505,17 @@ def integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_dofs, 
                     jac[nv + j, nv + k] = kd * flex[j, k]
                 jac[nv + j, nv + j] += 1.0
             for i in range(m_tot):
-                res[i] = -res[i]
-            if not dense_solve(jac, res, delta, piv):
+                delta[i, 0] = -res[i]
+            if not solve(jac, delta, m_tot, 1):
                 break
             big_q = 0.0
             for i in range(nv):
-                q_new[i] += delta[i]
-                big_q = max(big_q, abs(delta[i]))
+                q_new[i] += delta[i, 0]
+                big_q = max(big_q, abs(delta[i, 0]))
             big_p = 0.0
             for j in range(nw):
-                p_new[j] += delta[nv + j]
-                big_p = max(big_p, abs(delta[nv + j]))
+                p_new[j] += delta[nv + j, 0]
+                big_p = max(big_p, abs(delta[nv + j, 0]))
             if big_p <= 1e-10 * scale and big_q <= 1e-13:
                 converged = True
                 break
@@ -550,11 +525,7 @@ def integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_dofs, 
         for i in range(nv):
             qd_new[i] = a1 * (q_new[i] - q[i]) - qd[i]
             qdd_new[i] = a0 * (q_new[i] - q[i]) - a2 * qd[i] - qdd[i]
-        for m in range(nm):
-            de = 0.0
-            for i in range(nv):
-                de += mx_rows[m, i] * (q_new[i] - q[i])
-            fm_new[m] = (de + fm[m] * mx_beta[m]) / mx_alpha[m]
+        maxwell_forces(mx_rows, mx_alpha, mx_beta, q, q_new, fm, fm_new)
         # u_n+1 = y + sum_j P_j N_j K_eff^-1 (in y, over the rows where the columns are not negligible)
         for j in range(nw):
             if p_new[j] != 0.0:

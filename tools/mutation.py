@@ -38,16 +38,22 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 
-# module -> (its file, the tests that exercise it); the tests are those of the module's own sub-model and of
-# the modules built on it that check its numbers, without the ``slow`` ones (as ``pytest -m "not slow"``)
-MODULES = {
-    "ground": ("tgvkit/ground.py", ["tests/test_ground.py", "tests/test_elastic_costs.py"]),
-    "kernels.ground": ("tgvkit/_kernels/ground.py", ["tests/test_ground.py", "tests/test_elastic_costs.py"]),
+# sub-model -> the tests that exercise it: those of its own sub-model and of the modules built on it that check
+# its numbers, without the ``slow`` ones (as ``pytest -m "not slow"``); a package (tgvkit/ground/, ...) is
+# mutated file by file, each file under the name ``<package>.<file>``
+_GROUND = ["tests/test_ground.py", "tests/test_coupling.py", "tests/test_elastic_costs.py"]
+_TRACK = ["tests/test_track.py", "tests/test_critical_speed.py"]
+_TIMEDOMAIN = ["tests/test_timedomain_simulate.py", "tests/test_timedomain_track.py",
+               "tests/test_timedomain_properties.py"]
+SUBMODELS = {
+    "ground": ("tgvkit/ground", _GROUND),
+    "kernels.ground": ("tgvkit/_kernels/ground.py", _GROUND),
+    "kernels.linalg": ("tgvkit/_kernels/linalg.py", ["tests/test_kernels_linalg.py", *_GROUND]),
     "kernels.dispersion": ("tgvkit/_kernels/dispersion.py", ["tests/test_dispersion.py", "tests/test_ground.py"]),
-    "coupling": ("tgvkit/coupling.py", ["tests/test_coupling.py", "tests/test_elastic_costs.py"]),
+    "coupling": ("tgvkit/coupling", ["tests/test_coupling.py", "tests/test_elastic_costs.py"]),
     "kernels.coupling": ("tgvkit/_kernels/coupling.py", ["tests/test_coupling.py", "tests/test_elastic_costs.py"]),
-    "kernels.table": ("tgvkit/_kernels/table.py", ["tests/test_track.py", "tests/test_coupling.py"]),
-    "track": ("tgvkit/track.py", ["tests/test_track.py", "tests/test_critical_speed.py"]),
+    "kernels.table": ("tgvkit/_kernels/table.py", ["tests/test_track.py"]),
+    "track": ("tgvkit/track", _TRACK),
     "interaction": ("tgvkit/interaction.py", ["tests/test_interaction.py", "tests/test_defects.py"]),
     "spectra": ("tgvkit/spectra.py", ["tests/test_spectra.py"]),
     "freefield": ("tgvkit/freefield.py", ["tests/test_freefield.py", "tests/test_freefield_properties.py"]),
@@ -57,19 +63,40 @@ MODULES = {
                                "tests/test_timedomain_properties.py"]),
     "timedomain.track": ("tgvkit/timedomain/track.py",
                          ["tests/test_timedomain_track.py", "tests/test_timedomain_simulate.py"]),
-    "kernels.timedomain": ("tgvkit/_kernels/timedomain.py",
-                           ["tests/test_timedomain_simulate.py", "tests/test_timedomain_track.py",
-                            "tests/test_timedomain_properties.py"]),
+    "kernels.timedomain": ("tgvkit/_kernels/timedomain.py", _TIMEDOMAIN),
 }
 
+
+def _files(submodels: dict) -> dict[str, tuple[str, list[str]]]:
+    """``module -> (its file, its tests)``: a package's files each under ``<package>.<file>``."""
+    out = {}
+    for name, (path, tests) in submodels.items():
+        if path.endswith(".py"):
+            out[name] = (path, tests)
+        else:
+            for file in sorted((ROOT / path).glob("*.py")):
+                if file.name != "__init__.py":
+                    out[f"{name}.{file.stem}"] = (f"{path}/{file.name}", tests)
+    return out
+
+
+MODULES = _files(SUBMODELS)
+
 # the survivors of a first pass meet these too on --rerun (the validity probes, the robustness cases and the
-# properties check every module; too slow to run on every mutant)
+# properties check every module; too slow to run on every mutant); keyed by sub-model (a package's files share it)
 WIDER_TESTS = ["tests/test_validity_doc.py", "tests/test_robustness.py", "tests/test_properties.py"]
 WIDER_FOR = {"track": ["tests/test_trackgrid.py"], "coupling": ["tests/test_track.py", "tests/test_trackgrid.py"],
+             "ground": ["tests/test_track.py"],
              "kernels.coupling": ["tests/test_track.py"], "kernels.table": ["tests/test_ground.py"],
              "spectra": ["tests/test_study.py"],
              "interaction": ["tests/test_vehicle.py", "tests/test_timedomain_simulate.py"],
              "freefield": ["tests/test_timedomain_simulate.py"]}
+
+
+def _submodel(name: str) -> str:
+    """The sub-model a module belongs to: ``track.loads`` -> ``track``; ``kernels.ground`` stays itself."""
+    return name if name in SUBMODELS else name.rpartition(".")[0]
+
 
 # swaps that on float code only raise (TypeError) or are not plausible slips; RemoveDecorator takes the Numba
 # decorator off a kernel, which gives the same numbers in pure Python (an equivalent mutant by construction)
@@ -154,7 +181,7 @@ def run_module(name: str, out: Path, size: int | None, seed: int, rerun: bool = 
     unexplained survivors of the session in ``out``, on the current tests."""
     source, tests = MODULES[name]
     if rerun:
-        tests = tests + [t for t in WIDER_FOR.get(name, []) + WIDER_TESTS if t not in tests]
+        tests = tests + [t for t in WIDER_FOR.get(_submodel(name), []) + WIDER_TESTS if t not in tests]
     session = out / f"{name}.sqlite"
     if not rerun:
         session.unlink(missing_ok=True)
@@ -286,7 +313,7 @@ def report(names: list[str], out: Path, rows: list[dict] | None = None) -> None:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("modules", nargs="*", help=f"modules to mutate (default all): {', '.join(MODULES)}")
+    parser.add_argument("modules", nargs="*", help=f"modules to mutate (default all; a package stands for its files): {', '.join(MODULES)}")
     parser.add_argument("-n", "--sample", type=int, default=40, help="mutants per module (random, fixed seed)")
     parser.add_argument("--all", action="store_true", help="every mutant, not a sample")
     parser.add_argument("--seed", type=int, default=2026)
@@ -296,7 +323,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--rerun", action="store_true",
                         help="run the unexplained survivors of an earlier run again, on the tests as they are now")
     args = parser.parse_args(argv)
-    names = args.modules or list(MODULES)
+    # a package's name (ground, coupling, track) stands for each of its files
+    names = [m for n in (args.modules or list(MODULES))
+             for m in ([n] if n in MODULES else [k for k in MODULES if _submodel(k) == n] or [n])]
     unknown = [n for n in names if n not in MODULES]
     if unknown:
         parser.error(f"unknown module(s) {unknown}; choose from {list(MODULES)}")

@@ -1,53 +1,10 @@
-"""Free-field vibration from stationary loads with time histories: the sleeper forces of the time-domain
-model ([Kouroussis2012] and [Kouroussis2010]) propagated through the layered ground of :mod:`tgvkit.ground`.
+"""The free field's response to stationary vertical loads with time histories (:func:`ground_velocity`) and
+the extent of its record (:func:`record_extent`): the loads and receivers read and checked, the force
+rate superposed through the ground's transfer functions (:mod:`tgvkit.freefield.transfer_functions`)
+and brought back to time by FFT, the record run on until the response has decayed.
 
-The second step of the decoupled approach of [Kouroussis2012] and [Kouroussis2010]: each support
-is a stationary vertical point load on the ground's surface (at the track's
-centre line, or split between the rail seats, ``source_offsets``), whose
-response at a receiver is the ground's point-load transfer function
-(:func:`transfer`). The responses are superposed in frequency and brought
-back to time by FFT, on a record padded so that nothing wraps around.
-
-The loads of the forces' first instant are taken as applied long before (a
-vehicle that has come from afar: their static response is in the
-displacement, none in the velocity), and those of the last instant as held
-for ever after (no further excitation). What is transformed is the force
-*rate* (the backward differences of the samples), which is compactly
-supported; times the displacement transfer function and the discrete
-integration factor ``1 / (1 - exp(-i omega dt))`` it gives the velocity,
-whose support is the forces' record plus the waves' travel and decay. The
-output runs on past the forces' record until the response at the furthest
-receiver has decayed (:func:`record_extent`): the arrival of the slowest wave
-from the furthest source that moves, plus a decay time from the ground's
-damping and layering. A record that cannot be made that long (the work
-limit :data:`MAX_EVALUATIONS`, the memory limit) is cut short with a
-:class:`RecordWarning` that gives the share of the energy it misses.
-
-The transfer functions (the ground model of [TGV], docs/model.md) are
-Hankel transforms of the axisymmetric surface compliances ``G_zz(k)`` and
-``G_rz(k)`` (:func:`tgvkit.ground.radial`):
-
-.. math::
-
-    w(r) = \\frac{1}{2\\pi} \\int_0^\\infty G_{zz} J_0(k r) k\\, dk, \\qquad
-    u_r(r) = \\frac{i}{2\\pi} \\int_0^\\infty G_{rz} J_1(k r) k\\, dk,
-
-with the static (Boussinesq) part of the top material, ``A / k`` and
-``B / k``, subtracted and added back in closed form as in
-:func:`tgvkit.ground.point_load_response`. Unlike there, the integrals are
-evaluated by a Filon-type rule: the smooth factor (``(G_zz - A/k) k``, and
-``(G_rz - B/k) k^2`` against ``J_1(k r) / k``) is linear between the nodes of
-one wavenumber grid for every frequency and distance, and the Bessel factor is
-integrated exactly (``int J_0 = Ji_0``, ``int k J_0(kr) dk = k J_1(kr) / r``,
-``int J_1(x) / x dx = Ji_0(x) - J_1(x)``, ``int J_1(kr) dk = -J_0(kr) / r``,
-with ``Ji_0(x) = int_0^x J_0``). The grid need only follow the compliance
-(geometric steps of ``eta / 64`` through the surface-wave poles), not the
-Bessel oscillation at the largest distance, so one grid and one set of Bessel
-weights serve all frequencies and distances.
-
-Conventions (docs/model.md, Conventions): SI units, ``exp(+i omega t)``, loads and
-vertical displacement positive downward; ``u`` along the track (x), ``v``
-across it (y), ``w`` vertical.
+Conventions (docs/model.md, Conventions): SI units, ``exp(+i omega t)``, loads and vertical displacement
+positive downward; ``u`` along the track (x), ``v`` across it (y), ``w`` vertical.
 """
 
 from __future__ import annotations
@@ -59,28 +16,21 @@ import warnings
 
 import numpy as np
 import scipy.fft
-import scipy.special
 import xarray as xr
 
-from . import _progress
-from . import _validate as v
-from . import ground as _ground
-from ._labels import stamp
-from .ground import GridWarning
-from .params import Ground
+from .. import _validate as v
+from .. import ground as _ground
+from .._labels import stamp
+from ..params import Ground
+from . import transfer_functions as _tf
+from .transfer_functions import Transfer, _check_ground, _plan, _points, _quiet_floor, _refuse_work
 
-__all__ = ["Transfer", "transfer", "ground_velocity", "record_extent", "RecordWarning", "MAX_FREQUENCY",
-           "STEPS_PER_POLE", "OVERSAMPLING", "DECAY_MIN", "DECAY_BAND", "DECAY_RING", "DECAY_ATTENUATION", "RECORD_TOLERANCE", "LOSS_FACTOR_FLOOR",
-           "MAX_EVALUATIONS"]
+__all__ = ["ground_velocity", "record_extent", "RecordWarning", "OVERSAMPLING", "DECAY_MIN", "DECAY_BAND", "DECAY_RING",
+           "DECAY_ATTENUATION", "RECORD_TOLERANCE"]
 
-#: default upper frequency of the propagation [Hz]: the band of ground-borne vibration (KB weighting, PPV) and
-#: of [Kouroussis2012]'s finite element soil
-MAX_FREQUENCY = 150.0
-#: wavenumber nodes per relative width eta of a surface-wave pole (geometric steps of eta / 64 through them).
-#: The rule is second order: against :func:`tgvkit.ground.point_load_response` on refined grids, at 2-120 Hz and
-#: 2-15 m, 16, 32 and 64 give 0.4 %, 0.1 % and 0.03 % on [Kouroussis2012]'s half-space (eta 0.05) and 7 %, 1.9 % and
-#: 0.5 % on the layered ground of [TGV] (eta 0.1, whose layer makes the compliance vary faster than its poles)
-STEPS_PER_POLE = 64
+# (the transfer functions' settings, MAX_FREQUENCY, LOSS_FACTOR_FLOOR and MAX_EVALUATIONS, and the function
+# transfer are read from their module at the call, _tf.NAME: tg.freefield.NAME = ... sets them there)
+
 #: default output sampling of :func:`ground_velocity`, in multiples of max_frequency. PPV is the largest sample,
 #: which misses the peak of a component at f by up to ``1 - cos(pi f / sampling)``; on the README's tram run
 #: (the plate defect, the soil of [Kouroussis2012], 2-30 m) 16 keeps PPV and KB_F,max within 0.3 % of the values at 4 times
@@ -111,275 +61,15 @@ DECAY_ATTENUATION = 2.5
 #: a share of the velocity's energy (all components, at any receiver) after the output's end above this gives
 #: a RecordWarning: the response has not decayed by the end
 RECORD_TOLERANCE = 1e-3
-#: loss factors below this are evaluated at it (with a GridWarning): the wavenumber grid's steps through the
-#: surface-wave poles stop shrinking at eta = 1e-3 (eta / 64 relative), which resolves poles down to a loss
-#: factor of about 5e-5 (a half-space at 20 Hz, 5 m: 1e-4 and 5e-5 agree within 1e-4 with the lightly damped
-#: limit; 2e-5 is 2 % off and 1e-5 8 %). The damping this adds attenuates a wave by exp(-pi f eta r / c):
-#: 3 % at 150 Hz over 100 m at 156 m/s
-LOSS_FACTOR_FLOOR = 1e-4
-#: the most ground-kernel evaluations (frequencies x wavenumber nodes x (layers + 1)) a set of transfer
-#: functions may take before it is refused (or, in ground_velocity, its record cut short with a RecordWarning):
-#: 1e8 is about 3 minutes on 2 cores (1.5-2 us per evaluation and layer measured)
-MAX_EVALUATIONS = 1e8
 #: sources whose force varies by less than this share of the largest variation do not lengthen the record
 #: (their waves carry less than 1e-12 of the energy)
 _STILL = 1e-6
-#: frequencies of a chunk of the transfer functions: at most this many kernel evaluations (21 MB of kernel
-#: results, under glibc's 32 MiB threshold for a mapping of its own), one step of the progress bar
-_CHUNK_EVALUATIONS = 2**18
-#: the integrands of this many bytes (per component) go into one product with the Bessel weights: a product of
-#: a few rows reads the whole weight matrix for each (151 frequencies in chunks of 26 took 3 times as long as
-#: in one block, 200 sleepers x 8 receivers)
-_BLOCK_BYTES = 64 * 2**20
 
 
 class RecordWarning(UserWarning):
     """The output does not hold the whole response: the forces' record is sampled below the band, or the
     response has not decayed by the output's end (the record was cut short at a limit, or ``decay`` asked for
     less than the ground needs)."""
-
-
-def _grid(ground: Ground, max_frequency: float, min_frequency: float, r_min: float, depth: float) -> np.ndarray:
-    """The wavenumber nodes [rad m-1] of :func:`transfer`: uniform up to half the lowest pole of the lowest
-    non-zero frequency, geometric through the poles of every frequency up to ``max_frequency`` (ratio 1 + eta / 64),
-    then geometric with 1 % steps out to where the static remainder is negligible."""
-    eta = max(ground.min_loss_factor, 1e-3)
-    c_min, c_max = ground.min_rayleigh_speed, ground.max_shear_wave_speed
-    k_pole_hi = 1.3 * 2 * math.pi * max_frequency / (0.9 * c_min)
-    k_pole_lo = min(0.1 / r_min, 0.5 * 2 * math.pi * min_frequency / c_max)
-    k_end = max(20 * k_pole_hi, 60.0 / r_min) + (40.0 / depth if depth > 0 else 0.0)
-    ratio = 1.0 + eta / STEPS_PER_POLE
-    n_geo = max(1, int(math.ceil(math.log(max(k_pole_hi / k_pole_lo, ratio)) / math.log(ratio))))
-    geo = k_pole_lo * ratio ** np.arange(n_geo + 1)
-    n_tail = max(1, int(math.ceil(math.log(max(k_end / geo[-1], 1.01)) / math.log(1.01))))
-    tail = geo[-1] * 1.01 ** np.arange(1, n_tail + 1)
-    near = np.linspace(1e-6 * k_pole_lo, k_pole_lo, 33)[:-1]  # (G_zz is infinite at k = 0 and omega = 0)
-    return np.concatenate([near, geo, tail])
-
-
-def _weights(k: np.ndarray, r: np.ndarray):
-    """Filon weights (nk, nr): ``int h(k) J_0(k r) dk = sum_i h(k_i) W0[i]`` and ``int h(k) J_1(k r) / k dk =
-    sum_i h(k_i) W1[i]`` for h linear between the nodes (the last node's panel ends the integral)."""
-    x = k[:, None] * r[None, :]
-    j0, j1 = scipy.special.j0(x), scipy.special.j1(x)
-    ij0 = scipy.special.itj0y0(x)[0]
-    # antiderivatives in k: of J0(kr): Ji0(kr) / r; of k J0(kr): k J1(kr) / r;
-    # of J1(kr) / k: Ji0(kr) - J1(kr); of J1(kr): -J0(kr) / r
-    f0 = ij0 / r
-    f1 = k[:, None] * j1 / r
-    g0 = ij0 - j1
-    g1 = -j0 / r
-    dk = np.diff(k)[:, None]
-    m0, m1 = np.diff(f0, axis=0), np.diff(f1, axis=0)
-    n0, n1 = np.diff(g0, axis=0), np.diff(g1, axis=0)
-    ka, kb = k[:-1, None], k[1:, None]
-    w0 = np.zeros_like(x)
-    w1 = np.zeros_like(x)
-    # h(k) = h_a (kb - k) / dk + h_b (k - ka) / dk on each panel
-    w0[:-1] += (kb * m0 - m1) / dk
-    w0[1:] += (m1 - ka * m0) / dk
-    w1[:-1] += (kb * n0 - n1) / dk
-    w1[1:] += (n1 - ka * n0) / dk
-    return w0, w1
-
-
-def _times(h: np.ndarray, weights: np.ndarray) -> np.ndarray:
-    """``h @ weights`` for complex h (rows, nk) and real weights (nk, nr), as one real product of h's real and
-    imaginary parts stacked: ``complex @ real`` would copy the weights to complex at every call."""
-    rows = h.shape[0]
-    product = np.concatenate([h.real, h.imag]) @ weights
-    return product[:rows] + 1j * product[rows:]
-
-
-class Transfer:
-    """Point-load transfer functions of a ground between a set of sources and receivers, on the frequency grid
-    of a padded record: computed once, reused for every force history that fits (:func:`ground_velocity`).
-
-    Attributes
-    ----------
-    frequency : numpy.ndarray
-        ``n / duration`` for n = 0, 1, ... to the first at or above ``max_frequency`` (at least one above 0) [Hz].
-    duration : float
-        The padded record's length [s].
-    sources, receivers : numpy.ndarray
-        (x, y) of the load points and the receivers [m], shapes (ns, 2) and (nr, 2).
-    w, u, v : numpy.ndarray
-        Complex, (frequency, source, receiver) [m N-1]: the displacement components at each receiver due to a
-        unit harmonic vertical load (downward) at each source.
-    ground : Ground
-        The ground they were computed for (its loss factors floored at :data:`LOSS_FACTOR_FLOOR` for the
-        evaluation, with a GridWarning).
-    """
-
-    def __init__(self, ground, sources, receivers, frequency, duration, depth, w, u, v, grid_points):
-        self.ground, self.sources, self.receivers = ground, sources, receivers
-        self.frequency, self.duration, self.depth = frequency, duration, depth
-        self.w, self.u, self.v = w, u, v
-        self.grid_points = grid_points
-
-    @property
-    def max_frequency(self) -> float:
-        return float(self.frequency[-1])
-
-    def __repr__(self):
-        return (f"Transfer({self.sources.shape[0]} sources, {self.receivers.shape[0]} receivers, "
-                f"{self.frequency.size} frequencies to {self.max_frequency:g} Hz, record {self.duration:g} s)")
-
-
-def _points(owner, name, values, *, columns=2) -> np.ndarray:
-    """(n, 2) finite points [m]; a string or non-numbers are refused with the argument's name."""
-    raw = None if isinstance(values, (str, bytes)) else np.asarray(values)
-    if raw is None or raw.dtype.kind not in "iuf":
-        raise TypeError(f"{owner}: {name} must be (x, y) points [m], numbers of shape (n, 2); got {values!r}"
-                        + ("" if raw is None else f" ({raw.dtype} data)"))
-    arr = raw.astype(float)
-    if arr.ndim == 1 and columns == 2 and arr.size == 2:
-        arr = arr[None, :]
-    if arr.ndim != 2 or arr.shape[1] != columns or arr.shape[0] == 0 or not np.all(np.isfinite(arr)):
-        raise ValueError(f"{owner}: {name} must be a non-empty sequence of finite (x, y) points [m]; got shape "
-                         f"{np.shape(values)}" + ("" if np.all(np.isfinite(arr)) else " with NaN or infinite values"))
-    return arr
-
-
-def _check_ground(owner, ground) -> None:
-    if not isinstance(ground, Ground):
-        raise TypeError(f"{owner}: ground must be a tgvkit.Ground; got {type(ground).__name__}")
-    if ground.min_loss_factor <= 0:
-        raise ValueError(f"{owner}: every layer of the ground needs a loss factor > 0 (the surface-wave poles lie "
-                         "on the real wavenumber axis otherwise)")
-
-
-def _floored(owner, ground: Ground) -> Ground:
-    """The ground with its loss factors raised to :data:`LOSS_FACTOR_FLOOR` (a GridWarning if any was lower)."""
-    if ground.min_loss_factor >= LOSS_FACTOR_FLOOR:
-        return ground
-    warnings.warn(f"{owner}: the ground's loss factor {ground.min_loss_factor:g} is below what the wavenumber grid "
-                  f"resolves; the layers are evaluated with at least {LOSS_FACTOR_FLOOR:g} "
-                  "(tg.freefield.LOSS_FACTOR_FLOOR), which gives the lightly damped limit within about 1e-4 near "
-                  "the source and adds an attenuation exp(-pi f eta r / c) far from it (3 % at 150 Hz over 100 m "
-                  "at 156 m/s)", GridWarning, stacklevel=3)
-
-    def lift(layer):
-        return dataclasses.replace(layer, loss_factor=max(layer.loss_factor, LOSS_FACTOR_FLOOR))
-
-    base = ground.base if ground.rigid_base else lift(ground.base)
-    return dataclasses.replace(ground, layers=tuple(lift(layer) for layer in ground.layers), base=base)
-
-
-def _frequency_count(max_frequency: float, duration: float) -> int:
-    """The frequencies n / duration from 0 to the first at or above max_frequency (at least one above 0)."""
-    return max(1, int(math.ceil(max_frequency * duration - 1e-9))) + 1
-
-
-def _plan(ground, src, rcv, duration, f_max, depth):
-    """The unique distances, the wavenumber grid and the work [kernel evaluations] of a set of transfer
-    functions."""
-    n_f = _frequency_count(f_max, duration)
-    dist = np.hypot(rcv[None, :, 0] - src[:, None, 0], rcv[None, :, 1] - src[:, None, 1])
-    r, inverse = np.unique(np.maximum(dist, 1e-9).ravel(), return_inverse=True)
-    r_min = float(r.min()) if depth == 0 else max(float(r.min()), depth)
-    k = _grid(ground, (n_f - 1) / duration, 1.0 / duration, r_min, depth)
-    work = float(n_f) * k.size * (len(ground.layers) + 1)
-    return n_f, dist, r, inverse, k, work
-
-
-def _refuse_work(owner, n_f, n_k, ground, duration, f_max, why=""):
-    raise ValueError(
-        f"{owner}: the transfer functions would take {n_f * n_k * (len(ground.layers) + 1):.3g} ground-kernel "
-        f"evaluations ({n_f} frequencies to {f_max:g} Hz over a record of {duration:.4g} s, x {n_k} wavenumber nodes "
-        f"x {len(ground.layers) + 1} layers; limit {MAX_EVALUATIONS:.0e}, tg.freefield.MAX_EVALUATIONS, about "
-        f"3 minutes on 2 cores){why}: lower max_frequency, shorten the record (receivers nearer the sources, "
-        "shorter forces) or raise tg.freefield.MAX_EVALUATIONS")
-
-
-def transfer(ground: Ground, sources, receivers, *, duration: float, max_frequency: float = MAX_FREQUENCY,
-             depth: float = 0.0) -> Transfer:
-    """The transfer functions from vertical point loads at ``sources`` to ``receivers``, at the frequencies
-    ``n / duration`` from 0 to the first at or above ``max_frequency`` (at least one above 0).
-
-    Parameters
-    ----------
-    ground : Ground
-        Any layered ground (every layer needs a loss factor > 0: the surface-wave poles lie on the real axis
-        otherwise; one below :data:`LOSS_FACTOR_FLOOR` is evaluated at it, with a GridWarning).
-    sources, receivers : array_like
-        (x, y) points [m], shape (n, 2) (or one point).
-    duration : float
-        Length of the padded record [s]: the frequency step is ``1 / duration``
-        (:func:`record_extent` gives the one :func:`ground_velocity` needs).
-    max_frequency : float
-        [Hz], default :data:`MAX_FREQUENCY`.
-    depth : float
-        Receiver depth [m] (the loads are on the surface).
-
-    Notes
-    -----
-    The work, frequencies x wavenumber nodes x (layers + 1) ground-kernel evaluations, is checked against
-    :data:`MAX_EVALUATIONS` and the arrays against the 4 GiB limit before it starts; the frequencies are
-    computed in chunks, with a progress bar (``tgvkit._progress``: drawn after 2 s, off with
-    ``TGVKIT_PROGRESS=0``).
-    """
-    owner = "freefield.transfer"
-    _check_ground(owner, ground)
-    src = _points(owner, "sources", sources)
-    rcv = _points(owner, "receivers", receivers)
-    duration = v.positive(owner, "duration", duration)
-    f_max = v.positive(owner, "max_frequency", max_frequency)
-    depth = v.positive(owner, "depth", depth, allow_zero=True)
-    ground_eval = _floored(owner, ground)
-    n_f, dist, r, inverse, k, work = _plan(ground_eval, src, rcv, duration, f_max, depth)
-    if depth == 0 and np.any(dist == 0):
-        raise ValueError(f"{owner}: a receiver on the surface coincides with a source (the response of a point "
-                         "load is infinite under it); move it or give depth > 0")
-    if work > MAX_EVALUATIONS:
-        _refuse_work(owner, n_f, k.size, ground, duration, f_max)
-    v.memory(owner, "the transfer functions", 3 * 16.0 * n_f * src.shape[0] * rcv.shape[0])
-    # _weights holds about a dozen (nk, nr) float arrays at once; the products stack an integrand block's real
-    # and imaginary parts, (2 block, nr) per component
-    v.memory(owner, "the Bessel weights", 12 * 8.0 * k.size * r.size)
-    freq = np.arange(n_f) / duration
-    omega = 2 * np.pi * freq
-    arrays = _ground.kernel_arrays(ground_eval, 0.0, depth)
-    if depth == 0:
-        a, b = (np.broadcast_to(c, omega.shape) for c in _ground.static_constants(ground_eval, omega)[:2])
-    wr = np.empty((n_f, r.size), dtype=complex)
-    ur = np.empty((n_f, r.size), dtype=complex)
-    # the kernel runs over chunks of frequencies (a step of the bar each); their integrands are gathered into
-    # blocks for the products with the Bessel weights, which are faster with many rows at once
-    chunk = max(1, _CHUNK_EVALUATIONS // k.size)
-    block = min(n_f, max(chunk, (_BLOCK_BYTES // (16 * k.size)) // chunk * chunk))
-    hz = np.empty((block, k.size), dtype=complex)
-    hr = np.empty((block, k.size), dtype=complex)
-    with _progress.bar(n_f, desc="free field", unit="frequency") as progress:
-        w0, w1 = _weights(k, r)
-        for start in range(0, n_f, block):
-            stop = min(n_f, start + block)
-            for first in range(start, stop, chunk):
-                part = slice(first, min(stop, first + chunk))
-                res = _ground.radial(arrays, k, omega[part])
-                rows = slice(first - start, part.stop - start)
-                if depth == 0:
-                    # the static part A / k, B / k of the top material is added back in closed form (Boussinesq)
-                    hz[rows] = res[3] * k - a[part, None]
-                    hr[rows] = res[1] * k * k - b[part, None] * k
-                else:
-                    hz[rows] = res[3] * k
-                    hr[rows] = res[1] * k * k
-                progress.update(part.stop - part.start)
-            n = stop - start
-            wr[start:stop] = _times(hz[:n], w0) / (2 * np.pi)
-            ur[start:stop] = 1j * _times(hr[:n], w1) / (2 * np.pi)
-            if depth == 0:
-                wr[start:stop] += a[start:stop, None] / r / (2 * np.pi)
-                ur[start:stop] += 1j * b[start:stop, None] / r / (2 * np.pi)
-    shape = (freq.size,) + dist.shape
-    w = wr[:, inverse].reshape(shape)
-    radial = ur[:, inverse].reshape(shape)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        dx = rcv[None, :, 0] - src[:, None, 0]
-        dy = rcv[None, :, 1] - src[:, None, 1]
-        cos, sin = np.where(dist > 0, dx / dist, 0.0), np.where(dist > 0, dy / dist, 0.0)
-    return Transfer(ground, src, rcv, freq, duration, depth, w, radial * cos[None], radial * sin[None], k.size)
 
 
 _TIME_UNITS = ("s", "second", "seconds")
@@ -484,12 +174,12 @@ def _band(owner, max_frequency, dt) -> float:
     to the Nyquist frequency (with a RecordWarning) for forces sampled more coarsely."""
     nyquist = 0.5 / dt
     if max_frequency is None:
-        if MAX_FREQUENCY <= nyquist * (1 + 1e-9):
-            return MAX_FREQUENCY
+        if _tf.MAX_FREQUENCY <= nyquist * (1 + 1e-9):
+            return _tf.MAX_FREQUENCY
         warnings.warn(f"{owner}: the forces are sampled at {1 / dt:.6g} Hz, so they hold frequencies up to "
-                      f"{nyquist:.6g} Hz only, below the default max_frequency {MAX_FREQUENCY:g} Hz; the "
+                      f"{nyquist:.6g} Hz only, below the default max_frequency {_tf.MAX_FREQUENCY:g} Hz; the "
                       f"propagation stops at {nyquist:.6g} Hz (attrs['max_frequency']): for the full band record "
-                      f"the forces at {2 * MAX_FREQUENCY:g} Hz or more (record_every of tg.timedomain.simulate), "
+                      f"the forces at {2 * _tf.MAX_FREQUENCY:g} Hz or more (record_every of tg.timedomain.simulate), "
                       "or give max_frequency", RecordWarning, stacklevel=3)
         return nyquist
     f_max = v.positive(owner, "max_frequency", max_frequency)
@@ -758,14 +448,37 @@ def ground_velocity(forces, ground: Ground, receivers, *, depth: float = 0.0, sa
     t, values, points = _sources(owner, forces, source_offsets)
     dt = (t[-1] - t[0]) / (t.size - 1)
     f_max = _band(owner, max_frequency, dt)
-    rate = OVERSAMPLING * f_max if sampling is None else v.positive(owner, "sampling", sampling)
-    if rate < 2 * f_max * (1 - 1e-12):
-        raise ValueError(f"{owner}: sampling must be at least 2 max_frequency = {2 * f_max:g} Hz; got {rate:g}")
+    rate = _sampling(owner, sampling, f_max)
     quantities = _quantities(owner, quantities)
     rcv = _receivers(owner, receivers, at, points)
     depth = v.positive(owner, "depth", depth, allow_zero=True)
     ext = _extent(owner, t, values, points, rcv, ground, f_max, depth, decay)
-    tr = transfer_functions
+    tr, cut = _transfer_for(owner, transfer_functions, ground, points, rcv, depth, f_max, dt, ext)
+    n = int(round(tr.duration / dt))
+    end = ext.end if cut is None else cut
+    spectrum, freq, factor = _force_rate(values, tr, n, f_max, dt)
+    n_out, step, m_end, m_check = _samples(owner, tr, rate, freq, end - ext.start)
+    t_out = np.arange(m_end) * step
+    v.memory(owner, "the output", 8.0 * n_out * rcv.shape[0] * 3 * (len(quantities) + 1))
+    out, share = _motion(tr, spectrum, freq, factor, values, quantities, n, n_out, m_end, m_check, t_out)
+    _warn_unfinished(owner, share, cut, ext, t_out, rcv, (m_check - m_end) * step)
+    ds = _dataset(out, rcv, ext, t_out, step, tr, f_max, cut, decay, ground, share)
+    return stamp(ds, ground=ground, depth=depth, source_offsets=[float(o) for o in np.atleast_1d(source_offsets)])
+
+
+def _sampling(owner, sampling, f_max) -> float:
+    """The output's sampling rate [Hz]: ``sampling``, at least 2 max_frequency; by default OVERSAMPLING
+    max_frequency."""
+    rate = OVERSAMPLING * f_max if sampling is None else v.positive(owner, "sampling", sampling)
+    if rate < 2 * f_max * (1 - 1e-12):
+        raise ValueError(f"{owner}: sampling must be at least 2 max_frequency = {2 * f_max:g} Hz; got {rate:g}")
+    return rate
+
+
+def _transfer_for(owner, tr, ground, points, rcv, depth, f_max, dt, ext):
+    """(transfer functions, cut): the given ones ``tr`` when they serve these forces (:func:`_unsuited`), else
+    new ones (with a RecordWarning that says why given ones do not serve) on the padded record, or on the longest
+    that fits the work and memory limits, ``cut`` then the output's end it allows (None: not cut short)."""
     if tr is not None and not isinstance(tr, Transfer):
         raise TypeError(f"{owner}: transfer_functions must be a tgvkit.freefield.Transfer; got {type(tr).__name__}")
     if tr is not None and tr.ground != ground:
@@ -777,12 +490,19 @@ def ground_velocity(forces, ground: Ground, receivers, *, depth: float = 0.0, sa
     unsuited = "" if tr is None else _unsuited(tr, points, rcv, depth, f_max, dt, ext.needed(dt))
     if unsuited:
         warnings.warn(f"{owner}: the transfer_functions given do not serve these forces ({unsuited}): computing "
-                      "new ones, the expensive part, at this call", RecordWarning, stacklevel=2)
+                      "new ones, the expensive part, at this call", RecordWarning, stacklevel=3)
     if tr is None or unsuited:
         duration, cut = _within_limits(owner, ground, points, rcv, depth, f_max, dt, ext, duration)
-        tr = transfer(ground, points, rcv, duration=duration, max_frequency=f_max, depth=depth)
-    n = int(round(tr.duration / dt))
-    end = ext.end if cut is None else cut
+        # (looked up at the call: a replacement of tg.freefield.transfer, such as benchmarks/freefield.py's
+        # counter, is the one called)
+        tr = _tf.transfer(ground, points, rcv, duration=duration, max_frequency=f_max, depth=depth)
+    return tr, cut
+
+
+def _force_rate(values, tr, n, f_max, dt):
+    """The force rate's spectrum (frequency, source) over the band of ``tr`` to max_frequency, its frequencies
+    [Hz], and the factor ``i omega / (1 - exp(-i omega dt)) T(omega)`` that makes it the velocity (the Notes of
+    :func:`ground_velocity`)."""
     # the force rate: backward differences, none at the first instant (its loads were applied long before)
     # and none after the last (its loads are held)
     spectrum = scipy.fft.rfft(np.diff(values, axis=0, prepend=values[:1]), n=n, axis=0)
@@ -797,22 +517,39 @@ def ground_velocity(forces, ground: Ground, receivers, *, depth: float = 0.0, sa
     # i omega / (1 - exp(-i omega dt)): the velocity of a load that steps by one sample's difference; 1 / dt at 0
     step_factor = np.full(nb, 1.0 / dt, dtype=complex)
     step_factor[1:] = 1j * omega[1:] / (1 - np.exp(-1j * omega[1:] * dt))
-    # the output samples: a whole number over the record, at the rate asked for or just above it
+    return spectrum, freq, step_factor * taper
+
+
+def _samples(owner, tr, rate, freq, span):
+    """The output's samples: ``(n_out, step, m_end, m_check)``, a whole number ``n_out`` over the record at the
+    rate asked for or just above it, of ``step`` [s]; the output's ``m_end`` (over ``span`` [s] from the first
+    instant) and the end ``m_check`` of the decay's check."""
     n_out = int(math.ceil(tr.duration * rate - 1e-9))
     step = tr.duration / n_out
-    if nb > n_out // 2 + 1:
+    if freq.size > n_out // 2 + 1:
         raise ValueError(f"{owner}: sampling {rate:g} Hz cannot hold the band to {freq[-1]:g} Hz")
-    m_end = min(int(math.floor((end - ext.start) / step + 1e-9)) + 1, n_out)
-    t_out = np.arange(m_end) * step
+    m_end = min(int(math.floor(span / step + 1e-9)) + 1, n_out)
     # the check of the decay: the energy in the record after the output's end, over the first half of what
     # follows it (the rest holds the band limit's ringing before the first instant, wrapped around)
     m_check = min(n_out, m_end + max(1, int(round(0.5 * (n_out - m_end)))))
-    v.memory(owner, "the output", 8.0 * n_out * rcv.shape[0] * 3 * (len(quantities) + 1))
-    units = {"displacement": "m", "velocity": "m s-1", "acceleration": "m s-2"}
-    out, energy, energy_after = {}, np.zeros(rcv.shape[0]), np.zeros(rcv.shape[0])
+    return n_out, step, m_end, m_check
+
+
+_UNITS = {"displacement": "m", "velocity": "m s-1", "acceleration": "m s-2"}
+_DIRECTIONS = {"u": "along the track (x)", "v": "across the track (y)", "w": "vertical (down)"}
+
+
+def _motion(tr, spectrum, freq, factor, values, quantities, n, n_out, m_end, m_check, t_out):
+    """The output's variables ``{name: (dims, series, attrs)}``, each quantity of each component over (time,
+    receiver), and each receiver's share of the velocity's energy that lies after the output's end (up to
+    ``m_check``)."""
+    nb = freq.size
+    omega = 2 * np.pi * freq
+    n_rcv = tr.receivers.shape[0]
+    out, energy, energy_after = {}, np.zeros(n_rcv), np.zeros(n_rcv)
     for comp, h in (("u", tr.u), ("v", tr.v), ("w", tr.w)):
-        vel = np.einsum("fs,fsr->fr", spectrum, h[:nb]) * (step_factor * taper)[:, None]
-        full = np.zeros((n_out // 2 + 1, rcv.shape[0]), dtype=complex)
+        vel = np.einsum("fs,fsr->fr", spectrum, h[:nb]) * factor[:, None]
+        full = np.zeros((n_out // 2 + 1, n_rcv), dtype=complex)
         full[:nb] = vel
         # irfft on n_out samples over the record: a factor n_out / n for the change of sample count
         velocity = scipy.fft.irfft(full, n=n_out, axis=0) * (n_out / n)
@@ -835,23 +572,32 @@ def ground_velocity(forces, ground: Ground, receivers, *, depth: float = 0.0, sa
                 series = (values[0] @ h[0]).real[None, :] + mean[None, :] * t_out[:, None] \
                     + primitive - primitive[:1]
             name = comp if q == "velocity" else f"{comp}_{q}"
-            direction = {"u": "along the track (x)", "v": "across the track (y)", "w": "vertical (down)"}[comp]
-            out[name] = (("time", "receiver"), series, {"units": units[q], "long_name": f"{q} {direction}"})
+            out[name] = (("time", "receiver"), series, {"units": _UNITS[q], "long_name": f"{q} {_DIRECTIONS[comp]}"})
     with np.errstate(invalid="ignore", divide="ignore"):
         share = np.where(energy > 0, energy_after / energy, 0.0)
+    return out, share
+
+
+def _warn_unfinished(owner, share, cut, ext, t_out, rcv, checked):
+    """A RecordWarning when the record was cut short (``cut``, the output's end [s]) or a receiver's share of the
+    velocity's energy after the output's end is above RECORD_TOLERANCE (found over ``checked`` [s] after it)."""
     worst = int(np.argmax(share))
     if cut is not None or share[worst] > RECORD_TOLERANCE:
         head = (f"{owner}: the record is cut short at {cut:.4g} s (the rule's end {ext.end:.4g} s: the forces end "
                 f"at {ext.forces_end:.4g} s, the slowest wave, {ext.slowest_speed:.4g} m/s, arrives from "
                 f"{ext.distance:.4g} m {ext.arrival:.4g} s later, then {ext.decay:.4g} s of decay) to stay within "
-                f"tg.freefield.MAX_EVALUATIONS = {MAX_EVALUATIONS:.0e} and the memory limit" if cut is not None
+                f"tg.freefield.MAX_EVALUATIONS = {_tf.MAX_EVALUATIONS:.0e} and the memory limit" if cut is not None
                 else f"{owner}: the response has not decayed by the output's end, {ext.start + t_out[-1]:.4g} s "
                 f"(decay {ext.decay:.4g} s after the slowest arrival; the rule gives {ext.decay_rule:.4g} s)")
         fix = ("lower max_frequency, or raise tg.freefield.MAX_EVALUATIONS" if cut is not None
                else f"give a longer decay (decay=, in s; the rule's is {ext.decay_rule:.4g} s)")
         warnings.warn(f"{head}: {share[worst]:.2g} of the velocity's energy at receiver {worst} "
                       f"({rcv[worst, 0]:g}, {rcv[worst, 1]:g}) m lies after it (at least: the record ends "
-                      f"{(m_check - m_end) * step:.3g} s later); {fix}", RecordWarning, stacklevel=2)
+                      f"{checked:.3g} s later); {fix}", RecordWarning, stacklevel=3)
+
+
+def _dataset(out, rcv, ext, t_out, step, tr, f_max, cut, decay, ground, share) -> xr.Dataset:
+    """The output's Dataset over (time, receiver), its attrs saying how its record was chosen."""
     coords = {"time": xr.Variable(("time",), ext.start + t_out, attrs={"units": "s", "long_name": "time"}),
               "receiver": xr.Variable(("receiver",), np.arange(rcv.shape[0]), attrs={"long_name": "receiver"}),
               "x": xr.Variable(("receiver",), rcv[:, 0], attrs={"units": "m", "long_name": "receiver x"}),
@@ -866,21 +612,21 @@ def ground_velocity(forces, ground: Ground, receivers, *, depth: float = 0.0, sa
                                 + ("given (decay=)" if decay is not None else
                                    _rule_text(ground, f_max, ext.arrival))
                                 + (f"; cut short at {cut:.4g} s by the work or memory limit" if cut else "")),
-                    energy_after_end=float(share[worst]))
-    return stamp(ds, ground=ground, depth=depth, source_offsets=[float(o) for o in np.atleast_1d(source_offsets)])
+                    energy_after_end=float(share[int(np.argmax(share))]))
+    return ds
 
 
 def _within_limits(owner, ground, points, rcv, depth, f_max, dt, ext, duration):
     """(duration, None) when the transfer functions of the padded record fit the work and memory limits; else
     the longest record that fits and the output's end it allows, (duration, end), if that still sees the slowest
     arrival from the furthest source; else a ValueError with the cost and the limit."""
-    ground_eval = ground if ground.min_loss_factor >= LOSS_FACTOR_FLOOR else _quiet_floor(ground)
+    ground_eval = ground if ground.min_loss_factor >= _tf.LOSS_FACTOR_FLOOR else _quiet_floor(ground)
     n_f, _, _, _, k, work = _plan(ground_eval, points, rcv, duration, f_max, depth)
     per_frequency = 3 * 16.0 * points.shape[0] * rcv.shape[0]
-    if work <= MAX_EVALUATIONS and n_f * per_frequency <= v.MEMORY_LIMIT:
+    if work <= _tf.MAX_EVALUATIONS and n_f * per_frequency <= v.MEMORY_LIMIT:
         return duration, None
     layers = len(ground.layers) + 1
-    n_fit = int(min(MAX_EVALUATIONS / (k.size * layers), v.MEMORY_LIMIT / per_frequency))
+    n_fit = int(min(_tf.MAX_EVALUATIONS / (k.size * layers), v.MEMORY_LIMIT / per_frequency))
     n = scipy.fft.prev_fast_len(max(4, int(math.floor((n_fit - 1) / f_max / dt))), real=True)
     shortest = ext.forces_end + ext.arrival - ext.start + DECAY_MIN + dt
     if n * dt < shortest:
@@ -890,12 +636,6 @@ def _within_limits(owner, ground, points, rcv, depth, f_max, dt, ext, duration):
             v.memory(owner, "the transfer functions", n_f * per_frequency)
         _refuse_work(owner, n_f, k.size, ground, duration, f_max, why)
     return n * dt, ext.start + n * dt - DECAY_MIN
-
-
-def _quiet_floor(ground):
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", GridWarning)
-        return _floored("", ground)
 
 
 def _fft_length(seconds: float, dt: float) -> int:

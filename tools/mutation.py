@@ -56,7 +56,7 @@ SUBMODELS = {
     "track": ("tgvkit/track", _TRACK),
     "interaction": ("tgvkit/interaction.py", ["tests/test_interaction.py", "tests/test_defects.py"]),
     "spectra": ("tgvkit/spectra.py", ["tests/test_spectra.py"]),
-    "freefield": ("tgvkit/freefield.py", ["tests/test_freefield.py", "tests/test_freefield_properties.py"]),
+    "freefield": ("tgvkit/freefield", ["tests/test_freefield.py", "tests/test_freefield_properties.py"]),
     "indicators": ("tgvkit/indicators.py", ["tests/test_indicators.py"]),
     "timedomain.simulation": ("tgvkit/timedomain/simulation.py",
                               ["tests/test_timedomain_simulate.py", "tests/test_timedomain_robustness.py",

@@ -48,9 +48,17 @@ def best_of(fn, repeat):
 
 def disba_model(ground):
     layers = ground.layers + (ground.base,)
-    return np.array([[layer.thickness / 1e3 if np.isfinite(layer.thickness) else 1.0,
-                      layer.compression_wave_speed / 1e3, layer.shear_wave_speed / 1e3, layer.density / 1e3]
-                     for layer in layers]).T
+    return np.array(
+        [
+            [
+                layer.thickness / 1e3 if np.isfinite(layer.thickness) else 1.0,
+                layer.compression_wave_speed / 1e3,
+                layer.shear_wave_speed / 1e3,
+                layer.density / 1e3,
+            ]
+            for layer in layers
+        ]
+    ).T
 
 
 def reference_crossing(ground):
@@ -66,8 +74,7 @@ def reference_crossing(ground):
         kp = k_pad + 1j * w * c_pad
         rod = e_b * area * w / cp
         a, b = rod / np.tan(w * h_b / cp), -rod / np.sin(w * h_b / cp)
-        mat = np.array([[ei * k**4 + kp - m_rail * w**2, -kp, 0], [-kp, kp + a - m_sleeper * w**2, b],
-                        [0, b, a]])
+        mat = np.array([[ei * k**4 + kp - m_rail * w**2, -kp, 0], [-kp, kp + a - m_sleeper * w**2, b], [0, b, a]])
         return np.linalg.det(mat).real
 
     c_track = np.array([w / brentq(det, 1e-3, 1e3, args=(w,)) for w in omega])
@@ -138,17 +145,21 @@ def main():
     print(f"re-implementation here:     {c_ref:.4f} m/s in {t_ref:.3f} s")
     print()
     print(f"{'call':44s} {'value [m/s]':>12s} {'time [s]':>9s} {'ratio':>9s}  target (ratio: reference / tgvkit)")
-    print(f"{'crossing (Mezher)':44s} {c_cross:12.4f} {t_cross:9.4f} {t_ref / t_cross:9.1f}  "
-          f"< 0.1 s: {'met' if t_cross < 0.1 else 'NOT met'}; "
-          f"{abs(c_cross / PUBLISHED - 1):.1e} from 78.22 (< 1e-3: "
-          f"{'met' if abs(c_cross / PUBLISHED - 1) < 1e-3 else 'NOT met'})")
+    print(
+        f"{'crossing (Mezher)':44s} {c_cross:12.4f} {t_cross:9.4f} {t_ref / t_cross:9.1f}  "
+        f"< 0.1 s: {'met' if t_cross < 0.1 else 'NOT met'}; "
+        f"{abs(c_cross / PUBLISHED - 1):.1e} from 78.22 (< 1e-3: "
+        f"{'met' if abs(c_cross / PUBLISHED - 1) < 1e-3 else 'NOT met'})"
+    )
     for eta in (0.1, 0.05, 0.02, 0.0):
         ground = tg.examples.traincritspeed_ground(eta)
         t, ds = best_of(lambda g=ground: tg.track.critical_speed(track, g), 2)
         label = f"coupled, soil loss factor {eta:g}" + (" (elastic)" if eta == 0 else "")
-        print(f"{label:44s} {float(ds['critical_speed']):12.4f} {t:9.4f} {'':9s}  "
-              f"< 1 s: {'met' if t < 1 else 'NOT met'}; {len(ds['speed'])} speeds, amplification "
-              f"{float(ds['amplification']):.3f}")
+        print(
+            f"{label:44s} {float(ds['critical_speed']):12.4f} {t:9.4f} {'':9s}  "
+            f"< 1 s: {'met' if t < 1 else 'NOT met'}; {len(ds['speed'])} speeds, amplification "
+            f"{float(ds['amplification']):.3f}"
+        )
         if eta >= 0.05:
             import warnings
 
@@ -158,8 +169,10 @@ def main():
             print(f"{'  the former way (tabulated sweep)':44s} {c_old:12.4f} {t_old:9.4f} {t_old / t:9.1f}")
     print()
     t_tg, t_disba = dispersion_times(layered, freq)
-    print(f"{'ground.dispersion, 20 f x 2 modes':44s} {'':12s} {t_tg:9.5f} {t_disba / t_tg:9.2f}  "
-          f"disba {t_disba:.5f} s; within 2x: {'met' if t_tg <= 2 * t_disba else 'NOT met'}")
+    print(
+        f"{'ground.dispersion, 20 f x 2 modes':44s} {'':12s} {t_tg:9.5f} {t_disba / t_tg:9.2f}  "
+        f"disba {t_disba:.5f} s; within 2x: {'met' if t_tg <= 2 * t_disba else 'NOT met'}"
+    )
     stop = multiprocessing.Event()
     burners = [multiprocessing.Process(target=_burn, args=(stop,)) for _ in range(os.cpu_count() or 2)]
     for p in burners:
@@ -171,8 +184,10 @@ def main():
         stop.set()
         for p in burners:
             p.join()
-    print(f"{'  the same, every core busy':44s} {'':12s} {t_tg:9.5f} {t_disba / t_tg:9.2f}  "
-          f"disba {t_disba:.5f} s; within 2x: {'met' if t_tg <= 2 * t_disba else 'NOT met'}")
+    print(
+        f"{'  the same, every core busy':44s} {'':12s} {t_tg:9.5f} {t_disba / t_tg:9.2f}  "
+        f"disba {t_disba:.5f} s; within 2x: {'met' if t_tg <= 2 * t_disba else 'NOT met'}"
+    )
 
 
 if __name__ == "__main__":

@@ -56,11 +56,11 @@ import xarray as xr
 import tgvkit as tg
 import tgvkit.freefield as _freefield
 
-SPEED = 100 / 3.6               # [m s-1]
-SLEEPER_SPACING = 0.72          # [m]
-SLEEPER_PEAK = 25e3             # [N], on the sleeper under a wheel
-BETA = 1 / 1.1                  # [m-1], the track's decay wavenumber of the influence line
-SAMPLING = 1000.0               # [Hz]
+SPEED = 100 / 3.6  # [m s-1]
+SLEEPER_SPACING = 0.72  # [m]
+SLEEPER_PEAK = 25e3  # [N], on the sleeper under a wheel
+BETA = 1 / 1.1  # [m-1], the track's decay wavenumber of the influence line
+SAMPLING = 1000.0  # [Hz]
 RECEIVER_Y = np.array([2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 15.0, 20.0])
 
 
@@ -76,20 +76,19 @@ def sleeper_forces(seed: int = 13) -> xr.DataArray:
     # coaches of 26 m, bogie centres 19 m apart, 2.5 m bogie wheelbase; the leading axle at x = 80 m at t = 0,
     # 8 coaches so that every sleeper is passed by a wheel within the second
     axles = np.concatenate([c * 26.0 + np.array([0.0, 2.5, 19.0, 21.5]) for c in range(8)])
-    x_axle = 80.0 - axles[None, :] + SPEED * t[:, None]                          # (time, axle)
+    x_axle = 80.0 - axles[None, :] + SPEED * t[:, None]  # (time, axle)
     # a dynamic part of each wheel load: white noise band-passed to 10-80 Hz, 5 % rms
     spectrum = np.fft.rfft(rng.standard_normal((t.size, axles.size)), axis=0)
     f = np.fft.rfftfreq(t.size, 1 / SAMPLING)
     spectrum[(f < 10.0) | (f > 80.0)] = 0.0
     dynamic = np.fft.irfft(spectrum, n=t.size, axis=0)
     dynamic *= 0.05 / dynamic.std(axis=0)
-    d = np.abs(x[None, None, :] - x_axle[:, :, None])                           # (time, axle, source)
+    d = np.abs(x[None, None, :] - x_axle[:, :, None])  # (time, axle, source)
     influence = np.exp(-BETA * d) * (np.cos(BETA * d) + np.sin(BETA * d))
     values = SLEEPER_PEAK * np.einsum("ta,tas->ts", 1.0 + dynamic, influence)
     fade = np.where(t < 0.1, 0.5 * (1 - np.cos(np.pi * t / 0.1)), 1.0)
     values *= fade[:, None]
-    return xr.DataArray(values, dims=("time", "source"),
-                        coords={"time": t, "x": ("source", x)}, attrs={"units": "N"})
+    return xr.DataArray(values, dims=("time", "source"), coords={"time": t, "x": ("source", x)}, attrs={"units": "N"})
 
 
 def taper(freq, f_max):
@@ -117,16 +116,16 @@ def direct(values, g, n_out, two_sided):
     nt, ns = values.shape
     nr = g.shape[2]
     if two_sided:
-        kernel = np.concatenate([g[-(nt - 1):], g[:n_out]])   # lags -(nt - 1) ... n_out - 1
+        kernel = np.concatenate([g[-(nt - 1) :], g[:n_out]])  # lags -(nt - 1) ... n_out - 1
         first = nt - 1
     else:
-        kernel = g[:n_out]                                     # lags 0 ... n_out - 1
+        kernel = g[:n_out]  # lags 0 ... n_out - 1
         first = 0
     out = np.zeros((n_out, nr))
     for s in range(ns):
         f = d[:, s]
         for r in range(nr):
-            out[:, r] += np.convolve(f, kernel[:, s, r])[first: first + n_out]
+            out[:, r] += np.convolve(f, kernel[:, s, r])[first : first + n_out]
     return out
 
 
@@ -163,9 +162,11 @@ def main():
 
     _freefield.transfer = counted
     try:
+
         def velocity(tr=None):
-            return tg.freefield.ground_velocity(forces, ground, receivers, max_frequency=f_max, sampling=SAMPLING,
-                                                transfer_functions=tr)
+            return tg.freefield.ground_velocity(
+                forces, ground, receivers, max_frequency=f_max, sampling=SAMPLING, transfer_functions=tr
+            )
 
         # without transfer functions: they are built inside (the record ground_velocity chooses is in its attrs)
         t0 = time.perf_counter()
@@ -181,8 +182,12 @@ def main():
         reused = calls[0] == before
         # the earlier rule's record: the forces' span plus 4 r_max / c_R + 0.5 s, as many samples as next_fast_len
         r_max = float(np.hypot(sources[:, 0, None] - receivers[None, :, 0], receivers[None, :, 1]).max())
-        earlier = scipy.fft.next_fast_len(int(np.ceil((1.0 + 4 * r_max / ground.min_rayleigh_speed + 0.5)
-                                                      * SAMPLING)), real=True) / SAMPLING
+        earlier = (
+            scipy.fft.next_fast_len(
+                int(np.ceil((1.0 + 4 * r_max / ground.min_rayleigh_speed + 0.5) * SAMPLING)), real=True
+            )
+            / SAMPLING
+        )
         t0 = time.perf_counter()
         tr_earlier = transfer(ground, sources, receivers, duration=earlier, max_frequency=f_max)
         t_earlier = time.perf_counter() - t0
@@ -203,17 +208,23 @@ def main():
     d_causal = np.abs(causal - w).max() / peak
     d_inside = np.abs(inside["w"].values - w).max() / peak
     # what the causal sum leaves out: the step responses at negative times (the last nt - 1 record samples)
-    acausal = np.abs(g[-(values.shape[0] - 1):]).max() / np.abs(g).max()
+    acausal = np.abs(g[-(values.shape[0] - 1) :]).max() / np.abs(g).max()
     ns, nr = tr.w.shape[1:]
 
-    print(f"cores: {os.cpu_count()}; seed 003 half-space (loss factor 0.05); {ns} sleepers, {nr} receivers; "
-          f"{values.shape[0]} force samples at {SAMPLING:g} Hz; band limit {f_max:g} Hz")
-    print(f"record {record:g} s ({n} samples); {tr.frequency.size} frequencies (to {tr.max_frequency:.2f} Hz); "
-          f"{tr.grid_points} wavenumber nodes; output to {out.attrs['end']:.4g} s ({n_out} samples: the forces' "
-          f"1 s, the slowest arrival {out.attrs['arrival']:.3g} s, the decay {out.attrs['decay']:.3g} s); "
-          f"peak memory (max RSS) {peak_memory:.0f} MB")
-    print(f"the earlier rule's record: {earlier:g} s, {tr_earlier.frequency.size} frequencies, "
-          f"{tr_earlier.grid_points} wavenumber nodes")
+    print(
+        f"cores: {os.cpu_count()}; seed 003 half-space (loss factor 0.05); {ns} sleepers, {nr} receivers; "
+        f"{values.shape[0]} force samples at {SAMPLING:g} Hz; band limit {f_max:g} Hz"
+    )
+    print(
+        f"record {record:g} s ({n} samples); {tr.frequency.size} frequencies (to {tr.max_frequency:.2f} Hz); "
+        f"{tr.grid_points} wavenumber nodes; output to {out.attrs['end']:.4g} s ({n_out} samples: the forces' "
+        f"1 s, the slowest arrival {out.attrs['arrival']:.3g} s, the decay {out.attrs['decay']:.3g} s); "
+        f"peak memory (max RSS) {peak_memory:.0f} MB"
+    )
+    print(
+        f"the earlier rule's record: {earlier:g} s, {tr_earlier.frequency.size} frequencies, "
+        f"{tr_earlier.grid_points} wavenumber nodes"
+    )
     print("ratio: time / the causal direct superposition's")
     print(f"{'case':62s} {'time [s]':>9s} {'ratio':>8s}")
     rows = [
@@ -228,16 +239,21 @@ def main():
     for label, t in rows:
         print(f"{label:62s} {t:9.3f} {t / t_causal:8.4f}")
     print()
-    print(f"transfer functions reused by ground_velocity: {'yes' if reused else 'NO (rebuilt)'}; "
-          f"direct / propagation: {t_causal / t_propagate:.0f} x (causal), {t_two / t_propagate:.0f} x (two-sided)")
+    print(
+        f"transfer functions reused by ground_velocity: {'yes' if reused else 'NO (rebuilt)'}; "
+        f"direct / propagation: {t_causal / t_propagate:.0f} x (causal), {t_two / t_propagate:.0f} x (two-sided)"
+    )
     print(f"largest difference of w from ground_velocity, relative to its peak {peak:.3e} m s-1:")
-    print(f"  two-sided direct sum {d_two:.1e} (< 1e-9: {'met' if d_two < 1e-9 else 'NOT met'}); "
-          f"causal direct sum {d_causal:.1e}; transfer built inside {d_inside:.1e}")
-    print(f"  the step responses at negative times (left out of the causal sum): up to {acausal:.1e} of their "
-          "peak")
+    print(
+        f"  two-sided direct sum {d_two:.1e} (< 1e-9: {'met' if d_two < 1e-9 else 'NOT met'}); "
+        f"causal direct sum {d_causal:.1e}; transfer built inside {d_inside:.1e}"
+    )
+    print(f"  the step responses at negative times (left out of the causal sum): up to {acausal:.1e} of their peak")
     per_receiver = np.abs(causal - w).max(axis=0) / np.abs(w).max(axis=0)
-    print("  causal direct sum, per receiver (y [m]: difference / that receiver's peak): "
-          + ", ".join(f"{y:g}: {d:.1e}" for y, d in zip(RECEIVER_Y, per_receiver)))
+    print(
+        "  causal direct sum, per receiver (y [m]: difference / that receiver's peak): "
+        + ", ".join(f"{y:g}: {d:.1e}" for y, d in zip(RECEIVER_Y, per_receiver))
+    )
 
 
 if __name__ == "__main__":

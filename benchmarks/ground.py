@@ -29,8 +29,9 @@ from tgvkit._reference import ground as reference
 
 def six_layer_ground() -> tg.Ground:
     speeds = [(1.0, 90.0), (1.5, 120.0), (2.0, 160.0), (2.5, 200.0), (3.0, 260.0), (4.0, 320.0)]
-    layers = tuple(tg.Layer.from_wave_speeds(h, cs, 3.0 * cs, 1800.0 + 40 * i, 0.05)
-                   for i, (h, cs) in enumerate(speeds))
+    layers = tuple(
+        tg.Layer.from_wave_speeds(h, cs, 3.0 * cs, 1800.0 + 40 * i, 0.05) for i, (h, cs) in enumerate(speeds)
+    )
     return tg.Ground(layers, tg.Layer.from_wave_speeds(math.inf, 450.0, 1300.0, 2100.0, 0.03))
 
 
@@ -57,8 +58,10 @@ def main():
     k_flat = np.hypot(beta[:, None], gamma[None, :]).ravel()
     points = n * n
     frequency = 10.0
-    print(f"cores: {os.cpu_count()}, numba threads: {tg._numba.numba.get_num_threads()}, grid {n} x {n} "
-          f"({points} points), {frequency:g} Hz")
+    print(
+        f"cores: {os.cpu_count()}, numba threads: {tg._numba.numba.get_num_threads()}, grid {n} x {n} "
+        f"({points} points), {frequency:g} Hz"
+    )
     header = f"{'ground':<14}{'quantity':<24}{'points/s':>12}{'time [s]':>10}{'vs NumPy':>10}{'peak MiB':>10}"
     print(header)
     print("-" * len(header))
@@ -71,12 +74,14 @@ def main():
         # reference on a small grid (it is ~1e4 times slower)
         nr = args.reference_n
         rb, rg = beta[:: max(1, n // nr)][:nr] + 0.01, gamma[:: max(1, n // nr)][:nr] + 0.01
-        t_ref = best_of(1, lambda: reference.flexibility(ground, rb, rg, np.full(rb.size, 2 * np.pi * frequency)))
+        t_ref = best_of(
+            1, lambda g=ground, b=rb, c=rg: reference.flexibility(g, b, c, np.full(b.size, 2 * np.pi * frequency))
+        )
         ref_rate = rb.size * rg.size / t_ref
         for quantity, fn in (
-            ("flexibility 3x3", lambda: tg.ground.flexibility(ground, beta, gamma, frequency)),
-            ("flexibility, moving", lambda: tg.ground.flexibility(ground, beta, gamma, 0.0, speed=83.0)),
-            ("vertical compliance", lambda: tg.ground.vertical_compliance(ground, k_flat, frequency)),
+            ("flexibility 3x3", lambda g=ground: tg.ground.flexibility(g, beta, gamma, frequency)),
+            ("flexibility, moving", lambda g=ground: tg.ground.flexibility(g, beta, gamma, 0.0, speed=83.0)),
+            ("vertical compliance", lambda g=ground: tg.ground.vertical_compliance(g, k_flat, frequency)),
         ):
             t = best_of(args.repeat, fn)
             tracemalloc.start()
@@ -92,8 +97,10 @@ def main():
     rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     print(f"peak resident memory of the process: {rss:.0f} MiB (numpy arrays traced per call in 'peak MiB')")
     seed = [r for r in rows if r[0] == "seed 000" and r[1] == "flexibility 3x3"][0]
-    print(f"target: seed 000 flexibility >= 1e6 points/s: {'met' if seed[2] >= 1e6 else 'NOT met'} "
-          f"({seed[2]:.2e}); >= 30 x NumPy: {'met' if seed[4] >= 30 else 'NOT met'} ({seed[4]:.0f} x)")
+    print(
+        f"target: seed 000 flexibility >= 1e6 points/s: {'met' if seed[2] >= 1e6 else 'NOT met'} "
+        f"({seed[2]:.2e}); >= 30 x NumPy: {'met' if seed[4] >= 30 else 'NOT met'} ({seed[4]:.0f} x)"
+    )
 
 
 if __name__ == "__main__":

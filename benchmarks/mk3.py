@@ -31,8 +31,11 @@ import tgvkit as tg
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--speed", type=float, default=25.0)
-    parser.add_argument("--work", action="store_true", help="also count the work each case needs (strip "
-                        "integrals' gamma points, transfer rows)")
+    parser.add_argument(
+        "--work",
+        action="store_true",
+        help="also count the work each case needs (strip integrals' gamma points, transfer rows)",
+    )
     args = parser.parse_args()
     coach = tg.database.vehicle("Mk3 coach")
     track, ground = tg.examples.seed000_track(), tg.examples.seed000_ground()
@@ -41,8 +44,9 @@ def main():
     irregularity = {"model": "fra", "roughness": "low"}
 
     def case(excitation, y):
-        return tg.spectra.power_spectra(coach, track, ground, args.speed, frequency, y, irregularity=irregularity,
-                                        excitation_frequency=excitation)
+        return tg.spectra.power_spectra(
+            coach, track, ground, args.speed, frequency, y, irregularity=irregularity, excitation_frequency=excitation
+        )
 
     case([10.0, 20.0], [10.0])  # compile the kernels (the exact sums)
     case(tg.spectra.excitation_set()[:8], offsets[:16])  # and the FFT path, with lines (8 rows per frequency)
@@ -68,6 +72,7 @@ def main():
             out = originals[name](*a, **k)
             stages[name].append(time.perf_counter() - t)
             return out
+
         return run
 
     tg.spectra.wheel_rail_forces, tg.spectra.transfer = timer("forces"), timer("transfer")
@@ -81,28 +86,39 @@ def main():
     t0 = time.perf_counter()
     full = case(None, offsets)
     t_full = time.perf_counter() - t0
-    full_tables = tables[len(ref_tables):]
+    full_tables = tables[len(ref_tables) :]
     full_stages = {name: sum(t) for name, t in stages.items()}
     tg.coupling.tabulate = tabulate
     tg.spectra.wheel_rail_forces, tg.spectra.transfer = originals["forces"], originals["transfer"]
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     n_exc = tg.spectra.excitation_set().size
-    print(f"cores: {os.cpu_count()}, numba threads: {tg._numba.numba.get_num_threads()}; Mk3 coach at "
-          f"{args.speed:g} m/s on the seed 000 track and ground")
+    print(
+        f"cores: {os.cpu_count()}, numba threads: {tg._numba.numba.get_num_threads()}; Mk3 coach at "
+        f"{args.speed:g} m/s on the seed 000 track and ground"
+    )
     print(f"{'case':58s} {'time [s]':>9s} {'ratio':>7s}")
     print(f"{'reference: 1 excitation frequency, 1 offset':58s} {t_ref:9.2f} {1.0:7.2f}")
-    print(f"{f'output 4: {n_exc} excitation + quasi-static, 100 frequencies, 256 offsets':58s} {t_full:9.2f} "
-          f"{t_full / t_ref:7.2f}")
-    for name, run, t, st in (("reference", ref_tables, t_ref, ref_stages),
-                             ("output 4", full_tables, t_full, full_stages)):
+    print(
+        f"{f'output 4: {n_exc} excitation + quasi-static, 100 frequencies, 256 offsets':58s} {t_full:9.2f} "
+        f"{t_full / t_ref:7.2f}"
+    )
+    for name, run, t, st in (
+        ("reference", ref_tables, t_ref, ref_stages),
+        ("output 4", full_tables, t_full, full_stages),
+    ):
         built = sum(b for b, _ in run)
-        print(f"  {name}: ground table {built:.2f} s ({sum(n for _, n in run) / 1e6:.2f} M nodes), wheel-rail "
-              f"forces {st['forces']:.2f} s, transfer {st['transfer']:.2f} s, the rest "
-              f"{t - built - st['forces'] - st['transfer']:.2f} s")
+        print(
+            f"  {name}: ground table {built:.2f} s ({sum(n for _, n in run) / 1e6:.2f} M nodes), wheel-rail "
+            f"forces {st['forces']:.2f} s, transfer {st['transfer']:.2f} s, the rest "
+            f"{t - built - st['forces'] - st['transfer']:.2f} s"
+        )
     print(f"peak memory (max RSS): {peak:.0f} MB")
     v = full["w_velocity_psd"].sel(offset=10.0)
-    print("check: ground velocity PSD at 10 m, 10/40/80 Hz: "
-          + ", ".join(f"{float(v.sel(frequency=f)):.3e}" for f in (10.0, 40.0, 80.0)) + " m2 s-2 Hz-1")
+    print(
+        "check: ground velocity PSD at 10 m, 10/40/80 Hz: "
+        + ", ".join(f"{float(v.sel(frequency=f)):.3e}" for f in (10.0, 40.0, 80.0))
+        + " m2 s-2 Hz-1"
+    )
     ok = t_full < 60 and peak < 2048
     print(f"target: < 60 s and < 2 GB -> {'met' if ok else 'NOT met'}")
     ok = t_full < 10 and t_full < 2 * t_ref
@@ -133,9 +149,11 @@ def work(coach, track, ground, speed, frequency, offsets):
         beta = tg.spectra.doppler_wavenumber(np.repeat(2 * np.pi * fe0, 2 * frequency.size), w, speed)
         distinct = np.unique(np.round(np.c_[np.abs(beta), np.abs(w)], 12), axis=0).shape[0]
         n_y = 1 if name == "reference" else offsets.size
-        print(f"  {name}: rail receptances {rows} wavenumber rows, {summed} with a strip integral, "
-              f"{points / 1e6:.1f} M gamma points; transfer {beta.size} rows ({distinct} distinct up to "
-              f"(+-beta, +-omega)) to {n_y} offsets")
+        print(
+            f"  {name}: rail receptances {rows} wavenumber rows, {summed} with a strip integral, "
+            f"{points / 1e6:.1f} M gamma points; transfer {beta.size} rows ({distinct} distinct up to "
+            f"(+-beta, +-omega)) to {n_y} offsets"
+        )
     # the alternative of a frequency grid shared by all excitations: a beta step of 2 pi 0.0625 Hz / c puts
     # the strip integrals' rows of every excitation (multiples of 0.25 Hz) on one 0.0625 Hz lattice of
     # frequencies, so that they could take G from lines of one frequency (tg.coupling.line_plan)
@@ -148,8 +166,10 @@ def work(coach, track, ground, speed, frequency, offsets):
     omega = np.round(np.repeat(2 * np.pi * fe, beta0.size) - beta * speed, 9)
     edges, _ = tg.coupling.strip_quadrature(ground, beta, omega, b, graded=True)
     plan = tg.coupling.line_plan(ground, omega, np.abs(beta), np.hypot(beta, edges[:, -1]))
-    print(f"  output 4 on a shared frequency lattice (0.0625 Hz): {beta.size} strip integrals on "
-          f"{np.unique(omega).size} frequencies, {plan[1].size} lines of {plan[3].sum() / 1e6:.2f} M nodes in all")
+    print(
+        f"  output 4 on a shared frequency lattice (0.0625 Hz): {beta.size} strip integrals on "
+        f"{np.unique(omega).size} frequencies, {plan[1].size} lines of {plan[3].sum() / 1e6:.2f} M nodes in all"
+    )
 
 
 if __name__ == "__main__":

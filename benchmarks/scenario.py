@@ -35,8 +35,16 @@ def main():
     offsets = [10.0]
     s = tg.Scenario("Mk3 coach", "seed000", "seed000", speeds=[25.0], offsets=offsets, irregularity=irregularity)
     # compile the kernels on a small scenario first
-    small = tg.Scenario("Mk3 coach", "seed000", "seed000", speeds=[25.0], frequencies=[10.0],
-                        excitation_frequencies=[10.0], offsets=offsets, irregularity=irregularity)
+    small = tg.Scenario(
+        "Mk3 coach",
+        "seed000",
+        "seed000",
+        speeds=[25.0],
+        frequencies=[10.0],
+        excitation_frequencies=[10.0],
+        offsets=offsets,
+        irregularity=irregularity,
+    )
     small.power_spectra()
     small.moving_load(31.0, x=[0.0])
     rows = []
@@ -47,13 +55,18 @@ def main():
     t_plain, _ = timed(lambda: tg.track.moving_load(s.track, s.ground, 31.0, x=[0.0]))
     rows.append(("rail deflection at a new speed (31 m/s)", t, t_plain))
     t, _ = timed(lambda: s.power_spectra(offsets=[5.0, 20.0]))
-    t_plain, _ = timed(lambda: tg.spectra.power_spectra(s.train, s.track, s.ground, 25.0, s.frequencies, [5.0, 20.0],
-                                                        irregularity=irregularity))
+    t_plain, _ = timed(
+        lambda: tg.spectra.power_spectra(
+            s.train, s.track, s.ground, 25.0, s.frequencies, [5.0, 20.0], irregularity=irregularity
+        )
+    )
     rows.append(("power_spectra, other offsets (5, 20 m)", t, t_plain))
     t, _ = timed(lambda: s.power_spectra(irregularity={"model": "fra", "roughness": "high"}))
     rows.append(("power_spectra, another irregularity", t, None))
-    print(f"cores: {os.cpu_count()}, numba threads: {tg._numba.numba.get_num_threads()}; {s}; "
-          f"ground tables built: {s.table_builds}")
+    print(
+        f"cores: {os.cpu_count()}, numba threads: {tg._numba.numba.get_num_threads()}; {s}; "
+        f"ground tables built: {s.table_builds}"
+    )
     print(f"{'case':46s} {'scenario [s]':>13s} {'plain call [s]':>15s} {'ratio':>7s}")
     for name, a, b in rows:
         plain = f"{b:15.3f}" if b is not None else f"{'':15s}"

@@ -59,8 +59,9 @@ def make_case(track, ground, table, offset=10.0):
 
 TRIVIAL_NOTEBOOK = {
     "parameters": 'value = 1.0\nout_path = "result.nc"',
-    "body": ('import xarray as xr\n'
-             'xr.Dataset({"double": ((), 2 * float(value))}).to_netcdf(out_path, engine="h5netcdf")'),
+    "body": (
+        'import xarray as xr\nxr.Dataset({"double": ((), 2 * float(value))}).to_netcdf(out_path, engine="h5netcdf")'
+    ),
 }
 
 
@@ -118,8 +119,11 @@ def main():
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # dask's notes on ports and large graphs
-        (cluster, client), t_start = timed(lambda: (lambda c: (c, Client(c)))(
-            LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)))
+        (cluster, client), t_start = timed(
+            lambda: (lambda c: (c, Client(c)))(
+                LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
+            )
+        )
         try:
             remote, t_dask = timed(lambda: tg.sweep.run(case, grid, client=client, progress=False))
         finally:
@@ -135,33 +139,45 @@ def main():
             a, b = serial[var].values, other[var].values
             differences[name, var] = (int(np.sum(a != b)), float(np.max(np.abs(a - b)) / np.max(np.abs(a))))
     unequal = {k: v for k, v in differences.items() if v[0]}
-    changed = " (tgvkit's sources changed during the run: the workers may have run other code)" \
-        if source_digest() != digest else ""
-    assert not unequal, (f"results differ from the serial run{changed}: (cases differing, largest difference "
-                         f"over the largest value) {unequal}")
+    changed = (
+        " (tgvkit's sources changed during the run: the workers may have run other code)"
+        if source_digest() != digest
+        else ""
+    )
+    assert not unequal, (
+        f"results differ from the serial run{changed}: (cases differing, largest difference "
+        f"over the largest value) {unequal}"
+    )
 
     # the papermill path against the in-process call of the same trivial computation
     values = [float(v) for v in range(1, args.notebook_cases + 1)]
     with tempfile.TemporaryDirectory() as tmp:
         nb = write_trivial_notebook(Path(tmp) / "trivial.ipynb")
-        nb_result, t_nb = timed(lambda: tg.sweep.notebook(nb, {"value": values}, out=Path(tmp) / "nb",
-                                                          processes=1, progress=False))
+        nb_result, t_nb = timed(
+            lambda: tg.sweep.notebook(nb, {"value": values}, out=Path(tmp) / "nb", processes=1, progress=False)
+        )
     fn_result, t_fn = timed(lambda: tg.sweep.run(double, {"value": values}, processes=0, progress=False))
     assert np.array_equal(nb_result["double"].values, fn_result["double"].values)
     per_case = (t_nb - t_fn) / len(values)
 
-    print(f"cores: {os.cpu_count()}, numba threads: {tg._numba.numba.get_num_threads()}; "
-          f"grid {n} speeds x {n} pad stiffnesses = {n * n} cases; ground table built once in {t_table:.2f} s; "
-          f"LocalCluster started in {t_start:.2f} s (not counted)")
+    print(
+        f"cores: {os.cpu_count()}, numba threads: {tg._numba.numba.get_num_threads()}; "
+        f"grid {n} speeds x {n} pad stiffnesses = {n * n} cases; ground table built once in {t_table:.2f} s; "
+        f"LocalCluster started in {t_start:.2f} s (not counted)"
+    )
     print(f"{'path':44s} {'seconds':>9s} {'per case':>9s} {'ratio to serial':>16s}")
     for name, t in rows:
         print(f"{name:44s} {t:9.2f} {t / (n * n):9.3f} {t / t_serial:16.3f}")
     print("results identical (rail and ground, bit for bit): serial = local = dask")
-    print(f"papermill: {len(values)} notebook cases in {t_nb:.2f} s against {t_fn:.3f} s in process: "
-          f"{per_case:.2f} s overhead per notebook case")
+    print(
+        f"papermill: {len(values)} notebook cases in {t_nb:.2f} s against {t_fn:.3f} s in process: "
+        f"{per_case:.2f} s overhead per notebook case"
+    )
     rail = np.abs(serial["rail"]).max()
-    print(f"largest |rail deflection| over the grid {float(rail):.3e} m/N, "
-          f"largest |ground w at 10 m| {float(np.abs(serial['ground']).max()):.3e} m/N")
+    print(
+        f"largest |rail deflection| over the grid {float(rail):.3e} m/N, "
+        f"largest |ground w at 10 m| {float(np.abs(serial['ground']).max()):.3e} m/N"
+    )
 
 
 if __name__ == "__main__":

@@ -37,17 +37,17 @@ import scipy.sparse
 import tgvkit as tg
 import tgvkit.timedomain.simulation as _simulation
 
-
 # -- the NumPy reference of the time loop ------------------------------------------------------------------------------
+
 
 def _hermite(xi, h):
     """Cubic Hermite shape functions and their x-derivatives at ``xi`` (an array), shape (xi.size, 4)."""
     x2 = xi * xi
     x3 = x2 * xi
-    shape = np.stack([1.0 - 3.0 * x2 + 2.0 * x3, h * (xi - 2.0 * x2 + x3), 3.0 * x2 - 2.0 * x3, h * (x3 - x2)],
-                     axis=-1)
-    slope = np.stack([(-6.0 * xi + 6.0 * x2) / h, 1.0 - 4.0 * xi + 3.0 * x2, (6.0 * xi - 6.0 * x2) / h,
-                      3.0 * x2 - 2.0 * xi], axis=-1)
+    shape = np.stack([1.0 - 3.0 * x2 + 2.0 * x3, h * (xi - 2.0 * x2 + x3), 3.0 * x2 - 2.0 * x3, h * (x3 - x2)], axis=-1)
+    slope = np.stack(
+        [(-6.0 * xi + 6.0 * x2) / h, 1.0 - 4.0 * xi + 3.0 * x2, (6.0 * xi - 6.0 * x2) / h, 3.0 * x2 - 2.0 * xi], axis=-1
+    )
     return shape, slope
 
 
@@ -64,13 +64,67 @@ def _damper_force(vt, ft, nt, vel):
     return ft[j] + slope * (vel - vt[j]), slope
 
 
-def numpy_integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_dofs, shift_len, shift_bays,
-                    shift_at, sup_dof, sup_k, sup_c, sup_first, rec_x,
-                    mv, cv, kv, gv, trow, mx_rows, mx_alpha, mx_beta, nd_rows, nd_v, nd_f, nd_n,
-                    wheel_x0, speed, kh, mode, n0, d0, px, ph,
-                    dt, n_steps, every,
-                    u, v, a, q, qd, qdd, p, fm,
-                    out_p, out_q, out_qd, out_qdd, out_rail, out_sleeper, out_loss, out_energy, energy, counter):
+def numpy_integrate(
+    chol,
+    mband,
+    kband,
+    ci,
+    cj,
+    cval,
+    node_w,
+    h,
+    x_rail0,
+    shift_dofs,
+    shift_len,
+    shift_bays,
+    shift_at,
+    sup_dof,
+    sup_k,
+    sup_c,
+    sup_first,
+    rec_x,
+    mv,
+    cv,
+    kv,
+    gv,
+    trow,
+    mx_rows,
+    mx_alpha,
+    mx_beta,
+    nd_rows,
+    nd_v,
+    nd_f,
+    nd_n,
+    wheel_x0,
+    speed,
+    kh,
+    mode,
+    n0,
+    d0,
+    px,
+    ph,
+    dt,
+    n_steps,
+    every,
+    u,
+    v,
+    a,
+    q,
+    qd,
+    qdd,
+    p,
+    fm,
+    out_p,
+    out_q,
+    out_qd,
+    out_qdd,
+    out_rail,
+    out_sleeper,
+    out_loss,
+    out_energy,
+    energy,
+    counter,
+):
     """:func:`tgvkit._kernels.timedomain.integrate` in NumPy/SciPy: the same Newmark step (track's free
     response, contact points, Newton on the vehicle and the contact forces, state update, record), a Python
     loop over the steps with vectorised operations inside each; the same arguments, the state and the outputs
@@ -131,7 +185,7 @@ def numpy_integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_
         if shift_dofs > 0 and rear + speed * t - x_rail0 > shift_at:
             for x in (u, v, a):
                 x[: n - shift_dofs] = x[shift_dofs:].copy()
-                x[n - shift_dofs:] = 0.0
+                x[n - shift_dofs :] = 0.0
             x_rail0 += shift_len
             sup_first += shift_bays
             cur_el[:] = -1
@@ -236,6 +290,7 @@ def numpy_integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_
 
 _N_STEPS = list(inspect.signature(numpy_integrate).parameters).index("n_steps")
 
+
 class Timed:
     """A time loop for ``_INTEGRATE`` that records the wall time of its calls and their step counts."""
 
@@ -274,10 +329,12 @@ def best_run(case, integrate, duration, repeat, loop=False):
 def difference(ref, other):
     """Largest differences: contact force / static load, vehicle and rail displacement [m], sleeper force / load."""
     load = np.asarray(ref.attrs["static_wheelset_load"]).max()
-    return (float(np.abs(other["contact_force"] - ref["contact_force"]).max()) / load,
-            float(np.abs(other["displacement"] - ref["displacement"]).max()),
-            float(np.abs(other["rail_displacement"] - ref["rail_displacement"]).max()),
-            float(np.abs(other["sleeper_force"] - ref["sleeper_force"]).max()) / load)
+    return (
+        float(np.abs(other["contact_force"] - ref["contact_force"]).max()) / load,
+        float(np.abs(other["displacement"] - ref["displacement"]).max()),
+        float(np.abs(other["rail_displacement"] - ref["rail_displacement"]).max()),
+        float(np.abs(other["sleeper_force"] - ref["sleeper_force"]).max()) / load,
+    )
 
 
 def main():
@@ -289,8 +346,10 @@ def main():
     track = tg.timedomain.seed003_track()
     duration = 1.0
     cases = {}
-    for label, name, kmh in (("quarter car, 100 km/h", "Quarter car 1 (Brussels tram)", 100.0),
-                             ("Mk3 coach, 160 km/h", "Mk3 coach", 160.0)):
+    for label, name, kmh in (
+        ("quarter car, 100 km/h", "Quarter car 1 (Brussels tram)", 100.0),
+        ("Mk3 coach, 160 km/h", "Mk3 coach", 160.0),
+    ):
         vehicle = tg.database.vehicle(name)
         speed = kmh / 3.6
         front = float(np.ptp(vehicle.wheelset_positions))  # the rear wheelset starts at x = 0
@@ -309,33 +368,50 @@ def main():
         rate = duration / wall
         time_steps[label] = ds.attrs["time_step"]
         target = f"> 1 sim s / wall s: {'met' if rate > 1 else 'NOT met'}" if label.startswith("quarter") else ""
-        rows.append((f"{label}, {duration:g} s, simulate (Numba)", wall, f"{rate:.2f}", f"{1e6 * loop / steps:.1f}",
-                     "", target))
+        rows.append(
+            (f"{label}, {duration:g} s, simulate (Numba)", wall, f"{rate:.2f}", f"{1e6 * loop / steps:.1f}", "", target)
+        )
     for label, case in cases.items():
         ref, _, loop_nb, steps_nb = best_run(case, kernel, args.short, args.repeat, loop=True)
         ds, _, loop_np, steps_np = best_run(case, numpy_integrate, args.short, args.numpy_repeat, loop=True)
         step_nb, step_np = loop_nb / steps_nb, loop_np / steps_np
         ratio = step_np / step_nb
         rows.append((f"{label}, {args.short:g} s, NumPy time loop", loop_np, "", f"{1e6 * step_np:.1f}", "1.0", ""))
-        rows.append((f"{label}, {args.short:g} s, Numba time loop", loop_nb, "", f"{1e6 * step_nb:.1f}",
-                     f"{ratio:.1f}", f">= 20 x NumPy: {'met' if ratio >= 20 else 'NOT met'}"))
+        rows.append(
+            (
+                f"{label}, {args.short:g} s, Numba time loop",
+                loop_nb,
+                "",
+                f"{1e6 * step_nb:.1f}",
+                f"{ratio:.1f}",
+                f">= 20 x NumPy: {'met' if ratio >= 20 else 'NOT met'}",
+            )
+        )
         agreement[label] = difference(ref, ds) + (ref.attrs["newton_failures"], ds.attrs["newton_failures"])
 
     steps = ", ".join(f"{label.split(',')[0]} {dt:.3g} s" for label, dt in time_steps.items())
-    print(f"cores: {os.cpu_count()}, numba threads: {tg._numba.numba.get_num_threads()}; seed 003 track, AAR class "
-          f"2 profile (seed 3); time step: {steps}")
-    print("time: simulate (set-up included, best of the repeats) or the time loop alone; us/step: in the time loop; "
-          "ratio: NumPy step / Numba step")
+    print(
+        f"cores: {os.cpu_count()}, numba threads: {tg._numba.numba.get_num_threads()}; seed 003 track, AAR class "
+        f"2 profile (seed 3); time step: {steps}"
+    )
+    print(
+        "time: simulate (set-up included, best of the repeats) or the time loop alone; us/step: in the time loop; "
+        "ratio: NumPy step / Numba step"
+    )
     print(f"{'case':46s} {'time [s]':>9s} {'sim s/wall s':>12s} {'us/step':>8s} {'ratio':>6s}  target")
     for label, t, rate, per_step, ratio, target in rows:
         print(f"{label:46s} {t:9.3f} {rate:>12s} {per_step:>8s} {ratio:>6s}  {target}")
     print()
-    print("NumPy loop against Numba, largest differences: contact force and sleeper force relative to the static "
-          "wheelset load, vehicle and rail displacement [m]")
+    print(
+        "NumPy loop against Numba, largest differences: contact force and sleeper force relative to the static "
+        "wheelset load, vehicle and rail displacement [m]"
+    )
     for label, (dp, dq, dr, ds_, f_nb, f_np) in agreement.items():
         ok = dp < 1e-9
-        print(f"  {label:24s} contact force {dp:.1e} (< 1e-9: {'met' if ok else 'NOT met'}), vehicle {dq:.1e} m, "
-              f"rail {dr:.1e} m, sleeper force {ds_:.1e}; Newton failures {f_nb} / {f_np}")
+        print(
+            f"  {label:24s} contact force {dp:.1e} (< 1e-9: {'met' if ok else 'NOT met'}), vehicle {dq:.1e} m, "
+            f"rail {dr:.1e} m, sleeper force {ds_:.1e}; Newton failures {f_nb} / {f_np}"
+        )
 
 
 if __name__ == "__main__":

@@ -58,12 +58,16 @@ def main():
     table, t_table = timed(lambda: tg.track.ground_table(track, ground, speeds, x_extent=1.0))
     static = abs(complex(tg.track.moving_load(track, ground, 1e-3, x=x, method="direct")["rail"].values[0]))
 
-    print(f"cores: {os.cpu_count()}, numba threads: {tg._numba.numba.get_num_threads()}; seed 000 track "
-          f"(b = {track.half_width} m) on the seed 000 ground, constant unit load, rail deflection at the load")
+    print(
+        f"cores: {os.cpu_count()}, numba threads: {tg._numba.numba.get_num_threads()}; seed 000 track "
+        f"(b = {track.half_width} m) on the seed 000 ground, constant unit load, rail deflection at the load"
+    )
     print(f"{'case':44s} {'time [s]':>9s} {'/ one speed':>12s}")
     print(f"{'one speed, 83 m/s, direct':44s} {t_one:9.2f} {1.0:12.2f}")
-    rows = [(f"{speeds.size} speeds, tabulated (table included)", t_tab),
-            (f"  of which the table ({table.values.shape[1]} x {table.values.shape[2]})", t_table)]
+    rows = [
+        (f"{speeds.size} speeds, tabulated (table included)", t_tab),
+        (f"  of which the table ({table.values.shape[1]} x {table.values.shape[2]})", t_table),
+    ]
     if not args.no_direct_sweep:
         direct, t_direct = timed(lambda: tg.track.moving_load(track, ground, speeds, x=x, method="direct"))
         rows.append((f"{speeds.size} speeds, direct", t_direct))
@@ -78,8 +82,10 @@ def main():
 
     amp = np.abs(tab["rail"].values[:, 0]) / static
     i = int(np.argmax(amp))
-    print(f"c -> 0 deflection {static:.4e} m/N; sweep peak x{amp[i]:.3f} at {speeds[i]:.1f} m/s; "
-          f"one-speed deflection at 83 m/s x{abs(complex(one['rail'].values[0])) / static:.3f}")
+    print(
+        f"c -> 0 deflection {static:.4e} m/N; sweep peak x{amp[i]:.3f} at {speeds[i]:.1f} m/s; "
+        f"one-speed deflection at 83 m/s x{abs(complex(one['rail'].values[0])) / static:.3f}"
+    )
     ratio = t_tab / t_one
     print(f"target: sweep <= 5 x one speed: {ratio:.2f} -> {'met' if ratio <= 5 else 'NOT met'}")
 

@@ -15,18 +15,48 @@ def make_vehicle():
         primary = tg.Suspension(1.0e6, damping=1.0e4)
         secondary = tg.Suspension(0.5e6, damping=3.0e4)
         base = {
-            1: dict(body_mass=30000.0, body_pitch_inertia=1.2e6, bogie_mass=3000.0, bogie_pitch_inertia=2500.0,
-                    wheelset_mass=1500.0, bogie_half_spacing=9.0, wheelset_half_spacing=1.25,
-                    primary=primary, secondary=secondary),
-            2: dict(body_mass=30000.0, body_pitch_inertia=1.2e6, bogie_mass=3000.0, bogie_pitch_inertia=2500.0,
-                    wheelset_mass=1500.0, bogie_half_spacing=6.0, wheelset_half_spacing=0.9, secondary=secondary),
-            3: dict(body_mass=30000.0, body_pitch_inertia=1.2e6, bogie_mass=3000.0, bogie_pitch_inertia=2500.0,
-                    wheelset_mass=1500.0, bogie_half_spacing=6.0, wheelset_half_spacing=0.9, primary=primary),
-            4: dict(body_mass=12000.0, body_pitch_inertia=1.0e5, wheelset_mass=1200.0, wheelset_half_spacing=3.0,
-                    primary=primary),
+            1: dict(
+                body_mass=30000.0,
+                body_pitch_inertia=1.2e6,
+                bogie_mass=3000.0,
+                bogie_pitch_inertia=2500.0,
+                wheelset_mass=1500.0,
+                bogie_half_spacing=9.0,
+                wheelset_half_spacing=1.25,
+                primary=primary,
+                secondary=secondary,
+            ),
+            2: dict(
+                body_mass=30000.0,
+                body_pitch_inertia=1.2e6,
+                bogie_mass=3000.0,
+                bogie_pitch_inertia=2500.0,
+                wheelset_mass=1500.0,
+                bogie_half_spacing=6.0,
+                wheelset_half_spacing=0.9,
+                secondary=secondary,
+            ),
+            3: dict(
+                body_mass=30000.0,
+                body_pitch_inertia=1.2e6,
+                bogie_mass=3000.0,
+                bogie_pitch_inertia=2500.0,
+                wheelset_mass=1500.0,
+                bogie_half_spacing=6.0,
+                wheelset_half_spacing=0.9,
+                primary=primary,
+            ),
+            4: dict(
+                body_mass=12000.0,
+                body_pitch_inertia=1.0e5,
+                wheelset_mass=1200.0,
+                wheelset_half_spacing=3.0,
+                primary=primary,
+            ),
             5: dict(body_mass=5000.0, wheelset_mass=1000.0, primary=primary),
-            "quarter": dict(body_mass=4000.0, bogie_mass=900.0, wheelset_mass=320.0, primary=primary,
-                            secondary=secondary),
+            "quarter": dict(
+                body_mass=4000.0, bogie_mass=900.0, wheelset_mass=320.0, primary=primary, secondary=secondary
+            ),
         }[vehicle_type]
         base.update(overrides)
         return tg.Vehicle(vehicle_type, **base)
@@ -53,5 +83,6 @@ def warm_kernels():
     tg.ground.strip_compliance(ground, [0.5], 10.0, half_width=1.35)
     table = tg.ground.tabulate(ground, wavenumber_range=(0.5, 1.0), max_phase_velocity=10.0)
     table.lookup(np.array([0.7]), np.array([3.0]))
-    tg.timedomain.simulate(tg.database.vehicle("Quarter car 1 (Brussels tram)"), tg.timedomain.seed003_track(), 10.0,
-                           duration=0.002)
+    tg.timedomain.simulate(
+        tg.database.vehicle("Quarter car 1 (Brussels tram)"), tg.timedomain.seed003_track(), 10.0, duration=0.002
+    )

@@ -29,8 +29,16 @@ import tgvkit.cli
 import tgvkit.widgets
 
 # without these Chromium waits on connections the closed network refuses (sync, updates, QUIC)
-CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                 "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+CHROMIUM_ARGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
 # a page that has not shown every figure after LOAD_SECONDS fails the test (see below)
 LOAD_SECONDS = 300
 ADDRESS = re.compile(r"^tgvkit app: (http://127\.0\.0\.1:(\d+)/)$")
@@ -48,8 +56,13 @@ def _app(tmp_path, timeout=120.0):
     port = _free_port()
     stderr = tmp_path / "app-stderr.txt"
     with open(stderr, "w") as err:
-        proc = subprocess.Popen([sys.executable, "-m", "tgvkit", "app", "--port", str(port)],
-                                stdout=subprocess.PIPE, stderr=err, stdin=subprocess.DEVNULL, text=True)
+        proc = subprocess.Popen(
+            [sys.executable, "-m", "tgvkit", "app", "--port", str(port)],
+            stdout=subprocess.PIPE,
+            stderr=err,
+            stdin=subprocess.DEVNULL,
+            text=True,
+        )
     lines = queue.Queue()
     threading.Thread(target=lambda: [lines.put(line) for line in proc.stdout], daemon=True).start()
     try:
@@ -60,8 +73,10 @@ def _app(tmp_path, timeout=120.0):
             except queue.Empty:
                 match = None
                 if proc.poll() is not None or time.monotonic() > deadline:
-                    pytest.fail(f"no address line (exit status {proc.poll()}, {timeout:g} s allowed); "
-                                f"stderr:\n{stderr.read_text()}")
+                    pytest.fail(
+                        f"no address line (exit status {proc.poll()}, {timeout:g} s allowed); "
+                        f"stderr:\n{stderr.read_text()}"
+                    )
             if match:
                 break
         assert int(match.group(2)) == port
@@ -164,8 +179,10 @@ def test_browser_slider_redraws_the_plot(tmp_path):
                 page.wait_for_timeout(500)
             if images.count() < n:
                 page.screenshot(path=tmp_path / "app-stalled.png", full_page=True)
-                pytest.fail(f"{images.count()} of {n} figures after {LOAD_SECONDS} s; the page reads:\n"
-                            + page.locator("body").inner_text()[-3000:])
+                pytest.fail(
+                    f"{images.count()} of {n} figures after {LOAD_SECONDS} s; the page reads:\n"
+                    + page.locator("body").inner_text()[-3000:]
+                )
             print(f"{n} explorers rendered in {time.monotonic() - t0:.1f} s")
             page.screenshot(path=tmp_path / "app.png", full_page=True)
             assert page.locator("h2").count() == n  # a heading per explorer
@@ -184,8 +201,9 @@ def test_browser_slider_redraws_the_plot(tmp_path):
             while (after := image.get_attribute("src", timeout=120_000)) == before:
                 assert time.monotonic() < deadline, "the figure did not change within 120 s of the slider move"
                 page.wait_for_timeout(250)
-            print(f"slider {value} -> {handle.get_attribute('aria-valuenow')}: "
-                  f"redrawn in {time.monotonic() - t0:.1f} s")
+            print(
+                f"slider {value} -> {handle.get_attribute('aria-valuenow')}: redrawn in {time.monotonic() - t0:.1f} s"
+            )
             assert handle.get_attribute("aria-valuenow") != value
             assert after.startswith("data:image/png;base64,") and after != before
             box.screenshot(path=tmp_path / "explorer-after.png")

@@ -3,7 +3,6 @@
 import dataclasses
 
 import numpy as np
-
 import pandas as pd
 import pytest
 
@@ -12,8 +11,9 @@ import tgvkit as tg
 
 def test_table_says_what_applies_to_other_inputs(tmp_path):
     checks = tg.checks.Checks("own site", source_inputs=False)
-    assert not checks.add("the paper's trend", False, computed=[1.0, 2.0], expected="falls",
-                          source="[Kouroussis2012] Fig. 5")
+    assert not checks.add(
+        "the paper's trend", False, computed=[1.0, 2.0], expected="falls", source="[Kouroussis2012] Fig. 5"
+    )
     assert checks.add("static equilibrium", True, computed=79223.0, expected="m g", source="Newton", scope="model")
     assert checks.within("a tolerance", 1.005, 1.0, rel=0.01, source="closed form", scope="model")
     assert not checks.within("outside it", 1.02, 1.0, rel=0.01, source="closed form", scope="model")
@@ -31,8 +31,11 @@ def test_strict_mode_lists_the_checks_that_fail():
     checks = tg.checks.Checks("source", source_inputs=True, mode="strict")
     checks.add("holds", True, computed=1, expected=1, source="s")
     checks.add("PPV falls with distance", False, computed=[3.0, 4.0], expected="falls", source="[Kouroussis2012]")
-    with pytest.raises(tg.checks.ChecksFailed, match=r"1 of 2 checks failed: PPV falls with distance \(computed "
-                                                      r"\[3, 4\], expected falls, \[Kouroussis2012\]\)"):
+    with pytest.raises(
+        tg.checks.ChecksFailed,
+        match=r"1 of 2 checks failed: PPV falls with distance \(computed "
+        r"\[3, 4\], expected falls, \[Kouroussis2012\]\)",
+    ):
         checks.finish()
     # a source statement that fails on other inputs does not apply there: strict mode passes
     other = tg.checks.Checks("own site", source_inputs=False, mode="strict")

@@ -19,10 +19,27 @@ KERNELSPEC = {"name": "python3", "display_name": "Python 3", "language": "python
 
 def notebook(*sources, parameters="fast = False\nout_path = 'result.txt'"):
     """A notebook (as a dict) with a ``parameters`` cell and one code cell per source."""
-    cells = [{"cell_type": "code", "execution_count": None, "id": "parameters", "metadata": {"tags": ["parameters"]},
-              "outputs": [], "source": parameters}]
-    cells += [{"cell_type": "code", "execution_count": None, "id": f"cell{i}", "metadata": {}, "outputs": [],
-               "source": source} for i, source in enumerate(sources)]
+    cells = [
+        {
+            "cell_type": "code",
+            "execution_count": None,
+            "id": "parameters",
+            "metadata": {"tags": ["parameters"]},
+            "outputs": [],
+            "source": parameters,
+        }
+    ]
+    cells += [
+        {
+            "cell_type": "code",
+            "execution_count": None,
+            "id": f"cell{i}",
+            "metadata": {},
+            "outputs": [],
+            "source": source,
+        }
+        for i, source in enumerate(sources)
+    ]
     return {"cells": cells, "metadata": {"kernelspec": KERNELSPEC}, "nbformat": 4, "nbformat_minor": 5}
 
 
@@ -46,11 +63,14 @@ def one_line(text):
     return lines[0]
 
 
-@pytest.mark.parametrize("argv, message", [
-    ([], "the following arguments are required: command"),
-    (["reproduce", "--bogus"], "unrecognized arguments: --bogus"),
-    (["replay"], "invalid choice: 'replay'"),
-])
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        ([], "the following arguments are required: command"),
+        (["reproduce", "--bogus"], "unrecognized arguments: --bogus"),
+        (["replay"], "invalid choice: 'replay'"),
+    ],
+)
 def test_bad_options(argv, message, capsys):
     with pytest.raises(SystemExit) as info:
         cli.main(argv)
@@ -64,8 +84,11 @@ def test_missing_empty_or_file_notebooks_folder(tmp_path, capsys):
     empty = tmp_path / "empty"
     empty.mkdir()
     (tmp_path / "file.ipynb").write_text("{}")
-    for notebooks, message in [(tmp_path / "missing", "does not exist"), (empty, "no notebooks (*.ipynb) in"),
-                               (tmp_path / "file.ipynb", "is a file, not a folder")]:
+    for notebooks, message in [
+        (tmp_path / "missing", "does not exist"),
+        (empty, "no notebooks (*.ipynb) in"),
+        (tmp_path / "file.ipynb", "is a file, not a folder"),
+    ]:
         assert cli.main(["reproduce", "--notebooks", str(notebooks), "--out", str(out)]) == 2
         line = one_line(capsys.readouterr().err)
         assert line.startswith("python -m tgvkit reproduce: error:") and message in line
@@ -75,8 +98,9 @@ def test_missing_empty_or_file_notebooks_folder(tmp_path, capsys):
 
 def test_unknown_only(folder, tmp_path, capsys):
     # one known prefix does not excuse an unknown one
-    assert cli.main(["reproduce", "--notebooks", str(folder), "--out", str(tmp_path / "out"),
-                     "--only", "02", "zz"]) == 2
+    assert (
+        cli.main(["reproduce", "--notebooks", str(folder), "--out", str(tmp_path / "out"), "--only", "02", "zz"]) == 2
+    )
     line = one_line(capsys.readouterr().err)
     assert "['zz']" in line and "00_not_json, 01_not_notebook, 02_writes, 03_raises" in line
     with pytest.raises(cli.UsageError, match="no notebook .* starts with"):
@@ -120,6 +144,7 @@ def test_debug_shows_the_traceback(where, tmp_path, capsys):
 
 def test_command_failure_is_one_line(monkeypatch, tmp_path, capsys):
     """An error of the command itself (not of a notebook): status 1, one line, the traceback with --debug."""
+
     def broken(*args, **kwargs):
         raise OSError("disk full\nsecond line")
 
@@ -160,8 +185,14 @@ def test_python_m_tgvkit_usage_error(tmp_path):
     """The module entry point: status 2 and one line, no traceback."""
     empty = tmp_path / "empty"
     empty.mkdir()
-    proc = subprocess.run([sys.executable, "-m", "tgvkit", "reproduce", "--notebooks", str(empty)],
-                          check=False, capture_output=True, text=True, timeout=300, cwd=tmp_path)
+    proc = subprocess.run(
+        [sys.executable, "-m", "tgvkit", "reproduce", "--notebooks", str(empty)],
+        check=False,
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=tmp_path,
+    )
     assert proc.returncode == 2
     assert "no notebooks" in one_line(proc.stderr)
     assert not (tmp_path / "reproduced").exists()
@@ -188,14 +219,15 @@ def test_relative_out_and_failures_reported(folder, tmp_path, monkeypatch, capsy
     assert "error: RuntimeError: deliberate failure (cell [" in index
     assert f"index: {out / 'index.md'}" in captured.out
     assert "Traceback" not in captured.err
-    assert "3 of 4 notebooks failed (00_not_json.ipynb, 01_not_notebook.ipynb, 03_raises.ipynb)" in \
-        captured.err.strip().splitlines()[-1]
+    assert (
+        "3 of 4 notebooks failed (00_not_json.ipynb, 01_not_notebook.ipynb, 03_raises.ipynb)"
+        in captured.err.strip().splitlines()[-1]
+    )
 
 
 # -- python -m tgvkit sweep ------------------------------------------------------------------------------------------
 
-DOUBLES = ("import xarray as xr\n\n"
-           "xr.Dataset({'double': ((), 2.0 * speed)}).to_netcdf(out_path, engine='h5netcdf')")
+DOUBLES = "import xarray as xr\n\nxr.Dataset({'double': ((), 2.0 * speed)}).to_netcdf(out_path, engine='h5netcdf')"
 
 
 def sweep_notebook(path, body=DOUBLES, parameters="speed = 1.0\nout_path = 'result.nc'"):
@@ -226,8 +258,10 @@ def test_sweep_rerun_of_a_finished_sweep(tmp_path, capsys):
     for extra in (["--jobs", "2"], ["--jobs", "1"], [], ["--scheduler", "tcp://127.0.0.1:9"]):
         assert cli.main(argv + extra) == 0, capsys.readouterr().err
         captured = capsys.readouterr()
-        assert one_line(captured.out) == (f"all 2 cases were finished earlier; nothing to compute; rebuilt "
-                                          f"{out / 'sweep.nc'} and {out / 'sweep.csv'} from {out / 'cases'}")
+        assert one_line(captured.out) == (
+            f"all 2 cases were finished earlier; nothing to compute; rebuilt "
+            f"{out / 'sweep.nc'} and {out / 'sweep.csv'} from {out / 'cases'}"
+        )
         assert captured.err == ""
         again = xr.load_dataset(out / "sweep.nc", engine="h5netcdf")
         assert again["double"].values.tolist() == [2.0, 4.0]
@@ -286,8 +320,11 @@ def test_sweep_rerun_after_editing_the_notebook(tmp_path, capsys):
     assert xr.load_dataset(out / "sweep.nc", engine="h5netcdf")["double"].values.tolist() == [3.0, 6.0]
     # a default of a parameter not swept is the notebook's work too; one case of it there: the other is
     # computed again, with a line saying so
-    sweep_notebook(nb, body=DOUBLES.replace("2.0 * speed", "factor * speed"),
-                   parameters="speed = 1.0\nfactor = 4.0\nout_path = 'result.nc'")
+    sweep_notebook(
+        nb,
+        body=DOUBLES.replace("2.0 * speed", "factor * speed"),
+        parameters="speed = 1.0\nfactor = 4.0\nout_path = 'result.nc'",
+    )
     assert cli.main(["sweep", str(nb), "--param", "speed=1.0", "--out", str(out), "--fresh"]) == 0
     capsys.readouterr()
     assert cli.main(argv) == 0
@@ -305,8 +342,10 @@ def test_sweep_param_errors(tmp_path, capsys):
     nb = sweep_notebook(tmp_path / "doubles.ipynb")
     out = tmp_path / "out"
     assert cli.main(["sweep", str(nb), "--param", "speed=1,2", "--param", "speed=1", "--out", str(out)]) == 2
-    assert "--param speed is given twice ('speed=1,2' and 'speed=1'); give each parameter once, with all its " \
-           "values: --param speed=v1,v2,..." in one_line(capsys.readouterr().err)
+    assert (
+        "--param speed is given twice ('speed=1,2' and 'speed=1'); give each parameter once, with all its "
+        "values: --param speed=v1,v2,..." in one_line(capsys.readouterr().err)
+    )
     assert cli.main(["sweep", str(nb), "--param", "speed=[1,2", "--out", str(out)]) == 2
     assert "--param 'speed=[1,2': unbalanced '['" in one_line(capsys.readouterr().err)
     assert not out.exists()

@@ -107,8 +107,9 @@ def test_offsets_from_the_centre_line_by_cosine_and_sine_transforms(load):
     ys = np.arange(256) * 0.25
     for depth in (0.0, 3.0):
         halves = coupling.ground_transfer(ground, beta, omega, ys, half_width=b, load=load, method="fft", depth=depth)
-        both = coupling.ground_transfer(ground, beta, omega, ys + 1e-300, half_width=b, load=load, method="fft",
-                                        depth=depth)
+        both = coupling.ground_transfer(
+            ground, beta, omega, ys + 1e-300, half_width=b, load=load, method="fft", depth=depth
+        )
         for n in "uvw":
             assert np.abs(halves[n] - both[n]).max() < 1e-13 * np.abs(both[n]).max(), (depth, n)
 
@@ -134,12 +135,14 @@ def test_lines_of_one_frequency_against_the_ground_kernel(f, load, monkeypatch):
     assert coupling.lined_rows(ground, beta, omega, coupling.gamma_reach(ground, beta, omega, b, load=load)).all()
     for depth in (0.0, 2.5):
         for ys, method in ((np.array([0.0, 5.0, 20.0]), "direct"), (np.arange(32) * 0.5, "fft")):
-            lined = coupling.ground_transfer(ground, beta, omega, ys, half_width=b, load=load, depth=depth,
-                                             method=method)
+            lined = coupling.ground_transfer(
+                ground, beta, omega, ys, half_width=b, load=load, depth=depth, method=method
+            )
             with monkeypatch.context() as m:
                 m.setattr(tg.constants, "LINE_MIN_ROWS", 10**9)
-                kernel = coupling.ground_transfer(ground, beta, omega, ys, half_width=b, load=load, depth=depth,
-                                                  method=method)
+                kernel = coupling.ground_transfer(
+                    ground, beta, omega, ys, half_width=b, load=load, depth=depth, method=method
+                )
             scale = max(np.abs(kernel[n]).max() for n in "uvw")
             for n in "uvw":
                 assert np.abs(lined[n] - kernel[n]).max() < 2e-4 * scale, (depth, method, n)
@@ -173,8 +176,9 @@ def test_mirrored_rows_against_the_flexibility(load):
         q = np.sin(x) / x
     column = 1 if load == "lateral" else 2
     for row in (3, 15, 27, 39, 8, 44):  # one beta in each quadrant, and two others
-        g = tg.ground.flexibility(ground, [beta[row]], gamma, omega[row] / (2 * np.pi),
-                                  receiver_depth=depth).values[:, column, 0, 0, :]
+        g = tg.ground.flexibility(ground, [beta[row]], gamma, omega[row] / (2 * np.pi), receiver_depth=depth).values[
+            :, column, 0, 0, :
+        ]
         ref = (g * q) @ np.exp(1j * gamma[:, None] * ys[None, :]) * dg / (2 * np.pi)
         for i, n in enumerate("uvw"):
             assert np.abs(got[n][row] - ref[i]).max() < 1e-3 * np.abs(ref[i]).max(), (row, n)
@@ -270,8 +274,10 @@ def test_default_load_spectrum_is_converged(speed):
     """A constant unit load at 5 Hz seen at 5 and 10 m: default against refinement 3 (computed here), within
     1 % (measured: 9e-4 at 40 m/s, 10 m; below 1e-4 elsewhere)."""
     track = tg.examples.seed000_track()
-    a, b = (np.abs(tg.spectra.load_spectrum(track, HALF_SPACE, speed, 0.0, [5.0], [5.0, 10.0],
-                                            refinement=r)["w"].values) for r in (1.0, 3.0))
+    a, b = (
+        np.abs(tg.spectra.load_spectrum(track, HALF_SPACE, speed, 0.0, [5.0], [5.0, 10.0], refinement=r)["w"].values)
+        for r in (1.0, 3.0)
+    )
     np.testing.assert_allclose(a, b, rtol=1e-2)
 
 
@@ -351,10 +357,12 @@ def test_static_rocking_strip_compliance_on_a_rigid_base_at_beta_zero():
 
     cut = 40.0
     near, _ = quad(lambda g: gzz(g) * weight(g), 0.0, cut, limit=400, epsabs=0, epsrel=1e-9)
-    flat, _ = quad(lambda g: gzz(g) * 2 * (1 + (g * b) ** 2) / (b**2 * g**4), cut, np.inf, epsabs=1e-20,
-                   epsrel=1e-9, limit=400)
-    cosine, _ = quad(lambda g: gzz(g) * 2 * ((g * b) ** 2 - 1) / (b**2 * g**4), cut, np.inf, weight="cos",
-                     wvar=2 * b, epsabs=1e-20)
+    flat, _ = quad(
+        lambda g: gzz(g) * 2 * (1 + (g * b) ** 2) / (b**2 * g**4), cut, np.inf, epsabs=1e-20, epsrel=1e-9, limit=400
+    )
+    cosine, _ = quad(
+        lambda g: gzz(g) * 2 * ((g * b) ** 2 - 1) / (b**2 * g**4), cut, np.inf, weight="cos", wvar=2 * b, epsabs=1e-20
+    )
     sine, _ = quad(lambda g: -gzz(g) * 4 * b / (b**2 * g**3), cut, np.inf, weight="sin", wvar=2 * b, epsabs=1e-20)
     exact = 9 / (4 * b**4) * (near + flat + cosine + sine) / np.pi
     got = tg.coupling.strip_compliance(ground, [0.0, 1e-4], 0.0, half_width=b, load="rocking").values
@@ -399,8 +407,10 @@ def test_the_remainder_after_the_dynamic_terms_falls_like_k_to_the_minus_7():
     # G_zz of a half-space less A / sqrt(k^2 + kappa^2) + C / (k^2 + kappa^2)^{3/2} + D / (k^2 + kappa^2)^{5/2}
     # (dynamic_constants) is of order k^-7: doubling k from 10 k_S divides it by 2^7 = 128 (within 15 %, the
     # next order's share at 10 k_S); without the two terms it would fall like k^-3 (a factor 8)
-    ground = tg.Ground(layers=(), base=tg.Layer(thickness=math.inf, youngs_modulus=1.6e8, poisson_ratio=0.35,
-                                                density=1900.0, loss_factor=0.05))
+    ground = tg.Ground(
+        layers=(),
+        base=tg.Layer(thickness=math.inf, youngs_modulus=1.6e8, poisson_ratio=0.35, density=1900.0, loss_factor=0.05),
+    )
     omega = 2 * np.pi * 30.0
     top = ground.all_layers[0]
     k_s = omega / top.shear_wave_speed
@@ -429,8 +439,7 @@ def test_far_field_floor_of_the_quasi_static_transfer():
         omega = 2 * np.pi * f
         beta = -omega / c
         got = tg.spectra.transfer(track, ground, beta, omega, ys)["w"]
-        ref = tg.spectra.transfer(track, ground, beta, omega, ys, table={0.0: None}, method="direct",
-                                  refinement=4)["w"]
+        ref = tg.spectra.transfer(track, ground, beta, omega, ys, table={0.0: None}, method="direct", refinement=4)["w"]
         on_track = np.abs(ref[:, :1])
         err = np.abs(got - ref)[:, 1:]
         assert (err / on_track).max() < 1e-6

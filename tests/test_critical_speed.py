@@ -20,8 +20,10 @@ def soft_top(loss_factor):
     return dataclasses.replace(g, layers=(tg.Layer(2.0, 15e6, 0.35, 2000.0, loss_factor),) + g.layers[1:])
 
 
-@pytest.mark.parametrize("ground, published", [(tg.examples.traincritspeed_ground(), 78.22),
-                                               (tg.examples.traincritspeed_half_space(), 69.69)])
+@pytest.mark.parametrize(
+    "ground, published",
+    [(tg.examples.traincritspeed_ground(), 78.22), (tg.examples.traincritspeed_half_space(), 69.69)],
+)
 def test_crossing_reproduces_traincritspeed(ground, published):
     # TrainCritSpeed prints 78.22 m/s for its README case (78.2246 in its test) and gives 69.69 m/s for the
     # 30 MPa half-space; it models the ballast as a rod whose low-frequency limit is tgvkit's consistent mass
@@ -50,8 +52,11 @@ def _closed_form_free_track_speed(track, frequency):
     return 2 * np.pi * frequency / x**0.25 if x > 0 else np.nan
 
 
-@pytest.mark.parametrize("ground", [tg.examples.traincritspeed_ground(), tg.examples.traincritspeed_half_space()],
-                         ids=["layered", "half-space"])
+@pytest.mark.parametrize(
+    "ground",
+    [tg.examples.traincritspeed_ground(), tg.examples.traincritspeed_half_space()],
+    ids=["layered", "half-space"],
+)
 def test_crossing_against_a_closed_form_track_and_disba(ground):
     # the crossing found here from other routes: the free track's phase velocity in closed form (above) and the
     # ground's fundamental Rayleigh mode from disba (km, km/s, g/cm3; a half-space as disba's last layer), their
@@ -59,16 +64,25 @@ def test_crossing_against_a_closed_form_track_and_disba(ground):
     # passes it near 8-10 Hz)
     disba = pytest.importorskip("disba")
     layers = ground.layers + (ground.base,)
-    model = np.array([[layer.thickness / 1e3 if np.isfinite(layer.thickness) else 1.0,
-                       layer.compression_wave_speed / 1e3, layer.shear_wave_speed / 1e3, layer.density / 1e3]
-                      for layer in layers]).T
+    model = np.array(
+        [
+            [
+                layer.thickness / 1e3 if np.isfinite(layer.thickness) else 1.0,
+                layer.compression_wave_speed / 1e3,
+                layer.shear_wave_speed / 1e3,
+                layer.density / 1e3,
+            ]
+            for layer in layers
+        ]
+    ).T
     pd = disba.PhaseDispersion(*model)
 
     def rayleigh(f):
         return float(pd(np.array([1 / f]), mode=0, wave="rayleigh").velocity[0]) * 1e3
 
-    f = scipy.optimize.brentq(lambda f: _closed_form_free_track_speed(TRACK, f) - rayleigh(f), 2.0, 30.0,
-                              xtol=1e-10, rtol=1e-12)
+    f = scipy.optimize.brentq(
+        lambda f: _closed_form_free_track_speed(TRACK, f) - rayleigh(f), 2.0, 30.0, xtol=1e-10, rtol=1e-12
+    )
     c = _closed_form_free_track_speed(TRACK, f)
     k = 2 * np.pi * f / c
     ds = tg.track.critical_speed(TRACK, ground, definition="crossing")
@@ -77,8 +91,13 @@ def test_crossing_against_a_closed_form_track_and_disba(ground):
     # curves' slopes differ by about 4.4 m/s per Hz (layered; more on the half-space), so 1e-6 of 78 m/s moves the
     # root by 2e-5 Hz, 2e-6 of f; the closed-form track agrees with tgvkit's to 1e-13. Measured: f 1.2e-6,
     # c 6e-7, k 6e-7 (layered), 2.5e-7, 1.2e-7, 1.2e-7 (half-space); 1e-5 leaves five times the bound
-    for result in ({name: float(ds[key]) for name, key in (("speed", "critical_speed"), ("frequency", "frequency"),
-                                                            ("wavenumber", "wavenumber"))}, found):
+    for result in (
+        {
+            name: float(ds[key])
+            for name, key in (("speed", "critical_speed"), ("frequency", "frequency"), ("wavenumber", "wavenumber"))
+        },
+        found,
+    ):
         assert result["frequency"] == pytest.approx(f, rel=1e-5)
         assert result["speed"] == pytest.approx(c, rel=1e-5)
         assert result["wavenumber"] == pytest.approx(k, rel=1e-5)
@@ -93,8 +112,9 @@ def test_free_track_goes_to_zero_speed_at_zero_frequency():
     rigid = tg.track.free_wavenumbers(TRACK, [1.0, 10.0], foundation="rigid")
     assert np.isnan(rigid[:, 0]).all()  # on a rigid foundation the track does not propagate at low frequency
     with pytest.warns(tg.ground.GridWarning, match="does not cross"):
-        ds = tg.track.dispersion(TRACK, tg.examples.traincritspeed_ground(), [1.0, 10.0], foundation="rigid",
-                                 coupled=False)
+        ds = tg.track.dispersion(
+            TRACK, tg.examples.traincritspeed_ground(), [1.0, 10.0], foundation="rigid", coupled=False
+        )
     assert ds["crossing_speed"].size == 0 and ds.attrs["foundation"] == "rigid"
     ds = tg.track.dispersion(TRACK, tg.examples.traincritspeed_ground(), np.linspace(2, 20, 40), coupled=False)
     assert ds.attrs["foundation"] == "free"
@@ -104,8 +124,11 @@ def test_free_track_goes_to_zero_speed_at_zero_frequency():
 def test_coupled_lies_below_the_crossing_by_more_on_softer_ground():
     # branch repulsion: measured gaps 1.3 % (half-space), 2.4 % (layered), 5.5 % (15 MPa top layer)
     gaps = []
-    for ground in (tg.examples.traincritspeed_half_space(0.05), tg.examples.traincritspeed_ground(0.05),
-                   soft_top(0.05)):
+    for ground in (
+        tg.examples.traincritspeed_half_space(0.05),
+        tg.examples.traincritspeed_ground(0.05),
+        soft_top(0.05),
+    ):
         coupled = float(tg.track.critical_speed(TRACK, ground)["critical_speed"])
         crossing = float(tg.track.critical_speed(TRACK, ground, definition="crossing")["critical_speed"])
         assert coupled < crossing
@@ -133,11 +156,15 @@ def test_coupled_result_is_a_curve_with_its_peak():
     # 1e-4 (1e-6 found)
     beta = np.geomspace(1e-5, 80.0, 240)
     speeds = np.r_[c * (1 + 0.01 * np.arange(-2, 3)), 1e-3]
-    rail = tg.track.wavenumber_receptance(TRACK, ground, np.tile(beta, speeds.size),
-                                          -np.concatenate([beta * s for s in speeds]), outputs=("rail",))["rail"]
+    rail = tg.track.wavenumber_receptance(
+        TRACK, ground, np.tile(beta, speeds.size), -np.concatenate([beta * s for s in speeds]), outputs=("rail",)
+    )["rail"]
     alpha = rail.real.reshape(speeds.size, beta.size)
-    w = (np.trapezoid(alpha * beta, np.log(beta), axis=1) + beta[0] * alpha[:, 0]
-         + 1 / (3 * TRACK.rail_bending_stiffness * beta[-1] ** 3)) / np.pi
+    w = (
+        np.trapezoid(alpha * beta, np.log(beta), axis=1)
+        + beta[0] * alpha[:, 0]
+        + 1 / (3 * TRACK.rail_bending_stiffness * beta[-1] ** 3)
+    ) / np.pi
     quartic = np.polynomial.Polynomial.fit(speeds[:5], w[:5], 4)
     fine = np.linspace(speeds[0], speeds[4], 40001)
     c_peak, w_peak = fine[np.argmax(quartic(fine))], quartic(fine).max()
@@ -158,15 +185,17 @@ def test_coupled_result_is_a_curve_with_its_peak():
     beta_peak = near[i] * (near[1] / near[0]) ** (0.5 * (y[0] - y[2]) / (y[0] - 2 * y[1] + y[2]))
     assert float(ds["frequency"]) == pytest.approx(c * beta_peak / (2 * np.pi), rel=1e-2)
     named = float(ds["wavenumber"])
-    at_named = named * abs(tg.track.wavenumber_receptance(TRACK, ground, [named], [-named * c],
-                                                          outputs=("rail",))["rail"][0].real)
+    at_named = named * abs(
+        tg.track.wavenumber_receptance(TRACK, ground, [named], [-named * c], outputs=("rail",))["rail"][0].real
+    )
     assert at_named > 0.99 * term.max()
     assert ds.attrs["definition"] == "coupled"
     # the order of a given sweep does not matter
     speeds = np.linspace(60, 90, 7)
     up = float(tg.track.critical_speed(TRACK, tg.examples.traincritspeed_ground(0.1), speeds=speeds)["critical_speed"])
-    down = float(tg.track.critical_speed(TRACK, tg.examples.traincritspeed_ground(0.1),
-                                         speeds=speeds[::-1])["critical_speed"])
+    down = float(
+        tg.track.critical_speed(TRACK, tg.examples.traincritspeed_ground(0.1), speeds=speeds[::-1])["critical_speed"]
+    )
     assert up == down
 
 
@@ -196,12 +225,15 @@ def _winkler_deflection(mass, bending_stiffness, beam_loss, stiffness, foundatio
     return float((1 / (2 * a * pq * p_plus_q)).real)
 
 
-@pytest.mark.parametrize("track, beam", [
-    # a slab track on a rigid foundation: the slab does not move, the rail rides on its pads
-    (tg.SlabTrack(120.0, 1.26e7, 0.01, 3.5e8, 0.15, 2000.0, 5e8, 0.02, 1.5), (120.0, 1.26e7, 0.01, 3.5e8, 0.15)),
-    # Krylov's track: massless sleepers on a rigid ballast (1e20 N/m2: the stiffness in series changes by 1e-12)
-    (tg.examples.winkler_track(1e8, 6.4e6, 60.0, loss_factor=0.1), (60.0, 6.4e6, 0.0, 1e8, 0.1)),
-])
+@pytest.mark.parametrize(
+    "track, beam",
+    [
+        # a slab track on a rigid foundation: the slab does not move, the rail rides on its pads
+        (tg.SlabTrack(120.0, 1.26e7, 0.01, 3.5e8, 0.15, 2000.0, 5e8, 0.02, 1.5), (120.0, 1.26e7, 0.01, 3.5e8, 0.15)),
+        # Krylov's track: massless sleepers on a rigid ballast (1e20 N/m2: the stiffness in series changes by 1e-12)
+        (tg.examples.winkler_track(1e8, 6.4e6, 60.0, loss_factor=0.1), (60.0, 6.4e6, 0.0, 1e8, 0.1)),
+    ],
+)
 def test_rigid_foundation_is_a_damped_winkler_beam(track, beam):
     # on a rigid foundation the coupled definition is a damped beam on a Winkler foundation, in closed form
     # (_winkler_deflection): its critical speed is where the closed form peaks (found here by a bounded search
@@ -219,8 +251,11 @@ def test_rigid_foundation_is_a_damped_winkler_beam(track, beam):
         warnings.simplefilter("error", tg.ground.GridWarning)  # the peak lies inside the default sweep
         ds = tg.track.critical_speed(track, None)
     peak = scipy.optimize.minimize_scalar(
-        lambda c: -_winkler_deflection(mass, ei, beam_loss, k, foundation_loss, c), bounds=(0.8 * undamped, undamped),
-        method="bounded", options={"xatol": 1e-9 * undamped})
+        lambda c: -_winkler_deflection(mass, ei, beam_loss, k, foundation_loss, c),
+        bounds=(0.8 * undamped, undamped),
+        method="bounded",
+        options={"xatol": 1e-9 * undamped},
+    )
     c_peak = float(peak.x)
     static = _winkler_deflection(mass, ei, beam_loss, k, foundation_loss, 1e-9 * undamped)
     assert float(ds["critical_speed"]) == pytest.approx(c_peak, rel=1e-3)
@@ -229,16 +264,19 @@ def test_rigid_foundation_is_a_damped_winkler_beam(track, beam):
     assert float(ds["amplification"]) == pytest.approx(-peak.fun / static, rel=1e-4)
     c = float(ds["critical_speed"])
     beta = np.geomspace(1e-2, 1e2, 400001) * (k / ei) ** 0.25
-    term = beta * np.abs((1 / (ei * (1 - 1j * beam_loss) * beta**4 - mass * c**2 * beta**2
-                               + k * (1 - 1j * foundation_loss))).real)
+    term = beta * np.abs(
+        (1 / (ei * (1 - 1j * beam_loss) * beta**4 - mass * c**2 * beta**2 + k * (1 - 1j * foundation_loss))).real
+    )
     assert float(ds["frequency"]) == pytest.approx(c * beta[np.argmax(term)] / (2 * np.pi), rel=1e-2)
 
 
 def test_elastic_soil_continues_the_damped_values():
     # measured: 76.05 (0.1), 76.31 (0.05), 76.42 (0.02), 76.45 (0.01), 76.47 (0.005), 76.48 (elastic): the
     # tolerance of the search is 1e-3
-    speeds = {eta: float(tg.track.critical_speed(TRACK, tg.examples.traincritspeed_ground(eta))["critical_speed"])
-              for eta in (0.1, 0.02, 0.005, 0.0)}
+    speeds = {
+        eta: float(tg.track.critical_speed(TRACK, tg.examples.traincritspeed_ground(eta))["critical_speed"])
+        for eta in (0.1, 0.02, 0.005, 0.0)
+    }
     assert np.isfinite(speeds[0.0])
     assert speeds[0.1] < speeds[0.02]
     assert speeds[0.0] == pytest.approx(speeds[0.005], rel=3e-3)
@@ -277,8 +315,12 @@ def test_viscous_pad_the_same_however_referred():
     # one dashpot of 2.5e5 N s/m2: as a field, or as a viscous loss factor referred to 1 Hz or to 10 Hz
     ground = tg.examples.traincritspeed_ground(0.05)
     k, c = TRACK.pad_stiffness, TRACK.pad_damping
-    variants = [TRACK] + [dataclasses.replace(TRACK, pad_damping=0.0, damping="viscous", reference_frequency=f,
-                                              pad_loss_factor=c * 2 * np.pi * f / k) for f in (1.0, 10.0)]
+    variants = [TRACK] + [
+        dataclasses.replace(
+            TRACK, pad_damping=0.0, damping="viscous", reference_frequency=f, pad_loss_factor=c * 2 * np.pi * f / k
+        )
+        for f in (1.0, 10.0)
+    ]
     speeds = np.linspace(65.0, 85.0, 5)
     values = [tg.track.rail_deflection(t, ground, speeds) for t in variants]
     np.testing.assert_allclose(values[1], values[0], rtol=1e-12)
@@ -321,9 +363,10 @@ def test_elastic_ground_in_the_coupling_and_no_table_it_cannot_hold():
     # build their own evaluate directly
     elastic, floor = tg.examples.traincritspeed_ground(0.0), tg.constants.LOSS_FACTOR_FLOOR_ELASTIC
     beta = np.array([0.3, 1.0, 2.0])
-    np.testing.assert_array_equal(coupling.strip_integral(elastic, beta, 70.0 * beta, 1.25),
-                                  coupling.strip_integral(tg.examples.traincritspeed_ground(floor), beta,
-                                                          70.0 * beta, 1.25))
+    np.testing.assert_array_equal(
+        coupling.strip_integral(elastic, beta, 70.0 * beta, 1.25),
+        coupling.strip_integral(tg.examples.traincritspeed_ground(floor), beta, 70.0 * beta, 1.25),
+    )
     with pytest.raises(tg.ground.TableTooLarge, match="GiB"):
         tg.ground.tabulate(elastic, wavenumber_range=(1e-3, 50.0), max_phase_velocity=120.0)
     with pytest.warns(tg.ground.GridWarning, match="evaluating the ground directly"):
@@ -333,8 +376,9 @@ def test_elastic_ground_in_the_coupling_and_no_table_it_cannot_hold():
     ds = tg.track.moving_load(TRACK, elastic, 60.0, x=[0.0], wavenumbers=(np.concatenate([-half[::-1], half]), step))
     assert ds.attrs["ground_loss_factor_floor"] == floor
     # the midpoint rule on this grid against the deflection's own quadrature: 1e-3 (the grid's error at beta = 0)
-    assert abs(complex(ds["rail"].values[0])) == pytest.approx(float(tg.track.rail_deflection(TRACK, elastic, 60.0)[0]),
-                                                             rel=3e-3)
+    assert abs(complex(ds["rail"].values[0])) == pytest.approx(
+        float(tg.track.rail_deflection(TRACK, elastic, 60.0)[0]), rel=3e-3
+    )
 
 
 def test_review_findings():
@@ -348,8 +392,11 @@ def test_review_findings():
         tg.track.critical_speed(tg.examples.lateral_track(), tg.examples.seed000_ground(), definition="crossing")
     # crossing's own arguments
     ground = tg.examples.traincritspeed_ground()
-    for kwargs, match in (({"samples": 1}, "samples"), ({"frequency_range": (1.0,)}, "frequency_range"),
-                          ({"tolerance": 0.0}, "tolerance")):
+    for kwargs, match in (
+        ({"samples": 1}, "samples"),
+        ({"frequency_range": (1.0,)}, "frequency_range"),
+        ({"tolerance": 0.0}, "tolerance"),
+    ):
         with pytest.raises(ValueError, match=match):
             tg.track.crossing(TRACK, ground, **kwargs)
     with pytest.raises(ValueError, match="empty"):

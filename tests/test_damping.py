@@ -17,8 +17,7 @@ def test_kernel_and_helper_agree(model):
     # static limits use: the same number at every frequency, both signs and zero
     eta, f_ref = 0.1, 12.0
     helper = tg.damping.modulus_factor(eta, OMEGA, model=model, reference_frequency=f_ref)
-    kernel = np.array([kernels.modulus_factor(eta, w, tg.damping.model_code(model), 2 * np.pi * f_ref)
-                       for w in OMEGA])
+    kernel = np.array([kernels.modulus_factor(eta, w, tg.damping.model_code(model), 2 * np.pi * f_ref) for w in OMEGA])
     # to round-off (the viscous form divides by 2 pi f_ref in one and by omega_ref in the other)
     np.testing.assert_allclose(helper, kernel, rtol=1e-15, atol=0)
 
@@ -40,5 +39,6 @@ def test_every_model_uses_the_helper():
     np.testing.assert_array_equal(s.dynamic_stiffness(OMEGA), 1e6 * tg.damping.modulus_factor(0.1, OMEGA))
     track = tg.examples.winkler_track(1e8, 6.4e6, 60.0, loss_factor=0.05)
     k, _ = tg.track.dynamic_stiffness(track, np.zeros(OMEGA.size), OMEGA)
-    np.testing.assert_allclose(k[0, 0] + 60.0 * OMEGA**2, (k[0, 0] + 60.0 * OMEGA**2).real
-                               * tg.damping.modulus_factor(0.05, OMEGA), rtol=1e-12)
+    np.testing.assert_allclose(
+        k[0, 0] + 60.0 * OMEGA**2, (k[0, 0] + 60.0 * OMEGA**2).real * tg.damping.modulus_factor(0.05, OMEGA), rtol=1e-12
+    )

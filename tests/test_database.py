@@ -22,8 +22,20 @@ def test_database_has_the_sources_entries():
     # every source cites a seed document by its number
     assert DB["source"].str.match(r"^00[0-4] ").all()
     families = set(DB["family"])
-    for family in ("Mk3", "T2000 tram", "AM96", "I11", "Thalys", "TGV Atlantique", "Eurostar", "ICE",
-                   "AVE S-100", "Alfa Pendular", "Kouroussis2012 quarter cars", "Shimms"):
+    for family in (
+        "Mk3",
+        "T2000 tram",
+        "AM96",
+        "I11",
+        "Thalys",
+        "TGV Atlantique",
+        "Eurostar",
+        "ICE",
+        "AVE S-100",
+        "Alfa Pendular",
+        "Kouroussis2012 quarter cars",
+        "Shimms",
+    ):
         assert family in families
     assert (DB["type"] == "quarter").sum() == 5
 
@@ -45,8 +57,12 @@ def test_published_axle_loads():
     # seed 000 Table 8 uses g = 9.8, tgvkit 9.80665
     assert row.loc["Mk3 coach", "axle_load"] == pytest.approx(79169.3, rel=1e-3)
     # seed 003 Table 2 rounds (m_c + m_b + m_w) * 10 m/s2 to kN: within 2 % (g) + 1 % (rounding)
-    for name in ("Quarter car 1 (Brussels tram)", "Quarter car 2 (German ICE)", "Quarter car 4 (Thalys HST)",
-                 "Quarter car 5 (freight train)"):
+    for name in (
+        "Quarter car 1 (Brussels tram)",
+        "Quarter car 2 (German ICE)",
+        "Quarter car 4 (Thalys HST)",
+        "Quarter car 5 (freight train)",
+    ):
         assert row.loc[name, "axle_load"] == pytest.approx(row.loc[name, "published_axle_load"], rel=0.03)
     # vehicle 3's published 100 kN does not follow from its masses (noted in the entry)
     corail = row.loc["Quarter car 3 (Corail)"]
@@ -109,18 +125,34 @@ def test_a_valid_file_loads(tmp_path):
 @pytest.mark.parametrize(
     "old, new, match",
     [
-        ("    body_mass: 5000.0", "    body_mas: 5000.0",
-         r"vehicle entry 1 \('Test coach'\): unknown key 'body_mas' \(did you mean 'body_mass'\?\)"),
+        (
+            "    body_mass: 5000.0",
+            "    body_mas: 5000.0",
+            r"vehicle entry 1 \('Test coach'\): unknown key 'body_mas' \(did you mean 'body_mass'\?\)",
+        ),
         ('    source: "000 Table 5"\n', "", r"vehicle entry 1 \('Test coach'\): missing field 'source'"),
-        ("    body_mass: 5000.0", "    body_mass: 5 t",
-         r"vehicle entry 1 \('Test coach'\): body_mass must be a plain number in SI units \(no unit text\); got '5 t'"),
-        ("{stiffness: 1.0e+6}", "{stiffness: 1 MN/m}",
-         r"vehicle entry 1 \('Test coach'\), primary: stiffness must be a plain number"),
-        ("{stiffness: 1.0e+6}", "{stiffness: 1.0e+6, dampng: 3.0}",
-         r"vehicle entry 1 \('Test coach'\), primary: unknown key 'dampng'"),
+        (
+            "    body_mass: 5000.0",
+            "    body_mass: 5 t",
+            r"vehicle entry 1 \('Test coach'\): body_mass must be a plain number in SI units \(no unit text\); "
+            r"got '5 t'",
+        ),
+        (
+            "{stiffness: 1.0e+6}",
+            "{stiffness: 1 MN/m}",
+            r"vehicle entry 1 \('Test coach'\), primary: stiffness must be a plain number",
+        ),
+        (
+            "{stiffness: 1.0e+6}",
+            "{stiffness: 1.0e+6, dampng: 3.0}",
+            r"vehicle entry 1 \('Test coach'\), primary: unknown key 'dampng'",
+        ),
         ("    type: 5", "    type: 9", r"vehicle entry 1 \('Test coach'\): type must be 1, 2, 3, 4, 5 or 'quarter'"),
-        ("    body_mass: 5000.0", "    body_mass: -5000.0",
-         r"vehicle entry 1 \('Test coach'\): Vehicle\.body_mass must be >= 0"),
+        (
+            "    body_mass: 5000.0",
+            "    body_mass: -5000.0",
+            r"vehicle entry 1 \('Test coach'\): Vehicle\.body_mass must be >= 0",
+        ),
         ("    wheel_radius: 0.45\n", "", "no wheel_radius given"),
         ("    body_mass: 5000.0", "    body_mass: .nan", "body_mass must be finite"),
         ("  - name: Test coach", "  - name: [Test", "not valid YAML"),
@@ -157,19 +189,36 @@ def test_database_file_ships_in_the_wheel(tmp_path):
 
     repo = Path(tg.__file__).resolve().parent.parent
     build = subprocess.run(
-        [sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "-w", str(tmp_path / "dist"),
-         str(repo)],
-        capture_output=True, text=True,
+        [
+            sys.executable,
+            "-m",
+            "pip",
+            "wheel",
+            "--no-deps",
+            "--no-build-isolation",
+            "-w",
+            str(tmp_path / "dist"),
+            str(repo),
+        ],
+        capture_output=True,
+        text=True,
     )
     assert build.returncode == 0, build.stderr[-2000:]
     wheel = next((tmp_path / "dist").glob("tgvkit-*.whl"))
     assert "tgvkit/data/vehicles.yaml" in zipfile.ZipFile(wheel).namelist()
     target = tmp_path / "site"
-    subprocess.run([sys.executable, "-m", "pip", "install", "--no-deps", "--target", str(target), str(wheel)],
-                   check=True, capture_output=True)
+    subprocess.run(
+        [sys.executable, "-m", "pip", "install", "--no-deps", "--target", str(target), str(wheel)],
+        check=True,
+        capture_output=True,
+    )
     code = "import tgvkit as tg; print(tg.database.path()); print(len(tg.database.vehicles()))"
-    out = subprocess.run([sys.executable, "-I", "-c", f"import sys; sys.path.insert(0, {str(target)!r}); {code}"],
-                         capture_output=True, text=True, cwd=tmp_path)
+    out = subprocess.run(
+        [sys.executable, "-I", "-c", f"import sys; sys.path.insert(0, {str(target)!r}); {code}"],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+    )
     assert out.returncode == 0, out.stderr[-2000:]
     where, count = out.stdout.split()
     assert where.startswith(str(target)) and int(count) == len(DB)
@@ -214,8 +263,11 @@ def test_t2000_secondary_stiffness_reason():
 
 def test_published_values_must_be_positive_numbers(tmp_path):
     for key in ("published_axle_load", "published_secondary_stiffness"):
-        for value, match in (("-1", "must be > 0; got -1"), ("0", "must be > 0; got 0"),
-                             ("5 kN", "must be a plain number")):
+        for value, match in (
+            ("-1", "must be > 0; got -1"),
+            ("0", "must be > 0; got 0"),
+            ("5 kN", "must be a plain number"),
+        ):
             text = ENTRY.replace("    type: 5\n", f"    type: 5\n    {key}: {value}\n")
             with pytest.raises(tg.database.DatabaseError, match=rf"vehicle entry 1 \('Test coach'\): {key} {match}"):
                 tg.database.vehicles(write(tmp_path, text))
@@ -299,8 +351,12 @@ def test_the_assumed_record(tmp_path):
 def test_eurostar_leading_cars():
     train = tg.database.train("Eurostar leading cars")
     # seed 001 Figure A5 draws a traction car, a side car and two central cars: 4 + 2 + 2 + 2 + 2 axles
-    assert [v.name for v in train.vehicles] == ["Eurostar traction car", "Eurostar side car",
-                                                 "Eurostar central car", "Eurostar central car"]
+    assert [v.name for v in train.vehicles] == [
+        "Eurostar traction car",
+        "Eurostar side car",
+        "Eurostar central car",
+        "Eurostar central car",
+    ]
     assert train.number_of_wheelsets == 12
     x = train.wheelset_positions
     bogies = x.reshape(6, 2).mean(axis=1)
@@ -397,24 +453,47 @@ def test_a_vehicle_lookup_names_a_bad_path(tmp_path):
 @pytest.mark.parametrize(
     "old, new, match",
     [
-        ("    type: 5", "    type: 5.0", (r"type must be 1, 2, 3, 4, 5 or 'quarter' \(an integer, not a float or a "
-                                          r"numeric string\); got 5\.0 \(float\)$")),
+        (
+            "    type: 5",
+            "    type: 5.0",
+            (
+                r"type must be 1, 2, 3, 4, 5 or 'quarter' \(an integer, not a float or a "
+                r"numeric string\); got 5\.0 \(float\)$"
+            ),
+        ),
         ("    type: 5", "    type: 4.5", r"type must be 1, 2, 3, 4, 5 or 'quarter' .*; got 4\.5 \(float\)$"),
         ("    type: 5", "    type: '5'", r"type must be 1, 2, 3, 4, 5 or 'quarter' .*; got '5' \(str\)$"),
         ("    type: 5", "    type: true", r"type must be 1, 2, 3, 4, 5 or 'quarter' .*; got True \(bool\)$"),
-        ("  - name: Test coach", "  - name: 365",
-         r"^vehicle entry 1 \(365\): name must be a string \(quote it\); got 365"),
+        (
+            "  - name: Test coach",
+            "  - name: 365",
+            r"^vehicle entry 1 \(365\): name must be a string \(quote it\); got 365",
+        ),
         ('    source: "000 Table 5"', "    source: 0", r"source must be a string \(quote it\); got 0 \(int\)$"),
         ("    type: 5\n", "    type: 5\n    speed: '80 km/h'\n", r"unknown key 'speed'; allowed: "),
-        ("    wheel_radius: 0.45\n", "    wheel_radius: 0.45\n    wheel_radius: 0.5\n",
-         r"vehicles\.yaml: line 8: key 'wheel_radius' appears twice in one mapping \(first on line 7\); YAML forbids"),
-        ("{stiffness: 1.0e+6}", "{stiffness: 1.0e+6, stiffness: 2.0e+6}",
-         r"line 8: key 'stiffness' appears twice in one mapping \(first on line 8\)"),
+        (
+            "    wheel_radius: 0.45\n",
+            "    wheel_radius: 0.45\n    wheel_radius: 0.5\n",
+            r"vehicles\.yaml: line 8: key 'wheel_radius' appears twice in one mapping \(first on line 7\); "
+            r"YAML forbids",
+        ),
+        (
+            "{stiffness: 1.0e+6}",
+            "{stiffness: 1.0e+6, stiffness: 2.0e+6}",
+            r"line 8: key 'stiffness' appears twice in one mapping \(first on line 8\)",
+        ),
         ("  - name: Test coach", "  - name: [Test", r"not valid YAML: line 4, column \d+: .*expected ',' or ']'"),
-        ("    body_mass: 5000.0", "    body_mass: !!python/object/apply:os.getcwd []",
-         r"vehicles\.yaml: line 5: the tag '!!python/object/apply:os.getcwd' is not allowed: tgvkit reads plain data"),
-        ("    body_mass: 5000.0", "    body_mass: &m 5000.0\n    wheelset_mass_: *m",
-         r"line 6: YAML aliases are not allowed in the database \(found \*m\); write the values out"),
+        (
+            "    body_mass: 5000.0",
+            "    body_mass: !!python/object/apply:os.getcwd []",
+            r"vehicles\.yaml: line 5: the tag '!!python/object/apply:os.getcwd' is not allowed: "
+            r"tgvkit reads plain data",
+        ),
+        (
+            "    body_mass: 5000.0",
+            "    body_mass: &m 5000.0\n    wheelset_mass_: *m",
+            r"line 6: YAML aliases are not allowed in the database \(found \*m\); write the values out",
+        ),
     ],
 )
 def test_more_bad_files(tmp_path, old, new, match):
@@ -441,7 +520,7 @@ def test_bad_top_levels(tmp_path, top, match):
 
 
 def test_trains_entries_are_typed(tmp_path):
-    base = ENTRY + "trains:\n  - {name: Pair, cars: [Test coach, Test coach], spacing: 10.0, source: \"000\"%s}\n"
+    base = ENTRY + 'trains:\n  - {name: Pair, cars: [Test coach, Test coach], spacing: 10.0, source: "000"%s}\n'
     for extra, match in [
         (", articulated: 'false'", r"train entry 1 \('Pair'\): articulated must be true, false or a list of them"),
         (", articulated: [0]", r"articulated must be true, false or a list of them .*; got \[0\]$"),

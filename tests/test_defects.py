@@ -61,7 +61,10 @@ def test_ramp_is_seed_002s_smoothed_5_mm_step_over_1_m():
     steps = np.abs(np.diff(v))
     assert steps.max() <= math.pi * 0.005 / 2 * 0.01 * (1 + 1e-9)
     i0, i1 = np.searchsorted(x, [2.0, 3.0])
-    assert steps[i0] < 0.005 * (math.pi * 0.01) ** 2 / 4 * 1.01 and steps[i1 - 1] < 0.005 * (math.pi * 0.01) ** 2 / 4 * 1.01
+    assert (
+        steps[i0] < 0.005 * (math.pi * 0.01) ** 2 / 4 * 1.01
+        and steps[i1 - 1] < 0.005 * (math.pi * 0.01) ** 2 / 4 * 1.01
+    )
 
 
 def test_sinusoid_rms_over_whole_wavelengths_and_its_ends():
@@ -99,8 +102,12 @@ def test_a_random_profile_plus_a_defect():
     mixed = irr.combine(rough, ramp)
     x = mixed["distance"].values
     assert x[0] == 0.0 and x[-1] <= 11.995 + 1e-9 and np.allclose(np.diff(x), 0.005)
-    np.testing.assert_allclose(mixed.values, np.interp(x, rough["distance"].values, rough.values)
-                               + np.interp(x, ramp["distance"].values, ramp.values), rtol=0, atol=1e-18)
+    np.testing.assert_allclose(
+        mixed.values,
+        np.interp(x, rough["distance"].values, rough.values) + np.interp(x, ramp["distance"].values, ramp.values),
+        rtol=0,
+        atol=1e-18,
+    )
     # on rough's own samples (every other one) the sum reproduces the samples; atol: positions agree to
     # ~1e-15 m, times slopes below 0.1
     np.testing.assert_allclose(mixed.values[::2], rough.values[:1200] + ramp.values[::2][:1200], rtol=0, atol=1e-15)
@@ -114,35 +121,74 @@ def test_legacy_positions_still_work():
     assert irr.plate_defect([0.0], wheel_radius=R).values[0] == 0.0
 
 
-@pytest.mark.parametrize("call, error, match", [
-    (lambda: irr.ramp(height=-0.005, length=1.0, dx=0.01, profile_length=5.0), ValueError, "height must be > 0"),
-    (lambda: irr.ramp(height=0.005, length=1.0, dx=0.0, profile_length=5.0), ValueError, "dx must be > 0"),
-    (lambda: irr.ramp(height=0.005, length=1.0, dx=-0.01, profile_length=5.0), ValueError, "dx must be > 0"),
-    (lambda: irr.ramp(height=math.nan, length=1.0, dx=0.01, profile_length=5.0), ValueError, "height must be a finite"),
-    (lambda: irr.ramp(height=0.005, length=1.0, dx=math.nan, profile_length=5.0), ValueError, "dx must be a finite"),
-    (lambda: irr.ramp(height=0.005, length=6.0, dx=0.01, profile_length=5.0), ValueError, "longer than the profile"),
-    (lambda: irr.ramp(height=0.005, length=1.0, start=4.5, dx=0.01, profile_length=5.0), ValueError,
-     "longer than the profile"),
-    (lambda: irr.ramp(height=0.005, length=1.0, start=-1.0, dx=0.01, profile_length=5.0), ValueError,
-     "longer than the profile"),
-    (lambda: irr.ramp(height=0.005, length=1.0, dx=0.5, profile_length=5.0), ValueError, "fewer than 4 samples"),
-    (lambda: irr.ramp(height=0.005, length=1.0, dx=0.01), TypeError, "profile_length"),
-    (lambda: irr.ramp([0.0, 1.0], height=0.005, length=1.0, dx=0.01, profile_length=5.0), TypeError, "not both"),
-    (lambda: irr.ramp([0.0, math.nan], height=0.005, length=1.0), ValueError, "distance must be finite"),
-    (lambda: irr.plate_defect(wheel_radius=R, height=-0.01, dx=1e-3, profile_length=1.0), ValueError,
-     "height must be > 0"),
-    (lambda: irr.plate_defect(wheel_radius=R, length=2.0, dx=1e-3, profile_length=1.0), ValueError,
-     "longer than the profile"),
-    (lambda: irr.plate_defect(wheel_radius=math.nan, dx=1e-3, profile_length=1.0), ValueError, "wheel_radius"),
-    (lambda: irr.sinusoid(amplitude=-1e-3, wavelength=5.0, dx=0.01, profile_length=20.0), ValueError,
-     "amplitude must be > 0"),
-    (lambda: irr.sinusoid(amplitude=1e-3, wavelength=5.0, waves=5, dx=0.01, profile_length=20.0), ValueError,
-     "longer than the profile"),
-    (lambda: irr.sinusoid(amplitude=1e-3, wavelength=5.0, waves=1.5, dx=0.01, profile_length=20.0), TypeError,
-     "whole number"),
-    (lambda: irr.sinusoid(amplitude=1e-3, wavelength=30.0, dx=0.01, profile_length=20.0), ValueError,
-     "longer than the profile"),
-])
+@pytest.mark.parametrize(
+    "call, error, match",
+    [
+        (lambda: irr.ramp(height=-0.005, length=1.0, dx=0.01, profile_length=5.0), ValueError, "height must be > 0"),
+        (lambda: irr.ramp(height=0.005, length=1.0, dx=0.0, profile_length=5.0), ValueError, "dx must be > 0"),
+        (lambda: irr.ramp(height=0.005, length=1.0, dx=-0.01, profile_length=5.0), ValueError, "dx must be > 0"),
+        (
+            lambda: irr.ramp(height=math.nan, length=1.0, dx=0.01, profile_length=5.0),
+            ValueError,
+            "height must be a finite",
+        ),
+        (
+            lambda: irr.ramp(height=0.005, length=1.0, dx=math.nan, profile_length=5.0),
+            ValueError,
+            "dx must be a finite",
+        ),
+        (
+            lambda: irr.ramp(height=0.005, length=6.0, dx=0.01, profile_length=5.0),
+            ValueError,
+            "longer than the profile",
+        ),
+        (
+            lambda: irr.ramp(height=0.005, length=1.0, start=4.5, dx=0.01, profile_length=5.0),
+            ValueError,
+            "longer than the profile",
+        ),
+        (
+            lambda: irr.ramp(height=0.005, length=1.0, start=-1.0, dx=0.01, profile_length=5.0),
+            ValueError,
+            "longer than the profile",
+        ),
+        (lambda: irr.ramp(height=0.005, length=1.0, dx=0.5, profile_length=5.0), ValueError, "fewer than 4 samples"),
+        (lambda: irr.ramp(height=0.005, length=1.0, dx=0.01), TypeError, "profile_length"),
+        (lambda: irr.ramp([0.0, 1.0], height=0.005, length=1.0, dx=0.01, profile_length=5.0), TypeError, "not both"),
+        (lambda: irr.ramp([0.0, math.nan], height=0.005, length=1.0), ValueError, "distance must be finite"),
+        (
+            lambda: irr.plate_defect(wheel_radius=R, height=-0.01, dx=1e-3, profile_length=1.0),
+            ValueError,
+            "height must be > 0",
+        ),
+        (
+            lambda: irr.plate_defect(wheel_radius=R, length=2.0, dx=1e-3, profile_length=1.0),
+            ValueError,
+            "longer than the profile",
+        ),
+        (lambda: irr.plate_defect(wheel_radius=math.nan, dx=1e-3, profile_length=1.0), ValueError, "wheel_radius"),
+        (
+            lambda: irr.sinusoid(amplitude=-1e-3, wavelength=5.0, dx=0.01, profile_length=20.0),
+            ValueError,
+            "amplitude must be > 0",
+        ),
+        (
+            lambda: irr.sinusoid(amplitude=1e-3, wavelength=5.0, waves=5, dx=0.01, profile_length=20.0),
+            ValueError,
+            "longer than the profile",
+        ),
+        (
+            lambda: irr.sinusoid(amplitude=1e-3, wavelength=5.0, waves=1.5, dx=0.01, profile_length=20.0),
+            TypeError,
+            "whole number",
+        ),
+        (
+            lambda: irr.sinusoid(amplitude=1e-3, wavelength=30.0, dx=0.01, profile_length=20.0),
+            ValueError,
+            "longer than the profile",
+        ),
+    ],
+)
 def test_bad_input(call, error, match):
     with pytest.raises(error, match=match):
         call()
@@ -151,7 +197,8 @@ def test_bad_input(call, error, match):
 def test_combine_bad_input():
     r = irr.ramp(height=0.005, length=1.0, dx=0.01, profile_length=5.0)
     far = irr.ramp(height=0.005, length=1.0, start=10.0, dx=0.01, profile_length=20.0).assign_coords(
-        distance=lambda d: d.distance + 100.0)
+        distance=lambda d: d.distance + 100.0
+    )
     with pytest.raises(TypeError, match="at least one"):
         irr.combine()
     with pytest.raises(TypeError, match="DataArray over"):

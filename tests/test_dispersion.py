@@ -20,9 +20,17 @@ def disba_velocities(ground, frequency, modes, dc=None):
     from disba import PhaseDispersion
 
     layers = ground.layers + (ground.base,)
-    model = np.array([[layer.thickness / 1e3 if np.isfinite(layer.thickness) else 1.0,
-                       layer.compression_wave_speed / 1e3, layer.shear_wave_speed / 1e3, layer.density / 1e3]
-                      for layer in layers]).T
+    model = np.array(
+        [
+            [
+                layer.thickness / 1e3 if np.isfinite(layer.thickness) else 1.0,
+                layer.compression_wave_speed / 1e3,
+                layer.shear_wave_speed / 1e3,
+                layer.density / 1e3,
+            ]
+            for layer in layers
+        ]
+    ).T
     pd = PhaseDispersion(*model) if dc is None else PhaseDispersion(*model, dc=dc)
     periods = np.sort(1 / np.asarray(frequency))
     out = np.full((len(frequency), modes), np.nan)
@@ -60,8 +68,11 @@ def test_no_crash_on_a_layer_wave_speed():
     c = tg.ground.dispersion(ground, [285.0, 287.0, 338.0], modes=3)["phase_velocity"].values
     assert np.isfinite(c).all()
     assert (np.diff(c, axis=1) > 0).all()
-    speeds = [v for layer in ground.layers + (ground.base,)
-              for v in (layer.shear_wave_speed, layer.compression_wave_speed, layer.rayleigh_speed)]
+    speeds = [
+        v
+        for layer in ground.layers + (ground.base,)
+        for v in (layer.shear_wave_speed, layer.compression_wave_speed, layer.rayleigh_speed)
+    ]
     values = tg.ground.secular(ground, speeds, np.full(len(speeds), 285.0))
     assert np.isfinite(values).all()
 
@@ -105,11 +116,13 @@ INF = float("inf")
 # and 2 in the last 2 % of the speed range), and a soft layer between stiff ones near an osculation of modes
 # 0 and 1 (153.6 and 171.9 m/s at 2.25 Hz). The former default scan (32 + 8 N points evenly in slowness)
 # returned modes 3 and 4 as 1 and 2 for the first, NaN for both for the second
-CLOSE_CONTRAST = tg.Ground((tg.Layer(8.0, 5e6, 0.255859375, 1500.0, 0.125),),
-                           tg.Layer(INF, 5e6, 0.201171875, 1500.0, 0.125))
-SOFT_SANDWICH = tg.Ground((tg.Layer(1.0, 147331549.0, 0.25, 1500.0, 0.125),
-                           tg.Layer(6.0, 6446678.0, 0.375, 1629.0, 0.125)),
-                          tg.Layer(INF, 162065070.0, 0.375, 1500.0, 0.125))
+CLOSE_CONTRAST = tg.Ground(
+    (tg.Layer(8.0, 5e6, 0.255859375, 1500.0, 0.125),), tg.Layer(INF, 5e6, 0.201171875, 1500.0, 0.125)
+)
+SOFT_SANDWICH = tg.Ground(
+    (tg.Layer(1.0, 147331549.0, 0.25, 1500.0, 0.125), tg.Layer(6.0, 6446678.0, 0.375, 1629.0, 0.125)),
+    tg.Layer(INF, 162065070.0, 0.375, 1500.0, 0.125),
+)
 
 
 def test_crowded_modes_against_disba():

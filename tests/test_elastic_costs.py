@@ -23,9 +23,11 @@ ELASTIC = tg.examples.traincritspeed_ground(0.0)
 SINGLE = tg.Vehicle(5, body_mass=1000.0, wheelset_mass=500.0, primary=tg.Suspension(1e6))
 UNDAMPED = tg.params.replace(TRACK, rail_loss_factor=0.0, pad_loss_factor=0.0, ballast_loss_factor=0.0)
 C_R = ELASTIC.min_rayleigh_speed
-REFUSED = (r"would evaluate the ground's flexibility directly at [0-9.e+]+ points on \d+ wavenumber rows, about "
-           r"\d+ s on one core \(limit tg.constants.MAX_DIRECT_GROUND_POINTS = 5e\+06\): the ground's loss factor 0 "
-           r"is evaluated at the floor 0.001 .* raise the limit above")
+REFUSED = (
+    r"would evaluate the ground's flexibility directly at [0-9.e+]+ points on \d+ wavenumber rows, about "
+    r"\d+ s on one core \(limit tg.constants.MAX_DIRECT_GROUND_POINTS = 5e\+06\): the ground's loss factor 0 "
+    r"is evaluated at the floor 0.001 .* raise the limit above"
+)
 
 
 def test_ph_ds_at_rayleigh_elastic():
@@ -45,9 +47,17 @@ def test_ph_ds_zero_loss_elastic():
 def test_ph_ps_zero_loss_elastic():
     # probe case: power_spectra, undamped track, elastic ground, 4 x 4 frequencies: over 300 s
     with pytest.raises(ValueError, match="strip_integral " + REFUSED):
-        tg.spectra.power_spectra(SINGLE, UNDAMPED, ELASTIC, 20.0, [5.0, 10.0, 20.0, 40.0], [5.0],
-                                 irregularity={"model": "aar", "track_class": 4},
-                                 excitation_frequency=[2.0, 5.0, 10.0, 20.0], pass_by_time=1.0)
+        tg.spectra.power_spectra(
+            SINGLE,
+            UNDAMPED,
+            ELASTIC,
+            20.0,
+            [5.0, 10.0, 20.0, 40.0],
+            [5.0],
+            irregularity={"model": "aar", "track_class": 4},
+            excitation_frequency=[2.0, 5.0, 10.0, 20.0],
+            pass_by_time=1.0,
+        )
 
 
 def test_ph_gr_at_rayleigh_elastic():
@@ -81,8 +91,9 @@ def test_graded_transfer_matches_a_brute_force_sum(eta):
     beta = np.array([0.05, 0.3, 1.0, 2.0])
     for speed in (76.0, C_R):
         graded = coupling.ground_transfer(ground, beta, speed * beta, [0.0, 5.0], half_width=1.25)
-        brute = coupling.ground_transfer(ground, beta, speed * beta, [0.0, 5.0], half_width=1.25,
-                                         gamma_grid=(1e-4, 400_000))
+        brute = coupling.ground_transfer(
+            ground, beta, speed * beta, [0.0, 5.0], half_width=1.25, gamma_grid=(1e-4, 400_000)
+        )
         for comp in ("w", "v"):
             scale = np.abs(brute[comp]).max(axis=1, keepdims=True)
             assert np.all(np.abs(graded[comp] - brute[comp]) <= 1e-3 * scale)
@@ -94,8 +105,7 @@ def test_ph_ds_at_rayleigh_elastic_with_the_limit_raised(monkeypatch):
     # at c_R against c_R (1 + 1e-3), within 2 % (the probe's measure)
     monkeypatch.setattr(tg.constants, "MAX_DIRECT_GROUND_POINTS", np.inf)
     at = tg.spectra.displacement_spectra(SINGLE, TRACK, ELASTIC, C_R, [0.0, 10.0], [5.0, 10.0], [5.0])
-    near = tg.spectra.displacement_spectra(SINGLE, TRACK, ELASTIC, C_R * (1 + 1e-3), [0.0, 10.0], [5.0, 10.0],
-                                           [5.0])
+    near = tg.spectra.displacement_spectra(SINGLE, TRACK, ELASTIC, C_R * (1 + 1e-3), [0.0, 10.0], [5.0, 10.0], [5.0])
     for name in ("rail", "w"):
         a, b = at[name].values, near[name].values
         assert np.abs(a - b).max() <= 0.02 * np.abs(b).max()

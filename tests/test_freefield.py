@@ -60,8 +60,9 @@ def test_harmonic_force_reaches_the_transfer_functions_amplitude():
     # F = F0 sin(2 pi f t) from t = 0: after the start-up the velocity's amplitude is omega |H(f)| F0
     dt, f, f0 = 1e-3, 20.0, 1e3
     t = np.arange(0.0, 2.0, dt)
-    out = freefield.ground_velocity(loads(t, f0 * np.sin(2 * np.pi * f * t), 0.0), SOIL, [5.0, 10.0],
-                                    max_frequency=40.0)
+    out = freefield.ground_velocity(
+        loads(t, f0 * np.sin(2 * np.pi * f * t), 0.0), SOIL, [5.0, 10.0], max_frequency=40.0
+    )
     h = tg.ground.point_load_response(SOIL, [f], [5.0, 10.0]).w.values[0]
     late = (out.time.values > 1.0) & (out.time.values <= t[-1])  # the output runs on past the forces' end
     amplitude = np.sqrt(2 * np.mean(out.w.values[late] ** 2, axis=0))
@@ -86,8 +87,9 @@ def _lamb_rayleigh_wave(layer, f, r):
     nu = layer.poisson_ratio
     kappa2 = (1 - 2 * nu) / (2 * (1 - nu))  # (c_S / c_P)^2
     # the Rayleigh equation in x = (c_R / c_S)^2, solved here (not tgvkit's Rayleigh speed)
-    x = scipy.optimize.brentq(lambda x: (2 - x) ** 2 - 4 * np.sqrt(1 - x) * np.sqrt(1 - kappa2 * x), 0.5, 0.99,
-                              xtol=1e-15)
+    x = scipy.optimize.brentq(
+        lambda x: (2 - x) ** 2 - 4 * np.sqrt(1 - x) * np.sqrt(1 - kappa2 * x), 0.5, 0.99, xtol=1e-15
+    )
     omega = 2 * np.pi * f
     mu = layer.shear_modulus * (1 + 1j * layer.loss_factor)
     ks2 = omega**2 * layer.density / mu
@@ -135,8 +137,15 @@ def test_velocity_is_the_time_derivative_of_the_displacement():
     receivers = [[0.0, 5.0], [1.0, 12.0]]
     ext = freefield.record_extent(forces, SOIL, receivers, max_frequency=100.0)
     tr = freefield.transfer(SOIL, [[0.0, 0.0], [3.0, 0.0]], receivers, duration=ext["duration"], max_frequency=100.0)
-    out = freefield.ground_velocity(forces, SOIL, receivers, max_frequency=100.0, sampling=1 / dt,
-                                    transfer_functions=tr, quantities=("displacement", "velocity"))
+    out = freefield.ground_velocity(
+        forces,
+        SOIL,
+        receivers,
+        max_frequency=100.0,
+        sampling=1 / dt,
+        transfer_functions=tr,
+        quantities=("displacement", "velocity"),
+    )
     assert out.attrs["sampling"] == pytest.approx(1 / dt)  # the output on the forces' own samples
     n = round(tr.duration / dt)
     spectrum = np.fft.rfft(forces.values, n=n, axis=0)[: tr.frequency.size]
@@ -164,8 +173,14 @@ def test_acceleration_is_the_time_derivative_of_the_velocity():
     t = np.arange(0.0, 0.4, dt)
     up, down = (np.exp(-0.5 * ((t - centre) / 0.015) ** 2) for centre in (0.12, 0.2))
     forces = loads(t, np.c_[1e4 * up, -6e3 * down], [0.0, 3.0])
-    out = freefield.ground_velocity(forces, SOIL, [[-4.0, 5.0], [9.0, -12.0]], max_frequency=100.0,
-                                    sampling=4000.0, quantities=("velocity", "acceleration"))
+    out = freefield.ground_velocity(
+        forces,
+        SOIL,
+        [[-4.0, 5.0], [9.0, -12.0]],
+        max_frequency=100.0,
+        sampling=4000.0,
+        quantities=("velocity", "acceleration"),
+    )
     step = 1.0 / out.attrs["sampling"]
     for name in ("u", "v", "w"):
         velocity = out[name].values
@@ -215,8 +230,9 @@ def test_horizontal_velocity_integrates_to_boussinesq_under_a_held_downward_load
     t = np.arange(0.0, 0.6, 1e-3)
     force = 1e4 * 0.5 * (1 - np.cos(np.pi * np.clip((t - 0.05) / 0.02, 0.0, 1.0)))
     receivers = np.array([[6.0, 8.0], [-12.0, 16.0]])
-    out = freefield.ground_velocity(loads(t, force, 0.0), SOIL, receivers, max_frequency=100.0,
-                                    quantities=("displacement", "velocity"))
+    out = freefield.ground_velocity(
+        loads(t, force, 0.0), SOIL, receivers, max_frequency=100.0, quantities=("displacement", "velocity")
+    )
     u, v = _boussinesq_horizontal(receivers, [[0.0, 0.0]], [1e4])
     for name, expected in (("u", u), ("v", v)):
         change = out[name].values.sum(axis=0) / out.attrs["sampling"]
@@ -244,9 +260,8 @@ def test_nothing_arrives_before_the_p_wave():
 def test_two_symmetric_sources():
     dt = 2e-3
     t = np.arange(0.0, 1.0, dt)
-    force = 1e3 * np.sin(2 * np.pi * 8 * t) * np.exp(-((t - 0.3) / 0.1) ** 2)
-    both = freefield.ground_velocity(loads(t, np.c_[force, force], [-3.0, 3.0]), SOIL, [[0.0, 5.0]],
-                                     max_frequency=30.0)
+    force = 1e3 * np.sin(2 * np.pi * 8 * t) * np.exp(-(((t - 0.3) / 0.1) ** 2))
+    both = freefield.ground_velocity(loads(t, np.c_[force, force], [-3.0, 3.0]), SOIL, [[0.0, 5.0]], max_frequency=30.0)
     one = freefield.ground_velocity(loads(t, force, 3.0), SOIL, [[0.0, 5.0]], max_frequency=30.0)
     scale = np.abs(one.w.values).max()
     assert np.abs(both.u.values).max() < 1e-9 * scale
@@ -261,8 +276,9 @@ def test_sleeper_forces_of_a_simulation():
     # receivers 2 and 8 m beside the wheel's start (x = 0): it rolls 6 m away from them, so their static
     # displacement changes by much (-34 and -2.6 um under the 51 kN wheel)
     receivers = [[0.0, 2.0], [0.0, 8.0]]
-    out = freefield.ground_velocity(forces, SOIL, receivers, max_frequency=60.0,
-                                    quantities=("displacement", "velocity"))
+    out = freefield.ground_velocity(
+        forces, SOIL, receivers, max_frequency=60.0, quantities=("displacement", "velocity")
+    )
     # Boussinesq's static displacement of the sleeper forces, each a point load on the centre line (the closed
     # form, not the transfer functions)
     mu, nu = SOIL.base.shear_modulus, SOIL.base.poisson_ratio
@@ -281,8 +297,13 @@ def test_sleeper_forces_of_a_simulation():
     change = out.w.values.sum(axis=0) / out.attrs["sampling"]
     np.testing.assert_allclose(change, last - first, rtol=3e-2)
     # a transfer computed once serves another history of the same sources and receivers
-    tr = freefield.transfer(SOIL, np.c_[forces.sleeper_position.values, np.zeros(forces.sleeper.size)],
-                            receivers, duration=out.attrs["record"], max_frequency=60.0)
+    tr = freefield.transfer(
+        SOIL,
+        np.c_[forces.sleeper_position.values, np.zeros(forces.sleeper.size)],
+        receivers,
+        duration=out.attrs["record"],
+        max_frequency=60.0,
+    )
     built = []
     original = freefield.transfer
     try:
@@ -294,15 +315,21 @@ def test_sleeper_forces_of_a_simulation():
     np.testing.assert_allclose(again.w.values, out.w.values, rtol=1e-12, atol=1e-18)
     # the samples are evenly spaced at the rate in attrs, and the record holds a whole number of them
     np.testing.assert_allclose(np.diff(out.time.values), 1.0 / out.attrs["sampling"], rtol=1e-9)
-    assert out.attrs["record"] * out.attrs["sampling"] == pytest.approx(round(out.attrs["record"]
-                                                                            * out.attrs["sampling"]), abs=1e-6)
+    assert out.attrs["record"] * out.attrs["sampling"] == pytest.approx(
+        round(out.attrs["record"] * out.attrs["sampling"]), abs=1e-6
+    )
 
 
 def test_loads_held_from_the_start_are_static():
     # loads that do not change were applied long before the record: no motion, Boussinesq's displacement
     t = np.arange(0.0, 0.5, 1e-3)
-    out = freefield.ground_velocity(loads(t, np.tile([2e4, 1e4], (t.size, 1)), [0.0, 2.0]), SOIL, [[0.0, 4.0]],
-                                    max_frequency=40.0, quantities=("displacement", "velocity"))
+    out = freefield.ground_velocity(
+        loads(t, np.tile([2e4, 1e4], (t.size, 1)), [0.0, 2.0]),
+        SOIL,
+        [[0.0, 4.0]],
+        max_frequency=40.0,
+        quantities=("displacement", "velocity"),
+    )
     mu, nu = SOIL.base.shear_modulus, SOIL.base.poisson_ratio
     static = (1 - nu) / (2 * np.pi * mu) * (2e4 / 4.0 + 1e4 / np.hypot(2.0, 4.0))
     np.testing.assert_allclose(out.w_displacement.values, static, rtol=1e-6)
@@ -317,8 +344,13 @@ def test_horizontal_displacement_of_loads_held_from_the_start_is_boussinesq():
     t = np.arange(0.0, 0.5, 1e-3)
     sources, forces = [[0.0, 0.0], [2.0, 0.0]], [2e4, 1e4]
     receivers = [[3.0, 4.0], [-6.0, -8.0]]
-    out = freefield.ground_velocity(loads(t, np.tile(forces, (t.size, 1)), [0.0, 2.0]), SOIL, receivers,
-                                    max_frequency=40.0, quantities=("displacement", "velocity"))
+    out = freefield.ground_velocity(
+        loads(t, np.tile(forces, (t.size, 1)), [0.0, 2.0]),
+        SOIL,
+        receivers,
+        max_frequency=40.0,
+        quantities=("displacement", "velocity"),
+    )
     u, v = _boussinesq_horizontal(receivers, sources, forces)
     assert u[0] < 0 < u[1] and v[0] < 0 < v[1]  # towards the loads: -x, -y at (3, 4); +x, +y at (-6, -8)
     np.testing.assert_allclose(out.u_displacement.values, np.broadcast_to(u, out.u_displacement.shape), rtol=1e-6)
@@ -327,12 +359,15 @@ def test_horizontal_displacement_of_loads_held_from_the_start_is_boussinesq():
     assert np.abs(out.v.values).max() < 1e-12 * np.abs(v).max()
 
 
-@pytest.mark.parametrize("kwargs, error, fragment", [
-    (dict(max_frequency=-1.0), ValueError, "max_frequency must be > 0"),
-    (dict(sampling=10.0), ValueError, "sampling must be at least"),
-    (dict(quantities=("jerk",)), ValueError, "quantities must be among"),
-    (dict(receivers=[[0.0, 0.0]]), ValueError, "coincides with a source"),
-])
+@pytest.mark.parametrize(
+    "kwargs, error, fragment",
+    [
+        (dict(max_frequency=-1.0), ValueError, "max_frequency must be > 0"),
+        (dict(sampling=10.0), ValueError, "sampling must be at least"),
+        (dict(quantities=("jerk",)), ValueError, "quantities must be among"),
+        (dict(receivers=[[0.0, 0.0]]), ValueError, "coincides with a source"),
+    ],
+)
 def test_bad_input(kwargs, error, fragment):
     t = np.arange(0.0, 0.5, 1e-3)
     args = dict(receivers=[5.0])
@@ -346,8 +381,9 @@ def test_bad_forces_and_ground():
     with pytest.raises(TypeError, match="forces must be a DataArray"):
         freefield.ground_velocity(np.ones((t.size, 1)), SOIL, [5.0])
     with pytest.raises(ValueError, match="source positions"):
-        freefield.ground_velocity(xr.DataArray(np.ones((t.size, 1)), dims=("time", "s"), coords={"time": t}),
-                                  SOIL, [5.0])
+        freefield.ground_velocity(
+            xr.DataArray(np.ones((t.size, 1)), dims=("time", "s"), coords={"time": t}), SOIL, [5.0]
+        )
     elastic = tg.Ground((), tg.Layer(np.inf, 146e6, 0.28, 2000.0, 0.0))
     with pytest.raises(ValueError, match="loss factor > 0"):
         freefield.ground_velocity(loads(t, np.ones(t.size), 0.0), elastic, [5.0])
@@ -363,8 +399,11 @@ def _zero_padded_velocity(forces, tr, f_max, rate):
     dt = float(forces.time[1] - forces.time[0])
     n = int(round(tr.duration / dt))
     spectrum = np.fft.rfft(values - values[0], n=n, axis=0)[: tr.frequency.size]
-    taper = np.where(tr.frequency <= 0.8 * f_max, 1.0,
-                     0.5 * (1 + np.cos(np.pi * np.clip((tr.frequency - 0.8 * f_max) / (0.2 * f_max), 0, 1))))
+    taper = np.where(
+        tr.frequency <= 0.8 * f_max,
+        1.0,
+        0.5 * (1 + np.cos(np.pi * np.clip((tr.frequency - 0.8 * f_max) / (0.2 * f_max), 0, 1))),
+    )
     n_out = int(np.ceil(tr.duration * rate - 1e-9))
     full = np.zeros((n_out // 2 + 1, tr.receivers.shape[0]), dtype=complex)
     full[: tr.frequency.size] = np.einsum("fs,fsr->fr", spectrum, tr.w) * (2j * np.pi * tr.frequency * taper)[:, None]
@@ -381,7 +420,7 @@ def test_inside_the_record_as_the_zero_padded_change(net_change):
     # 0.3 s before the end (measured), below 1e-3
     dt = 1e-3
     t = np.arange(0.0, 1.0, dt)
-    burst = 1e3 * np.sin(2 * np.pi * 8 * t) * np.exp(-((t - 0.4) / 0.1) ** 2)
+    burst = 1e3 * np.sin(2 * np.pi * 8 * t) * np.exp(-(((t - 0.4) / 0.1) ** 2))
     force = burst + (500.0 * np.clip((t - 0.2) / 0.3, 0, 1) if net_change else 0.0)
     forces = loads(t, np.c_[force, 0.5 * force[::-1]], [-3.0, 4.0])
     receivers = [[0.0, 5.0], [0.0, 12.0]]
@@ -406,8 +445,13 @@ def test_a_load_stepped_up_and_held_settles_at_its_static_response():
     # 0.83 s record). The earlier method (the loads falling back after the record) ends near zero instead.
     t = np.arange(0.0, 0.5, 1e-3)
     force = np.clip((t - 0.1) / 0.01, 0.0, 1.0) * 1e4
-    out = freefield.ground_velocity(loads(t, force, 0.0), SOIL, [[0.0, 5.0], [0.0, 20.0]], max_frequency=100.0,
-                                    quantities=("displacement", "velocity"))
+    out = freefield.ground_velocity(
+        loads(t, force, 0.0),
+        SOIL,
+        [[0.0, 5.0], [0.0, 20.0]],
+        max_frequency=100.0,
+        quantities=("displacement", "velocity"),
+    )
     mu, nu = SOIL.base.shear_modulus, SOIL.base.poisson_ratio
     static = (1 - nu) * 1e4 / (2 * np.pi * mu * np.array([5.0, 20.0]))
     np.testing.assert_allclose(out.w_displacement.values[-1], static, rtol=1e-2)
@@ -429,8 +473,13 @@ def test_loads_held_from_the_start_stay_static_past_the_record():
     # displacement at every output sample, the record's extension included (nothing moves: no arrival to wait
     # for, the output runs on for the least decay time only)
     t = np.arange(0.0, 0.5, 1e-3)
-    out = freefield.ground_velocity(loads(t, np.tile([2e4, 1e4], (t.size, 1)), [0.0, 2.0]), SOIL, [[0.0, 4.0]],
-                                    max_frequency=40.0, quantities=("displacement", "velocity", "acceleration"))
+    out = freefield.ground_velocity(
+        loads(t, np.tile([2e4, 1e4], (t.size, 1)), [0.0, 2.0]),
+        SOIL,
+        [[0.0, 4.0]],
+        max_frequency=40.0,
+        quantities=("displacement", "velocity", "acceleration"),
+    )
     mu, nu = SOIL.base.shear_modulus, SOIL.base.poisson_ratio
     static = (1 - nu) / (2 * np.pi * mu) * (2e4 / 4.0 + 1e4 / np.hypot(2.0, 4.0))
     assert out.time.values[-1] == pytest.approx(t[-1] + freefield.DECAY_BAND / 40.0, abs=1e-3)
@@ -469,16 +518,18 @@ def test_short_decay_warns_with_the_energy_it_misses():
     pulse = np.where(np.abs(t - 0.1) < 0.01, 0.5 * (1 + np.cos(np.pi * (t - 0.1) / 0.01)), 0.0) * 1e3
     forces = loads(t, pulse, 0.0)
     ext = freefield.record_extent(forces, ground, [[0.0, 10.0]], max_frequency=40.0)
-    assert ext["decay"] == pytest.approx(4 / (2 * np.pi * 0.05 * ground.layers[0].shear_wave_speed / 12)
-                                         + 2.5 * 0.05 * ext["arrival"])
+    assert ext["decay"] == pytest.approx(
+        4 / (2 * np.pi * 0.05 * ground.layers[0].shear_wave_speed / 12) + 2.5 * 0.05 * ext["arrival"]
+    )
     tr = freefield.transfer(ground, [[0.0, 0.0]], [[0.0, 10.0]], duration=ext["duration"], max_frequency=40.0)
     with warnings.catch_warnings():
         warnings.simplefilter("error", freefield.RecordWarning)
         full = freefield.ground_velocity(forces, ground, [[0.0, 10.0]], max_frequency=40.0, transfer_functions=tr)
     assert full.attrs["energy_after_end"] < 1e-4
     with pytest.warns(freefield.RecordWarning, match="has not decayed by the output's end") as record:
-        short = freefield.ground_velocity(forces, ground, [[0.0, 10.0]], max_frequency=40.0, transfer_functions=tr,
-                                          decay=0.0)
+        short = freefield.ground_velocity(
+            forces, ground, [[0.0, 10.0]], max_frequency=40.0, transfer_functions=tr, decay=0.0
+        )
     assert len(record) == 1 and short.attrs["energy_after_end"] > freefield.RECORD_TOLERANCE
     np.testing.assert_allclose(short.w.values, full.w.values[: short.time.size], rtol=0, atol=1e-12 * abs(full.w).max())
 
@@ -490,8 +541,9 @@ def test_record_cut_at_the_work_limit_warns(monkeypatch):
     pulse = np.where(np.abs(t - 0.2) < 0.01, 0.5 * (1 + np.cos(np.pi * (t - 0.2) / 0.01)), 0.0) * 1e3
     forces = loads(t, pulse, 0.0)
     ext = freefield.record_extent(forces, SOIL, [[0.0, 40.0]], max_frequency=40.0)
-    n_f, _, _, _, k, work = freefield._plan(SOIL, np.array([[0.0, 0.0]]), np.array([[0.0, 40.0]]), ext["duration"],
-                                            40.0, 0.0)
+    n_f, _, _, _, k, work = freefield._plan(
+        SOIL, np.array([[0.0, 0.0]]), np.array([[0.0, 40.0]]), ext["duration"], 40.0, 0.0
+    )
     monkeypatch.setattr(freefield, "MAX_EVALUATIONS", 0.8 * work)
     with pytest.warns(freefield.RecordWarning, match="cut short") as record:
         out = freefield.ground_velocity(forces, SOIL, [[0.0, 40.0]], max_frequency=40.0)
@@ -516,10 +568,12 @@ def tram_runs():
     rail = tg.timedomain.seed003_track()
     runs = {}
     for distance in (7.0, 12.0):
-        plate = tg.irregularity.plate_defect(wheel_radius=tram.wheel_radius, start=5.0, dx=0.002,
-                                             profile_length=distance + 1.0)
-        runs[distance] = tg.timedomain.simulate(tram, rail, 100 / 3.6, irregularity=plate,
-                                                distance=distance).sleeper_force
+        plate = tg.irregularity.plate_defect(
+            wheel_radius=tram.wheel_radius, start=5.0, dx=0.002, profile_length=distance + 1.0
+        )
+        runs[distance] = tg.timedomain.simulate(
+            tram, rail, 100 / 3.6, irregularity=plate, distance=distance
+        ).sleeper_force
     return runs
 
 
@@ -601,7 +655,8 @@ def test_probe_transfer_of_another_ground():
     same = freefield.transfer(SOIL, [[0.0, 0.0]], [[0.0, 5.0]], duration=ext["duration"], max_frequency=20.0)
     np.testing.assert_array_equal(
         freefield.ground_velocity(forces, SOIL, [[0.0, 5.0]], max_frequency=20.0, transfer_functions=same).w,
-        freefield.ground_velocity(forces, SOIL, [[0.0, 5.0]], max_frequency=20.0).w)
+        freefield.ground_velocity(forces, SOIL, [[0.0, 5.0]], max_frequency=20.0).w,
+    )
 
 
 def test_probe_tiny_loss_factor():
@@ -649,7 +704,7 @@ def test_probe_band_above_the_forces_nyquist_frequency():
     # max_frequency and the forces' 100 Hz; with the default max_frequency the band stops at 100 Hz with a
     # RecordWarning, and equals the result asked for at 100 Hz
     t = np.arange(0.0, 0.5, 5e-3)
-    forces = loads(t, np.exp(-((t - 0.2) / 0.02) ** 2) * 1e3, 0.0)
+    forces = loads(t, np.exp(-(((t - 0.2) / 0.02) ** 2)) * 1e3, 0.0)
     with pytest.raises(ValueError, match=r"max_frequency must be at most the forces' Nyquist frequency .* = 100 Hz"):
         freefield.ground_velocity(forces, SOIL, [5.0], max_frequency=150.0)
     with pytest.warns(freefield.RecordWarning, match="hold frequencies up to 100 Hz only"):
@@ -730,8 +785,11 @@ def test_given_transfer_functions_serve_when_they_cover_the_output():
     ground = tg.examples.seed003_ground()
     t = np.arange(300) * 1e-3
     x = np.array([0.0, 0.6, 1.2])
-    forces = xr.DataArray(1e4 * np.outer(np.sin(np.pi * t / t[-1]) ** 2, [1.0, 0.5, 0.2]), dims=("time", "sleeper"),
-                          coords={"time": t, "sleeper_position": ("sleeper", x)})
+    forces = xr.DataArray(
+        1e4 * np.outer(np.sin(np.pi * t / t[-1]) ** 2, [1.0, 0.5, 0.2]),
+        dims=("time", "sleeper"),
+        coords={"time": t, "sleeper_position": ("sleeper", x)},
+    )
     extent = tg.freefield.record_extent(forces, ground, [5.0], at=0.6, max_frequency=60.0)
     sources, receivers = np.c_[x, np.zeros(3)], [[0.6, 5.0]]
     fits = tg.freefield.transfer(ground, sources, receivers, duration=extent["duration"], max_frequency=60.0)
@@ -739,15 +797,17 @@ def test_given_transfer_functions_serve_when_they_cover_the_output():
         warnings.simplefilter("error", tg.freefield.RecordWarning)
         given = tg.freefield.ground_velocity(forces, ground, [5.0], at=0.6, max_frequency=60.0, transfer_functions=fits)
         # forces sampled twice as coarsely need less than this record, in another number of steps: it serves too
-        coarse = tg.freefield.ground_velocity(forces.isel(time=slice(None, None, 2)), ground, [5.0], at=0.6,
-                                              max_frequency=60.0, transfer_functions=fits)
+        coarse = tg.freefield.ground_velocity(
+            forces.isel(time=slice(None, None, 2)), ground, [5.0], at=0.6, max_frequency=60.0, transfer_functions=fits
+        )
     own = tg.freefield.ground_velocity(forces, ground, [5.0], at=0.6, max_frequency=60.0)
     np.testing.assert_allclose(given["w"].values, own["w"].values, rtol=0, atol=1e-12 * np.abs(own["w"]).max())
     assert coarse.attrs["record"] == fits.duration
     short = tg.freefield.transfer(ground, sources, receivers, duration=0.5 * extent["duration"], max_frequency=60.0)
     with pytest.warns(tg.freefield.RecordWarning, match="shorter than the .* these forces need"):
-        again = tg.freefield.ground_velocity(forces, ground, [5.0], at=0.6, max_frequency=60.0,
-                                             transfer_functions=short)
+        again = tg.freefield.ground_velocity(
+            forces, ground, [5.0], at=0.6, max_frequency=60.0, transfer_functions=short
+        )
     np.testing.assert_allclose(again["w"].values, own["w"].values, rtol=0, atol=1e-12 * np.abs(own["w"]).max())
 
 

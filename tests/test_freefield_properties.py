@@ -28,8 +28,13 @@ F_MAX = 80.0  # [Hz]
 
 
 def budget(examples):
-    return settings(max_examples=100 * examples if LONG else examples, deadline=None, derandomize=not LONG,
-                    database=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+    return settings(
+        max_examples=100 * examples if LONG else examples,
+        deadline=None,
+        derandomize=not LONG,
+        database=None,
+        suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
+    )
 
 
 @pytest.fixture(scope="module")
@@ -43,19 +48,24 @@ def transfer(ground):
     probe = forces_of(np.outer(np.linspace(0.0, 1.0, N_TIME), np.ones(SOURCES.size)))
     duration = tg.freefield.record_extent(probe, ground, DISTANCES, at=0.6, max_frequency=F_MAX)["duration"]
     receivers = np.c_[np.full(len(DISTANCES), 0.6), DISTANCES]
-    return tg.freefield.transfer(ground, np.c_[SOURCES, np.zeros(SOURCES.size)], receivers, duration=duration,
-                                 max_frequency=F_MAX)
+    return tg.freefield.transfer(
+        ground, np.c_[SOURCES, np.zeros(SOURCES.size)], receivers, duration=duration, max_frequency=F_MAX
+    )
 
 
 def forces_of(values):
-    return xr.DataArray(values, dims=("time", "sleeper"),
-                        coords={"time": np.arange(values.shape[0]) * DT, "sleeper_position": ("sleeper", SOURCES)},
-                        attrs={"units": "N"})
+    return xr.DataArray(
+        values,
+        dims=("time", "sleeper"),
+        coords={"time": np.arange(values.shape[0]) * DT, "sleeper_position": ("sleeper", SOURCES)},
+        attrs={"units": "N"},
+    )
 
 
 def field(forces, ground, transfer):
-    return tg.freefield.ground_velocity(forces, ground, DISTANCES, at=0.6, max_frequency=F_MAX,
-                                        transfer_functions=transfer)
+    return tg.freefield.ground_velocity(
+        forces, ground, DISTANCES, at=0.6, max_frequency=F_MAX, transfer_functions=transfer
+    )
 
 
 # forces of tens of kN that vary at every source (a sleeper under a passing wheel): random values on a smooth base
@@ -69,8 +79,12 @@ def varying(noise):
 
 
 @budget(4)
-@given(a=histories, b=histories, alpha=st.floats(-3.0, 3.0).filter(lambda x: abs(x) > 0.1),
-       beta=st.floats(-3.0, 3.0).filter(lambda x: abs(x) > 0.1))
+@given(
+    a=histories,
+    b=histories,
+    alpha=st.floats(-3.0, 3.0).filter(lambda x: abs(x) > 0.1),
+    beta=st.floats(-3.0, 3.0).filter(lambda x: abs(x) > 0.1),
+)
 def test_linear_in_the_forces(ground, transfer, a, b, alpha, beta):
     """The ground is linear (a viscoelastic layered medium) and the transform is linear: the response to
     alpha F1 + beta F2 is alpha v1 + beta v2, to round-off (1e-9 of the largest velocity; the output grids of the

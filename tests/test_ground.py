@@ -34,6 +34,7 @@ def gzz(ground, k, f, **kw):
 
 # ------------------------------------------------------------------ analytical limits
 
+
 @pytest.mark.parametrize("nu", [0.0, 0.25, 0.3, 0.49])
 def test_static_half_space_boussinesq(nu):
     # w/pz = (1 - nu)/(mu k) exactly at omega = 0 (the static basis; round-off only)
@@ -97,8 +98,7 @@ def test_k0_half_space_dashpot():
     g = half_space(eta=0.0)
     f = np.array([-5.0, 0.5, 3.0, 80.0])
     w = 2 * np.pi * f
-    np.testing.assert_allclose(gzz(g, 0.0, f)[:, 0], 1 / (1j * w * 2000.0 * g.base.compression_wave_speed),
-                               rtol=1e-12)
+    np.testing.assert_allclose(gzz(g, 0.0, f)[:, 0], 1 / (1j * w * 2000.0 * g.base.compression_wave_speed), rtol=1e-12)
     flex = tg.ground.flexibility(g, [0.0], [0.0], f).values
     np.testing.assert_allclose(flex[0, 0, :, 0, 0], 1 / (1j * w * 2000.0 * g.base.shear_wave_speed), rtol=1e-12)
     # the static uniform load on a half-space is infinite: inf, not NaN
@@ -143,8 +143,10 @@ def test_surface_wave_poles_of_the_seed000_ground_against_disba(frequency, mode)
     tolerance (dc = 1e-6 km/s on ~0.1 km/s).
     """
     base = tg.examples.seed000_ground()
-    light = tg.Ground(tuple(tg.params.replace(layer, loss_factor=1e-4) for layer in base.layers),
-                      tg.params.replace(base.base, loss_factor=1e-4))
+    light = tg.Ground(
+        tuple(tg.params.replace(layer, loss_factor=1e-4) for layer in base.layers),
+        tg.params.replace(base.base, loss_factor=1e-4),
+    )
     c = _disba_phase_velocity(light, frequency, mode)
     k0 = 2 * np.pi * frequency / c
     k = k0 * np.linspace(0.99, 1.01, 1001)
@@ -155,6 +157,7 @@ def test_surface_wave_poles_of_the_seed000_ground_against_disba(frequency, mode)
 
 
 # ------------------------------------------------------------------ properties
+
 
 def test_reciprocity_source_and_receiver_exchanged():
     # G_ij(beta, gamma; z2 <- z1) = G_ji(-beta, -gamma; z1 <- z2): round-off only
@@ -172,8 +175,10 @@ def test_continuity_at_an_interface():
     # approaching from 1e-7 m either side changes them by O(1e-7) relative
     g = tg.examples.seed000_ground()
     beta, gamma = np.array([0.3, 1.7]), np.array([-0.4, 0.9])
-    res = [tg.ground.flexibility(g, beta, gamma, 25.0, receiver_depth=d, stress=True) for d in
-           (2.0 - 1e-7, 2.0, 2.0 + 1e-7)]
+    res = [
+        tg.ground.flexibility(g, beta, gamma, 25.0, receiver_depth=d, stress=True)
+        for d in (2.0 - 1e-7, 2.0, 2.0 + 1e-7)
+    ]
     for var in ("displacement", "stress"):
         vals = [r[var].values for r in res]
         scale = np.abs(vals[1]).max()
@@ -205,8 +210,13 @@ def test_kernel_against_the_transfer_matrix_reference():
     g = tg.examples.seed000_ground()
     beta = np.array([-1.3, 0.0, 0.4, 2.0])
     gamma = np.array([-0.7, 0.0, 0.5, 1.5])
-    cases = [dict(f=10.0, c=0.0), dict(f=5.0, c=40.0), dict(f=12.0, z1=1.0, z2=3.5), dict(f=12.0, z1=2.0),
-             dict(f=-8.0, z2=0.6)]
+    cases = [
+        dict(f=10.0, c=0.0),
+        dict(f=5.0, c=40.0),
+        dict(f=12.0, z1=1.0, z2=3.5),
+        dict(f=12.0, z1=2.0),
+        dict(f=-8.0, z2=0.6),
+    ]
     for case in cases:
         f, c, z1, z2 = case["f"], case.get("c", 0.0), case.get("z1", 0.0), case.get("z2", 0.0)
         omega = 2 * np.pi * f - beta * c
@@ -243,7 +253,8 @@ layers_strategy = st.lists(
         st.floats(1400.0, 2400.0),  # density
         st.floats(0.0, 0.2),  # loss factor
     ),
-    min_size=1, max_size=6,
+    min_size=1,
+    max_size=6,
 )
 
 
@@ -259,8 +270,13 @@ def _ground_from(spec, base_kind):
 
 # derandomized: the same 40 layerings on every run, so that CI is reproducible
 @settings(max_examples=40, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
-@given(spec=layers_strategy, base_kind=st.sampled_from(["rigid", "half-space"]),
-       f=st.floats(0.5, 80.0), sign=st.sampled_from([-1.0, 1.0]), depth=st.floats(0.0, 6.0))
+@given(
+    spec=layers_strategy,
+    base_kind=st.sampled_from(["rigid", "half-space"]),
+    f=st.floats(0.5, 80.0),
+    sign=st.sampled_from([-1.0, 1.0]),
+    depth=st.floats(0.0, 6.0),
+)
 def test_random_layerings_are_finite_passive_and_symmetric(spec, base_kind, f, sign, depth):
     g = _ground_from(spec, base_kind)
     if g.rigid_base:
@@ -280,8 +296,12 @@ def test_random_layerings_are_finite_passive_and_symmetric(spec, base_kind, f, s
             assert eig.min() >= -1e-9 * np.abs(m).max()
     # symmetry in gamma: G(beta, -gamma) = S G(beta, gamma) S with S = diag(1, -1, 1)
     s = np.diag([1.0, -1.0, 1.0])
-    np.testing.assert_allclose(flex[:, :, :, 0], np.einsum("ab,bcn,cd->adn", s, flex[:, :, :, 3], s),
-                               rtol=1e-12, atol=1e-14 * np.abs(flex).max())
+    np.testing.assert_allclose(
+        flex[:, :, :, 0],
+        np.einsum("ab,bcn,cd->adn", s, flex[:, :, :, 3], s),
+        rtol=1e-12,
+        atol=1e-14 * np.abs(flex).max(),
+    )
     # a real field: G(-beta, -gamma, -omega) = conj(G(beta, gamma, omega))
     back = tg.ground.flexibility(g, -beta, -gamma, -freq, source_depth=depth, receiver_depth=depth).values[:, :, 0]
     np.testing.assert_allclose(back, np.conj(flex), rtol=1e-12, atol=1e-14 * np.abs(flex).max())
@@ -303,8 +323,10 @@ def test_bad_input():
         tg.Ground(g.layers, g.base, damping="coulomb")
 
 
-@pytest.mark.parametrize("frequency, mode", [(10.0, 0), (20.0, 0), (40.0, 0), (100.0, 0), (20.0, 1), (40.0, 1),
-                                             (60.0, 1), (40.0, 2), (60.0, 2)])
+@pytest.mark.parametrize(
+    "frequency, mode",
+    [(10.0, 0), (20.0, 0), (40.0, 0), (100.0, 0), (20.0, 1), (40.0, 1), (60.0, 1), (40.0, 2), (60.0, 2)],
+)
 def test_dispersion_against_disba(frequency, mode):
     # our root search (Brent to 1e-10) against disba's Dunkin delta-matrix search (dc = 1e-6 km/s, i.e.
     # 1e-3 m/s on ~100 m/s): 2e-5 relative covers disba's step
@@ -328,6 +350,7 @@ def test_dispersion_layout_and_cutoff():
 
 
 # ------------------------------------------------------------------ space domain
+
 
 def test_point_load_static_half_space_is_boussinesq():
     # at omega = 0 the whole integrand is the subtracted static limit: w = (1 - nu)/(2 pi mu r),
@@ -359,10 +382,23 @@ def mindlin(mu, nu, r, z, c):
     the vertical force; u_r positive away from the load's axis)."""
     r1, r2 = np.hypot(r, z - c), np.hypot(r, z + c)
     k = 1 / (16 * np.pi * mu * (1 - nu))
-    w = k * ((3 - 4 * nu) / r1 + (8 * (1 - nu) ** 2 - (3 - 4 * nu)) / r2 + (z - c) ** 2 / r1**3
-             + ((3 - 4 * nu) * (z + c) ** 2 - 2 * c * z) / r2**3 + 6 * c * z * (z + c) ** 2 / r2**5)
-    u = k * r * ((z - c) / r1**3 + (3 - 4 * nu) * (z - c) / r2**3 - 4 * (1 - nu) * (1 - 2 * nu) / (r2 * (r2 + z + c))
-                 + 6 * c * z * (z + c) / r2**5)
+    w = k * (
+        (3 - 4 * nu) / r1
+        + (8 * (1 - nu) ** 2 - (3 - 4 * nu)) / r2
+        + (z - c) ** 2 / r1**3
+        + ((3 - 4 * nu) * (z + c) ** 2 - 2 * c * z) / r2**3
+        + 6 * c * z * (z + c) ** 2 / r2**5
+    )
+    u = (
+        k
+        * r
+        * (
+            (z - c) / r1**3
+            + (3 - 4 * nu) * (z - c) / r2**3
+            - 4 * (1 - nu) * (1 - 2 * nu) / (r2 * (r2 + z + c))
+            + 6 * c * z * (z + c) / r2**5
+        )
+    )
     return w, u
 
 
@@ -392,8 +428,13 @@ def test_the_closed_forms_of_the_tests_are_mindlins():
     from scipy.integrate import quad
 
     eps = 1e-3
-    jump = quad(lambda r: 2 * np.pi * r * (stresses(r, c + eps)[0] - stresses(r, c - eps)[0]), 1e-6, 200.0,
-                points=[eps, 10 * eps, 0.1, 1.0], limit=400)[0]
+    jump = quad(
+        lambda r: 2 * np.pi * r * (stresses(r, c + eps)[0] - stresses(r, c - eps)[0]),
+        1e-6,
+        200.0,
+        points=[eps, 10 * eps, 0.1, 1.0],
+        limit=400,
+    )[0]
     assert jump == pytest.approx(-1.0, rel=2e-3)  # (the load is downward: sigma_zz drops by 1 across it)
 
 
@@ -414,8 +455,9 @@ def test_point_load_at_depth_is_boussinesq(r, z):
         assert complex(ds["radial"].values[0, 0]) == pytest.approx(u_ref, rel=tol, abs=tol * abs(w_ref))
 
 
-@pytest.mark.parametrize("r, z, c", [(0.5, 2.0, 1.0), (0.05, 1.0, 1.2), (1.0, 0.0, 0.8), (0.7, 1.5, 1.5),
-                                     (3.0, 0.2, 2.5), (0.01, 4.0, 0.5)])
+@pytest.mark.parametrize(
+    "r, z, c", [(0.5, 2.0, 1.0), (0.05, 1.0, 1.2), (1.0, 0.0, 0.8), (0.7, 1.5, 1.5), (3.0, 0.2, 2.5), (0.01, 4.0, 0.5)]
+)
 def test_buried_point_load_is_mindlin(r, z, c):
     # 0 Hz, load at depth c in a half-space: the code subtracts Kelvin's full-space field and integrates the
     # free surface's images numerically; against Mindlin's closed form. Tolerance 1e-6: the grid's error
@@ -473,8 +515,14 @@ def test_ph_plr_depth_1cm_10hz(r, z):
     assert tr.frequency[1] == 10.0
     np.testing.assert_allclose(ds["w"].values[0], tr.w[1, 0], rtol=2e-3)
     np.testing.assert_allclose(ds["radial"].values[0], tr.u[1, 0], rtol=2e-3, atol=2e-3 * abs(tr.w[1, 0, 0]))
-    fine = tg.ground.point_load_response(soil, 10.0, [r], depth=z, wavenumber_step=ds.attrs["wavenumber_step"] / 3,
-                                         max_wavenumber=3 * ds.attrs["max_wavenumber"])
+    fine = tg.ground.point_load_response(
+        soil,
+        10.0,
+        [r],
+        depth=z,
+        wavenumber_step=ds.attrs["wavenumber_step"] / 3,
+        max_wavenumber=3 * ds.attrs["max_wavenumber"],
+    )
     np.testing.assert_allclose(ds["w"].values, fine["w"].values, rtol=1e-5)
 
 
@@ -491,8 +539,9 @@ def test_ph_plr_rigid_static():
     r = np.array([1.0, 5.0, 8.0])
     ds = tg.ground.point_load_response(ground, 0.0, r)
     assert complex(ds["w"].values[0, 1]) == pytest.approx(-1.9553e-11, rel=2e-4)
-    fine = tg.ground.point_load_response(ground, 0.0, r, wavenumber_step=ds.attrs["wavenumber_step"] / 10,
-                                         max_wavenumber=2 * ds.attrs["max_wavenumber"])
+    fine = tg.ground.point_load_response(
+        ground, 0.0, r, wavenumber_step=ds.attrs["wavenumber_step"] / 10, max_wavenumber=2 * ds.attrs["max_wavenumber"]
+    )
     scale = abs(ds["w"].values).max()
     np.testing.assert_allclose(ds["w"].values, fine["w"].values, rtol=1e-6, atol=1e-8 * scale)
     tr = freefield.transfer(ground, [[0.0, 0.0]], np.c_[r, np.zeros(3)], duration=0.1, max_frequency=10.0)
@@ -506,8 +555,9 @@ def test_point_load_grid_too_coarse_warns():
     with pytest.raises(ValueError, match="interface"):
         tg.ground.point_load_response(g, 20.0, [5.0], depth=2.0, source_depth=2.0)
     with pytest.raises(ValueError, match="rigid base"):
-        tg.ground.point_load_response(tg.Ground((tg.Layer(2.0, 30e6, 0.3, 1800.0, 0.05),), "rigid"), 0.0, [1.0],
-                                      source_depth=2.0)
+        tg.ground.point_load_response(
+            tg.Ground((tg.Layer(2.0, 30e6, 0.3, 1800.0, 0.05),), "rigid"), 0.0, [1.0], source_depth=2.0
+        )
     # off the load's plane a receiver on its axis is finite: Boussinesq's (3 - 2 nu) / (4 pi mu z)
     soil = tg.examples.seed003_ground()
     w = tg.ground.point_load_response(soil, 0.0, [0.0], depth=1.0)["w"].values[0, 0]
@@ -521,8 +571,13 @@ def test_point_load_default_grid_is_converged():
     g = tg.examples.seed000_ground()
     r = [2.0, 10.0, 30.0]
     base = tg.ground.point_load_response(g, [10.0, 40.0], r)
-    fine = tg.ground.point_load_response(g, [10.0, 40.0], r, wavenumber_step=base.attrs["wavenumber_step"] / 2,
-                                         max_wavenumber=2 * base.attrs["max_wavenumber"])
+    fine = tg.ground.point_load_response(
+        g,
+        [10.0, 40.0],
+        r,
+        wavenumber_step=base.attrs["wavenumber_step"] / 2,
+        max_wavenumber=2 * base.attrs["max_wavenumber"],
+    )
     for var, tol in (("w", 1e-3), ("radial", 1e-2)):
         a, b = base[var].values, fine[var].values
         assert np.abs(a - b).max() / np.abs(b).max() < tol
@@ -607,8 +662,7 @@ def test_slow_moving_static_load_and_the_hysteretic_lag():
     up to the speed's own effect, (c/cS)^2 ~ 4e-5; the odd part does not vanish.
     """
     g = tg.examples.seed000_ground()
-    kw = dict(x=[-3.0, 0.0, 3.0], offset=[0.0, 2.0], n=512, dbeta=0.02, dgamma=0.02, half_length=0.5,
-              half_width=0.5)
+    kw = dict(x=[-3.0, 0.0, 3.0], offset=[0.0, 2.0], n=512, dbeta=0.02, dgamma=0.02, half_length=0.5, half_width=0.5)
     import warnings
 
     with warnings.catch_warnings():
@@ -634,6 +688,7 @@ def moving_point_load_on_half_space(ground, speed, x, y, panels=4000):
     (rho, phi) the polar coordinates of (x, y); the principal values at theta = phi +- pi/2 are taken in pairs
     theta = s +- t, and the panels of t break where theta crosses beta = 0 (the hysteretic factor's jump).
     """
+
     def F(theta):
         return tg.ground.vertical_compliance(ground, [1.0], -speed * np.cos(theta) / (2 * np.pi)).values[:, 0]
 
@@ -666,8 +721,7 @@ def test_moving_point_load_at_the_rayleigh_speed_against_its_angular_integral():
     step = 8 * np.pi / 512
     with warnings.catch_warnings():
         warnings.simplefilter("error", tg.ground.GridWarning)  # the grid the warnings ask for: none
-        ds = tg.ground.load_response(g, 0.0, speed=c, n=1024, dbeta=step, dgamma=step, x=[-2.0, 0.0, 2.0],
-                                     offset=[2.0])
+        ds = tg.ground.load_response(g, 0.0, speed=c, n=1024, dbeta=step, dgamma=step, x=[-2.0, 0.0, 2.0], offset=[2.0])
     for i, x in enumerate((-2.0, 0.0, 2.0)):
         ref = moving_point_load_on_half_space(g, c, x, 2.0)
         assert complex(ds["w"].values[0, i, 0]) == pytest.approx(ref, rel=0.01, abs=0.01 * 1e-8)
@@ -686,8 +740,9 @@ def test_ph_lr_at_rayleigh_damped():
     values = []
     for n in (256, 512, 1024):
         with pytest.warns(tg.ground.GridWarning, match="singular on the track's axis .* give half_length > 0"):
-            values.append(complex(tg.ground.load_response(g, 0.0, speed=c, n=n, x=[2.0], offset=[0.0])["w"]
-                                  .values[0, 0, 0]))
+            values.append(
+                complex(tg.ground.load_response(g, 0.0, speed=c, n=n, x=[2.0], offset=[0.0])["w"].values[0, 0, 0])
+            )
     np.testing.assert_allclose(values, values[-1], rtol=1e-3)
     with pytest.warns(tg.ground.GridWarning, match=r"decays at offset 2 m only beyond 22.4 rad/m"):
         tg.ground.load_response(g, 0.0, speed=c, x=[2.0], offset=[2.0])
@@ -725,6 +780,7 @@ def test_grids_too_coarse_warn():
 
 # ------------------------------------------------------------------ thin layers, tiny k, elastic wave speeds
 
+
 def _mp_layer_stiffness(k, omega, lam, mu, rho, h, digits=60):
     """The P-SV stiffness of one layer, K = S D^-1 from the plane-wave (or, static, the Papkovich-Neuber)
     basis in ``digits`` decimal digits: the basis degenerates as k h -> 0 (digits lost ~ 2 log10(1 / (k h)))
@@ -737,14 +793,22 @@ def _mp_layer_stiffness(k, omega, lam, mu, rho, h, digits=60):
     i = mp.mpc(0, 1)
     if omega == 0:
         kappa = 3 - 4 * lam / (2 * (lam + mu))
-        cols = [(i * k, 0, -k, 0, -k, 0), (0, i * k, -kappa, -k, -k, 0),
-                (i * k, 0, k, 0, k, h), (0, i * k, -kappa, k, k, h)]
+        cols = [
+            (i * k, 0, -k, 0, -k, 0),
+            (0, i * k, -kappa, -k, -k, 0),
+            (i * k, 0, k, 0, k, h),
+            (0, i * k, -kappa, k, k, h),
+        ]
     else:
         nup = mp.sqrt(k * k - omega**2 * rho / (lam + 2 * mu))
         nus = mp.sqrt(k * k - omega**2 * rho / mu)
         nup, nus = (nup if mp.re(nup) >= 0 else -nup), (nus if mp.re(nus) >= 0 else -nus)
-        cols = [(i * k, 0, -nup, 0, -nup, 0), (nus, 0, i * k, 0, -nus, 0),
-                (i * k, 0, nup, 0, nup, h), (-nus, 0, i * k, 0, nus, h)]
+        cols = [
+            (i * k, 0, -nup, 0, -nup, 0),
+            (nus, 0, i * k, 0, -nus, 0),
+            (i * k, 0, nup, 0, nup, h),
+            (-nus, 0, i * k, 0, nus, h),
+        ]
     d, s = mp.matrix(4, 4), mp.matrix(4, 4)
     for c, (au, bu, aw, bw, q, zref) in enumerate(cols):
         for face, z in enumerate((0, h)):
@@ -764,8 +828,9 @@ def _kernel_layer_stiffness(k, omega, lam, mu, rho, h):
     from tgvkit._kernels import ground as kernel
 
     out = np.zeros((4, 4), dtype=complex)
-    kernel.psv_stiffness(k, omega, lam, mu, rho, h, 2, out, np.zeros((5, 4, 4), dtype=complex),
-                         np.zeros((4, 4), dtype=complex))
+    kernel.psv_stiffness(
+        k, omega, lam, mu, rho, h, 2, out, np.zeros((5, 4, 4), dtype=complex), np.zeros((4, 4), dtype=complex)
+    )
     return out
 
 

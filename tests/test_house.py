@@ -136,8 +136,12 @@ def test_no_import_cycle_between_the_tiers():
 
 def _code_lines(node: ast.AST, source: list[str]) -> int:
     body = node.body
-    if body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant) and \
-            isinstance(body[0].value.value, str):
+    if (
+        body
+        and isinstance(body[0], ast.Expr)
+        and isinstance(body[0].value, ast.Constant)
+        and isinstance(body[0].value.value, str)
+    ):
         body = body[1:]
     lines = set()
     for statement in body:

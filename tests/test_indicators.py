@@ -51,8 +51,9 @@ def test_ppv_per_component_and_vector_peak():
     w = 2 * np.pi * 5.0
     u, v_, z = amplitude * np.cos(w * t), np.zeros_like(t), amplitude * np.sin(w * t)
     data = np.stack([np.stack([u, v_, z], axis=1), 0.5 * np.stack([u, v_, z], axis=1)], axis=2)
-    vel = history(data, fs, dims=("time", "component", "offset"),
-                  coords={"component": ["x", "y", "z"], "offset": [5.0, 10.0]})
+    vel = history(
+        data, fs, dims=("time", "component", "offset"), coords={"component": ["x", "y", "z"], "offset": [5.0, 10.0]}
+    )
     out = ind.ppv(vel, component_dim="component")
     assert isinstance(out, xr.Dataset) and out["ppv"].dims == ("component", "offset")
     assert out["ppv_vector"].dims == ("offset",) and out["ppv_vector"].attrs["units"] == "m s-1"
@@ -165,12 +166,16 @@ def test_third_octave_bands_are_the_iec_base_10_bands():
     np.testing.assert_allclose(levels["band"].values, 1000.0 * 10 ** (x / 10), rtol=1e-12)
     # IEC 61260-1 base 10: edges f_m 10^(-+1/20) (base 2, f_m 2^(-+1/6), has the same product f_1 f_2 = f_m^2
     # but edges 4e-4 apart, and exact centres 1000 * 2^(x/3): 0.9766 Hz for the 1 Hz band, 2.4 % off)
-    np.testing.assert_allclose(levels["lower_frequency"].values, levels["band"].values * 10 ** -0.05, rtol=1e-12)
-    np.testing.assert_allclose(levels["upper_frequency"].values, levels["band"].values * 10 ** 0.05, rtol=1e-12)
+    np.testing.assert_allclose(levels["lower_frequency"].values, levels["band"].values * 10**-0.05, rtol=1e-12)
+    np.testing.assert_allclose(levels["upper_frequency"].values, levels["band"].values * 10**0.05, rtol=1e-12)
     # written out (IEC 61260-1: f_m = 1000 * 10^(x/10), to 6 figures), at 1, 10, 100 Hz and the 250 Hz band
     # (f_m = 251.189 Hz; base 2 would put it at 250.000 Hz with edges 222.72, 280.62 Hz about 250 * 2^(-+1/6))
-    for centre, lower, upper in [(1.0, 0.891251, 1.12202), (10.0, 8.91251, 11.2202), (100.0, 89.1251, 112.202),
-                                 (251.189, 223.872, 281.838)]:
+    for centre, lower, upper in [
+        (1.0, 0.891251, 1.12202),
+        (10.0, 8.91251, 11.2202),
+        (100.0, 89.1251, 112.202),
+        (251.189, 223.872, 281.838),
+    ]:
         band = levels.sel(band=centre, method="nearest")
         assert float(band["band"]) == pytest.approx(centre, rel=2e-6)
         assert float(band["lower_frequency"]) == pytest.approx(lower, rel=2e-6)
@@ -185,13 +190,25 @@ def test_third_octave_bands_are_the_iec_base_10_bands():
     width = psd["band"].values * (10**0.05 - 10**-0.05)
     np.testing.assert_allclose(psd.values, 180.0 + 10 * np.log10(width), rtol=0, atol=1e-6)
     assert float(psd.sel(band=10.0, method="nearest")) == pytest.approx(183.6317, abs=1e-4)
-    assert list(levels["nominal_frequency"].values[:12]) == [1.0, 1.25, 1.6, 2.0, 2.5, 3.15, 4.0, 5.0, 6.3, 8.0,
-                                                             10.0, 12.5]
+    assert list(levels["nominal_frequency"].values[:12]) == [
+        1.0,
+        1.25,
+        1.6,
+        2.0,
+        2.5,
+        3.15,
+        4.0,
+        5.0,
+        6.3,
+        8.0,
+        10.0,
+        12.5,
+    ]
     assert levels["nominal_frequency"].values[-1] == 250.0
     assert levels.attrs["units"] == "dB" and levels.attrs["reference_velocity"] == 1e-9
 
 
-@pytest.mark.parametrize("centre", [1.0, 10 ** 0.5, 10.0, 10 ** 1.5, 100.0, 10 ** 2.3])
+@pytest.mark.parametrize("centre", [1.0, 10**0.5, 10.0, 10**1.5, 100.0, 10**2.3])
 def test_a_sine_at_a_band_centre_reads_its_rms(centre):
     # a 20 s tone burst at a band centre: the Butterworth band-pass has unit gain there, and what the band
     # misses is the burst's spectral leakage beyond +-B/2 (B the bandwidth), the fraction 2 / (pi^2 T B)
@@ -338,33 +355,39 @@ def test_band_powers_of_a_psd_and_of_a_history_agree():
 GOOD = sine(1e-3, 10.0, 1000.0, 2.0)
 
 
-@pytest.mark.parametrize("call, error, fragment", [
-    (lambda: ind.ppv(GOOD.values), TypeError, "ppv.velocity must be an xarray.DataArray"),
-    (lambda: ind.kb_f(GOOD.rename(time="t")), ValueError, "kb_f.velocity must have a 'time' dimension"),
-    (lambda: ind.kb_f(GOOD.drop_vars("time")), ValueError, "kb_f.velocity needs a 'time' coordinate"),
-    (lambda: ind.kb_f(GOOD.assign_attrs(units="mm s-1")), ValueError, "kb_f.velocity has units 'mm s-1'"),
-    (lambda: ind.kb_f_max(GOOD.assign_coords(time=GOOD["time"].values ** 1.1)), ValueError, "uniformly sampled"),
-    (lambda: ind.kb_f_max(GOOD.assign_coords(time=-GOOD["time"].values)), ValueError, "must be increasing"),
-    (lambda: ind.kb_f(GOOD.isel(time=slice(0, 1))), ValueError, "too short for kb_f"),
-    (lambda: ind.ppv(GOOD.where(GOOD.time != GOOD.time[5])), ValueError, "ppv.velocity must be finite"),
-    (lambda: ind.ppv(GOOD.astype(complex)), TypeError, "ppv.velocity must hold real numbers"),
-    (lambda: ind.ppv(GOOD.assign_coords(time=("time", GOOD["time"].values, {"units": "ms"}))), ValueError,
-     "seconds ('s') are required"),
-    (lambda: ind.ppv(GOOD, component_dim="component"), ValueError, "ppv.component_dim must name a dimension"),
-    (lambda: ind.kb_f(GOOD, f0=0.0), ValueError, "kb_f.f0 must be > 0"),
-    (lambda: ind.kb_f(GOOD, tau=np.nan), ValueError, "kb_f.tau must be a finite number"),
-    (lambda: ind.kb_f_max(GOOD, tao=1.0), TypeError, "kb_f_max takes the keywords f0 and tau"),
-    (lambda: ind.kb_f_max(GOOD, tau=-1.0), ValueError, "kb_f_max.tau must be > 0"),
-    (lambda: ind.third_octave_bands(GOOD, band_range=(1.0, 500.0)), ValueError, "above the Nyquist frequency"),
-    (lambda: ind.third_octave_bands(GOOD, band_range=(10.0, 1.0)), ValueError, "band_range must have low <= high"),
-    (lambda: ind.third_octave_bands(GOOD, band_range=5.0), TypeError, "band_range must be a pair"),
-    (lambda: ind.third_octave_bands(GOOD, band_range=(0.0, 100.0)), ValueError, "band_range[0] must be > 0"),
-    (lambda: ind.third_octave_bands(GOOD, reference=0.0), ValueError, "third_octave_bands.reference must be > 0"),
-    (lambda: ind.third_octave_bands(GOOD, order=0), ValueError, "third_octave_bands.order must be >= 1"),
-    (lambda: ind.running_rms_max(GOOD, window=5.0), ValueError, "running_rms_max.window must lie between"),
-    (lambda: ind.vdb(GOOD, window=0.0), ValueError, "running_rms_max.window must be > 0"),
-    (lambda: ind.vdb(GOOD.isel(time=slice(0, 1))), ValueError, "too short for running_rms_max"),
-])
+@pytest.mark.parametrize(
+    "call, error, fragment",
+    [
+        (lambda: ind.ppv(GOOD.values), TypeError, "ppv.velocity must be an xarray.DataArray"),
+        (lambda: ind.kb_f(GOOD.rename(time="t")), ValueError, "kb_f.velocity must have a 'time' dimension"),
+        (lambda: ind.kb_f(GOOD.drop_vars("time")), ValueError, "kb_f.velocity needs a 'time' coordinate"),
+        (lambda: ind.kb_f(GOOD.assign_attrs(units="mm s-1")), ValueError, "kb_f.velocity has units 'mm s-1'"),
+        (lambda: ind.kb_f_max(GOOD.assign_coords(time=GOOD["time"].values ** 1.1)), ValueError, "uniformly sampled"),
+        (lambda: ind.kb_f_max(GOOD.assign_coords(time=-GOOD["time"].values)), ValueError, "must be increasing"),
+        (lambda: ind.kb_f(GOOD.isel(time=slice(0, 1))), ValueError, "too short for kb_f"),
+        (lambda: ind.ppv(GOOD.where(GOOD.time != GOOD.time[5])), ValueError, "ppv.velocity must be finite"),
+        (lambda: ind.ppv(GOOD.astype(complex)), TypeError, "ppv.velocity must hold real numbers"),
+        (
+            lambda: ind.ppv(GOOD.assign_coords(time=("time", GOOD["time"].values, {"units": "ms"}))),
+            ValueError,
+            "seconds ('s') are required",
+        ),
+        (lambda: ind.ppv(GOOD, component_dim="component"), ValueError, "ppv.component_dim must name a dimension"),
+        (lambda: ind.kb_f(GOOD, f0=0.0), ValueError, "kb_f.f0 must be > 0"),
+        (lambda: ind.kb_f(GOOD, tau=np.nan), ValueError, "kb_f.tau must be a finite number"),
+        (lambda: ind.kb_f_max(GOOD, tao=1.0), TypeError, "kb_f_max takes the keywords f0 and tau"),
+        (lambda: ind.kb_f_max(GOOD, tau=-1.0), ValueError, "kb_f_max.tau must be > 0"),
+        (lambda: ind.third_octave_bands(GOOD, band_range=(1.0, 500.0)), ValueError, "above the Nyquist frequency"),
+        (lambda: ind.third_octave_bands(GOOD, band_range=(10.0, 1.0)), ValueError, "band_range must have low <= high"),
+        (lambda: ind.third_octave_bands(GOOD, band_range=5.0), TypeError, "band_range must be a pair"),
+        (lambda: ind.third_octave_bands(GOOD, band_range=(0.0, 100.0)), ValueError, "band_range[0] must be > 0"),
+        (lambda: ind.third_octave_bands(GOOD, reference=0.0), ValueError, "third_octave_bands.reference must be > 0"),
+        (lambda: ind.third_octave_bands(GOOD, order=0), ValueError, "third_octave_bands.order must be >= 1"),
+        (lambda: ind.running_rms_max(GOOD, window=5.0), ValueError, "running_rms_max.window must lie between"),
+        (lambda: ind.vdb(GOOD, window=0.0), ValueError, "running_rms_max.window must be > 0"),
+        (lambda: ind.vdb(GOOD.isel(time=slice(0, 1))), ValueError, "too short for running_rms_max"),
+    ],
+)
 def test_bad_input_names_the_argument(call, error, fragment):
     with pytest.raises(error, match=re.escape(fragment)):
         call()
@@ -386,8 +409,12 @@ def test_band_rms_of_sines_in_and_out_of_the_band():
     """Parseval: a sine of amplitude a over whole periods has rms a / sqrt(2); a component outside the band counts
     for nothing; the mean is removed."""
     t = np.arange(4000) / 1000.0  # 4 s at 1 kHz: 10 Hz and 60 Hz fill whole periods
-    force = xr.DataArray(5.0 + 3.0 * np.sin(2 * np.pi * 10 * t) + 2.0 * np.cos(2 * np.pi * 60 * t),
-                         dims="time", coords={"time": t}, attrs={"units": "N"})
+    force = xr.DataArray(
+        5.0 + 3.0 * np.sin(2 * np.pi * 10 * t) + 2.0 * np.cos(2 * np.pi * 60 * t),
+        dims="time",
+        coords={"time": t},
+        attrs={"units": "N"},
+    )
     assert float(tg.indicators.band_rms(force, 0.0, 25.0)) == pytest.approx(3.0 / np.sqrt(2), rel=1e-12)
     assert float(tg.indicators.band_rms(force, 25.0, 100.0)) == pytest.approx(2.0 / np.sqrt(2), rel=1e-12)
     both = tg.indicators.band_rms(force, 0.0, 499.0)
@@ -408,8 +435,11 @@ def test_ind_rrms_window_rounding():
     # and a warning says by how much they differ; a whole number of steps says nothing
     vel = sine(1e-3, 10.0, 1000.0, 1.0)
     for function in (ind.running_rms_max, ind.vdb):
-        with pytest.warns(tg.ground.GridWarning, match=r"window 0\.0015 s is 1\.5 time steps of 0\.001 s; the window "
-                                                       r"used is 2 steps, 0\.002 s \(33% off"):
+        with pytest.warns(
+            tg.ground.GridWarning,
+            match=r"window 0\.0015 s is 1\.5 time steps of 0\.001 s; the window "
+            r"used is 2 steps, 0\.002 s \(33% off",
+        ):
             out = function(vel, window=0.0015)
         assert out.attrs["window"] == pytest.approx(0.002) and out.attrs["requested_window"] == 0.0015
     with warnings.catch_warnings():
@@ -428,15 +458,21 @@ def test_indicators_scale_before_squaring(amplitude):
     three = xr.concat([unit, 0.5 * unit, 0.0 * unit], dim="component").assign_coords(component=["x", "y", "z"])
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        for function in (ind.kb_f_max, ind.ppv, ind.running_rms_max, lambda v: ind.band_rms(v, 1.0, 100.0),
-                         lambda v: ind.ppv(v, component_dim="component")["ppv_vector"]):
+        for function in (
+            ind.kb_f_max,
+            ind.ppv,
+            ind.running_rms_max,
+            lambda v: ind.band_rms(v, 1.0, 100.0),
+            lambda v: ind.ppv(v, component_dim="component")["ppv_vector"],
+        ):
             expected = function(three).values
             got = function(three * amplitude).values
             np.testing.assert_allclose(got / amplitude, expected, rtol=1e-12)
 
 
-@pytest.mark.parametrize("amplitude", [pytest.param(1e200, id="ind_huge_amplitude_tob"),
-                                       pytest.param(1e-300, id="ind_tiny_amplitude_tob")])
+@pytest.mark.parametrize(
+    "amplitude", [pytest.param(1e200, id="ind_huge_amplitude_tob"), pytest.param(1e-300, id="ind_tiny_amplitude_tob")]
+)
 def test_ind_huge_amplitude_tob(amplitude):
     # 20 log10(amplitude) dB above (or below) the unit sine's levels: +4000 dB for 1e200, -6000 dB for 1e-300
     unit = sine(1.0, 10.0, 1000.0, 2.0)

@@ -78,7 +78,7 @@ def test_single_wheelset_displacements_on_a_rigid_rail_against_their_closed_form
     np.testing.assert_allclose(q.sel(dof="wheelset1").values - 1.0, force / k_h, rtol=1e-9)
     # each mass above moves by the product of the transfers below it (body last)
     z = z_w
-    for name, transfer in zip(("bogie_bounce", "body_bounce")[2 - len(above):], transfers[::-1]):
+    for name, transfer in zip(("bogie_bounce", "body_bounce")[2 - len(above) :], transfers[::-1]):
         z = z * transfer
         np.testing.assert_allclose(q.sel(dof=name).values, z, rtol=1e-12)
 
@@ -88,6 +88,7 @@ def _ballasted_rail_rows(track, beta, omega, compliance):
     track): rail, sleeper and interface joined by the pad (a spring) and the ballast (a spring with the
     consistent mass of a bar, m_B / 3 at each end and m_B / 6 coupling), hysteretic factors 1 + i eta sgn(omega),
     the ground's 1 / H at the interface; a unit force on the rail."""
+
     def factor(eta):
         return 1.0 + 1j * eta * np.sign(omega)
 
@@ -262,8 +263,9 @@ def test_rail_receptance_from_a_kept_deflection():
     got = tg.interaction.rail_receptance(coach, track, ground, 30.0, fe, deflection=kept)
     np.testing.assert_allclose(got.values, alone.values, rtol=1e-12, atol=1e-12 * np.abs(alone.values).max())
     forces = tg.interaction.wheel_rail_forces(coach, track, ground, 30.0, fe, deflection=kept)
-    np.testing.assert_allclose(forces.values, tg.interaction.wheel_rail_forces(coach, track, ground, 30.0, fe,
-                                                                               table=table).values, rtol=1e-10)
+    np.testing.assert_allclose(
+        forces.values, tg.interaction.wheel_rail_forces(coach, track, ground, 30.0, fe, table=table).values, rtol=1e-10
+    )
     with pytest.raises(ValueError, match="no x at the separations"):
         tg.interaction.rail_receptance(coach, track, ground, 30.0, fe, deflection=kept.isel(x=slice(1, None)))
     with pytest.raises(ValueError, match="same excitation frequencies"):
@@ -284,17 +286,23 @@ def test_an_articulated_junction_moves_as_one_bogie(make_vehicle):
     fe = [1.5, 3.0, 12.0]
     front, rear = (tg.interaction.vehicle_response(train, None, None, 30.0, fe, vehicle=i) for i in (0, 1))
     shared = front.sel(dof=["bogie2_bounce", "bogie2_pitch", "wheelset3", "wheelset4"]).values
-    np.testing.assert_allclose(rear.sel(dof=["bogie1_bounce", "bogie1_pitch", "wheelset1", "wheelset2"]).values,
-                               shared, rtol=0, atol=1e-12 * np.abs(shared).max())
+    np.testing.assert_allclose(
+        rear.sel(dof=["bogie1_bounce", "bogie1_pitch", "wheelset1", "wheelset2"]).values,
+        shared,
+        rtol=0,
+        atol=1e-12 * np.abs(shared).max(),
+    )
     assert np.abs(front.sel(dof="body_bounce") - rear.sel(dof="body_bounce")).max() > 1e-3
     # a junction of two vehicle types (a type 3, no secondary suspension and its wheelsets at other dofs,
     # behind the type 1): still the same two wheelsets
-    other = make_vehicle(3, bogie_half_spacing=coach.bogie_half_spacing,
-                         wheelset_half_spacing=coach.wheelset_half_spacing)
+    other = make_vehicle(
+        3, bogie_half_spacing=coach.bogie_half_spacing, wheelset_half_spacing=coach.wheelset_half_spacing
+    )
     mixed = tg.Train((coach, other), articulated=(True,))
     first, second = (tg.interaction.vehicle_response(mixed, None, None, 30.0, fe, vehicle=i) for i in (0, 1))
     shared = first.sel(dof=["wheelset3", "wheelset4"]).values
-    np.testing.assert_allclose(second.sel(dof=["wheelset1", "wheelset2"]).values, shared, rtol=0,
-                               atol=1e-12 * np.abs(shared).max())
+    np.testing.assert_allclose(
+        second.sel(dof=["wheelset1", "wheelset2"]).values, shared, rtol=0, atol=1e-12 * np.abs(shared).max()
+    )
     with pytest.raises(ValueError, match=r"vehicle must index the train's vehicles \(0 \.\.\. 1\); got 2"):
         tg.interaction.vehicle_response(train, None, None, 30.0, fe, vehicle=2)

@@ -118,7 +118,8 @@ def test_data_array_and_foreign_file(tmp_path):
 
 def test_unreadable_type_record_warns(tmp_path):
     xr.Dataset({"a": ("x", [1.0])}, attrs={"flag": np.int8(1), tg.io.TYPES_ATTRIBUTE: "{not json"}).to_netcdf(
-        tmp_path / "odd.nc", engine="h5netcdf")
+        tmp_path / "odd.nc", engine="h5netcdf"
+    )
     with pytest.warns(UserWarning, match="attribute types"):
         loaded = tg.io.load(tmp_path / "odd.nc")
     assert loaded.attrs["flag"] == 1
@@ -177,9 +178,12 @@ def test_io_plain_hdf5_groups(tmp_path):
     path = tmp_path / "groups.h5"
     with h5py.File(path, "w") as file:
         file.create_group("run").create_dataset("a", data=np.arange(3.0))
-    with pytest.raises(ValueError, match=r"^load: path '.*groups\.h5' holds its data in HDF5 groups \('run'\) and "
-                                         r"none at the root.*xarray\.open_dataset\(path, engine='h5netcdf', "
-                                         r"group='run'\)$"):
+    with pytest.raises(
+        ValueError,
+        match=r"^load: path '.*groups\.h5' holds its data in HDF5 groups \('run'\) and "
+        r"none at the root.*xarray\.open_dataset\(path, engine='h5netcdf', "
+        r"group='run'\)$",
+    ):
         tg.io.load(path)
     # data at the root and a group: the root is read, and the group said to be left out
     with h5py.File(path, "a") as file:
@@ -193,8 +197,11 @@ def test_io_overwrite_open(tmp_path):
     path = tg.io.save(ds, tmp_path / "held.nc")
     held = xr.open_dataset(path, engine="h5netcdf")
     try:
-        with pytest.raises(OSError, match=r"^save: cannot replace path '.*held\.nc': the file is open in this "
-                                          r"process .*close that Dataset first \(ds\.close\(\)\)"):
+        with pytest.raises(
+            OSError,
+            match=r"^save: cannot replace path '.*held\.nc': the file is open in this "
+            r"process .*close that Dataset first \(ds\.close\(\)\)",
+        ):
             tg.io.save(ds * 2, path)
         np.testing.assert_array_equal(held["a"].values, [0.0, 1.0, 2.0])  # the file is left as it was
     finally:
@@ -204,11 +211,18 @@ def test_io_overwrite_open(tmp_path):
 
 
 @pytest.mark.skipif(not Path("/proc").is_dir(), reason="needs a /proc folder (Linux)")
-@pytest.mark.parametrize("path, match", [
-    pytest.param("/proc/x.nc", r"^save: cannot create path '/proc/x\.nc': the folder '/proc' does not take new "
-                               r"files; save to a folder you can write to$", id="io_save_proc"),
-    ("/proc/tgvkit-no-such-folder/x.nc", r"^save: cannot make the folder '/proc/tgvkit-no-such-folder' for path "),
-])
+@pytest.mark.parametrize(
+    "path, match",
+    [
+        pytest.param(
+            "/proc/x.nc",
+            r"^save: cannot create path '/proc/x\.nc': the folder '/proc' does not take new "
+            r"files; save to a folder you can write to$",
+            id="io_save_proc",
+        ),
+        ("/proc/tgvkit-no-such-folder/x.nc", r"^save: cannot make the folder '/proc/tgvkit-no-such-folder' for path "),
+    ],
+)
 def test_io_save_proc(path, match):
     with pytest.raises(OSError, match=match) as info:
         tg.io.save(xr.Dataset({"a": ("x", [1.0])}), path)

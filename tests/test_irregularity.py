@@ -50,10 +50,17 @@ def test_db_andersson_fra_generic_and_power_law_forms():
     assert irr.psd("power_law", [0.1], reference_psd=3e-6).values[0] == pytest.approx(3e-6)
 
 
-@pytest.mark.parametrize("model, params", [("aar", {"track_class": 4}), ("db", {"level": "low"}),
-                                           ("andersson", {"quality": "poor"}), ("fra", {"roughness": "low"}),
-                                           ("power_law", {"reference_psd": 1e-6}),
-                                           ("generic", {"amplitude": 1e-6, "spread": 0.3})])
+@pytest.mark.parametrize(
+    "model, params",
+    [
+        ("aar", {"track_class": 4}),
+        ("db", {"level": "low"}),
+        ("andersson", {"quality": "poor"}),
+        ("fra", {"roughness": "low"}),
+        ("power_law", {"reference_psd": 1e-6}),
+        ("generic", {"amplitude": 1e-6, "spread": 0.3}),
+    ],
+)
 def test_unit_conversions_round_trip(model, params):
     # S(Omega) = S(phi) / 2 pi at Omega = 2 pi phi; S(f) = S(phi) / v at f = v phi (eq. 21); and the
     # variance is the same in all three (eq. 20): quadrature to 1e-8
@@ -67,8 +74,9 @@ def test_unit_conversions_round_trip(model, params):
     from scipy.integrate import quad
 
     band = (0.01, 1.0)
-    in_time = quad(lambda f: irr.time_psd(model, [f], v, **params).values[0], v * band[0], v * band[1],
-                   limit=400, epsrel=1e-11)[0]
+    in_time = quad(
+        lambda f: irr.time_psd(model, [f], v, **params).values[0], v * band[0], v * band[1], limit=400, epsrel=1e-11
+    )[0]
     assert in_time == pytest.approx(irr.variance(model, band, **params), rel=1e-8)
 
 
@@ -80,8 +88,9 @@ def test_profile_parseval_and_reproducibility():
     assert h.dims == ("distance",) and h.attrs["units"] == "m" and h.size == 40000
     assert np.mean(h.values**2) == pytest.approx(h.attrs["variance_of_sum"], rel=1e-12)
     ends = irr.psd("fra", [0.01, 2.0], roughness="low").values.sum() / 4000.0 / 2
-    assert h.attrs["variance_of_sum"] - ends == pytest.approx(irr.variance("fra", (0.01, 2.0), roughness="low"),
-                                                              rel=1e-4)
+    assert h.attrs["variance_of_sum"] - ends == pytest.approx(
+        irr.variance("fra", (0.01, 2.0), roughness="low"), rel=1e-4
+    )
     again = irr.profile("fra", 4000.0, 0.1, seed=3, band=(0.01, 2.0), roughness="low")
     np.testing.assert_array_equal(h.values, again.values)
     other = irr.profile("fra", 4000.0, 0.1, seed=4, band=(0.01, 2.0), roughness="low")
@@ -92,8 +101,9 @@ def test_profile_parseval_and_reproducibility():
     # the profile's spectrum sits at the harmonics of 1 / length with amplitude sqrt(2 dphi S)
     spec = np.abs(np.fft.rfft(a.values)) * 2 / a.size
     k = 50
-    assert spec[k] == pytest.approx(math.sqrt(2 / 600.0 * irr.psd("aar", [k / 600.0], track_class=3).values[0]),
-                                    rel=1e-10)
+    assert spec[k] == pytest.approx(
+        math.sqrt(2 / 600.0 * irr.psd("aar", [k / 600.0], track_class=3).values[0]), rel=1e-10
+    )
 
 
 def test_local_defects():
@@ -109,8 +119,9 @@ def test_local_defects():
     dm = irr.plate_defect([xm], height=h, length=ln, wheel_radius=r).values[0]
     assert dm == pytest.approx(math.sqrt(r**2 - (xm - l0) ** 2) + h - r, rel=1e-12)
     # symmetric fall
-    np.testing.assert_allclose(irr.plate_defect([l0 + ln + l0 - xm], height=h, length=ln, wheel_radius=r).values[0],
-                               dm, rtol=1e-12)
+    np.testing.assert_allclose(
+        irr.plate_defect([l0 + ln + l0 - xm], height=h, length=ln, wheel_radius=r).values[0], dm, rtol=1e-12
+    )
     ramp = irr.ramp([-1.0, 0.0, 0.5, 1.0, 3.0], height=0.005, length=1.0).values
     np.testing.assert_allclose(ramp, [0.0, 0.0, 0.0025, 0.005, 0.005], atol=1e-15)
     sine = irr.sinusoid([-1.0, 1.25, 5.0, 6.0], amplitude=0.001, wavelength=5.0).values
@@ -141,10 +152,16 @@ def test_ph_zero_time_psd_and_ph_neg_time_psd(frequency, shown):
     # 'spatial_frequency must be ... > 0 [cycles/m]', another argument and unit than the caller's. The PSDs are
     # one-sided, defined for positive arguments only (the "aar" and "power_law" forms are infinite at 0): the
     # error names frequency [Hz], the values, the rule and the fix
-    with pytest.raises(ValueError, match=r"time_psd: frequency must be .* > 0 \[Hz\]; got " + re_escape(shown)
-                       + r".*one-sided.*give positive frequency"):
+    with pytest.raises(
+        ValueError,
+        match=r"time_psd: frequency must be .* > 0 \[Hz\]; got "
+        + re_escape(shown)
+        + r".*one-sided.*give positive frequency",
+    ):
         irr.time_psd("aar", frequency, 25.0, track_class=4)
-    with pytest.raises(ValueError, match=r"wavenumber_psd: wavenumber must be .* > 0 \[rad/m\]; got " + re_escape(shown)):
+    with pytest.raises(
+        ValueError, match=r"wavenumber_psd: wavenumber must be .* > 0 \[rad/m\]; got " + re_escape(shown)
+    ):
         irr.wavenumber_psd("fra", frequency, roughness="low")
     with pytest.raises(ValueError, match=r"psd: spatial_frequency must be .* > 0 \[cycles/m\]"):
         irr.psd("db", frequency, level="low")

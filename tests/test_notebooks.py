@@ -46,8 +46,15 @@ def check_table(folder, *, source_inputs=True):
     inputs every check applies. Returns the table."""
     (path,) = sorted(folder.glob("*_checks.csv"))
     table = pd.read_csv(path)
-    assert len(table) > 0 and set(table.columns) >= {"check", "expected", "source", "computed", "holds", "scope",
-                                                     "applies"}
+    assert len(table) > 0 and set(table.columns) >= {
+        "check",
+        "expected",
+        "source",
+        "computed",
+        "holds",
+        "scope",
+        "applies",
+    }
     failed = table[table["applies"] & ~table["holds"]]
     assert failed.empty, failed.to_string()
     if source_inputs:
@@ -143,10 +150,15 @@ def test_notebooks_match_their_sources():
 
 
 # the notebooks' own vehicle, track and ground parameters (notebook 03 is the database itself and has none)
-INPUTS = {"00_quick_tour": ("track", "ground"), "01_mk3_example": ("vehicle", "track", "ground"), "02_speed_sweep": ("vehicle", "track", "ground"),
-          "04_vehicle_types": ("track", "ground"), "05_speed_and_track": ("vehicle", "track", "ground"),
-          "06_brussels_tram": ("vehicle", "trailer_vehicle", "track", "ground"),
-          "07_freight_damper": ("tare_vehicle", "laden_vehicle", "track")}
+INPUTS = {
+    "00_quick_tour": ("track", "ground"),
+    "01_mk3_example": ("vehicle", "track", "ground"),
+    "02_speed_sweep": ("vehicle", "track", "ground"),
+    "04_vehicle_types": ("track", "ground"),
+    "05_speed_and_track": ("vehicle", "track", "ground"),
+    "06_brussels_tram": ("vehicle", "trailer_vehicle", "track", "ground"),
+    "07_freight_damper": ("tare_vehicle", "laden_vehicle", "track"),
+}
 
 
 @pytest.mark.parametrize("stem", sorted(INPUTS))
@@ -348,25 +360,46 @@ def test_speed_and_track_notebook(tmp_path):
     # PPV rises with speed, and the super-Rayleigh 600 km/h lies above every sub-Rayleigh speed (seed 003 Figure 8)
     assert speeds.loc["600 km/h", "ppv_5m_mm_s"] > speeds["ppv_5m_mm_s"].drop("600 km/h").max()
     # stiffer railpads and ballast: less rail deflection, more ground vibration (seed 003 section 5.1)
-    for param, soft, stiff in (("railpad", "case 2 (very soft)", "case 5 (stiff)"),
-                               ("ballast", "case 2 (soft)", "case 5 (stiff)")):
-        assert table.loc[(param, stiff), "rail_deflection_peak_mm"] < table.loc[(param, soft), "rail_deflection_peak_mm"]
+    for param, soft, stiff in (
+        ("railpad", "case 2 (very soft)", "case 5 (stiff)"),
+        ("ballast", "case 2 (soft)", "case 5 (stiff)"),
+    ):
+        assert (
+            table.loc[(param, stiff), "rail_deflection_peak_mm"] < table.loc[(param, soft), "rail_deflection_peak_mm"]
+        )
         assert table.loc[(param, stiff), "ppv_5m_mm_s"] > table.loc[(param, soft), "ppv_5m_mm_s"]
     # staggered pads: between the nominal and the soft pads in deflection and in ground vibration
     st = table.loc["staggered pads"]
-    assert st.loc["nominal", "rail_deflection_peak_mm"] < st.loc["staggered", "rail_deflection_peak_mm"] \
+    assert (
+        st.loc["nominal", "rail_deflection_peak_mm"]
+        < st.loc["staggered", "rail_deflection_peak_mm"]
         < st.loc["soft", "rail_deflection_peak_mm"]
+    )
     assert st.loc["soft", "ppv_5m_mm_s"] < st.loc["staggered", "ppv_5m_mm_s"] < st.loc["nominal", "ppv_5m_mm_s"]
     table9 = pd.read_csv(csv.parent / "table9.csv", index_col="parameter")
-    assert {"vehicle speed", "railpad", "ballast", "sleeper mass", "sleeper spacing", "rail type",
-            "staggered pads", "axle load"} <= set(table9.index)
+    assert {
+        "vehicle speed",
+        "railpad",
+        "ballast",
+        "sleeper mass",
+        "sleeper spacing",
+        "rail type",
+        "staggered pads",
+        "axle load",
+    } <= set(table9.index)
     arrows = {"⇑", "↑", "–", "↓", "⇓"}
     for label in ("car body acceleration", "rail deflection", "PPV 5 m", "KB_F,max 5 m"):
         assert set(table9[f"{label} model"]) <= arrows and f"{label} seed" in table9.columns
-    assert table9.loc["railpad", "PPV 5 m model"] in ("⇑", "↑") and table9.loc["railpad", "rail deflection model"] == "⇓"
+    assert (
+        table9.loc["railpad", "PPV 5 m model"] in ("⇑", "↑") and table9.loc["railpad", "rail deflection model"] == "⇓"
+    )
     assert table9.loc["sleeper spacing", "rail deflection seed"] == "↑"
-    for png in ("speed_vehicle_track.png", "speed_ground_vibration.png", "track_parameters_1.png",
-                "track_parameters_2.png"):
+    for png in (
+        "speed_vehicle_track.png",
+        "speed_ground_vibration.png",
+        "track_parameters_1.png",
+        "track_parameters_2.png",
+    ):
         assert (csv.parent / png).stat().st_size > 5000
 
 
@@ -420,8 +453,13 @@ def test_brussels_tram_notebook(tmp_path):
     # the model departs from the paper over the plate: its PPV rises from 20 to 30 km/h (checked as such)
     assert checks["source"].str.contains("departs").any()
     table = pd.read_csv(csv)
-    assert set(table["case"]) == {"plate", "rough", "plate_resilient", "plate_trailer_wheels",
-                                  "plate_resilient_tread_only"}
+    assert set(table["case"]) == {
+        "plate",
+        "rough",
+        "plate_resilient",
+        "plate_trailer_wheels",
+        "plate_resilient_tread_only",
+    }
     distances = sorted(set(table["distance_m"]))
     assert distances[0] == 2.0 and distances[-1] == 20.0
     assert sorted(set(table.loc[table["case"] == "plate", "speed_km_h"])) == [20.0, 30.0]
@@ -457,25 +495,52 @@ def test_reproduce_command(tmp_path):
     folder.mkdir()
     shutil.copy(NOTEBOOKS / "03_vehicle_database.ipynb", folder)
     broken = json.loads((NOTEBOOKS / "03_vehicle_database.ipynb").read_text())
-    broken["cells"].append({"cell_type": "code", "execution_count": None, "id": "boom", "metadata": {},
-                            "outputs": [], "source": ["raise RuntimeError('deliberate failure')"]})
+    broken["cells"].append(
+        {
+            "cell_type": "code",
+            "execution_count": None,
+            "id": "boom",
+            "metadata": {},
+            "outputs": [],
+            "source": ["raise RuntimeError('deliberate failure')"],
+        }
+    )
     (folder / "00_broken.ipynb").write_text(json.dumps(broken))
     # the backend the kernel draws with, written to a file (the kernel runs in DIR/<notebook>/); a figure left
     # open and one shown; progress bars of tqdm.auto (a notebook widget in a kernel), one left unfinished
-    source = ("import pathlib\n\nimport matplotlib\nimport matplotlib.pyplot as plt\nfrom tqdm.auto import tqdm\n\n"
-              "pathlib.Path('backend.txt').write_text(matplotlib.get_backend())\n"
-              "for i in tqdm(range(5), desc='loop'):\n    pass\n"
-              "bar = tqdm(total=10, leave=False)\nbar.update(3)\n"
-              "plt.plot([0, 1])\nplt.figure()\nplt.plot([1, 0])\nplt.show()\nplt.plot([0, 2])")
-    backend = {"cells": [{"cell_type": "code", "execution_count": None, "id": "backend", "metadata": {},
-                          "outputs": [], "source": source}],
-               "metadata": broken["metadata"], "nbformat": 4, "nbformat_minor": 5}
+    source = (
+        "import pathlib\n\nimport matplotlib\nimport matplotlib.pyplot as plt\nfrom tqdm.auto import tqdm\n\n"
+        "pathlib.Path('backend.txt').write_text(matplotlib.get_backend())\n"
+        "for i in tqdm(range(5), desc='loop'):\n    pass\n"
+        "bar = tqdm(total=10, leave=False)\nbar.update(3)\n"
+        "plt.plot([0, 1])\nplt.figure()\nplt.plot([1, 0])\nplt.show()\nplt.plot([0, 2])"
+    )
+    backend = {
+        "cells": [
+            {
+                "cell_type": "code",
+                "execution_count": None,
+                "id": "backend",
+                "metadata": {},
+                "outputs": [],
+                "source": source,
+            }
+        ],
+        "metadata": broken["metadata"],
+        "nbformat": 4,
+        "nbformat_minor": 5,
+    }
     (folder / "01_backend.ipynb").write_text(json.dumps(backend))
     out = tmp_path / "out"
     # with MPLBACKEND=Agg in its environment, as .ci/run exports it: the command overrides it for its kernels
     env = {k: v for k, v in os.environ.items() if not k.startswith("TQDM_")} | {"MPLBACKEND": "Agg"}
-    proc = subprocess.run([sys.executable, "-m", "tgvkit", "reproduce", "--fast", "--out", str(out),
-                           "--notebooks", str(folder)], capture_output=True, text=True, timeout=600, env=env)
+    proc = subprocess.run(
+        [sys.executable, "-m", "tgvkit", "reproduce", "--fast", "--out", str(out), "--notebooks", str(folder)],
+        capture_output=True,
+        text=True,
+        timeout=600,
+        env=env,
+    )
     assert proc.returncode == 1, proc.stderr
     index = (out / "index.md").read_text()
     assert "00_broken.ipynb: failed" in index and "deliberate failure" in index
@@ -486,8 +551,9 @@ def test_reproduce_command(tmp_path):
 
     executed = nbformat.read(out / "01_backend" / "01_backend.ipynb", as_version=4)
     assert [o.output_type for _, o in outputs(executed) if "image/png" in o.get("data", {})] == ["display_data"] * 3
-    assert not any(_BAR.search(o.get("text", "") + str(o.get("data", {}).get("text/plain", "")))
-                   for _, o in outputs(executed))
+    assert not any(
+        _BAR.search(o.get("text", "") + str(o.get("data", {}).get("text/plain", ""))) for _, o in outputs(executed)
+    )
     assert (out / "03_vehicle_database" / "vehicle_database.csv").exists()
     # the executed notebook of the command itself holds its three figures, and no progress bar
     assert check_outputs(out / "03_vehicle_database" / "03_vehicle_database.ipynb", out / "03_vehicle_database") == 3

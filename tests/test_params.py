@@ -4,12 +4,12 @@ import math
 
 import numpy as np
 import pytest
-
-import tgvkit as tg
 from conftest import ALL_TYPES
 
+import tgvkit as tg
 
 # ------------------------------------------------------------------ ground
+
 
 def test_layer_wave_speeds_round_trip():
     layer = tg.Layer(2.0, 30e6, 0.47, 1550.0, 0.1)
@@ -58,8 +58,9 @@ def test_ground_wave_speeds_are_the_layers_own(base):
     assert len(layers) == (3 if base == "half-space" else 2)
     # the same numbers as layer by layer, exactly (the same expressions, evaluated once)
     assert ground.rayleigh_speeds == tuple(layer.rayleigh_speed for layer in layers)
-    assert ground.rayleigh_speeds == tuple(tg.waves.rayleigh_speed(la.shear_wave_speed, la.poisson_ratio)
-                                           for la in layers)
+    assert ground.rayleigh_speeds == tuple(
+        tg.waves.rayleigh_speed(la.shear_wave_speed, la.poisson_ratio) for la in layers
+    )
     assert ground.min_rayleigh_speed == min(layer.rayleigh_speed for layer in layers)
     assert ground.min_shear_wave_speed == min(layer.shear_wave_speed for layer in layers)
     assert ground.max_shear_wave_speed == max(layer.shear_wave_speed for layer in layers)
@@ -80,8 +81,14 @@ def test_ground_pickles_compares_and_hashes_the_same_after_reading_its_speeds():
     fresh, read = crust_ground(), crust_ground()
     before = pickle.dumps(read)
     table = read.wave_speeds()
-    for name in ("rayleigh_speeds", "min_rayleigh_speed", "min_shear_wave_speed", "max_shear_wave_speed",
-                 "max_compression_wave_speed", "min_loss_factor"):
+    for name in (
+        "rayleigh_speeds",
+        "min_rayleigh_speed",
+        "min_shear_wave_speed",
+        "max_shear_wave_speed",
+        "max_compression_wave_speed",
+        "min_loss_factor",
+    ):
         getattr(read, name)
     assert "rayleigh_speed" in read.base.__dict__  # the cache is really filled ...
     assert read == fresh and hash(read) == hash(fresh)
@@ -154,9 +161,22 @@ def test_params_names_are_reexported():
     # the split into tgvkit/params/ keeps every name where users import it from
     for name in tg.params.__all__:
         assert hasattr(tg.params, name), name
-    assert {"Layer", "Ground", "BallastedTrack", "LateralTrack", "TorsionalTrack", "SlabTrack", "EmbankmentTrack",
-            "Suspension", "Vehicle", "Train", "GRAVITY", "VEHICLE_DOFS", "VEHICLE_TYPE_NAMES", "replace"} <= set(
-        tg.params.__all__)
+    assert {
+        "Layer",
+        "Ground",
+        "BallastedTrack",
+        "LateralTrack",
+        "TorsionalTrack",
+        "SlabTrack",
+        "EmbankmentTrack",
+        "Suspension",
+        "Vehicle",
+        "Train",
+        "GRAVITY",
+        "VEHICLE_DOFS",
+        "VEHICLE_TYPE_NAMES",
+        "replace",
+    } <= set(tg.params.__all__)
     assert tg.Layer is tg.params.Layer is tg.params.ground.Layer
     assert tg.Train is tg.params.Train is tg.params.train.Train
     assert tg.Vehicle is tg.params.vehicle.Vehicle and tg.BallastedTrack is tg.params.track.BallastedTrack
@@ -204,6 +224,7 @@ def test_ground_validation():
 
 # ------------------------------------------------------------------ track
 
+
 def test_tracks_validate():
     track = tg.examples.seed000_track()
     assert track.half_width == 1.35
@@ -211,20 +232,47 @@ def test_tracks_validate():
         tg.BallastedTrack(120, 1.26e7, 0.01, -1.0, 0.15, 490, 1200, 3.15e8, 1.0, 1.35)
     slab = tg.SlabTrack(120, 1.26e7, 0.01, 3.5e8, 0.15, 2000, 5e8, 0.02, 1.5)
     assert slab.slab_bending_stiffness == 5e8
-    emb = tg.EmbankmentTrack(120, 1.26e7, 0.01, 3.5e8, 0.15, 490, 1200, 3.15e8, 1.0, 4.0,
-                             embankment_top_half_width=2.0, embankment_height=2.0,
-                             embankment_youngs_modulus=1e8, embankment_density=1900.0, embankment_loss_factor=0.1)
+    emb = tg.EmbankmentTrack(
+        120,
+        1.26e7,
+        0.01,
+        3.5e8,
+        0.15,
+        490,
+        1200,
+        3.15e8,
+        1.0,
+        4.0,
+        embankment_top_half_width=2.0,
+        embankment_height=2.0,
+        embankment_youngs_modulus=1e8,
+        embankment_density=1900.0,
+        embankment_loss_factor=0.1,
+    )
     assert emb.embankment_height == 2.0
     with pytest.raises(ValueError, match="embankment_top_half_width must not exceed"):
-        tg.EmbankmentTrack(120, 1.26e7, 0.01, 3.5e8, 0.15, 490, 1200, 3.15e8, 1.0, 1.0,
-                           embankment_top_half_width=2.0, embankment_height=2.0,
-                           embankment_youngs_modulus=1e8, embankment_density=1900.0)
+        tg.EmbankmentTrack(
+            120,
+            1.26e7,
+            0.01,
+            3.5e8,
+            0.15,
+            490,
+            1200,
+            3.15e8,
+            1.0,
+            1.0,
+            embankment_top_half_width=2.0,
+            embankment_height=2.0,
+            embankment_youngs_modulus=1e8,
+            embankment_density=1900.0,
+        )
     with pytest.raises(ValueError, match=r"EmbankmentTrack\.embankment_height must be > 0"):
-        tg.EmbankmentTrack(120, 1.26e7, 0.01, 3.5e8, 0.15, 490, 1200, 3.15e8, 1.0, 3.0,
-                           embankment_top_half_width=2.0)
+        tg.EmbankmentTrack(120, 1.26e7, 0.01, 3.5e8, 0.15, 490, 1200, 3.15e8, 1.0, 3.0, embankment_top_half_width=2.0)
 
 
 # ------------------------------------------------------------------ suspensions and vehicles
+
 
 def test_suspension_eq1_and_eq2_limits():
     w = 2 * np.pi * np.array([-10.0, 1.0, 10.0])
@@ -277,6 +325,7 @@ def test_unknown_vehicle_type():
 
 
 # ------------------------------------------------------------------ trains
+
 
 def test_single_vehicle_train_matches_seed000_table8(mk3):
     train = tg.Train((mk3,))

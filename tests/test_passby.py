@@ -1,4 +1,5 @@
-"""tg.passby: the two-step pass-by with shared transfer functions, and the Mach front of [Kouroussis2012] eqs. (8)-(9)."""
+"""tg.passby: the two-step pass-by with shared transfer functions, and the Mach front of [Kouroussis2012]
+eqs. (8)-(9)."""
 
 from __future__ import annotations
 
@@ -52,8 +53,18 @@ def test_front_angle_recovers_a_straight_front():
 @pytest.fixture(scope="module")
 def small_passby():
     """A small pass-by: 7 sleepers, two receivers, the ground to 40 Hz (a few seconds)."""
-    return tg.passby.PassBy(tg.study.ground("seed003"), 0.72, [3.0, 6.0], before=2.0, after=2.0, slowest_speed=20.0,
-                            max_frequency=40.0, approach=2.0, record_every=10, dx=0.01)
+    return tg.passby.PassBy(
+        tg.study.ground("seed003"),
+        0.72,
+        [3.0, 6.0],
+        before=2.0,
+        after=2.0,
+        slowest_speed=20.0,
+        max_frequency=40.0,
+        approach=2.0,
+        record_every=10,
+        dx=0.01,
+    )
 
 
 def test_passby_geometry(small_passby):
@@ -65,8 +76,9 @@ def test_passby_geometry(small_passby):
     np.testing.assert_allclose(p.mid_spans, p.at + 0.72 * (np.arange(-8, 8) + 0.5))
     np.testing.assert_allclose(p.receivers, [[p.at, 3.0], [p.at, 6.0]])
     with pytest.raises(ValueError, match="mid_spans must be even"):
-        tg.passby.PassBy(p.ground, 0.72, [3.0], before=0.0, after=0.0, slowest_speed=20.0, max_frequency=40.0,
-                         mid_spans=3)
+        tg.passby.PassBy(
+            p.ground, 0.72, [3.0], before=0.0, after=0.0, slowest_speed=20.0, max_frequency=40.0, mid_spans=3
+        )
     with pytest.raises(TypeError, match="layered ground"):
         tg.passby.PassBy(None, 0.72, [3.0], before=0.0, after=0.0, slowest_speed=20.0, max_frequency=40.0)
 

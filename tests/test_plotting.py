@@ -24,7 +24,7 @@ def close_figures():
 def spectrum_figure():
     fig, axes = tg.plotting.figure(1, 2, sharey=True)
     f = np.linspace(1.0, 100.0, 200)
-    axes[0].semilogy(f, np.exp(-f))           # 43 decades, most of it round-off
+    axes[0].semilogy(f, np.exp(-f))  # 43 decades, most of it round-off
     axes[1].semilogy(f, 1e3 * np.exp(-f / 50))  # the largest value of the shared axis is here
     for ax in axes:
         ax.set(xlabel="frequency [Hz]", title="case")
@@ -76,8 +76,11 @@ def test_database_figures_are_report_figures(tmp_path):
     table = tg.database.vehicles()
     modes = tg.database.natural_frequency_table()
     consists = {name: tg.database.train(name) for name in ("Thalys", "T2 tram")}
-    for ax in (tg.plotting.unsprung_mass(table), tg.plotting.natural_frequencies(modes),
-               tg.plotting.axle_layout(consists)):
+    for ax in (
+        tg.plotting.unsprung_mass(table),
+        tg.plotting.natural_frequencies(modes),
+        tg.plotting.axle_layout(consists),
+    ):
         fig = ax.figure
         tg.plotting.limit_log_axes(fig)
         assert tg.plotting.problems(fig) == [], tg.plotting.problems(fig)

@@ -16,8 +16,9 @@ import tgvkit as tg  # noqa: E402
 
 def test_history_and_spectrum_draws_the_history_and_its_amplitudes():
     t = np.arange(500) / 500.0
-    signal = xr.DataArray(2e-3 + 1e-3 * np.sin(2 * np.pi * 25 * t), dims="time", coords={"time": t},
-                          attrs={"units": "m"})
+    signal = xr.DataArray(
+        2e-3 + 1e-3 * np.sin(2 * np.pi * 25 * t), dims="time", coords={"time": t}, attrs={"units": "m"}
+    )
     fig, (ax_t, ax_f) = tg.plotting.figure(2, 1)
     tg.plotting.history_and_spectrum(ax_t, ax_f, signal, shift=0.5, scale=-1e3, remove_mean=False, label="rail")
     (history,), (spectrum,) = ax_t.get_lines(), ax_f.get_lines()

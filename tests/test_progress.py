@@ -64,9 +64,11 @@ def test_no_bar_frozen_in_a_notebook_run_by_papermill(tmp_path, monkeypatch):
     nbformat = pytest.importorskip("nbformat")
     for name in ("TQDM_DISABLE", "TQDM_DELAY", "TGVKIT_PROGRESS"):
         monkeypatch.delenv(name, raising=False)
-    source = ("import time\nfrom tgvkit import _progress\n_progress.DELAY = 0.2\n"
-              "with _progress.bar(10, desc='work') as b:\n    for _ in range(10):\n"
-              "        time.sleep(0.1)\n        b.update(1)\nprint('done')")
+    source = (
+        "import time\nfrom tgvkit import _progress\n_progress.DELAY = 0.2\n"
+        "with _progress.bar(10, desc='work') as b:\n    for _ in range(10):\n"
+        "        time.sleep(0.1)\n        b.update(1)\nprint('done')"
+    )
     nb = nbformat.v4.new_notebook()
     nb.cells = [nbformat.v4.new_code_cell(source)]
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
@@ -94,8 +96,15 @@ def test_power_spectra_counts_its_parts(monkeypatch):
     monkeypatch.setattr(_progress, "bar", lambda total=None, **kw: Recorder(total, **kw))
     monkeypatch.setattr(tg.constants, "SPECTRUM_BLOCK_BYTES", 2e4)  # several blocks of this small case
     coach = tg.database.vehicle("Mk3 coach")
-    tg.spectra.power_spectra(coach, tg.examples.seed000_track(), None, 30.0, np.arange(1.0, 21.0), [5.0],
-                             irregularity={"model": "fra", "roughness": "low"},
-                             excitation_frequency=np.arange(2.0, 40.0, 4.0))
+    tg.spectra.power_spectra(
+        coach,
+        tg.examples.seed000_track(),
+        None,
+        30.0,
+        np.arange(1.0, 21.0),
+        [5.0],
+        irregularity={"model": "fra", "roughness": "low"},
+        excitation_frequency=np.arange(2.0, 40.0, 4.0),
+    )
     (bar,) = seen
     assert bar.total > 2 and bar.n == bar.total

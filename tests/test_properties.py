@@ -34,10 +34,12 @@ import tgvkit as tg
 
 INF = math.inf
 
-settings.register_profile("ci", max_examples=10, deadline=None, derandomize=True, database=None,
-                          suppress_health_check=[HealthCheck.too_slow])
-settings.register_profile("long", max_examples=1000, deadline=None, database=None,
-                          suppress_health_check=[HealthCheck.too_slow])
+settings.register_profile(
+    "ci", max_examples=10, deadline=None, derandomize=True, database=None, suppress_health_check=[HealthCheck.too_slow]
+)
+settings.register_profile(
+    "long", max_examples=1000, deadline=None, database=None, suppress_health_check=[HealthCheck.too_slow]
+)
 PROFILE = settings.get_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 
 
@@ -52,15 +54,22 @@ def budget(share):
 
 # ------------------------------------------------------------------ strategies
 
+
 def layers(thickness):
-    return st.builds(tg.Layer, thickness=thickness, youngs_modulus=st.floats(5e6, 5e8),
-                     poisson_ratio=st.floats(0.2, 0.45), density=st.floats(1500.0, 2300.0),
-                     loss_factor=st.floats(0.02, 0.2))
+    return st.builds(
+        tg.Layer,
+        thickness=thickness,
+        youngs_modulus=st.floats(5e6, 5e8),
+        poisson_ratio=st.floats(0.2, 0.45),
+        density=st.floats(1500.0, 2300.0),
+        loss_factor=st.floats(0.02, 0.2),
+    )
 
 
 half_space_layers = layers(st.just(INF))
-grounds = st.builds(tg.Ground, layers=st.lists(layers(st.floats(0.5, 10.0)), min_size=1, max_size=3).map(tuple),
-                    base=half_space_layers)
+grounds = st.builds(
+    tg.Ground, layers=st.lists(layers(st.floats(0.5, 10.0)), min_size=1, max_size=3).map(tuple), base=half_space_layers
+)
 half_spaces = st.builds(tg.Ground, layers=st.just(()), base=half_space_layers)
 frequencies = st.floats(1.0, 100.0)
 speeds = st.floats(5.0, 60.0)
@@ -68,10 +77,26 @@ speeds = st.floats(5.0, 60.0)
 wavenumbers = st.one_of(st.just(0.0), st.floats(1e-3, 10.0), st.floats(-10.0, -1e-3))
 
 SEED_TRACK = tg.examples.seed000_track()
-TRACK_FIELDS = ("rail_mass", "rail_bending_stiffness", "rail_loss_factor", "pad_stiffness", "pad_loss_factor",
-                "sleeper_mass", "ballast_mass", "ballast_stiffness", "ballast_loss_factor", "half_width")
-STIFFNESSES_AND_MASSES = ("rail_mass", "rail_bending_stiffness", "pad_stiffness", "sleeper_mass", "ballast_mass",
-                          "ballast_stiffness")
+TRACK_FIELDS = (
+    "rail_mass",
+    "rail_bending_stiffness",
+    "rail_loss_factor",
+    "pad_stiffness",
+    "pad_loss_factor",
+    "sleeper_mass",
+    "ballast_mass",
+    "ballast_stiffness",
+    "ballast_loss_factor",
+    "half_width",
+)
+STIFFNESSES_AND_MASSES = (
+    "rail_mass",
+    "rail_bending_stiffness",
+    "pad_stiffness",
+    "sleeper_mass",
+    "ballast_mass",
+    "ballast_stiffness",
+)
 
 
 def around_seed_track(name):
@@ -91,8 +116,12 @@ def scaled_ground(ground, *, modulus=1.0, density=1.0, length=1.0):
     """The ground with every Young's modulus, density and thickness multiplied by the factors given."""
 
     def one(layer):
-        return dataclasses.replace(layer, youngs_modulus=layer.youngs_modulus * modulus,
-                                   density=layer.density * density, thickness=layer.thickness * length)
+        return dataclasses.replace(
+            layer,
+            youngs_modulus=layer.youngs_modulus * modulus,
+            density=layer.density * density,
+            thickness=layer.thickness * length,
+        )
 
     return tg.Ground(tuple(one(layer) for layer in ground.layers), one(ground.base))
 
@@ -125,8 +154,9 @@ def test_vertical_compliance_is_finite_passive_and_real_in_time(ground, f):
 @given(ground=grounds, f=frequencies, beta=wavenumbers, gamma=wavenumbers, depth=st.floats(0.0, 12.0))
 def test_flexibility_reciprocity_symmetry_and_passivity(ground, f, beta, gamma, depth):
     def flex(b, g, freq, source=0.0, receiver=0.0):
-        return tg.ground.flexibility(ground, [b], [g], freq, source_depth=source,
-                                     receiver_depth=receiver).values[:, :, 0, 0, 0]
+        return tg.ground.flexibility(ground, [b], [g], freq, source_depth=source, receiver_depth=receiver).values[
+            :, :, 0, 0, 0
+        ]
 
     g0 = flex(beta, gamma, f)
     assert np.isfinite(g0).all()
@@ -145,8 +175,9 @@ def test_flexibility_reciprocity_symmetry_and_passivity(ground, f, beta, gamma, 
     np.testing.assert_allclose(g0[0, 1], g0[1, 0], **tol)
     # (a plane at depth d splits a layer, and a sublayer of thickness d costs ~1e-16 / (k d) of round-off: up to
     # 1e-8 of the driving-point value, at d ~ 1e-7 m, just above where the code puts the plane on the interface)
-    np.testing.assert_allclose(flex(beta, gamma, f, depth, 0.0), flex(-beta, -gamma, f, 0.0, depth).T,
-                               rtol=1e-6, atol=1e-7 * scale)
+    np.testing.assert_allclose(
+        flex(beta, gamma, f, depth, 0.0), flex(-beta, -gamma, f, 0.0, depth).T, rtol=1e-6, atol=1e-7 * scale
+    )
     # mirror symmetry of a horizontally layered ground: x -> -x flips beta and the sign of u and p_x,
     # G(-beta, gamma) = Sx G Sx; likewise y -> -y with Sy
     sx, sy = np.diag([-1.0, 1.0, 1.0]), np.diag([1.0, -1.0, 1.0])
@@ -210,8 +241,9 @@ def test_ground_flexibility_scales_with_the_moduli_and_the_lengths(ground, f, k,
     np.testing.assert_allclose(stiff * s, g0, rtol=1e-9, atol=1e-12 * np.abs(g0).max())
     # dimensional analysis: thicknesses times L at wavenumbers / L and frequency / L keep k h and omega h / c;
     # the flexibility [m3 N-1] = [m / Pa] then grows by L
-    big = tg.ground.flexibility(scaled_ground(ground, length=length), [k / length], [0.4 * k / length],
-                                f / length).values
+    big = tg.ground.flexibility(
+        scaled_ground(ground, length=length), [k / length], [0.4 * k / length], f / length
+    ).values
     np.testing.assert_allclose(big / length, g0, rtol=1e-9, atol=1e-12 * np.abs(g0).max())
 
 
@@ -265,14 +297,16 @@ def test_half_space_mode_is_its_rayleigh_speed(ground, f):
 # a soft layer over a half-space of nearly the same shear wave speed (36.4 and 37.2 m/s): modes 1 and 2 at
 # 44 Hz are 36.477 and 36.619 m/s (disba agrees to 1e-6), the default scan returns 36.85 and 37.16
 # (modes 3 and 4), mislabelled as modes 1 and 2
-CLOSE_CONTRAST = tg.Ground((tg.Layer(8.0, 5e6, 0.255859375, 1500.0, 0.125),),
-                           tg.Layer(INF, 5e6, 0.201171875, 1500.0, 0.125))
+CLOSE_CONTRAST = tg.Ground(
+    (tg.Layer(8.0, 5e6, 0.255859375, 1500.0, 0.125),), tg.Layer(INF, 5e6, 0.201171875, 1500.0, 0.125)
+)
 # a stiff crust over a soft layer over a stiff half-space (cS 198, 38 and 198 m/s): at 2.25 Hz, next to an
 # osculation of modes 0 and 1, they are 153.6 and 171.9 m/s, one bracket apart; the default scan
 # (40 points) sees no sign change and returns NaN for both: no fundamental mode at all
-SOFT_SANDWICH = tg.Ground((tg.Layer(1.0, 147331549.0, 0.25, 1500.0, 0.125),
-                           tg.Layer(6.0, 6446678.0, 0.375, 1629.0, 0.125)),
-                          tg.Layer(INF, 162065070.0, 0.375, 1500.0, 0.125))
+SOFT_SANDWICH = tg.Ground(
+    (tg.Layer(1.0, 147331549.0, 0.25, 1500.0, 0.125), tg.Layer(6.0, 6446678.0, 0.375, 1629.0, 0.125)),
+    tg.Layer(INF, 162065070.0, 0.375, 1500.0, 0.125),
+)
 
 
 @budget(0.5)
@@ -315,6 +349,7 @@ def test_static_compliance_tends_to_the_half_space_boussinesq_limit(ground, expo
 
 # ------------------------------------------------------------------ track
 
+
 def scaled_track(track, s):
     return dataclasses.replace(track, **{name: getattr(track, name) * s for name in STIFFNESSES_AND_MASSES})
 
@@ -341,8 +376,9 @@ def test_rigid_receptance_is_passive_symmetric_and_scales(track, f, x, s):
     np.testing.assert_allclose(w_s * s, w, rtol=1e-10, atol=1e-12 * abs(w[0]))
     # the masses alone times s: K - omega^2 M at frequency f / sqrt(s) is what it was at f (the hysteretic
     # losses do not depend on frequency)
-    heavy = dataclasses.replace(track, **{name: getattr(track, name) * s for name in
-                                          ("rail_mass", "sleeper_mass", "ballast_mass")})
+    heavy = dataclasses.replace(
+        track, **{name: getattr(track, name) * s for name in ("rail_mass", "sleeper_mass", "ballast_mass")}
+    )
     w_m = tg.track.receptance(heavy, None, f / math.sqrt(s), x=xs)["rail"].values[0]
     np.testing.assert_allclose(w_m, w, rtol=1e-10, atol=1e-12 * abs(w[0]))
 
@@ -478,12 +514,15 @@ def test_track_on_the_ground_absorbs_energy_at_every_wavenumber(track, ground, f
 
 # ------------------------------------------------------------------ vehicles
 
+
 def scaled_vehicle(vehicle, mass=1.0, stiffness=1.0):
     """Every mass and inertia times ``mass``, every suspension's dynamic stiffness times ``stiffness``."""
     return dataclasses.replace(
         vehicle,
-        **{name: getattr(vehicle, name) * mass for name in ("body_mass", "wheelset_mass", "body_pitch_inertia",
-                                                            "bogie_mass", "bogie_pitch_inertia")},
+        **{
+            name: getattr(vehicle, name) * mass
+            for name in ("body_mass", "wheelset_mass", "body_pitch_inertia", "bogie_mass", "bogie_pitch_inertia")
+        },
         primary=vehicle.primary.scaled(stiffness) if vehicle.primary is not None else None,
         secondary=vehicle.secondary.scaled(stiffness) if vehicle.secondary is not None else None,
     )
@@ -537,6 +576,7 @@ def test_natural_frequencies_scale_as_the_square_root_of_stiffness_over_mass(nam
 
 # ------------------------------------------------------------------ spectra
 
+
 @st.composite
 def velocity_psds(draw):
     """A positive velocity PSD [m2 s-2 Hz-1] of 1e-30 ... 1 on an increasing grid (linear or logarithmic)."""
@@ -553,8 +593,9 @@ def test_third_octave_levels_of_a_scaled_psd(spectrum, c):
     # a positive PSD has positive power in every band: a finite level
     assert np.isfinite(levels).all()
     # the level is 10 log10 of a band integral, linear in the PSD: c times the PSD adds 10 log10(c) dB
-    np.testing.assert_allclose(tg.spectra.third_octave_levels(c * psd, f).values, levels + 10 * math.log10(c),
-                               rtol=0, atol=1e-9)
+    np.testing.assert_allclose(
+        tg.spectra.third_octave_levels(c * psd, f).values, levels + 10 * math.log10(c), rtol=0, atol=1e-9
+    )
     # more power at every frequency cannot lower any band
     assert (tg.spectra.third_octave_levels(psd * 1.5, f).values >= levels).all()
 

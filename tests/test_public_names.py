@@ -14,8 +14,12 @@ from pathlib import Path
 import tgvkit
 
 ROOT = Path(__file__).resolve().parent.parent
-SOURCES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md")), *sorted((ROOT / "notebooks" / "src").glob("*.py")),
-           *sorted((ROOT / "benchmarks").glob("*.py"))]
+SOURCES = [
+    ROOT / "README.md",
+    *sorted((ROOT / "docs").glob("*.md")),
+    *sorted((ROOT / "notebooks" / "src").glob("*.py")),
+    *sorted((ROOT / "benchmarks").glob("*.py")),
+]
 
 _DOTTED = re.compile(r"\b(?:tg|tgvkit)((?:\.[A-Za-z_][A-Za-z_0-9]*)+)")
 _FROM = re.compile(r"^\s*from (tgvkit(?:\.[A-Za-z_0-9]+)*) import \(?([A-Za-z_0-9, ]+)\)?", re.MULTILINE)

@@ -32,8 +32,9 @@ def warm_kernels():
     tg.ground.strip_compliance(ground, [0.5], 10.0, half_width=1.35, load="lateral")
     table = tg.ground.tabulate(ground, wavenumber_range=(0.5, 1.0), max_phase_velocity=10.0)
     table.lookup(np.array([0.7]), np.array([3.0]))
-    tg.timedomain.simulate(tg.database.vehicle("Quarter car 1 (Brussels tram)"), tg.timedomain.seed003_track(), 10.0,
-                           duration=0.002)
+    tg.timedomain.simulate(
+        tg.database.vehicle("Quarter car 1 (Brussels tram)"), tg.timedomain.seed003_track(), 10.0, duration=0.002
+    )
 
 
 @pytest.fixture(scope="module")
@@ -101,15 +102,20 @@ def hand_track_solve(track, beta, omega, compliance):
     kp = t.pad_stiffness * (1 + 1j * t.pad_loss_factor * s) + 1j * omega * t.pad_damping
     kb = t.ballast_stiffness * (1 + 1j * t.ballast_loss_factor * s) + 1j * omega * t.ballast_damping
     w2, mb = omega**2, t.ballast_mass
-    k = np.array([[ei * beta**4 - t.rail_mass * w2 + kp, -kp, 0.0],
-                  [-kp, kp - t.sleeper_mass * w2 + kb - mb * w2 / 3, -kb - mb * w2 / 6],
-                  [0.0, -kb - mb * w2 / 6, kb - mb * w2 / 3 + 1.0 / compliance]])
+    k = np.array(
+        [
+            [ei * beta**4 - t.rail_mass * w2 + kp, -kp, 0.0],
+            [-kp, kp - t.sleeper_mass * w2 + kb - mb * w2 / 3, -kb - mb * w2 / 6],
+            [0.0, -kb - mb * w2 / 6, kb - mb * w2 / 3 + 1.0 / compliance],
+        ]
+    )
     sol = np.linalg.solve(k, np.array([1.0, 0.0, 0.0]))
     return sol[0], sol[2]
 
 
-def half_space_rows(track, ground, beta, omega, offsets, *, step=0.01, reach=300.0, strip_step=0.074,
-                    strip_reach=740.0):
+def half_space_rows(
+    track, ground, beta, omega, offsets, *, step=0.01, reach=300.0, strip_step=0.074, strip_reach=740.0
+):
     """Rail, interface and ground u, v, w per unit rail load at the rows (beta, omega) and the offsets y, for the
     ballasted track on a homogeneous half-space, from the closed forms above: the strip compliance
     H = (1/pi) int_0^inf G_zz sinc(gamma b) d gamma (docs/model.md, Track-ground coupling), the track's hand solve,
@@ -181,8 +187,9 @@ def test_transfer_rows_against_the_closed_form_half_space():
         assert error.max() < tol, (name, error)
 
 
-def kernel_rows(track, ground, beta, omega, offsets, *, step=0.004, reach=30.0, tail_step=0.02, tail=120.0,
-                strip_reach=200.0):
+def kernel_rows(
+    track, ground, beta, omega, offsets, *, step=0.004, reach=30.0, tail_step=0.02, tail=120.0, strip_reach=200.0
+):
     """As half_space_rows, on any ground, with the compliances G_zz, G_rz from tg.ground.radial (the ground kernel,
     which tests/test_ground.py holds against disba, mpmath and a transfer-matrix reference): plain midpoint sums in
     gamma (steps of ``step`` to ``reach``, then ``tail_step`` to ``tail``; the strip compliance on the sinh-graded
@@ -255,8 +262,9 @@ def test_ground_response_against_the_closed_form_half_space():
     beta = (np.arange(-28, 28) + 0.5) * db
     x, ys = np.array([-3.0, 0.0, 5.0]), np.array([0.7, 3.0])
     got = tg.track.ground_response(track, ground, SUBSONIC, x=x, offset=ys, wavenumbers=(beta, db))
-    rows = half_space_rows(track, ground, beta, -beta * SUBSONIC, ys, step=0.02, reach=150.0, strip_step=0.1,
-                           strip_reach=400.0)
+    rows = half_space_rows(
+        track, ground, beta, -beta * SUBSONIC, ys, step=0.02, reach=150.0, strip_step=0.1, strip_reach=400.0
+    )
     ex = np.exp(1j * np.outer(x, beta)) * db / (2 * np.pi)
     for name in "uvw":
         ref = ex @ rows[name]
@@ -422,8 +430,9 @@ def half_space_power():
     table and wheel-rail forces)."""
     args = (single_wheelset(), tg.examples.seed000_track(), tg.examples.seed003_ground(), SUBSONIC)
     f, ys = np.array([1.5, 4.0, 9.0]), np.array([0.7, 4.0])
-    ps = tg.spectra.power_spectra(*args, f, ys, irregularity=IRREGULARITY, excitation_frequency=[10.0],
-                                  pass_by_time=1.0)
+    ps = tg.spectra.power_spectra(
+        *args, f, ys, irregularity=IRREGULARITY, excitation_frequency=[10.0], pass_by_time=1.0
+    )
     return args, f, ys, ps
 
 
@@ -528,8 +537,9 @@ def test_load_response_of_a_static_square_load_is_boussinesq():
     x, y, a = np.array([-4.0, 3.0, 6.0]), np.array([2.0, 5.0]), 0.3
     with warnings.catch_warnings():
         warnings.simplefilter("error", tg.ground.GridWarning)  # a grid the checks accept
-        ds = tg.ground.load_response(ground, 0.0, x=x, offset=y, n=512, dbeta=0.1, dgamma=0.1, half_length=a,
-                                     half_width=a)
+        ds = tg.ground.load_response(
+            ground, 0.0, x=x, offset=y, n=512, dbeta=0.1, dgamma=0.1, half_length=a, half_width=a
+        )
     xx, yy = np.meshgrid(x, y, indexing="ij")
     r = np.hypot(xx, yy)
     w = (1 - nu) / (2 * np.pi * mu * r) * (1 + a**2 / (6 * r**2))
@@ -576,6 +586,7 @@ def test_lateral_strip_compliance_against_the_closed_form_half_space():
     elastic = tg.Ground((), tg.Layer(math.inf, 146e6, 0.28, 2000.0, 0.0))
     mu, nu = elastic.base.shear_modulus, elastic.base.poisson_ratio
     for beta in (0.05, 0.3, 1.0, 3.0):
+
         def integrand(g, beta=beta):
             return ((1 - nu) * g * g + beta * beta) / (mu * (beta * beta + g * g) ** 1.5)
 
@@ -663,20 +674,34 @@ def finely_supported(track, parts):
     """The track with ``parts`` times as many supports, each 1 / parts as stiff, damped and heavy (as in
     tests/test_timedomain_simulate.py): the same support per metre, nearly continuous."""
     f = 1.0 / parts
-    return dataclasses.replace(track, sleeper_spacing=track.sleeper_spacing * f, pad_stiffness=track.pad_stiffness * f,
-                               pad_damping=track.pad_damping * f, sleeper_mass=track.sleeper_mass * f,
-                               ballast_stiffness=track.ballast_stiffness * f, ballast_damping=track.ballast_damping * f)
+    return dataclasses.replace(
+        track,
+        sleeper_spacing=track.sleeper_spacing * f,
+        pad_stiffness=track.pad_stiffness * f,
+        pad_damping=track.pad_damping * f,
+        sleeper_mass=track.sleeper_mass * f,
+        ballast_stiffness=track.ballast_stiffness * f,
+        ballast_damping=track.ballast_damping * f,
+    )
 
 
 def continuous(track):
     """The continuous track (both rails, per metre) of a discrete one on a rigid foundation."""
     per_length = 2.0 / track.sleeper_spacing
-    return tg.BallastedTrack(rail_mass=2 * track.rail_mass, rail_bending_stiffness=2 * track.rail_bending_stiffness,
-                             rail_loss_factor=0.0, pad_stiffness=track.pad_stiffness * per_length, pad_loss_factor=0.0,
-                             sleeper_mass=track.sleeper_mass * per_length, ballast_mass=0.0,
-                             ballast_stiffness=track.ballast_stiffness * per_length, ballast_loss_factor=0.0,
-                             half_width=1.35, pad_damping=track.pad_damping * per_length,
-                             ballast_damping=track.ballast_damping * per_length)
+    return tg.BallastedTrack(
+        rail_mass=2 * track.rail_mass,
+        rail_bending_stiffness=2 * track.rail_bending_stiffness,
+        rail_loss_factor=0.0,
+        pad_stiffness=track.pad_stiffness * per_length,
+        pad_loss_factor=0.0,
+        sleeper_mass=track.sleeper_mass * per_length,
+        ballast_mass=0.0,
+        ballast_stiffness=track.ballast_stiffness * per_length,
+        ballast_loss_factor=0.0,
+        half_width=1.35,
+        pad_damping=track.pad_damping * per_length,
+        ballast_damping=track.ballast_damping * per_length,
+    )
 
 
 def harmonic(time, signal, frequency, after, trend=3):
@@ -706,10 +731,18 @@ def test_linearised_run_moves_the_vehicle_as_vehicle_response():
     quarter = tg.database.vehicle("Quarter car 1 (Brussels tram)")
     base = tg.timedomain.seed003_track(foundation=False)
     speed, amplitude, wavelength = 20.0, 1e-5, 1.0
-    profile = tg.irregularity.sinusoid(amplitude=amplitude, wavelength=wavelength, dx=wavelength / 40,
-                                       profile_length=12.0)
-    r = tg.timedomain.simulate(quarter, finely_supported(base, 8), speed, irregularity=profile, distance=10.0,
-                               contact="linear", elements_per_bay=2)
+    profile = tg.irregularity.sinusoid(
+        amplitude=amplitude, wavelength=wavelength, dx=wavelength / 40, profile_length=12.0
+    )
+    r = tg.timedomain.simulate(
+        quarter,
+        finely_supported(base, 8),
+        speed,
+        irregularity=profile,
+        distance=10.0,
+        contact="linear",
+        elements_per_bay=2,
+    )
     f = speed / wavelength
     fd = tg.interaction.vehicle_response(quarter, continuous(base), None, speed, [f])
     for dof in r.dof.values:
@@ -738,22 +771,30 @@ def test_displacement_velocity_and_acceleration_of_a_harmonic_force():
     component is 200 % off, u and v swapped 33 %)."""
     dt, f, f0 = 1e-3, 20.0, 1e3
     t = np.arange(0.0, 2.0, dt)
-    forces = xr.DataArray((f0 * np.sin(2 * np.pi * f * t))[:, None], dims=("time", "source"),
-                          coords={"time": t, "x": ("source", [0.0])})
+    forces = xr.DataArray(
+        (f0 * np.sin(2 * np.pi * f * t))[:, None], dims=("time", "source"), coords={"time": t, "x": ("source", [0.0])}
+    )
     receivers = np.array([[3.0, 4.0], [-6.0, 8.0]])
-    out = tg.freefield.ground_velocity(forces, SOIL, receivers, max_frequency=40.0,
-                                       quantities=("displacement", "velocity", "acceleration"))
+    out = tg.freefield.ground_velocity(
+        forces, SOIL, receivers, max_frequency=40.0, quantities=("displacement", "velocity", "acceleration")
+    )
     r = np.hypot(receivers[:, 0], receivers[:, 1])
     plr = tg.ground.point_load_response(SOIL, [f], r)
     omega = 2 * np.pi * f
     time = out.time.values
     late = (time > 1.0) & (time <= t[-1])
-    transfer = {"u": plr["radial"].values[0] * receivers[:, 0] / r, "v": plr["radial"].values[0] * receivers[:, 1] / r,
-                "w": plr["w"].values[0]}
+    transfer = {
+        "u": plr["radial"].values[0] * receivers[:, 0] / r,
+        "v": plr["radial"].values[0] * receivers[:, 1] / r,
+        "w": plr["w"].values[0],
+    }
     for name, h in transfer.items():
         displacement = h * (-1j * f0)
-        for quantity, expected in ((f"{name}_displacement", displacement), (name, 1j * omega * displacement),
-                                   (f"{name}_acceleration", -(omega**2) * displacement)):
+        for quantity, expected in (
+            (f"{name}_displacement", displacement),
+            (name, 1j * omega * displacement),
+            (f"{name}_acceleration", -(omega**2) * displacement),
+        ):
             series = out[quantity].values
             got = np.array([harmonic(time[late], series[late, j], f, after=-np.inf, trend=0) for j in range(2)])
             np.testing.assert_allclose(got, expected, rtol=5e-3, err_msg=quantity)
@@ -766,8 +807,9 @@ def velocity_history(values, fs, dims, coords=None):
     values = np.asarray(values, dtype=float)
     axis = dims.index("time")
     t = np.arange(values.shape[axis]) / fs
-    return xr.DataArray(values, dims=dims, coords={"time": ("time", t, {"units": "s"}), **(coords or {})},
-                        attrs={"units": "m s-1"})
+    return xr.DataArray(
+        values, dims=dims, coords={"time": ("time", t, {"units": "s"}), **(coords or {})}, attrs={"units": "m s-1"}
+    )
 
 
 def test_ppv_is_the_largest_magnitude_of_the_samples_in_any_layout():
@@ -777,11 +819,11 @@ def test_ppv_is_the_largest_magnitude_of_the_samples_in_any_layout():
     sides pick the same samples: 1e-15."""
     rng = np.random.default_rng(24)
     data = rng.standard_normal((3, 500, 4)) * np.array([1e-3, 3e-4, 2e-3])[:, None, None]
-    vel = velocity_history(data, 500.0, ("component", "time", "offset"),
-                           {"component": ["x", "y", "z"], "offset": [2.0, 5.0, 10.0, 20.0]})
+    vel = velocity_history(
+        data, 500.0, ("component", "time", "offset"), {"component": ["x", "y", "z"], "offset": [2.0, 5.0, 10.0, 20.0]}
+    )
     out = tg.indicators.ppv(vel, component_dim="component")
-    np.testing.assert_allclose(out["ppv"].transpose("component", "offset").values, np.abs(data).max(axis=1),
-                               rtol=1e-15)
+    np.testing.assert_allclose(out["ppv"].transpose("component", "offset").values, np.abs(data).max(axis=1), rtol=1e-15)
     np.testing.assert_allclose(out["ppv_vector"].values, np.sqrt((data**2).sum(axis=0)).max(axis=0), rtol=1e-15)
     plain = tg.indicators.ppv(vel.isel(component=2))
     np.testing.assert_allclose(plain.values, np.abs(data[2]).max(axis=0), rtol=1e-15)
@@ -817,8 +859,14 @@ def test_aar_psd_integrates_to_the_published_variances():
 
     published = {6: 4.93, 5: 8.65, 4: 15.33, 3: 27.37, 2: 49.27}
     for cls, sigma2 in published.items():
-        integral, _ = quad(lambda phi, cls=cls: float(tg.irregularity.psd("aar", [phi], track_class=cls).values[0]),
-                           1 / 300, 1 / 1.5, limit=200, epsrel=1e-10, points=[0.01, 0.05, 0.2])
+        integral, _ = quad(
+            lambda phi, cls=cls: float(tg.irregularity.psd("aar", [phi], track_class=cls).values[0]),
+            1 / 300,
+            1 / 1.5,
+            limit=200,
+            epsrel=1e-10,
+            points=[0.01, 0.05, 0.2],
+        )
         assert integral / 1e-4 == pytest.approx(sigma2, rel=1.5e-3), cls
 
 
@@ -853,8 +901,9 @@ def test_plate_defect_is_the_path_of_a_wheel_rolling_over_the_plate():
     most (measured 4.9e-10 m): 5e-9 m allowed, 5e-7 of the plate's height (a wheel of twice the radius gives a
     profile up to 8 mm different)."""
     radius, height, length, start = 0.457, 0.010, 0.050, 0.3
-    defect = tg.irregularity.plate_defect(wheel_radius=radius, height=height, length=length, start=start, dx=5e-4,
-                                          profile_length=1.0)
+    defect = tg.irregularity.plate_defect(
+        wheel_radius=radius, height=height, length=length, start=start, dx=5e-4, profile_length=1.0
+    )
     x = defect["distance"].values
     l0 = math.sqrt(height * (2 * radius - height))
     top = np.unique(np.concatenate([np.arange(start + l0, start + l0 + length, 1e-4), [start + l0 + length]]))

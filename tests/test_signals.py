@@ -84,8 +84,9 @@ def test_power_law_exponent_of_exact_power_laws():
     assert tg.signals.power_law_exponent([1.0, 0.25], [1.0, 2.0]) == pytest.approx(-2.0, rel=1e-12)
     # the least-squares slope in log-log, against numpy's fit of scattered values
     noisy = np.array([1.0, 0.7, 0.2, 0.21])
-    assert tg.signals.power_law_exponent(noisy, r) == pytest.approx(np.polyfit(np.log(r), np.log(noisy), 1)[0],
-                                                                   rel=1e-12)
+    assert tg.signals.power_law_exponent(noisy, r) == pytest.approx(
+        np.polyfit(np.log(r), np.log(noisy), 1)[0], rel=1e-12
+    )
 
 
 def test_power_law_exponent_refuses_bad_inputs():

@@ -54,8 +54,10 @@ def test_displacement_spectra_of_the_mk3_coach(mk3):
     ds = tg.spectra.displacement_spectra(mk3, track, ground, c, [0.0, 50.0], f, [10.0], amplitude=1e-4)
     assert ds["w"].dims == ("excitation_frequency", "frequency", "offset") and ds["w"].attrs["units"] == "m s"
     one = tg.spectra.load_spectrum(track, ground, c, 0.0, f, [10.0])
-    expected = sum(p * np.exp(-1j * (-2 * np.pi * f / c) * a) for a, p in
-                   zip(mk3.wheelset_positions, mk3.wheelset_loads)) * one["w"].values[:, 0]
+    expected = (
+        sum(p * np.exp(-1j * (-2 * np.pi * f / c) * a) for a, p in zip(mk3.wheelset_positions, mk3.wheelset_loads))
+        * one["w"].values[:, 0]
+    )
     np.testing.assert_allclose(ds["w"].values[0, :, 0], expected, rtol=1e-6)
     twice = tg.spectra.displacement_spectra(mk3, track, ground, c, [50.0], f, [10.0], amplitude=2e-4)
     np.testing.assert_allclose(twice["w"].values[0], 2 * ds["w"].values[1], rtol=1e-6)
@@ -110,11 +112,11 @@ def test_displacement_spectra_of_a_single_wheelset_on_a_winkler_beam(make_vehicl
     k_h = 3.0 / (3.86e-8 * veh.wheel_radius**-0.115) * (axle_load / 2.0) ** (1.0 / 3.0)
     force = -1.0 / (alpha_v + np.array(alpha_r) + 1.0 / k_h)
 
-    ds = tg.spectra.displacement_spectra(veh, track, None, c, np.concatenate([[0.0], fe]), f, [0.0], x=x0,
-                                         amplitude=amp)
+    ds = tg.spectra.displacement_spectra(
+        veh, track, None, c, np.concatenate([[0.0], fe]), f, [0.0], x=x0, amplitude=amp
+    )
     beta = -w / c
-    np.testing.assert_allclose(ds["rail"].values[0], axle_load * np.exp(1j * beta * x0) / (c * d(beta, w)),
-                               rtol=1e-9)
+    np.testing.assert_allclose(ds["rail"].values[0], axle_load * np.exp(1j * beta * x0) / (c * d(beta, w)), rtol=1e-9)
     for row, wl, p in zip(ds["rail"].values[1:], big_w, force):
         beta = (wl - w) / c
         np.testing.assert_allclose(row, amp * p * np.exp(1j * beta * x0) / (c * d(beta, w)), rtol=2e-4)
@@ -141,8 +143,9 @@ def midpoint_cells(beta):
     if beta.size == 1:
         return np.array([2 * beta[0]])
     mid = 0.5 * (beta[1:] + beta[:-1])
-    edges = np.concatenate([[max(beta[0] - 0.5 * (beta[1] - beta[0]), 0.0)], mid,
-                            [beta[-1] + 0.5 * (beta[-1] - beta[-2])]])
+    edges = np.concatenate(
+        [[max(beta[0] - 0.5 * (beta[1] - beta[0]), 0.0)], mid, [beta[-1] + 0.5 * (beta[-1] - beta[-2])]]
+    )
     return np.diff(edges)
 
 
@@ -157,13 +160,15 @@ def test_power_spectra_follow_equation_11(mk3, fe):
     fe = np.array(fe)
     irr = {"model": "aar", "track_class": 5}
     ps = tg.spectra.power_spectra(mk3, track, None, c, f, [0.0], irregularity=irr, excitation_frequency=fe)
-    s = tg.spectra.displacement_spectra(mk3, track, None, c, np.concatenate([[0.0], fe]), np.concatenate([f, -f]),
-                                        [0.0], amplitude=1.0)["rail"].values
+    s = tg.spectra.displacement_spectra(
+        mk3, track, None, c, np.concatenate([[0.0], fe]), np.concatenate([f, -f]), [0.0], amplitude=1.0
+    )["rail"].values
     beta = 2 * np.pi * fe / c
     dbeta = midpoint_cells(beta)
     s_r = tg.irregularity.wavenumber_psd("aar", beta, track_class=5).values
     expected = 2 * np.abs(s[0, :2]) ** 2 + 2 * sum(
-        0.5 * (np.abs(s[k + 1, :2]) ** 2 + np.abs(s[k + 1, 2:]) ** 2) * s_r[k] * dbeta[k] for k in range(fe.size))
+        0.5 * (np.abs(s[k + 1, :2]) ** 2 + np.abs(s[k + 1, 2:]) ** 2) * s_r[k] * dbeta[k] for k in range(fe.size)
+    )
     np.testing.assert_allclose(ps["rail_displacement"].values, expected, rtol=1e-10)
     w2 = (2 * np.pi * f) ** 2
     np.testing.assert_allclose(ps["rail_velocity"].values, w2 * expected, rtol=1e-12)
@@ -194,8 +199,17 @@ def test_quasi_static_energy_spectrum_against_parseval():
     assert train.wheelset_loads.size == 1
     c, df, dx = 30.0, 0.05, 0.005
     f = (np.arange(4000) + 0.5) * df
-    ps = tg.spectra.power_spectra(train, track, None, c, f, [0.0], irregularity={"model": "aar", "track_class": 5},
-                                  excitation_frequency=[10.0], pass_by_time=1.0)
+    ps = tg.spectra.power_spectra(
+        train,
+        track,
+        None,
+        c,
+        f,
+        [0.0],
+        irregularity={"model": "aar", "track_class": 5},
+        excitation_frequency=[10.0],
+        pass_by_time=1.0,
+    )
     energy = ps["rail_quasi_static_displacement"].values.sum() * df
     x = (np.arange(-2000, 2000) + 0.5) * dx
     w1 = tg.track.moving_load(track, None, c, x=x)["rail"].values
@@ -239,16 +253,24 @@ def test_power_spectra_in_blocks_of_frequencies(mk3, monkeypatch):
             # two frequencies (and their -f) a block: three blocks
             m.setattr(tg.constants, "SPECTRUM_BLOCK_BYTES", 2 * 2 * 4 * ys.size * 3 * 16)
             builds.clear()
-            blocks = tg.spectra.power_spectra(mk3, track, ground, c, f, ys, irregularity=irr,
-                                              excitation_frequency=fe, depth=depth)
+            blocks = tg.spectra.power_spectra(
+                mk3, track, ground, c, f, ys, irregularity=irr, excitation_frequency=fe, depth=depth
+            )
             assert len(builds) == (1 if depth == 0 else 2)
-        unit = tg.spectra.displacement_spectra(mk3, track, ground, c, np.concatenate([[0.0], fe]),
-                                               np.concatenate([f, -f]), ys, depth=depth, amplitude=1.0)
-        one = tg.spectra.power_spectra(mk3, track, ground, c, f, ys, irregularity=irr, excitation_frequency=fe,
-                                       depth=depth, unit_spectra=unit)
+        unit = tg.spectra.displacement_spectra(
+            mk3, track, ground, c, np.concatenate([[0.0], fe]), np.concatenate([f, -f]), ys, depth=depth, amplitude=1.0
+        )
+        one = tg.spectra.power_spectra(
+            mk3, track, ground, c, f, ys, irregularity=irr, excitation_frequency=fe, depth=depth, unit_spectra=unit
+        )
         for name, value in one.data_vars.items():
-            np.testing.assert_allclose(blocks[name].values, value.values, rtol=1e-9,
-                                       atol=1e-9 * np.abs(value.values).max(), err_msg=f"{name} at {depth} m")
+            np.testing.assert_allclose(
+                blocks[name].values,
+                value.values,
+                rtol=1e-9,
+                atol=1e-9 * np.abs(value.values).max(),
+                err_msg=f"{name} at {depth} m",
+            )
         assert blocks["w_velocity"].attrs == one["w_velocity"].attrs
         np.testing.assert_array_equal(blocks["offset"].values, ys)
 
@@ -263,7 +285,8 @@ def test_passing_frequencies_of_a_mixed_train_follow_its_leading_vehicle(mk3, ma
     assert got["bogie"] == pytest.approx(c / (2 * mk3.bogie_half_spacing), rel=1e-12)
     assert got["car"] == pytest.approx(c / 23.0, rel=1e-12)
     assert tg.spectra.passing_frequencies(tg.Train((other, mk3), spacing=23.0), c)["axle"] == pytest.approx(
-        c / 3.0, rel=1e-12)
+        c / 3.0, rel=1e-12
+    )
 
 
 def test_a_load_at_rest_and_a_zero_frequency_are_refused_by_name(mk3):
@@ -288,7 +311,8 @@ def test_load_spectrum_interface_at_the_quasi_static_limit():
     unweight = c * np.exp(-1j * beta * x)
     rail, interface = ds["rail"].values[0] * unweight, ds["interface"].values[0] * unweight
     series = 1 / (track.pad_stiffness * (1 + 1j * track.pad_loss_factor)) + 1 / (
-        track.ballast_stiffness * (1 + 1j * track.ballast_loss_factor))
+        track.ballast_stiffness * (1 + 1j * track.ballast_loss_factor)
+    )
     assert rail - interface == pytest.approx(series, rel=1e-6)
     strip = complex(tg.coupling.strip_compliance(ground, [beta], 2 * np.pi * f, half_width=1.35).values.ravel()[0])
     assert interface == pytest.approx(strip, rel=1e-4)

@@ -16,8 +16,16 @@ IRREGULARITY = {"model": "fra", "roughness": "low"}
 
 @pytest.fixture(scope="module")
 def scenario():
-    return tg.Scenario("Mk3 coach", "seed000", "seed000", speeds=[25.0], frequencies=[5.0, 20.0, 40.0],
-                       excitation_frequencies=[10.0, 50.0], offsets=[5.0, 10.0], irregularity=IRREGULARITY)
+    return tg.Scenario(
+        "Mk3 coach",
+        "seed000",
+        "seed000",
+        speeds=[25.0],
+        frequencies=[5.0, 20.0, 40.0],
+        excitation_frequencies=[10.0, 50.0],
+        offsets=[5.0, 10.0],
+        irregularity=IRREGULARITY,
+    )
 
 
 def test_one_table_serves_every_call(scenario):
@@ -34,15 +42,23 @@ def test_one_table_serves_every_call(scenario):
     # the same lattice (1e-6)
     plain = tg.interaction.wheel_rail_forces(scenario.train, scenario.track, scenario.ground, 25.0, [10.0, 50.0])
     np.testing.assert_allclose(forces.values, plain.values, rtol=1e-4)
-    plain = tg.spectra.displacement_spectra(scenario.train, scenario.track, scenario.ground, 25.0,
-                                            [0.0, 10.0, 50.0], [5.0, 20.0, 40.0], [5.0, 10.0])
+    plain = tg.spectra.displacement_spectra(
+        scenario.train, scenario.track, scenario.ground, 25.0, [0.0, 10.0, 50.0], [5.0, 20.0, 40.0], [5.0, 10.0]
+    )
     np.testing.assert_allclose(spec["w"].values, plain["w"].values, rtol=1e-6, atol=1e-6 * abs(plain["w"]).max())
     assert ps["w_velocity_psd"].dims == ("frequency", "offset")
 
 
 def test_a_new_speed_extends_the_table_once():
-    s = tg.Scenario("Mk3 coach", "seed000", "seed000", speeds=[25.0], frequencies=[10.0],
-                    excitation_frequencies=[10.0], offsets=[10.0])
+    s = tg.Scenario(
+        "Mk3 coach",
+        "seed000",
+        "seed000",
+        speeds=[25.0],
+        frequencies=[10.0],
+        excitation_frequencies=[10.0],
+        offsets=[10.0],
+    )
     s.moving_load(x=[0.0])
     builds = s.table_builds
     s.moving_load(150.0, x=[0.0])  # faster than the ground's waves: phase velocities the table lacked
@@ -73,8 +89,9 @@ def test_bad_input():
     with pytest.raises(ValueError, match="speeds must be > 0"):
         tg.Scenario("Mk3 coach", "seed000", "seed000", speeds=[0.0])
     with pytest.raises(ValueError, match="unknown keys"):
-        tg.Scenario.from_dict({"train": "Mk3 coach", "track": "seed000", "ground": "seed000", "speeds": [1.0],
-                               "speed": 3})
+        tg.Scenario.from_dict(
+            {"train": "Mk3 coach", "track": "seed000", "ground": "seed000", "speeds": [1.0], "speed": 3}
+        )
     with pytest.raises(ValueError, match="seed000"):
         tg.Scenario("Mk3 coach", "ballast", "seed000", speeds=[10.0])
     with pytest.raises(ValueError, match="needs an irregularity"):
@@ -92,6 +109,7 @@ def test_rigid_foundation_needs_no_table():
 
 # ---------------------------------------------------------------------------- a study's inputs from a user
 
+
 def test_inputs_by_name():
     assert tg.study.train("mk3 COACH") == tg.database.train("Mk3 coach")
     assert tg.study.train("Thalys").number_of_wheelsets == 26
@@ -107,13 +125,16 @@ def test_inputs_by_name():
     assert tg.study.train(coach).vehicles == (coach,)
 
 
-@pytest.mark.parametrize("kind, obj", [
-    ("train", tg.database.train("Thalys")),
-    ("vehicle", tg.timedomain.seed002_wagon(damper=True)),  # a suspension with a damper curve
-    ("track", tg.examples.seed000_track()),
-    ("track", tg.timedomain.seed004_track()),
-    ("ground", tg.examples.seed004_ground()),
-])
+@pytest.mark.parametrize(
+    "kind, obj",
+    [
+        ("train", tg.database.train("Thalys")),
+        ("vehicle", tg.timedomain.seed002_wagon(damper=True)),  # a suspension with a damper curve
+        ("track", tg.examples.seed000_track()),
+        ("track", tg.timedomain.seed004_track()),
+        ("ground", tg.examples.seed004_ground()),
+    ],
+)
 def test_inputs_as_dicts_and_yaml_round_trip(kind, obj, tmp_path):
     import json
 
@@ -192,8 +213,16 @@ def test_a_train_change_reuses_the_deflections_and_the_transfer(monkeypatch):
     # again, equal to those of a scenario of its own
     fe, f = np.array([2.0, 8.0, 30.0]), np.array([4.0, 12.0, 40.0])
     irr = {"model": "fra", "roughness": "low"}
-    base = tg.Scenario("Mk3 coach", "seed000", "seed000", speeds=[30.0], frequencies=f, excitation_frequencies=fe,
-                       offsets=[5.0, 10.0], irregularity=irr)
+    base = tg.Scenario(
+        "Mk3 coach",
+        "seed000",
+        "seed000",
+        speeds=[30.0],
+        frequencies=f,
+        excitation_frequencies=fe,
+        offsets=[5.0, 10.0],
+        irregularity=irr,
+    )
     base.prepare(trains=["ICE central car"])
     calls = {"moving_loads": 0, "transfer": 0}
     for module, name in ((tg.track, "moving_loads"), (tg.spectra, "transfer")):
@@ -209,8 +238,16 @@ def test_a_train_change_reuses_the_deflections_and_the_transfer(monkeypatch):
     forces = other.wheel_rail_forces()
     assert calls == {"moving_loads": 0, "transfer": 0}
     monkeypatch.undo()
-    alone = tg.Scenario("ICE central car", "seed000", "seed000", speeds=[30.0], frequencies=f,
-                        excitation_frequencies=fe, offsets=[5.0, 10.0], irregularity=irr)
+    alone = tg.Scenario(
+        "ICE central car",
+        "seed000",
+        "seed000",
+        speeds=[30.0],
+        frequencies=f,
+        excitation_frequencies=fe,
+        offsets=[5.0, 10.0],
+        irregularity=irr,
+    )
     for name in ("rail_velocity_psd", "w_velocity_psd"):
         np.testing.assert_allclose(got[name].values, alone.power_spectra()[name].values, rtol=1e-9)
     np.testing.assert_allclose(forces.values, alone.wheel_rail_forces().values, rtol=1e-9)
@@ -218,25 +255,30 @@ def test_a_train_change_reuses_the_deflections_and_the_transfer(monkeypatch):
     # grids) and merged
     am96 = base.with_changes(train="AM96 HVB")
     before = base._shared[("deflection", 30.0, tuple(fe.tolist()))]["x"].size
-    np.testing.assert_allclose(am96.wheel_rail_forces().values,
-                               tg.interaction.wheel_rail_forces(tg.database.train("AM96 HVB"), base.track,
-                                                                base.ground, 30.0, fe).values, rtol=1e-9)
+    np.testing.assert_allclose(
+        am96.wheel_rail_forces().values,
+        tg.interaction.wheel_rail_forces(tg.database.train("AM96 HVB"), base.track, base.ground, 30.0, fe).values,
+        rtol=1e-9,
+    )
     merged = base._shared[("deflection", 30.0, tuple(fe.tolist()))]["x"].values
     assert merged.size > before and np.all(np.diff(merged) > 0)
     # a train whose separations the store lacks extends it (one more moving_loads pass), and is right too
     longer = base.with_changes(train="Thalys")
     thalys = tg.interaction.wheel_rail_forces(tg.database.train("Thalys"), base.track, base.ground, 30.0, fe)
-    np.testing.assert_allclose(longer.wheel_rail_forces().values, thalys.values, rtol=1e-9,
-                               atol=1e-9 * np.abs(thalys.values).max())
+    np.testing.assert_allclose(
+        longer.wheel_rail_forces().values, thalys.values, rtol=1e-9, atol=1e-9 * np.abs(thalys.values).max()
+    )
 
 
 def test_yaml_numbers_without_a_sign_in_the_exponent_are_numbers():
     # PyYAML (YAML 1.1) keeps 3.5e8 a string; a user's file is read with the YAML 1.2 rule
-    text = ("{class: EmbankmentTrack, rail_mass: 60.0, rail_bending_stiffness: 6.3e6, rail_loss_factor: 0.01, "
-            "pad_stiffness: 3.5e8, pad_loss_factor: 0.15, sleeper_mass: 245.0, ballast_mass: 600.0, "
-            "ballast_stiffness: 1.5e8, ballast_loss_factor: 1.0, half_width: 1.35, embankment_top_half_width: 1.0, "
-            "embankment_height: 2.0, embankment_youngs_modulus: 1e8, embankment_density: 1900.0, "
-            "embankment_loss_factor: 0.1}")
+    text = (
+        "{class: EmbankmentTrack, rail_mass: 60.0, rail_bending_stiffness: 6.3e6, rail_loss_factor: 0.01, "
+        "pad_stiffness: 3.5e8, pad_loss_factor: 0.15, sleeper_mass: 245.0, ballast_mass: 600.0, "
+        "ballast_stiffness: 1.5e8, ballast_loss_factor: 1.0, half_width: 1.35, embankment_top_half_width: 1.0, "
+        "embankment_height: 2.0, embankment_youngs_modulus: 1e8, embankment_density: 1900.0, "
+        "embankment_loss_factor: 0.1}"
+    )
     got = tg.study.track(text)
     assert isinstance(got, tg.EmbankmentTrack) and got.embankment_youngs_modulus == 1e8
     assert got.pad_stiffness == 3.5e8 and isinstance(got.rail_bending_stiffness, float)
@@ -251,8 +293,16 @@ def test_repeated_calls_on_lined_rows_give_the_same_numbers():
     (measured 2e-16; asserted 1e-9)."""
     fe = [2.0, 4.0, 6.0, 8.0, 11.0, 14.0, 17.0, 20.5]
     offsets = np.arange(16) * 0.5
-    study = tg.Scenario("Mk3 coach", "seed000", "seed000", speeds=[25.0], frequencies=[5.0, 20.0, 40.0],
-                        excitation_frequencies=fe, offsets=offsets, irregularity=IRREGULARITY)
+    study = tg.Scenario(
+        "Mk3 coach",
+        "seed000",
+        "seed000",
+        speeds=[25.0],
+        frequencies=[5.0, 20.0, 40.0],
+        excitation_frequencies=fe,
+        offsets=offsets,
+        irregularity=IRREGULARITY,
+    )
     rows = np.repeat(2 * np.pi * np.array([5.0, 20.0, 40.0]), 9)
     assert tg.coupling.lined_rows(study.ground, np.tile(np.linspace(0.3, 0.7, 9), 3), rows, 10.0).all()
     first = study.displacement_spectra()
@@ -261,11 +311,13 @@ def test_repeated_calls_on_lined_rows_give_the_same_numbers():
     for name in ("rail", "u", "v", "w"):
         np.testing.assert_array_equal(first[name].values, again[name].values)
         np.testing.assert_array_equal(ps[f"{name}_velocity_psd"].values, ps_again[f"{name}_velocity_psd"].values)
-    plain = tg.spectra.displacement_spectra(study.train, study.track, study.ground, 25.0, [0.0] + fe,
-                                            [5.0, 20.0, 40.0], offsets)
+    plain = tg.spectra.displacement_spectra(
+        study.train, study.track, study.ground, 25.0, [0.0] + fe, [5.0, 20.0, 40.0], offsets
+    )
     for name in ("u", "v", "w"):
-        np.testing.assert_allclose(first[name].values, plain[name].values, rtol=1e-9,
-                                   atol=1e-9 * abs(plain[name]).max())
+        np.testing.assert_allclose(
+            first[name].values, plain[name].values, rtol=1e-9, atol=1e-9 * abs(plain[name]).max()
+        )
 
 
 def test_numbers_and_names_read_papermill_strings():
@@ -288,9 +340,11 @@ def test_numbers_and_names_read_papermill_strings():
 # ---------------------------------------------------------------------------- the probe of 2026-12-21 (area study)
 
 SCENARIO = "train: Mk3 coach\ntrack: seed000\nground: null\n"
-TRACK_TEXT = ("{class: BallastedTrack, rail_mass: 60.0, rail_bending_stiffness: 6.3e6, rail_loss_factor: 0.01, "
-              "pad_stiffness: 3.5e8, pad_loss_factor: 0.15, sleeper_mass: 245.0, ballast_mass: 600.0, "
-              "ballast_stiffness: 1.5e8, ballast_loss_factor: 1.0, half_width: 1.35}")
+TRACK_TEXT = (
+    "{class: BallastedTrack, rail_mass: 60.0, rail_bending_stiffness: 6.3e6, rail_loss_factor: 0.01, "
+    "pad_stiffness: 3.5e8, pad_loss_factor: 0.15, sleeper_mass: 245.0, ballast_mass: 600.0, "
+    "ballast_stiffness: 1.5e8, ballast_loss_factor: 1.0, half_width: 1.35}"
+)
 
 
 def bomb(levels: int) -> str:
@@ -301,33 +355,68 @@ def bomb(levels: int) -> str:
     return "\n" + "\n".join(lines) + "\n"
 
 
-@pytest.mark.parametrize("text, error, match", [
-    pytest.param(SCENARIO + "speeds: [10.0]\nspeeds: [20.0]\n", ValueError,
-                 r"^Scenario\.from_yaml: YAML text: line 5: key 'speeds' appears twice in one mapping \(first on "
-                 r"line 4\); YAML forbids duplicate keys", id="st_yaml_duplicate_key"),
-    pytest.param(SCENARIO + "speeds: [true]\n", TypeError,
-                 r"^Scenario\.speeds must be a number or a list of numbers \[m s-1\].*holds the boolean True",
-                 id="st_yaml_speeds_bool"),
-    pytest.param(SCENARIO + "speeds: fast\n", TypeError,
-                 r"^Scenario\.speeds must be a number or a list of numbers .*; got the text 'fast': write the "
-                 "numbers themselves", id="st_yaml_speeds_string"),
-    pytest.param(SCENARIO + "speeds: {a: 1}\n", TypeError,
-                 r"^Scenario\.speeds must be .*; got a mapping \{'a': 1\}: give the numbers as a list",
-                 id="st_yaml_speeds_dict"),
-    pytest.param(SCENARIO + "speeds:" + bomb(9), ValueError,
-                 r"^Scenario\.from_yaml: YAML text: line \d+: the YAML aliases expand to more than 1000 values",
-                 id="st_yaml_bomb_speeds"),
-    pytest.param(SCENARIO + "speeds:" + bomb(5), ValueError, "the YAML aliases expand to more than 1000 values",
-                 id="st_yaml_bomb_small"),
-    pytest.param(SCENARIO + "speeds: [10.0\n", ValueError,
-                 r"^Scenario\.from_yaml: YAML text: not valid YAML: line 5, column 1: while parsing a flow sequence",
-                 id="st_yaml_invalid"),
-    pytest.param(SCENARIO + "speeds: !!python/object/apply:os.getcwd []\n", ValueError,
-                 r"^Scenario\.from_yaml: YAML text: line 4: the tag '!!python/object/apply:os\.getcwd' is not "
-                 r"allowed: tgvkit reads plain data", id="st_yaml_python_tag"),
-    pytest.param(5, TypeError, r"^Scenario\.from_yaml needs YAML text or the path of a YAML file .*; got 5 \(int\)$",
-                 id="st_yaml_int"),
-])
+@pytest.mark.parametrize(
+    "text, error, match",
+    [
+        pytest.param(
+            SCENARIO + "speeds: [10.0]\nspeeds: [20.0]\n",
+            ValueError,
+            r"^Scenario\.from_yaml: YAML text: line 5: key 'speeds' appears twice in one mapping \(first on "
+            r"line 4\); YAML forbids duplicate keys",
+            id="st_yaml_duplicate_key",
+        ),
+        pytest.param(
+            SCENARIO + "speeds: [true]\n",
+            TypeError,
+            r"^Scenario\.speeds must be a number or a list of numbers \[m s-1\].*holds the boolean True",
+            id="st_yaml_speeds_bool",
+        ),
+        pytest.param(
+            SCENARIO + "speeds: fast\n",
+            TypeError,
+            r"^Scenario\.speeds must be a number or a list of numbers .*; got the text 'fast': write the "
+            "numbers themselves",
+            id="st_yaml_speeds_string",
+        ),
+        pytest.param(
+            SCENARIO + "speeds: {a: 1}\n",
+            TypeError,
+            r"^Scenario\.speeds must be .*; got a mapping \{'a': 1\}: give the numbers as a list",
+            id="st_yaml_speeds_dict",
+        ),
+        pytest.param(
+            SCENARIO + "speeds:" + bomb(9),
+            ValueError,
+            r"^Scenario\.from_yaml: YAML text: line \d+: the YAML aliases expand to more than 1000 values",
+            id="st_yaml_bomb_speeds",
+        ),
+        pytest.param(
+            SCENARIO + "speeds:" + bomb(5),
+            ValueError,
+            "the YAML aliases expand to more than 1000 values",
+            id="st_yaml_bomb_small",
+        ),
+        pytest.param(
+            SCENARIO + "speeds: [10.0\n",
+            ValueError,
+            r"^Scenario\.from_yaml: YAML text: not valid YAML: line 5, column 1: while parsing a flow sequence",
+            id="st_yaml_invalid",
+        ),
+        pytest.param(
+            SCENARIO + "speeds: !!python/object/apply:os.getcwd []\n",
+            ValueError,
+            r"^Scenario\.from_yaml: YAML text: line 4: the tag '!!python/object/apply:os\.getcwd' is not "
+            r"allowed: tgvkit reads plain data",
+            id="st_yaml_python_tag",
+        ),
+        pytest.param(
+            5,
+            TypeError,
+            r"^Scenario\.from_yaml needs YAML text or the path of a YAML file .*; got 5 \(int\)$",
+            id="st_yaml_int",
+        ),
+    ],
+)
 def test_st_yaml_refused(text, error, match):
     with pytest.raises(error, match=match) as info:
         tg.Scenario.from_yaml(text)
@@ -347,16 +436,25 @@ def test_st_yaml_bomb_track():
 
 
 def test_st_dict_class_nonstr():
-    with pytest.raises(TypeError, match=r"^a dict's 'class' must name a parameter class, as a string \(one of "
-                                        r"\[.*'Ground'.*\]\); got \['Ground'\] \(list\)$"):
+    with pytest.raises(
+        TypeError,
+        match=r"^a dict's 'class' must name a parameter class, as a string \(one of "
+        r"\[.*'Ground'.*\]\); got \['Ground'\] \(list\)$",
+    ):
         tg.study.from_plain({"class": ["Ground"]})
 
 
-@pytest.mark.parametrize("speeds, match", [
-    pytest.param("fast", r"^Scenario\.speeds must be .*; got the text 'fast'", id="st_scen_speeds_str"),
-    ("25", r"got the text '25'"), (["25"], r"holds the text '25'"), ([25.0, True], "holds the boolean True"),
-    ([[25.0], [30.0, 40.0]], "one flat list"), (None, r"holds None \(NoneType\), not a real number"),
-])
+@pytest.mark.parametrize(
+    "speeds, match",
+    [
+        pytest.param("fast", r"^Scenario\.speeds must be .*; got the text 'fast'", id="st_scen_speeds_str"),
+        ("25", r"got the text '25'"),
+        (["25"], r"holds the text '25'"),
+        ([25.0, True], "holds the boolean True"),
+        ([[25.0], [30.0, 40.0]], "one flat list"),
+        (None, r"holds None \(NoneType\), not a real number"),
+    ],
+)
 def test_st_scen_speeds_str(speeds, match):
     with pytest.raises(TypeError, match=match):
         tg.Scenario("Mk3 coach", "seed000", None, speeds=speeds)
@@ -365,16 +463,22 @@ def test_st_scen_speeds_str(speeds, match):
 def test_st_yaml_binary_file(tmp_path):
     path = tmp_path / "study.yaml"
     path.write_bytes(b"train: \xff\xfe\x00Mk3\n")
-    with pytest.raises(ValueError, match=r"^Scenario\.from_yaml\.text_or_path must be a UTF-8 text file; got "
-                                         r"'.*study\.yaml' \(byte 0xff at offset 7"):
+    with pytest.raises(
+        ValueError,
+        match=r"^Scenario\.from_yaml\.text_or_path must be a UTF-8 text file; got "
+        r"'.*study\.yaml' \(byte 0xff at offset 7",
+    ):
         tg.Scenario.from_yaml(path)
 
 
 def test_st_yaml_path_txt(tmp_path):
     path = tmp_path / "scenario.txt"
     path.write_text(SCENARIO + "speeds: [10.0]\n")
-    with pytest.raises(ValueError, match=r"YAML text must hold a mapping of the scenario's keys .*names a file, "
-                                         r"which is read only with the suffix \.yaml or \.yml"):
+    with pytest.raises(
+        ValueError,
+        match=r"YAML text must hold a mapping of the scenario's keys .*names a file, "
+        r"which is read only with the suffix \.yaml or \.yml",
+    ):
         tg.Scenario.from_yaml(str(path))
     assert tg.Scenario.from_yaml(path).speeds.tolist() == [10.0]  # a Path is read whatever its suffix
 
@@ -391,18 +495,31 @@ def test_to_yaml_quotes_what_yaml_would_read_as_a_number():
     assert tg.Scenario.from_yaml(s.to_yaml()).train.vehicles[0].name == "3.5e8"
 
 
-@pytest.mark.parametrize("call, match", [
-    pytest.param(lambda: tg.study.numbers("[true]", "speeds"), "holds the boolean True", id="bool"),
-    pytest.param(lambda: tg.study.numbers('["25"]', "speeds"), "holds the text '25'", id="quoted"),
-    pytest.param(lambda: tg.study.numbers("{a: 1}", "speeds"), "must be a number or a list of numbers", id="dict"),
-    pytest.param(lambda: tg.study.numbers("[" + ", ".join(line.strip()[2:] for line in bomb(9).strip().split("\n"))
-                                          + "]", "speeds"),
-                 "the YAML aliases expand to more than 1000 values", id="bomb"),
-    pytest.param(lambda: tg.study.numbers("[!!python/object/apply:os.getcwd []]", "speeds"), "is not allowed",
-                 id="python_tag"),
-    pytest.param(lambda: tg.study.names("[&a x, *a, *a, {a: 1, a: 2}]", "vehicles"), "key 'a' appears twice",
-                 id="names_duplicate_key"),
-])
+@pytest.mark.parametrize(
+    "call, match",
+    [
+        pytest.param(lambda: tg.study.numbers("[true]", "speeds"), "holds the boolean True", id="bool"),
+        pytest.param(lambda: tg.study.numbers('["25"]', "speeds"), "holds the text '25'", id="quoted"),
+        pytest.param(lambda: tg.study.numbers("{a: 1}", "speeds"), "must be a number or a list of numbers", id="dict"),
+        pytest.param(
+            lambda: tg.study.numbers(
+                "[" + ", ".join(line.strip()[2:] for line in bomb(9).strip().split("\n")) + "]", "speeds"
+            ),
+            "the YAML aliases expand to more than 1000 values",
+            id="bomb",
+        ),
+        pytest.param(
+            lambda: tg.study.numbers("[!!python/object/apply:os.getcwd []]", "speeds"),
+            "is not allowed",
+            id="python_tag",
+        ),
+        pytest.param(
+            lambda: tg.study.names("[&a x, *a, *a, {a: 1, a: 2}]", "vehicles"),
+            "key 'a' appears twice",
+            id="names_duplicate_key",
+        ),
+    ],
+)
 def test_numbers_and_names_read_through_the_one_loader(call, match):
     with pytest.raises(ValueError, match=match):
         call()

@@ -72,8 +72,10 @@ def test_in_process_and_on_a_dask_cluster_agree(local, tmp_path):
     with pytest.warns(sweep.SweepWarning):
         here = sweep.run(deflection_function(), GRID, processes=0, progress=False)
     np.testing.assert_array_equal(here["rail"].values, local["rail"].values)
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+    with (
+        distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster,
+        distributed.Client(cluster) as client,
+    ):
         with pytest.warns(sweep.SweepWarning):
             remote = sweep.run(deflection_function(), GRID, client=client, progress=False)
         # a scheduler address works as well
@@ -88,12 +90,16 @@ def test_in_process_and_on_a_dask_cluster_agree(local, tmp_path):
         first = sweep.run(counting_function(calls), grid, client=client, out=tmp_path / "out", progress=False)
         again = sweep.run(counting_function(calls), grid, client=client, out=tmp_path / "out", progress=False)
         (tmp_path / "out" / f"{sweep._case_name(['speed', 'pad_stiffness'], [20.0, 1e8])}.nc").unlink()
-        third = sweep.run(counting_function(calls), grid, client=cluster.scheduler_address, out=tmp_path / "out",
-                          progress=False)
+        third = sweep.run(
+            counting_function(calls), grid, client=cluster.scheduler_address, out=tmp_path / "out", progress=False
+        )
     assert first.attrs["sweep_cases_computed"] == 2 and again.attrs["sweep_cases_computed"] == 0
     assert third.attrs["sweep_cases_computed"] == 1 and third.attrs["sweep_cases_reused"] == 1
-    assert sorted(p.name.rsplit("-", 1)[0] for p in calls.iterdir()) == ["10.0-100000000.0", "20.0-100000000.0",
-                                                                         "20.0-100000000.0"]
+    assert sorted(p.name.rsplit("-", 2)[0] for p in calls.iterdir()) == [
+        "10.0-100000000.0",
+        "20.0-100000000.0",
+        "20.0-100000000.0",
+    ]
     np.testing.assert_array_equal(third["value"].values, first["value"].values)
     assert threads["result"].values.tolist() == [max(1, (os.cpu_count() or 1) // 2)] * 4
     np.testing.assert_array_equal(remote["rail"].values, local["rail"].values)
@@ -110,8 +116,9 @@ def test_restart_computes_only_what_is_missing(tmp_path):
         return deflection_function()(speed, pad_stiffness)
 
     grid = {"speed": [20.0, 30.0], "pad_stiffness": [1e8, 2e8]}
-    first = sweep.run(counted, {"speed": [20.0], "pad_stiffness": [1e8, 2e8]}, out=tmp_path / "out", processes=0,
-                      progress=False)
+    first = sweep.run(
+        counted, {"speed": [20.0], "pad_stiffness": [1e8, 2e8]}, out=tmp_path / "out", processes=0, progress=False
+    )
     assert len(list(calls.iterdir())) == 2 and len(list((tmp_path / "out").glob("*.nc"))) == 2
     second = sweep.run(counted, grid, out=tmp_path / "out", processes=0, progress=False)
     assert len(list(calls.iterdir())) == 4  # only the two new cases ran
@@ -124,8 +131,11 @@ def test_restart_computes_only_what_is_missing(tmp_path):
     # another function: its cases are not taken from the files of the first (probe sw_resume_changed_function):
     # with no case of its own there, the run refuses, saying what made them; fresh=True computes them; its
     # failures are not written, the files stay the first function's
-    with pytest.raises(sweep.SweepStale, match=r"no case file in .* is one of this sweep's \(function .*broken.*"
-                                               r"4 by function .*counted, tgvkit .*fresh=True"):
+    with pytest.raises(
+        sweep.SweepStale,
+        match=r"no case file in .* is one of this sweep's \(function .*broken.*"
+        r"4 by function .*counted, tgvkit .*fresh=True",
+    ):
         sweep.run(broken, grid, out=tmp_path / "out", processes=0, progress=False)
     assert len(list(calls.iterdir())) == 4
     with pytest.warns(sweep.SweepWarning, match="4 of 4 cases failed"):
@@ -144,17 +154,31 @@ def test_scenario_sweep_builds_one_table_per_ground():
     ref = tg.track.moving_load(track, tg.examples.seed000_ground(), 30.0, x=[0.0])["rail"].values
     np.testing.assert_allclose(ds["rail"].values[0, 1], ref, rtol=2e-3)  # the table's interpolation
     # two grounds (the top layer's modulus), in two worker processes: one table each
-    two = sweep.run(study, {"layer1_youngs_modulus": [30e6, 60e6], "speed": [20.0]}, quantity="moving_load",
-                    x=[0.0], processes=2, progress=False)
+    two = sweep.run(
+        study,
+        {"layer1_youngs_modulus": [30e6, 60e6], "speed": [20.0]},
+        quantity="moving_load",
+        x=[0.0],
+        processes=2,
+        progress=False,
+    )
     assert two.attrs["table_builds"] == 2
     assert not two.failed.any()
 
 
 def test_scenario_parameters():
-    study = tg.Scenario("Mk3 coach", "seed000", "seed000", speeds=[25.0],
-                        irregularity={"model": "aar", "track_class": 4})
-    changed, speed = sweep.scenario_changes(study, speed=30.0, ballast_stiffness=2e8, layer1_thickness=3.0,
-                                            base_loss_factor=0.05, irregularity_track_class=5, vehicle="Mk3 coach")
+    study = tg.Scenario(
+        "Mk3 coach", "seed000", "seed000", speeds=[25.0], irregularity={"model": "aar", "track_class": 4}
+    )
+    changed, speed = sweep.scenario_changes(
+        study,
+        speed=30.0,
+        ballast_stiffness=2e8,
+        layer1_thickness=3.0,
+        base_loss_factor=0.05,
+        irregularity_track_class=5,
+        vehicle="Mk3 coach",
+    )
     assert speed == 30.0 and changed.track.ballast_stiffness == 2e8
     assert changed.ground.layers[0].thickness == 3.0 and changed.ground.base.loss_factor == 0.05
     assert changed.irregularity == {"model": "aar", "track_class": 5}
@@ -186,8 +210,20 @@ def test_notebook_sweep_from_the_command_line(tmp_path, monkeypatch):
 
     monkeypatch.setenv("MPLBACKEND", "Agg")
     notebook = cli.notebook_folder() / "02_speed_sweep.ipynb"
-    status = cli.main(["sweep", str(notebook), "--param", "pad_stiffness=1e8,3.5e8,1e9", "--param", "fast=true",
-                       "--out", str(tmp_path / "out"), "--jobs", "2"])
+    status = cli.main(
+        [
+            "sweep",
+            str(notebook),
+            "--param",
+            "pad_stiffness=1e8,3.5e8,1e9",
+            "--param",
+            "fast=true",
+            "--out",
+            str(tmp_path / "out"),
+            "--jobs",
+            "2",
+        ]
+    )
     assert status == 0
     executed = sorted((tmp_path / "out").glob("*/02_speed_sweep.ipynb"))
     assert len(executed) == 3
@@ -221,7 +257,8 @@ def test_a_sweep_killed_midway_resumes_with_the_missing_cases(tmp_path):
     kill = tmp_path / "kill"
     kill.write_text("x")
     script = tmp_path / "study.py"
-    script.write_text(textwrap.dedent(f"""
+    script.write_text(
+        textwrap.dedent(f"""
         import os, pathlib
         import tgvkit as tg
         from tgvkit import sweep
@@ -235,7 +272,8 @@ def test_a_sweep_killed_midway_resumes_with_the_missing_cases(tmp_path):
         result = sweep.run(case, {{"speed": [20.0, 30.0], "pad_stiffness": [1e8, 2e8]}},
                            out={str(tmp_path / "out")!r}, processes=0, progress=False)
         assert not result.failed.values.any() and result.attrs["sweep_cases_reused"] == 3
-    """))
+    """)
+    )
     run = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=300)
     assert run.returncode == 3, run.stderr
     done = sorted(p.name for p in calls.iterdir())
@@ -255,9 +293,11 @@ def test_the_study_layer_does_not_import_the_command_line():
     import subprocess
     import sys
 
-    code = ("import sys, tgvkit.sweep as s, tgvkit._jupyter as j; "
-            "assert 'tgvkit.cli' not in sys.modules, 'tgvkit.cli imported'; "
-            "assert s.BATCH_ENVIRONMENT is j.BATCH_ENVIRONMENT and j.BATCH_ENVIRONMENT['TGVKIT_PROGRESS'] == '0'")
+    code = (
+        "import sys, tgvkit.sweep as s, tgvkit._jupyter as j; "
+        "assert 'tgvkit.cli' not in sys.modules, 'tgvkit.cli imported'; "
+        "assert s.BATCH_ENVIRONMENT is j.BATCH_ENVIRONMENT and j.BATCH_ENVIRONMENT['TGVKIT_PROGRESS'] == '0'"
+    )
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
     assert run.returncode == 0, run.stderr
     from tgvkit import cli
@@ -279,8 +319,10 @@ def test_progress_goes_through_the_project_bar(monkeypatch):
     monkeypatch.setattr(_progress, "bar", bar)
     sweep.run(lambda case: float(case), {"case": [1, 2, 3]}, processes=0)
     sweep.run(lambda case: float(case), {"case": [1, 2]}, processes=0, progress=False)
-    assert calls == [{"total": 3, "desc": "sweep", "unit": "case", "disable": False},
-                     {"total": 2, "desc": "sweep", "unit": "case", "disable": True}]
+    assert calls == [
+        {"total": 3, "desc": "sweep", "unit": "case", "disable": False},
+        {"total": 2, "desc": "sweep", "unit": "case", "disable": True},
+    ]
 
 
 def counting_function(calls):
@@ -291,7 +333,10 @@ def counting_function(calls):
 
         import xarray as xr
 
-        pathlib.Path(calls, f"{speed}-{pad_stiffness}-{os.getpid()}").write_text("x")
+        import uuid
+
+        # one file per call, whichever process makes it (a dask worker may compute a case twice)
+        pathlib.Path(calls, f"{speed}-{pad_stiffness}-{os.getpid()}-{uuid.uuid4().hex}").write_text("x")
         return xr.DataArray([speed, pad_stiffness * 1e-8], dims="part", name="value")
 
     return case
@@ -316,7 +361,7 @@ def test_rerun_of_a_finished_sweep_computes_nothing(tmp_path, processes):
     # an interrupted one (a case file lost) computes only the missing case
     (tmp_path / "out" / f"{sweep._case_name(['speed', 'pad_stiffness'], [20.0, 1e8])}.nc").unlink()
     third = sweep.run(counting_function(calls), grid, out=tmp_path / "out", processes=processes, progress=False)
-    assert [p.name.rsplit("-", 1)[0] for p in calls.iterdir()] == ["20.0-100000000.0"]
+    assert [p.name.rsplit("-", 2)[0] for p in calls.iterdir()] == ["20.0-100000000.0"]
     assert third.attrs["sweep_cases_computed"] == 1 and third.attrs["sweep_cases_reused"] == 3
     np.testing.assert_array_equal(third["value"].values, first["value"].values)
 
@@ -343,6 +388,7 @@ def test_out_must_be_a_folder_that_can_be_written(tmp_path):
 
 # -- never stale results: a case file is reused only for the same work and grid point ---------------------------------
 
+
 def test_another_function_recomputes(tmp_path):
     # probe sw_resume_changed_function: [2, 4] of the old function returned for [3, 6]
     grid = {"speed": [1.0, 2.0]}
@@ -355,8 +401,7 @@ def test_another_function_recomputes(tmp_path):
     assert second.attrs["sweep_cases_computed"] == 2 and second.attrs["sweep_cases_replaced"] == 2
     # what the function captures is its work too
     factor = 3.0
-    captured = sweep.run(lambda speed: factor * speed + 1, grid, out=tmp_path, processes=0, progress=False,
-                         fresh=True)
+    captured = sweep.run(lambda speed: factor * speed + 1, grid, out=tmp_path, processes=0, progress=False, fresh=True)
     factor = 4.0
     with pytest.raises(sweep.SweepStale):
         sweep.run(lambda speed: factor * speed + 1, grid, out=tmp_path, processes=0, progress=False)
@@ -376,21 +421,31 @@ def test_another_scenario_or_call_recomputes(tmp_path):
     soft = study.with_changes(track=dataclasses.replace(study.track, pad_stiffness=1e8))
     with pytest.raises(sweep.SweepStale, match=r"2 by Scenario.moving_load\(x=\[0.0\]\) of Mk3 coach"):
         sweep.run(soft, grid, quantity="moving_load", x=[0.0], out=tmp_path, processes=0, progress=False)
-    other = sweep.run(soft, grid, quantity="moving_load", x=[0.0], out=tmp_path, processes=0, progress=False,
-                      fresh=True)
+    other = sweep.run(
+        soft, grid, quantity="moving_load", x=[0.0], out=tmp_path, processes=0, progress=False, fresh=True
+    )
     ref = tg.track.moving_load(soft.track, None, 30.0, x=[0.0])["rail"].values
     np.testing.assert_allclose(other["rail"].values[1], ref, rtol=1e-12)
     assert not np.allclose(other["rail"].values, first["rail"].values, rtol=0.1, atol=0)
     with pytest.raises(sweep.SweepStale):
         sweep.run(soft, grid, quantity="moving_load", x=[5.0], out=tmp_path, processes=0, progress=False)
-    moved = sweep.run(soft, grid, quantity="moving_load", x=[5.0], out=tmp_path, processes=0, progress=False,
-                      fresh=True)
+    moved = sweep.run(
+        soft, grid, quantity="moving_load", x=[5.0], out=tmp_path, processes=0, progress=False, fresh=True
+    )
     assert moved["x"].values.tolist() == [5.0]
-    np.testing.assert_allclose(moved["rail"].values[1],
-                               tg.track.moving_load(soft.track, None, 30.0, x=[5.0])["rail"].values, rtol=1e-12)
+    np.testing.assert_allclose(
+        moved["rail"].values[1], tg.track.moving_load(soft.track, None, 30.0, x=[5.0])["rail"].values, rtol=1e-12
+    )
     # the same scenario built again (a new object, its tables not built) reuses its cases
-    again = sweep.run(tg.Scenario("Mk3 coach", "seed000", None, speeds=[25.0]).with_changes(track=soft.track), grid,
-                      quantity="moving_load", x=[5.0], out=tmp_path, processes=0, progress=False)
+    again = sweep.run(
+        tg.Scenario("Mk3 coach", "seed000", None, speeds=[25.0]).with_changes(track=soft.track),
+        grid,
+        quantity="moving_load",
+        x=[5.0],
+        out=tmp_path,
+        processes=0,
+        progress=False,
+    )
     assert again.attrs["sweep_cases_reused"] == 2
     np.testing.assert_array_equal(again["rail"].values, moved["rail"].values)
 
@@ -454,8 +509,10 @@ def fingerprint_in_a_new_process(module_dir, seed, expression):
     import subprocess
     import sys
 
-    code = f"import sys; sys.path.insert(0, {str(module_dir)!r}); import study; from tgvkit import sweep; " \
-           f"print(sweep._fingerprint(('function', {expression}, None, {{}}))[0])"
+    code = (
+        f"import sys; sys.path.insert(0, {str(module_dir)!r}); import study; from tgvkit import sweep; "
+        f"print(sweep._fingerprint(('function', {expression}, None, {{}}))[0])"
+    )
     env = dict(os.environ, PYTHONHASHSEED=str(seed))
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300, env=env)
     assert run.returncode == 0, run.stderr
@@ -492,6 +549,7 @@ def test_a_function_has_the_same_fingerprint_in_a_new_process(tmp_path, monkeypa
 
 # -- a case that ends its process, and work that cannot be pickled ----------------------------------------------------
 
+
 def exiting_function():
     """Case 2 kills its process (os._exit, as an out-of-memory kill would), case 3 calls sys.exit."""
 
@@ -513,8 +571,7 @@ def test_a_killed_worker_loses_only_its_case(tmp_path, processes):
     # probe sw_worker_os_exit (BrokenProcessPool: every result lost) and sw_worker_raises_exit (SystemExit out of
     # sweep.run, ending the caller's program)
     with pytest.warns(sweep.SweepWarning, match="2 of 6 cases failed"):
-        ds = sweep.run(exiting_function(), {"n": [0, 1, 2, 3, 4, 5]}, processes=processes, out=tmp_path,
-                       progress=False)
+        ds = sweep.run(exiting_function(), {"n": [0, 1, 2, 3, 4, 5]}, processes=processes, out=tmp_path, progress=False)
     assert ds.failed.values.tolist() == [False, False, True, True, False, False]
     assert ds["result"].values[[0, 1, 4, 5]].tolist() == [0.0, 10.0, 40.0, 50.0]
     assert "WorkerLost: the worker process computing this case ended with exit status 3" in str(ds.error.values[2])
@@ -543,13 +600,17 @@ def test_work_that_cannot_be_pickled(tmp_path):
         sweep.run(locked, {"speed": [1.0, 2.0]}, processes=0, out=tmp_path / "a", progress=False)
     # probe sw_unpicklable_proc: cloudpickle's PicklingError, not saying what to do
     with open(tmp_path / "log.txt", "w") as log:
+
         def logged(speed):
             log.write(f"{speed}\n")
             return speed
 
-        with pytest.raises(TypeError, match=r"sweep.run: the function \(and what it captures\) must be picklable to "
-                                            r"run on 2 worker processes \(processes=2\): cloudpickle cannot pickle "
-                                            r"it .*processes=0"):
+        with pytest.raises(
+            TypeError,
+            match=r"sweep.run: the function \(and what it captures\) must be picklable to "
+            r"run on 2 worker processes \(processes=2\): cloudpickle cannot pickle "
+            r"it .*processes=0",
+        ):
             sweep.run(logged, {"speed": [1.0, 2.0]}, processes=2, progress=False)
 
 
@@ -558,11 +619,14 @@ def test_cases_that_do_not_fit_the_first_are_recorded_failures():
 
     # probe sw_ragged_shapes: the n=3 case was stored as [nan, nan] (cut to the first case's shape), not failed
     with pytest.warns(sweep.SweepWarning, match="1 of 2 cases failed"):
-        ds = sweep.run(lambda n: xr.DataArray(np.arange(float(n)), dims="i", name="v"), {"n": [2, 3]}, processes=0,
-                       progress=False)
+        ds = sweep.run(
+            lambda n: xr.DataArray(np.arange(float(n)), dims="i", name="v"), {"n": [2, 3]}, processes=0, progress=False
+        )
     assert ds.failed.values.tolist() == [False, True] and ds["v"].values[0].tolist() == [0.0, 1.0]
-    assert "SweepMismatch: its result does not fit the sweep's first case {'n': 2}: variable 'v' has shape (3,) " \
-           "over ('i',) where the first case's has (2,) over ('i',)" in str(ds.error.values[1])
+    assert (
+        "SweepMismatch: its result does not fit the sweep's first case {'n': 2}: variable 'v' has shape (3,) "
+        "over ('i',) where the first case's has (2,) over ('i',)" in str(ds.error.values[1])
+    )
     # probe sw_ragged_vars: 'b' was dropped and 'a' NaN there, not failed
     with pytest.warns(sweep.SweepWarning, match="1 of 2 cases failed"):
         ds = sweep.run(lambda k: xr.Dataset({k: ((), 1.0)}), {"k": ["a", "b"]}, processes=0, progress=False)
@@ -570,20 +634,28 @@ def test_cases_that_do_not_fit_the_first_are_recorded_failures():
     assert "variables ['b'] where the first case has ['a']" in str(ds.error.values[1])
     # a dimension coordinate that differs between the cases
     with pytest.warns(sweep.SweepWarning, match="1 of 2 cases failed"):
-        ds = sweep.run(lambda s: xr.DataArray([1.0, 2.0], dims="x", coords={"x": [s, s + 1.0]}, name="v"),
-                       {"s": [0.0, 5.0]}, processes=0, progress=False)
+        ds = sweep.run(
+            lambda s: xr.DataArray([1.0, 2.0], dims="x", coords={"x": [s, s + 1.0]}, name="v"),
+            {"s": [0.0, 5.0]},
+            processes=0,
+            progress=False,
+        )
     assert ds["x"].values.tolist() == [0.0, 1.0] and "coordinate 'x' is [5.0, 6.0]" in str(ds.error.values[1])
     # the first finished case in the grid's order is the reference (here the second: the first raised)
     with pytest.warns(sweep.SweepWarning, match="2 of 3 cases failed"):
-        ds = sweep.run(lambda n: 1 / n * xr.DataArray(np.arange(float(n)), dims="i"), {"n": [0, 1, 2]}, processes=0,
-                       progress=False)
+        ds = sweep.run(
+            lambda n: 1 / n * xr.DataArray(np.arange(float(n)), dims="i"), {"n": [0, 1, 2]}, processes=0, progress=False
+        )
     assert ds.failed.values.tolist() == [True, False, True] and "first case {'n': 1}" in str(ds.error.values[2])
 
 
 def test_grid_values_are_compared_as_numbers():
     # probe sw_grid_dup_int_float: {'speed': [1, 1.0]} was accepted, coordinate [1.0, 1.0]
-    with pytest.raises(ValueError, match=r"grid\['speed'\] repeats a value \(1 and 1.0 are equal\): \[1, 1.0\]; give "
-                                         "each value once"):
+    with pytest.raises(
+        ValueError,
+        match=r"grid\['speed'\] repeats a value \(1 and 1.0 are equal\): \[1, 1.0\]; give "
+        "each value once",
+    ):
         sweep.run(lambda speed: speed, {"speed": [1, 1.0]}, processes=0, progress=False)
     with pytest.raises(ValueError, match="repeats a value"):
         sweep.run(lambda speed: speed, {"speed": [np.float64(2.0), 2, -0.0, 0.0]}, processes=0, progress=False)
@@ -595,8 +667,11 @@ def test_grid_values_are_compared_as_numbers():
 def test_scenario_speeds_must_be_numbers():
     study = tg.Scenario("Mk3 coach", "seed000", None, speeds=[25.0])
     # probe sw_scenario_changes_string: scenario_changes(speed='25') returned 25.0 (float() of a string)
-    with pytest.raises(TypeError, match=r"sweep: speed must be a real number \[m s-1\]; got '25' \(str\); give "
-                                        "numbers, e.g. 25.0, not strings"):
+    with pytest.raises(
+        TypeError,
+        match=r"sweep: speed must be a real number \[m s-1\]; got '25' \(str\); give "
+        "numbers, e.g. 25.0, not strings",
+    ):
         sweep.scenario_changes(study, speed="25")
     with pytest.raises(ValueError, match="speed must be a finite number > 0"):
         sweep.scenario_changes(study, speed=-3.0)
@@ -604,11 +679,17 @@ def test_scenario_speeds_must_be_numbers():
     # probe sw_sc_string_speed_num ('20' computed as 20 m/s, coordinate the string '20') and sw_sc_string_speed
     # ('could not convert string to float: fast', the parameter not named): refused before any work, every value
     for values in (["20"], [20.0, "fast"]):
-        with pytest.raises(TypeError, match=r"sweep.run: grid\['speed'\] value '(20|fast)': speed must be a real "
-                                            "number"):
+        with pytest.raises(
+            TypeError,
+            match=r"sweep.run: grid\['speed'\] value '(20|fast)': speed must be a real "
+            "number",
+        ):
             sweep.run(study, {"speed": values}, quantity="moving_load", processes=0, progress=False)
-    with pytest.raises(TypeError, match=r"grid\['pad_stiffness'\] value '3.5e8': BallastedTrack.pad_stiffness must "
-                                        "be a real number"):
+    with pytest.raises(
+        TypeError,
+        match=r"grid\['pad_stiffness'\] value '3.5e8': BallastedTrack.pad_stiffness must "
+        "be a real number",
+    ):
         sweep.run(study, {"pad_stiffness": [1e8, "3.5e8"]}, quantity="moving_load", processes=0, progress=False)
 
 
@@ -619,8 +700,12 @@ def test_parse_values_quotes_and_brackets():
     # probe sw_parse_unbalanced: '[1, 2' was returned as the string '[1, 2'
     with pytest.raises(ValueError, match=r"unbalanced '\[' in '\[1, 2': close it with '\]', e.g. '\[1, 2\]'"):
         sweep.parse_values("[1, 2")
-    for text, message in [("'open, 2", "unbalanced quote"), ("1, 2]", "without its opening"),
-                          ("[1, 2]x", "starts like a Python literal but is not one"), ("1,,2", "empty value")]:
+    for text, message in [
+        ("'open, 2", "unbalanced quote"),
+        ("1, 2]", "without its opening"),
+        ("[1, 2]x", "starts like a Python literal but is not one"),
+        ("1,,2", "empty value"),
+    ]:
         with pytest.raises(ValueError, match=message):
             sweep.parse_values(text)
 
@@ -631,25 +716,43 @@ def test_sweep_coordinates_carry_units_and_long_names():
     from tgvkit import _labels
 
     study = tg.Scenario("Mk3 coach", "seed000", None, speeds=[25.0])
-    ds = sweep.run(study, {"pad_stiffness": [2e8, 3.5e8], "speed": [20.0], "vehicle": ["Mk3 coach"]},
-                   quantity="moving_load", x=[0.0], processes=0, progress=False)
+    ds = sweep.run(
+        study,
+        {"pad_stiffness": [2e8, 3.5e8], "speed": [20.0], "vehicle": ["Mk3 coach"]},
+        quantity="moving_load",
+        x=[0.0],
+        processes=0,
+        progress=False,
+    )
     assert ds["speed"].attrs == {"units": "m s-1", "long_name": "train or load speed"}
     assert ds["pad_stiffness"].attrs == {"units": "N m-2", "long_name": "rail pad stiffness per unit length"}
     assert _labels.field_label(tg.BallastedTrack, "pad_stiffness") == ("N m-2", "rail pad stiffness per unit length")
     assert ds["vehicle"].attrs == {"long_name": "swept parameter vehicle"}
-    grid = {"layer1_youngs_modulus": [3e7], "layer2_thickness": [2.0], "base_density": [1800.0],
-            "layer1_loss_factor": [0.05], "irregularity_track_class": [4], "irregularity_roughness": [1e-7],
-            "ballast_damping": [1e4], "speed": ["fast"], "fast": [True]}
+    grid = {
+        "layer1_youngs_modulus": [3e7],
+        "layer2_thickness": [2.0],
+        "base_density": [1800.0],
+        "layer1_loss_factor": [0.05],
+        "irregularity_track_class": [4],
+        "irregularity_roughness": [1e-7],
+        "ballast_damping": [1e4],
+        "speed": ["fast"],
+        "fast": [True],
+    }
     ds = sweep.run(lambda **p: 1.0, grid, processes=0, progress=False)
     assert ds["layer1_youngs_modulus"].attrs == {"units": "Pa", "long_name": "Young's modulus E of ground layer 1"}
     assert ds["layer2_thickness"].attrs == {"units": "m", "long_name": "layer thickness of ground layer 2"}
-    assert ds["base_density"].attrs == {"units": "kg m-3",
-                                        "long_name": "mass density of the half-space under the layers"}
+    assert ds["base_density"].attrs == {
+        "units": "kg m-3",
+        "long_name": "mass density of the half-space under the layers",
+    }
     assert ds["layer1_loss_factor"].attrs["units"] == "1"
     assert ds["irregularity_track_class"].attrs == {"units": "1", "long_name": "AAR track class (1 worst ... 6 best)"}
     assert ds["irregularity_roughness"].attrs["units"] == "m rad"
-    assert ds["ballast_damping"].attrs == {"units": "N s m-2", "long_name": "viscous damping of the ballast per unit "
-                                                                           "length"}
+    assert ds["ballast_damping"].attrs == {
+        "units": "N s m-2",
+        "long_name": "viscous damping of the ballast per unit length",
+    }
     assert "units" not in ds["speed"].attrs  # a string is no speed in m/s
     assert ds["fast"].attrs == {"long_name": "swept parameter fast"}
     # a citation in brackets is not a unit

@@ -24,8 +24,13 @@ LONG = os.environ.get("HYPOTHESIS_PROFILE", "ci") == "long"
 
 
 def budget(examples):
-    return settings(max_examples=100 * examples if LONG else examples, deadline=None, derandomize=not LONG,
-                    database=None, suppress_health_check=[HealthCheck.too_slow])
+    return settings(
+        max_examples=100 * examples if LONG else examples,
+        deadline=None,
+        derandomize=not LONG,
+        database=None,
+        suppress_health_check=[HealthCheck.too_slow],
+    )
 
 
 def case(a, b=1.0):

@@ -33,8 +33,13 @@ LONG = os.environ.get("HYPOTHESIS_PROFILE", "ci") == "long"
 def budget(examples):
     """Settings for one property: ``examples`` examples, derandomized (a hundred times as many, random, in the
     long profile); no deadline (the machine is shared)."""
-    return settings(max_examples=100 * examples if LONG else examples, deadline=None, derandomize=not LONG,
-                    database=None, suppress_health_check=[HealthCheck.too_slow])
+    return settings(
+        max_examples=100 * examples if LONG else examples,
+        deadline=None,
+        derandomize=not LONG,
+        database=None,
+        suppress_health_check=[HealthCheck.too_slow],
+    )
 
 
 @pytest.fixture(scope="module")
@@ -45,6 +50,7 @@ def quarter_car():
 
 # ------------------------------------------------------------------ strategies
 
+
 def scale(low=0.5, high=2.0):
     return st.floats(low, high)
 
@@ -53,25 +59,33 @@ def scale(low=0.5, high=2.0):
 def tracks(draw):
     """The track of [Kouroussis2012] Table 1 (with or without its Wolf foundation), every value scaled."""
     base = seed003_track(foundation=draw(st.booleans()))
-    changes = dict(pad_stiffness=base.pad_stiffness * draw(scale()), pad_damping=base.pad_damping * draw(scale()),
-                   sleeper_mass=base.sleeper_mass * draw(scale()),
-                   ballast_stiffness=base.ballast_stiffness * draw(scale()),
-                   ballast_damping=base.ballast_damping * draw(scale()),
-                   rail_bending_stiffness=base.rail_bending_stiffness * draw(scale()),
-                   rail_mass=base.rail_mass * draw(scale(0.8, 1.25)),
-                   sleeper_spacing=base.sleeper_spacing * draw(scale(0.7, 1.25)))
+    changes = dict(
+        pad_stiffness=base.pad_stiffness * draw(scale()),
+        pad_damping=base.pad_damping * draw(scale()),
+        sleeper_mass=base.sleeper_mass * draw(scale()),
+        ballast_stiffness=base.ballast_stiffness * draw(scale()),
+        ballast_damping=base.ballast_damping * draw(scale()),
+        rail_bending_stiffness=base.rail_bending_stiffness * draw(scale()),
+        rail_mass=base.rail_mass * draw(scale(0.8, 1.25)),
+        sleeper_spacing=base.sleeper_spacing * draw(scale(0.7, 1.25)),
+    )
     if not math.isinf(base.foundation_stiffness):
-        changes.update(foundation_stiffness=base.foundation_stiffness * draw(scale()),
-                       foundation_damping=base.foundation_damping * draw(scale()),
-                       ballast_mass=draw(st.sampled_from([0.0, 150.0])))
+        changes.update(
+            foundation_stiffness=base.foundation_stiffness * draw(scale()),
+            foundation_damping=base.foundation_damping * draw(scale()),
+            ballast_mass=draw(st.sampled_from([0.0, 150.0])),
+        )
     if draw(st.booleans()):
         changes.update(alternate_pad_stiffness=changes["pad_stiffness"] * draw(scale(0.25, 4.0)))
     return dataclasses.replace(base, **changes)
 
 
 def suspensions(stiffness):
-    return st.builds(tg.Suspension, st.floats(0.3 * stiffness, 3.0 * stiffness),
-                     damping=st.sampled_from([0.0, 0.01 * stiffness, 0.03 * stiffness]))
+    return st.builds(
+        tg.Suspension,
+        st.floats(0.3 * stiffness, 3.0 * stiffness),
+        damping=st.sampled_from([0.0, 0.01 * stiffness, 0.03 * stiffness]),
+    )
 
 
 @st.composite
@@ -84,12 +98,16 @@ def vehicles(draw):
     if kind in (1, 2, 3, "quarter"):
         fields.update(bogie_mass=draw(st.floats(500.0, 4000.0)))
     if kind in (1, 2, 3):
-        fields.update(body_pitch_inertia=body * draw(st.floats(5.0, 40.0)),
-                      bogie_pitch_inertia=fields["bogie_mass"] * draw(st.floats(0.5, 1.5)),
-                      bogie_half_spacing=draw(st.floats(3.0, 9.0)), wheelset_half_spacing=draw(st.floats(0.8, 1.5)))
+        fields.update(
+            body_pitch_inertia=body * draw(st.floats(5.0, 40.0)),
+            bogie_pitch_inertia=fields["bogie_mass"] * draw(st.floats(0.5, 1.5)),
+            bogie_half_spacing=draw(st.floats(3.0, 9.0)),
+            wheelset_half_spacing=draw(st.floats(0.8, 1.5)),
+        )
     if kind == 4:
-        fields.update(body_pitch_inertia=body * draw(st.floats(2.0, 10.0)),
-                      wheelset_half_spacing=draw(st.floats(2.0, 5.0)))
+        fields.update(
+            body_pitch_inertia=body * draw(st.floats(2.0, 10.0)), wheelset_half_spacing=draw(st.floats(2.0, 5.0))
+        )
     if kind in (1, 3, 4, 5, "quarter"):
         fields.update(primary=draw(suspensions(1e6)))
     if kind in (1, 2, "quarter"):
@@ -98,6 +116,7 @@ def vehicles(draw):
 
 
 # ------------------------------------------------------------------ properties
+
 
 @budget(8)
 @given(vehicle=vehicles(), track=tracks())
@@ -109,8 +128,9 @@ def test_static_equilibrium_carries_the_weight(vehicle, track):
     dt = default_time_step(vehicle, track)
     r = simulate(vehicle, track, 0.0, duration=2 * dt, time_step=dt)
     weight = vehicle.total_mass * GRAVITY
-    np.testing.assert_allclose(r.contact_force.values, np.broadcast_to(vehicle.wheelset_loads, r.contact_force.shape),
-                               rtol=1e-9)
+    np.testing.assert_allclose(
+        r.contact_force.values, np.broadcast_to(vehicle.wheelset_loads, r.contact_force.shape), rtol=1e-9
+    )
     np.testing.assert_allclose(r.sleeper_force.values.sum(axis=1), weight, rtol=1e-9)
     # the static state is the equilibrium: it stays put
     assert np.abs(r.velocity.values).max() < 1e-9

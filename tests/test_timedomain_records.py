@@ -19,8 +19,9 @@ G = tg.params.GRAVITY
 @pytest.fixture(scope="module")
 def tram_run():
     """The reference quarter car at 25 m/s over 6 m of smooth seed003 track, every 5th step kept."""
-    return tg.timedomain.simulate(tg.database.vehicle(TRAM), tg.timedomain.seed003_track(), 25.0, distance=6.0,
-                                  record_every=5)
+    return tg.timedomain.simulate(
+        tg.database.vehicle(TRAM), tg.timedomain.seed003_track(), 25.0, distance=6.0, record_every=5
+    )
 
 
 def test_fitted_time_step_fills_the_record_with_whole_recorded_steps():
@@ -46,7 +47,8 @@ def test_record_duration_rounds_up_to_whole_recorded_steps():
         assert distance / speed <= duration + 1e-12 and duration - distance / speed < every * dt
     # a run that takes a whole number of recorded steps keeps it: 100 recorded steps of 1.3 ms
     assert records.record_duration(100 * every * dt * 5.0, 5.0, dt, record_every=every) == pytest.approx(
-        100 * every * dt, rel=1e-12)
+        100 * every * dt, rel=1e-12
+    )
     with pytest.raises(ValueError, match="speed must be > 0"):
         records.record_duration(1.0, 0.0, dt)
 
@@ -71,11 +73,16 @@ def synthetic_run():
     acceleration = np.stack([body, np.zeros_like(t), np.zeros_like(t)], axis=1)
     rail = np.stack([1e-3 * np.sin(np.pi * t) ** 2, 2e-3 * np.sin(np.pi * t) ** 2], axis=1)
     force = np.stack([50e3 + 4e3 * np.sin(2 * np.pi * 20 * t), 51e3 + 1e3 * np.cos(2 * np.pi * 5 * t)], axis=1)
-    return xr.Dataset({"acceleration": (("time", "dof"), acceleration), "rail_displacement": (("time", "point"), rail),
-                       "contact_force": (("time", "wheelset"), force),
-                       "contact_loss": (("wheelset",), [0.01, 0.03])},
-                      coords={"time": t, "dof": ["body_bounce", "bogie_bounce", "wheelset1"], "wheelset": [1, 2]},
-                      attrs={"newton_failures": 2})
+    return xr.Dataset(
+        {
+            "acceleration": (("time", "dof"), acceleration),
+            "rail_displacement": (("time", "point"), rail),
+            "contact_force": (("time", "wheelset"), force),
+            "contact_loss": (("wheelset",), [0.01, 0.03]),
+        },
+        coords={"time": t, "dof": ["body_bounce", "bogie_bounce", "wheelset1"], "wheelset": [1, 2]},
+        attrs={"newton_failures": 2},
+    )
 
 
 def test_run_indicators_against_closed_forms():
@@ -104,8 +111,9 @@ def test_vertical_momentum_of_a_pinned_bogie_wagon_by_hand():
     velocity = rng.normal(size=(3, len(dofs)))
     run = xr.Dataset({"velocity": (("time", "dof"), velocity)}, coords={"time": [0.0, 0.1, 0.2], "dof": dofs})
     wheelsets = [i for i, d in enumerate(dofs) if d.startswith("wheelset")]
-    expected = ((wagon.body_mass + 2 * wagon.bogie_mass) * velocity[:, dofs.index("body_bounce")]
-                + wagon.wheelset_mass * velocity[:, wheelsets].sum(axis=1))
+    expected = (wagon.body_mass + 2 * wagon.bogie_mass) * velocity[
+        :, dofs.index("body_bounce")
+    ] + wagon.wheelset_mass * velocity[:, wheelsets].sum(axis=1)
     p = records.vertical_momentum(wagon, run)
     np.testing.assert_allclose(p.values, expected, rtol=1e-12)
     assert p.attrs["units"] == "N s"
@@ -143,7 +151,8 @@ def test_primary_suspension_of_the_wagon_with_its_damper():
     run = tg.timedomain.simulate(wagon, tg.timedomain.seed003_track(), 0.0, duration=0.02, record_every=10)
     ps = records.primary_suspension(wagon, run, wheelset=0)
     assert float(ps["spring_force"][0]) == pytest.approx(G * (wagon.total_mass / 4 - wagon.wheelset_mass), rel=1e-6)
-    np.testing.assert_allclose(ps["damper_force"],
-                               -tg.variants.damper_force(wagon.primary, ps["elongation_rate"].values))
+    np.testing.assert_allclose(
+        ps["damper_force"], -tg.variants.damper_force(wagon.primary, ps["elongation_rate"].values)
+    )
     with pytest.raises(ValueError, match="wheelset must be below"):
         records.primary_suspension(wagon, run, wheelset=4)

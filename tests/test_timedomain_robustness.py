@@ -26,13 +26,17 @@ def quarter():
 
 # -- default_time_step ------------------------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("case, kwargs, fragment", [
-    # min(dt, nan) kept dt: the profile's spacing was silently ignored
-    ("td_default_step_nan", dict(speed=10.0, dx=math.nan), "default_time_step.dx must be a finite number; got nan"),
-    # the step for speed 0 came back, where simulate refuses the speed
-    ("td_default_step_neg_speed", dict(speed=-10.0), "default_time_step.speed must be >= 0; got -10.0"),
-    ("td_default_step_zero_dx", dict(speed=10.0, dx=0.0), "default_time_step.dx must be > 0; got 0.0"),
-])
+
+@pytest.mark.parametrize(
+    "case, kwargs, fragment",
+    [
+        # min(dt, nan) kept dt: the profile's spacing was silently ignored
+        ("td_default_step_nan", dict(speed=10.0, dx=math.nan), "default_time_step.dx must be a finite number; got nan"),
+        # the step for speed 0 came back, where simulate refuses the speed
+        ("td_default_step_neg_speed", dict(speed=-10.0), "default_time_step.speed must be >= 0; got -10.0"),
+        ("td_default_step_zero_dx", dict(speed=10.0, dx=0.0), "default_time_step.dx must be > 0; got 0.0"),
+    ],
+)
 def test_td_default_step_bad_input(quarter, case, kwargs, fragment):
     with pytest.raises(ValueError, match=fragment.replace(".", r"\.")):
         default_time_step(quarter, seed003_track(), **kwargs)
@@ -47,14 +51,21 @@ def test_td_default_step_checks_its_objects(quarter):
 
 # -- the number of steps ----------------------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("case, kwargs, fragment", [
-    # duration / 5e-324 is inf: math.ceil raised a bare OverflowError
-    ("td_dt_denormal", dict(duration=0.01, time_step=5e-324), r"takes inf steps, more than max_steps=1e\+08"),
-    ("td_dt_tiny", dict(duration=0.01, time_step=1e-12), r"takes 1e\+10 steps, more than max_steps=1e\+08"),
-    # the limit is a keyword: a run the user means is one argument away
-    ("td_duration_long_compute", dict(duration=300.0, record_every=100000, max_steps=10**6),
-     r"takes 7.67e\+06 steps, more than max_steps=1e\+06 .* raise max_steps"),
-])
+
+@pytest.mark.parametrize(
+    "case, kwargs, fragment",
+    [
+        # duration / 5e-324 is inf: math.ceil raised a bare OverflowError
+        ("td_dt_denormal", dict(duration=0.01, time_step=5e-324), r"takes inf steps, more than max_steps=1e\+08"),
+        ("td_dt_tiny", dict(duration=0.01, time_step=1e-12), r"takes 1e\+10 steps, more than max_steps=1e\+08"),
+        # the limit is a keyword: a run the user means is one argument away
+        (
+            "td_duration_long_compute",
+            dict(duration=300.0, record_every=100000, max_steps=10**6),
+            r"takes 7.67e\+06 steps, more than max_steps=1e\+06 .* raise max_steps",
+        ),
+    ],
+)
 def test_td_too_many_steps_are_refused(quarter, case, kwargs, fragment):
     with pytest.raises(ValueError, match=fragment):
         tg.timedomain.simulate(quarter, seed003_track(), 0.0, **kwargs)
@@ -83,14 +94,18 @@ def test_td_record_every_gt_steps(quarter):
 
 # -- the step on a smooth rail ----------------------------------------------------------------------------------------
 
+
 def test_td_dt_coarse_smooth(quarter):
     # 0.01 s at 100 km/h on a smooth rail: 2.6 steps per bay gave a contact-force range 13 times the converged one
     # without a word. The step must resolve what the passing sleepers excite, the track's modes (T2 = 341 Hz here)
     track = seed003_track()
     t2 = float(tg.timedomain.track_modes(track).frequency.sel(mode="T2"))
-    with pytest.warns(tg.ground.GridWarning, match=r"time_step 0.00969 s is too coarse for the track even on a "
-                      r"smooth rail: .* up to 341 Hz .* time_step <= 0.000293 s resolves it .* the default, "
-                      r"3.91e-05 s \(default_time_step\)"):
+    with pytest.warns(
+        tg.ground.GridWarning,
+        match=r"time_step 0.00969 s is too coarse for the track even on a "
+        r"smooth rail: .* up to 341 Hz .* time_step <= 0.000293 s resolves it .* the default, "
+        r"3.91e-05 s \(default_time_step\)",
+    ):
         coarse = tg.timedomain.simulate(quarter, track, TRAM, distance=7.0, time_step=0.01)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
@@ -118,6 +133,7 @@ def test_td_dt_coarse_smooth(quarter):
 
 # -- the vehicle's static state ---------------------------------------------------------------------------------------
 
+
 def test_td_damper_only_primary():
     # a dashpot-only primary carries no static load: 'did not converge' after 100 'Matrix is exactly singular'
     # warnings, nothing saying why
@@ -125,8 +141,11 @@ def test_td_damper_only_primary():
     vehicle = tg.Vehicle(5, body_mass=body, wheelset_mass=500.0, primary=tg.Suspension(0.0, damping=c))
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # no SciPy warnings on the way
-        with pytest.raises(ValueError, match=r"no static equilibrium under gravity: its primary suspension has no "
-                           r"spring \(stiffness 0, damping 10000 N s m-1\).* start='unloaded'"):
+        with pytest.raises(
+            ValueError,
+            match=r"no static equilibrium under gravity: its primary suspension has no "
+            r"spring \(stiffness 0, damping 10000 N s m-1\).* start='unloaded'",
+        ):
             tg.timedomain.simulate(vehicle, seed003_track(), 10.0, duration=0.01)
     # start='unloaded' works, and is right: the body sinks through the dashpot towards m g / c, as
     # v(t) = (m g / c)(1 - exp(-c t / m)) on a wheel that hardly moves (the Hertz spring and the track hold it:
@@ -144,14 +163,20 @@ def test_td_damper_only_secondary(make_vehicle):
 
 # -- the track's static state -----------------------------------------------------------------------------------------
 
+
 def finely_supported(track, parts):
     """The track with ``parts`` times as many supports, each ``1 / parts`` as stiff, damped and heavy (as in
     tests/test_timedomain_simulate.py): the same support per metre, nearly continuous."""
     f = 1.0 / parts
-    return dataclasses.replace(track, sleeper_spacing=track.sleeper_spacing * f, pad_stiffness=track.pad_stiffness * f,
-                               pad_damping=track.pad_damping * f, sleeper_mass=track.sleeper_mass * f,
-                               ballast_stiffness=track.ballast_stiffness * f,
-                               ballast_damping=track.ballast_damping * f)
+    return dataclasses.replace(
+        track,
+        sleeper_spacing=track.sleeper_spacing * f,
+        pad_stiffness=track.pad_stiffness * f,
+        pad_damping=track.pad_damping * f,
+        sleeper_mass=track.sleeper_mass * f,
+        ballast_stiffness=track.ballast_stiffness * f,
+        ballast_damping=track.ballast_damping * f,
+    )
 
 
 def winkler_deflection(track, load):
@@ -161,13 +186,16 @@ def winkler_deflection(track, load):
     return load * (k / (4.0 * track.rail_bending_stiffness)) ** 0.25 / (2.0 * k)
 
 
-@pytest.mark.parametrize("case, track", [
-    # 72 supports per bay, each 1/72 as stiff (2.5 mm elements): Newton stalled at the round-off of the track's
-    # rows, 1e-3 N against a tolerance of 4e-6 N, and ran out of iterations
-    ("td_dtrack_fine_supports", finely_supported(seed003_track(foundation=False), 72)),
-    # sleepers 1 cm apart with full-size pads: a support 72 times as stiff per metre, the same stall
-    ("td_dtrack_close_spacing", dataclasses.replace(seed003_track(foundation=False), sleeper_spacing=0.01)),
-])
+@pytest.mark.parametrize(
+    "case, track",
+    [
+        # 72 supports per bay, each 1/72 as stiff (2.5 mm elements): Newton stalled at the round-off of the track's
+        # rows, 1e-3 N against a tolerance of 4e-6 N, and ran out of iterations
+        ("td_dtrack_fine_supports", finely_supported(seed003_track(foundation=False), 72)),
+        # sleepers 1 cm apart with full-size pads: a support 72 times as stiff per metre, the same stall
+        ("td_dtrack_close_spacing", dataclasses.replace(seed003_track(foundation=False), sleeper_spacing=0.01)),
+    ],
+)
 def test_td_dtrack_fine_static(quarter, case, track):
     # nearly continuous (beta L = 0.01-0.1): the static deflection under the wheel is the Winkler beam's; the
     # discrete supports change it by about 0.01 (beta L)^4 (4e-3 at 0.72 m, 9e-7 at 9 cm, measured), and the
@@ -189,17 +217,23 @@ def test_td_dtrack_close_spacing_moving(quarter):
     assert np.abs(r.contact_force.values / (quarter.total_mass * GRAVITY) - 1).max() < 1e-3
 
 
-@pytest.mark.parametrize("case, change, name", [
-    # a floating rail: the deflection bowl (l = 59 m) runs past the modelled rail's ends, 33 m away; the result
-    # would depend on where they are. Newton also stalled at round-off there ('did not converge')
-    ("td_dtrack_soft_pad", dict(pad_stiffness=1.0), "pad_stiffness"),
-    ("td_dtrack_soft_foundation", dict(foundation_stiffness=1.0), "foundation_stiffness"),
-])
+@pytest.mark.parametrize(
+    "case, change, name",
+    [
+        # a floating rail: the deflection bowl (l = 59 m) runs past the modelled rail's ends, 33 m away; the result
+        # would depend on where they are. Newton also stalled at round-off there ('did not converge')
+        ("td_dtrack_soft_pad", dict(pad_stiffness=1.0), "pad_stiffness"),
+        ("td_dtrack_soft_foundation", dict(foundation_stiffness=1.0), "foundation_stiffness"),
+    ],
+)
 def test_td_dtrack_soft_support_is_refused(quarter, case, change, name):
     track = dataclasses.replace(seed003_track(), **change)
-    with pytest.raises(ValueError, match=rf"supports are too soft for the modelled rail: .* l = \(4 EI L / k_s\)"
-                       rf"\^\(1/4\) = 58.9 m .*{name}=1 N m-1 the softest .* the rail ends 33.1 m beyond the wheelsets"
-                       rf" .* Raise {name}, or give margin >= 286 m"):
+    with pytest.raises(
+        ValueError,
+        match=rf"supports are too soft for the modelled rail: .* l = \(4 EI L / k_s\)"
+        rf"\^\(1/4\) = 58.9 m .*{name}=1 N m-1 the softest .* the rail ends 33.1 m beyond the wheelsets"
+        rf" .* Raise {name}, or give margin >= 286 m",
+    ):
         tg.timedomain.simulate(quarter, track, 0.0, duration=0.01)
 
 

@@ -12,12 +12,11 @@ import math
 
 import numpy as np
 import pytest
+from conftest import ALL_TYPES
 
 import tgvkit as tg
 from tgvkit.params import GRAVITY
 from tgvkit.timedomain import DiscreteTrack, default_time_step, seed003_track, simulate
-
-from conftest import ALL_TYPES
 
 TRAM = 100.0 / 3.6  # seed 003's reference speed [m/s]
 
@@ -39,21 +38,34 @@ def finely_supported(track: DiscreteTrack, parts: int) -> DiscreteTrack:
     """The same track with ``parts`` times as many supports, each ``1 / parts`` as stiff, damped and heavy:
     the same support per unit length, nearly continuous."""
     f = 1.0 / parts
-    return dataclasses.replace(track, sleeper_spacing=track.sleeper_spacing * f, pad_stiffness=track.pad_stiffness * f,
-                               pad_damping=track.pad_damping * f, sleeper_mass=track.sleeper_mass * f,
-                               ballast_stiffness=track.ballast_stiffness * f,
-                               ballast_damping=track.ballast_damping * f)
+    return dataclasses.replace(
+        track,
+        sleeper_spacing=track.sleeper_spacing * f,
+        pad_stiffness=track.pad_stiffness * f,
+        pad_damping=track.pad_damping * f,
+        sleeper_mass=track.sleeper_mass * f,
+        ballast_stiffness=track.ballast_stiffness * f,
+        ballast_damping=track.ballast_damping * f,
+    )
 
 
 def continuous(track: DiscreteTrack) -> tg.BallastedTrack:
     """The continuous track (both rails, per unit length) of a discrete one on a rigid foundation."""
     per_length = 2.0 / track.sleeper_spacing
-    return tg.BallastedTrack(rail_mass=2 * track.rail_mass, rail_bending_stiffness=2 * track.rail_bending_stiffness,
-                             rail_loss_factor=0.0, pad_stiffness=track.pad_stiffness * per_length, pad_loss_factor=0.0,
-                             sleeper_mass=track.sleeper_mass * per_length, ballast_mass=0.0,
-                             ballast_stiffness=track.ballast_stiffness * per_length, ballast_loss_factor=0.0,
-                             half_width=1.35, pad_damping=track.pad_damping * per_length,
-                             ballast_damping=track.ballast_damping * per_length)
+    return tg.BallastedTrack(
+        rail_mass=2 * track.rail_mass,
+        rail_bending_stiffness=2 * track.rail_bending_stiffness,
+        rail_loss_factor=0.0,
+        pad_stiffness=track.pad_stiffness * per_length,
+        pad_loss_factor=0.0,
+        sleeper_mass=track.sleeper_mass * per_length,
+        ballast_mass=0.0,
+        ballast_stiffness=track.ballast_stiffness * per_length,
+        ballast_loss_factor=0.0,
+        half_width=1.35,
+        pad_damping=track.pad_damping * per_length,
+        ballast_damping=track.ballast_damping * per_length,
+    )
 
 
 def harmonic(time, force, frequency, after):
@@ -66,6 +78,7 @@ def harmonic(time, force, frequency, after):
 
 
 # -- statics ----------------------------------------------------------------------------------------------------------
+
 
 def test_at_rest_settles_to_static_equilibrium(quarter):
     # dropped onto the unloaded track with gravity switched on at t = 0, the damped quarter car (body bounce
@@ -88,8 +101,9 @@ def test_at_rest_settles_to_static_equilibrium(quarter):
 def test_every_vehicle_type_starts_in_equilibrium(make_vehicle, vehicle_type):
     vehicle = make_vehicle(vehicle_type)
     r = simulate(vehicle, seed003_track(), 0.0, duration=0.02)
-    np.testing.assert_allclose(r.contact_force.values, np.broadcast_to(vehicle.wheelset_loads, r.contact_force.shape),
-                               rtol=1e-9)
+    np.testing.assert_allclose(
+        r.contact_force.values, np.broadcast_to(vehicle.wheelset_loads, r.contact_force.shape), rtol=1e-9
+    )
     assert np.abs(r.velocity.values).max() < 1e-9
     assert r.attrs["newton_failures"] == 0
 
@@ -103,8 +117,9 @@ def test_database_coach_runs_without_extra_input(mk3):
     # 6e-9 of the weight found)
     r = simulate(mk3, seed003_track(), 160 / 3.6, distance=2.0)
     assert r.contact_force.shape[1] == 4
-    np.testing.assert_allclose(r.contact_force.values, np.broadcast_to(mk3.wheelset_loads, r.contact_force.shape),
-                               rtol=3e-2)
+    np.testing.assert_allclose(
+        r.contact_force.values, np.broadcast_to(mk3.wheelset_loads, r.contact_force.shape), rtol=3e-2
+    )
     shift = np.array([0.0 if "pitch" in name else 1.0 for name in mk3.degrees_of_freedom])
     inertia = r.acceleration.values @ (tg.vehicle.mass_matrix(mk3).values @ shift)
     weight = mk3.total_mass * GRAVITY
@@ -123,9 +138,19 @@ def beam_on_discrete_springs(track: DiscreteTrack, load_position, load, sleepers
     n = xs.size
     k = np.zeros((2 * n, 2 * n))
     for e, h in enumerate(np.diff(xs)):
-        block = ei / h**3 * np.array([[12.0, 6 * h, -12.0, 6 * h], [6 * h, 4 * h * h, -6 * h, 2 * h * h],
-                                      [-12.0, -6 * h, 12.0, -6 * h], [6 * h, 2 * h * h, -6 * h, 4 * h * h]])
-        k[2 * e: 2 * e + 4, 2 * e: 2 * e + 4] += block
+        block = (
+            ei
+            / h**3
+            * np.array(
+                [
+                    [12.0, 6 * h, -12.0, 6 * h],
+                    [6 * h, 4 * h * h, -6 * h, 2 * h * h],
+                    [-12.0, -6 * h, 12.0, -6 * h],
+                    [6 * h, 2 * h * h, -6 * h, 4 * h * h],
+                ]
+            )
+        )
+        k[2 * e : 2 * e + 4, 2 * e : 2 * e + 4] += block
     at = 2 * np.searchsorted(xs, np.asarray(sleepers) * spacing)
     k[at, at] += k_s
     f = np.zeros(2 * n)
@@ -180,8 +205,7 @@ def test_a_pass_at_speed_loads_the_sleepers_with_the_contact_force_s_impulse(qua
     displacement, is 0 over such a pass, so the integral does not see the dashpots; the end, at rest again
     (2e-4 of the weight measured, 1e-3 allowed), does: without the foundation's dashpots 1.7e-3."""
     track = seed003_track()
-    profile = tg.irregularity.sinusoid(amplitude=5e-4, wavelength=2.0, start=1.0, waves=3, dx=0.01,
-                                       profile_length=10.0)
+    profile = tg.irregularity.sinusoid(amplitude=5e-4, wavelength=2.0, start=1.0, waves=3, dx=0.01, profile_length=10.0)
     r = simulate(quarter, track, TRAM, irregularity=profile)
     weight = quarter.total_mass * GRAVITY
     t = r.time.values
@@ -205,8 +229,9 @@ def test_sleeper_forces_at_speed_carry_the_contact_force_of_a_slow_undulation(qu
     track = seed003_track()
     wavelength, waves = 10.0, 5
     end = 1.0 + waves * wavelength
-    profile = tg.irregularity.sinusoid(amplitude=1e-3, wavelength=wavelength, start=1.0, waves=waves, dx=0.02,
-                                       profile_length=end + 0.02)  # (the last sample at the end)
+    profile = tg.irregularity.sinusoid(
+        amplitude=1e-3, wavelength=wavelength, start=1.0, waves=waves, dx=0.02, profile_length=end + 0.02
+    )  # (the last sample at the end)
     r = simulate(quarter, track, TRAM, irregularity=profile)
     t = r.time.values
     assert t[-1] == pytest.approx(end / TRAM, rel=1e-3)  # the run ends with the undulation
@@ -219,6 +244,7 @@ def test_sleeper_forces_at_speed_carry_the_contact_force_of_a_slow_undulation(qu
 
 
 # -- against the frequency-domain model -------------------------------------------------------------------------------
+
 
 def test_smooth_continuous_rail_keeps_the_static_load(quarter):
     # supports every 9 cm: what remains is the start from rest at 20 m/s and the 222 Hz support passing,
@@ -239,8 +265,9 @@ def test_linearised_run_matches_wheel_rail_forces(quarter, wavelength):
     base = seed003_track(foundation=False)
     track = finely_supported(base, 8)
     speed, amplitude = 20.0, 1e-5
-    profile = tg.irregularity.sinusoid(amplitude=amplitude, wavelength=wavelength, dx=wavelength / 40,
-                                       profile_length=12.0)
+    profile = tg.irregularity.sinusoid(
+        amplitude=amplitude, wavelength=wavelength, dx=wavelength / 40, profile_length=12.0
+    )
     r = simulate(quarter, track, speed, irregularity=profile, distance=10.0, contact="linear", elements_per_bay=2)
     f = speed / wavelength
     td = harmonic(r.time.values, r.contact_force.values[:, 0], f, after=0.25)
@@ -256,10 +283,21 @@ def test_linearised_contact_is_linear_in_the_irregularity(quarter):
     track = seed003_track(foundation=False)
 
     def force(amplitude, contact):
-        profile = None if amplitude == 0 else tg.irregularity.sinusoid(amplitude=amplitude, wavelength=0.5,
-                                                                      dx=0.0125, profile_length=3.0)
-        r = simulate(quarter, track, 20.0, irregularity=profile, distance=2.0, contact=contact, elements_per_bay=2,
-                     time_step=2e-5)
+        profile = (
+            None
+            if amplitude == 0
+            else tg.irregularity.sinusoid(amplitude=amplitude, wavelength=0.5, dx=0.0125, profile_length=3.0)
+        )
+        r = simulate(
+            quarter,
+            track,
+            20.0,
+            irregularity=profile,
+            distance=2.0,
+            contact=contact,
+            elements_per_bay=2,
+            time_step=2e-5,
+        )
         return r.contact_force.values[:, 0]
 
     for contact, linear in (("linear", True), ("hertz", False)):
@@ -271,16 +309,19 @@ def test_linearised_contact_is_linear_in_the_irregularity(quarter):
 
 # -- the integration scheme -------------------------------------------------------------------------------------------
 
+
 def undamped(quarter):
-    vehicle = dataclasses.replace(quarter, primary=tg.Suspension(quarter.primary.stiffness),
-                                  secondary=tg.Suspension(quarter.secondary.stiffness))
+    vehicle = dataclasses.replace(
+        quarter, primary=tg.Suspension(quarter.primary.stiffness), secondary=tg.Suspension(quarter.secondary.stiffness)
+    )
     track = dataclasses.replace(seed003_track(foundation=False), pad_damping=0.0, ballast_damping=0.0)
     return vehicle, track
 
 
 def balance(r):
-    return (r.energy_kinetic + r.energy_potential + r.energy_dissipated - r.drive_work
-            - r.attrs["initial_energy"]).values
+    return (
+        r.energy_kinetic + r.energy_potential + r.energy_dissipated - r.drive_work - r.attrs["initial_energy"]
+    ).values
 
 
 def test_energy_balance_at_rest(quarter):
@@ -383,29 +424,43 @@ def test_contact_loss_is_the_free_flight_off_a_step_down(quarter):
         return y[2] - d - under
 
     landed.terminal, landed.direction = True, 1
-    sol = scipy.integrate.solve_ivp(flight, (0.0, 0.05), np.concatenate([r.displacement.values[i],
-                                                                          r.velocity.values[i]]),
-                                    events=landed, rtol=1e-10, atol=1e-13, max_step=1e-4)
+    sol = scipy.integrate.solve_ivp(
+        flight,
+        (0.0, 0.05),
+        np.concatenate([r.displacement.values[i], r.velocity.values[i]]),
+        events=landed,
+        rtol=1e-10,
+        atol=1e-13,
+        max_step=1e-4,
+    )
     expected = t[i] + sol.t_events[0][0] - x0 / speed
     assert float(r.contact_loss.values[0]) == pytest.approx(expected, abs=3e-5)
 
 
 # -- the track's ends and the moving window ---------------------------------------------------------------------------
 
+
 @pytest.fixture(scope="module")
 def class2(quarter):
     """The quarter car at 100 km/h over 20 m of an AAR class 2 profile (seed 003's reference case)."""
     profile = tg.irregularity.profile("aar", 40.0, 0.01, seed=3, track_class=2)
-    return profile, simulate(quarter, seed003_track(), TRAM, irregularity=profile, distance=20.0,
-                             record_points=[10.0, 10.36])
+    return profile, simulate(
+        quarter, seed003_track(), TRAM, irregularity=profile, distance=20.0, record_points=[10.0, 10.36]
+    )
 
 
 def test_the_rail_beyond_the_margin_hardly_matters(quarter, class2):
     # the rail beyond the default margin (24 m of free rail, then the absorbing zone) reaches the wheel through
     # the track's pass band: twice the margin moves the contact force by 1.3e-3 of its range (measured)
     profile, ref = class2
-    long = simulate(quarter, seed003_track(), TRAM, irregularity=profile, distance=20.0,
-                    margin=2 * tg.timedomain.simulation.MARGIN_LENGTH)
+    long = simulate(
+        quarter,
+        seed003_track(),
+        TRAM,
+        irregularity=profile,
+        distance=20.0,
+        margin=2 * tg.timedomain.simulation.MARGIN_LENGTH,
+    )
     force = ref.contact_force.values
     assert np.abs(long.contact_force.values - force).max() < 3e-3 * np.ptp(force)
 
@@ -414,8 +469,15 @@ def test_moving_window_equals_whole_rail(quarter, class2):
     # the window drops the rail more than a margin behind the vehicle, which the whole rail keeps ringing:
     # 1e-3 of the range apart (measured); rail and sleepers agree likewise while the vehicle is near them
     profile, a = class2
-    b = simulate(quarter, seed003_track(), TRAM, irregularity=profile, distance=20.0, record_points=[10.0, 10.36],
-                 moving_window=False)
+    b = simulate(
+        quarter,
+        seed003_track(),
+        TRAM,
+        irregularity=profile,
+        distance=20.0,
+        record_points=[10.0, 10.36],
+        moving_window=False,
+    )
     force = b.contact_force.values
     assert np.abs(a.contact_force.values - force).max() < 3e-3 * np.ptp(force)
     near = np.abs(a.wheelset_position.values[:, 0] - 10.0) < 5.0
@@ -452,10 +514,12 @@ def test_staggered_pads(quarter):
 
 # -- suspensions ------------------------------------------------------------------------------------------------------
 
+
 def test_linear_damper_curve_equals_dashpot(quarter):
     c = quarter.primary.damping
-    curved = dataclasses.replace(quarter, primary=tg.Suspension(quarter.primary.stiffness,
-                                                                damper_curve=([0.0, 1.0], [0.0, c])))
+    curved = dataclasses.replace(
+        quarter, primary=tg.Suspension(quarter.primary.stiffness, damper_curve=([0.0, 1.0], [0.0, c]))
+    )
     profile = tg.irregularity.profile("aar", 20.0, 0.01, seed=1, track_class=2)
     a = simulate(quarter, seed003_track(), TRAM, irregularity=profile, distance=5.0)
     b = simulate(curved, seed003_track(), TRAM, irregularity=profile, distance=5.0)
@@ -464,8 +528,9 @@ def test_linear_damper_curve_equals_dashpot(quarter):
 
 def test_stiff_series_spring_equals_dashpot(quarter):
     c = quarter.secondary.damping
-    maxwell = dataclasses.replace(quarter, secondary=tg.Suspension(quarter.secondary.stiffness, damping=c,
-                                                                   series_stiffness=1e14))
+    maxwell = dataclasses.replace(
+        quarter, secondary=tg.Suspension(quarter.secondary.stiffness, damping=c, series_stiffness=1e14)
+    )
     profile = tg.irregularity.profile("aar", 20.0, 0.01, seed=1, track_class=2)
     a = simulate(quarter, seed003_track(), TRAM, irregularity=profile, distance=5.0)
     b = simulate(maxwell, seed003_track(), TRAM, irregularity=profile, distance=5.0)
@@ -475,8 +540,12 @@ def test_stiff_series_spring_equals_dashpot(quarter):
 def saturating(quarter):
     """The quarter car with a secondary damper that gives its linear 30 kN s/m up to 1 kN and little more."""
     c = quarter.secondary.damping
-    return dataclasses.replace(quarter, secondary=tg.Suspension(
-        quarter.secondary.stiffness, damper_curve=([0.0, 1e3 / c, 10.0], [0.0, 1e3, 1e3 + 1.0])))
+    return dataclasses.replace(
+        quarter,
+        secondary=tg.Suspension(
+            quarter.secondary.stiffness, damper_curve=([0.0, 1e3 / c, 10.0], [0.0, 1e3, 1e3 + 1.0])
+        ),
+    )
 
 
 def test_saturating_damper_settles_more_slowly(quarter):
@@ -503,17 +572,21 @@ def test_energy_balance_with_a_nonlinear_damper(quarter):
 
 # -- bad input --------------------------------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("kwargs, error, fragment", [
-    (dict(speed=-1.0), ValueError, "speed"),
-    (dict(contact="rigid"), ValueError, "contact must be"),
-    (dict(start="moving"), ValueError, "start must be"),
-    (dict(distance=5.0, duration=1.0), TypeError, "not both"),
-    (dict(speed=0.0, distance=5.0), ValueError, "distance needs speed > 0"),
-    (dict(time_step=0.0), ValueError, "time_step"),
-    (dict(elements_per_bay=3), ValueError, "elements_per_bay must be even"),
-    (dict(record_points=[1e4]), ValueError, "record_points must lie"),
-    (dict(irregularity=np.zeros(10)), TypeError, "irregularity must be a profile"),
-])
+
+@pytest.mark.parametrize(
+    "kwargs, error, fragment",
+    [
+        (dict(speed=-1.0), ValueError, "speed"),
+        (dict(contact="rigid"), ValueError, "contact must be"),
+        (dict(start="moving"), ValueError, "start must be"),
+        (dict(distance=5.0, duration=1.0), TypeError, "not both"),
+        (dict(speed=0.0, distance=5.0), ValueError, "distance needs speed > 0"),
+        (dict(time_step=0.0), ValueError, "time_step"),
+        (dict(elements_per_bay=3), ValueError, "elements_per_bay must be even"),
+        (dict(record_points=[1e4]), ValueError, "record_points must lie"),
+        (dict(irregularity=np.zeros(10)), TypeError, "irregularity must be a profile"),
+    ],
+)
 def test_bad_input_is_named(quarter, kwargs, error, fragment):
     args = dict(speed=TRAM, duration=0.01)
     args.update(kwargs)
@@ -563,6 +636,7 @@ def test_seed002_wagon():
 
 # -- the steps of simulate --------------------------------------------------------------------------------------------
 
+
 @pytest.mark.parametrize("foundation", [True, False])
 @pytest.mark.parametrize("vehicle_type", ALL_TYPES)
 def test_static_start_balances_the_weight(make_vehicle, vehicle_type, foundation):
@@ -578,8 +652,9 @@ def test_static_start_balances_the_weight(make_vehicle, vehicle_type, foundation
     tr, _, _, shift = sim._rail("test", track, float(offsets.max()), 0.0, sim.MARGIN_LENGTH, 4, False)
     assert shift == (0, 0.0, 0, 0.0)
     k_hz = tg.contact.hertz_constant(vehicle.wheel_radius)
-    u, q, p, _, _ = sim._start_state(tr, kv, gv, trow, offsets, np.zeros(offsets.size), k_hz,
-                                     vehicle.wheelset_loads / 2.0, "static", 0)
+    u, q, p, _, _ = sim._start_state(
+        tr, kv, gv, trow, offsets, np.zeros(offsets.size), k_hz, vehicle.wheelset_loads / 2.0, "static", 0
+    )
     weight = vehicle.total_mass * GRAVITY
     assert 2.0 * p.sum() == pytest.approx(weight, rel=1e-9)  # both rails
     assert (tr.sup_k * u[tr.force_dof]).sum() == pytest.approx(p.sum(), rel=1e-9)  # one rail

@@ -29,6 +29,7 @@ def winkler_static(track):
 
 # -- (a) analytical limits and closed forms ---------------------------------------------------------------------------
 
+
 @pytest.mark.parametrize("position", ["sleeper", "midspan"])
 def test_static_limit_is_winkler(position):
     # beta L = 0.85 for the reference track: discrete support changes the static deflection by < 1 %
@@ -39,10 +40,12 @@ def test_static_limit_is_winkler(position):
     assert abs(alpha[1] - alpha[0]) < 2e-3 * abs(alpha[0])
     assert alpha[0].imag == 0.0 and alpha[0].real > 0.0
     assert alpha[1].real == pytest.approx(winkler_static(track), rel=0.02)
-    fine = dataclasses.replace(track, sleeper_spacing=0.1, pad_stiffness=90e6 / 7.2, ballast_stiffness=32e6 / 7.2,
-                               sleeper_mass=90.84 / 7.2)
-    assert track_receptance(fine, 0.1, position=position).values[0].real == pytest.approx(winkler_static(fine),
-                                                                                       rel=1e-3)
+    fine = dataclasses.replace(
+        track, sleeper_spacing=0.1, pad_stiffness=90e6 / 7.2, ballast_stiffness=32e6 / 7.2, sleeper_mass=90.84 / 7.2
+    )
+    assert track_receptance(fine, 0.1, position=position).values[0].real == pytest.approx(
+        winkler_static(fine), rel=1e-3
+    )
 
 
 def test_static_limit_with_foundation_and_ballast_mass():
@@ -98,6 +101,7 @@ def test_staggered_pads_between_nominal_and_soft():
 
 # -- (b) published values ---------------------------------------------------------------------------------------------
 
+
 def test_wolf_foundation_against_seed004():
     # seed 004 eqs. (9)-(10) print 123 MN/m and 177 kN s/m for the Haren site. Seed 004's layers
     # (Table 3) cannot give both with any plate size (the ratio d_f / k_f fixes sqrt(a b) / c_S and then
@@ -140,16 +144,25 @@ def test_reference_modes_against_seed003():
     # the docstring's other claim: the printed 90.84 kg sleeper on a rigid base is 10-12 % low
     # (79.3 and 299.5 Hz, against the hand-computed eigenvalues of the chain on a rigid base, hand_modes below)
     rigid = dataclasses.replace(seed003_track(foundation=False), sleeper_mass=90.84)
-    hand, _ = hand_modes(rigid.rail_mass * rigid.sleeper_spacing, rigid.sleeper_mass,
-                         [rigid.pad_stiffness, rigid.pad_damping], ([rigid.ballast_stiffness, rigid.ballast_damping],
-                                                                    [1.0]))
+    hand, _ = hand_modes(
+        rigid.rail_mass * rigid.sleeper_spacing,
+        rigid.sleeper_mass,
+        [rigid.pad_stiffness, rigid.pad_damping],
+        ([rigid.ballast_stiffness, rigid.ballast_damping], [1.0]),
+    )
     np.testing.assert_allclose(track_modes(rigid).frequency.values[:2], hand, rtol=1e-6)
     assert hand[0] < 0.91 * 88.0 and hand[1] < 0.91 * 341.0  # 10-12 % low
 
 
-@pytest.mark.parametrize("kp, dp, t1, z1, t2, z2", [(6e6, 5e3, 57, 0.18, 135, 0.59), (60e6, 52e3, 86, 0.40, 285, 0.85),
-                                                   (180e6, 28e3, 89, 0.42, 479, 0.30),
-                                                   (1e9, 63e3, 89, 0.44, 1124, 0.25)])
+@pytest.mark.parametrize(
+    "kp, dp, t1, z1, t2, z2",
+    [
+        (6e6, 5e3, 57, 0.18, 135, 0.59),
+        (60e6, 52e3, 86, 0.40, 285, 0.85),
+        (180e6, 28e3, 89, 0.42, 479, 0.30),
+        (1e9, 63e3, 89, 0.44, 1124, 0.25),
+    ],
+)
 def test_table5_values(kp, dp, t1, z1, t2, z2):
     # seed 003 Table 5, printed to 1 Hz and 1 %: within 1.5 % and 1.5 points
     ds = track_modes(dataclasses.replace(seed003_track(), pad_stiffness=kp, pad_damping=dp))
@@ -195,14 +208,19 @@ def seed003_modes(track, rule="exact"):
         support = (POLY.polymul(zb, zf), POLY.polyadd(zb, zf))
     else:
         support = ([1 / (1 / zb[0] + 1 / zf[0]), 1 / (1 / zb[1] + 1 / zf[1])], [1.0])
-    return hand_modes(track.rail_mass * track.sleeper_spacing, track.sleeper_mass,
-                      [track.pad_stiffness, track.pad_damping], support)
+    return hand_modes(
+        track.rail_mass * track.sleeper_spacing, track.sleeper_mass, [track.pad_stiffness, track.pad_damping], support
+    )
 
 
 #: [Kouroussis2012] Table 7: k_b [N/m], d_b [N s/m], then T1 [Hz], zeta_T1, T2 [Hz], zeta_T2 as printed
-TABLE7 = [(32e6, 52e3, 88.0, 0.41, 341.0, 0.45), (12e6, 12e3, 58.0, 0.18, 341.0, 0.38),
-          (40e6, 40e3, 94.0, 0.31, 346.0, 0.43), (120e6, 40e3, 128.0, 0.20, 361.0, 0.42),
-          (190e6, 100e3, 143.0, 0.26, 361.0, 0.51)]
+TABLE7 = [
+    (32e6, 52e3, 88.0, 0.41, 341.0, 0.45),
+    (12e6, 12e3, 58.0, 0.18, 341.0, 0.38),
+    (40e6, 40e3, 94.0, 0.31, 346.0, 0.43),
+    (120e6, 40e3, 128.0, 0.20, 361.0, 0.42),
+    (190e6, 100e3, 143.0, 0.26, 361.0, 0.51),
+]
 
 
 def test_table7_against_hand_eigenvalues_and_the_published_modes():
@@ -232,8 +250,9 @@ def test_table7_against_hand_eigenvalues_and_the_published_modes():
     for kb, db, *_ in TABLE7:
         track = dataclasses.replace(seed003_track(), ballast_stiffness=kb, ballast_damping=db)
         ds = track_modes(track)
-        got.append([ds.frequency.values[0], ds.damping_ratio.values[0], ds.frequency.values[1],
-                    ds.damping_ratio.values[1]])
+        got.append(
+            [ds.frequency.values[0], ds.damping_ratio.values[0], ds.frequency.values[1], ds.damping_ratio.values[1]]
+        )
         for out, rule in ((exact, "exact"), (termwise, "termwise")):
             f, z = seed003_modes(track, rule)
             out.append([f[0], z[0], f[1], z[1]])
@@ -259,8 +278,12 @@ def test_table8_modes_against_the_published_values():
     # 60, 45, 34, 31 %, printed to 1 Hz and 1 point. track_modes gives 100.4, 87.8, 68.3, 59.4 Hz and 394.3,
     # 341.2, 295.3, 282.2 Hz (within 0.7 %), damping ratios within 0.4 points: 1 % and 1 point
     masses = (52.0, 90.84, 200.0, 290.0)
-    t1, z1, t2, z2 = [100.0, 88.0, 68.0, 59.0], [0.45, 0.41, 0.33, 0.29], [395.0, 341.0, 296.0, 282.0], \
-        [0.60, 0.45, 0.34, 0.31]
+    t1, z1, t2, z2 = (
+        [100.0, 88.0, 68.0, 59.0],
+        [0.45, 0.41, 0.33, 0.29],
+        [395.0, 341.0, 296.0, 282.0],
+        [0.60, 0.45, 0.34, 0.31],
+    )
     modes = [track_modes(dataclasses.replace(seed003_track(), sleeper_mass=m / 2)) for m in masses]
     f = np.array([m.frequency.values[:2] for m in modes])
     z = np.array([m.damping_ratio.values[:2] for m in modes])
@@ -290,8 +313,9 @@ def test_table6_spacing_modes_and_why_the_printed_t2_cannot_be():
     bound = math.sqrt(wide.sleeper_spacing / close.sleeper_spacing)
 
     def undamped(track):
-        return track_modes(dataclasses.replace(track, pad_damping=0.0, ballast_damping=0.0,
-                                               foundation_damping=0.0)).frequency.values[:2]
+        return track_modes(
+            dataclasses.replace(track, pad_damping=0.0, ballast_damping=0.0, foundation_damping=0.0)
+        ).frequency.values[:2]
 
     ratio = undamped(close) / undamped(wide)
     assert np.all(ratio >= 1.0) and np.all(ratio <= bound)  # measured 1.045 (T1), 1.049 (T2)
@@ -309,8 +333,9 @@ def test_convergence_with_track_length(position):
     # undamped rail has a zero-group-velocity resonance whose height grows with length (no rail damping in
     # seed 003), so those frequencies are left out here
     track = seed003_track()
-    runs = {b: track_receptance(track, FREQS, position=position, bays=b, elements_per_bay=4).values
-            for b in (40, 80, 160)}
+    runs = {
+        b: track_receptance(track, FREQS, position=position, bays=b, elements_per_bay=4).values for b in (40, 80, 160)
+    }
     err = {b: np.max(abs(runs[b] / runs[160] - 1)) for b in (40, 80)}
     assert err[80] < 1e-3  # found 2e-4, at 700 Hz, the nearest to the pinned-pinned resonance
     assert err[40] < 2e-2
@@ -320,8 +345,9 @@ def test_convergence_with_track_length(position):
 @pytest.mark.parametrize("position", ["sleeper", "midspan"])
 def test_convergence_with_elements_per_bay(position):
     track = seed003_track()
-    runs = {e: track_receptance(track, FREQS, position=position, bays=40, elements_per_bay=e).values
-            for e in (2, 4, 6, 12)}
+    runs = {
+        e: track_receptance(track, FREQS, position=position, bays=40, elements_per_bay=e).values for e in (2, 4, 6, 12)
+    }
     err = {e: np.max(abs(runs[e] / runs[12] - 1)) for e in (2, 4, 6)}
     # Hermite cubics: the error falls as h^4 (a factor 16 from 2 to 4 elements)
     assert err[2] > err[4] > err[6]
@@ -350,8 +376,9 @@ def periodic_track_receptance(track, frequency, n=1024):
         zs = zp * sleeper / (zp + sleeper)
         c = np.cos((np.arange(n) + 0.5) / n * 2 * math.pi - math.pi)
         a, phi = math.exp(-k * track.sleeper_spacing), k * track.sleeper_spacing
-        gamma = -((1 - a * a) / (1 - 2 * a * c + a * a)
-                  + 1j * (1j * math.sin(phi) / (math.cos(phi) - c))) / (4 * track.rail_bending_stiffness * k**3)
+        gamma = -((1 - a * a) / (1 - 2 * a * c + a * a) + 1j * (1j * math.sin(phi) / (math.cos(phi) - c))) / (
+            4 * track.rail_bending_stiffness * k**3
+        )
         out.append(np.mean(1 / (zs + 1 / gamma)))
     return np.array(out)
 
@@ -370,19 +397,39 @@ def test_default_receptance_against_the_exact_periodic_track():
 
 # -- bad input --------------------------------------------------------------------------------------------------------
 
+
 def _fields(**overrides):
-    base = dict(rail_mass=50.0, rail_bending_stiffness=4.17e6, sleeper_spacing=0.72, pad_stiffness=90e6,
-                pad_damping=30e3, sleeper_mass=90.0, ballast_stiffness=32e6, ballast_damping=52e3)
+    base = dict(
+        rail_mass=50.0,
+        rail_bending_stiffness=4.17e6,
+        sleeper_spacing=0.72,
+        pad_stiffness=90e6,
+        pad_damping=30e3,
+        sleeper_mass=90.0,
+        ballast_stiffness=32e6,
+        ballast_damping=52e3,
+    )
     base.update(overrides)
     return base
 
 
-@pytest.mark.parametrize("field, value", [("rail_mass", 0.0), ("rail_bending_stiffness", -1.0),
-                                          ("sleeper_spacing", math.nan), ("pad_stiffness", -90e6),
-                                          ("pad_damping", -1.0), ("sleeper_mass", -1.0),
-                                          ("ballast_stiffness", math.inf), ("ballast_damping", -5.0),
-                                          ("foundation_stiffness", 0.0), ("foundation_damping", -1.0),
-                                          ("ballast_mass", -1.0), ("alternate_pad_stiffness", -6e6)])
+@pytest.mark.parametrize(
+    "field, value",
+    [
+        ("rail_mass", 0.0),
+        ("rail_bending_stiffness", -1.0),
+        ("sleeper_spacing", math.nan),
+        ("pad_stiffness", -90e6),
+        ("pad_damping", -1.0),
+        ("sleeper_mass", -1.0),
+        ("ballast_stiffness", math.inf),
+        ("ballast_damping", -5.0),
+        ("foundation_stiffness", 0.0),
+        ("foundation_damping", -1.0),
+        ("ballast_mass", -1.0),
+        ("alternate_pad_stiffness", -6e6),
+    ],
+)
 def test_bad_fields_name_the_field(field, value):
     with pytest.raises(ValueError, match=f"DiscreteTrack.{field}"):
         DiscreteTrack(**_fields(**{field: value}))

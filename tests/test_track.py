@@ -10,8 +10,9 @@ EI, M, K = 1.26e7, 120.0, 3.5e8
 
 def winkler_track(pad_loss=0.0, damping="hysteretic", reference_frequency=1.0):
     """Rail on pads over a massless sleeper and a rigid ballast: a beam on a Winkler foundation k = k_p."""
-    return tg.BallastedTrack(M, EI, 0.0, K, pad_loss, 0.0, 0.0, 1e20, 0.0, 1.35, damping=damping,
-                             reference_frequency=reference_frequency)
+    return tg.BallastedTrack(
+        M, EI, 0.0, K, pad_loss, 0.0, 0.0, 1e20, 0.0, 1.35, damping=damping, reference_frequency=reference_frequency
+    )
 
 
 def fine_grid(beta_max=60.0, step=0.002):
@@ -56,8 +57,12 @@ def test_moving_load_amplification_below_the_critical_speed(alpha):
     xi, psi = np.sqrt(1 - alpha**2), np.sqrt(1 + alpha**2)
     x = np.array([-3.0, -1.0, 1.0, 3.0])
     prof = tg.track.moving_load(winkler_track(), None, alpha * v_min, x=x, wavenumbers=fine_grid())["rail"].values
-    exact = static / xi * np.exp(-lam * xi * np.abs(x)) * (np.cos(lam * psi * np.abs(x))
-                                                           + xi / psi * np.sin(lam * psi * np.abs(x)))
+    exact = (
+        static
+        / xi
+        * np.exp(-lam * xi * np.abs(x))
+        * (np.cos(lam * psi * np.abs(x)) + xi / psi * np.sin(lam * psi * np.abs(x)))
+    )
     np.testing.assert_allclose(prof.real, exact, rtol=1e-4, atol=1e-5 * static)
 
 
@@ -99,13 +104,12 @@ def test_track_types_and_their_limits():
     slab = tg.SlabTrack(M, EI, 0.0, K, 0.0, 5000.0, 1e15, 0.0, 1.5)
     lam = (K / (4 * EI)) ** 0.25
     assert tg.track.moving_load(slab, None, 0.0, x=[0.0])["rail"].values[0].real == pytest.approx(
-        lam / (2 * K), rel=1e-3)
+        lam / (2 * K), rel=1e-3
+    )
     # embankment stiffness: a rectangle is 2 E b / h; the taper softens it
     kw = dict(embankment_height=2.0, embankment_youngs_modulus=1e8, embankment_density=1900.0)
-    rect = tg.EmbankmentTrack(M, EI, 0.0, K, 0.1, 490.0, 1200.0, 3.15e8, 1.0, 3.0, embankment_top_half_width=3.0,
-                              **kw)
-    trap = tg.EmbankmentTrack(M, EI, 0.0, K, 0.1, 490.0, 1200.0, 3.15e8, 1.0, 3.0, embankment_top_half_width=1.5,
-                              **kw)
+    rect = tg.EmbankmentTrack(M, EI, 0.0, K, 0.1, 490.0, 1200.0, 3.15e8, 1.0, 3.0, embankment_top_half_width=3.0, **kw)
+    trap = tg.EmbankmentTrack(M, EI, 0.0, K, 0.1, 490.0, 1200.0, 3.15e8, 1.0, 3.0, embankment_top_half_width=1.5, **kw)
     assert tg.track.embankment_stiffness(rect) == pytest.approx(2 * 1e8 * 3.0 / 2.0)
     assert tg.track.embankment_stiffness(trap) == pytest.approx(2 * 1e8 * 1.5 / (2.0 * np.log(2.0)))
     # on a rigid foundation the embankment adds a spring k_E in series: statically the rail is a beam on a
@@ -130,8 +134,12 @@ def test_strip_compliance_against_a_brute_force_integral():
     # brute force itself resolves the 1/k behaviour least well), 1e-4 elsewhere
     g = tg.examples.seed000_ground()
     b = 1.35
-    for beta, f, c, tol in [(0.05, 0.0, 100.0, 2e-3), (0.3, 0.0, 100.0, 1e-4), (1.0, 10.0, 0.0, 1e-4),
-                            (3.0, 10.0, 0.0, 1e-4)]:
+    for beta, f, c, tol in [
+        (0.05, 0.0, 100.0, 2e-3),
+        (0.3, 0.0, 100.0, 1e-4),
+        (1.0, 10.0, 0.0, 1e-4),
+        (3.0, 10.0, 0.0, 1e-4),
+    ]:
         got = tg.ground.strip_compliance(g, [beta], f, half_width=b, speed=c).values[0]
         omega = 2 * np.pi * f - beta * c
         total = 0j
@@ -145,6 +153,7 @@ def test_strip_compliance_against_a_brute_force_integral():
 # --- an independent reference for the coupled track: the half-space's closed-form compliance, a plain
 # quadrature of the strip integral and the track's 3 x 3 equations eliminated by hand (nothing of
 # tgvkit.coupling, tgvkit.ground or tgvkit.track's solve is used) ---
+
 
 def half_space_gzz(k, omega, youngs_modulus, poisson_ratio, density, loss_factor):
     """Vertical surface compliance G_zz(k, omega) [m3/N] of a hysteretic half-space, exp(+i omega t),
@@ -220,8 +229,9 @@ def test_coupled_moving_load_deflection_against_an_independent_half_space_refere
     soil = (base.youngs_modulus, base.poisson_ratio, base.density, base.loss_factor)
     # the closed form's static limit is Boussinesq's (1 - nu)/(mu* k) (docs/model.md), mu* = mu (1 + i eta)
     mu = base.youngs_modulus / (2 * (1 + base.poisson_ratio)) * (1 + 1j * base.loss_factor)
-    assert half_space_gzz(np.array([0.7]), 1e-9, *soil)[0] == pytest.approx((1 - base.poisson_ratio) / (mu * 0.7),
-                                                                              rel=1e-12)
+    assert half_space_gzz(np.array([0.7]), 1e-9, *soil)[0] == pytest.approx(
+        (1 - base.poisson_ratio) / (mu * 0.7), rel=1e-12
+    )
     speeds = [40.0, 70.0, 120.0]
     got = tg.track.moving_load(track, ground, speeds, x=[0.0])["rail"].values[:, 0]
     ref = np.array([hand_moving_deflection(track, soil, c) for c in speeds])
@@ -282,8 +292,7 @@ def test_ground_table_interpolates_the_flexibility():
     k = np.exp(rng.uniform(np.log(0.011), np.log(45.0), 1500))
     omega = k * rng.uniform(-290.0, 290.0, k.size)
     arrays = tg.ground.kernel_arrays(ground)
-    ref = np.array([tg.ground.radial(arrays, np.array([kk]), np.array([w]))[:, 0, 0]
-                    for kk, w in zip(k, omega)]).T
+    ref = np.array([tg.ground.radial(arrays, np.array([kk]), np.array([w]))[:, 0, 0] for kk, w in zip(k, omega)]).T
     err = np.abs(table.lookup(k, omega) - ref) / np.abs(ref).max(axis=0)  # relative to the point's scale
     assert np.median(err) < 1e-5
     assert err.max() < 1e-2
@@ -331,8 +340,9 @@ def test_ground_under_the_track_moves_with_the_interface():
     grid = (np.concatenate([-half[::-1], half]), 0.05)
     x = np.array([-4.0, 0.0, 4.0])
     for speed, f in ((25.0, 0.0), (0.0, 20.0)):
-        field = tg.track.ground_response(track, ground, speed, load_frequency=f, x=x, offset=[-6.0, 0.0, 6.0],
-                                         wavenumbers=grid)
+        field = tg.track.ground_response(
+            track, ground, speed, load_frequency=f, x=x, offset=[-6.0, 0.0, 6.0], wavenumbers=grid
+        )
         inter = tg.track.moving_load(track, ground, speed, load_frequency=f, x=x, wavenumbers=grid)["interface"]
         np.testing.assert_allclose(field["w"].values[:, 1], inter.values, atol=3e-3 * np.abs(inter.values).max())
         # a load on the centre line: w even and v odd in the offset
@@ -401,7 +411,7 @@ def test_train_ground_response_is_the_sum_over_its_axles(make_vehicle):
     one = tg.track.ground_response(track, ground, 40.0, x=np.concatenate([x - half, x + half]), offset=offset)
     for name in ("u", "v", "w"):
         single = one[name].values
-        expected = loads[0] * single[: x.size] + loads[1] * single[x.size:]
+        expected = loads[0] * single[: x.size] + loads[1] * single[x.size :]
         assert np.abs(field[name].values - expected).max() < 1e-12 * np.abs(expected).max(), name
         assert field[name].dims == ("x", "offset") and field[name].attrs["units"] == "m"
         assert field[name].attrs["long_name"] == one[name].attrs["long_name"] + " under the train's axle loads"
@@ -442,7 +452,8 @@ def test_free_track_waves_of_a_winkler_beam():
     ds = tg.track.dispersion(track, None, f)
     # the minimum on a 0.5 Hz grid is within 1e-5 of the exact minimum (flat there)
     assert np.nanmin(ds["track_phase_velocity"].values) == pytest.approx(
-        tg.track.winkler_critical_speed(K, EI, M), rel=1e-5)
+        tg.track.winkler_critical_speed(K, EI, M), rel=1e-5
+    )
     assert ds["crossing_speed"].size == 0  # no ground, no crossing
     # a free slab track has two beams: two branches; on a rigid foundation the slab is held and only the rail
     # bends (one branch; the quadratic fit of a linear determinant gave a spurious second root)
@@ -514,8 +525,9 @@ def test_lateral_and_torsional_tracks_on_a_rigid_foundation(kind):
     units = "m N-1" if kind == "lateral" else "N-1 m-1"
     assert static.attrs["units"] == units
     # with 5 % hysteretic pad damping the largest deflection lies within 3 % of v_min
-    assert float(tg.track.critical_speed(track, None, speeds=np.linspace(0.5, 1.5, 21) * v_min)["critical_speed"]) == pytest.approx(
-        v_min, rel=0.03)
+    assert float(
+        tg.track.critical_speed(track, None, speeds=np.linspace(0.5, 1.5, 21) * v_min)["critical_speed"]
+    ) == pytest.approx(v_min, rel=0.03)
 
 
 def test_torsional_ballast_rocks_with_b_squared_over_three():
@@ -539,8 +551,12 @@ def test_lateral_and_rocking_strip_compliances():
     g = tg.examples.seed000_ground()
     arrays = tg.ground.kernel_arrays(g)
     e = [np.linspace(0, 0.05, 100001), np.linspace(0.05, 1, 200001), np.linspace(1, 600, 400001)]
-    for load, beta, f, c in [("lateral", 0.05, 0.0, 100.0), ("lateral", 1.0, 10.0, 0.0), ("rocking", 0.3, 0.0, 100.0),
-                             ("rocking", 3.0, 10.0, 0.0)]:
+    for load, beta, f, c in [
+        ("lateral", 0.05, 0.0, 100.0),
+        ("lateral", 1.0, 10.0, 0.0),
+        ("rocking", 0.3, 0.0, 100.0),
+        ("rocking", 3.0, 10.0, 0.0),
+    ]:
         got = tg.ground.strip_compliance(g, [beta], f, half_width=B, speed=c, load=load).values[0]
         omega = 2 * np.pi * f - beta * c
         total = 0j
@@ -614,8 +630,10 @@ def test_coupled_dispersion():
 
     track = dataclasses.replace(tg.examples.seed000_track(), pad_loss_factor=0.01, ballast_loss_factor=0.01)
     g = tg.examples.seed000_ground()
-    stiff = tg.Ground(tuple(dataclasses.replace(layer, youngs_modulus=layer.youngs_modulus * 1e4) for layer in g.layers),
-                      dataclasses.replace(g.base, youngs_modulus=g.base.youngs_modulus * 1e4))
+    stiff = tg.Ground(
+        tuple(dataclasses.replace(layer, youngs_modulus=layer.youngs_modulus * 1e4) for layer in g.layers),
+        dataclasses.replace(g.base, youngs_modulus=g.base.youngs_modulus * 1e4),
+    )
     ds = tg.track.dispersion(track, stiff, [300.0], modes=1, foundation="rigid")
     rigid = float(ds["track_phase_velocity"].values[0, 0])
     coupled = ds["coupled_phase_velocity"].values[0]
@@ -640,8 +658,9 @@ def test_moving_loads_is_moving_load_at_each_frequency():
     for n, f in enumerate(fe):
         one = tg.track.moving_load(track, ground, 25.0, load_frequency=f, x=x, table=table)
         for name in ("rail", "interface"):
-            np.testing.assert_allclose(both[name].values[n], one[name].values, rtol=1e-12,
-                                       atol=1e-12 * np.abs(one[name].values).max())
+            np.testing.assert_allclose(
+                both[name].values[n], one[name].values, rtol=1e-12, atol=1e-12 * np.abs(one[name].values).max()
+            )
     with pytest.raises(ValueError, match="method"):
         tg.track.moving_loads(track, ground, 25.0, fe, x=x, method="fast")
 
@@ -680,8 +699,9 @@ def test_a_kept_ground_transfer_serves_other_stiffnesses():
     kept = tg.coupling.ground_transfer(ground, beta, omega, ys, half_width=track.half_width, table=table)
     soft = dataclasses.replace(track, pad_stiffness=1e8)
     fresh = tg.track.wavenumber_ground_response(soft, ground, beta, omega, ys, table=table, surface_table=table)
-    got = tg.track.wavenumber_ground_response(soft, ground, beta, omega, ys, table=table, surface_table=table,
-                                              transfer=kept)
+    got = tg.track.wavenumber_ground_response(
+        soft, ground, beta, omega, ys, table=table, surface_table=table, transfer=kept
+    )
     for name in ("rail", "u", "w"):
         np.testing.assert_allclose(got[name], fresh[name], rtol=1e-12, atol=1e-12 * np.abs(fresh[name]).max())
     with pytest.raises(ValueError, match="transfer must be"):

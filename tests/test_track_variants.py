@@ -30,7 +30,10 @@ def test_variants_set_the_fields_of_each_case():
     assert cases["sleeper spacing", "0.60 m"][0].sleeper_spacing == 0.60
     # the reference track is Table 1's: its railpad, ballast, sleeper and rail are the tables' reference cases
     assert (track.pad_stiffness, track.ballast_stiffness, 2 * track.sleeper_mass) == (
-        tv.RAILPADS["case 1 (reference)"][0], tv.BALLASTS["case 1 (nominal)"][0], tv.SLEEPERS["case 1 (reference)"])
+        tv.RAILPADS["case 1 (reference)"][0],
+        tv.BALLASTS["case 1 (nominal)"][0],
+        tv.SLEEPERS["case 1 (reference)"],
+    )
     assert track.rail_bending_stiffness == pytest.approx(tv.RAILS["EB50T"][2] * 1e6, rel=1e-3)
 
 
@@ -54,8 +57,9 @@ def test_mode_table_against_the_published_modes():
     np.testing.assert_allclose(ref[["T1_Hz", "T2_Hz"]].astype(float), [88, 341], rtol=1e-2)
     assert ref["pinned_pinned_Hz"] == pytest.approx(875, rel=1e-3)
     soft = table.loc[("railpad", "case 2 (very soft)")]
-    np.testing.assert_allclose(soft[["T1_Hz", "T2_Hz"]].astype(float), soft[["seed_T1_Hz", "seed_T2_Hz"]].astype(float),
-                               rtol=3e-2)
+    np.testing.assert_allclose(
+        soft[["T1_Hz", "T2_Hz"]].astype(float), soft[["seed_T1_Hz", "seed_T2_Hz"]].astype(float), rtol=3e-2
+    )
     assert table.loc[("rail mass", "29.8 kg/m"), ["seed_T1_Hz", "seed_pinned_pinned_Hz"]].isna().all()  # none printed
     modes = tg.timedomain.track_modes(track)
     assert ref["T1_damping"] == pytest.approx(float(modes["damping_ratio"][0]), rel=1e-12)

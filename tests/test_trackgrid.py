@@ -20,9 +20,16 @@ import tgvkit as tg
 
 TRACK = tg.examples.seed000_track()
 LATERAL = tg.examples.lateral_track()
-EMBANKMENT = tg.EmbankmentTrack(**{**dataclasses.asdict(TRACK), "embankment_top_half_width": 1.0,
-                                   "embankment_height": 2.0, "embankment_youngs_modulus": 1e8,
-                                   "embankment_density": 1800.0, "embankment_loss_factor": 0.1})
+EMBANKMENT = tg.EmbankmentTrack(
+    **{
+        **dataclasses.asdict(TRACK),
+        "embankment_top_half_width": 1.0,
+        "embankment_height": 2.0,
+        "embankment_youngs_modulus": 1e8,
+        "embankment_density": 1800.0,
+        "embankment_loss_factor": 0.1,
+    }
+)
 #: a soft half-space (shear wave 150 m/s): its Rayleigh wavenumber at 200 Hz, 9 rad/m, lies beyond the
 #: decoupled wavenumber of the tracks, 7.3 rad/m
 SOFT = tg.Ground((), tg.Layer.from_wave_speeds(math.inf, 150.0, 300.0, 1800.0, 0.05))
@@ -39,11 +46,29 @@ def _fields(track):
     """(EI, m_R, eta_R, k_p, eta_p, m_S, m_B, k_B, eta_B) in the ballasted form (lateral: its lateral values)."""
     if isinstance(track, tg.LateralTrack):
         t = track
-        return (t.rail_lateral_bending_stiffness, t.rail_mass, t.rail_loss_factor, t.pad_lateral_stiffness,
-                t.pad_loss_factor, t.sleeper_mass, t.ballast_mass, t.ballast_lateral_stiffness, t.ballast_loss_factor)
+        return (
+            t.rail_lateral_bending_stiffness,
+            t.rail_mass,
+            t.rail_loss_factor,
+            t.pad_lateral_stiffness,
+            t.pad_loss_factor,
+            t.sleeper_mass,
+            t.ballast_mass,
+            t.ballast_lateral_stiffness,
+            t.ballast_loss_factor,
+        )
     t = track
-    return (t.rail_bending_stiffness, t.rail_mass, t.rail_loss_factor, t.pad_stiffness, t.pad_loss_factor,
-            t.sleeper_mass, t.ballast_mass, t.ballast_stiffness, t.ballast_loss_factor)
+    return (
+        t.rail_bending_stiffness,
+        t.rail_mass,
+        t.rail_loss_factor,
+        t.pad_stiffness,
+        t.pad_loss_factor,
+        t.sleeper_mass,
+        t.ballast_mass,
+        t.ballast_stiffness,
+        t.ballast_loss_factor,
+    )
 
 
 def stiffness(track, beta, omega, compliance=None):
@@ -56,8 +81,12 @@ def stiffness(track, beta, omega, compliance=None):
     links = [(0, 1, kp * _factor(eta_p, omega), 0.0), (1, 2, kb * _factor(eta_b, omega), m_b)]
     if isinstance(track, tg.EmbankmentTrack):
         t = track
-        k_e = 2 * t.embankment_youngs_modulus * (t.half_width - t.embankment_top_half_width) / (
-            t.embankment_height * math.log(t.half_width / t.embankment_top_half_width))
+        k_e = (
+            2
+            * t.embankment_youngs_modulus
+            * (t.half_width - t.embankment_top_half_width)
+            / (t.embankment_height * math.log(t.half_width / t.embankment_top_half_width))
+        )
         m_e = t.embankment_density * t.embankment_height * (t.embankment_top_half_width + t.half_width)
         links.append((2, 3, k_e * _factor(t.embankment_loss_factor, omega), m_e))
     n = links[-1][1] + 1
@@ -202,10 +231,14 @@ def _single():
 def _forces_with_reference_deflection(frequency, speed):
     vehicle = _single()
     fe = np.array([frequency])
-    w0 = rigid_reference(TRACK, speed, frequency, [0.0], width=0.01, reach=max(600.0, 4 * 2 * np.pi * frequency
-                                                                               / speed))
-    deflection = xr.Dataset({"rail": (("excitation_frequency", "x"), w0[None, :])},
-                            coords={"excitation_frequency": fe, "x": [0.0]}, attrs={"speed": speed})
+    w0 = rigid_reference(
+        TRACK, speed, frequency, [0.0], width=0.01, reach=max(600.0, 4 * 2 * np.pi * frequency / speed)
+    )
+    deflection = xr.Dataset(
+        {"rail": (("excitation_frequency", "x"), w0[None, :])},
+        coords={"excitation_frequency": fe, "x": [0.0]},
+        attrs={"speed": speed},
+    )
     got = tg.interaction.wheel_rail_forces(vehicle, TRACK, None, speed, fe).values
     ref = tg.interaction.wheel_rail_forces(vehicle, TRACK, None, speed, fe, deflection=deflection).values
     return got, ref
@@ -311,8 +344,7 @@ def test_interface_keeps_the_ground_dynamics_beyond_the_decoupled_wavenumber(tra
     np.testing.assert_allclose(got["interface"].values, ref["interface"], rtol=1e-3)
     # the force on the ground, as ground_response sums it: the default grid and its rows
     beta, weights = tg.track.default_wavenumbers(track, SOFT, 0.0, 200.0, x_extent=float(np.abs(x).max()))
-    rows = tg.track.wavenumber_receptance(track, SOFT, beta, np.full(beta.size, 2 * np.pi * 200.0),
-                                          weights=weights)
+    rows = tg.track.wavenumber_receptance(track, SOFT, beta, np.full(beta.size, 2 * np.pi * 200.0), weights=weights)
     force = np.exp(1j * np.outer(x, beta)) @ (rows["ground_force"] * weights) / (2 * np.pi)
     np.testing.assert_allclose(force, ref["ground_force"], rtol=1e-3)
 
@@ -327,13 +359,15 @@ def test_static_error_bounds_the_static_part():
             beta = k_r * np.array([1.5, 2.0, 4.0, 8.0, 16.0])
             w = np.full(beta.size, omega)
             full = tg.coupling.strip_integral(ground, beta, w, 1.35, load=load)
-            static = tg.coupling.strip_integral(ground, beta, w, 1.35, load=load,
-                                                static_only=np.ones(beta.size, dtype=bool))
+            static = tg.coupling.strip_integral(
+                ground, beta, w, 1.35, load=load, static_only=np.ones(beta.size, dtype=bool)
+            )
             estimate = tg.coupling.static_error(ground, beta, w, 1.35, load=load)
             assert np.all(np.abs(static / full - 1) <= estimate)
             # and it is not loose by more than the safety factor and a little (a check that can fail)
-            assert np.all(estimate[estimate < 1] <= 3 * tg.constants.STATIC_ERROR_SAFETY
-                          * np.abs(static / full - 1)[estimate < 1])
+            assert np.all(
+                estimate[estimate < 1] <= 3 * tg.constants.STATIC_ERROR_SAFETY * np.abs(static / full - 1)[estimate < 1]
+            )
 
 
 @pytest.mark.parametrize("cs, cp", [(150.0, 300.0), (100.0, 1000.0), (150.0, 260.0)])
@@ -347,14 +381,16 @@ def test_dynamic_coefficients_are_the_strip_integrals_limit(cs, cp):
     for load in ("vertical", "lateral"):
         full = tg.coupling.strip_integral(ground, beta, np.array([omega]), 1.35, load=load)
         # the plain static part: the strip integral with the first term taken out again (vertical)
-        static = tg.coupling.strip_integral(ground, beta, np.array([omega]), 1.35, load=load,
-                                            static_only=np.array([True]))
+        static = tg.coupling.strip_integral(
+            ground, beta, np.array([omega]), 1.35, load=load, static_only=np.array([True])
+        )
         a = tg.coupling.dynamic_coefficient(ground, load)
         if load == "vertical":
             # the static rows keep the first term: what is left is the second, a_2 k_S^4 / beta^4
             left = (full / static - 1) * beta**4 / k_s2**2
             assert abs(left[0] - tg.coupling.second_coefficient(ground)) < 0.1 * abs(
-                tg.coupling.second_coefficient(ground))
+                tg.coupling.second_coefficient(ground)
+            )
         else:
             first = (full / static - 1) * beta**2 / k_s2
             assert abs(first[0] - a) < 1e-2 * a

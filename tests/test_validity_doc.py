@@ -23,13 +23,33 @@ import tgvkit as tg
 DOC = Path(__file__).resolve().parent.parent / "docs" / "validity.md"
 TEXT = DOC.read_text(encoding="utf-8")
 #: the document's lines, fenced code blocks blanked (their backticks are not inline code)
-LINES = re.sub(r"^```.*?^```", lambda m: "\n" * m.group(0).count("\n"), TEXT, flags=re.DOTALL | re.MULTILINE).splitlines()
+LINES = re.sub(
+    r"^```.*?^```", lambda m: "\n" * m.group(0).count("\n"), TEXT, flags=re.DOTALL | re.MULTILINE
+).splitlines()
 
 #: the modules whose ``__all__`` the document inventories (the brief's list, and tg.timedomain, which
 #: tgvkit/__init__.py exports)
-MODULES = ("params", "waves", "damping", "ground", "coupling", "track", "vehicle", "contact", "interaction",
-           "irregularity", "spectra", "database", "io", "examples", "study", "timedomain", "indicators", "freefield",
-           "sweep")
+MODULES = (
+    "params",
+    "waves",
+    "damping",
+    "ground",
+    "coupling",
+    "track",
+    "vehicle",
+    "contact",
+    "interaction",
+    "irregularity",
+    "spectra",
+    "database",
+    "io",
+    "examples",
+    "study",
+    "timedomain",
+    "indicators",
+    "freefield",
+    "sweep",
+)
 
 #: top-level exports that are modules outside the inventory (mentioned, not inventoried)
 NOT_INVENTORIED = {"constants", "plotting", "widgets", "__version__"}
@@ -136,8 +156,13 @@ def test_every_public_name_is_in_its_section():
 
 def test_every_top_level_export_is_in_the_document():
     tokens = _tokens(LINES)
-    missing = [name for name in tg.__all__ if name not in NOT_INVENTORIED
-               and not ({f"tg.{name}", name} & tokens) and not any(t.startswith(f"tg.{name}") for t in tokens)]
+    missing = [
+        name
+        for name in tg.__all__
+        if name not in NOT_INVENTORIED
+        and not ({f"tg.{name}", name} & tokens)
+        and not any(t.startswith(f"tg.{name}") for t in tokens)
+    ]
     assert not missing, f"tg.__all__ entries not in docs/validity.md: {missing}"
     for name in NOT_INVENTORIED - {"__version__"}:
         assert f"tg.{name}" in _tokens(LINES), f"tg.{name} is neither inventoried nor said to be out of scope"
@@ -185,8 +210,13 @@ def test_enough_probes_in_every_section():
 
 def _exception_class(name: str):
     """Exceptions are matched by name along the raised exception's MRO; the name must be a known class."""
-    known = {**vars(builtins), "TableTooLarge": tg.ground.TableTooLarge, "GridWarning": tg.ground.GridWarning,
-             "DatabaseError": tg.database.DatabaseError, "LinAlgError": np.linalg.LinAlgError}
+    known = {
+        **vars(builtins),
+        "TableTooLarge": tg.ground.TableTooLarge,
+        "GridWarning": tg.ground.GridWarning,
+        "DatabaseError": tg.database.DatabaseError,
+        "LinAlgError": np.linalg.LinAlgError,
+    }
     cls = known.get(name)
     assert isinstance(cls, type) and issubclass(cls, BaseException), f"unknown exception or warning {name!r}"
     return cls
@@ -238,14 +268,16 @@ def test_probe(namespace, expr, outcome):
             cls = _exception_class(raises.group("name"))
             assert isinstance(err, cls), f"{expr}\n  raised {type(err).__name__}: {err}\n  expected {outcome}"
             assert raises.group("fragment") in str(err), (
-                f"{expr}\n  raised {type(err).__name__}: {err}\n  without the fragment {raises.group('fragment')!r}")
+                f"{expr}\n  raised {type(err).__name__}: {err}\n  without the fragment {raises.group('fragment')!r}"
+            )
             return
     assert not raises, f"{expr}\n  returned {result!r:.200}\n  expected {outcome}"
     if warns:
         cls = _exception_class(warns.group("name"))
         messages = [str(w.message) for w in caught if issubclass(w.category, cls)]
         assert any(warns.group("fragment") in m for m in messages), (
-            f"{expr}\n  gave the warnings {messages}\n  expected {outcome}")
+            f"{expr}\n  gave the warnings {messages}\n  expected {outcome}"
+        )
     elif outcome == "finite":
         assert _all_finite(result), f"{expr}\n  returned non-finite numbers: {result!r:.300}"
     elif outcome == "non-finite":

@@ -18,8 +18,9 @@ def test_scaled_keeps_the_natural_frequencies_and_scales_the_load():
     for name in (TRAM, "Mk3 coach", "Shimms wagon (tare)"):
         v = tg.database.vehicle(name)
         s = tg.variants.scaled(v, 3.9)
-        np.testing.assert_allclose(tg.vehicle.natural_frequencies(s).values, tg.vehicle.natural_frequencies(v).values,
-                                   rtol=1e-9)
+        np.testing.assert_allclose(
+            tg.vehicle.natural_frequencies(s).values, tg.vehicle.natural_frequencies(v).values, rtol=1e-9
+        )
         assert s.axle_load == pytest.approx(3.9 * v.axle_load, rel=1e-12)
         assert s.wheelset_positions.tolist() == v.wheelset_positions.tolist() and s.name == f"{v.name} scaled by 3.9"
     # the reference quarter car of [Kouroussis2012] Table 9's axle-load row: 51 -> 200 kN
@@ -50,8 +51,14 @@ def test_resilient_wheels_move_the_motor_and_keep_the_axle_load():
     assert tread.primary == car.primary and resilient.primary == trailer.primary
     assert resilient.name == "T2000 front/rear car, resilient wheels" and tread.name.endswith("(tread mass only)")
     # a car without bogies carries every wheelset's motor on its body
-    body = tg.Vehicle(4, body_mass=10000.0, wheelset_mass=1200.0, body_pitch_inertia=1e4, wheelset_half_spacing=3.0,
-                      primary=tg.Suspension(1e6, 1e3))
+    body = tg.Vehicle(
+        4,
+        body_mass=10000.0,
+        wheelset_mass=1200.0,
+        body_pitch_inertia=1e4,
+        wheelset_half_spacing=3.0,
+        primary=tg.Suspension(1e6, 1e3),
+    )
     light = dataclasses.replace(body, wheelset_mass=200.0, primary=tg.Suspension(2e5, 5e2))
     moved = tg.variants.resilient_wheels(body, light)
     assert moved.body_mass == pytest.approx(10000.0 + 2 * 1000.0) and moved.axle_load == pytest.approx(body.axle_load)
@@ -77,9 +84,17 @@ def test_with_primary_damper_on_and_off():
     assert on.primary == tg.timedomain.seed002_wagon().primary
     with pytest.raises(ValueError, match="damper's table"):
         tg.variants.with_primary_damper(tare, ((0.0, 0.1), (1.0, 2.0)))
-    fixed = tg.Vehicle(2, body_mass=4e4, wheelset_mass=1500.0, body_pitch_inertia=1e6, bogie_mass=3000.0,
-                       bogie_pitch_inertia=2e3, bogie_half_spacing=9.0, wheelset_half_spacing=1.5,
-                       secondary=tg.Suspension(1e6, 1e4))  # type II: wheelsets fixed in the bogies, no primary
+    fixed = tg.Vehicle(
+        2,
+        body_mass=4e4,
+        wheelset_mass=1500.0,
+        body_pitch_inertia=1e6,
+        bogie_mass=3000.0,
+        bogie_pitch_inertia=2e3,
+        bogie_half_spacing=9.0,
+        wheelset_half_spacing=1.5,
+        secondary=tg.Suspension(1e6, 1e4),
+    )  # type II: wheelsets fixed in the bogies, no primary
     with pytest.raises(ValueError, match="has none"):
         tg.variants.with_primary_damper(fixed, tg.timedomain.SEED002_DAMPER)
 

@@ -3,9 +3,9 @@ independent solutions (seed 000 Table 1, eqs. 1-7)."""
 
 import numpy as np
 import pytest
+from conftest import ALL_TYPES
 
 import tgvkit as tg
-from conftest import ALL_TYPES
 
 FREQS = np.array([-40.0, -3.0, 0.5, 1.0, 2.7, 8.0, 25.0, 90.0, 250.0])
 
@@ -121,8 +121,7 @@ def test_fixed_wheelset_frequencies_closed_forms(make_vehicle, vehicle_type):
         lam = [2 * k2 / mc, 2 * k2 * lb**2 / jc]
     elif vehicle_type == 3:  # bogie centres pinned to the body, four primaries
         k1 = veh.primary.stiffness
-        lam = [4 * k1 / (mc + 2 * mb), 4 * k1 * lb**2 / (jc + 2 * mb * lb**2), 2 * k1 * lw**2 / jb,
-               2 * k1 * lw**2 / jb]
+        lam = [4 * k1 / (mc + 2 * mb), 4 * k1 * lb**2 / (jc + 2 * mb * lb**2), 2 * k1 * lw**2 / jb, 2 * k1 * lw**2 / jb]
     elif vehicle_type == 4:
         k1 = veh.primary.stiffness
         lam = [2 * k1 / mc, 2 * k1 * lw**2 / jc]
@@ -195,8 +194,9 @@ def test_assemble_is_what_the_public_matrices_use(make_vehicle, vehicle_type):
     n = len(veh.degrees_of_freedom)
     assert mass.shape == (n, n) and rows.shape == (veh.number_of_wheelsets, n)
     np.testing.assert_array_equal(mass, tg.vehicle.mass_matrix(veh).values)
-    np.testing.assert_array_equal(tg.vehicle.suspension_stiffness(springs, n, W),
-                                  tg.vehicle.dynamic_stiffness(veh, FREQS).values)
+    np.testing.assert_array_equal(
+        tg.vehicle.suspension_stiffness(springs, n, W), tg.vehicle.dynamic_stiffness(veh, FREQS).values
+    )
     # a rigid translation carries the whole vehicle, and moves every wheelset by 1
     u = translation(veh)
     assert u @ mass @ u == pytest.approx(veh.total_mass, rel=1e-14)
@@ -238,10 +238,15 @@ def test_assemble_halves_a_shared_front_bogie(make_vehicle):
         assert (s_half is s_whole) == (not on_front)
     n = len(dofs)
     k_half = tg.vehicle.suspension_stiffness(half_springs, n, W)
-    k_front = tg.vehicle.suspension_stiffness([sa for sa in whole_springs
-                                               if any(sa[1][i] != 0 for i in front_wheels)], n, W)
-    np.testing.assert_allclose(k_half + 0.5 * k_front, tg.vehicle.dynamic_stiffness(veh, FREQS).values,
-                               rtol=1e-14, atol=1e-14 * np.abs(k_front).max())
+    k_front = tg.vehicle.suspension_stiffness(
+        [sa for sa in whole_springs if any(sa[1][i] != 0 for i in front_wheels)], n, W
+    )
+    np.testing.assert_allclose(
+        k_half + 0.5 * k_front,
+        tg.vehicle.dynamic_stiffness(veh, FREQS).values,
+        rtol=1e-14,
+        atol=1e-14 * np.abs(k_front).max(),
+    )
     # the translation carries the vehicle less half of the front running gear
     u = translation(veh)
     shed = 0.5 * (veh.bogie_mass + 2 * veh.wheelset_mass)
@@ -267,8 +272,9 @@ def test_shared_bogies_keep_the_train_mass_and_its_static_load(make_vehicle, veh
     # 4 bodies on 6 bogies with their wheelsets: a's own front, the a-b Jacobs bogie (the mean of the two),
     # the b-b Jacobs bogie, b's own rear, and a's own two behind the conventional junction
     bogie = {v: v.bogie_mass + 2 * v.wheelset_mass for v in (a, b)}
-    expected = (2 * a.body_mass + 2 * b.body_mass
-                + bogie[a] + 0.5 * (bogie[a] + bogie[b]) + bogie[b] + bogie[b] + 2 * bogie[a])
+    expected = (
+        2 * a.body_mass + 2 * b.body_mass + bogie[a] + 0.5 * (bogie[a] + bogie[b]) + bogie[b] + bogie[b] + 2 * bogie[a]
+    )
     assert carried == pytest.approx(expected, rel=1e-14)
     assert train.wheelset_loads.sum() == pytest.approx(tg.params.GRAVITY * carried, rel=1e-13)
     # and the same as the train's own assembled system
@@ -301,9 +307,11 @@ def test_shared_wheelset_loads_and_fractions(make_vehicle):
 
 def test_suspension_scaled():
     w = 2 * np.pi * np.array([-7.0, 0.3, 12.0, 80.0])
-    for susp in (tg.Suspension(1e6, damping=2e4, loss_factor=0.1),
-                 tg.Suspension(0.359e6, damping=8400.0, series_stiffness=14e6, loss_factor=0.02),
-                 tg.Suspension(0.0, damping=5e3)):
+    for susp in (
+        tg.Suspension(1e6, damping=2e4, loss_factor=0.1),
+        tg.Suspension(0.359e6, damping=8400.0, series_stiffness=14e6, loss_factor=0.02),
+        tg.Suspension(0.0, damping=5e3),
+    ):
         half = susp.scaled(0.5)
         # eqs. (1)-(2) are homogeneous of degree 1 in (k_s, c, k'): the factor comes out exactly
         np.testing.assert_allclose(half.dynamic_stiffness(w), 0.5 * susp.dynamic_stiffness(w), rtol=1e-15)
@@ -331,7 +339,10 @@ def test_no_module_imports_private_names_of_vehicle_or_params():
     root = pathlib.Path(tg.__file__).parent
     for path in root.rglob("*.py"):
         for node in ast.walk(ast.parse(path.read_text())):
-            if isinstance(node, ast.ImportFrom) and node.level and (node.module or "").split(".")[0] in (
-                    "vehicle", "params"):
+            if (
+                isinstance(node, ast.ImportFrom)
+                and node.level
+                and (node.module or "").split(".")[0] in ("vehicle", "params")
+            ):
                 private = [a.name for a in node.names if a.name.startswith("_")]
                 assert not private, f"{path.relative_to(root)} imports {private} from .{node.module}"

@@ -91,11 +91,16 @@ QUARTER = "Quarter car 1 (Brussels tram)"
 
 def test_vehicle_explorer_dropdown_redraws_and_a_heavier_wheelset_gives_larger_forces():
     # a small grid and a short list keep the test quick; the physics does not depend on it
-    explorer = tg.widgets.VehicleExplorer(T2000[1], vehicles=T2000 + (QUARTER,), pass_by_time=2.0,
-                                          excitation_frequencies=np.linspace(10, 80, 8),
-                                          frequencies=np.linspace(5, 80, 16))
+    explorer = tg.widgets.VehicleExplorer(
+        T2000[1],
+        vehicles=T2000 + (QUARTER,),
+        pass_by_time=2.0,
+        excitation_frequencies=np.linspace(10, 80, 8),
+        frequencies=np.linspace(5, 80, 16),
+    )
     assert explorer.pending(**explorer.values).startswith(
-        "building the ground table and preparing 25 m/s for 3 vehicles (about")
+        "building the ground table and preparing 25 m/s for 3 vehicles (about"
+    )
     box = explorer.widget()
     assert set(explorer.sliders) == {"vehicle", "speed"} and len(box.children) == 4
     assert explorer.prepared_speeds == [25.0] and len(explorer.preparation_seconds) == 1
@@ -113,8 +118,10 @@ def test_vehicle_explorer_dropdown_redraws_and_a_heavier_wheelset_gives_larger_f
     # irregularity grows with the unsprung mass, and the ground vibration with it
     high = light["excitation_frequency"] >= 50
     assert np.all(heavy["force_rms"][high] > 2 * light["force_rms"][high])
-    assert heavy["ground_velocity_psd"][light["frequency"] >= 50].sum() > \
-        light["ground_velocity_psd"][light["frequency"] >= 50].sum()
+    assert (
+        heavy["ground_velocity_psd"][light["frequency"] >= 50].sum()
+        > light["ground_velocity_psd"][light["frequency"] >= 50].sum()
+    )
     assert heavy["table_builds"] == 1  # the vehicles share the first ground table
     assert float(heavy["pass_by_time"]) == pytest.approx(float(light["pass_by_time"]))  # the same car: the same span
     force_axis, _, ground_axis = explorer.figure.axes

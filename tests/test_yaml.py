@@ -18,12 +18,30 @@ def bomb(levels: int, leaf: str = "1") -> str:
     return "speeds:\n" + "\n".join(lines) + "\n"
 
 
-@pytest.mark.parametrize("text, expected", [
-    ("3.5e8", 3.5e8), ("1e6", 1e6), ("-2.5E-3", -2.5e-3), (".5", 0.5), ("+12", 12), ("010", 10), ("0o17", 15),
-    ("0x1F", 31), ("1:30", "1:30"), ("yes", "yes"), ("off", "off"), ("True", True), ("false", False),
-    ("~", None), ("null", None), ("", None), ("2026-12-21", "2026-12-21"), ("1_000", "1_000"),
-    ("'3.5e8'", "3.5e8"),
-])
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("3.5e8", 3.5e8),
+        ("1e6", 1e6),
+        ("-2.5E-3", -2.5e-3),
+        (".5", 0.5),
+        ("+12", 12),
+        ("010", 10),
+        ("0o17", 15),
+        ("0x1F", 31),
+        ("1:30", "1:30"),
+        ("yes", "yes"),
+        ("off", "off"),
+        ("True", True),
+        ("false", False),
+        ("~", None),
+        ("null", None),
+        ("", None),
+        ("2026-12-21", "2026-12-21"),
+        ("1_000", "1_000"),
+        ("'3.5e8'", "3.5e8"),
+    ],
+)
 def test_scalars_follow_the_yaml_1_2_core_schema(text, expected):
     got = _yaml.load(f"value: {text}", "test")["value"]
     assert got == expected and type(got) is type(expected)
@@ -34,34 +52,55 @@ def test_infinities_and_nan():
     assert got[:2] == [math.inf, -math.inf] and math.isnan(got[2])
 
 
-@pytest.mark.parametrize("data", [
-    {"name": "3.5e8", "other": "1e6", "yes": "yes", "time": "1:30", "n": 3.5e8, "small": 1e-9, "inf": math.inf,
-     "flag": True, "none": None, "list": [1, 2.5, "010"]},
-])
+@pytest.mark.parametrize(
+    "data",
+    [
+        {
+            "name": "3.5e8",
+            "other": "1e6",
+            "yes": "yes",
+            "time": "1:30",
+            "n": 3.5e8,
+            "small": 1e-9,
+            "inf": math.inf,
+            "flag": True,
+            "none": None,
+            "list": [1, 2.5, "010"],
+        },
+    ],
+)
 def test_dump_writes_what_load_reads_back(data):
     text = _yaml.dump(data)
     assert "'3.5e8'" in text and "'1e6'" in text and "'yes'" in text  # quoted for YAML 1.2 and 1.1 readers
     assert _yaml.load(text, "test") == data
 
 
-@pytest.mark.parametrize("text, match", [
-    ("a: 1\nb: 2\na: 3\n", r"^where: line 3: key 'a' appears twice in one mapping \(first on line 1\); YAML forbids"),
-    ("a: [1, 2\n", r"^where: not valid YAML: line 2, column 1: while parsing a flow sequence; expected ',' or ']'"),
-    ("a: !!python/object/apply:os.getcwd []\n",
-     r"^where: line 1: the tag '!!python/object/apply:os.getcwd' is not allowed: tgvkit reads plain data"),
-    ("a: !!python/name:os.system\n", r"the tag '!!python/name:os.system' is not allowed"),
-    ("a: !!binary aGVsbG8=\n", r"the tag '!!binary' is not allowed"),
-    ("a: !!set {x: null}\n", r"the tag '!!set' is not allowed"),
-    ("a: !local 5\n", r"the tag '!local' is not allowed"),
-    ("a: !!timestamp 2026-12-21\n", r"the tag '!!timestamp' is not allowed"),
-    ("a: &x [1, *x]\n", r"^where: line 1: the alias \*x lies inside the value it refers to"),
-    ("a: *nowhere\n", r"not valid YAML: line 1, column 4: found undefined alias 'nowhere'"),
-    ("a: 1\n---\nb: 2\n", r"not valid YAML: .*expected a single document"),
-    ("a: \x00\n", r"^where: not valid YAML: line 1: the character U\+0000 is not allowed in YAML"),
-    ("a: " + "[" * 3000 + "]" * 3000, r"^where: the YAML is nested too deeply"),
-    ("a: !!int 0b101\n", r"'0b101' is not an integer tgvkit can read"),
-    ("a: " + "1" * 5000 + "\n", r"is not an integer tgvkit can read .*at most 4300 digits"),
-])
+@pytest.mark.parametrize(
+    "text, match",
+    [
+        (
+            "a: 1\nb: 2\na: 3\n",
+            r"^where: line 3: key 'a' appears twice in one mapping \(first on line 1\); YAML forbids",
+        ),
+        ("a: [1, 2\n", r"^where: not valid YAML: line 2, column 1: while parsing a flow sequence; expected ',' or ']'"),
+        (
+            "a: !!python/object/apply:os.getcwd []\n",
+            r"^where: line 1: the tag '!!python/object/apply:os.getcwd' is not allowed: tgvkit reads plain data",
+        ),
+        ("a: !!python/name:os.system\n", r"the tag '!!python/name:os.system' is not allowed"),
+        ("a: !!binary aGVsbG8=\n", r"the tag '!!binary' is not allowed"),
+        ("a: !!set {x: null}\n", r"the tag '!!set' is not allowed"),
+        ("a: !local 5\n", r"the tag '!local' is not allowed"),
+        ("a: !!timestamp 2026-12-21\n", r"the tag '!!timestamp' is not allowed"),
+        ("a: &x [1, *x]\n", r"^where: line 1: the alias \*x lies inside the value it refers to"),
+        ("a: *nowhere\n", r"not valid YAML: line 1, column 4: found undefined alias 'nowhere'"),
+        ("a: 1\n---\nb: 2\n", r"not valid YAML: .*expected a single document"),
+        ("a: \x00\n", r"^where: not valid YAML: line 1: the character U\+0000 is not allowed in YAML"),
+        ("a: " + "[" * 3000 + "]" * 3000, r"^where: the YAML is nested too deeply"),
+        ("a: !!int 0b101\n", r"'0b101' is not an integer tgvkit can read"),
+        ("a: " + "1" * 5000 + "\n", r"is not an integer tgvkit can read .*at most 4300 digits"),
+    ],
+)
 def test_refusals_say_where_and_what(text, match):
     with pytest.raises(ValueError, match=match) as info:
         _yaml.load(text, "where")

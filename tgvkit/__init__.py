@@ -5,9 +5,33 @@
 >>> tg.vehicle.natural_frequencies(coach)          # doctest: +SKIP
 """
 
-from . import (checks, constants, contact, coupling, damping, database, examples, freefield, ground, indicators, interaction,
-               io, irregularity, params, spectra, study, sweep, timedomain, track, vehicle, waves)
-from . import passby, sensitivity, signals, variants  # (their names stay in the submodules: tg.passby.PassBy, ...)
+from . import (  # (their names stay in the submodules: tg.passby.PassBy, ...)
+    checks,
+    constants,
+    contact,
+    coupling,
+    damping,
+    database,
+    examples,
+    freefield,
+    ground,
+    indicators,
+    interaction,
+    io,
+    irregularity,
+    params,
+    passby,
+    sensitivity,
+    signals,
+    spectra,
+    study,
+    sweep,
+    timedomain,
+    track,
+    variants,
+    vehicle,
+    waves,
+)
 from ._version import __version__
 from .params import (
     BallastedTrack,
@@ -16,8 +40,8 @@ from .params import (
     LateralTrack,
     Layer,
     SlabTrack,
-    TorsionalTrack,
     Suspension,
+    TorsionalTrack,
     Train,
     Vehicle,
 )

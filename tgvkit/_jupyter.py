@@ -34,8 +34,12 @@ SLICE = 0.5
 #: the environment of a batch run's kernels (``reproduce``, ``sweep``): figures inline (the executed notebook
 #: holds them), no progress bars (tqdm's and tgvkit's, :mod:`tgvkit._progress`); see ``tgvkit.cli._environment``
 #: for why ``TQDM_DELAY`` is set as well
-BATCH_ENVIRONMENT = {"MPLBACKEND": "module://matplotlib_inline.backend_inline", "TQDM_DISABLE": "1",
-                     "TQDM_DELAY": "1e9", "TGVKIT_PROGRESS": "0"}
+BATCH_ENVIRONMENT = {
+    "MPLBACKEND": "module://matplotlib_inline.backend_inline",
+    "TQDM_DISABLE": "1",
+    "TQDM_DELAY": "1e9",
+    "TGVKIT_PROGRESS": "0",
+}
 
 
 def sliced_replies() -> None:

@@ -164,8 +164,9 @@ def _documented(cls) -> dict:
 
 def _label(name: str, kind: str, text: str) -> tuple[str | None, str]:
     sentence = re.split(r"\.(?:\s|$)", text, maxsplit=1)[0]
-    units = next((m.group(1) for m in re.finditer(r"\[([^\]]*)\]", sentence)
-                  if re.fullmatch(_UNITS, m.group(1).strip())), None)
+    units = next(
+        (m.group(1) for m in re.finditer(r"\[([^\]]*)\]", sentence) if re.fullmatch(_UNITS, m.group(1).strip())), None
+    )
     if units is None and kind == "float":
         units = "1"
     words = re.sub(r"\[[^\]]*\]", "", sentence).replace("``", "")

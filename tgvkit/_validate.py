@@ -61,8 +61,9 @@ def single(owner: str, name: str, value) -> float:
     """One real number: a sequence of one is accepted, a longer one refused (not cut to its first value)."""
     arr = np.atleast_1d(_numeric(f"{owner}.{name}", value))
     if arr.size != 1:
-        raise ValueError(f"{owner}.{name} takes one value; got {arr.size} ({arr.ravel()[:4].tolist()}): "
-                         "call once per value")
+        raise ValueError(
+            f"{owner}.{name} takes one value; got {arr.size} ({arr.ravel()[:4].tolist()}): call once per value"
+        )
     return number(owner, name, float(arr.ravel()[0]))
 
 
@@ -98,8 +99,10 @@ MEMORY_LIMIT = 4 * 2**30
 def memory(owner: str, what: str, nbytes: float) -> None:
     """Refuse, before allocating, a request whose ``what`` would take more than :data:`MEMORY_LIMIT`."""
     if nbytes > MEMORY_LIMIT:
-        raise ValueError(f"{owner}: {what} would take {nbytes / 2**30:.3g} GiB (limit {MEMORY_LIMIT / 2**30:g} GiB); "
-                         "ask for fewer points")
+        raise ValueError(
+            f"{owner}: {what} would take {nbytes / 2**30:.3g} GiB (limit {MEMORY_LIMIT / 2**30:g} GiB); "
+            "ask for fewer points"
+        )
 
 
 def _short(value) -> str:
@@ -129,8 +132,10 @@ def numeric_array(name: str, values, *, unit: str = "") -> np.ndarray:
     ValueError for a nested regular list) naming ``name``, the value, the rule and what to give instead."""
     form = f"a number or a list of numbers{f' [{unit}]' if unit else ''}, e.g. [25.0, 83.0]"
     if isinstance(values, (str, bytes)):
-        raise TypeError(f"{name} must be {form}; got the text {_short(values)}: write the numbers themselves "
-                        "(unquoted in YAML), not text")
+        raise TypeError(
+            f"{name} must be {form}; got the text {_short(values)}: write the numbers themselves "
+            "(unquoted in YAML), not text"
+        )
     if isinstance(values, dict):
         raise TypeError(f"{name} must be {form}; got a mapping {_short(values)}: give the numbers as a list")
     if isinstance(values, (bool, np.bool_)):
@@ -140,22 +145,31 @@ def numeric_array(name: str, values, *, unit: str = "") -> np.ndarray:
     except (TypeError, ValueError):  # NumPy's "inhomogeneous shape"
         raw = None
     if raw is None or raw.dtype == object and raw.ndim > 0 and any(isinstance(v, (list, tuple)) for v in raw.flat):
-        raise TypeError(f"{name} must be {form}, one flat list; got {_short(values)}, a list of lists of "
-                        "different lengths (or of other things)")
+        raise TypeError(
+            f"{name} must be {form}, one flat list; got {_short(values)}, a list of lists of "
+            "different lengths (or of other things)"
+        )
     if raw.ndim > 1:
-        raise ValueError(f"{name} must be {form}, one flat list; got a nested list of shape {raw.shape}: "
-                         f"{_short(values)}")
+        raise ValueError(
+            f"{name} must be {form}, one flat list; got a nested list of shape {raw.shape}: {_short(values)}"
+        )
     if raw.dtype.kind in "iuf" and not isinstance(values, (list, tuple)):
         return np.atleast_1d(raw.astype(float))  # a number or an array of numbers
     # a list may mix numbers with booleans or numeric text that NumPy would convert quietly
-    for item in (_flat(values) if isinstance(values, (list, tuple)) else raw.ravel()):
+    for item in _flat(values) if isinstance(values, (list, tuple)) else raw.ravel():
         if isinstance(item, (bool, np.bool_)):
-            raise TypeError(f"{name} must be {form}; got {_short(values)}, which holds the boolean {item!r}: "
-                            "write numbers (true/false are not numbers here)")
+            raise TypeError(
+                f"{name} must be {form}; got {_short(values)}, which holds the boolean {item!r}: "
+                "write numbers (true/false are not numbers here)"
+            )
         if isinstance(item, (str, bytes, np.str_)):
-            raise TypeError(f"{name} must be {form}; got {_short(values)}, which holds the text {_short(item)}: "
-                            "write the numbers themselves (unquoted in YAML), not text")
+            raise TypeError(
+                f"{name} must be {form}; got {_short(values)}, which holds the text {_short(item)}: "
+                "write the numbers themselves (unquoted in YAML), not text"
+            )
         if not isinstance(item, (numbers.Real, np.floating, np.integer)):
-            raise TypeError(f"{name} must be {form}; got {_short(values)}, which holds {_short(item)} "
-                            f"({type(item).__name__}), not a real number")
+            raise TypeError(
+                f"{name} must be {form}; got {_short(values)}, which holds {_short(item)} "
+                f"({type(item).__name__}), not a real number"
+            )
     return np.atleast_1d(raw.astype(float))

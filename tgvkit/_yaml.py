@@ -35,8 +35,11 @@ _PLAIN_TAGS = {_TAG + t for t in ("str", "int", "float", "bool", "null", "seq", 
 _CORE = (
     ("bool", r"true|True|TRUE|false|False|FALSE", "tTfF"),
     ("int", r"[-+]?[0-9]+|0o[0-7]+|0x[0-9a-fA-F]+", "-+0123456789"),
-    ("float", r"[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN)",
-     "-+0123456789."),
+    (
+        "float",
+        r"[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN)",
+        "-+0123456789.",
+    ),
     ("null", r"~|null|Null|NULL|", ["~", "n", "N", ""]),
     ("merge", r"<<", "<"),
 )
@@ -57,7 +60,7 @@ class _Refused(yaml.MarkedYAMLError):
 
 
 def _tag_text(tag: str) -> str:
-    return "!!" + tag[len(_TAG):] if tag.startswith(_TAG) else tag
+    return "!!" + tag[len(_TAG) :] if tag.startswith(_TAG) else tag
 
 
 class _Loader(yaml.SafeLoader):
@@ -77,17 +80,31 @@ class _Loader(yaml.SafeLoader):
         if self.check_event(yaml.AliasEvent):
             event = self.peek_event()
             if self.alias_budget <= 0:
-                raise _Refused(None, None, f"YAML aliases are not allowed{self.refused_aliases} (found "
-                               f"*{event.anchor}); write the values out", event.start_mark)
+                raise _Refused(
+                    None,
+                    None,
+                    f"YAML aliases are not allowed{self.refused_aliases} (found *{event.anchor}); write the values out",
+                    event.start_mark,
+                )
             if event.anchor in self._open:
-                raise _Refused(None, None, f"the alias *{event.anchor} lies inside the value it refers to (a "
-                               "structure that contains itself); write the values out", event.start_mark)
+                raise _Refused(
+                    None,
+                    None,
+                    f"the alias *{event.anchor} lies inside the value it refers to (a "
+                    "structure that contains itself); write the values out",
+                    event.start_mark,
+                )
             node = super().compose_node(parent, index)
             self._alias_values += self._size(node)
             if self._alias_values > self.alias_budget:
-                raise _Refused(None, None, f"the YAML aliases expand to more than {self.alias_budget} values (an "
-                               f"alias bomb?), reached at *{event.anchor}; write the values out or use fewer "
-                               "aliases", event.start_mark)
+                raise _Refused(
+                    None,
+                    None,
+                    f"the YAML aliases expand to more than {self.alias_budget} values (an "
+                    f"alias bomb?), reached at *{event.anchor}; write the values out or use fewer "
+                    "aliases",
+                    event.start_mark,
+                )
             return node
         event = self.peek_event()
         self._open.append(event.anchor)
@@ -96,9 +113,13 @@ class _Loader(yaml.SafeLoader):
         finally:
             self._open.pop()
         if node.tag not in _PLAIN_TAGS:
-            raise _Refused(None, None, f"the tag {_tag_text(node.tag)!r} is not allowed: tgvkit reads plain data "
-                           "(numbers, strings, true/false, null, lists and mappings); remove the tag",
-                           node.start_mark)
+            raise _Refused(
+                None,
+                None,
+                f"the tag {_tag_text(node.tag)!r} is not allowed: tgvkit reads plain data "
+                "(numbers, strings, true/false, null, lists and mappings); remove the tag",
+                node.start_mark,
+            )
         return node
 
     def _size(self, node) -> int:
@@ -122,8 +143,13 @@ class _Loader(yaml.SafeLoader):
                 key = self.construct_object(key_node)
                 line = key_node.start_mark.line + 1
                 if key in seen:
-                    raise _Refused(None, None, f"key {show(key)} appears twice in one mapping (first on line "
-                                   f"{seen[key]}); YAML forbids duplicate keys, keep one", key_node.start_mark)
+                    raise _Refused(
+                        None,
+                        None,
+                        f"key {show(key)} appears twice in one mapping (first on line "
+                        f"{seen[key]}); YAML forbids duplicate keys, keep one",
+                        key_node.start_mark,
+                    )
                 seen[key] = line
         return super().construct_mapping(node, deep)
 
@@ -134,8 +160,13 @@ class _Loader(yaml.SafeLoader):
                 return int(text[2:], 8 if text[1] == "o" else 16)
             return int(text)
         except ValueError:  # Python's limit of 4300 digits, or an explicit !!int of something else
-            raise _Refused(None, None, f"{show(text)} is not an integer tgvkit can read (decimal, 0o octal "
-                           "or 0x hexadecimal, at most 4300 digits)", node.start_mark) from None
+            raise _Refused(
+                None,
+                None,
+                f"{show(text)} is not an integer tgvkit can read (decimal, 0o octal "
+                "or 0x hexadecimal, at most 4300 digits)",
+                node.start_mark,
+            ) from None
 
 
 _Loader.add_constructor(_TAG + "int", _Loader.construct_yaml_int)
@@ -163,13 +194,14 @@ def _message(err: yaml.YAMLError, text: str) -> str:
         return f"{where}{what}"
     if isinstance(err, yaml.reader.ReaderError):
         line = text.count("\n", 0, err.position) + 1
-        return (f"line {line}: the character U+{err.character:04X} is not allowed in YAML (a binary file, or a "
-                "control character)")
+        return (
+            f"line {line}: the character U+{err.character:04X} is not allowed in YAML (a binary file, or a "
+            "control character)"
+        )
     return " ".join(str(err).split())
 
 
-def load(text: str, where: str, *, aliases: int = ALIAS_BUDGET, error: type = ValueError,
-         refused_aliases: str = ""):
+def load(text: str, where: str, *, aliases: int = ALIAS_BUDGET, error: type = ValueError, refused_aliases: str = ""):
     """The data of one YAML document ``text``, read as described in the module's docstring.
 
     Parameters
@@ -204,8 +236,10 @@ def load(text: str, where: str, *, aliases: int = ALIAS_BUDGET, error: type = Va
     except yaml.YAMLError as err:
         raise error(f"{where}: not valid YAML: {_message(err, text)}") from None
     except RecursionError:
-        raise error(f"{where}: the YAML is nested too deeply to read (lists or mappings inside one another "
-                    "hundreds of levels deep)") from None
+        raise error(
+            f"{where}: the YAML is nested too deeply to read (lists or mappings inside one another "
+            "hundreds of levels deep)"
+        ) from None
     finally:
         if loader is not None:
             loader.dispose()
@@ -226,9 +260,11 @@ def read(path, owner: str, *, error: type = ValueError) -> str:
     try:
         return raw.decode("utf-8")
     except UnicodeDecodeError as err:
-        raise error(f"{owner} must be a UTF-8 text file; got '{path}' (byte 0x{raw[err.start]:02x} at offset "
-                    f"{err.start} is not UTF-8: a binary file, or text saved in another encoding; save it as "
-                    "UTF-8)") from None
+        raise error(
+            f"{owner} must be a UTF-8 text file; got '{path}' (byte 0x{raw[err.start]:02x} at offset "
+            f"{err.start} is not UTF-8: a binary file, or text saved in another encoding; save it as "
+            "UTF-8)"
+        ) from None
 
 
 def dump(data) -> str:

@@ -67,11 +67,14 @@ def notebook():
     import nbformat
     from nbformat import v4
 
-    cells = [v4.new_markdown_cell(
-        "# tgvkit explorers\n\n"
-        "Each figure is redrawn when a slider is released (or a choice is made in a list). The first draw of "
-        "an explorer builds what its later updates share, such as a ground table, so the page takes some "
-        "seconds to fill.")]
+    cells = [
+        v4.new_markdown_cell(
+            "# tgvkit explorers\n\n"
+            "Each figure is redrawn when a slider is released (or a choice is made in a list). The first draw of "
+            "an explorer builds what its later updates share, such as a ground table, so the page takes some "
+            "seconds to fill."
+        )
+    ]
     cells.append(v4.new_code_cell("import tgvkit as tg\nimport tgvkit.widgets"))
     for cls in explorers():
         cells.append(v4.new_markdown_cell(f"## {_title(cls)}\n\n{_summary(cls)}"))
@@ -183,16 +186,25 @@ def serve(port: int | None = None, open_browser: bool = False, *, startup_timeou
         path = Path(folder) / _NOTEBOOK_NAME
         nbformat.write(notebook(), str(path))
         # allow_errors: an explorer that fails shows its traceback and the others still run
-        command = [sys.executable, "-m", "tgvkit._jupyter", str(path), f"--port={port}", f"--Voila.ip={HOST}",
-                   "--Voila.port_retries=0", "--no-browser", "--show_tracebacks=True",
-                   "--VoilaExecutor.allow_errors=True", "--Voila.log_level=WARN"]
+        command = [
+            sys.executable,
+            "-m",
+            "tgvkit._jupyter",
+            str(path),
+            f"--port={port}",
+            f"--Voila.ip={HOST}",
+            "--Voila.port_retries=0",
+            "--no-browser",
+            "--show_tracebacks=True",
+            "--VoilaExecutor.allow_errors=True",
+            "--Voila.log_level=WARN",
+        ]
         env = dict(os.environ, MPLBACKEND=_INLINE_BACKEND)
         proc = None
         with _signals(_interrupt):
             try:
                 # its own session: a Ctrl-C in the terminal reaches this process only, which then stops Voila
-                proc = subprocess.Popen(command, cwd=folder, env=env, stdin=subprocess.DEVNULL,
-                                        start_new_session=True)
+                proc = subprocess.Popen(command, cwd=folder, env=env, stdin=subprocess.DEVNULL, start_new_session=True)
                 deadline = time.monotonic() + startup_timeout
                 while not _answers(port):
                     if proc.poll() is not None:

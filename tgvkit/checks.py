@@ -73,8 +73,9 @@ def is_source(given, source) -> bool:
     from ._labels import to_plain
 
     if dataclasses.is_dataclass(given) or dataclasses.is_dataclass(source):
-        return (dataclasses.is_dataclass(given) and dataclasses.is_dataclass(source)
-                and to_plain(given) == to_plain(source))
+        return (
+            dataclasses.is_dataclass(given) and dataclasses.is_dataclass(source) and to_plain(given) == to_plain(source)
+        )
     if given is None or source is None:
         return given is source
     try:
@@ -143,8 +144,17 @@ class Checks:
         self._rows.append(_Row(check, _text(expected), str(source), _text(computed), outcome, scope, applies))
         return outcome
 
-    def within(self, check: str, computed, expected, *, rel: float | None = None, abs: float | None = None,
-               source: str, scope: str = "source") -> bool:
+    def within(
+        self,
+        check: str,
+        computed,
+        expected,
+        *,
+        rel: float | None = None,
+        abs: float | None = None,
+        source: str,
+        scope: str = "source",
+    ) -> bool:
         """Record that ``computed`` equals ``expected`` within a relative (``rel``) or absolute (``abs``)
         tolerance, elementwise; returns whether it holds."""
         if rel is None and abs is None:
@@ -156,10 +166,14 @@ class Checks:
             holds = bool(np.all(np.abs(a - b) <= tolerance))
         except ValueError:  # shapes that do not broadcast
             holds = False
-        limit = " and ".join(t for t in (None if rel is None else f"{rel:.3g} relative",
-                                         None if abs is None else f"{abs:.3g} absolute") if t)
-        return self.add(check, holds, computed=computed, expected=f"{_text(expected)} within {limit}", source=source,
-                        scope=scope)
+        limit = " and ".join(
+            t
+            for t in (None if rel is None else f"{rel:.3g} relative", None if abs is None else f"{abs:.3g} absolute")
+            if t
+        )
+        return self.add(
+            check, holds, computed=computed, expected=f"{_text(expected)} within {limit}", source=source, scope=scope
+        )
 
     def __len__(self):
         return len(self._rows)
@@ -185,11 +199,13 @@ class Checks:
         """One line: how many checks hold, how many apply to these inputs."""
         t = self.table()
         applies = t[t["applies"]]
-        text = (f"{self.study}: {int(applies['holds'].sum())} of {len(applies)} checks that apply hold")
+        text = f"{self.study}: {int(applies['holds'].sum())} of {len(applies)} checks that apply hold"
         others = t[~t["applies"]]
         if len(others):
-            text += (f"; {len(others)} more are the source's statements for its own inputs, not these "
-                     f"({int(others['holds'].sum())} of them hold here)")
+            text += (
+                f"; {len(others)} more are the source's statements for its own inputs, not these "
+                f"({int(others['holds'].sum())} of them hold here)"
+            )
         return text
 
     def finish(self, path=None) -> pd.DataFrame:
@@ -200,8 +216,9 @@ class Checks:
         print(self.summary())
         failed = self.failed()
         if self.mode == "strict" and len(failed):
-            listed = "; ".join(f"{r.check} (computed {r.computed}, expected {r.expected}, {r.source})"
-                               for r in failed.itertuples())
+            listed = "; ".join(
+                f"{r.check} (computed {r.computed}, expected {r.expected}, {r.source})" for r in failed.itertuples()
+            )
             raise ChecksFailed(f"{self.study}: {len(failed)} of {len(self)} checks failed: {listed}")
         return self.table()
 

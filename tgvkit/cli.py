@@ -123,9 +123,10 @@ def _notebooks(notebooks, only) -> list[Path]:
     if only:
         unknown = [o for o in only if not any(p.stem.startswith(o) for p in paths)]
         if unknown:
-            raise UsageError(f"only {unknown!r}: no notebook in {str(folder)!r} starts with "
-                             f"{'this' if len(unknown) == 1 else 'these'}; the notebooks are "
-                             + ", ".join(p.stem for p in paths))
+            raise UsageError(
+                f"only {unknown!r}: no notebook in {str(folder)!r} starts with "
+                f"{'this' if len(unknown) == 1 else 'these'}; the notebooks are " + ", ".join(p.stem for p in paths)
+            )
         paths = [p for p in paths if any(p.stem.startswith(o) for o in only)]
     return paths
 
@@ -137,13 +138,21 @@ def _out_folder(out, what: str = "out folder") -> Path:
         raise UsageError(f"{what} {str(out)!r} is an existing file, not a folder")
     exc = unwritable(out)
     if exc is not None:
-        raise UsageError(f"{what} {str(out)!r} cannot be written: {exc.strerror or exc}; give a folder you can "
-                         "write to") from exc
+        raise UsageError(
+            f"{what} {str(out)!r} cannot be written: {exc.strerror or exc}; give a folder you can write to"
+        ) from exc
     return out
 
 
-def reproduce(out: Path, *, fast: bool = False, notebooks: Path | None = None, only=None, kernel="python3",
-              checks: str | None = None) -> list:
+def reproduce(
+    out: Path,
+    *,
+    fast: bool = False,
+    notebooks: Path | None = None,
+    only=None,
+    kernel="python3",
+    checks: str | None = None,
+) -> list:
     """Run the notebooks; returns one dict per notebook (name, status, seconds, files, error, traceback).
 
     ``checks`` (``"report"`` or ``"strict"``) goes to the notebooks that take a ``checks`` parameter
@@ -203,8 +212,14 @@ def _run(path: Path, out: Path, *, fast: bool, kernel: str, checks: str | None =
         # papermill starts each kernel as a subprocess, which inherits this process's environment
         sliced_replies()  # (a notebook with Output widgets could otherwise wait forever: see tgvkit._jupyter)
         with _environment():
-            papermill.execute_notebook(str(path), str(target / path.name), parameters=params,
-                                       kernel_name=kernel, progress_bar=False, cwd=str(target))
+            papermill.execute_notebook(
+                str(path),
+                str(target / path.name),
+                parameters=params,
+                kernel_name=kernel,
+                progress_bar=False,
+                cwd=str(target),
+            )
     except Exception as exc:  # a failing notebook must not stop the others
         entry["status"] = "failed"
         entry["error"] = f"{stage}: {_summary(exc)}" if stage else _summary(exc)
@@ -254,31 +269,44 @@ class _Parser(argparse.ArgumentParser):
 def _parser() -> _Parser:
     # --debug before or after the command; SUPPRESS so the subcommand's default does not reset the other
     debug = argparse.ArgumentParser(add_help=False)
-    debug.add_argument("--debug", action="store_true", default=argparse.SUPPRESS,
-                       help="show Python tracebacks of errors")
+    debug.add_argument(
+        "--debug", action="store_true", default=argparse.SUPPRESS, help="show Python tracebacks of errors"
+    )
     parser = _Parser(prog=PROG, description="tgvkit: train-induced ground vibration", parents=[debug])
     sub = parser.add_subparsers(dest="command", required=True)
-    rep = sub.add_parser("reproduce", parents=[debug],
-                         help="run every notebook through papermill and collect what they write")
+    rep = sub.add_parser(
+        "reproduce", parents=[debug], help="run every notebook through papermill and collect what they write"
+    )
     rep.add_argument("--fast", action="store_true", help="the notebooks' fast settings (smaller grids)")
     rep.add_argument("--out", default="reproduced", help="output folder (default: ./reproduced)")
     rep.add_argument("--only", nargs="*", help="run only the notebooks whose names start with these")
     rep.add_argument("--notebooks", help="folder of notebooks (default: the project's)")
-    rep.add_argument("--checks", choices=("report", "strict"),
-                     help="the notebooks' checks against their sources: report them (the notebooks' default) or "
-                          "fail a notebook where one that applies does not hold (strict)")
-    swp = sub.add_parser("sweep", parents=[debug],
-                         help="run one notebook through papermill over a grid of its parameters")
+    rep.add_argument(
+        "--checks",
+        choices=("report", "strict"),
+        help="the notebooks' checks against their sources: report them (the notebooks' default) or "
+        "fail a notebook where one that applies does not hold (strict)",
+    )
+    swp = sub.add_parser(
+        "sweep", parents=[debug], help="run one notebook through papermill over a grid of its parameters"
+    )
     swp.add_argument("notebook", help="the notebook (.ipynb)")
-    swp.add_argument("--param", action="append", default=[], metavar="NAME=v1,v2,...",
-                     help="a parameter and its values (repeat for a grid); values are Python literals, "
-                          "true/false, or strings")
+    swp.add_argument(
+        "--param",
+        action="append",
+        default=[],
+        metavar="NAME=v1,v2,...",
+        help="a parameter and its values (repeat for a grid); values are Python literals, true/false, or strings",
+    )
     swp.add_argument("--out", default="sweep", help="output folder (default: ./sweep)")
     swp.add_argument("--scheduler", help="a dask.distributed scheduler address: run the cases on that cluster")
     swp.add_argument("--jobs", type=int, help="notebooks run at once on this machine (default: the cores)")
-    swp.add_argument("--fresh", action="store_true",
-                     help="compute every case again, replacing the case files in --out (by default the cases of "
-                          "this notebook's code are reused and a folder holding only other work's is refused)")
+    swp.add_argument(
+        "--fresh",
+        action="store_true",
+        help="compute every case again, replacing the case files in --out (by default the cases of "
+        "this notebook's code are reused and a folder holding only other work's is refused)",
+    )
     app = sub.add_parser("app", parents=[debug], help="serve the interactive explorers with Voila (Ctrl-C stops it)")
     app.add_argument("--port", type=int, help="local port (default: the first free one from 8866)")
     return parser
@@ -310,8 +338,7 @@ def main(argv=None) -> int:
     except Exception as exc:  # not a notebook's failure (those are in the report): the command's own
         if debug:
             traceback.print_exc()
-        print(f"{prog}: error: {_summary(exc)}" + ("" if debug else " (--debug for the traceback)"),
-              file=sys.stderr)
+        print(f"{prog}: error: {_summary(exc)}" + ("" if debug else " (--debug for the traceback)"), file=sys.stderr)
         return 1
 
 
@@ -320,8 +347,10 @@ def _reproduce_command(args, prog: str, debug: bool) -> int:
     index = _resolve(args.out) / "index.md"
     width = max(len(e["name"]) for e in report)
     for e in report:
-        print(f"{e['name']:{width}s}  {e['status']:6s}  {e['seconds']:6.1f} s  {len(e['files'])} files"
-              + (f"  {e['error']}" if e["error"] else ""))
+        print(
+            f"{e['name']:{width}s}  {e['status']:6s}  {e['seconds']:6.1f} s  {len(e['files'])} files"
+            + (f"  {e['error']}" if e["error"] else "")
+        )
     print(f"index: {index}")
     failed = [e for e in report if e["status"] != "ok"]
     if not failed:
@@ -330,8 +359,11 @@ def _reproduce_command(args, prog: str, debug: bool) -> int:
         for e in failed:
             print(f"--- {e['name']}\n{e['traceback']}", file=sys.stderr)
     names = ", ".join(e["name"] for e in failed)
-    print(f"{prog}: {len(failed)} of {len(report)} notebooks failed ({names}); "
-          f"tracebacks in {index.parent}/<notebook>/error.txt, summary in {index}", file=sys.stderr)
+    print(
+        f"{prog}: {len(failed)} of {len(report)} notebooks failed ({names}); "
+        f"tracebacks in {index.parent}/<notebook>/error.txt, summary in {index}",
+        file=sys.stderr,
+    )
     return 1
 
 
@@ -349,8 +381,10 @@ def _sweep_command(args, prog: str) -> int:
         if not sep or not name.isidentifier():
             raise UsageError(f"--param must read NAME=v1,v2,...; got {item!r}")
         if name in given:
-            raise UsageError(f"--param {name} is given twice ({given[name]!r} and {item!r}); give each parameter "
-                             f"once, with all its values: --param {name}=v1,v2,...")
+            raise UsageError(
+                f"--param {name} is given twice ({given[name]!r} and {item!r}); give each parameter "
+                f"once, with all its values: --param {name}=v1,v2,..."
+            )
         given[name] = item
         try:
             grid[name] = sweep.parse_values(values)
@@ -362,14 +396,15 @@ def _sweep_command(args, prog: str) -> int:
     if not notebook.exists():
         raise UsageError(f"no notebook {args.notebook}")
     if not notebook.is_file() or notebook.suffix != ".ipynb":
-        raise UsageError(f"NOTEBOOK {args.notebook} is {'a folder' if notebook.is_dir() else 'not a notebook'}: "
-                         "sweep runs a Jupyter notebook (.ipynb) whose parameters cell takes the --param names")
+        raise UsageError(
+            f"NOTEBOOK {args.notebook} is {'a folder' if notebook.is_dir() else 'not a notebook'}: "
+            "sweep runs a Jupyter notebook (.ipynb) whose parameters cell takes the --param names"
+        )
     out = _out_folder(args.out, "--out")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", sweep.SweepWarning)  # the failures are reported below
         try:
-            ds = sweep.notebook(notebook, grid, out=out, client=args.scheduler, processes=args.jobs,
-                                fresh=args.fresh)
+            ds = sweep.notebook(notebook, grid, out=out, client=args.scheduler, processes=args.jobs, fresh=args.fresh)
         except sweep.SweepStale as exc:
             raise UsageError(str(exc).replace("fresh=True (the command line: --fresh)", "--fresh")) from None
         except ValueError as exc:
@@ -381,16 +416,20 @@ def _sweep_command(args, prog: str) -> int:
     computed, reused = ds.attrs["sweep_cases_computed"], ds.attrs["sweep_cases_reused"]
     replaced = ds.attrs.get("sweep_cases_replaced", 0)
     if replaced:
-        print(f"{prog}: {replaced} case file{'s' if replaced > 1 else ''} in {out / 'cases'} "
-              f"{'were' if replaced > 1 else 'was'} made by other work (another notebook, this one before an edit, "
-              "or not by a sweep): computed again", file=sys.stderr)
+        print(
+            f"{prog}: {replaced} case file{'s' if replaced > 1 else ''} in {out / 'cases'} "
+            f"{'were' if replaced > 1 else 'was'} made by other work (another notebook, this one before an edit, "
+            "or not by a sweep): computed again",
+            file=sys.stderr,
+        )
     if computed == 0:
-        print(f"all {n} cases were finished earlier; nothing to compute; rebuilt {out / 'sweep.nc'} and "
-              f"{out / 'sweep.csv'} from {out / 'cases'}")
+        print(
+            f"all {n} cases were finished earlier; nothing to compute; rebuilt {out / 'sweep.nc'} and "
+            f"{out / 'sweep.csv'} from {out / 'cases'}"
+        )
     else:
         earlier = f" ({computed} computed now, {reused} finished earlier)" if reused else ""
-        print(f"{n - failed} of {n} cases ran{earlier}; combined results {out / 'sweep.nc'}, "
-              f"table {out / 'sweep.csv'}")
+        print(f"{n - failed} of {n} cases ran{earlier}; combined results {out / 'sweep.nc'}, table {out / 'sweep.csv'}")
     if failed:
         for message in sorted({str(m) for m in ds["error"].values.ravel() if m}):
             print(f"  failed: {message}", file=sys.stderr)

@@ -28,8 +28,17 @@ from . import vehicle as _vehicle
 from .contact import hertz_stiffness
 from .params import Suspension, Train, Vehicle
 
-__all__ = ["ASSUMED_WHEEL_RADIUS", "DatabaseError", "NotFoundError", "load", "path", "train", "trains", "vehicle",
-           "vehicles"]
+__all__ = [
+    "ASSUMED_WHEEL_RADIUS",
+    "DatabaseError",
+    "NotFoundError",
+    "load",
+    "path",
+    "train",
+    "trains",
+    "vehicle",
+    "vehicles",
+]
 
 
 class DatabaseError(ValueError):
@@ -59,8 +68,16 @@ _NUMBER = re.compile(r"^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$")
 
 # published_<what>: a value as the source prints it, kept next to the one used (which the note explains)
 _PUBLISHED = ("published_axle_load", "published_secondary_stiffness")
-_VEHICLE_NUMBERS = ("body_mass", "body_pitch_inertia", "bogie_mass", "bogie_pitch_inertia", "wheelset_mass",
-                    "bogie_half_spacing", "wheelset_half_spacing", "wheel_radius")
+_VEHICLE_NUMBERS = (
+    "body_mass",
+    "body_pitch_inertia",
+    "bogie_mass",
+    "bogie_pitch_inertia",
+    "wheelset_mass",
+    "bogie_half_spacing",
+    "wheelset_half_spacing",
+    "wheel_radius",
+)
 _VEHICLE_TEXT = ("name", "family", "source", "note")
 _VEHICLE_KEYS = {"type", "primary", "secondary", "assumed", *_VEHICLE_TEXT, *_VEHICLE_NUMBERS, *_PUBLISHED}
 _VEHICLE_TYPES = (1, 2, 3, 4, 5, "quarter")
@@ -118,8 +135,7 @@ def _positive(where: str, key: str, value) -> float:
 
 def _text(where: str, key: str, value) -> str:
     if not isinstance(value, str):
-        raise DatabaseError(f"{where}: {key} must be a string (quote it); got {_show(value)} "
-                            f"({type(value).__name__})")
+        raise DatabaseError(f"{where}: {key} must be a string (quote it); got {_show(value)} ({type(value).__name__})")
     return value
 
 
@@ -157,8 +173,10 @@ def _parse_vehicle(index: int, entry: dict) -> dict:
     vtype = entry["type"]
     # 5.0 == 5 and True == 1 in Python: only the integers themselves (and 'quarter') name a type
     if not (vtype == "quarter" or type(vtype) is int and vtype in _VEHICLE_TYPES):
-        raise DatabaseError(f"{where}: type must be 1, 2, 3, 4, 5 or 'quarter' (an integer, not a float or a "
-                            f"numeric string); got {_show(vtype)} ({type(vtype).__name__})")
+        raise DatabaseError(
+            f"{where}: type must be 1, 2, 3, 4, 5 or 'quarter' (an integer, not a float or a "
+            f"numeric string); got {_show(vtype)} ({type(vtype).__name__})"
+        )
     kwargs = {"vehicle_type": vtype, "name": text["name"]}
     for key in _VEHICLE_NUMBERS:
         if entry.get(key) is not None:
@@ -166,11 +184,13 @@ def _parse_vehicle(index: int, entry: dict) -> dict:
     for key in ("primary", "secondary"):
         if entry.get(key) is not None:
             kwargs[key] = _suspension(where, key, entry[key])
-    published = {key: _positive(where, key, entry[key]) if entry.get(key) is not None else None
-                 for key in _PUBLISHED}
+    published = {key: _positive(where, key, entry[key]) if entry.get(key) is not None else None for key in _PUBLISHED}
     assumed = entry.get("assumed", []) or []
-    if (not isinstance(assumed, list) or any(not isinstance(a, str) or a not in _VEHICLE_FIELDS for a in assumed)
-            or len(set(assumed)) != len(assumed)):
+    if (
+        not isinstance(assumed, list)
+        or any(not isinstance(a, str) or a not in _VEHICLE_FIELDS for a in assumed)
+        or len(set(assumed)) != len(assumed)
+    ):
         raise DatabaseError(f"{where}: assumed must be a list of distinct vehicle field names; got {_show(assumed)}")
     if "wheel_radius" not in kwargs:
         if "wheel_radius" not in assumed:
@@ -184,16 +204,20 @@ def _parse_vehicle(index: int, entry: dict) -> dict:
     if published["published_secondary_stiffness"] is not None:
         if veh.secondary is None:
             raise DatabaseError(f"{where}: published_secondary_stiffness needs a secondary suspension; got none")
-        if not math.isclose(published["published_secondary_stiffness"], veh.secondary.stiffness, rel_tol=1e-9) \
-                and not text.get("note"):
-            raise DatabaseError(f"{where}: published_secondary_stiffness differs from secondary.stiffness; the note "
-                                f"must say why; got no note")
+        if not math.isclose(
+            published["published_secondary_stiffness"], veh.secondary.stiffness, rel_tol=1e-9
+        ) and not text.get("note"):
+            raise DatabaseError(
+                f"{where}: published_secondary_stiffness differs from secondary.stiffness; the note "
+                f"must say why; got no note"
+            )
     record = {}
     for field in assumed:
         value = getattr(veh, field)
         if field == "wheel_radius" and "wheel_radius" not in entry:
-            record[field] = (f"{ASSUMED_WHEEL_RADIUS:g} m, {_ASSUMED_WHEEL_RADIUS_ORIGIN}: "
-                             "no source gives this vehicle's")
+            record[field] = (
+                f"{ASSUMED_WHEEL_RADIUS:g} m, {_ASSUMED_WHEEL_RADIUS_ORIGIN}: no source gives this vehicle's"
+            )
         else:
             record[field] = f"{value:g} (no source gives it; see the note)"
     if "wheel_radius" in assumed:
@@ -233,17 +257,24 @@ def _parse_train(index: int, entry: dict, known: dict) -> dict:
     articulated = entry.get("articulated")
     flags = articulated if isinstance(articulated, list) else [articulated]
     if articulated is not None and not all(isinstance(a, bool) for a in flags):
-        raise DatabaseError(f"{where}: articulated must be true, false or a list of them (one per junction); "
-                            f"got {_show(articulated)}")
+        raise DatabaseError(
+            f"{where}: articulated must be true, false or a list of them (one per junction); got {_show(articulated)}"
+        )
     loads = entry.get("axle_loads")
     if loads is not None:
         if not isinstance(loads, list):
-            raise DatabaseError(f"{where}: axle_loads must be a list of numbers [N], one per wheelset; "
-                                f"got {_show(loads)}")
+            raise DatabaseError(
+                f"{where}: axle_loads must be a list of numbers [N], one per wheelset; got {_show(loads)}"
+            )
         loads = [_number(where, "axle_loads", a) for a in loads]
     try:
-        consist = Train(tuple(known[c]["vehicle"] for c in names), spacing=spacing,
-                        articulated=articulated, axle_loads=loads, name=text["name"])
+        consist = Train(
+            tuple(known[c]["vehicle"] for c in names),
+            spacing=spacing,
+            articulated=articulated,
+            axle_loads=loads,
+            name=text["name"],
+        )
     except (TypeError, ValueError) as err:
         raise DatabaseError(f"{where}: {err}") from err
     return {"train": consist, "source": text["source"], "note": text.get("note", "")}
@@ -260,8 +291,9 @@ def _load_cached(file: str, text: str):
     if unknown:
         raise DatabaseError(f"{file}: unknown top-level key {_show(unknown[0])}; allowed: trains, vehicles")
     if not isinstance(data["vehicles"], list) or not data["vehicles"]:
-        raise DatabaseError(f"{file}: vehicles must be a non-empty list of vehicle entries; "
-                            f"got {_show(data['vehicles'])}")
+        raise DatabaseError(
+            f"{file}: vehicles must be a non-empty list of vehicle entries; got {_show(data['vehicles'])}"
+        )
     trains_ = data.get("trains")
     if trains_ is not None and not isinstance(trains_, list):
         raise DatabaseError(f"{file}: trains must be a list of train entries; got {_show(trains_)}")
@@ -277,8 +309,10 @@ def _unique(kind, parsed_entries):
     for i, parsed in enumerate(parsed_entries):
         name = parsed[kind].name
         if _key(name) in keys:
-            raise DatabaseError(f"{kind} entry {i + 1} ({name!r}): the name is used twice (as {keys[_key(name)]!r}; "
-                                f"names are compared in any case and spacing)")
+            raise DatabaseError(
+                f"{kind} entry {i + 1} ({name!r}): the name is used twice (as {keys[_key(name)]!r}; "
+                f"names are compared in any case and spacing)"
+            )
         keys[_key(name)] = name
         out[name] = parsed
     return out
@@ -289,8 +323,10 @@ def _load(file, owner: str, argument: str):
     if file is None:
         file = path()
     elif not isinstance(file, (str, os.PathLike)):
-        raise TypeError(f"database.{owner}.{argument} must be the path of a YAML file (str or os.PathLike) or "
-                        f"None; got {_show(file)} ({type(file).__name__})")
+        raise TypeError(
+            f"database.{owner}.{argument} must be the path of a YAML file (str or os.PathLike) or "
+            f"None; got {_show(file)} ({type(file).__name__})"
+        )
     file = Path(file)
     text = _yaml.read(file, f"database.{owner}.{argument}", error=DatabaseError)
     # keyed on the text, so an edited file is read again
@@ -370,8 +406,10 @@ def vehicles(path=None) -> pd.DataFrame:
 
 def _check_name(owner: str, name):
     if not isinstance(name, str):
-        raise TypeError(f"database.{owner}.name must be a string (an entry's name, in any case and spacing); "
-                        f"got {_show(name)} ({type(name).__name__})")
+        raise TypeError(
+            f"database.{owner}.name must be a string (an entry's name, in any case and spacing); "
+            f"got {_show(name)} ({type(name).__name__})"
+        )
 
 
 def _find(table: dict, name: str):
@@ -391,8 +429,9 @@ def _lookup(table: dict, name: str, what: str):
         lowered = _key(name)
         close = [k for k in table if lowered in _key(k)][:5]
     hint = f"; closest: {', '.join(repr(c) for c in close)}" if close else ""
-    raise NotFoundError(f"no {what} named {name!r} in the database{hint}; the names: "
-                        f"{', '.join(repr(k) for k in table)}")
+    raise NotFoundError(
+        f"no {what} named {name!r} in the database{hint}; the names: {', '.join(repr(k) for k in table)}"
+    )
 
 
 def vehicle(name: str, path=None) -> Vehicle:
@@ -412,15 +451,17 @@ def trains(path=None) -> pd.DataFrame:
     rows = []
     for name, e in consists.items():
         tr = e["train"]
-        rows.append({
-            "name": name,
-            "cars": len(tr.vehicles),
-            "wheelsets": tr.number_of_wheelsets,
-            "length": tr.length,
-            "total_load": float(tr.wheelset_loads.sum()),
-            "source": e["source"],
-            "note": e["note"],
-        })
+        rows.append(
+            {
+                "name": name,
+                "cars": len(tr.vehicles),
+                "wheelsets": tr.number_of_wheelsets,
+                "length": tr.length,
+                "total_load": float(tr.wheelset_loads.sum()),
+                "source": e["source"],
+                "note": e["note"],
+            }
+        )
     return pd.DataFrame(rows)
 
 

@@ -6,16 +6,36 @@ import dataclasses
 
 from .params import BallastedTrack, Ground, LateralTrack, Layer, TorsionalTrack
 
-__all__ = ["track", "ground", "seed000_track", "seed000_ground", "seed003_ground", "seed004_ground", "lateral_track",
-           "torsional_track", "winkler_track", "traincritspeed_track", "traincritspeed_ground",
-           "traincritspeed_half_space"]
+__all__ = [
+    "track",
+    "ground",
+    "seed000_track",
+    "seed000_ground",
+    "seed003_ground",
+    "seed004_ground",
+    "lateral_track",
+    "torsional_track",
+    "winkler_track",
+    "traincritspeed_track",
+    "traincritspeed_ground",
+    "traincritspeed_half_space",
+]
 
 
 #: the track of [TGV] Table 6 (both rails, per unit length; Table 8 gives b = 1.35 m), which
 #: :func:`seed000_track`, :func:`lateral_track` and :func:`torsional_track` share
-_TABLE6 = {"rail_mass": 120.0, "rail_bending_stiffness": 1.26e7, "rail_loss_factor": 0.01, "pad_stiffness": 3.5e8,
-           "pad_loss_factor": 0.15, "sleeper_mass": 490.0, "ballast_mass": 1200.0, "ballast_stiffness": 3.15e8,
-           "ballast_loss_factor": 1.0, "half_width": 1.35}
+_TABLE6 = {
+    "rail_mass": 120.0,
+    "rail_bending_stiffness": 1.26e7,
+    "rail_loss_factor": 0.01,
+    "pad_stiffness": 3.5e8,
+    "pad_loss_factor": 0.15,
+    "sleeper_mass": 490.0,
+    "ballast_mass": 1200.0,
+    "ballast_stiffness": 3.15e8,
+    "ballast_loss_factor": 1.0,
+    "half_width": 1.35,
+}
 
 
 def _table6(cls, **values):
@@ -33,8 +53,7 @@ def seed000_ground() -> Ground:
     """The ground of the TGV Mk3 example: one 2 m layer over a half-space ([TGV] Table 7)."""
     return Ground(
         layers=(Layer(thickness=2.0, youngs_modulus=30e6, poisson_ratio=0.47, density=1550.0, loss_factor=0.1),),
-        base=Layer(thickness=float("inf"), youngs_modulus=360e6, poisson_ratio=0.49, density=2000.0,
-                   loss_factor=0.1),
+        base=Layer(thickness=float("inf"), youngs_modulus=360e6, poisson_ratio=0.49, density=2000.0, loss_factor=0.1),
     )
 
 
@@ -46,8 +65,12 @@ def lateral_track() -> LateralTrack:
     fastening stiffness of 1e8 N/m per metre and a ballast shear stiffness of
     5e7 N/m per metre (about a sixth of its vertical stiffness).
     """
-    return _table6(LateralTrack, rail_lateral_bending_stiffness=2 * 210e9 * 5.13e-6, pad_lateral_stiffness=1.0e8,
-                   ballast_lateral_stiffness=5.0e7)
+    return _table6(
+        LateralTrack,
+        rail_lateral_bending_stiffness=2 * 210e9 * 5.13e-6,
+        pad_lateral_stiffness=1.0e8,
+        ballast_lateral_stiffness=5.0e7,
+    )
 
 
 def torsional_track() -> TorsionalTrack:
@@ -56,8 +79,9 @@ def torsional_track() -> TorsionalTrack:
     Rails at ``e = 0.75 m`` (1.435 m gauge plus the railhead), sleepers 2.6 m
     long with the Table 6 mass per metre, as uniform bars: ``I = m_s L^2 / 12``.
     """
-    return _table6(TorsionalTrack, rail_half_gauge=0.75,
-                   sleeper_rotational_inertia=_TABLE6["sleeper_mass"] * 2.6**2 / 12)
+    return _table6(
+        TorsionalTrack, rail_half_gauge=0.75, sleeper_rotational_inertia=_TABLE6["sleeper_mass"] * 2.6**2 / 12
+    )
 
 
 def winkler_track(stiffness, bending_stiffness, mass, *, loss_factor=0.0, half_width=1.35) -> BallastedTrack:
@@ -164,19 +188,31 @@ def seed004_ground(loss_factor: float = 0.05) -> Ground:
     """
     rho = 1876.0
     return Ground(
-        layers=(Layer(1.2, 61e6, 0.13, rho, loss_factor), Layer(1.8, 84e6, 0.13, rho, loss_factor),
-                Layer(1.0, 287e6, 0.13, rho, loss_factor), Layer(1.0, 373e6, 0.27, rho, loss_factor),
-                Layer(1.0, 450e6, 0.33, rho, loss_factor)),
+        layers=(
+            Layer(1.2, 61e6, 0.13, rho, loss_factor),
+            Layer(1.8, 84e6, 0.13, rho, loss_factor),
+            Layer(1.0, 287e6, 0.13, rho, loss_factor),
+            Layer(1.0, 373e6, 0.27, rho, loss_factor),
+            Layer(1.0, 450e6, 0.33, rho, loss_factor),
+        ),
         base=Layer(float("inf"), 2 * 1992.0 * 1.48 * 286.0**2, 0.48, 1992.0, loss_factor),
     )
 
 
 # the named examples of track() and ground(): short name -> the function that builds it
-_TRACKS = {"seed000": seed000_track, "lateral": lateral_track, "torsional": torsional_track,
-           "traincritspeed": traincritspeed_track}
-_GROUNDS = {"seed000": seed000_ground, "seed003": seed003_ground, "seed004": seed004_ground,
-            "traincritspeed": traincritspeed_ground,
-            "traincritspeed-half-space": traincritspeed_half_space}
+_TRACKS = {
+    "seed000": seed000_track,
+    "lateral": lateral_track,
+    "torsional": torsional_track,
+    "traincritspeed": traincritspeed_track,
+}
+_GROUNDS = {
+    "seed000": seed000_ground,
+    "seed003": seed003_ground,
+    "seed004": seed004_ground,
+    "traincritspeed": traincritspeed_ground,
+    "traincritspeed-half-space": traincritspeed_half_space,
+}
 
 
 def _key(name: str) -> str:

@@ -27,9 +27,21 @@ from . import _validate
 from ._labels import stamp
 from .ground import GridWarning
 
-__all__ = ["ppv", "kb_f", "kb_f_max", "third_octave_bands", "running_rms_max", "vdb", "third_octave_levels",
-           "band_edges", "band_rms",
-           "REFERENCE_VELOCITY", "VDB_REFERENCE_VELOCITY", "KB_CORNER_FREQUENCY", "KB_TIME_CONSTANT"]
+__all__ = [
+    "ppv",
+    "kb_f",
+    "kb_f_max",
+    "third_octave_bands",
+    "running_rms_max",
+    "vdb",
+    "third_octave_levels",
+    "band_edges",
+    "band_rms",
+    "REFERENCE_VELOCITY",
+    "VDB_REFERENCE_VELOCITY",
+    "KB_CORNER_FREQUENCY",
+    "KB_TIME_CONSTANT",
+]
 
 #: reference velocity of the velocity levels [m s-1] (ISO 1683: 1 nm/s)
 REFERENCE_VELOCITY = 1e-9
@@ -57,17 +69,20 @@ def _velocity(owner: str, velocity, *, min_samples: int = 1) -> tuple[xr.DataArr
     """Check a velocity history and return it (float) with its time step [s] (0 for a single sample)."""
     name = f"{owner}.velocity"
     if not isinstance(velocity, xr.DataArray):
-        raise TypeError(f"{name} must be an xarray.DataArray with a 'time' dimension [s]; got "
-                        f"{type(velocity).__name__}")
+        raise TypeError(
+            f"{name} must be an xarray.DataArray with a 'time' dimension [s]; got {type(velocity).__name__}"
+        )
     if "time" not in velocity.dims:
         raise ValueError(f"{name} must have a 'time' dimension [s]; its dimensions are {velocity.dims}")
     if velocity.dtype.kind not in "iuf" or velocity.dtype == bool:
-        raise TypeError(f"{name} must hold real numbers (a velocity history, not magnitudes and phases); "
-                        f"got dtype {velocity.dtype}")
+        raise TypeError(
+            f"{name} must hold real numbers (a velocity history, not magnitudes and phases); got dtype {velocity.dtype}"
+        )
     units = velocity.attrs.get("units")
     if units is not None and str(units).strip() not in _VELOCITY_UNITS:
-        raise ValueError(f"{name} has units {units!r}; a velocity in 'm s-1' is required (convert first: "
-                         "tgvkit works in SI)")
+        raise ValueError(
+            f"{name} has units {units!r}; a velocity in 'm s-1' is required (convert first: tgvkit works in SI)"
+        )
     if "time" not in velocity.coords:
         raise ValueError(f"{name} needs a 'time' coordinate [s] (the sampling instants)")
     t_units = velocity["time"].attrs.get("units")
@@ -75,12 +90,15 @@ def _velocity(owner: str, velocity, *, min_samples: int = 1) -> tuple[xr.DataArr
         raise ValueError(f"{name}: the time coordinate has units {t_units!r}; seconds ('s') are required")
     t = np.asarray(velocity["time"].values)
     if t.dtype.kind not in "iuf":
-        raise TypeError(f"{name}: the time coordinate must be numbers in seconds; got dtype {t.dtype} "
-                        "(convert datetimes to seconds)")
+        raise TypeError(
+            f"{name}: the time coordinate must be numbers in seconds; got dtype {t.dtype} "
+            "(convert datetimes to seconds)"
+        )
     t = t.astype(float)
     if t.size < min_samples:
-        raise ValueError(f"{name}: the time history is too short for {owner}: {t.size} sample(s), at least "
-                         f"{min_samples} needed")
+        raise ValueError(
+            f"{name}: the time history is too short for {owner}: {t.size} sample(s), at least {min_samples} needed"
+        )
     if not np.all(np.isfinite(t)):
         raise ValueError(f"{name}: the time coordinate must be finite")
     dt = 0.0
@@ -91,8 +109,10 @@ def _velocity(owner: str, velocity, *, min_samples: int = 1) -> tuple[xr.DataArr
             raise ValueError(f"{name}: the time coordinate must be increasing")
         # 1e-6 of a step: what rounding leaves of np.arange / np.linspace times, far below any real jitter
         if np.max(np.abs(steps - dt)) > 1e-6 * dt:
-            raise ValueError(f"{name}: the time coordinate must be uniformly sampled; steps range from "
-                             f"{steps.min():.6g} to {steps.max():.6g} s (resample first)")
+            raise ValueError(
+                f"{name}: the time coordinate must be uniformly sampled; steps range from "
+                f"{steps.min():.6g} to {steps.max():.6g} s (resample first)"
+            )
     values = velocity.values
     if not np.all(np.isfinite(values)):
         bad = int(np.count_nonzero(~np.isfinite(values)))
@@ -120,12 +140,17 @@ def _peak_scale(arr: np.ndarray, axis=-1) -> np.ndarray:
     return np.where(scale > 0, scale, 1.0)
 
 
-def _reduced(values: np.ndarray, dims: tuple, velocity: xr.DataArray, name: str, long_name: str,
-             units: str = "m s-1") -> xr.DataArray:
+def _reduced(
+    values: np.ndarray, dims: tuple, velocity: xr.DataArray, name: str, long_name: str, units: str = "m s-1"
+) -> xr.DataArray:
     """A DataArray over the velocity's non-time dims (in the velocity's order)."""
-    da = xr.DataArray(values, dims=dims, coords={k: v for k, v in _other_coords(velocity).items()
-                                                 if set(v.dims) <= set(dims)},
-                      name=name, attrs={"units": units, "long_name": long_name})
+    da = xr.DataArray(
+        values,
+        dims=dims,
+        coords={k: v for k, v in _other_coords(velocity).items() if set(v.dims) <= set(dims)},
+        name=name,
+        attrs={"units": units, "long_name": long_name},
+    )
     return da.transpose(*[d for d in velocity.dims if d in dims])
 
 
@@ -164,18 +189,26 @@ def ppv(velocity, *, component_dim=None):
     v, _ = _velocity("ppv", velocity)
     if component_dim is not None:
         if component_dim not in v.dims or component_dim == "time":
-            raise ValueError(f"ppv.component_dim must name a dimension of velocity other than 'time'; got "
-                             f"{component_dim!r}, the dimensions are {v.dims}")
+            raise ValueError(
+                f"ppv.component_dim must name a dimension of velocity other than 'time'; got "
+                f"{component_dim!r}, the dimensions are {v.dims}"
+            )
     arr, dims = _along_time(v)
-    peak = _reduced(np.max(np.abs(arr), axis=-1), dims[:-1], v, "ppv",
-                    "peak particle velocity ([Kouroussis2012] eq. 4)")
+    peak = _reduced(
+        np.max(np.abs(arr), axis=-1), dims[:-1], v, "ppv", "peak particle velocity ([Kouroussis2012] eq. 4)"
+    )
     if component_dim is None:
         return stamp(peak)
     axis = dims.index(component_dim)
     scale = _peak_scale(arr, axis=(axis, arr.ndim - 1))
     vec = np.sqrt(np.sum((arr / scale) ** 2, axis=axis)).max(axis=-1) * np.squeeze(scale, axis=(axis, arr.ndim - 1))
-    vector = _reduced(vec, tuple(d for d in dims[:-1] if d != component_dim), v, "ppv_vector",
-                      f"peak of the vector magnitude sqrt(sum over {component_dim} of v^2)")
+    vector = _reduced(
+        vec,
+        tuple(d for d in dims[:-1] if d != component_dim),
+        v,
+        "ppv_vector",
+        f"peak of the vector magnitude sqrt(sum over {component_dim} of v^2)",
+    )
     ds = xr.Dataset({"ppv": peak, "ppv_vector": vector})
     return stamp(ds, component_dim=component_dim)
 
@@ -285,10 +318,17 @@ def kb_f(velocity, *, f0=KB_CORNER_FREQUENCY, tau=KB_TIME_CONSTANT) -> xr.DataAr
     scale = _peak_scale(arr)  # the weighting is linear: weight the history over its peak, square that
     weighted = _kb_weighted(arr / scale, dt, f0)
     rms = np.sqrt(_exponential_mean_square(weighted**2, dt, tau)) * scale
-    da = xr.DataArray(rms, dims=dims, coords=dict(v.coords), name="kb_f",
-                      attrs={"units": "m s-1", "long_name": "DIN 4150-2 KB_F(t), KB-weighted running RMS velocity "
-                             "([Kouroussis2012] eq. 5)",
-                             "weighting": "KB high-pass s/(s + 2 pi f0), by FFT with zero padding"})
+    da = xr.DataArray(
+        rms,
+        dims=dims,
+        coords=dict(v.coords),
+        name="kb_f",
+        attrs={
+            "units": "m s-1",
+            "long_name": "DIN 4150-2 KB_F(t), KB-weighted running RMS velocity ([Kouroussis2012] eq. 5)",
+            "weighting": "KB high-pass s/(s + 2 pi f0), by FFT with zero padding",
+        },
+    )
     return stamp(da.transpose(*v.dims), f0=f0, tau=tau)
 
 
@@ -341,12 +381,16 @@ def _nominal(centre: np.ndarray) -> np.ndarray:
 
 
 def _band_coords(centre, lo, hi) -> dict:
-    return {"band": xr.Variable(("band",), centre, attrs={"units": "Hz",
-                                "long_name": "one-third octave band centre (IEC 61260)"}),
-            "nominal_frequency": xr.Variable(("band",), _nominal(centre), attrs={
-                "units": "Hz", "long_name": "nominal mid-band frequency (IEC 61260-1)"}),
-            "lower_frequency": xr.Variable(("band",), lo, attrs={"units": "Hz", "long_name": "lower band edge"}),
-            "upper_frequency": xr.Variable(("band",), hi, attrs={"units": "Hz", "long_name": "upper band edge"})}
+    return {
+        "band": xr.Variable(
+            ("band",), centre, attrs={"units": "Hz", "long_name": "one-third octave band centre (IEC 61260)"}
+        ),
+        "nominal_frequency": xr.Variable(
+            ("band",), _nominal(centre), attrs={"units": "Hz", "long_name": "nominal mid-band frequency (IEC 61260-1)"}
+        ),
+        "lower_frequency": xr.Variable(("band",), lo, attrs={"units": "Hz", "long_name": "lower band edge"}),
+        "upper_frequency": xr.Variable(("band",), hi, attrs={"units": "Hz", "long_name": "upper band edge"}),
+    }
 
 
 def third_octave_bands(velocity, *, reference=REFERENCE_VELOCITY, band_range=(1.0, 250.0), order=3) -> xr.DataArray:
@@ -410,8 +454,9 @@ def third_octave_bands(velocity, *, reference=REFERENCE_VELOCITY, band_range=(1.
     try:
         low, high = band_range
     except (TypeError, ValueError):
-        raise TypeError(f"{owner}.band_range must be a pair (low, high) of frequencies [Hz]; got {band_range!r}") \
-            from None
+        raise TypeError(
+            f"{owner}.band_range must be a pair (low, high) of frequencies [Hz]; got {band_range!r}"
+        ) from None
     low = _validate.positive(owner, "band_range[0]", low)
     high = _validate.positive(owner, "band_range[1]", high)
     if low > high:
@@ -422,9 +467,11 @@ def third_octave_bands(velocity, *, reference=REFERENCE_VELOCITY, band_range=(1.
     if centre.size == 0:
         raise ValueError(f"{owner}.band_range {band_range!r} holds no one-third octave band centre")
     if hi[-1] >= fs / 2:
-        raise ValueError(f"{owner}.band_range: the band at {centre[-1]:.4g} Hz reaches {hi[-1]:.4g} Hz, above the "
-                         f"Nyquist frequency {fs / 2:.4g} Hz of the record (sampled at {fs:.4g} Hz); lower "
-                         "band_range[1] or sample faster")
+        raise ValueError(
+            f"{owner}.band_range: the band at {centre[-1]:.4g} Hz reaches {hi[-1]:.4g} Hz, above the "
+            f"Nyquist frequency {fs / 2:.4g} Hz of the record (sampled at {fs:.4g} Hz); lower "
+            "band_range[1] or sample faster"
+        )
     arr, dims = _along_time(v)
     n = arr.shape[-1]
     # the filters are linear: filter the history over its peak and add the peak's level back (v^2 of a 1e200 m/s
@@ -443,12 +490,19 @@ def third_octave_bands(velocity, *, reference=REFERENCE_VELOCITY, band_range=(1.
             levels[i] = 10 * np.log10(np.sum(y**2, axis=-1) / n) + offset
     other = dims[:-1]
     coords = {k: c for k, c in _other_coords(v).items() if set(c.dims) <= set(other)}
-    da = xr.DataArray(levels, dims=("band",) + other, coords={**_band_coords(centre, lo, hi), **coords},
-                      name="velocity_level",
-                      attrs={"units": "dB", "long_name": "one-third octave band velocity level",
-                             "reference_velocity": ref,
-                             "filter": f"Butterworth band-pass, order {order} prototype, SOS, sosfilt (causal), "
-                                       "energy with ring-out over the record's duration"})
+    da = xr.DataArray(
+        levels,
+        dims=("band",) + other,
+        coords={**_band_coords(centre, lo, hi), **coords},
+        name="velocity_level",
+        attrs={
+            "units": "dB",
+            "long_name": "one-third octave band velocity level",
+            "reference_velocity": ref,
+            "filter": f"Butterworth band-pass, order {order} prototype, SOS, sosfilt (causal), "
+            "energy with ring-out over the record's duration",
+        },
+    )
     da = da.transpose("band", *[d for d in v.dims if d in other])
     return stamp(da, reference=ref, band_range=[low, high], order=order)
 
@@ -490,12 +544,18 @@ def running_rms_max(velocity, *, window=1.0) -> xr.DataArray:
     n_total = arr.shape[-1]
     n = int(round(window / dt))
     if n < 1 or n > n_total:
-        raise ValueError(f"{owner}.window must lie between one time step ({dt:.6g} s) and the record's duration "
-                         f"({n_total * dt:.6g} s); got {window!r}")
+        raise ValueError(
+            f"{owner}.window must lie between one time step ({dt:.6g} s) and the record's duration "
+            f"({n_total * dt:.6g} s); got {window!r}"
+        )
     if abs(n * dt - window) > 0.01 * window:
-        warnings.warn(f"{owner}.window {window!r} s is {window / dt:.4g} time steps of {dt:.6g} s; the window used is "
-                      f"{n} steps, {n * dt:.6g} s ({abs(n * dt / window - 1):.0%} off; attrs['window']): give a "
-                      "whole number of time steps, or sample the record finer", GridWarning, stacklevel=3)
+        warnings.warn(
+            f"{owner}.window {window!r} s is {window / dt:.4g} time steps of {dt:.6g} s; the window used is "
+            f"{n} steps, {n * dt:.6g} s ({abs(n * dt / window - 1):.0%} off; attrs['window']): give a "
+            "whole number of time steps, or sample the record finer",
+            GridWarning,
+            stacklevel=3,
+        )
     # windowed sums of v^2 from a cumulative sum, scaled by the peak so the differences keep their digits
     scale = _peak_scale(arr)
     c = np.concatenate([np.zeros(arr.shape[:-1] + (1,)), np.cumsum((arr / scale) ** 2, axis=-1)], axis=-1)
@@ -524,8 +584,12 @@ def vdb(velocity, *, window=1.0) -> xr.DataArray:
     with np.errstate(divide="ignore"):
         level = 20 * np.log10(rms / VDB_REFERENCE_VELOCITY)
     level.name = "vdb"
-    level.attrs = {"units": "dB", "long_name": "FTA vibration velocity level (VdB re 1 micro-inch/s)",
-                   "reference_velocity": VDB_REFERENCE_VELOCITY, "window": rms.attrs["window"]}
+    level.attrs = {
+        "units": "dB",
+        "long_name": "FTA vibration velocity level (VdB re 1 micro-inch/s)",
+        "reference_velocity": VDB_REFERENCE_VELOCITY,
+        "window": rms.attrs["window"],
+    }
     return stamp(level, requested_window=window)
 
 
@@ -550,8 +614,10 @@ def third_octave_levels(psd, frequency, *, reference=REFERENCE_VELOCITY) -> xr.D
     if f[0] <= 0:
         raise ValueError(f"third_octave_levels.frequency must be > 0 Hz (bands are logarithmic); got {f[0]!r}")
     if not np.all(np.isfinite(p)) or np.any(p < 0):
-        raise ValueError("third_octave_levels.psd must be finite and >= 0 (a power spectral density); got "
-                         f"{p[~(np.isfinite(p) & (p >= 0))].ravel()[:3].tolist()}")
+        raise ValueError(
+            "third_octave_levels.psd must be finite and >= 0 (a power spectral density); got "
+            f"{p[~(np.isfinite(p) & (p >= 0))].ravel()[:3].tolist()}"
+        )
     centre, lo, hi = band_edges(f[0], f[-1])
     inside = (lo >= f[0]) & (hi <= f[-1])
     centre, lo, hi = centre[inside], lo[inside], hi[inside]
@@ -565,13 +631,20 @@ def third_octave_levels(psd, frequency, *, reference=REFERENCE_VELOCITY) -> xr.D
             levels[i] = 10 * np.log10(np.trapezoid(vals, grid, axis=0) / ref**2)
     if centre.size == 0:
         raise ValueError(f"third_octave_levels: no one-third octave band lies wholly inside {f[0]:g}-{f[-1]:g} Hz")
-    dims = ("band",) + (tuple(psd.dims[1:]) if isinstance(psd, xr.DataArray) else
-                        tuple(f"dim_{k}" for k in range(1, p.ndim)))
-    da = xr.DataArray(levels.reshape((centre.size,) + p.shape[1:]), dims=dims,
-                      coords={"band": xr.Variable(("band",), centre, attrs={"units": "Hz",
-                                                  "long_name": "one-third octave band centre (IEC 61260)"})},
-                      name="velocity_level", attrs={"units": "dB", "long_name": "one-third octave velocity level",
-                                                    "reference_velocity": ref})
+    dims = ("band",) + (
+        tuple(psd.dims[1:]) if isinstance(psd, xr.DataArray) else tuple(f"dim_{k}" for k in range(1, p.ndim))
+    )
+    da = xr.DataArray(
+        levels.reshape((centre.size,) + p.shape[1:]),
+        dims=dims,
+        coords={
+            "band": xr.Variable(
+                ("band",), centre, attrs={"units": "Hz", "long_name": "one-third octave band centre (IEC 61260)"}
+            )
+        },
+        name="velocity_level",
+        attrs={"units": "dB", "long_name": "one-third octave velocity level", "reference_velocity": ref},
+    )
     if isinstance(psd, xr.DataArray):
         for name in psd.dims[1:]:
             if name in psd.coords:
@@ -602,8 +675,10 @@ def band_rms(signal, low: float, high: float) -> xr.DataArray:
     """
     owner = "band_rms"
     if not isinstance(signal, xr.DataArray) or "time" not in signal.dims or "time" not in signal.coords:
-        raise TypeError(f"{owner}: signal must be an xarray.DataArray with a 'time' dimension and coordinate [s]; "
-                        f"got {type(signal).__name__}")
+        raise TypeError(
+            f"{owner}: signal must be an xarray.DataArray with a 'time' dimension and coordinate [s]; "
+            f"got {type(signal).__name__}"
+        )
     lo = _validate.positive(owner, "low", low, allow_zero=True)
     hi = _validate.positive(owner, "high", high)
     if not lo < hi:
@@ -620,6 +695,12 @@ def band_rms(signal, low: float, high: float) -> xr.DataArray:
     freq = np.fft.rfftfreq(t.size, float(np.mean(np.diff(t))))
     inside = (freq >= lo) & (freq < hi)
     rms = np.sqrt(2 * np.sum(np.abs(spectrum[..., inside]) ** 2, axis=-1)) / t.size * scale[..., 0]
-    da = _reduced(rms, dims[:-1], signal, "band_rms", f"rms of the variation within {lo:g}-{hi:g} Hz",
-                  units=signal.attrs.get("units", "1"))
+    da = _reduced(
+        rms,
+        dims[:-1],
+        signal,
+        "band_rms",
+        f"rms of the variation within {lo:g}-{hi:g} Hz",
+        units=signal.attrs.get("units", "1"),
+    )
     return stamp(da, low=lo, high=hi)

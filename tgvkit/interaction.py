@@ -35,8 +35,15 @@ from .track import moving_loads
 from .track import table_coverage as track_table_coverage
 from .vehicle import assemble, bogie_rows, suspension_stiffness
 
-__all__ = ["as_train", "table_coverage", "train_receptance", "separations", "rail_receptance", "wheel_rail_forces",
-           "vehicle_response"]
+__all__ = [
+    "as_train",
+    "table_coverage",
+    "train_receptance",
+    "separations",
+    "rail_receptance",
+    "wheel_rail_forces",
+    "vehicle_response",
+]
 
 
 def as_train(train) -> Train:
@@ -70,7 +77,7 @@ def _system(train: Train):
 
     def embed(i, row):
         out = np.zeros(n)
-        out[offsets[i]:offsets[i + 1]] = row
+        out[offsets[i] : offsets[i + 1]] = row
         return out
 
     for i, (veh, shared) in enumerate(zip(vehicles, train.shared_bogies)):
@@ -122,10 +129,17 @@ def train_receptance(train, frequency) -> xr.DataArray:
     x = np.linalg.solve(reduced, np.broadcast_to(t.T, (f.size,) + t.T.shape))
     alpha = np.einsum("kn,fnl->fkl", t, x)
     nw = train.number_of_wheelsets
-    da = xr.DataArray(alpha, dims=("frequency", "wheelset", "wheelset_load"),
-                      coords={"frequency": coord("frequency", f), "wheelset": coord("wheelset", np.arange(1, nw + 1)),
-                              "wheelset_load": coord("wheelset_load", np.arange(1, nw + 1))},
-                      name="receptance", attrs={"units": "m N-1", "long_name": "train receptance at the wheelsets"})
+    da = xr.DataArray(
+        alpha,
+        dims=("frequency", "wheelset", "wheelset_load"),
+        coords={
+            "frequency": coord("frequency", f),
+            "wheelset": coord("wheelset", np.arange(1, nw + 1)),
+            "wheelset_load": coord("wheelset_load", np.arange(1, nw + 1)),
+        },
+        name="receptance",
+        attrs={"units": "m N-1", "long_name": "train receptance at the wheelsets"},
+    )
     return stamp(da, train=train)
 
 
@@ -138,8 +152,9 @@ def _separations(train):
 def table_coverage(train, track, ground, speed, excitation_frequency) -> list:
     """The ground-table ranges that :func:`rail_receptance` visits (:func:`tgvkit.track.table_coverage`)."""
     dx, _ = _separations(as_train(train))
-    return track_table_coverage(track, ground, speed, load_frequency=excitation_frequency,
-                                 x_extent=max(float(np.abs(dx).max()), 1.0))
+    return track_table_coverage(
+        track, ground, speed, load_frequency=excitation_frequency, x_extent=max(float(np.abs(dx).max()), 1.0)
+    )
 
 
 def separations(train) -> np.ndarray:
@@ -148,8 +163,7 @@ def separations(train) -> np.ndarray:
     return _separations(as_train(train))[0]
 
 
-def rail_receptance(train, track, ground, speed, excitation_frequency, *, table=None,
-                    deflection=None) -> xr.DataArray:
+def rail_receptance(train, track, ground, speed, excitation_frequency, *, table=None, deflection=None) -> xr.DataArray:
     """The rail receptance between the train's wheelsets in the moving frame [m N-1].
 
     ``A[k, l] = w(a_k - a_l)``: the rail displacement at wheelset k due to a
@@ -181,19 +195,37 @@ def rail_receptance(train, track, ground, speed, excitation_frequency, *, table=
         if deflection is None:
             if ground is not None and table is None and fe.size > 2:
                 table = table_for(ground, *table_coverage(train, track, ground, c, fe))
-            w = moving_loads(track, ground, c, fe, x=dx, table=table, outputs=("rail",),
-                             method="tabulated" if table is not None else "direct")["rail"].values
+            w = moving_loads(
+                track,
+                ground,
+                c,
+                fe,
+                x=dx,
+                table=table,
+                outputs=("rail",),
+                method="tabulated" if table is not None else "direct",
+            )["rail"].values
         else:
             w = _deflection_at(deflection, fe, dx, c)
         out[:] = w[:, inverse].reshape(fe.size, nw, nw)
-    da = xr.DataArray(out, dims=("excitation_frequency", "wheelset", "wheelset_load"),
-                      coords={"excitation_frequency": coord("excitation_frequency", fe),
-                              "wheelset": coord("wheelset", np.arange(1, nw + 1)),
-                              "wheelset_load": coord("wheelset_load", np.arange(1, nw + 1))},
-                      name="rail_receptance",
-                      attrs={"units": "m N-1", "long_name": "rail receptance between wheelsets, moving frame"})
-    da = stamp(da, train=train, track=track if track is not None else "rigid",
-               ground=ground if ground is not None else "rigid", speed=c)
+    da = xr.DataArray(
+        out,
+        dims=("excitation_frequency", "wheelset", "wheelset_load"),
+        coords={
+            "excitation_frequency": coord("excitation_frequency", fe),
+            "wheelset": coord("wheelset", np.arange(1, nw + 1)),
+            "wheelset_load": coord("wheelset_load", np.arange(1, nw + 1)),
+        },
+        name="rail_receptance",
+        attrs={"units": "m N-1", "long_name": "rail receptance between wheelsets, moving frame"},
+    )
+    da = stamp(
+        da,
+        train=train,
+        track=track if track is not None else "rigid",
+        ground=ground if ground is not None else "rigid",
+        speed=c,
+    )
     return note_floor(da, ground)
 
 
@@ -213,8 +245,10 @@ def _deflection_at(deflection, fe, dx, speed):
     at = np.clip(at, 0, xs.size - 1)
     hit = np.abs(xs[at] - dx) <= 1e-9 * max(1.0, float(np.abs(dx).max()))
     if not np.all(hit):
-        raise ValueError(f"deflection has no x at the separations {dx[~hit][:4].tolist()} m (x must be sorted "
-                         "and hold every separation of the train: tgvkit.interaction.separations)")
+        raise ValueError(
+            f"deflection has no x at the separations {dx[~hit][:4].tolist()} m (x must be sorted "
+            "and hold every separation of the train: tgvkit.interaction.separations)"
+        )
     return deflection["rail"].values[:, at]
 
 
@@ -247,8 +281,9 @@ def _solve(train, track, ground, speed, excitation_frequency, table, deflection=
     return train, c, fe, forces, q_full, offsets
 
 
-def wheel_rail_forces(train, track, ground, speed, excitation_frequency, *, table=None,
-                      deflection=None) -> xr.DataArray:
+def wheel_rail_forces(
+    train, track, ground, speed, excitation_frequency, *, table=None, deflection=None
+) -> xr.DataArray:
     """Dynamic wheel-rail forces due to a rail irregularity of unit amplitude [N m-1].
 
     Parameters
@@ -276,17 +311,25 @@ def wheel_rail_forces(train, track, ground, speed, excitation_frequency, *, tabl
     """
     train, c, fe, forces, _, _ = _solve(train, track, ground, speed, excitation_frequency, table, deflection)
     nw = train.number_of_wheelsets
-    da = xr.DataArray(forces, dims=("excitation_frequency", "wheelset"),
-                      coords={"excitation_frequency": coord("excitation_frequency", fe),
-                              "wheelset": coord("wheelset", np.arange(1, nw + 1)),
-                              "axle_load": ("wheelset", train.wheelset_loads, {"units": "N",
-                                                                               "long_name": "static axle load"}),
-                              "position": ("wheelset", train.wheelset_positions, {"units": "m",
-                                                                                  "long_name": "wheelset position"})},
-                      name="wheel_rail_force",
-                      attrs={"units": "N m-1", "long_name": "dynamic wheel-rail force per unit irregularity amplitude"})
-    da = stamp(da, train=train, track=track if track is not None else "rigid",
-               ground=ground if ground is not None else "rigid", speed=c)
+    da = xr.DataArray(
+        forces,
+        dims=("excitation_frequency", "wheelset"),
+        coords={
+            "excitation_frequency": coord("excitation_frequency", fe),
+            "wheelset": coord("wheelset", np.arange(1, nw + 1)),
+            "axle_load": ("wheelset", train.wheelset_loads, {"units": "N", "long_name": "static axle load"}),
+            "position": ("wheelset", train.wheelset_positions, {"units": "m", "long_name": "wheelset position"}),
+        },
+        name="wheel_rail_force",
+        attrs={"units": "N m-1", "long_name": "dynamic wheel-rail force per unit irregularity amplitude"},
+    )
+    da = stamp(
+        da,
+        train=train,
+        track=track if track is not None else "rigid",
+        ground=ground if ground is not None else "rigid",
+        speed=c,
+    )
     return note_floor(da, ground)
 
 
@@ -305,11 +348,16 @@ def vehicle_response(train, track, ground, speed, excitation_frequency, *, vehic
     if not 0 <= vehicle < len(train.vehicles):
         raise ValueError(f"vehicle must index the train's vehicles (0 ... {len(train.vehicles) - 1}); got {vehicle!r}")
     veh = train.vehicles[vehicle]
-    block = q[:, offsets[vehicle]:offsets[vehicle + 1]]
-    da = xr.DataArray(block, dims=("excitation_frequency", "dof"),
-                      coords={"excitation_frequency": coord("excitation_frequency", fe),
-                              "dof": list(veh.degrees_of_freedom)},
-                      name="vehicle_response",
-                      attrs={"units": "1", "long_name": f"displacement of vehicle {vehicle}'s degrees of freedom "
-                             "per unit irregularity amplitude (m/m, rad/m for pitch)"})
+    block = q[:, offsets[vehicle] : offsets[vehicle + 1]]
+    da = xr.DataArray(
+        block,
+        dims=("excitation_frequency", "dof"),
+        coords={"excitation_frequency": coord("excitation_frequency", fe), "dof": list(veh.degrees_of_freedom)},
+        name="vehicle_response",
+        attrs={
+            "units": "1",
+            "long_name": f"displacement of vehicle {vehicle}'s degrees of freedom "
+            "per unit irregularity amplitude (m/m, rad/m for pitch)",
+        },
+    )
     return stamp(da, train=train, speed=c, vehicle=int(vehicle))

@@ -61,8 +61,10 @@ def save(ds, path) -> Path:
         holds it open: a Dataset from ``xarray.open_dataset``); the message names the path and what to do.
     """
     if not isinstance(ds, (xr.Dataset, xr.DataArray)):
-        raise TypeError(f"save: ds must be an xarray Dataset or DataArray, not {_describe(ds)}; "
-                        "wrap an array first, e.g. xr.DataArray(values, dims=...)")
+        raise TypeError(
+            f"save: ds must be an xarray Dataset or DataArray, not {_describe(ds)}; "
+            "wrap an array first, e.g. xr.DataArray(values, dims=...)"
+        )
     path = _as_path("save", path)
     if path.is_dir():
         raise ValueError(f"save: path {str(path)!r} is a folder; give a file name, e.g. {str(path / 'result.nc')!r}")
@@ -71,8 +73,10 @@ def save(ds, path) -> Path:
     except (FileExistsError, NotADirectoryError) as exc:
         raise ValueError(f"save: path {str(path)!r} lies inside a file, not a folder") from exc
     except OSError as exc:
-        raise OSError(f"save: cannot make the folder {str(path.parent)!r} for path {str(path)!r}: "
-                      f"{exc.strerror or exc}; save to a folder you can write to") from None
+        raise OSError(
+            f"save: cannot make the folder {str(path.parent)!r} for path {str(path)!r}: "
+            f"{exc.strerror or exc}; save to a folder you can write to"
+        ) from None
     if isinstance(ds, xr.DataArray):
         ds = ds.to_dataset(name=ds.name or "data")
     ds = _encode_attributes(ds)
@@ -89,10 +93,12 @@ def _write_error(path: Path, exc: OSError) -> OSError:
     """The error of a file HDF5 could not create, in tgvkit's words."""
     text = str(exc)
     if "already open" in text:
-        return OSError(f"save: cannot replace path {str(path)!r}: the file is open in this process (a Dataset "
-                       "opened from it with xarray.open_dataset, say, which keeps it open while the Dataset lives); "
-                       "close that Dataset first (ds.close()), save to another path, or read files with "
-                       "tg.io.load, which reads them into memory and closes them")
+        return OSError(
+            f"save: cannot replace path {str(path)!r}: the file is open in this process (a Dataset "
+            "opened from it with xarray.open_dataset, say, which keeps it open while the Dataset lives); "
+            "close that Dataset first (ds.close()), save to another path, or read files with "
+            "tg.io.load, which reads them into memory and closes them"
+        )
     found = re.search(r"error message = '([^']*)'", text)
     reason = found.group(1) if found else (exc.strerror or text)
     if exc.errno == errno.ENOENT and path.parent.is_dir():
@@ -123,8 +129,11 @@ def load(path) -> xr.Dataset:
     if not h5py.is_hdf5(path):
         with open(path, "rb") as file:
             classic = file.read(3) == b"CDF"
-        hint = ("a netCDF-3 (classic) file; read it with xarray.open_dataset" if classic
-                else "not a netCDF-4/HDF5 file (no HDF5 signature)")
+        hint = (
+            "a netCDF-3 (classic) file; read it with xarray.open_dataset"
+            if classic
+            else "not a netCDF-4/HDF5 file (no HDF5 signature)"
+        )
         raise ValueError(f"load: path {str(path)!r} is {hint}; tgvkit.io.load reads the files tgvkit.io.save writes")
     _check_root(path)
     try:
@@ -151,10 +160,15 @@ def _check_root(path: Path) -> None:
     listed = ", ".join(repr(g) for g in groups[:6]) + (", ..." if len(groups) > 6 else "")
     how = f"xarray.open_dataset(path, engine='h5netcdf', group={groups[0]!r})"
     if not data:
-        raise ValueError(f"load: path {str(path)!r} holds its data in HDF5 groups ({listed}) and none at the root, "
-                         f"which is what tgvkit.io.load reads (and tgvkit.io.save writes); read a group with {how}")
-    warnings.warn(f"load: path {str(path)!r} also holds HDF5 groups ({listed}), which tgvkit.io.load does not read "
-                  f"(it reads the root); read them with {how}", stacklevel=3)
+        raise ValueError(
+            f"load: path {str(path)!r} holds its data in HDF5 groups ({listed}) and none at the root, "
+            f"which is what tgvkit.io.load reads (and tgvkit.io.save writes); read a group with {how}"
+        )
+    warnings.warn(
+        f"load: path {str(path)!r} also holds HDF5 groups ({listed}), which tgvkit.io.load does not read "
+        f"(it reads the root); read them with {how}",
+        stacklevel=3,
+    )
 
 
 def _describe(value) -> str:
@@ -231,8 +245,10 @@ def _json(value, key, owner) -> str:
     try:
         return json.dumps(value, allow_nan=True)
     except (TypeError, ValueError) as exc:
-        raise TypeError(f"save: attribute {key!r} of {owner} has type {_describe(value)}, which neither netCDF "
-                        "nor JSON can hold; store it as a number, a string or a list") from exc
+        raise TypeError(
+            f"save: attribute {key!r} of {owner} has type {_describe(value)}, which neither netCDF "
+            "nor JSON can hold; store it as a number, a string or a list"
+        ) from exc
 
 
 def _decode_attributes(ds: xr.Dataset, path: Path) -> xr.Dataset:
@@ -246,8 +262,11 @@ def _decode_attributes(ds: xr.Dataset, path: Path) -> xr.Dataset:
             if name in ds.variables:
                 ds.variables[name].attrs = _decode(ds.variables[name].attrs, types)
     except (ValueError, TypeError, AttributeError) as exc:
-        warnings.warn(f"load: the attribute types recorded in {str(path)!r} cannot be read ({exc}); "
-                      "attributes keep xarray's types", stacklevel=3)
+        warnings.warn(
+            f"load: the attribute types recorded in {str(path)!r} cannot be read ({exc}); "
+            "attributes keep xarray's types",
+            stacklevel=3,
+        )
     return ds
 
 

@@ -67,8 +67,18 @@ import xarray as xr
 from . import _validate
 from ._labels import coord, stamp
 
-__all__ = ["MODELS", "psd", "wavenumber_psd", "time_psd", "variance", "profile", "plate_defect", "ramp",
-           "sinusoid", "combine"]
+__all__ = [
+    "MODELS",
+    "psd",
+    "wavenumber_psd",
+    "time_psd",
+    "variance",
+    "profile",
+    "plate_defect",
+    "ramp",
+    "sinusoid",
+    "combine",
+]
 
 #: [Kouroussis2014] Table 4: A [m], phi1, phi2 [cycles m-1] for AAR classes 1-6
 AAR = {6: 0.0954e-6, 5: 0.1675e-6, 4: 0.2968e-6, 3: 0.5300e-6, 2: 0.9540e-6, 1: 1.6748e-6}
@@ -118,8 +128,9 @@ def _spatial_psd(model: str, phi: np.ndarray, params: dict) -> np.ndarray:
     elif model == "power_law":
         s0 = _validate.positive("psd('power_law')", "reference_psd", take("reference_psd"))
         w = _validate.number("psd('power_law')", "waviness", take("waviness", 2.0))
-        phi0 = _validate.positive("psd('power_law')", "reference_spatial_frequency",
-                                  take("reference_spatial_frequency", 0.1))
+        phi0 = _validate.positive(
+            "psd('power_law')", "reference_spatial_frequency", take("reference_spatial_frequency", 0.1)
+        )
         out = s0 * (phi / phi0) ** (-w)
     elif model == "generic":
         mu = _validate.positive("psd('generic')", "amplitude", take("amplitude"))
@@ -139,22 +150,27 @@ def _spatial_frequencies(values, owner="psd", name="spatial_frequency", unit="cy
     try:
         phi = np.atleast_1d(np.asarray(values, dtype=float))
     except (TypeError, ValueError):
-        raise ValueError(f"{owner}: {name} must be a non-empty 1-D sequence of finite values > 0 [{unit}]; got "
-                         f"{values!r}") from None
+        raise ValueError(
+            f"{owner}: {name} must be a non-empty 1-D sequence of finite values > 0 [{unit}]; got {values!r}"
+        ) from None
     if phi.ndim != 1 or phi.size == 0:
-        raise ValueError(f"{owner}: {name} must be a non-empty 1-D sequence of finite values > 0 [{unit}]; got shape "
-                         f"{phi.shape}")
+        raise ValueError(
+            f"{owner}: {name} must be a non-empty 1-D sequence of finite values > 0 [{unit}]; got shape {phi.shape}"
+        )
     bad = ~np.isfinite(phi) | (phi <= 0)
     if np.any(bad):
         shown = phi[bad][:3].tolist()
-        raise ValueError(f"{owner}: {name} must be a non-empty 1-D sequence of finite values > 0 [{unit}]; got "
-                         f"{shown}{' ...' if bad.sum() > 3 else ''}: the PSD is one-sided (the variance of the profile "
-                         f"over {name} > 0, the mean at 0 not a spectral density); give positive {name} only")
+        raise ValueError(
+            f"{owner}: {name} must be a non-empty 1-D sequence of finite values > 0 [{unit}]; got "
+            f"{shown}{' ...' if bad.sum() > 3 else ''}: the PSD is one-sided (the variance of the profile "
+            f"over {name} > 0, the mean at 0 not a spectral density); give positive {name} only"
+        )
     return phi
 
 
-def _finite_psd(owner: str, model: str, phi: np.ndarray, params: dict, shown=None, what="spatial frequencies",
-                unit="cycles/m") -> np.ndarray:
+def _finite_psd(
+    owner: str, model: str, phi: np.ndarray, params: dict, shown=None, what="spatial frequencies", unit="cycles/m"
+) -> np.ndarray:
     """S(phi) of :func:`_spatial_psd`, refused where it overflows (every public PSD goes through here).
 
     ``shown`` are the caller's own values (wavenumbers, frequencies) at the points phi, for the message."""
@@ -163,8 +179,10 @@ def _finite_psd(owner: str, model: str, phi: np.ndarray, params: dict, shown=Non
     bad = ~np.isfinite(values)
     if np.any(bad):
         at = (phi if shown is None else np.broadcast_to(shown, phi.shape))[bad]
-        raise ValueError(f"{owner}: the {model!r} spectrum overflows at {what} {at[:3].tolist()} {unit} "
-                         f"(it grows without bound towards 0); give larger {what}")
+        raise ValueError(
+            f"{owner}: the {model!r} spectrum overflows at {what} {at[:3].tolist()} {unit} "
+            f"(it grows without bound towards 0); give larger {what}"
+        )
     return values
 
 
@@ -191,18 +209,29 @@ def psd(model: str, spatial_frequency, **params) -> xr.DataArray:
     """
     phi = _spatial_frequencies(spatial_frequency)
     values = _finite_psd("psd", model, phi, params)
-    da = xr.DataArray(values, dims=("spatial_frequency",), coords={"spatial_frequency": coord("spatial_frequency", phi)},
-                      name="psd", attrs={"units": "m3", "long_name": f"one-sided rail profile PSD ({model})"})
+    da = xr.DataArray(
+        values,
+        dims=("spatial_frequency",),
+        coords={"spatial_frequency": coord("spatial_frequency", phi)},
+        name="psd",
+        attrs={"units": "m3", "long_name": f"one-sided rail profile PSD ({model})"},
+    )
     return stamp(da, model=model, **params)
 
 
 def wavenumber_psd(model: str, wavenumber, **params) -> xr.DataArray:
     """The same PSD per unit wavenumber, ``S(Omega) = S(phi = Omega / 2 pi) / (2 pi)`` [m2 per rad/m]."""
     omega = _spatial_frequencies(wavenumber, "wavenumber_psd", "wavenumber", "rad/m")
-    values = _finite_psd("wavenumber_psd", model, omega / (2 * np.pi), params, omega, "wavenumbers",
-                         "rad/m") / (2 * np.pi)
-    da = xr.DataArray(values, dims=("wavenumber_x",), coords={"wavenumber_x": coord("wavenumber_x", omega)},
-                      name="psd", attrs={"units": "m3 rad-1", "long_name": f"one-sided rail profile PSD ({model})"})
+    values = _finite_psd("wavenumber_psd", model, omega / (2 * np.pi), params, omega, "wavenumbers", "rad/m") / (
+        2 * np.pi
+    )
+    da = xr.DataArray(
+        values,
+        dims=("wavenumber_x",),
+        coords={"wavenumber_x": coord("wavenumber_x", omega)},
+        name="psd",
+        attrs={"units": "m3 rad-1", "long_name": f"one-sided rail profile PSD ({model})"},
+    )
     return stamp(da, model=model, **params)
 
 
@@ -211,8 +240,13 @@ def time_psd(model: str, frequency, speed: float, **params) -> xr.DataArray:
     v = _validate.positive("time_psd", "speed", speed)
     f = _spatial_frequencies(frequency, "time_psd", "frequency", "Hz")
     values = _finite_psd("time_psd", model, f / v, params, f, "frequencies", f"Hz at {v:g} m/s") / v
-    da = xr.DataArray(values, dims=("frequency",), coords={"frequency": coord("frequency", f)},
-                      name="psd", attrs={"units": "m2 Hz-1", "long_name": f"rail profile PSD at {v:g} m/s ({model})"})
+    da = xr.DataArray(
+        values,
+        dims=("frequency",),
+        coords={"frequency": coord("frequency", f)},
+        name="psd",
+        attrs={"units": "m2 Hz-1", "long_name": f"rail profile PSD at {v:g} m/s ({model})"},
+    )
     return stamp(da, model=model, speed=v, **params)
 
 
@@ -235,18 +269,24 @@ def variance(model: str, band=(1 / 300, 1 / 1.5), **params) -> float:
 
     # in ln phi: the PSDs fall by decades across the band
     with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-        value, _ = quad(lambda u: f(math.exp(u)) * math.exp(u), math.log(lo), math.log(hi), limit=400, epsabs=0,
-                        epsrel=1e-10)
+        value, _ = quad(
+            lambda u: f(math.exp(u)) * math.exp(u), math.log(lo), math.log(hi), limit=400, epsabs=0, epsrel=1e-10
+        )
     if not math.isfinite(value):
-        raise ValueError(f"variance: the {model!r} spectrum's integral over the band {band!r} cycles/m overflows "
-                         "(it grows without bound towards 0); give a larger low end")
+        raise ValueError(
+            f"variance: the {model!r} spectrum's integral over the band {band!r} cycles/m overflows "
+            "(it grows without bound towards 0); give a larger low end"
+        )
     return value
 
 
 def profile(model: str, length: float, dx: float, *, seed, band=None, **params) -> xr.DataArray:
     """A random rail profile of the PSD by random-phase synthesis ([Kouroussis2014] eq. 28) [m].
 
-    .. math:: h(x) = \\sum_k \\sqrt{2\\, \\Delta\\phi\\, S(k \\Delta\\phi)} \\cos(2 \\pi k \\Delta\\phi\\, x + \\varphi_k)
+    .. math::
+
+        h(x) = \\sum_k \\sqrt{2\\, \\Delta\\phi\\, S(k \\Delta\\phi)}
+               \\cos(2 \\pi k \\Delta\\phi\\, x + \\varphi_k)
 
     with ``Delta phi = 1 / length`` (the profile is periodic over ``length``),
     the harmonics k whose spatial frequency lies in ``band`` (default: from
@@ -283,10 +323,20 @@ def profile(model: str, length: float, dx: float, *, seed, band=None, **params) 
     spectrum[k] = 0.5 * n * amp * np.exp(1j * phase)
     h = np.fft.irfft(spectrum, n)
     x = np.arange(n) * (length / n)
-    da = xr.DataArray(h, dims=("distance",), coords={"distance": xr.Variable(("distance",), x, attrs={
-        "units": "m", "long_name": "distance along the rail"})}, name="profile",
-        attrs={"units": "m", "long_name": f"rail profile height, random phases ({model})",
-               "variance_of_sum": float(np.sum(amp**2) / 2), "band": [k[0] * dphi, k[-1] * dphi]})
+    da = xr.DataArray(
+        h,
+        dims=("distance",),
+        coords={
+            "distance": xr.Variable(("distance",), x, attrs={"units": "m", "long_name": "distance along the rail"})
+        },
+        name="profile",
+        attrs={
+            "units": "m",
+            "long_name": f"rail profile height, random phases ({model})",
+            "variance_of_sum": float(np.sum(amp**2) / 2),
+            "band": [k[0] * dphi, k[-1] * dphi],
+        },
+    )
     return stamp(da, model=model, length=length, dx=dx, seed=seed, **params)
 
 
@@ -317,30 +367,41 @@ def _grid(owner, distance, dx, profile_length, start, span):
         raise ValueError(f"{owner}: profile_length / dx must give at least 4 samples; got {total!r} / {dx!r}")
     x = np.arange(n) * (total / n)
     if start < 0 or start + span > x[-1] * (1 + 1e-12):
-        raise ValueError(f"{owner}: the defect, from start = {start:g} m to {start + span:g} m, is longer than the "
-                         f"profile or outside it (samples from 0 to {x[-1]:g} m); lengthen profile_length or move "
-                         "start")
+        raise ValueError(
+            f"{owner}: the defect, from start = {start:g} m to {start + span:g} m, is longer than the "
+            f"profile or outside it (samples from 0 to {x[-1]:g} m); lengthen profile_length or move "
+            "start"
+        )
     if span < 4 * (total / n):
-        raise ValueError(f"{owner}: dx = {dx:g} m resolves the {span:g} m long defect by fewer than 4 samples; "
-                         "refine dx")
+        raise ValueError(
+            f"{owner}: dx = {dx:g} m resolves the {span:g} m long defect by fewer than 4 samples; refine dx"
+        )
     return x
 
 
 def _defect(x, values, name, long_name, **inputs):
-    da = xr.DataArray(values, dims=("distance",), coords={"distance": xr.Variable(("distance",), x, attrs={
-        "units": "m", "long_name": "distance along the rail"})}, name=name,
-        attrs={"units": "m", "long_name": long_name})
+    da = xr.DataArray(
+        values,
+        dims=("distance",),
+        coords={
+            "distance": xr.Variable(("distance",), x, attrs={"units": "m", "long_name": "distance along the rail"})
+        },
+        name=name,
+        attrs={"units": "m", "long_name": long_name},
+    )
     # the grid's dx and profile_length, validated in _grid, stamped as floats; absent for given positions
-    return stamp(da, **{k: float(v) if k in ("dx", "profile_length") else v for k, v in inputs.items()
-                        if v is not None})
+    return stamp(
+        da, **{k: float(v) if k in ("dx", "profile_length") else v for k, v in inputs.items() if v is not None}
+    )
 
 
 #: [Kouroussis2010] section 3.2, the TRANSDYN test plate: 10 mm high, 50 mm long (both read through lost digits)
 PLATE_HEIGHT, PLATE_LENGTH = 0.010, 0.050
 
 
-def plate_defect(distance=None, *, wheel_radius, height=PLATE_HEIGHT, length=PLATE_LENGTH, start=0.0, dx=None,
-                 profile_length=None) -> xr.DataArray:
+def plate_defect(
+    distance=None, *, wheel_radius, height=PLATE_HEIGHT, length=PLATE_LENGTH, start=0.0, dx=None, profile_length=None
+) -> xr.DataArray:
     """The path of a wheel centre over a plate welded to the rail ([Kouroussis2010] eq. 4) [m, up].
 
     A plate of ``height`` h and ``length`` l whose leading edge is at
@@ -396,8 +457,18 @@ def plate_defect(distance=None, *, wheel_radius, height=PLATE_HEIGHT, length=PLA
     out[(x >= lead) & (x <= trail)] = h
     fall = (x > trail) & (x <= trail + l0)
     out[fall] = np.sqrt(r**2 - (x[fall] - trail) ** 2) + h - r
-    return _defect(x, out, "plate_defect", "wheel centre path over a plate welded to the rail (up)", height=h,
-                   length=ln, wheel_radius=r, start=x0, dx=dx, profile_length=profile_length)
+    return _defect(
+        x,
+        out,
+        "plate_defect",
+        "wheel centre path over a plate welded to the rail (up)",
+        height=h,
+        length=ln,
+        wheel_radius=r,
+        start=x0,
+        dx=dx,
+        profile_length=profile_length,
+    )
 
 
 def ramp(distance=None, *, height, length, start=0.0, dx=None, profile_length=None) -> xr.DataArray:
@@ -430,12 +501,22 @@ def ramp(distance=None, *, height, length, start=0.0, dx=None, profile_length=No
     x0 = _validate.number("ramp", "start", start)
     x = _grid("ramp", distance, dx, profile_length, x0, ln)
     u = np.clip((x - x0) / ln, 0.0, 1.0)
-    return _defect(x, hgt * 0.5 * (1 - np.cos(np.pi * u)), "ramp", "rail profile height, smoothed ramp (up)",
-                   height=hgt, length=ln, start=x0, dx=dx, profile_length=profile_length)
+    return _defect(
+        x,
+        hgt * 0.5 * (1 - np.cos(np.pi * u)),
+        "ramp",
+        "rail profile height, smoothed ramp (up)",
+        height=hgt,
+        length=ln,
+        start=x0,
+        dx=dx,
+        profile_length=profile_length,
+    )
 
 
-def sinusoid(distance=None, *, amplitude, wavelength, start=0.0, waves=None, dx=None,
-             profile_length=None) -> xr.DataArray:
+def sinusoid(
+    distance=None, *, amplitude, wavelength, start=0.0, waves=None, dx=None, profile_length=None
+) -> xr.DataArray:
     """A sinusoidal undulation of the rail ([Buonsanti] section 3.1, Fig. 14: 1 mm, 5 m) [m, up].
 
     .. math:: h(x) = a \\sin \\frac{2 \\pi (x - x_0)}{\\lambda}, \\quad x_0 \\le x \\le x_0 + N \\lambda,
@@ -476,21 +557,35 @@ def sinusoid(distance=None, *, amplitude, wavelength, start=0.0, waves=None, dx=
         x = _grid("sinusoid", distance, dx, profile_length, x0, lam)
         waves = math.floor((x[-1] - x0) / lam * (1 + 1e-12))
         if waves < 1:
-            raise ValueError(f"sinusoid: not one wavelength ({lam:g} m) fits between start = {x0:g} m and the last "
-                             f"position {x[-1]:g} m")
+            raise ValueError(
+                f"sinusoid: not one wavelength ({lam:g} m) fits between start = {x0:g} m and the last "
+                f"position {x[-1]:g} m"
+            )
     inside = (x >= x0) & (x <= x0 + waves * lam)
     out = np.where(inside, a * np.sin(2 * np.pi * (x - x0) / lam), 0.0)
-    return _defect(x, out, "sinusoid", "rail profile height, sinusoidal undulation (up)", amplitude=a,
-                   wavelength=lam, start=x0, waves=waves, dx=dx, profile_length=profile_length)
+    return _defect(
+        x,
+        out,
+        "sinusoid",
+        "rail profile height, sinusoidal undulation (up)",
+        amplitude=a,
+        wavelength=lam,
+        start=x0,
+        waves=waves,
+        dx=dx,
+        profile_length=profile_length,
+    )
 
 
 def _check_profile(i, da):
     if not isinstance(da, xr.DataArray) or da.dims != ("distance",):
-        raise TypeError(f"combine: profile {i} must be a DataArray over ('distance',); got "
-                        f"{getattr(da, 'dims', type(da).__name__)}")
+        raise TypeError(
+            f"combine: profile {i} must be a DataArray over ('distance',); got {getattr(da, 'dims', type(da).__name__)}"
+        )
     if da.attrs.get("units") != "m":
-        raise ValueError(f"combine: profile {i} ({da.name}) must be a height in units 'm'; got "
-                         f"{da.attrs.get('units')!r}")
+        raise ValueError(
+            f"combine: profile {i} ({da.name}) must be a height in units 'm'; got {da.attrs.get('units')!r}"
+        )
     x = _validate.array(f"combine: profile {i} distance", da["distance"].values)
     values = _validate.array(f"combine: profile {i} ({da.name}) values", da.values)
     if x.size < 2 or np.any(np.diff(x) <= 0):
@@ -541,8 +636,7 @@ def combine(*profiles, dx=None) -> xr.DataArray:
         lo, hi = max(x[0] for x, _ in checked), min(x[-1] for x, _ in checked)
         if not lo < hi:
             raise ValueError(f"combine: the profiles share no stretch of rail (they overlap from {lo:g} m to {hi:g} m)")
-        step = (min(_finest_step(x) for x, _ in checked) if dx is None
-                else _validate.positive("combine", "dx", dx))
+        step = min(_finest_step(x) for x, _ in checked) if dx is None else _validate.positive("combine", "dx", dx)
         n = math.floor((hi - lo) / step * (1 + 1e-12)) + 1
         _validate.memory("combine", f"a common grid of {n:.3g} samples", 16.0 * n * (len(checked) + 1))
         if n < 2:
@@ -550,8 +644,14 @@ def combine(*profiles, dx=None) -> xr.DataArray:
         x = lo + np.arange(n) * step
         total = np.sum([np.interp(x, xi, vi) for xi, vi in checked], axis=0)
     names = " + ".join(str(da.name) for da in profiles)
-    da = xr.DataArray(total, dims=("distance",), coords={"distance": xr.Variable(("distance",), x, attrs={
-        "units": "m", "long_name": "distance along the rail"})}, name="profile",
-        attrs={"units": "m", "long_name": f"rail profile height, sum ({names}) (up)"})
+    da = xr.DataArray(
+        total,
+        dims=("distance",),
+        coords={
+            "distance": xr.Variable(("distance",), x, attrs={"units": "m", "long_name": "distance along the rail"})
+        },
+        name="profile",
+        attrs={"units": "m", "long_name": f"rail profile height, sum ({names}) (up)"},
+    )
     parts = [{"name": str(p.name), **{k: v for k, v in p.attrs.items() if k != "tgvkit_version"}} for p in profiles]
     return stamp(da, parts=parts, **({} if dx is None else {"dx": float(dx)}))

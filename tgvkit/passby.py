@@ -23,8 +23,7 @@ import xarray as xr
 from . import _validate as v
 from . import freefield
 from .params import Ground
-from .timedomain import DiscreteTrack, simulate
-from .timedomain import records
+from .timedomain import DiscreteTrack, records, simulate
 
 __all__ = ["PassBy", "mach_number", "mach_angle", "front_run_up", "front_angle"]
 
@@ -85,13 +84,27 @@ class PassBy:
     transfer : tgvkit.freefield.Transfer
     """
 
-    def __init__(self, ground: Ground, sleeper_spacing: float, distances, *, before: float, after: float,
-                 slowest_speed: float, max_frequency: float, approach: float = 4.0, record_every: int = 10,
-                 dx: float | None = None, mid_spans: int = 16):
+    def __init__(
+        self,
+        ground: Ground,
+        sleeper_spacing: float,
+        distances,
+        *,
+        before: float,
+        after: float,
+        slowest_speed: float,
+        max_frequency: float,
+        approach: float = 4.0,
+        record_every: int = 10,
+        dx: float | None = None,
+        mid_spans: int = 16,
+    ):
         owner = "PassBy"
         if not isinstance(ground, Ground):
-            raise TypeError(f"{owner}: ground must be a tgvkit.Ground (a layered ground, not a rigid foundation); "
-                            f"got {type(ground).__name__}")
+            raise TypeError(
+                f"{owner}: ground must be a tgvkit.Ground (a layered ground, not a rigid foundation); "
+                f"got {type(ground).__name__}"
+            )
         self.ground = ground
         self.spacing = v.positive(owner, "sleeper_spacing", sleeper_spacing)
         self.distances = v.array(f"{owner}.distances", distances)
@@ -106,8 +119,9 @@ class PassBy:
         self.dx = None if dx is None else v.positive(owner, "dx", dx)
         points = v.count(owner, "mid_spans", mid_spans, minimum=2)
         if points % 2:
-            raise ValueError(f"{owner}.mid_spans must be even (as many before the receivers' sleeper as after); "
-                             f"got {points}")
+            raise ValueError(
+                f"{owner}.mid_spans must be even (as many before the receivers' sleeper as after); got {points}"
+            )
         L = self.spacing
         self.at = math.ceil((self.approach + self.before) / L) * L
         self.run = self.at + self.after + self.approach
@@ -116,8 +130,9 @@ class PassBy:
         self.receivers = np.c_[np.full(self.distances.size, self.at), self.distances]
         self.duration = self._record(slowest)
         sources = np.c_[self.sleepers, np.zeros(self.sleepers.size)]
-        self.transfer = freefield.transfer(ground, sources, self.receivers, duration=self.duration,
-                                           max_frequency=self.max_frequency)
+        self.transfer = freefield.transfer(
+            ground, sources, self.receivers, duration=self.duration, max_frequency=self.max_frequency
+        )
 
     def _record(self, slowest: float) -> float:
         """The record [s] that ground_velocity needs for the slowest run: tg.freefield.record_extent (the forces'
@@ -125,15 +140,18 @@ class PassBy:
         the run's end, sampled every ms."""
         step = 1e-3
         t = np.arange(math.ceil(self.run / slowest / step) + 1) * step
-        every = xr.DataArray(np.outer(np.linspace(0.0, 1.0, t.size), np.ones(self.sleepers.size)),
-                             dims=("time", "sleeper"),
-                             coords={"time": t, "sleeper_position": ("sleeper", self.sleepers)})
+        every = xr.DataArray(
+            np.outer(np.linspace(0.0, 1.0, t.size), np.ones(self.sleepers.size)),
+            dims=("time", "sleeper"),
+            coords={"time": t, "sleeper_position": ("sleeper", self.sleepers)},
+        )
         return freefield.record_extent(every, self.ground, self.receivers, max_frequency=self.max_frequency)["duration"]
 
     def time_step(self, vehicle, track: DiscreteTrack, speed: float) -> float:
         """The case's time step [s]: :func:`~tgvkit.timedomain.records.fitted_time_step` to the shared record."""
-        return records.fitted_time_step(vehicle, track, speed, self.duration, record_every=self.record_every,
-                                        dx=self.dx)
+        return records.fitted_time_step(
+            vehicle, track, speed, self.duration, record_every=self.record_every, dx=self.dx
+        )
 
     def simulate(self, vehicle, track: DiscreteTrack, speed: float, irregularity=None) -> xr.Dataset:
         """The vehicle on the track (:func:`tgvkit.timedomain.simulate`) over the run, at the case's time step,
@@ -141,13 +159,23 @@ class PassBy:
         if not isinstance(track, DiscreteTrack):
             raise TypeError(f"PassBy.simulate: track must be a tgvkit.DiscreteTrack; got {type(track).__name__}")
         if not math.isclose(track.sleeper_spacing, self.spacing):
-            raise ValueError(f"PassBy.simulate: a track of {track.sleeper_spacing:g} m sleepers in a pass-by of "
-                             f"{self.spacing:g} m sleepers")
+            raise ValueError(
+                f"PassBy.simulate: a track of {track.sleeper_spacing:g} m sleepers in a pass-by of "
+                f"{self.spacing:g} m sleepers"
+            )
         speed = v.positive("PassBy.simulate", "speed", speed)
         dt = self.time_step(vehicle, track, speed)
         duration = records.record_duration(self.run, speed, dt, record_every=self.record_every)
-        return simulate(vehicle, track, speed, irregularity=irregularity, duration=duration, time_step=dt,
-                        record_points=self.mid_spans, record_every=self.record_every)
+        return simulate(
+            vehicle,
+            track,
+            speed,
+            irregularity=irregularity,
+            duration=duration,
+            time_step=dt,
+            record_points=self.mid_spans,
+            record_every=self.record_every,
+        )
 
     def ground_velocity(self, run: xr.Dataset) -> xr.DataArray:
         """The vertical velocity ``w`` [m s-1] (time, receiver) at the receivers, of the radiating sleepers' forces
@@ -155,10 +183,18 @@ class PassBy:
         holds the sleepers' last forces while the waves still on their way pass the receivers."""
         forces = records.sleeper_forces(run, self.sleepers[0], self.sleepers[-1])
         if forces.sizes["sleeper"] != self.sleepers.size or not np.allclose(forces["sleeper_position"], self.sleepers):
-            raise ValueError("PassBy.ground_velocity: the run's sleepers do not hold the radiating sleepers (a run "
-                             "of another pass-by?)")
-        return freefield.ground_velocity(forces, self.ground, self.distances, at=self.at,
-                                         max_frequency=self.max_frequency, transfer_functions=self.transfer)["w"]
+            raise ValueError(
+                "PassBy.ground_velocity: the run's sleepers do not hold the radiating sleepers (a run "
+                "of another pass-by?)"
+            )
+        return freefield.ground_velocity(
+            forces,
+            self.ground,
+            self.distances,
+            at=self.at,
+            max_frequency=self.max_frequency,
+            transfer_functions=self.transfer,
+        )["w"]
 
     def pass_by(self, vehicle, track: DiscreteTrack, speed: float, irregularity=None) -> tuple:
         """One case: ``(run, w)``, the run of :meth:`simulate` and the ground's vertical velocity of
@@ -167,8 +203,10 @@ class PassBy:
         return run, self.ground_velocity(run)
 
     def __repr__(self):
-        return (f"PassBy({self.sleepers.size} sleepers every {self.spacing:g} m around x = {self.at:g} m, receivers "
-                f"at {self.distances.tolist()} m, run {self.run:g} m, record {self.duration:g} s)")
+        return (
+            f"PassBy({self.sleepers.size} sleepers every {self.spacing:g} m around x = {self.at:g} m, receivers "
+            f"at {self.distances.tolist()} m, run {self.run:g} m, record {self.duration:g} s)"
+        )
 
 
 def _speeds(owner: str, speed, rayleigh_speed):
@@ -239,8 +277,10 @@ def front_angle(distance, arrival_time, speed: float) -> float:
     y = v.array(f"{owner}.distance", distance)
     t = v.array(f"{owner}.arrival_time", arrival_time)
     if y.size != t.size or y.size < 2 or np.ptp(y) == 0:
-        raise ValueError(f"{owner}: give an arrival time for each of two or more distinct distances; got "
-                         f"{y.size} distances ({y.tolist()}) and {t.size} times")
+        raise ValueError(
+            f"{owner}: give an arrival time for each of two or more distinct distances; got "
+            f"{y.size} distances ({y.tolist()}) and {t.size} times"
+        )
     speed = v.positive(owner, "speed", speed)
     slope = np.polyfit(y, t, 1)[0]
     return math.degrees(math.atan2(1.0, speed * slope))

@@ -28,8 +28,20 @@ import pandas as pd
 from .params import Train
 from .signals import amplitude_spectrum
 
-__all__ = ["DPI", "PAGE_WIDTH", "MAX_PANELS", "MAX_DECADES", "figure", "limit_log_axes", "problems", "save",
-           "axle_layout", "natural_frequencies", "unsprung_mass", "history_and_spectrum"]
+__all__ = [
+    "DPI",
+    "PAGE_WIDTH",
+    "MAX_PANELS",
+    "MAX_DECADES",
+    "figure",
+    "limit_log_axes",
+    "problems",
+    "save",
+    "axle_layout",
+    "natural_frequencies",
+    "unsprung_mass",
+    "history_and_spectrum",
+]
 
 #: resolution of the saved figures [dots per inch]
 DPI = 150
@@ -59,8 +71,10 @@ def figure(nrows: int = 1, ncols: int = 1, *, height: float | None = None, width
     if n < 1:
         raise ValueError(f"plotting.figure: nrows and ncols must be >= 1; got {nrows}, {ncols}")
     if n > MAX_PANELS:
-        raise ValueError(f"plotting.figure: {nrows} x {ncols} = {n} panels, more than {MAX_PANELS} stay readable "
-                         "on a page; split the figure")
+        raise ValueError(
+            f"plotting.figure: {nrows} x {ncols} = {n} panels, more than {MAX_PANELS} stay readable "
+            "on a page; split the figure"
+        )
     if not 0 < width <= PAGE_WIDTH:
         raise ValueError(f"plotting.figure: width must lie in (0, {PAGE_WIDTH}] in (an A4 page); got {width!r}")
     if height is None:
@@ -109,8 +123,8 @@ def limit_log_axes(fig, decades: float = MAX_DECADES):
             ranges = [r for r in (_data_range(a, axis) for a in shared) if r is not None]
             data = (min(r[0] for r in ranges), max(r[1] for r in ranges)) if ranges else None
             if data is not None:
-                hi = min(hi, data[1] * 10 ** 0.25) if hi > data[1] else hi
-                lo = max(lo, data[0] / 10 ** 0.25)
+                hi = min(hi, data[1] * 10**0.25) if hi > data[1] else hi
+                lo = max(lo, data[0] / 10**0.25)
             if hi <= 0 or not np.isfinite(hi):
                 continue
             lo = max(lo, hi / 10**decades) if lo > 0 else hi / 10**decades
@@ -151,13 +165,13 @@ def problems(fig) -> list[str]:
             scale = ax.get_xscale() if name == "x" else ax.get_yscale()
             lo, hi = ax.get_xlim() if name == "x" else ax.get_ylim()
             if scale == "log" and _span(lo, hi) > MAX_DECADES + 1e-6:
-                found.append(f"panel {i + 1}: the {name} axis spans {_span(lo, hi):.1f} decades (at most "
-                             f"{MAX_DECADES:g})")
+                found.append(
+                    f"panel {i + 1}: the {name} axis spans {_span(lo, hi):.1f} decades (at most {MAX_DECADES:g})"
+                )
             label = axis.get_label().get_text()
             shared = (ax.get_shared_x_axes() if name == "x" else ax.get_shared_y_axes()).get_siblings(ax)
             labelled = [a for a in shared if (a.xaxis if name == "x" else a.yaxis).get_label().get_text().strip()]
-            if _categorical(axis) or not axis.get_visible() or not any(t.get_visible() for t in
-                                                                       axis.get_ticklabels()):
+            if _categorical(axis) or not axis.get_visible() or not any(t.get_visible() for t in axis.get_ticklabels()):
                 continue
             if not label.strip() and not labelled:
                 found.append(f"panel {i + 1}: no {name} label")
@@ -165,8 +179,13 @@ def problems(fig) -> list[str]:
                 found.append(f"panel {i + 1}: the {name} label {label!r} gives no units in brackets")
     if not titled:
         found.append("no title saying the case")
-    small = sorted({t.get_fontsize() for t in fig.findobj(plt.Text)
-                    if t.get_visible() and t.get_text().strip() and t.get_fontsize() < MIN_FONT_SIZE})
+    small = sorted(
+        {
+            t.get_fontsize()
+            for t in fig.findobj(plt.Text)
+            if t.get_visible() and t.get_text().strip() and t.get_fontsize() < MIN_FONT_SIZE
+        }
+    )
     if small:
         found.append(f"fonts of {small} pt (at least {MIN_FONT_SIZE} pt)")
     return found
@@ -218,12 +237,20 @@ def save(fig, path, *, dpi: int = DPI, **kw):
     limit_log_axes(fig)
     _wrap_titles(fig)
     found = problems(fig)
-    spans = [_span(*(ax.get_xlim() if axis == "x" else ax.get_ylim())) for ax in _panels(fig) for axis in "xy"
-             if (ax.get_xscale() if axis == "x" else ax.get_yscale()) == "log"]
+    spans = [
+        _span(*(ax.get_xlim() if axis == "x" else ax.get_ylim()))
+        for ax in _panels(fig)
+        for axis in "xy"
+        if (ax.get_xscale() if axis == "x" else ax.get_yscale()) == "log"
+    ]
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    info = {"panels": len(_panels(fig)), "decades": max(spans, default=0.0), "problems": found,
-            "width_in": float(fig.get_size_inches()[0])}
+    info = {
+        "panels": len(_panels(fig)),
+        "decades": max(spans, default=0.0),
+        "problems": found,
+        "width_in": float(fig.get_size_inches()[0]),
+    }
     kw.setdefault("bbox_inches", "tight")
     metadata = dict(kw.pop("metadata", {}) or {})
     if path.suffix.lower() == ".png":
@@ -237,8 +264,9 @@ def save(fig, path, *, dpi: int = DPI, **kw):
     return path
 
 
-def history_and_spectrum(ax_time, ax_spectrum, signal, *, shift: float = 0.0, scale: float = 1.0,
-                         remove_mean: bool = True, **line):
+def history_and_spectrum(
+    ax_time, ax_spectrum, signal, *, shift: float = 0.0, scale: float = 1.0, remove_mean: bool = True, **line
+):
     """Draw a history against time and its one-sided amplitude spectrum (:func:`tgvkit.signals.amplitude_spectrum`,
     on a logarithmic axis) on two panels: the car body's acceleration or the rail's deflection of a run, say.
 
@@ -298,8 +326,13 @@ def axle_layout(trains: dict, ax=None, *, title: str = "Axle layouts of the cons
     return ax
 
 
-def natural_frequencies(table: pd.DataFrame, ax=None, *, max_frequency=None,
-                        title: str = "Natural frequencies of the vehicles, wheelsets on rigid rails"):
+def natural_frequencies(
+    table: pd.DataFrame,
+    ax=None,
+    *,
+    max_frequency=None,
+    title: str = "Natural frequencies of the vehicles, wheelsets on rigid rails",
+):
     """Natural frequencies by vehicle, coloured by the dominant degree of freedom.
 
     Parameters
@@ -336,8 +369,13 @@ def unsprung_mass(table: pd.DataFrame, ax=None, *, title: str = "Unsprung mass a
     right, outside the panel)."""
     ax = _axes(ax, (5.6, 4.0))
     for i, (family, group) in enumerate(table.groupby("family", sort=False)):
-        ax.scatter(group["axle_load"] / 1e3, group["wheelset_mass"], label=family, color=f"C{i % 10}",
-                   marker="os^Dv<>"[i // 10 % 7])
+        ax.scatter(
+            group["axle_load"] / 1e3,
+            group["wheelset_mass"],
+            label=family,
+            color=f"C{i % 10}",
+            marker="os^Dv<>"[i // 10 % 7],
+        )
     ax.set_xlabel("static axle load [kN]")
     ax.set_ylabel("wheelset mass [kg]")
     ax.set_title(title)

@@ -100,8 +100,15 @@ def agreement(ratio: float, symbol: str, *, threshold: float = THRESHOLD) -> str
     return "possibly" if symbol.strip().startswith("?") and computed == 0 else "no"
 
 
-def trend_table(results: pd.DataFrame, ranges: dict, indicators: dict, *, reference: dict | None = None,
-                threshold: float = THRESHOLD, high: float = HIGH) -> pd.DataFrame:
+def trend_table(
+    results: pd.DataFrame,
+    ranges: dict,
+    indicators: dict,
+    *,
+    reference: dict | None = None,
+    threshold: float = THRESHOLD,
+    high: float = HIGH,
+) -> pd.DataFrame:
     """[Kouroussis2012] Table 9 of a parameter study: for each parameter, each indicator's ratio from the low to
     the high end of its range and its :func:`trend`; beside a published table, its cells and the
     :func:`agreement`.

@@ -23,9 +23,11 @@ __all__ = ["amplitude_spectrum", "peak_time", "power_law_exponent"]
 def _history(owner: str, signal, *, min_samples: int = 2) -> tuple[np.ndarray, tuple, float]:
     """The values with ``time`` last, their dims, and the time step [s], after the checks."""
     if not isinstance(signal, xr.DataArray) or "time" not in signal.dims or "time" not in signal.coords:
-        raise TypeError(f"{owner}: signal must be an xarray.DataArray with a 'time' dimension and coordinate [s]; "
-                        f"got {type(signal).__name__}" + ("" if not isinstance(signal, xr.DataArray)
-                                                          else f" of dimensions {signal.dims}"))
+        raise TypeError(
+            f"{owner}: signal must be an xarray.DataArray with a 'time' dimension and coordinate [s]; "
+            f"got {type(signal).__name__}"
+            + ("" if not isinstance(signal, xr.DataArray) else f" of dimensions {signal.dims}")
+        )
     if signal.dtype.kind not in "iuf" or signal.dtype == bool:
         raise TypeError(f"{owner}: signal must hold real numbers; got dtype {signal.dtype}")
     t = np.asarray(signal["time"].values)
@@ -42,8 +44,10 @@ def _history(owner: str, signal, *, min_samples: int = 2) -> tuple[np.ndarray, t
     dims = tuple(d for d in signal.dims if d != "time") + ("time",)
     values = np.ascontiguousarray(signal.transpose(*dims).values, dtype=float)
     if not np.all(np.isfinite(values)):
-        raise ValueError(f"{owner}: signal must be finite; it holds {int(np.count_nonzero(~np.isfinite(values)))} "
-                         "NaN or infinite values")
+        raise ValueError(
+            f"{owner}: signal must be finite; it holds {int(np.count_nonzero(~np.isfinite(values)))} "
+            "NaN or infinite values"
+        )
     return values, dims, float(dt)
 
 
@@ -88,11 +92,16 @@ def amplitude_spectrum(signal, *, remove_mean: bool = True) -> xr.DataArray:
     if n % 2 == 0:
         amplitude[..., -1] /= 2.0
     frequency = np.fft.rfftfreq(n, dt)
-    da = xr.DataArray(amplitude, dims=dims[:-1] + ("frequency",),
-                      coords={**{k: c for k, c in _others(signal).items()}, "frequency": coord("frequency", frequency)},
-                      name="amplitude_spectrum",
-                      attrs={"units": signal.attrs.get("units", "1"),
-                             "long_name": f"one-sided amplitude spectrum of {signal.attrs.get('long_name', 'the signal')}"})
+    da = xr.DataArray(
+        amplitude,
+        dims=dims[:-1] + ("frequency",),
+        coords={**{k: c for k, c in _others(signal).items()}, "frequency": coord("frequency", frequency)},
+        name="amplitude_spectrum",
+        attrs={
+            "units": signal.attrs.get("units", "1"),
+            "long_name": f"one-sided amplitude spectrum of {signal.attrs.get('long_name', 'the signal')}",
+        },
+    )
     return stamp(da, remove_mean=bool(remove_mean))
 
 
@@ -127,9 +136,13 @@ def peak_time(signal) -> xr.DataArray:
     with np.errstate(divide="ignore", invalid="ignore"):
         shift = np.where(curvature != 0, 0.5 * (a - c) / curvature, 0.0)  # a flat top: the sample itself
     times = t[i] + shift * dt
-    da = xr.DataArray(times, dims=dims[:-1], coords={k: c for k, c in _others(signal).items()
-                                                       if set(c.dims) <= set(dims[:-1])},
-                      name="peak_time", attrs={"units": "s", "long_name": "time of the largest value"})
+    da = xr.DataArray(
+        times,
+        dims=dims[:-1],
+        coords={k: c for k, c in _others(signal).items() if set(c.dims) <= set(dims[:-1])},
+        name="peak_time",
+        attrs={"units": "s", "long_name": "time of the largest value"},
+    )
     return stamp(da)
 
 
@@ -158,8 +171,10 @@ def power_law_exponent(values, distance) -> np.ndarray | float:
         raise TypeError(f"{owner}: values must be real numbers; got {_validate._short(values)} ({v.dtype} data)")
     v = v.astype(float)
     if v.ndim == 0 or v.shape[-1] != r.size:
-        raise ValueError(f"{owner}: values must have one value per distance along their last axis; got shape "
-                         f"{v.shape} for {r.size} distances")
+        raise ValueError(
+            f"{owner}: values must have one value per distance along their last axis; got shape "
+            f"{v.shape} for {r.size} distances"
+        )
     if np.any(r <= 0) or r.size < 2 or np.ptp(r) == 0:
         raise ValueError(f"{owner}: distance must hold two or more distinct values > 0; got {r.tolist()}")
     x = np.log(r) - np.log(r).mean()

@@ -23,17 +23,27 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from . import _progress, _validate
-from ._labels import coord, stamp
+from . import _progress, _validate, coupling
 from . import constants as C
-from . import coupling
-from .indicators import REFERENCE_VELOCITY, third_octave_levels  # noqa: F401 - re-exported (moved to indicators)
-from .indicators import band_edges
+from ._labels import coord, stamp
+from .indicators import REFERENCE_VELOCITY, band_edges, third_octave_levels  # noqa: F401 - re-exported (moved to indicators)
 from .interaction import as_train, wheel_rail_forces
 from .track import decoupled_wavenumber, strip_load, wavenumber_ground_response, wavenumber_receptance
 
-__all__ = ["transfer", "table_coverage", "doppler_wavenumber", "load_spectrum", "displacement_spectra", "pass_by_spectrum", "passing_frequencies", "power_spectra", "excitation_set", "third_octave_bands",
-           "third_octave_levels", "REFERENCE_VELOCITY"]
+__all__ = [
+    "transfer",
+    "table_coverage",
+    "doppler_wavenumber",
+    "load_spectrum",
+    "displacement_spectra",
+    "pass_by_spectrum",
+    "passing_frequencies",
+    "power_spectra",
+    "excitation_set",
+    "third_octave_bands",
+    "third_octave_levels",
+    "REFERENCE_VELOCITY",
+]
 
 
 def excitation_set() -> np.ndarray:
@@ -41,8 +51,9 @@ def excitation_set() -> np.ndarray:
     return np.concatenate([np.arange(1, 41) * 0.25, np.arange(12, 121, 2.0)])
 
 
-def transfer(track, ground, beta, omega, offset, *, depth=0.0, table=None, method="auto", refinement=1.0,
-             receptance=None) -> dict:
+def transfer(
+    track, ground, beta, omega, offset, *, depth=0.0, table=None, method="auto", refinement=1.0, receptance=None
+) -> dict:
     """Wavenumber-domain responses per unit rail load at paired (beta, omega) [m2 N-1 per rad/m ...].
 
     ``rail`` and ``interface`` (the track, :func:`tgvkit.track.wavenumber_receptance`) and ``u``, ``v``,
@@ -73,9 +84,11 @@ def transfer(track, ground, beta, omega, offset, *, depth=0.0, table=None, metho
         return {"rail": rec["rail"], "interface": rec["interface"], "u": zeros, "v": zeros, "w": zeros}
     zero = beta == 0
     if not ground.rigid_base and np.any(zero & (omega == 0)):
-        raise ValueError("transfer: at beta = 0 and omega = 0 the static displacement of a line load on a half-space "
-                         "is infinite (it grows logarithmically without bound): give beta != 0 or omega != 0 "
-                         f"(doppler_wavenumber stands in {C.DOPPLER_STAND_IN:g} rad/m for beta = 0)")
+        raise ValueError(
+            "transfer: at beta = 0 and omega = 0 the static displacement of a line load on a half-space "
+            "is infinite (it grows logarithmically without bound): give beta != 0 or omega != 0 "
+            f"(doppler_wavenumber stands in {C.DOPPLER_STAND_IN:g} rad/m for beta = 0)"
+        )
     if np.any(zero):
         # a table's wavenumber range cannot start at k = 0: those rows are evaluated directly
         direct = {0.0: None, float(depth): None}
@@ -86,8 +99,18 @@ def transfer(track, ground, beta, omega, offset, *, depth=0.0, table=None, metho
 
             def part(mask, tab, how):
                 rec = None if receptance is None else {k: np.asarray(v).ravel()[mask] for k, v in receptance.items()}
-                return transfer(track, ground, beta[mask], omega[mask], ys, depth=depth, table=tab, method=how,
-                                refinement=refinement, receptance=rec)
+                return transfer(
+                    track,
+                    ground,
+                    beta[mask],
+                    omega[mask],
+                    ys,
+                    depth=depth,
+                    table=tab,
+                    method=how,
+                    refinement=refinement,
+                    receptance=rec,
+                )
 
             at_zero, others = part(zero, direct, "direct"), part(~zero, table, method)
             out = {}
@@ -98,14 +121,26 @@ def transfer(track, ground, beta, omega, offset, *, depth=0.0, table=None, metho
             return out
     tables = table if isinstance(table, dict) else {0.0: table} if table is not None else {}
     if 0.0 not in tables:
-        tables[0.0] = coupling.tables_for(ground, table_coverage(track, ground, beta, omega, depth=0.0,
-                                                                 refinement=refinement))
+        tables[0.0] = coupling.tables_for(
+            ground, table_coverage(track, ground, beta, omega, depth=0.0, refinement=refinement)
+        )
     if float(depth) not in tables:
-        tables[float(depth)] = coupling.tables_for(ground, table_coverage(track, ground, beta, omega, depth=depth,
-                                                                          refinement=refinement), depth=depth)
-    rows = wavenumber_ground_response(track, ground, beta, omega, ys, depth=depth,
-                                             table=tables[float(depth)], surface_table=tables[0.0], method=method,
-                                             refinement=refinement, receptance=receptance)
+        tables[float(depth)] = coupling.tables_for(
+            ground, table_coverage(track, ground, beta, omega, depth=depth, refinement=refinement), depth=depth
+        )
+    rows = wavenumber_ground_response(
+        track,
+        ground,
+        beta,
+        omega,
+        ys,
+        depth=depth,
+        table=tables[float(depth)],
+        surface_table=tables[0.0],
+        method=method,
+        refinement=refinement,
+        receptance=receptance,
+    )
     force = rows.pop("ground_force")
     for name in ("u", "v", "w"):
         rows[name] *= force[:, None]  # (in place: the arrays are this call's own)
@@ -133,23 +168,32 @@ def table_coverage(track, ground, beta, omega, *, depth=0.0, refinement=1.0) -> 
     summed = np.ones(beta.size, dtype=bool) if static_only is None else ~static_only
     if summed.any():
         lined = np.zeros(beta.size, dtype=bool)
-        lined[summed] = coupling.strip_lined_rows(ground, beta[summed], omega[summed], track.half_width,
-                                                  refinement=refinement)
+        lined[summed] = coupling.strip_lined_rows(
+            ground, beta[summed], omega[summed], track.half_width, refinement=refinement
+        )
         static_only = ~summed | lined
     # rows at the stand-in for beta = 0 (a spectral frequency equal to a load's) visit k down to 1e-4 rad/m, at
     # phase velocities up to |omega| / 1e-4: their points below a quarter of the next smallest |beta| are
     # evaluated directly (the kernels never extrapolate a table), which keeps the table to the other rows' range
     others = np.abs(beta)[np.abs(beta) > C.DOPPLER_STAND_IN]
     k_floor = 0.25 * float(others.min()) if others.size else 0.0
-    strips = coupling.coverage(ground, beta, omega, track.half_width, static_only=static_only, k_floor=k_floor,
-                               refinement=refinement)
+    strips = coupling.coverage(
+        ground, beta, omega, track.half_width, static_only=static_only, k_floor=k_floor, refinement=refinement
+    )
     # the rows whose transfer takes G from a line of their frequency need no table for it
     tabled = ~coupling.lined_rows(ground, beta, omega, reach)
     if not tabled.any():
         return strips
-    rows = coupling.coverage(ground, beta[tabled], omega[tabled], track.half_width,
-                             static_only=np.ones(int(tabled.sum()), dtype=bool), reach=float(reach[tabled].max()),
-                             k_floor=k_floor, refinement=refinement)
+    rows = coupling.coverage(
+        ground,
+        beta[tabled],
+        omega[tabled],
+        track.half_width,
+        static_only=np.ones(int(tabled.sum()), dtype=bool),
+        reach=float(reach[tabled].max()),
+        k_floor=k_floor,
+        refinement=refinement,
+    )
     return min(strips[0], rows[0]), max(strips[1], rows[1]), max(strips[2], rows[2])
 
 
@@ -164,14 +208,17 @@ def doppler_wavenumber(omega_load, omega, c):
     c = _validate._numeric("doppler_wavenumber.c", c)  # a scalar or an array of speeds, broadcast with omega
     good = np.isfinite(c) & (c > 0)
     if not np.all(good):
-        raise ValueError("doppler_wavenumber.c must be finite and > 0 [m/s] (a load at rest has no Doppler "
-                         f"wavenumber); got {np.atleast_1d(c)[~np.atleast_1d(good)][:3].tolist()}")
+        raise ValueError(
+            "doppler_wavenumber.c must be finite and > 0 [m/s] (a load at rest has no Doppler "
+            f"wavenumber); got {np.atleast_1d(c)[~np.atleast_1d(good)][:3].tolist()}"
+        )
     beta = (omega_load - omega) / c
     return np.where(beta == 0, C.DOPPLER_STAND_IN, beta)
 
 
-def load_spectrum(track, ground, speed, load_frequency, frequency, offset=(0.0,), *, x=0.0, depth=0.0,
-                  method="auto", refinement=1.0) -> xr.Dataset:
+def load_spectrum(
+    track, ground, speed, load_frequency, frequency, offset=(0.0,), *, x=0.0, depth=0.0, method="auto", refinement=1.0
+) -> xr.Dataset:
     """Spectrum at a fixed point x of a unit load ``exp(i Omega t)`` passing x = 0 at t = 0 at ``speed``
     [m s per N]: ``W(x, omega) = exp(i beta x) w~(beta, omega) / c``, ``beta = (Omega - omega) / c``.
 
@@ -186,19 +233,44 @@ def load_spectrum(track, ground, speed, load_frequency, frequency, offset=(0.0,)
     beta = doppler_wavenumber(2 * np.pi * fl, omega, c)
     tr = transfer(track, ground, beta, omega, ys, depth=depth, method=method, refinement=refinement)
     weight = np.exp(1j * beta * x) / c
-    ds = xr.Dataset({"rail": ("frequency", weight * tr["rail"], {"units": "m s N-1"}),
-                     "interface": ("frequency", weight * tr["interface"], {"units": "m s N-1"}),
-                     **{n: (("frequency", "offset"), weight[:, None] * tr[n], {"units": "m s N-1"})
-                        for n in ("u", "v", "w")}},
-                    coords={"frequency": coord("frequency", f), "offset": coord("offset", ys)})
-    ds = stamp(ds, track=track, ground=ground if ground is not None else "rigid", speed=c, load_frequency=fl,
-               x=float(x), depth=float(depth))
+    ds = xr.Dataset(
+        {
+            "rail": ("frequency", weight * tr["rail"], {"units": "m s N-1"}),
+            "interface": ("frequency", weight * tr["interface"], {"units": "m s N-1"}),
+            **{n: (("frequency", "offset"), weight[:, None] * tr[n], {"units": "m s N-1"}) for n in ("u", "v", "w")},
+        },
+        coords={"frequency": coord("frequency", f), "offset": coord("offset", ys)},
+    )
+    ds = stamp(
+        ds,
+        track=track,
+        ground=ground if ground is not None else "rigid",
+        speed=c,
+        load_frequency=fl,
+        x=float(x),
+        depth=float(depth),
+    )
     return coupling.note_floor(ds, ground)
 
 
-def displacement_spectra(train, track, ground, speed, excitation_frequency, frequency, offset, *, x=0.0, depth=0.0,
-                         amplitude=1e-4, table=None, method="auto", forces=None, receptance=None,
-                         transfers=None) -> xr.Dataset:
+def displacement_spectra(
+    train,
+    track,
+    ground,
+    speed,
+    excitation_frequency,
+    frequency,
+    offset,
+    *,
+    x=0.0,
+    depth=0.0,
+    amplitude=1e-4,
+    table=None,
+    method="auto",
+    forces=None,
+    receptance=None,
+    transfers=None,
+) -> xr.Dataset:
     """Doppler displacement spectra of the rail, the interface and the ground at a fixed point (TGV output 3).
 
     Parameters
@@ -259,8 +331,9 @@ def displacement_spectra(train, track, ground, speed, excitation_frequency, freq
     omega = np.broadcast_to(2 * np.pi * f[None, :], (fe.size, f.size))
     beta = doppler_wavenumber(omega_e[:, None], omega, c)
     if ground is not None and table is None and (transfers is None or (forces is None and (~static).any())):
-        table = _case_table(train, track, ground, c, fe, f, depth=depth if transfers is None else 0.0,
-                            forces=forces is None)
+        table = _case_table(
+            train, track, ground, c, fe, f, depth=depth if transfers is None else 0.0, forces=forces is None
+        )
     surface = table.get(0.0) if isinstance(table, dict) else table
     if (~static).any():
         if forces is None:
@@ -269,15 +342,30 @@ def displacement_spectra(train, track, ground, speed, excitation_frequency, freq
             raise ValueError("forces must be wheel_rail_forces at the nonzero excitation frequencies")
         loads[~static] = amp * forces.values
     if transfers is None:
-        tr = transfer(track, ground, beta.ravel(), omega.ravel(), ys, depth=depth, table=table, method=method,
-                      receptance=receptance)
+        tr = transfer(
+            track,
+            ground,
+            beta.ravel(),
+            omega.ravel(),
+            ys,
+            depth=depth,
+            table=table,
+            method=method,
+            receptance=receptance,
+        )
     else:
         tr = transfers
-        if (not isinstance(tr, dict) or not {"rail", "interface", "u", "v", "w"} <= set(tr)
-                or np.shape(tr["w"]) != (beta.size, ys.size) or np.shape(tr["rail"]) != (beta.size,)):
-            raise ValueError("transfers must be tgvkit.spectra.transfer of this case's Doppler rows "
-                             f"({fe.size} excitation x {f.size} frequencies = {beta.size} rows) at its {ys.size} "
-                             "offsets")
+        if (
+            not isinstance(tr, dict)
+            or not {"rail", "interface", "u", "v", "w"} <= set(tr)
+            or np.shape(tr["w"]) != (beta.size, ys.size)
+            or np.shape(tr["rail"]) != (beta.size,)
+        ):
+            raise ValueError(
+                "transfers must be tgvkit.spectra.transfer of this case's Doppler rows "
+                f"({fe.size} excitation x {f.size} frequencies = {beta.size} rows) at its {ys.size} "
+                "offsets"
+            )
     phase = np.exp(1j * beta[..., None] * (x0 - a[None, None, :]))  # (fe, f, wheelset)
     weight = np.einsum("efl,el->ef", phase, loads) / c
     shape = (fe.size, f.size)
@@ -291,14 +379,31 @@ def displacement_spectra(train, track, ground, speed, excitation_frequency, freq
         else:
             ground_rows = weight[..., None] * ground_rows
         data[name] = (("excitation_frequency", "frequency", "offset"), ground_rows)
-    longs = {"rail": "rail displacement spectrum", "interface": "track-ground interface displacement spectrum",
-             "u": "ground displacement spectrum along the track", "v": "ground displacement spectrum across the track",
-             "w": "vertical ground displacement spectrum (down)"}
-    ds = xr.Dataset({k: (dims, val, {"units": "m s", "long_name": longs[k]}) for k, (dims, val) in data.items()},
-                    coords={"excitation_frequency": coord("excitation_frequency", fe),
-                            "frequency": coord("frequency", f), "offset": coord("offset", ys)})
-    ds = stamp(ds, train=train, track=track, ground=ground if ground is not None else "rigid", speed=c, x=x0,
-               depth=float(depth), amplitude=amp)
+    longs = {
+        "rail": "rail displacement spectrum",
+        "interface": "track-ground interface displacement spectrum",
+        "u": "ground displacement spectrum along the track",
+        "v": "ground displacement spectrum across the track",
+        "w": "vertical ground displacement spectrum (down)",
+    }
+    ds = xr.Dataset(
+        {k: (dims, val, {"units": "m s", "long_name": longs[k]}) for k, (dims, val) in data.items()},
+        coords={
+            "excitation_frequency": coord("excitation_frequency", fe),
+            "frequency": coord("frequency", f),
+            "offset": coord("offset", ys),
+        },
+    )
+    ds = stamp(
+        ds,
+        train=train,
+        track=track,
+        ground=ground if ground is not None else "rigid",
+        speed=c,
+        x=x0,
+        depth=float(depth),
+        amplitude=amp,
+    )
     return coupling.note_floor(ds, ground)
 
 
@@ -316,12 +421,29 @@ def _case_table(train, track, ground, c, fe, f, *, depth=0.0, forces=True):
     surface = coupling.tables_for(ground, *ranges)
     if float(depth) == 0.0:
         return surface
-    return {0.0: surface, float(depth): coupling.tables_for(
-        ground, table_coverage(track, ground, beta, omega, depth=depth), depth=depth)}
+    return {
+        0.0: surface,
+        float(depth): coupling.tables_for(ground, table_coverage(track, ground, beta, omega, depth=depth), depth=depth),
+    }
 
 
-def power_spectra(train, track, ground, speed, frequency, offset, *, irregularity, excitation_frequency=None, x=0.0,
-                  depth=0.0, pass_by_time=None, table=None, method="auto", unit_spectra=None) -> xr.Dataset:
+def power_spectra(
+    train,
+    track,
+    ground,
+    speed,
+    frequency,
+    offset,
+    *,
+    irregularity,
+    excitation_frequency=None,
+    x=0.0,
+    depth=0.0,
+    pass_by_time=None,
+    table=None,
+    method="auto",
+    unit_spectra=None,
+) -> xr.Dataset:
     """One-sided power spectra of the displacement, velocity and acceleration at fixed points (TGV output 4).
 
     [TGV] eq. (11), the expected energy spectrum ``|W(f)|^2`` of the
@@ -385,10 +507,13 @@ def power_spectra(train, track, ground, speed, frequency, offset, *, irregularit
     ys = _validate.array("offset", offset)
     if unit_spectra is not None:
         ys = unit_spectra["offset"].values
-        if (not np.array_equal(unit_spectra["excitation_frequency"].values, fe0)
-                or not np.array_equal(unit_spectra["frequency"].values, both)):
-            raise ValueError("unit_spectra must be displacement_spectra at excitation frequencies [0, *sorted(fe)] "
-                             "and frequencies [f, -f] with amplitude 1")
+        if not np.array_equal(unit_spectra["excitation_frequency"].values, fe0) or not np.array_equal(
+            unit_spectra["frequency"].values, both
+        ):
+            raise ValueError(
+                "unit_spectra must be displacement_spectra at excitation frequencies [0, *sorted(fe)] "
+                "and frequencies [f, -f] with amplitude 1"
+            )
         blocks = [(slice(None), unit_spectra)]
         progress = _progress.bar(desc="power spectra", disable=True)
     else:
@@ -400,12 +525,31 @@ def power_spectra(train, track, ground, speed, frequency, offset, *, irregularit
         progress = _progress.bar(1 + -(-f.size // per), desc="power spectra", unit="part")
         if ground is not None and table is None:
             table = _case_table(train, track, ground, c, fe0, both, depth=depth)
-        forces = wheel_rail_forces(train, track, ground, c, fe, table=table.get(0.0) if isinstance(table, dict)
-                                   else table)
+        forces = wheel_rail_forces(
+            train, track, ground, c, fe, table=table.get(0.0) if isinstance(table, dict) else table
+        )
         progress.update(1)
-        blocks = ((slice(i, i + per), displacement_spectra(
-            train, track, ground, c, fe0, np.concatenate([f[i:i + per], -f[i:i + per]]), ys, x=x, depth=depth,
-            amplitude=1.0, table=table, method=method, forces=forces)) for i in range(0, f.size, per))
+        blocks = (
+            (
+                slice(i, i + per),
+                displacement_spectra(
+                    train,
+                    track,
+                    ground,
+                    c,
+                    fe0,
+                    np.concatenate([f[i : i + per], -f[i : i + per]]),
+                    ys,
+                    x=x,
+                    depth=depth,
+                    amplitude=1.0,
+                    table=table,
+                    method=method,
+                    forces=forces,
+                ),
+            )
+            for i in range(0, f.size, per)
+        )
     out = _energy_spectra(blocks, 0.5 * s_r * dbeta, f.size, ys.size, progress)
     if pass_by_time is None:
         if train.length == 0:
@@ -414,8 +558,14 @@ def power_spectra(train, track, ground, speed, frequency, offset, *, irregularit
     else:
         t_pass = _validate.positive("power_spectra", "pass_by_time", pass_by_time)
     ds = _power_dataset(out, f, ys, t_pass)
-    ds = stamp(ds, train=train, track=track, ground=ground if ground is not None else "rigid", speed=c,
-               irregularity=irregularity)
+    ds = stamp(
+        ds,
+        train=train,
+        track=track,
+        ground=ground if ground is not None else "rigid",
+        speed=c,
+        irregularity=irregularity,
+    )
     return coupling.note_floor(ds, ground)
 
 
@@ -425,16 +575,21 @@ def _power_frequencies(frequency, excitation_frequency):
     f = _validate.frequencies("frequency", frequency, allow_zero=False)
     if np.any(f <= 0):
         raise ValueError("frequency must be > 0 [Hz] for one-sided power spectra")
-    fe = excitation_set() if excitation_frequency is None else _validate.frequencies(
-        "excitation_frequency", excitation_frequency, allow_zero=False)
+    fe = (
+        excitation_set()
+        if excitation_frequency is None
+        else _validate.frequencies("excitation_frequency", excitation_frequency, allow_zero=False)
+    )
     if np.any(fe <= 0):
         raise ValueError("excitation_frequency must be > 0 [Hz] (the quasi-static part is always included)")
     fe = np.sort(fe)
     if np.any(np.diff(fe) == 0):
         # each excitation frequency stands for the band of wavenumbers up to its neighbours: a repeated one
         # would get a zero width and its dynamic part would vanish without a word
-        raise ValueError("power_spectra.excitation_frequency must not repeat a value; got "
-                         f"{np.unique(fe[1:][np.diff(fe) == 0])[:4].tolist()} more than once")
+        raise ValueError(
+            "power_spectra.excitation_frequency must not repeat a value; got "
+            f"{np.unique(fe[1:][np.diff(fe) == 0])[:4].tolist()} more than once"
+        )
     return f, fe
 
 
@@ -442,9 +597,13 @@ def _wavenumber_widths(beta):
     """The width ``Delta beta_k`` that each of the increasing excitation wavenumbers ``beta`` stands for in
     [TGV] eq. (11): from midway to its neighbour below to midway to its neighbour above, the first and the last
     reaching as far out as in (the first not below 0); a single one stands for [0, 2 beta]."""
-    edges = np.concatenate([[max(beta[0] - 0.5 * (beta[1] - beta[0]), 0.0) if beta.size > 1 else 0.0],
-                            0.5 * (beta[1:] + beta[:-1]),
-                            [beta[-1] + 0.5 * (beta[-1] - beta[-2]) if beta.size > 1 else 2 * beta[-1]]])
+    edges = np.concatenate(
+        [
+            [max(beta[0] - 0.5 * (beta[1] - beta[0]), 0.0) if beta.size > 1 else 0.0],
+            0.5 * (beta[1:] + beta[:-1]),
+            [beta[-1] + 0.5 * (beta[-1] - beta[-2]) if beta.size > 1 else 2 * beta[-1]],
+        ]
+    )
     return np.diff(edges)
 
 
@@ -452,8 +611,9 @@ def _energy_spectra(blocks, weights, n_f, n_y, progress):
     """The quasi-static and dynamic parts of [TGV] eq. (11), one-sided (``2 P(f)``), per output (``rail``
     (n_f,), ``u``, ``v``, ``w`` (n_f, n_y)), summed from the unit spectra ``blocks`` of ``(frequencies,
     displacement_spectra at [f, -f])`` with the weights ``S_r(beta_k) Delta beta_k / 2`` of the excitations."""
-    out = {name: [np.empty((n_f,) if name == "rail" else (n_f, n_y)) for _ in range(2)]
-           for name in ("rail", "u", "v", "w")}
+    out = {
+        name: [np.empty((n_f,) if name == "rail" else (n_f, n_y)) for _ in range(2)] for name in ("rail", "u", "v", "w")
+    }
     with progress:
         for part, spec in blocks:
             n = spec["frequency"].size // 2
@@ -477,18 +637,36 @@ def _power_dataset(out, f, ys, t_pass):
         scale = w2 if quasi.ndim == 1 else w2[:, None]
         total = quasi + dyn
         what = "rail" if name == "rail" else f"ground {name}"
-        data[f"{name}_displacement"] = (dims, total, {"units": "m2 s2", "long_name": f"{what}: one-sided "
-                                                      "displacement energy spectrum"})
-        data[f"{name}_quasi_static_displacement"] = (dims, quasi, {"units": "m2 s2", "long_name": f"{what}: "
-                                                                   "quasi-static part"})
-        data[f"{name}_dynamic_displacement"] = (dims, dyn, {"units": "m2 s2", "long_name": f"{what}: part due to "
-                                                            "the irregularity"})
-        data[f"{name}_velocity"] = (dims, total * scale, {"units": "m2", "long_name": f"{what}: one-sided velocity "
-                                                          "energy spectrum (eq. 12)"})
-        data[f"{name}_acceleration"] = (dims, total * scale**2, {"units": "m2 s-2", "long_name": f"{what}: one-sided "
-                                                                 "acceleration energy spectrum (eq. 13)"})
-        data[f"{name}_velocity_psd"] = (dims, total * scale / t_pass, {"units": "m2 s-2 Hz-1", "long_name":
-                                                                       f"{what}: velocity PSD over the pass-by"})
+        data[f"{name}_displacement"] = (
+            dims,
+            total,
+            {"units": "m2 s2", "long_name": f"{what}: one-sided displacement energy spectrum"},
+        )
+        data[f"{name}_quasi_static_displacement"] = (
+            dims,
+            quasi,
+            {"units": "m2 s2", "long_name": f"{what}: quasi-static part"},
+        )
+        data[f"{name}_dynamic_displacement"] = (
+            dims,
+            dyn,
+            {"units": "m2 s2", "long_name": f"{what}: part due to the irregularity"},
+        )
+        data[f"{name}_velocity"] = (
+            dims,
+            total * scale,
+            {"units": "m2", "long_name": f"{what}: one-sided velocity energy spectrum (eq. 12)"},
+        )
+        data[f"{name}_acceleration"] = (
+            dims,
+            total * scale**2,
+            {"units": "m2 s-2", "long_name": f"{what}: one-sided acceleration energy spectrum (eq. 13)"},
+        )
+        data[f"{name}_velocity_psd"] = (
+            dims,
+            total * scale / t_pass,
+            {"units": "m2 s-2 Hz-1", "long_name": f"{what}: velocity PSD over the pass-by"},
+        )
     ds = xr.Dataset(data, coords={"frequency": coord("frequency", f), "offset": coord("offset", ys)})
     ds.attrs["pass_by_time"] = t_pass
     return ds
@@ -550,11 +728,23 @@ def pass_by_spectrum(train, track, ground, speed, frequency, *, x=0.0) -> xr.Dat
         return np.abs(one * (np.exp(-1j * np.outer(beta, a[idx])) @ p[idx]))
 
     n_bogie = 2 if train.vehicles[0].number_of_bogies else 1
-    data = {"train": group(slice(None)), "wheelset": group([0]), "bogie": group(list(range(min(n_bogie, a.size)))),
-            "vehicle": group(first)}
-    ds = xr.Dataset({k: ("frequency", v, {"units": "m s", "long_name": f"rail deflection spectrum, quasi-static "
-                                          f"loads of the {k}"}) for k, v in data.items()},
-                    coords={"frequency": coord("frequency", f)})
+    data = {
+        "train": group(slice(None)),
+        "wheelset": group([0]),
+        "bogie": group(list(range(min(n_bogie, a.size)))),
+        "vehicle": group(first),
+    }
+    ds = xr.Dataset(
+        {
+            k: (
+                "frequency",
+                v,
+                {"units": "m s", "long_name": f"rail deflection spectrum, quasi-static loads of the {k}"},
+            )
+            for k, v in data.items()
+        },
+        coords={"frequency": coord("frequency", f)},
+    )
     ds.attrs.update({f"{k}_passing_frequency": v for k, v in passing_frequencies(train, c).items()})
     ds = stamp(ds, train=train, track=track, ground=ground if ground is not None else "rigid", speed=c)
     return coupling.note_floor(ds, ground)

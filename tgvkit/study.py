@@ -42,8 +42,10 @@ def _plain_class(name):
     """The parameter class called ``name``: a :mod:`tgvkit.params` class or the time-domain ``DiscreteTrack``."""
     known = sorted(n for n in params.__all__ if dataclasses.is_dataclass(getattr(params, n))) + ["DiscreteTrack"]
     if not isinstance(name, str):
-        raise TypeError(f"a dict's 'class' must name a parameter class, as a string (one of {sorted(known)}); got "
-                        f"{_validate._short(name)} ({type(name).__name__})")
+        raise TypeError(
+            f"a dict's 'class' must name a parameter class, as a string (one of {sorted(known)}); got "
+            f"{_validate._short(name)} ({type(name).__name__})"
+        )
     cls = getattr(params, name, None) if name in params.__all__ else None
     if cls is None and name == "DiscreteTrack":
         from .timedomain import DiscreteTrack as cls
@@ -112,8 +114,10 @@ def _data(kind: str, value):
         return value
     data = _yaml.load(text, where)
     if not isinstance(data, (str, dict)):
-        raise ValueError(f"{where} must hold a name or a mapping of parameters (with a 'class' key, as "
-                         f"tg.study.to_plain writes); got {type(data).__name__}")
+        raise ValueError(
+            f"{where} must hold a name or a mapping of parameters (with a 'class' key, as "
+            f"tg.study.to_plain writes); got {type(data).__name__}"
+        )
     return data
 
 
@@ -127,13 +131,17 @@ def _input(kind: str, value, classes: tuple, by_name, *, described: str):
         return by_name(data.strip())
     if isinstance(data, dict):
         if "class" not in data:
-            raise ValueError(f"{kind}: a dict of parameters needs a 'class' key (one of "
-                             f"{', '.join(c.__name__ for c in classes)}), as tg.study.to_plain writes it; "
-                             f"got the keys {sorted(map(str, data))}")
+            raise ValueError(
+                f"{kind}: a dict of parameters needs a 'class' key (one of "
+                f"{', '.join(c.__name__ for c in classes)}), as tg.study.to_plain writes it; "
+                f"got the keys {sorted(map(str, data))}"
+            )
         obj = from_plain(data)
         if not isinstance(obj, classes):
-            raise TypeError(f"{kind}: the dict describes a {type(obj).__name__}; {kind} must be "
-                            f"{' or '.join(c.__name__ for c in classes)}")
+            raise TypeError(
+                f"{kind}: the dict describes a {type(obj).__name__}; {kind} must be "
+                f"{' or '.join(c.__name__ for c in classes)}"
+            )
         return obj
     raise TypeError(f"{kind} must be {described}; got {type(value).__name__}")
 
@@ -154,8 +162,9 @@ def numbers(value, name: str = "value", *, allow_none: bool = False):
     if isinstance(value, str):
         text = value.strip()
         try:
-            value = _yaml.load(text if text.startswith("[") else f"[{text}]",
-                               f"{name}: the text {_validate._short(raw)}")
+            value = _yaml.load(
+                text if text.startswith("[") else f"[{text}]", f"{name}: the text {_validate._short(raw)}"
+            )
         except ValueError as err:
             raise ValueError(f"{name} must be a number or a list of numbers; {err}") from None
     try:
@@ -210,8 +219,9 @@ def train(value) -> params.Train:
     """
     from . import database
 
-    value = _input("train", value, (params.Train, params.Vehicle), database.train,
-                   described=f"a Train, a Vehicle, {_INPUT_FORMS}")
+    value = _input(
+        "train", value, (params.Train, params.Vehicle), database.train, described=f"a Train, a Vehicle, {_INPUT_FORMS}"
+    )
     return interaction.as_train(value)
 
 
@@ -242,8 +252,10 @@ def _track_by_name(name: str):
         for short, function in _discrete_tracks().items():
             if _key(name) in (_key(short), _key(function.__name__)):
                 return function()
-        listed = ", ".join(f"{short!r} (tg.timedomain.{function.__name__}, discrete supports)"
-                           for short, function in _discrete_tracks().items())
+        listed = ", ".join(
+            f"{short!r} (tg.timedomain.{function.__name__}, discrete supports)"
+            for short, function in _discrete_tracks().items()
+        )
         raise ValueError(f"{exc}; or a time-domain track: {listed}") from None
 
 
@@ -271,11 +283,22 @@ def track(value):
     """
     from .timedomain import DiscreteTrack
 
-    classes = (params.BallastedTrack, params.SlabTrack, params.EmbankmentTrack, params.LateralTrack,
-               params.TorsionalTrack, DiscreteTrack)
-    return _input("track", value, classes, _track_by_name,
-                  described="a BallastedTrack, SlabTrack, EmbankmentTrack, LateralTrack or TorsionalTrack (or a "
-                            f"time-domain DiscreteTrack), {_INPUT_FORMS}")
+    classes = (
+        params.BallastedTrack,
+        params.SlabTrack,
+        params.EmbankmentTrack,
+        params.LateralTrack,
+        params.TorsionalTrack,
+        DiscreteTrack,
+    )
+    return _input(
+        "track",
+        value,
+        classes,
+        _track_by_name,
+        described="a BallastedTrack, SlabTrack, EmbankmentTrack, LateralTrack or TorsionalTrack (or a "
+        f"time-domain DiscreteTrack), {_INPUT_FORMS}",
+    )
 
 
 def ground(value):
@@ -293,9 +316,14 @@ def ground(value):
     """
     if value is None:
         return None
-    return _input("ground", value, (params.Ground,), examples.ground,
-                  described="a Ground, an example's name or None (a rigid foundation); or a dict of parameters "
-                            "(tg.study.to_plain's form), a YAML file's path or YAML text")
+    return _input(
+        "ground",
+        value,
+        (params.Ground,),
+        examples.ground,
+        described="a Ground, an example's name or None (a rigid foundation); or a dict of parameters "
+        "(tg.study.to_plain's form), a YAML file's path or YAML text",
+    )
 
 
 # Scenario's arguments share the functions' names
@@ -310,8 +338,9 @@ def _reach(train_) -> float:
 def _array(name, values, *, positive=True, unit=""):
     arr = _validate.numeric_array(f"Scenario.{name}", values, unit=unit)
     if arr.size == 0 or not np.all(np.isfinite(arr)):
-        raise ValueError(f"Scenario.{name} must be a non-empty 1-D sequence of finite numbers; got "
-                         f"{_validate._short(values)}")
+        raise ValueError(
+            f"Scenario.{name} must be a non-empty 1-D sequence of finite numbers; got {_validate._short(values)}"
+        )
     if positive and np.any(arr <= 0):
         raise ValueError(f"Scenario.{name} must be > 0; got {arr[arr <= 0][:3].tolist()}")
     return arr
@@ -355,15 +384,30 @@ class Scenario:
     table; a pickle carries the inputs too.
     """
 
-    def __init__(self, train, track, ground, *, speeds, frequencies=None, excitation_frequencies=None,
-                 offsets=(10.0,), depth=0.0, irregularity=None):
+    def __init__(
+        self,
+        train,
+        track,
+        ground,
+        *,
+        speeds,
+        frequencies=None,
+        excitation_frequencies=None,
+        offsets=(10.0,),
+        depth=0.0,
+        irregularity=None,
+    ):
         self._inputs = dict(train=train, track=track, ground=ground)
         self.train, self.track, self.ground = (_INPUTS[key](value) for key, value in self._inputs.items())
         self.speeds = _array("speeds", speeds, unit="m s-1")
-        self.frequencies = _array("frequencies", np.arange(1.0, 101.0) if frequencies is None else frequencies,
-                                  unit="Hz")
-        self.excitation_frequencies = (spectra.excitation_set() if excitation_frequencies is None
-                                       else _array("excitation_frequencies", excitation_frequencies, unit="Hz"))
+        self.frequencies = _array(
+            "frequencies", np.arange(1.0, 101.0) if frequencies is None else frequencies, unit="Hz"
+        )
+        self.excitation_frequencies = (
+            spectra.excitation_set()
+            if excitation_frequencies is None
+            else _array("excitation_frequencies", excitation_frequencies, unit="Hz")
+        )
         self.offsets = _array("offsets", offsets, positive=False, unit="m")
         self.depth = _validate.positive("Scenario", "depth", depth, allow_zero=True)
         if irregularity is not None and (not isinstance(irregularity, dict) or "model" not in irregularity):
@@ -384,24 +428,40 @@ class Scenario:
 
     def to_dict(self) -> dict:
         """The scenario's inputs as plain data (names stay names; objects become ``{"class": ...}`` dicts)."""
+
         def plain(key, obj):
             given = self._inputs[key]
             # a name stays a name; a YAML file or text is written out as the parameters it held
             return given if _is_name(given) else to_plain(obj)
 
-        return {"train": plain("train", self.train), "track": plain("track", self.track),
-                "ground": plain("ground", self.ground) if self.ground is not None else None,
-                "speeds": self.speeds.tolist(), "frequencies": self.frequencies.tolist(),
-                "excitation_frequencies": self.excitation_frequencies.tolist(), "offsets": self.offsets.tolist(),
-                "depth": self.depth, "irregularity": self.irregularity}
+        return {
+            "train": plain("train", self.train),
+            "track": plain("track", self.track),
+            "ground": plain("ground", self.ground) if self.ground is not None else None,
+            "speeds": self.speeds.tolist(),
+            "frequencies": self.frequencies.tolist(),
+            "excitation_frequencies": self.excitation_frequencies.tolist(),
+            "offsets": self.offsets.tolist(),
+            "depth": self.depth,
+            "irregularity": self.irregularity,
+        }
 
     @classmethod
     def from_dict(cls, data: dict) -> Scenario:
         """The scenario of :meth:`to_dict` (or of a notebook parameter or a YAML file)."""
         if not isinstance(data, dict):
             raise TypeError(f"Scenario.from_dict needs a dict; got {type(data).__name__}")
-        known = {"train", "track", "ground", "speeds", "frequencies", "excitation_frequencies", "offsets", "depth",
-                 "irregularity"}
+        known = {
+            "train",
+            "track",
+            "ground",
+            "speeds",
+            "frequencies",
+            "excitation_frequencies",
+            "offsets",
+            "depth",
+            "irregularity",
+        }
         unknown = set(data) - known
         if unknown:
             raise ValueError(f"Scenario: unknown keys {sorted(unknown)} (known: {sorted(known)})")
@@ -442,11 +502,14 @@ class Scenario:
         """
         owner = "Scenario.from_yaml"
         if not isinstance(text_or_path, (str, os.PathLike)):
-            raise TypeError(f"{owner} needs YAML text or the path of a YAML file (str or os.PathLike); got "
-                            f"{_validate._short(text_or_path)} ({type(text_or_path).__name__})")
+            raise TypeError(
+                f"{owner} needs YAML text or the path of a YAML file (str or os.PathLike); got "
+                f"{_validate._short(text_or_path)} ({type(text_or_path).__name__})"
+            )
         one_line = isinstance(text_or_path, str) and "\n" not in text_or_path.strip()
-        if isinstance(text_or_path, os.PathLike) or (one_line and text_or_path.strip().lower().endswith(
-                _YAML_SUFFIXES)):
+        if isinstance(text_or_path, os.PathLike) or (
+            one_line and text_or_path.strip().lower().endswith(_YAML_SUFFIXES)
+        ):
             path = Path(text_or_path if isinstance(text_or_path, os.PathLike) else text_or_path.strip()).expanduser()
             text = _yaml.read(path, f"{owner}.text_or_path")
             where = f"{owner}: YAML file '{path}'"
@@ -456,10 +519,14 @@ class Scenario:
         if not isinstance(data, dict):
             hint = ""
             if one_line and Path(text_or_path.strip()).expanduser().is_file():
-                hint = (f"; {text_or_path.strip()!r} names a file, which is read only with the suffix .yaml or .yml: "
-                        "rename it, or pass pathlib.Path(...) of it")
-            raise ValueError(f"{where} must hold a mapping of the scenario's keys (train, track, ground, speeds, "
-                             f"...); got {_validate._short(data)} ({type(data).__name__}){hint}")
+                hint = (
+                    f"; {text_or_path.strip()!r} names a file, which is read only with the suffix .yaml or .yml: "
+                    "rename it, or pass pathlib.Path(...) of it"
+                )
+            raise ValueError(
+                f"{where} must hold a mapping of the scenario's keys (train, track, ground, speeds, "
+                f"...); got {_validate._short(data)} ({type(data).__name__}){hint}"
+            )
         return cls.from_dict(data)
 
     def __getstate__(self):
@@ -470,9 +537,11 @@ class Scenario:
 
     def __repr__(self):
         ground = "rigid" if self.ground is None else f"{len(self.ground.layers)} layers"
-        return (f"Scenario({self.train.name or 'train'}, {type(self.track).__name__}, ground {ground}, "
-                f"{self.speeds.size} speeds, {self.excitation_frequencies.size} excitation frequencies, "
-                f"{self.offsets.size} offsets)")
+        return (
+            f"Scenario({self.train.name or 'train'}, {type(self.track).__name__}, ground {ground}, "
+            f"{self.speeds.size} speeds, {self.excitation_frequencies.size} excitation frequencies, "
+            f"{self.offsets.size} offsets)"
+        )
 
     # ------------------------------------------------------------------ the ground table
 
@@ -489,8 +558,9 @@ class Scenario:
             beta, omega = self._spectra_rows(c)
             ranges.append(spectra.table_coverage(self.track, self.ground, beta, omega, depth=depth))
             if depth == 0:
-                ranges += interaction.table_coverage(self.train, self.track, self.ground, c,
-                                                     self.excitation_frequencies)
+                ranges += interaction.table_coverage(
+                    self.train, self.track, self.ground, c, self.excitation_frequencies
+                )
                 ranges += _track_model.table_coverage(self.track, self.ground, c, x_extent=40.0)
         return ranges
 
@@ -548,17 +618,33 @@ class Scenario:
         if self.ground is not None:
             extent = max(float(np.abs(np.atleast_1d(x)).max()), 1.0)
             self.table(0.0)  # the study's own coverage first, so that the table is built once
-            table = self._ensure(0.0, _track_model.table_coverage(self.track, self.ground, speeds,
-                                                           load_frequency=load_frequency, x_extent=extent))
-        return _track_model.moving_load(self.track, self.ground, speeds, x=x, load_frequency=load_frequency,
-                                        table=table, method="direct" if self.ground is None else "tabulated")
+            table = self._ensure(
+                0.0,
+                _track_model.table_coverage(
+                    self.track, self.ground, speeds, load_frequency=load_frequency, x_extent=extent
+                ),
+            )
+        return _track_model.moving_load(
+            self.track,
+            self.ground,
+            speeds,
+            x=x,
+            load_frequency=load_frequency,
+            table=table,
+            method="direct" if self.ground is None else "tabulated",
+        )
 
     def wheel_rail_forces(self, speed=None):
         """Wheel-rail forces per unit irregularity (:func:`tgvkit.interaction.wheel_rail_forces`)."""
         c, extra = self._speed(speed)
-        forces = interaction.wheel_rail_forces(self.train, self.track, self.ground, c,
-                                               np.sort(self.excitation_frequencies),
-                                               deflection=self._deflection(c, extra))
+        forces = interaction.wheel_rail_forces(
+            self.train,
+            self.track,
+            self.ground,
+            c,
+            np.sort(self.excitation_frequencies),
+            deflection=self._deflection(c, extra),
+        )
         return forces.sel(excitation_frequency=self.excitation_frequencies)
 
     def displacement_spectra(self, speed=None, *, offsets=None, x=0.0, amplitude=1e-4):
@@ -569,10 +655,22 @@ class Scenario:
         fe = np.concatenate([[0.0], np.sort(self.excitation_frequencies)])
         tables = self._tables_for(extra)
         forces, receptance = self._track_part(c, self.frequencies, tables, extra)
-        return spectra.displacement_spectra(self.train, self.track, self.ground, c, fe, self.frequencies, ys, x=x,
-                                            depth=self.depth, amplitude=amplitude, table=tables, forces=forces,
-                                            receptance=receptance,
-                                            transfers=self._transfer(c, self.frequencies, ys, tables, receptance))
+        return spectra.displacement_spectra(
+            self.train,
+            self.track,
+            self.ground,
+            c,
+            fe,
+            self.frequencies,
+            ys,
+            x=x,
+            depth=self.depth,
+            amplitude=amplitude,
+            table=tables,
+            forces=forces,
+            receptance=receptance,
+            transfers=self._transfer(c, self.frequencies, ys, tables, receptance),
+        )
 
     def _deflection(self, c, extra=None, trains=()):
         """The rail deflections under moving loads at the excitation frequencies and speed c
@@ -589,16 +687,28 @@ class Scenario:
         # separations within the kept extent are computed on its grids and merged; a farther one (a longer
         # train) recomputes the whole on the grids of the new extent
         kept = have is not None and float(np.abs(need).max()) <= have.attrs["x_extent"]
-        x = np.setdiff1d(need, have["x"].values) if kept else (
-            need if have is None else np.union1d(have["x"].values, need))
+        x = (
+            np.setdiff1d(need, have["x"].values)
+            if kept
+            else (need if have is None else np.union1d(have["x"].values, need))
+        )
         extent = max(float(np.abs(x).max()), 1.0, have.attrs["x_extent"] if have is not None else 0.0)
         table = None
         if self.ground is not None:
             self.table(0.0, speeds=extra)  # the study's own coverage first, so that the table is built once
-            table = self._ensure(0.0, _track_model.table_coverage(self.track, self.ground, c, load_frequency=fe,
-                                                                  x_extent=extent))
-        new = _track_model.moving_loads(self.track, self.ground, c, fe, x=x, table=table, x_extent=extent,
-                                        method="direct" if table is None else "tabulated")
+            table = self._ensure(
+                0.0, _track_model.table_coverage(self.track, self.ground, c, load_frequency=fe, x_extent=extent)
+            )
+        new = _track_model.moving_loads(
+            self.track,
+            self.ground,
+            c,
+            fe,
+            x=x,
+            table=table,
+            x_extent=extent,
+            method="direct" if table is None else "tabulated",
+        )
         if kept:
             attrs = new.attrs
             new = xr.concat([have, new], dim="x").sortby("x")
@@ -615,16 +725,18 @@ class Scenario:
         key = (c, freq)
         if key not in self._track_parts:
             fe = np.sort(self.excitation_frequencies)
-            forces = interaction.wheel_rail_forces(self.train, self.track, self.ground, c, fe,
-                                                   deflection=self._deflection(c, extra))
+            forces = interaction.wheel_rail_forces(
+                self.train, self.track, self.ground, c, fe, deflection=self._deflection(c, extra)
+            )
             receptance = None
             if self.ground is not None:
                 shared = ("receptance", c, freq, tuple(fe.tolist()))
                 if shared not in self._shared:
                     beta, omega = self._rows(c, frequency)
                     surface = tables.get(0.0) if isinstance(tables, dict) else tables
-                    self._shared[shared] = _track_model.wavenumber_receptance(self.track, self.ground, beta, omega,
-                                                                       table=surface)
+                    self._shared[shared] = _track_model.wavenumber_receptance(
+                        self.track, self.ground, beta, omega, table=surface
+                    )
                 receptance = self._shared[shared]
             self._track_parts[key] = (forces, receptance)
         return self._track_parts[key]
@@ -639,12 +751,18 @@ class Scenario:
         """:func:`tgvkit.spectra.transfer` of the Doppler rows at the offsets: shared (it does not depend on
         the train)."""
         fe = np.sort(self.excitation_frequencies)
-        key = ("transfer", c, tuple(np.asarray(frequency, dtype=float).tolist()), tuple(fe.tolist()),
-               tuple(np.asarray(offsets, dtype=float).tolist()))
+        key = (
+            "transfer",
+            c,
+            tuple(np.asarray(frequency, dtype=float).tolist()),
+            tuple(fe.tolist()),
+            tuple(np.asarray(offsets, dtype=float).tolist()),
+        )
         if key not in self._shared:
             beta, omega = self._rows(c, frequency)
-            self._shared[key] = spectra.transfer(self.track, self.ground, beta, omega, offsets, depth=self.depth,
-                                                 table=tables, receptance=receptance)
+            self._shared[key] = spectra.transfer(
+                self.track, self.ground, beta, omega, offsets, depth=self.depth, table=tables, receptance=receptance
+            )
         return self._shared[key]
 
     def power_spectra(self, speed=None, *, offsets=None, irregularity=None, x=0.0, pass_by_time=None):
@@ -662,12 +780,35 @@ class Scenario:
             tables = self._tables_for(extra)
             forces, receptance = self._track_part(c, both, tables, extra)
             self._unit_spectra[key] = spectra.displacement_spectra(
-                self.train, self.track, self.ground, c, np.concatenate([[0.0], fe]), both, ys, x=x,
-                depth=self.depth, amplitude=1.0, table=tables, forces=forces, receptance=receptance,
-                transfers=self._transfer(c, both, ys, tables, receptance))
-        return spectra.power_spectra(self.train, self.track, self.ground, c, self.frequencies, ys, irregularity=irr,
-                                     excitation_frequency=fe, x=x, depth=self.depth, pass_by_time=pass_by_time,
-                                     unit_spectra=self._unit_spectra[key])
+                self.train,
+                self.track,
+                self.ground,
+                c,
+                np.concatenate([[0.0], fe]),
+                both,
+                ys,
+                x=x,
+                depth=self.depth,
+                amplitude=1.0,
+                table=tables,
+                forces=forces,
+                receptance=receptance,
+                transfers=self._transfer(c, both, ys, tables, receptance),
+            )
+        return spectra.power_spectra(
+            self.train,
+            self.track,
+            self.ground,
+            c,
+            self.frequencies,
+            ys,
+            irregularity=irr,
+            excitation_frequency=fe,
+            x=x,
+            depth=self.depth,
+            pass_by_time=pass_by_time,
+            unit_spectra=self._unit_spectra[key],
+        )
 
     def prepare(self, *, trains=(), speeds=None, power_spectra=True) -> Scenario:
         """Compute, at each speed (default: the scenario's), what later calls reuse: the ground table(s), the
@@ -675,7 +816,7 @@ class Scenario:
         :meth:`with_changes` to one of them then costs only its vehicles' solve), and with ``power_spectra``
         the transfer of the Doppler rows to the offsets. Returns the scenario."""
         others = [train(t) for t in trains]
-        for c in (self.speeds if speeds is None else _array("speeds", speeds, unit="m s-1")):
+        for c in self.speeds if speeds is None else _array("speeds", speeds, unit="m s-1"):
             c, extra = self._speed(float(c))
             tables = self._tables_for(extra)
             self._deflection(c, extra, others)
@@ -690,9 +831,17 @@ class Scenario:
     def with_changes(self, **changes) -> Scenario:
         """A new scenario with some inputs changed (``speeds=...``, ``track=...``); a scenario with the
         same ground keeps this one's ground tables."""
-        data = dict(train=self.train, track=self.track, ground=self.ground, speeds=self.speeds,
-                    frequencies=self.frequencies, excitation_frequencies=self.excitation_frequencies,
-                    offsets=self.offsets, depth=self.depth, irregularity=self.irregularity)
+        data = dict(
+            train=self.train,
+            track=self.track,
+            ground=self.ground,
+            speeds=self.speeds,
+            frequencies=self.frequencies,
+            excitation_frequencies=self.excitation_frequencies,
+            offsets=self.offsets,
+            depth=self.depth,
+            irregularity=self.irregularity,
+        )
         unknown = set(changes) - set(data)
         if unknown:
             raise ValueError(f"Scenario.with_changes: unknown inputs {sorted(unknown)}")
@@ -701,10 +850,13 @@ class Scenario:
         if new.ground == self.ground and new.track.half_width == self.track.half_width:
             # a table depends on the ground (and its depth) only; the coverage is checked at every call
             new._tables, new._ranges, new.table_builds = dict(self._tables), dict(self._ranges), self.table_builds
-            if (new.track == self.track and new.depth == self.depth
-                    and np.array_equal(new.frequencies, self.frequencies)
-                    and np.array_equal(new.excitation_frequencies, self.excitation_frequencies)
-                    and _reach(new.train) <= max(_reach(self.train), C.GROUND_EXTENT_FLOOR)):
+            if (
+                new.track == self.track
+                and new.depth == self.depth
+                and np.array_equal(new.frequencies, self.frequencies)
+                and np.array_equal(new.excitation_frequencies, self.excitation_frequencies)
+                and _reach(new.train) <= max(_reach(self.train), C.GROUND_EXTENT_FLOOR)
+            ):
                 # the speeds this one has covered are covered for the new one too: its coverage differs only
                 # through the train's longest separation, which the grids floor at GROUND_EXTENT_FLOOR
                 new._covered = set(self._covered)
@@ -713,4 +865,3 @@ class Scenario:
             # and frequencies): the same store, so that what one scenario adds the others find
             new._shared = self._shared
         return new
-

@@ -42,8 +42,12 @@ def _scaled_suspension(suspension: Suspension | None, factor: float) -> Suspensi
     if suspension.damper_curve is None:
         return suspension.scaled(factor)
     rates, forces = suspension.damper_curve
-    return dataclasses.replace(suspension, stiffness=factor * suspension.stiffness, damping=0.0,
-                               damper_curve=(rates, tuple(factor * f for f in forces)))
+    return dataclasses.replace(
+        suspension,
+        stiffness=factor * suspension.stiffness,
+        damping=0.0,
+        damper_curve=(rates, tuple(factor * f for f in forces)),
+    )
 
 
 def scaled(vehicle: Vehicle, factor: float, *, name: str | None = None) -> Vehicle:
@@ -73,9 +77,13 @@ def scaled(vehicle: Vehicle, factor: float, *, name: str | None = None) -> Vehic
     s = _validate.positive(owner, "factor", factor)
     if name is None:
         name = f"{vehicle.name or 'vehicle'} scaled by {s:g}"
-    return dataclasses.replace(vehicle, **{f: s * getattr(vehicle, f) for f in _MASSES},
-                               primary=_scaled_suspension(vehicle.primary, s),
-                               secondary=_scaled_suspension(vehicle.secondary, s), name=name)
+    return dataclasses.replace(
+        vehicle,
+        **{f: s * getattr(vehicle, f) for f in _MASSES},
+        primary=_scaled_suspension(vehicle.primary, s),
+        secondary=_scaled_suspension(vehicle.secondary, s),
+        name=name,
+    )
 
 
 def resilient_wheels(car: Vehicle, trailer: Vehicle, *, soften: bool = True, name: str | None = None) -> Vehicle:
@@ -112,24 +120,34 @@ def resilient_wheels(car: Vehicle, trailer: Vehicle, *, soften: bool = True, nam
     _vehicle(owner, "car", car)
     _vehicle(owner, "trailer", trailer)
     if car.primary is None or trailer.primary is None:
-        raise ValueError(f"{owner}: the resilient wheels soften the primary suspension: car and trailer need one on "
-                         f"each wheelset (types I, III, IV, V or a quarter car); got types {car.vehicle_type} and "
-                         f"{trailer.vehicle_type}")
+        raise ValueError(
+            f"{owner}: the resilient wheels soften the primary suspension: car and trailer need one on "
+            f"each wheelset (types I, III, IV, V or a quarter car); got types {car.vehicle_type} and "
+            f"{trailer.vehicle_type}"
+        )
     if trailer.vehicle_type != car.vehicle_type or not np.allclose(trailer.wheelset_positions, car.wheelset_positions):
-        raise ValueError(f"{owner}: trailer must be the car with trailer wheels: the same type and wheelset positions; "
-                         f"got {trailer.wheelset_positions} m against {car.wheelset_positions} m")
+        raise ValueError(
+            f"{owner}: trailer must be the car with trailer wheels: the same type and wheelset positions; "
+            f"got {trailer.wheelset_positions} m against {car.wheelset_positions} m"
+        )
     if trailer.wheelset_mass > car.wheelset_mass:
-        raise ValueError(f"{owner}: the resilient wheels move the motor (the car's wheelset mass less the trailer "
-                         f"wheels') onto the frame above: the trailer's wheelsets ({trailer.wheelset_mass:g} kg) must "
-                         f"not be heavier than the car's ({car.wheelset_mass:g} kg)")
+        raise ValueError(
+            f"{owner}: the resilient wheels move the motor (the car's wheelset mass less the trailer "
+            f"wheels') onto the frame above: the trailer's wheelsets ({trailer.wheelset_mass:g} kg) must "
+            f"not be heavier than the car's ({car.wheelset_mass:g} kg)"
+        )
     motor = car.wheelset_mass - trailer.wheelset_mass  # [kg] per wheelset that the resilient layer carries
     frame = "bogie_mass" if car.number_of_bogies else "body_mass"
     per_frame = car.number_of_wheelsets // max(car.number_of_bogies, 1)
     if name is None:
         name = f"{car.name or 'car'}, resilient wheels" + ("" if soften else " (tread mass only)")
-    return dataclasses.replace(car, wheelset_mass=trailer.wheelset_mass,
-                               **{frame: getattr(car, frame) + per_frame * motor},
-                               primary=trailer.primary if soften else car.primary, name=name)
+    return dataclasses.replace(
+        car,
+        wheelset_mass=trailer.wheelset_mass,
+        **{frame: getattr(car, frame) + per_frame * motor},
+        primary=trailer.primary if soften else car.primary,
+        name=name,
+    )
 
 
 def with_primary_damper(vehicle: Vehicle, damper_curve, *, name: str | None = None) -> Vehicle:
@@ -157,13 +175,17 @@ def with_primary_damper(vehicle: Vehicle, damper_curve, *, name: str | None = No
     owner = "with_primary_damper"
     _vehicle(owner, "vehicle", vehicle)
     if vehicle.primary is None:
-        raise ValueError(f"{owner}: the damper goes in parallel with the primary suspension of each wheelset; "
-                         f"{vehicle.name or 'the vehicle'} (type {vehicle.vehicle_type}) has none")
+        raise ValueError(
+            f"{owner}: the damper goes in parallel with the primary suspension of each wheelset; "
+            f"{vehicle.name or 'the vehicle'} (type {vehicle.vehicle_type}) has none"
+        )
     try:
         primary = dataclasses.replace(vehicle.primary, damping=0.0, series_stiffness=None, damper_curve=damper_curve)
     except (TypeError, ValueError) as exc:
-        raise ValueError(f"{owner}: damper_curve must be ((rates [m/s]), (forces [N])), a damper's table; got "
-                         f"{damper_curve!r}: {exc}") from None
+        raise ValueError(
+            f"{owner}: damper_curve must be ((rates [m/s]), (forces [N])), a damper's table; got "
+            f"{damper_curve!r}: {exc}"
+        ) from None
     if name is None:
         name = f"{vehicle.name or 'vehicle'}, damper {'on' if damper_curve is not None else 'off'}"
     return dataclasses.replace(vehicle, primary=primary, name=name)
@@ -203,6 +225,8 @@ def damper_force(suspension: Suspension, rate) -> np.ndarray:
         force = np.where(rate < rates[0], forces[0] + low * (rate - rates[0]), force)
         return np.where(rate > rates[-1], forces[-1] + high * (rate - rates[-1]), force)
     if suspension.series_stiffness is not None and suspension.damping > 0:
-        raise ValueError(f"{owner}: a damper with a series stiffness ({suspension.series_stiffness:g} N/m) has a "
-                         "force that depends on its history, not on the elongation rate alone")
+        raise ValueError(
+            f"{owner}: a damper with a series stiffness ({suspension.series_stiffness:g} N/m) has a "
+            "force that depends on its history, not on the elongation rate alone"
+        )
     return suspension.damping * rate

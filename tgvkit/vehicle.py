@@ -20,8 +20,15 @@ from . import _validate
 from ._labels import coord, stamp
 from .params import Vehicle
 
-__all__ = ["assemble", "suspension_stiffness", "bogie_rows", "mass_matrix", "dynamic_stiffness", "receptance",
-           "natural_frequencies"]
+__all__ = [
+    "assemble",
+    "suspension_stiffness",
+    "bogie_rows",
+    "mass_matrix",
+    "dynamic_stiffness",
+    "receptance",
+    "natural_frequencies",
+]
 
 
 def _unit(n, i):
@@ -85,8 +92,13 @@ def assemble(vehicle: Vehicle, *, shared=(False, False)) -> tuple:
     t = vehicle.vehicle_type
     n = len(vehicle.degrees_of_freedom)
     e = [_unit(n, i) for i in range(n)]
-    mc, jc, mb, jb, mw = (vehicle.body_mass, vehicle.body_pitch_inertia, vehicle.bogie_mass,
-                          vehicle.bogie_pitch_inertia, vehicle.wheelset_mass)
+    mc, jc, mb, jb, mw = (
+        vehicle.body_mass,
+        vehicle.body_pitch_inertia,
+        vehicle.bogie_mass,
+        vehicle.bogie_pitch_inertia,
+        vehicle.wheelset_mass,
+    )
     lb, lw = vehicle.bogie_half_spacing, vehicle.wheelset_half_spacing
     bogie_x = (lb, -lb)
     wheel_x = (lw, -lw, lw, -lw)  # position of wheelset l within its bogie (bogie l // 2)
@@ -173,8 +185,7 @@ def mass_matrix(vehicle: Vehicle) -> xr.DataArray:
     type III the bogie centres move with the body at ``x = +-l_B``.
     """
     mass, _, _ = assemble(vehicle)
-    return stamp(_dof_matrix("mass", mass, vehicle, long_name="vehicle mass matrix", units="kg"),
-                 vehicle=vehicle)
+    return stamp(_dof_matrix("mass", mass, vehicle, long_name="vehicle mass matrix", units="kg"), vehicle=vehicle)
 
 
 def suspension_stiffness(springs, n: int, angular_frequency) -> np.ndarray:

@@ -49,11 +49,14 @@ import time
 import warnings
 
 import numpy as np
-
 import xarray as xr
 
-from . import coupling as _coupling, database, examples, ground as _ground, interaction as _interaction
-from . import irregularity as _irregularity, plotting, track as _track
+from . import coupling as _coupling
+from . import database, examples, plotting
+from . import ground as _ground
+from . import interaction as _interaction
+from . import irregularity as _irregularity
+from . import track as _track
 from ._labels import to_plain
 from .study import Scenario
 
@@ -91,8 +94,9 @@ class _Explorer:
     parameters: dict = {}
 
     def __init__(self):
-        self.values = {name: spec.default if isinstance(spec, _Choice) else spec[3]
-                       for name, spec in self.parameters.items()}
+        self.values = {
+            name: spec.default if isinstance(spec, _Choice) else spec[3] for name, spec in self.parameters.items()
+        }
         self.data = None
         self.last_update_seconds = float("nan")
         self.sliders = {}  # the controls by parameter name: sliders and drop-down lists
@@ -123,8 +127,9 @@ class _Explorer:
 
         unknown = set(values) - set(self.parameters)
         if unknown:
-            raise ValueError(f"{type(self).__name__}.update: unknown parameters {sorted(unknown)}; known: "
-                             f"{sorted(self.parameters)}")
+            raise ValueError(
+                f"{type(self).__name__}.update: unknown parameters {sorted(unknown)}; known: {sorted(self.parameters)}"
+            )
         checked = {name: self._checked(name, value) for name, value in values.items()}
         self.values.update(checked)
         t0 = time.perf_counter()
@@ -154,13 +159,26 @@ class _Explorer:
         self.status = w.Label(value="")
         for name, spec in self.parameters.items():
             if isinstance(spec, _Choice):
-                control = w.Dropdown(options=list(spec.options), value=self.values[name], description=spec.label,
-                                     style={"description_width": "initial"}, layout=w.Layout(width="480px"))
+                control = w.Dropdown(
+                    options=list(spec.options),
+                    value=self.values[name],
+                    description=spec.label,
+                    style={"description_width": "initial"},
+                    layout=w.Layout(width="480px"),
+                )
             else:
                 low, high, step, _, label = spec
-                control = w.FloatSlider(value=self.values[name], min=low, max=high, step=step, description=label,
-                                        continuous_update=False, readout_format=".3g",
-                                        style={"description_width": "initial"}, layout=w.Layout(width="480px"))
+                control = w.FloatSlider(
+                    value=self.values[name],
+                    min=low,
+                    max=high,
+                    step=step,
+                    description=label,
+                    continuous_update=False,
+                    readout_format=".3g",
+                    style={"description_width": "initial"},
+                    layout=w.Layout(width="480px"),
+                )
             control.observe(self._on_change, names="value")
             self.sliders[name] = control
 
@@ -266,8 +284,9 @@ class TrackExplorer(_Explorer):
         self._table = None
         self._extent = max(float(np.abs(self.x).max()), 1.0)
         # the step of the extent (that of a load far below the critical speeds), the top of the ladder
-        self._base_step = float(_track.default_wavenumbers(self.track, self.ground, 0.0, 0.0,
-                                                           x_extent=self._extent)[1][-1])
+        self._base_step = float(
+            _track.default_wavenumbers(self.track, self.ground, 0.0, 0.0, x_extent=self._extent)[1][-1]
+        )
         self._transfers = {}  # (speed, level) -> {"n": regular cells each side, "u", "v", "w": all the rows}
         self.transfer_rows_computed = 0  # rows of ground transfer computed so far (the tests read it)
         self._seconds_per_row = {}  # speed -> the last transfer's cost per row [s]
@@ -290,9 +309,15 @@ class TrackExplorer(_Explorer):
 
     def _ground_transfer(self, beta, speed):
         t0 = time.perf_counter()
-        out = _coupling.ground_transfer(self.ground, beta, -beta * speed, [self.offset],
-                                        half_width=self.track.half_width, load=_track.strip_load(self.track),
-                                        table=self._table)
+        out = _coupling.ground_transfer(
+            self.ground,
+            beta,
+            -beta * speed,
+            [self.offset],
+            half_width=self.track.half_width,
+            load=_track.strip_load(self.track),
+            table=self._table,
+        )
         if beta.size >= 1000:  # the estimate of the next transfer's cost in the status line, per speed
             self._seconds_per_row[speed] = (time.perf_counter() - t0) / beta.size
         self.transfer_rows_computed += beta.size
@@ -305,7 +330,7 @@ class TrackExplorer(_Explorer):
         if kept is None:
             kept = self._transfers[(speed, level)] = {"n": n, **self._ground_transfer(beta, speed)}
         elif n > kept["n"]:
-            new = beta[beta.size - (n - kept["n"]):]  # the new cells on the positive side; the same below 0
+            new = beta[beta.size - (n - kept["n"]) :]  # the new cells on the positive side; the same below 0
             both = np.concatenate([-new[::-1], new])
             part = self._ground_transfer(both, speed)
             m = new.size
@@ -313,7 +338,7 @@ class TrackExplorer(_Explorer):
                 kept[name] = np.concatenate([part[name][:m], kept[name], part[name][m:]])
             kept["n"] = n
         drop = kept["n"] - n
-        return {name: kept[name][drop:kept[name].shape[0] - drop] for name in ("u", "v", "w")}
+        return {name: kept[name][drop : kept[name].shape[0] - drop] for name in ("u", "v", "w")}
 
     def _new_rows(self, speed, pad_stiffness, ballast_stiffness):
         """How many rows of ground transfer the update to these values will compute (0: all kept)."""
@@ -337,29 +362,47 @@ class TrackExplorer(_Explorer):
         critical speeds, a stiffer track's farther rows), with an estimate from the transfers so far."""
         rows = self._new_rows(speed, pad_stiffness, ballast_stiffness)
         if self._table is None:
-            return f"building the ground table for every speed of the slider, then {rows} rows of ground " \
-                   f"transfer at {speed:g} m/s (about 2 s) ..."
+            return (
+                f"building the ground table for every speed of the slider, then {rows} rows of ground "
+                f"transfer at {speed:g} m/s (about 2 s) ..."
+            )
         if rows == 0:
             return None
-        return (f"computing the ground transfer of {rows} new rows at {speed:g} m/s "
-                f"(about {max(self._rate(speed) * rows, 0.1):.1f} s) ...")
+        return (
+            f"computing the ground transfer of {rows} new rows at {speed:g} m/s "
+            f"(about {max(self._rate(speed) * rows, 0.1):.1f} s) ..."
+        )
 
     def _compute(self, speed, pad_stiffness, ballast_stiffness):
         if self._table is None:  # once: a table covering every speed of the slider, the stiffest track's too
             low, high, step = self.parameters["speed"][:3]
             speeds = np.arange(low, high + step / 2, step)
-            stiffest = dataclasses.replace(self.track, pad_stiffness=self.parameters["pad_stiffness"][1],
-                                           ballast_stiffness=self.parameters["ballast_stiffness"][1])
-            ranges = [r for t in (self.track, stiffest)
-                      for r in _track.table_coverage(t, self.ground, speeds, x_extent=self._extent, transfer=True)]
+            stiffest = dataclasses.replace(
+                self.track,
+                pad_stiffness=self.parameters["pad_stiffness"][1],
+                ballast_stiffness=self.parameters["ballast_stiffness"][1],
+            )
+            ranges = [
+                r
+                for t in (self.track, stiffest)
+                for r in _track.table_coverage(t, self.ground, speeds, x_extent=self._extent, transfer=True)
+            ]
             self._table = _coupling.table_for(self.ground, *ranges)
         track = dataclasses.replace(self.track, pad_stiffness=pad_stiffness, ballast_stiffness=ballast_stiffness)
         # the rows of moving_load and ground_response at once: the track part is solved once for both; the
         # ground transfer does not depend on the stiffnesses and is kept per speed
         beta, weights, level, n = self.grid(track, speed)
         transfer = self._transfer(speed, level, n, beta) if self.cache_transfer else None
-        rows = _track.wavenumber_ground_response(track, self.ground, beta, -beta * speed, [self.offset],
-                                                 table=self._table, surface_table=self._table, transfer=transfer)
+        rows = _track.wavenumber_ground_response(
+            track,
+            self.ground,
+            beta,
+            -beta * speed,
+            [self.offset],
+            table=self._table,
+            surface_table=self._table,
+            transfer=transfer,
+        )
         # Re sum_j v_j exp(i beta_j x) dbeta_j / 2 pi by real products (numpy's complex exp costs more)
         arg = np.outer(self.x, beta)
         cos, sin = np.cos(arg) * (weights / (2 * np.pi)), np.sin(arg) * (weights / (2 * np.pi))
@@ -369,13 +412,19 @@ class TrackExplorer(_Explorer):
 
         per_load = "per unit load (down)"
         return xr.Dataset(
-            {"rail": ("x", real_part(rows["rail"]), {"units": "m N-1", "long_name": f"rail deflection {per_load}"}),
-             "ground": ("x", real_part(rows["w"][:, 0] * rows["ground_force"]),
-                        {"units": "m N-1", "long_name": f"ground displacement at {self.offset:g} m {per_load}"}),
-             "speed": ((), speed, {"units": "m s-1", "long_name": "load speed"}),
-             "offset": ((), self.offset, {"units": "m", "long_name": "distance of the ground point from the track"}),
-             "rows": ((), beta.size, {"units": "1", "long_name": "wavenumber rows of the update"})},
-            coords={"x": ("x", self.x, {"units": "m", "long_name": "x relative to the load (moving frame)"})})
+            {
+                "rail": ("x", real_part(rows["rail"]), {"units": "m N-1", "long_name": f"rail deflection {per_load}"}),
+                "ground": (
+                    "x",
+                    real_part(rows["w"][:, 0] * rows["ground_force"]),
+                    {"units": "m N-1", "long_name": f"ground displacement at {self.offset:g} m {per_load}"},
+                ),
+                "speed": ((), speed, {"units": "m s-1", "long_name": "load speed"}),
+                "offset": ((), self.offset, {"units": "m", "long_name": "distance of the ground point from the track"}),
+                "rows": ((), beta.size, {"units": "1", "long_name": "wavenumber rows of the update"}),
+            },
+            coords={"x": ("x", self.x, {"units": "m", "long_name": "x relative to the load (moving frame)"})},
+        )
 
     def _draw(self, data):
         fig, (a, b) = plotting.figure(2, 1, width=7.0, height=5.0, sharex=True)
@@ -386,8 +435,11 @@ class TrackExplorer(_Explorer):
         b.set_ylabel(f"ground w at {float(data['offset']):g} m [1e-9 m/N]")
         b.set_xlabel("x relative to the load [m]")
         b.invert_yaxis()
-        a.set_title(f"unit load moving at {float(data['speed']):g} m/s, pad {self.values['pad_stiffness']:.3g} N/m2, "
-                    f"ballast {self.values['ballast_stiffness']:.3g} N/m2", fontsize=9)
+        a.set_title(
+            f"unit load moving at {float(data['speed']):g} m/s, pad {self.values['pad_stiffness']:.3g} N/m2, "
+            f"ballast {self.values['ballast_stiffness']:.3g} N/m2",
+            fontsize=9,
+        )
         fig.tight_layout()
         return fig
 
@@ -463,9 +515,20 @@ class VehicleExplorer(_Explorer):
     ``preparation_seconds`` how long each speed's preparation did.
     """
 
-    def __init__(self, vehicle: str | None = None, track=None, ground=None, *, speed: float = 25.0,
-                 offset: float = 10.0, irregularity=None, excitation_frequencies=None, frequencies=None,
-                 pass_by_time: float = 1.0, vehicles=None):
+    def __init__(
+        self,
+        vehicle: str | None = None,
+        track=None,
+        ground=None,
+        *,
+        speed: float = 25.0,
+        offset: float = 10.0,
+        irregularity=None,
+        excitation_frequencies=None,
+        frequencies=None,
+        pass_by_time: float = 1.0,
+        vehicles=None,
+    ):
         known = _names()
         names = known if vehicles is None else tuple(str(v) for v in vehicles)
         if not names:
@@ -476,12 +539,15 @@ class VehicleExplorer(_Explorer):
         except ValueError as err:
             trains = set(database.trains()["name"])
             if any(str(n) in trains for n in names):
-                raise ValueError(f"{err} (a consist is a study, tg.Scenario, not an explorer's: its list holds "
-                                 f"vehicles)") from None
+                raise ValueError(
+                    f"{err} (a consist is a study, tg.Scenario, not an explorer's: its list holds vehicles)"
+                ) from None
             raise
         low, high, step = 10.0, 100.0, 5.0
-        self.parameters = {"vehicle": _Choice(names, names[0], "vehicle"),
-                           "speed": (low, high, step, 25.0, "speed [m/s]")}
+        self.parameters = {
+            "vehicle": _Choice(names, names[0], "vehicle"),
+            "speed": (low, high, step, 25.0, "speed [m/s]"),
+        }
         super().__init__()
         if vehicle is None:
             vehicle = "Mk3 coach" if "Mk3 coach" in names else names[0]
@@ -494,8 +560,13 @@ class VehicleExplorer(_Explorer):
         fe = np.linspace(2.0, 80.0, 40) if excitation_frequencies is None else excitation_frequencies
         f = np.linspace(2.0, 80.0, 60) if frequencies is None else frequencies
         speeds = np.union1d(np.arange(low, high + step / 2, step), [self.values["speed"]])
-        self._settings = dict(speeds=speeds, frequencies=f, excitation_frequencies=fe, offsets=[self.offset],
-                              irregularity=self.irregularity)
+        self._settings = dict(
+            speeds=speeds,
+            frequencies=f,
+            excitation_frequencies=fe,
+            offsets=[self.offset],
+            irregularity=self.irregularity,
+        )
         self._vehicles = {}  # name -> Vehicle (a one-vehicle train in the scenarios), read on demand
         self.base = None  # the prepared scenario: its table, deflections and transfers serve every vehicle
         self.scenario = None  # the scenario of the vehicle shown
@@ -522,8 +593,10 @@ class VehicleExplorer(_Explorer):
             return None
         names = self.parameters["vehicle"].options
         what = "building the ground table and preparing" if self.base is None else "preparing"
-        return (f"{what} {speed:g} m/s for {len(names)} vehicle{'s' if len(names) > 1 else ''} "
-                f"(about {self._estimate():.0f} s) ...")
+        return (
+            f"{what} {speed:g} m/s for {len(names)} vehicle{'s' if len(names) > 1 else ''} "
+            f"(about {self._estimate():.0f} s) ..."
+        )
 
     def _prepare(self, speed):
         """The base scenario (the first time) and ``speed`` prepared for every vehicle of the list."""
@@ -551,32 +624,54 @@ class VehicleExplorer(_Explorer):
         spectra = s.power_spectra(speed, pass_by_time=self.pass_by_time if single else None)
         fe = forces["excitation_frequency"].values
         magnitude = np.abs(forces.values)
-        rms = np.sqrt(np.mean(magnitude ** 2, axis=1))
+        rms = np.sqrt(np.mean(magnitude**2, axis=1))
         model = self.irregularity["model"]
         params = {k: v for k, v in self.irregularity.items() if k != "model"}
         psd = _irregularity.time_psd(model, fe, speed, **params).values
         exc = {"units": "Hz", "long_name": "excitation frequency of the irregularity"}
         return xr.Dataset(
-            {"force_per_irregularity": (("excitation_frequency", "wheelset"), magnitude,
-                                        {"units": "N m-1", "long_name": "|wheel-rail force| per unit irregularity"}),
-             "force_rms": ("excitation_frequency", rms, {"units": "N m-1", "long_name": "rms over the wheelsets "
-                                                         "of the force per unit irregularity"}),
-             "force_psd": ("excitation_frequency", rms ** 2 * psd,  # the mean over the wheelsets of |P|^2 S
-                           {"units": "N2 Hz-1", "long_name": "wheel-rail force PSD (mean over the wheelsets)"}),
-             "irregularity_psd": ("excitation_frequency", psd, {"units": "m2 Hz-1",
-                                                                "long_name": f"rail irregularity PSD {self.irregularity}"}),
-             "ground_velocity_psd": ("frequency", spectra["w_velocity_psd"].sel(offset=self.offset).values,
-                                     {"units": "m2 s-2 Hz-1", "long_name": f"vertical ground velocity PSD at "
-                                      f"{self.offset:g} m during the pass-by"}),
-             "vehicle": ((), vehicle, {"long_name": "vehicle of the database"}),
-             "speed": ((), speed, {"units": "m s-1", "long_name": "train speed"}),
-             "offset": ((), self.offset, {"units": "m", "long_name": "distance of the ground point from the track"}),
-             "pass_by_time": ((), float(spectra.attrs["pass_by_time"]), {"units": "s", "long_name": "pass-by time"}),
-             "wheelsets": ((), int(magnitude.shape[1]), {"units": "1", "long_name": "wheelsets of the vehicle"}),
-             "table_builds": ((), s.table_builds, {"units": "1", "long_name": "ground tables built so far"})},
-            coords={"excitation_frequency": ("excitation_frequency", fe, exc),
-                    "wheelset": ("wheelset", forces["wheelset"].values, {"long_name": "wheelset"}),
-                    "frequency": ("frequency", spectra["frequency"].values, {"units": "Hz", "long_name": "frequency"})})
+            {
+                "force_per_irregularity": (
+                    ("excitation_frequency", "wheelset"),
+                    magnitude,
+                    {"units": "N m-1", "long_name": "|wheel-rail force| per unit irregularity"},
+                ),
+                "force_rms": (
+                    "excitation_frequency",
+                    rms,
+                    {"units": "N m-1", "long_name": "rms over the wheelsets of the force per unit irregularity"},
+                ),
+                "force_psd": (
+                    "excitation_frequency",
+                    rms**2 * psd,  # the mean over the wheelsets of |P|^2 S
+                    {"units": "N2 Hz-1", "long_name": "wheel-rail force PSD (mean over the wheelsets)"},
+                ),
+                "irregularity_psd": (
+                    "excitation_frequency",
+                    psd,
+                    {"units": "m2 Hz-1", "long_name": f"rail irregularity PSD {self.irregularity}"},
+                ),
+                "ground_velocity_psd": (
+                    "frequency",
+                    spectra["w_velocity_psd"].sel(offset=self.offset).values,
+                    {
+                        "units": "m2 s-2 Hz-1",
+                        "long_name": f"vertical ground velocity PSD at {self.offset:g} m during the pass-by",
+                    },
+                ),
+                "vehicle": ((), vehicle, {"long_name": "vehicle of the database"}),
+                "speed": ((), speed, {"units": "m s-1", "long_name": "train speed"}),
+                "offset": ((), self.offset, {"units": "m", "long_name": "distance of the ground point from the track"}),
+                "pass_by_time": ((), float(spectra.attrs["pass_by_time"]), {"units": "s", "long_name": "pass-by time"}),
+                "wheelsets": ((), int(magnitude.shape[1]), {"units": "1", "long_name": "wheelsets of the vehicle"}),
+                "table_builds": ((), s.table_builds, {"units": "1", "long_name": "ground tables built so far"}),
+            },
+            coords={
+                "excitation_frequency": ("excitation_frequency", fe, exc),
+                "wheelset": ("wheelset", forces["wheelset"].values, {"long_name": "wheelset"}),
+                "frequency": ("frequency", spectra["frequency"].values, {"units": "Hz", "long_name": "frequency"}),
+            },
+        )
 
     def _draw(self, data):
         fig, (a, b, c) = plotting.figure(3, 1, width=7.0, height=8.0)
@@ -584,8 +679,10 @@ class VehicleExplorer(_Explorer):
         a.semilogy(fe, data["force_rms"])
         a.set_ylabel("|P| per unit irregularity [N/m]")
         a.set_xlabel("excitation frequency [Hz]")
-        a.set_title(f"{data['vehicle'].item()} at {float(data['speed']):g} m/s (rms over {int(data['wheelsets'])} "
-                    "wheelsets)", fontsize=10)
+        a.set_title(
+            f"{data['vehicle'].item()} at {float(data['speed']):g} m/s (rms over {int(data['wheelsets'])} wheelsets)",
+            fontsize=10,
+        )
         b.semilogy(fe, data["force_psd"], color="C2")
         b.set_ylabel("force PSD [N2/Hz]")
         b.set_xlabel("excitation frequency [Hz]")
@@ -636,16 +733,30 @@ class SoilExplorer(_Explorer):
             crossing = _track.critical_speed(self.track, ground, definition="crossing")
         phase = modes["phase_velocity"]
         data = xr.Dataset(
-            {"phase_velocity": (("frequency", "mode"), phase.values, {"units": "m s-1",
-                                "long_name": "phase velocity of the ground's surface-wave modes"}),
-             "critical_speed": ((), float(crossing["critical_speed"]),
-                                {"units": "m s-1", "long_name": "critical speed (the crossing definition)"})},
-            coords={"frequency": ("frequency", self.frequency, {"units": "Hz", "long_name": "frequency"}),
-                    "mode": ("mode", np.arange(phase.shape[1]), {"long_name": "mode"})},
-            attrs={"ground": json.dumps(to_plain(ground))})
+            {
+                "phase_velocity": (
+                    ("frequency", "mode"),
+                    phase.values,
+                    {"units": "m s-1", "long_name": "phase velocity of the ground's surface-wave modes"},
+                ),
+                "critical_speed": (
+                    (),
+                    float(crossing["critical_speed"]),
+                    {"units": "m s-1", "long_name": "critical speed (the crossing definition)"},
+                ),
+            },
+            coords={
+                "frequency": ("frequency", self.frequency, {"units": "Hz", "long_name": "frequency"}),
+                "mode": ("mode", np.arange(phase.shape[1]), {"long_name": "mode"}),
+            },
+            attrs={"ground": json.dumps(to_plain(ground))},
+        )
         if self.coupled:
-            data["coupled_critical_speed"] = ((), float(_track.critical_speed(self.track, ground)["critical_speed"]),
-                                              {"units": "m s-1", "long_name": "critical speed (the coupled track)"})
+            data["coupled_critical_speed"] = (
+                (),
+                float(_track.critical_speed(self.track, ground)["critical_speed"]),
+                {"units": "m s-1", "long_name": "critical speed (the coupled track)"},
+            )
         return data
 
     def _draw(self, data):
@@ -659,8 +770,9 @@ class SoilExplorer(_Explorer):
             ax.axhline(critical, color="k", ls="--", label=f"critical speed (crossing) {critical:.1f} m/s")
             ax.set_title(f"Ground dispersion: {top}", fontsize=10)
         else:
-            ax.set_title(f"{top}: the free track meets no ground mode in 0.05-500 Hz (no crossing critical speed)",
-                         fontsize=9)
+            ax.set_title(
+                f"{top}: the free track meets no ground mode in 0.05-500 Hz (no crossing critical speed)", fontsize=9
+            )
         if "coupled_critical_speed" in data:
             coupled = float(data["coupled_critical_speed"])
             ax.axhline(coupled, color="C3", ls=":", label=f"coupled {coupled:.1f} m/s")

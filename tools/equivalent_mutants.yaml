@@ -2,6 +2,7 @@
 # mutated line (as cosmic-ray's diff prints them) and why it is equivalent. A surviving mutant that is not
 # here is a blind spot of the tests: kill it with a test against an independent value, or, if it is
 # equivalent, add it here with the reason.
+# (Entries are keyed by the file that holds the line; the packages' files are `<package>.<file>`.)
 
 indicators:
   - line: "pad = int(math.ceil(40.0 / (2 * math.pi * f0 * dt)))"
@@ -63,7 +64,7 @@ interaction:
     mutant: "k = suspension_stiffness(springs, mass.shape[ -1], omega) - omega[:, None, None] ** 2 * mass[None]"
     reason: the train's mass matrix is square, so its first and last dimensions are the same
 
-track:
+track.free_waves:
   - line: "c_cr = float(np.nanmin(2 * np.pi * f[:, None] / np.where(beta > 0, beta, np.nan)))"
     mutant: "c_cr = float(np.nanmin(2 * np.pi * f[:, None] / np.where(beta >= 0, beta, np.nan)))"
     reason: >-
@@ -75,12 +76,20 @@ track:
       a negative discriminant still gives NaN (the square root of a negative float, under errstate), and
       only a discriminant of exactly 0 (a double root of a fitted quadratic in floating point) is treated
       differently
-freefield:
+
+freefield.response:
   - line: "keep = tr.frequency <= f_max * (1 + 1e-9) + 1.0 / tr.duration  # a longer Transfer: its band to f_max"
     mutant: "keep = tr.frequency <= f_max * (1 + 1e-9) + 1.0 ** tr.duration  # a longer Transfer: its band to f_max"
     reason: >-
       keeps a given Transfer's bins up to f_max + 1 Hz instead of f_max + 1/duration: the raised-cosine taper
       two lines below is 0 from f_max on, so the extra bins add nothing
+  - line: "moving = spread > _STILL * spread.max() if spread.max() > 0 else np.zeros(spread.shape, dtype=bool)"
+    mutant: "moving = spread >= _STILL * spread.max() if spread.max() > 0 else np.zeros(spread.shape, dtype=bool)"
+    reason: >-
+      differs only for a source whose force range equals the threshold exactly (a tie of floats); with
+      spread.max() > 0 the threshold is > 0, so still sources stay still
+
+freefield.transfer_functions:
   - line: "_BLOCK_BYTES = 64 * 2**20"
     mutant: "_BLOCK_BYTES = 65 * 2**20"
     reason: the size of the blocks the frequencies are computed in (memory, not numbers)
@@ -89,24 +98,11 @@ freefield:
     reason: >-
       more frequencies per block of the transfer's computation (memory); each frequency is computed alone,
       so the numbers are the same
-  - line: "moving = spread > _STILL * spread.max() if spread.max() > 0 else np.zeros(spread.shape, dtype=bool)"
-    mutant: "moving = spread >= _STILL * spread.max() if spread.max() > 0 else np.zeros(spread.shape, dtype=bool)"
-    reason: >-
-      differs only for a source whose force range equals the threshold exactly (a tie of floats); with
-      spread.max() > 0 the threshold is > 0, so still sources stay still
 
-timedomain.simulation:
+timedomain.system:
   - line: "elif suspension.damping > 0:"
     mutant: "elif suspension.damping != 0:"
     reason: tg.Suspension refuses a negative damping (ValueError), so != 0 and > 0 select the same suspensions
-  - line: "sup_b = np.full(bays + 1, -1, dtype=np.int64)"
-    mutant: "sup_b = np.full(bays + 2, -1, dtype=np.int64)"
-    reason: one more unused entry (-1, no ballast node) after the last support; only indices 0 ... bays are read
-  - line: "self.sleeper_x = (first + np.arange(bays + 1)) * track.sleeper_spacing"
-    mutant: "self.sleeper_x = (first + np.arange(bays ** 1)) * track.sleeper_spacing"
-    reason: >-
-      an attribute of the assembled track that no code read (the result's sleeper positions come from the
-      run's window): removed from the code after this mutation run found it
 
 kernels.timedomain:
   - line: "q_new[i] = q[i] + dt * qd[i] + 0.5 * dt * dt * qdd[i]"
@@ -120,6 +116,8 @@ kernels.timedomain:
     reason: >-
       hermite's slopes are computed for its callers but no caller reads them (the contact and the record
       points use the shape functions only): dead output, to be removed with the slopes' array
+
+kernels.linalg:
   - line: "if big == 0.0:"
     mutant: "if big <= 0.0:"
     reason: big is an absolute value (>= 0), so <= 0 and == 0 are the same test
@@ -138,8 +136,8 @@ kernels.coupling:
     reason: jj is a loop index from 0 (range), so <= 0 and == 0 are the same test
 
 kernels.dispersion:
-  - line: "elif (f2 * prev_f > 0.0 and prev_f * fj > 0.0 and abs(prev_f) < abs(f2) and abs(prev_f) < abs(fj)):"
-    mutant: "elif (f2 / prev_f > 0.0 and prev_f * fj > 0.0 and abs(prev_f) < abs(f2) and abs(prev_f) < abs(fj)):"
+  - line: "elif f2 * prev_f > 0.0 and prev_f * fj > 0.0 and abs(prev_f) < abs(f2) and abs(prev_f) < abs(fj):"
+    mutant: "elif f2 / prev_f > 0.0 and prev_f * fj > 0.0 and abs(prev_f) < abs(f2) and abs(prev_f) < abs(fj):"
     reason: >-
       a quotient has the sign of the product; at prev_f = 0 the next test (prev_f * fj > 0) is false either
       way, so the condition is the same

@@ -21,8 +21,11 @@ import nbformat
 
 NOTEBOOKS = Path(__file__).resolve().parent.parent / "notebooks"
 KERNELSPEC = {"name": "python3", "display_name": "Python 3", "language": "python"}
-_NEW_CELL = {"code": nbformat.v4.new_code_cell, "markdown": nbformat.v4.new_markdown_cell,
-             "raw": nbformat.v4.new_raw_cell}
+_NEW_CELL = {
+    "code": nbformat.v4.new_code_cell,
+    "markdown": nbformat.v4.new_markdown_cell,
+    "raw": nbformat.v4.new_raw_cell,
+}
 
 
 def sources(folder: Path = NOTEBOOKS) -> list[Path]:
@@ -87,8 +90,9 @@ def check(folder: Path = NOTEBOOKS) -> list[str]:
 
 def main(argv=None, folder: Path = NOTEBOOKS) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--check", action="store_true",
-                        help="write nothing; exit 1 if a committed notebook does not match its source")
+    parser.add_argument(
+        "--check", action="store_true", help="write nothing; exit 1 if a committed notebook does not match its source"
+    )
     args = parser.parse_args(argv)
     if not sources(folder):
         print(f"no notebook sources in {Path(folder) / 'src'}", file=sys.stderr)

@@ -43,8 +43,11 @@ ROOT = Path(__file__).resolve().parent.parent
 # mutated file by file, each file under the name ``<package>.<file>``
 _GROUND = ["tests/test_ground.py", "tests/test_coupling.py", "tests/test_elastic_costs.py"]
 _TRACK = ["tests/test_track.py", "tests/test_critical_speed.py"]
-_TIMEDOMAIN = ["tests/test_timedomain_simulate.py", "tests/test_timedomain_track.py",
-               "tests/test_timedomain_properties.py"]
+_TIMEDOMAIN = [
+    "tests/test_timedomain_simulate.py",
+    "tests/test_timedomain_track.py",
+    "tests/test_timedomain_properties.py",
+]
 SUBMODELS = {
     "ground": ("tgvkit/ground", _GROUND),
     "kernels.ground": ("tgvkit/_kernels/ground.py", _GROUND),
@@ -58,11 +61,26 @@ SUBMODELS = {
     "spectra": ("tgvkit/spectra.py", ["tests/test_spectra.py"]),
     "freefield": ("tgvkit/freefield", ["tests/test_freefield.py", "tests/test_freefield_properties.py"]),
     "indicators": ("tgvkit/indicators.py", ["tests/test_indicators.py"]),
-    "timedomain.simulation": ("tgvkit/timedomain/simulation.py",
-                              ["tests/test_timedomain_simulate.py", "tests/test_timedomain_robustness.py",
-                               "tests/test_timedomain_properties.py"]),
-    "timedomain.track": ("tgvkit/timedomain/track.py",
-                         ["tests/test_timedomain_track.py", "tests/test_timedomain_simulate.py"]),
+    "timedomain.simulation": (
+        "tgvkit/timedomain/simulation.py",
+        [
+            "tests/test_timedomain_simulate.py",
+            "tests/test_timedomain_robustness.py",
+            "tests/test_timedomain_properties.py",
+        ],
+    ),
+    "timedomain.system": (
+        "tgvkit/timedomain/system.py",
+        [
+            "tests/test_timedomain_simulate.py",
+            "tests/test_timedomain_robustness.py",
+            "tests/test_timedomain_properties.py",
+        ],
+    ),
+    "timedomain.track": (
+        "tgvkit/timedomain/track.py",
+        ["tests/test_timedomain_track.py", "tests/test_timedomain_simulate.py"],
+    ),
     "kernels.timedomain": ("tgvkit/_kernels/timedomain.py", _TIMEDOMAIN),
 }
 
@@ -85,12 +103,16 @@ MODULES = _files(SUBMODELS)
 # the survivors of a first pass meet these too on --rerun (the validity probes, the robustness cases and the
 # properties check every module; too slow to run on every mutant); keyed by sub-model (a package's files share it)
 WIDER_TESTS = ["tests/test_validity_doc.py", "tests/test_robustness.py", "tests/test_properties.py"]
-WIDER_FOR = {"track": ["tests/test_trackgrid.py"], "coupling": ["tests/test_track.py", "tests/test_trackgrid.py"],
-             "ground": ["tests/test_track.py"],
-             "kernels.coupling": ["tests/test_track.py"], "kernels.table": ["tests/test_ground.py"],
-             "spectra": ["tests/test_study.py"],
-             "interaction": ["tests/test_vehicle.py", "tests/test_timedomain_simulate.py"],
-             "freefield": ["tests/test_timedomain_simulate.py"]}
+WIDER_FOR = {
+    "track": ["tests/test_trackgrid.py"],
+    "coupling": ["tests/test_track.py", "tests/test_trackgrid.py"],
+    "ground": ["tests/test_track.py"],
+    "kernels.coupling": ["tests/test_track.py"],
+    "kernels.table": ["tests/test_ground.py"],
+    "spectra": ["tests/test_study.py"],
+    "interaction": ["tests/test_vehicle.py", "tests/test_timedomain_simulate.py"],
+    "freefield": ["tests/test_timedomain_simulate.py"],
+}
 
 
 def _submodel(name: str) -> str:
@@ -124,16 +146,30 @@ def _copy_repository(destination: Path) -> None:
 
 
 def _pytest(tests: list[str]) -> list[str]:
-    return [sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", "-o", "addopts=", "-m",
-            "not slow", *tests]
+    return [
+        sys.executable,
+        "-m",
+        "pytest",
+        "-x",
+        "-q",
+        "-p",
+        "no:cacheprovider",
+        "-o",
+        "addopts=",
+        "-m",
+        "not slow",
+        *tests,
+    ]
 
 
 def _config(copy: Path, source: str, tests: list[str], timeout: float) -> Path:
     command = " ".join(shlex.quote(a) for a in _pytest(tests))
     excluded = ", ".join(f"'{e}'" for e in EXCLUDED_OPERATORS)
-    text = (f'[cosmic-ray]\nmodule-path = "{copy / source}"\ntimeout = {timeout}\nexcluded-modules = []\n'
-            f'test-command = "{command}"\n[cosmic-ray.distributor]\nname = "local"\n'
-            f"[cosmic-ray.filters.operators-filter]\nexclude-operators = [{excluded}]\n")
+    text = (
+        f'[cosmic-ray]\nmodule-path = "{copy / source}"\ntimeout = {timeout}\nexcluded-modules = []\n'
+        f'test-command = "{command}"\n[cosmic-ray.distributor]\nname = "local"\n'
+        f"[cosmic-ray.filters.operators-filter]\nexclude-operators = [{excluded}]\n"
+    )
     path = copy / "cosmic-ray.toml"
     path.write_text(text)
     return path
@@ -149,8 +185,10 @@ def _sample(session: Path, size: int | None, seed: int) -> int:
         if size is None or size >= len(pending):
             return len(pending)
         keep = set(random.Random(seed).sample(pending, size))
-        db.set_multiple_results([j for j in pending if j not in keep],
-                                WorkResult(output="not in the sample", worker_outcome=WorkerOutcome.SKIPPED))
+        db.set_multiple_results(
+            [j for j in pending if j not in keep],
+            WorkResult(output="not in the sample", worker_outcome=WorkerOutcome.SKIPPED),
+        )
         return size
 
 
@@ -172,8 +210,11 @@ def _survivor_jobs(session: Path):
     from cosmic_ray.work_item import TestOutcome
 
     with use_db(str(session), WorkDB.Mode.open) as db:
-        return [(item.job_id, result.diff or "") for item, result in db.completed_work_items
-                if result.test_outcome == TestOutcome.SURVIVED]
+        return [
+            (item.job_id, result.diff or "")
+            for item, result in db.completed_work_items
+            if result.test_outcome == TestOutcome.SURVIVED
+        ]
 
 
 def run_module(name: str, out: Path, size: int | None, seed: int, rerun: bool = False) -> dict:
@@ -203,13 +244,16 @@ def run_module(name: str, out: Path, size: int | None, seed: int, rerun: bool = 
         if rerun:
             kept = _reopen(session, copy, name)
         else:
-            subprocess.run([crt / "cosmic-ray", "init", config, session], cwd=copy, env=env, check=True,
-                           capture_output=True)
-            subprocess.run([crt / "cr-filter-operators", session, config], cwd=copy, env=env, check=True,
-                           capture_output=True)
+            subprocess.run(
+                [crt / "cosmic-ray", "init", config, session], cwd=copy, env=env, check=True, capture_output=True
+            )
+            subprocess.run(
+                [crt / "cr-filter-operators", session, config], cwd=copy, env=env, check=True, capture_output=True
+            )
             kept = _sample(session, size, seed)
-        subprocess.run([crt / "cosmic-ray", "exec", config, session], cwd=copy, env=env, check=True,
-                       capture_output=True)
+        subprocess.run(
+            [crt / "cosmic-ray", "exec", config, session], cwd=copy, env=env, check=True, capture_output=True
+        )
     row = summarise(name, session)
     row["seconds"] = round(time.perf_counter() - start)
     row["sampled"] = row["killed"] + row["survived"] + row["equivalent"] + row["pending"]
@@ -246,8 +290,13 @@ def _results(session: Path):
             if result.worker_outcome == WorkerOutcome.SKIPPED:
                 continue
             mutation = item.mutations[0]
-            yield (mutation.operator_name, mutation.start_pos[0], mutation.occurrence,
-                   result.test_outcome == TestOutcome.SURVIVED, result.diff or "")
+            yield (
+                mutation.operator_name,
+                mutation.start_pos[0],
+                mutation.occurrence,
+                result.test_outcome == TestOutcome.SURVIVED,
+                result.diff or "",
+            )
 
 
 def _pending(session: Path) -> int:
@@ -270,8 +319,14 @@ def summarise(name: str, session: Path) -> dict:
         else:
             survived += 1
     judged = killed + survived
-    return {"module": name, "killed": killed, "survived": survived, "equivalent": explained,
-            "pending": _pending(session), "score": round(killed / judged, 3) if judged else float("nan")}
+    return {
+        "module": name,
+        "killed": killed,
+        "survived": survived,
+        "equivalent": explained,
+        "pending": _pending(session),
+        "score": round(killed / judged, 3) if judged else float("nan"),
+    }
 
 
 def survivors_markdown(names: list[str], out: Path) -> str:
@@ -284,17 +339,26 @@ def survivors_markdown(names: list[str], out: Path) -> str:
         for operator, line, occurrence, alive, diff in _results(session):
             if alive:
                 reason = equivalent.get((name, *_lines(diff)))
-                lines += [f"## {name} line {line}: {operator} ({occurrence})"
-                          + (f" -- equivalent: {reason}" if reason else ""), "", "```diff", diff.strip(), "```", ""]
+                lines += [
+                    f"## {name} line {line}: {operator} ({occurrence})"
+                    + (f" -- equivalent: {reason}" if reason else ""),
+                    "",
+                    "```diff",
+                    diff.strip(),
+                    "```",
+                    "",
+                ]
     return "\n".join(lines)
 
 
 def report(names: list[str], out: Path, rows: list[dict] | None = None) -> None:
-    rows = rows or [dict(summarise(n, out / f"{n}.sqlite"), seconds="", sampled="")
-                    for n in names if (out / f"{n}.sqlite").exists()]
+    rows = rows or [
+        dict(summarise(n, out / f"{n}.sqlite"), seconds="", sampled="") for n in names if (out / f"{n}.sqlite").exists()
+    ]
     with open(out / "summary.csv", "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=["module", "sampled", "killed", "survived", "equivalent", "pending",
-                                               "score", "seconds"])
+        writer = csv.DictWriter(
+            f, fieldnames=["module", "sampled", "killed", "survived", "equivalent", "pending", "score", "seconds"]
+        )
         writer.writeheader()
         writer.writerows(rows)
     (out / "survivors.md").write_text(survivors_markdown([r["module"] for r in rows], out))
@@ -303,29 +367,43 @@ def report(names: list[str], out: Path, rows: list[dict] | None = None) -> None:
     pending = sum(r["pending"] for r in rows)
     print(f"{'module':24s} {'killed':>7s} {'survived':>9s} {'equiv.':>7s} {'not run':>8s} {'score':>7s}")
     for r in rows:
-        print(f"{r['module']:24s} {r['killed']:7d} {r['survived']:9d} {r['equivalent']:7d} {r['pending']:8d} "
-              f"{r['score']:7.1%}")
+        print(
+            f"{r['module']:24s} {r['killed']:7d} {r['survived']:9d} {r['equivalent']:7d} {r['pending']:8d} "
+            f"{r['score']:7.1%}"
+        )
     if judged:
-        print(f"{'all':24s} {killed:7d} {judged - killed:9d} {'':7s} {pending:8d} {killed / judged:7.1%}   "
-              f"(target 90 %; {killed / (judged + pending):.1%} if every mutant not run survived)")
+        print(
+            f"{'all':24s} {killed:7d} {judged - killed:9d} {'':7s} {pending:8d} {killed / judged:7.1%}   "
+            f"(target 90 %; {killed / (judged + pending):.1%} if every mutant not run survived)"
+        )
     print(f"survivors' diffs: {out / 'survivors.md'}")
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("modules", nargs="*", help=f"modules to mutate (default all; a package stands for its files): {', '.join(MODULES)}")
+    parser.add_argument(
+        "modules",
+        nargs="*",
+        help=f"modules to mutate (default all; a package stands for its files): {', '.join(MODULES)}",
+    )
     parser.add_argument("-n", "--sample", type=int, default=40, help="mutants per module (random, fixed seed)")
     parser.add_argument("--all", action="store_true", help="every mutant, not a sample")
     parser.add_argument("--seed", type=int, default=2026)
     parser.add_argument("--workers", type=int, default=2, help="modules run at once, one per core")
     parser.add_argument("--out", type=Path, default=ROOT / "mutation")
     parser.add_argument("--report", action="store_true", help="only print the results of an earlier run")
-    parser.add_argument("--rerun", action="store_true",
-                        help="run the unexplained survivors of an earlier run again, on the tests as they are now")
+    parser.add_argument(
+        "--rerun",
+        action="store_true",
+        help="run the unexplained survivors of an earlier run again, on the tests as they are now",
+    )
     args = parser.parse_args(argv)
     # a package's name (ground, coupling, track) stands for each of its files
-    names = [m for n in (args.modules or list(MODULES))
-             for m in ([n] if n in MODULES else [k for k in MODULES if _submodel(k) == n] or [n])]
+    names = [
+        m
+        for n in (args.modules or list(MODULES))
+        for m in ([n] if n in MODULES else [k for k in MODULES if _submodel(k) == n] or [n])
+    ]
     unknown = [n for n in names if n not in MODULES]
     if unknown:
         parser.error(f"unknown module(s) {unknown}; choose from {list(MODULES)}")
@@ -340,9 +418,11 @@ def main(argv: list[str] | None = None) -> int:
         for future in concurrent.futures.as_completed(futures):
             row = future.result()
             rows.append(row)
-            print(f"{row['module']}: {row['killed']} killed, {row['survived']} survived, "
-                  f"{row['equivalent']} equivalent of {row['sampled']} ({row.pop('ran')} run in {row['seconds']} s)",
-                  flush=True)
+            print(
+                f"{row['module']}: {row['killed']} killed, {row['survived']} survived, "
+                f"{row['equivalent']} equivalent of {row['sampled']} ({row.pop('ran')} run in {row['seconds']} s)",
+                flush=True,
+            )
     rows.sort(key=lambda r: names.index(r["module"]))
     report(names, args.out, rows)
     return 0

@@ -51,23 +51,33 @@ if ground is None:
 # (numbers, lists, or their text as papermill's -p passes them)
 speeds = sorted(tg.study.numbers(speeds, "speeds").tolist())
 shown = sorted(tg.study.numbers(excitation_frequencies, "excitation_frequencies").tolist())
-amplitude, offset, max_frequency = (float(tg.study.numbers(v, n)[0]) for v, n in
-                                    ((amplitude, "amplitude"), (offset, "offset"), (max_frequency, "max_frequency")))
+amplitude, offset, max_frequency = (
+    float(tg.study.numbers(v, n)[0])
+    for v, n in ((amplitude, "amplitude"), (offset, "offset"), (max_frequency, "max_frequency"))
+)
 frequency = np.arange(1.0, float(max_frequency) + 1e-9, 3.0 if fast else 1.0)
 excitation = tg.spectra.excitation_set()
 excitation = excitation[excitation <= max(frequency[-1], max(shown))]
 if fast:
     excitation = excitation[::6]
 excitation = np.union1d(excitation, shown)
-source_inputs = all([tg.checks.is_source(coach, tg.study.train("Mk3 coach")),
-                     tg.checks.is_source(track, tg.study.track("seed000")),
-                     tg.checks.is_source(ground, tg.study.ground("seed000")),
-                     tg.checks.is_source(speeds, [25.0, 83.0]), tg.checks.is_source(amplitude, 1e-4),
-                     tg.checks.is_source(offset, 10.0), tg.checks.is_source(shown, [10.0, 50.0, 90.0])])
+source_inputs = all(
+    [
+        tg.checks.is_source(coach, tg.study.train("Mk3 coach")),
+        tg.checks.is_source(track, tg.study.track("seed000")),
+        tg.checks.is_source(ground, tg.study.ground("seed000")),
+        tg.checks.is_source(speeds, [25.0, 83.0]),
+        tg.checks.is_source(amplitude, 1e-4),
+        tg.checks.is_source(offset, 10.0),
+        tg.checks.is_source(shown, [10.0, 50.0, 90.0]),
+    ]
+)
 check = tg.checks.Checks("Mk3 example", source_inputs=source_inputs, mode=checks)
-print(f"{coach.name or 'train'}: {coach.number_of_wheelsets} wheelsets on a {type(track).__name__}, "
-      f"{len(ground.all_layers)} ground layers (the last a half-space); speeds {speeds} m/s; "
-      f"{excitation.size} excitation frequencies; {'the' if source_inputs else 'not the'} inputs of [TGV] section 5")
+print(
+    f"{coach.name or 'train'}: {coach.number_of_wheelsets} wheelsets on a {type(track).__name__}, "
+    f"{len(ground.all_layers)} ground layers (the last a half-space); speeds {speeds} m/s; "
+    f"{excitation.size} excitation frequencies; {'the' if source_inputs else 'not the'} inputs of [TGV] section 5"
+)
 
 # %% [markdown]
 # ## Wheel-rail forces and displacement spectra
@@ -76,30 +86,46 @@ print(f"{coach.name or 'train'}: {coach.number_of_wheelsets} wheelsets on a {typ
 # spectra reuse the wheel-rail forces.
 
 # %%
-study = tg.Scenario(coach, track, ground, speeds=speeds, frequencies=frequency, excitation_frequencies=excitation,
-                    offsets=[offset])
+study = tg.Scenario(
+    coach, track, ground, speeds=speeds, frequencies=frequency, excitation_frequencies=excitation, offsets=[offset]
+)
 parts = []
 for c in speeds:
     forces = amplitude * study.wheel_rail_forces(c)
     # excitation frequency 0: the quasi-static loads, the axle loads themselves
     static = xr.zeros_like(forces.isel(excitation_frequency=[0])).assign_coords(
-        excitation_frequency=("excitation_frequency", [0.0], forces["excitation_frequency"].attrs))
+        excitation_frequency=("excitation_frequency", [0.0], forces["excitation_frequency"].attrs)
+    )
     static[:] = forces["axle_load"].values
     forces = xr.concat([static, forces], dim="excitation_frequency").drop_vars(["axle_load", "position"])
     spec = study.displacement_spectra(c, amplitude=amplitude)
     # one-sided energy spectra 2 |W|^2 at the point (m^2 s^2), each excitation frequency on its own
     power = 2 * np.abs(spec["w"].isel(offset=0)) ** 2
-    parts.append(xr.Dataset({
-        "force": forces.assign_attrs(units="N", long_name=f"wheel-rail force for a {amplitude:g} m irregularity "
-                                     "(excitation 0: the axle loads)"),
-        "power_spectrum": power.assign_attrs(units="m2 s2", long_name="one-sided vertical displacement "
-                                             f"energy spectrum at {offset:g} m"),
-    }))
+    parts.append(
+        xr.Dataset(
+            {
+                "force": forces.assign_attrs(
+                    units="N",
+                    long_name=f"wheel-rail force for a {amplitude:g} m irregularity (excitation 0: the axle loads)",
+                ),
+                "power_spectrum": power.assign_attrs(
+                    units="m2 s2", long_name=f"one-sided vertical displacement energy spectrum at {offset:g} m"
+                ),
+            }
+        )
+    )
 # (attributes that differ between the speeds, their own speed stamps, are dropped: the rest is true of all)
-result = xr.concat(parts, dim=xr.Variable("speed", speeds, attrs={"units": "m s-1", "long_name": "train speed"}),
-                   combine_attrs="drop_conflicts")
-result.attrs.update(amplitude=amplitude, offset=offset, description="the Mk3 example of [TGV] section 5",
-                    source_inputs=int(source_inputs))
+result = xr.concat(
+    parts,
+    dim=xr.Variable("speed", speeds, attrs={"units": "m s-1", "long_name": "train speed"}),
+    combine_attrs="drop_conflicts",
+)
+result.attrs.update(
+    amplitude=amplitude,
+    offset=offset,
+    description="the Mk3 example of [TGV] section 5",
+    source_inputs=int(source_inputs),
+)
 tg.io.save(result, out_path)
 result
 
@@ -150,15 +176,25 @@ if compare:
     dynamic = result["force"].sel(excitation_frequency=excitation)
     low, high = (np.abs(dynamic.sel(speed=c)) for c in (speeds[0], speeds[-1]))
     ratio = (high / low).values
-    print(f"largest force: {float(low.max()):.4g} N at {speeds[0]:g} m/s, {float(high.max()):.4g} N at "
-          f"{speeds[-1]:g} m/s; ratio of the forces (high / low speed): median {np.median(ratio):.3f}, "
-          f"range {ratio.min():.3f} ... {ratio.max():.3f}")
-    check.add("the largest dynamic force is lower at the high speed", float(high.max()) < float(low.max()),
-              computed=f"{float(high.max()):.4g} N at {speeds[-1]:g} m/s, {float(low.max()):.4g} N at {speeds[0]:g} m/s",
-              expected="lower at the high speed", source=f"{source}, conclusion 1")
-    check.add("the speed has no significant effect on the dynamic forces", 0.7 < np.median(ratio) < 1.1,
-              computed=f"median ratio {np.median(ratio):.3f}", expected="median ratio high / low speed in 0.7 ... 1.1",
-              source=f"{source}, conclusion 1")
+    print(
+        f"largest force: {float(low.max()):.4g} N at {speeds[0]:g} m/s, {float(high.max()):.4g} N at "
+        f"{speeds[-1]:g} m/s; ratio of the forces (high / low speed): median {np.median(ratio):.3f}, "
+        f"range {ratio.min():.3f} ... {ratio.max():.3f}"
+    )
+    check.add(
+        "the largest dynamic force is lower at the high speed",
+        float(high.max()) < float(low.max()),
+        computed=f"{float(high.max()):.4g} N at {speeds[-1]:g} m/s, {float(low.max()):.4g} N at {speeds[0]:g} m/s",
+        expected="lower at the high speed",
+        source=f"{source}, conclusion 1",
+    )
+    check.add(
+        "the speed has no significant effect on the dynamic forces",
+        0.7 < np.median(ratio) < 1.1,
+        computed=f"median ratio {np.median(ratio):.3f}",
+        expected="median ratio high / low speed in 0.7 ... 1.1",
+        source=f"{source}, conclusion 1",
+    )
 else:
     print("one speed: conclusions 1-3 compare two speeds and are not checked")
 
@@ -175,15 +211,27 @@ if compare and band.any() and rest.any():
     low_qs, high_qs = (np.float64(qs.sel(speed=c).values[band].mean()) for c in (speeds[0], speeds[-1]))
     with np.errstate(divide="ignore", invalid="ignore"):
         gain_band = high_qs / low_qs
-        gain_rest = (np.float64(qs.sel(speed=speeds[-1]).values[rest].mean())
-                     / qs.sel(speed=speeds[0]).values[rest].mean())
-    print(f"quasi-static spectrum, mean over 20-40 Hz: {low_qs:.3e} at {speeds[0]:g} m/s, {high_qs:.3e} at "
-          f"{speeds[-1]:g} m/s (x{gain_band:.3g}); outside that band x{gain_rest:.3g}")
-    check.add("the speed raises the quasi-static spectrum in 20-40 Hz by more than 100", gain_band > 100,
-              computed=gain_band, expected="> 100", source=f"{source}, conclusion 2")
-    check.add("the quasi-static spectrum rises most in 20-40 Hz", gain_band > gain_rest,
-              computed=f"x{gain_band:.3g} in 20-40 Hz, x{gain_rest:.3g} outside", expected="more in 20-40 Hz",
-              source=f"{source}, conclusion 2")
+        gain_rest = (
+            np.float64(qs.sel(speed=speeds[-1]).values[rest].mean()) / qs.sel(speed=speeds[0]).values[rest].mean()
+        )
+    print(
+        f"quasi-static spectrum, mean over 20-40 Hz: {low_qs:.3e} at {speeds[0]:g} m/s, {high_qs:.3e} at "
+        f"{speeds[-1]:g} m/s (x{gain_band:.3g}); outside that band x{gain_rest:.3g}"
+    )
+    check.add(
+        "the speed raises the quasi-static spectrum in 20-40 Hz by more than 100",
+        gain_band > 100,
+        computed=gain_band,
+        expected="> 100",
+        source=f"{source}, conclusion 2",
+    )
+    check.add(
+        "the quasi-static spectrum rises most in 20-40 Hz",
+        gain_band > gain_rest,
+        computed=f"x{gain_band:.3g} in 20-40 Hz, x{gain_rest:.3g} outside",
+        expected="more in 20-40 Hz",
+        source=f"{source}, conclusion 2",
+    )
 
 # %% [markdown]
 # (3) The spectrum due to the dynamic forces of one excitation frequency is a band around it, much wider
@@ -204,19 +252,32 @@ for fx in shown if compare else []:
         around.append(inside.min() - 3 <= fx <= inside.max() + 3)
     with np.errstate(divide="ignore", invalid="ignore"):
         peak_ratio = peaks[0] / peaks[-1]
-    print(f"{fx:g} Hz: -10 dB band {widths[0]:.3g} Hz wide at {speeds[0]:g} m/s, {widths[-1]:.3g} Hz at "
-          f"{speeds[-1]:g} m/s; peak {peaks[0]:.3e} and {peaks[-1]:.3e} m2 s2 (ratio {peak_ratio:.3g}; "
-          f"1/c^2 gives {(speeds[-1] / speeds[0]) ** 2:.3g})")
-    check.add(f"the spectrum of the {fx:g} Hz excitation is a band around {fx:g} Hz", all(around),
-              computed=", ".join(f"{c:g} m/s: {'yes' if a else 'no'}" for c, a in zip((speeds[0], speeds[-1]), around)),
-              expected="the -10 dB band holds it (3 Hz)",
-              source=f"{source}, conclusion 3")
-    check.add(f"the band of the {fx:g} Hz excitation is much wider at the high speed", widths[-1] > 2 * widths[0],
-              computed=f"{widths[0]:.3g} Hz, {widths[-1]:.3g} Hz", expected="more than twice as wide",
-              source=f"{source}, conclusion 3")
-    check.add(f"the peak of the {fx:g} Hz excitation does not depend much on the speed", peak_ratio < 30,
-              computed=peak_ratio, expected="peak ratio low / high speed < 30",
-              source=f"{source}, conclusion 3")
+    print(
+        f"{fx:g} Hz: -10 dB band {widths[0]:.3g} Hz wide at {speeds[0]:g} m/s, {widths[-1]:.3g} Hz at "
+        f"{speeds[-1]:g} m/s; peak {peaks[0]:.3e} and {peaks[-1]:.3e} m2 s2 (ratio {peak_ratio:.3g}; "
+        f"1/c^2 gives {(speeds[-1] / speeds[0]) ** 2:.3g})"
+    )
+    check.add(
+        f"the spectrum of the {fx:g} Hz excitation is a band around {fx:g} Hz",
+        all(around),
+        computed=", ".join(f"{c:g} m/s: {'yes' if a else 'no'}" for c, a in zip((speeds[0], speeds[-1]), around)),
+        expected="the -10 dB band holds it (3 Hz)",
+        source=f"{source}, conclusion 3",
+    )
+    check.add(
+        f"the band of the {fx:g} Hz excitation is much wider at the high speed",
+        widths[-1] > 2 * widths[0],
+        computed=f"{widths[0]:.3g} Hz, {widths[-1]:.3g} Hz",
+        expected="more than twice as wide",
+        source=f"{source}, conclusion 3",
+    )
+    check.add(
+        f"the peak of the {fx:g} Hz excitation does not depend much on the speed",
+        peak_ratio < 30,
+        computed=peak_ratio,
+        expected="peak ratio low / high speed < 30",
+        source=f"{source}, conclusion 3",
+    )
 
 # %% [markdown]
 # ## Dynamic force magnitudes at the excitation frequencies shown

@@ -38,6 +38,7 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import numpy as np
 import xarray as xr
+from IPython.display import display
 from matplotlib.colors import SymLogNorm
 
 import tgvkit as tg
@@ -47,10 +48,14 @@ out_path.parent.mkdir(parents=True, exist_ok=True)
 train = tg.study.train(vehicle)
 track = tg.study.track(track)
 if not isinstance(track, (tg.BallastedTrack, tg.SlabTrack)):
-    raise ValueError(f"this study needs a vertical track (BallastedTrack, EmbankmentTrack, SlabTrack); got "
-                     f"{type(track).__name__}")
-changes = {k: float(v) for k, v in (("pad_stiffness", pad_stiffness), ("ballast_stiffness", ballast_stiffness))
-           if v is not None}
+    raise ValueError(
+        f"this study needs a vertical track (BallastedTrack, EmbankmentTrack, SlabTrack); got {type(track).__name__}"
+    )
+changes = {
+    k: float(v)
+    for k, v in (("pad_stiffness", pad_stiffness), ("ballast_stiffness", ballast_stiffness))
+    if v is not None
+}
 track = dataclasses.replace(track, **changes)
 ground = tg.study.ground(ground)
 if ground is None:
@@ -60,15 +65,21 @@ if not 0 < speed_min < speed_max:
 offsets = sorted(tg.study.numbers(offsets, "offsets").tolist())  # (a list, or its text as papermill's -p passes it)
 speeds = np.linspace(speed_min, speed_max, 10 if fast else 40)
 c_rayleigh = ground.min_rayleigh_speed
-source_inputs = all([tg.checks.is_source(train, tg.study.train("Mk3 coach")),
-                     tg.checks.is_source(track, tg.study.track("seed000")),
-                     tg.checks.is_source(ground, tg.study.ground("seed000")),
-                     tg.checks.is_source([speed_min, speed_max], [10.0, 150.0]),
-                     tg.checks.is_source(offsets, [5.0, 10.0, 20.0])])
+source_inputs = all(
+    [
+        tg.checks.is_source(train, tg.study.train("Mk3 coach")),
+        tg.checks.is_source(track, tg.study.track("seed000")),
+        tg.checks.is_source(ground, tg.study.ground("seed000")),
+        tg.checks.is_source([speed_min, speed_max], [10.0, 150.0]),
+        tg.checks.is_source(offsets, [5.0, 10.0, 20.0]),
+    ]
+)
 check = tg.checks.Checks("speed sweep", source_inputs=source_inputs, mode=checks)
-print(f"{train.name or 'train'}: {train.number_of_wheelsets} wheelsets; ground Rayleigh speeds "
-      f"{[round(layer.rayleigh_speed, 1) for layer in ground.all_layers]} m/s; "
-      f"{'the' if source_inputs else 'not the'} inputs of the [TGV] example")
+print(
+    f"{train.name or 'train'}: {train.number_of_wheelsets} wheelsets; ground Rayleigh speeds "
+    f"{[round(layer.rayleigh_speed, 1) for layer in ground.all_layers]} m/s; "
+    f"{'the' if source_inputs else 'not the'} inputs of the [TGV] example"
+)
 
 # %% [markdown]
 # ## Rail deflection under a moving unit load, one ground table for the whole sweep
@@ -83,18 +94,33 @@ peak_speed = float(speeds[int(np.argmax(amplification.values))])
 mach = speeds / c_rayleigh
 with np.errstate(invalid="ignore"):
     mach_angle = np.degrees(np.arcsin(np.where(mach >= 1, 1 / mach, np.nan)))
-print(f"critical speed {critical:.1f} m/s; largest amplification x{float(amplification.max()):.3f} at {peak_speed:g} m/s "
-      "of the sweep")
+print(
+    f"critical speed {critical:.1f} m/s; largest amplification x{float(amplification.max()):.3f} at {peak_speed:g} m/s "
+    "of the sweep"
+)
 step = float(speeds[1] - speeds[0])
-check.add("the sweep's largest rail deflection lies at the critical speed", abs(peak_speed - critical) <= step,
-          computed=f"sweep peak at {peak_speed:g} m/s, critical speed {critical:.1f} m/s",
-          expected=f"within one speed step ({step:.3g} m/s)", source="tg.track.critical_speed (its own search)",
-          scope="model")
-check.within("coupled critical speed of the [TGV] track and ground", critical, 98.9, abs=1.0,
-             source="tgvkit's value on [TGV] Tables 6-7 (a regression; TrainCritSpeed agrees to 1e-4 on its case)")
-check.add("largest rail deflection amplification of the [TGV] track and ground", 1.5 < float(amplification.max()) < 1.9,
-          computed=float(amplification.max()), expected="1.5 ... 1.9", source="tgvkit's value on [TGV] Tables 6-7 "
-          "(a regression)")
+check.add(
+    "the sweep's largest rail deflection lies at the critical speed",
+    abs(peak_speed - critical) <= step,
+    computed=f"sweep peak at {peak_speed:g} m/s, critical speed {critical:.1f} m/s",
+    expected=f"within one speed step ({step:.3g} m/s)",
+    source="tg.track.critical_speed (its own search)",
+    scope="model",
+)
+check.within(
+    "coupled critical speed of the [TGV] track and ground",
+    critical,
+    98.9,
+    abs=1.0,
+    source="tgvkit's value on [TGV] Tables 6-7 (a regression; TrainCritSpeed agrees to 1e-4 on its case)",
+)
+check.add(
+    "largest rail deflection amplification of the [TGV] track and ground",
+    1.5 < float(amplification.max()) < 1.9,
+    computed=float(amplification.max()),
+    expected="1.5 ... 1.9",
+    source="tgvkit's value on [TGV] Tables 6-7 (a regression)",
+)
 
 # %% [markdown]
 # ## Ground vibration at the offsets: the train's axle loads, superposed in the moving frame
@@ -102,28 +128,52 @@ check.add("largest rail deflection amplification of the [TGV] track and ground",
 # %%
 x = np.linspace(-20, 20, 41) if fast else np.linspace(-40, 40, 161)
 n_gamma = 512 if fast else 1024
-table = tg.track.ground_table(track, ground, speeds, x_extent=float(np.abs(x).max()) + train.length,
-                              transfer=True)
+table = tg.track.ground_table(track, ground, speeds, x_extent=float(np.abs(x).max()) + train.length, transfer=True)
 peaks = np.empty((speeds.size, len(offsets)))
 for i, c in enumerate(speeds):
-    w = tg.track.train_ground_response(train, track, ground, c, x=x, offset=offsets, table=table,
-                                       n_gamma=n_gamma)["w"]
+    w = tg.track.train_ground_response(train, track, ground, c, x=x, offset=offsets, table=table, n_gamma=n_gamma)["w"]
     peaks[i] = np.abs(w).max("x").values
 result = xr.Dataset(
-    {"amplification": (("speed",), amplification.values, {"units": "1",
-                       "long_name": "rail deflection at the load over its static value"}),
-     "mach_number": (("speed",), mach, {"units": "1", "long_name": "speed over the smallest Rayleigh speed"}),
-     "mach_angle": (("speed",), mach_angle, {"units": "degree", "long_name": "Mach angle ([Kouroussis2014] eq. 18)"}),
-     "peak_displacement": (("speed", "offset"), peaks, {"units": "m", "long_name": "largest vertical ground "
-                           "displacement during the pass-by (quasi-static axle loads)"}),
-     "critical_speed": ((), critical, {"units": "m s-1", "long_name": "critical speed of the track (coupled)"}),
-     "largest_amplification": ((), float(amplification.max()), {"units": "1",
-                               "long_name": "largest rail deflection amplification of the sweep"})},
-    coords={"speed": ("speed", speeds, {"units": "m s-1", "long_name": "train speed"}),
-            "offset": ("offset", offsets, {"units": "m", "long_name": "distance from the track centre line"})},
-    attrs={"critical_speed": critical, "vehicle": train.name or "train", "rayleigh_speed": c_rayleigh,
-           "track": critical_result.attrs["track"], "ground": critical_result.attrs["ground"],
-           "source_inputs": int(source_inputs)})
+    {
+        "amplification": (
+            ("speed",),
+            amplification.values,
+            {"units": "1", "long_name": "rail deflection at the load over its static value"},
+        ),
+        "mach_number": (("speed",), mach, {"units": "1", "long_name": "speed over the smallest Rayleigh speed"}),
+        "mach_angle": (
+            ("speed",),
+            mach_angle,
+            {"units": "degree", "long_name": "Mach angle ([Kouroussis2014] eq. 18)"},
+        ),
+        "peak_displacement": (
+            ("speed", "offset"),
+            peaks,
+            {
+                "units": "m",
+                "long_name": "largest vertical ground displacement during the pass-by (quasi-static axle loads)",
+            },
+        ),
+        "critical_speed": ((), critical, {"units": "m s-1", "long_name": "critical speed of the track (coupled)"}),
+        "largest_amplification": (
+            (),
+            float(amplification.max()),
+            {"units": "1", "long_name": "largest rail deflection amplification of the sweep"},
+        ),
+    },
+    coords={
+        "speed": ("speed", speeds, {"units": "m s-1", "long_name": "train speed"}),
+        "offset": ("offset", offsets, {"units": "m", "long_name": "distance from the track centre line"}),
+    },
+    attrs={
+        "critical_speed": critical,
+        "vehicle": train.name or "train",
+        "rayleigh_speed": c_rayleigh,
+        "track": critical_result.attrs["track"],
+        "ground": critical_result.attrs["ground"],
+        "source_inputs": int(source_inputs),
+    },
+)
 tg.io.save(result, out_path)
 result
 
@@ -138,20 +188,28 @@ for j, y in enumerate(offsets):
     ax2.semilogy(speeds, peaks[:, j], label=f"{y:g} m")
 ax2.set(xlabel="speed [m/s]", ylabel="peak |w| [m]", title="Ground displacement under the axle loads")
 ax2.legend(fontsize=8)
-fig.suptitle(f"{train.name or 'train'}: speed sweep on {type(track).__name__} and a {len(ground.all_layers)}-layer "
-             "ground")
+fig.suptitle(
+    f"{train.name or 'train'}: speed sweep on {type(track).__name__} and a {len(ground.all_layers)}-layer ground"
+)
 fig.tight_layout()
 tg.plotting.save(fig, out_path.with_name("speed_sweep.png"))
 plt.show()
 if len(offsets) > 1:
-    check.add("the ground displacement falls with distance at every speed", bool((peaks[:, 0] > peaks[:, -1]).all()),
-              computed=f"peak at {offsets[0]:g} m / at {offsets[-1]:g} m: {np.min(peaks[:, 0] / peaks[:, -1]):.3g} "
-              "at the least", expected="> 1 at every speed", source="geometric spreading and damping", scope="model")
+    check.add(
+        "the ground displacement falls with distance at every speed",
+        bool((peaks[:, 0] > peaks[:, -1]).all()),
+        computed=f"peak at {offsets[0]:g} m / at {offsets[-1]:g} m: {np.min(peaks[:, 0] / peaks[:, -1]):.3g} "
+        "at the least",
+        expected="> 1 at every speed",
+        source="geometric spreading and damping",
+        scope="model",
+    )
 
 # %% [markdown]
 # ## The quasi-static pass-by spectrum of the rail deflection ([Kouroussis2014] eqs. 7-11, Figures 10-13)
 #
-# At `pass_by_speed` (default 250 km/h): Krylov's beam on a Winkler foundation (the track's pads and ballast in series) and the coupled
+# At `pass_by_speed` (default 250 km/h): Krylov's beam on a Winkler foundation (the track's pads and ballast in
+# series) and the coupled
 # track and ground, with the axle, bogie and car passing frequencies marked.
 
 # %%
@@ -159,8 +217,10 @@ c_pass = float(pass_by_speed)
 f_pass = np.linspace(0.2, float(max_frequency), 250 if fast else 1000)
 k_series = 1 / (1 / track.pad_stiffness + 1 / getattr(track, "ballast_stiffness", np.inf))
 krylov = tg.examples.winkler_track(k_series, track.rail_bending_stiffness, track.rail_mass)
-spectra = {"Winkler": tg.spectra.pass_by_spectrum(train, krylov, None, c_pass, f_pass),
-           "track and ground": tg.spectra.pass_by_spectrum(train, track, ground, c_pass, f_pass)}
+spectra = {
+    "Winkler": tg.spectra.pass_by_spectrum(train, krylov, None, c_pass, f_pass),
+    "track and ground": tg.spectra.pass_by_spectrum(train, track, ground, c_pass, f_pass),
+}
 fig, axes = tg.plotting.figure(1, 2, sharey=True)
 for ax, (label, s) in zip(axes, spectra.items()):
     for part, style in (("wheelset", "-"), ("bogie", "--"), ("vehicle", "-.")):
@@ -176,14 +236,19 @@ fig.tight_layout()
 tg.plotting.save(fig, out_path.with_name("pass_by_spectrum.png"))
 plt.show()
 low = {label: float(s["wheelset"].isel(frequency=0)) for label, s in spectra.items()}
-check.add("the ground adds compliance: the coupled track deflects more at low frequency",
-          low["track and ground"] > low["Winkler"], computed=low,
-          expected="track and ground > Winkler (its pads and ballast in series on a rigid base)",
-          source="springs in series", scope="model")
+check.add(
+    "the ground adds compliance: the coupled track deflects more at low frequency",
+    low["track and ground"] > low["Winkler"],
+    computed=low,
+    expected="track and ground > Winkler (its pads and ballast in series on a rigid base)",
+    source="springs in series",
+    scope="model",
+)
 # (each model's own track and ground stamps differ and are dropped; what both share is kept)
-tg.io.save(xr.concat(list(spectra.values()), dim=xr.Variable("model", list(spectra)), combine_attrs="drop_conflicts"),
-           out_path.with_name("pass_by_spectrum.nc"));
-
+tg.io.save(
+    xr.concat(list(spectra.values()), dim=xr.Variable("model", list(spectra)), combine_attrs="drop_conflicts"),
+    out_path.with_name("pass_by_spectrum.nc"),
+)
 # %% [markdown]
 # ## Wave fields below and above the Rayleigh speed
 
@@ -194,11 +259,13 @@ grid_y = np.linspace(-20, 20, 41 if fast else 81)
 pair = (0.6 * c_rayleigh, 1.6 * c_rayleigh)
 field_table = tg.track.ground_table(track, ground, pair, x_extent=float(np.abs(grid_x).max()), transfer=True)
 for ax, c in zip(axes, pair):
-    f = tg.track.ground_response(track, ground, float(c), x=grid_x, offset=grid_y, table=field_table,
-                                 n_gamma=n_gamma)["w"].real
+    f = tg.track.ground_response(track, ground, float(c), x=grid_x, offset=grid_y, table=field_table, n_gamma=n_gamma)[
+        "w"
+    ].real
     # a symmetric logarithmic scale: the field falls by orders of magnitude away from the track
-    norm = SymLogNorm(linthresh=1e-3 * float(np.abs(f).max()), vmin=-float(np.abs(f).max()),
-                      vmax=float(np.abs(f).max()))
+    norm = SymLogNorm(
+        linthresh=1e-3 * float(np.abs(f).max()), vmin=-float(np.abs(f).max()), vmax=float(np.abs(f).max())
+    )
     m = ax.pcolormesh(grid_x, grid_y, f.values.T, cmap="RdBu_r", shading="auto", norm=norm)
     ax.set(title=f"{c:.0f} m/s (Mach {c / c_rayleigh:.1f})", xlabel="x, moving frame [m]")
     if c > c_rayleigh:

@@ -41,22 +41,43 @@ def lowest(kind):
 
 
 summary = table.set_index("name")[
-    ["family", "type", "body_mass", "bogie_mass", "wheelset_mass", "axle_load", "published_axle_load",
-     "primary_stiffness", "primary_damping", "secondary_stiffness", "secondary_damping", "hertz_stiffness"]
+    [
+        "family",
+        "type",
+        "body_mass",
+        "bogie_mass",
+        "wheelset_mass",
+        "axle_load",
+        "published_axle_load",
+        "primary_stiffness",
+        "primary_damping",
+        "secondary_stiffness",
+        "secondary_damping",
+        "hertz_stiffness",
+    ]
 ].copy()
 summary["body_bounce_frequency"] = modes[modes["dominant_dof"] == "body_bounce"].groupby("name")["frequency"].min()
 summary["body_pitch_frequency"] = modes[modes["dominant_dof"] == "body_pitch"].groupby("name")["frequency"].min()
 summary["lowest_bogie_frequency"] = lowest("bogie")
-summary["natural_frequencies"] = modes.groupby("name")["frequency"].apply(
-    lambda f: " ".join(f"{x:.2f}" for x in f))
+summary["natural_frequencies"] = modes.groupby("name")["frequency"].apply(lambda f: " ".join(f"{x:.2f}" for x in f))
 summary["source"] = table.set_index("name")["source"]
 summary["assumed"] = table.set_index("name")["assumed"]
 summary = summary.loc[table["name"]]
 summary.to_csv(out_path)
 print(f"wrote {len(summary)} vehicles to {out_path}")
 pd.set_option("display.width", 200)
-summary[["type", "body_mass", "wheelset_mass", "axle_load", "hertz_stiffness", "body_bounce_frequency",
-         "body_pitch_frequency", "lowest_bogie_frequency"]].round(2)
+summary[
+    [
+        "type",
+        "body_mass",
+        "wheelset_mass",
+        "axle_load",
+        "hertz_stiffness",
+        "body_bounce_frequency",
+        "body_pitch_frequency",
+        "lowest_bogie_frequency",
+    ]
+].round(2)
 
 # %% [markdown]
 # Body pitch frequencies of some Jacobs-bogie trailers are very high: their tabulated pitch
@@ -99,17 +120,39 @@ tg.database.trains()[["name", "cars", "wheelsets", "length", "total_load"]]
 
 # %%
 check = tg.checks.Checks("vehicle database", source_inputs=True, mode=checks)
-check.add("the database holds the vehicles of the sources", len(summary) >= 25, computed=len(summary),
-          expected="at least 25", source="[TGV] Table 5, [Kouroussis2014] Appendix A, [Buonsanti], [Kouroussis2012]")
-check.add("every vehicle names its source", bool(summary["source"].str.len().gt(0).all()),
-          computed=int(summary["source"].str.len().gt(0).sum()), expected=f"all {len(summary)}",
-          source="data/vehicles.yaml", scope="model")
-check.add("axle loads are those of railway vehicles", bool(summary["axle_load"].between(2.5e4, 3.0e5).all()),
-          computed=f"{summary['axle_load'].min():.0f} ... {summary['axle_load'].max():.0f} N",
-          expected="25 ... 300 kN", source="the vehicles' masses times g", scope="model")
+check.add(
+    "the database holds the vehicles of the sources",
+    len(summary) >= 25,
+    computed=len(summary),
+    expected="at least 25",
+    source="[TGV] Table 5, [Kouroussis2014] Appendix A, [Buonsanti], [Kouroussis2012]",
+)
+check.add(
+    "every vehicle names its source",
+    bool(summary["source"].str.len().gt(0).all()),
+    computed=int(summary["source"].str.len().gt(0).sum()),
+    expected=f"all {len(summary)}",
+    source="data/vehicles.yaml",
+    scope="model",
+)
+check.add(
+    "axle loads are those of railway vehicles",
+    bool(summary["axle_load"].between(2.5e4, 3.0e5).all()),
+    computed=f"{summary['axle_load'].min():.0f} ... {summary['axle_load'].max():.0f} N",
+    expected="25 ... 300 kN",
+    source="the vehicles' masses times g",
+    scope="model",
+)
 mk3 = summary.loc["Mk3 coach"]
-print(f"Mk3: axle load {mk3.axle_load:.0f} N, Hertz stiffness {mk3.hertz_stiffness:.3e} N/m, "
-      f"body bounce {mk3.body_bounce_frequency:.3f} Hz, body pitch {mk3.body_pitch_frequency:.3f} Hz")
-check.within("the Mk3's Hertz contact stiffness", mk3.hertz_stiffness, 2.42e9, rel=0.01,
-             source="[TGV] Table 8 (the program's input for the worn tyre)")
+print(
+    f"Mk3: axle load {mk3.axle_load:.0f} N, Hertz stiffness {mk3.hertz_stiffness:.3e} N/m, "
+    f"body bounce {mk3.body_bounce_frequency:.3f} Hz, body pitch {mk3.body_pitch_frequency:.3f} Hz"
+)
+check.within(
+    "the Mk3's Hertz contact stiffness",
+    mk3.hertz_stiffness,
+    2.42e9,
+    rel=0.01,
+    source="[TGV] Table 8 (the program's input for the worn tyre)",
+)
 check.finish(out_path.with_name("vehicle_database_checks.csv"))

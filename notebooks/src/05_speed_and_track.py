@@ -57,8 +57,10 @@ vehicle = tg.study.vehicle(vehicle)
 track = tg.study.track(track)
 ground = tg.study.ground(ground)
 if not isinstance(track, tg.DiscreteTrack) or ground is None:
-    raise ValueError("this study runs in the time domain and computes the vibration of the ground: give a discretely "
-                     f"supported track (tg.DiscreteTrack) and a layered ground; got {type(track).__name__} and {ground}")
+    raise ValueError(
+        "this study runs in the time domain and computes the vibration of the ground: give a discretely "
+        f"supported track (tg.DiscreteTrack) and a layered ground; got {type(track).__name__} and {ground}"
+    )
 c_R = ground.min_rayleigh_speed
 c_S = min(layer.shear_wave_speed for layer in ground.all_layers)
 reference_speed = float(track_speed_kmh) / 3.6
@@ -72,9 +74,14 @@ distances = np.sort(tg.study.numbers(default_distances if distances is None else
 # the PPV comes mostly from 40-100 Hz (the sleeper passing at 100 km/h, 38.6 Hz, the wheel on the track and the
 # T1 mode, 88 Hz): a lower limit changes the track trends
 max_frequency = (100.0 if fast else 150.0) if max_frequency is None else float(max_frequency)
-source_inputs = all([tg.checks.is_source(vehicle, tg.study.vehicle("Quarter car 1 (Brussels tram)")),
-                     tg.checks.is_source(track, tg.study.track("seed003")),
-                     tg.checks.is_source(ground, tg.study.ground("seed003")), reference_speed == 100.0 / 3.6])
+source_inputs = all(
+    [
+        tg.checks.is_source(vehicle, tg.study.vehicle("Quarter car 1 (Brussels tram)")),
+        tg.checks.is_source(track, tg.study.track("seed003")),
+        tg.checks.is_source(ground, tg.study.ground("seed003")),
+        reference_speed == 100.0 / 3.6,
+    ]
+)
 check = tg.checks.Checks("speed and track", source_inputs=source_inputs, mode=checks)
 K12 = "[Kouroussis2012]"
 
@@ -83,8 +90,10 @@ def have(*wanted):
     """Whether the study runs these speeds [km/h] (a line says which check is skipped if not)."""
     missing = [k for k in wanted if k not in kmh]
     if missing:
-        print(f"skipped: a check at {', '.join(f'{k:g}' for k in wanted)} km/h "
-              f"({', '.join(f'{k:g}' for k in missing)} not in speeds_kmh)")
+        print(
+            f"skipped: a check at {', '.join(f'{k:g}' for k in wanted)} km/h "
+            f"({', '.join(f'{k:g}' for k in missing)} not in speeds_kmh)"
+        )
     return not missing
 
 
@@ -96,9 +105,11 @@ passby = dict(max_frequency=max_frequency, approach=4.0, record_every=10, dx=0.0
 half_window = distances[-1] - 1.0
 behind = half_window + math.ceil(tg.passby.front_run_up(distances[-1], speeds.max(), c_R))
 profile = tg.irregularity.profile("aar", 2 * 4.0 + behind + half_window + 4.0, 0.01, seed=3, track_class=2)
-print(f"soil: c_S = {c_S:.1f} m/s, c_R = {c_R:.2f} m/s ({K12}: 169 and 156 m/s); speeds {kmh} km/h; receivers at "
-      f"{distances.tolist()} m; propagation to {max_frequency:g} Hz; radiating sleepers from {behind:g} m before to "
-      f"{half_window:g} m after the receivers (speeds), +-{half_window:g} m (track)")
+print(
+    f"soil: c_S = {c_S:.1f} m/s, c_R = {c_R:.2f} m/s ({K12}: 169 and 156 m/s); speeds {kmh} km/h; receivers at "
+    f"{distances.tolist()} m; propagation to {max_frequency:g} Hz; radiating sleepers from {behind:g} m before to "
+    f"{half_window:g} m after the receivers (speeds), +-{half_window:g} m (track)"
+)
 
 # %% [markdown]
 # ## Table 3: the Mach numbers, and the Mach angle of eq. (9)
@@ -110,17 +121,30 @@ print(f"soil: c_S = {c_S:.1f} m/s, c_R = {c_R:.2f} m/s ({K12}: 169 and 156 m/s);
 
 # %%
 seed_mach = {50.0: 0.09, 100.0: 0.18, 150.0: 0.27, 200.0: 0.36, 300.0: 0.53, 500.0: None, 600.0: 1.07}
-mach = pd.DataFrame({"speed_km_h": kmh, "speed_m_s": speeds, "mach_number": tg.passby.mach_number(speeds, c_R),
-                     "seed_mach_number": [seed_mach.get(k) for k in kmh],
-                     "mach_angle_deg": tg.passby.mach_angle(speeds, c_R)})
+mach = pd.DataFrame(
+    {
+        "speed_km_h": kmh,
+        "speed_m_s": speeds,
+        "mach_number": tg.passby.mach_number(speeds, c_R),
+        "seed_mach_number": [seed_mach.get(k) for k in kmh],
+        "mach_angle_deg": tg.passby.mach_angle(speeds, c_R),
+    }
+)
 theta_mach = tg.passby.mach_angle(max(600 / 3.6, c_R), c_R)
-print(f"eq. (9) at 600 km/h: theta_M = asin({c_R:.2f} / {600 / 3.6:.2f}) = {theta_mach:.1f} deg ({K12}: 69.2 deg, "
-      "with c_R = 156 m/s and v = 167 m/s)")
+print(
+    f"eq. (9) at 600 km/h: theta_M = asin({c_R:.2f} / {600 / 3.6:.2f}) = {theta_mach:.1f} deg ({K12}: 69.2 deg, "
+    "with c_R = 156 m/s and v = 167 m/s)"
+)
 check.within("the Mach angle at 600 km/h", theta_mach, 69.2, abs=0.5, source=f"{K12} eq. (9)")
 known = mach["seed_mach_number"].notna()
 if known.any():
-    check.within("the Mach numbers of the speeds", mach.loc[known, "mach_number"].values,
-                 mach.loc[known, "seed_mach_number"].astype(float).values, abs=0.006, source=f"{K12} Table 3")
+    check.within(
+        "the Mach numbers of the speeds",
+        mach.loc[known, "mach_number"].values,
+        mach.loc[known, "seed_mach_number"].astype(float).values,
+        abs=0.006,
+        source=f"{K12} Table 3",
+    )
 mach.round(3)
 
 # %% [markdown]
@@ -135,25 +159,30 @@ mach.round(3)
 # excitation), which isolates what the speed does through the track and the soil from what it does through the
 # profile (above 300 km/h the wheel leaves the rail over this class 2 profile, see `contact_loss_s`).
 
+
 # %%
 def case(study, veh, trk, speed, irregularity=profile):
     """One run's indicators in the tables' units (`tg.timedomain.records.run_indicators`, PPV and KB_F,max at each
     distance), the run and the ground velocity."""
     ds, w = study.pass_by(veh, trk, speed, irregularity)
     s = tg.timedomain.records.run_indicators(ds)
-    row = {"body_acceleration_rms_m_s2": float(s["body_acceleration_rms"]),
-           "body_acceleration_peak_m_s2": float(s["body_acceleration_peak"]),
-           "rail_deflection_peak_mm": float(s["rail_deflection_peak"]) * 1e3,
-           "contact_force_std_kN": float(s["contact_force_std"]) / 1e3,
-           "contact_loss_s": float(s["contact_loss_total"]), "newton_failures": int(s["newton_failures"])}
+    row = {
+        "body_acceleration_rms_m_s2": float(s["body_acceleration_rms"]),
+        "body_acceleration_peak_m_s2": float(s["body_acceleration_peak"]),
+        "rail_deflection_peak_mm": float(s["rail_deflection_peak"]) * 1e3,
+        "contact_force_std_kN": float(s["contact_force_std"]) / 1e3,
+        "contact_loss_s": float(s["contact_loss_total"]),
+        "newton_failures": int(s["newton_failures"]),
+    }
     for d, p, k in zip(distances, tg.indicators.ppv(w).values * 1e3, tg.indicators.kb_f_max(w).values * 1e3):
         row[f"ppv_{d:g}m_mm_s"], row[f"kb_f_max_{d:g}m_mm_s"] = float(p), float(k)
     return row, ds, w
 
 
 t0 = time.perf_counter()
-speed_study = tg.passby.PassBy(ground, track.sleeper_spacing, distances, before=behind, after=half_window,
-                               slowest_speed=speeds.min(), **passby)
+speed_study = tg.passby.PassBy(
+    ground, track.sleeper_spacing, distances, before=behind, after=half_window, slowest_speed=speeds.min(), **passby
+)
 print(speed_study, speed_study.transfer)
 rows, runs, velocity = {}, {}, {}
 for k, v in zip(kmh, speeds):
@@ -174,15 +203,24 @@ fig, axes = tg.plotting.figure(2, 2, height=6.0)
 for k in kmh:
     ds = runs["profile", k]
     tg.plotting.history_and_spectrum(*axes[0], ds["acceleration"].sel(dof="body_bounce"), lw=0.7, label=f"{k:g} km/h")
-    tg.plotting.history_and_spectrum(*axes[1], ds["rail_displacement"].sel(point=float(speed_study.mid_spans[8])),
-                                     shift=speed_study.at / (k / 3.6), scale=-1e3, remove_mean=False, lw=0.7)
+    tg.plotting.history_and_spectrum(
+        *axes[1],
+        ds["rail_displacement"].sel(point=float(speed_study.mid_spans[8])),
+        shift=speed_study.at / (k / 3.6),
+        scale=-1e3,
+        remove_mean=False,
+        lw=0.7,
+    )
 axes[0, 0].set(xlabel="time [s]", ylabel="car body acceleration [m/s$^2$]", xlim=(0, 1), title="car body")
-axes[0, 1].set(xlabel="frequency [Hz]", ylabel="amplitude [m/s$^2$]", xlim=(0, 100), ylim=(1e-5, None),
-               title="car body, spectrum")
-axes[1, 0].set(xlabel="time from the pass [s]", ylabel="rail at mid-span, up [mm]", xlim=(-0.25, 0.25),
-               title="rail deflection")
-axes[1, 1].set(xlabel="frequency [Hz]", ylabel="amplitude [m]", xlim=(0, 100), ylim=(1e-9, None),
-               title="rail deflection, spectrum")
+axes[0, 1].set(
+    xlabel="frequency [Hz]", ylabel="amplitude [m/s$^2$]", xlim=(0, 100), ylim=(1e-5, None), title="car body, spectrum"
+)
+axes[1, 0].set(
+    xlabel="time from the pass [s]", ylabel="rail at mid-span, up [mm]", xlim=(-0.25, 0.25), title="rail deflection"
+)
+axes[1, 1].set(
+    xlabel="frequency [Hz]", ylabel="amplitude [m]", xlim=(0, 100), ylim=(1e-9, None), title="rail deflection, spectrum"
+)
 axes[0, 0].legend(fontsize=7, ncol=2)
 fig.suptitle(f"{vehicle.name or 'vehicle'}: car body and rail against speed ({K12} Figures 6-7)")
 fig.tight_layout()
@@ -230,16 +268,25 @@ far = distances >= 5.0
 if far.sum() < 2:
     print("skipped: the front's angle needs two receivers at 5 m or more")
 elif have(300.0, 600.0):
-    print(f"eq. (9): {theta_mach:.1f} deg, a front slope of {1e3 / (600 / 3.6 * math.tan(math.radians(theta_mach))):.2f} ms/m")
+    slope = 1e3 / (600 / 3.6 * math.tan(math.radians(theta_mach)))
+    print(f"eq. (9): {theta_mach:.1f} deg, a front slope of {slope:.2f} ms/m")
     angles = {}
     for rail, k in [(rail, k) for rail in ("profile", "smooth") for k in (300.0, 600.0)]:
         times = tg.signals.peak_time(velocity[rail, k].isel(receiver=np.flatnonzero(far))).values
         angles[rail, k] = tg.passby.front_angle(distances[far], times, k / 3.6)
-        print(f"{rail:7s} {k:g} km/h: arrival at {distances[far].tolist()} m {np.round((times - times[0]) * 1e3, 1).tolist()} "
-              "ms after the first" + (f"; fitted angle {angles[rail, k]:.1f} deg" if k > c_R * 3.6 else ""))
+        arrivals = np.round((times - times[0]) * 1e3, 1).tolist()
+        print(
+            f"{rail:7s} {k:g} km/h: arrival at {distances[far].tolist()} m {arrivals} "
+            "ms after the first" + (f"; fitted angle {angles[rail, k]:.1f} deg" if k > c_R * 3.6 else "")
+        )
     for rail, label, tol in (("smooth", "smooth rail", 3.0), ("profile", "over the profile", 8.0)):
-        check.within(f"the Mach front's angle at 600 km/h, {label}", angles[rail, 600.0], theta_mach, abs=tol,
-                     source=f"{K12} eq. (9)")
+        check.within(
+            f"the Mach front's angle at 600 km/h, {label}",
+            angles[rail, 600.0],
+            theta_mach,
+            abs=tol,
+            source=f"{K12} eq. (9)",
+        )
 
 # %% [markdown]
 # ### Checks: the speed trends of [Kouroussis2012]
@@ -258,32 +305,58 @@ seed_body = {50.0: 0.09, 100.0: 0.14, 150.0: 0.20, 200.0: 0.24, 300.0: 0.30, 600
 body_rms, force_std = speed_table["body_acceleration_rms_m_s2"], speed_table["contact_force_std_kN"]
 smooth, peak = smooth_speed["rail_deflection_peak_mm"], speed_table["rail_deflection_peak_mm"]
 static = float(vehicle.wheelset_loads[0]) / 1e3
-for label, x in ((f"car body rms [m/s2] (paper {seed_body})", body_rms), ("peak rail deflection [mm], smooth rail", smooth),
-                 ("peak rail deflection [mm], profile", peak), (f"contact force std / static load ({static:.1f} kN)",
-                 force_std / static), ("time out of contact [ms]", speed_table["contact_loss_s"] * 1e3)):
+for label, x in (
+    (f"car body rms [m/s2] (paper {seed_body})", body_rms),
+    ("peak rail deflection [mm], smooth rail", smooth),
+    ("peak rail deflection [mm], profile", peak),
+    (f"contact force std / static load ({static:.1f} kN)", force_std / static),
+    ("time out of contact [ms]", speed_table["contact_loss_s"] * 1e3),
+):
     print(f"{label}: " + ", ".join(f"{k:g} km/h {x[k]:.3f}" for k in kmh))
 failures = int(speed_table["newton_failures"].sum() + smooth_speed["newton_failures"].sum())
-check.add("the contact's Newton iteration converged at every time step of the speed runs", failures == 0,
-          computed=failures, expected="0 failures", source="tg.timedomain.simulate", scope="model")
+check.add(
+    "the contact's Newton iteration converged at every time step of the speed runs",
+    failures == 0,
+    computed=failures,
+    expected="0 failures",
+    source="tg.timedomain.simulate",
+    scope="model",
+)
 sub = [k for k in kmh if k <= 300]
 if len(sub) > 1:
-    check.add("the car body acceleration rises with speed up to 300 km/h", bool(np.all(np.diff(body_rms[sub].values) > 0)),
-              computed=body_rms[sub].values, expected="rising", source=f"{K12} Figure 6")
+    check.add(
+        "the car body acceleration rises with speed up to 300 km/h",
+        bool(np.all(np.diff(body_rms[sub].values) > 0)),
+        computed=body_rms[sub].values,
+        expected="rising",
+        source=f"{K12} Figure 6",
+    )
 if have(300.0, 600.0):
-    check.add("the car body acceleration is higher at 600 km/h than at 300 km/h", body_rms[600.0] > body_rms[300.0],
-              computed=f"{body_rms[600.0]:.3g} and {body_rms[300.0]:.3g} m/s2", expected="higher at 600 km/h",
-              source=f"{K12} Figure 6")
+    check.add(
+        "the car body acceleration is higher at 600 km/h than at 300 km/h",
+        body_rms[600.0] > body_rms[300.0],
+        computed=f"{body_rms[600.0]:.3g} and {body_rms[300.0]:.3g} m/s2",
+        expected="higher at 600 km/h",
+        source=f"{K12} Figure 6",
+    )
 reference = kmh[0] if 100.0 not in kmh else 100.0
 relative = smooth / smooth[reference]
-check.add("on a smooth rail the peak rail deflection hardly changes with speed", bool((np.abs(relative - 1) < 0.05).all()),
-          computed=f"{relative.min():.3f} ... {relative.max():.3f} of the value at {reference:g} km/h",
-          expected="within 5 %", source=f"{K12} section 4.2, Figure 7")
+check.add(
+    "on a smooth rail the peak rail deflection hardly changes with speed",
+    bool((np.abs(relative - 1) < 0.05).all()),
+    computed=f"{relative.min():.3f} ... {relative.max():.3f} of the value at {reference:g} km/h",
+    expected="within 5 %",
+    source=f"{K12} section 4.2, Figure 7",
+)
 if len(kmh) > 1:
-    check.add("over the profile the peak rail deflection and the dynamic force grow with speed",
-              peak[kmh[-1]] > peak[reference] and force_std[kmh[-1]] > force_std[reference],
-              computed=f"peak {peak[reference]:.3g} -> {peak[kmh[-1]]:.3g} mm, force std {force_std[reference]:.3g} -> "
-              f"{force_std[kmh[-1]]:.3g} kN", expected="larger at the highest speed",
-              source=f"the model's departure from {K12} Table 9 (above)")
+    check.add(
+        "over the profile the peak rail deflection and the dynamic force grow with speed",
+        peak[kmh[-1]] > peak[reference] and force_std[kmh[-1]] > force_std[reference],
+        computed=f"peak {peak[reference]:.3g} -> {peak[kmh[-1]]:.3g} mm, force std {force_std[reference]:.3g} -> "
+        f"{force_std[kmh[-1]]:.3g} kN",
+        expected="larger at the highest speed",
+        source=f"the model's departure from {K12} Table 9 (above)",
+    )
 
 # %% [markdown]
 # **Ground vibration rises with speed** (Figure 8: a nearly linear rise of PPV and KB_F,max up to 300 km/h, and a
@@ -304,38 +377,73 @@ subsonic = [k for k in kmh if k / 3.6 < c_R]
 jump = have(300.0, 600.0)
 for d in distances:
     p, kb, p0 = speed_table[f"ppv_{d:g}m_mm_s"], speed_table[f"kb_f_max_{d:g}m_mm_s"], smooth_speed[f"ppv_{d:g}m_mm_s"]
-    print(f"{d:4g} m: PPV {np.round(p.values, 3).tolist()}, KB_F,max {np.round(kb.values, 3).tolist()}, smooth rail PPV "
-          f"{np.round(p0.values, 3).tolist()} mm/s" + (f"; 600/300 km/h PPV x{p[600.0] / p[300.0]:.2f}" if jump else ""))
+    print(
+        f"{d:4g} m: PPV {np.round(p.values, 3).tolist()}, KB_F,max {np.round(kb.values, 3).tolist()}, smooth rail PPV "
+        f"{np.round(p0.values, 3).tolist()} mm/s" + (f"; 600/300 km/h PPV x{p[600.0] / p[300.0]:.2f}" if jump else "")
+    )
     if len(subsonic) > 1:
-        check.add(f"PPV at {d:g} m rises with speed below the Rayleigh speed", bool(np.all(np.diff(p[subsonic].values) > 0)),
-                  computed=p[subsonic].values, expected="rising", source=f"{K12} Figure 8")
+        check.add(
+            f"PPV at {d:g} m rises with speed below the Rayleigh speed",
+            bool(np.all(np.diff(p[subsonic].values) > 0)),
+            computed=p[subsonic].values,
+            expected="rising",
+            source=f"{K12} Figure 8",
+        )
         # KB_F,max: a rise, no step down by more than the threshold (at 2 m it levels off from 200 to 300 km/h: the
         # KB weighting and the 0.125 s averaging see less of a shorter pass-by)
-        check.add(f"KB_F,max at {d:g} m rises with speed below the Rayleigh speed", bool(
-            kb[subsonic].iloc[-1] > kb[subsonic].iloc[0] and np.all(kb[subsonic].values[1:] / kb[subsonic].values[:-1]
-                                                                  > 1 - THRESHOLD)), computed=kb[subsonic].values,
-                  expected=f"rising, no step down by more than {THRESHOLD:.0%}", source=f"{K12} Figure 8")
+        check.add(
+            f"KB_F,max at {d:g} m rises with speed below the Rayleigh speed",
+            bool(
+                kb[subsonic].iloc[-1] > kb[subsonic].iloc[0]
+                and np.all(kb[subsonic].values[1:] / kb[subsonic].values[:-1] > 1 - THRESHOLD)
+            ),
+            computed=kb[subsonic].values,
+            expected=f"rising, no step down by more than {THRESHOLD:.0%}",
+            source=f"{K12} Figure 8",
+        )
     if jump:
-        check.add(f"PPV and KB_F,max at {d:g} m are higher at 600 km/h than at 300 km/h",
-                  p[600.0] > p[300.0] and kb[600.0] > kb[300.0], expected="> 1", source=f"{K12} Figure 8",
-                  computed=f"PPV x{p[600.0] / p[300.0]:.3g}, KB_F,max x{kb[600.0] / kb[300.0]:.3g}")
+        check.add(
+            f"PPV and KB_F,max at {d:g} m are higher at 600 km/h than at 300 km/h",
+            p[600.0] > p[300.0] and kb[600.0] > kb[300.0],
+            expected="> 1",
+            source=f"{K12} Figure 8",
+            computed=f"PPV x{p[600.0] / p[300.0]:.3g}, KB_F,max x{kb[600.0] / kb[300.0]:.3g}",
+        )
 ppv_by_distance = speed_table[[f"ppv_{d:g}m_mm_s" for d in distances]].astype(float)
 falling = {f"{k:g} km/h": bool(np.all(np.diff(ppv_by_distance.loc[k].values) < 0)) for k in subsonic}
 if distances.size > 1 and falling:
-    check.add("PPV falls with distance at every speed below the Rayleigh speed", all(falling.values()),
-              computed=falling, expected="falling", source=f"{K12} Figure 8")
+    check.add(
+        "PPV falls with distance at every speed below the Rayleigh speed",
+        all(falling.values()),
+        computed=falling,
+        expected="falling",
+        source=f"{K12} Figure 8",
+    )
 if jump and distances.size > 1:
-    print(f"PPV at {distances[-1]:g} m / at {distances[0]:g} m: " + ", ".join(
-        f"{k:g} km/h {ppv_by_distance.loc[k].iloc[-1] / ppv_by_distance.loc[k].iloc[0]:.2f}" for k in (300.0, 600.0)))
+    print(
+        f"PPV at {distances[-1]:g} m / at {distances[0]:g} m: "
+        + ", ".join(
+            f"{k:g} km/h {ppv_by_distance.loc[k].iloc[-1] / ppv_by_distance.loc[k].iloc[0]:.2f}" for k in (300.0, 600.0)
+        )
+    )
 for d in distances:
     p0 = smooth_speed[f"ppv_{d:g}m_mm_s"]
     if jump:
-        check.add(f"on a smooth rail the PPV at {d:g} m jumps by more than 10 from 300 to 600 km/h", p0[600.0] > 10 * p0[300.0],
-                  computed=p0[600.0] / p0[300.0], expected="> 10",
-                  source=f"{K12} section 4.2 (the sub- to super-Rayleigh transition)")
+        check.add(
+            f"on a smooth rail the PPV at {d:g} m jumps by more than 10 from 300 to 600 km/h",
+            p0[600.0] > 10 * p0[300.0],
+            computed=p0[600.0] / p0[300.0],
+            expected="> 10",
+            source=f"{K12} section 4.2 (the sub- to super-Rayleigh transition)",
+        )
     if len(kmh) > 1:
-        check.add(f"on a smooth rail the PPV at {d:g} m rises with speed", bool(np.all(np.diff(p0.values) > 0)),
-                  computed=p0.values, expected="rising", source=f"{K12} Figure 8")
+        check.add(
+            f"on a smooth rail the PPV at {d:g} m rises with speed",
+            bool(np.all(np.diff(p0.values) > 0)),
+            computed=p0.values,
+            expected="rising",
+            source=f"{K12} Figure 8",
+        )
 
 # %% [markdown]
 # ## 2. Track parameters at 100 km/h ([Kouroussis2012] section 5)
@@ -351,28 +459,42 @@ for d in distances:
 # bounds them at 12 %.
 
 # %%
-subset = {"rail type": ("SMR 29", "NP4aM"), "railpad": ("case 1 (reference)", "case 2 (very soft)", "case 5 (stiff)"),
-          "ballast": ("case 1 (nominal)", "case 2 (soft)", "case 5 (stiff)"),
-          "sleeper mass": ("case 1 (reference)", "case 2 (wood)", "case 4 (concrete mono-bloc)")}
+subset = {
+    "rail type": ("SMR 29", "NP4aM"),
+    "railpad": ("case 1 (reference)", "case 2 (very soft)", "case 5 (stiff)"),
+    "ballast": ("case 1 (nominal)", "case 2 (soft)", "case 5 (stiff)"),
+    "sleeper mass": ("case 1 (reference)", "case 2 (wood)", "case 4 (concrete mono-bloc)"),
+}
 variants = tg.timedomain.track_variants.variants(  # {(parameter, case): (track, the parameter's value)}
-    track, {p: subset.get(p, c) if fast else c for p, c in tg.timedomain.track_variants.PARAMETERS.items()})
+    track, {p: subset.get(p, c) if fast else c for p, c in tg.timedomain.track_variants.PARAMETERS.items()}
+)
 heavy = tg.variants.scaled(vehicle, 3.9, name="scaled")
 cases = {("reference", "reference"): (vehicle, track)}  # (parameter, case) -> (vehicle, track)
 cases |= {k: (vehicle, t) for k, (t, _) in variants.items() if k[0] != "sleeper spacing"}
 cases |= {("axle load", "reference"): (vehicle, track), ("axle load", "x3.9"): (heavy, track)}
 cases |= {k: (vehicle, t) for k, (t, _) in variants.items() if k[0] == "sleeper spacing"}
-values = {k: x for k, (_, x) in variants.items()} | {("reference", "reference"): None, ("axle load", "reference"):
-                                                     vehicle.axle_load, ("axle load", "x3.9"): heavy.axle_load}
+values = {k: x for k, (_, x) in variants.items()} | {
+    ("reference", "reference"): None,
+    ("axle load", "reference"): vehicle.axle_load,
+    ("axle load", "x3.9"): heavy.axle_load,
+}
 paper = tg.timedomain.track_variants.TRACK_MODES  # the paper's, the reference track's for the reference cases
 mode_table = tg.timedomain.track_variants.mode_table(
     {k: t for k, (_, t) in cases.items() if k[0] not in ("staggered pads", "axle load") or k[1] == "reference"},
-    published=dict(paper) | {(p, "reference"): paper["railpad", "case 1 (reference)"] for p in ("reference", "axle load")})
+    published=dict(paper)
+    | {(p, "reference"): paper["railpad", "case 1 (reference)"] for p in ("reference", "axle load")},
+)
 for col, tol in (("T1_Hz", 0.12), ("T2_Hz", 0.12), ("pinned_pinned_Hz", 0.03)):
     known = mode_table[f"seed_{col}"].notna()
     error = (mode_table.loc[known, col] / mode_table.loc[known, f"seed_{col}"].astype(float) - 1).abs()
     print(f"{col}: model/paper - 1 = {np.round(error.values, 3).tolist()}")
-    check.add(f"the track modes' {col[:-3]} frequencies of the cases", bool((error < tol).all()),
-              computed=f"largest departure {error.max():.1%}", expected=f"within {tol:.0%}", source=f"{K12} Tables 4-8")
+    check.add(
+        f"the track modes' {col[:-3]} frequencies of the cases",
+        bool((error < tol).all()),
+        computed=f"largest departure {error.max():.1%}",
+        expected=f"within {tol:.0%}",
+        source=f"{K12} Tables 4-8",
+    )
 mode_table.round(3)
 
 # %% [markdown]
@@ -384,8 +506,12 @@ mode_table.round(3)
 
 # %%
 t0 = time.perf_counter()
-studies = {s: tg.passby.PassBy(ground, s, distances, before=half_window, after=half_window, slowest_speed=reference_speed,
-                               **passby) for s in (0.72, 0.60)}
+studies = {
+    s: tg.passby.PassBy(
+        ground, s, distances, before=half_window, after=half_window, slowest_speed=reference_speed, **passby
+    )
+    for s in (0.72, 0.60)
+}
 study_of = {key: studies[0.60 if math.isclose(t.sleeper_spacing, 0.60) else 0.72] for key, (_, t) in cases.items()}
 results, track_runs, done = {}, {}, {}
 for key, (veh, trk) in cases.items():
@@ -395,8 +521,9 @@ for key, (veh, trk) in cases.items():
 track_table = pd.DataFrame(results).T.rename_axis(["parameter", "case"])
 track_table.insert(0, "value", [values[k] for k in track_table.index])
 print(f"{len(done)} runs at 100 km/h over {studies[0.72].run:g} m: {time.perf_counter() - t0:.1f} s")
-for number, groups in enumerate((["rail type", "railpad", "ballast"], ["sleeper mass", "sleeper spacing", "staggered pads"]),
-                                start=1):
+for number, groups in enumerate(
+    (["rail type", "railpad", "ballast"], ["sleeper mass", "sleeper spacing", "staggered pads"]), start=1
+):
     fig, axes = tg.plotting.figure(3, len(groups), height=8.0, sharex="row", sharey="row")
     for j, param in enumerate(groups):
         for name in track_table.loc[param].index:
@@ -436,8 +563,13 @@ track_table.round(3)
 # sensibility").
 
 # %%
-long = {label: table.set_axis([f"{k:g} km/h" for k in kmh]).rename_axis("case") for label, table in
-        (("vehicle speed", speed_table.drop(columns="mach_number")), ("vehicle speed, smooth rail", smooth_speed))}
+long = {
+    label: table.set_axis([f"{k:g} km/h" for k in kmh]).rename_axis("case")
+    for label, table in (
+        ("vehicle speed", speed_table.drop(columns="mach_number")),
+        ("vehicle speed, smooth rail", smooth_speed),
+    )
+}
 for table in long.values():
     table.insert(0, "value", speeds)
 result = pd.concat([pd.concat(long, names=["parameter"]), track_table])
@@ -445,28 +577,58 @@ result["speed_m_s"] = [float(v) for v in speeds] * 2 + [reference_speed] * len(t
 result["max_frequency_Hz"] = max_frequency
 result.reset_index().to_csv(out_path, index=False)
 print(f"wrote {len(result)} rows to {out_path}")
-indicators = {"car body acceleration": "body_acceleration_rms_m_s2", "rail deflection": "rail_deflection_peak_mm",
-              "PPV 5 m": "ppv_5m_mm_s", "KB_F,max 5 m": "kb_f_max_5m_mm_s"}
+indicators = {
+    "car body acceleration": "body_acceleration_rms_m_s2",
+    "rail deflection": "rail_deflection_peak_mm",
+    "PPV 5 m": "ppv_5m_mm_s",
+    "KB_F,max 5 m": "kb_f_max_5m_mm_s",
+}
 seed_table9 = {  # (a_z vehicle, u_z rail, v_z soil): as extracted; "?(x)" a lost glyph, x the text's direction
-    "axle load": ("?", "?(up)", "?(up)"), "vehicle speed": ("?(up)", "∼", "?(up)"),
+    "axle load": ("?", "?(up)", "?(up)"),
+    "vehicle speed": ("?(up)", "∼", "?(up)"),
     "rail type": ("–", "?(down)", "?(up)"),  # not a row of Table 9: its flexural-stiffness row, with the mass
-    "rail bending stiffness": ("–", "?(down)", "?(up)"), "rail mass": ("–", "–", "–"),
-    "railpad": ("–", "?(down)", "?(up)"), "sleeper mass": ("–", "–", "–"), "sleeper spacing": ("–", "↑", "↑"),
-    "ballast": ("–", "?(down)", "?(up)"), "staggered pads": ("", "↑ (+40 %, text)", "↓ (-10-15 %, text)")}
+    "rail bending stiffness": ("–", "?(down)", "?(up)"),
+    "rail mass": ("–", "–", "–"),
+    "railpad": ("–", "?(down)", "?(up)"),
+    "sleeper mass": ("–", "–", "–"),
+    "sleeper spacing": ("–", "↑", "↑"),
+    "ballast": ("–", "?(down)", "?(up)"),
+    "staggered pads": ("", "↑ (+40 %, text)", "↓ (-10-15 %, text)"),
+}
 subsonic_kmh = [k for k in kmh if k / 3.6 < c_R] or kmh
-ranges = {"axle load": ("reference", "x3.9"), "vehicle speed": (f"{subsonic_kmh[0]:g} km/h", f"{subsonic_kmh[-1]:g} km/h"),
-          "rail type": ("SMR 29", "NP4aM"), "rail bending stiffness": ("1.31 MN m2", "7.42 MN m2"),
-          "rail mass": ("29.8 kg/m", "62.4 kg/m"), "railpad": ("case 2 (very soft)", "case 5 (stiff)"),
-          "sleeper mass": ("case 2 (wood)", "case 4 (concrete mono-bloc)"), "sleeper spacing": ("0.60 m", "0.72 m"),
-          "ballast": ("case 2 (soft)", "case 5 (stiff)"), "staggered pads": ("nominal", "staggered")}
-table9 = tg.sensitivity.trend_table(result, ranges, indicators, reference={
-    p: dict(zip(indicators, (a, u, v, v))) for p, (a, u, v) in seed_table9.items()})
+ranges = {
+    "axle load": ("reference", "x3.9"),
+    "vehicle speed": (f"{subsonic_kmh[0]:g} km/h", f"{subsonic_kmh[-1]:g} km/h"),
+    "rail type": ("SMR 29", "NP4aM"),
+    "rail bending stiffness": ("1.31 MN m2", "7.42 MN m2"),
+    "rail mass": ("29.8 kg/m", "62.4 kg/m"),
+    "railpad": ("case 2 (very soft)", "case 5 (stiff)"),
+    "sleeper mass": ("case 2 (wood)", "case 4 (concrete mono-bloc)"),
+    "sleeper spacing": ("0.60 m", "0.72 m"),
+    "ballast": ("case 2 (soft)", "case 5 (stiff)"),
+    "staggered pads": ("nominal", "staggered"),
+}
+table9 = tg.sensitivity.trend_table(
+    result,
+    ranges,
+    indicators,
+    reference={p: dict(zip(indicators, (a, u, v, v))) for p, (a, u, v) in seed_table9.items()},
+)
 table9 = table9.rename(columns=lambda c: c.replace(" trend", " model").replace(" reference", " seed"))
 table9[[f"{label} ratio" for label in indicators]] = table9[[f"{label} ratio" for label in indicators]].round(3)
 table9.to_csv(out_path.with_name("table9.csv"))
 print(f"wrote {out_path.with_name('table9.csv')}")
-pd.DataFrame({label: [f"{table9.loc[p, f'{label} model']} ({table9.loc[p, f'{label} ratio']:.2f})  paper "
-                      f"{table9.loc[p, f'{label} seed']}" for p in table9.index] for label in indicators}, index=table9.index)
+pd.DataFrame(
+    {
+        label: [
+            f"{table9.loc[p, f'{label} model']} ({table9.loc[p, f'{label} ratio']:.2f})  paper "
+            f"{table9.loc[p, f'{label} seed']}"
+            for p in table9.index
+        ]
+        for label in indicators
+    },
+    index=table9.index,
+)
 
 # %% [markdown]
 # ## Checks: the track trends of [Kouroussis2012]
@@ -482,6 +644,7 @@ pd.DataFrame({label: [f"{table9.loc[p, f'{label} model']} ({table9.loc[p, f'{lab
 # deflection up about 40 % and the ground vibration down 10-15 %; soft pads alone nearly triple the deflection for
 # 40 % less ground vibration): the same order and directions, a somewhat larger reduction of the ground vibration.
 
+
 # %%
 def series(param, col):
     """One indicator of one parameter's cases, ordered by the parameter's value."""
@@ -491,33 +654,59 @@ def series(param, col):
 
 
 support = {k: dataclasses.replace(track, pad_stiffness=k).support_stiffness / 1e6 for k in (6e6, 90e6, 1e9)}
-print("support stiffness (pad, ballast, foundation in series) [MN/m]: "
-      + ", ".join(f"pad {k / 1e6:g} MN/m: {s_:.1f}" for k, s_ in support.items()))
+print(
+    "support stiffness (pad, ballast, foundation in series) [MN/m]: "
+    + ", ".join(f"pad {k / 1e6:g} MN/m: {s_:.1f}" for k, s_ in support.items())
+)
 for param in ("railpad", "ballast"):
     ppv5, kb5, defl = (series(param, c) for c in ("ppv_5m_mm_s", "kb_f_max_5m_mm_s", "rail_deflection_peak_mm"))
-    check.add(f"stiffer {param} raises PPV and KB_F,max at 5 m by more than 25 %",
-              ppv5.iloc[-1] > 1.25 * ppv5.iloc[0] and kb5.iloc[-1] > 1.25 * kb5.iloc[0],
-              computed=f"PPV x{ppv5.iloc[-1] / ppv5.iloc[0]:.3g}, KB_F,max x{kb5.iloc[-1] / kb5.iloc[0]:.3g}",
-              expected="> 1.25", source=f"{K12} section 5.1, Table 9")
-    check.add(f"stiffer {param} lowers the rail deflection", bool(np.all(np.diff(defl.values) < 0)),
-              computed=defl.values, expected="falling", source=f"{K12} section 5.1, Table 9")
+    check.add(
+        f"stiffer {param} raises PPV and KB_F,max at 5 m by more than 25 %",
+        ppv5.iloc[-1] > 1.25 * ppv5.iloc[0] and kb5.iloc[-1] > 1.25 * kb5.iloc[0],
+        computed=f"PPV x{ppv5.iloc[-1] / ppv5.iloc[0]:.3g}, KB_F,max x{kb5.iloc[-1] / kb5.iloc[0]:.3g}",
+        expected="> 1.25",
+        source=f"{K12} section 5.1, Table 9",
+    )
+    check.add(
+        f"stiffer {param} lowers the rail deflection",
+        bool(np.all(np.diff(defl.values) < 0)),
+        computed=defl.values,
+        expected="falling",
+        source=f"{K12} section 5.1, Table 9",
+    )
 pad = series("railpad", "ppv_5m_mm_s")
-check.add("PPV rises from the very soft pad to the nominal one and levels off above it",
-          pad[90e6] > 1.5 * pad[6e6] and abs(pad[1e9] / pad[90e6] - 1) < HIGH, expected=f"> 1.5, then within {HIGH:.0%}",
-          computed=f"6 -> 90 MN/m x{pad[90e6] / pad[6e6]:.3g}, 90 MN/m -> 1 GN/m x{pad[1e9] / pad[90e6]:.3g}",
-          source=f"the model's reading of {K12} Figure 14 (above)")
+check.add(
+    "PPV rises from the very soft pad to the nominal one and levels off above it",
+    pad[90e6] > 1.5 * pad[6e6] and abs(pad[1e9] / pad[90e6] - 1) < HIGH,
+    expected=f"> 1.5, then within {HIGH:.0%}",
+    computed=f"6 -> 90 MN/m x{pad[90e6] / pad[6e6]:.3g}, 90 MN/m -> 1 GN/m x{pad[1e9] / pad[90e6]:.3g}",
+    source=f"the model's reading of {K12} Figure 14 (above)",
+)
 st = track_table.loc["staggered pads"]
 d = st["rail_deflection_peak_mm"]
-check.add("staggered pads deflect the rail between the nominal and the soft pads", d["nominal"] < d["staggered"] < d["soft"],
-          computed=f"nominal {d['nominal']:.3g}, staggered {d['staggered']:.3g}, soft {d['soft']:.3g} mm",
-          expected="nominal < staggered < soft", source=f"{K12} Figure 15")
-check.add("soft pads alone nearly triple the rail deflection", 2.0 < d["soft"] / d["nominal"] < 3.5,
-          computed=d["soft"] / d["nominal"], expected="2 ... 3.5", source=f"{K12} Figure 15")
+check.add(
+    "staggered pads deflect the rail between the nominal and the soft pads",
+    d["nominal"] < d["staggered"] < d["soft"],
+    computed=f"nominal {d['nominal']:.3g}, staggered {d['staggered']:.3g}, soft {d['soft']:.3g} mm",
+    expected="nominal < staggered < soft",
+    source=f"{K12} Figure 15",
+)
+check.add(
+    "soft pads alone nearly triple the rail deflection",
+    2.0 < d["soft"] / d["nominal"] < 3.5,
+    computed=d["soft"] / d["nominal"],
+    expected="2 ... 3.5",
+    source=f"{K12} Figure 15",
+)
 for col, label in (("ppv_5m_mm_s", "PPV"), ("kb_f_max_5m_mm_s", "KB_F,max")):
-    check.add(f"staggered pads give a {label} at 5 m between the soft and the nominal pads",
-              st.loc["soft", col] < st.loc["staggered", col] < st.loc["nominal", col], expected="soft < staggered < nominal",
-              computed=f"soft {st.loc['soft', col]:.3g}, staggered {st.loc['staggered', col]:.3g}, nominal "
-              f"{st.loc['nominal', col]:.3g} mm/s", source=f"{K12} Figure 16")
+    check.add(
+        f"staggered pads give a {label} at 5 m between the soft and the nominal pads",
+        st.loc["soft", col] < st.loc["staggered", col] < st.loc["nominal", col],
+        expected="soft < staggered < nominal",
+        computed=f"soft {st.loc['soft', col]:.3g}, staggered {st.loc['staggered', col]:.3g}, nominal "
+        f"{st.loc['nominal', col]:.3g} mm/s",
+        source=f"{K12} Figure 16",
+    )
 
 # %% [markdown]
 # **A more flexible rail deflects more** (a lower bending stiffness: section 5.1); the rail mass alone does not
@@ -532,34 +721,74 @@ for col, label in (("ppv_5m_mm_s", "PPV"), ("kb_f_max_5m_mm_s", "KB_F,max")):
 ei, mass = (track_table.loc[p, "rail_deflection_peak_mm"] for p in ("rail bending stiffness", "rail mass"))
 body = track_table.loc[[k for k in track_table.index if k[0] != "axle load"], "body_acceleration_rms_m_s2"]
 sp, axle = track_table.loc["sleeper spacing"], track_table.loc["axle load"]
-ratio = (axle.iloc[1] / axle.iloc[0])[["rail_deflection_peak_mm", "ppv_5m_mm_s", "kb_f_max_5m_mm_s",
-                                       "body_acceleration_rms_m_s2"]].astype(float)
-print(f"sleeper spacing 0.60 -> 0.72 m: PPV 5 m {sp.loc['0.60 m', 'ppv_5m_mm_s']:.3f} -> {sp.loc['0.72 m', 'ppv_5m_mm_s']:.3f} "
-      "mm/s; axle load x3.9: " + ", ".join(f"{col} x{r:.2f}" for col, r in ratio.items()))
-check.add("a stiffer rail deflects less", ei.iloc[1] < 0.75 * ei.iloc[0], computed=ei.iloc[1] / ei.iloc[0],
-          expected="< 0.75 (EI 1.31 -> 7.42 MN m2)", source=f"{K12} section 5.1")
-check.add("the rail mass alone does not change the rail deflection", abs(mass.iloc[1] / mass.iloc[0] - 1) < THRESHOLD,
-          computed=mass.iloc[1] / mass.iloc[0], expected=f"within {THRESHOLD:.0%} (29.8 -> 62.4 kg/m)",
-          source=f"{K12} Table 9")
-check.add("the car body acceleration does not change with the track", body.max() / body.min() - 1 < THRESHOLD,
-          computed=f"spread {body.max() / body.min() - 1:.1%}", expected=f"within {THRESHOLD:.0%}",
-          source=f"{K12} Table 9, Figure 12")
-check.add("the contact's Newton iteration converged at every time step of the track runs",
-          track_table["newton_failures"].sum() == 0, computed=int(track_table["newton_failures"].sum()),
-          expected="0 failures", source="tg.timedomain.simulate", scope="model")
+ratio = (axle.iloc[1] / axle.iloc[0])[
+    ["rail_deflection_peak_mm", "ppv_5m_mm_s", "kb_f_max_5m_mm_s", "body_acceleration_rms_m_s2"]
+].astype(float)
+print(
+    f"sleeper spacing 0.60 -> 0.72 m: PPV 5 m {sp.loc['0.60 m', 'ppv_5m_mm_s']:.3f} -> "
+    f"{sp.loc['0.72 m', 'ppv_5m_mm_s']:.3f} mm/s; axle load x3.9: "
+    + ", ".join(f"{col} x{r:.2f}" for col, r in ratio.items())
+)
+check.add(
+    "a stiffer rail deflects less",
+    ei.iloc[1] < 0.75 * ei.iloc[0],
+    computed=ei.iloc[1] / ei.iloc[0],
+    expected="< 0.75 (EI 1.31 -> 7.42 MN m2)",
+    source=f"{K12} section 5.1",
+)
+check.add(
+    "the rail mass alone does not change the rail deflection",
+    abs(mass.iloc[1] / mass.iloc[0] - 1) < THRESHOLD,
+    computed=mass.iloc[1] / mass.iloc[0],
+    expected=f"within {THRESHOLD:.0%} (29.8 -> 62.4 kg/m)",
+    source=f"{K12} Table 9",
+)
+check.add(
+    "the car body acceleration does not change with the track",
+    body.max() / body.min() - 1 < THRESHOLD,
+    computed=f"spread {body.max() / body.min() - 1:.1%}",
+    expected=f"within {THRESHOLD:.0%}",
+    source=f"{K12} Table 9, Figure 12",
+)
+check.add(
+    "the contact's Newton iteration converged at every time step of the track runs",
+    track_table["newton_failures"].sum() == 0,
+    computed=int(track_table["newton_failures"].sum()),
+    expected="0 failures",
+    source="tg.timedomain.simulate",
+    scope="model",
+)
 deflection = sp["rail_deflection_peak_mm"]
-check.add("wider sleeper spacing raises the rail deflection", deflection["0.72 m"] > deflection["0.60 m"],
-          computed=f"{deflection['0.60 m']:.3g} -> {deflection['0.72 m']:.3g} mm", expected="larger at 0.72 m",
-          source=f"{K12} Table 9")
-check.add("3.9 times the axle load gives about 3.9 times the rail deflection", 3.5 < ratio["rail_deflection_peak_mm"] < 4.3,
-          computed=ratio["rail_deflection_peak_mm"], expected="3.5 ... 4.3", source="a linear track under a static load",
-          scope="model")
-check.add("3.9 times the axle load raises the ground vibration, less than in proportion",
-          1.25 < ratio["ppv_5m_mm_s"] < 3.9 and 1.25 < ratio["kb_f_max_5m_mm_s"] < 3.9, expected="1.25 ... 3.9",
-          computed=f"PPV x{ratio['ppv_5m_mm_s']:.3g}, KB_F,max x{ratio['kb_f_max_5m_mm_s']:.3g}", source=f"{K12} Table 9")
-check.add("the scaled vehicle (same natural frequencies) gives the same car body acceleration",
-          abs(ratio["body_acceleration_rms_m_s2"] - 1) < THRESHOLD, computed=ratio["body_acceleration_rms_m_s2"],
-          expected=f"within {THRESHOLD:.0%}", source="the same natural frequencies over the same profile", scope="model")
+check.add(
+    "wider sleeper spacing raises the rail deflection",
+    deflection["0.72 m"] > deflection["0.60 m"],
+    computed=f"{deflection['0.60 m']:.3g} -> {deflection['0.72 m']:.3g} mm",
+    expected="larger at 0.72 m",
+    source=f"{K12} Table 9",
+)
+check.add(
+    "3.9 times the axle load gives about 3.9 times the rail deflection",
+    3.5 < ratio["rail_deflection_peak_mm"] < 4.3,
+    computed=ratio["rail_deflection_peak_mm"],
+    expected="3.5 ... 4.3",
+    source="a linear track under a static load",
+    scope="model",
+)
+check.add(
+    "3.9 times the axle load raises the ground vibration, less than in proportion",
+    1.25 < ratio["ppv_5m_mm_s"] < 3.9 and 1.25 < ratio["kb_f_max_5m_mm_s"] < 3.9,
+    expected="1.25 ... 3.9",
+    computed=f"PPV x{ratio['ppv_5m_mm_s']:.3g}, KB_F,max x{ratio['kb_f_max_5m_mm_s']:.3g}",
+    source=f"{K12} Table 9",
+)
+check.add(
+    "the scaled vehicle (same natural frequencies) gives the same car body acceleration",
+    abs(ratio["body_acceleration_rms_m_s2"] - 1) < THRESHOLD,
+    computed=ratio["body_acceleration_rms_m_s2"],
+    expected=f"within {THRESHOLD:.0%}",
+    source="the same natural frequencies over the same profile",
+    scope="model",
+)
 
 # %% [markdown]
 # ## Where the model and [Kouroussis2012] disagree
@@ -574,40 +803,88 @@ check.add("the scaled vehicle (same natural frequencies) gives the same car body
 
 # %%
 for p, label in [(p, label) for p in table9.index for label in indicators if table9.loc[p, f"{label} agrees"] == "no"]:
-    print(f"{p:24s} {label:22s} model {table9.loc[p, f'{label} model']} (x{table9.loc[p, f'{label} ratio']:.2f})  "
-          f"paper {table9.loc[p, f'{label} seed']}")
+    print(
+        f"{p:24s} {label:22s} model {table9.loc[p, f'{label} model']} (x{table9.loc[p, f'{label} ratio']:.2f})  "
+        f"paper {table9.loc[p, f'{label} seed']}"
+    )
 cols = ["rail_deflection_peak_mm", "ppv_5m_mm_s", "kb_f_max_5m_mm_s"]
-disputed = ("rail mass", "sleeper mass") if fast else ("rail mass", "sleeper mass", "sleeper spacing", "rail bending stiffness")
-smooth_table = pd.DataFrame({(p, n): case(study_of[p, n], *cases[p, n], reference_speed, irregularity=None)[0]
-                             for p in disputed for n in ranges[p]}).T[cols].rename_axis(["parameter", "case"])
+disputed = (
+    ("rail mass", "sleeper mass")
+    if fast
+    else ("rail mass", "sleeper mass", "sleeper spacing", "rail bending stiffness")
+)
+smooth_table = (
+    pd.DataFrame(
+        {
+            (p, n): case(study_of[p, n], *cases[p, n], reference_speed, irregularity=None)[0]
+            for p in disputed
+            for n in ranges[p]
+        }
+    )
+    .T[cols]
+    .rename_axis(["parameter", "case"])
+)
 compare = smooth_table.add_prefix("smooth: ").join(track_table[cols])
 for param in disputed:
     lo, hi = ranges[param]
     for name, col in (("ppv ratio smooth", "smooth: ppv_5m_mm_s"), ("ppv ratio profile", "ppv_5m_mm_s")):
         compare.loc[(param, hi), name] = compare.loc[(param, hi), col] / compare.loc[(param, lo), col]
-band = pd.DataFrame({(p, n): {"contact_kN": float(tg.indicators.band_rms(track_runs[p, n]["contact_force"].isel(
-    wheelset=0), 30.0, max_frequency)) / 1e3, "ground_kN": float(tg.indicators.band_rms(
-        track_runs[p, n]["sleeper_force"].sum("sleeper"), 30.0, max_frequency)) / 1e3}
-    for p in ("rail mass", "sleeper mass") for n in ranges[p]}).T
+band = pd.DataFrame(
+    {
+        (p, n): {
+            "contact_kN": float(
+                tg.indicators.band_rms(track_runs[p, n]["contact_force"].isel(wheelset=0), 30.0, max_frequency)
+            )
+            / 1e3,
+            "ground_kN": float(
+                tg.indicators.band_rms(track_runs[p, n]["sleeper_force"].sum("sleeper"), 30.0, max_frequency)
+            )
+            / 1e3,
+        }
+        for p in ("rail mass", "sleeper mass")
+        for n in ranges[p]
+    }
+).T
 band["ground / contact"] = band["ground_kN"] / band["contact_kN"]
 print(f"rms in 30-{max_frequency:g} Hz [kN]\n{band.round(3)}")
 for param in ("rail mass", "sleeper mass"):
     r_smooth, r_profile = compare.loc[(param, ranges[param][1]), ["ppv ratio smooth", "ppv ratio profile"]]
     # the paper's "no effect" holds for the moving axle load alone (a smooth rail) ...
-    check.add(f"on a smooth rail the {param} does not change the PPV at 5 m", abs(r_smooth - 1) < THRESHOLD,
-              computed=r_smooth, expected=f"within {THRESHOLD:.0%}", source=f"{K12} section 5.2")
+    check.add(
+        f"on a smooth rail the {param} does not change the PPV at 5 m",
+        abs(r_smooth - 1) < THRESHOLD,
+        computed=r_smooth,
+        expected=f"within {THRESHOLD:.0%}",
+        source=f"{K12} section 5.2",
+    )
     # ... but over the profile a heavier rail or sleeper gives less ground vibration
-    check.add(f"over the profile a heavier {param.split()[0]} gives less PPV at 5 m", r_profile < 1.0, computed=r_profile,
-              expected="< 1", source=f"the model's departure from {K12} Table 9 (below)")
+    check.add(
+        f"over the profile a heavier {param.split()[0]} gives less PPV at 5 m",
+        r_profile < 1.0,
+        computed=r_profile,
+        expected="< 1",
+        source=f"the model's departure from {K12} Table 9 (below)",
+    )
 heavier = band.loc[("sleeper mass", ranges["sleeper mass"][1])] / band.loc[("sleeper mass", ranges["sleeper mass"][0])]
-print(f"the heavier sleeper: dynamic force into the ground x{heavier['ground_kN']:.2f}, contact force "
-      f"x{heavier['contact_kN']:.2f}")
+print(
+    f"the heavier sleeper: dynamic force into the ground x{heavier['ground_kN']:.2f}, contact force "
+    f"x{heavier['contact_kN']:.2f}"
+)
 r_profile = compare.loc[("sleeper mass", ranges["sleeper mass"][1]), "ppv ratio profile"]
-check.add("the heavier sleeper lowers the PPV at 5 m by more than 5 % over the profile", r_profile < 1 - THRESHOLD,
-          computed=r_profile, expected=f"< {1 - THRESHOLD:g}", source=f"the model's departure from {K12} Table 9 (below)")
-check.add("the heavier sleeper puts less dynamic force into the ground (30 Hz to the band's top)",
-          heavier["ground_kN"] < 1 - THRESHOLD, computed=heavier["ground_kN"], expected=f"< {1 - THRESHOLD:g}",
-          source="the sleeper isolates above T1 (Table 8)")
+check.add(
+    "the heavier sleeper lowers the PPV at 5 m by more than 5 % over the profile",
+    r_profile < 1 - THRESHOLD,
+    computed=r_profile,
+    expected=f"< {1 - THRESHOLD:g}",
+    source=f"the model's departure from {K12} Table 9 (below)",
+)
+check.add(
+    "the heavier sleeper puts less dynamic force into the ground (30 Hz to the band's top)",
+    heavier["ground_kN"] < 1 - THRESHOLD,
+    computed=heavier["ground_kN"],
+    expected=f"< {1 - THRESHOLD:g}",
+    source="the sleeper isolates above T1 (Table 8)",
+)
 compare.round(3)
 
 # %% [markdown]

@@ -93,21 +93,29 @@ distances = values("distances", distances, default_distances)
 max_frequency = values("max_frequency", max_frequency, default_max_frequency, one=True)
 resilient_speed_kmh = values("resilient_speed_kmh", resilient_speed_kmh, 30.0, one=True)
 half_window = 12.0  # [m]: the sleepers within this of the receivers' x radiate into the ground
-record_every = 10   # keep every 10th step (about 2.5 kHz, far above max_frequency)
-lead = 3.0          # [m] of rail before the first wheel's impact and after the last one's
-dx = 0.002          # [m] profile step (the plate's climb, l0 = 96 mm, in 48 steps)
+record_every = 10  # keep every 10th step (about 2.5 kHz, far above max_frequency)
+lead = 3.0  # [m] of rail before the first wheel's impact and after the last one's
+dx = 0.002  # [m] profile step (the plate's climb, l0 = 96 mm, in 48 steps)
 
 car = tg.study.vehicle(vehicle)
 trailer = tg.study.vehicle(trailer_vehicle)
 track = tg.study.track(track)
 ground = tg.study.ground(ground)
-if not isinstance(track, tg.timedomain.DiscreteTrack) or not isinstance(ground, tg.Ground) or ground.min_loss_factor <= 0:
-    raise ValueError("this study runs the car in time on discrete supports and propagates the sleeper forces through "
-                     "the ground: give a tg.timedomain.DiscreteTrack (e.g. 'seed004', or its dict) and a layered ground "
-                     f"whose layers all have a loss factor > 0; got a {type(track).__name__} and {ground}")
+if (
+    not isinstance(track, tg.timedomain.DiscreteTrack)
+    or not isinstance(ground, tg.Ground)
+    or ground.min_loss_factor <= 0
+):
+    raise ValueError(
+        "this study runs the car in time on discrete supports and propagates the sleeper forces through "
+        "the ground: give a tg.timedomain.DiscreteTrack (e.g. 'seed004', or its dict) and a layered ground "
+        f"whose layers all have a loss factor > 0; got a {type(track).__name__} and {ground}"
+    )
 if not 0 < plate_height < car.wheel_radius or not plate_length > 0:
-    raise ValueError(f"plate_height must lie in (0, the wheel radius {car.wheel_radius:g} m) and plate_length be "
-                     f"> 0; got {plate_height!r} and {plate_length!r}")
+    raise ValueError(
+        f"plate_height must lie in (0, the wheel radius {car.wheel_radius:g} m) and plate_length be "
+        f"> 0; got {plate_height!r} and {plate_length!r}"
+    )
 # the resilient wheels (tg.variants.resilient_wheels): the tread keeps the trailer wheels' mass, the rest of the
 # motor wheelset rides on the frame above it, then (resilient) on the trailer wheels' primary suspension
 tread_only = tg.variants.resilient_wheels(car, trailer, soften=False)
@@ -115,25 +123,44 @@ resilient = tg.variants.resilient_wheels(car, trailer)
 L = track.sleeper_spacing
 # the resilient wheels' comparison ([Kouroussis2010] Figure 12: 30 km/h), at the nearest speed computed
 compare = float(speeds_kmh[int(np.argmin(np.abs(np.array(speeds_kmh) - resilient_speed_kmh)))])
-source_inputs = all([tg.checks.is_source(car, tg.study.vehicle("T2000 front/rear car")),
-                     tg.checks.is_source(trailer, tg.study.vehicle("T2000 front/rear car (trailer wheels)")),
-                     tg.checks.is_source(track, tg.study.track("seed004")),
-                     tg.checks.is_source(ground, tg.study.ground("seed004")),
-                     tg.checks.is_source(speeds_kmh, default_speeds), tg.checks.is_source(distances, default_distances),
-                     tg.checks.is_source(max_frequency, default_max_frequency), tg.checks.is_source(compare, 30.0),
-                     tg.checks.is_source([plate_height, plate_length], [0.010, 0.050]),
-                     tg.checks.is_source(rail_class, 3)])
+source_inputs = all(
+    [
+        tg.checks.is_source(car, tg.study.vehicle("T2000 front/rear car")),
+        tg.checks.is_source(trailer, tg.study.vehicle("T2000 front/rear car (trailer wheels)")),
+        tg.checks.is_source(track, tg.study.track("seed004")),
+        tg.checks.is_source(ground, tg.study.ground("seed004")),
+        tg.checks.is_source(speeds_kmh, default_speeds),
+        tg.checks.is_source(distances, default_distances),
+        tg.checks.is_source(max_frequency, default_max_frequency),
+        tg.checks.is_source(compare, 30.0),
+        tg.checks.is_source([plate_height, plate_length], [0.010, 0.050]),
+        tg.checks.is_source(rail_class, 3),
+    ]
+)
 check = tg.checks.Checks("Brussels tram", source_inputs=source_inputs, mode=checks)
 car_label = car.name or "the car"
-site = ("the Haren site" if tg.checks.is_source(track, tg.study.track("seed004"))
-        and tg.checks.is_source(ground, tg.study.ground("seed004")) else "own site")
-print(f"{car_label} and {trailer.name or 'its trailer-wheel variant'} on {site}: speeds {speeds_kmh} km/h, "
-      f"distances {distances.tolist()} m, ground to {max_frequency:g} Hz, resilient wheels compared at "
-      f"{compare:g} km/h; {'the' if source_inputs else 'not the'} inputs of [Kouroussis2010]")
-pd.DataFrame({v.name: {"wheelset_mass_kg": v.wheelset_mass, "bogie_mass_kg": v.bogie_mass,
-                       "body_mass_kg": v.body_mass, "primary_stiffness_MN_m": v.primary.stiffness / 1e6,
-                       "axle_load_kN": float(v.wheelset_loads[0]) / 1e3}
-              for v in (car, tread_only, resilient, trailer)}).T
+site = (
+    "the Haren site"
+    if tg.checks.is_source(track, tg.study.track("seed004")) and tg.checks.is_source(ground, tg.study.ground("seed004"))
+    else "own site"
+)
+print(
+    f"{car_label} and {trailer.name or 'its trailer-wheel variant'} on {site}: speeds {speeds_kmh} km/h, "
+    f"distances {distances.tolist()} m, ground to {max_frequency:g} Hz, resilient wheels compared at "
+    f"{compare:g} km/h; {'the' if source_inputs else 'not the'} inputs of [Kouroussis2010]"
+)
+pd.DataFrame(
+    {
+        v.name: {
+            "wheelset_mass_kg": v.wheelset_mass,
+            "bogie_mass_kg": v.bogie_mass,
+            "body_mass_kg": v.body_mass,
+            "primary_stiffness_MN_m": v.primary.stiffness / 1e6,
+            "axle_load_kN": float(v.wheelset_loads[0]) / 1e3,
+        }
+        for v in (car, tread_only, resilient, trailer)
+    }
+).T
 
 # %% [markdown]
 # ## Run and record lengths
@@ -146,20 +173,28 @@ pd.DataFrame({v.name: {"wheelset_mass_kg": v.wheelset_mass, "bogie_mass_kg": v.b
 
 # %%
 # one time step for all runs (the lightest wheelset's), so that one set of transfer functions fits every record
-time_step = min(tg.timedomain.default_time_step(v, track, max(speeds_kmh) / 3.6, dx=dx)
-                for v in (car, resilient, trailer))
+time_step = min(
+    tg.timedomain.default_time_step(v, track, max(speeds_kmh) / 3.6, dx=dx) for v in (car, resilient, trailer)
+)
 length = float(np.ptp(car.wheelset_positions))  # the car's first to last wheelset, 9.5 m
-x_plate = round((length + lead) / L) * L        # the wheel meets the plate at a sleeper, 12.24 m
+x_plate = round((length + lead) / L) * L  # the wheel meets the plate at a sleeper, 12.24 m
 plate_span = 2 * math.sqrt(plate_height * (2 * car.wheel_radius - plate_height)) + plate_length  # 2 l0 + l, eq. (4)
-x_receivers = x_plate + plate_span / 2          # receivers level with the plate's middle
-run = x_plate + plate_span + lead               # the rear wheelset ends `lead` past the plate
+x_receivers = x_plate + plate_span / 2  # receivers level with the plate's middle
+run = x_plate + plate_span + lead  # the rear wheelset ends `lead` past the plate
 profile_length = run + length + 1.0
 
 rough = tg.irregularity.profile("aar", profile_length, dx, seed=4, track_class=rail_class)
 plate = tg.irregularity.combine(
-    tg.irregularity.plate_defect(wheel_radius=car.wheel_radius, height=plate_height, length=plate_length,
-                                 start=x_plate, dx=dx, profile_length=profile_length),
-    rough)
+    tg.irregularity.plate_defect(
+        wheel_radius=car.wheel_radius,
+        height=plate_height,
+        length=plate_length,
+        start=x_plate,
+        dx=dx,
+        profile_length=profile_length,
+    ),
+    rough,
+)
 others = [compare] if fast else speeds_kmh  # the resilient and trailer-wheel cars' speeds
 cases = {  # case -> (vehicle, profile, speeds [km/h])
     "plate": (car, plate, speeds_kmh),
@@ -168,27 +203,54 @@ cases = {  # case -> (vehicle, profile, speeds [km/h])
     "plate_trailer_wheels": (trailer, plate, others),
     "plate_resilient_tread_only": (tread_only, plate, [compare]),
 }
-colours = {"plate": "C0", "plate_resilient_tread_only": "C1", "plate_resilient": "C2", "plate_trailer_wheels": "C3",
-           "rough": "C4"}  # each case's colour in every figure
-labels = {"plate": "plate, original car", "rough": "rough rail", "plate_resilient": "plate, resilient wheels",
-          "plate_trailer_wheels": "plate, trailer-wheel car", "plate_resilient_tread_only": "plate, tread mass only"}
-print(f"plate at x = {x_plate:.2f} m ({plate_span * 1e3:.0f} mm of wheel path), receivers at x = "
-      f"{x_receivers:.2f} m, {distances.tolist()} m from the track; run {run:.2f} m; time step {time_step:.3e} s; "
-      f"AAR class {rail_class} profile rms {float(rough.std()) * 1e3:.2f} mm")
+colours = {
+    "plate": "C0",
+    "plate_resilient_tread_only": "C1",
+    "plate_resilient": "C2",
+    "plate_trailer_wheels": "C3",
+    "rough": "C4",
+}  # each case's colour in every figure
+labels = {
+    "plate": "plate, original car",
+    "rough": "rough rail",
+    "plate_resilient": "plate, resilient wheels",
+    "plate_trailer_wheels": "plate, trailer-wheel car",
+    "plate_resilient_tread_only": "plate, tread mass only",
+}
+print(
+    f"plate at x = {x_plate:.2f} m ({plate_span * 1e3:.0f} mm of wheel path), receivers at x = "
+    f"{x_receivers:.2f} m, {distances.tolist()} m from the track; run {run:.2f} m; time step {time_step:.3e} s; "
+    f"AAR class {rail_class} profile rms {float(rough.std()) * 1e3:.2f} mm"
+)
 
 # %% [markdown]
 # ## Step 1: vehicle and track in time
 
 # %%
-runs = {(case, s): tg.timedomain.simulate(v, track, s / 3.6, irregularity=profile, time_step=time_step,
-                                          duration=tg.timedomain.records.record_duration(
-                                              run, s / 3.6, time_step, record_every=record_every),
-                                          record_every=record_every)
-        for case, (v, profile, speeds) in cases.items() for s in speeds}
+runs = {
+    (case, s): tg.timedomain.simulate(
+        v,
+        track,
+        s / 3.6,
+        irregularity=profile,
+        time_step=time_step,
+        duration=tg.timedomain.records.record_duration(run, s / 3.6, time_step, record_every=record_every),
+        record_every=record_every,
+    )
+    for case, (v, profile, speeds) in cases.items()
+    for s in speeds
+}
 indicators = {key: tg.timedomain.records.run_indicators(ds) for key, ds in runs.items()}
-track_table = pd.DataFrame({key: {"peak_contact_force_kN": float(s["contact_force_peak"]) / 1e3,
-                                  "contact_loss_s": float(s["contact_loss_longest"]),
-                                  "newton_failures": int(s["newton_failures"])} for key, s in indicators.items()}).T
+track_table = pd.DataFrame(
+    {
+        key: {
+            "peak_contact_force_kN": float(s["contact_force_peak"]) / 1e3,
+            "contact_loss_s": float(s["contact_loss_longest"]),
+            "newton_failures": int(s["newton_failures"]),
+        }
+        for key, s in indicators.items()
+    }
+).T
 track_table.index.names = ["case", "speed_km_h"]
 track_table.round(3)
 
@@ -200,29 +262,62 @@ track_table.round(3)
 # and the record's sampling (`tg.timedomain.records.impulse_balance`).
 
 # %%
-check.add("no time step of any run has a failed Newton iteration", bool((track_table["newton_failures"] == 0).all()),
-          computed=f"{int(track_table['newton_failures'].sum())} failed steps in {len(runs)} runs", expected="0",
-          source="tg.timedomain.simulate (its implicit steps)", scope="model")
+check.add(
+    "no time step of any run has a failed Newton iteration",
+    bool((track_table["newton_failures"] == 0).all()),
+    computed=f"{int(track_table['newton_failures'].sum())} failed steps in {len(runs)} runs",
+    expected="0",
+    source="tg.timedomain.simulate (its implicit steps)",
+    scope="model",
+)
 vehicles = {case: v for case, (v, _, _) in cases.items()}
 with np.errstate(divide="ignore", invalid="ignore"):
-    static = max(float(np.max(np.abs(np.asarray(ds.attrs["static_wheelset_load"]) * vehicles[case].number_of_wheelsets
-                                     / (tg.params.GRAVITY * vehicles[case].total_mass) - 1)))
-                 for (case, _), ds in runs.items())
+    static = max(
+        float(
+            np.max(
+                np.abs(
+                    np.asarray(ds.attrs["static_wheelset_load"])
+                    * vehicles[case].number_of_wheelsets
+                    / (tg.params.GRAVITY * vehicles[case].total_mass)
+                    - 1
+                )
+            )
+        )
+        for (case, _), ds in runs.items()
+    )
 
 momenta = {key: tg.timedomain.records.impulse_balance(vehicles[key[0]], ds) for key, ds in runs.items()}
 worst = max(momenta, key=lambda key: abs(momenta[key]))
-print("momentum balance of the sleeper forces, largest relative deviations: " + ", ".join(
-    f"{case} {s:g} km/h {momenta[case, s]:.2g}" for case, s in sorted(momenta, key=lambda k: -abs(momenta[k]))[:4]))
-check.add("the static wheelset loads of every car are its weight over its wheelsets", static <= 1e-6,
-          computed=f"largest relative deviation {static:.2g}", expected="g M / N within 1e-6 relative",
-          source="static equilibrium", scope="model")
-check.within("the resilient variants keep the car's static axle load [kN]",
-             [tread_only.axle_load / 1e3, resilient.axle_load / 1e3], car.axle_load / 1e3, rel=1e-9,
-             source="the motor moved onto the frame above, not removed", scope="model")
-check.add("over each run the sleepers pass the car's weight into the ground, less its change of momentum",
-          abs(momenta[worst]) <= 1e-2, computed=f"largest relative deviation {momenta[worst]:.2g} ({labels[worst[0]]}, "
-          f"{worst[1]:g} km/h)", expected="the sleeper forces' impulse g M T - (p_end - p_start) within 1e-2 of g M T",
-          source="the balance of vertical momentum", scope="model")
+print(
+    "momentum balance of the sleeper forces, largest relative deviations: "
+    + ", ".join(
+        f"{case} {s:g} km/h {momenta[case, s]:.2g}" for case, s in sorted(momenta, key=lambda k: -abs(momenta[k]))[:4]
+    )
+)
+check.add(
+    "the static wheelset loads of every car are its weight over its wheelsets",
+    static <= 1e-6,
+    computed=f"largest relative deviation {static:.2g}",
+    expected="g M / N within 1e-6 relative",
+    source="static equilibrium",
+    scope="model",
+)
+check.within(
+    "the resilient variants keep the car's static axle load [kN]",
+    [tread_only.axle_load / 1e3, resilient.axle_load / 1e3],
+    car.axle_load / 1e3,
+    rel=1e-9,
+    source="the motor moved onto the frame above, not removed",
+    scope="model",
+)
+check.add(
+    "over each run the sleepers pass the car's weight into the ground, less its change of momentum",
+    abs(momenta[worst]) <= 1e-2,
+    computed=f"largest relative deviation {momenta[worst]:.2g} ({labels[worst[0]]}, {worst[1]:g} km/h)",
+    expected="the sleeper forces' impulse g M T - (p_end - p_start) within 1e-2 of g M T",
+    source="the balance of vertical momentum",
+    scope="model",
+)
 
 # %%
 # the lowest speed and the comparison's (or the highest, where the comparison is at the lowest)
@@ -231,13 +326,18 @@ fig, axes = tg.plotting.figure(1, len(shown), sharey=True)
 for ax, s in zip(np.atleast_1d(axes), shown):
     ds = runs["plate", s]
     for w in ds["wheelset"].values:
-        ax.plot(ds["wheelset_position"].sel(wheelset=w) - x_plate, ds["contact_force"].sel(wheelset=w) / 1e3,
-                lw=0.7, label=f"wheelset {w}")
+        ax.plot(
+            ds["wheelset_position"].sel(wheelset=w) - x_plate,
+            ds["contact_force"].sel(wheelset=w) / 1e3,
+            lw=0.7,
+            label=f"wheelset {w}",
+        )
     ax.set(title=f"{s:g} km/h", xlabel="wheelset position past the plate [m]", xlim=(-0.5, 2.0))
 np.atleast_1d(axes)[0].set_ylabel("contact force [kN]")
 np.atleast_1d(axes)[0].legend(fontsize=8)
-fig.suptitle(textwrap.fill(f"Wheel-rail force over the {plate_height * 1e3:g} mm plate, {car_label}, {site}", 90),
-             fontsize=11)
+fig.suptitle(
+    textwrap.fill(f"Wheel-rail force over the {plate_height * 1e3:g} mm plate, {car_label}, {site}", 90), fontsize=11
+)
 fig.tight_layout()
 tg.plotting.save(fig, out_path.with_name("tram_contact_force.png"))
 plt.show()
@@ -251,27 +351,42 @@ plt.show()
 # (longest) record serve them all.
 
 # %%
-forces = {key: tg.timedomain.records.sleeper_forces(ds, x_receivers - half_window, x_receivers + half_window)
-          for key, ds in runs.items()}  # the sleepers within `half_window` of the receivers' x
+forces = {
+    key: tg.timedomain.records.sleeper_forces(ds, x_receivers - half_window, x_receivers + half_window)
+    for key, ds in runs.items()
+}  # the sleepers within `half_window` of the receivers' x
 first = forces["plate", speeds_kmh[0]]  # the slowest speed: the longest record
 sources = np.c_[first["sleeper_position"].values, np.zeros(first.sizes["sleeper"])]
 receivers = np.c_[np.full(distances.size, x_receivers), distances]
 # the padded record that ground_velocity needs for the run that needs the longest (tg.freefield.record_extent:
 # the forces' span, the slowest wave's travel and the ground's decay)
-duration = max(tg.freefield.record_extent(f, ground, receivers, max_frequency=max_frequency)["duration"]
-               for f in forces.values())
+duration = max(
+    tg.freefield.record_extent(f, ground, receivers, max_frequency=max_frequency)["duration"] for f in forces.values()
+)
 transfer = tg.freefield.transfer(ground, sources, receivers, duration=duration, max_frequency=max_frequency)
 print(transfer)
 step = float(first["time"][1] - first["time"][0])
-fits = [np.array_equal(f["sleeper_position"].values, sources[:, 0])
-        and math.isclose(float(f["time"][1] - f["time"][0]), step, rel_tol=1e-9) for f in forces.values()]
-check.add("every run has the transfer functions' sleepers and sampling step (one set serves all)", all(fits),
-          computed=f"{sum(fits)} of {len(fits)} runs", expected="every run", source="the runs' lengths (above)",
-          scope="model")
+fits = [
+    np.array_equal(f["sleeper_position"].values, sources[:, 0])
+    and math.isclose(float(f["time"][1] - f["time"][0]), step, rel_tol=1e-9)
+    for f in forces.values()
+]
+check.add(
+    "every run has the transfer functions' sleepers and sampling step (one set serves all)",
+    all(fits),
+    computed=f"{sum(fits)} of {len(fits)} runs",
+    expected="every run",
+    source="the runs' lengths (above)",
+    scope="model",
+)
 
 # %%
-velocity = {key: tg.freefield.ground_velocity(f, ground, receivers, max_frequency=transfer.max_frequency,
-                                              transfer_functions=transfer)["w"] for key, f in forces.items()}
+velocity = {
+    key: tg.freefield.ground_velocity(
+        f, ground, receivers, max_frequency=transfer.max_frequency, transfer_functions=transfer
+    )["w"]
+    for key, f in forces.items()
+}
 ppv = pd.DataFrame({key: tg.indicators.ppv(w).values * 1e3 for key, w in velocity.items()}, index=distances).T
 ppv.index.names = ["case", "speed_km_h"]
 ppv.columns.name = "distance_m"
@@ -297,11 +412,19 @@ t_hit = (x_plate - length) / (compare / 3.6)  # the leading wheelset meets the p
 for case in ("plate", "plate_resilient_tread_only", "plate_resilient", "plate_trailer_wheels"):
     w = velocity[case, compare].isel(receiver=0)
     together.plot(w["time"] - t_hit, w * 1e3, lw=0.6, color=colours[case], label=labels[case])
-together.set(title=f"{compare:g} km/h, as the leading wheelsets meet the plate",
-             xlabel="time from the first impact [s]", ylabel="vertical velocity [mm/s]", xlim=(-0.1, 0.5))
+together.set(
+    title=f"{compare:g} km/h, as the leading wheelsets meet the plate",
+    xlabel="time from the first impact [s]",
+    ylabel="vertical velocity [mm/s]",
+    xlim=(-0.1, 0.5),
+)
 fig.legend(*together.get_legend_handles_labels(), fontsize=8, ncol=4, loc="lower center")
-fig.suptitle(textwrap.fill(f"Vertical ground velocity {distances[0]:g} m from the track, {car_label} over the "
-                           f"plate, {site}", 90), fontsize=11)
+fig.suptitle(
+    textwrap.fill(
+        f"Vertical ground velocity {distances[0]:g} m from the track, {car_label} over the plate, {site}", 90
+    ),
+    fontsize=11,
+)
 fig.tight_layout(rect=(0, 0.05, 1, 1))
 tg.plotting.save(fig, out_path.with_name("tram_ground_velocity.png"))
 plt.show()
@@ -314,8 +437,11 @@ fig, axes = tg.plotting.figure(2, 2, height=7.2)
 for ax, case in ((axes[0, 0], "plate"), (axes[0, 1], "rough")):
     for s in speeds_kmh:
         ax.semilogy(distances, ppv.loc[(case, s)], "o-", ms=3, label=f"{s:g} km/h")
-    ax.set(title=f"({'a' if case == 'plate' else 'b'}) {labels[case]}", xlabel="distance from the track [m]",
-           ylabel="PPV [mm/s]")
+    ax.set(
+        title=f"({'a' if case == 'plate' else 'b'}) {labels[case]}",
+        xlabel="distance from the track [m]",
+        ylabel="PPV [mm/s]",
+    )
 for case in colours:
     rows = ppv.loc[case]
     axes[1, 0].semilogy(rows.index, rows.iloc[:, 0], "o-", ms=3, color=colours[case], label=labels[case])
@@ -326,8 +452,7 @@ axes[1, 1].set(title=f"(d) every case at {compare:g} km/h", xlabel="distance fro
 handles, names = axes[0, 0].get_legend_handles_labels()
 fig.legend(handles, names, fontsize=8, ncol=min(len(names), 7), loc="upper center", bbox_to_anchor=(0.5, 0.955))
 fig.legend(*axes[1, 1].get_legend_handles_labels(), fontsize=8, ncol=3, loc="lower center")
-fig.suptitle(textwrap.fill(f"Vertical PPV, {car_label}, {site} ([Kouroussis2010] Figures 10 and 12)", 90),
-             fontsize=11)
+fig.suptitle(textwrap.fill(f"Vertical PPV, {car_label}, {site} ([Kouroussis2010] Figures 10 and 12)", 90), fontsize=11)
 fig.tight_layout(rect=(0, 0.07, 1, 0.94))
 tg.plotting.save(fig, out_path.with_name("tram_ppv.png"))
 plt.show()
@@ -360,15 +485,22 @@ if distances.size > 1:
         rows = ppv.loc[case]
         with np.errstate(divide="ignore", invalid="ignore"):
             fall = rows.iloc[:, -1].to_numpy() / rows.iloc[:, 0].to_numpy()
-        check.add(f"{labels[case]}: PPV falls with distance at every speed, the farthest below half the nearest",
-                  bool(np.all(fall < 0.5) and np.all(slopes[case] < 0)), expected="< 0.5 and a negative slope",
-                  computed=f"farthest / nearest at most {np.max(fall):.3g}, log-log slope at most {np.max(slopes[case]):.2f}",
-                  source=figure10)
+        check.add(
+            f"{labels[case]}: PPV falls with distance at every speed, the farthest below half the nearest",
+            bool(np.all(fall < 0.5) and np.all(slopes[case] < 0)),
+            expected="< 0.5 and a negative slope",
+            computed=f"farthest / nearest at most {np.max(fall):.3g}, log-log slope at most {np.max(slopes[case]):.2f}",
+            source=figure10,
+        )
         if case.startswith("plate"):
             rise = np.diff(rows.to_numpy(), axis=1)
-            check.add(f"{labels[case]}: PPV falls from each distance to the next, at every speed", bool(np.all(rise < 0)),
-                      computed=f"largest change to the next distance {np.max(rise):.3g} mm/s", expected="< 0",
-                      source=figure10)
+            check.add(
+                f"{labels[case]}: PPV falls from each distance to the next, at every speed",
+                bool(np.all(rise < 0)),
+                computed=f"largest change to the next distance {np.max(rise):.3g} mm/s",
+                expected="< 0",
+                source=figure10,
+            )
 else:
     print(f"one distance ({distances[0]:g} m): the checks of PPV against distance are skipped")
 ppv.round(2)
@@ -397,27 +529,48 @@ if np.isclose(speeds_kmh, 20.0).any() and np.isclose(speeds_kmh, 30.0).any():
     low, high = ppv.loc[("plate", 20.0)], ppv.loc[("plate", 30.0)]
     with np.errstate(divide="ignore", invalid="ignore"):
         gain = high.to_numpy() / low.to_numpy()
-    print(f"plate: PPV at 20 km/h {np.round(low.values, 2)}, at 30 km/h {np.round(high.values, 2)} mm/s; {K10}: PPV falls")
-    check.add("over the plate PPV does not fall from 20 to 30 km/h: it rises at every distance", bool((high > low).all()),
-              computed=gain, expected="PPV at 30 km/h / at 20 km/h > 1 at every distance", source=departs)
-    check.add("over the plate the peak contact force rises from 20 to 30 km/h", bool(force["plate", 30.0] > force["plate", 20.0]),
-              computed=f"{force['plate', 20.0]:.4g} kN at 20 km/h, {force['plate', 30.0]:.4g} kN at 30 km/h",
-              expected="higher at 30 km/h", source=departs)
+    print(
+        f"plate: PPV at 20 km/h {np.round(low.values, 2)}, at 30 km/h {np.round(high.values, 2)} mm/s; {K10}: PPV falls"
+    )
+    check.add(
+        "over the plate PPV does not fall from 20 to 30 km/h: it rises at every distance",
+        bool((high > low).all()),
+        computed=gain,
+        expected="PPV at 30 km/h / at 20 km/h > 1 at every distance",
+        source=departs,
+    )
+    check.add(
+        "over the plate the peak contact force rises from 20 to 30 km/h",
+        bool(force["plate", 30.0] > force["plate", 20.0]),
+        computed=f"{force['plate', 20.0]:.4g} kN at 20 km/h, {force['plate', 30.0]:.4g} kN at 30 km/h",
+        expected="higher at 30 km/h",
+        source=departs,
+    )
 else:
     print(f"speeds {speeds_kmh} km/h: the checks from 20 to 30 km/h need both and are skipped")
 if len(speeds_kmh) > 1:
     plate_by_speed = ppv.loc["plate"].iloc[:, 0]
-    print(f"plate, PPV at {distances[0]:g} m against speed: " + ", ".join(f"{s:g} km/h {plate_by_speed[s]:.1f}"
-                                                                         for s in speeds_kmh))
-    check.add(f"over the plate the lowest speed does not give the largest PPV at {distances[0]:g} m",
-              bool(plate_by_speed.idxmax() != speeds_kmh[0]), computed=f"largest at {plate_by_speed.idxmax():g} km/h",
-              expected=f"not at {speeds_kmh[0]:g} km/h", source=departs)
+    print(
+        f"plate, PPV at {distances[0]:g} m against speed: "
+        + ", ".join(f"{s:g} km/h {plate_by_speed[s]:.1f}" for s in speeds_kmh)
+    )
+    check.add(
+        f"over the plate the lowest speed does not give the largest PPV at {distances[0]:g} m",
+        bool(plate_by_speed.idxmax() != speeds_kmh[0]),
+        computed=f"largest at {plate_by_speed.idxmax():g} km/h",
+        expected=f"not at {speeds_kmh[0]:g} km/h",
+        source=departs,
+    )
     slow, quick = ppv.loc[("rough", speeds_kmh[0])], ppv.loc[("rough", speeds_kmh[-1])]
     with np.errstate(divide="ignore", invalid="ignore"):
         gain = quick.to_numpy() / slow.to_numpy()
-    check.add(f"over the rough rail PPV is higher at {speeds_kmh[-1]:g} than at {speeds_kmh[0]:g} km/h, every distance",
-              bool((quick > slow).all()), computed=gain, expected="ratio highest / lowest speed > 1",
-              source=f"{K10} Figure 10(b)")
+    check.add(
+        f"over the rough rail PPV is higher at {speeds_kmh[-1]:g} than at {speeds_kmh[0]:g} km/h, every distance",
+        bool((quick > slow).all()),
+        computed=gain,
+        expected="ratio highest / lowest speed > 1",
+        source=f"{K10} Figure 10(b)",
+    )
 else:
     print("one speed: the checks of PPV against speed are skipped")
 
@@ -443,38 +596,70 @@ else:
 dominates = f"{K10} section 4.4: the rough rail's level is smaller than the defect's"
 with np.errstate(divide="ignore", invalid="ignore"):
     ratio = ppv.loc["plate"].astype(np.float64) / ppv.loc["rough"].astype(np.float64)
-check.add("the rough rail's PPV lies below the plate's at every speed and distance", bool((ratio > 1).all().all()),
-          computed=f"plate / rough rail at least {np.nanmin(ratio.to_numpy()):.3g}", expected="> 1", source=dominates)
+check.add(
+    "the rough rail's PPV lies below the plate's at every speed and distance",
+    bool((ratio > 1).all().all()),
+    computed=f"plate / rough rail at least {np.nanmin(ratio.to_numpy()):.3g}",
+    expected="> 1",
+    source=dominates,
+)
 if len(speeds_kmh) > 1:
-    print(f"plate / rough rail PPV, median over the distances: {ratio.iloc[0].median():.1f} at {speeds_kmh[0]:g} km/h, "
-          f"{ratio.iloc[-1].median():.1f} at {speeds_kmh[-1]:g} km/h")
-    check.add("the gap between the plate and the rough rail narrows as the speed rises",
-              bool(ratio.iloc[-1].median() < ratio.iloc[0].median()), expected="smaller at the highest speed",
-              computed=f"median plate / rough rail {ratio.iloc[0].median():.3g} at {speeds_kmh[0]:g} km/h, "
-              f"{ratio.iloc[-1].median():.3g} at {speeds_kmh[-1]:g} km/h", source=f"{dominates}; at high speed of the same order")
+    print(
+        f"plate / rough rail PPV, median over the distances: {ratio.iloc[0].median():.1f} at {speeds_kmh[0]:g} km/h, "
+        f"{ratio.iloc[-1].median():.1f} at {speeds_kmh[-1]:g} km/h"
+    )
+    check.add(
+        "the gap between the plate and the rough rail narrows as the speed rises",
+        bool(ratio.iloc[-1].median() < ratio.iloc[0].median()),
+        expected="smaller at the highest speed",
+        computed=f"median plate / rough rail {ratio.iloc[0].median():.3g} at {speeds_kmh[0]:g} km/h, "
+        f"{ratio.iloc[-1].median():.3g} at {speeds_kmh[-1]:g} km/h",
+        source=f"{dominates}; at high speed of the same order",
+    )
 figure12 = f"{K10} section 4.5, Figure 12"
-orig, res, trail, tread = (ppv.loc[(c, compare)].astype(np.float64) for c in
-                           ("plate", "plate_resilient", "plate_trailer_wheels", "plate_resilient_tread_only"))
+orig, res, trail, tread = (
+    ppv.loc[(c, compare)].astype(np.float64)
+    for c in ("plate", "plate_resilient", "plate_trailer_wheels", "plate_resilient_tread_only")
+)
 with np.errstate(divide="ignore", invalid="ignore"):
     cut, near_trailer = (orig / res).to_numpy(), (res / trail).to_numpy()
-print(f"{compare:g} km/h over the plate, PPV [mm/s]: original {np.round(orig.values, 2)}, tread mass only "
-      f"{np.round(tread.values, 2)}, resilient {np.round(res.values, 2)}, trailer wheels {np.round(trail.values, 2)}")
-check.add(f"at {compare:g} km/h the resilient wheels cut the PPV more than twice at every distance",
-          bool(np.all(cut > 2)), computed=cut, expected="original / resilient > 2", source=figure12)
-check.add(f"at {compare:g} km/h the resilient wheels bring the PPV within a factor 2 of the trailer wheels'",
-          bool(np.all((near_trailer > 0.5) & (near_trailer < 2))), computed=near_trailer,
-          expected="resilient / trailer wheels in 0.5 ... 2", source=f"{figure12}: comparable to the trailing wheels")
-check.add(f"at {compare:g} km/h the tread mass alone lowers the PPV less than the resilient wheels",
-          bool((tread < orig).all() and (res < tread).all()), expected="resilient < tread mass only < original, every distance",
-          computed=f"original {np.round(orig.values, 3)}, tread mass only {np.round(tread.values, 3)}, resilient "
-          f"{np.round(res.values, 3)} mm/s", source=f"{figure12} (the model: the stiff primary ties the motors to the wheel)")
+print(
+    f"{compare:g} km/h over the plate, PPV [mm/s]: original {np.round(orig.values, 2)}, tread mass only "
+    f"{np.round(tread.values, 2)}, resilient {np.round(res.values, 2)}, trailer wheels {np.round(trail.values, 2)}"
+)
+check.add(
+    f"at {compare:g} km/h the resilient wheels cut the PPV more than twice at every distance",
+    bool(np.all(cut > 2)),
+    computed=cut,
+    expected="original / resilient > 2",
+    source=figure12,
+)
+check.add(
+    f"at {compare:g} km/h the resilient wheels bring the PPV within a factor 2 of the trailer wheels'",
+    bool(np.all((near_trailer > 0.5) & (near_trailer < 2))),
+    computed=near_trailer,
+    expected="resilient / trailer wheels in 0.5 ... 2",
+    source=f"{figure12}: comparable to the trailing wheels",
+)
+check.add(
+    f"at {compare:g} km/h the tread mass alone lowers the PPV less than the resilient wheels",
+    bool((tread < orig).all() and (res < tread).all()),
+    expected="resilient < tread mass only < original, every distance",
+    computed=f"original {np.round(orig.values, 3)}, tread mass only {np.round(tread.values, 3)}, resilient "
+    f"{np.round(res.values, 3)} mm/s",
+    source=f"{figure12} (the model: the stiff primary ties the motors to the wheel)",
+)
 res_all, orig_all = ppv.loc["plate_resilient"], ppv.loc["plate"].loc[ppv.loc["plate_resilient"].index]
 if len(res_all) > 1:
     with np.errstate(divide="ignore", invalid="ignore"):
         every = orig_all.iloc[:, 0].to_numpy() / res_all.iloc[:, 0].to_numpy()
-    check.add("the resilient wheels lower the PPV at every speed and distance", bool((res_all < orig_all).all().all()),
-              computed=f"original / resilient at {distances[0]:g} m: {np.round(every, 2).tolist()}",
-              expected="resilient < original", source=figure12)
+    check.add(
+        "the resilient wheels lower the PPV at every speed and distance",
+        bool((res_all < orig_all).all().all()),
+        computed=f"original / resilient at {distances[0]:g} m: {np.round(every, 2).tolist()}",
+        expected="resilient < original",
+        source=figure12,
+    )
 else:
     print(f"the resilient wheels run at {compare:g} km/h only (fast): not compared at every speed")
 check.finish(out_path.with_name("brussels_tram_checks.csv"))

@@ -31,7 +31,6 @@ from .ground import N_OUT, make_workspace, point
 # _lower_times_inverse; table: lookup, lookup_rz_zz, line_values, line_rz_zz on _cubic weights).
 from .table import line_rz_zz, line_values, lookup, lookup_rz_zz, rocking_weight
 
-
 #: panels between exact evaluations of exp(i gamma y) in transfer_rows (a complex rotation in between)
 RESYNC = 64
 #: three-point Gauss-Legendre nodes and weights on [-1, 1]
@@ -40,8 +39,33 @@ GL_WEIGHTS = np.array([5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0])
 
 
 @njit
-def green(k, omega, comps, use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta,
-          half_space, damping, omega_ref, rcv, res, ws, wk, wv):
+def green(
+    k,
+    omega,
+    comps,
+    use_table,
+    table,
+    lnk0,
+    dlnk,
+    ds,
+    v0,
+    kmin,
+    kmax,
+    vmax,
+    h,
+    lam,
+    mu,
+    rho,
+    eta,
+    half_space,
+    damping,
+    omega_ref,
+    rcv,
+    res,
+    ws,
+    wk,
+    wv,
+):
     """``res[q]`` for q in ``comps`` at (k, omega): cubic interpolation in the table where it covers the
     point, the ground kernel elsewhere."""
     if use_table and omega != 0.0 and k >= kmin and k <= kmax and abs(omega) <= vmax * k:
@@ -77,9 +101,39 @@ def _components(mode, comps):
 
 
 @njit(parallel=True)
-def strip_remainder(beta, omega, half_width, mode, a_static, edges, steps, h, lam, mu, rho, eta, half_space,
-                    damping, omega_ref, use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, row_line, lines,
-                    line_start, line_lnk0, line_step, line_nodes, out):
+def strip_remainder(
+    beta,
+    omega,
+    half_width,
+    mode,
+    a_static,
+    edges,
+    steps,
+    h,
+    lam,
+    mu,
+    rho,
+    eta,
+    half_space,
+    damping,
+    omega_ref,
+    use_table,
+    table,
+    lnk0,
+    dlnk,
+    ds,
+    v0,
+    kmin,
+    kmax,
+    vmax,
+    row_line,
+    lines,
+    line_start,
+    line_lnk0,
+    line_step,
+    line_nodes,
+    out,
+):
     """The strip integrals of the track-ground coupling without their static parts, per row i.
 
     ``(1/pi) int f(gamma) d gamma`` over ``[0, edges[i, -1]]`` by 3-point Gauss-Legendre panels on the segments
@@ -182,14 +236,73 @@ def graded_steps(edges, steps, merged, gamma, width, out):
 
 
 @njit
-def _row_values(b, omega, g, mode, half_width, subtract, a_top, b_top, c_top, d_top, kappa2, comps, use_table, table, lnk0,
-                dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta, half_space, damping, omega_ref, rcv, res, ws,
-                wk, wv, val):
+def _row_values(
+    b,
+    omega,
+    g,
+    mode,
+    half_width,
+    subtract,
+    a_top,
+    b_top,
+    c_top,
+    d_top,
+    kappa2,
+    comps,
+    use_table,
+    table,
+    lnk0,
+    dlnk,
+    ds,
+    v0,
+    kmin,
+    kmax,
+    vmax,
+    h,
+    lam,
+    mu,
+    rho,
+    eta,
+    half_space,
+    damping,
+    omega_ref,
+    rcv,
+    res,
+    ws,
+    wk,
+    wv,
+    val,
+):
     """``val[c]`` = (u, v, w)(beta, gamma > 0) per unit strip load, times Q(gamma), less the regularised
     static part when ``subtract`` (vertical load on the surface)."""
     k = np.sqrt(b * b + g * g)
-    green(k, omega, comps, use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta,
-          half_space, damping, omega_ref, rcv, res, ws, wk, wv)
+    green(
+        k,
+        omega,
+        comps,
+        use_table,
+        table,
+        lnk0,
+        dlnk,
+        ds,
+        v0,
+        kmin,
+        kmax,
+        vmax,
+        h,
+        lam,
+        mu,
+        rho,
+        eta,
+        half_space,
+        damping,
+        omega_ref,
+        rcv,
+        res,
+        ws,
+        wk,
+        wv,
+    )
     _combine(b, g, strip_transform(g, half_width, mode), mode, subtract, a_top, b_top, c_top, d_top, kappa2, res, val)
 
 
@@ -241,9 +354,46 @@ def parity(mode, comp):
 
 
 @njit(parallel=True)
-def transfer_rows(beta, omega, edges, steps, offsets, mode, half_width, subtract, a_top, b_top, c_top, d_top, kappa2, h, lam, mu,
-                  rho, eta, half_space, damping, omega_ref, rcv, use_table, table, lnk0, dlnk, ds, v0, kmin, kmax,
-                  vmax, row_line, lines, line_start, line_lnk0, line_step, line_nodes, out):
+def transfer_rows(
+    beta,
+    omega,
+    edges,
+    steps,
+    offsets,
+    mode,
+    half_width,
+    subtract,
+    a_top,
+    b_top,
+    c_top,
+    d_top,
+    kappa2,
+    h,
+    lam,
+    mu,
+    rho,
+    eta,
+    half_space,
+    damping,
+    omega_ref,
+    rcv,
+    use_table,
+    table,
+    lnk0,
+    dlnk,
+    ds,
+    v0,
+    kmin,
+    kmax,
+    vmax,
+    row_line,
+    lines,
+    line_start,
+    line_lnk0,
+    line_step,
+    line_nodes,
+    out,
+):
     """``out[c, i, o] = (1/2 pi) int G_c(beta_i, gamma, omega_i) Q(gamma) exp(i gamma y_o) d gamma`` (less the
     regularised static part with ``subtract``), on row i's own segments, summed exactly at every offset.
 
@@ -292,21 +442,93 @@ def transfer_rows(beta, omega, edges, steps, offsets, mode, half_width, subtract
                 k = np.sqrt(k2)
                 if u >= 0 and mode == 0:
                     grz, gzz = line_rz_zz(lines, line_start[u], line_lnk0[u], line_step, line_nodes[u], k2)
-                    _vertical(b, g, k2, grz, gzz, strip_transform(g, half_width, 0), subtract, a_top[i], b_top[i], c_top[i], d_top[i],
-                              kappa2[i], val)
+                    _vertical(
+                        b,
+                        g,
+                        k2,
+                        grz,
+                        gzz,
+                        strip_transform(g, half_width, 0),
+                        subtract,
+                        a_top[i],
+                        b_top[i],
+                        c_top[i],
+                        d_top[i],
+                        kappa2[i],
+                        val,
+                    )
                 elif u >= 0:
                     line_values(lines, line_start[u], line_lnk0[u], line_step, line_nodes[u], k, comps, nc, res, wk)
-                    _combine(b, g, strip_transform(g, half_width, mode), mode, subtract, a_top[i], b_top[i], c_top[i], d_top[i],
-                             kappa2[i], res, val)
+                    _combine(
+                        b,
+                        g,
+                        strip_transform(g, half_width, mode),
+                        mode,
+                        subtract,
+                        a_top[i],
+                        b_top[i],
+                        c_top[i],
+                        d_top[i],
+                        kappa2[i],
+                        res,
+                        val,
+                    )
                 elif fast and k >= kmin and k <= kmax and abs(w) <= vmax * k:
                     # the vertical load from the table: both columns from one set of weights
                     grz, gzz = lookup_rz_zz(table, lnk0, dlnk, ds, v0, k, w, wk, wv)
-                    _vertical(b, g, k2, grz, gzz, strip_transform(g, half_width, 0), subtract, a_top[i], b_top[i], c_top[i], d_top[i],
-                              kappa2[i], val)
+                    _vertical(
+                        b,
+                        g,
+                        k2,
+                        grz,
+                        gzz,
+                        strip_transform(g, half_width, 0),
+                        subtract,
+                        a_top[i],
+                        b_top[i],
+                        c_top[i],
+                        d_top[i],
+                        kappa2[i],
+                        val,
+                    )
                 else:
-                    _row_values(b, w, g, mode, half_width, subtract, a_top[i], b_top[i], c_top[i], d_top[i], kappa2[i], comps[:nc],
-                                use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta,
-                                half_space, damping, omega_ref, rcv, res, ws, wk, wv, val)
+                    _row_values(
+                        b,
+                        w,
+                        g,
+                        mode,
+                        half_width,
+                        subtract,
+                        a_top[i],
+                        b_top[i],
+                        c_top[i],
+                        d_top[i],
+                        kappa2[i],
+                        comps[:nc],
+                        use_table,
+                        table,
+                        lnk0,
+                        dlnk,
+                        ds,
+                        v0,
+                        kmin,
+                        kmax,
+                        vmax,
+                        h,
+                        lam,
+                        mu,
+                        rho,
+                        eta,
+                        half_space,
+                        damping,
+                        omega_ref,
+                        rcv,
+                        res,
+                        ws,
+                        wk,
+                        wv,
+                        val,
+                    )
                 # exp(i gamma y) of each node advances by exp(i panel y) from panel to panel (recomputed every
                 # RESYNC panels: the recurrence's rounding stays below 1e-13)
                 exact = j % RESYNC == 0
@@ -333,9 +555,47 @@ def transfer_rows(beta, omega, edges, steps, offsets, mode, half_width, subtract
 
 
 @njit(parallel=True)
-def transfer_line(beta, omega, dgamma, nhalf, mode, half_width, subtract, a_top, b_top, c_top, d_top, kappa2, h, lam, mu, rho, eta,
-                  half_space, damping, omega_ref, rcv, use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax,
-                  row_line, lines, line_start, line_lnk0, line_step, line_nodes, shift, mirror, out):
+def transfer_line(
+    beta,
+    omega,
+    dgamma,
+    nhalf,
+    mode,
+    half_width,
+    subtract,
+    a_top,
+    b_top,
+    c_top,
+    d_top,
+    kappa2,
+    h,
+    lam,
+    mu,
+    rho,
+    eta,
+    half_space,
+    damping,
+    omega_ref,
+    rcv,
+    use_table,
+    table,
+    lnk0,
+    dlnk,
+    ds,
+    v0,
+    kmin,
+    kmax,
+    vmax,
+    row_line,
+    lines,
+    line_start,
+    line_lnk0,
+    line_step,
+    line_nodes,
+    shift,
+    mirror,
+    out,
+):
     """The integrand of :func:`transfer_rows` on the uniform grid ``gamma_j = (j + 1/2) dgamma``, both signs,
     in the order of an inverse FFT and multiplied by ``shift`` (the offsets' origin): ``out[c, i, j]`` for
     ``j = 0 ... N - 1`` holds ``gamma_j`` for ``j < N/2`` and ``gamma_{j - N}`` above (``N = 2 nhalf``). Rows
@@ -396,9 +656,43 @@ def transfer_line(beta, omega, dgamma, nhalf, mode, half_width, subtract, a_top,
                 grz, gzz = lookup_rz_zz(table, lnk0, dlnk, ds, v0, k, w, wk, wv)
                 _vertical(b, g, k2, grz, gzz, q[j], subtract, a_top[i], b_top[i], c_top[i], d_top[i], kappa2[i], val)
             else:
-                _row_values(b, w, g, mode, half_width, subtract, a_top[i], b_top[i], c_top[i], d_top[i], kappa2[i], comps[:nc],
-                            use_table, table, lnk0, dlnk, ds, v0, kmin, kmax, vmax, h, lam, mu, rho, eta, half_space,
-                            damping, omega_ref, rcv, res, ws, wk, wv, val)
+                _row_values(
+                    b,
+                    w,
+                    g,
+                    mode,
+                    half_width,
+                    subtract,
+                    a_top[i],
+                    b_top[i],
+                    c_top[i],
+                    d_top[i],
+                    kappa2[i],
+                    comps[:nc],
+                    use_table,
+                    table,
+                    lnk0,
+                    dlnk,
+                    ds,
+                    v0,
+                    kmin,
+                    kmax,
+                    vmax,
+                    h,
+                    lam,
+                    mu,
+                    rho,
+                    eta,
+                    half_space,
+                    damping,
+                    omega_ref,
+                    rcv,
+                    res,
+                    ws,
+                    wk,
+                    wv,
+                    val,
+                )
             for comp in range(3):
                 if not mirror:
                     out[comp, i, j] = val[comp]

@@ -237,7 +237,7 @@ def _modes_at(omega, c_lo, c_hi, n_scan, per_pi, alpha, beta, rho, d, rtol, out)
         elif prev_f * fj < 0.0:
             out[found] = _brent(prev_c, cj, prev_f, fj, omega, alpha, beta, rho, d, rtol)
             found += 1
-        elif (f2 * prev_f > 0.0 and prev_f * fj > 0.0 and abs(prev_f) < abs(f2) and abs(prev_f) < abs(fj)):
+        elif f2 * prev_f > 0.0 and prev_f * fj > 0.0 and abs(prev_f) < abs(f2) and abs(prev_f) < abs(fj):
             mid = _split_pair(c2, prev_c, cj, prev_f, fj, omega, alpha, beta, rho, d)
             if not np.isnan(mid):
                 fm = secular(mid, omega, alpha, beta, rho, d)

@@ -433,7 +433,9 @@ def _stiffnesses(k, omega, h, lam, mu, rho, eta, half_space, damping, omega_ref,
 
 @njit
 def _psv_forward(nl, nint, src, ws, scale, unit):
-    """Forward block elimination of the P-SV stack (loads p_r, p_z = ``unit`` at ``src``); returns det(K) / scale^(2 nint).
+    """Forward block elimination of the P-SV stack (loads p_r, p_z = ``unit`` at ``src``).
+
+    Returns det(K) / scale^(2 nint).
 
     Leaves ``ws.cinv[i]`` = C_i^-1 and the reduced right-hand sides ``ws.y``. det(K) = prod det(C_i)
     (block LU), each factor divided by ``scale^2`` to keep it in range; the scale must not depend on
@@ -718,8 +720,26 @@ def _rotate(res, c, s, out, i, j, offset):
 
 
 @njit(parallel=True)
-def flexibility_grid(beta, gamma, gamma_unique, gamma_index, omega, h, lam, mu, rho, eta, half_space, damping,
-                     omega_ref, src, rcv, out, stress_out, stress):
+def flexibility_grid(
+    beta,
+    gamma,
+    gamma_unique,
+    gamma_index,
+    omega,
+    h,
+    lam,
+    mu,
+    rho,
+    eta,
+    half_space,
+    damping,
+    omega_ref,
+    src,
+    rcv,
+    out,
+    stress_out,
+    stress,
+):
     """Full 3x3 flexibility on a (beta, gamma) grid; ``omega[i]`` is the frequency of row ``beta[i]``.
 
     The radial and transverse problems depend on ``|gamma|`` only: they are

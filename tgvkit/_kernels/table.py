@@ -71,8 +71,13 @@ def _cubic(t, n):
     if i0 > n - 4:
         i0 = n - 4
     u = t - i0  # position within the stencil i0 ... i0 + 3
-    return (i0, -(u - 1.0) * (u - 2.0) * (u - 3.0) / 6.0, u * (u - 2.0) * (u - 3.0) / 2.0,
-            -u * (u - 1.0) * (u - 3.0) / 2.0, u * (u - 1.0) * (u - 2.0) / 6.0)
+    return (
+        i0,
+        -(u - 1.0) * (u - 2.0) * (u - 3.0) / 6.0,
+        u * (u - 2.0) * (u - 3.0) / 2.0,
+        -u * (u - 1.0) * (u - 3.0) / 2.0,
+        u * (u - 1.0) * (u - 2.0) / 6.0,
+    )
 
 
 @njit
@@ -121,7 +126,10 @@ def lookup_rz_zz(table, lnk0, dlnk, ds, v0, k, omega, wk, wv):
 
 @njit
 def rocking_weight(g, b):
-    """``|Q(gamma)|^2`` of the rocking pressure ``y / b`` on ``|y| <= b``: ``Q = -2i (sin x - x cos x) / (b gamma^2)``."""
+    """``|Q(gamma)|^2`` of the rocking pressure ``y / b`` on ``|y| <= b``.
+
+    ``Q = -2i (sin x - x cos x) / (b gamma^2)``, ``x = b gamma``.
+    """
     x = g * b
     if x < 1e-2:
         q = b * b * x * (1.0 / 3.0 - x * x / 30.0)  # (sin x - x cos x) / gamma^2 by its series

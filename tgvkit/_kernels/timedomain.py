@@ -146,8 +146,22 @@ def assemble_rail(kband, mband, cband, node_w, ke, me, h, zone, stiffness_dampin
 
 
 @njit
-def assemble_supports(kband, mband, cband, rail, sleeper, ballast, pad_k, pad_c, sleeper_m, ballast_k, ballast_c,
-                      ballast_m, foundation_k, foundation_c):
+def assemble_supports(
+    kband,
+    mband,
+    cband,
+    rail,
+    sleeper,
+    ballast,
+    pad_k,
+    pad_c,
+    sleeper_m,
+    ballast_k,
+    ballast_c,
+    ballast_m,
+    foundation_k,
+    foundation_c,
+):
     """The supports into the lower bands: at each sleeper j the pad (``pad_k[j]``, ``pad_c[j]``) between the
     rail dof ``rail[j]`` and the sleeper dof, the sleeper mass, the ballast to the ballast dof (or to the ground
     when ``ballast[j] < 0``: a rigid foundation), the ballast mass and the foundation to the ground."""
@@ -304,13 +318,67 @@ def _shift(x, by):
 
 
 @njit
-def integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_dofs, shift_len, shift_bays, shift_at,
-              sup_dof, sup_k, sup_c, sup_first, rec_x,
-              mv, cv, kv, gv, trow, mx_rows, mx_alpha, mx_beta, nd_rows, nd_v, nd_f, nd_n,
-              wheel_x0, speed, kh, mode, n0, d0, px, ph,
-              dt, n_steps, every,
-              u, v, a, q, qd, qdd, p, fm,
-              out_p, out_q, out_qd, out_qdd, out_rail, out_sleeper, out_loss, out_energy, energy, counter):
+def integrate(
+    chol,
+    mband,
+    kband,
+    ci,
+    cj,
+    cval,
+    node_w,
+    h,
+    x_rail0,
+    shift_dofs,
+    shift_len,
+    shift_bays,
+    shift_at,
+    sup_dof,
+    sup_k,
+    sup_c,
+    sup_first,
+    rec_x,
+    mv,
+    cv,
+    kv,
+    gv,
+    trow,
+    mx_rows,
+    mx_alpha,
+    mx_beta,
+    nd_rows,
+    nd_v,
+    nd_f,
+    nd_n,
+    wheel_x0,
+    speed,
+    kh,
+    mode,
+    n0,
+    d0,
+    px,
+    ph,
+    dt,
+    n_steps,
+    every,
+    u,
+    v,
+    a,
+    q,
+    qd,
+    qdd,
+    p,
+    fm,
+    out_p,
+    out_q,
+    out_qd,
+    out_qdd,
+    out_rail,
+    out_sleeper,
+    out_loss,
+    out_energy,
+    energy,
+    counter,
+):
     """Newmark (average acceleration) time loop of the vehicle on the discretely supported rail.
 
     Track: ``K_eff u_n+1 = r_n + sum_j N_j^T P_j`` with ``K_eff = K + (2/dt) C + (4/dt^2) M`` factored
@@ -463,7 +531,7 @@ def integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_dofs, 
         for j in range(nw):
             p_new[j] = p[j]
         converged = False
-        for it in range(100):
+        for _ in range(100):
             for i in range(nv):
                 qd_new[i] = a1 * (q_new[i] - q[i]) - qd[i]
             for i in range(nv):
@@ -611,8 +679,9 @@ def integrate(chol, mband, kband, ci, cj, cval, node_w, h, x_rail0, shift_dofs, 
                 hermite(s / h - e, h, rshape, rslope)
                 i0 = node_w[e]
                 i1 = node_w[e + 1]
-                out_rail[slot, r] = (rshape[0] * u[i0] + rshape[1] * u[i0 + 1] + rshape[2] * u[i1]
-                                     + rshape[3] * u[i1 + 1])
+                out_rail[slot, r] = (
+                    rshape[0] * u[i0] + rshape[1] * u[i0 + 1] + rshape[2] * u[i1] + rshape[3] * u[i1 + 1]
+                )
             for s_ in range(nsup):
                 g = sup_first + s_
                 if 0 <= g < out_sleeper.shape[1]:

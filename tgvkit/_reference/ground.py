@@ -91,13 +91,13 @@ def radial_point(ground, k, omega, source_depth=0.0, receiver_depth=0.0):
     ks = np.zeros((nl + 1, nl + 1), dtype=complex)
     for j, (layer, h) in enumerate(zip(mats, thick)):
         lam, mu, rho = _moduli(layer, omega, ground)
-        kp[2 * j:2 * j + 4, 2 * j:2 * j + 4] += _layer_stiffness(_system_psv(k, omega, lam, mu, rho), h, 2)
-        ks[j:j + 2, j:j + 2] += _layer_stiffness(_system_sh(k, omega, mu, rho), h, 1)
+        kp[2 * j : 2 * j + 4, 2 * j : 2 * j + 4] += _layer_stiffness(_system_psv(k, omega, lam, mu, rho), h, 2)
+        ks[j : j + 2, j : j + 2] += _layer_stiffness(_system_sh(k, omega, mu, rho), h, 1)
     if not ground.rigid_base:
         lam, mu, rho = _moduli(ground.base, omega, ground)
-        kp[2 * nl:, 2 * nl:] += _half_space_stiffness(_system_psv(k, omega, lam, mu, rho), 2)
+        kp[2 * nl :, 2 * nl :] += _half_space_stiffness(_system_psv(k, omega, lam, mu, rho), 2)
         ks[nl:, nl:] += _half_space_stiffness(_system_sh(k, omega, mu, rho), 1)
-    kp = kp[:2 * nint, :2 * nint]
+    kp = kp[: 2 * nint, : 2 * nint]
     ks = ks[:nint, :nint]
     f = np.zeros((2 * nint, 2), dtype=complex)
     f[2 * src, 0] = 1.0

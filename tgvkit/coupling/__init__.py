@@ -41,26 +41,71 @@ the integrand and added back in closed form (:func:`static_transfer`), so the
 truncated tail of the gamma integral costs nothing.
 """
 
-from ..ground import damped
-from ..ground.quadrature import strip_quadrature
-from ..ground.strip import (STRIP_LOADS, dynamic_coefficient, note_floor, second_coefficient, static_error,
-                            strip_compliance, strip_integral, strip_lined_rows)
-from ..ground.tables import line_plan, line_step
+# names not in __all__ that were reachable here before the split (tg.coupling.tabulate, the constants, ...)
+from ..ground import (
+    GridWarning,
+    GroundTable,
+    TableTooLarge,
+    damped,
+    kernel_arrays,
+    phase_velocities,  # noqa: F401
+    static_constants,
+    tabulate,
+)
+from ..ground.quadrature import GRADING_WORTH, MAX_GRADED_MODES, strip_quadrature  # noqa: F401
+from ..ground.strip import (  # noqa: F401
+    INTERLEAVE_STRIDE,
+    STATIC_CHUNK,
+    STRIP_LOADS,
+    dynamic_coefficient,
+    note_floor,
+    second_coefficient,
+    static_error,
+    strip_compliance,
+    strip_integral,
+    strip_lined_rows,
+)
+from ..ground.tables import (  # noqa: F401
+    LINE_ALIGN,
+    LINE_CACHE_NODES,
+    _line_cache,  # noqa: F401 (tests/test_coupling.py clears it)
+    line_plan,
+    line_step,
+)
+from ..params import Ground  # noqa: F401
 from .closed_forms import dynamic_constants, dynamic_transfer, static_transfer
 from .tables import coverage, table_for, tables_for
-from .transfer import gamma_reach, ground_transfer, lined_rows, transfer_quadrature
+from .transfer import (  # noqa: F401
+    FFT_MAX_OVERSAMPLING,
+    FFT_MAX_POINTS,
+    FFT_MIN_OFFSETS,
+    gamma_reach,
+    ground_transfer,
+    lined_rows,
+    transfer_quadrature,
+)
 
-# names not in __all__ that were reachable here before the split (tg.coupling.tabulate, the constants, ...)
-from ..ground import (GridWarning, GroundTable, TableTooLarge, kernel_arrays, phase_velocities,  # noqa: F401
-                      static_constants, tabulate)
-from ..ground.quadrature import GRADING_WORTH, MAX_GRADED_MODES  # noqa: F401
-from ..ground.strip import INTERLEAVE_STRIDE, STATIC_CHUNK  # noqa: F401
-from ..ground.tables import LINE_ALIGN, LINE_CACHE_NODES  # noqa: F401
-from ..ground.tables import _line_cache  # noqa: F401 (tests/test_coupling.py clears it)
-from ..params import Ground  # noqa: F401
-from .transfer import FFT_MAX_OVERSAMPLING, FFT_MAX_POINTS, FFT_MIN_OFFSETS  # noqa: F401
-
-__all__ = ["STRIP_LOADS", "strip_compliance", "strip_integral", "strip_quadrature", "transfer_quadrature",
-           "ground_transfer", "static_transfer", "dynamic_transfer", "dynamic_constants", "coverage", "table_for", "tables_for", "gamma_reach", "line_step",
-           "line_plan", "lined_rows", "strip_lined_rows", "damped", "note_floor", "dynamic_coefficient",
-           "second_coefficient", "static_error"]
+__all__ = [
+    "STRIP_LOADS",
+    "strip_compliance",
+    "strip_integral",
+    "strip_quadrature",
+    "transfer_quadrature",
+    "ground_transfer",
+    "static_transfer",
+    "dynamic_transfer",
+    "dynamic_constants",
+    "coverage",
+    "table_for",
+    "tables_for",
+    "gamma_reach",
+    "line_step",
+    "line_plan",
+    "lined_rows",
+    "strip_lined_rows",
+    "damped",
+    "note_floor",
+    "dynamic_coefficient",
+    "second_coefficient",
+    "static_error",
+]

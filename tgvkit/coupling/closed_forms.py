@@ -90,7 +90,7 @@ def add_static(out, beta, a, y, b, a_top, b_top, dynamic=None, rows=None):
 
     every = np.arange(a.size) if rows is None else np.asarray(rows)
     for first in range(0, every.size, STATIC_CHUNK):
-        r = every[first:first + STATIC_CHUNK]
+        r = every[first : first + STATIC_CHUNK]
         ar, br = a[r, None], beta[r, None]
         # each field falls like exp(-a (|y| - b)) outside the strip: below exp(-EVANESCENT) it is left out
         keep = ar * (np.abs(y[None, :]) - b) < C.EVANESCENT

@@ -19,8 +19,9 @@ from ..params import Ground
 __all__ = ["coverage", "table_for", "tables_for"]
 
 
-def coverage(ground: Ground, beta, omega, half_width: float, *, static_only=None, reach=None,
-             k_floor=0.0, refinement=1.0) -> tuple:
+def coverage(
+    ground: Ground, beta, omega, half_width: float, *, static_only=None, reach=None, k_floor=0.0, refinement=1.0
+) -> tuple:
     """The wavenumbers and phase velocities the strip integrals (and, with ``reach``, the transfer out to
     that gamma) of the rows ``(beta_i, omega_i)`` visit: ``(k_min, k_max, v_max)``.
 
@@ -56,17 +57,23 @@ def table_for(ground: Ground, *ranges, depth=0.0, points_per_width=C.TABLE_POINT
     exceed :data:`tgvkit.constants.TABLE_MEMORY_LIMIT` (an elastic or very lightly damped ground), so that
     the callers evaluate the ground directly. See :func:`tables_for` for ranges that may be empty."""
     if not ranges:
-        raise ValueError("table_for needs at least one (k_min, k_max, v_max) range (from tgvkit.coupling.coverage or "
-                         "tgvkit.track.table_coverage); got none")
+        raise ValueError(
+            "table_for needs at least one (k_min, k_max, v_max) range (from tgvkit.coupling.coverage or "
+            "tgvkit.track.table_coverage); got none"
+        )
     k_lo = min(r[0] for r in ranges)
     k_hi = max(r[1] for r in ranges)
     v_hi = max(r[2] for r in ranges)
     if not (0 < k_lo < k_hi < math.inf):
         raise ValueError(f"table_for: no wavenumber range to cover ({k_lo!r} ... {k_hi!r} rad/m)")
     try:
-        return tabulate(ground, wavenumber_range=(0.99 * k_lo, 1.01 * k_hi),
-                        max_phase_velocity=1.01 * max(v_hi, 1.0), receiver_depth=depth,
-                        points_per_width=points_per_width)
+        return tabulate(
+            ground,
+            wavenumber_range=(0.99 * k_lo, 1.01 * k_hi),
+            max_phase_velocity=1.01 * max(v_hi, 1.0),
+            receiver_depth=depth,
+            points_per_width=points_per_width,
+        )
     except TableTooLarge as err:
         warnings.warn(f"{err}: evaluating the ground directly instead", GridWarning, stacklevel=3)
         return None

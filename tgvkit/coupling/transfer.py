@@ -26,8 +26,15 @@ from ..ground.tables import checked_table, line_args, line_plan, table_args
 from ..params import Ground
 from .closed_forms import add_static, dynamic_constants
 
-__all__ = ["ground_transfer", "transfer_quadrature", "lined_rows", "gamma_reach", "FFT_MIN_OFFSETS",
-           "FFT_MAX_POINTS", "FFT_MAX_OVERSAMPLING"]
+__all__ = [
+    "ground_transfer",
+    "transfer_quadrature",
+    "lined_rows",
+    "gamma_reach",
+    "FFT_MIN_OFFSETS",
+    "FFT_MAX_POINTS",
+    "FFT_MAX_OVERSAMPLING",
+]
 
 
 #: offsets spaced uniformly, at least this many, are transformed by FFT over gamma (as the TGV program does)
@@ -41,15 +48,19 @@ FFT_MAX_OVERSAMPLING = 1
 def _reach(ground, beta, omega, half_width, depth, subtract, refinement=1.0):
     """The largest gamma of the transfer per row: with the static part subtracted the remainder decays like
     k^-3, and the poles and the layering (12 / h_min past them), 3 Rayleigh wavenumbers and
-    ``min(4 |beta|, |beta| + 4 k_wave + 12 / h_min)`` suffice; otherwise the strip's tail (40 / b) and, below the surface, 30 / depth (exp(-30) of the
+    ``min(4 |beta|, |beta| + 4 k_wave + 12 / h_min)`` suffice; otherwise the strip's tail (40 / b) and, below the
+    surface, 30 / depth (exp(-30) of the
     surface value)."""
     k_wave, h_min, pole_gamma, abs_beta = row_scales(ground, beta, omega, half_width)
     layer_end = pole_gamma + C.LAYERING_EXTENT / h_min
     # the remainder ~ k_wave^2 / k^3 for k >> k_wave: out to 4 |beta| it has shed all but 1e-3 of its
     # integral; where |beta| >> k_wave it is small from k = |beta| on, and |beta| + 4 k_wave suffices
-    reach = np.maximum(np.maximum(layer_end, C.TRANSFER_TAIL_WAVES * k_wave),
-                       np.minimum(C.TRANSFER_TAIL_BETAS * abs_beta,
-                                  abs_beta + C.TRANSFER_TAIL_BETAS * k_wave + C.LAYERING_EXTENT / h_min))
+    reach = np.maximum(
+        np.maximum(layer_end, C.TRANSFER_TAIL_WAVES * k_wave),
+        np.minimum(
+            C.TRANSFER_TAIL_BETAS * abs_beta, abs_beta + C.TRANSFER_TAIL_BETAS * k_wave + C.LAYERING_EXTENT / h_min
+        ),
+    )
     if not subtract:
         edges, _ = strip_quadrature(ground, beta, omega, half_width)
         reach = np.maximum(reach, edges[:, -1])
@@ -58,8 +69,9 @@ def _reach(ground, beta, omega, half_width, depth, subtract, refinement=1.0):
     return reach * refinement
 
 
-def transfer_quadrature(ground: Ground, beta, omega, half_width: float, offsets, *, depth=0.0,
-                        subtract=True, refinement=1.0, graded=False) -> tuple:
+def transfer_quadrature(
+    ground: Ground, beta, omega, half_width: float, offsets, *, depth=0.0, subtract=True, refinement=1.0, graded=False
+) -> tuple:
     """The gamma segments ``(edges, steps)`` of :func:`ground_transfer` summed exactly at arbitrary offsets.
 
     Those of :func:`strip_quadrature` (``graded`` as there: the P-SV loads'
@@ -116,8 +128,20 @@ def lined_rows(ground: Ground, beta, omega, reach) -> np.ndarray:
     return (line_plan(ground, np.abs(omega[rep]), b, np.hypot(b, reach[rep]))[0] >= 0)[inverse]
 
 
-def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, load="vertical", depth=0.0,
-                    table=None, method="auto", gamma_grid=None, refinement=1.0) -> dict:
+def ground_transfer(
+    ground: Ground,
+    beta,
+    omega,
+    offsets,
+    *,
+    half_width: float,
+    load="vertical",
+    depth=0.0,
+    table=None,
+    method="auto",
+    gamma_grid=None,
+    refinement=1.0,
+) -> dict:
     """The ground's displacement at offsets y per unit strip force per unit length, at paired rows
     ``(beta_i, omega_i)``: ``{"u", "v", "w"}`` complex arrays (n, n_offset) [m N-1 per rad m-1 ... the
     transform along x of a displacement per unit force per unit length].
@@ -168,21 +192,41 @@ def ground_transfer(ground: Ground, beta, omega, offsets, *, half_width: float, 
     direct = _summed_rows(ground, beta, omega, ys, b, refinement) & computed
     k_bottom = np.abs(beta)
     k_top = np.zeros(beta.size)
-    fft_groups, direct, dy, y0 = _fft_groups(ground, beta, omega, b, ys, depth, subtract, refinement, method, uniform,
-                                             direct, k_bottom, k_top)
+    fft_groups, direct, dy, y0 = _fft_groups(
+        ground, beta, omega, b, ys, depth, subtract, refinement, method, uniform, direct, k_bottom, k_top
+    )
     rows_direct = np.flatnonzero(direct)
-    edges, steps = _direct_segments(ground, beta, omega, b, ys, depth, subtract, refinement, mode, gamma_grid,
-                                    rows_direct, k_bottom, k_top)
+    edges, steps = _direct_segments(
+        ground, beta, omega, b, ys, depth, subtract, refinement, mode, gamma_grid, rows_direct, k_bottom, k_top
+    )
     line = _transfer_lines(ground, depth, omega, k_bottom, k_top)
     if table is None:
         _check_transfer_cost(ground, loss_factor, fft_groups, rows_direct, edges, steps, line[0])
     tab = table_args(table)
     for rows, mm, nn in fft_groups:
-        _fft_rows(rows, mm, nn, dy, y0, np.rint((ys - y0) / dy).astype(int), beta, omega, mode, b, subtract, *static,
-                  args, rcv, tab, line, out)
+        _fft_rows(
+            rows,
+            mm,
+            nn,
+            dy,
+            y0,
+            np.rint((ys - y0) / dy).astype(int),
+            beta,
+            omega,
+            mode,
+            b,
+            subtract,
+            *static,
+            args,
+            rcv,
+            tab,
+            line,
+            out,
+        )
     if rows_direct.size:
-        out[:, rows_direct] = _direct_rows(rows_direct, beta, omega, edges, steps, ys, mode, b, subtract, static,
-                                           args, rcv, tab, line)
+        out[:, rows_direct] = _direct_rows(
+            rows_direct, beta, omega, edges, steps, ys, mode, b, subtract, static, args, rcv, tab, line
+        )
     if subtract:
         a_top, b_top, c_top, d_top, kappa2 = static
         add_static(out, beta, np.sqrt(beta**2 + kappa2), ys, b, a_top, b_top, (c_top, d_top), rows=rep)
@@ -196,8 +240,10 @@ def _subtracted_fields(ground: Ground, beta, omega, subtract) -> tuple:
     regularisation ``kappa^2 = (|omega| / c_R)^2``."""
     kappa2 = np.ascontiguousarray((omega / ground.min_rayleigh_speed) ** 2)
     if subtract:
-        a_top, b_top = (np.ascontiguousarray(np.broadcast_to(c, beta.shape).astype(complex))
-                        for c in static_constants(ground, omega)[:2])
+        a_top, b_top = (
+            np.ascontiguousarray(np.broadcast_to(c, beta.shape).astype(complex))
+            for c in static_constants(ground, omega)[:2]
+        )
         c_top, d_top = (np.ascontiguousarray(c) for c in dynamic_constants(ground, omega, a_top, kappa2))
     else:
         a_top = b_top = c_top = d_top = np.zeros(beta.size, dtype=complex)
@@ -232,8 +278,9 @@ def _summed_rows(ground: Ground, beta, omega, ys, b, refinement) -> np.ndarray:
     return decay < C.EVANESCENT
 
 
-def _fft_groups(ground: Ground, beta, omega, b, ys, depth, subtract, refinement, method, uniform, direct, k_bottom,
-                k_top) -> tuple:
+def _fft_groups(
+    ground: Ground, beta, omega, b, ys, depth, subtract, refinement, method, uniform, direct, k_bottom, k_top
+) -> tuple:
     """The rows of :func:`ground_transfer` transformed by FFT, grouped by their (m, N) (:func:`_fft_plan`):
     ``(groups, direct, dy, y0)``, ``direct`` the rows left to the direct sums; sets the smallest and largest k
     of the FFT rows in ``k_bottom``, ``k_top``."""
@@ -252,8 +299,9 @@ def _fft_groups(ground: Ground, beta, omega, b, ys, depth, subtract, refinement,
     return fft_groups, direct, dy, y0
 
 
-def _direct_segments(ground: Ground, beta, omega, b, ys, depth, subtract, refinement, mode, gamma_grid, rows,
-                     k_bottom, k_top) -> tuple:
+def _direct_segments(
+    ground: Ground, beta, omega, b, ys, depth, subtract, refinement, mode, gamma_grid, rows, k_bottom, k_top
+) -> tuple:
     """The gamma segments ``(edges, steps)`` of the rows of :func:`ground_transfer` summed directly
     (:func:`transfer_quadrature`, or the imposed ``gamma_grid``); sets their smallest and largest k in
     ``k_bottom``, ``k_top``. ``(None, None)`` without such rows."""
@@ -262,8 +310,17 @@ def _direct_segments(ground: Ground, beta, omega, b, ys, depth, subtract, refine
     if gamma_grid is None:
         # (graded towards the poles as the strip integrals are: on an elastic ground, floored at a loss factor
         # of 1e-3, the uniform pole step took 1e4 points per row at the Rayleigh speed)
-        edges, steps = transfer_quadrature(ground, beta[rows], omega[rows], b, ys, depth=depth,
-                                           subtract=subtract, refinement=refinement, graded=mode != 1)
+        edges, steps = transfer_quadrature(
+            ground,
+            beta[rows],
+            omega[rows],
+            b,
+            ys,
+            depth=depth,
+            subtract=subtract,
+            refinement=refinement,
+            graded=mode != 1,
+        )
     else:
         dg, ng = gamma_grid
         edges = np.tile([0.0, ng * dg], (rows.size, 1))
@@ -295,11 +352,17 @@ def _check_transfer_cost(ground: Ground, loss_factor, fft_groups, rows_direct, e
     # the FFT rows sample half their grid (gamma > 0) each, unless a line serves them
     fft_points = float(sum(np.sum(row_line[rows] < 0) * mm * nn / 2 for rows, mm, nn in fft_groups))
     if rows_direct.size:
-        check_direct_points("ground_transfer", ground, loss_factor, edges, steps, row_line[rows_direct] < 0,
-                            fft_points)
+        check_direct_points("ground_transfer", ground, loss_factor, edges, steps, row_line[rows_direct] < 0, fft_points)
     else:
-        check_direct_points("ground_transfer", ground, loss_factor, np.zeros((0, 2)), np.ones((0, 1)),
-                            np.zeros(0, dtype=bool), fft_points)
+        check_direct_points(
+            "ground_transfer",
+            ground,
+            loss_factor,
+            np.zeros((0, 2)),
+            np.ones((0, 1)),
+            np.zeros(0, dtype=bool),
+            fft_points,
+        )
 
 
 def _direct_rows(rows, beta, omega, edges, steps, ys, mode, b, subtract, static, args, rcv, tab, line) -> np.ndarray:
@@ -308,15 +371,57 @@ def _direct_rows(rows, beta, omega, edges, steps, ys, mode, b, subtract, static,
     a_top, b_top, c_top, d_top, kappa2 = static
     row_line, lines, start, lnk0, step, nodes = line
     part = np.empty((3, rows.size, ys.size), dtype=complex)
-    _kc.transfer_rows(np.ascontiguousarray(beta[rows]), np.ascontiguousarray(omega[rows]),
-                      np.ascontiguousarray(edges), np.ascontiguousarray(steps), ys, mode, b, subtract,
-                      a_top[rows], b_top[rows], c_top[rows], d_top[rows], kappa2[rows], *args, rcv, *tab,
-                      np.ascontiguousarray(row_line[rows]), lines, start, lnk0, step, nodes, part)
+    _kc.transfer_rows(
+        np.ascontiguousarray(beta[rows]),
+        np.ascontiguousarray(omega[rows]),
+        np.ascontiguousarray(edges),
+        np.ascontiguousarray(steps),
+        ys,
+        mode,
+        b,
+        subtract,
+        a_top[rows],
+        b_top[rows],
+        c_top[rows],
+        d_top[rows],
+        kappa2[rows],
+        *args,
+        rcv,
+        *tab,
+        np.ascontiguousarray(row_line[rows]),
+        lines,
+        start,
+        lnk0,
+        step,
+        nodes,
+        part,
+    )
     return part
 
 
-def _fft_rows(rows, m, n, dy, y0, index, beta, omega, mode, b, subtract, a_top, b_top, c_top, d_top, kappa2, args, rcv,
-              tab, line, out):
+def _fft_rows(
+    rows,
+    m,
+    n,
+    dy,
+    y0,
+    index,
+    beta,
+    omega,
+    mode,
+    b,
+    subtract,
+    a_top,
+    b_top,
+    c_top,
+    d_top,
+    kappa2,
+    args,
+    rcv,
+    tab,
+    line,
+    out,
+):
     """The FFT path of :func:`ground_transfer` for rows sharing one (m, N): in chunks of rows."""
     size = m * n
     delta = dy / m
@@ -335,12 +440,34 @@ def _fft_rows(rows, m, n, dy, y0, index, beta, omega, mode, b, subtract, a_top, 
         full = np.empty((3, min(chunk, rows.size), half), dtype=complex)
         odd = [_kc.parity(mode, comp) < 0 for comp in range(3)]
         for first in range(0, rows.size, chunk):
-            r = rows[first:first + chunk]
-            buf = full[:, :r.size]
-            _kc.transfer_line(np.ascontiguousarray(beta[r]), np.ascontiguousarray(omega[r]), dgamma, half, mode, b,
-                              subtract, a_top[r], b_top[r], c_top[r], d_top[r], kappa2[r], *args, rcv, *tab,
-                              np.ascontiguousarray(row_line[r]), lines, start, lnk0, step, nodes, np.ones(1, complex),
-                              False, buf)
+            r = rows[first : first + chunk]
+            buf = full[:, : r.size]
+            _kc.transfer_line(
+                np.ascontiguousarray(beta[r]),
+                np.ascontiguousarray(omega[r]),
+                dgamma,
+                half,
+                mode,
+                b,
+                subtract,
+                a_top[r],
+                b_top[r],
+                c_top[r],
+                d_top[r],
+                kappa2[r],
+                *args,
+                rcv,
+                *tab,
+                np.ascontiguousarray(row_line[r]),
+                lines,
+                start,
+                lnk0,
+                step,
+                nodes,
+                np.ones(1, complex),
+                False,
+                buf,
+            )
             for comp in range(3):
                 if odd[comp]:
                     spec = scipy.fft.dst(buf[comp], type=2, axis=1, workers=-1)
@@ -356,18 +483,49 @@ def _fft_rows(rows, m, n, dy, y0, index, beta, omega, mode, b, subtract, a_top, 
     phase = np.exp(0.5j * dgamma * (y0 + p * delta)) * (size * scale)
     full = np.empty((3, min(chunk, rows.size), size), dtype=complex)
     for first in range(0, rows.size, chunk):
-        r = rows[first:first + chunk]
-        buf = full[:, :r.size]
+        r = rows[first : first + chunk]
+        buf = full[:, : r.size]
         # numpy's ifft sums exp(+2 pi i j p / N) / N over j = 0 ... N-1: j >= 0 first, then j < 0
-        _kc.transfer_line(np.ascontiguousarray(beta[r]), np.ascontiguousarray(omega[r]), dgamma, half, mode, b,
-                          subtract, a_top[r], b_top[r], c_top[r], d_top[r], kappa2[r], *args, rcv, *tab, np.ascontiguousarray(row_line[r]),
-                          lines, start, lnk0, step, nodes, shift, True, buf)
+        _kc.transfer_line(
+            np.ascontiguousarray(beta[r]),
+            np.ascontiguousarray(omega[r]),
+            dgamma,
+            half,
+            mode,
+            b,
+            subtract,
+            a_top[r],
+            b_top[r],
+            c_top[r],
+            d_top[r],
+            kappa2[r],
+            *args,
+            rcv,
+            *tab,
+            np.ascontiguousarray(row_line[r]),
+            lines,
+            start,
+            lnk0,
+            step,
+            nodes,
+            shift,
+            True,
+            buf,
+        )
         spec = scipy.fft.ifft(buf, axis=2, overwrite_x=True, workers=-1)
         out[:, r] = spec[:, :, p % size] * phase
 
 
-def gamma_reach(ground: Ground, beta, omega, half_width: float, *, depth=0.0, load="vertical",
-                refinement=1.0) -> np.ndarray:
+def gamma_reach(
+    ground: Ground, beta, omega, half_width: float, *, depth=0.0, load="vertical", refinement=1.0
+) -> np.ndarray:
     """The largest gamma [rad m-1] :func:`ground_transfer` visits per row (for :func:`coverage`)."""
-    return _reach(ground, np.asarray(beta, dtype=float), np.asarray(omega, dtype=float) * np.ones(np.shape(beta)),
-                  half_width, depth, load_code(load) == 0 and float(depth) == 0.0, refinement)
+    return _reach(
+        ground,
+        np.asarray(beta, dtype=float),
+        np.asarray(omega, dtype=float) * np.ones(np.shape(beta)),
+        half_width,
+        depth,
+        load_code(load) == 0 and float(depth) == 0.0,
+        refinement,
+    )

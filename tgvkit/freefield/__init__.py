@@ -40,14 +40,45 @@ import types as _types
 from .. import _progress
 from . import response as _response
 from . import transfer_functions as _transfer_functions
-from .response import (DECAY_ATTENUATION, DECAY_BAND, DECAY_MIN, DECAY_RING, OVERSAMPLING, RECORD_TOLERANCE,
-                       RecordWarning, ground_velocity, record_extent)
-from .transfer_functions import (_CHUNK_EVALUATIONS, LOSS_FACTOR_FLOOR, MAX_EVALUATIONS, MAX_FREQUENCY,
-                                 STEPS_PER_POLE, Transfer, _plan, transfer)
+from .response import (
+    DECAY_ATTENUATION,
+    DECAY_BAND,
+    DECAY_MIN,
+    DECAY_RING,
+    OVERSAMPLING,
+    RECORD_TOLERANCE,
+    RecordWarning,
+    ground_velocity,
+    record_extent,
+)
+from .transfer_functions import (
+    _CHUNK_EVALUATIONS,
+    LOSS_FACTOR_FLOOR,
+    MAX_EVALUATIONS,
+    MAX_FREQUENCY,
+    STEPS_PER_POLE,
+    Transfer,
+    _plan,
+    transfer,
+)
 
-__all__ = ["Transfer", "transfer", "ground_velocity", "record_extent", "RecordWarning", "MAX_FREQUENCY",
-           "STEPS_PER_POLE", "OVERSAMPLING", "DECAY_MIN", "DECAY_BAND", "DECAY_RING", "DECAY_ATTENUATION", "RECORD_TOLERANCE", "LOSS_FACTOR_FLOOR",
-           "MAX_EVALUATIONS"]
+__all__ = [
+    "Transfer",
+    "transfer",
+    "ground_velocity",
+    "record_extent",
+    "RecordWarning",
+    "MAX_FREQUENCY",
+    "STEPS_PER_POLE",
+    "OVERSAMPLING",
+    "DECAY_MIN",
+    "DECAY_BAND",
+    "DECAY_RING",
+    "DECAY_ATTENUATION",
+    "RECORD_TOLERANCE",
+    "LOSS_FACTOR_FLOOR",
+    "MAX_EVALUATIONS",
+]
 
 # (also here, as before the package, the names tests/test_freefield.py reads or patches: _plan, the work of a set
 # of transfer functions; _CHUNK_EVALUATIONS, their frequencies per chunk; _progress, the progress bar's module)

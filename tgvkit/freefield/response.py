@@ -25,15 +25,25 @@ from ..params import Ground
 from . import transfer_functions as _tf
 from .transfer_functions import Transfer, _check_ground, _plan, _points, _quiet_floor, _refuse_work
 
-__all__ = ["ground_velocity", "record_extent", "RecordWarning", "OVERSAMPLING", "DECAY_MIN", "DECAY_BAND", "DECAY_RING",
-           "DECAY_ATTENUATION", "RECORD_TOLERANCE"]
+__all__ = [
+    "ground_velocity",
+    "record_extent",
+    "RecordWarning",
+    "OVERSAMPLING",
+    "DECAY_MIN",
+    "DECAY_BAND",
+    "DECAY_RING",
+    "DECAY_ATTENUATION",
+    "RECORD_TOLERANCE",
+]
 
 # (the transfer functions' settings, MAX_FREQUENCY, LOSS_FACTOR_FLOOR and MAX_EVALUATIONS, and the function
 # transfer are read from their module at the call, _tf.NAME: tg.freefield.NAME = ... sets them there)
 
 #: default output sampling of :func:`ground_velocity`, in multiples of max_frequency. PPV is the largest sample,
 #: which misses the peak of a component at f by up to ``1 - cos(pi f / sampling)``; on the README's tram run
-#: (the plate defect, the soil of [Kouroussis2012], 2-30 m) 16 keeps PPV and KB_F,max within 0.3 % of the values at 4 times
+#: (the plate defect, the soil of [Kouroussis2012], 2-30 m) 16 keeps PPV and KB_F,max within 0.3 % of the values at 4
+#: times
 #: the rate, where 4 (600 Hz) left PPV 6-7 % low (tests/test_freefield.py; the table in docs/validity.md)
 OVERSAMPLING = 16
 #: [s] the least decay time after the slowest arrival: on a half-space the velocity's impulse response keeps
@@ -48,7 +58,8 @@ DECAY_BAND = 6.0
 #: the energy decay rate of its quarter-wavelength resonance (f0 = 1 / (4 sum h / c_S) over the layers, eta the
 #: least loss factor, R the reflection coefficient of shear waves at the base, 1 on a rigid one). 4 keeps the
 #: impulse responses' energy after the slowest arrival plus the decay below 1e-4: measured on a 3 m layer of
-#: the soil of [Kouroussis2012] over a rigid base, 0.78 s (eta 0.05) and 1.7-2.1 s (eta 0.02) against the rule's 0.90 and
+#: the soil of [Kouroussis2012] over a rigid base, 0.78 s (eta 0.05) and 1.7-2.1 s (eta 0.02) against the rule's 0.90
+#: and
 #: 2.26 s; on the grounds of [Kouroussis2010] and [TGV] (which radiate into their base) 0.094 and 0.145 s, against
 #: 0.04 and 0.06-0.13 s measured after the slowest group arrival
 DECAY_RING = 4.0
@@ -80,20 +91,28 @@ def _sources(owner, forces, source_offsets):
     """The times, the force histories (time, source) and the source points (x, y), split over
     ``source_offsets``."""
     if not isinstance(forces, xr.DataArray) or forces.ndim != 2 or "time" not in forces.dims:
-        raise TypeError(f"{owner}: forces must be a DataArray over (time, source), such as the sleeper_force "
-                        "of tg.timedomain.simulate; got "
-                        f"{type(forces).__name__}{' with dims ' + str(forces.dims) if hasattr(forces, 'dims') else ''}")
+        raise TypeError(
+            f"{owner}: forces must be a DataArray over (time, source), such as the sleeper_force "
+            "of tg.timedomain.simulate; got "
+            f"{type(forces).__name__}{' with dims ' + str(forces.dims) if hasattr(forces, 'dims') else ''}"
+        )
     if "time" not in forces.coords:
-        raise ValueError(f"{owner}: forces need a 'time' coordinate [s] (the sampling instants); without one the "
-                         "index 0, 1, 2 ... would be read as seconds: assign_coords(time=...) first")
+        raise ValueError(
+            f"{owner}: forces need a 'time' coordinate [s] (the sampling instants); without one the "
+            "index 0, 1, 2 ... would be read as seconds: assign_coords(time=...) first"
+        )
     t_units = forces["time"].attrs.get("units")
     if t_units is not None and str(t_units).strip() not in _TIME_UNITS:
-        raise ValueError(f"{owner}: the forces' time coordinate has units {t_units!r}; seconds ('s') are required "
-                         "(convert it, e.g. for 'ms' assign_coords(time=forces['time'] / 1000) with units 's')")
+        raise ValueError(
+            f"{owner}: the forces' time coordinate has units {t_units!r}; seconds ('s') are required "
+            "(convert it, e.g. for 'ms' assign_coords(time=forces['time'] / 1000) with units 's')"
+        )
     f_units = forces.attrs.get("units")
     if f_units is not None and str(f_units).strip() not in _FORCE_UNITS:
-        raise ValueError(f"{owner}: the forces have units {f_units!r}; newtons ('N') are required (convert first: "
-                         "tgvkit works in SI)")
+        raise ValueError(
+            f"{owner}: the forces have units {f_units!r}; newtons ('N') are required (convert first: "
+            "tgvkit works in SI)"
+        )
     dim = [d for d in forces.dims if d != "time"][0]
     forces = forces.transpose("time", dim)
     if "sleeper_position" in forces.coords:
@@ -101,26 +120,33 @@ def _sources(owner, forces, source_offsets):
     elif "x" in forces.coords:
         names = ("x", "y") if "y" in forces.coords else ("x",)
     else:
-        raise ValueError(f"{owner}: forces need the source positions: a coordinate 'sleeper_position' or 'x' "
-                         f"(and 'y') along {dim!r}")
+        raise ValueError(
+            f"{owner}: forces need the source positions: a coordinate 'sleeper_position' or 'x' (and 'y') along {dim!r}"
+        )
     position = []
     for name in names:
         raw = np.asarray(forces[name].values)
         if raw.dtype.kind not in "iuf" or forces[name].dims != (dim,):
-            raise TypeError(f"{owner}: the forces' source positions {name!r} must be numbers [m] along {dim!r}; "
-                            f"got {raw.dtype} data over {forces[name].dims}")
+            raise TypeError(
+                f"{owner}: the forces' source positions {name!r} must be numbers [m] along {dim!r}; "
+                f"got {raw.dtype} data over {forces[name].dims}"
+            )
         raw = raw.astype(float)
         if not np.all(np.isfinite(raw)):
             bad = np.flatnonzero(~np.isfinite(raw))
-            raise ValueError(f"{owner}: the forces' source positions {name!r} must be finite [m]; sources "
-                             f"{bad[:4].tolist()} are {raw[bad[:4]].tolist()}")
+            raise ValueError(
+                f"{owner}: the forces' source positions {name!r} must be finite [m]; sources "
+                f"{bad[:4].tolist()} are {raw[bad[:4]].tolist()}"
+            )
         position.append(raw)
     x = position[0]
     y = position[1] if len(position) > 1 else np.zeros_like(x)
     t_raw = np.asarray(forces["time"].values)
     if t_raw.dtype.kind not in "iuf":
-        raise TypeError(f"{owner}: the forces' time coordinate must be numbers in seconds; got dtype {t_raw.dtype} "
-                        "(convert datetimes to seconds)")
+        raise TypeError(
+            f"{owner}: the forces' time coordinate must be numbers in seconds; got dtype {t_raw.dtype} "
+            "(convert datetimes to seconds)"
+        )
     t = v.array(f"{owner}: forces time", t_raw)
     raw = np.asarray(forces.values)
     if raw.dtype.kind not in "iuf":
@@ -141,8 +167,10 @@ def _receivers(owner, receivers, at, points) -> np.ndarray:
     """(n, 2) receiver points from points or from distances at x = ``at``."""
     raw = None if isinstance(receivers, (str, bytes)) else np.asarray(receivers)
     if raw is None or raw.dtype.kind not in "iuf":
-        raise TypeError(f"{owner}: receivers must be (x, y) points [m], shape (n, 2), or distances [m] from the "
-                        f"track's centre line; got {receivers!r}" + ("" if raw is None else f" ({raw.dtype} data)"))
+        raise TypeError(
+            f"{owner}: receivers must be (x, y) points [m], shape (n, 2), or distances [m] from the "
+            f"track's centre line; got {receivers!r}" + ("" if raw is None else f" ({raw.dtype} data)")
+        )
     if raw.ndim == 1:
         d = v.array(f"{owner}: receivers", raw)
         if at is None:
@@ -160,12 +188,15 @@ def _quantities(owner, quantities) -> tuple:
     try:
         quantities = tuple(quantities)
     except TypeError:
-        raise TypeError(f"{owner}: quantities must be a sequence of 'displacement', 'velocity', 'acceleration'; "
-                        f"got {quantities!r}") from None
+        raise TypeError(
+            f"{owner}: quantities must be a sequence of 'displacement', 'velocity', 'acceleration'; got {quantities!r}"
+        ) from None
     for q in quantities:
         if q not in ("displacement", "velocity", "acceleration"):
-            raise ValueError(f"{owner}: quantities must be among 'displacement', 'velocity', 'acceleration' (one "
-                             f"name or a sequence of them); got {q!r}")
+            raise ValueError(
+                f"{owner}: quantities must be among 'displacement', 'velocity', 'acceleration' (one "
+                f"name or a sequence of them); got {q!r}"
+            )
     return tuple(dict.fromkeys(quantities))
 
 
@@ -176,17 +207,23 @@ def _band(owner, max_frequency, dt) -> float:
     if max_frequency is None:
         if _tf.MAX_FREQUENCY <= nyquist * (1 + 1e-9):
             return _tf.MAX_FREQUENCY
-        warnings.warn(f"{owner}: the forces are sampled at {1 / dt:.6g} Hz, so they hold frequencies up to "
-                      f"{nyquist:.6g} Hz only, below the default max_frequency {_tf.MAX_FREQUENCY:g} Hz; the "
-                      f"propagation stops at {nyquist:.6g} Hz (attrs['max_frequency']): for the full band record "
-                      f"the forces at {2 * _tf.MAX_FREQUENCY:g} Hz or more (record_every of tg.timedomain.simulate), "
-                      "or give max_frequency", RecordWarning, stacklevel=3)
+        warnings.warn(
+            f"{owner}: the forces are sampled at {1 / dt:.6g} Hz, so they hold frequencies up to "
+            f"{nyquist:.6g} Hz only, below the default max_frequency {_tf.MAX_FREQUENCY:g} Hz; the "
+            f"propagation stops at {nyquist:.6g} Hz (attrs['max_frequency']): for the full band record "
+            f"the forces at {2 * _tf.MAX_FREQUENCY:g} Hz or more (record_every of tg.timedomain.simulate), "
+            "or give max_frequency",
+            RecordWarning,
+            stacklevel=3,
+        )
         return nyquist
     f_max = v.positive(owner, "max_frequency", max_frequency)
     if f_max > nyquist * (1 + 1e-9):
-        raise ValueError(f"{owner}.max_frequency must be at most the forces' Nyquist frequency 1 / (2 dt) = "
-                         f"{nyquist:.6g} Hz (forces sampled every {dt:.6g} s); got {f_max:g} Hz: lower "
-                         "max_frequency, or record the forces more often (record_every of tg.timedomain.simulate)")
+        raise ValueError(
+            f"{owner}.max_frequency must be at most the forces' Nyquist frequency 1 / (2 dt) = "
+            f"{nyquist:.6g} Hz (forces sampled every {dt:.6g} s); got {f_max:g} Hz: lower "
+            "max_frequency, or record the forces more often (record_every of tg.timedomain.simulate)"
+        )
     return f_max
 
 
@@ -196,7 +233,8 @@ def _slowest_speed(ground: Ground, max_frequency: float) -> tuple:
 
     A half-space: its Rayleigh speed. A layered ground over a half-space: the least group velocity of its first
     three Rayleigh modes (:func:`tgvkit.ground.dispersion` at 256 frequencies, finite differences, less 10 % for
-    them: 128 frequencies found 33.5 m/s on the ground of [TGV] where a fine grid finds 32.7), at most the slowest layer's Rayleigh speed: the ground of [TGV] carries its Airy phase at 33 m/s, 0.42
+    them: 128 frequencies found 33.5 m/s on the ground of [TGV] where a fine grid finds 32.7), at most the slowest
+    layer's Rayleigh speed: the ground of [TGV] carries its Airy phase at 33 m/s, 0.42
     of that speed. On a rigid base (no dispersion curves here) the slowest Rayleigh speed: there the modes slow
     down to zero only at their cut-off frequencies, whose ringing the decay time covers (DECAY_RING)."""
     c_r = ground.min_rayleigh_speed
@@ -255,15 +293,15 @@ def _ring_decay(ground: Ground) -> float:
 
 @dataclasses.dataclass(frozen=True)
 class _Extent:
-    start: float          # the forces' first instant [s]
-    forces_end: float     # their last [s]
-    distance: float       # the furthest receiver from the furthest source that moves [m]
+    start: float  # the forces' first instant [s]
+    forces_end: float  # their last [s]
+    distance: float  # the furthest receiver from the furthest source that moves [m]
     slowest_speed: float  # [m s-1]
     slowest_from: str
-    arrival: float        # distance / slowest_speed [s]
-    decay: float          # the decay time used [s]
-    decay_rule: float     # the rule's [s]
-    pad: float            # record beyond the output's end [s]
+    arrival: float  # distance / slowest_speed [s]
+    decay: float  # the decay time used [s]
+    decay_rule: float  # the rule's [s]
+    pad: float  # record beyond the output's end [s]
 
     @property
     def end(self) -> float:
@@ -303,13 +341,24 @@ def _decay_rule(ground: Ground, f_max: float, arrival: float) -> float:
 
 def _rule_text(ground: Ground, f_max: float, arrival: float) -> str:
     eta_max = max(layer.loss_factor for layer in ground.all_layers)
-    return (f"max(DECAY_MIN = {DECAY_MIN:g} s, DECAY_BAND / max_frequency = {DECAY_BAND / f_max:.4g} s, "
-            f"DECAY_RING / lambda = {_ring_decay(ground):.4g} s) + DECAY_ATTENUATION eta_max t_arrival = "
-            f"{DECAY_ATTENUATION * eta_max * arrival:.4g} s")
+    return (
+        f"max(DECAY_MIN = {DECAY_MIN:g} s, DECAY_BAND / max_frequency = {DECAY_BAND / f_max:.4g} s, "
+        f"DECAY_RING / lambda = {_ring_decay(ground):.4g} s) + DECAY_ATTENUATION eta_max t_arrival = "
+        f"{DECAY_ATTENUATION * eta_max * arrival:.4g} s"
+    )
 
 
-def record_extent(forces, ground: Ground, receivers, *, depth: float = 0.0, max_frequency=None, at=None,
-                  source_offsets=(0.0,), decay=None) -> dict:
+def record_extent(
+    forces,
+    ground: Ground,
+    receivers,
+    *,
+    depth: float = 0.0,
+    max_frequency=None,
+    at=None,
+    source_offsets=(0.0,),
+    decay=None,
+) -> dict:
     """How far :func:`ground_velocity` runs the output past the forces' record, and the padded record its
     transfer functions need (to build a :class:`Transfer` once for several force histories).
 
@@ -348,9 +397,17 @@ def record_extent(forces, ground: Ground, receivers, *, depth: float = 0.0, max_
     rcv = _receivers(owner, receivers, at, points)
     depth = v.positive(owner, "depth", depth, allow_zero=True)
     ext = _extent(owner, t, values, points, rcv, ground, f_max, depth, decay)
-    return {"start": ext.start, "forces_end": ext.forces_end, "end": ext.end, "distance": ext.distance,
-            "slowest_speed": ext.slowest_speed, "arrival": ext.arrival, "decay": ext.decay,
-            "decay_rule": ext.decay_rule, "duration": ext.duration(dt)}
+    return {
+        "start": ext.start,
+        "forces_end": ext.forces_end,
+        "end": ext.end,
+        "distance": ext.distance,
+        "slowest_speed": ext.slowest_speed,
+        "arrival": ext.arrival,
+        "decay": ext.decay,
+        "decay_rule": ext.decay_rule,
+        "duration": ext.duration(dt),
+    }
 
 
 def _unsuited(tr, points, rcv, depth, f_max, dt, duration) -> str:
@@ -367,14 +424,27 @@ def _unsuited(tr, points, rcv, depth, f_max, dt, duration) -> str:
     if abs(steps - round(steps)) > 1e-6 * steps:
         return f"a record of {tr.duration:g} s, not a whole number of the forces' {dt:g} s steps"
     if tr.duration < duration * 0.999:
-        return (f"a record of {tr.duration:g} s, shorter than the {duration:.4g} s these forces need "
-                "(record_extent(...)['duration'] gives it)")
+        return (
+            f"a record of {tr.duration:g} s, shorter than the {duration:.4g} s these forces need "
+            "(record_extent(...)['duration'] gives it)"
+        )
     return ""
 
 
-def ground_velocity(forces, ground: Ground, receivers, *, depth: float = 0.0, sampling=None, max_frequency=None,
-                    at=None, source_offsets=(0.0,), quantities=("velocity",),
-                    transfer_functions: Transfer | None = None, decay=None) -> xr.Dataset:
+def ground_velocity(
+    forces,
+    ground: Ground,
+    receivers,
+    *,
+    depth: float = 0.0,
+    sampling=None,
+    max_frequency=None,
+    at=None,
+    source_offsets=(0.0,),
+    quantities=("velocity",),
+    transfer_functions: Transfer | None = None,
+    decay=None,
+) -> xr.Dataset:
     """The ground's motion at receivers due to stationary vertical loads with time histories.
 
     Parameters
@@ -482,15 +552,21 @@ def _transfer_for(owner, tr, ground, points, rcv, depth, f_max, dt, ext):
     if tr is not None and not isinstance(tr, Transfer):
         raise TypeError(f"{owner}: transfer_functions must be a tgvkit.freefield.Transfer; got {type(tr).__name__}")
     if tr is not None and tr.ground != ground:
-        raise ValueError(f"{owner}: transfer_functions were computed for another ground than `ground` "
-                         f"({tr.ground!r}); pass the ground they were built for, or leave transfer_functions out")
+        raise ValueError(
+            f"{owner}: transfer_functions were computed for another ground than `ground` "
+            f"({tr.ground!r}); pass the ground they were built for, or leave transfer_functions out"
+        )
     cut = None
     duration = ext.duration(dt)
     # (given transfer functions serve when they cover the output and its pad, in any whole number of steps)
     unsuited = "" if tr is None else _unsuited(tr, points, rcv, depth, f_max, dt, ext.needed(dt))
     if unsuited:
-        warnings.warn(f"{owner}: the transfer_functions given do not serve these forces ({unsuited}): computing "
-                      "new ones, the expensive part, at this call", RecordWarning, stacklevel=3)
+        warnings.warn(
+            f"{owner}: the transfer_functions given do not serve these forces ({unsuited}): computing "
+            "new ones, the expensive part, at this call",
+            RecordWarning,
+            stacklevel=3,
+        )
     if tr is None or unsuited:
         duration, cut = _within_limits(owner, ground, points, rcv, depth, f_max, dt, ext, duration)
         # (looked up at the call: a replacement of tg.freefield.transfer, such as benchmarks/freefield.py's
@@ -569,8 +645,7 @@ def _motion(tr, spectrum, freq, factor, values, quantities, n, n_out, m_end, m_c
                 full[:nb] = 0.0
                 full[1:nb] = vel[1:] / (1j * omega[1:, None])
                 primitive = scipy.fft.irfft(full, n=n_out, axis=0)[:m_end] * (n_out / n)
-                series = (values[0] @ h[0]).real[None, :] + mean[None, :] * t_out[:, None] \
-                    + primitive - primitive[:1]
+                series = (values[0] @ h[0]).real[None, :] + mean[None, :] * t_out[:, None] + primitive - primitive[:1]
             name = comp if q == "velocity" else f"{comp}_{q}"
             out[name] = (("time", "receiver"), series, {"units": _UNITS[q], "long_name": f"{q} {_DIRECTIONS[comp]}"})
     with np.errstate(invalid="ignore", divide="ignore"):
@@ -583,36 +658,57 @@ def _warn_unfinished(owner, share, cut, ext, t_out, rcv, checked):
     velocity's energy after the output's end is above RECORD_TOLERANCE (found over ``checked`` [s] after it)."""
     worst = int(np.argmax(share))
     if cut is not None or share[worst] > RECORD_TOLERANCE:
-        head = (f"{owner}: the record is cut short at {cut:.4g} s (the rule's end {ext.end:.4g} s: the forces end "
-                f"at {ext.forces_end:.4g} s, the slowest wave, {ext.slowest_speed:.4g} m/s, arrives from "
-                f"{ext.distance:.4g} m {ext.arrival:.4g} s later, then {ext.decay:.4g} s of decay) to stay within "
-                f"tg.freefield.MAX_EVALUATIONS = {_tf.MAX_EVALUATIONS:.0e} and the memory limit" if cut is not None
-                else f"{owner}: the response has not decayed by the output's end, {ext.start + t_out[-1]:.4g} s "
-                f"(decay {ext.decay:.4g} s after the slowest arrival; the rule gives {ext.decay_rule:.4g} s)")
-        fix = ("lower max_frequency, or raise tg.freefield.MAX_EVALUATIONS" if cut is not None
-               else f"give a longer decay (decay=, in s; the rule's is {ext.decay_rule:.4g} s)")
-        warnings.warn(f"{head}: {share[worst]:.2g} of the velocity's energy at receiver {worst} "
-                      f"({rcv[worst, 0]:g}, {rcv[worst, 1]:g}) m lies after it (at least: the record ends "
-                      f"{checked:.3g} s later); {fix}", RecordWarning, stacklevel=3)
+        head = (
+            f"{owner}: the record is cut short at {cut:.4g} s (the rule's end {ext.end:.4g} s: the forces end "
+            f"at {ext.forces_end:.4g} s, the slowest wave, {ext.slowest_speed:.4g} m/s, arrives from "
+            f"{ext.distance:.4g} m {ext.arrival:.4g} s later, then {ext.decay:.4g} s of decay) to stay within "
+            f"tg.freefield.MAX_EVALUATIONS = {_tf.MAX_EVALUATIONS:.0e} and the memory limit"
+            if cut is not None
+            else f"{owner}: the response has not decayed by the output's end, {ext.start + t_out[-1]:.4g} s "
+            f"(decay {ext.decay:.4g} s after the slowest arrival; the rule gives {ext.decay_rule:.4g} s)"
+        )
+        fix = (
+            "lower max_frequency, or raise tg.freefield.MAX_EVALUATIONS"
+            if cut is not None
+            else f"give a longer decay (decay=, in s; the rule's is {ext.decay_rule:.4g} s)"
+        )
+        warnings.warn(
+            f"{head}: {share[worst]:.2g} of the velocity's energy at receiver {worst} "
+            f"({rcv[worst, 0]:g}, {rcv[worst, 1]:g}) m lies after it (at least: the record ends "
+            f"{checked:.3g} s later); {fix}",
+            RecordWarning,
+            stacklevel=3,
+        )
 
 
 def _dataset(out, rcv, ext, t_out, step, tr, f_max, cut, decay, ground, share) -> xr.Dataset:
     """The output's Dataset over (time, receiver), its attrs saying how its record was chosen."""
-    coords = {"time": xr.Variable(("time",), ext.start + t_out, attrs={"units": "s", "long_name": "time"}),
-              "receiver": xr.Variable(("receiver",), np.arange(rcv.shape[0]), attrs={"long_name": "receiver"}),
-              "x": xr.Variable(("receiver",), rcv[:, 0], attrs={"units": "m", "long_name": "receiver x"}),
-              "y": xr.Variable(("receiver",), rcv[:, 1], attrs={"units": "m", "long_name": "receiver y"})}
+    coords = {
+        "time": xr.Variable(("time",), ext.start + t_out, attrs={"units": "s", "long_name": "time"}),
+        "receiver": xr.Variable(("receiver",), np.arange(rcv.shape[0]), attrs={"long_name": "receiver"}),
+        "x": xr.Variable(("receiver",), rcv[:, 0], attrs={"units": "m", "long_name": "receiver x"}),
+        "y": xr.Variable(("receiver",), rcv[:, 1], attrs={"units": "m", "long_name": "receiver y"}),
+    }
     ds = xr.Dataset(out, coords=coords)
-    ds.attrs.update(max_frequency=f_max, sampling=1.0 / step, record=tr.duration, wavenumber_nodes=tr.grid_points,
-                    forces_end=ext.forces_end, end=float(ext.start + t_out[-1]), distance=ext.distance,
-                    slowest_speed=ext.slowest_speed, arrival=ext.arrival,
-                    decay=ext.decay if cut is None else max(0.0, cut - ext.forces_end - ext.arrival),
-                    decay_rule=(f"{ext.decay:.4g} s after the arrival of the slowest wave ({ext.slowest_from}, "
-                                f"{ext.slowest_speed:.4g} m/s) over {ext.distance:.4g} m: "
-                                + ("given (decay=)" if decay is not None else
-                                   _rule_text(ground, f_max, ext.arrival))
-                                + (f"; cut short at {cut:.4g} s by the work or memory limit" if cut else "")),
-                    energy_after_end=float(share[int(np.argmax(share))]))
+    ds.attrs.update(
+        max_frequency=f_max,
+        sampling=1.0 / step,
+        record=tr.duration,
+        wavenumber_nodes=tr.grid_points,
+        forces_end=ext.forces_end,
+        end=float(ext.start + t_out[-1]),
+        distance=ext.distance,
+        slowest_speed=ext.slowest_speed,
+        arrival=ext.arrival,
+        decay=ext.decay if cut is None else max(0.0, cut - ext.forces_end - ext.arrival),
+        decay_rule=(
+            f"{ext.decay:.4g} s after the arrival of the slowest wave ({ext.slowest_from}, "
+            f"{ext.slowest_speed:.4g} m/s) over {ext.distance:.4g} m: "
+            + ("given (decay=)" if decay is not None else _rule_text(ground, f_max, ext.arrival))
+            + (f"; cut short at {cut:.4g} s by the work or memory limit" if cut else "")
+        ),
+        energy_after_end=float(share[int(np.argmax(share))]),
+    )
     return ds
 
 
@@ -630,8 +726,10 @@ def _within_limits(owner, ground, points, rcv, depth, f_max, dt, ext, duration):
     n = scipy.fft.prev_fast_len(max(4, int(math.floor((n_fit - 1) / f_max / dt))), real=True)
     shortest = ext.forces_end + ext.arrival - ext.start + DECAY_MIN + dt
     if n * dt < shortest:
-        why = (f"; even the slowest arrival, {ext.arrival:.4g} s after the forces' end (over {ext.distance:.4g} m "
-               f"at {ext.slowest_speed:.4g} m/s), needs a record of {shortest:.4g} s")
+        why = (
+            f"; even the slowest arrival, {ext.arrival:.4g} s after the forces' end (over {ext.distance:.4g} m "
+            f"at {ext.slowest_speed:.4g} m/s), needs a record of {shortest:.4g} s"
+        )
         if n_f * per_frequency > v.MEMORY_LIMIT:
             v.memory(owner, "the transfer functions", n_f * per_frequency)
         _refuse_work(owner, n_f, k.size, ground, duration, f_max, why)

@@ -156,22 +156,28 @@ class Transfer:
         return float(self.frequency[-1])
 
     def __repr__(self):
-        return (f"Transfer({self.sources.shape[0]} sources, {self.receivers.shape[0]} receivers, "
-                f"{self.frequency.size} frequencies to {self.max_frequency:g} Hz, record {self.duration:g} s)")
+        return (
+            f"Transfer({self.sources.shape[0]} sources, {self.receivers.shape[0]} receivers, "
+            f"{self.frequency.size} frequencies to {self.max_frequency:g} Hz, record {self.duration:g} s)"
+        )
 
 
 def _points(owner, name, values, *, columns=2) -> np.ndarray:
     """(n, 2) finite points [m]; a string or non-numbers are refused with the argument's name."""
     raw = None if isinstance(values, (str, bytes)) else np.asarray(values)
     if raw is None or raw.dtype.kind not in "iuf":
-        raise TypeError(f"{owner}: {name} must be (x, y) points [m], numbers of shape (n, 2); got {values!r}"
-                        + ("" if raw is None else f" ({raw.dtype} data)"))
+        raise TypeError(
+            f"{owner}: {name} must be (x, y) points [m], numbers of shape (n, 2); got {values!r}"
+            + ("" if raw is None else f" ({raw.dtype} data)")
+        )
     arr = raw.astype(float)
     if arr.ndim == 1 and columns == 2 and arr.size == 2:
         arr = arr[None, :]
     if arr.ndim != 2 or arr.shape[1] != columns or arr.shape[0] == 0 or not np.all(np.isfinite(arr)):
-        raise ValueError(f"{owner}: {name} must be a non-empty sequence of finite (x, y) points [m]; got shape "
-                         f"{np.shape(values)}" + ("" if np.all(np.isfinite(arr)) else " with NaN or infinite values"))
+        raise ValueError(
+            f"{owner}: {name} must be a non-empty sequence of finite (x, y) points [m]; got shape "
+            f"{np.shape(values)}" + ("" if np.all(np.isfinite(arr)) else " with NaN or infinite values")
+        )
     return arr
 
 
@@ -179,19 +185,25 @@ def _check_ground(owner, ground) -> None:
     if not isinstance(ground, Ground):
         raise TypeError(f"{owner}: ground must be a tgvkit.Ground; got {type(ground).__name__}")
     if ground.min_loss_factor <= 0:
-        raise ValueError(f"{owner}: every layer of the ground needs a loss factor > 0 (the surface-wave poles lie "
-                         "on the real wavenumber axis otherwise)")
+        raise ValueError(
+            f"{owner}: every layer of the ground needs a loss factor > 0 (the surface-wave poles lie "
+            "on the real wavenumber axis otherwise)"
+        )
 
 
 def _floored(owner, ground: Ground) -> Ground:
     """The ground with its loss factors raised to :data:`LOSS_FACTOR_FLOOR` (a GridWarning if any was lower)."""
     if ground.min_loss_factor >= LOSS_FACTOR_FLOOR:
         return ground
-    warnings.warn(f"{owner}: the ground's loss factor {ground.min_loss_factor:g} is below what the wavenumber grid "
-                  f"resolves; the layers are evaluated with at least {LOSS_FACTOR_FLOOR:g} "
-                  "(tg.freefield.LOSS_FACTOR_FLOOR), which gives the lightly damped limit within about 1e-4 near "
-                  "the source and adds an attenuation exp(-pi f eta r / c) far from it (3 % at 150 Hz over 100 m "
-                  "at 156 m/s)", GridWarning, stacklevel=3)
+    warnings.warn(
+        f"{owner}: the ground's loss factor {ground.min_loss_factor:g} is below what the wavenumber grid "
+        f"resolves; the layers are evaluated with at least {LOSS_FACTOR_FLOOR:g} "
+        "(tg.freefield.LOSS_FACTOR_FLOOR), which gives the lightly damped limit within about 1e-4 near "
+        "the source and adds an attenuation exp(-pi f eta r / c) far from it (3 % at 150 Hz over 100 m "
+        "at 156 m/s)",
+        GridWarning,
+        stacklevel=3,
+    )
 
     def lift(layer):
         return dataclasses.replace(layer, loss_factor=max(layer.loss_factor, LOSS_FACTOR_FLOOR))
@@ -223,11 +235,13 @@ def _refuse_work(owner, n_f, n_k, ground, duration, f_max, why=""):
         f"evaluations ({n_f} frequencies to {f_max:g} Hz over a record of {duration:.4g} s, x {n_k} wavenumber nodes "
         f"x {len(ground.layers) + 1} layers; limit {MAX_EVALUATIONS:.0e}, tg.freefield.MAX_EVALUATIONS, about "
         f"3 minutes on 2 cores){why}: lower max_frequency, shorten the record (receivers nearer the sources, "
-        "shorter forces) or raise tg.freefield.MAX_EVALUATIONS")
+        "shorter forces) or raise tg.freefield.MAX_EVALUATIONS"
+    )
 
 
-def transfer(ground: Ground, sources, receivers, *, duration: float, max_frequency: float = MAX_FREQUENCY,
-             depth: float = 0.0) -> Transfer:
+def transfer(
+    ground: Ground, sources, receivers, *, duration: float, max_frequency: float = MAX_FREQUENCY, depth: float = 0.0
+) -> Transfer:
     """The transfer functions from vertical point loads at ``sources`` to ``receivers``, at the frequencies
     ``n / duration`` from 0 to the first at or above ``max_frequency`` (at least one above 0).
 
@@ -263,8 +277,10 @@ def transfer(ground: Ground, sources, receivers, *, duration: float, max_frequen
     ground_eval = _floored(owner, ground)
     n_f, dist, r, inverse, k, work = _plan(ground_eval, src, rcv, duration, f_max, depth)
     if depth == 0 and np.any(dist == 0):
-        raise ValueError(f"{owner}: a receiver on the surface coincides with a source (the response of a point "
-                         "load is infinite under it); move it or give depth > 0")
+        raise ValueError(
+            f"{owner}: a receiver on the surface coincides with a source (the response of a point "
+            "load is infinite under it); move it or give depth > 0"
+        )
     if work > MAX_EVALUATIONS:
         _refuse_work(owner, n_f, k.size, ground, duration, f_max)
     v.memory(owner, "the transfer functions", 3 * 16.0 * n_f * src.shape[0] * rcv.shape[0])

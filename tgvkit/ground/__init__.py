@@ -21,22 +21,63 @@ The flexibility comes from the stiffness-matrix method of Kausel and Roesset
 
 from ..params import Ground, Layer
 from ..waves import rayleigh_speed
-from .green import flexibility, radial, static_constants, vertical_compliance
-from .layers import GridWarning, damped, kernel_arrays
-from .modes import dispersion, mode_count, phase_velocities, secular
-from .point_load import point_load_response
-from .rectangle_load import default_grid, load_response
+
+# names not in __all__ that code, tests and docs reach here (tg.ground.MAX_HANKEL_NODES, ...)
+from .green import (
+    COMPONENTS,  # noqa: F401
+    flexibility,
+    radial,
+    static_constants,
+    vertical_compliance,
+)
+from .layers import (
+    GridWarning,
+    damped,
+    kernel_arrays,
+    wavenumbers,  # noqa: F401
+)
+from .modes import (
+    SERIAL_DISPERSION,  # noqa: F401
+    dispersion,
+    mode_count,
+    phase_velocities,
+    secular,
+)
+from .point_load import (
+    MAX_HANKEL_NODES,  # noqa: F401
+    point_load_response,
+)
+from .rectangle_load import (  # noqa: F401
+    ORIGIN_LEVELS,
+    RIDGE_DECAY,
+    RIDGE_WARNING_WIDTH,
+    _rectangle_static_fields,  # noqa: F401 (tests/test_ground.py checks it)
+    default_grid,
+    load_response,
+)
 from .strip import strip_compliance
 from .tables import GroundTable, TableTooLarge, tabulate
 
-# names not in __all__ that code, tests and docs reach here (tg.ground.MAX_HANKEL_NODES, ...)
-from .green import COMPONENTS  # noqa: F401
-from .layers import wavenumbers  # noqa: F401
-from .modes import SERIAL_DISPERSION  # noqa: F401
-from .point_load import MAX_HANKEL_NODES  # noqa: F401
-from .rectangle_load import ORIGIN_LEVELS, RIDGE_DECAY, RIDGE_WARNING_WIDTH  # noqa: F401
-from .rectangle_load import _rectangle_static_fields  # noqa: F401 (tests/test_ground.py checks it)
-
-__all__ = ["Layer", "Ground", "rayleigh_speed", "flexibility", "vertical_compliance", "dispersion", "phase_velocities", "secular", "mode_count",
-           "kernel_arrays", "point_load_response", "load_response", "default_grid", "GridWarning",
-           "strip_compliance", "GroundTable", "tabulate", "static_constants", "TableTooLarge", "damped", "radial"]
+__all__ = [
+    "Layer",
+    "Ground",
+    "rayleigh_speed",
+    "flexibility",
+    "vertical_compliance",
+    "dispersion",
+    "phase_velocities",
+    "secular",
+    "mode_count",
+    "kernel_arrays",
+    "point_load_response",
+    "load_response",
+    "default_grid",
+    "GridWarning",
+    "strip_compliance",
+    "GroundTable",
+    "tabulate",
+    "static_constants",
+    "TableTooLarge",
+    "damped",
+    "radial",
+]

@@ -21,14 +21,22 @@ from .._labels import coord, stamp
 from ..params import Ground, Layer
 from .layers import kernel_arrays, layer_modulus_factor, wavenumbers
 
-__all__ = ["COMPONENTS", "flexibility", "vertical_compliance", "radial", "static_constants",
-           "elastic_static_constants"]
+__all__ = ["COMPONENTS", "flexibility", "vertical_compliance", "radial", "static_constants", "elastic_static_constants"]
 
 COMPONENTS = ("x", "y", "z")
 
 
-def flexibility(ground: Ground, wavenumber_x, wavenumber_y, frequency, *, source_depth=0.0, receiver_depth=0.0,
-                speed=0.0, stress=False):
+def flexibility(
+    ground: Ground,
+    wavenumber_x,
+    wavenumber_y,
+    frequency,
+    *,
+    source_depth=0.0,
+    receiver_depth=0.0,
+    speed=0.0,
+    stress=False,
+):
     """Fourier-transformed flexibility of the ground ([TGV] ``gflex``), 3x3 and complex [m3 N-1].
 
     ``G[i, j](beta, gamma, omega)``: displacement component i (u, v, w along
@@ -74,8 +82,11 @@ def flexibility(ground: Ground, wavenumber_x, wavenumber_y, frequency, *, source
     gamma = wavenumbers("wavenumber_y", wavenumber_y)
     freq = _validate.frequencies("frequency", frequency)
     c = _validate.positive("flexibility", "speed", speed, allow_zero=True)
-    _validate.memory("flexibility", f"the flexibility on {freq.size} x {beta.size} x {gamma.size} points",
-                     9 * 16 * freq.size * beta.size * gamma.size * (2 if stress else 1))
+    _validate.memory(
+        "flexibility",
+        f"the flexibility on {freq.size} x {beta.size} x {gamma.size} points",
+        9 * 16 * freq.size * beta.size * gamma.size * (2 if stress else 1),
+    )
     arrays = kernel_arrays(ground, source_depth, receiver_depth)
     out = np.empty((3, 3, freq.size, beta.size, gamma.size), dtype=np.complex128)
     sout = np.empty_like(out) if stress else np.empty((3, 3, 1, 1, 1), dtype=np.complex128)
@@ -94,8 +105,15 @@ def flexibility(ground: Ground, wavenumber_x, wavenumber_y, frequency, *, source
     else:
         # a moving load: each beta row has its own omega
         for n, f in enumerate(freq):
-            _row_flexibility(arrays, beta, gamma, 2 * np.pi * f - beta * c, out[:, :, n],
-                             sout[:, :, n] if stress else sout[:, :, 0], stress)
+            _row_flexibility(
+                arrays,
+                beta,
+                gamma,
+                2 * np.pi * f - beta * c,
+                out[:, :, n],
+                sout[:, :, n] if stress else sout[:, :, 0],
+                stress,
+            )
     coords = {
         "component": coord("component", list(COMPONENTS)),
         "load_component": coord("load_component", list(COMPONENTS)),
@@ -104,15 +122,27 @@ def flexibility(ground: Ground, wavenumber_x, wavenumber_y, frequency, *, source
         "wavenumber_y": coord("wavenumber_y", gamma),
     }
     dims = ("component", "load_component", "frequency", "wavenumber_x", "wavenumber_y")
-    disp = xr.DataArray(out, dims=dims, coords=coords, name="flexibility",
-                        attrs={"units": "m3 N-1", "long_name": "Fourier-transformed ground flexibility"})
-    inputs = dict(ground=ground, source_depth=float(source_depth), receiver_depth=float(receiver_depth),
-                  speed=c)
+    disp = xr.DataArray(
+        out,
+        dims=dims,
+        coords=coords,
+        name="flexibility",
+        attrs={"units": "m3 N-1", "long_name": "Fourier-transformed ground flexibility"},
+    )
+    inputs = dict(ground=ground, source_depth=float(source_depth), receiver_depth=float(receiver_depth), speed=c)
     if not stress:
         return stamp(disp, **inputs)
-    st = xr.DataArray(sout, dims=dims, coords=coords, name="stress",
-                      attrs={"units": "1", "long_name": "Fourier-transformed stress on the receiver plane "
-                             "per unit traction (sigma_xz, sigma_yz, sigma_zz)"})
+    st = xr.DataArray(
+        sout,
+        dims=dims,
+        coords=coords,
+        name="stress",
+        attrs={
+            "units": "1",
+            "long_name": "Fourier-transformed stress on the receiver plane "
+            "per unit traction (sigma_xz, sigma_yz, sigma_zz)",
+        },
+    )
     return stamp(xr.Dataset({"displacement": disp, "stress": st}), **inputs)
 
 
@@ -120,16 +150,33 @@ def _row_flexibility(arrays, beta, gamma, omega, out, sout, stress=False):
     """The 3x3 flexibility into ``out`` (3, 3, nbeta, ngamma), row i at its own ``omega[i]`` [rad s-1];
     within a row, one solution per distinct |gamma|."""
     gamma_unique, gamma_index = np.unique(np.abs(gamma), return_inverse=True)
-    _kg.flexibility_grid(np.ascontiguousarray(beta, dtype=float), gamma, gamma_unique, gamma_index.astype(np.int64),
-                         np.ascontiguousarray(omega, dtype=float), arrays["h"], arrays["lam"], arrays["mu"],
-                         arrays["rho"], arrays["eta"], arrays["half_space"], arrays["damping"], arrays["omega_ref"],
-                         arrays["src"], arrays["rcv"], out, sout, stress)
+    _kg.flexibility_grid(
+        np.ascontiguousarray(beta, dtype=float),
+        gamma,
+        gamma_unique,
+        gamma_index.astype(np.int64),
+        np.ascontiguousarray(omega, dtype=float),
+        arrays["h"],
+        arrays["lam"],
+        arrays["mu"],
+        arrays["rho"],
+        arrays["eta"],
+        arrays["half_space"],
+        arrays["damping"],
+        arrays["omega_ref"],
+        arrays["src"],
+        arrays["rcv"],
+        out,
+        sout,
+        stress,
+    )
 
 
 def _rotate(res, cos, sin, out):
     """The 3x3 (x, y, z) flexibility from the radial results ``res`` (5, ...) (as the kernel's ``_rotate``)."""
     grr, grz, gzr, gzz, gtt = res
     along = sin == 0  # k = 0 or gamma = 0: no mixing, and no 0 * inf for the static uniform load
+
     def times(r, z):  # real times complex part by part, 0 where r is (inf + 0j stays so; the kernel's _rotate)
         return np.where(r == 0, 0.0, r * z.real + 1j * (r * z.imag))
 
@@ -161,9 +208,11 @@ def vertical_compliance(ground: Ground, wavenumber, frequency, *, source_depth=0
     out = radial(arrays, k, 2 * np.pi * freq, stress=False)
     gzz = out[3]
     da = xr.DataArray(
-        gzz, dims=("frequency", "wavenumber"),
+        gzz,
+        dims=("frequency", "wavenumber"),
         coords={"frequency": coord("frequency", freq), "wavenumber": coord("wavenumber", k)},
-        name="vertical_compliance", attrs={"units": "m3 N-1", "long_name": "vertical compliance w/pz"},
+        name="vertical_compliance",
+        attrs={"units": "m3 N-1", "long_name": "vertical compliance w/pz"},
     )
     return stamp(da, ground=ground, source_depth=float(source_depth), receiver_depth=float(receiver_depth))
 
@@ -182,9 +231,22 @@ def radial(arrays: dict, k: np.ndarray, omega: np.ndarray, *, stress: bool = Fal
     # repeated wavenumbers (a radial grid from hypot(beta, gamma), say) are solved once
     unique, inverse = np.unique(np.asarray(k, dtype=float), return_inverse=True)
     out = np.empty((nres, omega.size, unique.size), dtype=np.complex128)
-    _kg.radial_grid(unique, np.ascontiguousarray(omega, dtype=float), arrays["h"],
-                    arrays["lam"], arrays["mu"], arrays["rho"], arrays["eta"], arrays["half_space"],
-                    arrays["damping"], arrays["omega_ref"], arrays["src"], arrays["rcv"], out, stress)
+    _kg.radial_grid(
+        unique,
+        np.ascontiguousarray(omega, dtype=float),
+        arrays["h"],
+        arrays["lam"],
+        arrays["mu"],
+        arrays["rho"],
+        arrays["eta"],
+        arrays["half_space"],
+        arrays["damping"],
+        arrays["omega_ref"],
+        arrays["src"],
+        arrays["rcv"],
+        out,
+        stress,
+    )
     return out if unique.size == np.size(k) and np.all(unique == k) else out[:, :, inverse.ravel()]
 
 

@@ -51,8 +51,9 @@ def secular(ground: Ground, phase_velocity, frequency) -> np.ndarray:
     try:
         f = np.broadcast_to(f, c.shape)
     except ValueError:
-        raise ValueError(f"secular: frequency must be one value or one per phase velocity ({c.size}); got "
-                         f"{f.size}") from None
+        raise ValueError(
+            f"secular: frequency must be one value or one per phase velocity ({c.size}); got {f.size}"
+        ) from None
     w = np.ascontiguousarray(2 * np.pi * f).ravel()
     out = np.empty(c.size)
     _kd.secular_grid(np.ascontiguousarray(c.ravel()), w, alpha, beta, rho, d, out)
@@ -77,13 +78,15 @@ def mode_count(ground: Ground, frequency) -> np.ndarray:
     f = np.asarray(frequency, dtype=float)
     if not np.all(np.isfinite(f)) or np.any(f < 0):
         raise ValueError(f"mode_count.frequency must be finite and >= 0 [Hz]; got {frequency!r}")
-    slow = (np.sqrt(np.maximum(1 / beta[:-1] ** 2 - 1 / beta[-1] ** 2, 0.0))
-            + np.sqrt(np.maximum(1 / alpha[:-1] ** 2 - 1 / beta[-1] ** 2, 0.0)))
+    slow = np.sqrt(np.maximum(1 / beta[:-1] ** 2 - 1 / beta[-1] ** 2, 0.0)) + np.sqrt(
+        np.maximum(1 / alpha[:-1] ** 2 - 1 / beta[-1] ** 2, 0.0)
+    )
     return 2 * f * float(np.sum(d * slow))
 
 
-def phase_velocities(ground: Ground, frequency, modes: int = 1, *, samples=None, tolerance: float = 1e-12,
-                     max_phase_velocity=None) -> np.ndarray:
+def phase_velocities(
+    ground: Ground, frequency, modes: int = 1, *, samples=None, tolerance: float = 1e-12, max_phase_velocity=None
+) -> np.ndarray:
     """:func:`dispersion` as a plain array (frequency, mode) [m s-1], for callers that search over frequency.
 
     ``max_phase_velocity`` [m s-1] (a number or one per frequency) ends the
@@ -103,8 +106,10 @@ def phase_velocities(ground: Ground, frequency, modes: int = 1, *, samples=None,
         per_pi = C.DISPERSION_POINTS_PER_PI
     elif isinstance(samples, (int, np.integer)) and not isinstance(samples, bool) and samples >= 16:
         if samples > C.MAX_DISPERSION_POINTS:
-            raise ValueError(f"samples must be <= {C.MAX_DISPERSION_POINTS:g} (tgvkit.constants.MAX_DISPERSION_POINTS); "
-                             f"got {samples!r}")
+            raise ValueError(
+                f"samples must be <= {C.MAX_DISPERSION_POINTS:g} (tgvkit.constants.MAX_DISPERSION_POINTS); "
+                f"got {samples!r}"
+            )
         n_scan = np.full(freq.size, int(samples), dtype=np.int64)
         per_pi = 0
     else:
@@ -124,8 +129,19 @@ def phase_velocities(ground: Ground, frequency, modes: int = 1, *, samples=None,
         n_scan = np.where(c_hi > c_min, np.maximum(np.ceil(share * n_scan), 2), 0).astype(np.int64)
     result = np.empty((freq.size, int(modes)))
     kernel = _kd.rayleigh_modes if freq.size * modes < SERIAL_DISPERSION else _kd.rayleigh_modes_parallel
-    kernel(np.ascontiguousarray(2 * np.pi * freq), c_min, np.ascontiguousarray(c_hi), n_scan, per_pi, alpha, beta,
-           rho, d, float(tolerance), result)
+    kernel(
+        np.ascontiguousarray(2 * np.pi * freq),
+        c_min,
+        np.ascontiguousarray(c_hi),
+        n_scan,
+        per_pi,
+        alpha,
+        beta,
+        rho,
+        d,
+        float(tolerance),
+        result,
+    )
     return result
 
 
@@ -137,14 +153,16 @@ def _check_scan_size(ground: Ground, freq: np.ndarray, count: np.ndarray) -> Non
     worst = int(np.argmax(points))
     if not points[worst] <= C.MAX_DISPERSION_POINTS:
         alpha, beta, rho, d = _wave_arrays(ground)
-        slow = (np.sqrt(np.maximum(1 / beta[:-1] ** 2 - 1 / beta[-1] ** 2, 0.0))
-                + np.sqrt(np.maximum(1 / alpha[:-1] ** 2 - 1 / beta[-1] ** 2, 0.0)))
+        slow = np.sqrt(np.maximum(1 / beta[:-1] ** 2 - 1 / beta[-1] ** 2, 0.0)) + np.sqrt(
+            np.maximum(1 / alpha[:-1] ** 2 - 1 / beta[-1] ** 2, 0.0)
+        )
         layer = int(np.argmax(d * slow))
         raise ValueError(
             f"dispersion: at {freq[worst]:g} Hz the ground has about {count[worst]:.3g} modes below the half-space's "
             f"shear wave speed, mostly from layer {layer} (thickness {d[layer]:g} m); the root scan would need "
             f"{points[worst]:.3g} points (limit {C.MAX_DISPERSION_POINTS:g}, tgvkit.constants.MAX_DISPERSION_POINTS): "
-            "use thinner layers (a layer this thick is a half-space for surface waves) or lower frequencies")
+            "use thinner layers (a layer this thick is a half-space for surface waves) or lower frequencies"
+        )
 
 
 def dispersion(ground: Ground, frequency, modes: int = 3, *, samples=None, tolerance: float = 1e-12) -> xr.Dataset:
@@ -197,7 +215,14 @@ def dispersion(ground: Ground, frequency, modes: int = 3, *, samples=None, toler
     """
     result = phase_velocities(ground, frequency, modes, samples=samples, tolerance=tolerance)
     freq = _validate.frequencies("frequency", frequency, allow_zero=False)
-    ds = xr.Dataset({"phase_velocity": (("frequency", "mode"), result,
-                                        {"units": "m s-1", "long_name": "phase velocity of the surface-wave modes"})},
-                    coords={"frequency": coord("frequency", freq), "mode": coord("mode", np.arange(modes))})
+    ds = xr.Dataset(
+        {
+            "phase_velocity": (
+                ("frequency", "mode"),
+                result,
+                {"units": "m s-1", "long_name": "phase velocity of the surface-wave modes"},
+            )
+        },
+        coords={"frequency": coord("frequency", freq), "mode": coord("mode", np.arange(modes))},
+    )
     return stamp(ds, ground=ground)

@@ -55,6 +55,7 @@ def _static_point_field(layer: Layer, factor, kind: str, z: float, c: float):
     mu = layer.shear_modulus * factor
     nu = layer.poisson_ratio
     if kind == "boussinesq":
+
         def kw(k):
             return np.exp(-k * z) * (2 * (1 - nu) + k * z) / (2 * mu)
 
@@ -124,9 +125,11 @@ def _hankel_plan(ground: Ground, depth: float, source_depth: float) -> dict:
         top = interfaces[j]
         base = interfaces[j + 1] if j < len(ground.layers) else math.inf
         if z == c and z > 0 and z in interfaces[1:]:
-            raise ValueError(f"point_load_response: the source and the receiver lie on the interface at {z:g} m "
-                             "between two materials, where the near field of a point load is that of neither: "
-                             "move depth or source_depth off the interface (by 1 mm, say)")
+            raise ValueError(
+                f"point_load_response: the source and the receiver lie on the interface at {z:g} m "
+                "between two materials, where the near field of a point load is that of neither: "
+                "move depth or source_depth off the interface (by 1 mm, say)"
+            )
         # the load inside one material: Kelvin's full-space field; the remainder is the images in the faces of
         # the layer (the free surface or interfaces), exp(-k (z + c - 2 top)) and exp(-k (2 base - z - c))
         kind, layer = "kelvin", materials[j]
@@ -167,8 +170,9 @@ def _hankel_panels(k_split, k_end, fine, bessel, scale, limit, relative=0.05):
     return np.concatenate(pieces)
 
 
-def point_load_response(ground: Ground, frequency, distance, *, depth=0.0, source_depth=0.0, wavenumber_step=None,
-                        max_wavenumber=None) -> xr.Dataset:
+def point_load_response(
+    ground: Ground, frequency, distance, *, depth=0.0, source_depth=0.0, wavenumber_step=None, max_wavenumber=None
+) -> xr.Dataset:
     """Response to a vertical harmonic point load, by Hankel transform [m N-1].
 
     .. math::
@@ -216,10 +220,14 @@ def point_load_response(ground: Ground, frequency, distance, *, depth=0.0, sourc
     arrays = kernel_arrays(ground, source_depth, depth)
     _check_point_load_ground(ground, source_depth)
     plan = _hankel_plan(ground, depth, source_depth)
-    user_step = None if wavenumber_step is None else _validate.positive("point_load_response", "wavenumber_step",
-                                                                         wavenumber_step)
-    user_end = None if max_wavenumber is None else _validate.positive("point_load_response", "max_wavenumber",
-                                                                       max_wavenumber)
+    user_step = (
+        None
+        if wavenumber_step is None
+        else _validate.positive("point_load_response", "wavenumber_step", wavenumber_step)
+    )
+    user_end = (
+        None if max_wavenumber is None else _validate.positive("point_load_response", "max_wavenumber", max_wavenumber)
+    )
     w = np.empty((freq.size, r.size), dtype=complex)
     u = np.empty_like(w)
     steps = []
@@ -252,8 +260,10 @@ def _point_load_inputs(frequency, distance, depth, source_depth) -> tuple:
     r = np.atleast_1d(np.asarray(distance, dtype=float))
     on_plane = depth == source_depth
     if r.ndim != 1 or r.size == 0 or not np.all(np.isfinite(r)) or np.any(r < 0) or (on_plane and np.any(r == 0)):
-        raise ValueError("distance must be a non-empty 1-D sequence of finite distances > 0 [m] (>= 0 off the "
-                         "load's plane: depth != source_depth)")
+        raise ValueError(
+            "distance must be a non-empty 1-D sequence of finite distances > 0 [m] (>= 0 off the "
+            "load's plane: depth != source_depth)"
+        )
     return freq, r, depth, source_depth
 
 
@@ -261,12 +271,16 @@ def _check_point_load_ground(ground: Ground, source_depth: float) -> None:
     """Refuse a load on the rigid base and an undamped layer (poles on the real axis) in
     :func:`point_load_response`."""
     if ground.rigid_base and source_depth >= ground.interface_depths[-1]:
-        raise ValueError(f"point_load_response: source_depth = {source_depth:g} m is on the rigid base (its top is "
-                         f"at {ground.interface_depths[-1]:g} m), which no load there moves; give a smaller "
-                         "source_depth")
+        raise ValueError(
+            f"point_load_response: source_depth = {source_depth:g} m is on the rigid base (its top is "
+            f"at {ground.interface_depths[-1]:g} m), which no load there moves; give a smaller "
+            "source_depth"
+        )
     if ground.min_loss_factor <= 0:
-        raise ValueError("point_load_response needs a loss factor > 0 in every layer: the surface-wave poles "
-                         "would lie on the real wavenumber axis")
+        raise ValueError(
+            "point_load_response needs a loss factor > 0 in every layer: the surface-wave poles "
+            "would lie on the real wavenumber axis"
+        )
 
 
 def _hankel_needs(ground: Ground, plan: dict, omega: float, r, depth: float, source_depth: float) -> tuple:
@@ -298,26 +312,39 @@ def _hankel_needs(ground: Ground, plan: dict, omega: float, r, depth: float, sou
         tail.append(40 / plan["decay"])
     k_end = max([16 * k_wave] + tail)
     if not math.isfinite(k_end):
-        raise ValueError("point_load_response: a receiver at distance 0 needs a receiver depth off the load's "
-                         "plane")
+        raise ValueError("point_load_response: a receiver at distance 0 needs a receiver depth off the load's plane")
     return fine, k_end, 1.3 * k_wave
 
 
-def _hankel_grid(plan: dict, f: float, fine: float, k_end: float, k_split: float, r, user_step, user_end,
-                 short: list, depth: float, source_depth: float) -> np.ndarray:
+def _hankel_grid(
+    plan: dict,
+    f: float,
+    fine: float,
+    k_end: float,
+    k_split: float,
+    r,
+    user_step,
+    user_end,
+    short: list,
+    depth: float,
+    source_depth: float,
+) -> np.ndarray:
     """The panel edges [rad m-1] of :func:`point_load_response` at f [Hz]: those the case needs
     (:func:`_hankel_needs`), or the user's step and end (noting in ``short`` where they fall short)."""
     r_max = float(r.max())
     bessel = 2 * np.pi / (8 * r_max) if r_max > 0 else math.inf
     if user_step is not None:
         if user_step > 1.01 * fine:
-            short.append(f"wavenumber_step {user_step:.3g} rad/m is coarser than the {fine:.3g} rad/m this "
-                         f"case needs at {f:g} Hz")
+            short.append(
+                f"wavenumber_step {user_step:.3g} rad/m is coarser than the {fine:.3g} rad/m this "
+                f"case needs at {f:g} Hz"
+            )
         fine = user_step
     if user_end is not None:
         if user_end < 0.99 * k_end:
-            short.append(f"max_wavenumber {user_end:.3g} rad/m is short of the {k_end:.3g} rad/m this case "
-                         f"needs at {f:g} Hz")
+            short.append(
+                f"max_wavenumber {user_end:.3g} rad/m is short of the {k_end:.3g} rad/m this case needs at {f:g} Hz"
+            )
         k_end = user_end
     limit = MAX_HANKEL_NODES // 3
     if user_step is not None:
@@ -325,10 +352,12 @@ def _hankel_grid(plan: dict, f: float, fine: float, k_end: float, k_split: float
     else:
         edges = _hankel_panels(min(k_split, k_end), k_end, fine, bessel, plan["scale"], limit)
     if edges is None:
-        raise ValueError(f"point_load_response: the wavenumber grid would need more than {MAX_HANKEL_NODES:g} "
-                         f"points at {f:g} Hz (tgvkit.ground.MAX_HANKEL_NODES; distances {float(r.min()):g} to "
-                         f"{r_max:g} m, depth {depth:g} m, source_depth {source_depth:g} m, up to {k_end:.3g} "
-                         "rad/m): give fewer or nearer distances, or a wavenumber_step and max_wavenumber")
+        raise ValueError(
+            f"point_load_response: the wavenumber grid would need more than {MAX_HANKEL_NODES:g} "
+            f"points at {f:g} Hz (tgvkit.ground.MAX_HANKEL_NODES; distances {float(r.min()):g} to "
+            f"{r_max:g} m, depth {depth:g} m, source_depth {source_depth:g} m, up to {k_end:.3g} "
+            "rad/m): give fewer or nearer distances, or a wavenumber_step and max_wavenumber"
+        )
     return edges
 
 
@@ -343,8 +372,9 @@ def _gauss_nodes(edges: np.ndarray, steps: list) -> tuple:
     return k, dk
 
 
-def _hankel_sums(ground: Ground, arrays: dict, plan: dict, omega: float, k, dk, r, depth: float,
-                 source_depth: float) -> tuple:
+def _hankel_sums(
+    ground: Ground, arrays: dict, plan: dict, omega: float, k, dk, r, depth: float, source_depth: float
+) -> tuple:
     """``(w, u_r)`` at the distances r [m N-1] at omega [rad s-1]: the Hankel transforms of ``k G_zz`` and
     ``k G_rz`` on the nodes k (weights dk), with the static field of ``plan`` subtracted from the integrands
     and added back in closed form."""
@@ -366,7 +396,7 @@ def _hankel_sums(ground: Ground, arrays: dict, plan: dict, omega: float, k, dk, 
     acc_u = np.zeros(r.size, dtype=complex)
     block = max(1, 2**21 // r.size)
     for s in range(0, k.size, block):
-        kr_ = k[s:s + block, None] * r[None, :]
-        acc_w += (hz[s:s + block] * dk[s:s + block]) @ j0(kr_)
-        acc_u += (hr[s:s + block] * dk[s:s + block]) @ j1(kr_)
+        kr_ = k[s : s + block, None] * r[None, :]
+        acc_w += (hz[s : s + block] * dk[s : s + block]) @ j0(kr_)
+        acc_u += (hr[s : s + block] * dk[s : s + block]) @ j1(kr_)
     return acc_w / (2 * np.pi) + closed_w, 1j * acc_u / (2 * np.pi) + closed_u

@@ -15,8 +15,7 @@ from .._kernels import coupling as _kc
 from ..params import Ground
 from .modes import phase_velocities
 
-__all__ = ["strip_quadrature", "row_scales", "strip_ends", "check_direct_points", "MAX_GRADED_MODES",
-           "GRADING_WORTH"]
+__all__ = ["strip_quadrature", "row_scales", "strip_ends", "check_direct_points", "MAX_GRADED_MODES", "GRADING_WORTH"]
 
 
 def row_scales(ground, beta, omega, half_width):
@@ -34,8 +33,10 @@ def row_scales(ground, beta, omega, half_width):
 def strip_ends(beta, k_wave, h_min, pole_gamma, b):
     """Per row where the layering's segments end and where the strip integral ends (its largest gamma)."""
     layer_end = np.maximum(pole_gamma, C.STEPS_PER_BETA * np.abs(beta)) + C.LAYERING_EXTENT / h_min
-    gamma_max = np.maximum(layer_end, np.sqrt(np.maximum(
-        np.maximum(C.STRIP_TAIL_WAVES * k_wave, C.STRIP_TAIL_WIDTHS / b) ** 2 - beta * beta, 0.0)))
+    gamma_max = np.maximum(
+        layer_end,
+        np.sqrt(np.maximum(np.maximum(C.STRIP_TAIL_WAVES * k_wave, C.STRIP_TAIL_WIDTHS / b) ** 2 - beta * beta, 0.0)),
+    )
     return layer_end, gamma_max
 
 
@@ -71,8 +72,13 @@ def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refineme
     if graded and not ground.rigid_base:
         # the uniform pole step's points per row; the grading takes some 100 to 250, and placing its poles
         # costs a dispersion solve per row: only rows that would take more than GRADING_WORTH try it
-        uniform = pole_gamma * 2 * C.POINTS_PER_POLE_HALF_WIDTH * ground.max_shear_wave_speed / np.maximum(
-            eta * np.abs(omega), 1e-300)
+        uniform = (
+            pole_gamma
+            * 2
+            * C.POINTS_PER_POLE_HALF_WIDTH
+            * ground.max_shear_wave_speed
+            / np.maximum(eta * np.abs(omega), 1e-300)
+        )
         try_rows = np.flatnonzero(uniform > GRADING_WORTH)
         found = _poles(ground, beta[try_rows], omega[try_rows], eta) if try_rows.size else None
         if found is not None:
@@ -89,8 +95,11 @@ def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refineme
     # (rows whose poles lie at k < |beta| have none on the gamma axis: no pole step there, which matters
     # where omega = Omega - beta c passes through 0 at beta != 0)
     poles = step_gamma > 0
-    pole_step = np.where(poles, np.minimum(eta * np.abs(omega) / (2 * C.POINTS_PER_POLE_HALF_WIDTH
-                                                                   * ground.max_shear_wave_speed), fine), fine)
+    pole_step = np.where(
+        poles,
+        np.minimum(eta * np.abs(omega) / (2 * C.POINTS_PER_POLE_HALF_WIDTH * ground.max_shear_wave_speed), fine),
+        fine,
+    )
     # the layering shapes the remainder only while k h_min < 12; beyond, its scale is k itself, and the
     # step need only follow the strip's sinc (the tail's step)
     layered = abs_beta < C.LAYERING_EXTENT / h_min
@@ -106,16 +115,27 @@ def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refineme
         if np.all(start >= layer_end):
             break
         columns.append(np.minimum(2 * start, layer_end))
-        step = np.minimum(np.where(np.hypot(beta, start) < C.LAYERING_EXTENT / h_min, fine, smooth),
-                          start / C.STEPS_PER_BETA)
+        step = np.minimum(
+            np.where(np.hypot(beta, start) < C.LAYERING_EXTENT / h_min, fine, smooth), start / C.STEPS_PER_BETA
+        )
         steps.append(np.where(start < step_gamma, np.minimum(step, pole_step), step))
     columns += [layer_end, gamma_max]
     steps += [np.where(layered, fine, smooth), np.full(beta.size, smooth)]
     edges, steps = np.stack(columns, axis=1), np.stack(steps, axis=1)
     if poles_at is not None and poles_at[2].any():
         edges, steps = _pole_segments(edges, steps, *poles_at)
-    _check_cost(ground, edges, steps, refinement, beta=beta, omega=omega, half_width=b, pole_step=pole_step,
-                fine=fine, h_min=h_min)
+    _check_cost(
+        ground,
+        edges,
+        steps,
+        refinement,
+        beta=beta,
+        omega=omega,
+        half_width=b,
+        pole_step=pole_step,
+        fine=fine,
+        h_min=h_min,
+    )
     if refinement != 1.0:
         r = _validate.positive("strip_quadrature", "refinement", refinement)
         edges[:, -1] *= r
@@ -138,18 +158,24 @@ def _check_cost(ground, edges, steps, refinement, *, beta, omega, half_width, po
     if points <= C.MAX_STRIP_POINTS:
         return
     at = f"at wavenumber_x = {beta[worst]:.6g} rad/m, omega = {omega[worst]:.6g} rad/s, half_width = {half_width:g} m"
-    need = (f"would need {points:.3g} quadrature points per wavenumber (limit {C.MAX_STRIP_POINTS:.0e}, "
-            "tgvkit.constants.MAX_STRIP_POINTS)")
+    need = (
+        f"would need {points:.3g} quadrature points per wavenumber (limit {C.MAX_STRIP_POINTS:.0e}, "
+        "tgvkit.constants.MAX_STRIP_POINTS)"
+    )
     # the points spent at the pole step (finer than the layering's), against the rest
-    on_poles = float(np.sum(per_segment[worst][steps[worst] <= pole_step[worst] * (1 + 1e-12)])) \
-        if pole_step[worst] < fine else 0.0
+    on_poles = (
+        float(np.sum(per_segment[worst][steps[worst] <= pole_step[worst] * (1 + 1e-12)]))
+        if pole_step[worst] < fine
+        else 0.0
+    )
     if on_poles * refinement > 0.5 * points:
         raise ValueError(
             f"the strip integrals would need {points:.3g} quadrature points per wavenumber (limit "
             f"{C.MAX_STRIP_POINTS:.0e}) {at}, {on_poles * refinement:.3g} of them over the surface-wave poles: "
             f"the slowest Rayleigh speed {ground.min_rayleigh_speed:.3g} m/s against the fastest shear wave "
             f"{ground.max_shear_wave_speed:.3g} m/s, with a loss factor of {ground.min_loss_factor:g}, makes them "
-            "too many and too narrow; raise the loss factor or reduce the contrast")
+            "too many and too narrow; raise the loss factor or reduce the contrast"
+        )
     share = C.MAX_STRIP_POINTS / points
     # what sets the extent of the integral (the points grow in proportion to it at a fixed step)
     ext_beta = C.STEPS_PER_BETA * abs(beta[worst])
@@ -160,21 +186,25 @@ def _check_cost(ground, edges, steps, refinement, *, beta, omega, half_width, po
             f"the strip integrals {at} {need}: |omega| is too high for this ground (the integral runs out to 6 "
             f"Rayleigh wavenumbers |omega| / c_R,min = {ext_wave:.3g} rad/m, c_R,min = "
             f"{ground.min_rayleigh_speed:.3g} m/s; at speed c, omega = Omega - beta c); allowed here: |omega| up to "
-            f"about {abs(omega[worst]) * share:.3g} rad/s")
+            f"about {abs(omega[worst]) * share:.3g} rad/s"
+        )
     if ext_beta >= ext_strip:
         raise ValueError(
             f"the strip integrals {at} {need}: wavenumber_x = {beta[worst]:.6g} rad/m is too large for half_width "
             f"= {half_width:g} m (the integral runs out to 10 |wavenumber_x| in steps of about 1 / (2 half_width)); "
             f"allowed here: |wavenumber_x| up to about {abs(beta[worst]) * share:.3g} rad/m (|wavenumber_x| * "
-            f"half_width up to about {abs(beta[worst]) * share * half_width:.3g})")
+            f"half_width up to about {abs(beta[worst]) * share * half_width:.3g})"
+        )
     if 2 * np.pi / (C.STEPS_PER_STRIP_PERIOD_FINE * half_width) <= h_min / C.STEPS_PER_LAYER:
         raise ValueError(
             f"the strip integrals {at} {need}: half_width = {half_width:g} m is too wide (steps of "
             f"pi / (16 half_width) = {fine:.3g} rad/m out to gamma = {edges[worst, -1]:.3g} rad/m); allowed here: "
-            f"half_width up to about {half_width * share:.3g} m")
+            f"half_width up to about {half_width * share:.3g} m"
+        )
     raise ValueError(
         f"the strip integrals {at} {need}: steps of h_min / 20 = {fine:.3g} rad/m with the thinnest layer "
-        f"h_min = {h_min:g} m, out to gamma = {edges[worst, -1]:.3g} rad/m")
+        f"h_min = {h_min:g} m, out to gamma = {edges[worst, -1]:.3g} rad/m"
+    )
 
 
 def check_direct_points(owner, ground, loss_factor, edges, steps, direct, extra=0.0):
@@ -192,26 +222,30 @@ def check_direct_points(owner, ground, loss_factor, edges, steps, direct, extra=
     materials = len(ground.layers) + (0 if ground.rigid_base else 1)
     seconds = points * C.DIRECT_POINT_SECONDS_PER_LAYER * materials
     if loss_factor < C.LOSS_FACTOR_FLOOR_ELASTIC:
-        cause = (f"the ground's loss factor {loss_factor:g} is evaluated at the floor {C.LOSS_FACTOR_FLOOR_ELASTIC:g} "
-                 "(tg.constants.LOSS_FACTOR_FLOOR_ELASTIC), whose narrow surface-wave peaks need fine steps "
-                 "(near its Rayleigh speed, or with an undamped track, on many wavenumbers) and no ground table "
-                 "at that loss factor fits in memory")
+        cause = (
+            f"the ground's loss factor {loss_factor:g} is evaluated at the floor {C.LOSS_FACTOR_FLOOR_ELASTIC:g} "
+            "(tg.constants.LOSS_FACTOR_FLOOR_ELASTIC), whose narrow surface-wave peaks need fine steps "
+            "(near its Rayleigh speed, or with an undamped track, on many wavenumbers) and no ground table "
+            "at that loss factor fits in memory"
+        )
     else:
-        cause = (f"the ground's smallest loss factor {loss_factor:g} makes narrow surface-wave peaks that need "
-                 "fine steps on many wavenumbers, with no ground table to serve them")
+        cause = (
+            f"the ground's smallest loss factor {loss_factor:g} makes narrow surface-wave peaks that need "
+            "fine steps on many wavenumbers, with no ground table to serve them"
+        )
     raise ValueError(
         f"{owner} would evaluate the ground's flexibility directly at {points:.3g} points on {int(np.sum(direct))} "
         f"wavenumber rows, about {seconds:.0f} s on one core (limit tg.constants.MAX_DIRECT_GROUND_POINTS = "
         f"{limit:.3g}): {cause}. To run it, raise the limit above {points:.2g} (math.inf removes it; the "
         "spectra and ground responses make several such calls, each checked); a loss factor of 0.01 takes "
-        "roughly ten times fewer points")
+        "roughly ten times fewer points"
+    )
 
 
 #: most surface-wave modes whose poles :func:`_poles` places per row; rows with more keep the uniform pole step
 MAX_GRADED_MODES = 8
 #: rows whose uniform pole step takes more points than this try the grading (loss factors below about 0.05)
 GRADING_WORTH = 100
-
 
 
 def _poles(ground, beta, omega, eta):
@@ -239,8 +273,12 @@ def _poles(ground, beta, omega, eta):
     if rows.any():
         # the modes slower than the row's fastest phase velocity |omega| / |beta| (and those just faster, whose
         # poles lie just off the axis, see below)
-        c[rows] = phase_velocities(ground, w[rows] / (2 * np.pi), n_modes,
-                                   max_phase_velocity=w[rows] / ab[rows] * math.sqrt(1 + 10 * eta) * 1.001)
+        c[rows] = phase_velocities(
+            ground,
+            w[rows] / (2 * np.pi),
+            n_modes,
+            max_phase_velocity=w[rows] / ab[rows] * math.sqrt(1 + 10 * eta) * 1.001,
+        )
     with np.errstate(divide="ignore", invalid="ignore"):
         k = w[:, None] / c
         # the integrand ~ 1 / (gamma^2 - a + i eps), a = k^2 - beta^2, eps = eta k^2: a peak at sqrt(a) of
@@ -253,8 +291,7 @@ def _poles(ground, beta, omega, eta):
         width = np.where(a > 0, 0.5 * eps / np.sqrt(np.abs(a) + eps), 0.5 * np.sqrt(np.abs(a) + eps))
     # a row with as many modes as were sought may have more poles than were placed
     rows = rows & ~np.isfinite(c[:, n_modes - 1])
-    levels = np.where(on_axis, np.ceil(np.log2(np.maximum(np.maximum(gamma, 4 * width) / (0.5 * width), 2.0))),
-                      0.0)
+    levels = np.where(on_axis, np.ceil(np.log2(np.maximum(np.maximum(gamma, 4 * width) / (0.5 * width), 2.0))), 0.0)
     points = np.sum(np.where(on_axis, 9 + 6 * levels, 0.0), axis=1)
     return gamma, width, rows, points
 
@@ -267,21 +304,29 @@ def _pole_segments(edges, steps, gamma, width, rows):
     idx = np.flatnonzero(rows)
     sub_e, sub_s = edges[idx], steps[idx]
     gmax = sub_e[:, -1:]
-    levels = np.where(np.isfinite(gamma), np.ceil(np.log2(np.maximum(np.maximum(gamma, 4 * width) / (0.5 * width),
-                                                                       2.0))), 0.0)
+    levels = np.where(
+        np.isfinite(gamma), np.ceil(np.log2(np.maximum(np.maximum(gamma, 4 * width) / (0.5 * width), 2.0))), 0.0
+    )
     n_lev = int(levels.max()) + 1 if levels.size else 1
     j = np.arange(n_lev)
-    dist = np.maximum(gamma, 4 * width)[..., None] * 0.5 ** j  # (rows, poles, levels)
+    dist = np.maximum(gamma, 4 * width)[..., None] * 0.5**j  # (rows, poles, levels)
     valid = np.isfinite(gamma)[..., None] & (j <= levels[..., None])
-    points = np.concatenate([np.where(valid, gamma[..., None] - dist, np.nan),
-                             np.where(valid, gamma[..., None] + dist, np.nan)], axis=2).reshape(idx.size, -1)
+    points = np.concatenate(
+        [np.where(valid, gamma[..., None] - dist, np.nan), np.where(valid, gamma[..., None] + dist, np.nan)], axis=2
+    ).reshape(idx.size, -1)
     points = np.where(np.isfinite(points), np.clip(points, 0.0, gmax), np.nan)
     merged = np.sort(np.concatenate([sub_e, points], axis=1), axis=1)  # NaN sort last
     merged = np.where(np.isnan(merged), gmax, merged)
     # the step of the original segment holding each new one, or finer near a pole
     new_steps = np.empty((idx.size, merged.shape[1] - 1))
-    _kc.graded_steps(np.ascontiguousarray(sub_e), np.ascontiguousarray(sub_s), np.ascontiguousarray(merged),
-                     np.ascontiguousarray(gamma, dtype=float), np.ascontiguousarray(width, dtype=float), new_steps)
+    _kc.graded_steps(
+        np.ascontiguousarray(sub_e),
+        np.ascontiguousarray(sub_s),
+        np.ascontiguousarray(merged),
+        np.ascontiguousarray(gamma, dtype=float),
+        np.ascontiguousarray(width, dtype=float),
+        new_steps,
+    )
     width_out = merged.shape[1]
     out_e = np.repeat(edges[:, -1:], width_out, axis=1)
     out_s = np.repeat(steps[:, -1:], width_out - 1, axis=1)

@@ -97,8 +97,12 @@ def default_grid(ground: Ground, frequency, speed=0.0, *, n=512, extent=None, ha
     c_r = ground.min_rayleigh_speed
     omega = 2 * np.pi * f
     k_r = omega / max(c_r - speed, 0.3 * c_r) if speed < c_r else omega / c_r
-    k_max = max(4 * k_r, 2 * np.pi / 1.0, (2 * np.pi / half_length) * 4 if half_length > 0 else 0.0,
-                (2 * np.pi / half_width) * 4 if half_width > 0 else 0.0)
+    k_max = max(
+        4 * k_r,
+        2 * np.pi / 1.0,
+        (2 * np.pi / half_length) * 4 if half_length > 0 else 0.0,
+        (2 * np.pi / half_width) * 4 if half_width > 0 else 0.0,
+    )
     step = k_max / (n / 2)
     if extent is not None:
         step = min(step, 2 * np.pi / (4 * extent))
@@ -140,15 +144,21 @@ def _origin_levels(ground: Ground, speed: float, n: int) -> dict:
     need = 8 if kappa >= 0.25 else 4 * math.ceil((2 / kappa) / 4) if kappa > 0 else math.inf
     cap = max(4 * (n // 32), 4)
     warning = ""
-    what = (f"the constant load's ridge at {speed:g} m/s (the Rayleigh speed {ground.min_rayleigh_speed:.6g} m/s, "
-            f"loss factor {ground.min_loss_factor:g}{', viscous' if ground.damping == 'viscous' else ''}: "
-            f"half-width {kappa:.3g} rad across the track's axis)")
+    what = (
+        f"the constant load's ridge at {speed:g} m/s (the Rayleigh speed {ground.min_rayleigh_speed:.6g} m/s, "
+        f"loss factor {ground.min_loss_factor:g}{', viscous' if ground.damping == 'viscous' else ''}: "
+        f"half-width {kappa:.3g} rad across the track's axis)"
+    )
     if not math.isfinite(need):
-        warning = (f"{what} has no width: no grid resolves it around k = 0 and the sum there depends on the grid; "
-                   "give the ground a (hysteretic) loss factor > 0")
+        warning = (
+            f"{what} has no width: no grid resolves it around k = 0 and the sum there depends on the grid; "
+            "give the ground a (hysteretic) loss factor > 0"
+        )
     elif need > cap:
-        warning = (f"{what} is narrower than the steps over the {2 * need} steps around k = 0 it needs (at most "
-                   f"n / 4 = {2 * cap} are refined): the sum there depends on the grid; give n >= {8 * need}")
+        warning = (
+            f"{what} is narrower than the steps over the {2 * need} steps around k = 0 it needs (at most "
+            f"n / 4 = {2 * cap} are refined): the sum there depends on the grid; give n >= {8 * need}"
+        )
     return {"cells": int(min(need, cap)), "levels": ORIGIN_LEVELS, "warning": warning}
 
 
@@ -193,8 +203,9 @@ def _remainder(ground: Ground, block: np.ndarray, beta, gamma, db, dg, a_sub, b_
     return block
 
 
-def _origin_correction(ground, c, a, b, source_depth, depth, db, dg, xs, ys, a_sub, b_sub, surface, cells,
-                       levels) -> np.ndarray:
+def _origin_correction(
+    ground, c, a, b, source_depth, depth, db, dg, xs, ys, a_sub, b_sub, surface, cells, levels
+) -> np.ndarray:
     """The change (3, nx, ny) to :func:`load_response`'s sum at 0 Hz when the square of ``cells`` steps around
     k = 0 is summed on steps 4 times finer, and its central square (``cells`` fine steps) again, ``levels``
     times: each level replaces the trapezoidal sum on the square by one on a 4 times finer grid (the nodes of
@@ -206,14 +217,16 @@ def _origin_correction(ground, c, a, b, source_depth, depth, db, dg, xs, ys, a_s
     for _ in range(levels):
         fb, fg = hb / 4, hg / 4
         beta, gamma = idx * fb, idx * fg
-        g = flexibility(ground, beta, gamma, [0.0], source_depth=source_depth, receiver_depth=depth,
-                        speed=c).values[:, 2, 0]
+        g = flexibility(ground, beta, gamma, [0.0], source_depth=source_depth, receiver_depth=depth, speed=c).values[
+            :, 2, 0
+        ]
         spectrum = np.sinc(beta * a / np.pi)[:, None] * np.sinc(gamma * b / np.pi)[None, :]
         fine = _remainder(ground, g, beta, gamma, fb, fg, a_sub, b_sub, surface) * spectrum
-        coarse = _remainder(ground, g[:, ::4, ::4], beta[::4], gamma[::4], hb, hg, a_sub, b_sub, surface) * \
-            spectrum[::4, ::4]
-        for vals, (sb, sg), (bb, gg) in ((fine, (fb, fg), (beta, gamma)),
-                                         (coarse, (-hb, hg), (beta[::4], gamma[::4]))):
+        coarse = (
+            _remainder(ground, g[:, ::4, ::4], beta[::4], gamma[::4], hb, hg, a_sub, b_sub, surface)
+            * spectrum[::4, ::4]
+        )
+        for vals, (sb, sg), (bb, gg) in ((fine, (fb, fg), (beta, gamma)), (coarse, (-hb, hg), (beta[::4], gamma[::4]))):
             wb = np.ones(bb.size)
             wb[[0, -1]] = 0.5
             wg = np.ones(gg.size)
@@ -226,8 +239,22 @@ def _origin_correction(ground, c, a, b, source_depth, depth, db, dg, xs, ys, a_s
     return corr
 
 
-def load_response(ground: Ground, frequency, *, speed=0.0, half_length=0.0, half_width=0.0, source_depth=0.0,
-                  depth=0.0, n=512, dbeta=None, dgamma=None, pad=4, x=None, offset=None) -> xr.Dataset:
+def load_response(
+    ground: Ground,
+    frequency,
+    *,
+    speed=0.0,
+    half_length=0.0,
+    half_width=0.0,
+    source_depth=0.0,
+    depth=0.0,
+    n=512,
+    dbeta=None,
+    dgamma=None,
+    pad=4,
+    x=None,
+    offset=None,
+) -> xr.Dataset:
     """Displacement of the ground due to a vertical harmonic load, moving or not ([TGV] ``irail = 0``).
 
     A unit total force, uniform over the rectangle ``|x| <= a``, ``|y| <= b`` of
@@ -298,13 +325,22 @@ def load_response(ground: Ground, frequency, *, speed=0.0, half_length=0.0, half
         warnings.warn("load_response grid: " + "; ".join(problems), GridWarning, stacklevel=2)
     out = _grid_sums(ground, freq, c, a, b, source_depth, depth, beta, gamma, ends, db, dg, xs, ys, surface, refine)
     coords = {"frequency": coord("frequency", freq), "x": coord("x", xs), "offset": coord("offset", ys)}
-    names = {"u": "displacement along the track", "v": "displacement across the track",
-             "w": "vertical displacement (down)"}
-    ds = xr.Dataset({key: (("frequency", "x", "offset"), out[i], {"units": "m N-1", "long_name": names[key]})
-                     for i, key in enumerate(("u", "v", "w"))}, coords=coords)
+    names = {
+        "u": "displacement along the track",
+        "v": "displacement across the track",
+        "w": "vertical displacement (down)",
+    }
+    ds = xr.Dataset(
+        {
+            key: (("frequency", "x", "offset"), out[i], {"units": "m N-1", "long_name": names[key]})
+            for i, key in enumerate(("u", "v", "w"))
+        },
+        coords=coords,
+    )
     ds.attrs.update(dbeta=db, dgamma=dg, n=int(n))
-    return stamp(ds, ground=ground, speed=c, half_length=a, half_width=b, source_depth=float(source_depth),
-                 depth=float(depth))
+    return stamp(
+        ds, ground=ground, speed=c, half_length=a, half_width=b, source_depth=float(source_depth), depth=float(depth)
+    )
 
 
 def _load_grid(ground: Ground, freq, c, a, b, n, dbeta, dgamma, pad, x, offset) -> tuple:
@@ -314,10 +350,21 @@ def _load_grid(ground: Ground, freq, c, a, b, n, dbeta, dgamma, pad, x, offset) 
         x = _validate.array("load_response.x", x)
     if offset is not None:
         offset = _validate.array("load_response.offset", offset)
-    auto_b, auto_g = default_grid(ground, freq, c, n=n, half_length=a, half_width=b,
-                                  extent=None if x is None and offset is None else
-                                  max(np.abs(np.atleast_1d(x if x is not None else 0.0)).max(),
-                                      np.abs(np.atleast_1d(offset if offset is not None else 0.0)).max(), 1.0))
+    auto_b, auto_g = default_grid(
+        ground,
+        freq,
+        c,
+        n=n,
+        half_length=a,
+        half_width=b,
+        extent=None
+        if x is None and offset is None
+        else max(
+            np.abs(np.atleast_1d(x if x is not None else 0.0)).max(),
+            np.abs(np.atleast_1d(offset if offset is not None else 0.0)).max(),
+            1.0,
+        ),
+    )
     db = auto_b if dbeta is None else _validate.positive("load_response", "dbeta", dbeta)
     dg = auto_g if dgamma is None else _validate.positive("load_response", "dgamma", dgamma)
     m = np.arange(-n // 2, n // 2 + 1)
@@ -339,15 +386,18 @@ def _load_grid(ground: Ground, freq, c, a, b, n, dbeta, dgamma, pad, x, offset) 
 def _check_under_point_load(a, b, depth, source_depth, xs, ys) -> None:
     """Refuse a receiver of :func:`load_response` under a point load on its plane, where the response is
     infinite."""
-    on_plane = (_validate.number("load_response", "depth", depth)
-                == _validate.number("load_response", "source_depth", source_depth))
+    on_plane = _validate.number("load_response", "depth", depth) == _validate.number(
+        "load_response", "source_depth", source_depth
+    )
     if a == 0 and b == 0 and on_plane and np.any(xs == 0) and np.any(ys == 0):
         # the 1/r field of a point load is infinite under it; the truncated sum would give inf (at the surface)
         # or a grid-dependent finite number (below it)
-        raise ValueError("load_response: a receiver at x = 0, offset = 0 on the load's plane (depth = source_depth = "
-                         f"{float(depth):g} m) lies under the point load (half_length = half_width = 0), where the "
-                         "response of a point load is infinite; give x and offset that avoid (0, 0) (the default "
-                         "grid includes it), or a half_length or half_width > 0")
+        raise ValueError(
+            "load_response: a receiver at x = 0, offset = 0 on the load's plane (depth = source_depth = "
+            f"{float(depth):g} m) lies under the point load (half_length = half_width = 0), where the "
+            "response of a point load is infinite; give x and offset that avoid (0, 0) (the default "
+            "grid includes it), or a half_length or half_width > 0"
+        )
 
 
 def _grid_problems(ground: Ground, freq, c, a, b, n, db, dg, xs, ys) -> list:
@@ -361,20 +411,23 @@ def _grid_problems(ground: Ground, freq, c, a, b, n, db, dg, xs, ys) -> list:
     k_r = 2 * np.pi * f_max / max(c_r - c, 0.3 * c_r) if c < c_r else 2 * np.pi * f_max / c_r
     problems = []
     if f_max > 0 and min(db, dg) > 0 and max(db, dg) > max(eta, 1e-3) * 2 * np.pi * f_max / (2 * c_max):
-        problems.append(f"the step {max(db, dg):.3g} rad/m is wider than the surface-wave poles "
-                        f"(loss factor {eta:g})")
+        problems.append(f"the step {max(db, dg):.3g} rad/m is wider than the surface-wave poles (loss factor {eta:g})")
     if n // 2 * min(db, dg) < 2 * k_r:
-        problems.append(f"the largest wavenumber {n // 2 * min(db, dg):.3g} rad/m is below twice the Rayleigh "
-                        f"wavenumber {k_r:.3g} rad/m")
+        problems.append(
+            f"the largest wavenumber {n // 2 * min(db, dg):.3g} rad/m is below twice the Rayleigh "
+            f"wavenumber {k_r:.3g} rad/m"
+        )
     if (a > 0 and n // 2 * db * a < 2 * np.pi) or (b > 0 and n // 2 * dg * b < 2 * np.pi):
         problems.append("the load's spectrum is cut before its second zero")
     if eta == 0 and c >= c_r * (1 - 1e-9) and np.any(freq == 0):
         # a constant load on an elastic ground at or above its slowest Rayleigh speed: the surface waves' poles
         # lie on the real axis (the response at c_R is unbounded, above it the vanishing-damping limit needs
         # their residues), so the grid's sum is not a physical value
-        problems.append(f"a constant load at {c:g} m/s, at or above the elastic ground's Rayleigh speed "
-                        f"{c_r:.6g} m/s, meets the surface waves' poles on the real axis: the sum depends on the "
-                        "grid; give the ground a loss factor > 0")
+        problems.append(
+            f"a constant load at {c:g} m/s, at or above the elastic ground's Rayleigh speed "
+            f"{c_r:.6g} m/s, meets the surface waves' poles on the real axis: the sum depends on the "
+            "grid; give the ground a loss factor > 0"
+        )
     if np.abs(xs).max() > 2 * np.pi / db / 4 or np.abs(ys).max() > 2 * np.pi / dg / 4:
         problems.append("output points lie beyond a quarter of the period 2 pi / dbeta (aliasing)")
     return problems
@@ -394,22 +447,27 @@ def _ridge_problems(ground: Ground, c, a, n, db, dg, ys) -> list:
         y_min = float(np.abs(ys).min())
         k_cut = n // 2 * min(db, dg)
         if y_min == 0:
-            problems.append(f"a point load at {c:g} m/s, near or above the Rayleigh speed "
-                            f"{ground.min_rayleigh_speed:.6g} m/s (ridge half-width {kappa:.3g}), has a field "
-                            "singular on the track's axis (offset 0), where the sum depends on the largest "
-                            "wavenumber: give half_length > 0 (the ridge is then cut at 4 / half_length), or "
-                            "offsets off the axis")
+            problems.append(
+                f"a point load at {c:g} m/s, near or above the Rayleigh speed "
+                f"{ground.min_rayleigh_speed:.6g} m/s (ridge half-width {kappa:.3g}), has a field "
+                "singular on the track's axis (offset 0), where the sum depends on the largest "
+                "wavenumber: give half_length > 0 (the ridge is then cut at 4 / half_length), or "
+                "offsets off the axis"
+            )
         elif k_cut * kappa * y_min < RIDGE_DECAY:
-            problems.append(f"the ridge of a point load at {c:g} m/s, near or above the Rayleigh speed "
-                            f"{ground.min_rayleigh_speed:.6g} m/s, decays at offset {y_min:g} m only beyond "
-                            f"{RIDGE_DECAY / (kappa * y_min):.3g} rad/m, and the sum stops at {k_cut:.3g} rad/m: "
-                            f"give n * dgamma / 2 and n * dbeta / 2 >= {RIDGE_DECAY / (kappa * y_min):.3g} rad/m "
-                            "(a larger n), or half_length > 0")
+            problems.append(
+                f"the ridge of a point load at {c:g} m/s, near or above the Rayleigh speed "
+                f"{ground.min_rayleigh_speed:.6g} m/s, decays at offset {y_min:g} m only beyond "
+                f"{RIDGE_DECAY / (kappa * y_min):.3g} rad/m, and the sum stops at {k_cut:.3g} rad/m: "
+                f"give n * dgamma / 2 and n * dbeta / 2 >= {RIDGE_DECAY / (kappa * y_min):.3g} rad/m "
+                "(a larger n), or half_length > 0"
+            )
     return problems
 
 
-def _grid_sums(ground: Ground, freq, c, a, b, source_depth, depth, beta, gamma, ends, db, dg, xs, ys, surface,
-               refine) -> np.ndarray:
+def _grid_sums(
+    ground: Ground, freq, c, a, b, source_depth, depth, beta, gamma, ends, db, dg, xs, ys, surface, refine
+) -> np.ndarray:
     """The sums of :func:`load_response` (3, nf, nx, ny) [m N-1]: the flexibility times the load's spectrum
     on the grid, transformed to the points, with the static field in closed form on the surface and the
     cells around k = 0 refined at 0 Hz (``refine``, :func:`_origin_levels`)."""
@@ -432,6 +490,21 @@ def _grid_sums(ground: Ground, freq, c, a, b, source_depth, depth, beta, gamma, 
         for comp in range(3):
             out[comp, nf] = ex @ (block[comp] * spectrum) @ ey * (db * dg / (4 * np.pi**2)) + closed[comp]
         if f == 0 and refine is not None:
-            out[:, nf] += _origin_correction(ground, c, a, b, source_depth, depth, db, dg, xs, ys, a_sub, b_sub,
-                                             surface, refine["cells"], refine["levels"])
+            out[:, nf] += _origin_correction(
+                ground,
+                c,
+                a,
+                b,
+                source_depth,
+                depth,
+                db,
+                dg,
+                xs,
+                ys,
+                a_sub,
+                b_sub,
+                surface,
+                refine["cells"],
+                refine["levels"],
+            )
     return out

@@ -28,9 +28,23 @@ from .layers import damped, kernel_args, wavenumbers
 from .quadrature import check_direct_points, row_scales, strip_ends, strip_quadrature
 from .tables import checked_table, line_args, line_plan, table_args
 
-__all__ = ["STRIP_LOADS", "strip_compliance", "strip_integral", "strip_lined_rows", "dynamic_coefficient",
-           "second_coefficient", "static_error", "note_floor", "load_code", "beta_zero", "mirrors", "mirror_rows",
-           "shear_wavenumber2", "STATIC_CHUNK", "INTERLEAVE_STRIDE"]
+__all__ = [
+    "STRIP_LOADS",
+    "strip_compliance",
+    "strip_integral",
+    "strip_lined_rows",
+    "dynamic_coefficient",
+    "second_coefficient",
+    "static_error",
+    "note_floor",
+    "load_code",
+    "beta_zero",
+    "mirrors",
+    "mirror_rows",
+    "shear_wavenumber2",
+    "STATIC_CHUNK",
+    "INTERLEAVE_STRIDE",
+]
 
 
 #: the strip loads the tracks put on the ground, and the kernels' numbering of them
@@ -54,8 +68,12 @@ def _check_cover(table, beta, omega, edges):
     # (its 1 % margin and its rounding to whole ln k steps); the kernel evaluates every point the table does
     # not cover directly (green, strip_remainder), so those rows are exact, not extrapolated
     rows = used & (np.abs(beta) >= 1.25 * lo)
-    table.check(table.ground, np.maximum(np.abs(beta[used]), lo), np.hypot(beta[used], edges[used, -1]),
-                np.where(rows[used], np.abs(omega[used]), 0.0))
+    table.check(
+        table.ground,
+        np.maximum(np.abs(beta[used]), lo),
+        np.hypot(beta[used], edges[used, -1]),
+        np.where(rows[used], np.abs(omega[used]), 0.0),
+    )
 
 
 def note_floor(result, ground):
@@ -75,8 +93,10 @@ def beta_zero(ground, beta, omega, load, owner, *, all_zero_rows):
     zero = (beta == 0) & (load != "rocking")
     static = zero & (omega == 0)
     if static.any() and not ground.rigid_base:
-        raise ValueError(f"{owner} at beta = 0 and omega = 0 is infinite (the static displacement of a line load on "
-                         "a half-space grows logarithmically without bound): give beta != 0 or omega != 0")
+        raise ValueError(
+            f"{owner} at beta = 0 and omega = 0 is infinite (the static displacement of a line load on "
+            "a half-space grows logarithmically without bound): give beta != 0 or omega != 0"
+        )
     move = zero if all_zero_rows else static
     return np.where(move, C.DOPPLER_STAND_IN, beta) if move.any() else beta
 
@@ -114,7 +134,7 @@ def mirror_rows(out, rep, inverse, beta, omega, odd):
     src = rep[inverse]
     copy = np.flatnonzero(src != np.arange(src.size))
     for first in range(0, copy.size, STATIC_CHUNK):
-        r = copy[first:first + STATIC_CHUNK]
+        r = copy[first : first + STATIC_CHUNK]
         out[:, r] = out[:, src[r]]  # (the representatives are read before any row is changed below)
     negative = omega < 0
     flip = (beta < 0) != negative
@@ -137,12 +157,16 @@ INTERLEAVE_STRIDE = 64
 def _interleaved(n):
     """A permutation of range(n) taking every INTERLEAVE_STRIDE-th row in turn (rows 0, 64, 128, ..., 1, 65,
     ...): any contiguous block of it samples the whole range."""
-    return np.concatenate([np.arange(j, n, INTERLEAVE_STRIDE) for j in range(min(INTERLEAVE_STRIDE, n))]) \
-        if n else np.arange(0)
+    return (
+        np.concatenate([np.arange(j, n, INTERLEAVE_STRIDE) for j in range(min(INTERLEAVE_STRIDE, n))])
+        if n
+        else np.arange(0)
+    )
 
 
-def strip_integral(ground: Ground, beta, omega, half_width: float, *, load="vertical", static_only=None,
-                   table=None, refinement=1.0) -> np.ndarray:
+def strip_integral(
+    ground: Ground, beta, omega, half_width: float, *, load="vertical", static_only=None, table=None, refinement=1.0
+) -> np.ndarray:
     """The strip compliance at paired rows ``(beta_i, omega_i)`` [rad m-1, rad s-1] (the work of
     :func:`strip_compliance`): complex array (n,) [m2 N-1] (rocking: [N-1]).
 
@@ -166,8 +190,11 @@ def strip_integral(ground: Ground, beta, omega, half_width: float, *, load="vert
     loss_factor = ground.min_loss_factor
     ground = damped(ground)
     # the rows that keep only their static part need no quadrature (nor its cost check): remainder 0
-    summed = (np.ones(beta.size, dtype=bool) if static_only is None or load == "rocking"
-              else ~np.broadcast_to(np.asarray(static_only, dtype=bool), beta.shape))
+    summed = (
+        np.ones(beta.size, dtype=bool)
+        if static_only is None or load == "rocking"
+        else ~np.broadcast_to(np.asarray(static_only, dtype=bool), beta.shape)
+    )
     rows = np.flatnonzero(summed)
     if rows.size < beta.size:
         # the static rows' quadratures are not needed, but refused if one would be too costly (a load far
@@ -207,8 +234,19 @@ def strip_integral(ground: Ground, beta, omega, half_width: float, *, load="vert
             check_direct_points("strip_integral", ground, loss_factor, edges, steps, tabled)
         args, _ = kernel_args(ground)
         part = np.empty(rows.size, dtype=np.complex128)
-        _kc.strip_remainder(b_rows, w_rows, b, mode, a_rows, np.ascontiguousarray(edges),
-                            np.ascontiguousarray(steps), *args, *table_args(table), *line, part)
+        _kc.strip_remainder(
+            b_rows,
+            w_rows,
+            b,
+            mode,
+            a_rows,
+            np.ascontiguousarray(edges),
+            np.ascontiguousarray(steps),
+            *args,
+            *table_args(table),
+            *line,
+            part,
+        )
         at_rep, end_rep = np.empty_like(part), np.empty(part.size)
         at_rep[order], end_rep[order] = part, edges[:, -1]
         part = at_rep[inverse]
@@ -230,8 +268,13 @@ def strip_integral(ground: Ground, beta, omega, half_width: float, *, load="vert
                 # k_S^2 / k^2) (dynamic_coefficient), whose strip integral is a k_S^2 A (Phi(u) / u - K0(u)) /
                 # (pi beta^2): what is left is O(k_S^4 / beta^4) (static_error)
                 kz = np.where(u > 0, k0(np.where(u > 0, u, 1.0)), np.inf)
-                first = dynamic_coefficient(ground) * shear_wavenumber2(ground, omega) * a_zz * (ratio - kz) / (
-                    np.pi * beta**2)
+                first = (
+                    dynamic_coefficient(ground)
+                    * shear_wavenumber2(ground, omega)
+                    * a_zz
+                    * (ratio - kz)
+                    / (np.pi * beta**2)
+                )
                 static = np.where(summed | (u == 0), static, static + first)
         else:
             kz = np.where(u > 0, k0(np.where(u > 0, u, 1.0)), np.inf)
@@ -276,8 +319,9 @@ def _expansion(ground):
 def shear_wavenumber2(ground, omega):
     """``k_S^2 = omega^2 rho / mu*`` of the top material, its damped shear modulus at omega (complex)."""
     top = ground.all_layers[0]
-    factor = modulus_factor(top.loss_factor, omega, model=ground.damping,
-                            reference_frequency=ground.reference_frequency)
+    factor = modulus_factor(
+        top.loss_factor, omega, model=ground.damping, reference_frequency=ground.reference_frequency
+    )
     return np.asarray(omega, dtype=float) ** 2 / (top.shear_wave_speed**2 * factor)
 
 
@@ -318,8 +362,9 @@ def static_error(ground: Ground, beta, omega, half_width: float, *, load="vertic
     return np.where(near | ~np.isfinite(error), 1.0, error)
 
 
-def strip_compliance(ground: Ground, wavenumber_x, frequency=0.0, *, half_width, speed=0.0,
-                     load="vertical") -> xr.DataArray:
+def strip_compliance(
+    ground: Ground, wavenumber_x, frequency=0.0, *, half_width, speed=0.0, load="vertical"
+) -> xr.DataArray:
     r"""Vertical compliance of the ground under a strip load, on its centre line [m2 N-1] ([TGV] ``chbar``).
 
     .. math::
@@ -382,8 +427,9 @@ def strip_compliance(ground: Ground, wavenumber_x, frequency=0.0, *, half_width,
     """
     beta = wavenumbers("wavenumber_x", wavenumber_x)
     b = _validate.positive("strip_compliance", "half_width", half_width)
-    c = _validate.positive("strip_compliance", "speed", _validate.single("strip_compliance", "speed", speed),
-                           allow_zero=True)
+    c = _validate.positive(
+        "strip_compliance", "speed", _validate.single("strip_compliance", "speed", speed), allow_zero=True
+    )
     f = _validate.single("strip_compliance", "frequency", frequency)
     if not isinstance(ground, Ground):
         raise TypeError(f"ground must be a Ground; got {type(ground).__name__}")
@@ -391,18 +437,26 @@ def strip_compliance(ground: Ground, wavenumber_x, frequency=0.0, *, half_width,
     omega = 2 * np.pi * f - beta * c
     zero = beta == 0
     if load != "rocking" and not ground.rigid_base and np.any(zero & (omega == 0)):
-        raise ValueError("strip_compliance at beta = 0 and omega = 0 is infinite (the static displacement of a line "
-                         "load on a half-space grows logarithmically without bound)")
+        raise ValueError(
+            "strip_compliance at beta = 0 and omega = 0 is infinite (the static displacement of a line "
+            "load on a half-space grows logarithmically without bound)"
+        )
     # at beta = 0 with omega != 0 (or static on a rigid base) the compliance is finite and smooth in beta; the
     # closed-form static part is not: it is evaluated at a wavelength of 60 km instead (beta = 1e-3 rad/m
     # differs by 5e-6; static on a rigid base, 1e-4 rad/m is within 1e-6 of beta -> 0)
-    values = strip_integral(ground, np.where(zero & (load != "rocking"), C.DOPPLER_STAND_IN, beta), omega, b,
-                            load=load)
-    long_name = ("rotation per unit moment of a rocking strip load" if load == "rocking"
-                 else f"centre-line {load} compliance under a unit strip load")
-    da = xr.DataArray(values, dims=("wavenumber_x",), coords={"wavenumber_x": coord("wavenumber_x", beta)},
-                      name="strip_compliance",
-                      attrs={"units": "N-1" if load == "rocking" else "m2 N-1", "long_name": long_name})
+    values = strip_integral(ground, np.where(zero & (load != "rocking"), C.DOPPLER_STAND_IN, beta), omega, b, load=load)
+    long_name = (
+        "rotation per unit moment of a rocking strip load"
+        if load == "rocking"
+        else f"centre-line {load} compliance under a unit strip load"
+    )
+    da = xr.DataArray(
+        values,
+        dims=("wavenumber_x",),
+        coords={"wavenumber_x": coord("wavenumber_x", beta)},
+        name="strip_compliance",
+        attrs={"units": "N-1" if load == "rocking" else "m2 N-1", "long_name": long_name},
+    )
     return note_floor(stamp(da, ground=ground, half_width=b, speed=c, frequency=f, load=load), ground)
 
 
@@ -418,4 +472,3 @@ def strip_lined_rows(ground: Ground, beta, omega, half_width: float, *, refineme
     k_wave, h_min, pole_gamma, _ = row_scales(ground, beta, omega, float(half_width))
     end = strip_ends(beta, k_wave, h_min, pole_gamma, float(half_width))[1] * refinement
     return (line_plan(ground, omega, beta, np.hypot(beta, end))[0] >= 0)[inverse]
-

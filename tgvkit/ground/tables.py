@@ -17,8 +17,18 @@ from .._kernels import table as _kt
 from ..params import Ground
 from .layers import damped, kernel_arrays
 
-__all__ = ["GroundTable", "tabulate", "TableTooLarge", "table_args", "checked_table", "line_step", "line_plan",
-           "line_args", "LINE_ALIGN", "LINE_CACHE_NODES"]
+__all__ = [
+    "GroundTable",
+    "tabulate",
+    "TableTooLarge",
+    "table_args",
+    "checked_table",
+    "line_step",
+    "line_plan",
+    "line_args",
+    "LINE_ALIGN",
+    "LINE_CACHE_NODES",
+]
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -65,13 +75,17 @@ class GroundTable:
         lo, hi = self.wavenumber_range
         kmin, kmax = float(np.min(k_min)), float(np.max(k_max))
         if kmin < lo * (1 - 1e-9) or kmax > hi * (1 + 1e-9):
-            raise ValueError(f"the GroundTable covers wavenumbers {lo:.4g} ... {hi:.4g} rad/m; "
-                             f"{kmin:.4g} ... {kmax:.4g} rad/m are needed")
+            raise ValueError(
+                f"the GroundTable covers wavenumbers {lo:.4g} ... {hi:.4g} rad/m; "
+                f"{kmin:.4g} ... {kmax:.4g} rad/m are needed"
+            )
         with np.errstate(divide="ignore", invalid="ignore"):
             v = np.where(np.asarray(k_min) > 0, omega_abs / np.asarray(k_min), 0.0)
         if v.size and float(v.max()) > self.max_phase_velocity * (1 + 1e-9):
-            raise ValueError(f"the GroundTable covers phase velocities up to {self.max_phase_velocity:.4g} m/s; "
-                             f"{float(v.max()):.4g} m/s is needed")
+            raise ValueError(
+                f"the GroundTable covers phase velocities up to {self.max_phase_velocity:.4g} m/s; "
+                f"{float(v.max()):.4g} m/s is needed"
+            )
 
     def lookup(self, k, omega) -> np.ndarray:
         """``(G_rr, G_rz, G_zr, G_zz, G_tt)`` interpolated at paired k [rad m-1], omega [rad s-1]: shape (5, n).
@@ -90,8 +104,14 @@ class GroundTable:
         return out
 
 
-def tabulate(ground: Ground, *, wavenumber_range, max_phase_velocity, receiver_depth=0.0,
-             points_per_width=C.TABLE_POINTS_PER_WIDTH) -> GroundTable:
+def tabulate(
+    ground: Ground,
+    *,
+    wavenumber_range,
+    max_phase_velocity,
+    receiver_depth=0.0,
+    points_per_width=C.TABLE_POINTS_PER_WIDTH,
+) -> GroundTable:
     """Tabulate the ground's response to vertical surface loads for reuse across speeds (issue 4, item 3).
 
     The flexibility ``G(k, omega)`` does not depend on the speed or the load
@@ -142,16 +162,32 @@ def tabulate(ground: Ground, *, wavenumber_range, max_phase_velocity, receiver_d
     ns = int(math.ceil(math.asinh(v_max / v0) / step)) + 4
     nbytes = _kt.N_TABLE * nk * ns * 16
     if nbytes > C.TABLE_MEMORY_LIMIT:
-        raise TableTooLarge(f"tabulate: the table would take {nbytes / 2**30:.3g} GiB ({nk} x {ns} nodes for the "
-                            f"smallest loss factor {eta:g}, limit {C.TABLE_MEMORY_LIMIT / 2**30:g} GiB); evaluate "
-                            "the flexibility directly (method='direct'), or narrow the wavenumber range")
+        raise TableTooLarge(
+            f"tabulate: the table would take {nbytes / 2**30:.3g} GiB ({nk} x {ns} nodes for the "
+            f"smallest loss factor {eta:g}, limit {C.TABLE_MEMORY_LIMIT / 2**30:g} GiB); evaluate "
+            "the flexibility directly (method='direct'), or narrow the wavenumber range"
+        )
     lnk = step * (i_lo + np.arange(nk))
     lnk0 = float(lnk[0])
     s = step * np.arange(ns)
     arrays = kernel_arrays(damped(ground), 0.0, receiver_depth)
     values = np.empty((_kt.N_TABLE, nk, ns), dtype=np.complex128)
-    _kt.build(lnk, s, v0, arrays["h"], arrays["lam"], arrays["mu"], arrays["rho"], arrays["eta"],
-              arrays["half_space"], arrays["damping"], arrays["omega_ref"], arrays["src"], arrays["rcv"], values)
+    _kt.build(
+        lnk,
+        s,
+        v0,
+        arrays["h"],
+        arrays["lam"],
+        arrays["mu"],
+        arrays["rho"],
+        arrays["eta"],
+        arrays["half_space"],
+        arrays["damping"],
+        arrays["omega_ref"],
+        arrays["src"],
+        arrays["rcv"],
+        values,
+    )
     return GroundTable(ground, float(receiver_depth), lnk0, step, step, v0, values)
 
 
@@ -168,8 +204,17 @@ def table_args(table):
     # the interpolation stencil needs the nodes around a point: three extra nodes at each end (tabulate)
     kmin = math.exp(table.lnk0 + 3 * table.dlnk)
     kmax = math.exp(table.lnk0 + (table.values.shape[1] - 4) * table.dlnk)
-    return (True, table.values, table.lnk0, table.dlnk, table.ds, table.v0, kmin, kmax,
-            table.v0 * math.sinh((table.values.shape[2] - 4) * table.ds))
+    return (
+        True,
+        table.values,
+        table.lnk0,
+        table.dlnk,
+        table.ds,
+        table.v0,
+        kmin,
+        kmax,
+        table.v0 * math.sinh((table.values.shape[2] - 4) * table.ds),
+    )
 
 
 def checked_table(table, ground, depth):
@@ -272,17 +317,34 @@ def line_args(ground, depth, plan):
         owner = np.repeat(np.arange(len(pieces)), counts).astype(np.int64)
         built = np.empty((_kt.N_TABLE, int(counts.sum())), dtype=np.complex128)
         a = kernel_arrays(damped(ground), 0.0, depth)
-        _kt.build_lines(np.array([freqs[p[0]] for p in pieces]), step * np.array([float(p[1]) for p in pieces]),
-                        step, first, owner, a["h"], a["lam"], a["mu"], a["rho"], a["eta"], a["half_space"],
-                        a["damping"], a["omega_ref"], a["rcv"], built)
+        _kt.build_lines(
+            np.array([freqs[p[0]] for p in pieces]),
+            step * np.array([float(p[1]) for p in pieces]),
+            step,
+            first,
+            owner,
+            a["h"],
+            a["lam"],
+            a["mu"],
+            a["rho"],
+            a["eta"],
+            a["half_space"],
+            a["damping"],
+            a["omega_ref"],
+            a["rcv"],
+            built,
+        )
         for (u, _, count, below), f0 in zip(pieces, first.tolist()):
-            part = built[:, f0:f0 + count]
+            part = built[:, f0 : f0 + count]
             if have[u] is None:
                 have[u] = (int(lo[u]), part)
             else:
                 c_lo, values = have[u]
-                have[u] = (int(lo[u]), np.concatenate([part, values], axis=1)) if below else \
-                    (c_lo, np.concatenate([values, part], axis=1))
+                have[u] = (
+                    (int(lo[u]), np.concatenate([part, values], axis=1))
+                    if below
+                    else (c_lo, np.concatenate([values, part], axis=1))
+                )
     with _line_lock:
         for key, line in zip(keys, have):
             _line_cache[key] = line  # the most recent last
@@ -291,6 +353,7 @@ def line_args(ground, depth, plan):
             cached -= _line_cache.pop(next(iter(_line_cache)))[1].shape[1]
     nodes = (hi - lo).astype(np.int64)
     start = np.concatenate([[0], np.cumsum(nodes)[:-1]]).astype(np.int64) if nodes.size else np.zeros(0, np.int64)
-    lines = (np.concatenate([line[1] for line in have], axis=1) if have
-             else np.zeros((_kt.N_TABLE, 1), dtype=np.complex128))
+    lines = (
+        np.concatenate([line[1] for line in have], axis=1) if have else np.zeros((_kt.N_TABLE, 1), dtype=np.complex128)
+    )
     return row_line, np.ascontiguousarray(lines), start, step * lo.astype(float), step, nodes

@@ -10,7 +10,6 @@ import dataclasses
 import functools
 import math
 from dataclasses import dataclass
-from typing import Union
 
 from .. import _validate as v
 from ..damping import check_model
@@ -67,9 +66,11 @@ class Layer:
         for name in ("shear_wave_speed", "compression_wave_speed"):
             speed = getattr(self, name)
             if not (math.isfinite(speed) and speed > 0):
-                raise ValueError(f"Layer: youngs_modulus = {self.youngs_modulus!r} Pa and density = {self.density!r} "
-                                 f"kg/m3 give {name} = {speed!r} m/s, which is not a finite number > 0; give a "
-                                 "modulus and a density of physical magnitude")
+                raise ValueError(
+                    f"Layer: youngs_modulus = {self.youngs_modulus!r} Pa and density = {self.density!r} "
+                    f"kg/m3 give {name} = {speed!r} m/s, which is not a finite number > 0; give a "
+                    "modulus and a density of physical magnitude"
+                )
 
     @classmethod
     def from_wave_speeds(cls, thickness, shear_wave_speed, compression_wave_speed, density, loss_factor=0.0):
@@ -146,7 +147,7 @@ class Ground:
     """
 
     layers: tuple = ()
-    base: Union[Layer, str] = "rigid"
+    base: Layer | str = "rigid"
     damping: str = "hysteretic"
     reference_frequency: float = 1.0
 
@@ -167,14 +168,13 @@ class Ground:
                 raise ValueError("Ground.layers must not be empty when Ground.base is 'rigid'")
         elif isinstance(self.base, Layer):
             if not math.isinf(self.base.thickness):
-                raise ValueError(
-                    f"Ground.base.thickness must be math.inf (a half-space); got {self.base.thickness!r}"
-                )
+                raise ValueError(f"Ground.base.thickness must be math.inf (a half-space); got {self.base.thickness!r}")
         else:
             raise TypeError(f"Ground.base must be a Layer or 'rigid'; got {type(self.base).__name__}")
         check_model("Ground", self.damping)
-        object.__setattr__(self, "reference_frequency",
-                           v.positive("Ground", "reference_frequency", self.reference_frequency))
+        object.__setattr__(
+            self, "reference_frequency", v.positive("Ground", "reference_frequency", self.reference_frequency)
+        )
 
     @property
     def rigid_base(self) -> bool:

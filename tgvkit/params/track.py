@@ -38,21 +38,21 @@ class _Checked:
 
 #: Checks of the rail and pad fields that every track type has.
 _RAIL_SPEC = {
-        "rail_mass": "positive",
-        "rail_bending_stiffness": "positive",
-        "rail_loss_factor": "nonnegative",
-        "pad_stiffness": "positive",
-        "pad_loss_factor": "nonnegative",
+    "rail_mass": "positive",
+    "rail_bending_stiffness": "positive",
+    "rail_loss_factor": "nonnegative",
+    "pad_stiffness": "positive",
+    "pad_loss_factor": "nonnegative",
 }
 
 #: Dashpots [N s m-2] in parallel with the pad and ballast springs.
 _DASHPOT_SPEC = {"pad_damping": "nonnegative", "ballast_damping": "nonnegative"}
 
 _BALLAST_SPEC = {
-        "ballast_mass": "nonnegative",
-        "ballast_stiffness": "positive",
-        "ballast_loss_factor": "nonnegative",
-        "half_width": "positive",
+    "ballast_mass": "nonnegative",
+    "ballast_stiffness": "positive",
+    "ballast_loss_factor": "nonnegative",
+    "half_width": "positive",
 }
 
 
@@ -170,9 +170,14 @@ class LateralTrack(_Checked):
     ballast_damping: float = 0.0
 
     # the checks of BallastedTrack, on the lateral stiffnesses
-    _spec = {{"rail_bending_stiffness": "rail_lateral_bending_stiffness", "pad_stiffness": "pad_lateral_stiffness",
-              "ballast_stiffness": "ballast_lateral_stiffness"}.get(name, name): kind
-             for name, kind in BallastedTrack._spec.items()}
+    _spec = {
+        {
+            "rail_bending_stiffness": "rail_lateral_bending_stiffness",
+            "pad_stiffness": "pad_lateral_stiffness",
+            "ballast_stiffness": "ballast_lateral_stiffness",
+        }.get(name, name): kind
+        for name, kind in BallastedTrack._spec.items()
+    }
 
 
 @dataclass(frozen=True)
@@ -225,8 +230,13 @@ class TorsionalTrack(_Checked):
     pad_damping: float = 0.0
     ballast_damping: float = 0.0
 
-    _spec = {**_RAIL_SPEC, "rail_half_gauge": "positive", "sleeper_rotational_inertia": "nonnegative", **_BALLAST_SPEC,
-             **_DASHPOT_SPEC}
+    _spec = {
+        **_RAIL_SPEC,
+        "rail_half_gauge": "positive",
+        "sleeper_rotational_inertia": "nonnegative",
+        **_BALLAST_SPEC,
+        **_DASHPOT_SPEC,
+    }
 
 
 @dataclass(frozen=True)

@@ -133,9 +133,7 @@ class Train:
         if self.axle_loads is not None:
             loads = tuple(v.positive("Train", f"axle_loads[{k}]", a) for k, a in enumerate(self.axle_loads))
             if len(loads) != len(layout):
-                raise ValueError(
-                    f"Train.axle_loads must have one value per wheelset ({len(layout)}); got {len(loads)}"
-                )
+                raise ValueError(f"Train.axle_loads must have one value per wheelset ({len(layout)}); got {len(loads)}")
             layout = [(p, a, m) for (p, _, m), a in zip(layout, loads)]
             object.__setattr__(self, "axle_loads", loads)
         object.__setattr__(self, "_layout", tuple(layout))

@@ -9,7 +9,6 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass
-from typing import Union
 
 import numpy as np
 
@@ -96,7 +95,8 @@ class Suspension:
             elif not math.isclose(self.damping, slope, rel_tol=1e-9):
                 raise ValueError(
                     f"Suspension.damping must be 0 or the damper_curve's slope at zero velocity ({slope!r} N s/m), "
-                    f"its linearisation for the frequency domain; got damping={self.damping!r}")
+                    f"its linearisation for the frequency domain; got damping={self.damping!r}"
+                )
         if self.stiffness == 0 and self.damping == 0:
             raise ValueError("Suspension needs a stiffness or a damping > 0; got both 0")
 
@@ -130,8 +130,9 @@ class Suspension:
         if f == 1.0:
             return self
         series = None if self.series_stiffness is None else f * self.series_stiffness
-        return dataclasses.replace(self, stiffness=f * self.stiffness, damping=f * self.damping,
-                                   series_stiffness=series)
+        return dataclasses.replace(
+            self, stiffness=f * self.stiffness, damping=f * self.damping, series_stiffness=series
+        )
 
 
 def _damper_curve(curve) -> tuple:
@@ -144,23 +145,30 @@ def _damper_curve(curve) -> tuple:
     vel = v.array(f"{owner} velocities", vel)
     force = v.array(f"{owner} forces", force)
     if vel.ndim != 1 or force.shape != vel.shape or vel.size < 2:
-        raise ValueError(f"{owner}: velocities and forces must be 1-D of the same length >= 2; got shapes "
-                         f"{vel.shape} and {force.shape}")
+        raise ValueError(
+            f"{owner}: velocities and forces must be 1-D of the same length >= 2; got shapes "
+            f"{vel.shape} and {force.shape}"
+        )
     if np.any(np.diff(vel) <= 0):
         raise ValueError(f"{owner}: velocities must be strictly increasing; got {vel.tolist()}")
     if vel[0] >= 0:
         if vel[0] != 0 or force[0] != 0:
-            raise ValueError(f"{owner}: a table of velocities >= 0 must start at (0, 0) (it is extended by odd "
-                             f"symmetry); got ({float(vel[0])!r}, {float(force[0])!r})")
+            raise ValueError(
+                f"{owner}: a table of velocities >= 0 must start at (0, 0) (it is extended by odd "
+                f"symmetry); got ({float(vel[0])!r}, {float(force[0])!r})"
+            )
         vel = np.concatenate([-vel[:0:-1], vel])
         force = np.concatenate([-force[:0:-1], force])
     if not vel[0] < 0 < vel[-1] or abs(np.interp(0.0, vel, force)) > 1e-12 * np.max(np.abs(force)):
-        raise ValueError(f"{owner}: the table must span zero velocity with zero force there; got velocities "
-                         f"{vel.tolist()} and forces {force.tolist()}")
+        raise ValueError(
+            f"{owner}: the table must span zero velocity with zero force there; got velocities "
+            f"{vel.tolist()} and forces {force.tolist()}"
+        )
     slopes = np.diff(force) / np.diff(vel)
     if np.any(slopes < 0):
-        raise ValueError(f"{owner}: the force must not decrease with velocity (a damper dissipates); got forces "
-                         f"{force.tolist()}")
+        raise ValueError(
+            f"{owner}: the force must not decrease with velocity (a damper dissipates); got forces {force.tolist()}"
+        )
     return tuple(float(x) for x in vel), tuple(float(x) for x in force)
 
 
@@ -178,11 +186,29 @@ def _curve_slope_at_zero(vel, force) -> float:
 #: Degrees of freedom of each vehicle type ([TGV] eqs. (3)-(7), Table 1), and the
 #: 3-dof quarter car of [Kouroussis2012] eq. (1).
 VEHICLE_DOFS = {
-    1: ("body_bounce", "body_pitch", "bogie1_bounce", "bogie1_pitch", "bogie2_bounce", "bogie2_pitch",
-        "wheelset1", "wheelset2", "wheelset3", "wheelset4"),
+    1: (
+        "body_bounce",
+        "body_pitch",
+        "bogie1_bounce",
+        "bogie1_pitch",
+        "bogie2_bounce",
+        "bogie2_pitch",
+        "wheelset1",
+        "wheelset2",
+        "wheelset3",
+        "wheelset4",
+    ),
     2: ("body_bounce", "body_pitch", "bogie1_bounce", "bogie1_pitch", "bogie2_bounce", "bogie2_pitch"),
-    3: ("body_bounce", "body_pitch", "bogie1_pitch", "bogie2_pitch",
-        "wheelset1", "wheelset2", "wheelset3", "wheelset4"),
+    3: (
+        "body_bounce",
+        "body_pitch",
+        "bogie1_pitch",
+        "bogie2_pitch",
+        "wheelset1",
+        "wheelset2",
+        "wheelset3",
+        "wheelset4",
+    ),
     4: ("body_bounce", "body_pitch", "wheelset1", "wheelset2"),
     5: ("body_bounce", "wheelset1"),
     "quarter": ("body_bounce", "bogie_bounce", "wheelset1"),
@@ -199,21 +225,41 @@ VEHICLE_TYPE_NAMES = {
 
 # Which fields each type needs ("required"), may leave at 0 ("optional") or must leave unset.
 _TYPE_FIELDS = {
-    1: dict(required=("body_mass", "bogie_mass", "wheelset_mass", "bogie_half_spacing", "wheelset_half_spacing"),
-            optional=("body_pitch_inertia", "bogie_pitch_inertia"), suspensions=("primary", "secondary")),
-    2: dict(required=("body_mass", "bogie_mass", "wheelset_mass", "bogie_half_spacing", "wheelset_half_spacing"),
-            optional=("body_pitch_inertia", "bogie_pitch_inertia"), suspensions=("secondary",)),
-    3: dict(required=("body_mass", "wheelset_mass", "bogie_half_spacing", "wheelset_half_spacing"),
-            optional=("body_pitch_inertia", "bogie_mass", "bogie_pitch_inertia"), suspensions=("primary",)),
-    4: dict(required=("body_mass", "wheelset_mass", "wheelset_half_spacing"),
-            optional=("body_pitch_inertia",), suspensions=("primary",)),
+    1: dict(
+        required=("body_mass", "bogie_mass", "wheelset_mass", "bogie_half_spacing", "wheelset_half_spacing"),
+        optional=("body_pitch_inertia", "bogie_pitch_inertia"),
+        suspensions=("primary", "secondary"),
+    ),
+    2: dict(
+        required=("body_mass", "bogie_mass", "wheelset_mass", "bogie_half_spacing", "wheelset_half_spacing"),
+        optional=("body_pitch_inertia", "bogie_pitch_inertia"),
+        suspensions=("secondary",),
+    ),
+    3: dict(
+        required=("body_mass", "wheelset_mass", "bogie_half_spacing", "wheelset_half_spacing"),
+        optional=("body_pitch_inertia", "bogie_mass", "bogie_pitch_inertia"),
+        suspensions=("primary",),
+    ),
+    4: dict(
+        required=("body_mass", "wheelset_mass", "wheelset_half_spacing"),
+        optional=("body_pitch_inertia",),
+        suspensions=("primary",),
+    ),
     5: dict(required=("body_mass", "wheelset_mass"), optional=(), suspensions=("primary",)),
-    "quarter": dict(required=("body_mass", "bogie_mass", "wheelset_mass"), optional=(),
-                    suspensions=("primary", "secondary")),
+    "quarter": dict(
+        required=("body_mass", "bogie_mass", "wheelset_mass"), optional=(), suspensions=("primary", "secondary")
+    ),
 }
 
-_GEOMETRY_FIELDS = ("body_mass", "wheelset_mass", "body_pitch_inertia", "bogie_mass", "bogie_pitch_inertia",
-                    "bogie_half_spacing", "wheelset_half_spacing")
+_GEOMETRY_FIELDS = (
+    "body_mass",
+    "wheelset_mass",
+    "body_pitch_inertia",
+    "bogie_mass",
+    "bogie_pitch_inertia",
+    "bogie_half_spacing",
+    "wheelset_half_spacing",
+)
 
 
 @dataclass(frozen=True)
@@ -257,7 +303,7 @@ class Vehicle:
         Label.
     """
 
-    vehicle_type: Union[int, str]
+    vehicle_type: int | str
     body_mass: float = 0.0
     wheelset_mass: float = 0.0
     body_pitch_inertia: float = 0.0
@@ -282,9 +328,7 @@ class Vehicle:
             value = v.positive("Vehicle", name, getattr(self, name), allow_zero=True)
             object.__setattr__(self, name, value)
             if name in spec["required"] and value == 0:
-                raise ValueError(
-                    f"Vehicle.{name} must be > 0 for vehicle type {t} ({VEHICLE_TYPE_NAMES[t]}); got 0"
-                )
+                raise ValueError(f"Vehicle.{name} must be > 0 for vehicle type {t} ({VEHICLE_TYPE_NAMES[t]}); got 0")
             if name not in spec["required"] and name not in spec["optional"] and value != 0:
                 raise ValueError(
                     f"Vehicle.{name} is not part of vehicle type {t} ({VEHICLE_TYPE_NAMES[t]}); "

@@ -10,7 +10,7 @@ import os
 
 import numpy as np
 
-# -- the fingerprint of a sweep's work ----------------------------------------------------------------------------------
+# -- the fingerprint of a sweep's work -------------------------------------------------------------------------------
 #
 # A case file is reused only when it was written for the same grid point by the same work. The work's fingerprint
 # must be the same in a new Python session for the same function, so it is not a hash of cloudpickle.dumps (whose
@@ -200,9 +200,21 @@ class _Fingerprint:
         self._write("code", code.co_name.encode())
         self._write("bytecode", code.co_code)
         self._write("exceptions", getattr(code, "co_exceptiontable", b""))
-        self._write("shape", repr((code.co_argcount, code.co_posonlyargcount, code.co_kwonlyargcount,
-                                   code.co_flags, code.co_names, code.co_varnames, code.co_freevars,
-                                   code.co_cellvars)).encode())
+        self._write(
+            "shape",
+            repr(
+                (
+                    code.co_argcount,
+                    code.co_posonlyargcount,
+                    code.co_kwonlyargcount,
+                    code.co_flags,
+                    code.co_names,
+                    code.co_varnames,
+                    code.co_freevars,
+                    code.co_cellvars,
+                )
+            ).encode(),
+        )
         self.add(code.co_consts)
 
     def _class(self, cls):
@@ -240,8 +252,7 @@ def _fingerprint(work) -> tuple[str, list]:
     while isinstance(core, functools.partial):
         core = core.func
     core = core.__func__ if isinstance(core, types.MethodType) else core
-    home = getattr(core, "__module__", None) if isinstance(core, (types.FunctionType, type)) \
-        else type(core).__module__
+    home = getattr(core, "__module__", None) if isinstance(core, (types.FunctionType, type)) else type(core).__module__
     from .._version import __version__
 
     fp = _Fingerprint(home=home if kind == "function" else None)

@@ -12,6 +12,7 @@ import numpy as np
 
 # -- the grid ---------------------------------------------------------------------------------------------------------
 
+
 def _grid(grid) -> tuple[list, list]:
     if not isinstance(grid, dict) or not grid:
         raise TypeError(f"sweep.run: grid must be a non-empty dict of parameter name -> values; got {grid!r}")
@@ -70,14 +71,17 @@ def _point_text(names, point) -> str:
 
 # -- scenarios --------------------------------------------------------------------------------------------------------
 
+
 def _speed(value) -> float:
     """A grid's speed [m s-1]: a real number > 0, not a string that reads as one (float('25') would)."""
     import math
     import numbers
 
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Real, np.integer, np.floating)):
-        raise TypeError(f"sweep: speed must be a real number [m s-1]; got {value!r} ({type(value).__name__}); give "
-                        "numbers, e.g. 25.0, not strings")
+        raise TypeError(
+            f"sweep: speed must be a real number [m s-1]; got {value!r} ({type(value).__name__}); give "
+            "numbers, e.g. 25.0, not strings"
+        )
     speed = float(value)
     if not (math.isfinite(speed) and speed > 0):
         raise ValueError(f"sweep: speed must be a finite number > 0 [m s-1]; got {value!r}")
@@ -123,24 +127,28 @@ def scenario_changes(scenario, **parameters):
         elif name.startswith("irregularity_"):
             if irregularity is None:
                 raise ValueError(f"sweep: {name} needs a scenario with an irregularity")
-            irregularity[name[len("irregularity_"):]] = value
+            irregularity[name[len("irregularity_") :]] = value
         elif name.startswith("layer") or name.startswith("base_"):
             if not isinstance(ground, Ground):
                 raise ValueError(f"sweep: {name} needs a scenario on a layered ground; got ground {ground!r}")
             head, _, field = name.partition("_")
             if layers is None:
                 layers = list(ground.layers) + [ground.base]
-            index = len(layers) - 1 if head == "base" else int(head[len("layer"):]) - 1 if head[5:].isdigit() else -2
+            index = len(layers) - 1 if head == "base" else int(head[len("layer") :]) - 1 if head[5:].isdigit() else -2
             if not 0 <= index < len(layers) or field not in {f.name for f in dataclasses.fields(layers[index])}:
-                raise ValueError(f"sweep: unknown ground parameter {name!r} (layer1_... layer{len(layers) - 1}_..., "
-                                 "base_..., with a Layer field)")
+                raise ValueError(
+                    f"sweep: unknown ground parameter {name!r} (layer1_... layer{len(layers) - 1}_..., "
+                    "base_..., with a Layer field)"
+                )
             layers[index] = dataclasses.replace(layers[index], **{field: value})
         elif dataclasses.is_dataclass(track) and name in {f.name for f in dataclasses.fields(track)}:
             track = dataclasses.replace(track, **{name: value})
         else:
-            raise ValueError(f"sweep: unknown scenario parameter {name!r}: speed, vehicle, train, ground, a track "
-                             f"field ({', '.join(f.name for f in dataclasses.fields(track))}), layer<N>_<field>, "
-                             "base_<field>, irregularity or irregularity_<parameter>")
+            raise ValueError(
+                f"sweep: unknown scenario parameter {name!r}: speed, vehicle, train, ground, a track "
+                f"field ({', '.join(f.name for f in dataclasses.fields(track))}), layer<N>_<field>, "
+                "base_<field>, irregularity or irregularity_<parameter>"
+            )
     if layers is not None:
         ground = dataclasses.replace(ground, layers=tuple(layers[:-1]), base=layers[-1])
     if track is not scenario.track:
@@ -153,6 +161,7 @@ def scenario_changes(scenario, **parameters):
 
 
 # -- the command line's values -----------------------------------------------------------------------------------------
+
 
 def parse_values(text: str) -> list:
     """The values of ``--param NAME=v1,v2,...``: comma-separated (not inside brackets or quotes), each a Python
@@ -194,8 +203,9 @@ def parse_values(text: str) -> list:
         raise ValueError(f"unbalanced quote {quote} in {text!r}: close it ({quote}...{quote})")
     if stack:
         closing = {v: k for k, v in pairs.items()}[stack[-1]]
-        raise ValueError(f"unbalanced {stack[-1]!r} in {text!r}: close it with {closing!r}, e.g. "
-                         f"{text + closing * len(stack)!r}")
+        raise ValueError(
+            f"unbalanced {stack[-1]!r} in {text!r}: close it with {closing!r}, e.g. {text + closing * len(stack)!r}"
+        )
     parts.append(current)
     values = []
     for part in (p.strip() for p in parts):
@@ -208,7 +218,9 @@ def parse_values(text: str) -> list:
             values.append(ast.literal_eval(part))
         except (ValueError, SyntaxError, MemoryError, RecursionError) as exc:
             if part[0] in "[({'\"":
-                raise ValueError(f"{part!r} in {text!r} starts like a Python literal but is not one "
-                                 f"({type(exc).__name__}); write it as one, e.g. [5.0, 10.0] or 'a text'") from None
+                raise ValueError(
+                    f"{part!r} in {text!r} starts like a Python literal but is not one "
+                    f"({type(exc).__name__}); write it as one, e.g. [5.0, 10.0] or 'a text'"
+                ) from None
             values.append(part)
     return values

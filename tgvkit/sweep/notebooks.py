@@ -42,8 +42,9 @@ def _notebook_results(path: Path) -> xr.Dataset:
     raise ValueError(f"sweep: cannot read the notebook's results file {path.name} (netCDF or CSV)")
 
 
-def notebook(path, grid, *, out, client=None, processes=None, kernel: str = "python3", progress=True,
-             fresh: bool = False):
+def notebook(
+    path, grid, *, out, client=None, processes=None, kernel: str = "python3", progress=True, fresh: bool = False
+):
     """Run a notebook through papermill once per point of ``grid`` and gather what it writes.
 
     Each point runs in its own kernel with the notebook's ``parameters`` cell
@@ -66,27 +67,33 @@ def notebook(path, grid, *, out, client=None, processes=None, kernel: str = "pyt
     import papermill
 
     if not isinstance(path, (str, os.PathLike)):
-        raise TypeError(f"sweep.notebook: path must be a notebook's path (a str or os.PathLike); got {path!r} "
-                        f"({type(path).__name__})")
+        raise TypeError(
+            f"sweep.notebook: path must be a notebook's path (a str or os.PathLike); got {path!r} "
+            f"({type(path).__name__})"
+        )
     nb = Path(path).expanduser().resolve()
     if not nb.exists():
         raise FileNotFoundError(f"sweep.notebook: no notebook {str(nb)!r}")
     if not nb.is_file() or nb.suffix != ".ipynb":
         what = "a folder" if nb.is_dir() else f"a {nb.suffix or 'suffix-less'} file"
-        raise ValueError(f"sweep.notebook: path {str(nb)!r} is {what}, not a Jupyter notebook (.ipynb); give the "
-                         "notebook to run (a script can be wrapped in a function for tg.sweep.run)")
+        raise ValueError(
+            f"sweep.notebook: path {str(nb)!r} is {what}, not a Jupyter notebook (.ipynb); give the "
+            "notebook to run (a script can be wrapped in a function for tg.sweep.run)"
+        )
     import nbformat
 
     try:
         node = nbformat.read(nb, as_version=4)
     except Exception as exc:  # noqa: BLE001 - nbformat's many kinds: not JSON, not a notebook
-        raise ValueError(f"sweep.notebook: path {str(nb)!r} cannot be read as a Jupyter notebook: "
-                         f"{type(exc).__name__}: {exc}") from None
+        raise ValueError(
+            f"sweep.notebook: path {str(nb)!r} cannot be read as a Jupyter notebook: {type(exc).__name__}: {exc}"
+        ) from None
     params = papermill.inspect_notebook(node)
     unknown = [n for n in grid if n not in params]
     if unknown:
-        raise ValueError(f"sweep: {nb.name} has no parameter {', '.join(map(repr, unknown))}; its parameters: "
-                         f"{', '.join(params)}")
+        raise ValueError(
+            f"sweep: {nb.name} has no parameter {', '.join(map(repr, unknown))}; its parameters: {', '.join(params)}"
+        )
     default = params.get("out_path", {}).get("default")
     out_name = Path(default.strip("'\"")).name if default else None
     out = _out_folder("sweep.notebook", out)
@@ -109,8 +116,9 @@ def notebook(path, grid, *, out, client=None, processes=None, kernel: str = "pyt
         os.environ.update(env)
         try:
             # the notebook as read when the sweep started (its fingerprint's), not as it may be edited meanwhile
-            pm.execute_notebook(node, str(folder / nb.name), parameters=values, kernel_name=kernel,
-                                progress_bar=False, cwd=str(folder))
+            pm.execute_notebook(
+                node, str(folder / nb.name), parameters=values, kernel_name=kernel, progress_bar=False, cwd=str(folder)
+            )
         finally:
             os.environ.clear()
             os.environ.update(old)
@@ -123,14 +131,37 @@ def notebook(path, grid, *, out, client=None, processes=None, kernel: str = "pyt
     from .._version import __version__
 
     code = [cell.source for cell in node.cells if cell.cell_type == "code"]
-    fingerprint = hashlib.sha256(json.dumps({"version": _FINGERPRINT_VERSION, "tgvkit": __version__, "notebook": code,
-                                             "kernel": kernel, "out_name": out_name}).encode()).hexdigest()
-    ds = _run(case, grid, client=client, out=out / "cases", processes=processes, quantity=None, progress=progress,
-              call={}, fingerprint=fingerprint, owner="sweep.notebook", fresh=fresh,
-              summary=f"notebook {nb.name} as it was then, tgvkit {__version__}")
+    fingerprint = hashlib.sha256(
+        json.dumps(
+            {
+                "version": _FINGERPRINT_VERSION,
+                "tgvkit": __version__,
+                "notebook": code,
+                "kernel": kernel,
+                "out_name": out_name,
+            }
+        ).encode()
+    ).hexdigest()
+    ds = _run(
+        case,
+        grid,
+        client=client,
+        out=out / "cases",
+        processes=processes,
+        quantity=None,
+        progress=progress,
+        call={},
+        fingerprint=fingerprint,
+        owner="sweep.notebook",
+        fresh=fresh,
+        summary=f"notebook {nb.name} as it was then, tgvkit {__version__}",
+    )
     _io.save(ds, out / "sweep.nc")
-    scalars = [v for v in ds.data_vars if set(ds[v].dims) <= set(names) and v not in ("error", "failed")
-               and ds[v].dtype.kind in "iufb"]
+    scalars = [
+        v
+        for v in ds.data_vars
+        if set(ds[v].dims) <= set(names) and v not in ("error", "failed") and ds[v].dtype.kind in "iufb"
+    ]
     table = ds[scalars + ["error"]].to_dataframe().reset_index()
     table.to_csv(out / "sweep.csv", index=False)
     return ds

@@ -19,23 +19,29 @@ from .grid import _case_name, _plain, _point_text
 
 # -- the case files ---------------------------------------------------------------------------------------------------
 
+
 def _out_folder(owner: str, out) -> Path:
     """``out`` as an absolute folder, made if missing and checked writable, or an error naming it."""
     if not isinstance(out, (str, os.PathLike)) or not str(out).strip():
-        raise TypeError(f"{owner}: out must be a folder path (a non-empty str or os.PathLike); got {out!r} "
-                        f"({type(out).__name__})")
+        raise TypeError(
+            f"{owner}: out must be a folder path (a non-empty str or os.PathLike); got {out!r} ({type(out).__name__})"
+        )
     path = Path(out).expanduser().resolve()
     if path.exists() and not path.is_dir():
-        raise ValueError(f"{owner}: out {str(path)!r} is an existing file, not a folder; give a folder (it is made "
-                         "if missing)")
+        raise ValueError(
+            f"{owner}: out {str(path)!r} is an existing file, not a folder; give a folder (it is made if missing)"
+        )
     inside = next((p for p in path.parents if p.exists() and not p.is_dir()), None)
     if inside is not None:
-        raise ValueError(f"{owner}: out {str(path)!r} lies inside the file {str(inside)!r}, not a folder; give a "
-                         "folder path")
+        raise ValueError(
+            f"{owner}: out {str(path)!r} lies inside the file {str(inside)!r}, not a folder; give a folder path"
+        )
     exc = unwritable(path)
     if exc is not None:
-        raise ValueError(f"{owner}: out {str(path)!r} cannot be made or written ({exc.strerror or exc}); give a "
-                         "folder you can write to") from None
+        raise ValueError(
+            f"{owner}: out {str(path)!r} cannot be made or written ({exc.strerror or exc}); give a "
+            "folder you can write to"
+        ) from None
     return path
 
 
@@ -64,8 +70,13 @@ def _write_case(ds, out: Path, names, point, fingerprint: str, summary: str = ""
     variables; written under another name and renamed, so that a run cut while writing leaves no case file."""
     path = out / f"{_case_name(names, point)}.nc"
     marked = ds.copy()
-    marked.attrs = dict(ds.attrs, sweep_case=_point_text(names, point), sweep_fingerprint=fingerprint,
-                        sweep_variables=json.dumps([str(v) for v in ds.data_vars]), sweep_work=summary)
+    marked.attrs = dict(
+        ds.attrs,
+        sweep_case=_point_text(names, point),
+        sweep_fingerprint=fingerprint,
+        sweep_variables=json.dumps([str(v) for v in ds.data_vars]),
+        sweep_work=summary,
+    )
     part = out / f".{path.name}.{os.getpid()}.part"
     try:
         _io.save(marked, part)
@@ -84,8 +95,12 @@ def _read_case(path: Path, names, point, fingerprint: str):
         return None, "not a tgvkit sweep case (unreadable)"
     if "sweep_fingerprint" not in ds.attrs:
         return None, "not a tgvkit sweep case"
-    if (ds.attrs.get("sweep_fingerprint") != fingerprint or ds.attrs.get("sweep_case") != _point_text(names, point)
-            or not isinstance(variables, list) or sorted(variables) != sorted(map(str, ds.data_vars))):
+    if (
+        ds.attrs.get("sweep_fingerprint") != fingerprint
+        or ds.attrs.get("sweep_case") != _point_text(names, point)
+        or not isinstance(variables, list)
+        or sorted(variables) != sorted(map(str, ds.data_vars))
+    ):
         return None, str(ds.attrs.get("sweep_work") or "other work")
     for key in _CASE_ATTRS:
         ds.attrs.pop(key, None)
@@ -93,6 +108,7 @@ def _read_case(path: Path, names, point, fingerprint: str):
 
 
 # -- one Dataset over the grid ---------------------------------------------------------------------------------------
+
 
 def _parameter_label(name: str, track=None) -> tuple[str | None, str] | None:
     """(units or None, long_name) of a swept parameter that tgvkit knows, from the project's labels
@@ -108,7 +124,7 @@ def _parameter_label(name: str, track=None) -> tuple[str | None, str] | None:
     if name == "speed":
         return COORDS["speed"]
     if name.startswith("irregularity_"):
-        return IRREGULARITY_PARAMETERS.get(name[len("irregularity_"):])
+        return IRREGULARITY_PARAMETERS.get(name[len("irregularity_") :])
     layer = re.fullmatch(r"(?:layer(\d+)|base)_(\w+)", name)
     if layer:
         label = field_label(params.Layer, layer.group(2))
@@ -139,11 +155,15 @@ def _mismatch(case: xr.Dataset, first: xr.Dataset) -> str | None:
     """How a case's result differs from the first case's in what one Dataset over the grid needs (the same
     variables, each with the same dims and shape, and the same dimension coordinates), or None."""
     if set(case.data_vars) != set(first.data_vars):
-        return f"variables {sorted(map(str, case.data_vars))} where the first case has {sorted(map(str, first.data_vars))}"
+        return (
+            f"variables {sorted(map(str, case.data_vars))} where the first case has {sorted(map(str, first.data_vars))}"
+        )
     for var in first.data_vars:
         if case[var].dims != first[var].dims or case[var].shape != first[var].shape:
-            return (f"variable {var!r} has shape {case[var].shape} over {case[var].dims} where the first case's has "
-                    f"{first[var].shape} over {first[var].dims}")
+            return (
+                f"variable {var!r} has shape {case[var].shape} over {case[var].dims} where the first case's has "
+                f"{first[var].shape} over {first[var].dims}"
+            )
     for dim in first.dims:
         if dim in first.coords and (dim not in case.coords or not _same(case[dim].values, first[dim].values)):
             got = case[dim].values.tolist() if dim in case.coords else "none"
@@ -162,9 +182,11 @@ def _conform(names, points, results, errors):
         why = None if r is None or i == first else _mismatch(r, results[first])
         if why:
             results[i] = None
-            errors[i] = (f"SweepMismatch: its result does not fit the sweep's first case "
-                         f"{dict(zip(names, points[first]))}: {why}; every case must return the same variables with "
-                         "the same dimensions, shapes and coordinates (pad or split the results)")
+            errors[i] = (
+                f"SweepMismatch: its result does not fit the sweep's first case "
+                f"{dict(zip(names, points[first]))}: {why}; every case must return the same variables with "
+                "the same dimensions, shapes and coordinates (pad or split the results)"
+            )
 
 
 def _assemble(names, values, shape, results, errors, labels=None) -> xr.Dataset:
@@ -175,8 +197,10 @@ def _assemble(names, values, shape, results, errors, labels=None) -> xr.Dataset:
     coords = {n: _coordinate(n, v, labels.get(n)) for n, v in zip(names, values)}
     failed = np.array([bool(e) for e in errors]).reshape(shape)
     messages = np.array(errors, dtype=object).reshape(shape).astype(str)
-    data = {"error": (tuple(names), messages, {"long_name": "error of a failed case ('' for none)"}),
-            "failed": (tuple(names), failed, {"long_name": "the case raised"})}
+    data = {
+        "error": (tuple(names), messages, {"long_name": "error of a failed case ('' for none)"}),
+        "failed": (tuple(names), failed, {"long_name": "the case raised"}),
+    }
     attrs = {}
     if good:
         template = good[0]
@@ -194,17 +218,23 @@ def _assemble(names, values, shape, results, errors, labels=None) -> xr.Dataset:
         for name, c in template.coords.items():
             if name in coords:
                 continue
-            same = all(name in r.coords and r[name].shape == c.shape and _same(r[name].values, c.values)
-                       for r in good)
+            same = all(name in r.coords and r[name].shape == c.shape and _same(r[name].values, c.values) for r in good)
             if same:
                 coords[name] = c.variable
             elif all(name in r.coords and r[name].shape == c.shape for r in good):
                 # a coordinate that differs between the cases (a speed the function sets) goes over the grid
-                arrays = [np.asarray(r[name].values) if r is not None else
-                          np.full(c.shape, np.nan, dtype=np.result_type(c.dtype, float)) for r in results]
+                arrays = [
+                    np.asarray(r[name].values)
+                    if r is not None
+                    else np.full(c.shape, np.nan, dtype=np.result_type(c.dtype, float))
+                    for r in results
+                ]
                 dtype = np.result_type(*[a.dtype for a in arrays])
-                coords[name] = xr.Variable(tuple(names) + c.dims, np.stack([a.astype(dtype) for a in arrays])
-                                           .reshape(shape + c.shape), dict(c.attrs))
+                coords[name] = xr.Variable(
+                    tuple(names) + c.dims,
+                    np.stack([a.astype(dtype) for a in arrays]).reshape(shape + c.shape),
+                    dict(c.attrs),
+                )
         for key, value in template.attrs.items():
             if all(r.attrs.get(key) is not None and _same(r.attrs.get(key), value) for r in good):
                 attrs[key] = value

@@ -29,8 +29,9 @@ class SweepWarning(UserWarning):
     this sweep's cases (made by other work: computed again and replaced)."""
 
 
-def run(function, grid, *, client=None, out=None, processes=None, quantity=None, progress=True, fresh=False,
-        **call) -> xr.Dataset:
+def run(
+    function, grid, *, client=None, out=None, processes=None, quantity=None, progress=True, fresh=False, **call
+) -> xr.Dataset:
     """Evaluate a computation over the outer product of ``grid`` and gather one Dataset.
 
     Parameters
@@ -76,38 +77,64 @@ def run(function, grid, *, client=None, out=None, processes=None, quantity=None,
         ``attrs["sweep_fingerprint"]``; for a Scenario, ``attrs["table_builds"]`` (the ground tables built by
         this run, all workers together).
     """
-    return _run(function, grid, client=client, out=out, processes=processes, quantity=quantity,
-                progress=progress, call=call, fresh=fresh)
+    return _run(
+        function,
+        grid,
+        client=client,
+        out=out,
+        processes=processes,
+        quantity=quantity,
+        progress=progress,
+        call=call,
+        fresh=fresh,
+    )
 
 
-def _run(function, grid, *, client, out, processes, quantity, progress, call, fingerprint=None,
-         owner="sweep.run", fresh=False, summary=None) -> xr.Dataset:
+def _run(
+    function,
+    grid,
+    *,
+    client,
+    out,
+    processes,
+    quantity,
+    progress,
+    call,
+    fingerprint=None,
+    owner="sweep.run",
+    fresh=False,
+    summary=None,
+) -> xr.Dataset:
     """:func:`run`; ``fingerprint``: the work's (:func:`notebook` gives its notebook's), else computed here."""
     from .. import _progress
     from ..study import Scenario
 
     names, values = _grid(grid)
-    if processes is not None and (isinstance(processes, bool) or not isinstance(processes, (int, np.integer))
-                                  or processes < 0):
-        raise ValueError(f"sweep.run: processes must be None (the cores), 0 (the cases in this process) or a "
-                         f"number of worker processes >= 1; got {processes!r}")
+    if processes is not None and (
+        isinstance(processes, bool) or not isinstance(processes, (int, np.integer)) or processes < 0
+    ):
+        raise ValueError(
+            f"sweep.run: processes must be None (the cores), 0 (the cases in this process) or a "
+            f"number of worker processes >= 1; got {processes!r}"
+        )
     processes = None if processes is None else int(processes)
     if out is not None:
         out = _out_folder(owner, out)
     shape = tuple(len(v) for v in values)
     points = list(itertools.product(*values))
     if isinstance(function, Scenario):
-        if not isinstance(quantity, str) or not callable(getattr(function, quantity, None)) \
-                or quantity.startswith("_"):
-            raise ValueError(f"sweep.run: a Scenario needs quantity= the name of one of its methods "
-                             f"(moving_load, wheel_rail_forces, displacement_spectra, power_spectra); got {quantity!r}")
+        if not isinstance(quantity, str) or not callable(getattr(function, quantity, None)) or quantity.startswith("_"):
+            raise ValueError(
+                f"sweep.run: a Scenario needs quantity= the name of one of its methods "
+                f"(moving_load, wheel_rail_forces, displacement_spectra, power_spectra); got {quantity!r}"
+            )
         for name, vals in zip(names, values):  # check every name and value before any work
             for value in vals:
                 try:
                     scenario_changes(function, **{name: value})
                 except (TypeError, ValueError, KeyError) as exc:
                     message = str(exc.args[0]) if exc.args else str(exc)
-                    message = message[len("sweep: "):] if message.startswith("sweep: ") else message
+                    message = message[len("sweep: ") :] if message.startswith("sweep: ") else message
                     raise type(exc)(f"{owner}: grid[{name!r}] value {value!r}: {message}") from None
         # the cases that share a ground run in one task: one table per distinct ground
         ground_keys = [n for n in names if n == "ground" or n.startswith("layer") or n.startswith("base_")]
@@ -133,10 +160,14 @@ def _run(function, grid, *, client, out, processes, quantity, progress, call, fi
         if fingerprint is None:
             fingerprint, unstable = _fingerprint(work)
             if unstable:
-                warnings.warn(f"{owner}: the function holds {', '.join(unstable)}, which has no form that stays "
-                              f"the same in another session, so a later run cannot tell its case files in {str(out)!r} "
-                              "from another function's and computes them again; capture plain data instead to "
-                              "resume", SweepWarning, stacklevel=3)
+                warnings.warn(
+                    f"{owner}: the function holds {', '.join(unstable)}, which has no form that stays "
+                    f"the same in another session, so a later run cannot tell its case files in {str(out)!r} "
+                    "from another function's and computes them again; capture plain data instead to "
+                    "resume",
+                    SweepWarning,
+                    stacklevel=3,
+                )
         # a case file is reused only if it holds this grid point's case of this work (any other file in its
         # place, such as one of another function or notebook, is computed again and replaced)
         others = {}
@@ -151,16 +182,24 @@ def _run(function, grid, *, client, out, processes, quantity, progress, call, fi
                     done.add(i)
             elif path.exists():
                 replaced += 1
-        made = "; ".join(f"{len(files)} by {maker} ({', '.join(files[:3])}{' ...' if len(files) > 3 else ''})"
-                         for maker, files in others.items())
+        made = "; ".join(
+            f"{len(files)} by {maker} ({', '.join(files[:3])}{' ...' if len(files) > 3 else ''})"
+            for maker, files in others.items()
+        )
         if others and not done:
-            raise SweepStale(f"{owner}: no case file in {str(out)!r} is one of this sweep's ({summary}): "
-                             f"{made}; give fresh=True (the command line: --fresh) to compute them again and "
-                             "replace them, or another out to keep them")
+            raise SweepStale(
+                f"{owner}: no case file in {str(out)!r} is one of this sweep's ({summary}): "
+                f"{made}; give fresh=True (the command line: --fresh) to compute them again and "
+                "replace them, or another out to keep them"
+            )
         if others:
-            warnings.warn(f"{owner}: {replaced} case file{'s' if replaced > 1 else ''} in {str(out)!r} "
-                          f"{'were' if replaced > 1 else 'was'} made by other work: {made}; not reused, computed "
-                          "again and replaced", SweepWarning, stacklevel=3)
+            warnings.warn(
+                f"{owner}: {replaced} case file{'s' if replaced > 1 else ''} in {str(out)!r} "
+                f"{'were' if replaced > 1 else 'was'} made by other work: {made}; not reused, computed "
+                "again and replaced",
+                SweepWarning,
+                stacklevel=3,
+            )
     tasks = []
     for members in groups.values():
         todo = [(i, p) for i, p in members if i not in done]
@@ -187,8 +226,9 @@ def _run(function, grid, *, client, out, processes, quantity, progress, call, fi
         elif client is None:
             n_proc = min((os.cpu_count() or 1) if processes is None else processes, len(tasks))
             shared = _pickled(work, owner, f"{n_proc} worker processes (processes={processes})")
-            builds[0] += _local_pool(shared, tasks, names, out_str, marks, n_proc,
-                                     max(1, (os.cpu_count() or 1) // n_proc), report)
+            builds[0] += _local_pool(
+                shared, tasks, names, out_str, marks, n_proc, max(1, (os.cpu_count() or 1) // n_proc), report
+            )
         else:
             builds[0] += _on_cluster(client, work, tasks, names, out_str, marks, report, owner)
     finally:
@@ -209,6 +249,5 @@ def _run(function, grid, *, client, out, processes, quantity, progress, call, fi
     failures = [(dict(zip(names, points[i])), errors[i]) for i in range(len(points)) if errors[i]]
     if failures:
         listed = "; ".join(f"{p}: {e}" for p, e in failures[:5]) + (" ..." if len(failures) > 5 else "")
-        warnings.warn(f"{owner}: {len(failures)} of {len(points)} cases failed: {listed}", SweepWarning,
-                      stacklevel=3)
+        warnings.warn(f"{owner}: {len(failures)} of {len(points)} cases failed: {listed}", SweepWarning, stacklevel=3)
     return ds

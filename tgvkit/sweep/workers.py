@@ -23,8 +23,9 @@ def _as_dataset(result) -> xr.Dataset:
         return result.to_dataset(name=result.name or "result")
     if np.ndim(result) == 0 and np.isscalar(result) or isinstance(result, np.generic):
         return xr.Dataset({"result": ((), result)})
-    raise TypeError(f"sweep: the computation must return an xarray Dataset or DataArray, or a number; got "
-                    f"{type(result).__name__}")
+    raise TypeError(
+        f"sweep: the computation must return an xarray Dataset or DataArray, or a number; got {type(result).__name__}"
+    )
 
 
 def _cover(target, cases, names):
@@ -53,8 +54,11 @@ def _dask_threads(client) -> dict:
     slots = {}
     for w in workers.values():
         slots[w["host"]] = slots.get(w["host"], 0) + int(w["nthreads"])
-    return {address: max(1, int(cores[address]) // max(slots[w["host"]], 1))
-            for address, w in workers.items() if cores.get(address)}
+    return {
+        address: max(1, int(cores[address]) // max(slots[w["host"]], 1))
+        for address, w in workers.items()
+        if cores.get(address)
+    }
 
 
 def _numba_threads(threads: int):
@@ -148,8 +152,14 @@ def _worker(conn, work: bytes, threads: int):
         try:
             message = pickle.dumps(("case", index, ds, error), protocol=pickle.HIGHEST_PROTOCOL)
         except Exception as exc:  # noqa: BLE001
-            message = pickle.dumps(("case", index, None, f"the case's result cannot be pickled back from its "
-                                                         f"worker process: {type(exc).__name__}: {exc}"))
+            message = pickle.dumps(
+                (
+                    "case",
+                    index,
+                    None,
+                    f"the case's result cannot be pickled back from its worker process: {type(exc).__name__}: {exc}",
+                )
+            )
         conn.send_bytes(message)
 
     while True:
@@ -180,8 +190,10 @@ def _lost(exitcode) -> str:
             how = f"was killed by signal {-exitcode}"
     else:
         how = f"ended with exit status {exitcode}"
-    return (f"WorkerLost: the worker process computing this case {how} (os._exit, a crash in compiled code, or "
-            "the system's out-of-memory killer); the other cases went on")
+    return (
+        f"WorkerLost: the worker process computing this case {how} (os._exit, a crash in compiled code, or "
+        "the system's out-of-memory killer); the other cases went on"
+    )
 
 
 def _local_pool(work: bytes, tasks, names, out, fingerprint, n_proc: int, threads: int, report) -> int:
@@ -238,8 +250,12 @@ def _local_pool(work: bytes, tasks, names, out, fingerprint, n_proc: int, thread
                         start()
                     continue
                 except Exception as exc:  # noqa: BLE001 - a result that cannot be unpickled here
-                    message = ("case", left[0][0], None, f"the case's result cannot be read back from its worker "
-                                                         f"process: {type(exc).__name__}: {exc}")
+                    message = (
+                        "case",
+                        left[0][0],
+                        None,
+                        f"the case's result cannot be read back from its worker process: {type(exc).__name__}: {exc}",
+                    )
                 if message[0] == "case":
                     _, index, ds, error = message
                     busy[conn][1] = [c for c in left if c[0] != index]
@@ -264,8 +280,10 @@ def _on_cluster(client, work, tasks, names, out, fingerprint, report, owner) -> 
     from distributed import Client, as_completed
 
     if not isinstance(client, (str, Client)):
-        raise TypeError(f"{owner}: client must be a dask.distributed.Client or a scheduler address such as "
-                        f"'tcp://10.0.0.1:8786'; got {client!r} ({type(client).__name__})")
+        raise TypeError(
+            f"{owner}: client must be a dask.distributed.Client or a scheduler address such as "
+            f"'tcp://10.0.0.1:8786'; got {client!r} ({type(client).__name__})"
+        )
     work = _pickled(work, owner, "a dask cluster")
     own = isinstance(client, str)
     cl = Client(client) if own else client
@@ -280,16 +298,20 @@ def _on_cluster(client, work, tasks, names, out, fingerprint, report, owner) -> 
         with warnings.catch_warnings():
             warnings.filterwarnings("ignore", message=".*[Ll]arge graph")
             shared = cl.submit(_held, work, pure=False)
-        futures = {cl.submit(_task, cloudpickle.dumps((todo, names, out, fingerprint, threads)), shared,
-                             pure=False): todo for todo in tasks}
+        futures = {
+            cl.submit(_task, cloudpickle.dumps((todo, names, out, fingerprint, threads)), shared, pure=False): todo
+            for todo in tasks
+        }
         for future in as_completed(futures):
             try:
                 batch, n_built = future.result()
             except Exception as exc:  # noqa: BLE001 - KilledWorker, or a worker that cannot unpickle the work
                 if type(exc).__name__ == "KilledWorker":
-                    error = ("WorkerLost: every dask worker that ran the task of this case died while running it "
-                             "(KilledWorker: os._exit, a crash in compiled code, or out of memory); the other "
-                             "tasks went on")
+                    error = (
+                        "WorkerLost: every dask worker that ran the task of this case died while running it "
+                        "(KilledWorker: os._exit, a crash in compiled code, or out of memory); the other "
+                        "tasks went on"
+                    )
                 else:
                     error = f"the dask task of this case failed: {type(exc).__name__}: {exc}"
                 for index, _ in futures[future]:
@@ -312,7 +334,9 @@ def _pickled(work, owner: str, where: str) -> bytes:
     try:
         return cloudpickle.dumps(work)
     except Exception as exc:  # noqa: BLE001 - cloudpickle and pickle raise many kinds
-        raise TypeError(f"{owner}: the {what} must be picklable to run on {where}: cloudpickle cannot pickle it "
-                        f"({type(exc).__name__}: {exc}); run the cases in this process with processes=0 (nothing is "
-                        "pickled then), or have the function open what it needs (files, locks, connections) "
-                        "itself instead of capturing it") from None
+        raise TypeError(
+            f"{owner}: the {what} must be picklable to run on {where}: cloudpickle cannot pickle it "
+            f"({type(exc).__name__}: {exc}); run the cases in this process with processes=0 (nothing is "
+            "pickled then), or have the function open what it needs (files, locks, connections) "
+            "itself instead of capturing it"
+        ) from None

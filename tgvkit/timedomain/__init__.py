@@ -3,11 +3,29 @@ receptance and track modes) and the simulation of a vehicle running on it with n
 
 from __future__ import annotations
 
-from .simulation import default_time_step, simulate
-from .wagon import SEED002_DAMPER, seed002_wagon
-from .track import (DiscreteTrack, seed003_soil, seed003_track, seed004_track, track_modes, track_receptance,
-                    wolf_foundation)
 from . import records, track_variants  # the records of a run, [Kouroussis2012]'s track variants (names stay there)
+from .simulation import default_time_step, simulate
+from .track import (
+    DiscreteTrack,
+    seed003_soil,
+    seed003_track,
+    seed004_track,
+    track_modes,
+    track_receptance,
+    wolf_foundation,
+)
+from .wagon import SEED002_DAMPER, seed002_wagon
 
-__all__ = ["DiscreteTrack", "SEED002_DAMPER", "default_time_step", "seed002_wagon", "seed003_soil", "seed003_track",
-           "seed004_track", "simulate", "track_modes", "track_receptance", "wolf_foundation"]
+__all__ = [
+    "DiscreteTrack",
+    "SEED002_DAMPER",
+    "default_time_step",
+    "seed002_wagon",
+    "seed003_soil",
+    "seed003_track",
+    "seed004_track",
+    "simulate",
+    "track_modes",
+    "track_receptance",
+    "wolf_foundation",
+]

@@ -23,8 +23,15 @@ from ..params import GRAVITY, Vehicle
 from .simulation import default_time_step
 from .track import DiscreteTrack
 
-__all__ = ["fitted_time_step", "record_duration", "sleeper_forces", "run_indicators", "vertical_momentum",
-           "impulse_balance", "primary_suspension"]
+__all__ = [
+    "fitted_time_step",
+    "record_duration",
+    "sleeper_forces",
+    "run_indicators",
+    "vertical_momentum",
+    "impulse_balance",
+    "primary_suspension",
+]
 
 #: a whole number of recorded steps within this fraction of a step counts as whole (the rounding of a quotient)
 _WHOLE = 1e-9
@@ -32,16 +39,24 @@ _WHOLE = 1e-9
 
 def _run(owner: str, run, *variables) -> xr.Dataset:
     if not isinstance(run, xr.Dataset):
-        raise TypeError(f"{owner}: run must be the xarray.Dataset of tgvkit.timedomain.simulate; got "
-                        f"{type(run).__name__}")
+        raise TypeError(
+            f"{owner}: run must be the xarray.Dataset of tgvkit.timedomain.simulate; got {type(run).__name__}"
+        )
     missing = [name for name in variables if name not in run]
     if missing:
         raise ValueError(f"{owner}: run has no {', '.join(missing)} (not a record of tgvkit.timedomain.simulate?)")
     return run
 
 
-def fitted_time_step(vehicle: Vehicle, track: DiscreteTrack, speed: float, duration: float, *,
-                     record_every: int = 1, dx: float | None = None) -> float:
+def fitted_time_step(
+    vehicle: Vehicle,
+    track: DiscreteTrack,
+    speed: float,
+    duration: float,
+    *,
+    record_every: int = 1,
+    dx: float | None = None,
+) -> float:
     """The default time step of a run (:func:`~tgvkit.timedomain.default_time_step`), shortened so that a whole
     number of recorded steps fills ``duration``:
 
@@ -125,8 +140,10 @@ def sleeper_forces(run: xr.Dataset, start: float, end: float) -> xr.DataArray:
     x = run["sleeper_position"].values
     inside = np.flatnonzero((x >= start - 1e-9) & (x <= end + 1e-9))
     if inside.size == 0:
-        raise ValueError(f"{owner}: no sleeper of the run lies between {start:g} and {end:g} m (its sleepers span "
-                         f"{x.min():g} to {x.max():g} m)")
+        raise ValueError(
+            f"{owner}: no sleeper of the run lies between {start:g} and {end:g} m (its sleepers span "
+            f"{x.min():g} to {x.max():g} m)"
+        )
     return run["sleeper_force"].isel(sleeper=inside)
 
 
@@ -165,19 +182,28 @@ def run_indicators(run: xr.Dataset) -> xr.Dataset:
     body = run["acceleration"].sel(dof="body_bounce")
     peaks = run["rail_displacement"].max("time")
     force = run["contact_force"]
-    out = xr.Dataset({
-        "body_acceleration_rms": _scalar(np.sqrt((body**2).mean()), "m s-2", "rms of the car body's acceleration"),
-        "body_acceleration_peak": _scalar(np.abs(body).max(), "m s-2", "largest car body acceleration"),
-        "rail_deflection_peak": _scalar(peaks.max(), "m", "largest rail deflection (downward)"),
-        "rail_deflection_mean_peak": _scalar(peaks.mean(), "m", "largest rail deflection, mean over the points"),
-        "contact_force_peak": _scalar(force.max(), "N", "largest wheel-rail contact force"),
-        "contact_force_std": _scalar(force.isel(wheelset=0).std(), "N",
-                                     "standard deviation of the leading wheelset's contact force"),
-        "contact_loss_total": _scalar(run["contact_loss"].sum(), "s", "time out of contact, summed over the wheelsets"),
-        "contact_loss_longest": _scalar(run["contact_loss"].max(), "s", "longest time out of contact of a wheelset"),
-        "newton_failures": xr.DataArray(int(run.attrs.get("newton_failures", 0)),
-                                        attrs={"units": "1", "long_name": "time steps whose Newton iteration failed"}),
-    })
+    out = xr.Dataset(
+        {
+            "body_acceleration_rms": _scalar(np.sqrt((body**2).mean()), "m s-2", "rms of the car body's acceleration"),
+            "body_acceleration_peak": _scalar(np.abs(body).max(), "m s-2", "largest car body acceleration"),
+            "rail_deflection_peak": _scalar(peaks.max(), "m", "largest rail deflection (downward)"),
+            "rail_deflection_mean_peak": _scalar(peaks.mean(), "m", "largest rail deflection, mean over the points"),
+            "contact_force_peak": _scalar(force.max(), "N", "largest wheel-rail contact force"),
+            "contact_force_std": _scalar(
+                force.isel(wheelset=0).std(), "N", "standard deviation of the leading wheelset's contact force"
+            ),
+            "contact_loss_total": _scalar(
+                run["contact_loss"].sum(), "s", "time out of contact, summed over the wheelsets"
+            ),
+            "contact_loss_longest": _scalar(
+                run["contact_loss"].max(), "s", "longest time out of contact of a wheelset"
+            ),
+            "newton_failures": xr.DataArray(
+                int(run.attrs.get("newton_failures", 0)),
+                attrs={"units": "1", "long_name": "time steps whose Newton iteration failed"},
+            ),
+        }
+    )
     return stamp(out)
 
 
@@ -186,8 +212,10 @@ def _vehicle_of(owner: str, vehicle, run: xr.Dataset) -> Vehicle:
         raise TypeError(f"{owner}: vehicle must be a tgvkit.Vehicle; got {type(vehicle).__name__}")
     dofs = list(run["dof"].values)
     if dofs != list(vehicle.degrees_of_freedom):
-        raise ValueError(f"{owner}: the run's degrees of freedom {dofs} are not the vehicle's "
-                         f"{list(vehicle.degrees_of_freedom)}: give the vehicle that made the run")
+        raise ValueError(
+            f"{owner}: the run's degrees of freedom {dofs} are not the vehicle's "
+            f"{list(vehicle.degrees_of_freedom)}: give the vehicle that made the run"
+        )
     return vehicle
 
 
@@ -220,8 +248,13 @@ def vertical_momentum(vehicle: Vehicle, run: xr.Dataset) -> xr.DataArray:
     mass, _, _ = _vehicle.assemble(vehicle)
     translation = np.array([0.0 if dof.endswith("pitch") else 1.0 for dof in vehicle.degrees_of_freedom])
     p = run["velocity"].transpose("time", "dof").values @ mass @ translation
-    da = xr.DataArray(p, dims=("time",), coords={"time": run["time"]}, name="vertical_momentum",
-                      attrs={"units": "N s", "long_name": "vertical momentum of the vehicle"})
+    da = xr.DataArray(
+        p,
+        dims=("time",),
+        coords={"time": run["time"]},
+        name="vertical_momentum",
+        attrs={"units": "N s", "long_name": "vertical momentum of the vehicle"},
+    )
     return stamp(da)
 
 
@@ -230,7 +263,8 @@ def impulse_balance(vehicle: Vehicle, run: xr.Dataset) -> float:
 
     .. math::
 
-        \\frac{\\sum_j \\bar F_j}{W} - 1 + \\frac{p(t_e) - p(t_s)}{W\\, T}, \\qquad W = g M, \\quad T = n\\, \\Delta t_r,
+        \\frac{\\sum_j \\bar F_j}{W} - 1 + \\frac{p(t_e) - p(t_s)}{W\\, T},
+        \\qquad W = g M, \\quad T = n\\, \\Delta t_r,
 
     with ``F_j`` the forces the sleepers put into the ground (averaged over the record's n samples, a step
     ``Delta t_r`` apart), ``M`` the vehicle's mass and ``p`` its vertical momentum (:func:`vertical_momentum`)
@@ -289,12 +323,14 @@ def primary_suspension(vehicle: Vehicle, run: xr.Dataset, *, wheelset: int = 0) 
     _run(owner, run, "displacement", "velocity")
     _vehicle_of(owner, vehicle, run)
     if vehicle.primary is None:
-        raise ValueError(f"{owner}: {vehicle.name or 'the vehicle'} (type {vehicle.vehicle_type}) has no primary "
-                         "suspension")
+        raise ValueError(
+            f"{owner}: {vehicle.name or 'the vehicle'} (type {vehicle.vehicle_type}) has no primary suspension"
+        )
     index = v.count(owner, "wheelset", wheelset, minimum=0)
     if index >= vehicle.number_of_wheelsets:
-        raise ValueError(f"{owner}: wheelset must be below the vehicle's {vehicle.number_of_wheelsets} wheelsets; "
-                         f"got {wheelset!r}")
+        raise ValueError(
+            f"{owner}: wheelset must be below the vehicle's {vehicle.number_of_wheelsets} wheelsets; got {wheelset!r}"
+        )
     _, springs, wheel_rows = _vehicle.assemble(vehicle)
     suspension, row = next((s, r) for s, r in springs if abs(r @ wheel_rows[index]) > 0)
     elongation = run["displacement"].transpose("time", "dof").values @ row
@@ -305,10 +341,14 @@ def primary_suspension(vehicle: Vehicle, run: xr.Dataset, *, wheelset: int = 0) 
     def var(values, units, long_name):
         return ("time", values, {"units": units, "long_name": long_name})
 
-    out = xr.Dataset({"elongation": var(elongation, "m", "elongation of the primary suspension"),
-                      "elongation_rate": var(rate, "m s-1", "elongation rate of the primary suspension"),
-                      "spring_force": var(spring, "N", "force of the primary spring, compression positive"),
-                      "damper_force": var(damper, "N", "force of the primary damper, compression positive"),
-                      "force": var(spring + damper, "N", "force of the primary suspension, compression positive")},
-                     coords={"time": run["time"]})
+    out = xr.Dataset(
+        {
+            "elongation": var(elongation, "m", "elongation of the primary suspension"),
+            "elongation_rate": var(rate, "m s-1", "elongation rate of the primary suspension"),
+            "spring_force": var(spring, "N", "force of the primary spring, compression positive"),
+            "damper_force": var(damper, "N", "force of the primary damper, compression positive"),
+            "force": var(spring + damper, "N", "force of the primary suspension, compression positive"),
+        },
+        coords={"time": run["time"]},
+    )
     return stamp(out, wheelset=index)

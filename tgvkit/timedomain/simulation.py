@@ -71,23 +71,17 @@ import xarray as xr
 from .. import _progress
 from .. import _validate as v
 from .. import contact as _contact
-from .. import vehicle as _vehicle
 from .._kernels import timedomain as _k
 from .._labels import coord, stamp
 from ..ground import GridWarning
-from ..params import GRAVITY, Vehicle
+from ..params import Vehicle
+from .system import ABSORBING_DAMPING, ABSORBING_STIFFNESS_DAMPING, _Law, _static, _Track, _vehicle_system  # noqa: F401
 from .track import DiscreteTrack, _cell_eigenvalues
 
 __all__ = ["ABSORBING_LENGTH", "ABSORBING_DAMPING", "MARGIN_LENGTH", "MAX_STEPS", "simulate", "default_time_step"]
 
 #: length of the absorbing zone at each end of the rail [m] (a whole number of bays, at least this)
 ABSORBING_LENGTH = 8.0
-#: rail-to-ground damping per unit length at the ends [N s m-2 per kg m-1 of rail]: 2 zeta omega with zeta = 1 at
-#: 100 Hz, a mass-proportional damping that absorbs the T1-T2 range of [Kouroussis2012] (88-341 Hz) over a few metres
-ABSORBING_DAMPING = 2.0 * 2.0 * math.pi * 100.0
-#: stiffness-proportional damping of the rail's elements at the ends [s]: 2 zeta / omega with zeta = 1 at 1 kHz;
-#: it absorbs the fast, short bending waves of the contact resonance that mass-proportional damping lets through
-ABSORBING_STIFFNESS_DAMPING = 2.0 / (2.0 * math.pi * 1000.0)
 #: free rail between the wheelsets' extreme positions and each absorbing zone [m]. What the rail beyond does
 #: reaches the wheels through the waves of the track's pass band (above T1): for the quarter car of [Kouroussis2012]
 #: over a class 2 profile the contact force moves by 0.9 %, 0.5 % and 0.17 % of its range with 6, 12 and 24 m against
@@ -123,171 +117,8 @@ def _check(owner, vehicle, track):
 _INTEGRATE = _k.integrate
 
 
-# -- the vehicle ------------------------------------------------------------------------------------------------------
-
-def _vehicle_system(vehicle: Vehicle):
-    """Mass, damping and stiffness matrices, gravity, wheel rows, Maxwell and non-linear dampers of a vehicle."""
-    mass, springs, rows = _vehicle.assemble(vehicle)
-    n = mass.shape[0]
-    stiff = np.zeros((n, n))
-    damp = np.zeros((n, n))
-    maxwell, curves = [], []
-    for suspension, row in springs:
-        if suspension.loss_factor > 0:
-            raise ValueError(
-                f"simulate: vehicle {vehicle.name or vehicle.vehicle_type!r} has a suspension with a hysteretic "
-                f"loss factor ({suspension.loss_factor!r}), which has no causal time-domain form; replace it by a "
-                "viscous damping (for example c = eta k / omega at the suspension's frequency omega)")
-        stiff += suspension.stiffness * np.outer(row, row)
-        if suspension.damper_curve is not None:
-            curves.append((row, suspension.damper_curve))
-        elif suspension.series_stiffness is not None and suspension.damping > 0:
-            maxwell.append((row, suspension.series_stiffness, suspension.damping))
-        elif suspension.damping > 0:
-            damp += suspension.damping * np.outer(row, row)
-    # a rigid vertical translation: 1 on every bounce and wheelset coordinate, 0 on the pitches
-    shift = np.array([0.0 if "pitch" in name else 1.0 for name in vehicle.degrees_of_freedom])
-    gravity = GRAVITY * mass @ shift
-    return mass, damp, stiff, gravity, rows, maxwell, curves
-
-
-# -- the track --------------------------------------------------------------------------------------------------------
-
-class _Track:
-    """The assembled finite rail: banded M, C, K and the dof maps."""
-
-    def __init__(self, track: DiscreteTrack, first: int, last: int, per_bay: int, absorbing_bays: int):
-        bays = last - first
-        n_el = bays * per_bay
-        self.h = track.sleeper_spacing / per_bay
-        self.x0 = first * track.sleeper_spacing
-        flexible = not math.isinf(track.foundation_stiffness)
-        per_support = 2 if flexible else 1
-        # dof numbering along the rail: node i -> w, theta, then (at a sleeper) sleeper, (ballast)
-        count = 2 + per_support * (np.arange(n_el + 1, dtype=np.int64) % per_bay == 0)
-        node_w = np.concatenate([[0], np.cumsum(count)[:-1]]).astype(np.int64)
-        sup_s = node_w[::per_bay] + 2
-        sup_b = sup_s + 1 if flexible else np.full(bays + 1, -1, dtype=np.int64)
-        self.n = int(count.sum())
-        self.node_w, self.sup_s, self.sup_b = node_w, sup_s, sup_b
-        # half-bandwidth: w_i .. theta_i+1 across a support's dofs (3 + 2); a rigid foundation's 4 is stored as
-        # 5 with a zero diagonal, for the solve's unrolled sweeps (tgvkit._kernels.timedomain.band_solve)
-        self.p = 5
-        h, ei, m = self.h, track.rail_bending_stiffness, track.rail_mass
-        ke = ei / h**3 * np.array([[12, 6 * h, -12, 6 * h], [6 * h, 4 * h * h, -6 * h, 2 * h * h],
-                                   [-12, -6 * h, 12, -6 * h], [6 * h, 2 * h * h, -6 * h, 4 * h * h]])
-        me = m * h / 420.0 * np.array([[156, 22 * h, 54, -13 * h], [22 * h, 4 * h * h, 13 * h, -3 * h * h],
-                                       [54, 13 * h, 156, -22 * h], [-13 * h, -3 * h * h, -22 * h, 4 * h * h]])
-        kb = np.zeros((self.p + 1, self.n))
-        mb = np.zeros_like(kb)
-        cb = np.zeros_like(kb)
-
-        _k.assemble_rail(kb, mb, cb, node_w, ke, me, h, absorbing_bays * track.sleeper_spacing,
-                         ABSORBING_STIFFNESS_DAMPING, ABSORBING_DAMPING * m)
-        # staggered pads: sleeper k (global index) has the alternate pad when k is odd
-        alternate = track.staggered & ((first + np.arange(bays + 1)) % 2 == 1)
-        pad_k = np.where(alternate, track.alternate_pad_stiffness or 0.0, track.pad_stiffness)
-        pad_c = np.where(alternate, track.alternate_pad_damping or 0.0, track.pad_damping)
-        _k.assemble_supports(kb, mb, cb, node_w[::per_bay].copy(), sup_s, sup_b, pad_k, pad_c, track.sleeper_mass,
-                             track.ballast_stiffness, track.ballast_damping, track.ballast_mass,
-                             track.foundation_stiffness if flexible else 0.0,
-                             track.foundation_damping if flexible else 0.0)
-        # the lowest spring and dashpot, whose force goes into the ground
-        sup_k = np.full(bays + 1, track.foundation_stiffness if flexible else track.ballast_stiffness)
-        sup_c = np.full(bays + 1, track.foundation_damping if flexible else track.ballast_damping)
-        self.kb, self.mb, self.cb = kb, mb, cb
-        coo = self.sparse(cb).tocoo()
-        self.ci, self.cj, self.cval = coo.row.astype(np.int64), coo.col.astype(np.int64), coo.data.copy()
-        self.dofs_per_bay = 2 * per_bay + per_support
-        self.force_dof = sup_b if flexible else sup_s
-        self.sup_k, self.sup_c = sup_k, sup_c
-
-    def sparse(self, band):
-        """The full symmetric sparse matrix of a band."""
-        n = self.n
-        diags = [band[0]] + [band[d, : n - d] for d in range(1, self.p + 1)]
-        lower = scipy.sparse.diags(diags, [0] + [-d for d in range(1, self.p + 1)], shape=(n, n), format="csr")
-        return (lower + lower.T - scipy.sparse.diags(band[0])).tocsr()
-
-    def shape_row(self, x):
-        """The sparse row N(x) that interpolates the rail displacement at x."""
-        s = x - self.x0
-        e = min(max(int(math.floor(s / self.h)), 0), self.node_w.size - 2)
-        shape, slope = np.zeros(4), np.zeros(4)
-        _k.hermite(s / self.h - e, self.h, shape, slope)
-        row = np.zeros(self.n)
-        w0, w1 = self.node_w[e], self.node_w[e + 1]
-        row[[w0, w0 + 1, w1, w1 + 1]] = shape
-        return row
-
-
-# -- the static state -------------------------------------------------------------------------------------------------
-
-def _static(tr: _Track, kv, gv, trow, positions, heights, laws):
-    """Newton on the whole static system: the track (K u = sum N^T P), the vehicle (K_v q = g - 2 T^T P)
-    and the contacts (P = law(T q - N u + r)); P per wheel, ``laws[j](d) -> (force, slope)`` and
-    ``laws[j].approach(force) -> d``."""
-    k_t = tr.sparse(tr.kb)
-    shapes = scipy.sparse.csr_matrix(np.array([tr.shape_row(x) for x in positions]))
-    nw, nv = trow.shape
-    # first guess: the wheel loads on a rigid rail (exact for a statically determinate vehicle), the track's
-    # deflection under them, and the vehicle's deformation, moved along its rigid modes (the null space of K_v)
-    # to give each contact its approach
-    p = np.maximum(np.linalg.lstsq(2.0 * trow.T, gv, rcond=None)[0], 1e-6 * np.abs(gv).max())
-    u = scipy.sparse.linalg.spsolve(k_t.tocsc(), shapes.T @ p)
-    q = np.linalg.lstsq(kv, gv - 2.0 * trow.T @ p, rcond=None)[0]
-    gap = np.array([law.approach(pj) for law, pj in zip(laws, p)]) - (trow @ q - shapes @ u + heights)
-    rigid = scipy.linalg.null_space(kv)
-    q = q + rigid @ np.linalg.lstsq(trow @ rigid, gap, rcond=None)[0]
-    abs_kt, abs_shapes, abs_kv, abs_trow = abs(k_t), abs(shapes), np.abs(kv), np.abs(trow)
-    for _ in range(100):
-        d = trow @ q - shapes @ u + heights
-        f, kd = np.array([law(x) for law, x in zip(laws, d)]).T
-        residual = np.concatenate([k_t @ u - shapes.T @ p, kv @ q - gv + 2.0 * trow.T @ p, p - f])
-        # converged: each residual below 1e-10 of the weight, or within the round-off of the terms it sums. The
-        # track's rows sum terms of EI/h^3 times the deflection, 1e12 N for 2.5 mm elements (72 supports per
-        # bay), whose round-off (1e-3 N) is far above 1e-10 of a tram's weight (4e-6 N): there Newton stalls at
-        # 1.4-4 eps times the terms (measured) and used to run out of iterations. 64 eps leaves room for the
-        # dozen terms of a row and the solve's own error, and is still 1e-14 of each row's terms
-        terms = np.concatenate([abs_kt @ np.abs(u) + abs_shapes.T @ np.abs(p),
-                                abs_kv @ np.abs(q) + np.abs(gv) + 2.0 * abs_trow.T @ np.abs(p), np.abs(p) + np.abs(f)])
-        if np.all(np.abs(residual) <= 1e-10 * np.max(np.abs(gv)) + _ROUNDOFF * terms):
-            return u, q, p
-        jac = scipy.sparse.bmat([
-            [k_t, None, -shapes.T],
-            [None, scipy.sparse.csr_matrix(kv), scipy.sparse.csr_matrix(2.0 * trow.T)],
-            [scipy.sparse.diags(kd) @ shapes, scipy.sparse.csr_matrix(-kd[:, None] * trow),
-             scipy.sparse.identity(nw)]], format="csc")
-        delta = scipy.sparse.linalg.spsolve(jac, -residual)
-        u += delta[: tr.n]
-        q += delta[tr.n: tr.n + nv]
-        p += delta[tr.n + nv:]
-    worst = np.max(np.abs(residual) / (1e-10 * np.max(np.abs(gv)) + _ROUNDOFF * terms))
-    raise RuntimeError(f"simulate: the static equilibrium of the vehicle on the track did not converge in 100 Newton "
-                       f"iterations (the largest residual is {worst:.3g} times its tolerance); start='unloaded' runs "
-                       "from rest without it")
-
-
-#: the static residual's tolerance, relative to the terms it sums (:func:`_static`)
-_ROUNDOFF = 64.0 * np.finfo(float).eps
-
-
-class _Law:
-    """The contact law of one wheel: ``law(d) -> (force, slope)``; ``law.approach(force) -> d``."""
-
-    def __init__(self, mode, k_hz, n0, d0):
-        self.mode, self.k_hz, self.n0, self.d0 = mode, k_hz, n0, d0
-
-    def __call__(self, d):
-        return _k.contact_law(float(d), self.mode, self.k_hz, self.n0, self.d0)
-
-    def approach(self, force):
-        if self.mode == 0:
-            return (force / self.k_hz) ** (2.0 / 3.0)
-        return self.d0 + (force - self.n0) / (1.5 * self.n0 / self.d0)
-
-
 # -- what the model needs --------------------------------------------------------------------------------------------
+
 
 def _check_static_support(owner, vehicle, kv, trow):
     """Refuse a vehicle with a motion that no spring and no wheel holds: it has no static equilibrium."""
@@ -295,19 +126,26 @@ def _check_static_support(owner, vehicle, kv, trow):
     if rigid.shape[1] == 0 or np.linalg.matrix_rank(trow @ rigid) == rigid.shape[1]:
         return
     name = vehicle.name or f"type {vehicle.vehicle_type}"
-    soft = [(part, getattr(vehicle, part)) for part in ("primary", "secondary")
-            if getattr(vehicle, part) is not None and getattr(vehicle, part).stiffness == 0]
+    soft = [
+        (part, getattr(vehicle, part))
+        for part in ("primary", "secondary")
+        if getattr(vehicle, part) is not None and getattr(vehicle, part).stiffness == 0
+    ]
     if soft:
-        what = " and ".join(f"its {part} suspension has no spring (stiffness 0, damping {s.damping:g} N s m-1"
-                            f"{', a damper curve' if s.damper_curve is not None else ''}): it carries no static load"
-                            for part, s in soft)
+        what = " and ".join(
+            f"its {part} suspension has no spring (stiffness 0, damping {s.damping:g} N s m-1"
+            f"{', a damper curve' if s.damper_curve is not None else ''}): it carries no static load"
+            for part, s in soft
+        )
         fix = f"give the {' and '.join(part for part, _ in soft)} suspension a stiffness > 0"
     else:  # pragma: no cover - every vehicle type's motions are held by its suspensions and wheelsets
         what = "a motion of its bodies is held by no spring and no wheelset"
         fix = "give its suspensions a stiffness"
-    raise ValueError(f"{owner}: vehicle {name!r} has no static equilibrium under gravity: {what}, so the bodies "
-                     f"above it would sink at a steady rate; {fix}, or give start='unloaded' to run it from rest "
-                     "with gravity applied at t = 0 (the bodies then sink at the rate their dampers allow)")
+    raise ValueError(
+        f"{owner}: vehicle {name!r} has no static equilibrium under gravity: {what}, so the bodies "
+        f"above it would sink at a steady rate; {fix}, or give start='unloaded' to run it from rest "
+        "with gravity applied at t = 0 (the bodies then sink at the rate their dampers allow)"
+    )
 
 
 def _characteristic_length(track: DiscreteTrack) -> float:
@@ -323,8 +161,11 @@ def _check_rail_length(owner, track, beyond, absorbing_length, margin):
     length = _characteristic_length(track)
     if beyond >= RAIL_LENGTHS * length:
         return
-    parts = [("pad_stiffness", track.pad_stiffness), ("ballast_stiffness", track.ballast_stiffness),
-             ("foundation_stiffness", track.foundation_stiffness)]
+    parts = [
+        ("pad_stiffness", track.pad_stiffness),
+        ("ballast_stiffness", track.ballast_stiffness),
+        ("foundation_stiffness", track.foundation_stiffness),
+    ]
     if track.staggered:
         parts.append(("alternate_pad_stiffness", track.alternate_pad_stiffness))
     softest, value = min(parts, key=lambda item: item[1])
@@ -335,7 +176,8 @@ def _check_rail_length(owner, track, beyond, absorbing_length, margin):
         f"{track.support_stiffness:.3g} N m-1, {softest}={value:g} N m-1 the softest in it), but the rail ends "
         f"{beyond:.3g} m beyond the wheelsets (margin={margin:g} m and the absorbing zone), less than "
         f"{RAIL_LENGTHS:g} l = {RAIL_LENGTHS * length:.3g} m: the result would depend on where the rail ends. Raise "
-        f"{softest}, or give margin >= {need:.3g} m")
+        f"{softest}, or give margin >= {need:.3g} m"
+    )
 
 
 def _smooth_step(track: DiscreteTrack, speed: float) -> tuple[float, float]:
@@ -350,8 +192,10 @@ def _smooth_step(track: DiscreteTrack, speed: float) -> tuple[float, float]:
 
 # -- the step ---------------------------------------------------------------------------------------------------------
 
-def default_time_step(vehicle: Vehicle, track: DiscreteTrack, speed: float = 0.0, *, dx: float | None = None,
-                      contact: str = "hertz") -> float:
+
+def default_time_step(
+    vehicle: Vehicle, track: DiscreteTrack, speed: float = 0.0, *, dx: float | None = None, contact: str = "hertz"
+) -> float:
     """The default time step [s] of :func:`simulate`.
 
     The highest frequency that matters is the wheel bouncing on the contact
@@ -403,8 +247,10 @@ def _profile(irregularity, x_lo, x_hi):
     if irregularity is None:
         return np.array([x_lo - 1.0, x_hi + 1.0]), np.zeros(2), None
     if not isinstance(irregularity, xr.DataArray) or irregularity.dims != ("distance",):
-        raise TypeError("simulate: irregularity must be a profile over 'distance' (tg.irregularity.profile, "
-                        f"plate_defect, ramp, sinusoid or combine); got {type(irregularity).__name__}")
+        raise TypeError(
+            "simulate: irregularity must be a profile over 'distance' (tg.irregularity.profile, "
+            f"plate_defect, ramp, sinusoid or combine); got {type(irregularity).__name__}"
+        )
     x = v.array("simulate: irregularity distance", irregularity["distance"].values)
     hgt = v.array("simulate: irregularity", irregularity.values)
     if x.size < 2 or np.any(np.diff(x) <= 0):
@@ -413,15 +259,31 @@ def _profile(irregularity, x_lo, x_hi):
         raise ValueError(
             f"simulate: the irregularity covers x = {x[0]:g} ... {x[-1]:g} m, shorter than the run: the wheelsets "
             f"pass x = {x_lo:g} ... {x_hi:g} m (the rear wheelset starts at x = 0); lengthen the profile or "
-            "shorten distance / duration")
+            "shorten distance / duration"
+        )
     return x, hgt, float(np.median(np.diff(x)))
 
 
-def simulate(vehicle: Vehicle, track: DiscreteTrack, speed: float, *, irregularity=None, distance=None,
-             duration=None, time_step=None, contact: str = "hertz", record_points=None, start: str = "static",
-             elements_per_bay: int = 4, record_every: int = 1, energy: bool = False,
-             margin: float | None = None, moving_window: bool = True, tyre: str = "worn",
-             max_steps: int = MAX_STEPS) -> xr.Dataset:
+def simulate(
+    vehicle: Vehicle,
+    track: DiscreteTrack,
+    speed: float,
+    *,
+    irregularity=None,
+    distance=None,
+    duration=None,
+    time_step=None,
+    contact: str = "hertz",
+    record_points=None,
+    start: str = "static",
+    elements_per_bay: int = 4,
+    record_every: int = 1,
+    energy: bool = False,
+    margin: float | None = None,
+    moving_window: bool = True,
+    tyre: str = "worn",
+    max_steps: int = MAX_STEPS,
+) -> xr.Dataset:
     """Run a vehicle along the discretely supported rail in time ([Kouroussis2012] and [Kouroussis2010]).
 
     See the module docstring for the model. The vehicle starts with its
@@ -500,8 +362,9 @@ def simulate(vehicle: Vehicle, track: DiscreteTrack, speed: float, *, irregulari
         not converge (0 normally) and the inputs.
     """
     owner = "simulate"
-    speed, per_bay, every, max_steps, margin = _check_options(owner, vehicle, track, speed, contact, start,
-                                                              elements_per_bay, record_every, max_steps, margin)
+    speed, per_bay, every, max_steps, margin = _check_options(
+        owner, vehicle, track, speed, contact, start, elements_per_bay, record_every, max_steps, margin
+    )
     offsets = vehicle.wheelset_positions - vehicle.wheelset_positions.min()  # rear wheelset at x = 0
     front = float(offsets.max())
     duration = _duration(owner, speed, front, irregularity, distance, duration)
@@ -512,15 +375,19 @@ def simulate(vehicle: Vehicle, track: DiscreteTrack, speed: float, *, irregulari
     mv, cv, kv, gv, trow, maxwell, curves = _vehicle_system(vehicle)
     if start == "static":
         _check_static_support(owner, vehicle, kv, trow)
-    tr, first, last, shift = _rail(owner, track, front, travel, margin, per_bay,
-                                   moving_window and not energy and speed > 0)
+    tr, first, last, shift = _rail(
+        owner, track, front, travel, margin, per_bay, moving_window and not energy and speed > 0
+    )
     _warn_coarse_step(owner, vehicle, track, speed, dt, dx, contact)
     L = track.sleeper_spacing
     n_sleepers = last - first + 1
     n_out = n_steps // every
     nv, nw = len(vehicle.degrees_of_freedom), vehicle.number_of_wheelsets
-    v.memory(owner, f"the recorded time histories ({n_out} records: raise record_every={every})",
-             8.0 * n_out * (2 * nw + 3 * nv + n_sleepers + 8) + 8.0 * tr.n * (4 * nw + 12))
+    v.memory(
+        owner,
+        f"the recorded time histories ({n_out} records: raise record_every={every})",
+        8.0 * n_out * (2 * nw + 3 * nv + n_sleepers + 8) + 8.0 * tr.n * (4 * nw + 12),
+    )
     k_hz = _contact.hertz_constant(vehicle.wheel_radius, tyre=tyre)
     static_wheel = vehicle.wheelset_loads / 2.0
     mode = 0 if contact == "hertz" else 1
@@ -531,18 +398,55 @@ def simulate(vehicle: Vehicle, track: DiscreteTrack, speed: float, *, irregulari
     chol = _effective_factor(owner, tr, dt)
     rec = _record_points(owner, record_points, front + travel, L, first, last)
     e0 = _energy0(tr, u, mv, kv, gv, q, trow, offsets, heights0, k_hz, mode, n0, d0) if energy else 0.0
-    failed, outs = _time_loop(tr, chol, shift, rec, (mv, cv, kv, gv, trow), _dampers(maxwell, curves, nv, dt),
-                              offsets, speed, (k_hz, mode, n0, d0), (px, ph), dt, n_steps, every, (u, q, p),
-                              (n_out, n_sleepers), energy)
+    failed, outs = _time_loop(
+        tr,
+        chol,
+        shift,
+        rec,
+        (mv, cv, kv, gv, trow),
+        _dampers(maxwell, curves, nv, dt),
+        offsets,
+        speed,
+        (k_hz, mode, n0, d0),
+        (px, ph),
+        dt,
+        n_steps,
+        every,
+        (u, q, p),
+        (n_out, n_sleepers),
+        energy,
+    )
     if failed:
-        warnings.warn(f"{owner}: the Newton iteration of the contact did not converge in {failed} of {n_steps} "
-                      "steps; reduce time_step", GridWarning, stacklevel=2)
+        warnings.warn(
+            f"{owner}: the Newton iteration of the contact did not converge in {failed} of {n_steps} "
+            "steps; reduce time_step",
+            GridWarning,
+            stacklevel=2,
+        )
     time = (np.arange(n_out) + 1) * every * dt
-    return _result(vehicle, track, speed, time, outs, rec, (first + np.arange(n_sleepers)) * L, offsets, e0, energy,
-                   dt, failed, contact, start, static_wheel, irregularity, per_bay)
+    return _result(
+        vehicle,
+        track,
+        speed,
+        time,
+        outs,
+        rec,
+        (first + np.arange(n_sleepers)) * L,
+        offsets,
+        e0,
+        energy,
+        dt,
+        failed,
+        contact,
+        start,
+        static_wheel,
+        irregularity,
+        per_bay,
+    )
 
 
 # -- the steps of simulate --------------------------------------------------------------------------------------------
+
 
 def _check_options(owner, vehicle, track, speed, contact, start, elements_per_bay, record_every, max_steps, margin):
     """The checks that need no model; returns speed, elements_per_bay, record_every, max_steps and margin."""
@@ -553,8 +457,9 @@ def _check_options(owner, vehicle, track, speed, contact, start, elements_per_ba
     if start not in ("static", "unloaded"):
         raise ValueError(f"{owner}: start must be 'static' or 'unloaded'; got {start!r}")
     if start == "unloaded" and contact == "linear":
-        raise ValueError(f"{owner}: start='unloaded' needs contact='hertz' (the linearised law is about the "
-                         "static load)")
+        raise ValueError(
+            f"{owner}: start='unloaded' needs contact='hertz' (the linearised law is about the static load)"
+        )
     per_bay = v.count(owner, "elements_per_bay", elements_per_bay, minimum=2)
     if per_bay % 2:
         raise ValueError(f"{owner}: elements_per_bay must be even (mid-span is a node); got {per_bay}")
@@ -582,8 +487,10 @@ def _duration(owner, speed, front, irregularity, distance, duration):
         end = float(np.asarray(irregularity["distance"])[-1])
         duration = max(end - front, 0.0) / speed
         if duration <= 0:
-            raise ValueError(f"{owner}: the irregularity ends at {end:g} m, before the leading wheelset "
-                             f"(at {front:g} m); give distance or duration")
+            raise ValueError(
+                f"{owner}: the irregularity ends at {end:g} m, before the leading wheelset "
+                f"(at {front:g} m); give distance or duration"
+            )
         return duration
     return 1.0
 
@@ -591,8 +498,11 @@ def _duration(owner, speed, front, irregularity, distance, duration):
 def _time_steps(owner, vehicle, track, speed, duration, time_step, dx, contact, max_steps, every):
     """The time step [s] and the number of steps: ``time_step`` (default :func:`default_time_step`) shortened to
     divide ``duration``; a run of more than ``max_steps`` steps, or of fewer than ``record_every``, is refused."""
-    dt = default_time_step(vehicle, track, speed, dx=dx, contact=contact) if time_step is None \
+    dt = (
+        default_time_step(vehicle, track, speed, dx=dx, contact=contact)
+        if time_step is None
         else v.positive(owner, "time_step", time_step)
+    )
     steps = duration / dt  # inf for a step of a few denormals
     if not steps <= max_steps:
         given = "the default time_step" if time_step is None else f"time_step={dt:g} s"
@@ -600,13 +510,16 @@ def _time_steps(owner, vehicle, track, speed, duration, time_step, dx, contact, 
             f"{owner}: a run of {duration:g} s at {given} takes {steps:.3g} steps, more than max_steps={max_steps:g} "
             f"(a quarter car runs 5e4-7e4 steps per second of CPU); give a larger time_step (the default, "
             f"{default_time_step(vehicle, track, speed, dx=dx, contact=contact):.3g} s, converges the contact force), "
-            "a shorter distance or duration, or raise max_steps to run it")
+            "a shorter distance or duration, or raise max_steps to run it"
+        )
     n_steps = int(math.ceil(steps - 1e-9))
     dt = duration / n_steps
     if every > n_steps:
-        raise ValueError(f"{owner}: record_every={every} is more than the run's {n_steps} steps (duration "
-                         f"{duration:g} s at time_step {dt:g} s): nothing would be recorded; give record_every <= "
-                         f"{n_steps}, or a longer run")
+        raise ValueError(
+            f"{owner}: record_every={every} is more than the run's {n_steps} steps (duration "
+            f"{duration:g} s at time_step {dt:g} s): nothing would be recorded; give record_every <= "
+            f"{n_steps}, or a longer run"
+        )
     return dt, n_steps
 
 
@@ -614,9 +527,12 @@ def _warn_coarse_step(owner, vehicle, track, speed, dt, dx, contact):
     """Warn (for :func:`simulate`'s caller) of a step that skips samples of the profile or that does not resolve
     what a smooth rail excites (:func:`_smooth_step`)."""
     if dx is not None and speed * dt > 4 * dx:
-        warnings.warn(f"{owner}: at time_step {dt:g} s the wheel moves {speed * dt:g} m per step, more than 4 "
-                      f"samples of the irregularity (dx = {dx:g} m); its shorter wavelengths are skipped",
-                      GridWarning, stacklevel=3)
+        warnings.warn(
+            f"{owner}: at time_step {dt:g} s the wheel moves {speed * dt:g} m per step, more than 4 "
+            f"samples of the irregularity (dx = {dx:g} m); its shorter wavelengths are skipped",
+            GridWarning,
+            stacklevel=3,
+        )
     if speed > 0:
         smooth, f_top = _smooth_step(track, speed)
         default = default_time_step(vehicle, track, speed, dx=dx, contact=contact)
@@ -628,7 +544,10 @@ def _warn_coarse_step(owner, vehicle, track, speed, dt, dx, contact):
                 f"(the wheel moves {speed * dt:.3g} m, {track.sleeper_spacing / (speed * dt):.3g} steps per sleeper "
                 f"bay): the contact force is not converged. time_step <= {smooth:.3g} s resolves it "
                 f"({SMOOTH_STEPS_PER_PERIOD} steps per period); the default, {default:.3g} s (default_time_step), "
-                "converges the contact force to 1 %", GridWarning, stacklevel=3)
+                "converges the contact force to 1 %",
+                GridWarning,
+                stacklevel=3,
+            )
 
 
 def _rail(owner, track, front, travel, margin, per_bay, moving):
@@ -648,8 +567,9 @@ def _rail(owner, track, front, travel, margin, per_bay, moving):
         bays = int(math.ceil(front / L)) + 2 * (free + absorbing) + period
         window = bays < last - first  # a window no shorter than the whole run gains nothing
     tr = _Track(track, first, first + bays if window else last, per_bay, absorbing)
-    shift = (tr.dofs_per_bay * period, period * L, period, (free + absorbing + period) * L) if window \
-        else (0, 0.0, 0, 0.0)
+    shift = (
+        (tr.dofs_per_bay * period, period * L, period, (free + absorbing + period) * L) if window else (0, 0.0, 0, 0.0)
+    )
     return tr, first, last, shift
 
 
@@ -708,13 +628,15 @@ def _record_points(owner, record_points, end, L, first, last):
         raise ValueError(f"{owner}: record_points must be a 1-D sequence of positions [m]")
     lo, hi = first * L, last * L
     if np.any(rec < lo) or np.any(rec > hi):
-        raise ValueError(f"{owner}: record_points must lie on the modelled rail, x = {lo:g} ... {hi:g} m; got "
-                         f"{rec.tolist()}")
+        raise ValueError(
+            f"{owner}: record_points must lie on the modelled rail, x = {lo:g} ... {hi:g} m; got {rec.tolist()}"
+        )
     return rec
 
 
-def _time_loop(tr, chol, shift, rec, system, dampers, offsets, speed, law, profile, dt, n_steps, every, state, sizes,
-               energy):
+def _time_loop(
+    tr, chol, shift, rec, system, dampers, offsets, speed, law, profile, dt, n_steps, every, state, sizes, energy
+):
     """Run :data:`_INTEGRATE` from ``state = (u, q, p)`` at rest (updated in place); returns the number of steps
     whose Newton iteration did not converge and the records (contact forces, vehicle displacements, velocities,
     accelerations, rail points, sleeper forces, time out of contact, energies) of ``sizes = (records, sleepers)``."""
@@ -722,20 +644,72 @@ def _time_loop(tr, chol, shift, rec, system, dampers, offsets, speed, law, profi
     k_hz, mode, n0, d0 = law
     u, q, p = state
     (n_out, n_sleepers), nv, nw = sizes, q.size, p.size
-    outs = (np.zeros((n_out, nw)), np.zeros((n_out, nv)), np.zeros((n_out, nv)), np.zeros((n_out, nv)),
-            np.zeros((n_out, rec.size)), np.zeros((n_out, n_sleepers)), np.zeros(nw),
-            np.zeros((n_out if energy else 0, 4)))
+    outs = (
+        np.zeros((n_out, nw)),
+        np.zeros((n_out, nv)),
+        np.zeros((n_out, nv)),
+        np.zeros((n_out, nv)),
+        np.zeros((n_out, rec.size)),
+        np.zeros((n_out, n_sleepers)),
+        np.zeros(nw),
+        np.zeros((n_out if energy else 0, 4)),
+    )
     vel, a, qd, qdd = np.zeros(tr.n), np.zeros(tr.n), np.zeros(nv), np.zeros(nv)
     fm = np.zeros(dampers[1].size)  # the Maxwell elements' forces
     counter = np.zeros(1, dtype=np.int64)
     # (a long run draws a progress bar: the kernel runs in a thread, which it frees of the GIL)
-    failed = _progress.run_kernel(_INTEGRATE, (
-        chol, tr.mb, tr.kb, tr.ci, tr.cj, tr.cval, tr.node_w, tr.h, tr.x0, *shift,
-        tr.force_dof, tr.sup_k, tr.sup_c, 0, rec,
-        mv, cv, kv, gv, np.ascontiguousarray(trow, dtype=float), *dampers,
-        offsets.astype(float), speed, k_hz, mode, np.asarray(n0, float), np.asarray(d0, float), *profile,
-        dt, n_steps, every, u, vel, a, q, qd, qdd, p, fm, *outs, energy, counter),
-        counter, n_steps, desc="time steps", unit="step", serial_below=5000)
+    failed = _progress.run_kernel(
+        _INTEGRATE,
+        (
+            chol,
+            tr.mb,
+            tr.kb,
+            tr.ci,
+            tr.cj,
+            tr.cval,
+            tr.node_w,
+            tr.h,
+            tr.x0,
+            *shift,
+            tr.force_dof,
+            tr.sup_k,
+            tr.sup_c,
+            0,
+            rec,
+            mv,
+            cv,
+            kv,
+            gv,
+            np.ascontiguousarray(trow, dtype=float),
+            *dampers,
+            offsets.astype(float),
+            speed,
+            k_hz,
+            mode,
+            np.asarray(n0, float),
+            np.asarray(d0, float),
+            *profile,
+            dt,
+            n_steps,
+            every,
+            u,
+            vel,
+            a,
+            q,
+            qd,
+            qdd,
+            p,
+            fm,
+            *outs,
+            energy,
+            counter,
+        ),
+        counter,
+        n_steps,
+        desc="time steps",
+        unit="step",
+        serial_below=5000,
+    )
     return failed, outs
 
 
@@ -752,8 +726,25 @@ def _energy0(tr, u, mv, kv, gv, q, trow, offsets, heights, k_hz, mode, n0, d0):
     return float(epot + econ)
 
 
-def _result(vehicle, track, speed, time, outs, rec, sleeper_x, offsets, e0, energy, dt, failed, contact, start,
-            static_wheel, irregularity, per_bay):
+def _result(
+    vehicle,
+    track,
+    speed,
+    time,
+    outs,
+    rec,
+    sleeper_x,
+    offsets,
+    e0,
+    energy,
+    dt,
+    failed,
+    contact,
+    start,
+    static_wheel,
+    irregularity,
+    per_bay,
+):
     """The Dataset of a run from the kernel's records ``outs`` (:func:`_time_loop`)."""
     out_p, out_q, out_qd, out_qdd, out_rail, out_sleeper, out_loss, out_energy = outs
     nw = vehicle.number_of_wheelsets
@@ -768,31 +759,61 @@ def _result(vehicle, track, speed, time, outs, rec, sleeper_x, offsets, e0, ener
     positions = offsets[None, :] + speed * time[:, None]
     ds = xr.Dataset(
         {
-            "contact_force": (("time", "wheelset"), out_p[:, order],
-                              {"units": "N", "long_name": "wheel-rail contact force of the wheelset (both wheels)"}),
-            "contact_loss": (("wheelset",), out_loss[order],
-                             {"units": "s", "long_name": "total time out of contact"}),
+            "contact_force": (
+                ("time", "wheelset"),
+                out_p[:, order],
+                {"units": "N", "long_name": "wheel-rail contact force of the wheelset (both wheels)"},
+            ),
+            "contact_loss": (("wheelset",), out_loss[order], {"units": "s", "long_name": "total time out of contact"}),
             "displacement": (("time", "dof"), out_q, {"units": "m or rad", "long_name": "vehicle displacement"}),
             "velocity": (("time", "dof"), out_qd, {"units": "m s-1 or rad s-1", "long_name": "vehicle velocity"}),
-            "acceleration": (("time", "dof"), out_qdd,
-                             {"units": "m s-2 or rad s-2", "long_name": "vehicle acceleration"}),
+            "acceleration": (
+                ("time", "dof"),
+                out_qdd,
+                {"units": "m s-2 or rad s-2", "long_name": "vehicle acceleration"},
+            ),
             "rail_displacement": (("time", "point"), out_rail, {"units": "m", "long_name": "rail displacement"}),
-            "sleeper_force": (("time", "sleeper"), out_sleeper,
-                              {"units": "N", "long_name": "force of the sleeper (both rail seats) on the ground"}),
-            "wheelset_position": (("time", "wheelset"), positions[:, order],
-                                  {"units": "m", "long_name": "position x of the wheelset"}),
+            "sleeper_force": (
+                ("time", "sleeper"),
+                out_sleeper,
+                {"units": "N", "long_name": "force of the sleeper (both rail seats) on the ground"},
+            ),
+            "wheelset_position": (
+                ("time", "wheelset"),
+                positions[:, order],
+                {"units": "m", "long_name": "position x of the wheelset"},
+            ),
         },
-        coords={"time": t, "wheelset": wheelset, "dof": dof, "point": point, "sleeper": sleeper,
-                "sleeper_position": pos},
+        coords={
+            "time": t,
+            "wheelset": wheelset,
+            "dof": dof,
+            "point": point,
+            "sleeper": sleeper,
+            "sleeper_position": pos,
+        },
     )
     if energy:
-        for i, (name, what) in enumerate((("energy_kinetic", "kinetic energy"),
-                                          ("energy_potential", "strain, contact and gravity potential energy"),
-                                          ("energy_dissipated", "energy dissipated by the dashpots since t = 0"),
-                                          ("drive_work", "work of the drive that keeps the speed, since t = 0"))):
+        for i, (name, what) in enumerate(
+            (
+                ("energy_kinetic", "kinetic energy"),
+                ("energy_potential", "strain, contact and gravity potential energy"),
+                ("energy_dissipated", "energy dissipated by the dashpots since t = 0"),
+                ("drive_work", "work of the drive that keeps the speed, since t = 0"),
+            )
+        ):
             ds[name] = (("time",), out_energy[:, i], {"units": "J", "long_name": what})
         ds.attrs["initial_energy"] = e0
-    ds.attrs.update(static_wheelset_load=(2.0 * static_wheel[order]).tolist(), time_step=dt,
-                    newton_failures=int(failed))
-    return stamp(ds, vehicle=vehicle, track=track, speed=speed, contact=contact, start=start,
-                 elements_per_bay=per_bay, irregularity=None if irregularity is None else irregularity.name)
+    ds.attrs.update(
+        static_wheelset_load=(2.0 * static_wheel[order]).tolist(), time_step=dt, newton_failures=int(failed)
+    )
+    return stamp(
+        ds,
+        vehicle=vehicle,
+        track=track,
+        speed=speed,
+        contact=contact,
+        start=start,
+        elements_per_bay=per_bay,
+        irregularity=None if irregularity is None else irregularity.name,
+    )

@@ -110,15 +110,23 @@ class DiscreteTrack:
             set_(self, name, v.positive(owner, name, getattr(self, name)))
         for name in ("pad_damping", "sleeper_mass", "ballast_damping", "foundation_damping", "ballast_mass"):
             set_(self, name, v.positive(owner, name, getattr(self, name), allow_zero=True))
-        set_(self, "foundation_stiffness",
-             v.positive(owner, "foundation_stiffness", self.foundation_stiffness, allow_inf=True))
+        set_(
+            self,
+            "foundation_stiffness",
+            v.positive(owner, "foundation_stiffness", self.foundation_stiffness, allow_inf=True),
+        )
         if self.alternate_pad_stiffness is None:
             if self.alternate_pad_damping is not None:
-                raise ValueError(f"{owner}.alternate_pad_damping needs alternate_pad_stiffness; got "
-                                 f"alternate_pad_damping={self.alternate_pad_damping!r} with no alternate_pad_stiffness")
+                raise ValueError(
+                    f"{owner}.alternate_pad_damping needs alternate_pad_stiffness; got "
+                    f"alternate_pad_damping={self.alternate_pad_damping!r} with no alternate_pad_stiffness"
+                )
         else:
-            set_(self, "alternate_pad_stiffness",
-                 v.positive(owner, "alternate_pad_stiffness", self.alternate_pad_stiffness))
+            set_(
+                self,
+                "alternate_pad_stiffness",
+                v.positive(owner, "alternate_pad_stiffness", self.alternate_pad_stiffness),
+            )
             damping = self.pad_damping if self.alternate_pad_damping is None else self.alternate_pad_damping
             set_(self, "alternate_pad_damping", v.positive(owner, "alternate_pad_damping", damping, allow_zero=True))
 
@@ -132,8 +140,9 @@ class DiscreteTrack:
         """Static stiffness of one support (pad, ballast and foundation in series) [N m-1]; the mean of the two
         pads' supports when they are staggered."""
         pads = [self.pad_stiffness] + ([self.alternate_pad_stiffness] if self.staggered else [])
-        return float(np.mean([1.0 / (1.0 / kp + 1.0 / self.ballast_stiffness + 1.0 / self.foundation_stiffness)
-                              for kp in pads]))
+        return float(
+            np.mean([1.0 / (1.0 / kp + 1.0 / self.ballast_stiffness + 1.0 / self.foundation_stiffness) for kp in pads])
+        )
 
     @property
     def pinned_pinned_frequency(self) -> float:
@@ -182,6 +191,7 @@ def wolf_foundation(layer: Layer, length: float, width: float) -> tuple[float, f
 
 # -- the reference tracks ---------------------------------------------------------------------------------------------
 
+
 def seed003_soil() -> Layer:
     """The homogeneous soil of [Kouroussis2012] Table 1 (E = 146 MPa, rho = 2000 kg m-3, nu = 0.28) as a half-space.
 
@@ -224,9 +234,17 @@ def seed003_track(*, sleeper_spacing: float = 0.72, foundation: bool = True) -> 
     if foundation:
         kf, df = wolf_foundation(seed003_soil(), 1.30, 0.26)
         kwargs = dict(foundation_stiffness=kf, foundation_damping=df)
-    return DiscreteTrack(rail_mass=7850.0 * 63.8e-4, rail_bending_stiffness=210.0e9 * 1987.0e-8,
-                         sleeper_spacing=sleeper_spacing, pad_stiffness=90.0e6, pad_damping=30.0e3,
-                         sleeper_mass=90.84 / 2.0, ballast_stiffness=32.0e6, ballast_damping=52.0e3, **kwargs)
+    return DiscreteTrack(
+        rail_mass=7850.0 * 63.8e-4,
+        rail_bending_stiffness=210.0e9 * 1987.0e-8,
+        sleeper_spacing=sleeper_spacing,
+        pad_stiffness=90.0e6,
+        pad_damping=30.0e3,
+        sleeper_mass=90.84 / 2.0,
+        ballast_stiffness=32.0e6,
+        ballast_damping=52.0e3,
+        **kwargs,
+    )
 
 
 def seed004_track(*, foundation: bool = True) -> DiscreteTrack:
@@ -248,15 +266,27 @@ def seed004_track(*, foundation: bool = True) -> DiscreteTrack:
         177 kN s/m as printed. False: the identified values of Table 2
         (ballast and ground in series, eqs. (7)-(8)) on a rigid foundation.
     """
-    common = dict(rail_mass=7850.0 * 63.8e-4, rail_bending_stiffness=210.0e9 * 1988.0e-8, sleeper_spacing=0.72,
-                  pad_stiffness=90.0e6, pad_damping=30.0e3, sleeper_mass=45.42)
+    common = dict(
+        rail_mass=7850.0 * 63.8e-4,
+        rail_bending_stiffness=210.0e9 * 1988.0e-8,
+        sleeper_spacing=0.72,
+        pad_stiffness=90.0e6,
+        pad_damping=30.0e3,
+        sleeper_mass=45.42,
+    )
     if foundation:
-        return DiscreteTrack(**common, ballast_stiffness=32.1e6, ballast_damping=52.0e3,
-                             foundation_stiffness=123.0e6, foundation_damping=177.0e3)
+        return DiscreteTrack(
+            **common,
+            ballast_stiffness=32.1e6,
+            ballast_damping=52.0e3,
+            foundation_stiffness=123.0e6,
+            foundation_damping=177.0e3,
+        )
     return DiscreteTrack(**common, ballast_stiffness=25.5e6, ballast_damping=40.0e3)
 
 
 # -- frequency domain -------------------------------------------------------------------------------------------------
+
 
 def _check_track(owner, track):
     if not isinstance(track, DiscreteTrack):
@@ -289,10 +319,31 @@ def _beam_bands(track, bays, per_bay, absorbing_bays):
     n = 2 * (n_el + 1)
     h = track.sleeper_spacing / per_bay
     ei, m = track.rail_bending_stiffness, track.rail_mass
-    ke = ei / h**3 * np.array([[12, 6 * h, -12, 6 * h], [6 * h, 4 * h * h, -6 * h, 2 * h * h],
-                               [-12, -6 * h, 12, -6 * h], [6 * h, 2 * h * h, -6 * h, 4 * h * h]])
-    me = m * h / 420.0 * np.array([[156, 22 * h, 54, -13 * h], [22 * h, 4 * h * h, 13 * h, -3 * h * h],
-                                   [54, 13 * h, 156, -22 * h], [-13 * h, -3 * h * h, -22 * h, 4 * h * h]])
+    ke = (
+        ei
+        / h**3
+        * np.array(
+            [
+                [12, 6 * h, -12, 6 * h],
+                [6 * h, 4 * h * h, -6 * h, 2 * h * h],
+                [-12, -6 * h, 12, -6 * h],
+                [6 * h, 2 * h * h, -6 * h, 4 * h * h],
+            ]
+        )
+    )
+    me = (
+        m
+        * h
+        / 420.0
+        * np.array(
+            [
+                [156, 22 * h, 54, -13 * h],
+                [22 * h, 4 * h * h, 13 * h, -3 * h * h],
+                [54, 13 * h, 156, -22 * h],
+                [-13 * h, -3 * h * h, -22 * h, 4 * h * h],
+            ]
+        )
+    )
     # loss factor of each element: 0 in the middle, (s)^2 in the end zones (s = 0 -> 1 towards the ends)
     centre = (np.arange(n_el) + 0.5) * h
     zone = absorbing_bays * track.sleeper_spacing
@@ -311,8 +362,9 @@ def _beam_bands(track, bays, per_bay, absorbing_bays):
     return kr, ki, mb
 
 
-def track_receptance(track: DiscreteTrack, frequency, *, position: str = "sleeper", bays: int | None = None,
-                     elements_per_bay: int = 6) -> xr.DataArray:
+def track_receptance(
+    track: DiscreteTrack, frequency, *, position: str = "sleeper", bays: int | None = None, elements_per_bay: int = 6
+) -> xr.DataArray:
     """Rail receptance [m N-1] above a sleeper or at mid-span of the discrete track ([Kouroussis2012] Figure 11).
 
     A finite rail of ``bays`` sleeper bays, ``elements_per_bay`` Euler-Bernoulli
@@ -379,13 +431,19 @@ def track_receptance(track: DiscreteTrack, frequency, *, position: str = "sleepe
         k_main = _support_stiffness(track, omega, track.pad_stiffness, track.pad_damping)
         supports = np.full(bays + 1, k_main, complex)
         if track.staggered:
-            supports[alternate] = _support_stiffness(track, omega, track.alternate_pad_stiffness,
-                                                     track.alternate_pad_damping)
+            supports[alternate] = _support_stiffness(
+                track, omega, track.alternate_pad_stiffness, track.alternate_pad_damping
+            )
         band[_BAND, support_dofs] += supports
         out[n] = scipy.linalg.solve_banded((_BAND, _BAND), band, rhs, check_finite=False)[2 * load_node]
     where = "above a sleeper" if position == "sleeper" else "at mid-span between sleepers"
-    result = xr.DataArray(out, coords={"frequency": coord("frequency", freq)}, dims=("frequency",),
-                          name="receptance", attrs={"units": "m N-1", "long_name": f"rail receptance {where}"})
+    result = xr.DataArray(
+        out,
+        coords={"frequency": coord("frequency", freq)},
+        dims=("frequency",),
+        name="receptance",
+        attrs={"units": "m N-1", "long_name": f"rail receptance {where}"},
+    )
     return stamp(result, track=track, position=position, bays=bays, elements_per_bay=per_bay)
 
 
@@ -442,7 +500,8 @@ def track_modes(track: DiscreteTrack) -> xr.Dataset:
     cases depart: sleeper spacing 0.60 m (Table 6) gives T2 = 358 Hz against
     395 Hz (the paper prints the same 395 Hz for the 52 kg sleeper of Table 8,
     a copying slip: respacing changes only the rail mass of a bay, which bounds
-    the rise of every undamped mode by sqrt(0.72 / 0.60) = 1.095, 373.6 Hz), and the two stiffest ballasts of Table 7 give
+    the rise of every undamped mode by sqrt(0.72 / 0.60) = 1.095, 373.6 Hz), and the two stiffest ballasts of Table 7
+    give
     T1 = 139 and 153 Hz against 128 and 143 Hz: the table is the chain with
     the ballast and the foundation lumped term by term (1/k = 1/k_b + 1/k_f,
     1/d = 1/d_b + 1/d_f on a rigid base, as [Kouroussis2010] eqs. (7)-(8)),
@@ -473,9 +532,18 @@ def track_modes(track: DiscreteTrack) -> xr.Dataset:
     zeta[2] = 0.0
     mode = xr.Variable(("mode",), np.array(MODES), attrs={"units": "1", "long_name": "track mode"})
     ds = xr.Dataset(
-        {"frequency": (("mode",), freq, {"units": "Hz", "long_name": "natural frequency |s| / 2 pi of the track mode"}),
-         "damping_ratio": (("mode",), zeta, {"units": "1", "long_name": "modal damping ratio -Re(s) / |s|"})},
-        coords={"mode": mode})
-    ds.attrs["definition"] = ("T1, T2: complex eigenvalues of one support (rail mass of one bay, sleeper, ballast, "
-                              "foundation) at zero Bloch wavenumber; pinned_pinned: (pi / (2 L^2)) sqrt(EI / m)")
+        {
+            "frequency": (
+                ("mode",),
+                freq,
+                {"units": "Hz", "long_name": "natural frequency |s| / 2 pi of the track mode"},
+            ),
+            "damping_ratio": (("mode",), zeta, {"units": "1", "long_name": "modal damping ratio -Re(s) / |s|"}),
+        },
+        coords={"mode": mode},
+    )
+    ds.attrs["definition"] = (
+        "T1, T2: complex eigenvalues of one support (rail mass of one bay, sleeper, ballast, "
+        "foundation) at zero Bloch wavenumber; pinned_pinned: (pi / (2 L^2)) sqrt(EI / m)"
+    )
     return stamp(ds, track=track)

@@ -38,5 +38,6 @@ def seed002_wagon(*, laden: bool = False, damper: bool = True) -> Vehicle:
     if not damper:
         return vehicle
     primary = Suspension(vehicle.primary.stiffness, damper_curve=SEED002_DAMPER)
-    return dataclasses.replace(vehicle, primary=primary,
-                               name=f"{vehicle.name}, vertical dampers (assumed law, [Buonsanti] Figure 7 lost)")
+    return dataclasses.replace(
+        vehicle, primary=primary, name=f"{vehicle.name}, vertical dampers (assumed law, [Buonsanti] Figure 7 lost)"
+    )

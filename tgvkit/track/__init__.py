@@ -28,21 +28,67 @@ module that defines them: a study that changes one sets it there (e.g.
 
 from __future__ import annotations
 
-from .stiffness import (TRACKS, decoupled_wavenumber, dynamic_stiffness, embankment_stiffness, strip_load,
-                        support_loss_factor, winkler_critical_speed)
+from .critical import (
+    CONE_LEVELS,
+    DEFINITIONS,
+    DEFLECTION_POINTS_PER_DECADE,
+    _vertex,
+    critical_speed,
+    crossing,
+    dispersion,
+    rail_deflection,
+)
 from .free_waves import FOUNDATIONS, free_wavenumbers, track_poles
-from .receptances import OUTPUTS, summed_rows, wavenumber_receptance
-from .wavenumbers import (CONE_POINTS, CONE_SCAN, END_CORRECTION, GRADED_CELLS, GRADED_CELLS_PAST_BRANCH, GRADING,
-                          POLE_POINTS, POLE_REFINE_STEPS, default_wavenumbers, midpoint_grid)
-from .tables import ground_table, table_coverage
-from .loads import MOVING_LOADS_CHUNK, moving_load, moving_loads, progress, receptance
-from .critical import (CONE_LEVELS, DEFINITIONS, DEFLECTION_POINTS_PER_DECADE, _vertex, critical_speed, crossing,
-                       dispersion, rail_deflection)
 from .ground_field import ground_response, train_ground_response, wavenumber_ground_response
+from .loads import MOVING_LOADS_CHUNK, moving_load, moving_loads, progress, receptance
+from .receptances import OUTPUTS, summed_rows, wavenumber_receptance
+from .stiffness import (
+    TRACKS,
+    decoupled_wavenumber,
+    dynamic_stiffness,
+    embankment_stiffness,
+    strip_load,
+    support_loss_factor,
+    winkler_critical_speed,
+)
+from .tables import ground_table, table_coverage
+from .wavenumbers import (
+    CONE_POINTS,
+    CONE_SCAN,
+    END_CORRECTION,
+    GRADED_CELLS,
+    GRADED_CELLS_PAST_BRANCH,
+    GRADING,
+    POLE_POINTS,
+    POLE_REFINE_STEPS,
+    default_wavenumbers,
+    midpoint_grid,
+)
 
-__all__ = ["dynamic_stiffness", "strip_load", "decoupled_wavenumber", "embankment_stiffness",
-           "winkler_critical_speed", "support_loss_factor", "track_poles", "free_wavenumbers",
-           "wavenumber_receptance", "summed_rows", "default_wavenumbers", "midpoint_grid", "ground_table",
-           "table_coverage", "moving_load", "moving_loads", "receptance", "progress", "critical_speed",
-           "crossing", "rail_deflection", "dispersion", "ground_response", "wavenumber_ground_response",
-           "train_ground_response"]
+__all__ = [
+    "dynamic_stiffness",
+    "strip_load",
+    "decoupled_wavenumber",
+    "embankment_stiffness",
+    "winkler_critical_speed",
+    "support_loss_factor",
+    "track_poles",
+    "free_wavenumbers",
+    "wavenumber_receptance",
+    "summed_rows",
+    "default_wavenumbers",
+    "midpoint_grid",
+    "ground_table",
+    "table_coverage",
+    "moving_load",
+    "moving_loads",
+    "receptance",
+    "progress",
+    "critical_speed",
+    "crossing",
+    "rail_deflection",
+    "dispersion",
+    "ground_response",
+    "wavenumber_ground_response",
+    "train_ground_response",
+]

@@ -25,8 +25,16 @@ from ..ground import GridWarning
 from ..params import LateralTrack
 from .free_waves import _free_phase_velocity, _warn_real_poles, free_wavenumbers
 from .receptances import wavenumber_receptance
-from .stiffness import (_check, _equivalent, _speeds, _warnings_once, _winkler_parameters, decoupled_wavenumber,
-                        support_loss_factor, winkler_critical_speed)
+from .stiffness import (
+    _check,
+    _equivalent,
+    _speeds,
+    _warnings_once,
+    _winkler_parameters,
+    decoupled_wavenumber,
+    support_loss_factor,
+    winkler_critical_speed,
+)
 from .wavenumbers import _mode_curves
 
 __all__ = ["critical_speed", "crossing", "rail_deflection", "dispersion"]
@@ -37,7 +45,8 @@ DEFINITIONS = ("coupled", "crossing")
 #: Gauss-Legendre points per decade of beta in :func:`rail_deflection` above 1e-2 (k/EI)^(1/4): on a ground,
 #: where radiation damping keeps the integrand broad (12 converge the deflection to 1e-4 up to the critical speed,
 #: 1e-3 above it, and the critical speed to 1e-4,
-#: ``tests/test_critical_speed.py``, with panel edges at the cones, :data:`CONE_LEVELS`), and on a rigid foundation, where a lightly damped track has peaks of
+#: ``tests/test_critical_speed.py``, with panel edges at the cones, :data:`CONE_LEVELS`), and on a rigid foundation,
+#: where a lightly damped track has peaks of
 #: relative width eta / 2; below, the integrand of a load on a half-space is logarithmic in beta and 4 per
 #: decade suffice
 DEFLECTION_POINTS_PER_DECADE = {"ground": 12, "rigid": 240, "low": 4}
@@ -97,8 +106,7 @@ def _deflection_nodes(track, ground, speed, points_per_decade=None):
         points_per_decade = DEFLECTION_POINTS_PER_DECADE["rigid" if ground is None else "ground"]
         # near and above the half-space's shear wave speed the leaky waves and the crowded modes, and for a
         # lateral load the Love waves (whose cones are not placed), need a finer quadrature: 4 times
-        if ground is not None and (lateral or (not ground.rigid_base
-                                               and speed > 0.9 * ground.base.shear_wave_speed)):
+        if ground is not None and (lateral or (not ground.rigid_base and speed > 0.9 * ground.base.shear_wave_speed)):
             points_per_decade = 4 * points_per_decade
     n = _validate.positive("rail_deflection", "points_per_decade", points_per_decade)
     # (beyond the decoupled wavenumber the ground's dynamics do not reach the rail; a lateral load's cones
@@ -158,9 +166,9 @@ def _vertex(beta, term) -> float:
     order = np.argsort(beta)
     beta, term = np.asarray(beta, dtype=float)[order], np.asarray(term, dtype=float)[order]
     j = int(np.argmax(term))
-    if j == 0 or j == beta.size - 1 or not np.all(beta[j - 1:j + 2] > 0):
+    if j == 0 or j == beta.size - 1 or not np.all(beta[j - 1 : j + 2] > 0):
         return float(beta[j])
-    x, t = np.log(beta[j - 1:j + 2]), term[j - 1:j + 2]
+    x, t = np.log(beta[j - 1 : j + 2]), term[j - 1 : j + 2]
     d1, d2 = x[1] - x[0], x[1] - x[2]
     den = d1 * (t[1] - t[2]) - d2 * (t[1] - t[0])
     if den == 0:
@@ -231,9 +239,12 @@ def critical_speed(track, ground, *, definition="coupled", speeds=None, toleranc
     grid = _sweep_speeds(track, ground, speeds)
     with _warnings_once():
         if ground is None and support_loss_factor(track, 1.0) == 0:
-            warnings.warn("critical_speed: an undamped track on a rigid foundation has an unbounded deflection at "
-                          "its critical speed; the peak found is that of the quadrature, not a physical value",
-                          GridWarning, stacklevel=3)
+            warnings.warn(
+                "critical_speed: an undamped track on a rigid foundation has an unbounded deflection at "
+                "its critical speed; the peak found is that of the quadrature, not a physical value",
+                GridWarning,
+                stacklevel=3,
+            )
         best, seen, terms = _deflection_peak(track, ground, grid, tolerance)
         # the limit c -> 0+ (a hysteretic element at rest, c = 0 exactly, would be elastic: tgvkit.damping)
         static = float(abs(_deflection(track, ground, np.array([1e-6 * grid[0]]))[0][0]))
@@ -266,13 +277,22 @@ def _crossing_dataset(track, ground, speeds, tolerance) -> xr.Dataset:
         raise ValueError("speeds is for definition='coupled' (the crossing needs no sweep)")
     found = crossing(track, ground, tolerance=tolerance * 1e-3)
     scalar = xr.DataArray
-    ds = xr.Dataset({
-        "critical_speed": scalar(found["speed"], attrs={"units": "m s-1", "long_name": "critical speed: the "
-                                 "free track's dispersion curve meets the ground's fundamental mode"}),
-        "frequency": scalar(found["frequency"], attrs={"units": "Hz", "long_name": "frequency of the crossing"}),
-        "wavenumber": scalar(found["wavenumber"], attrs={"units": "rad m-1",
-                                                         "long_name": "wavenumber of the crossing"}),
-    })
+    ds = xr.Dataset(
+        {
+            "critical_speed": scalar(
+                found["speed"],
+                attrs={
+                    "units": "m s-1",
+                    "long_name": "critical speed: the "
+                    "free track's dispersion curve meets the ground's fundamental mode",
+                },
+            ),
+            "frequency": scalar(found["frequency"], attrs={"units": "Hz", "long_name": "frequency of the crossing"}),
+            "wavenumber": scalar(
+                found["wavenumber"], attrs={"units": "rad m-1", "long_name": "wavenumber of the crossing"}
+            ),
+        }
+    )
     ds.attrs["definition"] = "crossing"
     return stamp(ds, track=track, ground=ground)
 
@@ -290,8 +310,10 @@ def _sweep_speeds(track, ground, speeds) -> np.ndarray:
         reference = crossing(track, ground)["speed"]
         grid = np.linspace(0.7, 1.08, 8) * reference
         if not np.isfinite(reference):
-            raise ValueError("critical_speed: no crossing of the free track and the ground's fundamental mode "
-                             "to centre the sweep on; give speeds")
+            raise ValueError(
+                "critical_speed: no crossing of the free track and the ground's fundamental mode "
+                "to centre the sweep on; give speeds"
+            )
         return grid
     k_eff, m = _winkler_parameters(track)
     t = _equivalent(track)
@@ -311,9 +333,12 @@ def _deflection_peak(track, ground, grid, tolerance):
     i = int(np.argmax(values))
     if i in (0, grid.size - 1):
         # (stacklevel: the frame the warning named when critical_speed issued it itself)
-        warnings.warn("critical_speed: the largest deflection is at the end of the speed range "
-                      f"({grid[0]:.4g}-{grid[-1]:.4g} m/s); give speeds that bracket it", GridWarning,
-                      stacklevel=4)
+        warnings.warn(
+            "critical_speed: the largest deflection is at the end of the speed range "
+            f"({grid[0]:.4g}-{grid[-1]:.4g} m/s); give speeds that bracket it",
+            GridWarning,
+            stacklevel=4,
+        )
         best = float(grid[i])
     else:
         from scipy.optimize import minimize_scalar
@@ -325,8 +350,9 @@ def _deflection_peak(track, ground, grid, tolerance):
             return -seen[float(c)]
 
         # (scipy's bounded search stops within about xatol / 3 of the optimum: ask for 2 tolerances)
-        result = minimize_scalar(negative, bounds=(grid[i - 1], grid[i + 1]), method="bounded",
-                                 options={"xatol": 2 * tolerance * grid[i]})
+        result = minimize_scalar(
+            negative, bounds=(grid[i - 1], grid[i + 1]), method="bounded", options={"xatol": 2 * tolerance * grid[i]}
+        )
         best = float(result.x) if -result.fun >= values[i] else float(grid[i])
     if best not in terms:
         terms[best] = _deflection(track, ground, np.array([best]))[1][0]
@@ -340,20 +366,40 @@ def _coupled_dataset(track, ground, best, seen, static, beta_peak) -> xr.Dataset
     peak = seen[best]
     scalar = xr.DataArray
     ds = xr.Dataset(
-        {"critical_speed": scalar(best, attrs={"units": "m s-1", "long_name": "critical speed: the speed of the "
-                                               "largest rail deflection under a constant moving load"}),
-         "frequency": scalar(best * beta_peak / (2 * np.pi), attrs={
-             "units": "Hz", "long_name": "frequency of the wave that dominates the deflection there"}),
-         "wavenumber": scalar(beta_peak, attrs={"units": "rad m-1", "long_name": "wavenumber of the wave that "
-                                                "dominates the deflection there"}),
-         "deflection": (("speed",), curve[:, 1], {"units": "m N-1", "long_name": "rail deflection under a unit "
-                                                   "constant moving load, under the load"}),
-         "peak_deflection": scalar(peak, attrs={"units": "m N-1", "long_name": "rail deflection at the critical "
-                                               "speed"}),
-         "static_deflection": scalar(static, attrs={"units": "m N-1", "long_name": "rail deflection under a "
-                                                   "load creeping at 1e-6 of the slowest speed (c -> 0+)"}),
-         "amplification": scalar(peak / static, attrs={"units": "1", "long_name": "peak over static "
-                                                       "deflection"})},
+        {
+            "critical_speed": scalar(
+                best,
+                attrs={
+                    "units": "m s-1",
+                    "long_name": "critical speed: the speed of the "
+                    "largest rail deflection under a constant moving load",
+                },
+            ),
+            "frequency": scalar(
+                best * beta_peak / (2 * np.pi),
+                attrs={"units": "Hz", "long_name": "frequency of the wave that dominates the deflection there"},
+            ),
+            "wavenumber": scalar(
+                beta_peak,
+                attrs={"units": "rad m-1", "long_name": "wavenumber of the wave that dominates the deflection there"},
+            ),
+            "deflection": (
+                ("speed",),
+                curve[:, 1],
+                {"units": "m N-1", "long_name": "rail deflection under a unit constant moving load, under the load"},
+            ),
+            "peak_deflection": scalar(
+                peak, attrs={"units": "m N-1", "long_name": "rail deflection at the critical speed"}
+            ),
+            "static_deflection": scalar(
+                static,
+                attrs={
+                    "units": "m N-1",
+                    "long_name": "rail deflection under a load creeping at 1e-6 of the slowest speed (c -> 0+)",
+                },
+            ),
+            "amplification": scalar(peak / static, attrs={"units": "1", "long_name": "peak over static deflection"}),
+        },
         coords={"speed": coord("speed", curve[:, 0])},
     )
     ds.attrs["definition"] = "coupled"
@@ -382,13 +428,16 @@ def crossing(track, ground, *, frequency_range=(0.05, 500.0), samples=400, toler
     if ground is None:
         raise ValueError("crossing needs a ground (the rigid foundation has no surface waves)")
     if isinstance(track, LateralTrack):
-        raise ValueError("crossing: a lateral track meets the ground's Love waves, which tgvkit does not solve for; "
-                         "use definition='coupled' with speeds")
+        raise ValueError(
+            "crossing: a lateral track meets the ground's Love waves, which tgvkit does not solve for; "
+            "use definition='coupled' with speeds"
+        )
     try:
         lo, hi = (_validate.positive("crossing", "frequency_range", value) for value in frequency_range)
     except (TypeError, ValueError) as err:
-        raise ValueError(f"crossing.frequency_range must be two frequencies > 0 [Hz], increasing; got "
-                         f"{frequency_range!r}") from err
+        raise ValueError(
+            f"crossing.frequency_range must be two frequencies > 0 [Hz], increasing; got {frequency_range!r}"
+        ) from err
     if not lo < hi:
         raise ValueError(f"frequency_range must be increasing; got {frequency_range!r}")
     samples = _validate.count("crossing", "samples", samples, minimum=2)
@@ -410,8 +459,9 @@ def crossing(track, ground, *, frequency_range=(0.05, 500.0), samples=400, toler
             inner = np.geomspace(freq[i], freq[i + 1], 33)
             inner_diff = difference(inner)
             if np.all(np.isfinite(inner_diff)):
-                return brentq(lambda x: float(difference(x)[0]), freq[i], freq[i + 1], rtol=tolerance,
-                              xtol=tolerance * freq[i])
+                return brentq(
+                    lambda x: float(difference(x)[0]), freq[i], freq[i + 1], rtol=tolerance, xtol=tolerance * freq[i]
+                )
             if depth < 6:
                 found = first_root(inner, inner_diff, depth + 1)
                 if found is not None:
@@ -422,13 +472,15 @@ def crossing(track, ground, *, frequency_range=(0.05, 500.0), samples=400, toler
     if f is not None:
         c = float(_free_phase_velocity(track, [f], "free")[0])
         return {"speed": c, "frequency": float(f), "wavenumber": 2 * np.pi * f / c}
-    warnings.warn(f"the free track's branch does not meet the ground's fundamental mode in {lo:g}-{hi:g} Hz",
-                  GridWarning, stacklevel=2)
+    warnings.warn(
+        f"the free track's branch does not meet the ground's fundamental mode in {lo:g}-{hi:g} Hz",
+        GridWarning,
+        stacklevel=2,
+    )
     return {"speed": math.nan, "frequency": math.nan, "wavenumber": math.nan}
 
 
-def dispersion(track, ground, frequency, *, modes=3, coupled=True, n_wavenumbers=600, foundation=None
-               ) -> xr.Dataset:
+def dispersion(track, ground, frequency, *, modes=3, coupled=True, n_wavenumbers=600, foundation=None) -> xr.Dataset:
     """Where the track's bending waves meet the ground's surface-wave modes.
 
     The free bending waves of the undamped track (:func:`free_wavenumbers`)
@@ -472,11 +524,15 @@ def dispersion(track, ground, frequency, *, modes=3, coupled=True, n_wavenumbers
     beta = free_wavenumbers(track, freq, foundation=foundation)
     with np.errstate(invalid="ignore"):
         c_track = 2 * np.pi * freq[:, None] / beta
-    what = ("free track, nothing under the ballast" if foundation == "free" else "track on a rigid foundation")
+    what = "free track, nothing under the ballast" if foundation == "free" else "track on a rigid foundation"
     ds = xr.Dataset(
-        {"track_phase_velocity": (("frequency", "branch"), c_track,
-                                  {"units": "m s-1", "long_name": f"phase velocity of the bending waves of the "
-                                   f"undamped {what}"})},
+        {
+            "track_phase_velocity": (
+                ("frequency", "branch"),
+                c_track,
+                {"units": "m s-1", "long_name": f"phase velocity of the bending waves of the undamped {what}"},
+            )
+        },
         coords={"frequency": coord("frequency", freq), "branch": np.arange(beta.shape[1])},
     )
     crossings = []
@@ -492,23 +548,42 @@ def dispersion(track, ground, frequency, *, modes=3, coupled=True, n_wavenumbers
                 t = diff[i] / (diff[i] - diff[i + 1])
                 crossings.append(float(c_track[i, 0] + t * (c_track[i + 1, 0] - c_track[i, 0])))
         if not crossings:
-            warnings.warn(f"the first branch of the {what} does not cross the ground's fundamental mode in "
-                          f"{freq.min():g}-{freq.max():g} Hz (crossing_speed is empty)", GridWarning, stacklevel=2)
-    ds["crossing_speed"] = xr.DataArray(np.array(crossings, dtype=float), dims=("crossing",),
-                                        attrs={"units": "m s-1", "long_name": "speed where the track's bending "
-                                               "wave meets the ground's fundamental mode"})
+            warnings.warn(
+                f"the first branch of the {what} does not cross the ground's fundamental mode in "
+                f"{freq.min():g}-{freq.max():g} Hz (crossing_speed is empty)",
+                GridWarning,
+                stacklevel=2,
+            )
+    ds["crossing_speed"] = xr.DataArray(
+        np.array(crossings, dtype=float),
+        dims=("crossing",),
+        attrs={
+            "units": "m s-1",
+            "long_name": "speed where the track's bending wave meets the ground's fundamental mode",
+        },
+    )
     if ground is not None and coupled and ground.min_loss_factor == 0:
-        warnings.warn("dispersion: the coupled waves are not defined on an elastic ground (loss factor 0); "
-                      "left out", GridWarning, stacklevel=2)
+        warnings.warn(
+            "dispersion: the coupled waves are not defined on an elastic ground (loss factor 0); left out",
+            GridWarning,
+            stacklevel=2,
+        )
     elif ground is not None and coupled:
         speeds, peaks = _coupled_waves(track, ground, freq, n_wavenumbers)
         ds["coupled_phase_velocity"] = xr.DataArray(
-            speeds, dims=("frequency", "peak"),
-            attrs={"units": "m s-1", "long_name": "phase velocity of the coupled track-ground waves (peaks of "
-                   "the rail receptance over the wavenumber)"})
-        ds["coupled_peak"] = xr.DataArray(peaks, dims=("frequency", "peak"),
-                                          attrs={"units": "1", "long_name": "rail receptance at the peak over "
-                                                 "its value at the smallest wavenumber"})
+            speeds,
+            dims=("frequency", "peak"),
+            attrs={
+                "units": "m s-1",
+                "long_name": "phase velocity of the coupled track-ground waves (peaks of "
+                "the rail receptance over the wavenumber)",
+            },
+        )
+        ds["coupled_peak"] = xr.DataArray(
+            peaks,
+            dims=("frequency", "peak"),
+            attrs={"units": "1", "long_name": "rail receptance at the peak over its value at the smallest wavenumber"},
+        )
     ds.attrs["foundation"] = foundation
     return stamp(ds, track=track, ground=ground if ground is not None else "rigid")
 
@@ -543,5 +618,3 @@ def _coupled_waves(track, ground, freq, n):
         for j, (c, h) in enumerate(p):
             speeds[i, j], heights[i, j] = c, h
     return speeds, heights
-
-

@@ -101,14 +101,23 @@ def _rigid_determinant(t, big_omega, c, sign, scale):
     k12 = add(-ballast, -t.ballast_mass / 6 * w2)
     k22 = add(ballast, -t.ballast_mass / 3 * w2, emb, -me / 3 * w2)
     # det [[k00, k01, 0], [k01, k11, k12], [0, k12, k22]]
-    return add(P.polymul(k00, add(P.polymul(k11, k22), -P.polymul(k12, k12))),
-               -P.polymul(P.polymul(k01, k01), k22))
+    return add(P.polymul(k00, add(P.polymul(k11, k22), -P.polymul(k12, k12))), -P.polymul(P.polymul(k01, k01), k22))
 
 
 def _undamped(track):
-    changes = {name: 0.0 for name in ("rail_loss_factor", "pad_loss_factor", "ballast_loss_factor",
-                                      "slab_loss_factor", "embankment_loss_factor", "pad_damping",
-                                      "ballast_damping") if hasattr(track, name)}
+    changes = {
+        name: 0.0
+        for name in (
+            "rail_loss_factor",
+            "pad_loss_factor",
+            "ballast_loss_factor",
+            "slab_loss_factor",
+            "embankment_loss_factor",
+            "pad_damping",
+            "ballast_damping",
+        )
+        if hasattr(track, name)
+    }
     return dataclasses.replace(track, **changes)
 
 
@@ -183,8 +192,11 @@ def _warn_real_poles(owner, track, ground, speeds, load_frequency):
         c_cr = float(np.nanmin(2 * np.pi * f[:, None] / np.where(beta > 0, beta, np.nan)))
     # (the frequency grid finds the minimum to about 1e-5: a speed within 1e-4 below it counts as at it)
     if np.isfinite(c_cr) and np.any(np.asarray(speeds) >= c_cr * (1 - 1e-4)):
-        warnings.warn(f"{owner}: an undamped track on a rigid foundation at or above its critical speed "
-                      f"{c_cr:.6g} m/s: the free track's waves put poles on the real wavenumber axis, and the "
-                      "response there is unbounded (at that speed) or set by the quadrature grid (above it), not "
-                      "a physical value; give the track some damping (a loss factor or a dashpot)", GridWarning,
-                      stacklevel=3)
+        warnings.warn(
+            f"{owner}: an undamped track on a rigid foundation at or above its critical speed "
+            f"{c_cr:.6g} m/s: the free track's waves put poles on the real wavenumber axis, and the "
+            "response there is unbounded (at that speed) or set by the quadrature grid (above it), not "
+            "a physical value; give the track some damping (a loss factor or a dashpot)",
+            GridWarning,
+            stacklevel=3,
+        )

@@ -25,8 +25,21 @@ from .wavenumbers import _given_grid, default_wavenumbers
 __all__ = ["ground_response", "wavenumber_ground_response", "train_ground_response"]
 
 
-def ground_response(track, ground, speed, *, load_frequency=0.0, x=0.0, offset=(0.0,), depth=0.0,
-                    wavenumbers=None, dgamma=None, n_gamma=None, table=None, refinement=1.0) -> xr.Dataset:
+def ground_response(
+    track,
+    ground,
+    speed,
+    *,
+    load_frequency=0.0,
+    x=0.0,
+    offset=(0.0,),
+    depth=0.0,
+    wavenumbers=None,
+    dgamma=None,
+    n_gamma=None,
+    table=None,
+    refinement=1.0,
+) -> xr.Dataset:
     """Displacement of the ground due to a unit load moving along the rail ([TGV] outputs 0-2).
 
     The track passes the load to the ground as a force per unit length
@@ -82,8 +95,9 @@ def ground_response(track, ground, speed, *, load_frequency=0.0, x=0.0, offset=(
     _check(track, ground)
     if ground is None:
         raise ValueError("ground_response needs a Ground (a rigid foundation does not move)")
-    c = _validate.positive("ground_response", "speed", _validate.single("ground_response", "speed", speed),
-                           allow_zero=True)
+    c = _validate.positive(
+        "ground_response", "speed", _validate.single("ground_response", "speed", speed), allow_zero=True
+    )
     f = _validate.single("ground_response", "load_frequency", load_frequency)
     xs = _validate.array("ground_response.x", x)
     ys = _validate.array("ground_response.offset", offset)
@@ -93,34 +107,59 @@ def ground_response(track, ground, speed, *, load_frequency=0.0, x=0.0, offset=(
         dgamma = _validate.positive("ground_response", "dgamma", dgamma)
     if n_gamma is not None:
         n_gamma = _validate.count("ground_response", "n_gamma", n_gamma, minimum=2)
-    beta, step = wavenumbers if wavenumbers is not None else default_wavenumbers(track, ground, c, f,
-                                                                                 x_extent=extent,
-                                                                                 refinement=refinement)
+    beta, step = (
+        wavenumbers
+        if wavenumbers is not None
+        else default_wavenumbers(track, ground, c, f, x_extent=extent, refinement=refinement)
+    )
     omega = 2 * np.pi * f - beta * c
     # (a given table is checked by tgvkit.coupling: its type, its ground and its depth)
     surface = table if depth == 0 else None
     if table is None:
         # one table for the strip integrals and the transfer (and one for the surface below it)
-        table = coupling.table_for(ground, _table_range(track, ground, beta, omega, step, transfer=True,
-                                                         depth=depth, refinement=refinement), depth=depth)
-        surface = table if depth == 0 else coupling.table_for(ground, _table_range(
-            track, ground, beta, omega, step, refinement=refinement))
-    rows = wavenumber_ground_response(track, ground, beta, omega, ys, depth=depth, table=table,
-                                      surface_table=surface, refinement=refinement, weights=step,
-                                      gamma_grid=None if dgamma is None and n_gamma is None else
-                                      (dgamma if dgamma is not None else _user_dgamma(ys, track), n_gamma or 1024))
+        table = coupling.table_for(
+            ground,
+            _table_range(track, ground, beta, omega, step, transfer=True, depth=depth, refinement=refinement),
+            depth=depth,
+        )
+        surface = (
+            table
+            if depth == 0
+            else coupling.table_for(ground, _table_range(track, ground, beta, omega, step, refinement=refinement))
+        )
+    rows = wavenumber_ground_response(
+        track,
+        ground,
+        beta,
+        omega,
+        ys,
+        depth=depth,
+        table=table,
+        surface_table=surface,
+        refinement=refinement,
+        weights=step,
+        gamma_grid=None
+        if dgamma is None and n_gamma is None
+        else (dgamma if dgamma is not None else _user_dgamma(ys, track), n_gamma or 1024),
+    )
     ex = np.exp(1j * np.outer(xs, beta)) * (step / (2 * np.pi))
     out = {name: ex @ (rows[name] * rows["ground_force"][:, None]) for name in ("u", "v", "w")}
     mode = strip_load(track)
     coords = {"x": coord("x", xs), "offset": coord("offset", ys)}
-    longs = {"u": "ground displacement along the track", "v": "ground displacement across the track",
-             "w": "vertical ground displacement (down)"}
+    longs = {
+        "u": "ground displacement along the track",
+        "v": "ground displacement across the track",
+        "w": "vertical ground displacement (down)",
+    }
     units = "m N-1 m-1" if mode == "rocking" else "m N-1"  # per unit moment for the torsional track
-    ds = xr.Dataset({name: (("x", "offset"), val, {"units": units, "long_name": longs[name]})
-                     for name, val in out.items()}, coords=coords)
+    ds = xr.Dataset(
+        {name: (("x", "offset"), val, {"units": units, "long_name": longs[name]}) for name, val in out.items()},
+        coords=coords,
+    )
     if dgamma is not None or n_gamma is not None:
-        ds.attrs.update(dgamma=float(dgamma if dgamma is not None else _user_dgamma(ys, track)),
-                        n_gamma=int(n_gamma or 1024))
+        ds.attrs.update(
+            dgamma=float(dgamma if dgamma is not None else _user_dgamma(ys, track)), n_gamma=int(n_gamma or 1024)
+        )
     else:
         ds.attrs["gamma_quadrature"] = "adaptive"
     ds = stamp(ds, track=track, ground=ground, speed=c, load_frequency=f, depth=float(depth))
@@ -132,9 +171,23 @@ def _user_dgamma(offset, track):
     return 2 * np.pi / (8 * max(float(np.abs(offset).max()), track.half_width))
 
 
-def wavenumber_ground_response(track, ground, beta, omega, offset, *, depth=0.0, table=None, surface_table=None,
-                               method="auto", gamma_grid=None, refinement=1.0, receptance=None,
-                               transfer=None, weights=None) -> dict:
+def wavenumber_ground_response(
+    track,
+    ground,
+    beta,
+    omega,
+    offset,
+    *,
+    depth=0.0,
+    table=None,
+    surface_table=None,
+    method="auto",
+    gamma_grid=None,
+    refinement=1.0,
+    receptance=None,
+    transfer=None,
+    weights=None,
+) -> dict:
     """The track and the ground per unit rail load at paired rows (beta_i, omega_i), transformed back in y.
 
     ``rail``, ``interface``, ``ground_force`` (n,) (:func:`wavenumber_receptance`) and ``u``, ``v``,
@@ -150,13 +203,16 @@ def wavenumber_ground_response(track, ground, beta, omega, offset, *, depth=0.0,
     :func:`wavenumber_receptance`).
     """
     if ground is None:
-        raise ValueError("wavenumber_ground_response needs a Ground (ground=None is a rigid foundation, which has no "
-                         "ground response; wavenumber_receptance gives the track's)")
+        raise ValueError(
+            "wavenumber_ground_response needs a Ground (ground=None is a rigid foundation, which has no "
+            "ground response; wavenumber_receptance gives the track's)"
+        )
     beta = np.asarray(beta, dtype=float)
     omega = np.asarray(omega, dtype=float) * np.ones_like(beta)
     if receptance is None:
-        receptance = wavenumber_receptance(track, ground, beta, omega, table=surface_table, refinement=refinement,
-                                           weights=weights)
+        receptance = wavenumber_receptance(
+            track, ground, beta, omega, table=surface_table, refinement=refinement, weights=weights
+        )
     out = dict(receptance)
     # rows whose force on the ground is below 1e-9 of the largest (the rail's bending has taken the load)
     # contribute nothing measurable: they are skipped
@@ -164,16 +220,28 @@ def wavenumber_ground_response(track, ground, beta, omega, offset, *, depth=0.0,
     rows = force >= C.NEGLIGIBLE_FORCE * force.max()
     ys = np.atleast_1d(np.asarray(offset, dtype=float))
     if transfer is not None:
-        if not isinstance(transfer, dict) or any(np.shape(transfer.get(name)) != (beta.size, ys.size)
-                                                 for name in ("u", "v", "w")):
-            raise ValueError(f"transfer must be tgvkit.coupling.ground_transfer of all {beta.size} rows at the "
-                             f"{ys.size} offsets")
+        if not isinstance(transfer, dict) or any(
+            np.shape(transfer.get(name)) != (beta.size, ys.size) for name in ("u", "v", "w")
+        ):
+            raise ValueError(
+                f"transfer must be tgvkit.coupling.ground_transfer of all {beta.size} rows at the {ys.size} offsets"
+            )
         for name in ("u", "v", "w"):
             out[name] = np.where(rows[:, None], transfer[name], 0.0)
         return out
-    part = coupling.ground_transfer(ground, beta[rows], omega[rows], ys, half_width=track.half_width,
-                                    load=strip_load(track), depth=depth, table=table, method=method,
-                                    gamma_grid=gamma_grid, refinement=refinement)
+    part = coupling.ground_transfer(
+        ground,
+        beta[rows],
+        omega[rows],
+        ys,
+        half_width=track.half_width,
+        load=strip_load(track),
+        depth=depth,
+        table=table,
+        method=method,
+        gamma_grid=gamma_grid,
+        refinement=refinement,
+    )
     for name in ("u", "v", "w"):
         if rows.all():
             out[name] = part[name]  # (no copy: a large case's arrays are hundreds of MB)
@@ -184,8 +252,9 @@ def wavenumber_ground_response(track, ground, beta, omega, offset, *, depth=0.0,
     return out
 
 
-def train_ground_response(train, track, ground, speed, *, x=0.0, offset=(0.0,), depth=0.0, table=None,
-                          dgamma=None, n_gamma=None) -> xr.Dataset:
+def train_ground_response(
+    train, track, ground, speed, *, x=0.0, offset=(0.0,), depth=0.0, table=None, dgamma=None, n_gamma=None
+) -> xr.Dataset:
     """Ground displacement due to a train's quasi-static axle loads moving along the rail [m].
 
     The superposition of :func:`ground_response` over the wheelsets,
@@ -225,14 +294,18 @@ def train_ground_response(train, track, ground, speed, *, x=0.0, offset=(0.0,), 
     # every (x - a_l) the superposition needs, evaluated once
     shift = np.round(xs[:, None] - a[None, :], 9)
     points, index = np.unique(shift, return_inverse=True)
-    one = ground_response(track, ground, speed, x=points, offset=offset, depth=depth, table=table, dgamma=dgamma,
-                          n_gamma=n_gamma)
+    one = ground_response(
+        track, ground, speed, x=points, offset=offset, depth=depth, table=table, dgamma=dgamma, n_gamma=n_gamma
+    )
     index = index.reshape(shift.shape)
     ds = xr.Dataset(coords={"x": coord("x", xs), "offset": one["offset"]})
     for name in ("u", "v", "w"):
         values = np.einsum("xlo,l->xo", one[name].values[index], p)
-        ds[name] = (("x", "offset"), values, {"units": "m", "long_name": one[name].attrs["long_name"] +
-                                               " under the train's axle loads"})
+        ds[name] = (
+            ("x", "offset"),
+            values,
+            {"units": "m", "long_name": one[name].attrs["long_name"] + " under the train's axle loads"},
+        )
     ds.attrs.update({k: v for k, v in one.attrs.items() if k in ("dgamma", "n_gamma")})
     ds = stamp(ds, train=train, track=track, ground=ground, speed=float(speed), depth=float(depth))
     return coupling.note_floor(ds, ground)

@@ -29,8 +29,18 @@ from .wavenumbers import _check_grid, _given_grid, default_wavenumbers
 __all__ = ["moving_load", "moving_loads", "receptance", "progress"]
 
 
-def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers=None, method="auto",
-                table=None, outputs=("rail", "interface")) -> xr.Dataset:
+def moving_load(
+    track,
+    ground,
+    speed,
+    *,
+    load_frequency=0.0,
+    x=None,
+    wavenumbers=None,
+    method="auto",
+    table=None,
+    outputs=("rail", "interface"),
+) -> xr.Dataset:
     """Rail and interface displacement due to a unit load moving along the rail, in the moving frame.
 
     A load ``exp(i Omega t)`` (``load_frequency`` = Omega / 2 pi; 0 for a
@@ -90,13 +100,20 @@ def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers
 
     def phase_memory(n_beta):
         # the x-by-beta phase matrix of _to_space (complex), before anything is allocated or evaluated
-        _validate.memory("moving_load", f"the phase matrix of {xs.size} positions x by {n_beta} wavenumbers",
-                         16.0 * xs.size * n_beta)
+        _validate.memory(
+            "moving_load", f"the phase matrix of {xs.size} positions x by {n_beta} wavenumbers", 16.0 * xs.size * n_beta
+        )
 
-    phase_memory((wavenumbers if wavenumbers is not None else
-                  default_wavenumbers(track, ground, speeds[0], f, x_extent=extent, graded=ground is not None))[0].size)
-    _validate.memory("moving_load", f"the result on {speeds.size} speeds x {xs.size} positions x",
-                     16.0 * speeds.size * xs.size)
+    phase_memory(
+        (
+            wavenumbers
+            if wavenumbers is not None
+            else default_wavenumbers(track, ground, speeds[0], f, x_extent=extent, graded=ground is not None)
+        )[0].size
+    )
+    _validate.memory(
+        "moving_load", f"the result on {speeds.size} speeds x {xs.size} positions x", 16.0 * speeds.size * xs.size
+    )
     _warn_real_poles("moving_load", track, ground, speeds, f)
     if ground is not None and table is None and (method == "tabulated" or (method == "auto" and speeds.size > 2)):
         with _warnings_once():
@@ -107,19 +124,25 @@ def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers
     inter = np.empty_like(rail)
     with _warnings_once():
         for i, c in enumerate(progress(speeds, "moving load")):
-            beta, step = (wavenumbers if wavenumbers is not None
-                          else default_wavenumbers(track, ground, c, f, x_extent=extent, graded=ground is not None))
+            beta, step = (
+                wavenumbers
+                if wavenumbers is not None
+                else default_wavenumbers(track, ground, c, f, x_extent=extent, graded=ground is not None)
+            )
             phase_memory(beta.size)
             omega = 2 * np.pi * f - beta * c
-            rec = _grid_receptance(track, ground, beta, omega, table,
-                                   *_grid_rows(track, ground, beta, omega, step, "interface" in outputs))
+            rec = _grid_receptance(
+                track, ground, beta, omega, table, *_grid_rows(track, ground, beta, omega, step, "interface" in outputs)
+            )
             rail[i] = _to_space(rec["rail"], beta, step, xs)
             inter[i] = _to_space(rec["interface"], beta, step, xs)
     coords = {"speed": coord("speed", speeds), "x": coord("x", xs)}
     units, what = _output_labels(track)
     ds = xr.Dataset(
-        {"rail": (("speed", "x"), rail, {"units": units, "long_name": f"rail {what}"}),
-         "interface": (("speed", "x"), inter, {"units": units, "long_name": f"track-ground interface {what}"})},
+        {
+            "rail": (("speed", "x"), rail, {"units": units, "long_name": f"rail {what}"}),
+            "interface": (("speed", "x"), inter, {"units": units, "long_name": f"track-ground interface {what}"}),
+        },
         coords=coords,
     )[list(outputs)]
     if np.ndim(speed) == 0:
@@ -133,8 +156,18 @@ def moving_load(track, ground, speed, *, load_frequency=0.0, x=None, wavenumbers
 MOVING_LOADS_CHUNK = 50_000
 
 
-def moving_loads(track, ground, speed, load_frequency, *, x=None, method="auto", table=None,
-                 x_extent=None, outputs=("rail", "interface")) -> xr.Dataset:
+def moving_loads(
+    track,
+    ground,
+    speed,
+    load_frequency,
+    *,
+    x=None,
+    method="auto",
+    table=None,
+    x_extent=None,
+    outputs=("rail", "interface"),
+) -> xr.Dataset:
     """:func:`moving_load` at several load frequencies and one speed, their wavenumber rows solved in one pass.
 
     Each load frequency keeps its own default grid (:func:`default_wavenumbers`
@@ -188,19 +221,28 @@ def moving_loads(track, ground, speed, load_frequency, *, x=None, method="auto",
         raise TypeError(f"table must be a GroundTable; got {type(table).__name__}")
     grids = [default_wavenumbers(track, ground, c, f, x_extent=extent, graded=ground is not None) for f in freqs]
     n_rows = sum(g[0].size for g in grids)
-    _validate.memory("moving_loads", f"the phase matrices of {xs.size} positions x by {n_rows} wavenumbers",
-                     16.0 * xs.size * max(g[0].size for g in grids))
+    _validate.memory(
+        "moving_loads",
+        f"the phase matrices of {xs.size} positions x by {n_rows} wavenumbers",
+        16.0 * xs.size * max(g[0].size for g in grids),
+    )
     _validate.memory("moving_loads", f"the track's response on {n_rows} wavenumber rows", 64.0 * n_rows)
     for f in np.unique(freqs):
         _warn_real_poles("moving_loads", track, ground, [c], f)
     # (each frequency's integrals decide which of its rows need the ground's dynamics)
-    selections = [_grid_rows(track, ground, beta, 2 * np.pi * f - beta * c, weights, interface)
-                  for f, (beta, weights) in zip(freqs, grids)]
+    selections = [
+        _grid_rows(track, ground, beta, 2 * np.pi * f - beta * c, weights, interface)
+        for f, (beta, weights) in zip(freqs, grids)
+    ]
     if ground is not None and table is None and (method == "tabulated" or (method == "auto" and freqs.size > 2)):
         with _warnings_once():
-            table = coupling.table_for(ground, *[_table_range(track, ground, beta, 2 * np.pi * f - beta * c,
-                                                              weights, summed=chosen[1])
-                                                 for f, (beta, weights), chosen in zip(freqs, grids, selections)])
+            table = coupling.table_for(
+                ground,
+                *[
+                    _table_range(track, ground, beta, 2 * np.pi * f - beta * c, weights, summed=chosen[1])
+                    for f, (beta, weights), chosen in zip(freqs, grids, selections)
+                ],
+            )
     if method == "direct":
         table = None
     beta_all = np.concatenate([g[0] for g in grids])
@@ -211,9 +253,15 @@ def moving_loads(track, ground, speed, load_frequency, *, x=None, method="auto",
         inter_rows = None if ground is None else np.concatenate([chosen[1] for chosen in selections])
         for start in range(0, n_rows, MOVING_LOADS_CHUNK):
             part = slice(start, start + MOVING_LOADS_CHUNK)
-            got = _grid_receptance(track, ground, beta_all[part], omega_all[part], table,
-                                   None if ground is None else rail_rows[part],
-                                   None if ground is None else inter_rows[part])
+            got = _grid_receptance(
+                track,
+                ground,
+                beta_all[part],
+                omega_all[part],
+                table,
+                None if ground is None else rail_rows[part],
+                None if ground is None else inter_rows[part],
+            )
             rec["rail"][part], rec["interface"][part] = got["rail"], got["interface"]
     rail = np.empty((freqs.size, xs.size), dtype=complex)
     inter = np.empty_like(rail)
@@ -225,9 +273,14 @@ def moving_loads(track, ground, speed, load_frequency, *, x=None, method="auto",
         start += beta.size
     units, what = _output_labels(track)
     ds = xr.Dataset(
-        {"rail": (("excitation_frequency", "x"), rail, {"units": units, "long_name": f"rail {what}"}),
-         "interface": (("excitation_frequency", "x"), inter, {"units": units,
-                                                              "long_name": f"track-ground interface {what}"})},
+        {
+            "rail": (("excitation_frequency", "x"), rail, {"units": units, "long_name": f"rail {what}"}),
+            "interface": (
+                ("excitation_frequency", "x"),
+                inter,
+                {"units": units, "long_name": f"track-ground interface {what}"},
+            ),
+        },
         coords={"excitation_frequency": coord("excitation_frequency", freqs), "x": coord("x", xs)},
     )[list(outputs)]
     ds.attrs["method"] = "tabulated" if table is not None else "direct"
@@ -255,7 +308,9 @@ def _rigid_receptance(track, freq, xs):
     k = np.moveaxis(k[:n, :n], -1, 0)  # (f, n, n)
     supports = k[:, 0, 0]
     if n > 1:
-        supports = supports - np.einsum("fi,fi->f", k[:, 0, 1:], np.linalg.solve(k[:, 1:, 1:], k[:, 1:, 0][..., None])[..., 0])
+        supports = supports - np.einsum(
+            "fi,fi->f", k[:, 0, 1:], np.linalg.solve(k[:, 1:, 1:], k[:, 1:, 0][..., None])[..., 0]
+        )
     ei = t.rail_bending_stiffness * _factor(t, t.rail_loss_factor, w)
     kappa4 = -supports / ei
     # the root with -pi/4 < arg <= 0 (Im kappa^4 <= 0 for a passive track at omega >= 0); a negative real
@@ -293,19 +348,25 @@ def receptance(track, ground, frequency, *, speed=0.0, x=0.0, wavenumbers=None) 
     xs = _validate.array("receptance.x", x)
     if ground is None and c == 0 and wavenumbers is None and not isinstance(_equivalent(track), SlabTrack):
         rail = _rigid_receptance(track, freq, xs)
-        ds = xr.Dataset({"rail": (("frequency", "x"), rail), "interface": (("frequency", "x"), np.zeros_like(rail))},
-                        coords={"frequency": coord("frequency", freq), "x": coord("x", xs)})
+        ds = xr.Dataset(
+            {"rail": (("frequency", "x"), rail), "interface": (("frequency", "x"), np.zeros_like(rail))},
+            coords={"frequency": coord("frequency", freq), "x": coord("x", xs)},
+        )
         ds.attrs["method"] = "residues"
     else:
         parts = [moving_load(track, ground, c, load_frequency=f, x=xs, wavenumbers=wavenumbers) for f in freq]
-        ds = xr.concat(parts, dim=xr.Variable("frequency", freq, attrs={"units": "Hz", "long_name": "frequency"}),
-                       combine_attrs="drop_conflicts")
+        ds = xr.concat(
+            parts,
+            dim=xr.Variable("frequency", freq, attrs={"units": "Hz", "long_name": "frequency"}),
+            combine_attrs="drop_conflicts",
+        )
         ds = ds.drop_vars("speed", errors="ignore")
     units, what = _output_labels(track)
     for var in ("rail", "interface"):
         ds[var].attrs = {"units": units, "long_name": f"{var} receptance: {what}"}
-    return coupling.note_floor(stamp(ds, track=track, ground=ground if ground is not None else "rigid", speed=c),
-                               ground)
+    return coupling.note_floor(
+        stamp(ds, track=track, ground=ground if ground is not None else "rigid", speed=c), ground
+    )
 
 
 def _to_space(values, beta, weights, x):

@@ -26,8 +26,9 @@ __all__ = ["wavenumber_receptance", "summed_rows"]
 OUTPUTS = ("rail", "interface", "ground_force")
 
 
-def wavenumber_receptance(track, ground, beta, omega, *, half_width=None, table=None, refinement=1.0,
-                          weights=None, outputs=OUTPUTS) -> dict:
+def wavenumber_receptance(
+    track, ground, beta, omega, *, half_width=None, table=None, refinement=1.0, weights=None, outputs=OUTPUTS
+) -> dict:
     """Fourier-transformed rail and interface displacement per unit rail load [m2 N-1].
 
     ``{"rail": array, "interface": array}`` for paired ``beta``, ``omega``: the
@@ -91,8 +92,9 @@ def _solve(k, h):
     return {"rail": sol[:, 0], "interface": sol[:, n - 1], "ground_force": force}
 
 
-def summed_rows(track, ground, beta, omega, *, half_width=None, weights=None, outputs=OUTPUTS,
-                stiffness=None) -> np.ndarray:
+def summed_rows(
+    track, ground, beta, omega, *, half_width=None, weights=None, outputs=OUTPUTS, stiffness=None
+) -> np.ndarray:
     """The rows whose strip compliance :func:`wavenumber_receptance` sums in full (the others keep its
     closed-form static part): a boolean array.
 
@@ -105,8 +107,9 @@ def summed_rows(track, ground, beta, omega, *, half_width=None, weights=None, ou
     all the static rows together, against :data:`tgvkit.constants.STATIC_INTEGRAL_TOLERANCE` of the
     weighted sum of the output's magnitude. The rocking load has no closed-form static part: all rows.
     """
-    return _selections(track, ground, beta, omega, [tuple(outputs)], half_width=half_width, weights=weights,
-                       stiffness=stiffness)[0]
+    return _selections(
+        track, ground, beta, omega, [tuple(outputs)], half_width=half_width, weights=weights, stiffness=stiffness
+    )[0]
 
 
 def _selections(track, ground, beta, omega, output_sets, *, half_width=None, weights=None, stiffness=None):
@@ -127,8 +130,9 @@ def _selections(track, ground, beta, omega, output_sets, *, half_width=None, wei
     b = track.half_width if half_width is None else float(half_width)
     k = dynamic_stiffness(track, beta, omega)[0] if stiffness is None else stiffness
     rows = np.arange(beta.size) if weights is not None else candidates
-    static = coupling.strip_integral(ground, beta[rows], omega[rows], b, load=load,
-                                     static_only=np.ones(rows.size, dtype=bool))
+    static = coupling.strip_integral(
+        ground, beta[rows], omega[rows], b, load=load, static_only=np.ones(rows.size, dtype=bool)
+    )
     base = _solve(k[..., rows], static)
     at = np.searchsorted(rows, candidates)
     error = coupling.static_error(ground, beta[candidates], omega[candidates], b, load=load)
@@ -206,15 +210,18 @@ def _coupled(track, ground, k, beta, omega, half_width=None, table=None, refinem
         summed = core
     extra = summed & ~core
     if table is None or not extra.any() or load == "rocking":
-        h = coupling.strip_integral(ground, beta, omega, b, load=load, static_only=~summed, table=table,
-                                    refinement=refinement)
+        h = coupling.strip_integral(
+            ground, beta, omega, b, load=load, static_only=~summed, table=table, refinement=refinement
+        )
     else:
-        h = coupling.strip_integral(ground, beta, omega, b, load=load, static_only=~(summed & core), table=table,
-                                    refinement=refinement)
+        h = coupling.strip_integral(
+            ground, beta, omega, b, load=load, static_only=~(summed & core), table=table, refinement=refinement
+        )
         rows = np.flatnonzero(extra)
         try:
-            part = coupling.strip_integral(ground, beta[rows], omega[rows], b, load=load, table=table,
-                                           refinement=refinement)
+            part = coupling.strip_integral(
+                ground, beta[rows], omega[rows], b, load=load, table=table, refinement=refinement
+            )
         except ValueError as err:
             if "covers" not in str(err) and "phase velocit" not in str(err):
                 raise

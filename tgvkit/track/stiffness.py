@@ -39,8 +39,14 @@ from .. import _validate
 from ..damping import modulus_factor
 from ..params import BallastedTrack, EmbankmentTrack, Ground, LateralTrack, SlabTrack, TorsionalTrack
 
-__all__ = ["dynamic_stiffness", "strip_load", "decoupled_wavenumber", "embankment_stiffness",
-           "winkler_critical_speed", "support_loss_factor"]
+__all__ = [
+    "dynamic_stiffness",
+    "strip_load",
+    "decoupled_wavenumber",
+    "embankment_stiffness",
+    "winkler_critical_speed",
+    "support_loss_factor",
+]
 
 
 TRACKS = (BallastedTrack, SlabTrack, EmbankmentTrack, LateralTrack, TorsionalTrack)
@@ -48,8 +54,10 @@ TRACKS = (BallastedTrack, SlabTrack, EmbankmentTrack, LateralTrack, TorsionalTra
 
 def _check(track, ground):
     if not isinstance(track, TRACKS):
-        raise TypeError("track must be a BallastedTrack, SlabTrack, EmbankmentTrack, LateralTrack or TorsionalTrack; "
-                        f"got {type(track).__name__}")
+        raise TypeError(
+            "track must be a BallastedTrack, SlabTrack, EmbankmentTrack, LateralTrack or TorsionalTrack; "
+            f"got {type(track).__name__}"
+        )
     if ground is not None and not isinstance(ground, Ground):
         raise TypeError(f"ground must be a Ground or None (rigid foundation); got {type(ground).__name__}")
 
@@ -67,19 +75,41 @@ def _equivalent(track):
     """
     if isinstance(track, LateralTrack):
         t = track
-        return BallastedTrack(t.rail_mass, t.rail_lateral_bending_stiffness, t.rail_loss_factor, t.pad_lateral_stiffness,
-                              t.pad_loss_factor, t.sleeper_mass, t.ballast_mass, t.ballast_lateral_stiffness,
-                              t.ballast_loss_factor, t.half_width, damping=t.damping,
-                              reference_frequency=t.reference_frequency, pad_damping=t.pad_damping,
-                              ballast_damping=t.ballast_damping)
+        return BallastedTrack(
+            t.rail_mass,
+            t.rail_lateral_bending_stiffness,
+            t.rail_loss_factor,
+            t.pad_lateral_stiffness,
+            t.pad_loss_factor,
+            t.sleeper_mass,
+            t.ballast_mass,
+            t.ballast_lateral_stiffness,
+            t.ballast_loss_factor,
+            t.half_width,
+            damping=t.damping,
+            reference_frequency=t.reference_frequency,
+            pad_damping=t.pad_damping,
+            ballast_damping=t.ballast_damping,
+        )
     if isinstance(track, TorsionalTrack):
         t = track
         e2, r2 = t.rail_half_gauge**2, t.half_width**2 / 3
-        return BallastedTrack(e2 * t.rail_mass, e2 * t.rail_bending_stiffness, t.rail_loss_factor, e2 * t.pad_stiffness,
-                              t.pad_loss_factor, t.sleeper_rotational_inertia, r2 * t.ballast_mass,
-                              r2 * t.ballast_stiffness, t.ballast_loss_factor, t.half_width, damping=t.damping,
-                              reference_frequency=t.reference_frequency, pad_damping=e2 * t.pad_damping,
-                              ballast_damping=r2 * t.ballast_damping)
+        return BallastedTrack(
+            e2 * t.rail_mass,
+            e2 * t.rail_bending_stiffness,
+            t.rail_loss_factor,
+            e2 * t.pad_stiffness,
+            t.pad_loss_factor,
+            t.sleeper_rotational_inertia,
+            r2 * t.ballast_mass,
+            r2 * t.ballast_stiffness,
+            t.ballast_loss_factor,
+            t.half_width,
+            damping=t.damping,
+            reference_frequency=t.reference_frequency,
+            pad_damping=e2 * t.pad_damping,
+            ballast_damping=r2 * t.ballast_damping,
+        )
     return track
 
 
@@ -105,8 +135,12 @@ def embankment_stiffness(track: EmbankmentTrack) -> float:
     (``2 E b / h`` for a rectangle), the plane counterpart of the tapered
     ballast column of [Kouroussis2014] eq. (6).
     """
-    b, b1, h, e = (track.half_width, track.embankment_top_half_width, track.embankment_height,
-                   track.embankment_youngs_modulus)
+    b, b1, h, e = (
+        track.half_width,
+        track.embankment_top_half_width,
+        track.embankment_height,
+        track.embankment_youngs_modulus,
+    )
     if abs(b - b1) < 1e-12 * b:
         return 2 * e * b / h
     return 2 * e * (b - b1) / (h * math.log(b / b1))

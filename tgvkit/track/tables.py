@@ -18,8 +18,18 @@ from .wavenumbers import default_wavenumbers
 __all__ = ["ground_table", "table_coverage"]
 
 
-def ground_table(track, ground, speed, *, load_frequency=0.0, x_extent=40.0, wavenumbers=None,
-                 transfer=False, depth=0.0, points_per_width=C.TABLE_POINTS_PER_WIDTH) -> GroundTable:
+def ground_table(
+    track,
+    ground,
+    speed,
+    *,
+    load_frequency=0.0,
+    x_extent=40.0,
+    wavenumbers=None,
+    transfer=False,
+    depth=0.0,
+    points_per_width=C.TABLE_POINTS_PER_WIDTH,
+) -> GroundTable:
     """A :class:`tgvkit.ground.GroundTable` covering :func:`moving_load` on this track and ground.
 
     It covers the wavenumbers and phase velocities that the strip integrals of
@@ -40,13 +50,31 @@ def ground_table(track, ground, speed, *, load_frequency=0.0, x_extent=40.0, wav
     points_per_width : float
         As for :func:`tgvkit.ground.tabulate`.
     """
-    ranges = table_coverage(track, ground, speed, load_frequency=load_frequency, x_extent=x_extent,
-                            wavenumbers=wavenumbers, transfer=transfer, depth=depth)
+    ranges = table_coverage(
+        track,
+        ground,
+        speed,
+        load_frequency=load_frequency,
+        x_extent=x_extent,
+        wavenumbers=wavenumbers,
+        transfer=transfer,
+        depth=depth,
+    )
     return coupling.table_for(ground, *ranges, depth=depth if transfer else 0.0, points_per_width=points_per_width)
 
 
-def table_coverage(track, ground, speed, *, load_frequency=0.0, x_extent=40.0, wavenumbers=None, transfer=False,
-                   depth=0.0, outputs=OUTPUTS) -> list:
+def table_coverage(
+    track,
+    ground,
+    speed,
+    *,
+    load_frequency=0.0,
+    x_extent=40.0,
+    wavenumbers=None,
+    transfer=False,
+    depth=0.0,
+    outputs=OUTPUTS,
+) -> list:
     """The ground-table ranges ``(k_min, k_max, v_max)`` that :func:`moving_load` (and, with ``transfer``,
     :func:`ground_response` at ``depth``) visit for these speeds and load frequencies, one per
     (speed, load frequency), for :func:`tgvkit.coupling.table_for`; the rows summed for ``outputs``
@@ -61,15 +89,27 @@ def table_coverage(track, ground, speed, *, load_frequency=0.0, x_extent=40.0, w
     ranges = []
     for c in speeds:
         for f in freqs:
-            beta, weights = (wavenumbers if wavenumbers is not None
-                             else default_wavenumbers(track, ground, c, f, x_extent=x_extent))
-            ranges.append(_table_range(track, ground, beta, 2 * np.pi * f - beta * c, weights,
-                                       transfer=transfer, depth=depth, outputs=outputs))
+            beta, weights = (
+                wavenumbers if wavenumbers is not None else default_wavenumbers(track, ground, c, f, x_extent=x_extent)
+            )
+            ranges.append(
+                _table_range(
+                    track,
+                    ground,
+                    beta,
+                    2 * np.pi * f - beta * c,
+                    weights,
+                    transfer=transfer,
+                    depth=depth,
+                    outputs=outputs,
+                )
+            )
     return ranges
 
 
-def _table_range(track, ground, beta, omega, weights, *, transfer=False, depth=0.0, refinement=1.0,
-                 outputs=OUTPUTS, summed=None):
+def _table_range(
+    track, ground, beta, omega, weights, *, transfer=False, depth=0.0, refinement=1.0, outputs=OUTPUTS, summed=None
+):
     """The ground-table coverage of one beta grid with these quadrature ``weights`` (or one step)
     (:func:`tgvkit.coupling.coverage`): the strip integrals of the rows that need more than their static
     part (:func:`summed_rows`), and with ``transfer`` the transfer to the ground."""
@@ -80,7 +120,18 @@ def _table_range(track, ground, beta, omega, weights, *, transfer=False, depth=0
     static_only = None if strip_load(track) == "rocking" else ~summed
     reach = None
     if transfer:
-        reach = float(coupling.gamma_reach(ground, beta, omega, track.half_width, depth=depth,
-                                           load=strip_load(track), refinement=refinement).max())
-    return coupling.coverage(ground, beta, omega, track.half_width, static_only=static_only, reach=reach,
-                             k_floor=float(step) / 4, refinement=refinement)
+        reach = float(
+            coupling.gamma_reach(
+                ground, beta, omega, track.half_width, depth=depth, load=strip_load(track), refinement=refinement
+            ).max()
+        )
+    return coupling.coverage(
+        ground,
+        beta,
+        omega,
+        track.half_width,
+        static_only=static_only,
+        reach=reach,
+        k_floor=float(step) / 4,
+        refinement=refinement,
+    )

@@ -34,8 +34,9 @@ from .stiffness import _equivalent, _winkler_parameters, support_loss_factor, wi
 __all__ = ["default_wavenumbers", "midpoint_grid"]
 
 
-def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_extent=40.0, n_max=32768,
-                        refinement=1.0, graded=None):
+def default_wavenumbers(
+    track, ground, speed=0.0, load_frequency=0.0, *, x_extent=40.0, n_max=32768, refinement=1.0, graded=None
+):
     """Wavenumber nodes and weights (beta [rad m-1], weights [rad m-1]) for the track integrals.
 
     A midpoint rule, uniform away from the integrand's peaks and refined at each of them:
@@ -76,10 +77,20 @@ def default_wavenumbers(track, ground, speed=0.0, load_frequency=0.0, *, x_exten
     if graded is None:
         graded = ground is not None
     # (the module's constants are part of the key: a test or a study may change them)
-    constants = (GRADED_CELLS, GRADED_CELLS_PAST_BRANCH, GRADING, POLE_POINTS, CONE_POINTS, POLE_REFINE_STEPS,
-                 C.PERIOD_OVER_EXTENT, C.GROUND_EXTENT_FLOOR, C.LOSS_FACTOR_FLOOR_TABLE)
-    beta, weights, capped = _default_grid(track, ground, speed, load_frequency, x_extent, n_max, r, bool(graded),
-                                          constants)
+    constants = (
+        GRADED_CELLS,
+        GRADED_CELLS_PAST_BRANCH,
+        GRADING,
+        POLE_POINTS,
+        CONE_POINTS,
+        POLE_REFINE_STEPS,
+        C.PERIOD_OVER_EXTENT,
+        C.GROUND_EXTENT_FLOOR,
+        C.LOSS_FACTOR_FLOOR_TABLE,
+    )
+    beta, weights, capped = _default_grid(
+        track, ground, speed, load_frequency, x_extent, n_max, r, bool(graded), constants
+    )
     if capped:
         warnings.warn(capped, GridWarning, stacklevel=2)
     return beta.copy(), weights.copy()
@@ -126,8 +137,10 @@ def _default_grid(track, ground, speed, load_frequency, x_extent, n_max, r, grad
     n = int(np.ceil(beta_max / step))
     capped = None
     if n > n_max:
-        capped = (f"the track wavenumber grid would need {2 * n} points; capped at {2 * n_max} "
-                  f"(step {beta_max / n_max:.3g} rad/m)")
+        capped = (
+            f"the track wavenumber grid would need {2 * n} points; capped at {2 * n_max} "
+            f"(step {beta_max / n_max:.3g} rad/m)"
+        )
         n = n_max
         step = beta_max / n
     beta_max = n * step
@@ -140,8 +153,7 @@ def _default_grid(track, ground, speed, load_frequency, x_extent, n_max, r, grad
             # halvings below that scale (8 cells past it: 1e-8 of the rail deflection against 30 cells, at
             # 0.25-120 Hz on the track and ground of [TGV])
             scale = omega / (ground.max_compression_wave_speed + speed)
-            cells = int(np.clip(np.ceil(np.log2(max(step / scale, 1.0))) + GRADED_CELLS_PAST_BRANCH, 0,
-                                GRADED_CELLS))
+            cells = int(np.clip(np.ceil(np.log2(max(step / scale, 1.0))) + GRADED_CELLS_PAST_BRANCH, 0, GRADED_CELLS))
     # the narrow peaks the uniform step does not resolve, and where omega changes sign
     poles = [(p, POLE_POINTS) for p in track_poles(track, speed, load_frequency)]
     if ground is not None:
@@ -155,8 +167,9 @@ def _default_grid(track, ground, speed, load_frequency, x_extent, n_max, r, grad
         poles.append((complex(jump, step), r * POLE_POINTS))
     # a stationary load's integrand is even in beta, a constant load's even up to conjugation: their grids are
     # symmetric (so that the mirrored rows share their strip integrals, tgvkit.coupling._mirrors)
-    beta, weights = _mapped_grid(step, beta_max, poles, jump=jump, graded_cells=cells,
-                                 symmetric=speed == 0 or load_frequency == 0)
+    beta, weights = _mapped_grid(
+        step, beta_max, poles, jump=jump, graded_cells=cells, symmetric=speed == 0 or load_frequency == 0
+    )
     beta.flags.writeable = weights.flags.writeable = False
     return beta, weights, capped
 
@@ -247,8 +260,8 @@ def _mapped_grid(step, beta_max, poles, *, jump=None, graded_cells=0, symmetric=
                 cell = np.concatenate([cut[:-1] - cut[1:], [cut[-1]]])
                 # (ascending beta: reversed on the positive side)
                 mids, cell = (mids[::-1], cell[::-1]) if side > 0 else (-mids, cell)
-                beta = np.concatenate([beta[:k], mids, beta[k + 1:]])
-                w = np.concatenate([w[:k], cell, w[k + 1:]])
+                beta = np.concatenate([beta[:k], mids, beta[k + 1 :]])
+                w = np.concatenate([w[:k], cell, w[k + 1 :]])
         nodes.append(beta)
         weights.append(w)
     beta, weights = np.concatenate(nodes), np.concatenate(weights)
@@ -280,8 +293,10 @@ def _ground_cones(ground, speed, load_frequency, beta_max) -> list:
     f = np.abs(omega) / (2 * np.pi)
     inside = (f >= 0.05) & (f <= 500.0)
     lnf_b = np.log(np.where(inside, f, 1.0))
-    speeds = [np.where(inside, np.interp(lnf_b, lnf, np.where(np.isfinite(c), c, -1.0), left=-1.0, right=-1.0),
-                       -1.0) for c in modes.T]
+    speeds = [
+        np.where(inside, np.interp(lnf_b, lnf, np.where(np.isfinite(c), c, -1.0), left=-1.0, right=-1.0), -1.0)
+        for c in modes.T
+    ]
     speeds.append(np.where(inside, ground.base.shear_wave_speed, -1.0))
     found = []
     for c_m in speeds:
@@ -336,14 +351,18 @@ def _given_grid(owner, ground, wavenumbers):
     try:
         beta, step = wavenumbers
     except (TypeError, ValueError):
-        raise TypeError(f"{owner}.wavenumbers must be (beta, step): beta [rad/m] and the midpoint step; "
-                        f"got {type(wavenumbers).__name__}") from None
+        raise TypeError(
+            f"{owner}.wavenumbers must be (beta, step): beta [rad/m] and the midpoint step; "
+            f"got {type(wavenumbers).__name__}"
+        ) from None
     beta = _validate.array(f"{owner}.wavenumbers beta", beta)
     step = _validate.positive(owner, "wavenumbers step", _validate.single(owner, "wavenumbers step", step))
     if ground is not None and np.any(beta == 0):
-        raise ValueError(f"{owner}.wavenumbers must not hold beta = 0 on a ground (the strip compliance of a "
-                         "static line load is logarithmically infinite there): use a midpoint grid, "
-                         "(i + 1/2) step")
+        raise ValueError(
+            f"{owner}.wavenumbers must not hold beta = 0 on a ground (the strip compliance of a "
+            "static line load is logarithmically infinite there): use a midpoint grid, "
+            "(i + 1/2) step"
+        )
     return beta, step
 
 
@@ -351,10 +370,18 @@ def _check_grid(track, beta, step, extent):
     """Warn (GridWarning) when a given wavenumber grid is too coarse or too short for the track and output."""
     period = 2 * np.pi / step
     if period < 2 * extent:
-        warnings.warn(f"the wavenumber step {step:.3g} rad/m repeats the response every {period:.3g} m, less than "
-                      f"twice the largest |x| ({extent:.3g} m): the output is aliased", GridWarning, stacklevel=3)
+        warnings.warn(
+            f"the wavenumber step {step:.3g} rad/m repeats the response every {period:.3g} m, less than "
+            f"twice the largest |x| ({extent:.3g} m): the output is aliased",
+            GridWarning,
+            stacklevel=3,
+        )
     k_eff, _ = _winkler_parameters(track)
     beta_track = (k_eff / _equivalent(track).rail_bending_stiffness) ** 0.25
     if np.abs(beta).max() < 5 * beta_track:
-        warnings.warn(f"the wavenumber grid ends at {np.abs(beta).max():.3g} rad/m, below 5 (k/EI)^(1/4) = "
-                      f"{5 * beta_track:.3g} rad/m: the rail's bending is truncated", GridWarning, stacklevel=3)
+        warnings.warn(
+            f"the wavenumber grid ends at {np.abs(beta).max():.3g} rad/m, below 5 (k/EI)^(1/4) = "
+            f"{5 * beta_track:.3g} rad/m: the rail's bending is truncated",
+            GridWarning,
+            stacklevel=3,
+        )

@@ -354,7 +354,7 @@ def _hankel_grid(
     if edges is None:
         raise ValueError(
             f"point_load_response: the wavenumber grid would need more than {MAX_HANKEL_NODES:g} "
-            f"points at {f:g} Hz (tgvkit.ground.MAX_HANKEL_NODES; distances {float(r.min()):g} to "
+            f"points at {f:g} Hz (tgvkit.ground.point_load.MAX_HANKEL_NODES; distances {float(r.min()):g} to "
             f"{r_max:g} m, depth {depth:g} m, source_depth {source_depth:g} m, up to {k_end:.3g} "
             "rad/m): give fewer or nearer distances, or a wavenumber_step and max_wavenumber"
         )

@@ -330,10 +330,9 @@ def counting_function(calls):
 
     def case(speed, pad_stiffness):
         import pathlib
+        import uuid
 
         import xarray as xr
-
-        import uuid
 
         # one file per call, whichever process makes it (a dask worker may compute a case twice)
         pathlib.Path(calls, f"{speed}-{pad_stiffness}-{os.getpid()}-{uuid.uuid4().hex}").write_text("x")

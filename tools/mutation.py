@@ -162,8 +162,40 @@ def _pytest(tests: list[str]) -> list[str]:
     ]
 
 
+def _kernel_dependents(source: str) -> list[str]:
+    """The kernel files that call into ``source`` (directly or through another kernel file), as paths.
+
+    Numba checks a kernel's cache against its own file only: a kernel that calls a mutated function of another
+    file would run its cached, unmutated copy. The tests of such a mutant touch these files first, so that
+    their kernels compile again with the mutant (``_TOUCH_AND_TEST``)."""
+    import re
+
+    kernels = ROOT / "tgvkit" / "_kernels"
+    imports = {
+        f.stem: set(re.findall(r"^from \.(\w+) import", f.read_text(), re.MULTILINE)) for f in kernels.glob("*.py")
+    }
+    target = Path(source).stem if Path(source).parent == Path("tgvkit/_kernels") else None
+    found, frontier = set(), {target} if target else set()
+    while frontier:
+        frontier = {m for m, deps in imports.items() if deps & frontier} - found
+        found |= frontier
+    return sorted(f"tgvkit/_kernels/{m}.py" for m in found)
+
+
+# the test command of a mutant: touch the kernel files that call into the mutated one, then run pytest
+_TOUCH_AND_TEST = """import os, subprocess, sys
+for path in sys.argv[1].split(os.pathsep) if sys.argv[1] else []:
+    os.utime(path)
+sys.exit(subprocess.call(sys.argv[2:]))
+"""
+
+
 def _config(copy: Path, source: str, tests: list[str], timeout: float) -> Path:
-    command = " ".join(shlex.quote(a) for a in _pytest(tests))
+    (copy / "_touch_and_test.py").write_text(_TOUCH_AND_TEST)
+    touched = os.pathsep.join(str(copy / d) for d in _kernel_dependents(source))
+    command = " ".join(
+        shlex.quote(a) for a in [sys.executable, str(copy / "_touch_and_test.py"), touched, *_pytest(tests)]
+    )
     excluded = ", ".join(f"'{e}'" for e in EXCLUDED_OPERATORS)
     text = (
         f'[cosmic-ray]\nmodule-path = "{copy / source}"\ntimeout = {timeout}\nexcluded-modules = []\n'
@@ -234,12 +266,14 @@ def run_module(name: str, out: Path, size: int | None, seed: int, rerun: bool = 
         _copy_repository(copy)
         env = dict(os.environ, PYTHONPATH=str(copy), MPLBACKEND="Agg", NUMBA_NUM_THREADS="1")
         # the unmutated tests first: a failure here makes the scores void; their time sets the timeout (three
-        # times it, and a minute for the kernels of a mutated Numba file to compile)
+        # times it, and a minute for the kernels of a mutated Numba file, and of those calling it, to compile)
         tick = time.perf_counter()
         baseline = subprocess.run(_pytest(tests), check=False, cwd=copy, env=env, capture_output=True, text=True)
         if baseline.returncode != 0:
             raise RuntimeError(f"{name}: the unmutated tests fail:\n{baseline.stdout[-3000:]}")
-        config = _config(copy, source, tests, timeout=3 * (time.perf_counter() - tick) + 60)
+        config = _config(
+            copy, source, tests, timeout=3 * (time.perf_counter() - tick) + 60 + 90 * len(_kernel_dependents(source))
+        )
         crt = Path(sys.executable).parent
         if rerun:
             kept = _reopen(session, copy, name)

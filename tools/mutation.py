@@ -55,7 +55,7 @@ SUBMODELS = {
     "kernels.dispersion": ("tgvkit/_kernels/dispersion.py", ["tests/test_dispersion.py", "tests/test_ground.py"]),
     "coupling": ("tgvkit/coupling", ["tests/test_coupling.py", "tests/test_elastic_costs.py"]),
     "kernels.coupling": ("tgvkit/_kernels/coupling.py", ["tests/test_coupling.py", "tests/test_elastic_costs.py"]),
-    "kernels.table": ("tgvkit/_kernels/table.py", ["tests/test_track.py"]),
+    "kernels.table": ("tgvkit/_kernels/table.py", ["tests/test_kernels_table.py", "tests/test_track.py"]),
     "track": ("tgvkit/track", _TRACK),
     "interaction": ("tgvkit/interaction.py", ["tests/test_interaction.py", "tests/test_defects.py"]),
     "spectra": ("tgvkit/spectra.py", ["tests/test_spectra.py"]),

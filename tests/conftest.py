@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import pytest
 
 import tgvkit as tg
@@ -85,4 +87,41 @@ def warm_kernels():
     table.lookup(np.array([0.7]), np.array([3.0]))
     tg.timedomain.simulate(
         tg.database.vehicle("Quarter car 1 (Brussels tram)"), tg.timedomain.seed003_track(), 10.0, duration=0.002
+    )
+
+
+# -- tracks shared by the time-domain tests ----------------------------------------------------------------------------
+
+
+def finely_supported(track, parts: int):
+    """The same track with ``parts`` times as many supports, each ``1 / parts`` as stiff, damped and heavy:
+    the same support per unit length, nearly continuous."""
+    f = 1.0 / parts
+    return dataclasses.replace(
+        track,
+        sleeper_spacing=track.sleeper_spacing * f,
+        pad_stiffness=track.pad_stiffness * f,
+        pad_damping=track.pad_damping * f,
+        sleeper_mass=track.sleeper_mass * f,
+        ballast_stiffness=track.ballast_stiffness * f,
+        ballast_damping=track.ballast_damping * f,
+    )
+
+
+def continuous(track) -> tg.BallastedTrack:
+    """The continuous track (both rails, per unit length) of a discrete one on a rigid foundation."""
+    per_length = 2.0 / track.sleeper_spacing
+    return tg.BallastedTrack(
+        rail_mass=2 * track.rail_mass,
+        rail_bending_stiffness=2 * track.rail_bending_stiffness,
+        rail_loss_factor=0.0,
+        pad_stiffness=track.pad_stiffness * per_length,
+        pad_loss_factor=0.0,
+        sleeper_mass=track.sleeper_mass * per_length,
+        ballast_mass=0.0,
+        ballast_stiffness=track.ballast_stiffness * per_length,
+        ballast_loss_factor=0.0,
+        half_width=1.35,
+        pad_damping=track.pad_damping * per_length,
+        ballast_damping=track.ballast_damping * per_length,
     )

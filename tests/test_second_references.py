@@ -18,23 +18,9 @@ import warnings
 import numpy as np
 import pytest
 import xarray as xr
+from conftest import continuous, finely_supported
 
 import tgvkit as tg
-
-
-@pytest.fixture(scope="module", autouse=True)
-def warm_kernels():
-    """Load the compiled kernels once (as tests/conftest.py does), so that no test's own time includes them."""
-    ground = tg.examples.seed000_ground()
-    tg.ground.flexibility(ground, [0.5, 1.0], [0.0, 0.5], 10.0)
-    tg.ground.flexibility(ground, [0.5, 1.0], [0.0, 0.5], 10.0, speed=20.0)
-    tg.ground.strip_compliance(ground, [0.5], 10.0, half_width=1.35)
-    tg.ground.strip_compliance(ground, [0.5], 10.0, half_width=1.35, load="lateral")
-    table = tg.ground.tabulate(ground, wavenumber_range=(0.5, 1.0), max_phase_velocity=10.0)
-    table.lookup(np.array([0.7]), np.array([3.0]))
-    tg.timedomain.simulate(
-        tg.database.vehicle("Quarter car 1 (Brussels tram)"), tg.timedomain.seed003_track(), 10.0, duration=0.002
-    )
 
 
 @pytest.fixture(scope="module")
@@ -668,40 +654,6 @@ def test_rail_receptance_between_wheelsets_against_an_independent_wavenumber_int
 
 
 # ====================================================================================== time and frequency domains
-
-
-def finely_supported(track, parts):
-    """The track with ``parts`` times as many supports, each 1 / parts as stiff, damped and heavy (as in
-    tests/test_timedomain_simulate.py): the same support per metre, nearly continuous."""
-    f = 1.0 / parts
-    return dataclasses.replace(
-        track,
-        sleeper_spacing=track.sleeper_spacing * f,
-        pad_stiffness=track.pad_stiffness * f,
-        pad_damping=track.pad_damping * f,
-        sleeper_mass=track.sleeper_mass * f,
-        ballast_stiffness=track.ballast_stiffness * f,
-        ballast_damping=track.ballast_damping * f,
-    )
-
-
-def continuous(track):
-    """The continuous track (both rails, per metre) of a discrete one on a rigid foundation."""
-    per_length = 2.0 / track.sleeper_spacing
-    return tg.BallastedTrack(
-        rail_mass=2 * track.rail_mass,
-        rail_bending_stiffness=2 * track.rail_bending_stiffness,
-        rail_loss_factor=0.0,
-        pad_stiffness=track.pad_stiffness * per_length,
-        pad_loss_factor=0.0,
-        sleeper_mass=track.sleeper_mass * per_length,
-        ballast_mass=0.0,
-        ballast_stiffness=track.ballast_stiffness * per_length,
-        ballast_loss_factor=0.0,
-        half_width=1.35,
-        pad_damping=track.pad_damping * per_length,
-        ballast_damping=track.ballast_damping * per_length,
-    )
 
 
 def harmonic(time, signal, frequency, after, trend=3):

@@ -10,6 +10,7 @@ import warnings
 
 import numpy as np
 import pytest
+from conftest import finely_supported
 
 import tgvkit as tg
 from tgvkit.params import GRAVITY
@@ -162,21 +163,6 @@ def test_td_damper_only_secondary(make_vehicle):
 
 
 # -- the track's static state -----------------------------------------------------------------------------------------
-
-
-def finely_supported(track, parts):
-    """The track with ``parts`` times as many supports, each ``1 / parts`` as stiff, damped and heavy (as in
-    tests/test_timedomain_simulate.py): the same support per metre, nearly continuous."""
-    f = 1.0 / parts
-    return dataclasses.replace(
-        track,
-        sleeper_spacing=track.sleeper_spacing * f,
-        pad_stiffness=track.pad_stiffness * f,
-        pad_damping=track.pad_damping * f,
-        sleeper_mass=track.sleeper_mass * f,
-        ballast_stiffness=track.ballast_stiffness * f,
-        ballast_damping=track.ballast_damping * f,
-    )
 
 
 def winkler_deflection(track, load):

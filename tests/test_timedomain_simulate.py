@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import ALL_TYPES
+from conftest import ALL_TYPES, continuous, finely_supported
 
 import tgvkit as tg
 from tgvkit.params import GRAVITY
@@ -32,40 +32,6 @@ def hertz_approach(load, radius):
     G = 3.86e-8 R^-0.115 (worn tyre), for one wheel's load N."""
     g = 3.86e-8 * radius**-0.115
     return (load / g**-1.5) ** (2.0 / 3.0)
-
-
-def finely_supported(track: DiscreteTrack, parts: int) -> DiscreteTrack:
-    """The same track with ``parts`` times as many supports, each ``1 / parts`` as stiff, damped and heavy:
-    the same support per unit length, nearly continuous."""
-    f = 1.0 / parts
-    return dataclasses.replace(
-        track,
-        sleeper_spacing=track.sleeper_spacing * f,
-        pad_stiffness=track.pad_stiffness * f,
-        pad_damping=track.pad_damping * f,
-        sleeper_mass=track.sleeper_mass * f,
-        ballast_stiffness=track.ballast_stiffness * f,
-        ballast_damping=track.ballast_damping * f,
-    )
-
-
-def continuous(track: DiscreteTrack) -> tg.BallastedTrack:
-    """The continuous track (both rails, per unit length) of a discrete one on a rigid foundation."""
-    per_length = 2.0 / track.sleeper_spacing
-    return tg.BallastedTrack(
-        rail_mass=2 * track.rail_mass,
-        rail_bending_stiffness=2 * track.rail_bending_stiffness,
-        rail_loss_factor=0.0,
-        pad_stiffness=track.pad_stiffness * per_length,
-        pad_loss_factor=0.0,
-        sleeper_mass=track.sleeper_mass * per_length,
-        ballast_mass=0.0,
-        ballast_stiffness=track.ballast_stiffness * per_length,
-        ballast_loss_factor=0.0,
-        half_width=1.35,
-        pad_damping=track.pad_damping * per_length,
-        ballast_damping=track.ballast_damping * per_length,
-    )
 
 
 def harmonic(time, force, frequency, after):

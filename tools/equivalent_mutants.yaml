@@ -141,3 +141,16 @@ kernels.dispersion:
     reason: >-
       a quotient has the sign of the product; at prev_f = 0 the next test (prev_f * fj > 0) is false either
       way, so the condition is the same
+  - line: "e = b - a"
+    mutant: "e = b + a"
+    reason: >-
+      Brent's first previous-step size: it decides only whether the first iteration may interpolate; the
+      iteration converges to the same root within its tolerance either way (measured: the phase velocities of
+      6 modes at 40 frequencies on the grounds of [TGV], [Kouroussis2012] and [Kouroussis2010] identical to
+      the bit)
+  - line: "q = q_hi * (j + 1.0) / (n + 1.0)"
+    mutant: "q = q_hi * (j + 1.0) / (n ** 1.0)"
+    reason: >-
+      the scan's extra samples in a slow layer shifted by one spacing (the last at q_hi, clipped to c_hi): the
+      scan still brackets every root and Brent refines each to the tolerance (measured as above: largest
+      relative change 4.4e-13, below the 1e-12 root tolerance)

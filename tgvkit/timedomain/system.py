@@ -21,7 +21,7 @@ import scipy.sparse.linalg
 from .. import vehicle as _vehicle
 from .._kernels import timedomain as _k
 from ..params import GRAVITY, Vehicle
-from .track import DiscreteTrack
+from .track import DiscreteTrack, _beam_element
 
 #: rail-to-ground damping per unit length at the ends [N s m-2 per kg m-1 of rail]: 2 zeta omega with zeta = 1 at
 #: 100 Hz, a mass-proportional damping that absorbs the T1-T2 range of [Kouroussis2012] (88-341 Hz) over a few metres
@@ -86,31 +86,7 @@ class _Track:
         # 5 with a zero diagonal, for the solve's unrolled sweeps (tgvkit._kernels.timedomain.band_solve)
         self.p = 5
         h, ei, m = self.h, track.rail_bending_stiffness, track.rail_mass
-        ke = (
-            ei
-            / h**3
-            * np.array(
-                [
-                    [12, 6 * h, -12, 6 * h],
-                    [6 * h, 4 * h * h, -6 * h, 2 * h * h],
-                    [-12, -6 * h, 12, -6 * h],
-                    [6 * h, 2 * h * h, -6 * h, 4 * h * h],
-                ]
-            )
-        )
-        me = (
-            m
-            * h
-            / 420.0
-            * np.array(
-                [
-                    [156, 22 * h, 54, -13 * h],
-                    [22 * h, 4 * h * h, 13 * h, -3 * h * h],
-                    [54, 13 * h, 156, -22 * h],
-                    [-13 * h, -3 * h * h, -22 * h, 4 * h * h],
-                ]
-            )
-        )
+        ke, me = _beam_element(h, ei, m)
         kb = np.zeros((self.p + 1, self.n))
         mb = np.zeros_like(kb)
         cb = np.zeros_like(kb)

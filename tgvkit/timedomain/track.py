@@ -312,13 +312,10 @@ def _support_stiffness(track: DiscreteTrack, omega: float, pad_stiffness: float,
 _BAND = 3
 
 
-def _beam_bands(track, bays, per_bay, absorbing_bays):
-    """Banded (LAPACK ``ab`` layout, (u, l) = (3, 3)) stiffness, its imaginary part in the absorbing end zones
-    (loss factor of the rail growing as s^2 up to 1 over ``absorbing_bays`` at each end) and the consistent mass."""
-    n_el = bays * per_bay
-    n = 2 * (n_el + 1)
-    h = track.sleeper_spacing / per_bay
-    ei, m = track.rail_bending_stiffness, track.rail_mass
+def _beam_element(h: float, bending_stiffness: float, mass: float) -> tuple[np.ndarray, np.ndarray]:
+    """The stiffness and consistent mass matrices of an Euler-Bernoulli beam element of length ``h`` [m]
+    (Hermite cubics; dofs w, theta at each end; ``bending_stiffness`` EI [N m2], ``mass`` per length [kg/m])."""
+    h, ei, m = float(h), float(bending_stiffness), float(mass)
     ke = (
         ei
         / h**3
@@ -344,6 +341,17 @@ def _beam_bands(track, bays, per_bay, absorbing_bays):
             ]
         )
     )
+    return ke, me
+
+
+def _beam_bands(track, bays, per_bay, absorbing_bays):
+    """Banded (LAPACK ``ab`` layout, (u, l) = (3, 3)) stiffness, its imaginary part in the absorbing end zones
+    (loss factor of the rail growing as s^2 up to 1 over ``absorbing_bays`` at each end) and the consistent mass."""
+    n_el = bays * per_bay
+    n = 2 * (n_el + 1)
+    h = track.sleeper_spacing / per_bay
+    ei, m = track.rail_bending_stiffness, track.rail_mass
+    ke, me = _beam_element(h, ei, m)
     # loss factor of each element: 0 in the middle, (s)^2 in the end zones (s = 0 -> 1 towards the ends)
     centre = (np.arange(n_el) + 0.5) * h
     zone = absorbing_bays * track.sleeper_spacing

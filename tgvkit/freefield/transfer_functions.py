@@ -36,11 +36,11 @@ import math
 import warnings
 
 import numpy as np
-import scipy.special
 
 from .. import _progress
 from .. import _validate as v
 from .. import ground as _ground
+from .._kernels import hankel as _hankel
 from ..ground import GridWarning
 from ..params import Ground
 
@@ -71,6 +71,10 @@ _CHUNK_EVALUATIONS = 2**18
 #: a few rows reads the whole weight matrix for each (151 frequencies in chunks of 26 took 3 times as long as
 #: in one block, 200 sleepers x 8 receivers)
 _BLOCK_BYTES = 64 * 2**20
+#: distances that differ by less than this (relative) share their transfer functions: sources placed
+#: symmetrically about a receiver differ by rounding only (200 sleepers x 8 receivers: 1600 pairs, 1259 distinct
+#: floating-point distances, 808 to rounding); the Hankel transforms change by about k r times this, below 1e-9
+DISTANCE_TOLERANCE = 1e-13
 
 
 def _grid(ground: Ground, max_frequency: float, min_frequency: float, r_min: float, depth: float) -> np.ndarray:
@@ -93,28 +97,10 @@ def _grid(ground: Ground, max_frequency: float, min_frequency: float, r_min: flo
 
 def _weights(k: np.ndarray, r: np.ndarray):
     """Filon weights (nk, nr): ``int h(k) J_0(k r) dk = sum_i h(k_i) W0[i]`` and ``int h(k) J_1(k r) / k dk =
-    sum_i h(k_i) W1[i]`` for h linear between the nodes (the last node's panel ends the integral)."""
-    x = k[:, None] * r[None, :]
-    j0, j1 = scipy.special.j0(x), scipy.special.j1(x)
-    ij0 = scipy.special.itj0y0(x)[0]
-    # antiderivatives in k: of J0(kr): Ji0(kr) / r; of k J0(kr): k J1(kr) / r;
-    # of J1(kr) / k: Ji0(kr) - J1(kr); of J1(kr): -J0(kr) / r
-    f0 = ij0 / r
-    f1 = k[:, None] * j1 / r
-    g0 = ij0 - j1
-    g1 = -j0 / r
-    dk = np.diff(k)[:, None]
-    m0, m1 = np.diff(f0, axis=0), np.diff(f1, axis=0)
-    n0, n1 = np.diff(g0, axis=0), np.diff(g1, axis=0)
-    ka, kb = k[:-1, None], k[1:, None]
-    w0 = np.zeros_like(x)
-    w1 = np.zeros_like(x)
-    # h(k) = h_a (kb - k) / dk + h_b (k - ka) / dk on each panel
-    w0[:-1] += (kb * m0 - m1) / dk
-    w0[1:] += (m1 - ka * m0) / dk
-    w1[:-1] += (kb * n0 - n1) / dk
-    w1[1:] += (n1 - ka * n0) / dk
-    return w0, w1
+    sum_i h(k_i) W1[i]`` for h linear between the nodes (the last node's panel ends the integral): the kernel
+    :func:`tgvkit._kernels.hankel.filon_weights` (``J_0``, ``J_1`` and the panel integrals of ``J_0`` along each
+    distance by Taylor steps of Bessel's equation)."""
+    return _hankel.weights(k, r)
 
 
 def _times(h: np.ndarray, weights: np.ndarray) -> np.ndarray:
@@ -217,12 +203,29 @@ def _frequency_count(max_frequency: float, duration: float) -> int:
     return max(1, int(math.ceil(max_frequency * duration - 1e-9))) + 1
 
 
+def _distances(dist: np.ndarray):
+    """``(r, inverse)``: the distinct distances to :data:`DISTANCE_TOLERANCE` (increasing; each the smallest of
+    its group, a group no wider than the tolerance) and, for each of ``dist``, the index of its own."""
+    values, inverse = np.unique(dist, return_inverse=True)
+    group = np.concatenate([[0], np.cumsum(values[1:] > values[:-1] * (1.0 + DISTANCE_TOLERANCE))])
+    starts = np.flatnonzero(np.diff(group, prepend=-1))
+    if np.any(values[np.append(starts[1:], values.size) - 1] > values[starts] * (1.0 + DISTANCE_TOLERANCE)):
+        # a chain of close values wider than the tolerance: groups from each one's smallest value
+        first, n = values[0], 0
+        for i, value in enumerate(values):
+            if value > first * (1.0 + DISTANCE_TOLERANCE):
+                first, n = value, n + 1
+            group[i] = n
+        starts = np.flatnonzero(np.diff(group, prepend=-1))
+    return values[starts], group[inverse.ravel()]
+
+
 def _plan(ground, src, rcv, duration, f_max, depth):
     """The unique distances, the wavenumber grid and the work [kernel evaluations] of a set of transfer
     functions."""
     n_f = _frequency_count(f_max, duration)
     dist = np.hypot(rcv[None, :, 0] - src[:, None, 0], rcv[None, :, 1] - src[:, None, 1])
-    r, inverse = np.unique(np.maximum(dist, 1e-9).ravel(), return_inverse=True)
+    r, inverse = _distances(np.maximum(dist, 1e-9).ravel())
     r_min = float(r.min()) if depth == 0 else max(float(r.min()), depth)
     k = _grid(ground, (n_f - 1) / duration, 1.0 / duration, r_min, depth)
     work = float(n_f) * k.size * (len(ground.layers) + 1)
@@ -284,9 +287,8 @@ def transfer(
     if work > MAX_EVALUATIONS:
         _refuse_work(owner, n_f, k.size, ground, duration, f_max)
     v.memory(owner, "the transfer functions", 3 * 16.0 * n_f * src.shape[0] * rcv.shape[0])
-    # _weights holds about a dozen (nk, nr) float arrays at once; the products stack an integrand block's real
-    # and imaginary parts, (2 block, nr) per component
-    v.memory(owner, "the Bessel weights", 12 * 8.0 * k.size * r.size)
+    # the two (nk, nr) float arrays of the weights
+    v.memory(owner, "the Bessel weights", 2 * 8.0 * k.size * r.size)
     freq = np.arange(n_f) / duration
     omega = 2 * np.pi * freq
     arrays = _ground.kernel_arrays(ground_eval, 0.0, depth)
@@ -306,15 +308,15 @@ def transfer(
             stop = min(n_f, start + block)
             for first in range(start, stop, chunk):
                 part = slice(first, min(stop, first + chunk))
-                res = _ground.radial(arrays, k, omega[part])
+                res = _ground.vertical_radial(arrays, k, omega[part])
                 rows = slice(first - start, part.stop - start)
                 if depth == 0:
                     # the static part A / k, B / k of the top material is added back in closed form (Boussinesq)
-                    hz[rows] = res[3] * k - a[part, None]
-                    hr[rows] = res[1] * k * k - b[part, None] * k
+                    hz[rows] = res[1] * k - a[part, None]
+                    hr[rows] = res[0] * k * k - b[part, None] * k
                 else:
-                    hz[rows] = res[3] * k
-                    hr[rows] = res[1] * k * k
+                    hz[rows] = res[1] * k
+                    hr[rows] = res[0] * k * k
                 progress.update(part.stop - part.start)
             n = stop - start
             wr[start:stop] = _times(hz[:n], w0) / (2 * np.pi)

@@ -29,6 +29,7 @@ from .green import (
     radial,
     static_constants,
     vertical_compliance,
+    vertical_radial,  # noqa: F401
 )
 from .layers import (
     GridWarning,

@@ -17,11 +17,20 @@ import xarray as xr
 
 from .. import _validate
 from .._kernels import ground as _kg
+from .._kernels import halfspace as _khs
 from .._labels import coord, stamp
 from ..params import Ground, Layer
 from .layers import kernel_arrays, layer_modulus_factor, wavenumbers
 
-__all__ = ["COMPONENTS", "flexibility", "vertical_compliance", "radial", "static_constants", "elastic_static_constants"]
+__all__ = [
+    "COMPONENTS",
+    "flexibility",
+    "vertical_compliance",
+    "radial",
+    "vertical_radial",
+    "static_constants",
+    "elastic_static_constants",
+]
 
 COMPONENTS = ("x", "y", "z")
 
@@ -248,6 +257,34 @@ def radial(arrays: dict, k: np.ndarray, omega: np.ndarray, *, stress: bool = Fal
         stress,
     )
     return out if unique.size == np.size(k) and np.all(unique == k) else out[:, :, inverse.ravel()]
+
+
+def vertical_radial(arrays: dict, k: np.ndarray, omega: np.ndarray) -> np.ndarray:
+    """``(G_rz, G_zz)`` of :func:`radial` (its entries 1 and 3), array (2, nf, nk) [m3 N-1]: the response to a
+    vertical load, for :func:`tgvkit.freefield.transfer`.
+
+    A half-space alone with the source and the receiver on its surface takes them in closed form
+    (:mod:`tgvkit._kernels.halfspace`: the same stiffness inverted by hand, several times faster, and free of
+    the quasi-static interpolation's 1e-11); any other ground from :func:`radial`.
+    """
+    lone = arrays["h"].size == 0 and arrays["half_space"] == 1 and arrays["src"] == 0 and arrays["rcv"] == 0
+    if not lone:
+        return radial(arrays, k, omega)[[1, 3]]
+    out = np.empty((2, omega.size, np.size(k)), dtype=np.complex128)
+    _khs.surface_vertical_grid(
+        np.ascontiguousarray(k, dtype=float),
+        np.ascontiguousarray(omega, dtype=float),
+        arrays["h"],
+        arrays["lam"],
+        arrays["mu"],
+        arrays["rho"],
+        arrays["eta"],
+        arrays["half_space"],
+        arrays["damping"],
+        arrays["omega_ref"],
+        out,
+    )
+    return out
 
 
 @functools.lru_cache(maxsize=32)

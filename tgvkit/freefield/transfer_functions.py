@@ -24,6 +24,12 @@ with ``Ji_0(x) = int_0^x J_0``). The grid need only follow the compliance
 Bessel oscillation at the largest distance, so one grid and one set of Bessel
 weights serve all frequencies and distances.
 
+The weights are computed once per distance, distances equal to
+:data:`DISTANCE_TOLERANCE` sharing them (sources placed symmetrically about a
+receiver differ by rounding only), by the kernel of
+:mod:`tgvkit._kernels.hankel`; a half-space alone takes its compliances in
+closed form (:func:`tgvkit.ground.green.vertical_radial`).
+
 Conventions (docs/model.md, Conventions): SI units, ``exp(+i omega t)``, loads and
 vertical displacement positive downward; ``u`` along the track (x), ``v``
 across it (y), ``w`` vertical.

@@ -171,6 +171,26 @@ def test_half_space_closed_form_is_the_ground_kernel(damping, eta):
         np.testing.assert_allclose(got, exact, rtol=1e-13)
 
 
+@pytest.mark.parametrize(
+    "ground, receiver_depth",
+    [
+        (tg.examples.seed000_ground(), 0.0),
+        (tg.examples.seed000_ground(), 3.0),
+        (SOIL, 1.5),
+        (tg.Ground((tg.Layer(1.0, 5e7, 0.3, 1800.0, 0.02),), tg.Layer(np.inf, 3e8, 0.25, 2100.0, 1e-4)), 0.5),
+        (tg.Ground((tg.Layer(4.0, 5e7, 0.3, 1800.0, 0.05),), "rigid"), 0.0),
+        (tg.Ground((tg.Layer(4.0, 5e7, 0.3, 1800.0, 0.05),), "rigid"), 4.0),
+    ],
+)
+def test_vertical_load_kernel_is_the_ground_kernel_bit_for_bit(ground, receiver_depth):
+    # the P-SV problem alone: G_rz, G_zz exactly as the full kernel's (layered, at depth, a thin layer at small
+    # k h, a rigid base; k = 0 and omega = 0 among the points)
+    arrays = _ground.kernel_arrays(ground, 0.0, receiver_depth)
+    k = np.concatenate([[0.0, 1e-300], np.geomspace(1e-5, 1e3, 400), [2.0, 2.0]])
+    omega = 2 * np.pi * np.concatenate([[0.0, 1e-6], np.linspace(-150, 150, 13)])
+    np.testing.assert_array_equal(_ground.vertical_radial(arrays, k, omega), _ground.radial(arrays, k, omega)[[1, 3]])
+
+
 def test_distances_shared_to_rounding():
     base = np.array([2.0, 5.0, 5.0 * (1 + 3e-16), 5.0 * (1 + 1e-9), 7.0, 2.0])
     r, inverse = tf._distances(base)

@@ -18,6 +18,7 @@ import xarray as xr
 from .. import _validate
 from .._kernels import ground as _kg
 from .._kernels import halfspace as _khs
+from .._kernels import vertical_load as _kvl
 from .._labels import coord, stamp
 from ..params import Ground, Layer
 from .layers import kernel_arrays, layer_modulus_factor, wavenumbers
@@ -265,26 +266,19 @@ def vertical_radial(arrays: dict, k: np.ndarray, omega: np.ndarray) -> np.ndarra
 
     A half-space alone with the source and the receiver on its surface takes them in closed form
     (:mod:`tgvkit._kernels.halfspace`: the same stiffness inverted by hand, several times faster, and free of
-    the quasi-static interpolation's 1e-11); any other ground from :func:`radial`.
+    the quasi-static interpolation's 1e-11); any other ground from the ground kernel's P-SV problem alone
+    (:mod:`tgvkit._kernels.vertical_load`: :func:`radial`'s two entries bit for bit, without the SH problem).
     """
     lone = arrays["h"].size == 0 and arrays["half_space"] == 1 and arrays["src"] == 0 and arrays["rcv"] == 0
-    if not lone:
-        return radial(arrays, k, omega)[[1, 3]]
-    out = np.empty((2, omega.size, np.size(k)), dtype=np.complex128)
-    _khs.surface_vertical_grid(
-        np.ascontiguousarray(k, dtype=float),
-        np.ascontiguousarray(omega, dtype=float),
-        arrays["h"],
-        arrays["lam"],
-        arrays["mu"],
-        arrays["rho"],
-        arrays["eta"],
-        arrays["half_space"],
-        arrays["damping"],
-        arrays["omega_ref"],
-        out,
-    )
-    return out
+    unique, inverse = np.unique(np.asarray(k, dtype=float), return_inverse=True)
+    out = np.empty((2, omega.size, unique.size), dtype=np.complex128)
+    ground = tuple(arrays[n] for n in ("h", "lam", "mu", "rho", "eta", "half_space", "damping", "omega_ref"))
+    w = np.ascontiguousarray(omega, dtype=float)
+    if lone:
+        _khs.surface_vertical_grid(unique, w, *ground, out)
+    else:
+        _kvl.vertical_grid(unique, w, *ground, arrays["src"], arrays["rcv"], out)
+    return out if unique.size == np.size(k) and np.all(unique == k) else out[:, :, inverse.ravel()]
 
 
 @functools.lru_cache(maxsize=32)

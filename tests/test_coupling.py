@@ -32,18 +32,21 @@ def test_static_transfer_against_a_numerical_integral():
 
 def test_ground_transfer_against_a_brute_force_sum():
     """Per-row segments with the static part in closed form, against the plain midpoint sum on a fine grid
-    out to gamma = 400 (its own truncation error is about 1e-4 of the value on the centre line): 2e-3."""
+    out to gamma = 400 (its own truncation error is about 1e-4 of the value on the centre line): 2e-3. The sum
+    takes steps of 4e-3 (the rows at 40 m/s are sub-Rayleigh, the integrands smooth): on these rows it is within
+    1e-11 of the same sum on steps of 1e-3, a quarter of the ground evaluations."""
     ground, b = tg.examples.seed000_ground(), 1.35
     beta = np.array([0.05, 0.3, 1.0, 3.0])
     omega = -beta * 40.0
     ys = np.array([0.0, 5.0])
     got = coupling.ground_transfer(ground, beta, omega, ys, half_width=b, method="direct")
     arrays = tg.ground.kernel_arrays(ground)
-    g = (np.arange(400_000) + 0.5) * 1e-3
+    step = 4e-3
+    g = (np.arange(100_000) + 0.5) * step
     for i, (bb, ww) in enumerate(zip(beta, omega)):
         k = np.hypot(bb, g)
         res = tg.ground.radial(arrays, k, np.array([ww]))[:, 0]
-        q = np.sinc(g * b / np.pi) * 1e-3 / np.pi
+        q = np.sinc(g * b / np.pi) * step / np.pi
         w = np.array([(res[3] * q * np.cos(g * y)).sum() for y in ys])
         u = np.array([(bb / k * res[1] * q * np.cos(g * y)).sum() for y in ys])
         np.testing.assert_allclose(got["w"][i], w, rtol=2e-3, atol=2e-3 * np.abs(w).max())

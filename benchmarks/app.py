@@ -13,7 +13,11 @@ the kernel does: ``import tgvkit, tgvkit.widgets``, and each explorer's construc
 (its first compute and draw), the parts of the page's time that are tgvkit's own. The server's start (until it
 answers) is printed too but is not part of the page's time (the app is started once for many pages).
 
-    python benchmarks/app.py [--repeat 1] [--no-breakdown]
+    python benchmarks/app.py [--repeat 1] [--wait 0] [--no-breakdown]
+
+The app preheats a kernel (Voila's ``preheat_kernel``: it runs the cells when the server starts, and again after
+each page has taken one): a page opened at once (``--wait 0``) waits for what that kernel has not yet drawn; one
+opened after it is done (``--wait 60`` on this machine) is the page a visitor sees.
 
 Target (issue 25): the page with its three explorers' figures in under 10 s (warm Numba cache; the first
 run of a fresh clone compiles the kernels and is not the measurement).
@@ -122,6 +126,12 @@ def _page(browser, address, n, timeout=300.0):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--repeat", type=int, default=1, help="pages loaded, one after the other (default 1)")
+    parser.add_argument(
+        "--wait",
+        type=float,
+        default=0.0,
+        help="seconds between the server's answer and the first page, and between pages (default 0: at once)",
+    )
     parser.add_argument("--no-breakdown", action="store_true", help="skip the in-process breakdown")
     args = parser.parse_args(argv)
     from playwright.sync_api import sync_playwright
@@ -138,6 +148,7 @@ def main(argv=None):
             browser = p.chromium.launch(executable_path=_chromium(), args=CHROMIUM_ARGS, headless=True)
             try:
                 for i in range(args.repeat):
+                    time.sleep(args.wait)
                     heading, figures = _page(browser, address, n)
                     shown = ", ".join(f"{t:.1f}" for t in figures)
                     head = "-" if heading is None else f"{heading:.1f}"

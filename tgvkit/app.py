@@ -4,8 +4,13 @@
 (:func:`notebook`) into a temporary folder, with a heading and one
 ``explorer.widget()`` cell for each explorer that ``tgvkit.widgets.__all__``
 lists, and runs Voila on it as a child process, bound to 127.0.0.1. Voila
-shows the notebook's markdown and outputs (not its code) and starts one
-kernel per page opened. The address is printed once the server answers;
+shows the notebook's markdown and outputs (not its code), one kernel per page
+opened; the kernels are preheated (Voila's ``preheat_kernel``, a pool of one):
+a kernel starts with the server and runs the cells (the imports, the
+explorers' first draws and their ground tables) before a page asks for it, and
+after a page has taken it the next one starts :data:`REFILL_DELAY` seconds
+later. A page opened while its kernel is still running the cells gets what is
+drawn so far and the rest as it comes. The address is printed once the server answers;
 Ctrl-C (SIGINT, and SIGTERM or SIGHUP alike) stops Voila, which shuts its
 kernels down, removes the folder and returns.
 
@@ -36,6 +41,9 @@ DEFAULT_PORT = 8866  # Voila's own default
 HOST = "127.0.0.1"
 _NOTEBOOK_NAME = "tgvkit.ipynb"  # Voila names the page after the notebook
 _INLINE_BACKEND = "module://matplotlib_inline.backend_inline"
+#: seconds after a page takes the preheated kernel before the next one starts running the cells: the new page's
+#: first slider moves do not share the 2 cores with it
+REFILL_DELAY = 30.0
 
 
 def explorers() -> list:
@@ -198,6 +206,12 @@ def serve(port: int | None = None, open_browser: bool = False, *, startup_timeou
             "--show_tracebacks=True",
             "--VoilaExecutor.allow_errors=True",
             "--Voila.log_level=WARN",
+            # a page gets a kernel that has already run the cells (imports, the explorers' first draws, the
+            # ground tables), started with the server and refilled after each page; a page opened before it is
+            # done gets what it has drawn so far and the rest as it comes, as without preheating
+            "--preheat_kernel=True",
+            "--pool_size=1",
+            f"--VoilaKernelManager.fill_delay={REFILL_DELAY:g}",
         ]
         env = dict(os.environ, MPLBACKEND=_INLINE_BACKEND)
         proc = None

@@ -231,6 +231,13 @@ def test_sliced_replies_keep_the_channel_semantics():
     async def run():
         km, kc = await start_new_async_kernel(kernel_name="python3")
         try:
+            # the start's readiness check repeats its kernel_info request each second without a reply: on a
+            # busy machine the late replies are still on the shell channel, and would be the message read below
+            while True:
+                try:
+                    await kc.get_shell_msg(timeout=1.0)
+                except Empty:
+                    break
             t0 = time.monotonic()
             with pytest.raises(Empty):
                 await kc.get_shell_msg(timeout=0.2)

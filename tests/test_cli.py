@@ -225,6 +225,50 @@ def test_relative_out_and_failures_reported(folder, tmp_path, monkeypatch, capsy
     )
 
 
+@pytest.mark.notebook
+def test_reproduce_runs_notebooks_at_once(tmp_path, capsys):
+    """--jobs 2: two kernels at once (each notebook waits for the other's to start; one after the other, the
+    first would wait in vain), the report and index.md in the notebooks' order, each kernel with the batch
+    environment (figures inline) and the cores shared out (NUMBA_NUM_THREADS); --jobs 0 is a usage error."""
+    pytest.importorskip("papermill")
+    folder = tmp_path / "notebooks"
+    folder.mkdir()
+    meet = tmp_path / "meet"
+    meet.mkdir()
+    rendezvous = (
+        "import os, pathlib, time\n"
+        f"meet = pathlib.Path({str(meet)!r})\n"
+        "(meet / NAME).touch()\n"
+        "deadline = time.monotonic() + 120\n"
+        "while len(list(meet.iterdir())) < 2:\n"
+        "    assert time.monotonic() < deadline, 'the other notebook did not start'\n"
+        "    time.sleep(0.05)\n"
+        "assert pathlib.Path.cwd().name == '0' + NAME, pathlib.Path.cwd()\n"
+        "pathlib.Path(out_path).write_text(os.environ['MPLBACKEND'] + ' ' + os.environ.get('NUMBA_NUM_THREADS', '-'))"
+    )
+    for name in ("a", "b"):
+        (folder / f"0{name}.ipynb").write_text(json.dumps(notebook(rendezvous.replace("NAME", repr(name)))))
+    out = tmp_path / "out"
+    env = {k: os.environ.pop(k) for k in ("NUMBA_NUM_THREADS",) if k in os.environ}
+    try:
+        assert cli.main(["reproduce", "--notebooks", str(folder), "--out", str(out), "--jobs", "2"]) == 0
+    finally:
+        os.environ.update(env)
+    captured = capsys.readouterr()
+    assert [line.split()[0] for line in captured.out.splitlines()[:2]] == ["0a.ipynb", "0b.ipynb"]
+    index = (out / "index.md").read_text()
+    assert index.index("## 0a.ipynb: ok") < index.index("## 0b.ipynb: ok")
+    threads = str(max(1, (os.cpu_count() or 1) // 2))
+    for name in ("a", "b"):
+        assert (out / f"0{name}" / "result.txt").read_text() == f"{cli.BATCH_ENVIRONMENT['MPLBACKEND']} {threads}"
+    assert "MPLBACKEND" not in os.environ or os.environ["MPLBACKEND"] != cli.BATCH_ENVIRONMENT["MPLBACKEND"]
+    # each kernel in its notebook's folder (papermill's cwd, a process's own: the runs are processes)
+    for name in ("a", "b"):
+        assert (out / f"0{name}" / f"0{name}.ipynb").is_file()
+    assert cli.main(["reproduce", "--notebooks", str(folder), "--out", str(out), "--jobs", "0"]) == 2
+    assert "--jobs must be at least 1" in one_line(capsys.readouterr().err)
+
+
 # -- python -m tgvkit sweep ------------------------------------------------------------------------------------------
 
 DOUBLES = "import xarray as xr\n\nxr.Dataset({'double': ((), 2.0 * speed)}).to_netcdf(out_path, engine='h5netcdf')"

@@ -11,7 +11,9 @@ kernels run inside ``DIR/<notebook name>/``, where a relative path would
 point elsewhere. A notebook that fails (an error in a cell, or a file that is
 not a notebook) is reported with its error, its traceback goes to
 ``DIR/<notebook name>/error.txt``, and the others still run; ``DIR/index.md``
-lists what was written.
+lists what was written. ``--jobs N`` notebooks run at once (default: the
+cores), each in its own kernel, the cores shared out between the kernels
+(``NUMBA_NUM_THREADS``, unless set); the report keeps the notebooks' order.
 
 Exit status: 0 when every notebook ran; 1 when one failed (a one-line summary
 on stderr) or the command itself failed; 2 for a usage error (a bad option,
@@ -152,8 +154,13 @@ def reproduce(
     only=None,
     kernel="python3",
     checks: str | None = None,
+    jobs: int | None = None,
 ) -> list:
     """Run the notebooks; returns one dict per notebook (name, status, seconds, files, error, traceback).
+
+    ``jobs``: notebooks run at once (default: the cores, at most the notebooks), each in its own kernel; the
+    report keeps the notebooks' order. A notebook's kernel spends much of its time in Python, plotting and
+    starting up, so two kernels on two cores finish sooner than one after the other.
 
     ``checks`` (``"report"`` or ``"strict"``) goes to the notebooks that take a ``checks`` parameter
     (:class:`tgvkit.checks.Checks`): with ``"strict"`` a notebook whose checks do not all hold fails.
@@ -177,16 +184,43 @@ def reproduce(
 
     if checks is not None and checks not in MODES:
         raise UsageError(f"checks must be one of {', '.join(MODES)}; got {checks!r}")
+    if jobs is not None and (not isinstance(jobs, int) or jobs < 1):
+        raise UsageError(f"jobs must be a whole number, at least 1; got {jobs!r}")
     paths = _notebooks(notebooks, only)
     out = _out_folder(out)
     try:
         import papermill  # noqa: F401
     except ImportError as exc:
         raise ModuleNotFoundError("reproduce needs papermill: pip install 'tgvkit[notebooks]'") from exc
-    report = []
+    cores = os.cpu_count() or 1
+    jobs = min(cores if jobs is None else jobs, len(paths))
+    variables = dict(BATCH_ENVIRONMENT)
+    if jobs > 1 and "NUMBA_NUM_THREADS" not in os.environ:
+        # the cores shared out between the kernels running at once (as tgvkit.sweep does for its workers)
+        variables["NUMBA_NUM_THREADS"] = str(max(1, cores // jobs))
+
     # disable=None: a progress bar on a terminal, none in a log
-    for path in tqdm(paths, desc="notebooks", unit="notebook", disable=None):
-        report.append(_run(path, out, fast=fast, kernel=kernel, checks=checks))
+    bar = tqdm(total=len(paths), desc="notebooks", unit="notebook", disable=None)
+    # the kernels' environment set once around them all: each _run sets the same values again and restores
+    # them on leaving, so a notebook that ends leaves the others' kernels' environment as it was
+    with _environment(**variables), bar:
+        if jobs == 1:
+            report = []
+            for path in paths:
+                report.append(_run(path, out, fast=fast, kernel=kernel, checks=checks))
+                bar.update(1)
+        else:
+            import multiprocessing
+            from concurrent.futures import ProcessPoolExecutor
+
+            # processes, not threads: papermill runs a notebook inside os.chdir(its folder), which is the
+            # process's; spawned, they inherit the environment set here
+            context = multiprocessing.get_context("spawn")
+            with ProcessPoolExecutor(max_workers=jobs, mp_context=context) as pool:
+                futures = [pool.submit(_run, path, out, fast=fast, kernel=kernel, checks=checks) for path in paths]
+                for future in futures:
+                    future.add_done_callback(lambda _: bar.update(1))
+                report = [future.result() for future in futures]
     _write_index(out, report, fast)
     return report
 
@@ -281,6 +315,7 @@ def _parser() -> _Parser:
     rep.add_argument("--out", default="reproduced", help="output folder (default: ./reproduced)")
     rep.add_argument("--only", nargs="*", help="run only the notebooks whose names start with these")
     rep.add_argument("--notebooks", help="folder of notebooks (default: the project's)")
+    rep.add_argument("--jobs", type=int, help="notebooks run at once, one kernel each (default: the cores)")
     rep.add_argument(
         "--checks",
         choices=("report", "strict"),
@@ -343,7 +378,11 @@ def main(argv=None) -> int:
 
 
 def _reproduce_command(args, prog: str, debug: bool) -> int:
-    report = reproduce(args.out, fast=args.fast, notebooks=args.notebooks, only=args.only, checks=args.checks)
+    if args.jobs is not None and args.jobs < 1:
+        raise UsageError(f"--jobs must be at least 1; got {args.jobs}")
+    report = reproduce(
+        args.out, fast=args.fast, notebooks=args.notebooks, only=args.only, checks=args.checks, jobs=args.jobs
+    )
     index = _resolve(args.out) / "index.md"
     width = max(len(e["name"]) for e in report)
     for e in report:

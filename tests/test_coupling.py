@@ -321,10 +321,8 @@ def test_static_strip_compliance_on_a_rigid_base_at_beta_zero():
     ground = tg.Ground((tg.Layer(2.0, 30e6, 0.3, 1800.0, 0.05),), "rigid")
     b = 1.35
 
-    arrays = tg.ground.kernel_arrays(ground)
-
-    def gzz(gamma):  # vertical_compliance's G_zz (its kernel call, without building a DataArray per point)
-        return tg.ground.radial(arrays, np.array([gamma]), np.zeros(1), stress=False)[3, 0, 0].real
+    def gzz(gamma):
+        return tg.ground.vertical_compliance(ground, [gamma], 0.0).values[0, 0].real
 
     near, _ = quad(lambda g: gzz(g) * np.sinc(g * b / np.pi), 0.0, 40.0, limit=400, epsabs=0, epsrel=1e-10)
     tail, _ = quad(lambda g: gzz(g) / (g * b), 40.0, np.inf, weight="sin", wvar=b, epsabs=1e-18)
@@ -351,10 +349,8 @@ def test_static_rocking_strip_compliance_on_a_rigid_base_at_beta_zero():
     ground = tg.Ground((tg.Layer(2.0, 30e6, 0.3, 1800.0, 0.05),), "rigid")
     b = 1.35
 
-    arrays = tg.ground.kernel_arrays(ground)
-
-    def gzz(gamma):  # vertical_compliance's G_zz (its kernel call, without building a DataArray per point)
-        return tg.ground.radial(arrays, np.array([gamma]), np.zeros(1), stress=False)[3, 0, 0].real
+    def gzz(gamma):
+        return tg.ground.vertical_compliance(ground, [gamma], 0.0).values[0, 0].real
 
     def weight(gamma):  # |Q|^2, by its series below x = 1e-3 where the difference cancels
         x = gamma * b

@@ -46,8 +46,9 @@ NEAR_FIELD_EXTENT = 2.0
 LAYERING_EXTENT = 12.0
 
 #: the layering's length scale h_min (the thinnest layer) is floored here [m] for the quadrature's steps
-#: (h_min / 20) and extent (12 / h_min): a thinner layer shapes the surface response only where it is smooth
-#: in ln k, which the doubling segments resolve (tests/test_coupling.py: a 1 mm layer)
+#: (tgvkit.ground.quadrature.layering_step) and extent (12 / h_min): a thinner layer shapes the surface
+#: response only where it is smooth in ln k, which the doubling segments resolve (tests/test_coupling.py: a
+#: 1 mm layer)
 LAYER_SCALE_FLOOR = 0.25
 #: the most quadrature points a strip integral may take per wavenumber before it is refused with the reason
 MAX_STRIP_POINTS = 2e5
@@ -60,8 +61,10 @@ MAX_DIRECT_GROUND_POINTS = 5e6
 #: the cost of one direct evaluation of the ground per layer (and half-space) [s] on one core, for the
 #: estimate in that refusal
 DIRECT_POINT_SECONDS_PER_LAYER = 1.6e-6
-#: the step over the layering: 20 per thinnest layer, and 32 per period 2 pi / b of the strip's sinc
-#: (3-point Gauss-Legendre panels; the midpoint rule needed twice as many)
+#: the step over the layering: max(h_min, 1 / h_min) / 20 for the thinnest layer h_min [m]
+#: (tgvkit.ground.quadrature.layering_step: ten steps per scale 1 / (2 h) below 1 m, h / 20 from 1 m on),
+#: and 32 per period 2 pi / b of the strip's sinc (3-point Gauss-Legendre panels; the midpoint rule needed
+#: twice as many)
 STEPS_PER_LAYER = 20
 STEPS_PER_STRIP_PERIOD_FINE = 32
 

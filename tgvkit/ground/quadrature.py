@@ -30,6 +30,19 @@ def row_scales(ground, beta, omega, half_width):
     return k_wave, h_min, pole_gamma, np.abs(beta)
 
 
+def layering_step(h_min):
+    """The gamma step over the layering [rad m-1] for the thinnest layer ``h_min`` [m] (floored,
+    :func:`row_scales`): ``h_min / 20`` for a layer of 1 m or more, ``1 / (20 h_min)`` for a thinner one.
+
+    A layer of thickness h shapes the integrand beyond the poles through ``exp(-2 nu h)``, ``nu ~ k``: on the
+    scale ``1 / (2 h)`` in k, which ``1 / (20 h)`` resolves with ten steps. ``h / 20`` (a length taken for a
+    wavenumber) shrank with the layer where that scale grows: a 0.25 m layer took steps of 0.0125 rad/m out
+    to 12 / h = 48 rad/m, some 4000 points per row against 60 for a 2 m layer, to resolve nothing finer than
+    the strip's sinc (its step, ``2 pi / (32 b)``, is then the smaller). Layers of 1 m and more keep
+    ``h / 20``, their step before, so that their results do not change."""
+    return max(h_min, 1.0 / h_min) / C.STEPS_PER_LAYER
+
+
 def strip_ends(beta, k_wave, h_min, pole_gamma, b):
     """Per row where the layering's segments end and where the strip integral ends (its largest gamma)."""
     layer_end = np.maximum(pole_gamma, C.STEPS_PER_BETA * np.abs(beta)) + C.LAYERING_EXTENT / h_min
@@ -50,7 +63,7 @@ def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refineme
     surface-wave poles (:data:`~tgvkit.constants.POINTS_PER_POLE_HALF_WIDTH`
     points per pole half-width ``eta |omega| / (2 c_max)`` for the smallest
     loss factor, floored at 1e-4), the layering (step ``min(pi / (16 b),
-    h_min / 20)`` out to ``12 / h_min`` past the poles and 10 |beta|) and a
+    layering_step(h_min))`` out to ``12 / h_min`` past the poles and 10 |beta|) and a
     tail to the larger of 6 Rayleigh wavenumbers and ``40 / b``, where the
     remainder of the static part is below 1e-3 of it (the numbers are
     :mod:`tgvkit.constants`). ``refinement`` r divides every step by r and
@@ -90,7 +103,7 @@ def strip_quadrature(ground: Ground, beta, omega, half_width: float, *, refineme
     # (the uniform pole step covers 0 ... pole_gamma; the graded rows have none)
     step_gamma = pole_gamma if poles_at is None else np.where(poles_at[2], 0.0, pole_gamma)
     layer_end, gamma_max = strip_ends(beta, k_wave, h_min, pole_gamma, b)
-    fine = min(2 * np.pi / (C.STEPS_PER_STRIP_PERIOD_FINE * b), h_min / C.STEPS_PER_LAYER)
+    fine = min(2 * np.pi / (C.STEPS_PER_STRIP_PERIOD_FINE * b), layering_step(h_min))
     smooth = 2 * np.pi / (C.STEPS_PER_STRIP_PERIOD_TAIL * b)
     # (rows whose poles lie at k < |beta| have none on the gamma axis: no pole step there, which matters
     # where omega = Omega - beta c passes through 0 at beta != 0)
@@ -195,14 +208,14 @@ def _check_cost(ground, edges, steps, refinement, *, beta, omega, half_width, po
             f"allowed here: |wavenumber_x| up to about {abs(beta[worst]) * share:.3g} rad/m (|wavenumber_x| * "
             f"half_width up to about {abs(beta[worst]) * share * half_width:.3g})"
         )
-    if 2 * np.pi / (C.STEPS_PER_STRIP_PERIOD_FINE * half_width) <= h_min / C.STEPS_PER_LAYER:
+    if 2 * np.pi / (C.STEPS_PER_STRIP_PERIOD_FINE * half_width) <= layering_step(h_min):
         raise ValueError(
             f"the strip integrals {at} {need}: half_width = {half_width:g} m is too wide (steps of "
             f"pi / (16 half_width) = {fine:.3g} rad/m out to gamma = {edges[worst, -1]:.3g} rad/m); allowed here: "
             f"half_width up to about {half_width * share:.3g} m"
         )
     raise ValueError(
-        f"the strip integrals {at} {need}: steps of h_min / 20 = {fine:.3g} rad/m with the thinnest layer "
+        f"the strip integrals {at} {need}: steps of {fine:.3g} rad/m over the layering with the thinnest layer "
         f"h_min = {h_min:g} m, out to gamma = {edges[worst, -1]:.3g} rad/m"
     )
 

@@ -1,6 +1,7 @@
 """Critical speed by both definitions, against TrainCritSpeed's published values, and the coupled physics."""
 
 import dataclasses
+import math
 import warnings
 
 import numpy as np
@@ -423,3 +424,41 @@ def test_the_peak_wavenumber_is_the_vertex_of_the_parabola_in_ln_beta(peak):
     term = 5.0 - (np.log(beta) - np.log(peak)) ** 2
     assert tg.track._vertex(beta, term) == pytest.approx(peak, rel=1e-12)
     assert tg.track._vertex(beta[::-1], term[::-1]) == pytest.approx(peak, rel=1e-12)  # any order
+
+
+@pytest.mark.slow
+def test_thin_stiff_top_against_a_brute_force_sweep():
+    # a 0.2 m layer of 300 MPa on a 40 MPa half-space (issue 25: 22.8 s, the strip quadrature's layering step
+    # h / 20 made 4000 points a row; now max(h, 1/h) / 20). Reference written here, as in
+    # test_coupled_result_is_a_curve_with_its_peak: the rail deflection by the trapezoidal rule in ln beta on 240
+    # nodes from 1e-5 to 80 rad/m of the coupled receptance with every strip-quadrature step halved
+    # (refinement=2: the layering's step too), at 7 speeds 0.4 % apart about the critical speed found, and the
+    # peak of the quartic through them (480 nodes change it by 1e-8, the halved steps by 4e-6). Measured: the
+    # critical speed within 1.3e-4 of the quartic's peak (the search's tolerance is 1e-3; before issue 25's change
+    # 2.6e-4 below it), the peak and static deflections within 1.2e-6 and 2.8e-6 (1e-4 allowed, as for the
+    # layered soil)
+    ground = tg.Ground((tg.Layer(0.2, 300e6, 0.3, 2000.0, 0.05),), tg.Layer(math.inf, 40e6, 0.3, 1800.0, 0.05))
+    ds = tg.track.critical_speed(TRACK, ground)
+    c = float(ds["critical_speed"])
+    beta = np.geomspace(1e-5, 80.0, 240)
+    speeds = np.r_[c * (1 + 0.004 * np.arange(-3, 4)), 1e-3]
+    rail = tg.track.wavenumber_receptance(
+        TRACK,
+        ground,
+        np.tile(beta, speeds.size),
+        -np.concatenate([beta * s for s in speeds]),
+        outputs=("rail",),
+        refinement=2.0,
+    )["rail"]
+    alpha = rail.real.reshape(speeds.size, beta.size)
+    w = (
+        np.trapezoid(alpha * beta, np.log(beta), axis=1)
+        + beta[0] * alpha[:, 0]
+        + 1 / (3 * TRACK.rail_bending_stiffness * beta[-1] ** 3)
+    ) / np.pi
+    quartic = np.polynomial.Polynomial.fit(speeds[:7], w[:7], 4)
+    fine = np.linspace(speeds[0], speeds[6], 60001)
+    c_peak, w_peak = fine[np.argmax(quartic(fine))], quartic(fine).max()
+    assert c == pytest.approx(c_peak, rel=1e-3)
+    assert float(ds["peak_deflection"]) == pytest.approx(w_peak, rel=1e-4)
+    assert float(ds["static_deflection"]) == pytest.approx(w[7], rel=1e-4)

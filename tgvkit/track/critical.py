@@ -95,6 +95,19 @@ def _cones(ground, speed):
     return found
 
 
+def _waveguide(ground) -> bool:
+    """Whether ``ground`` (on a half-space) has a layer slower in shear than its half-space: then its higher
+    modes are guided and crowd at the half-space's shear wave speed, where :func:`_deflection_nodes` takes 4
+    times the points per decade. Without one (a half-space, or stiffer layers over a softer half-space, whose
+    higher modes leak) 12 points per decade hold the deflection from 0.9 to 1.2 times that speed within 2.5e-5
+    of 96 (the 0.2 m 300 MPa top on 40 MPa of benchmarks/critical_speed.py, a 0.5 m 150 MPa top on 30 MPa at a
+    loss factor of 0.02, TrainCritSpeed's half-space at 0.05; its elastic half-space 1.4e-4 at 0.95 times),
+    as 48 do; a 1 m 20 MPa layer on 50 MPa is 5e-3 off at that speed with 12 and 8e-4 with 48."""
+    return not ground.rigid_base and any(
+        layer.shear_wave_speed < ground.base.shear_wave_speed for layer in ground.layers
+    )
+
+
 def _deflection_nodes(track, ground, speed, points_per_decade=None):
     """(beta, weights, lo, hi) of :func:`rail_deflection` at one speed."""
     t = _equivalent(track)
@@ -104,9 +117,10 @@ def _deflection_nodes(track, ground, speed, points_per_decade=None):
     lateral = isinstance(track, LateralTrack)
     if points_per_decade is None:
         points_per_decade = DEFLECTION_POINTS_PER_DECADE["rigid" if ground is None else "ground"]
-        # near and above the half-space's shear wave speed the leaky waves and the crowded modes, and for a
-        # lateral load the Love waves (whose cones are not placed), need a finer quadrature: 4 times
-        if ground is not None and (lateral or (not ground.rigid_base and speed > 0.9 * ground.base.shear_wave_speed)):
+        # near and above the half-space's shear wave speed the modes of a waveguide (a layer slower than the
+        # half-space) crowd at their cut-offs, and for a lateral load the Love waves (whose cones are not
+        # placed) shape the integrand: a finer quadrature, 4 times
+        if ground is not None and (lateral or (speed > 0.9 * ground.base.shear_wave_speed and _waveguide(ground))):
             points_per_decade = 4 * points_per_decade
     n = _validate.positive("rail_deflection", "points_per_decade", points_per_decade)
     # (beyond the decoupled wavenumber the ground's dynamics do not reach the rail; a lateral load's cones
@@ -341,22 +355,70 @@ def _deflection_peak(track, ground, grid, tolerance):
         )
         best = float(grid[i])
     else:
-        from scipy.optimize import minimize_scalar
 
-        def negative(c):
+        def deflection(c):
             value, alpha = _deflection(track, ground, np.array([c]))
             seen[float(c)] = abs(float(value[0]))
             terms[float(c)] = alpha[0]
-            return -seen[float(c)]
+            return seen[float(c)]
 
-        # (scipy's bounded search stops within about xatol / 3 of the optimum: ask for 2 tolerances)
-        result = minimize_scalar(
-            negative, bounds=(grid[i - 1], grid[i + 1]), method="bounded", options={"xatol": 2 * tolerance * grid[i]}
-        )
-        best = float(result.x) if -result.fun >= values[i] else float(grid[i])
+        best = _refine_peak(deflection, seen, float(grid[i - 1]), float(grid[i + 1]), tolerance)
     if best not in terms:
         terms[best] = _deflection(track, ground, np.array([best]))[1][0]
     return best, seen, terms
+
+
+#: most evaluations of :func:`_refine_peak` (it took 3 or 4 on the grounds of benchmarks/critical_speed.py)
+MAX_REFINEMENTS = 30
+
+
+def _refine_peak(deflection, seen, lo, hi, tolerance) -> float:
+    """The speed of the largest ``deflection(c)`` between ``lo`` and ``hi``, whose largest value so far (in
+    ``seen``, ``{speed: deflection}``, which ``deflection`` extends) lies inside: the evaluated speed nearest the
+    peak, to ``tolerance`` (relative).
+
+    Successive parabolic interpolation, safeguarded: the vertex of the parabola through the best speed and its
+    two neighbours (the bracket), or, where it is not a maximum inside the bracket, a golden-section step into
+    the bracket's larger side; never within ``tolerance / 2`` of a speed evaluated. It stops when the next
+    vertex lies within ``tolerance / 2`` of the best speed and the bracket's sides are no wider than 40
+    tolerances (the parabola is then local), or when the bracket is narrower than 2 tolerances. Measured on
+    spline fits of dense sweeps (99 speeds) of the three grounds of issue 25's row (benchmarks/critical_speed.py):
+    3 evaluations each, within 1.7e-4 of the fits' maxima, where Brent's bounded search (``xatol`` of 2
+    tolerances, on both sides of the peak) took 6 to 9 and came within 4.2e-4; on the real deflections 3 or 4
+    evaluations, the speeds within 4.1e-4 of Brent's and the peak deflections within 4e-5."""
+    golden = 0.5 * (3 - math.sqrt(5))
+    best = max((c for c in seen if lo <= c <= hi), key=seen.get)
+    for _ in range(MAX_REFINEMENTS):
+        inside = sorted(c for c in seen if lo <= c <= hi)
+        j = inside.index(best)
+        a, b = inside[j - 1], inside[j + 1]
+        step = tolerance * best
+        if b - a <= 2 * step:
+            break
+        fa, fm, fb = seen[a], seen[best], seen[b]
+        # the parabola's vertex through (a, fa), (best, fm), (b, fb): a maximum when fm lies above the chord
+        d1, d2 = best - a, b - best
+        den = d1 * (fm - fb) + d2 * (fm - fa)
+        vertex = None
+        if den > 0:
+            vertex = best - 0.5 * (d1 * d1 * (fm - fb) - d2 * d2 * (fm - fa)) / den
+            if not a < vertex < b:
+                vertex = None
+        if vertex is not None and abs(vertex - best) < 0.25 * step:
+            if max(d1, d2) <= 4 * step:
+                break
+            # the vertex of a wide, lopsided bracket is biased by the peak's skew (the search would creep up
+            # on the peak from one side): a speed 2 tolerances to the wider side
+            vertex = best + (2 * step if d2 > d1 else -2 * step)
+        elif vertex is None:
+            vertex = best + golden * (d2 if d2 > d1 else -d1)
+        # (never closer than a quarter of a tolerance to a speed already evaluated)
+        vertex = min(max(vertex, a + 0.25 * step), b - 0.25 * step)
+        if abs(vertex - best) < 0.25 * step:
+            vertex = best + (0.25 * step if vertex > best else -0.25 * step)
+        if deflection(vertex) > seen[best]:
+            best = float(vertex)
+    return best
 
 
 def _coupled_dataset(track, ground, best, seen, static, beta_peak) -> xr.Dataset:

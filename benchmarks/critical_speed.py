@@ -14,6 +14,9 @@ and against them, warm:
 - ``critical_speed(definition="coupled")`` for soil loss factors 0.1, 0.05, 0.02 and 0 (target: under 1 s),
   against the former way for 0.1 and 0.05 (a tabulated ``moving_load`` sweep of 40 speeds from 0.3 to 1.6
   times the smallest Rayleigh speed and a golden-section refinement; 16 s for 0.02, and no table for 0),
+- the same on the grounds of issue 25 (target: under 1 s on every ground): an inverted profile (1.5 m of
+  200 MPa over 3 m of 20 MPa on 100 MPa) and a thin stiff top (0.2 m of 300 MPa on 40 MPa), which took 1.56 s
+  and 22.8 s before (main at dca4073, idle), with the critical speed they found then,
 - ``tg.ground.dispersion`` for 20 frequencies x 2 modes (target: within 2 times disba), idle and with both
   cores kept busy by other processes (the small problem runs on one thread).
 
@@ -28,6 +31,8 @@ import time
 
 os.environ.setdefault("TQDM_DISABLE", "1")
 
+import math
+
 import numpy as np
 from scipy.optimize import brentq
 
@@ -35,6 +40,26 @@ import tgvkit as tg
 
 PUBLISHED = 78.22  # m/s, TrainCritSpeed's README
 PUBLISHED_TIME = 6.4  # s, TrainCritSpeed on this machine (issue 10)
+
+
+#: issue 25's grounds beyond TrainCritSpeed's: (name, ground, critical speed [m/s] and seconds before, idle)
+ISSUE_25 = (
+    (
+        "inverted profile",
+        tg.Ground(
+            (tg.Layer(1.5, 200e6, 0.3, 2000, 0.05), tg.Layer(3.0, 20e6, 0.3, 1800, 0.05)),
+            tg.Layer(math.inf, 100e6, 0.3, 2000, 0.05),
+        ),
+        90.9811,
+        1.56,
+    ),
+    (
+        "0.2 m stiff top",
+        tg.Ground((tg.Layer(0.2, 300e6, 0.3, 2000, 0.05),), tg.Layer(math.inf, 40e6, 0.3, 1800, 0.05)),
+        88.3065,
+        22.8,
+    ),
+)
 
 
 def best_of(fn, repeat):
@@ -167,6 +192,16 @@ def main():
                 warnings.simplefilter("ignore")
                 t_old, c_old = best_of(lambda g=ground: former_coupled(track, g), 1)
             print(f"{'  the former way (tabulated sweep)':44s} {c_old:12.4f} {t_old:9.4f} {t_old / t:9.1f}")
+    for name, ground, c_before, t_before in ISSUE_25:
+        tg.track.critical_speed(track, ground)  # warm
+        t, ds = best_of(lambda g=ground: tg.track.critical_speed(track, g), 2)
+        c = float(ds["critical_speed"])
+        print(
+            f"{'coupled, ' + name:44s} {c:12.4f} {t:9.4f} {t_before / t:9.1f}  "
+            f"< 1 s: {'met' if t < 1 else 'NOT met'}; {len(ds['speed'])} speeds, before {c_before:.4f} m/s "
+            f"({c / c_before - 1:+.1e}) in {t_before:g} s (ratio: before / now)"
+        )
+    print(f"(load: {os.getloadavg()[0]:.2f}; measure on an idle machine, load under 0.5)")
     print()
     t_tg, t_disba = dispersion_times(layered, freq)
     print(

@@ -4,7 +4,7 @@
 ``"coupled"``: the speed of the largest rail deflection under a constant
 moving load on the coupled, damped track and ground (:func:`rail_deflection`,
 the wavenumber integral of :func:`tgvkit.track.receptances.wavenumber_receptance`
-by Gauss-Legendre panels in ln beta), found by a sweep and Brent's method.
+by Gauss-Legendre panels in ln beta), found by a sweep and safeguarded parabolic interpolation.
 ``"crossing"`` (Deltares' TrainCritSpeed): the speed where the free track's
 dispersion curve (:func:`tgvkit.track.free_waves.free_wavenumbers`) meets the
 ground's fundamental Rayleigh mode, :func:`crossing`. :func:`dispersion` sets
@@ -203,10 +203,11 @@ def critical_speed(track, ground, *, definition="coupled", speeds=None, toleranc
 
     ``definition="coupled"``: the speed of the largest rail deflection under a
     constant moving load on the coupled, damped track and ground
-    (:func:`rail_deflection`), found by a sweep over ``speeds`` (default: 8
-    speeds from 0.7 to 1.08 times the crossing speed on a ground, from 0.5 to
-    1.5 times the Winkler speed of [Kouroussis2014] eq. 14 on a rigid foundation) and
-    refined by Brent's method. It is the speed a train feels. Coupling the
+    (:func:`rail_deflection`), found by a sweep over ``speeds`` (default: 6
+    speeds from 0.754 to 1.026 times the crossing speed on a ground, from 0.5 to
+    1.5 times the Winkler speed of [Kouroussis2014] eq. 14 on a rigid foundation,
+    continued where the largest deflection lies at an end) and refined by
+    safeguarded parabolic interpolation. It is the speed a train feels. Coupling the
     two systems makes their dispersion branches repel where they would cross,
     so the coupled branch's minimum phase velocity, and with it the speed of
     largest deflection, lies below the crossing. With TrainCritSpeed's track
@@ -259,7 +260,7 @@ def critical_speed(track, ground, *, definition="coupled", speeds=None, toleranc
                 GridWarning,
                 stacklevel=3,
             )
-        best, seen, terms = _deflection_peak(track, ground, grid, tolerance)
+        best, seen, terms = _deflection_peak(track, ground, grid, tolerance, extend=speeds is None)
         # the limit c -> 0+ (a hysteretic element at rest, c = 0 exactly, would be elastic: tgvkit.damping)
         static = float(abs(_deflection(track, ground, np.array([1e-6 * grid[0]]))[0][0]))
         # the wave that dominates: the largest term beta |Re alpha| of the integral per ln beta
@@ -313,8 +314,9 @@ def _crossing_dataset(track, ground, speeds, tolerance) -> xr.Dataset:
 
 def _sweep_speeds(track, ground, speeds) -> np.ndarray:
     """The speeds of :func:`critical_speed`'s sweep [m s-1], ascending: ``speeds`` (3 or more distinct, > 0), or
-    by default 8 from 0.7 to 1.08 times the crossing speed on a ground (a lateral track: as on a rigid
-    foundation) and 21 from 0.5 to 1.5 times the Winkler speed of the rail and sleepers on a rigid foundation."""
+    by default 6 from 0.754 to 1.026 times the crossing speed on a ground, 0.054 apart (a lateral track: as on
+    a rigid foundation) and 21 from 0.5 to 1.5 times the Winkler speed of the rail and sleepers on a rigid
+    foundation."""
     if speeds is not None:
         grid = np.unique(np.asarray(speeds, dtype=float))
         if grid.size < 3 or not np.all(np.isfinite(grid)) or np.any(grid <= 0):
@@ -322,7 +324,10 @@ def _sweep_speeds(track, ground, speeds) -> np.ndarray:
         return grid
     if ground is not None and not isinstance(track, LateralTrack):
         reference = crossing(track, ground)["speed"]
-        grid = np.linspace(0.7, 1.08, 8) * reference
+        # (the coupled peak lies below the crossing, by 1 to 9 % on the grounds of the tests and benchmarks: the
+        # sweep, the 8 speeds from 0.7 to 1.08 times it but their ends, stops one step above it and goes on
+        # where its largest deflection is at an end, _deflection_peak)
+        grid = np.linspace(0.7, 1.08, 8)[1:7] * reference
         if not np.isfinite(reference):
             raise ValueError(
                 "critical_speed: no crossing of the free track and the ground's fundamental mode "
@@ -336,12 +341,33 @@ def _sweep_speeds(track, ground, speeds) -> np.ndarray:
     return np.linspace(0.5, 1.5, 21) * winkler_critical_speed(k_eff, t.rail_bending_stiffness, mass)
 
 
-def _deflection_peak(track, ground, grid, tolerance):
-    """The speed of the largest rail deflection: the largest of the sweep over ``grid``, refined between its
-    neighbours by a bounded Brent search to ``tolerance`` (relative). Returns ``(best, seen, terms)``: the speed,
+#: times a default sweep goes on, by two of its steps, past an end where its largest deflection lies
+SWEEP_EXTENSIONS = 3
+
+
+def _deflection_peak(track, ground, grid, tolerance, extend=False):
+    """The speed of the largest rail deflection: the largest of the sweep over ``grid`` (with ``extend``, a
+    default sweep, continued by two of its steps past an end where the largest lies, up to
+    :data:`SWEEP_EXTENSIONS` times), refined between its neighbours by :func:`_refine_peak` to ``tolerance``
+    (relative). Returns ``(best, seen, terms)``: the speed,
     the deflection at every speed evaluated (``{speed: |w(0)|}``) and the terms of the deflection's integral
     (:func:`_deflection`) at the speeds of the search and at ``best``."""
     values = np.abs(_deflection(track, ground, grid)[0])
+    for _ in range(SWEEP_EXTENSIONS if extend else 0):
+        i = int(np.argmax(values))
+        if 0 < i < grid.size - 1:
+            break
+        if i == 0:
+            more = grid[0] - (grid[1] - grid[0]) * np.arange(2, 0, -1)
+        else:
+            more = grid[-1] + (grid[-1] - grid[-2]) * np.arange(1, 3)
+        more = more[more > 0]
+        if not more.size:
+            break
+        grid = np.concatenate([grid, more])
+        values = np.concatenate([values, np.abs(_deflection(track, ground, more)[0])])
+        order = np.argsort(grid)
+        grid, values = grid[order], values[order]
     seen = dict(zip(grid.tolist(), values.tolist()))
     terms = {}
     i = int(np.argmax(values))
@@ -379,13 +405,15 @@ def _refine_peak(deflection, seen, lo, hi, tolerance) -> float:
 
     Successive parabolic interpolation, safeguarded: the vertex of the parabola through the best speed and its
     two neighbours (the bracket), or, where it is not a maximum inside the bracket, a golden-section step into
-    the bracket's larger side; never within ``tolerance / 2`` of a speed evaluated. It stops when the next
-    vertex lies within ``tolerance / 2`` of the best speed and the bracket's sides are no wider than 40
-    tolerances (the parabola is then local), or when the bracket is narrower than 2 tolerances. Measured on
-    spline fits of dense sweeps (99 speeds) of the three grounds of issue 25's row (benchmarks/critical_speed.py):
-    3 evaluations each, within 1.7e-4 of the fits' maxima, where Brent's bounded search (``xatol`` of 2
-    tolerances, on both sides of the peak) took 6 to 9 and came within 4.2e-4; on the real deflections 3 or 4
-    evaluations, the speeds within 4.1e-4 of Brent's and the peak deflections within 4e-5."""
+    the bracket's larger side; never within ``tolerance / 4`` of a speed evaluated. When the vertex lies within
+    ``tolerance / 4`` of the best speed it stops if the bracket's sides are no wider than 8 tolerances (the
+    parabola is then local); a wider side may bias the vertex by the peak's skew (the search would creep up on
+    a sharp peak from one side: 5 evaluations and 8.5e-4 short on the slab on a rigid foundation), and the next
+    speed is 2 tolerances to that side. It also stops when the bracket is narrower than 2 tolerances. Measured
+    on spline fits of dense sweeps (99 speeds) of the three grounds of issue 25's row
+    (benchmarks/critical_speed.py): 3 evaluations each, within 1.7e-4 of the fits' maxima, where Brent's
+    bounded search (``xatol`` of 2 tolerances) took 6 to 9 and came within 4.2e-4; on the slab and Krylov's
+    track on a rigid foundation 8, within 1.8e-5 of the closed form's peak (Brent: 1.8e-4 and 2.4e-4)."""
     golden = 0.5 * (3 - math.sqrt(5))
     best = max((c for c in seen if lo <= c <= hi), key=seen.get)
     for _ in range(MAX_REFINEMENTS):
@@ -405,7 +433,7 @@ def _refine_peak(deflection, seen, lo, hi, tolerance) -> float:
             if not a < vertex < b:
                 vertex = None
         if vertex is not None and abs(vertex - best) < 0.25 * step:
-            if max(d1, d2) <= 4 * step:
+            if max(d1, d2) <= 8 * step:
                 break
             # the vertex of a wide, lopsided bracket is biased by the peak's skew (the search would creep up
             # on the peak from one side): a speed 2 tolerances to the wider side

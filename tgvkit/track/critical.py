@@ -173,6 +173,30 @@ def rail_deflection(track, ground, speed, *, points_per_decade=None) -> np.ndarr
     return _deflection(track, ground, speeds, points_per_decade)[0]
 
 
+#: nodes of :func:`_dominant_wavenumber` between the neighbours of the quadrature's largest term
+DOMINANT_NODES = 9
+
+
+def _dominant_wavenumber(track, ground, speed, beta, alpha) -> float:
+    """The wavenumber of the largest term ``beta |Re alpha|`` of the deflection's integral at ``speed``
+    [rad m-1]: the largest of the quadrature's nodes ``beta`` (terms ``alpha``), then the term again on
+    :data:`DOMINANT_NODES` nodes spaced geometrically between that node's neighbours, refined by
+    :func:`_vertex`. (The quadrature's nodes lie up to 10 % apart at 12 points per decade: the parabola through
+    them alone put the frequency of the 0.2 m stiff top of benchmarks/critical_speed.py 2 % below the one
+    through nodes 4 times closer.)"""
+    order = np.argsort(beta)
+    beta, term = np.asarray(beta, dtype=float)[order], (beta * np.abs(alpha))[order]
+    j = int(np.argmax(term))
+    if j == 0 or j == beta.size - 1:
+        return _vertex(beta, term)
+    near = np.geomspace(beta[j - 1], beta[j + 1], DOMINANT_NODES)
+    if ground is None:
+        rail = wavenumber_receptance(track, None, near, -near * speed)["rail"]
+    else:
+        rail = wavenumber_receptance(track, ground, near, -near * speed, outputs=("rail",))["rail"]
+    return _vertex(near, near * np.abs(rail.real))
+
+
 def _vertex(beta, term) -> float:
     """The wavenumber of the largest ``term`` over ``beta`` [rad m-1]: the largest node, refined by the parabola
     in ln beta through it and its two neighbours (the quadrature's nodes lie up to 10 % apart where the peak
@@ -264,8 +288,7 @@ def critical_speed(track, ground, *, definition="coupled", speeds=None, toleranc
         # the limit c -> 0+ (a hysteretic element at rest, c = 0 exactly, would be elastic: tgvkit.damping)
         static = float(abs(_deflection(track, ground, np.array([1e-6 * grid[0]]))[0][0]))
         # the wave that dominates: the largest term beta |Re alpha| of the integral per ln beta
-        beta, alpha = terms[best]
-        beta_peak = _vertex(beta, beta * np.abs(alpha))
+        beta_peak = _dominant_wavenumber(track, ground, best, *terms[best])
     return _coupled_dataset(track, ground, best, seen, static, beta_peak)
 
 

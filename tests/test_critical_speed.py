@@ -462,3 +462,17 @@ def test_thin_stiff_top_against_a_brute_force_sweep():
     assert c == pytest.approx(c_peak, rel=1e-3)
     assert float(ds["peak_deflection"]) == pytest.approx(w_peak, rel=1e-4)
     assert float(ds["static_deflection"]) == pytest.approx(w[7], rel=1e-4)
+
+
+def test_a_default_sweep_goes_on_past_an_end():
+    # a default sweep whose largest deflection lies at its end goes on by two of its steps (up to 3 times) and
+    # finds the peak inside, without the warning a given sweep gets: here the first 3 speeds of the default's
+    # steps (0.7-0.81 times the crossing, the peak at 0.97) against the default sweep, to the search's tolerance
+    ground = tg.examples.traincritspeed_ground(0.1)
+    reference = float(tg.track.critical_speed(TRACK, ground)["critical_speed"])
+    grid = np.linspace(0.7, 1.08, 8)[:3] * tg.track.crossing(TRACK, ground)["speed"]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", tg.ground.GridWarning)
+        best, seen, _ = tt.critical._deflection_peak(TRACK, ground, grid, 1e-3, extend=True)
+    assert best == pytest.approx(reference, rel=1e-3)
+    assert max(seen) > best > grid[-1]

@@ -4,7 +4,7 @@
 ``"coupled"``: the speed of the largest rail deflection under a constant
 moving load on the coupled, damped track and ground (:func:`rail_deflection`,
 the wavenumber integral of :func:`tgvkit.track.receptances.wavenumber_receptance`
-by Gauss-Legendre panels in ln beta), found by a sweep and Brent's method.
+by Gauss-Legendre panels in ln beta), found by a sweep and safeguarded parabolic interpolation.
 ``"crossing"`` (Deltares' TrainCritSpeed): the speed where the free track's
 dispersion curve (:func:`tgvkit.track.free_waves.free_wavenumbers`) meets the
 ground's fundamental Rayleigh mode, :func:`crossing`. :func:`dispersion` sets
@@ -95,6 +95,19 @@ def _cones(ground, speed):
     return found
 
 
+def _waveguide(ground) -> bool:
+    """Whether ``ground`` (on a half-space) has a layer slower in shear than its half-space: then its higher
+    modes are guided and crowd at the half-space's shear wave speed, where :func:`_deflection_nodes` takes 4
+    times the points per decade. Without one (a half-space, or stiffer layers over a softer half-space, whose
+    higher modes leak) 12 points per decade hold the deflection from 0.9 to 1.2 times that speed within 2.5e-5
+    of 96 (the 0.2 m 300 MPa top on 40 MPa of benchmarks/critical_speed.py, a 0.5 m 150 MPa top on 30 MPa at a
+    loss factor of 0.02, TrainCritSpeed's half-space at 0.05; its elastic half-space 1.4e-4 at 0.95 times),
+    as 48 do; a 1 m 20 MPa layer on 50 MPa is 5e-3 off at that speed with 12 and 8e-4 with 48."""
+    return not ground.rigid_base and any(
+        layer.shear_wave_speed < ground.base.shear_wave_speed for layer in ground.layers
+    )
+
+
 def _deflection_nodes(track, ground, speed, points_per_decade=None):
     """(beta, weights, lo, hi) of :func:`rail_deflection` at one speed."""
     t = _equivalent(track)
@@ -104,9 +117,10 @@ def _deflection_nodes(track, ground, speed, points_per_decade=None):
     lateral = isinstance(track, LateralTrack)
     if points_per_decade is None:
         points_per_decade = DEFLECTION_POINTS_PER_DECADE["rigid" if ground is None else "ground"]
-        # near and above the half-space's shear wave speed the leaky waves and the crowded modes, and for a
-        # lateral load the Love waves (whose cones are not placed), need a finer quadrature: 4 times
-        if ground is not None and (lateral or (not ground.rigid_base and speed > 0.9 * ground.base.shear_wave_speed)):
+        # near and above the half-space's shear wave speed the modes of a waveguide (a layer slower than the
+        # half-space) crowd at their cut-offs, and for a lateral load the Love waves (whose cones are not
+        # placed) shape the integrand: a finer quadrature, 4 times
+        if ground is not None and (lateral or (speed > 0.9 * ground.base.shear_wave_speed and _waveguide(ground))):
             points_per_decade = 4 * points_per_decade
     n = _validate.positive("rail_deflection", "points_per_decade", points_per_decade)
     # (beyond the decoupled wavenumber the ground's dynamics do not reach the rail; a lateral load's cones
@@ -159,6 +173,30 @@ def rail_deflection(track, ground, speed, *, points_per_decade=None) -> np.ndarr
     return _deflection(track, ground, speeds, points_per_decade)[0]
 
 
+#: nodes of :func:`_dominant_wavenumber` between the neighbours of the quadrature's largest term
+DOMINANT_NODES = 9
+
+
+def _dominant_wavenumber(track, ground, speed, beta, alpha) -> float:
+    """The wavenumber of the largest term ``beta |Re alpha|`` of the deflection's integral at ``speed``
+    [rad m-1]: the largest of the quadrature's nodes ``beta`` (terms ``alpha``), then the term again on
+    :data:`DOMINANT_NODES` nodes spaced geometrically between that node's neighbours, refined by
+    :func:`_vertex`. (The quadrature's nodes lie up to 10 % apart at 12 points per decade: the parabola through
+    them alone put the frequency of the 0.2 m stiff top of benchmarks/critical_speed.py 2 % below the one
+    through nodes 4 times closer.)"""
+    order = np.argsort(beta)
+    beta, term = np.asarray(beta, dtype=float)[order], (beta * np.abs(alpha))[order]
+    j = int(np.argmax(term))
+    if j == 0 or j == beta.size - 1:
+        return _vertex(beta, term)
+    near = np.geomspace(beta[j - 1], beta[j + 1], DOMINANT_NODES)
+    if ground is None:
+        rail = wavenumber_receptance(track, None, near, -near * speed)["rail"]
+    else:
+        rail = wavenumber_receptance(track, ground, near, -near * speed, outputs=("rail",))["rail"]
+    return _vertex(near, near * np.abs(rail.real))
+
+
 def _vertex(beta, term) -> float:
     """The wavenumber of the largest ``term`` over ``beta`` [rad m-1]: the largest node, refined by the parabola
     in ln beta through it and its two neighbours (the quadrature's nodes lie up to 10 % apart where the peak
@@ -189,10 +227,11 @@ def critical_speed(track, ground, *, definition="coupled", speeds=None, toleranc
 
     ``definition="coupled"``: the speed of the largest rail deflection under a
     constant moving load on the coupled, damped track and ground
-    (:func:`rail_deflection`), found by a sweep over ``speeds`` (default: 8
-    speeds from 0.7 to 1.08 times the crossing speed on a ground, from 0.5 to
-    1.5 times the Winkler speed of [Kouroussis2014] eq. 14 on a rigid foundation) and
-    refined by Brent's method. It is the speed a train feels. Coupling the
+    (:func:`rail_deflection`), found by a sweep over ``speeds`` (default: 6
+    speeds from 0.754 to 1.026 times the crossing speed on a ground, from 0.5 to
+    1.5 times the Winkler speed of [Kouroussis2014] eq. 14 on a rigid foundation,
+    continued where the largest deflection lies at an end) and refined by
+    safeguarded parabolic interpolation. It is the speed a train feels. Coupling the
     two systems makes their dispersion branches repel where they would cross,
     so the coupled branch's minimum phase velocity, and with it the speed of
     largest deflection, lies below the crossing. With TrainCritSpeed's track
@@ -245,12 +284,11 @@ def critical_speed(track, ground, *, definition="coupled", speeds=None, toleranc
                 GridWarning,
                 stacklevel=3,
             )
-        best, seen, terms = _deflection_peak(track, ground, grid, tolerance)
+        best, seen, terms = _deflection_peak(track, ground, grid, tolerance, extend=speeds is None)
         # the limit c -> 0+ (a hysteretic element at rest, c = 0 exactly, would be elastic: tgvkit.damping)
         static = float(abs(_deflection(track, ground, np.array([1e-6 * grid[0]]))[0][0]))
         # the wave that dominates: the largest term beta |Re alpha| of the integral per ln beta
-        beta, alpha = terms[best]
-        beta_peak = _vertex(beta, beta * np.abs(alpha))
+        beta_peak = _dominant_wavenumber(track, ground, best, *terms[best])
     return _coupled_dataset(track, ground, best, seen, static, beta_peak)
 
 
@@ -299,8 +337,9 @@ def _crossing_dataset(track, ground, speeds, tolerance) -> xr.Dataset:
 
 def _sweep_speeds(track, ground, speeds) -> np.ndarray:
     """The speeds of :func:`critical_speed`'s sweep [m s-1], ascending: ``speeds`` (3 or more distinct, > 0), or
-    by default 8 from 0.7 to 1.08 times the crossing speed on a ground (a lateral track: as on a rigid
-    foundation) and 21 from 0.5 to 1.5 times the Winkler speed of the rail and sleepers on a rigid foundation."""
+    by default 6 from 0.754 to 1.026 times the crossing speed on a ground, 0.054 apart (a lateral track: as on
+    a rigid foundation) and 21 from 0.5 to 1.5 times the Winkler speed of the rail and sleepers on a rigid
+    foundation."""
     if speeds is not None:
         grid = np.unique(np.asarray(speeds, dtype=float))
         if grid.size < 3 or not np.all(np.isfinite(grid)) or np.any(grid <= 0):
@@ -308,7 +347,10 @@ def _sweep_speeds(track, ground, speeds) -> np.ndarray:
         return grid
     if ground is not None and not isinstance(track, LateralTrack):
         reference = crossing(track, ground)["speed"]
-        grid = np.linspace(0.7, 1.08, 8) * reference
+        # (the coupled peak lies below the crossing, by 1 to 9 % on the grounds of the tests and benchmarks: the
+        # sweep, the 8 speeds from 0.7 to 1.08 times it but their ends, stops one step above it and goes on
+        # where its largest deflection is at an end, _deflection_peak)
+        grid = np.linspace(0.7, 1.08, 8)[1:7] * reference
         if not np.isfinite(reference):
             raise ValueError(
                 "critical_speed: no crossing of the free track and the ground's fundamental mode "
@@ -322,12 +364,33 @@ def _sweep_speeds(track, ground, speeds) -> np.ndarray:
     return np.linspace(0.5, 1.5, 21) * winkler_critical_speed(k_eff, t.rail_bending_stiffness, mass)
 
 
-def _deflection_peak(track, ground, grid, tolerance):
-    """The speed of the largest rail deflection: the largest of the sweep over ``grid``, refined between its
-    neighbours by a bounded Brent search to ``tolerance`` (relative). Returns ``(best, seen, terms)``: the speed,
+#: times a default sweep goes on, by two of its steps, past an end where its largest deflection lies
+SWEEP_EXTENSIONS = 3
+
+
+def _deflection_peak(track, ground, grid, tolerance, extend=False):
+    """The speed of the largest rail deflection: the largest of the sweep over ``grid`` (with ``extend``, a
+    default sweep, continued by two of its steps past an end where the largest lies, up to
+    :data:`SWEEP_EXTENSIONS` times), refined between its neighbours by :func:`_refine_peak` to ``tolerance``
+    (relative). Returns ``(best, seen, terms)``: the speed,
     the deflection at every speed evaluated (``{speed: |w(0)|}``) and the terms of the deflection's integral
     (:func:`_deflection`) at the speeds of the search and at ``best``."""
     values = np.abs(_deflection(track, ground, grid)[0])
+    for _ in range(SWEEP_EXTENSIONS if extend else 0):
+        i = int(np.argmax(values))
+        if 0 < i < grid.size - 1:
+            break
+        if i == 0:
+            more = grid[0] - (grid[1] - grid[0]) * np.arange(2, 0, -1)
+        else:
+            more = grid[-1] + (grid[-1] - grid[-2]) * np.arange(1, 3)
+        more = more[more > 0]
+        if not more.size:
+            break
+        grid = np.concatenate([grid, more])
+        values = np.concatenate([values, np.abs(_deflection(track, ground, more)[0])])
+        order = np.argsort(grid)
+        grid, values = grid[order], values[order]
     seen = dict(zip(grid.tolist(), values.tolist()))
     terms = {}
     i = int(np.argmax(values))
@@ -341,22 +404,72 @@ def _deflection_peak(track, ground, grid, tolerance):
         )
         best = float(grid[i])
     else:
-        from scipy.optimize import minimize_scalar
 
-        def negative(c):
+        def deflection(c):
             value, alpha = _deflection(track, ground, np.array([c]))
             seen[float(c)] = abs(float(value[0]))
             terms[float(c)] = alpha[0]
-            return -seen[float(c)]
+            return seen[float(c)]
 
-        # (scipy's bounded search stops within about xatol / 3 of the optimum: ask for 2 tolerances)
-        result = minimize_scalar(
-            negative, bounds=(grid[i - 1], grid[i + 1]), method="bounded", options={"xatol": 2 * tolerance * grid[i]}
-        )
-        best = float(result.x) if -result.fun >= values[i] else float(grid[i])
+        best = _refine_peak(deflection, seen, float(grid[i - 1]), float(grid[i + 1]), tolerance)
     if best not in terms:
         terms[best] = _deflection(track, ground, np.array([best]))[1][0]
     return best, seen, terms
+
+
+#: most evaluations of :func:`_refine_peak` (it took 3 or 4 on the grounds of benchmarks/critical_speed.py)
+MAX_REFINEMENTS = 30
+
+
+def _refine_peak(deflection, seen, lo, hi, tolerance) -> float:
+    """The speed of the largest ``deflection(c)`` between ``lo`` and ``hi``, whose largest value so far (in
+    ``seen``, ``{speed: deflection}``, which ``deflection`` extends) lies inside: the evaluated speed nearest the
+    peak, to ``tolerance`` (relative).
+
+    Successive parabolic interpolation, safeguarded: the vertex of the parabola through the best speed and its
+    two neighbours (the bracket), or, where it is not a maximum inside the bracket, a golden-section step into
+    the bracket's larger side; never within ``tolerance / 4`` of a speed evaluated. When the vertex lies within
+    ``tolerance / 4`` of the best speed it stops if the bracket's sides are no wider than 8 tolerances (the
+    parabola is then local); a wider side may bias the vertex by the peak's skew (the search would creep up on
+    a sharp peak from one side: 5 evaluations and 8.5e-4 short on the slab on a rigid foundation), and the next
+    speed is 2 tolerances to that side. It also stops when the bracket is narrower than 2 tolerances. Measured
+    on spline fits of dense sweeps (99 speeds) of the three grounds of issue 25's row
+    (benchmarks/critical_speed.py): 3 evaluations each, within 1.7e-4 of the fits' maxima, where Brent's
+    bounded search (``xatol`` of 2 tolerances) took 6 to 9 and came within 4.2e-4; on the slab and Krylov's
+    track on a rigid foundation 8, within 1.8e-5 of the closed form's peak (Brent: 1.8e-4 and 2.4e-4)."""
+    golden = 0.5 * (3 - math.sqrt(5))
+    best = max((c for c in seen if lo <= c <= hi), key=seen.get)
+    for _ in range(MAX_REFINEMENTS):
+        inside = sorted(c for c in seen if lo <= c <= hi)
+        j = inside.index(best)
+        a, b = inside[j - 1], inside[j + 1]
+        step = tolerance * best
+        if b - a <= 2 * step:
+            break
+        fa, fm, fb = seen[a], seen[best], seen[b]
+        # the parabola's vertex through (a, fa), (best, fm), (b, fb): a maximum when fm lies above the chord
+        d1, d2 = best - a, b - best
+        den = d1 * (fm - fb) + d2 * (fm - fa)
+        vertex = None
+        if den > 0:
+            vertex = best - 0.5 * (d1 * d1 * (fm - fb) - d2 * d2 * (fm - fa)) / den
+            if not a < vertex < b:
+                vertex = None
+        if vertex is not None and abs(vertex - best) < 0.25 * step:
+            if max(d1, d2) <= 8 * step:
+                break
+            # the vertex of a wide, lopsided bracket is biased by the peak's skew (the search would creep up
+            # on the peak from one side): a speed 2 tolerances to the wider side
+            vertex = best + (2 * step if d2 > d1 else -2 * step)
+        elif vertex is None:
+            vertex = best + golden * (d2 if d2 > d1 else -d1)
+        # (never closer than a quarter of a tolerance to a speed already evaluated)
+        vertex = min(max(vertex, a + 0.25 * step), b - 0.25 * step)
+        if abs(vertex - best) < 0.25 * step:
+            vertex = best + (0.25 * step if vertex > best else -0.25 * step)
+        if deflection(vertex) > seen[best]:
+            best = float(vertex)
+    return best
 
 
 def _coupled_dataset(track, ground, best, seen, static, beta_peak) -> xr.Dataset:

@@ -205,6 +205,24 @@ def test_thalys_receptance():
     assert np.abs(a[5, 8]) > 1e-6 * np.abs(a[5, 5])
 
 
+def test_train_receptance_is_the_reduced_full_system():
+    # the receptance reduces each suspension element's rank-one stiffness once (_dynamic); the independent
+    # route: the full K(Omega) of tgvkit.vehicle.suspension_stiffness minus Omega^2 M reduced by the null-space
+    # basis at each frequency, T [N^T (K - Omega^2 M) N]^-1 T^T, for the articulated Thalys set (26 wheelsets,
+    # 100 degrees of freedom tied to 72): the two sums round apart, and the solve amplifies it by the system's
+    # condition (at 0.5 Hz the bodies' rigid modes against the primary suspensions): measured 2.8e-12 there,
+    # 1e-16 of the largest entry elsewhere; 1e-10
+    train = tg.database.train("Thalys")
+    f = np.array([0.5, 3.0, 12.0, 80.0])
+    got = tg.interaction.train_receptance(train, f).values
+    mass, springs, t, basis, _ = tg.interaction._system(train)
+    omega = 2 * np.pi * f
+    k = tg.vehicle.suspension_stiffness(springs, mass.shape[0], omega) - omega[:, None, None] ** 2 * mass[None]
+    reduced = np.einsum("ni,fnm,mj->fij", basis, k, basis, optimize=True)
+    want = np.einsum("kn,fnm,lm->fkl", t, np.linalg.inv(reduced), t)
+    np.testing.assert_allclose(got, want, rtol=1e-10, atol=1e-12 * np.abs(want).max())
+
+
 def test_rail_receptance_between_wheelsets(mk3):
     """Moving-frame rail receptance matrix of the Mk3's four wheelsets on the seed 000 track (rigid
     foundation, for speed): symmetric and Toeplitz-like (it depends on a_k - a_l only) for a

@@ -33,7 +33,7 @@ from .coupling import note_floor, table_for
 from .params import Ground, Train, Vehicle
 from .track import moving_loads
 from .track import table_coverage as track_table_coverage
-from .vehicle import assemble, bogie_rows, suspension_stiffness
+from .vehicle import assemble, bogie_rows
 
 __all__ = [
     "as_train",
@@ -104,9 +104,22 @@ def _system(train: Train):
 
 
 def _dynamic(train, omega):
+    """The reduced dynamic stiffness ``N^T (K(Omega) - Omega^2 M) N`` at each Omega, and ``(T, N, offsets)``.
+
+    ``K = sum_s k_s(Omega) a_s a_s^T`` (:func:`tgvkit.vehicle.suspension_stiffness`): reduced, each
+    element's ``(N^T a_s)(N^T a_s)^T`` and ``N^T M N`` do not change with the frequency and are formed once
+    (for the 26 wheelsets of a Thalys set, 100 degrees of freedom reduced to 72, the reduction of the full
+    matrix at each of 95 frequencies cost seconds)."""
     mass, springs, t, basis, offsets = _system(train)
-    k = suspension_stiffness(springs, mass.shape[0], omega) - omega[:, None, None] ** 2 * mass[None]
-    reduced = np.einsum("ni,fnm,mj->fij", basis, k, basis)
+    nz = basis.shape[1]
+    if springs:
+        b = np.array([row for _, row in springs]) @ basis  # (elements, nz)
+        outer = (b[:, :, None] * b[:, None, :]).reshape(len(springs), nz * nz)
+        k_values = np.array([np.broadcast_to(sus.dynamic_stiffness(omega), omega.shape) for sus, _ in springs])
+        reduced = (k_values.T @ outer).reshape(omega.size, nz, nz)
+    else:
+        reduced = np.zeros((omega.size, nz, nz), dtype=complex)
+    reduced = reduced - omega[:, None, None] ** 2 * (basis.T @ mass @ basis)[None]
     return reduced, t, basis, offsets
 
 
@@ -127,7 +140,7 @@ def train_receptance(train, frequency) -> xr.DataArray:
     f = _validate.frequencies("frequency", frequency, allow_zero=False)
     reduced, t, _, _ = _dynamic(train, 2 * np.pi * f)
     x = np.linalg.solve(reduced, np.broadcast_to(t.T, (f.size,) + t.T.shape))
-    alpha = np.einsum("kn,fnl->fkl", t, x)
+    alpha = t @ x
     nw = train.number_of_wheelsets
     da = xr.DataArray(
         alpha,
@@ -270,7 +283,7 @@ def _solve(train, track, ground, speed, excitation_frequency, table, deflection=
     omega = 2 * np.pi * fe
     reduced, t, basis, offsets = _dynamic(train, omega)
     x = np.linalg.solve(reduced, np.broadcast_to(t.T, (fe.size,) + t.T.shape))
-    a_vehicle = np.einsum("kn,fnl->fkl", t, x)
+    a_vehicle = t @ x
     total = a_vehicle + a_rail + np.diag(_contact_flexibility(train))[None]
     beta_r = omega / c
     r = np.exp(1j * beta_r[:, None] * train.wheelset_positions[None, :])

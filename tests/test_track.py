@@ -665,6 +665,37 @@ def test_moving_loads_is_moving_load_at_each_frequency():
         tg.track.moving_loads(track, ground, 25.0, fe, x=x, method="fast")
 
 
+def test_moving_loads_between_is_moving_loads_at_the_separations():
+    # the matrix w(a_k - a_l) of moving_loads_between (its rows' transform by the pair kernel: the phases of
+    # the positions from their steps' and each |a_k - a_l| once) against moving_loads at every separation
+    # (numpy's cos and sin of beta x), same grids and table, on irregular positions (given unsorted) on the
+    # seed 000 ground and on a rigid foundation: measured 5e-16 of the largest entry; 1e-12 is rounding
+    track, ground = tg.examples.seed000_track(), tg.examples.seed000_ground()
+    a = np.array([0.0, -2.6, -18.6, -16.0, -29.35, 3.1])
+    fe = np.array([2.0, 10.0, 40.0])
+    dx, inverse = np.unique(np.round(a[:, None] - a[None, :], 9), return_inverse=True)
+    table = tg.track.ground_table(track, ground, 30.0, load_frequency=fe, x_extent=float(np.abs(dx).max()))
+    for g, tab in ((ground, table), (None, None)):
+        got = tg.track.moving_loads_between(track, g, 30.0, fe, a, table=tab)
+        assert got.dims == ("excitation_frequency", "wheelset", "wheelset_load") and got.attrs["units"] == "m N-1"
+        want = tg.track.moving_loads(track, g, 30.0, fe, x=dx, table=tab, outputs=("rail",))["rail"].values
+        want = want[:, inverse.ravel()].reshape(fe.size, a.size, a.size)
+        np.testing.assert_allclose(got.values, want, rtol=1e-12, atol=1e-12 * np.abs(want).max())
+
+
+def test_to_space_is_the_direct_sum_at_positions_of_either_sign():
+    # _to_space takes the phases at |x| once for x and -x: against the direct sum with numpy's complex
+    # exponential at positions that are not symmetric (rounding: 1e-13 of the sum of |terms|)
+    rng = np.random.default_rng(5)
+    beta = np.sort(rng.uniform(-30.0, 30.0, 3000))
+    weights = rng.uniform(0.5, 1.5, beta.size) * 0.02
+    values = rng.normal(size=beta.size) + 1j * rng.normal(size=beta.size)
+    x = np.array([-40.0, -2.6, 0.0, 2.6, 7.25, 33.0])
+    want = np.exp(1j * np.outer(x, beta)) @ (values * weights) / (2 * np.pi)
+    got = tg.track.loads._to_space(values, beta, weights, x)
+    np.testing.assert_allclose(got, want, rtol=0, atol=1e-13 * np.abs(values * weights).sum())
+
+
 def test_harmonic_loads_need_few_graded_cells(monkeypatch):
     # a harmonic load's integrand is bounded and smooth at beta = 0 (its nearest branch point is at
     # |Omega| / (c_P + c)): the default grid grades only 8 halvings past that scale, and agrees with the full

@@ -31,7 +31,7 @@ from ._labels import coord, stamp
 from .contact import hertz_stiffness
 from .coupling import note_floor, table_for
 from .params import Ground, Train, Vehicle
-from .track import moving_loads
+from .track import moving_loads_between
 from .track import table_coverage as track_table_coverage
 from .vehicle import assemble, bogie_rows
 
@@ -187,7 +187,8 @@ def rail_receptance(train, track, ground, speed, excitation_frequency, *, table=
     ``track=None`` is a rigid rail (A = 0).
 
     The deflections at every excitation frequency are computed in one pass
-    (:func:`tgvkit.track.moving_loads`). ``deflection``: such a result at
+    (:func:`tgvkit.track.moving_loads_between`: :func:`tgvkit.track.moving_loads` at the separations, its
+    transform to space one matrix product per frequency). ``deflection``: such a result at
     these excitation frequencies and this speed whose ``x`` holds every
     separation of the train (:func:`separations`), when at hand: a study
     keeps one for all its trains, which share it whatever their geometry.
@@ -208,19 +209,12 @@ def rail_receptance(train, track, ground, speed, excitation_frequency, *, table=
         if deflection is None:
             if ground is not None and table is None and fe.size > 2:
                 table = table_for(ground, *table_coverage(train, track, ground, c, fe))
-            w = moving_loads(
-                track,
-                ground,
-                c,
-                fe,
-                x=dx,
-                table=table,
-                outputs=("rail",),
-                method="tabulated" if table is not None else "direct",
-            )["rail"].values
+            out[:] = moving_loads_between(
+                track, ground, c, fe, a, table=table, method="tabulated" if table is not None else "direct"
+            ).values
         else:
             w = _deflection_at(deflection, fe, dx, c)
-        out[:] = w[:, inverse].reshape(fe.size, nw, nw)
+            out[:] = w[:, inverse].reshape(fe.size, nw, nw)
     da = xr.DataArray(
         out,
         dims=("excitation_frequency", "wheelset", "wheelset_load"),

@@ -40,7 +40,7 @@ from .critical import (
 )
 from .free_waves import FOUNDATIONS, free_wavenumbers, track_poles
 from .ground_field import ground_response, train_ground_response, wavenumber_ground_response
-from .loads import MOVING_LOADS_CHUNK, moving_load, moving_loads, progress, receptance
+from .loads import MOVING_LOADS_CHUNK, moving_load, moving_loads, moving_loads_between, progress, receptance
 from .receptances import OUTPUTS, summed_rows, wavenumber_receptance
 from .stiffness import (
     TRACKS,
@@ -82,6 +82,7 @@ __all__ = [
     "table_coverage",
     "moving_load",
     "moving_loads",
+    "moving_loads_between",
     "receptance",
     "progress",
     "critical_speed",

@@ -17,6 +17,7 @@ import numpy as np
 import xarray as xr
 
 from .. import _progress, _validate, coupling
+from .._kernels.track import pair_sums
 from .._labels import coord, stamp
 from ..ground import GroundTable
 from ..params import LateralTrack, SlabTrack, TorsionalTrack
@@ -26,7 +27,7 @@ from .stiffness import _check, _equivalent, _factor, _speeds, _warnings_once, dy
 from .tables import _table_range, ground_table
 from .wavenumbers import _check_grid, _given_grid, default_wavenumbers
 
-__all__ = ["moving_load", "moving_loads", "receptance", "progress"]
+__all__ = ["moving_load", "moving_loads", "moving_loads_between", "receptance", "progress"]
 
 
 def moving_load(
@@ -215,6 +216,37 @@ def moving_loads(
     extent = max(float(np.abs(xs).max()), 1.0)
     if x_extent is not None:
         extent = max(extent, _validate.positive("moving_loads", "x_extent", x_extent))
+    grids, rec, table = _load_rows("moving_loads", track, ground, c, freqs, extent, method, table, interface, xs.size)
+    rail = np.empty((freqs.size, xs.size), dtype=complex)
+    inter = np.zeros_like(rail)
+    start = 0
+    for n, (beta, weights) in enumerate(grids):
+        rows = slice(start, start + beta.size)
+        rail[n] = _to_space(rec["rail"][rows], beta, weights, xs)
+        if interface:
+            inter[n] = _to_space(rec["interface"][rows], beta, weights, xs)
+        start += beta.size
+    units, what = _output_labels(track)
+    ds = xr.Dataset(
+        {
+            "rail": (("excitation_frequency", "x"), rail, {"units": units, "long_name": f"rail {what}"}),
+            "interface": (
+                ("excitation_frequency", "x"),
+                inter,
+                {"units": units, "long_name": f"track-ground interface {what}"},
+            ),
+        },
+        coords={"excitation_frequency": coord("excitation_frequency", freqs), "x": coord("x", xs)},
+    )[list(outputs)]
+    ds.attrs["method"] = "tabulated" if table is not None else "direct"
+    ds = stamp(ds, track=track, ground=ground if ground is not None else "rigid", speed=c)
+    return coupling.note_floor(ds, ground)
+
+
+def _load_rows(owner, track, ground, c, freqs, extent, method, table, interface, n_x):
+    """The wavenumber rows of :func:`moving_loads` (and :func:`moving_loads_between`): ``(grids, rec,
+    table)``, each load frequency's default grid for ``extent`` and the track's response on all their rows
+    (``rec["rail"]``, ``rec["interface"]`` on the rows concatenated), solved together."""
     if method not in ("auto", "direct", "tabulated"):
         raise ValueError(f"method must be 'auto', 'direct' or 'tabulated'; got {method!r}")
     if table is not None and not isinstance(table, GroundTable):
@@ -222,13 +254,13 @@ def moving_loads(
     grids = [default_wavenumbers(track, ground, c, f, x_extent=extent, graded=ground is not None) for f in freqs]
     n_rows = sum(g[0].size for g in grids)
     _validate.memory(
-        "moving_loads",
-        f"the phase matrices of {xs.size} positions x by {n_rows} wavenumbers",
-        16.0 * xs.size * max(g[0].size for g in grids),
+        owner,
+        f"the phase matrices of {n_x} positions x by {n_rows} wavenumbers",
+        16.0 * n_x * max(g[0].size for g in grids),
     )
-    _validate.memory("moving_loads", f"the track's response on {n_rows} wavenumber rows", 64.0 * n_rows)
+    _validate.memory(owner, f"the track's response on {n_rows} wavenumber rows", 64.0 * n_rows)
     for f in np.unique(freqs):
-        _warn_real_poles("moving_loads", track, ground, [c], f)
+        _warn_real_poles(owner, track, ground, [c], f)
     # (each frequency's integrals decide which of its rows need the ground's dynamics)
     selections = [
         _grid_rows(track, ground, beta, 2 * np.pi * f - beta * c, weights, interface)
@@ -263,29 +295,72 @@ def moving_loads(
                 None if ground is None else inter_rows[part],
             )
             rec["rail"][part], rec["interface"][part] = got["rail"], got["interface"]
-    rail = np.empty((freqs.size, xs.size), dtype=complex)
-    inter = np.empty_like(rail)
-    start = 0
-    for n, (beta, weights) in enumerate(grids):
-        rows = slice(start, start + beta.size)
-        rail[n] = _to_space(rec["rail"][rows], beta, weights, xs)
-        inter[n] = _to_space(rec["interface"][rows], beta, weights, xs)
-        start += beta.size
+    return grids, rec, table
+
+
+def moving_loads_between(track, ground, speed, load_frequency, positions, *, method="auto", table=None) -> xr.DataArray:
+    """The rail deflection ``w(a_k - a_l)`` at the positions ``a_k`` of the moving frame due to a unit load
+    ``exp(i Omega t)`` at each ``a_l``, every load moving at ``speed``: a matrix per load frequency [m N-1].
+
+    :func:`moving_loads` at ``x = a_k - a_l`` for the rail alone (the same grids, for the extent
+    ``max |a_k - a_l|``, and the same rows), its transform to space taken as one matrix product per load
+    frequency by a kernel (:func:`tgvkit._kernels.track.pair_sums`): the phases ``exp(i beta a_k)`` of the
+    positions from those of the few distinct steps between them (a sine and a cosine each per wavenumber,
+    instead of one per distinct separation, hundreds for a train), ``exp(i beta (a_k - a_l))`` as their
+    products, and each distinct ``|a_k - a_l|`` summed once for both signs. ``method``, ``table``: as
+    there.
+
+    Returns
+    -------
+    xarray.DataArray
+        Complex, dims (``excitation_frequency``, ``wheelset``, ``wheelset_load``), the positions numbered
+        from 1 in their given order.
+    """
+    _check(track, ground)
+    c = _validate.positive("moving_loads_between", "speed", speed, allow_zero=True)
+    freqs = _validate.frequencies("moving_loads_between.load_frequency", load_frequency)
+    a = _validate.array("moving_loads_between.positions", positions)
+    extent = max(float(a.max() - a.min()), 1.0)
+    grids, rec, table = _load_rows(
+        "moving_loads_between", track, ground, c, freqs, extent, method, table, False, a.size
+    )
+    beta = np.concatenate([g[0] for g in grids])
+    starts = np.concatenate([[0], np.cumsum([g[0].size for g in grids])])
+    out = _pairs_to_space(rec["rail"] * np.concatenate([g[1] for g in grids]) / (2 * np.pi), beta, starts, a)
     units, what = _output_labels(track)
-    ds = xr.Dataset(
-        {
-            "rail": (("excitation_frequency", "x"), rail, {"units": units, "long_name": f"rail {what}"}),
-            "interface": (
-                ("excitation_frequency", "x"),
-                inter,
-                {"units": units, "long_name": f"track-ground interface {what}"},
-            ),
+    da = xr.DataArray(
+        out,
+        dims=("excitation_frequency", "wheelset", "wheelset_load"),
+        coords={
+            "excitation_frequency": coord("excitation_frequency", freqs),
+            "wheelset": coord("wheelset", np.arange(1, a.size + 1)),
+            "wheelset_load": coord("wheelset_load", np.arange(1, a.size + 1)),
         },
-        coords={"excitation_frequency": coord("excitation_frequency", freqs), "x": coord("x", xs)},
-    )[list(outputs)]
-    ds.attrs["method"] = "tabulated" if table is not None else "direct"
-    ds = stamp(ds, track=track, ground=ground if ground is not None else "rigid", speed=c)
-    return coupling.note_floor(ds, ground)
+        name="rail",
+        attrs={"units": units, "long_name": f"rail {what}, between moving positions"},
+    )
+    da.attrs["method"] = "tabulated" if table is not None else "direct"
+    da = stamp(da, track=track, ground=ground if ground is not None else "rigid", speed=c)
+    return coupling.note_floor(da, ground)
+
+
+def _pairs_to_space(vw, beta, starts, a):
+    """``sum_beta vw(beta) exp(i beta (a_k - a_l))`` over the rows ``starts[f]:starts[f+1]`` of each load
+    frequency, for every pair of positions ``a``: (frequencies, k, l). The distinct separations (to 1e-9 m,
+    as :func:`tgvkit.interaction.separations`) are summed once each, at ``+-|a_k - a_l|`` together
+    (:func:`tgvkit._kernels.track.pair_sums`)."""
+    order = np.argsort(a, kind="stable")
+    r = a[order] - a[order[0]]
+    steps, step_of = np.unique(np.diff(r), return_inverse=True)
+    front, rear = np.tril_indices(a.size)  # front >= rear: r_front - r_rear >= 0
+    _, first, which = np.unique(np.round(r[front] - r[rear], 9), return_index=True, return_inverse=True)
+    sums = pair_sums(beta, vw, starts, steps, step_of.ravel(), front[first], rear[first])  # (f, j, +-)
+    sorted_out = np.empty((starts.size - 1, a.size, a.size), dtype=complex)
+    sorted_out[:, front, rear] = sums[:, which.ravel(), 0]
+    sorted_out[:, rear, front] = sums[:, which.ravel(), 1]
+    back = np.empty_like(order)
+    back[order] = np.arange(a.size)
+    return sorted_out[:, back][:, :, back]
 
 
 def _rigid_receptance(track, freq, xs):
@@ -370,14 +445,22 @@ def receptance(track, ground, frequency, *, speed=0.0, x=0.0, wavenumbers=None) 
 
 
 def _to_space(values, beta, weights, x):
-    """(1/2 pi) sum values(beta) exp(i beta x) d beta over the midpoint grid (cell widths ``weights``)."""
-    arg = np.outer(x, beta)
+    """(1/2 pi) sum values(beta) exp(i beta x) d beta over the midpoint grid (cell widths ``weights``).
+
+    The phases at ``|x|`` only: ``cos`` is even and ``sin`` odd in x, so the positions ``x`` and ``-x`` (a
+    train's separations come in such pairs) share them."""
+    x = np.asarray(x, dtype=float).ravel()
+    ax, back = np.unique(np.abs(x), return_inverse=True)
+    back = back.ravel()
+    arg = np.outer(ax, beta)
     # (real cos and sin of the phase and real products: numpy's complex exp and a complex matrix cost
     # several times more)
     vw = (values * weights).T / (2 * np.pi)
     vr, vi = np.ascontiguousarray(vw.real), np.ascontiguousarray(vw.imag)
     cos, sin = np.cos(arg), np.sin(arg)
-    return (cos @ vr - sin @ vi) + 1j * (cos @ vi + sin @ vr)
+    even = (cos @ vr)[back] + 1j * (cos @ vi)[back]
+    odd = (sin @ vr)[back] + 1j * (sin @ vi)[back]
+    return even + 1j * np.sign(x) * odd
 
 
 def _output_labels(track) -> tuple:

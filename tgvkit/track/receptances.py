@@ -13,10 +13,14 @@ dynamics do not matter for the outputs asked for (:func:`summed_rows`).
 
 from __future__ import annotations
 
+import collections
+import hashlib
+
 import numpy as np
 
 from .. import constants as C
 from .. import coupling
+from .._kernels.track import unit_load_solve
 from .stiffness import decoupled_wavenumber, dynamic_stiffness, strip_load
 
 __all__ = ["wavenumber_receptance", "summed_rows"]
@@ -57,10 +61,7 @@ def wavenumber_receptance(
     n = len(names)
     if ground is None:
         # rigid foundation: the interface does not move
-        sub = np.moveaxis(k[: n - 1, : n - 1], -1, 0)
-        rhs = np.zeros((beta.size, n - 1), dtype=complex)
-        rhs[:, 0] = 1.0
-        sol = np.linalg.solve(sub, rhs[..., None])[..., 0]
+        sol = unit_load_solve(k, 0.0, n - 1)
         return {"rail": sol[:, 0], "interface": np.zeros(beta.size, dtype=complex)}
     b = track.half_width if half_width is None else half_width
     summed = summed_rows(track, ground, beta, omega, half_width=b, weights=weights, outputs=outputs, stiffness=k)
@@ -82,12 +83,8 @@ def _receptance(track, ground, beta, omega, table, summed, *, half_width=None, r
 def _solve(k, h):
     """The track's stiffness ``k`` (n, n, rows) with ``1 / h`` at the interface, for a unit rail load."""
     n = k.shape[0]
-    k = k.copy()
     with np.errstate(divide="ignore"):
-        k[n - 1, n - 1] += np.where(np.isfinite(h), 1.0 / h, 0.0)
-    rhs = np.zeros((h.size, n, 1), dtype=complex)
-    rhs[:, 0, 0] = 1.0
-    sol = np.linalg.solve(np.moveaxis(k, -1, 0), rhs)[..., 0]
+        sol = unit_load_solve(k, np.where(np.isfinite(h), 1.0 / h, 0.0), n)
     force = np.where(np.isfinite(h), sol[:, n - 1] / np.where(h == 0, 1.0, h), 0.0)
     return {"rail": sol[:, 0], "interface": sol[:, n - 1], "ground_force": force}
 
@@ -168,18 +165,51 @@ def _selections(track, ground, beta, omega, output_sets, *, half_width=None, wei
     return out
 
 
+#: the output sets of :func:`_grid_selection`, solved together and kept
+GRID_SETS = (("rail",), ("rail", "interface"), OUTPUTS)
+#: grids whose selections :func:`_grid_selection` keeps (each a few bits a row)
+GRID_SELECTIONS_KEPT = 256
+_kept_selections: collections.OrderedDict = collections.OrderedDict()
+
+
+def _grid_selection(track, ground, beta, omega, weights, outputs):
+    """:func:`summed_rows` of an integral over beta (quadrature ``weights``) for ``outputs``, one of
+    :data:`GRID_SETS`: the three sets from one pair of solves (:func:`_selections`), kept for the grid.
+
+    A train's wheel-rail forces visit each grid twice: for the table's coverage
+    (:func:`tgvkit.track.table_coverage`, every output) and for the rows (the rail). The key is the
+    grid's content (a digest of beta, omega and the weights), the track, the ground and the constants'
+    values, so that a changed constant or grid is never served an old selection."""
+    beta = np.ascontiguousarray(beta, dtype=float)
+    omega = np.ascontiguousarray(np.asarray(omega, dtype=float) * np.ones_like(beta))
+    w = np.ascontiguousarray(np.asarray(weights, dtype=float) * np.ones_like(beta))
+    digest = hashlib.blake2b(beta.tobytes() + omega.tobytes() + w.tobytes(), digest_size=20).digest()
+    constants = tuple(v for v in vars(C).values() if isinstance(v, (int, float)))
+    key = (track, ground, digest, constants)
+    got = _kept_selections.get(key)
+    if got is None:
+        got = _selections(track, ground, beta, omega, list(GRID_SETS), weights=w)
+        for chosen in got:
+            chosen.flags.writeable = False
+        _kept_selections[key] = got
+        while len(_kept_selections) > GRID_SELECTIONS_KEPT:
+            _kept_selections.popitem(last=False)
+    else:
+        _kept_selections.move_to_end(key)
+    return got[GRID_SETS.index(tuple(outputs))]
+
+
 def _grid_rows(track, ground, beta, omega, weights, interface=True):
     """The rows of an integral over beta (quadrature ``weights``) that :func:`moving_load` and
     :func:`moving_loads` sum in full: ``(for the rail, for the interface)``. The rail's are chosen for the
     rail alone, so that the rail does not depend on whether the interface is wanted; the interface's add
-    those it needs (:func:`summed_rows`)."""
+    those it needs (:func:`summed_rows`, by :func:`_grid_selection`)."""
     if ground is None:
         return None, None
+    rail = _grid_selection(track, ground, beta, omega, weights, ("rail",))
     if not interface:
-        rail = summed_rows(track, ground, beta, omega, weights=weights, outputs=("rail",))
         return rail, rail
-    rail, both = _selections(track, ground, beta, omega, [("rail",), ("rail", "interface")], weights=weights)
-    return rail, rail | both
+    return rail, rail | _grid_selection(track, ground, beta, omega, weights, ("rail", "interface"))
 
 
 def _grid_receptance(track, ground, beta, omega, table, rail_rows, interface_rows):
@@ -228,7 +258,4 @@ def _coupled(track, ground, k, beta, omega, half_width=None, table=None, refinem
             part = coupling.strip_integral(ground, beta[rows], omega[rows], b, load=load, refinement=refinement)
         h[rows] = part
     with np.errstate(divide="ignore"):
-        k[n - 1, n - 1] += np.where(np.isfinite(h), 1.0 / h, 0.0)
-    rhs = np.zeros((beta.size, n, 1), dtype=complex)
-    rhs[:, 0, 0] = 1.0
-    return np.linalg.solve(np.moveaxis(k, -1, 0), rhs)[..., 0], h
+        return unit_load_solve(k, np.where(np.isfinite(h), 1.0 / h, 0.0), n), h

@@ -11,7 +11,7 @@ import numpy as np
 from .. import _validate, coupling
 from .. import constants as C
 from ..ground import GroundTable
-from .receptances import OUTPUTS, summed_rows
+from .receptances import GRID_SETS, OUTPUTS, _grid_selection, summed_rows
 from .stiffness import _check, strip_load
 from .wavenumbers import default_wavenumbers
 
@@ -116,7 +116,11 @@ def _table_range(
     step = float(np.max(weights))
     # (rocking has no closed-form static part: every row is summed)
     if summed is None and strip_load(track) != "rocking":
-        summed = summed_rows(track, ground, beta, omega, weights=weights, outputs=outputs)
+        summed = (
+            _grid_selection(track, ground, beta, omega, weights, outputs)
+            if tuple(outputs) in GRID_SETS
+            else summed_rows(track, ground, beta, omega, weights=weights, outputs=outputs)
+        )
     static_only = None if strip_load(track) == "rocking" else ~summed
     reach = None
     if transfer:

@@ -7,11 +7,16 @@ loads and to the 95 excitation frequencies of seed 000 (0.25 ... 10 Hz every
 0.25 Hz, 12 ... 120 Hz every 2 Hz) with the FRA low-level irregularity.
 Prints the time (Numba compiled beforehand) and the peak memory, against a
 reference run in the same process: the same case at one excitation frequency
-and one offset.
+and one offset, and the stages of the full case (the ground table, the
+wheel-rail forces, the transfer to the ground at the offsets, the rest). The
+peak memory is the process's max RSS (which holds the compiled kernels and the
+libraries, about 250 MB before any case) and the peak of the full case's
+allocations under tracemalloc (a second run of it, untimed).
 
     python benchmarks/mk3.py [--speed 25] [--work]
 
-Targets: under 60 s and 2 GB (issue 5); under 10 s and at most 2 times the reference (issue 9).
+Targets: under 60 s and 2 GB (issue 5); under 10 s and at most 2 times the reference (issue 9); under 2.5 s
+and 0.5 GB, both max RSS and tracemalloc's peak (issue 25).
 """
 
 from __future__ import annotations
@@ -20,6 +25,7 @@ import argparse
 import os
 import resource
 import time
+import tracemalloc
 
 os.environ.setdefault("TQDM_DISABLE", "1")
 
@@ -51,8 +57,9 @@ def main():
     case([10.0, 20.0], [10.0])  # compile the kernels (the exact sums)
     case(tg.spectra.excitation_set()[:8], offsets[:16])  # and the FFT path, with lines (8 rows per frequency)
     # the ground table each run builds (shared by all its excitations and offsets), timed apart
+    # (tgvkit.coupling.table_for calls the tabulate of tgvkit.coupling.tables: the one wrapped here)
     tables = []
-    tabulate = tg.coupling.tabulate
+    tabulate = tg.coupling.tables.tabulate
 
     def timed_tabulate(*a, **k):
         t = time.perf_counter()
@@ -60,7 +67,7 @@ def main():
         tables.append((time.perf_counter() - t, table.values.shape[1] * table.values.shape[2]))
         return table
 
-    tg.coupling.tabulate = timed_tabulate
+    tg.coupling.tables.tabulate = timed_tabulate
     # and the wheel-rail forces (the rail receptances at every excitation frequency) and the transfer to the
     # ground at the offsets, each apart
     stages = {"forces": [], "transfer": []}
@@ -88,9 +95,14 @@ def main():
     t_full = time.perf_counter() - t0
     full_tables = tables[len(ref_tables) :]
     full_stages = {name: sum(t) for name, t in stages.items()}
-    tg.coupling.tabulate = tabulate
+    tg.coupling.tables.tabulate = tabulate
     tg.spectra.wheel_rail_forces, tg.spectra.transfer = originals["forces"], originals["transfer"]
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    del full
+    tracemalloc.start()
+    full = case(None, offsets)
+    traced = tracemalloc.get_traced_memory()[1] / 2**20
+    tracemalloc.stop()
     n_exc = tg.spectra.excitation_set().size
     print(
         f"cores: {os.cpu_count()}, numba threads: {tg._numba.numba.get_num_threads()}; Mk3 coach at "
@@ -112,7 +124,7 @@ def main():
             f"forces {st['forces']:.2f} s, transfer {st['transfer']:.2f} s, the rest "
             f"{t - built - st['forces'] - st['transfer']:.2f} s"
         )
-    print(f"peak memory (max RSS): {peak:.0f} MB")
+    print(f"peak memory: max RSS {peak:.0f} MB; the full case's allocations (tracemalloc's peak) {traced:.0f} MB")
     v = full["w_velocity_psd"].sel(offset=10.0)
     print(
         "check: ground velocity PSD at 10 m, 10/40/80 Hz: "
@@ -123,6 +135,11 @@ def main():
     print(f"target: < 60 s and < 2 GB -> {'met' if ok else 'NOT met'}")
     ok = t_full < 10 and t_full < 2 * t_ref
     print(f"target: < 10 s and < 2 x the reference -> {'met' if ok else 'NOT met'}")
+    ok = t_full < 2.5 and peak < 512 and traced < 512
+    print(
+        f"target (issue 25): < 2.5 s and < 0.5 GB (max RSS and tracemalloc) -> {'met' if ok else 'NOT met'} "
+        f"(load {os.getloadavg()[0]:.2f}; run it idle)"
+    )
     if args.work:
         work(coach, track, ground, args.speed, frequency, offsets)
 

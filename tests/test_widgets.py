@@ -152,17 +152,61 @@ def test_vehicle_explorer_dropdown_redraws_and_a_heavier_wheelset_gives_larger_f
 def test_vehicle_explorer_names_come_from_the_database_and_bad_names_list_them():
     explorer = tg.widgets.VehicleExplorer()
     names = explorer.parameters["vehicle"].options
-    assert names == tuple(tg.database.vehicles()["name"])
-    assert "Thalys traction car" in names and "Thalys" not in names and explorer.values["vehicle"] == "Mk3 coach"
+    # the vehicles, then the trains (the consists), in the database's order
+    assert names == tuple(tg.database.vehicles()["name"]) + tuple(tg.database.trains()["name"])
+    assert "Thalys traction car" in names and "Thalys" in names and explorer.values["vehicle"] == "Mk3 coach"
     with pytest.raises(ValueError, match="unknown vehicle 'Eurostr'; known: .*'Mk3 coach'.*'Thalys traction car'"):
         explorer.update(vehicle="Eurostr")
     with pytest.raises(ValueError, match="unknown vehicle"):
         tg.widgets.VehicleExplorer("no such train")
-    with pytest.raises(ValueError, match="a consist is a study"):
-        tg.widgets.VehicleExplorer(vehicles=["Thalys", "Mk3 coach"])
+    assert tg.widgets.VehicleExplorer(vehicles=["Thalys", "Mk3 coach"]).parameters["vehicle"].options == (
+        "Thalys",
+        "Mk3 coach",
+    )
     with pytest.raises(ValueError, match="speed must lie in"):
         explorer.update(speed=500.0)
     assert explorer.data is None and explorer.base is None  # nothing was computed for the refused values
+
+
+def test_vehicle_explorer_shows_a_train_with_its_wheelsets_and_status_line():
+    # a small grid keeps the test quick; the list: a vehicle and the Thalys set
+    explorer = tg.widgets.VehicleExplorer(
+        "Mk3 coach",
+        vehicles=["Mk3 coach", "Thalys"],
+        excitation_frequencies=np.linspace(10, 80, 8),
+        frequencies=np.linspace(5, 80, 16),
+    )
+    explorer.widget()
+    coach = explorer.data
+    assert int(coach["wheelsets"]) == 4 and not bool(coach["train"])
+    assert explorer.pending("Thalys", 25.0).startswith("preparing 25 m/s for the train Thalys (26 wheelsets) (about")
+    seen = []
+    explorer.status.observe(lambda change: seen.append(change["new"]), names="value")
+    explorer.sliders["vehicle"].value = "Thalys"
+    assert seen[0].startswith("preparing 25 m/s for the train Thalys (26 wheelsets)") and seen[-1].startswith(
+        "updated in"
+    )
+    data = explorer.data
+    assert data["vehicle"] == "Thalys" and bool(data["train"]) and int(data["wheelsets"]) == 26
+    assert data["force_per_irregularity"].shape == (8, 26) and np.all(data["force_rms"] > 0)
+    psd = data["ground_velocity_psd"].values
+    assert psd.shape == (16,) and np.all(np.isfinite(psd)) and np.all(psd > 0)
+    # the train's pass-by time: its wheelset span over the speed
+    train = tg.database.train("Thalys")
+    assert float(data["pass_by_time"]) == pytest.approx(train.length / 25.0)
+    # the figure shows the train: its rms force and its ground PSD
+    force_axis, _, ground_axis = explorer.figure.axes
+    assert force_axis.get_title().startswith("the train Thalys at 25 m/s (rms over 26 wheelsets)")
+    np.testing.assert_allclose(force_axis.lines[0].get_ydata(), data["force_rms"])
+    np.testing.assert_allclose(ground_axis.lines[0].get_ydata(), psd)
+    # the explorer plots the train's own scenario's results
+    direct = explorer.scenario.wheel_rail_forces(25.0)
+    np.testing.assert_allclose(data["force_per_irregularity"], np.abs(direct.values))
+    assert explorer.scenario.train.number_of_wheelsets == 26
+    # back to the coach: its speed is prepared (the train's preparation did not touch the vehicles')
+    assert explorer.pending("Mk3 coach", 25.0) is None and explorer.prepared == [("vehicles", 25.0), ("Thalys", 25.0)]
+    again = explorer.update(vehicle="Mk3 coach")
+    np.testing.assert_allclose(again["ground_velocity_psd"], coach["ground_velocity_psd"], rtol=1e-12)
 
 
 def test_soil_explorer_stiffer_top_layer_raises_the_critical_speed():

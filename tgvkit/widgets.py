@@ -22,18 +22,17 @@ and long names), ``explorer.figure`` the matplotlib figure, and
   finer step and its own transfer, 0.5-0.8 s), with a status line saying
   when a transfer is computed; the rail and the ground come from one
   evaluation of the track's wavenumber rows.
-- :class:`VehicleExplorer` (b): a vehicle from the database (a drop-down
-  list of :func:`tgvkit.database.vehicles`; a whole train is a study, not
-  an explorer's job) and the speed against the wheel-rail forces (per unit
-  irregularity and with a rail irregularity spectrum) and the ground's
-  vibration spectrum at an offset, from one :class:`tgvkit.Scenario`
-  prepared per speed for every vehicle of the list
-  (:meth:`~tgvkit.Scenario.prepare`: the ground table, built once for every
-  speed of the slider, the rail deflections at every vehicle's wheelset
-  separations, the transfer): the first update at a speed costs that
-  preparation (2-3 s; 5-6 s for the first, which builds the table), with a
-  progress line in the widget, and a vehicle change at a prepared speed
-  tens of milliseconds (:meth:`~tgvkit.Scenario.with_changes`).
+- :class:`VehicleExplorer` (b): a vehicle or a train from the database (a
+  drop-down list of :func:`tgvkit.database.vehicles` and
+  :func:`tgvkit.database.trains`) and the speed against the wheel-rail forces
+  (per unit irregularity and with a rail irregularity spectrum) and the
+  ground's vibration spectrum at an offset, from :class:`tgvkit.Scenario`
+  objects prepared per speed for what is shown (:meth:`~tgvkit.Scenario.prepare`:
+  the ground table of the first speed, widened; the rail deflections at every
+  vehicle's wheelset separations, or at a train's; the transfer), with a
+  status line in the widget while a preparation runs; a vehicle change at a
+  prepared speed costs that vehicle's solve and spectra
+  (:meth:`~tgvkit.Scenario.with_changes`).
 - :class:`SoilExplorer` (c): the top layer's Young's modulus and thickness
   against the ground's dispersion curves, the free track's, and the critical
   speed (Mezher's crossing definition, milliseconds; the coupled one on
@@ -445,33 +444,42 @@ class TrackExplorer(_Explorer):
 
 
 def _names():
-    """The database's vehicles, in the database's order."""
-    return tuple(database.vehicles()["name"])
+    """The database's vehicles, then its trains (consists), in the database's order."""
+    vehicles = tuple(database.vehicles()["name"])
+    return vehicles + tuple(n for n in database.trains()["name"] if n not in vehicles)
+
+
+def _is_train(name):
+    return name in set(database.trains()["name"]) and name not in set(database.vehicles()["name"])
 
 
 class VehicleExplorer(_Explorer):
-    """A vehicle of the database, and the speed, against wheel-rail forces and ground spectra.
+    """A vehicle or a train of the database, and the speed, against wheel-rail forces and ground spectra.
 
     The drop-down list holds the database's vehicles (:func:`tgvkit.database.vehicles`), each as a
-    one-vehicle train, not its consists: a long train's wheelsets bring hundreds of separations whose rail
-    deflections take seconds to tens of seconds per train and speed (a Thalys set about 26 s), which is a
-    study's work (:class:`tgvkit.Scenario`, :func:`tgvkit.sweep.run`), not an explorer's.
+    one-vehicle train, then its trains (:func:`tgvkit.database.trains`, the consists: Thalys, TGV Atlantique,
+    ...).
 
-    One :class:`tgvkit.Scenario` (``explorer.base``) holds the track, the ground, the speeds of the slider,
-    the frequencies, the offset and the irregularity, with the vehicle of the list whose wheelsets are the
-    farthest apart (its ground table covers every vehicle of the list). The first update at a speed
-    prepares that speed for every vehicle of the list,
-    ``base.prepare(trains=<the list>, speeds=[speed])``: the ground table (built once, for every speed of
-    the slider, at the first update), the rail deflections at the union of every vehicle's wheelset
-    separations, the transfer of the Doppler rows to the offset and the first spectra; the widget's status
-    line says so while it runs ("preparing 45 m/s for 34 vehicles (about 3 s) ..."; ``explorer.pending``
-    gives that text before an update). A vehicle change at a prepared speed is then
-    ``base.with_changes(train=vehicle, speeds=[speed])`` (kept per vehicle and speed, the scenario shown
-    is ``explorer.scenario``), which finds the prepared deflections and transfer, and costs only that
-    vehicle's solve and its spectra: tens of milliseconds.
+    What an update prepares is what it shows. The first update builds one :class:`tgvkit.Scenario`
+    (``explorer.base``) for the vehicles: the track, the ground, the frequencies, the offset and the
+    irregularity, with the vehicle of the list whose wheelsets are the farthest apart, and the ground table
+    of the speed shown (its coverage, :meth:`tgvkit.Scenario.table`, widened by :data:`TABLE_MARGIN` so that
+    the other speeds of the slider seldom need more; a speed that does extends it, once). The first update of
+    a vehicle at a speed prepares that speed for every vehicle of the list,
+    ``base.prepare(trains=<the vehicles>, speeds=[speed], power_spectra=False)``: the table's coverage at
+    that speed, the rail deflections at the union of the vehicles' wheelset separations (one set of
+    wavenumber grids serves them all, so that the union costs little more than one vehicle) and the transfer
+    of the Doppler rows to the offset. A vehicle change at a prepared speed is then
+    ``base.with_changes(train=vehicle, speeds=[speed])`` (kept per vehicle and speed; the scenario shown is
+    ``explorer.scenario``), which finds the prepared deflections and transfer and costs only that vehicle's
+    solve and its spectra. A train has a scenario of its own (on the vehicles' table, extended once for its
+    longer wheelset separations), prepared at each speed for its wheelsets alone. The widget's status line
+    says what an update prepares while it runs (``explorer.pending`` gives that text before an update);
+    ``last_update_seconds`` says how long each update took and ``preparation_seconds`` how long each
+    preparation did.
 
     The figure: (i) the dynamic wheel-rail force per unit irregularity
-    amplitude [N m-1] (root mean square over the wheelsets) against the
+    amplitude [N m-1] (root mean square over the wheelsets of the vehicle or the train) against the
     excitation frequency, (ii) the force PSD with the irregularity spectrum,
     ``|P|^2 S(f)`` [N2 Hz-1] with ``S`` :func:`tgvkit.irregularity.time_psd`
     at the speed, and (iii) the PSD of the vertical ground velocity at the
@@ -481,7 +489,7 @@ class VehicleExplorer(_Explorer):
     Parameters
     ----------
     vehicle : str, optional
-        The first vehicle shown (a name of the list; default the Mk3 coach, or the list's first).
+        The first vehicle or train shown (a name of the list; default the Mk3 coach, or the list's first).
     track, ground : optional
         Default: the track and ground of [TGV] (``tg.examples``).
     speed : float
@@ -500,20 +508,20 @@ class VehicleExplorer(_Explorer):
         :class:`tgvkit.Scenario` does).
     pass_by_time : float
         The pass-by time [s] of the ground PSD for a single wheelset (the
-        quarter cars have no wheelset span); a vehicle's is its span over the speed.
+        quarter cars have no wheelset span); a vehicle's or a train's is its span over the speed.
     vehicles : sequence of str, optional
-        The names of the list: vehicles of the database (default: all of
-        them, :func:`tgvkit.database.vehicles`); a consist's name is refused.
+        The names of the list: vehicles and trains of the database (default: all of them).
 
     Notes
     -----
-    Measured on this 2-core machine (shared, so ranges) with the default grids and the 34 vehicles of the
-    database: the first update (the ground table for every speed, then the preparation of the first
-    speed) 5.0-5.7 s; the first update at another speed, its preparation, 1.7-3.0 s (longer at higher
-    speeds); a vehicle change at a prepared speed 0.04-0.07 s, and a return to a vehicle and speed shown
-    before under 0.01 s. ``last_update_seconds`` says how long each update took and
-    ``preparation_seconds`` how long each speed's preparation did.
+    ``benchmarks/explorer.py`` times the first update, a new speed, a vehicle change, a train's first update
+    and a new speed for a train.
     """
+
+    #: the factor by which the first table's wavenumber range (both ends) and phase velocity reach exceed the
+    #: coverage of the first speed shown: the other speeds' coverage differs by up to about 2.5 (the Doppler
+    #: rows nearest beta = 0 move with the speed), and a rebuild costs more than the wider table
+    TABLE_MARGIN = 3.0
 
     def __init__(
         self,
@@ -534,15 +542,7 @@ class VehicleExplorer(_Explorer):
         if not names:
             raise ValueError("VehicleExplorer needs at least one vehicle name")
         catalogue = _Choice(known, known[0], "vehicle")
-        try:
-            names = tuple(catalogue.resolve("VehicleExplorer", "vehicle", n) for n in names)
-        except ValueError as err:
-            trains = set(database.trains()["name"])
-            if any(str(n) in trains for n in names):
-                raise ValueError(
-                    f"{err} (a consist is a study, tg.Scenario, not an explorer's: its list holds vehicles)"
-                ) from None
-            raise
+        names = tuple(catalogue.resolve("VehicleExplorer", "vehicle", n) for n in names)
         low, high, step = 10.0, 100.0, 5.0
         self.parameters = {
             "vehicle": _Choice(names, names[0], "vehicle"),
@@ -559,65 +559,113 @@ class VehicleExplorer(_Explorer):
         self.pass_by_time = float(pass_by_time)
         fe = np.linspace(2.0, 80.0, 40) if excitation_frequencies is None else excitation_frequencies
         f = np.linspace(2.0, 80.0, 60) if frequencies is None else frequencies
-        speeds = np.union1d(np.arange(low, high + step / 2, step), [self.values["speed"]])
         self._settings = dict(
-            speeds=speeds,
             frequencies=f,
             excitation_frequencies=fe,
             offsets=[self.offset],
             irregularity=self.irregularity,
         )
-        self._vehicles = {}  # name -> Vehicle (a one-vehicle train in the scenarios), read on demand
-        self.base = None  # the prepared scenario: its table, deflections and transfers serve every vehicle
-        self.scenario = None  # the scenario of the vehicle shown
+        self._trains = frozenset(n for n in names if _is_train(n))
+        self._vehicles = {}  # name -> Vehicle (a one-vehicle train in the scenarios) or Train, read on demand
+        self.base = None  # the vehicles' scenario: its table, deflections and transfers serve every vehicle
+        self.train_bases = {}  # a train's name -> its scenario (on the vehicles' table)
+        self.scenario = None  # the scenario of the vehicle or train shown
         self._scenarios = {}  # (vehicle, speed) -> scenario, on the base's shared store
-        self.prepared_speeds = []  # the speeds prepared, in order
+        self.prepared = []  # (what, speed) prepared, in order: what is "vehicles" or a train's name
         self.preparation_seconds = []  # how long each preparation took (the first one includes the table)
+
+    @property
+    def prepared_speeds(self):
+        """The speeds prepared for the vehicles, in order."""
+        return [c for what, c in self.prepared if what == "vehicles"]
 
     def _vehicle(self, name):
         if name not in self._vehicles:
-            self._vehicles[name] = database.vehicle(name)
+            self._vehicles[name] = database.train(name) if name in self._trains else database.vehicle(name)
         return self._vehicles[name]
 
-    def _estimate(self):
-        """The expected cost of preparing one more speed [s]: the last preparation's, else a measured guess."""
-        if len(self.preparation_seconds) > 1:
-            return self.preparation_seconds[-1]
-        if self.preparation_seconds:  # the first one built the table too
-            return 0.5 * self.preparation_seconds[0]
-        return 5.0
+    def _group(self, vehicle):
+        """What a preparation for ``vehicle`` covers: ``"vehicles"`` (all of the list's) or the train's name."""
+        return vehicle if vehicle in self._trains else "vehicles"
+
+    def _estimate(self, group):
+        """The expected cost of one more preparation [s]: the last one's of the same kind, else a guess."""
+        same = [
+            t
+            for (what, _), t in zip(self.prepared, self.preparation_seconds)
+            if (what == "vehicles") == (group == "vehicles")
+        ]
+        if same:
+            return same[-1]
+        return 3.0 if group != "vehicles" else 2.0
 
     def pending(self, vehicle, speed):
         """The text of the preparation the update to these values will run, or None (a prepared speed)."""
-        if speed in self.prepared_speeds:
+        group = self._group(vehicle)
+        if (group, speed) in self.prepared:
             return None
-        names = self.parameters["vehicle"].options
         what = "building the ground table and preparing" if self.base is None else "preparing"
-        return (
-            f"{what} {speed:g} m/s for {len(names)} vehicle{'s' if len(names) > 1 else ''} "
-            f"(about {self._estimate():.0f} s) ..."
-        )
+        if group == "vehicles":
+            names = [n for n in self.parameters["vehicle"].options if n not in self._trains]
+            whom = f"{len(names)} vehicle{'s' if len(names) > 1 else ''}"
+        else:
+            whom = f"the train {vehicle} ({self._vehicle(vehicle).number_of_wheelsets} wheelsets)"
+        return f"{what} {speed:g} m/s for {whom} (about {self._estimate(group):.0f} s) ..."
 
-    def _prepare(self, speed):
-        """The base scenario (the first time) and ``speed`` prepared for every vehicle of the list."""
-        names = self.parameters["vehicle"].options
+    def _first_table(self, speed):
+        """The vehicles' scenario and its ground table: the coverage at ``speed``, widened (:data:`TABLE_MARGIN`)."""
+        names = [n for n in self.parameters["vehicle"].options if n not in self._trains]
+        # the vehicle whose wheelsets are farthest apart: its table's coverage holds every other one's
+        span = {n: float(np.abs(_interaction.separations(self._vehicle(n))).max()) for n in names}
+        widest = max(names, key=span.get) if names else self.values["vehicle"]
+        self.base = Scenario(self._vehicle(widest), self.track, self.ground, speeds=[speed], **self._settings)
+        if self.ground is None:
+            return
+        needed = self.base._needed([speed], 0.0)
+        m = self.TABLE_MARGIN
+        wide = (min(r[0] for r in needed) / m, max(r[1] for r in needed) * m, max(r[2] for r in needed) * m)
+        self.base._ensure(0.0, [wide])
+        self.base._covered.add((0.0, float(speed)))
+
+    def _prepare(self, vehicle, speed):
+        """``speed`` prepared for every vehicle of the list, or for the train ``vehicle``."""
+        group = self._group(vehicle)
         t0 = time.perf_counter()
         if self.base is None:
-            # the vehicle whose wheelsets are farthest apart: its table's coverage holds every other one's
-            span = {n: float(np.abs(_interaction.separations(self._vehicle(n))).max()) for n in names}
-            widest = max(names, key=span.get)
-            self.base = Scenario(self._vehicle(widest), self.track, self.ground, **self._settings)
-        self.base.prepare(trains=[self._vehicle(n) for n in names], speeds=[speed])
-        self.prepared_speeds.append(speed)
+            self._first_table(speed)
+        if group == "vehicles":
+            names = [n for n in self.parameters["vehicle"].options if n not in self._trains]
+            self.base.prepare(trains=[self._vehicle(n) for n in names], speeds=[speed], power_spectra=False)
+        else:
+            if group not in self.train_bases:
+                # its own store (its deflections on the grids of its longer separations), the vehicles' table
+                base = Scenario(self._vehicle(vehicle), self.track, self.ground, speeds=[speed], **self._settings)
+                base._tables, base._ranges = dict(self.base._tables), dict(self.base._ranges)
+                base.table_builds = self.base.table_builds
+                self.train_bases[group] = base
+            train_base = self.train_bases[group]
+            train_base.prepare(speeds=[speed], power_spectra=False)
+            have, got = self.base._ranges.get(0.0), train_base._ranges.get(0.0)
+            if have is not None and got is not None and got[0] <= have[0] and got[1] >= have[1] and got[2] >= have[2]:
+                # a table extended for the train holds the vehicles' (the nodes lie on one lattice per ground,
+                # so that the vehicles' values are the same): the next train starts from it
+                self.base._tables[0.0], self.base._ranges[0.0] = train_base._tables[0.0], got
+        self.prepared.append((group, speed))
         self.preparation_seconds.append(time.perf_counter() - t0)
 
     def _compute(self, vehicle, speed):
-        if speed not in self.prepared_speeds:
-            self._prepare(speed)
+        group = self._group(vehicle)
+        if (group, speed) not in self.prepared:
+            self._prepare(vehicle, speed)
         key = (vehicle, speed)
         if key not in self._scenarios:
-            # this vehicle at this speed alone, on the base's table and its shared deflections and transfers
-            self._scenarios[key] = self.base.with_changes(train=self._vehicle(vehicle), speeds=[speed])
+            # this vehicle at this speed alone, on the base's table and its shared deflections and transfers; a
+            # train's own scenario at every speed
+            self._scenarios[key] = (
+                self.base.with_changes(train=self._vehicle(vehicle), speeds=[speed])
+                if group == "vehicles"
+                else self.train_bases[group]
+            )
         self.scenario = s = self._scenarios[key]
         forces = s.wheel_rail_forces(speed)
         single = s.train.number_of_wheelsets == 1
@@ -659,11 +707,16 @@ class VehicleExplorer(_Explorer):
                         "long_name": f"vertical ground velocity PSD at {self.offset:g} m during the pass-by",
                     },
                 ),
-                "vehicle": ((), vehicle, {"long_name": "vehicle of the database"}),
+                "vehicle": ((), vehicle, {"long_name": "vehicle or train of the database"}),
+                "train": ((), group != "vehicles", {"long_name": "whether it is a train (a consist)"}),
                 "speed": ((), speed, {"units": "m s-1", "long_name": "train speed"}),
                 "offset": ((), self.offset, {"units": "m", "long_name": "distance of the ground point from the track"}),
                 "pass_by_time": ((), float(spectra.attrs["pass_by_time"]), {"units": "s", "long_name": "pass-by time"}),
-                "wheelsets": ((), int(magnitude.shape[1]), {"units": "1", "long_name": "wheelsets of the vehicle"}),
+                "wheelsets": (
+                    (),
+                    int(magnitude.shape[1]),
+                    {"units": "1", "long_name": "wheelsets of the vehicle or train"},
+                ),
                 "table_builds": ((), s.table_builds, {"units": "1", "long_name": "ground tables built so far"}),
             },
             coords={
@@ -680,7 +733,8 @@ class VehicleExplorer(_Explorer):
         a.set_ylabel("|P| per unit irregularity [N/m]")
         a.set_xlabel("excitation frequency [Hz]")
         a.set_title(
-            f"{data['vehicle'].item()} at {float(data['speed']):g} m/s (rms over {int(data['wheelsets'])} wheelsets)",
+            f"{'the train ' if bool(data['train']) else ''}{data['vehicle'].item()} at {float(data['speed']):g} m/s "
+            f"(rms over {int(data['wheelsets'])} wheelsets)",
             fontsize=10,
         )
         b.semilogy(fe, data["force_psd"], color="C2")
@@ -690,7 +744,8 @@ class VehicleExplorer(_Explorer):
         c.semilogy(data["frequency"], data["ground_velocity_psd"], color="C1")
         c.set_ylabel(f"ground velocity PSD at {float(data['offset']):g} m [(m/s)2/Hz]")
         c.set_xlabel("frequency [Hz]")
-        fig.tight_layout()
+        # a fixed layout: tight_layout measured every label's extent at each update (a quarter of a second)
+        fig.subplots_adjust(left=0.14, right=0.97, bottom=0.07, top=0.95, hspace=0.6)
         return fig
 
 

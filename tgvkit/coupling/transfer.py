@@ -439,6 +439,7 @@ def _fft_rows(
         # or 2i sin(...) (DST-II, shifted by one), of half the FFT's length
         full = np.empty((3, min(chunk, rows.size), half), dtype=complex)
         odd = [_kc.parity(mode, comp) < 0 for comp in range(3)]
+        even, odd_comps = [c for c in range(3) if not odd[c]], [c for c in range(3) if odd[c]]
         for first in range(0, rows.size, chunk):
             r = rows[first : first + chunk]
             buf = full[:, : r.size]
@@ -468,13 +469,20 @@ def _fft_rows(
                 False,
                 buf,
             )
-            for comp in range(3):
-                if odd[comp]:
-                    spec = scipy.fft.dst(buf[comp], type=2, axis=1, workers=-1)
-                    vals = np.where(p > 0, 1j * spec[:, np.maximum(p - 1, 0)], 0.0)
+            # the real and imaginary parts of each component in one real transform (a view of the complex rows:
+            # the same sums as transforming each part on its own), the even components in one call
+            parts = buf.view(np.float64).reshape(3, r.size, half, 2)
+            for comps, transform in ((even, scipy.fft.dct), (odd_comps, scipy.fft.dst)):
+                if not comps:
+                    continue
+                spec = transform(parts[comps], type=2, axis=2, workers=-1)
+                if transform is scipy.fft.dct:
+                    vals = np.ascontiguousarray(spec[:, :, p]).view(np.complex128)[..., 0]
                 else:
-                    vals = scipy.fft.dct(buf[comp], type=2, axis=1, workers=-1)[:, p]
-                out[comp, r] = vals * scale
+                    vals = np.ascontiguousarray(spec[:, :, np.maximum(p - 1, 0)]).view(np.complex128)[..., 0]
+                    vals = np.where(p > 0, 1j * vals, 0.0)
+                for n, comp in enumerate(comps):
+                    out[comp, r] = vals[n] * scale
         return
     # gamma_j = (j + 1/2) dgamma, j = -N/2 ... N/2 - 1; y_p = y0 + p delta:
     # sum_j F_j exp(i gamma_j y_p) = exp(i dgamma y_p / 2) sum_j [F_j exp(i j dgamma y0)] exp(2 pi i j p / N)

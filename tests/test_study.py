@@ -68,6 +68,30 @@ def test_a_new_speed_extends_the_table_once():
     np.testing.assert_allclose(s.moving_load(150.0, x=[0.0])["rail"].values, direct["rail"].values, rtol=1e-3)
 
 
+def test_the_deflections_coverage_at_the_trains_extent_is_the_forces_coverage(monkeypatch):
+    # Scenario._deflection takes the table as it is where the speed is covered and the extent is the train's own:
+    # the coverage it would ask is interaction.table_coverage's, which Scenario._needed covered already
+    coach = tg.database.vehicle("Mk3 coach")
+    track, ground = tg.examples.seed000_track(), tg.examples.seed000_ground()
+    fe = np.array([10.0, 50.0])
+    reach = max(float(np.abs(tg.interaction.separations(coach)).max()), 1.0)
+    for speed in (25.0, 80.0):
+        forces = tg.interaction.table_coverage(coach, track, ground, speed, fe)
+        deflection = tg.track.table_coverage(track, ground, speed, load_frequency=fe, x_extent=reach)
+        assert forces == deflection
+    s = tg.Scenario(coach, track, ground, speeds=[25.0], excitation_frequencies=fe, frequencies=[10.0])
+    asked = []
+    original = tg.study._track_model.table_coverage
+    monkeypatch.setattr(
+        tg.study._track_model, "table_coverage", lambda *a, **k: asked.append(k) or original(*a, **k), raising=True
+    )
+    s.wheel_rail_forces()
+    # _needed asks once at x_extent 40 (moving_load's), the deflection at its own extent not again
+    assert [k.get("x_extent") for k in asked] == [40.0]
+    plain = tg.interaction.wheel_rail_forces(coach, track, ground, 25.0, fe, table=s.table(0.0))
+    np.testing.assert_allclose(s.wheel_rail_forces().values, plain.values, rtol=1e-10)
+
+
 def test_round_trips(scenario, tmp_path):
     d = scenario.to_dict()
     assert d["train"] == "Mk3 coach" and d["track"] == "seed000"

@@ -695,10 +695,13 @@ class Scenario:
         extent = max(float(np.abs(x).max()), 1.0, have.attrs["x_extent"] if have is not None else 0.0)
         table = None
         if self.ground is not None:
-            self.table(0.0, speeds=extra)  # the study's own coverage first, so that the table is built once
-            table = self._ensure(
-                0.0, _track_model.table_coverage(self.track, self.ground, c, load_frequency=fe, x_extent=extent)
-            )
+            table = self.table(0.0, speeds=extra)  # the study's own coverage first, so that the table is built once
+            if not ((0.0, c) in self._covered and extent == max(_reach(self.train), 1.0)):
+                # (at this train's own extent the coverage is interaction.table_coverage's, which the table
+                # covers already: tests/test_study.py checks that the two are the same call)
+                table = self._ensure(
+                    0.0, _track_model.table_coverage(self.track, self.ground, c, load_frequency=fe, x_extent=extent)
+                )
         new = _track_model.moving_loads(
             self.track,
             self.ground,

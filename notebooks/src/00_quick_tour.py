@@ -89,12 +89,13 @@ check.within(
 # %% [markdown]
 # ## (b) A vehicle of the database: wheel-rail forces and the ground's vibration spectrum
 #
-# The drop-down list holds every vehicle of the database (a whole train, with its hundreds of wheelset
-# separations, is a study for `tg.Scenario`, not an explorer). One `tg.Scenario` (track, ground, speeds,
-# frequencies, offset) is prepared for every vehicle of the list the first time a speed is shown (its ground
-# table, the rail deflections at every vehicle's wheelset separations, the transfer: a few seconds, which the
-# widget's status line announces); a vehicle change at a prepared speed is then
-# `scenario.with_changes(train=name)`, tens of milliseconds. The forces are per unit irregularity amplitude
+# The drop-down list holds every vehicle of the database and, after them, its trains (Thalys, TGV
+# Atlantique, ...: the force spectra are then the rms over the train's wheelsets). One `tg.Scenario` (track,
+# ground, speeds, frequencies, offset) is prepared for every vehicle of the list the first time a speed is
+# shown (its ground table, the rail deflections at every vehicle's wheelset separations, the transfer: a few
+# seconds, which the widget's status line announces); a vehicle change at a prepared speed is then
+# `scenario.with_changes(train=name)`, tens of milliseconds. A train has a scenario of its own (its hundreds
+# of wheelset separations: about 15 s per speed on this project's 2-core machine). The forces are per unit irregularity amplitude
 # and, weighted by the rail irregularity's spectrum, a force PSD; the ground spectrum is the PSD of the
 # vertical velocity at the offset during the pass-by (quasi-static axle loads and the irregularity).
 

@@ -95,9 +95,10 @@ check.within(
 # shown (its ground table, the rail deflections at every vehicle's wheelset separations, the transfer: a few
 # seconds, which the widget's status line announces); a vehicle change at a prepared speed is then
 # `scenario.with_changes(train=name)`, tens of milliseconds. A train has a scenario of its own (its hundreds
-# of wheelset separations: about 15 s per speed on this project's 2-core machine). The forces are per unit irregularity amplitude
-# and, weighted by the rail irregularity's spectrum, a force PSD; the ground spectrum is the PSD of the
-# vertical velocity at the offset during the pass-by (quasi-static axle loads and the irregularity).
+# of wheelset separations: about 15 s per speed on this project's 2-core machine). The forces are per unit
+# irregularity amplitude and, weighted by the rail irregularity's spectrum, a force PSD; the ground spectrum
+# is the PSD of the vertical velocity at the offset during the pass-by (quasi-static axle loads and the
+# irregularity).
 
 # %%
 vehicle_explorer = tg.widgets.VehicleExplorer(

@@ -7,6 +7,7 @@ project's notebooks run in tests/test_notebooks.py.
 
 import json
 import os
+import re
 import subprocess
 import sys
 
@@ -218,6 +219,7 @@ def test_relative_out_and_failures_reported(folder, tmp_path, monkeypatch, capsy
         assert f"## {name}.ipynb: failed" in index
     assert "error: RuntimeError: deliberate failure (cell [" in index
     assert f"index: {out / 'index.md'}" in captured.out
+    assert re.search(r"^4 notebooks in \d+\.\d s \(wall clock\)$", captured.out, re.M), captured.out
     assert "Traceback" not in captured.err
     assert (
         "3 of 4 notebooks failed (00_not_json.ipynb, 01_not_notebook.ipynb, 03_raises.ipynb)"

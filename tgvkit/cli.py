@@ -380,9 +380,11 @@ def main(argv=None) -> int:
 def _reproduce_command(args, prog: str, debug: bool) -> int:
     if args.jobs is not None and args.jobs < 1:
         raise UsageError(f"--jobs must be at least 1; got {args.jobs}")
+    t0 = time.perf_counter()
     report = reproduce(
         args.out, fast=args.fast, notebooks=args.notebooks, only=args.only, checks=args.checks, jobs=args.jobs
     )
+    wall = time.perf_counter() - t0
     index = _resolve(args.out) / "index.md"
     width = max(len(e["name"]) for e in report)
     for e in report:
@@ -390,6 +392,7 @@ def _reproduce_command(args, prog: str, debug: bool) -> int:
             f"{e['name']:{width}s}  {e['status']:6s}  {e['seconds']:6.1f} s  {len(e['files'])} files"
             + (f"  {e['error']}" if e["error"] else "")
         )
+    print(f"{len(report)} notebook{'s' if len(report) != 1 else ''} in {wall:.1f} s (wall clock)")
     print(f"index: {index}")
     failed = [e for e in report if e["status"] != "ok"]
     if not failed:

@@ -429,6 +429,36 @@ def _fft_rows(
     half = size // 2
     p = index * m
     row_line, lines, start, lnk0, step, nodes = line
+
+    def _line_chunk(r, buf, shift, shifted):
+        # the summands F_j of rows r on the gamma lattice (times shift where shifted) into buf
+        _kc.transfer_line(
+            np.ascontiguousarray(beta[r]),
+            np.ascontiguousarray(omega[r]),
+            dgamma,
+            half,
+            mode,
+            b,
+            subtract,
+            a_top[r],
+            b_top[r],
+            c_top[r],
+            d_top[r],
+            kappa2[r],
+            *args,
+            rcv,
+            *tab,
+            np.ascontiguousarray(row_line[r]),
+            lines,
+            start,
+            lnk0,
+            step,
+            nodes,
+            shift,
+            shifted,
+            buf,
+        )
+
     # chunks of 2**17 gamma points per component (2 MB)
     chunk = max(1, int(2**17 // size))
     scale = dgamma / (2 * np.pi)
@@ -443,32 +473,7 @@ def _fft_rows(
         for first in range(0, rows.size, chunk):
             r = rows[first : first + chunk]
             buf = full[:, : r.size]
-            _kc.transfer_line(
-                np.ascontiguousarray(beta[r]),
-                np.ascontiguousarray(omega[r]),
-                dgamma,
-                half,
-                mode,
-                b,
-                subtract,
-                a_top[r],
-                b_top[r],
-                c_top[r],
-                d_top[r],
-                kappa2[r],
-                *args,
-                rcv,
-                *tab,
-                np.ascontiguousarray(row_line[r]),
-                lines,
-                start,
-                lnk0,
-                step,
-                nodes,
-                np.ones(1, complex),
-                False,
-                buf,
-            )
+            _line_chunk(r, buf, np.ones(1, complex), False)
             # the real and imaginary parts of each component in one real transform (a view of the complex rows:
             # the same sums as transforming each part on its own), the even components in one call
             parts = buf.view(np.float64).reshape(3, r.size, half, 2)
@@ -494,32 +499,7 @@ def _fft_rows(
         r = rows[first : first + chunk]
         buf = full[:, : r.size]
         # numpy's ifft sums exp(+2 pi i j p / N) / N over j = 0 ... N-1: j >= 0 first, then j < 0
-        _kc.transfer_line(
-            np.ascontiguousarray(beta[r]),
-            np.ascontiguousarray(omega[r]),
-            dgamma,
-            half,
-            mode,
-            b,
-            subtract,
-            a_top[r],
-            b_top[r],
-            c_top[r],
-            d_top[r],
-            kappa2[r],
-            *args,
-            rcv,
-            *tab,
-            np.ascontiguousarray(row_line[r]),
-            lines,
-            start,
-            lnk0,
-            step,
-            nodes,
-            shift,
-            True,
-            buf,
-        )
+        _line_chunk(r, buf, shift, True)
         spec = scipy.fft.ifft(buf, axis=2, overwrite_x=True, workers=-1)
         out[:, r] = spec[:, :, p % size] * phase
 

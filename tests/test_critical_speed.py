@@ -137,6 +137,34 @@ def test_coupled_lies_below_the_crossing_by_more_on_softer_ground():
     assert 0 < gaps[0] < gaps[1] < gaps[2]
 
 
+def _brute_force_peak(ground, speeds, *, refinement=1.0, samples=40001):
+    """The brute-force reference of the coupled tests: the rail deflection w(c) = (1/pi) int_0^inf
+    Re alpha(beta, -beta c) d beta from tg.track.wavenumber_receptance (its strip steps times 1/refinement), by the
+    trapezoidal rule in ln beta on 240 nodes from 1e-5 to 80 rad/m, plus beta_lo Re alpha(beta_lo) below them and
+    1 / (3 EI beta_hi^3) beyond (alpha -> 1 / (EI beta^4)), at ``speeds`` and at 1e-3 m/s (the static limit).
+    Returns the peak of the quartic through the speeds (on ``samples`` points) as (speed, deflection), and the
+    static deflection."""
+    beta = np.geomspace(1e-5, 80.0, 240)
+    speeds = np.r_[speeds, 1e-3]
+    rail = tg.track.wavenumber_receptance(
+        TRACK,
+        ground,
+        np.tile(beta, speeds.size),
+        -np.concatenate([beta * s for s in speeds]),
+        outputs=("rail",),
+        refinement=refinement,
+    )["rail"]
+    alpha = rail.real.reshape(speeds.size, beta.size)
+    w = (
+        np.trapezoid(alpha * beta, np.log(beta), axis=1)
+        + beta[0] * alpha[:, 0]
+        + 1 / (3 * TRACK.rail_bending_stiffness * beta[-1] ** 3)
+    ) / np.pi
+    quartic = np.polynomial.Polynomial.fit(speeds[:-1], w[:-1], 4)
+    fine = np.linspace(speeds[0], speeds[-2], samples)
+    return fine[np.argmax(quartic(fine))], quartic(fine).max(), w[-1]
+
+
 def test_coupled_result_is_a_curve_with_its_peak():
     ground = tg.examples.traincritspeed_ground(0.1)
     ds = tg.track.critical_speed(TRACK, ground)
@@ -155,24 +183,11 @@ def test_coupled_result_is_a_curve_with_its_peak():
     # through 5 speeds 1 % apart about the critical speed, whose maximum lies within 2.4e-4 of it (the search's
     # tolerance is 1e-3); the static deflection the limit c -> 0+, at 1e-3 m/s. Amplification and peak within
     # 1e-4 (1e-6 found)
-    beta = np.geomspace(1e-5, 80.0, 240)
-    speeds = np.r_[c * (1 + 0.01 * np.arange(-2, 3)), 1e-3]
-    rail = tg.track.wavenumber_receptance(
-        TRACK, ground, np.tile(beta, speeds.size), -np.concatenate([beta * s for s in speeds]), outputs=("rail",)
-    )["rail"]
-    alpha = rail.real.reshape(speeds.size, beta.size)
-    w = (
-        np.trapezoid(alpha * beta, np.log(beta), axis=1)
-        + beta[0] * alpha[:, 0]
-        + 1 / (3 * TRACK.rail_bending_stiffness * beta[-1] ** 3)
-    ) / np.pi
-    quartic = np.polynomial.Polynomial.fit(speeds[:5], w[:5], 4)
-    fine = np.linspace(speeds[0], speeds[4], 40001)
-    c_peak, w_peak = fine[np.argmax(quartic(fine))], quartic(fine).max()
+    c_peak, w_peak, w_static = _brute_force_peak(ground, c * (1 + 0.01 * np.arange(-2, 3)), samples=40001)
     assert c == pytest.approx(c_peak, rel=1e-3)
     assert float(ds["peak_deflection"]) == pytest.approx(w_peak, rel=1e-4)
-    assert float(ds["static_deflection"]) == pytest.approx(w[5], rel=1e-4)
-    assert float(ds["amplification"]) == pytest.approx(w_peak / w[5], rel=1e-4)  # 1.62
+    assert float(ds["static_deflection"]) == pytest.approx(w_static, rel=1e-4)
+    assert float(ds["amplification"]) == pytest.approx(w_peak / w_static, rel=1e-4)  # 1.62
     # the dominant wave: c beta / 2 pi at the largest term beta |Re alpha| of the integral, here on 201 nodes
     # 0.5 % apart over 0.5-1.4 rad/m (its maximum, at 0.850 rad/m, refined by a parabola in ln beta): 10.29 Hz.
     # critical_speed refines the largest of its quadrature's nodes the same way; the peak is flat (the term is
@@ -429,7 +444,7 @@ def test_the_peak_wavenumber_is_the_vertex_of_the_parabola_in_ln_beta(peak):
 @pytest.mark.slow
 def test_thin_stiff_top_against_a_brute_force_sweep():
     # a 0.2 m layer of 300 MPa on a 40 MPa half-space (issue 25: 22.8 s, the strip quadrature's layering step
-    # h / 20 made 4000 points a row; now max(h, 1/h) / 20). Reference written here, as in
+    # h / 20 made 4000 points a row; now max(h, 1/h) / 20). Reference: _brute_force_peak, as in
     # test_coupled_result_is_a_curve_with_its_peak: the rail deflection by the trapezoidal rule in ln beta on 240
     # nodes from 1e-5 to 80 rad/m of the coupled receptance with every strip-quadrature step halved
     # (refinement=2: the layering's step too), at 7 speeds 0.4 % apart about the critical speed found, and the
@@ -440,28 +455,12 @@ def test_thin_stiff_top_against_a_brute_force_sweep():
     ground = tg.Ground((tg.Layer(0.2, 300e6, 0.3, 2000.0, 0.05),), tg.Layer(math.inf, 40e6, 0.3, 1800.0, 0.05))
     ds = tg.track.critical_speed(TRACK, ground)
     c = float(ds["critical_speed"])
-    beta = np.geomspace(1e-5, 80.0, 240)
-    speeds = np.r_[c * (1 + 0.004 * np.arange(-3, 4)), 1e-3]
-    rail = tg.track.wavenumber_receptance(
-        TRACK,
-        ground,
-        np.tile(beta, speeds.size),
-        -np.concatenate([beta * s for s in speeds]),
-        outputs=("rail",),
-        refinement=2.0,
-    )["rail"]
-    alpha = rail.real.reshape(speeds.size, beta.size)
-    w = (
-        np.trapezoid(alpha * beta, np.log(beta), axis=1)
-        + beta[0] * alpha[:, 0]
-        + 1 / (3 * TRACK.rail_bending_stiffness * beta[-1] ** 3)
-    ) / np.pi
-    quartic = np.polynomial.Polynomial.fit(speeds[:7], w[:7], 4)
-    fine = np.linspace(speeds[0], speeds[6], 60001)
-    c_peak, w_peak = fine[np.argmax(quartic(fine))], quartic(fine).max()
+    c_peak, w_peak, w_static = _brute_force_peak(
+        ground, c * (1 + 0.004 * np.arange(-3, 4)), refinement=2.0, samples=60001
+    )
     assert c == pytest.approx(c_peak, rel=1e-3)
     assert float(ds["peak_deflection"]) == pytest.approx(w_peak, rel=1e-4)
-    assert float(ds["static_deflection"]) == pytest.approx(w[7], rel=1e-4)
+    assert float(ds["static_deflection"]) == pytest.approx(w_static, rel=1e-4)
 
 
 def test_a_default_sweep_goes_on_past_an_end():

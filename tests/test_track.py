@@ -683,6 +683,40 @@ def test_moving_loads_between_is_moving_loads_at_the_separations():
         np.testing.assert_allclose(got.values, want, rtol=1e-12, atol=1e-12 * np.abs(want).max())
 
 
+@pytest.mark.filterwarnings("ignore:the track wavenumber grid would need")
+def test_a_trains_strip_compliance_from_the_grounds_grid(monkeypatch):
+    # a train's extent (the Thalys set, 193 m) makes the wavenumber step 5 times finer than the ground's own
+    # grid (the default grid at the ground's extent floor): the strip compliance is evaluated on that grid and
+    # interpolated (track.wavenumbers.ground_grid). The rail receptance between the 26 wheelsets against the
+    # compliance evaluated at every row (GROUND_GRID_RATIO = inf), and both against rows evaluated on a grid
+    # of twice the extent (the rows' own error), on the seed 000 ground at 40 m/s and a soft layered one at
+    # 80 m/s, at 0.25-120 Hz (the branch points of the longest waves near beta = 0; the P wave's at 44 Hz; the
+    # pads' range). Measured, of each frequency's largest entry: interpolated against evaluated 9.5e-5 at most
+    # (44 Hz: the P wave's branch point, |beta| = |omega| / c_P, lies between the ground grid's nodes), 1e-7
+    # at 0.25 Hz (evaluated there); against twice the extent 4.6e-4 (0.25 Hz, soft ground), as the evaluated
+    # rows' own. Bounds: 2e-4 and 1e-3
+    track = tg.examples.seed000_track()
+    thalys = tg.database.train("Thalys")
+    a = thalys.wheelset_positions
+    fe = np.array([0.25, 2.0, 10.0, 44.0, 120.0])
+    dx, inverse = np.unique(np.round(a[:, None] - a[None, :], 9), return_inverse=True)
+    for ground, speed in ((tg.examples.seed000_ground(), 40.0), (tg.examples.seed003_ground(), 80.0)):
+        beta = tg.track.default_wavenumbers(track, ground, speed, 44.0, x_extent=float(a.max() - a.min()))[0]
+        assert tg.track.wavenumbers.ground_grid(track, ground, speed, 44.0, beta) is not None
+        got = tg.track.moving_loads_between(track, ground, speed, fe, a).values
+        with monkeypatch.context() as m:
+            m.setattr(tg.track.wavenumbers, "GROUND_GRID_RATIO", np.inf)
+            every = tg.track.moving_loads_between(track, ground, speed, fe, a).values
+            far = tg.track.moving_loads(
+                track, ground, speed, fe, x=dx, x_extent=2 * float(np.abs(dx).max()), outputs=("rail",)
+            )
+        far = far["rail"].values[:, inverse.ravel()].reshape(fe.size, a.size, a.size)
+        scale = np.abs(every).max(axis=(1, 2))[:, None, None]
+        assert np.abs(got - every).max() > 0  # (the grids differ: interpolated)
+        assert np.all(np.abs(got - every) <= 2e-4 * scale)
+        assert np.all(np.abs(got - far) <= 1e-3 * scale) and np.all(np.abs(every - far) <= 1e-3 * scale)
+
+
 def test_to_space_is_the_direct_sum_at_positions_of_either_sign():
     # _to_space takes the phases at |x| once for x and -x: against the direct sum with numpy's complex
     # exponential at positions that are not symmetric (rounding: 1e-13 of the sum of |terms|)

@@ -22,10 +22,11 @@ from .._labels import coord, stamp
 from ..ground import GroundTable
 from ..params import LateralTrack, SlabTrack, TorsionalTrack
 from .free_waves import _warn_real_poles
-from .receptances import _grid_receptance, _grid_rows
+from .receptances import _grid_receptance, _grid_rows, evaluation_rows, strip_rows
+from .receptances import _solve as _solve_rows
 from .stiffness import _check, _equivalent, _factor, _speeds, _warnings_once, dynamic_stiffness
 from .tables import _table_range, ground_table
-from .wavenumbers import _check_grid, _given_grid, default_wavenumbers
+from .wavenumbers import _check_grid, _given_grid, default_wavenumbers, spread_rows
 
 __all__ = ["moving_load", "moving_loads", "moving_loads_between", "receptance", "progress"]
 
@@ -261,41 +262,87 @@ def _load_rows(owner, track, ground, c, freqs, extent, method, table, interface,
     _validate.memory(owner, f"the track's response on {n_rows} wavenumber rows", 64.0 * n_rows)
     for f in np.unique(freqs):
         _warn_real_poles(owner, track, ground, [c], f)
-    # (each frequency's integrals decide which of its rows need the ground's dynamics)
-    selections = [
-        _grid_rows(track, ground, beta, 2 * np.pi * f - beta * c, weights, interface)
-        for f, (beta, weights) in zip(freqs, grids)
+    if ground is None:
+        rec = {"rail": np.empty(n_rows, dtype=complex), "interface": np.empty(n_rows, dtype=complex)}
+        beta_all = np.concatenate([g[0] for g in grids])
+        omega_all = np.concatenate([2 * np.pi * f - g[0] * c for f, g in zip(freqs, grids)])
+        for start in range(0, n_rows, MOVING_LOADS_CHUNK):
+            part = slice(start, start + MOVING_LOADS_CHUNK)
+            got = _grid_receptance(track, None, beta_all[part], omega_all[part], None, None, None)
+            rec["rail"][part], rec["interface"][part] = got["rail"], got["interface"]
+        return grids, rec, table
+    # (each frequency's integrals decide which of its rows need the ground's dynamics; a long extent's
+    # evaluates the strip compliance on the ground's own grid: evaluation_rows)
+    sets = [("rail",), ("rail", "interface")] if interface else [("rail",)]
+    evaluations = [
+        evaluation_rows(track, ground, c, f, beta, weights, sets) for f, (beta, weights) in zip(freqs, grids)
     ]
-    if ground is not None and table is None and (method == "tabulated" or (method == "auto" and freqs.size > 2)):
+    rail_rows = [e[2][0] for e in evaluations]
+    inter_rows = [e[2][0] | e[2][-1] for e in evaluations]
+    if table is None and (method == "tabulated" or (method == "auto" and freqs.size > 2)):
         with _warnings_once():
             table = coupling.table_for(
                 ground,
                 *[
-                    _table_range(track, ground, beta, 2 * np.pi * f - beta * c, weights, summed=chosen[1])
-                    for f, (beta, weights), chosen in zip(freqs, grids, selections)
+                    _table_range(track, ground, e[0], 2 * np.pi * f - e[0] * c, e[1], summed=chosen)
+                    for f, e, chosen in zip(freqs, evaluations, inter_rows)
                 ],
             )
     if method == "direct":
         table = None
-    beta_all = np.concatenate([g[0] for g in grids])
-    omega_all = np.concatenate([2 * np.pi * f - g[0] * c for f, g in zip(freqs, grids)])
-    rec = {"rail": np.empty(n_rows, dtype=complex), "interface": np.empty(n_rows, dtype=complex)}
+    beta_e = np.concatenate([e[0] for e in evaluations])
+    omega_e = np.concatenate([2 * np.pi * f - e[0] * c for f, e in zip(freqs, evaluations)])
+    rail_e, inter_e = np.concatenate(rail_rows), np.concatenate(inter_rows)
     with _warnings_once():
-        rail_rows = None if ground is None else np.concatenate([chosen[0] for chosen in selections])
-        inter_rows = None if ground is None else np.concatenate([chosen[1] for chosen in selections])
+        h_rail = _strip_chunks(track, ground, beta_e, omega_e, table, rail_e)
+        h_inter = h_rail
+        extra = np.flatnonzero(inter_e & ~rail_e) if interface else np.zeros(0, dtype=int)
+        if extra.size:
+            h_inter = h_rail.copy()
+            h_inter[extra] = _strip_chunks(track, ground, beta_e[extra], omega_e[extra], table, None)
+        # the compliance on each grid's rows (interpolated from the ground's grid where it has one)
+        h_rows = {"rail": [], "interface": []}
+        start = 0
+        for f, (beta, _), e in zip(freqs, grids, evaluations):
+            rows = slice(start, start + e[0].size)
+            start += e[0].size
+            for name, h in (("rail", h_rail), ("interface", h_inter)):
+                if name == "interface" and h_inter is h_rail:
+                    h_rows[name] = h_rows["rail"]
+                    continue
+                if e[3] is None:
+                    h_rows[name].append(h[rows])
+                else:
+                    nodes, _, direct = e[3]
+                    h_rows[name].append(
+                        spread_rows(nodes, h[rows][: nodes.size], beta, direct, h[rows][nodes.size :], c, f)
+                    )
+        h_rail_f = np.concatenate(h_rows["rail"])
+        h_inter_f = h_rail_f if h_rows["interface"] is h_rows["rail"] else np.concatenate(h_rows["interface"])
+        beta_all = np.concatenate([g[0] for g in grids])
+        omega_all = np.concatenate([2 * np.pi * f - g[0] * c for f, g in zip(freqs, grids)])
+        rec = {"rail": np.empty(n_rows, dtype=complex), "interface": np.empty(n_rows, dtype=complex)}
         for start in range(0, n_rows, MOVING_LOADS_CHUNK):
             part = slice(start, start + MOVING_LOADS_CHUNK)
-            got = _grid_receptance(
-                track,
-                ground,
-                beta_all[part],
-                omega_all[part],
-                table,
-                None if ground is None else rail_rows[part],
-                None if ground is None else inter_rows[part],
-            )
+            k = dynamic_stiffness(track, beta_all[part], omega_all[part])[0]
+            got = _solve_rows(k, h_rail_f[part])
             rec["rail"][part], rec["interface"][part] = got["rail"], got["interface"]
+            if interface and h_inter_f is not h_rail_f:
+                again = np.flatnonzero(h_inter_f[part] != h_rail_f[part])
+                if again.size:
+                    rec["interface"][start + again] = _solve_rows(k[..., again], h_inter_f[part][again])["interface"]
     return grids, rec, table
+
+
+def _strip_chunks(track, ground, beta, omega, table, summed):
+    """:func:`tgvkit.track.receptances.strip_rows` in passes of :data:`MOVING_LOADS_CHUNK` rows (``summed``
+    None: every row summed in full)."""
+    out = np.empty(beta.size, dtype=complex)
+    for start in range(0, beta.size, MOVING_LOADS_CHUNK):
+        part = slice(start, start + MOVING_LOADS_CHUNK)
+        chosen = np.ones(beta[part].size, dtype=bool) if summed is None else summed[part]
+        out[part] = strip_rows(track, ground, beta[part], omega[part], table, chosen)
+    return out
 
 
 def moving_loads_between(track, ground, speed, load_frequency, positions, *, method="auto", table=None) -> xr.DataArray:

@@ -22,6 +22,7 @@ from .. import constants as C
 from .. import coupling
 from .._kernels.track import unit_load_solve
 from .stiffness import decoupled_wavenumber, dynamic_stiffness, strip_load
+from .wavenumbers import ground_grid
 
 __all__ = ["wavenumber_receptance", "summed_rows"]
 
@@ -212,6 +213,37 @@ def _grid_rows(track, ground, beta, omega, weights, interface=True):
     return rail, rail | _grid_selection(track, ground, beta, omega, weights, ("rail", "interface"))
 
 
+def evaluation_rows(track, ground, speed, load_frequency, beta, weights, output_sets):
+    """The rows at which a track integral on the grid ``(beta, weights)`` of a load moving at ``speed`` with
+    ``load_frequency`` evaluates the strip compliance, and which of them it sums in full for each set of
+    outputs in ``output_sets``: ``(rows, row_weights, summed, plan)``.
+
+    Its own rows (``plan`` None), or those of the ground's grid (:func:`tgvkit.track.wavenumbers.ground_grid`,
+    ``plan = (nodes, weights, direct)``): the nodes, each summed as :func:`_grid_selection` chooses for the
+    ground grid's own integral, then the rows of ``beta`` evaluated directly, summed inside the decoupled
+    wavenumber and elsewhere as their nearest node."""
+    plan = ground_grid(track, ground, speed, load_frequency, beta)
+
+    def chosen(b, w, outputs):
+        omega = 2 * np.pi * load_frequency - b * speed
+        if tuple(outputs) in GRID_SETS:
+            return _grid_selection(track, ground, b, omega, w, outputs)
+        return summed_rows(track, ground, b, omega, weights=w, outputs=outputs)
+
+    if plan is None:
+        return beta, weights, [chosen(beta, weights, o) for o in output_sets], None
+    nodes, node_weights, direct = plan
+    at = beta[direct]
+    nearest = np.clip(np.searchsorted(nodes, at), 1, nodes.size - 1)
+    nearest = np.where(np.abs(nodes[nearest - 1] - at) < np.abs(nodes[nearest] - at), nearest - 1, nearest)
+    core = np.abs(at) <= decoupled_wavenumber(track)
+    summed = []
+    for outputs in output_sets:
+        on_nodes = chosen(nodes, node_weights, outputs)
+        summed.append(np.concatenate([on_nodes, core | on_nodes[nearest]]))
+    return np.concatenate([nodes, at]), np.concatenate([node_weights, weights[direct]]), summed, plan
+
+
 def _grid_receptance(track, ground, beta, omega, table, rail_rows, interface_rows):
     """Rail and interface at the rows of an integral: each from its own summed rows (:func:`_grid_rows`);
     the rows only the interface needs are solved again for it."""
@@ -233,6 +265,16 @@ def _coupled(track, ground, k, beta, omega, half_width=None, table=None, refinem
     decoupled wavenumber); a given ``table`` must cover those up to the decoupled wavenumber, and the
     others it does not cover are evaluated directly."""
     n = k.shape[0]
+    h = strip_rows(track, ground, beta, omega, table, summed, half_width=half_width, refinement=refinement)
+    with np.errstate(divide="ignore"):
+        return unit_load_solve(k, np.where(np.isfinite(h), 1.0 / h, 0.0), n), h
+
+
+def strip_rows(track, ground, beta, omega, table=None, summed=None, *, half_width=None, refinement=1.0):
+    """The strip compliance of the track on the ground at the rows (beta, omega) (the ``H`` of
+    :func:`_coupled`): summed in full at the rows ``summed`` (default: ``|beta|`` up to the decoupled
+    wavenumber), the closed-form static part elsewhere; a given ``table`` must cover the summed rows up to
+    the decoupled wavenumber, and those beyond it that it does not cover are evaluated directly."""
     b = track.half_width if half_width is None else half_width
     load = strip_load(track)
     core = np.abs(beta) <= decoupled_wavenumber(track)
@@ -257,5 +299,4 @@ def _coupled(track, ground, k, beta, omega, half_width=None, table=None, refinem
                 raise
             part = coupling.strip_integral(ground, beta[rows], omega[rows], b, load=load, refinement=refinement)
         h[rows] = part
-    with np.errstate(divide="ignore"):
-        return unit_load_solve(k, np.where(np.isfinite(h), 1.0 / h, 0.0), n), h
+    return h

@@ -11,7 +11,7 @@ import numpy as np
 from .. import _validate, coupling
 from .. import constants as C
 from ..ground import GroundTable
-from .receptances import GRID_SETS, OUTPUTS, _grid_selection, summed_rows
+from .receptances import GRID_SETS, OUTPUTS, _grid_selection, evaluation_rows, summed_rows
 from .stiffness import _check, strip_load
 from .wavenumbers import default_wavenumbers
 
@@ -89,9 +89,15 @@ def table_coverage(
     ranges = []
     for c in speeds:
         for f in freqs:
-            beta, weights = (
-                wavenumbers if wavenumbers is not None else default_wavenumbers(track, ground, c, f, x_extent=x_extent)
-            )
+            summed = None
+            if wavenumbers is not None:
+                beta, weights = wavenumbers
+            else:
+                # the rows at which the strip integrals are evaluated (on a long extent, the ground's grid)
+                beta, weights = default_wavenumbers(track, ground, c, f, x_extent=x_extent)
+                if not transfer:
+                    beta, weights, (summed,), _ = evaluation_rows(track, ground, c, f, beta, weights, [outputs])
+                    summed = None if strip_load(track) == "rocking" else summed
             ranges.append(
                 _table_range(
                     track,
@@ -102,6 +108,7 @@ def table_coverage(
                     transfer=transfer,
                     depth=depth,
                     outputs=outputs,
+                    summed=summed,
                 )
             )
     return ranges

@@ -270,6 +270,78 @@ def _mapped_grid(step, beta_max, poles, *, jump=None, graded_cells=0, symmetric=
     return beta, weights
 
 
+#: a track integral whose grid has at least this many times the rows of the ground's own grid (the default grid
+#: at the ground's extent floor, :data:`tgvkit.constants.GROUND_EXTENT_FLOOR`) takes its strip compliance from
+#: that grid, interpolated (:func:`ground_grid`): a train's extent, 193 m for the Thalys set, asks for a step
+#: 5 times finer than the ground's features need
+GROUND_GRID_RATIO = 1.5
+#: ... but evaluates it at its own rows within this many of the ground grid's steps of beta = 0 and of the jump
+#: where omega changes sign, inside the decoupled wavenumber (the branch points of the longest waves lie there:
+#: interpolated, the rail receptance at 0.25 Hz was off by 2e-4 of its largest value, evaluated 1e-5)
+GROUND_GRID_DIRECT_STEPS = 4.0
+#: ... and on every row of a stretch between those edges that holds fewer of the ground grid's nodes
+GROUND_GRID_MIN_NODES = 8
+
+
+def ground_grid(track, ground, speed, load_frequency, beta, *, graded=True):
+    """The grid on which a track integral over ``beta`` (a :func:`default_wavenumbers` grid of a load moving at
+    ``speed`` with ``load_frequency``) evaluates the ground's strip compliance: None to evaluate it at every
+    row of ``beta``, or ``(nodes, weights, direct)``.
+
+    A long extent (a train's) makes the step of ``beta`` fine for the phases ``exp(i beta x)`` of far
+    positions, not for the ground: its strip compliance varies on the scale of the grid at the ground's
+    extent floor, which resolves its cones (:func:`_ground_cones`) the same way. When ``beta`` has at least
+    :data:`GROUND_GRID_RATIO` times that grid's rows, the compliance is evaluated on that grid's ``nodes``
+    (with their quadrature ``weights``) and interpolated onto ``beta`` (:func:`spread_rows`), except at the
+    rows ``direct`` (a boolean over ``beta``): those within :data:`GROUND_GRID_DIRECT_STEPS` of its steps of
+    beta = 0 and of the jump where omega changes sign inside the decoupled wavenumber, and those of a stretch
+    between these edges with fewer than :data:`GROUND_GRID_MIN_NODES` of its nodes."""
+    from .stiffness import decoupled_wavenumber
+
+    if ground is None:
+        return None
+    beta = np.asarray(beta, dtype=float)
+    nodes, weights = default_wavenumbers(track, ground, speed, load_frequency, x_extent=1.0, graded=graded)
+    if beta.size < GROUND_GRID_RATIO * nodes.size:
+        return None
+    step = float(np.max(weights))
+    edges = _stretch_edges(speed, load_frequency)
+    near = np.zeros(beta.size, dtype=bool)
+    for edge in edges[1:-1]:
+        near |= np.abs(beta - edge) < GROUND_GRID_DIRECT_STEPS * step
+    direct = (near & (np.abs(beta) <= decoupled_wavenumber(track))) | np.isin(beta, edges)
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        if np.count_nonzero((nodes > lo) & (nodes < hi)) < GROUND_GRID_MIN_NODES:
+            direct |= (beta > lo) & (beta < hi)
+    return nodes, weights, direct
+
+
+def _stretch_edges(speed, load_frequency):
+    """-inf, 0, the jump where omega = Omega - beta c changes sign, inf: the edges across which the strip
+    compliance of a moving load is not smooth (sorted, distinct)."""
+    edges = [-np.inf, 0.0, np.inf]
+    if speed > 0 and load_frequency != 0:
+        edges.append(2 * np.pi * load_frequency / speed)
+    return np.unique(edges)
+
+
+def spread_rows(nodes, values, beta, direct, direct_values, speed, load_frequency):
+    """The strip compliance on the rows ``beta`` from its ``values`` at the ground grid's ``nodes``
+    (:func:`ground_grid`): a cubic spline (not-a-knot, on the real and imaginary parts) through the nodes of
+    each stretch between the edges where it is not smooth, and ``direct_values`` at the rows ``direct``."""
+    from scipy.interpolate import CubicSpline
+
+    out = np.empty(beta.size, dtype=complex)
+    out[direct] = direct_values
+    edges = _stretch_edges(speed, load_frequency)
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        rows = (beta > lo) & (beta < hi) & ~direct
+        if rows.any():
+            at = (nodes > lo) & (nodes < hi)
+            out[rows] = CubicSpline(nodes[at], values[at])(beta[rows])
+    return out
+
+
 #: points of the scan in beta that brackets the cones of :func:`_ground_cones`
 CONE_SCAN = 4096
 

@@ -12,7 +12,9 @@ data of every update (``.npz``) for a comparison of two versions (``--compare OL
     python benchmarks/explorer.py [--save new.npz] [--compare old.npz]
 
 Targets (issue 25): first draw < 3 s, a new speed < 1 s, a vehicle change < 1 s, a train's first draw < 3 s
-(with its status line), a new speed for a train < 3 s.
+(with its status line), a new speed for a train < 3 s; restated where the design cannot meet them (the strip
+integrals of the 40 excitation frequencies, the table's coverage and the transforms: benchmarks/README.md):
+first draw < 5 s, a new speed < 4 s, a train's first draw and new speed < 8 s.
 """
 
 from __future__ import annotations
@@ -32,13 +34,15 @@ import numpy as np
 
 import tgvkit as tg
 
+#: (update, values, the issue's target [s], the target restated where the design cannot meet it [s]: the strip
+#: integrals of the 40 excitation frequencies, the table's coverage and the transforms, benchmarks/README.md)
 STEPS = (
-    ("first draw (Mk3 coach, 25 m/s)", {"speed": 25.0}, 3.0),
-    ("new speed (45 m/s)", {"speed": 45.0}, 1.0),
-    ("vehicle change (Thalys traction car)", {"vehicle": "Thalys traction car"}, 1.0),
-    ("new speed (80 m/s)", {"speed": 80.0}, 1.0),
-    ("train's first draw (Thalys, 80 m/s)", {"vehicle": "Thalys"}, 3.0),
-    ("train's new speed (Thalys, 45 m/s)", {"speed": 45.0}, 3.0),
+    ("first draw (Mk3 coach, 25 m/s)", {"speed": 25.0}, 3.0, 5.0),
+    ("new speed (45 m/s)", {"speed": 45.0}, 1.0, 4.0),
+    ("vehicle change (Thalys traction car)", {"vehicle": "Thalys traction car"}, 1.0, 1.0),
+    ("new speed (80 m/s)", {"speed": 80.0}, 1.0, 4.0),
+    ("train's first draw (Thalys, 80 m/s)", {"vehicle": "Thalys"}, 3.0, 8.0),
+    ("train's new speed (Thalys, 45 m/s)", {"speed": 45.0}, 3.0, 8.0),
 )
 
 KEYS = ("force_rms", "force_psd", "ground_velocity_psd")
@@ -64,9 +68,9 @@ def main():
     t_new = time.perf_counter() - t0
     print(f"load: {os.getloadavg()[0]:.2f}; yardstick (10 solves of 600 x 600): {yardstick:.2f} s")
     print(f"construct: {t_new:.2f} s")
-    print(f"{'update':42s} {'time [s]':>9s} {'target':>8s}  status line before it")
+    print(f"{'update':42s} {'time [s]':>9s} {'target':>8s} {'restated':>9s}  status line before it")
     saved = {}
-    for name, values, target in STEPS:
+    for name, values, target, restated in STEPS:
         try:
             status = explorer.pending(**{**explorer.values, **values})
             t0 = time.perf_counter()
@@ -75,7 +79,9 @@ def main():
             print(f"{name:42s} refused: {err}"[:160])
             continue
         dt = time.perf_counter() - t0
-        print(f"{name:42s} {dt:9.2f} {'< ' + format(target, 'g'):>8s}  {'met' if dt < target else 'NOT met'}: {status}")
+        verdict = "met" if dt < target else ("restated met" if dt < restated else "NOT met")
+        limits = f"{'< ' + format(target, 'g'):>8s} {'< ' + format(restated, 'g'):>9s}"
+        print(f"{name:42s} {dt:9.2f} {limits}  {verdict}: {status}")
         shown = f"{explorer.values['vehicle']} at {explorer.values['speed']:g} m/s"
         for key in KEYS:
             saved[f"{shown}|{key}"] = data[key].values

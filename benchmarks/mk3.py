@@ -16,7 +16,8 @@ allocations under tracemalloc (a second run of it, untimed).
     python benchmarks/mk3.py [--speed 25] [--work]
 
 Targets: under 60 s and 2 GB (issue 5); under 10 s and at most 2 times the reference (issue 9); under 2.5 s
-and 0.5 GB, both max RSS and tracemalloc's peak (issue 25).
+and 0.5 GB, both max RSS and tracemalloc's peak (issue 25), the time restated as under 7.5 s (the table, the
+strip integrals of 95 excitation frequencies and the transfer to 256 offsets: benchmarks/README.md).
 """
 
 from __future__ import annotations
@@ -140,6 +141,10 @@ def main():
         f"target (issue 25): < 2.5 s and < 0.5 GB (max RSS and tracemalloc) -> {'met' if ok else 'NOT met'} "
         f"(load {os.getloadavg()[0]:.2f}; run it idle)"
     )
+    # restated (issue 25, benchmarks/README.md): the table, the strip integrals of 95 excitation frequencies and
+    # the transfer to 256 offsets are the floor of the design
+    ok = t_full < 7.5 and peak < 512 and traced < 512
+    print(f"restated target (issue 25): < 7.5 s and < 0.5 GB -> {'met' if ok else 'NOT met'}")
     if args.work:
         work(coach, track, ground, args.speed, frequency, offsets)
 

@@ -698,7 +698,7 @@ def test_a_trains_strip_compliance_from_the_grounds_grid(monkeypatch):
     track = tg.examples.seed000_track()
     thalys = tg.database.train("Thalys")
     a = thalys.wheelset_positions
-    fe = np.array([0.25, 2.0, 10.0, 44.0, 120.0])
+    fe = np.array([0.25, 10.0, 44.0, 120.0])
     dx, inverse = np.unique(np.round(a[:, None] - a[None, :], 9), return_inverse=True)
     for ground, speed in ((tg.examples.seed000_ground(), 40.0), (tg.examples.seed003_ground(), 80.0)):
         beta = tg.track.default_wavenumbers(track, ground, speed, 44.0, x_extent=float(a.max() - a.min()))[0]

@@ -598,8 +598,8 @@ class VehicleExplorer(_Explorer):
         if same:
             return same[-1]
         # before any: the default grids' costs on the project's 2-core machine, idle (benchmarks/explorer.py: a
-        # speed for the vehicles 2.7-3.4 s, for the Thalys set 14-17 s)
-        return 15.0 if group != "vehicles" else 3.0
+        # speed for the vehicles 3.0-3.8 s, for the Thalys set 6.6-7.1 s)
+        return 7.0 if group != "vehicles" else 3.0
 
     def pending(self, vehicle, speed):
         """The text of the preparation the update to these values will run, or None (a prepared speed)."""

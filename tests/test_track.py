@@ -701,8 +701,10 @@ def test_a_trains_strip_compliance_from_the_grounds_grid(monkeypatch):
     fe = np.array([0.25, 10.0, 44.0, 120.0])
     dx, inverse = np.unique(np.round(a[:, None] - a[None, :], 9), return_inverse=True)
     for ground, speed in ((tg.examples.seed000_ground(), 40.0), (tg.examples.seed003_ground(), 80.0)):
-        beta = tg.track.default_wavenumbers(track, ground, speed, 44.0, x_extent=float(a.max() - a.min()))[0]
-        assert tg.track.wavenumbers.ground_grid(track, ground, speed, 44.0, beta) is not None
+        extent = float(a.max() - a.min())
+        beta = tg.track.default_wavenumbers(track, ground, speed, 44.0, x_extent=extent)[0]
+        assert tg.track.wavenumbers.ground_grid(track, ground, speed, 44.0, beta, extent) is not None
+        assert tg.track.wavenumbers.ground_grid(track, ground, speed, 44.0, beta, 30.0) is None
         got = tg.track.moving_loads_between(track, ground, speed, fe, a).values
         with monkeypatch.context() as m:
             m.setattr(tg.track.wavenumbers, "GROUND_GRID_RATIO", np.inf)

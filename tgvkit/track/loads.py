@@ -275,7 +275,7 @@ def _load_rows(owner, track, ground, c, freqs, extent, method, table, interface,
     # evaluates the strip compliance on the ground's own grid: evaluation_rows)
     sets = [("rail",), ("rail", "interface")] if interface else [("rail",)]
     evaluations = [
-        evaluation_rows(track, ground, c, f, beta, weights, sets) for f, (beta, weights) in zip(freqs, grids)
+        evaluation_rows(track, ground, c, f, beta, weights, extent, sets) for f, (beta, weights) in zip(freqs, grids)
     ]
     rail_rows = [e[2][0] for e in evaluations]
     inter_rows = [e[2][0] | e[2][-1] for e in evaluations]

@@ -213,16 +213,16 @@ def _grid_rows(track, ground, beta, omega, weights, interface=True):
     return rail, rail | _grid_selection(track, ground, beta, omega, weights, ("rail", "interface"))
 
 
-def evaluation_rows(track, ground, speed, load_frequency, beta, weights, output_sets):
+def evaluation_rows(track, ground, speed, load_frequency, beta, weights, x_extent, output_sets):
     """The rows at which a track integral on the grid ``(beta, weights)`` of a load moving at ``speed`` with
-    ``load_frequency`` evaluates the strip compliance, and which of them it sums in full for each set of
-    outputs in ``output_sets``: ``(rows, row_weights, summed, plan)``.
+    ``load_frequency`` for ``x_extent`` evaluates the strip compliance, and which of them it sums in full for
+    each set of outputs in ``output_sets``: ``(rows, row_weights, summed, plan)``.
 
     Its own rows (``plan`` None), or those of the ground's grid (:func:`tgvkit.track.wavenumbers.ground_grid`,
     ``plan = (nodes, weights, direct)``): the nodes, each summed as :func:`_grid_selection` chooses for the
     ground grid's own integral, then the rows of ``beta`` evaluated directly, summed inside the decoupled
     wavenumber and elsewhere as their nearest node."""
-    plan = ground_grid(track, ground, speed, load_frequency, beta)
+    plan = ground_grid(track, ground, speed, load_frequency, beta, x_extent)
 
     def chosen(b, w, outputs):
         omega = 2 * np.pi * load_frequency - b * speed

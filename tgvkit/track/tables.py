@@ -96,7 +96,9 @@ def table_coverage(
                 # the rows at which the strip integrals are evaluated (on a long extent, the ground's grid)
                 beta, weights = default_wavenumbers(track, ground, c, f, x_extent=x_extent)
                 if not transfer:
-                    beta, weights, (summed,), _ = evaluation_rows(track, ground, c, f, beta, weights, [outputs])
+                    beta, weights, (summed,), _ = evaluation_rows(
+                        track, ground, c, f, beta, weights, x_extent, [outputs]
+                    )
                     summed = None if strip_load(track) == "rocking" else summed
             ranges.append(
                 _table_range(

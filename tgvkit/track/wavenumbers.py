@@ -101,13 +101,7 @@ def _default_grid(track, ground, speed, load_frequency, x_extent, n_max, r, grad
     """:func:`default_wavenumbers` for checked arguments (kept: a study asks for the same grids again),
     with the text of the cap's warning (or None)."""
     if ground is not None:
-        # the field under the track spreads over the layering and the track's length: with a period of 8 m
-        # (moving_load at x = [0], extent 1 m) its periodic images biased w(0) by up to 1.6 %. The extent is at
-        # least C.GROUND_EXTENT_FLOOR (40 m, the default output range) and 4 times the depth of the layering,
-        # up to 4 times the floor: for a 5 m crust of 334 MPa over 5 MPa (the worst case the fuzzer found) the
-        # images are 1e-3 of w(0) at an extent of 10 m, 2e-4 at 20 m, 2e-5 at 40 m, 2e-6 at 320 m
-        depth = float(ground.interface_depths[-1]) if ground.layers else 0.0
-        x_extent = max(x_extent, min(max(C.GROUND_EXTENT_FLOOR, 4.0 * depth), 4.0 * C.GROUND_EXTENT_FLOOR))
+        x_extent = max(x_extent, _extent_floor(ground))
     track = _equivalent(track)
     k_eff, m = _winkler_parameters(track)
     beta_track = (k_eff / track.rail_bending_stiffness) ** 0.25
@@ -283,10 +277,22 @@ GROUND_GRID_DIRECT_STEPS = 4.0
 GROUND_GRID_MIN_NODES = 8
 
 
-def ground_grid(track, ground, speed, load_frequency, beta, *, graded=True):
+def _extent_floor(ground) -> float:
+    """The least extent a grid on this ground resolves [m]: :data:`tgvkit.constants.GROUND_EXTENT_FLOOR` and 4
+    times the depth of the layering, up to 4 times the floor.
+
+    The field under the track spreads over the layering and the track's length: with a period of 8 m
+    (moving_load at x = [0], extent 1 m) its periodic images biased w(0) by up to 1.6 %. For a 5 m crust of
+    334 MPa over 5 MPa (the worst case the fuzzer found) the images are 1e-3 of w(0) at an extent of 10 m, 2e-4
+    at 20 m, 2e-5 at 40 m, 2e-6 at 320 m."""
+    depth = float(ground.interface_depths[-1]) if ground.layers else 0.0
+    return min(max(C.GROUND_EXTENT_FLOOR, 4.0 * depth), 4.0 * C.GROUND_EXTENT_FLOOR)
+
+
+def ground_grid(track, ground, speed, load_frequency, beta, x_extent, *, graded=True):
     """The grid on which a track integral over ``beta`` (a :func:`default_wavenumbers` grid of a load moving at
-    ``speed`` with ``load_frequency``) evaluates the ground's strip compliance: None to evaluate it at every
-    row of ``beta``, or ``(nodes, weights, direct)``.
+    ``speed`` with ``load_frequency`` for ``x_extent``) evaluates the ground's strip compliance: None to
+    evaluate it at every row of ``beta``, or ``(nodes, weights, direct)``.
 
     A long extent (a train's) makes the step of ``beta`` fine for the phases ``exp(i beta x)`` of far
     positions, not for the ground: its strip compliance varies on the scale of the grid at the ground's
@@ -298,10 +304,11 @@ def ground_grid(track, ground, speed, load_frequency, beta, *, graded=True):
     between these edges with fewer than :data:`GROUND_GRID_MIN_NODES` of its nodes."""
     from .stiffness import decoupled_wavenumber
 
-    if ground is None:
+    floor = None if ground is None else _extent_floor(ground)
+    if ground is None or x_extent <= floor:
         return None
     beta = np.asarray(beta, dtype=float)
-    nodes, weights = default_wavenumbers(track, ground, speed, load_frequency, x_extent=1.0, graded=graded)
+    nodes, weights = default_wavenumbers(track, ground, speed, load_frequency, x_extent=floor, graded=graded)
     if beta.size < GROUND_GRID_RATIO * nodes.size:
         return None
     step = float(np.max(weights))

@@ -289,6 +289,41 @@ def test_passing_frequencies_of_a_mixed_train_follow_its_leading_vehicle(mk3, ma
     )
 
 
+def test_the_car_lattice_of_an_articulated_train_is_its_central_cars(mk3, make_vehicle):
+    # [Kouroussis2014] Fig. 11 (seed 001): the Thalys set's L_c = L_b = 18.70 m (Jacobs bogies), while its leading
+    # traction car has L_b = 14.0 m and stands 22.62 m from the next centre. The axle sequence repeats at 18.70 m:
+    # its axle sum (the mean of |sum_l exp(-2 pi i n a_l / L)| / N over n = 1 ... 10, computed here directly)
+    # 0.354 there against 0.124 at 22.62 m; passing_frequencies keeps the leading car's entries and adds the
+    # lattice
+    c = 250 / 3.6
+    thalys = tg.database.train("Thalys")
+    table = tg.spectra.car_lattices(thalys)
+    assert list(table.index) == ["Thalys traction car", "Thalys side car", "Thalys central car"]
+    assert table["cars"].tolist() == [2, 2, 6]
+    np.testing.assert_allclose(table["car_length"], [22.62, (22.62 + 18.7) / 2, 18.7], rtol=1e-12)
+    np.testing.assert_allclose(table["bogie_spacing"], [14.0, 18.7, 18.7], rtol=1e-12)
+    a = thalys.wheelset_positions
+    n = np.arange(1, 11)
+    for length, row in zip(table["car_length"], table["axle_sum"]):
+        direct = np.mean([abs(np.sum(np.exp(-2j * np.pi * k * a / length))) for k in n]) / a.size
+        assert row == pytest.approx(direct, rel=1e-12)
+    assert table.loc["Thalys central car", "axle_sum"] > 2.5 * table.loc["Thalys traction car", "axle_sum"]
+    got = tg.spectra.passing_frequencies(thalys, c)
+    assert got["car_lattice"] == pytest.approx(c / 18.7, rel=1e-12)
+    assert got["car"] == pytest.approx(c / 22.62, rel=1e-12) and got["bogie"] == pytest.approx(c / 14.0, rel=1e-12)
+    # a train of equal coaches: the lattice is their spacing; a single vehicle's car is its wheelset span plus
+    # one wheelbase (the docstring's), a two-axle vehicle's twice its axle spacing, a single wheelset has none
+    three = tg.spectra.passing_frequencies(tg.Train((mk3, mk3, mk3), spacing=23.0), c)
+    assert three["car_lattice"] == pytest.approx(c / 23.0, rel=1e-12) == three["car"]
+    span = 2 * (mk3.bogie_half_spacing + mk3.wheelset_half_spacing)
+    single = tg.spectra.passing_frequencies(mk3, c)
+    assert single["car"] == pytest.approx(c / (span + 2 * mk3.wheelset_half_spacing), rel=1e-12)
+    assert "car_lattice" not in single
+    two_axle = make_vehicle(4, wheelset_half_spacing=2.5)
+    assert tg.spectra.passing_frequencies(two_axle, c)["car"] == pytest.approx(c / 10.0, rel=1e-12)
+    assert "car" not in tg.spectra.passing_frequencies(make_vehicle(5), c)
+
+
 def test_a_load_at_rest_and_a_zero_frequency_are_refused_by_name(mk3):
     # beta = (Omega - omega) / c has no value at c = 0; the Doppler spectra are per unit frequency, at f != 0
     with pytest.raises(ValueError, match="doppler_wavenumber.c must be finite and > 0"):

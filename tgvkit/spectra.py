@@ -38,6 +38,7 @@ __all__ = [
     "displacement_spectra",
     "pass_by_spectrum",
     "passing_frequencies",
+    "car_lattices",
     "power_spectra",
     "excitation_set",
     "third_octave_bands",
@@ -682,9 +683,16 @@ def passing_frequencies(train, speed) -> dict:
 
     ``L_a`` the wheelbase of a bogie (or the axle spacing of a two-axle
     vehicle), ``L_b`` the distance between the bogie centres, ``L_c`` the car
-    length (the distance between vehicle centres, or the wheelset span plus
-    one wheelbase for a single vehicle), all from the leading vehicle.
-    Entries a vehicle type does not have are omitted.
+    length (the distance between vehicle centres, or for a single vehicle the
+    wheelset span plus one wheelbase), all from the leading vehicle. Entries a
+    vehicle type does not have are omitted (a single wheelset has none).
+
+    For a train of more than one vehicle also ``"car_lattice"``: ``v / L`` at the
+    car length that the whole axle sequence repeats most strongly
+    (:func:`car_lattices`, the row of the largest ``axle_sum``). An articulated
+    train's leading power car is not its lattice: the Thalys set's car entry is
+    ``v / 22.62 m`` (its traction car's spacing), its lattice ``v / 18.70 m``, the
+    central cars' between their shared bogies ([Kouroussis2014] Fig. 11: ``L_c = L_b = 18.70`` m).
     """
     train = as_train(train)
     c = _validate.positive("passing_frequencies", "speed", speed)
@@ -697,7 +705,82 @@ def passing_frequencies(train, speed) -> dict:
         out["axle"] = c / (2 * veh.wheelset_half_spacing)
     if train.spacing:
         out["car"] = c / train.spacing[0]
+        lattices = car_lattices(train)
+        out["car_lattice"] = c / float(lattices["car_length"].iloc[int(np.argmax(lattices["axle_sum"].to_numpy()))])
+    elif veh.vehicle_type in (1, 2, 3, 4):
+        out["car"] = c / _single_car_length(train)
     return out
+
+
+#: the harmonics ``n v / L`` over which :func:`car_lattices` averages the axle sum
+LATTICE_HARMONICS = 10
+
+
+def _single_car_length(train) -> float:
+    """A single vehicle's car length [m]: its wheelset span plus one wheelbase."""
+    veh = train.vehicles[0]
+    a = train.wheelset_positions
+    return float(a.max() - a.min()) + 2 * veh.wheelset_half_spacing
+
+
+def car_lattices(train):
+    """The car lattice of a train's axle sequence, one row per car type (the vehicles' names, in the order of
+    their first appearance): a ``pandas.DataFrame`` with
+
+    - ``cars``: how many vehicles of the type the train holds;
+    - ``car_length`` [m]: the length of train each of them occupies, half the distances to the centres of its
+      neighbours (the whole distance at an end of the train; for a single vehicle its wheelset span plus one
+      wheelbase), averaged over the type's vehicles: a central car of an articulated set occupies the distance
+      between its shared bogies, a conventional coach its spacing;
+    - ``bogie_spacing`` [m]: ``2 b``, the distance between its bogie centres (NaN without bogies);
+    - ``axle_sum``: how strongly the whole axle sequence repeats at that length, the mean over the harmonics
+      ``n = 1 ... LATTICE_HARMONICS`` of ``|sum_l exp(-2 pi i n a_l / L)| / N`` (N wheelsets at ``a_l``; 1 for
+      a sequence with period L, about ``1 / sqrt(N)`` for one unrelated to L).
+
+    The passing frequencies at ``n v / L`` are where the quasi-static pass-by spectrum peaks
+    (:func:`pass_by_spectrum`); :func:`passing_frequencies` reports the row of the largest ``axle_sum`` as
+    ``"car_lattice"``. The Thalys set: its central cars 18.70 m (axle sum 0.35), its side cars 20.66 m (0.10),
+    its traction cars 22.62 m (0.12).
+    """
+    import pandas as pd
+
+    train = as_train(train)
+    a = train.wheelset_positions
+    if train.spacing:
+        gaps = np.asarray(train.spacing, dtype=float)
+        front = np.concatenate([[gaps[0]], gaps])  # the distance to the centre ahead (the first: behind)
+        rear = np.concatenate([gaps, [gaps[-1]]])
+        cell = np.where(
+            np.arange(len(train.vehicles)) == 0,
+            gaps[0],
+            np.where(np.arange(len(train.vehicles)) == len(train.vehicles) - 1, gaps[-1], (front + rear) / 2),
+        )
+    else:
+        cell = np.array([_single_car_length(train)])
+    harmonics = np.arange(1, LATTICE_HARMONICS + 1)
+    rows, order = {}, []
+    for veh, length in zip(train.vehicles, cell):
+        name = veh.name or f"type {veh.vehicle_type}"
+        if name not in rows:
+            order.append(name)
+            rows[name] = {"lengths": [], "vehicle": veh}
+        rows[name]["lengths"].append(float(length))
+    out = []
+    for name in order:
+        veh, length = rows[name]["vehicle"], float(np.mean(rows[name]["lengths"]))
+        axle_sum = np.abs(np.exp(-2j * np.pi * np.outer(harmonics / length, a)).sum(axis=1)) / a.size
+        out.append(
+            {
+                "vehicle": name,
+                "cars": len(rows[name]["lengths"]),
+                "car_length": length,
+                "bogie_spacing": 2 * veh.bogie_half_spacing if veh.vehicle_type in (1, 2, 3) else np.nan,
+                "axle_sum": float(axle_sum.mean()),
+            }
+        )
+    table = pd.DataFrame(out).set_index("vehicle")
+    table.attrs["units"] = {"car_length": "m", "bogie_spacing": "m", "axle_sum": "1", "cars": "1"}
+    return table
 
 
 def pass_by_spectrum(train, track, ground, speed, frequency, *, x=0.0) -> xr.Dataset:

@@ -225,7 +225,10 @@ fig, axes = tg.plotting.figure(1, 2, sharey=True)
 for ax, (label, s) in zip(axes, spectra.items()):
     for part, style in (("wheelset", "-"), ("bogie", "--"), ("vehicle", "-.")):
         ax.semilogy(f_pass, s[part], style, label=part)
-    for name, value in tg.spectra.passing_frequencies(train, c_pass).items():
+    passing = tg.spectra.passing_frequencies(train, c_pass)
+    for name, value in passing.items():
+        if name == "car_lattice" and np.isclose(value, passing.get("car", np.nan)):
+            continue  # (a train of equal cars: its lattice is its car)
         ax.axvline(value, color="grey", lw=0.6)
         ax.text(value, ax.get_ylim()[1], name, rotation=90, va="top", fontsize=7)
     ax.set(title=label, xlabel="frequency [Hz]")

@@ -124,6 +124,7 @@ def numpy_integrate(
     out_energy,
     energy,
     counter,
+    schur_min=0,
 ):
     """:func:`tgvkit._kernels.timedomain.integrate` in NumPy/SciPy: the same Newmark step (track's free
     response, contact points, Newton on the vehicle and the contact forces, state update, record), a Python

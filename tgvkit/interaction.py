@@ -33,7 +33,7 @@ from .coupling import note_floor, table_for
 from .params import Ground, Train, Vehicle
 from .track import moving_loads_between
 from .track import table_coverage as track_table_coverage
-from .vehicle import assemble, bogie_rows
+from .vehicle import assemble_train
 
 __all__ = [
     "as_train",
@@ -56,51 +56,8 @@ def as_train(train) -> Train:
 
 
 def _system(train: Train):
-    """The train's vertical dynamics: (M, springs, T, N, offsets).
-
-    Every vehicle is assembled on its own degrees of freedom (shared bogies
-    at half their properties in each copy); the copies of a Jacobs bogie and
-    its wheelsets are then tied together by constraints ``C q = 0``, whose
-    null-space basis N (q = N z) reduces the system. T maps z to the
-    displacement of each of the train's wheelsets; ``offsets[i]`` is where
-    vehicle i's degrees of freedom start in q.
-    """
-    from scipy.linalg import null_space
-
-    vehicles = train.vehicles
-    art = train.articulated
-    sizes = [len(v.degrees_of_freedom) for v in vehicles]
-    offsets = np.concatenate([[0], np.cumsum(sizes)]).astype(int)
-    n = int(offsets[-1])
-    mass = np.zeros((n, n))
-    springs, local_rows = [], []
-
-    def embed(i, row):
-        out = np.zeros(n)
-        out[offsets[i] : offsets[i + 1]] = row
-        return out
-
-    for i, (veh, shared) in enumerate(zip(vehicles, train.shared_bogies)):
-        m_i, s_i, rows_i = assemble(veh, shared=shared)
-        sl = slice(offsets[i], offsets[i + 1])
-        mass[sl, sl] += m_i
-        springs += [(sus, embed(i, row)) for sus, row in s_i]
-        local_rows.append(rows_i)
-    constraints = []
-    for i, a in enumerate(art):
-        if not a:
-            continue
-        front, rear = vehicles[i], vehicles[i + 1]
-        for ra, rb in zip(bogie_rows(front, 1), bogie_rows(rear, 0)):
-            constraints.append(embed(i, ra) - embed(i + 1, rb))
-        for ja, jb in ((2, 0), (3, 1)):
-            constraints.append(embed(i, local_rows[i][ja]) - embed(i + 1, local_rows[i + 1][jb]))
-    basis = null_space(np.array(constraints)) if constraints else np.eye(n)
-    rows = []
-    for members in train.wheelset_members:
-        i, j = members[0]
-        rows.append(embed(i, local_rows[i][j]))
-    return mass, springs, np.array(rows) @ basis, basis, offsets
+    """The train's vertical dynamics: (M, springs, T, N, offsets) (:func:`tgvkit.vehicle.assemble_train`)."""
+    return assemble_train(train)
 
 
 def _dynamic(train, omega):

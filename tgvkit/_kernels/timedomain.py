@@ -378,6 +378,7 @@ def integrate(
     out_energy,
     energy,
     counter,
+    schur_min,
 ):
     """Newmark (average acceleration) time loop of the vehicle on the discretely supported rail.
 
@@ -391,6 +392,10 @@ def integrate(
     rail's start, the state moves back by one period, the rear period leaves and an unloaded one enters at
     the front, so the rail stays centred on the vehicle at a constant size. Sleeper j of the window is
     sleeper ``sup_first + j`` of the output; rail points outside the window record 0.
+
+    A vehicle of ``schur_min`` degrees of freedom or more without non-linear dampers (a train) has the contact
+    forces solved by the Schur complement of its constant block at each Newton iteration (the same step, to
+    the Newton tolerance, at a fraction of the cost).
 
     ``counter[0]`` is the last step done (read by the caller's progress bar, :func:`tgvkit._progress.run_kernel`).
 
@@ -468,6 +473,34 @@ def integrate(
     scale = 1.0
     for j in range(nw):
         scale = max(scale, abs(n0[j]))
+    # a vehicle of many degrees of freedom (a train) without non-linear dampers: its block of the Newton system
+    # is constant, so that the contact forces are solved on their own (the Schur complement of the vehicle's
+    # block, jvv^-1 and 2 T jvv^-1 T^T formed once), nw x nw per iteration instead of (nv + nw) x (nv + nw)
+    schur = ndp == 0 and nv >= schur_min
+    jinv = np.zeros((nv, nv))
+    gmat = np.zeros((nv, nw))
+    hmat = np.zeros((nw, nw))
+    smat = np.zeros((nw, nw))
+    bvec = np.zeros((nw, 1))
+    wvec = np.zeros(nv)
+    if schur:
+        work_j = jvv.copy()
+        for i in range(nv):
+            jinv[i, i] = 1.0
+        if not solve(work_j, jinv, nv, nv):
+            schur = False
+        for i in range(nv):
+            for j in range(nw):
+                acc = 0.0
+                for k in range(nv):
+                    acc += jinv[i, k] * 2.0 * trow[j, k]
+                gmat[i, j] = acc
+        for j in range(nw):
+            for k in range(nw):
+                acc = 0.0
+                for i in range(nv):
+                    acc += trow[j, i] * gmat[i, k]
+                hmat[j, k] = acc
     failed = 0
     dissipated = 0.0
     drive = 0.0
@@ -541,11 +574,12 @@ def integrate(
                 for j in range(nw):
                     acc += 2.0 * trow[j, i] * p_new[j]
                 res[i] = acc
-            for i in range(nv):
-                for k in range(nv):
-                    jac[i, k] = jvv[i, k]
-                for j in range(nw):
-                    jac[i, nv + j] = 2.0 * trow[j, i]
+            if not schur:
+                for i in range(nv):
+                    for k in range(nv):
+                        jac[i, k] = jvv[i, k]
+                    for j in range(nw):
+                        jac[i, nv + j] = 2.0 * trow[j, i]
             maxwell_forces(mx_rows, mx_alpha, mx_beta, q, q_new, fm, fm_new)
             for m in range(nm):
                 for i in range(nv):
@@ -567,15 +601,44 @@ def integrate(
                     d -= flex[j, k] * p_new[k]
                 f, kd = contact_law(d, mode, kh, n0[j], d0[j])
                 res[nv + j] = p_new[j] - f
+                if schur:
+                    # (K_d (2 T jvv^-1 T^T + F) + I) dp = -r_p - K_d T jvv^-1 r_q, row j (K_d diagonal)
+                    for k in range(nw):
+                        smat[j, k] = kd * (hmat[j, k] + flex[j, k])
+                    smat[j, j] += 1.0
+                    bvec[j, 0] = kd
+                    continue
                 for i in range(nv):
                     jac[nv + j, i] = -kd * trow[j, i]
                 for k in range(nw):
                     jac[nv + j, nv + k] = kd * flex[j, k]
                 jac[nv + j, nv + j] += 1.0
-            for i in range(m_tot):
-                delta[i, 0] = -res[i]
-            if not solve(jac, delta, m_tot, 1):
-                break
+            if schur:
+                for i in range(nv):
+                    acc = 0.0
+                    for k in range(nv):
+                        acc += jinv[i, k] * res[k]
+                    wvec[i] = acc
+                for j in range(nw):
+                    acc = 0.0
+                    for i in range(nv):
+                        acc += trow[j, i] * wvec[i]
+                    bvec[j, 0] = -res[nv + j] - bvec[j, 0] * acc
+                if not solve(smat, bvec, nw, 1):
+                    break
+                # dq = -jvv^-1 r_q - (2 jvv^-1 T^T) dp
+                for i in range(nv):
+                    acc = -wvec[i]
+                    for j in range(nw):
+                        acc -= gmat[i, j] * bvec[j, 0]
+                    delta[i, 0] = acc
+                for j in range(nw):
+                    delta[nv + j, 0] = bvec[j, 0]
+            else:
+                for i in range(m_tot):
+                    delta[i, 0] = -res[i]
+                if not solve(jac, delta, m_tot, 1):
+                    break
             big_q = 0.0
             for i in range(nv):
                 q_new[i] += delta[i, 0]

@@ -74,8 +74,18 @@ from .. import contact as _contact
 from .._kernels import timedomain as _k
 from .._labels import coord, stamp
 from ..ground import GridWarning
-from ..params import Vehicle
-from .system import ABSORBING_DAMPING, ABSORBING_STIFFNESS_DAMPING, _Law, _static, _Track, _vehicle_system  # noqa: F401
+from ..params import Train, Vehicle
+from .system import (  # noqa: F401
+    ABSORBING_DAMPING,
+    ABSORBING_STIFFNESS_DAMPING,
+    _Law,
+    _load_correction,
+    _static,
+    _Track,
+    _train_coordinates,
+    _vehicle_system,
+    _wheelset_coords,
+)
 from .track import DiscreteTrack, _cell_eigenvalues
 
 __all__ = ["ABSORBING_LENGTH", "ABSORBING_DAMPING", "MARGIN_LENGTH", "MAX_STEPS", "simulate", "default_time_step"]
@@ -106,11 +116,23 @@ MAX_STEPS = 10**8
 
 
 def _check(owner, vehicle, track):
-    if not isinstance(vehicle, Vehicle):
-        raise TypeError(f"{owner}: vehicle must be a tgvkit.Vehicle; got {type(vehicle).__name__}")
+    if not isinstance(vehicle, (Vehicle, Train)):
+        raise TypeError(f"{owner}: vehicle must be a tgvkit.Vehicle or a tgvkit.Train; got {type(vehicle).__name__}")
+    if isinstance(vehicle, Train) and len({veh.wheel_radius for veh in vehicle.vehicles}) > 1:
+        radii = sorted({veh.wheel_radius for veh in vehicle.vehicles})
+        raise ValueError(
+            f"{owner}: the train's vehicles have wheels of different radii ({radii} m); the time domain takes one "
+            "Hertz constant for every wheel: give them one radius"
+        )
     if not isinstance(track, DiscreteTrack):
         raise TypeError(f"{owner}: track must be a tgvkit.DiscreteTrack; got {type(track).__name__}")
 
+
+#: the vehicle's degrees of freedom from which the time loop solves the contact forces by the Schur complement of
+#: the vehicle's constant block (:func:`tgvkit._kernels.timedomain.integrate`): a train's (72 for the Thalys set:
+#: 13.8 s per simulated second before, 4.9 s with it, ``benchmarks/timedomain_trains.py``); a single vehicle (10 for
+#: the Mk3 coach) keeps the whole system
+SCHUR_MIN_DOFS = 16
 
 #: the time loop that :func:`simulate` calls (:func:`tgvkit._kernels.timedomain.integrate`);
 #: ``benchmarks/timedomain.py`` puts a NumPy implementation of the same step here to time one against the other
@@ -125,6 +147,13 @@ def _check_static_support(owner, vehicle, kv, trow):
     rigid = scipy.linalg.null_space(kv)
     if rigid.shape[1] == 0 or np.linalg.matrix_rank(trow @ rigid) == rigid.shape[1]:
         return
+    if isinstance(vehicle, Train):
+        for veh in vehicle.vehicles:  # (the vehicle whose suspension holds nothing; a train of good ones holds)
+            _check_static_support(owner, veh, *_vehicle_system(veh)[2:5:2])
+        raise ValueError(  # pragma: no cover - each vehicle's motions are held by its suspensions and wheelsets
+            f"{owner}: the train {vehicle.name!r} has no static equilibrium under gravity (a motion of its bodies "
+            "is held by no spring and no wheelset); give start='unloaded' to run it from rest"
+        )
     name = vehicle.name or f"type {vehicle.vehicle_type}"
     soft = [
         (part, getattr(vehicle, part))
@@ -229,12 +258,14 @@ def default_time_step(
         dx = v.positive(owner, "dx", dx)
     if contact not in ("hertz", "linear"):
         raise ValueError(f"{owner}: contact must be 'hertz' or 'linear'; got {contact!r}")
-    k_hz = _contact.hertz_constant(vehicle.wheel_radius)
     load = vehicle.wheelset_loads.min() / 2.0
-    k_lin = _contact.linearised_hertz_stiffness(k_hz, load)
-    m_w = vehicle.wheelset_mass / 2.0 if vehicle.vehicle_type != 2 else vehicle.bogie_mass / 4.0
     m_r = 0.5 * track.rail_mass * track.sleeper_spacing
-    f1 = math.sqrt(k_lin * (1.0 / m_w + 1.0 / m_r)) / (2.0 * math.pi)
+    # (a train: its lightest wheel on its lightest load, the highest of its vehicles' contact resonances)
+    f1 = 0.0
+    for veh in vehicle.vehicles if isinstance(vehicle, Train) else (vehicle,):
+        k_lin = _contact.linearised_hertz_stiffness(_contact.hertz_constant(veh.wheel_radius), load)
+        m_w = veh.wheelset_mass / 2.0 if veh.vehicle_type != 2 else veh.bogie_mass / 4.0
+        f1 = max(f1, math.sqrt(k_lin * (1.0 / m_w + 1.0 / m_r)) / (2.0 * math.pi))
     f_top = max(f1, 4.0 * speed / track.sleeper_spacing)
     dt = 1.0 / (STEPS_PER_PERIOD * f_top)
     if dx is not None and speed > 0:
@@ -292,9 +323,13 @@ def simulate(
 
     Parameters
     ----------
-    vehicle : tgvkit.Vehicle
+    vehicle : tgvkit.Vehicle or tgvkit.Train
         Any type (the quarter car of [Kouroussis2012] eq. 1 and types I-V); its whole
-        mass on the two rails.
+        mass on the two rails. A train (any consist of ``tg.database.train``) runs as one
+        system: every wheelset on its own Hertz contact on the one rail, the vehicles
+        coupled through their shared (Jacobs) bogies as the frequency domain assembles
+        them (:func:`tgvkit.vehicle.assemble_train`), one static equilibrium for the whole
+        train; its vehicles must share one wheel radius.
     track : DiscreteTrack
         One rail on its supports (both rails alike).
     speed : float
@@ -348,7 +383,9 @@ def simulate(
         - ``contact_force`` (time, wheelset) [N]: the wheelset's (both wheels') force on the rails;
         - ``contact_loss`` (wheelset) [s]: total time out of contact;
         - ``displacement``, ``velocity``, ``acceleration`` (time, dof) of the vehicle's degrees of
-          freedom [m, rad and their rates], from the unloaded state (the static sag included);
+          freedom [m, rad and their rates], from the unloaded state (the static sag included); a
+          train's are every vehicle's (``"vehicle 2: body bounce"``, the coordinate ``dof_vehicle``),
+          a shared bogie's in both vehicles;
         - ``rail_displacement`` (time, point) [m] at ``record_points``;
         - ``sleeper_force`` (time, sleeper) [N]: the force each sleeper (both rail seats) puts into the
           ground, the force in its lowest spring and dashpot (the foundation, or the ballast on a rigid
@@ -358,8 +395,14 @@ def simulate(
           ``energy_dissipated`` and ``drive_work`` [J], whose balance
           ``kinetic + potential + dissipated - drive`` is constant.
 
-        ``attrs``: the static wheelset loads, the time step, the number of steps whose Newton iteration did
-        not converge (0 normally) and the inputs.
+        Along ``wheelset`` (leading first) the coordinates ``position`` (in the train at t = 0 [m]),
+        ``vehicle`` and ``bogie`` (numbered from 0 along the train).
+
+        ``attrs``: the static wheelset loads (``static_wheelset_load`` [N], a train's those of its
+        assembly, :attr:`tgvkit.Train.wheelset_loads`; where they differ from what its masses put on
+        the wheelsets, as a train's published axle loads may, the difference acts on each wheelset
+        as a constant force, given as ``wheelset_load_correction`` [N]), the time step, the number of
+        steps whose Newton iteration did not converge (0 normally) and the inputs.
     """
     owner = "simulate"
     speed, per_bay, every, max_steps, margin = _check_options(
@@ -375,6 +418,7 @@ def simulate(
     mv, cv, kv, gv, trow, maxwell, curves = _vehicle_system(vehicle)
     if start == "static":
         _check_static_support(owner, vehicle, kv, trow)
+    gv, correction = _load_correction(kv, gv, trow, vehicle.wheelset_loads)
     tr, first, last, shift = _rail(
         owner, track, front, travel, margin, per_bay, moving_window and not energy and speed > 0
     )
@@ -382,13 +426,14 @@ def simulate(
     L = track.sleeper_spacing
     n_sleepers = last - first + 1
     n_out = n_steps // every
-    nv, nw = len(vehicle.degrees_of_freedom), vehicle.number_of_wheelsets
+    nv, nw = mv.shape[0], vehicle.number_of_wheelsets
     v.memory(
         owner,
         f"the recorded time histories ({n_out} records: raise record_every={every})",
         8.0 * n_out * (2 * nw + 3 * nv + n_sleepers + 8) + 8.0 * tr.n * (4 * nw + 12),
     )
-    k_hz = _contact.hertz_constant(vehicle.wheel_radius, tyre=tyre)
+    radius = (vehicle.vehicles[0] if isinstance(vehicle, Train) else vehicle).wheel_radius
+    k_hz = _contact.hertz_constant(radius, tyre=tyre)
     static_wheel = vehicle.wheelset_loads / 2.0
     mode = 0 if contact == "hertz" else 1
     # the state at t = 0: the static equilibrium, or at rest with the wheels touching
@@ -424,7 +469,7 @@ def simulate(
             stacklevel=2,
         )
     time = (np.arange(n_out) + 1) * every * dt
-    return _result(
+    out = _result(
         vehicle,
         track,
         speed,
@@ -443,6 +488,11 @@ def simulate(
         irregularity,
         per_bay,
     )
+    if correction is not None:
+        out.attrs["wheelset_load_correction"] = correction[
+            np.argsort(-vehicle.wheelset_positions, kind="stable")
+        ].tolist()
+    return out
 
 
 # -- the steps of simulate --------------------------------------------------------------------------------------------
@@ -703,6 +753,7 @@ def _time_loop(
             *outs,
             energy,
             counter,
+            SCHUR_MIN_DOFS,
         ),
         counter,
         n_steps,
@@ -749,7 +800,11 @@ def _result(
     out_p, out_q, out_qd, out_qdd, out_rail, out_sleeper, out_loss, out_energy = outs
     nw = vehicle.number_of_wheelsets
     wheelset = coord("wheelset", np.arange(1, nw + 1))
-    dof = xr.Variable(("dof",), np.array(vehicle.degrees_of_freedom), attrs={"long_name": "degree of freedom"})
+    basis, names, dof_vehicle = _train_coordinates(vehicle)
+    if basis is not None:
+        # a train's reduced coordinates back on every vehicle's degrees of freedom (a shared bogie in both)
+        out_q, out_qd, out_qdd = (x @ basis.T for x in (out_q, out_qd, out_qdd))
+    dof = xr.Variable(("dof",), np.array(names), attrs={"long_name": "degree of freedom"})
     t = xr.Variable(("time",), time, attrs={"units": "s", "long_name": "time"})
     point = xr.Variable(("point",), rec, attrs={"units": "m", "long_name": "position x of the recorded rail point"})
     sleeper = xr.Variable(("sleeper",), np.arange(sleeper_x.size), attrs={"long_name": "sleeper index"})
@@ -787,7 +842,9 @@ def _result(
         coords={
             "time": t,
             "wheelset": wheelset,
+            **_wheelset_coords(vehicle, order),
             "dof": dof,
+            "dof_vehicle": ("dof", dof_vehicle, {"long_name": "vehicle of the degree of freedom (0 leads)"}),
             "point": point,
             "sleeper": sleeper,
             "sleeper_position": pos,
@@ -809,7 +866,7 @@ def _result(
     )
     return stamp(
         ds,
-        vehicle=vehicle,
+        **({"train": vehicle} if isinstance(vehicle, Train) else {"vehicle": vehicle}),
         track=track,
         speed=speed,
         contact=contact,

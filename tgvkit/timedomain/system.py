@@ -20,7 +20,7 @@ import scipy.sparse.linalg
 
 from .. import vehicle as _vehicle
 from .._kernels import timedomain as _k
-from ..params import GRAVITY, Vehicle
+from ..params import GRAVITY, Train, Vehicle
 from .track import DiscreteTrack, _beam_element
 
 #: rail-to-ground damping per unit length at the ends [N s m-2 per kg m-1 of rail]: 2 zeta omega with zeta = 1 at
@@ -35,9 +35,43 @@ ABSORBING_STIFFNESS_DAMPING = 2.0 / (2.0 * math.pi * 1000.0)
 # -- the vehicle ------------------------------------------------------------------------------------------------------
 
 
-def _vehicle_system(vehicle: Vehicle):
-    """Mass, damping and stiffness matrices, gravity, wheel rows, Maxwell and non-linear dampers of a vehicle."""
+def _vehicle_system(vehicle):
+    """Mass, damping and stiffness matrices, gravity, wheel rows, Maxwell and non-linear dampers of a vehicle, or of
+    a :class:`tgvkit.Train` on its reduced coordinates ``z`` (``q = N z``, :func:`tgvkit.vehicle.assemble_train`:
+    the copies of each shared bogie tied together; :func:`_train_coordinates` maps z back to every vehicle's
+    degrees of freedom)."""
+    if isinstance(vehicle, Train):
+        mass, springs, rows, basis, _ = _vehicle.assemble_train(vehicle)
+        shift = np.concatenate([_rigid_shift(veh) for veh in vehicle.vehicles])
+        springs = [(suspension, basis.T @ row) for suspension, row in springs]
+        mass_z = basis.T @ mass @ basis
+        return _matrices(vehicle, mass_z, springs, rows, basis.T @ (GRAVITY * mass @ shift))
     mass, springs, rows = _vehicle.assemble(vehicle)
+    return _matrices(vehicle, mass, springs, rows, GRAVITY * mass @ _rigid_shift(vehicle))
+
+
+def _rigid_shift(vehicle: Vehicle) -> np.ndarray:
+    """A rigid vertical translation: 1 on every bounce and wheelset coordinate, 0 on the pitches."""
+    return np.array([0.0 if "pitch" in name else 1.0 for name in vehicle.degrees_of_freedom])
+
+
+def _train_coordinates(vehicle):
+    """``(N, names, vehicle_index)``: the map of a train's reduced coordinates to its vehicles' degrees of freedom
+    (``q = N z``), their names (the vehicle's number along the train, from 1, and its own name of the degree of
+    freedom) and the vehicle each belongs to (from 0); for a Vehicle ``N`` is None and the names its own."""
+    if not isinstance(vehicle, Train):
+        return None, list(vehicle.degrees_of_freedom), np.zeros(len(vehicle.degrees_of_freedom), dtype=int)
+    _, _, _, basis, _ = _vehicle.assemble_train(vehicle)
+    names, index = [], []
+    for i, veh in enumerate(vehicle.vehicles):
+        names += [f"vehicle {i + 1}: {name}" for name in veh.degrees_of_freedom]
+        index += [i] * len(veh.degrees_of_freedom)
+    return basis, names, np.array(index, dtype=int)
+
+
+def _matrices(vehicle, mass, springs, rows, gravity):
+    """The matrices of :func:`_vehicle_system` from the mass matrix, the suspensions' (element, row) pairs, the
+    wheel rows and the gravity loads ``g M s`` (``s`` the rigid vertical translation)."""
     n = mass.shape[0]
     stiff = np.zeros((n, n))
     damp = np.zeros((n, n))
@@ -45,9 +79,9 @@ def _vehicle_system(vehicle: Vehicle):
     for suspension, row in springs:
         if suspension.loss_factor > 0:
             raise ValueError(
-                f"simulate: vehicle {vehicle.name or vehicle.vehicle_type!r} has a suspension with a hysteretic "
-                f"loss factor ({suspension.loss_factor!r}), which has no causal time-domain form; replace it by a "
-                "viscous damping (for example c = eta k / omega at the suspension's frequency omega)"
+                f"simulate: vehicle {vehicle.name or getattr(vehicle, 'vehicle_type', '')!r} has a suspension with "
+                f"a hysteretic loss factor ({suspension.loss_factor!r}), which has no causal time-domain form; "
+                "replace it by a viscous damping (for example c = eta k / omega at the suspension's frequency omega)"
             )
         stiff += suspension.stiffness * np.outer(row, row)
         if suspension.damper_curve is not None:
@@ -56,10 +90,53 @@ def _vehicle_system(vehicle: Vehicle):
             maxwell.append((row, suspension.series_stiffness, suspension.damping))
         elif suspension.damping > 0:
             damp += suspension.damping * np.outer(row, row)
-    # a rigid vertical translation: 1 on every bounce and wheelset coordinate, 0 on the pitches
-    shift = np.array([0.0 if "pitch" in name else 1.0 for name in vehicle.degrees_of_freedom])
-    gravity = GRAVITY * mass @ shift
     return mass, damp, stiff, gravity, rows, maxwell, curves
+
+
+def _load_correction(kv, gv, trow, loads):
+    """The gravity loads with the difference between the wheelset ``loads`` [N] (a train's assembly, which may hold
+    published axle loads, :attr:`tgvkit.Train.axle_loads`) and those its masses put on rigid supports applied at
+    the wheelsets (a constant force on each, an unsprung payload: the vehicle's dynamics are its masses', its
+    static loads the assembly's, as in the frequency domain), and that difference [N] (None where the two agree
+    to 1e-9 of the largest load, the vehicle's matrices unchanged). The supports' reactions ``R`` from
+    ``K q + T^T R = g``, ``T q = 0`` (statically determinate for the vehicle types: the track's elasticity does
+    not move them)."""
+    nv, nw = kv.shape[0], trow.shape[0]
+    saddle = np.block([[kv, trow.T], [trow, np.zeros((nw, nw))]])
+    try:
+        reactions = np.linalg.solve(saddle, np.concatenate([gv, np.zeros(nw)]))[nv:]
+    except np.linalg.LinAlgError:  # (no static equilibrium: start='unloaded' runs it as it is)
+        return gv, None
+    difference = np.asarray(loads, dtype=float) - reactions
+    if np.abs(difference).max() <= 1e-9 * np.abs(loads).max():
+        return gv, None
+    return gv + trow.T @ difference, difference
+
+
+def _wheelset_coords(vehicle, order) -> dict:
+    """The coordinates along ``wheelset`` (leading first: ``order`` of the vehicle's or train's wheelsets): the
+    position in the train at t = 0 [m] (:attr:`tgvkit.Train.wheelset_positions`, the leading vehicle's centre at
+    0), the vehicle (from 0, the leading; a shared bogie's wheelset counts with the vehicle ahead) and the bogie
+    (from 0 along the train, a shared bogie once; -1 for a vehicle without bogies)."""
+    members = (
+        vehicle.wheelset_members
+        if isinstance(vehicle, Train)
+        else tuple(((0, j),) for j in range(vehicle.number_of_wheelsets))
+    )
+    vehicles = vehicle.vehicles if isinstance(vehicle, Train) else (vehicle,)
+    owner = np.array([m[0][0] for m in members])
+    keys = [(i, j // 2) if vehicles[i].vehicle_type in (1, 2, 3) else None for i, j in (m[0] for m in members)]
+    numbered = {key: n for n, key in enumerate(dict.fromkeys(k for k in keys if k is not None))}
+    bogie = np.array([numbered[k] if k is not None else -1 for k in keys])
+    return {
+        "position": (
+            "wheelset",
+            vehicle.wheelset_positions[order],
+            {"units": "m", "long_name": "position of the wheelset in the train at t = 0 (the leading centre at 0)"},
+        ),
+        "vehicle": ("wheelset", owner[order], {"long_name": "vehicle of the wheelset (0 leads)"}),
+        "bogie": ("wheelset", bogie[order], {"long_name": "bogie of the wheelset along the train (-1: none)"}),
+    }
 
 
 # -- the track --------------------------------------------------------------------------------------------------------

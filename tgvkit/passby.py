@@ -22,10 +22,11 @@ import xarray as xr
 
 from . import _validate as v
 from . import freefield
+from . import indicators as _indicators
 from .params import Ground
 from .timedomain import DiscreteTrack, records, simulate
 
-__all__ = ["PassBy", "mach_number", "mach_angle", "front_run_up", "front_angle"]
+__all__ = ["PassBy", "indicators", "mach_number", "mach_angle", "front_run_up", "front_angle"]
 
 
 class PassBy:
@@ -202,11 +203,60 @@ class PassBy:
         run = self.simulate(vehicle, track, speed, irregularity)
         return run, self.ground_velocity(run)
 
+    def indicators(self, w: xr.DataArray) -> xr.Dataset:
+        """The assessment indicators of a pass-by's ground velocity ``w`` at every distance: :func:`indicators`."""
+        return indicators(w)
+
     def __repr__(self):
         return (
             f"PassBy({self.sleepers.size} sleepers every {self.spacing:g} m around x = {self.at:g} m, receivers "
             f"at {self.distances.tolist()} m, run {self.run:g} m, record {self.duration:g} s)"
         )
+
+
+def indicators(w: xr.DataArray, *, band_range=(1.0, 250.0)) -> xr.Dataset:
+    """PPV, KB_F,max and the one-third octave levels of a pass-by's vertical ground velocity at each distance.
+
+    ``w`` [m s-1] over ``time`` and ``receiver`` with the receivers' distances from the centre line as the
+    coordinate ``y`` [m] (:meth:`PassBy.ground_velocity`, :func:`tgvkit.freefield.ground_velocity`). Returns a
+    Dataset over ``distance`` [m] (sorted): ``ppv`` [m s-1] (:func:`tgvkit.indicators.ppv`), ``kb_f_max``
+    [m s-1] (:func:`tgvkit.indicators.kb_f_max`, DIN 4150-2's weighting) and ``level`` (band, distance) [dB re
+    1e-9 m s-1] (:func:`tgvkit.indicators.third_octave_bands` over ``band_range``), with ``ppv_decay`` and
+    ``kb_f_max_decay`` in ``attrs``: the exponents n of the power law ``A r^-n`` fitted (least squares in
+    log-log) over the distances, the decay with distance in one number (0.5 for a surface wave without
+    damping, 1 to 2 for body waves; damping adds to it with distance).
+    """
+    if not isinstance(w, xr.DataArray) or "time" not in w.dims or "receiver" not in w.dims or "y" not in w.coords:
+        raise TypeError(
+            "passby.indicators: w must be a ground velocity over time and receiver with the distances as 'y' "
+            "(PassBy.ground_velocity, tg.freefield.ground_velocity)"
+        )
+    distance = np.abs(np.asarray(w["y"].values, dtype=float))
+    order = np.argsort(distance, kind="stable")
+    w = w.isel(receiver=order)
+    r = distance[order]
+    at = {"units": "m", "long_name": "distance from the track's centre line"}
+    peak = _indicators.ppv(w).values
+    kb = _indicators.kb_f_max(w).values
+    bands = _indicators.third_octave_bands(w, band_range=band_range)
+    ds = xr.Dataset(
+        {
+            "ppv": ("distance", peak, {"units": "m s-1", "long_name": "peak particle velocity (vertical)"}),
+            "kb_f_max": ("distance", kb, {"units": "m s-1", "long_name": "KB_F,max (DIN 4150-2, vertical)"}),
+            "level": (
+                ("band", "distance"),
+                np.moveaxis(bands.values, bands.dims.index("band"), 0).reshape(bands.sizes["band"], r.size),
+                dict(bands.attrs),
+            ),
+        },
+        coords={"distance": ("distance", r, at), **{k: c for k, c in bands.coords.items() if c.dims == ("band",)}},
+    )
+    if r.size >= 2 and np.unique(r).size >= 2:
+        for name in ("ppv", "kb_f_max"):
+            values = ds[name].values
+            if np.all(values > 0):
+                ds.attrs[f"{name}_decay"] = float(-np.polyfit(np.log(r), np.log(values), 1)[0])
+    return ds
 
 
 def _speeds(owner: str, speed, rayleigh_speed):

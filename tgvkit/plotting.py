@@ -24,6 +24,7 @@ import warnings
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
+import xarray as xr
 
 from .params import Train
 from .signals import amplitude_spectrum
@@ -41,6 +42,7 @@ __all__ = [
     "natural_frequencies",
     "unsprung_mass",
     "history_and_spectrum",
+    "decay",
 ]
 
 #: resolution of the saved figures [dots per inch]
@@ -381,4 +383,36 @@ def unsprung_mass(table: pd.DataFrame, ax=None, *, title: str = "Unsprung mass a
     ax.set_title(title)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0))
+    return ax
+
+
+def decay(indicators, ax=None, *, title: str = "Decay with distance"):
+    """PPV and KB_F,max against distance (log-log, mm/s), each with its fitted power law ``A r^-n``.
+
+    ``indicators``: :func:`tgvkit.passby.indicators` (``ppv`` and ``kb_f_max`` over ``distance``, the
+    exponents in ``attrs``), or such Datasets by label (a dict: one colour per case).
+    """
+    cases = indicators if isinstance(indicators, dict) else {"": indicators}
+    ax = _axes(ax, (6, 4))
+    for n, (label, ds) in enumerate(cases.items()):
+        if not isinstance(ds, xr.Dataset) or "ppv" not in ds or "distance" not in ds.coords:
+            raise TypeError("decay: indicators must be tgvkit.passby.indicators Datasets (ppv over distance)")
+        r = ds["distance"].values
+        for name, marker, what in (("ppv", "o", "PPV"), ("kb_f_max", "s", "KB$_{F,max}$")):
+            values = 1e3 * ds[name].values
+            exponent = ds.attrs.get(f"{name}_decay")
+            text = f"{label + ': ' if label else ''}{what}" + (f" ~ r$^{{-{exponent:.2f}}}$" if exponent else "")
+            ax.loglog(r, values, marker, color=f"C{n}", ls="-" if name == "ppv" else "--", label=text)
+    ax.set_xlabel("distance from the track's centre line [m]")
+    ax.set_ylabel("vertical velocity [mm/s]")
+    ax.set_title(title)
+    from matplotlib.ticker import FuncFormatter
+
+    # (10, 20, 30, 50 rather than 10^1, 2 x 10^1: the minor ticks labelled at 2, 3 and 5 times a decade)
+    plain = FuncFormatter(lambda value, _: f"{value:g}" if f"{value:.0e}"[0] in "1235" else "")
+    for axis in (ax.xaxis, ax.yaxis):
+        axis.set_major_formatter(plain)
+        axis.set_minor_formatter(plain)
+    ax.grid(which="both", alpha=0.3)
+    ax.legend(fontsize=8)
     return ax

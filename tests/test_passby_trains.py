@@ -1,0 +1,64 @@
+"""A whole train's pass-by to many distances (issue 27, point 3): the sleeper forces of a tram set run through the
+ground with one set of transfer functions (tg.passby.PassBy), the indicators per distance (tg.passby.indicators)
+and their decay plotted (tg.plotting.decay)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import tgvkit as tg
+
+
+@pytest.fixture(scope="module")
+def tram_pass_by():
+    # the T2 tram set at 30 km/h over [Kouroussis2010]'s plate on the seed 003 track and seed 004's Brussels soil,
+    # seen at 8, 16 and 32 m (a quick band: 60 Hz, 6 m of radiating sleepers each side)
+    tram = tg.database.train("T2 tram")
+    track = tg.timedomain.seed003_track()
+    pb = tg.passby.PassBy(
+        tg.examples.seed004_ground(),
+        track.sleeper_spacing,
+        [32.0, 8.0, 16.0],
+        before=6.0,
+        after=6.0,
+        slowest_speed=30 / 3.6,
+        max_frequency=60.0,
+    )
+    plate = tg.irregularity.plate_defect(
+        wheel_radius=tram.vehicles[0].wheel_radius, start=pb.at - 0.3, dx=0.002, profile_length=pb.run + 40.0
+    )
+    run, w = pb.pass_by(tram, track, 30 / 3.6, irregularity=plate)
+    return tram, pb, run, w
+
+
+def test_a_trains_pass_by_has_its_indicators_at_every_distance(tram_pass_by):
+    # every wheelset's impacts reach the receivers through the one set of transfer functions; the indicators fall
+    # with distance (geometric spreading and the soil's damping), PPV above KB_F,max (the weighting and the running
+    # mean take off the peak), and the decay exponents lie between a damped surface wave's and body waves' (measured
+    # 1.42 for PPV, 1.47 for KB_F,max); the levels, sorted by distance, fall in the bands that carry the energy
+    tram, pb, run, w = tram_pass_by
+    assert run.sizes["wheelset"] == tram.number_of_wheelsets
+    ds = pb.indicators(w)
+    assert ds["distance"].values.tolist() == [8.0, 16.0, 32.0]
+    assert np.all(np.diff(ds["ppv"].values) < 0) and np.all(np.diff(ds["kb_f_max"].values) < 0)
+    assert np.all(ds["kb_f_max"].values < ds["ppv"].values)
+    for name in ("ppv_decay", "kb_f_max_decay"):
+        assert 0.5 < ds.attrs[name] < 3.0
+    # the exponent is the log-log slope, recomputed here from the table
+    r, ppv = ds["distance"].values, ds["ppv"].values
+    assert ds.attrs["ppv_decay"] == pytest.approx(-np.polyfit(np.log(r), np.log(ppv), 1)[0], rel=1e-12)
+    loud = ds["level"].sel(band=slice(8.0, 63.0))
+    assert np.all(np.diff(loud.values, axis=1) < 0)
+    assert ds["ppv"].attrs["units"] == "m s-1" and ds["level"].dims == ("band", "distance")
+
+
+def test_the_decay_plot_is_a_report_figure(tram_pass_by, tmp_path):
+    _, pb, _, w = tram_pass_by
+    ds = pb.indicators(w)
+    fig, ax = tg.plotting.figure()
+    tg.plotting.decay({"T2 tram, plate, 30 km/h": ds}, ax=ax)
+    assert tg.plotting.problems(fig) == []
+    tg.plotting.save(fig, tmp_path / "decay.png")
+    with pytest.raises(TypeError, match="passby.indicators"):
+        tg.passby.indicators(w.isel(receiver=0).drop_vars("y"))

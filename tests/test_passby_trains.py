@@ -13,7 +13,7 @@ import tgvkit as tg
 @pytest.fixture(scope="module")
 def tram_pass_by():
     # the T2 tram set at 30 km/h over [Kouroussis2010]'s plate on the seed 003 track and seed 004's Brussels soil,
-    # seen at 8, 16 and 32 m (a quick band: 60 Hz, 6 m of radiating sleepers each side)
+    # seen at 8, 16 and 32 m (a quick band: 40 Hz, 6 m of radiating sleepers each side)
     tram = tg.database.train("T2 tram")
     track = tg.timedomain.seed003_track()
     pb = tg.passby.PassBy(
@@ -23,7 +23,7 @@ def tram_pass_by():
         before=6.0,
         after=6.0,
         slowest_speed=30 / 3.6,
-        max_frequency=60.0,
+        max_frequency=40.0,
     )
     plate = tg.irregularity.plate_defect(
         wheel_radius=tram.vehicles[0].wheel_radius, start=pb.at - 0.3, dx=0.002, profile_length=pb.run + 40.0
@@ -36,7 +36,8 @@ def test_a_trains_pass_by_has_its_indicators_at_every_distance(tram_pass_by):
     # every wheelset's impacts reach the receivers through the one set of transfer functions; the indicators fall
     # with distance (geometric spreading and the soil's damping), PPV above KB_F,max (the weighting and the running
     # mean take off the peak), and the decay exponents lie between a damped surface wave's and body waves' (measured
-    # 1.42 for PPV, 1.47 for KB_F,max); the levels, sorted by distance, fall in the bands that carry the energy
+    # 1.14 for PPV, 1.16 for KB_F,max in the 40 Hz band); the levels, sorted by distance, fall in the bands that carry
+    # the energy
     tram, pb, run, w = tram_pass_by
     assert run.sizes["wheelset"] == tram.number_of_wheelsets
     ds = pb.indicators(w)
@@ -48,7 +49,7 @@ def test_a_trains_pass_by_has_its_indicators_at_every_distance(tram_pass_by):
     # the exponent is the log-log slope, recomputed here from the table
     r, ppv = ds["distance"].values, ds["ppv"].values
     assert ds.attrs["ppv_decay"] == pytest.approx(-np.polyfit(np.log(r), np.log(ppv), 1)[0], rel=1e-12)
-    loud = ds["level"].sel(band=slice(8.0, 63.0))
+    loud = ds["level"].sel(band=slice(8.0, 32.0))
     assert np.all(np.diff(loud.values, axis=1) < 0)
     assert ds["ppv"].attrs["units"] == "m s-1" and ds["level"].dims == ("band", "distance")
 

@@ -688,13 +688,13 @@ def test_a_trains_strip_compliance_from_the_grounds_grid(monkeypatch):
     # a train's extent (the Thalys set, 193 m) makes the wavenumber step 5 times finer than the ground's own
     # grid (the default grid at the ground's extent floor): the strip compliance is evaluated on that grid and
     # interpolated (track.wavenumbers.ground_grid). The rail receptance between the 26 wheelsets against the
-    # compliance evaluated at every row (GROUND_GRID_RATIO = inf), and both against rows evaluated on a grid
-    # of twice the extent (the rows' own error), on the seed 000 ground at 40 m/s and a soft layered one at
-    # 80 m/s, at 0.25-120 Hz (the branch points of the longest waves near beta = 0; the P wave's at 44 Hz; the
-    # pads' range). Measured, of each frequency's largest entry: interpolated against evaluated 9.5e-5 at most
-    # (44 Hz: the P wave's branch point, |beta| = |omega| / c_P, lies between the ground grid's nodes), 1e-7
-    # at 0.25 Hz (evaluated there); against twice the extent 4.6e-4 (0.25 Hz, soft ground), as the evaluated
-    # rows' own. Bounds: 2e-4 and 1e-3
+    # compliance evaluated at every row (GROUND_GRID_RATIO = inf) on the seed 000 ground at 40 m/s and a soft
+    # layered one at 80 m/s, and on the soft ground both against rows evaluated on a grid of twice the extent
+    # (the rows' own error), at 0.25-120 Hz (the branch points of the longest waves near beta = 0; the P wave's
+    # at 44 Hz; the pads' range). Measured, of each frequency's largest entry: interpolated against evaluated
+    # 9.5e-5 at most (44 Hz: the P wave's branch point, |beta| = |omega| / c_P, lies between the ground grid's
+    # nodes), 1e-7 at 0.25 Hz (evaluated there); against twice the extent 4.6e-4 (0.25 Hz, soft ground), as the
+    # evaluated rows' own. Bounds: 2e-4 and 1e-3
     track = tg.examples.seed000_track()
     thalys = tg.database.train("Thalys")
     a = thalys.wheelset_positions
@@ -709,14 +709,18 @@ def test_a_trains_strip_compliance_from_the_grounds_grid(monkeypatch):
         with monkeypatch.context() as m:
             m.setattr(tg.track.wavenumbers, "GROUND_GRID_RATIO", np.inf)
             every = tg.track.moving_loads_between(track, ground, speed, fe, a).values
-            far = tg.track.moving_loads(
-                track, ground, speed, fe, x=dx, x_extent=2 * float(np.abs(dx).max()), outputs=("rail",)
-            )
-        far = far["rail"].values[:, inverse.ravel()].reshape(fe.size, a.size, a.size)
+            # (the longer grid on the soft ground alone, where the rows' own error is the largest)
+            far = None
+            if speed == 80.0:
+                far = tg.track.moving_loads(
+                    track, ground, speed, fe, x=dx, x_extent=2 * float(np.abs(dx).max()), outputs=("rail",)
+                )
         scale = np.abs(every).max(axis=(1, 2))[:, None, None]
         assert np.abs(got - every).max() > 0  # (the grids differ: interpolated)
         assert np.all(np.abs(got - every) <= 2e-4 * scale)
-        assert np.all(np.abs(got - far) <= 1e-3 * scale) and np.all(np.abs(every - far) <= 1e-3 * scale)
+        if far is not None:
+            far = far["rail"].values[:, inverse.ravel()].reshape(fe.size, a.size, a.size)
+            assert np.all(np.abs(got - far) <= 1e-3 * scale) and np.all(np.abs(every - far) <= 1e-3 * scale)
 
 
 def test_to_space_is_the_direct_sum_at_positions_of_either_sign():

@@ -769,7 +769,7 @@ def test_transfer_draws_a_progress_bar_over_its_frequencies(monkeypatch):
     args = ([[0.0, 0.0], [1.0, 0.0]], [[0.0, 5.0], [3.0, 8.0]])
     one_block = freefield.transfer(SOIL, *args, duration=1.0, max_frequency=30.0)
     monkeypatch.setattr(freefield, "_CHUNK_EVALUATIONS", 3 * one_block.grid_points)
-    monkeypatch.setattr(freefield._progress, "bar", lambda total, desc, unit: Recorder(total, desc, unit))
+    monkeypatch.setattr(freefield.progress_bars, "bar", lambda total, desc, unit: Recorder(total, desc, unit))
     chunked = freefield.transfer(SOIL, *args, duration=1.0, max_frequency=30.0)
     assert calls == [[31, "free field", "frequency", 31]] and steps == [3] * 10 + [1]
     np.testing.assert_allclose(chunked.w, one_block.w, rtol=1e-13)

@@ -180,3 +180,66 @@ def test_the_version_is_one():
     # pyproject.toml takes the version from that file (hatch), and the changelog's newest release names it
     assert 'path = "tgvkit/_version.py"' in (ROOT / "pyproject.toml").read_text()
     assert f"## [{tgvkit.__version__}]" in (ROOT / "CHANGELOG.md").read_text()
+
+
+#: the package's private helper modules, which serve every layer (CONTRIBUTING.md)
+PRIVATE_HELPERS = {"_validate", "_yaml", "_labels", "_files", "_jupyter", "_numba", "_kernels"}
+#: private names that one module still imports from another (module, name): a debt ledger, each a public function
+#: or module missing; it may only shrink (sweep, timedomain and the progress bars were paid off on 2026-12-22)
+PRIVATE_IMPORTS_LEFT = {
+    ("tgvkit/_kernels/vertical_load.py", "_psv_forward"),
+    ("tgvkit/coupling/__init__.py", "_line_cache"),
+    ("tgvkit/freefield/__init__.py", "_CHUNK_EVALUATIONS"),
+    ("tgvkit/freefield/__init__.py", "_plan"),
+    ("tgvkit/freefield/response.py", "_check_ground"),
+    ("tgvkit/freefield/response.py", "_plan"),
+    ("tgvkit/freefield/response.py", "_points"),
+    ("tgvkit/freefield/response.py", "_quiet_floor"),
+    ("tgvkit/freefield/response.py", "_refuse_work"),
+    ("tgvkit/ground/__init__.py", "_rectangle_static_fields"),
+    ("tgvkit/sweep/notebooks.py", "_run"),
+    ("tgvkit/track/__init__.py", "_vertex"),
+    ("tgvkit/track/critical.py", "_check"),
+    ("tgvkit/track/critical.py", "_equivalent"),
+    ("tgvkit/track/critical.py", "_free_phase_velocity"),
+    ("tgvkit/track/critical.py", "_mode_curves"),
+    ("tgvkit/track/critical.py", "_speeds"),
+    ("tgvkit/track/critical.py", "_warn_real_poles"),
+    ("tgvkit/track/critical.py", "_warnings_once"),
+    ("tgvkit/track/critical.py", "_winkler_parameters"),
+    ("tgvkit/track/free_waves.py", "_equivalent"),
+    ("tgvkit/track/free_waves.py", "_winkler_parameters"),
+    ("tgvkit/track/ground_field.py", "_check"),
+    ("tgvkit/track/ground_field.py", "_given_grid"),
+    ("tgvkit/track/ground_field.py", "_table_range"),
+    ("tgvkit/track/loads.py", "_check"),
+    ("tgvkit/track/loads.py", "_check_grid"),
+    ("tgvkit/track/loads.py", "_equivalent"),
+    ("tgvkit/track/loads.py", "_factor"),
+    ("tgvkit/track/loads.py", "_given_grid"),
+    ("tgvkit/track/loads.py", "_grid_receptance"),
+    ("tgvkit/track/loads.py", "_grid_rows"),
+    ("tgvkit/track/loads.py", "_speeds"),
+    ("tgvkit/track/loads.py", "_table_range"),
+    ("tgvkit/track/loads.py", "_warn_real_poles"),
+    ("tgvkit/track/loads.py", "_warnings_once"),
+    ("tgvkit/track/tables.py", "_check"),
+    ("tgvkit/track/tables.py", "_grid_selection"),
+    ("tgvkit/track/wavenumbers.py", "_equivalent"),
+    ("tgvkit/track/wavenumbers.py", "_winkler_parameters"),
+}
+
+
+def test_no_new_private_name_crosses_a_module_boundary():
+    # a private name imported from another module is a public function (or module) missing: none beyond the ledger,
+    # and the ledger holds none that is gone (so that it shrinks as they are made public)
+    found = set()
+    for path in sorted(PACKAGE.rglob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ImportFrom) and node.level > 0:
+                for alias in node.names:
+                    name = alias.name
+                    if name.startswith("_") and not name.startswith("__") and name not in PRIVATE_HELPERS:
+                        found.add((path.relative_to(ROOT).as_posix(), name))
+    assert found - PRIVATE_IMPORTS_LEFT == set(), "new private imports across modules: make the name public"
+    assert PRIVATE_IMPORTS_LEFT - found == set(), "paid off: remove these from PRIVATE_IMPORTS_LEFT"

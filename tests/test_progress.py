@@ -1,4 +1,4 @@
-"""Progress bars (tgvkit._progress): off on request, the threaded kernel runner, and no bar frozen in a notebook
+"""Progress bars (tgvkit.progress_bars): off on request, the threaded kernel runner, and no bar frozen in a notebook
 executed without a front end (papermill)."""
 
 import json
@@ -7,18 +7,18 @@ import numpy as np
 import pytest
 
 import tgvkit as tg
-from tgvkit import _progress
+from tgvkit import progress_bars
 
 
 def test_bars_off_by_environment(monkeypatch):
     monkeypatch.delenv("TQDM_DISABLE", raising=False)
     monkeypatch.setenv("TGVKIT_PROGRESS", "0")
-    assert not _progress.enabled()
-    assert isinstance(_progress.bar(10, desc="x"), _progress._Quiet)
+    assert not progress_bars.enabled()
+    assert isinstance(progress_bars.bar(10, desc="x"), progress_bars._Quiet)
     monkeypatch.setenv("TGVKIT_PROGRESS", "1")
-    assert _progress.enabled()
+    assert progress_bars.enabled()
     monkeypatch.setenv("TQDM_DISABLE", "1")  # what the batch runners set for their kernels
-    assert not _progress.enabled()
+    assert not progress_bars.enabled()
 
 
 def test_run_kernel_returns_and_raises(monkeypatch):
@@ -32,15 +32,15 @@ def test_run_kernel_returns_and_raises(monkeypatch):
         return n * 2
 
     # in a thread (the total is above serial_below), and here (below it)
-    assert _progress.run_kernel(kernel, (1000, counter), counter, 1000, desc="k", serial_below=10) == 2000
+    assert progress_bars.run_kernel(kernel, (1000, counter), counter, 1000, desc="k", serial_below=10) == 2000
     assert counter[0] == 1000
-    assert _progress.run_kernel(kernel, (3, counter), counter, 3, desc="k", serial_below=10) == 6
+    assert progress_bars.run_kernel(kernel, (3, counter), counter, 3, desc="k", serial_below=10) == 6
 
     def broken(counter):
         raise ZeroDivisionError("inside the kernel")
 
     with pytest.raises(ZeroDivisionError, match="inside the kernel"):
-        _progress.run_kernel(broken, (counter,), counter, 100, desc="k")
+        progress_bars.run_kernel(broken, (counter,), counter, 100, desc="k")
 
 
 def test_simulate_runs_the_same_with_bars_on_and_off(monkeypatch):
@@ -65,8 +65,8 @@ def test_no_bar_frozen_in_a_notebook_run_by_papermill(tmp_path, monkeypatch):
     for name in ("TQDM_DISABLE", "TQDM_DELAY", "TGVKIT_PROGRESS"):
         monkeypatch.delenv(name, raising=False)
     source = (
-        "import time\nfrom tgvkit import _progress\n_progress.DELAY = 0.2\n"
-        "with _progress.bar(10, desc='work') as b:\n    for _ in range(10):\n"
+        "import time\nfrom tgvkit import progress_bars\nprogress_bars.DELAY = 0.2\n"
+        "with progress_bars.bar(10, desc='work') as b:\n    for _ in range(10):\n"
         "        time.sleep(0.1)\n        b.update(1)\nprint('done')"
     )
     nb = nbformat.v4.new_notebook()
@@ -88,12 +88,12 @@ def test_power_spectra_counts_its_parts(monkeypatch):
     """A train's power spectra: one bar over the table and forces and each block of frequencies, completed."""
     seen = []
 
-    class Recorder(_progress._Quiet):
+    class Recorder(progress_bars._Quiet):
         def __init__(self, total=None, **kw):
             self.total, self.n = total, 0
             seen.append(self)
 
-    monkeypatch.setattr(_progress, "bar", lambda total=None, **kw: Recorder(total, **kw))
+    monkeypatch.setattr(progress_bars, "bar", lambda total=None, **kw: Recorder(total, **kw))
     monkeypatch.setattr(tg.constants, "SPECTRUM_BLOCK_BYTES", 2e4)  # several blocks of this small case
     coach = tg.database.vehicle("Mk3 coach")
     tg.spectra.power_spectra(

@@ -89,7 +89,7 @@ def test_in_process_and_on_a_dask_cluster_agree(local, tmp_path):
         grid = {"speed": [10.0, 20.0], "pad_stiffness": [1e8]}
         first = sweep.run(counting_function(calls), grid, client=client, out=tmp_path / "out", progress=False)
         again = sweep.run(counting_function(calls), grid, client=client, out=tmp_path / "out", progress=False)
-        (tmp_path / "out" / f"{sweep._case_name(['speed', 'pad_stiffness'], [20.0, 1e8])}.nc").unlink()
+        (tmp_path / "out" / f"{sweep.case_name(['speed', 'pad_stiffness'], [20.0, 1e8])}.nc").unlink()
         third = sweep.run(
             counting_function(calls), grid, client=cluster.scheduler_address, out=tmp_path / "out", progress=False
         )
@@ -306,17 +306,17 @@ def test_the_study_layer_does_not_import_the_command_line():
 
 
 def test_progress_goes_through_the_project_bar(monkeypatch):
-    # the sweep's bar is tgvkit._progress.bar (drawn after 2 s, off with TGVKIT_PROGRESS=0, blanked in a
+    # the sweep's bar is tgvkit.progress_bars.bar (drawn after 2 s, off with TGVKIT_PROGRESS=0, blanked in a
     # saved notebook), over the cases this call computes; progress=False asks for none
-    from tgvkit import _progress
+    from tgvkit import progress_bars
 
     calls = []
 
     def bar(total=None, *, desc, unit="it", disable=False):
         calls.append({"total": total, "desc": desc, "unit": unit, "disable": disable})
-        return _progress._Quiet()
+        return progress_bars._Quiet()
 
-    monkeypatch.setattr(_progress, "bar", bar)
+    monkeypatch.setattr(progress_bars, "bar", bar)
     sweep.run(lambda case: float(case), {"case": [1, 2, 3]}, processes=0)
     sweep.run(lambda case: float(case), {"case": [1, 2]}, processes=0, progress=False)
     assert calls == [
@@ -358,7 +358,7 @@ def test_rerun_of_a_finished_sweep_computes_nothing(tmp_path, processes):
     assert again.attrs["sweep_cases_computed"] == 0 and again.attrs["sweep_cases_reused"] == 4
     np.testing.assert_array_equal(again["value"].values, first["value"].values)
     # an interrupted one (a case file lost) computes only the missing case
-    (tmp_path / "out" / f"{sweep._case_name(['speed', 'pad_stiffness'], [20.0, 1e8])}.nc").unlink()
+    (tmp_path / "out" / f"{sweep.case_name(['speed', 'pad_stiffness'], [20.0, 1e8])}.nc").unlink()
     third = sweep.run(counting_function(calls), grid, out=tmp_path / "out", processes=processes, progress=False)
     assert [p.name.rsplit("-", 2)[0] for p in calls.iterdir()] == ["20.0-100000000.0"]
     assert third.attrs["sweep_cases_computed"] == 1 and third.attrs["sweep_cases_reused"] == 3
@@ -454,7 +454,7 @@ def test_a_foreign_file_is_never_a_case(tmp_path):
     import xarray as xr
 
     grid = {"speed": [1.0, 2.0]}
-    name = sweep._case_name(["speed"], [1.0])
+    name = sweep.case_name(["speed"], [1.0])
     tg.io.save(xr.Dataset({"other": ((), 5.0)}), tmp_path / f"{name}.nc")
     with pytest.raises(sweep.SweepStale, match=f"1 by not a tgvkit sweep case \\({name}.nc\\)"):
         sweep.run(lambda speed: 2 * speed, grid, out=tmp_path, processes=0, progress=False)
@@ -466,7 +466,7 @@ def test_a_foreign_file_is_never_a_case(tmp_path):
     case["extra"] = case["result"] * 0
     tg.io.save(case, tmp_path / f"{name}.nc")
     # a file of the right marks for another point (copied over) is not this point's case
-    other = tmp_path / f"{sweep._case_name(['speed'], [2.0])}.nc"
+    other = tmp_path / f"{sweep.case_name(['speed'], [2.0])}.nc"
     other.write_bytes((tmp_path / f"{name}.nc").read_bytes())
     with pytest.raises(sweep.SweepStale, match="2 by function"):
         sweep.run(lambda speed: 2 * speed, grid, out=tmp_path, processes=0, progress=False)
@@ -510,7 +510,7 @@ def fingerprint_in_a_new_process(module_dir, seed, expression):
 
     code = (
         f"import sys; sys.path.insert(0, {str(module_dir)!r}); import study; from tgvkit import sweep; "
-        f"print(sweep._fingerprint(('function', {expression}, None, {{}}))[0])"
+        f"print(sweep.work_fingerprint(('function', {expression}, None, {{}}))[0])"
     )
     env = dict(os.environ, PYTHONHASHSEED=str(seed))
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300, env=env)
@@ -527,14 +527,14 @@ def test_a_function_has_the_same_fingerprint_in_a_new_process(tmp_path, monkeypa
     monkeypatch.syspath_prepend(str(tmp_path))
     sys.modules.pop("study", None)
     study = importlib.import_module("study")
-    here = sweep._fingerprint(("function", study.make(1.0), None, {}))
+    here = sweep.work_fingerprint(("function", study.make(1.0), None, {}))
     assert here[1] == []  # nothing without a stable form
     assert [fingerprint_in_a_new_process(tmp_path, seed, "study.make(1.0)") for seed in (1, 2)] == [here[0]] * 2
     # what it captures, its defaults and the globals it uses are its work
     assert fingerprint_in_a_new_process(tmp_path, 3, "study.make(2.0)") != here[0]
-    assert sweep._fingerprint(("function", study.make(1.0), None, {}))[0] == here[0]
+    assert sweep.work_fingerprint(("function", study.make(1.0), None, {}))[0] == here[0]
     monkeypatch.setitem(study.SCALE, "a", 1.5)
-    assert sweep._fingerprint(("function", study.make(1.0), None, {}))[0] != here[0]
+    assert sweep.work_fingerprint(("function", study.make(1.0), None, {}))[0] != here[0]
     monkeypatch.setitem(study.SCALE, "a", 1.0)
     (tmp_path / "study.py").write_text(FINGERPRINTED.replace("return 2 * x", "return 3 * x"))
     assert fingerprint_in_a_new_process(tmp_path, 1, "study.make(1.0)") != here[0]

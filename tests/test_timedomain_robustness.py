@@ -77,7 +77,9 @@ def test_td_duration_long_compute_runs_under_the_default_limit(quarter, monkeypa
     # cost is in docs/validity.md; here only that it is not refused before the kernel starts, and that the
     # kernel is run through the progress bar (replaced here by a call that does nothing)
     calls = []
-    monkeypatch.setattr(tg._progress, "run_kernel", lambda kernel, args, counter, total, **kw: calls.append(total) or 0)
+    monkeypatch.setattr(
+        tg.progress_bars, "run_kernel", lambda kernel, args, counter, total, **kw: calls.append(total) or 0
+    )
     r = tg.timedomain.simulate(quarter, seed003_track(), 0.0, duration=300.0, record_every=100000)
     steps = math.ceil(300.0 / default_time_step(quarter, seed003_track(), 0.0) - 1e-9)
     assert 7e6 < steps < 1e7 and calls == [steps] and r.time.size == steps // 100000

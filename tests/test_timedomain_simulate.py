@@ -613,7 +613,7 @@ def test_static_start_balances_the_weight(make_vehicle, vehicle_type, foundation
 
     vehicle = make_vehicle(vehicle_type)
     track = seed003_track(foundation=foundation)
-    _, _, kv, gv, trow, _, _ = sim._vehicle_system(vehicle)
+    _, _, kv, gv, trow, _, _ = sim.vehicle_system(vehicle)
     offsets = vehicle.wheelset_positions - vehicle.wheelset_positions.min()
     tr, _, _, shift = sim._rail("test", track, float(offsets.max()), 0.0, sim.MARGIN_LENGTH, 4, False)
     assert shift == (0, 0.0, 0, 0.0)

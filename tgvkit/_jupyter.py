@@ -32,7 +32,7 @@ from queue import Empty
 SLICE = 0.5
 
 #: the environment of a batch run's kernels (``reproduce``, ``sweep``): figures inline (the executed notebook
-#: holds them), no progress bars (tqdm's and tgvkit's, :mod:`tgvkit._progress`); see ``tgvkit.cli._environment``
+#: holds them), no progress bars (tqdm's and tgvkit's, :mod:`tgvkit.progress_bars`); see ``tgvkit.cli._environment``
 #: for why ``TQDM_DELAY`` is set as well
 BATCH_ENVIRONMENT = {
     "MPLBACKEND": "module://matplotlib_inline.backend_inline",

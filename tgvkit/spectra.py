@@ -23,7 +23,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from . import _progress, _validate, coupling
+from . import _validate, coupling, progress_bars
 from . import constants as C
 from ._labels import coord, stamp
 from .indicators import REFERENCE_VELOCITY, band_edges, third_octave_levels  # noqa: F401 - re-exported (moved to indicators)
@@ -516,14 +516,14 @@ def power_spectra(
                 "and frequencies [f, -f] with amplitude 1"
             )
         blocks = [(slice(None), unit_spectra)]
-        progress = _progress.bar(desc="power spectra", disable=True)
+        progress = progress_bars.bar(desc="power spectra", disable=True)
     else:
         # the unit spectra in blocks of spectral frequencies (each with its -f), so that the transfer of one
         # block at a time is in memory (hundreds of MB at once in output 4), on one table and one set of
         # wheel-rail forces
         per = max(1, int(C.SPECTRUM_BLOCK_BYTES // (fe0.size * 2 * max(ys.size, 1) * 3 * 16)))
         # (a train's spectra take seconds to minutes: a bar over the table and forces, then the blocks, after 2 s)
-        progress = _progress.bar(1 + -(-f.size // per), desc="power spectra", unit="part")
+        progress = progress_bars.bar(1 + -(-f.size // per), desc="power spectra", unit="part")
         if ground is not None and table is None:
             table = _case_table(train, track, ground, c, fe0, both, depth=depth)
         forces = wheel_rail_forces(

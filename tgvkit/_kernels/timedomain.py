@@ -397,7 +397,7 @@ def integrate(
     forces solved by the Schur complement of its constant block at each Newton iteration (the same step, to
     the Newton tolerance, at a fraction of the cost).
 
-    ``counter[0]`` is the last step done (read by the caller's progress bar, :func:`tgvkit._progress.run_kernel`).
+    ``counter[0]`` is the last step done (read by the caller's progress bar, :func:`tgvkit.progress_bars.run_kernel`).
 
     It stays one long function on purpose, where splitting it would cost speed: its phases (free response,
     contact points, Newton, new state, energy, record) share some thirty scratch arrays allocated once before

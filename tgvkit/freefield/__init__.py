@@ -37,7 +37,7 @@ from __future__ import annotations
 import sys as _sys
 import types as _types
 
-from .. import _progress
+from .. import progress_bars
 from . import response as _response
 from . import transfer_functions as _transfer_functions
 from .response import (
@@ -81,7 +81,7 @@ __all__ = [
 ]
 
 # (also here, as before the package, the names tests/test_freefield.py reads or patches: _plan, the work of a set
-# of transfer functions; _CHUNK_EVALUATIONS, their frequencies per chunk; _progress, the progress bar's module)
+# of transfer functions; _CHUNK_EVALUATIONS, their frequencies per chunk; progress_bars, the progress bar's module)
 
 #: the module that defines and reads each name of tgvkit.freefield (its settings, such as MAX_EVALUATIONS, and
 #: its functions): setting tg.freefield.NAME sets it there too (:class:`_FreeField`)

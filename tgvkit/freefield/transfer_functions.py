@@ -43,9 +43,9 @@ import warnings
 
 import numpy as np
 
-from .. import _progress
 from .. import _validate as v
 from .. import ground as _ground
+from .. import progress_bars
 from .._kernels import hankel as _hankel
 from ..ground import GridWarning
 from ..params import Ground
@@ -273,7 +273,7 @@ def transfer(
     -----
     The work, frequencies x wavenumber nodes x (layers + 1) ground-kernel evaluations, is checked against
     :data:`MAX_EVALUATIONS` and the arrays against the 4 GiB limit before it starts; the frequencies are
-    computed in chunks, with a progress bar (``tgvkit._progress``: drawn after 2 s, off with
+    computed in chunks, with a progress bar (``tgvkit.progress_bars``: drawn after 2 s, off with
     ``TGVKIT_PROGRESS=0``).
     """
     owner = "freefield.transfer"
@@ -308,7 +308,7 @@ def transfer(
     block = min(n_f, max(chunk, (_BLOCK_BYTES // (16 * k.size)) // chunk * chunk))
     hz = np.empty((block, k.size), dtype=complex)
     hr = np.empty((block, k.size), dtype=complex)
-    with _progress.bar(n_f, desc="free field", unit="frequency") as progress:
+    with progress_bars.bar(n_f, desc="free field", unit="frequency") as progress:
         w0, w1 = _weights(k, r)
         for start in range(0, n_f, block):
             stop = min(n_f, start + block)

@@ -55,12 +55,12 @@ them.
 from __future__ import annotations
 
 from .._jupyter import BATCH_ENVIRONMENT
-from .fingerprint import _fingerprint
-from .grid import _case_name, parse_values, scenario_changes
+from .fingerprint import work_fingerprint
+from .grid import case_name, parse_values, scenario_changes
 from .notebooks import notebook
 from .runner import SweepStale, SweepWarning, run
 
 __all__ = ["run", "scenario_changes", "notebook", "parse_values", "SweepWarning", "SweepStale"]
 
 # (also here, as before the package: BATCH_ENVIRONMENT, the environment of the notebooks' kernels, and
-# _case_name and _fingerprint, a case file's name and the work's fingerprint, which tests/test_sweep.py reads)
+# case_name and work_fingerprint, a case file's name and the work's fingerprint, which tests/test_sweep.py reads)

@@ -19,7 +19,7 @@ import numpy as np
 # closure cells and the globals its code names, by value; a function or class found by its name in an importable
 # module other than the user's (tgvkit's, NumPy's) by that name. Data is hashed by its pickle.
 
-_FINGERPRINT_VERSION = "tgvkit sweep 1"
+FINGERPRINT_VERSION = "tgvkit sweep 1"
 
 
 class _Fingerprint:
@@ -241,7 +241,7 @@ def _scenario_inputs(scenario) -> dict:
     return inputs
 
 
-def _fingerprint(work) -> tuple[str, list]:
+def work_fingerprint(work) -> tuple[str, list]:
     """The fingerprint of a sweep's work ``(kind, function or scenario, quantity, call)`` (a hex digest) and the
     types in it that have no stable form (their objects make the fingerprint this session's own)."""
     import functools
@@ -256,7 +256,7 @@ def _fingerprint(work) -> tuple[str, list]:
     from .._version import __version__
 
     fp = _Fingerprint(home=home if kind == "function" else None)
-    fp.add(_FINGERPRINT_VERSION)
+    fp.add(FINGERPRINT_VERSION)
     fp.add(__version__)  # another tgvkit may compute other numbers: its cases are not reused
     fp.add("function" if kind == "function" else "scenario")
     fp.add(target, top=True)

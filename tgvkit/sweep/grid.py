@@ -13,7 +13,7 @@ import numpy as np
 # -- the grid ---------------------------------------------------------------------------------------------------------
 
 
-def _grid(grid) -> tuple[list, list]:
+def grid_axes(grid) -> tuple[list, list]:
     if not isinstance(grid, dict) or not grid:
         raise TypeError(f"sweep.run: grid must be a non-empty dict of parameter name -> values; got {grid!r}")
     names, values = [], []
@@ -44,10 +44,10 @@ def _value_key(value):
     if isinstance(value, (numbers.Real, np.integer, np.floating)) and not isinstance(value, (bool, np.bool_)):
         x = float(value)
         return ("number", "nan" if x != x else x + 0.0)
-    return ("json", json.dumps(_plain(value), sort_keys=True))
+    return ("json", json.dumps(plain_value(value), sort_keys=True))
 
 
-def _plain(value):
+def plain_value(value):
     """A JSON-able form of a parameter value (for file names, attrs and equality)."""
     if isinstance(value, (np.generic,)):
         return value.item()
@@ -60,13 +60,13 @@ def _plain(value):
     return repr(value)
 
 
-def _case_name(names, point) -> str:
-    return "case_" + hashlib.sha1(_point_text(names, point).encode()).hexdigest()[:16]
+def case_name(names, point) -> str:
+    return "case_" + hashlib.sha1(point_text(names, point).encode()).hexdigest()[:16]
 
 
-def _point_text(names, point) -> str:
+def point_text(names, point) -> str:
     """The JSON of one grid point (a case file's ``sweep_case``)."""
-    return json.dumps({n: _plain(v) for n, v in zip(names, point)}, sort_keys=True)
+    return json.dumps({n: plain_value(v) for n, v in zip(names, point)}, sort_keys=True)
 
 
 # -- scenarios --------------------------------------------------------------------------------------------------------

@@ -13,9 +13,9 @@ import xarray as xr
 
 from .. import io as _io
 from .._jupyter import BATCH_ENVIRONMENT
-from .fingerprint import _FINGERPRINT_VERSION
-from .grid import _case_name, _plain
-from .results import _out_folder
+from .fingerprint import FINGERPRINT_VERSION
+from .grid import case_name, plain_value
+from .results import out_folder
 from .runner import _run
 
 
@@ -23,9 +23,9 @@ def _case_folder(names, point) -> str:
     """A readable, file-safe folder name for one grid point (with the case's hash, for uniqueness)."""
     import re
 
-    text = ",".join(f"{n}={_plain(v)}" for n, v in zip(names, point))
+    text = ",".join(f"{n}={plain_value(v)}" for n, v in zip(names, point))
     safe = re.sub(r"[^A-Za-z0-9_.=,+-]", "_", text)[:80]
-    return f"{safe}-{_case_name(names, point)[5:13]}"
+    return f"{safe}-{case_name(names, point)[5:13]}"
 
 
 def _notebook_results(path: Path) -> xr.Dataset:
@@ -96,7 +96,7 @@ def notebook(
         )
     default = params.get("out_path", {}).get("default")
     out_name = Path(default.strip("'\"")).name if default else None
-    out = _out_folder("sweep.notebook", out)
+    out = out_folder("sweep.notebook", out)
     names = list(grid)
 
     def case(**point):
@@ -134,7 +134,7 @@ def notebook(
     fingerprint = hashlib.sha256(
         json.dumps(
             {
-                "version": _FINGERPRINT_VERSION,
+                "version": FINGERPRINT_VERSION,
                 "tgvkit": __version__,
                 "notebook": code,
                 "kernel": kernel,

@@ -15,12 +15,12 @@ import xarray as xr
 
 from .. import io as _io
 from .._files import unwritable
-from .grid import _case_name, _plain, _point_text
+from .grid import case_name, plain_value, point_text
 
 # -- the case files ---------------------------------------------------------------------------------------------------
 
 
-def _out_folder(owner: str, out) -> Path:
+def out_folder(owner: str, out) -> Path:
     """``out`` as an absolute folder, made if missing and checked writable, or an error naming it."""
     if not isinstance(out, (str, os.PathLike)) or not str(out).strip():
         raise TypeError(
@@ -45,11 +45,11 @@ def _out_folder(owner: str, out) -> Path:
     return path
 
 
-#: the attributes of a case file that say which case of which work it holds (:func:`_write_case`)
+#: the attributes of a case file that say which case of which work it holds (:func:`write_case`)
 _CASE_ATTRS = ("sweep_case", "sweep_fingerprint", "sweep_variables", "sweep_work")
 
 
-def _work_summary(work) -> str:
+def work_summary(work) -> str:
     """What made a case, in words, for the message of a rerun that finds other work's cases: the function's
     name, or the scenario's method and call, or the notebook, and the tgvkit version."""
     from .._version import __version__
@@ -65,14 +65,14 @@ def _work_summary(work) -> str:
     return f"{what}, tgvkit {__version__}"
 
 
-def _write_case(ds, out: Path, names, point, fingerprint: str, summary: str = ""):
+def write_case(ds, out: Path, names, point, fingerprint: str, summary: str = ""):
     """Write one finished case into ``out``, marked with its grid point, the work's fingerprint and its
     variables; written under another name and renamed, so that a run cut while writing leaves no case file."""
-    path = out / f"{_case_name(names, point)}.nc"
+    path = out / f"{case_name(names, point)}.nc"
     marked = ds.copy()
     marked.attrs = dict(
         ds.attrs,
-        sweep_case=_point_text(names, point),
+        sweep_case=point_text(names, point),
         sweep_fingerprint=fingerprint,
         sweep_variables=json.dumps([str(v) for v in ds.data_vars]),
         sweep_work=summary,
@@ -85,7 +85,7 @@ def _write_case(ds, out: Path, names, point, fingerprint: str, summary: str = ""
         part.unlink(missing_ok=True)
 
 
-def _read_case(path: Path, names, point, fingerprint: str):
+def read_case(path: Path, names, point, fingerprint: str):
     """``(case, maker)``: the case in ``path`` if it is this point's case of this work (its marks and variables
     match), else None and what made the file (its work in words, or why it is not a case of a sweep)."""
     try:
@@ -97,7 +97,7 @@ def _read_case(path: Path, names, point, fingerprint: str):
         return None, "not a tgvkit sweep case"
     if (
         ds.attrs.get("sweep_fingerprint") != fingerprint
-        or ds.attrs.get("sweep_case") != _point_text(names, point)
+        or ds.attrs.get("sweep_case") != point_text(names, point)
         or not isinstance(variables, list)
         or sorted(variables) != sorted(map(str, ds.data_vars))
     ):
@@ -110,7 +110,7 @@ def _read_case(path: Path, names, point, fingerprint: str):
 # -- one Dataset over the grid ---------------------------------------------------------------------------------------
 
 
-def _parameter_label(name: str, track=None) -> tuple[str | None, str] | None:
+def parameter_label(name: str, track=None) -> tuple[str | None, str] | None:
     """(units or None, long_name) of a swept parameter that tgvkit knows, from the project's labels
     (:mod:`tgvkit._labels`: the fixed coordinates, the parameter classes' documented fields, the irregularity
     parameters): ``speed``, a track field (of ``track``'s class, else of the first track class that has it),
@@ -139,9 +139,9 @@ def _parameter_label(name: str, track=None) -> tuple[str | None, str] | None:
 
 def _coordinate(name, vals, label=None):
     """A grid's coordinate, labelled with the parameter's units (numbers only) and long_name where known."""
-    arr = np.asarray([_plain(v) for v in vals])
+    arr = np.asarray([plain_value(v) for v in vals])
     if arr.dtype == object or arr.dtype.kind not in "iufbU":
-        arr = np.asarray([str(_plain(v)) for v in vals])
+        arr = np.asarray([str(plain_value(v)) for v in vals])
     attrs = {"long_name": f"swept parameter {name}"}
     if label is not None:
         units, long_name = label
@@ -171,7 +171,7 @@ def _mismatch(case: xr.Dataset, first: xr.Dataset) -> str | None:
     return None
 
 
-def _conform(names, points, results, errors):
+def conform_case(names, points, results, errors):
     """Record as failed the cases whose results cannot go into one Dataset with the first finished case's (in
     the grid's order): a result whose length depends on the parameter, or other variables, would otherwise be
     cut to the first case's shape and filled with NaN without a word."""
@@ -189,7 +189,7 @@ def _conform(names, points, results, errors):
             )
 
 
-def _assemble(names, values, shape, results, errors, labels=None) -> xr.Dataset:
+def assemble_results(names, values, shape, results, errors, labels=None) -> xr.Dataset:
     """One Dataset over the grid's dims from the cases' Datasets (NaN where a case failed); ``labels``: the
     (units, long_name) of the grid's names that have them."""
     good = [r for r in results if r is not None]
@@ -240,7 +240,7 @@ def _assemble(names, values, shape, results, errors, labels=None) -> xr.Dataset:
                 attrs[key] = value
     ds = xr.Dataset(data, coords=coords)
     ds.attrs.update(attrs)
-    ds.attrs["sweep_grid"] = json.dumps({n: [_plain(x) for x in v] for n, v in zip(names, values)})
+    ds.attrs["sweep_grid"] = json.dumps({n: [plain_value(x) for x in v] for n, v in zip(names, values)})
     ds.attrs["sweep_failures"] = int(failed.sum())
     return ds
 

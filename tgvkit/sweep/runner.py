@@ -12,10 +12,10 @@ import warnings
 import numpy as np
 import xarray as xr
 
-from .fingerprint import _fingerprint
-from .grid import _case_name, _grid, _plain, scenario_changes
-from .results import _assemble, _conform, _out_folder, _parameter_label, _read_case, _work_summary
-from .workers import _local_pool, _on_cluster, _pickled, _run_cases
+from .fingerprint import work_fingerprint
+from .grid import case_name, grid_axes, plain_value, scenario_changes
+from .results import assemble_results, conform_case, out_folder, parameter_label, read_case, work_summary
+from .workers import local_pool, on_cluster, pickled_work, run_cases
 
 
 class SweepStale(ValueError):
@@ -57,7 +57,7 @@ def run(
     processes : int, optional
         Worker processes on this machine (default: the number of cores); 0 runs the cases in this process.
     progress : bool
-        A progress bar over the cases this call computes (:func:`tgvkit._progress.bar`: drawn after 2 s of
+        A progress bar over the cases this call computes (:func:`tgvkit.progress_bars.bar`: drawn after 2 s of
         work, none with ``TGVKIT_PROGRESS=0``); False for none.
     fresh : bool
         Compute every case, replacing the case files in ``out``. Without it, a case file is reused when it
@@ -106,10 +106,10 @@ def _run(
     summary=None,
 ) -> xr.Dataset:
     """:func:`run`; ``fingerprint``: the work's (:func:`notebook` gives its notebook's), else computed here."""
-    from .. import _progress
+    from .. import progress_bars
     from ..study import Scenario
 
-    names, values = _grid(grid)
+    names, values = grid_axes(grid)
     if processes is not None and (
         isinstance(processes, bool) or not isinstance(processes, (int, np.integer)) or processes < 0
     ):
@@ -119,7 +119,7 @@ def _run(
         )
     processes = None if processes is None else int(processes)
     if out is not None:
-        out = _out_folder(owner, out)
+        out = out_folder(owner, out)
     shape = tuple(len(v) for v in values)
     points = list(itertools.product(*values))
     if isinstance(function, Scenario):
@@ -140,7 +140,7 @@ def _run(
         ground_keys = [n for n in names if n == "ground" or n.startswith("layer") or n.startswith("base_")]
         groups = {}
         for i, point in enumerate(points):
-            key = json.dumps([_plain(point[names.index(n)]) for n in ground_keys])
+            key = json.dumps([plain_value(point[names.index(n)]) for n in ground_keys])
             groups.setdefault(key, []).append((i, point))
         work = ("scenario-chain", function, quantity, call)
     elif callable(function):
@@ -155,10 +155,10 @@ def _run(
     errors = [""] * len(points)
     done = set()
     replaced = 0
-    summary = _work_summary(work) if summary is None else summary
+    summary = work_summary(work) if summary is None else summary
     if out is not None:
         if fingerprint is None:
-            fingerprint, unstable = _fingerprint(work)
+            fingerprint, unstable = work_fingerprint(work)
             if unstable:
                 warnings.warn(
                     f"{owner}: the function holds {', '.join(unstable)}, which has no form that stays "
@@ -172,9 +172,9 @@ def _run(
         # place, such as one of another function or notebook, is computed again and replaced)
         others = {}
         for i, point in enumerate(points):
-            path = out / f"{_case_name(names, point)}.nc"
+            path = out / f"{case_name(names, point)}.nc"
             if path.exists() and not fresh:
-                results[i], maker = _read_case(path, names, point, fingerprint)
+                results[i], maker = read_case(path, names, point, fingerprint)
                 if results[i] is None:
                     replaced += 1
                     others.setdefault(maker, []).append(path.name)
@@ -206,7 +206,7 @@ def _run(
         if todo:
             tasks.append(todo)
     n_todo = sum(len(t) for t in tasks)
-    bar = _progress.bar(n_todo, desc="sweep", unit="case", disable=not progress or not n_todo)
+    bar = progress_bars.bar(n_todo, desc="sweep", unit="case", disable=not progress or not n_todo)
 
     builds = [0]
 
@@ -216,29 +216,29 @@ def _run(
         bar.update(1)
 
     out_str = None if out is None else str(out)
-    marks = (fingerprint, summary)  # what each case file written carries (_write_case)
+    marks = (fingerprint, summary)  # what each case file written carries (write_case)
     try:
         if not tasks:
             pass  # every case was finished earlier (read from out): no worker is started, no cluster connected
         elif client is None and (processes == 0 or len(tasks) <= 1 and processes is None):
             for todo in tasks:  # here: nothing pickled
-                builds[0] += _run_cases(work, todo, names, out_str, marks, report)
+                builds[0] += run_cases(work, todo, names, out_str, marks, report)
         elif client is None:
             n_proc = min((os.cpu_count() or 1) if processes is None else processes, len(tasks))
-            shared = _pickled(work, owner, f"{n_proc} worker processes (processes={processes})")
-            builds[0] += _local_pool(
+            shared = pickled_work(work, owner, f"{n_proc} worker processes (processes={processes})")
+            builds[0] += local_pool(
                 shared, tasks, names, out_str, marks, n_proc, max(1, (os.cpu_count() or 1) // n_proc), report
             )
         else:
-            builds[0] += _on_cluster(client, work, tasks, names, out_str, marks, report, owner)
+            builds[0] += on_cluster(client, work, tasks, names, out_str, marks, report, owner)
     finally:
         bar.close()
-    _conform(names, points, results, errors)
+    conform_case(names, points, results, errors)
     if isinstance(function, Scenario):
-        labels = {n: _parameter_label(n, function.track) for n in names}
+        labels = {n: parameter_label(n, function.track) for n in names}
     else:  # a function's or a notebook's own names: labelled only where they are quantities tgvkit knows
-        labels = {n: label for n in names if (label := _parameter_label(n)) is not None and label[0]}
-    ds = _assemble(names, values, shape, results, errors, {n: v for n, v in labels.items() if v is not None})
+        labels = {n: label for n in names if (label := parameter_label(n)) is not None and label[0]}
+    ds = assemble_results(names, values, shape, results, errors, {n: v for n, v in labels.items() if v is not None})
     if not callable(function) or isinstance(function, Scenario):
         ds.attrs["table_builds"] = builds[0]
     ds.attrs["sweep_cases_computed"] = n_todo

@@ -13,7 +13,7 @@ import numpy as np
 import xarray as xr
 
 from .grid import scenario_changes
-from .results import _write_case
+from .results import write_case
 
 
 def _as_dataset(result) -> xr.Dataset:
@@ -79,7 +79,7 @@ def _error(err: BaseException) -> str:
     return f"{type(err).__name__}: {err}"
 
 
-def _run_cases(work, cases, names, out, marks, report) -> int:
+def run_cases(work, cases, names, out, marks, report) -> int:
     """The cases of one task, one after the other, here: ``report(index, Dataset or None, error or None)`` for
     each as it ends; returns the ground tables built. A case that raises (or calls sys.exit) is reported as
     failed and the next one runs. ``marks``: the work's fingerprint and its words, written into each case file."""
@@ -101,7 +101,7 @@ def _run_cases(work, cases, names, out, marks, report) -> int:
                 method = getattr(scenario, quantity)
                 ds = _as_dataset(method(speed, **call) if speed is not None else method(**call))
             if out is not None:
-                _write_case(ds, Path(out), names, point, *marks)
+                write_case(ds, Path(out), names, point, *marks)
         except (Exception, SystemExit) as err:  # noqa: BLE001 - a failed case is recorded, not raised
             report(index, None, _error(err))
             continue
@@ -110,7 +110,7 @@ def _run_cases(work, cases, names, out, marks, report) -> int:
 
 
 def _held(work: bytes) -> bytes:
-    """The pickled work as a dask task's result (see :func:`_on_cluster`)."""
+    """The pickled work as a dask task's result (see :func:`on_cluster`)."""
     return work
 
 
@@ -128,7 +128,7 @@ def _task(payload: bytes, work: bytes):
         threads = threads.get(get_worker().address, 0)
     _numba_threads(threads)
     results = []
-    builds = _run_cases(work, cases, names, out, fingerprint, lambda *case: results.append(case))
+    builds = run_cases(work, cases, names, out, fingerprint, lambda *case: results.append(case))
     return results, builds
 
 
@@ -175,7 +175,7 @@ def _worker(conn, work: bytes, threads: int):
                 report(index, None, broken)
             builds = 0
         else:
-            builds = _run_cases(work, cases, names, out, fingerprint, report)
+            builds = run_cases(work, cases, names, out, fingerprint, report)
         conn.send_bytes(pickle.dumps(("done", builds)))
 
 
@@ -196,7 +196,7 @@ def _lost(exitcode) -> str:
     )
 
 
-def _local_pool(work: bytes, tasks, names, out, fingerprint, n_proc: int, threads: int, report) -> int:
+def local_pool(work: bytes, tasks, names, out, fingerprint, n_proc: int, threads: int, report) -> int:
     """The tasks on ``n_proc`` spawned worker processes of this machine; ``report`` per case as it ends; returns
     the ground tables built. The work goes to each process once, when it starts. A process that dies takes
     only the case it was computing (reported as failed); the rest of its task goes back to the queue and a new
@@ -272,7 +272,7 @@ def _local_pool(work: bytes, tasks, names, out, fingerprint, n_proc: int, thread
     return builds
 
 
-def _on_cluster(client, work, tasks, names, out, fingerprint, report, owner) -> int:
+def on_cluster(client, work, tasks, names, out, fingerprint, report, owner) -> int:
     """The tasks on a dask.distributed cluster (a Client, or a scheduler's address connected to here); ``report``
     per case; returns the ground tables built. A task that fails as a whole (its worker died more often than
     the scheduler allows, KilledWorker) reports its cases failed with that error."""
@@ -284,7 +284,7 @@ def _on_cluster(client, work, tasks, names, out, fingerprint, report, owner) -> 
             f"{owner}: client must be a dask.distributed.Client or a scheduler address such as "
             f"'tcp://10.0.0.1:8786'; got {client!r} ({type(client).__name__})"
         )
-    work = _pickled(work, owner, "a dask cluster")
+    work = pickled_work(work, owner, "a dask cluster")
     own = isinstance(client, str)
     cl = Client(client) if own else client
     builds = 0
@@ -326,7 +326,7 @@ def _on_cluster(client, work, tasks, names, out, fingerprint, report, owner) -> 
     return builds
 
 
-def _pickled(work, owner: str, where: str) -> bytes:
+def pickled_work(work, owner: str, where: str) -> bytes:
     """The work pickled for workers, or an error saying that it must be picklable and what to do instead."""
     import cloudpickle
 

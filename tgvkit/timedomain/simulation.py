@@ -68,9 +68,9 @@ import scipy.sparse
 import scipy.sparse.linalg
 import xarray as xr
 
-from .. import _progress
 from .. import _validate as v
 from .. import contact as _contact
+from .. import progress_bars
 from .._kernels import timedomain as _k
 from .._labels import coord, stamp
 from ..ground import GridWarning
@@ -78,15 +78,15 @@ from ..params import Train, Vehicle
 from .system import (  # noqa: F401
     ABSORBING_DAMPING,
     ABSORBING_STIFFNESS_DAMPING,
-    _Law,
-    _load_correction,
-    _static,
-    _Track,
-    _train_coordinates,
-    _vehicle_system,
-    _wheelset_coords,
+    ContactLaw,
+    RailModel,
+    load_correction,
+    static_state,
+    train_coordinates,
+    vehicle_system,
+    wheelset_coords,
 )
-from .track import DiscreteTrack, _cell_eigenvalues
+from .track import DiscreteTrack, cell_eigenvalues
 
 __all__ = ["ABSORBING_LENGTH", "ABSORBING_DAMPING", "MARGIN_LENGTH", "MAX_STEPS", "simulate", "default_time_step"]
 
@@ -149,7 +149,7 @@ def _check_static_support(owner, vehicle, kv, trow):
         return
     if isinstance(vehicle, Train):
         for veh in vehicle.vehicles:  # (the vehicle whose suspension holds nothing; a train of good ones holds)
-            _check_static_support(owner, veh, *_vehicle_system(veh)[2:5:2])
+            _check_static_support(owner, veh, *vehicle_system(veh)[2:5:2])
         raise ValueError(  # pragma: no cover - each vehicle's motions are held by its suspensions and wheelsets
             f"{owner}: the train {vehicle.name!r} has no static equilibrium under gravity (a motion of its bodies "
             "is held by no spring and no wheelset); give start='unloaded' to run it from rest"
@@ -213,7 +213,7 @@ def _smooth_step(track: DiscreteTrack, speed: float) -> tuple[float, float]:
     """The largest step [s] that resolves what a smooth rail excites at ``speed`` > 0, and that frequency [Hz]:
     the track's highest mode (the sleeper passing excites the track's modes) or the fourth harmonic of the
     sleeper-passing frequency, with :data:`SMOOTH_STEPS_PER_PERIOD` steps per period."""
-    s = _cell_eigenvalues(track)
+    s = cell_eigenvalues(track)
     f_track = float(np.abs(s).max()) / (2.0 * math.pi) if s.size else 0.0
     f_top = max(f_track, 4.0 * speed / track.sleeper_spacing)
     return 1.0 / (SMOOTH_STEPS_PER_PERIOD * f_top), f_top
@@ -415,10 +415,10 @@ def simulate(
     px, ph, dx = _profile(irregularity, 0.0, front + travel)
     dt, n_steps = _time_steps(owner, vehicle, track, speed, duration, time_step, dx, contact, max_steps, every)
     # the system: the vehicle, the rail (its ends, a moving window) and the contact laws
-    mv, cv, kv, gv, trow, maxwell, curves = _vehicle_system(vehicle)
+    mv, cv, kv, gv, trow, maxwell, curves = vehicle_system(vehicle)
     if start == "static":
         _check_static_support(owner, vehicle, kv, trow)
-    gv, correction = _load_correction(kv, gv, trow, vehicle.wheelset_loads)
+    gv, correction = load_correction(kv, gv, trow, vehicle.wheelset_loads)
     tr, first, last, shift = _rail(
         owner, track, front, travel, margin, per_bay, moving_window and not energy and speed > 0
     )
@@ -601,7 +601,7 @@ def _warn_coarse_step(owner, vehicle, track, speed, dt, dx, contact):
 
 
 def _rail(owner, track, front, travel, margin, per_bay, moving):
-    """The assembled :class:`_Track` ``tr``, the run's sleepers ``first .. last`` (sleeper k at x = k L) and the
+    """The assembled :class:`RailModel` ``tr``, the run's sleepers ``first .. last`` (sleeper k at x = k L) and the
     shift of a window moving with the vehicle (``moving``, if shorter than the whole rail; zeros for none).
     Beyond the wheelsets' path, ``margin`` and :data:`ABSORBING_LENGTH` in whole bays (at least 4 absorbing);
     a track whose rail they leave too short is refused."""
@@ -616,7 +616,7 @@ def _rail(owner, track, front, travel, margin, per_bay, moving):
     if window:
         bays = int(math.ceil(front / L)) + 2 * (free + absorbing) + period
         window = bays < last - first  # a window no shorter than the whole run gains nothing
-    tr = _Track(track, first, first + bays if window else last, per_bay, absorbing)
+    tr = RailModel(track, first, first + bays if window else last, per_bay, absorbing)
     shift = (
         (tr.dofs_per_bay * period, period * L, period, (free + absorbing + period) * L) if window else (0, 0.0, 0, 0.0)
     )
@@ -631,8 +631,8 @@ def _start_state(tr, kv, gv, trow, offsets, heights, k_hz, static_wheel, start, 
     u, q, p = np.zeros(tr.n), np.zeros(nv), np.zeros(nw)
     if start == "static":
         # the static state of the Hertz law; the linearised law is its tangent there
-        laws = [_Law(0, k_hz, static_wheel[j], d0[j]) for j in range(nw)]
-        u, q, p = _static(tr, kv, gv, trow, offsets, heights, laws)
+        laws = [ContactLaw(0, k_hz, static_wheel[j], d0[j]) for j in range(nw)]
+        u, q, p = static_state(tr, kv, gv, trow, offsets, heights, laws)
     else:
         # wheels touching: the approach is zero at t = 0
         q = np.linalg.lstsq(trow, -heights, rcond=None)[0]
@@ -708,7 +708,7 @@ def _time_loop(
     fm = np.zeros(dampers[1].size)  # the Maxwell elements' forces
     counter = np.zeros(1, dtype=np.int64)
     # (a long run draws a progress bar: the kernel runs in a thread, which it frees of the GIL)
-    failed = _progress.run_kernel(
+    failed = progress_bars.run_kernel(
         _INTEGRATE,
         (
             chol,
@@ -800,7 +800,7 @@ def _result(
     out_p, out_q, out_qd, out_qdd, out_rail, out_sleeper, out_loss, out_energy = outs
     nw = vehicle.number_of_wheelsets
     wheelset = coord("wheelset", np.arange(1, nw + 1))
-    basis, names, dof_vehicle = _train_coordinates(vehicle)
+    basis, names, dof_vehicle = train_coordinates(vehicle)
     if basis is not None:
         # a train's reduced coordinates back on every vehicle's degrees of freedom (a shared bogie in both)
         out_q, out_qd, out_qdd = (x @ basis.T for x in (out_q, out_qd, out_qdd))
@@ -842,7 +842,7 @@ def _result(
         coords={
             "time": t,
             "wheelset": wheelset,
-            **_wheelset_coords(vehicle, order),
+            **wheelset_coords(vehicle, order),
             "dof": dof,
             "dof_vehicle": ("dof", dof_vehicle, {"long_name": "vehicle of the degree of freedom (0 leads)"}),
             "point": point,

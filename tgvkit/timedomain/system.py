@@ -21,7 +21,7 @@ import scipy.sparse.linalg
 from .. import vehicle as _vehicle
 from .._kernels import timedomain as _k
 from ..params import GRAVITY, Train, Vehicle
-from .track import DiscreteTrack, _beam_element
+from .track import DiscreteTrack, beam_element
 
 #: rail-to-ground damping per unit length at the ends [N s m-2 per kg m-1 of rail]: 2 zeta omega with zeta = 1 at
 #: 100 Hz, a mass-proportional damping that absorbs the T1-T2 range of [Kouroussis2012] (88-341 Hz) over a few metres
@@ -35,10 +35,10 @@ ABSORBING_STIFFNESS_DAMPING = 2.0 / (2.0 * math.pi * 1000.0)
 # -- the vehicle ------------------------------------------------------------------------------------------------------
 
 
-def _vehicle_system(vehicle):
+def vehicle_system(vehicle):
     """Mass, damping and stiffness matrices, gravity, wheel rows, Maxwell and non-linear dampers of a vehicle, or of
     a :class:`tgvkit.Train` on its reduced coordinates ``z`` (``q = N z``, :func:`tgvkit.vehicle.assemble_train`:
-    the copies of each shared bogie tied together; :func:`_train_coordinates` maps z back to every vehicle's
+    the copies of each shared bogie tied together; :func:`train_coordinates` maps z back to every vehicle's
     degrees of freedom)."""
     if isinstance(vehicle, Train):
         mass, springs, rows, basis, _ = _vehicle.assemble_train(vehicle)
@@ -55,7 +55,7 @@ def _rigid_shift(vehicle: Vehicle) -> np.ndarray:
     return np.array([0.0 if "pitch" in name else 1.0 for name in vehicle.degrees_of_freedom])
 
 
-def _train_coordinates(vehicle):
+def train_coordinates(vehicle):
     """``(N, names, vehicle_index)``: the map of a train's reduced coordinates to its vehicles' degrees of freedom
     (``q = N z``), their names (the vehicle's number along the train, from 1, and its own name of the degree of
     freedom) and the vehicle each belongs to (from 0); for a Vehicle ``N`` is None and the names its own."""
@@ -70,7 +70,7 @@ def _train_coordinates(vehicle):
 
 
 def _matrices(vehicle, mass, springs, rows, gravity):
-    """The matrices of :func:`_vehicle_system` from the mass matrix, the suspensions' (element, row) pairs, the
+    """The matrices of :func:`vehicle_system` from the mass matrix, the suspensions' (element, row) pairs, the
     wheel rows and the gravity loads ``g M s`` (``s`` the rigid vertical translation)."""
     n = mass.shape[0]
     stiff = np.zeros((n, n))
@@ -93,7 +93,7 @@ def _matrices(vehicle, mass, springs, rows, gravity):
     return mass, damp, stiff, gravity, rows, maxwell, curves
 
 
-def _load_correction(kv, gv, trow, loads):
+def load_correction(kv, gv, trow, loads):
     """The gravity loads with the difference between the wheelset ``loads`` [N] (a train's assembly, which may hold
     published axle loads, :attr:`tgvkit.Train.axle_loads`) and those its masses put on rigid supports applied at
     the wheelsets (a constant force on each, an unsprung payload: the vehicle's dynamics are its masses', its
@@ -113,7 +113,7 @@ def _load_correction(kv, gv, trow, loads):
     return gv + trow.T @ difference, difference
 
 
-def _wheelset_coords(vehicle, order) -> dict:
+def wheelset_coords(vehicle, order) -> dict:
     """The coordinates along ``wheelset`` (leading first: ``order`` of the vehicle's or train's wheelsets): the
     position in the train at t = 0 [m] (:attr:`tgvkit.Train.wheelset_positions`, the leading vehicle's centre at
     0), the vehicle (from 0, the leading; a shared bogie's wheelset counts with the vehicle ahead) and the bogie
@@ -142,7 +142,7 @@ def _wheelset_coords(vehicle, order) -> dict:
 # -- the track --------------------------------------------------------------------------------------------------------
 
 
-class _Track:
+class RailModel:
     """The assembled finite rail: banded M, C, K and the dof maps."""
 
     def __init__(self, track: DiscreteTrack, first: int, last: int, per_bay: int, absorbing_bays: int):
@@ -163,7 +163,7 @@ class _Track:
         # 5 with a zero diagonal, for the solve's unrolled sweeps (tgvkit._kernels.timedomain.band_solve)
         self.p = 5
         h, ei, m = self.h, track.rail_bending_stiffness, track.rail_mass
-        ke, me = _beam_element(h, ei, m)
+        ke, me = beam_element(h, ei, m)
         kb = np.zeros((self.p + 1, self.n))
         mb = np.zeros_like(kb)
         cb = np.zeros_like(kb)
@@ -232,7 +232,7 @@ class _Track:
 # -- the static state -------------------------------------------------------------------------------------------------
 
 
-def _static(tr: _Track, kv, gv, trow, positions, heights, laws):
+def static_state(tr: RailModel, kv, gv, trow, positions, heights, laws):
     """Newton on the whole static system: the track (K u = sum N^T P), the vehicle (K_v q = g - 2 T^T P)
     and the contacts (P = law(T q - N u + r)); P per wheel, ``laws[j](d) -> (force, slope)`` and
     ``laws[j].approach(force) -> d``."""
@@ -291,11 +291,11 @@ def _static(tr: _Track, kv, gv, trow, positions, heights, laws):
     )
 
 
-#: the static residual's tolerance, relative to the terms it sums (:func:`_static`)
+#: the static residual's tolerance, relative to the terms it sums (:func:`static_state`)
 _ROUNDOFF = 64.0 * np.finfo(float).eps
 
 
-class _Law:
+class ContactLaw:
     """The contact law of one wheel: ``law(d) -> (force, slope)``; ``law.approach(force) -> d``."""
 
     def __init__(self, mode, k_hz, n0, d0):

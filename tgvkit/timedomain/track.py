@@ -312,7 +312,7 @@ def _support_stiffness(track: DiscreteTrack, omega: float, pad_stiffness: float,
 _BAND = 3
 
 
-def _beam_element(h: float, bending_stiffness: float, mass: float) -> tuple[np.ndarray, np.ndarray]:
+def beam_element(h: float, bending_stiffness: float, mass: float) -> tuple[np.ndarray, np.ndarray]:
     """The stiffness and consistent mass matrices of an Euler-Bernoulli beam element of length ``h`` [m]
     (Hermite cubics; dofs w, theta at each end; ``bending_stiffness`` EI [N m2], ``mass`` per length [kg/m])."""
     h, ei, m = float(h), float(bending_stiffness), float(mass)
@@ -351,7 +351,7 @@ def _beam_bands(track, bays, per_bay, absorbing_bays):
     n = 2 * (n_el + 1)
     h = track.sleeper_spacing / per_bay
     ei, m = track.rail_bending_stiffness, track.rail_mass
-    ke, me = _beam_element(h, ei, m)
+    ke, me = beam_element(h, ei, m)
     # loss factor of each element: 0 in the middle, (s)^2 in the end zones (s = 0 -> 1 towards the ends)
     centre = (np.arange(n_el) + 0.5) * h
     zone = absorbing_bays * track.sleeper_spacing
@@ -455,7 +455,7 @@ def track_receptance(
     return stamp(result, track=track, position=position, bays=bays, elements_per_bay=per_bay)
 
 
-def _cell_eigenvalues(track: DiscreteTrack) -> np.ndarray:
+def cell_eigenvalues(track: DiscreteTrack) -> np.ndarray:
     """Complex eigenvalues s [rad s-1] (Im s > 0, by |s|) of one support at zero Bloch wavenumber: the rail
     mass of one bay on the pad, the sleeper, the ballast and (when not rigid) the ballast node on the
     foundation. Staggered pads enter as their mean stiffness and damping."""
@@ -530,7 +530,7 @@ def track_modes(track: DiscreteTrack) -> xr.Dataset:
         ``frequency`` [Hz] and ``damping_ratio`` [1] over ``mode`` = ["T1", "T2", "pinned_pinned"].
     """
     _check_track("track_modes", track)
-    s = _cell_eigenvalues(track)
+    s = cell_eigenvalues(track)
     freq = np.full(3, np.nan)
     zeta = np.full(3, np.nan)
     count = min(2, s.size)

@@ -16,14 +16,13 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from .. import _progress, _validate, coupling
+from .. import _validate, coupling, progress_bars
 from .._kernels.track import pair_sums
 from .._labels import coord, stamp
 from ..ground import GroundTable
 from ..params import LateralTrack, SlabTrack, TorsionalTrack
 from .free_waves import _warn_real_poles
-from .receptances import _grid_receptance, _grid_rows, evaluation_rows, strip_rows
-from .receptances import _solve as _solve_rows
+from .receptances import _grid_receptance, _grid_rows, evaluation_rows, solve_with_ground, strip_rows
 from .stiffness import _check, _equivalent, _factor, _speeds, _warnings_once, dynamic_stiffness
 from .tables import _table_range, ground_table
 from .wavenumbers import _check_grid, _given_grid, default_wavenumbers, spread_rows
@@ -325,12 +324,14 @@ def _load_rows(owner, track, ground, c, freqs, extent, method, table, interface,
         for start in range(0, n_rows, MOVING_LOADS_CHUNK):
             part = slice(start, start + MOVING_LOADS_CHUNK)
             k = dynamic_stiffness(track, beta_all[part], omega_all[part])[0]
-            got = _solve_rows(k, h_rail_f[part])
+            got = solve_with_ground(k, h_rail_f[part])
             rec["rail"][part], rec["interface"][part] = got["rail"], got["interface"]
             if interface and h_inter_f is not h_rail_f:
                 again = np.flatnonzero(h_inter_f[part] != h_rail_f[part])
                 if again.size:
-                    rec["interface"][start + again] = _solve_rows(k[..., again], h_inter_f[part][again])["interface"]
+                    rec["interface"][start + again] = solve_with_ground(k[..., again], h_inter_f[part][again])[
+                        "interface"
+                    ]
     return grids, rec, table
 
 
@@ -521,7 +522,7 @@ def _output_labels(track) -> tuple:
 
 def progress(values, what):
     """``values`` with a progress bar over them when there are more than a few (long sweeps; shown after
-    2 s of work, :mod:`tgvkit._progress`)."""
+    2 s of work, :mod:`tgvkit.progress_bars`)."""
     if len(values) <= 3:
         return values
-    return _progress.iterate(values, desc=what, unit="speed")
+    return progress_bars.iterate(values, desc=what, unit="speed")

@@ -81,7 +81,7 @@ def _receptance(track, ground, beta, omega, table, summed, *, half_width=None, r
     return {"rail": sol[:, 0], "interface": sol[:, n - 1], "ground_force": force}
 
 
-def _solve(k, h):
+def solve_with_ground(k, h):
     """The track's stiffness ``k`` (n, n, rows) with ``1 / h`` at the interface, for a unit rail load."""
     n = k.shape[0]
     with np.errstate(divide="ignore"):
@@ -131,10 +131,10 @@ def _selections(track, ground, beta, omega, output_sets, *, half_width=None, wei
     static = coupling.strip_integral(
         ground, beta[rows], omega[rows], b, load=load, static_only=np.ones(rows.size, dtype=bool)
     )
-    base = _solve(k[..., rows], static)
+    base = solve_with_ground(k[..., rows], static)
     at = np.searchsorted(rows, candidates)
     error = coupling.static_error(ground, beta[candidates], omega[candidates], b, load=load)
-    scaled = _solve(k[..., candidates], static[at] * (1.0 + error))
+    scaled = solve_with_ground(k[..., candidates], static[at] * (1.0 + error))
     w = None if weights is None else np.abs(np.asarray(weights, dtype=float) * np.ones_like(beta))
     out = []
     for outputs in output_sets:
